@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(MRCompareStudio VERSION 0.1.0 DESCRIPTION "Compare 3D reconstructions with the room they came from"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MRC_BUILD_STUDIO "Build the Qt 6 desktop studio" ON)
+option(MRC_BUILD_XR "Build the OpenXR headset mode" ON)
+option(MRC_BUILD_TESTS "Build the test suite" ON)
+option(MRC_BUILD_BENCHMARKS "Build tests/bench (Google Benchmark)" ON)
+option(MRC_BUILD_FUZZERS "Build libFuzzer harnesses (needs clang)" OFF)
+option(MRC_WARNINGS_AS_ERRORS "Treat warnings in project code as errors" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(MrcCompilerSetup)
+include(MrcDependencies)
+
+# The build tree mirrors the install tree (bin/, lib/, lib/mrcompare/plugins/) so the plugin
+# loader finds plugins next to the executable the same way in both.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(MRC_PLUGIN_SUBDIR lib/mrcompare/plugins)
+set(MRC_PLUGIN_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/${MRC_PLUGIN_SUBDIR})
+include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+add_subdirectory(core)
+add_subdirectory(plugins)
+if(MRC_BUILD_STUDIO)
+  add_subdirectory(translations)
+  add_subdirectory(studio)
+endif()
+if(MRC_BUILD_XR)
+  add_subdirectory(xr)
+endif()
+if(MRC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,48 @@
+# mrc_core: the engine, free of Qt. A shared library so that run-time plugins and the executables
+# share one registry.
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/mrc/version.h @ONLY)
+
+add_library(mrc_core SHARED
+  src/util/error.cpp
+  src/util/mapped_file.cpp
+  src/util/hash.cpp
+  src/util/atomic_file.cpp
+  src/model/point_cloud.cpp
+  src/model/gaussian_cloud.cpp
+  src/model/triangle_mesh.cpp
+  src/model/transform.cpp
+  src/model/scene.cpp
+  src/io/ply.cpp
+  src/io/ply_formats.cpp
+  src/io/load.cpp
+  src/io/builtin_formats.cpp
+  src/plugin/parameters.cpp
+  src/plugin/registry.cpp
+  src/plugin/loader.cpp
+  src/plugin/builtins.cpp
+  src/metrics/image_metrics.cpp
+  src/inspect/asset_info.cpp
+  src/sample/sample_scene.cpp
+)
+add_library(MRC::core ALIAS mrc_core)
+target_include_directories(mrc_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
+target_link_libraries(mrc_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE mrc_project_options PkgConfig::XXHASH Threads::Threads ${CMAKE_DL_LIBS})
+set_target_properties(mrc_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+# The command line: a library (tests call it in-process) and the `mrcompare` executable.
+add_library(mrc_cli STATIC
+  src/cli/cli.cpp
+  src/cli/commands/info.cpp
+  src/cli/commands/demo.cpp
+  src/cli/commands/plugins.cpp)
+target_link_libraries(mrc_cli PUBLIC mrc_core PRIVATE mrc_project_options CLI11::CLI11)
+
+add_executable(mrcompare src/cli/main.cpp)
+target_link_libraries(mrcompare PRIVATE mrc_cli mrc_project_options)
+set_target_properties(mrcompare PROPERTIES BUILD_RPATH "$ORIGIN/../lib")
+
+install(TARGETS mrc_core mrcompare)

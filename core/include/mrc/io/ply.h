@@ -1,0 +1,94 @@
+// PLY (Stanford polygon format) parsing shared by every PLY flavour we read: point clouds, INRIA /
+// Nerfstudio 3DGS files, PlayCanvas compressed PLY. Properties are found by name, never by a fixed
+// struct layout; values are converted to the destination type while they are scattered, in one
+// pass over the records.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mrc::ply {
+
+enum class Encoding { Ascii, BinaryLittleEndian, BinaryBigEndian };
+enum class Type : std::uint8_t { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
+std::size_t sizeOf(Type type);
+const char* toString(Type type);  // PLY spelling: char, uchar, short, ... float, double
+
+struct Property {
+    std::string name;
+    Type type = Type::Float32;       // the value type (of list items, for lists)
+    bool is_list = false;
+    Type list_count_type = Type::UInt8;
+};
+
+struct Element {
+    std::string name;
+    std::uint64_t count = 0;
+    std::vector<Property> properties;
+
+    int findProperty(std::string_view property_name) const;  // -1 when absent
+    bool hasFixedSize() const;                                 // no list properties
+    std::size_t recordBytes() const;                           // binary size of one record (fixed size only)
+    std::size_t propertyOffset(int property_index) const;      // byte offset in a record (fixed size only)
+};
+
+struct Header {
+    Encoding encoding = Encoding::BinaryLittleEndian;
+    std::vector<Element> elements;
+    std::vector<std::string> comments;
+    std::vector<std::string> obj_info;
+    std::size_t data_offset = 0;  // first byte after end_header's line
+
+    int findElement(std::string_view element_name) const;  // -1 when absent
+};
+
+// Parses the header at the start of `bytes`. Throws FileError (naming `path` and the line) for a
+// missing magic, unknown format or type, malformed lines, or a header without end_header.
+Header parseHeader(std::span<const std::uint8_t> bytes, const std::string& path);
+
+// Where one property's values go: `destination` is written at index i * stride for record i,
+// converted to `destination_type` (Float32, UInt8 or UInt32; conversion is a plain C cast).
+struct Target {
+    int property = -1;
+    void* destination = nullptr;
+    Type destination_type = Type::Float32;
+    std::size_t stride = 1;  // in destination elements
+};
+
+class Reader {
+public:
+    // Parses and checks the header: every element must fit in what the file holds, so a hostile
+    // count is refused before anything is allocated.
+    Reader(std::span<const std::uint8_t> bytes, std::string path);
+
+    const Header& header() const { return header_; }
+    const std::string& path() const { return path_; }
+
+    // Reads all records of an element into the targets (properties without a target are skipped).
+    // Throws FileError naming the element index and byte offset (binary) or line (ASCII) on a
+    // truncated or malformed record.
+    void read(int element_index, std::span<const Target> targets) const;
+
+    // Reads a list property (e.g. face vertex_indices) as a flat array plus one offset per record
+    // (offsets.size() == count + 1). Scalar properties of that element are skipped.
+    void readList(int element_index, int property_index, std::vector<std::uint32_t>& values,
+                  std::vector<std::uint64_t>& offsets) const;
+
+private:
+    std::size_t elementStart(int element_index) const;  // byte offset of the element's first record
+    std::size_t skipElement(int element_index, std::size_t position) const;
+
+    std::span<const std::uint8_t> bytes_;
+    std::string path_;
+    Header header_;
+    mutable std::vector<std::size_t> element_starts_;  // cached, filled as elements are located
+};
+
+// Binary PLY writing: the header and then records, little-endian.
+std::string writeHeader(const Header& header);
+
+}  // namespace mrc::ply

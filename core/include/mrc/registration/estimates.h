@@ -1,0 +1,47 @@
+// What coarse and fine registration estimators take and give. Shared by the built-in estimators
+// and the plugin interface.
+#pragma once
+
+#include "mrc/model/transform.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace mrc {
+
+// Putative matches: column i of `source` is believed to correspond to column i of `target`.
+struct Correspondences {
+    Eigen::Matrix3Xd source;
+    Eigen::Matrix3Xd target;
+    std::size_t size() const { return static_cast<std::size_t>(source.cols()); }
+};
+
+// A verdict with its reasons, e.g. "max clique of 4: the coarse stage is unreliable".
+struct Validity {
+    bool valid = false;
+    std::vector<std::string> reasons;
+};
+
+struct CoarseEstimate {
+    Transform transform;                 // maps source into target
+    std::vector<std::uint32_t> inliers;  // indices into the correspondences
+    Validity validity;
+};
+
+struct FineIteration {
+    double cost = 0.0;
+    std::size_t inliers = 0;
+    double step_norm = 0.0;  // size of the update (rotation rad and translation m combined)
+};
+
+struct FineEstimate {
+    Transform transform;  // maps source into target
+    std::vector<FineIteration> history;
+    bool converged = false;
+    Validity validity;
+};
+
+}  // namespace mrc

@@ -1,0 +1,28 @@
+// How subcommands plug into the CLI: each file in commands/ adds one subcommand to the app and
+// sets the action to run after parsing.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace mrc::cli {
+
+struct Context {
+    std::ostream& out;
+    std::ostream& err;
+    bool json = false;
+    std::function<int()> action;  // set by the chosen subcommand's callback
+};
+
+void addInfoCommand(CLI::App& app, Context& context);
+void addDemoCommand(CLI::App& app, Context& context);
+void addPluginsCommand(CLI::App& app, Context& context);
+
+// "mrcompare: error: <message>"; returns 1 for use as an exit code.
+int reportError(Context& context, const std::string& message);
+
+}  // namespace mrc::cli

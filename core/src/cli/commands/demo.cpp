@@ -1,0 +1,57 @@
+// mrcompare demo: the main job on the built-in sample scene (what `./mrc demo` runs).
+#include "../command.h"
+#include "mrc/inspect/asset_info.h"
+#include "mrc/sample/sample_scene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <iomanip>
+
+namespace mrc::cli {
+
+void addDemoCommand(CLI::App& app, Context& context) {
+    auto* command = app.add_subcommand("demo", "Generate the sample room scan and reconstruction, and inspect them");
+    auto folder = std::make_shared<std::string>("mrc-demo");
+    auto seed = std::make_shared<std::uint64_t>(sample::SampleSceneParams{}.seed);
+    command->add_option("--out", *folder, "Folder for the sample's files")->capture_default_str();
+    command->add_option("--seed", *seed, "Seed of the sample scene")->capture_default_str();
+    command->callback([&context, folder, seed] {
+        context.action = [&context, folder, seed] {
+            sample::SampleSceneParams params;
+            params.seed = *seed;
+            const auto start = std::chrono::steady_clock::now();
+            const sample::SampleScene scene = sample::generateSampleScene(params);
+            const sample::SampleSceneFiles files = sample::writeSampleScene(scene, *folder);
+            const double generate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+            // Inspect what was written by reading it back, as a user's files would be.
+            const inspect::AssetInfo scan = inspect::describe(files.scan, io::load(files.scan));
+            const inspect::AssetInfo reconstruction = inspect::describe(files.reconstruction, io::load(files.reconstruction));
+            const Transform& truth = scene.reconstruction_to_scan;
+            const double angle_deg = truth.rotation().angularDistance(Eigen::Quaterniond::Identity()) * 180.0 / M_PI;
+            if (context.json) {
+                context.out << nlohmann::json{{"scan", inspect::toJson(scan)},
+                                              {"reconstruction", inspect::toJson(reconstruction)},
+                                              {"ground_truth", files.ground_truth},
+                                              {"reconstruction_to_scan", toJson(truth)},
+                                              {"generate_seconds", generate_s}}
+                                   .dump(2)
+                               << "\n";
+                return 0;
+            }
+            context.out << "MR-Compare demo: sample room (seed " << params.seed << ") written to " << *folder << " in "
+                        << std::fixed << std::setprecision(2) << generate_s << " s\n\n"
+                        << "Scan (what a headset depth scan of the room gives):\n"
+                        << inspect::toText(scan) << "\n"
+                        << "Reconstruction (3DGS-like, in its own frame):\n"
+                        << inspect::toText(reconstruction) << "\n"
+                        << "Ground truth (" << files.ground_truth << "): the reconstruction sits "
+                        << std::setprecision(1) << angle_deg << " deg / " << std::setprecision(3)
+                        << truth.translation().norm() << " m away from the scan.\n";
+            return 0;
+        };
+    });
+}
+
+}  // namespace mrc::cli

@@ -1,0 +1,12 @@
+#include "mrc/io/load.h"
+#include "mrc/metrics/image_metrics.h"
+#include "mrc/plugin/registry.h"
+
+namespace mrc::plugin {
+
+void registerBuiltins(Registry& registry) {
+    io::registerBuiltinFormats(registry);
+    metrics::registerBuiltinMetrics(registry);
+}
+
+}  // namespace mrc::plugin

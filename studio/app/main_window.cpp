@@ -1,0 +1,87 @@
+#include "app/main_window.h"
+
+#include "mrc/inspect/asset_info.h"
+#include "mrc/util/error.h"
+#include "mrc/version.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QEvent>
+#include <QFileDialog>
+#include <QFontDatabase>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QStatusBar>
+
+namespace mrc::studio {
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+    log_ = new QPlainTextEdit(this);
+    log_->setReadOnly(true);
+    log_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+    setCentralWidget(log_);
+    createMenus();
+    retranslate();
+    resize(1100, 720);
+}
+
+void MainWindow::createMenus() {
+    file_menu_ = menuBar()->addMenu(QString());
+    open_action_ = file_menu_->addAction(QString(), this, &MainWindow::showOpenDialog);
+    open_action_->setShortcut(QKeySequence::Open);
+    file_menu_->addSeparator();
+    quit_action_ = file_menu_->addAction(QString(), qApp, &QApplication::quit);
+    quit_action_->setShortcut(QKeySequence::Quit);
+    help_menu_ = menuBar()->addMenu(QString());
+    about_action_ = help_menu_->addAction(QString(), this, &MainWindow::showAbout);
+}
+
+void MainWindow::retranslate() {
+    setWindowTitle(tr("MR-Compare Studio"));
+    file_menu_->setTitle(tr("&File"));
+    open_action_->setText(tr("&Open..."));
+    quit_action_->setText(tr("&Quit"));
+    help_menu_->setTitle(tr("&Help"));
+    about_action_->setText(tr("&About MR-Compare Studio"));
+    log_->setPlaceholderText(tr("Open a reconstruction or a scan (File > Open) to see what it holds."));
+    statusBar()->showMessage(tr("Ready"));
+}
+
+void MainWindow::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslate();
+    QMainWindow::changeEvent(event);
+}
+
+int MainWindow::openFiles(const QStringList& paths) {
+    int loaded = 0;
+    for (const QString& path : paths) {
+        const std::string file = path.toStdString();
+        try {
+            const io::LoadResult result = io::load(file);
+            log_->appendPlainText(QString::fromStdString(inspect::toText(inspect::describe(file, result))));
+            ++loaded;
+        } catch (const Error& e) {
+            log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));
+        }
+    }
+    statusBar()->showMessage(tr("Opened %n file(s)", nullptr, loaded));
+    return loaded;
+}
+
+QString MainWindow::logText() const { return log_->toPlainText(); }
+
+void MainWindow::showOpenDialog() {
+    const QStringList paths = QFileDialog::getOpenFileNames(
+        this, tr("Open reconstructions and scans"), QString(),
+        tr("3D files (*.ply *.pts);;All files (*)"));
+    if (!paths.isEmpty()) openFiles(paths);
+}
+
+void MainWindow::showAbout() {
+    QMessageBox::about(this, tr("About MR-Compare Studio"),
+                       tr("MR-Compare Studio %1\nCompare 3D reconstructions with the room they came from.")
+                           .arg(QString::fromUtf8(kVersion)));
+}
+
+}  // namespace mrc::studio

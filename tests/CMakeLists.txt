@@ -1,0 +1,35 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared data lives beside the checkout (../shared/data); tests that need it skip with a message
+# when it is absent.
+get_filename_component(MRC_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+
+add_executable(mrc_unit_tests
+  unit/test_transform.cpp
+  unit/test_gaussian_cloud.cpp
+  unit/test_point_cloud.cpp
+  unit/test_scene.cpp
+  unit/test_ply.cpp
+  unit/test_parameters.cpp
+  unit/test_plugins.cpp
+  unit/test_cli.cpp
+  unit/test_inspect.cpp
+  unit/test_sample_scene.cpp
+  unit/test_util.cpp
+  unit/test_metrics.cpp)
+target_link_libraries(mrc_unit_tests PRIVATE mrc_cli mrc_core GTest::gtest_main mrc_project_options)
+target_compile_definitions(mrc_unit_tests PRIVATE
+  MRC_SHARED_DATA_DIR="${MRC_SHARED_DATA_DIR}"
+  MRC_PLUGIN_DIR="${MRC_PLUGIN_OUTPUT_DIRECTORY}"
+  MRC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+add_dependencies(mrc_unit_tests mrc_format_pts)
+gtest_discover_tests(mrc_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
+add_subdirectory(integration)
+if(MRC_BUILD_STUDIO)
+  add_subdirectory(gui)
+endif()
+if(MRC_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test Widgets)
+set(CMAKE_AUTOMOC ON)
+add_executable(mrc_gui_tests test_main_window.cpp)
+target_link_libraries(mrc_gui_tests PRIVATE mrc_studio_app Qt6::Test mrc_project_options)
+target_compile_definitions(mrc_gui_tests PRIVATE MRC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+# GUI tests need a display: ./mrc test provides one with xvfb-run where none exists.
+add_test(NAME gui.main_window COMMAND mrc_gui_tests)
+set_tests_properties(gui.main_window PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+add_test(NAME gui.studio_starts COMMAND mrcompare-studio --quit-after 200)
+set_tests_properties(gui.studio_starts PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")

@@ -1,0 +1,32 @@
+# End-to-end checks of the installed-style binaries, as a user runs them.
+set(MRC_BIN ${CMAKE_BINARY_DIR}/bin)
+
+add_test(NAME cli.version COMMAND mrcompare --version)
+set_tests_properties(cli.version PROPERTIES PASS_REGULAR_EXPRESSION "mrcompare ${PROJECT_VERSION}" LABELS integration)
+
+add_test(NAME cli.unknown_command COMMAND mrcompare frobnicate)
+set_tests_properties(cli.unknown_command PROPERTIES PASS_REGULAR_EXPRESSION "error: unknown command 'frobnicate'" LABELS integration)
+
+add_test(NAME cli.missing_file COMMAND mrcompare info ${CMAKE_CURRENT_BINARY_DIR}/does-not-exist.ply)
+set_tests_properties(cli.missing_file PROPERTIES PASS_REGULAR_EXPRESSION "does-not-exist.ply: no such file" LABELS integration)
+
+add_test(NAME cli.demo COMMAND mrcompare demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo)
+set_tests_properties(cli.demo PROPERTIES
+  PASS_REGULAR_EXPRESSION "splats +40000.*anisotropy"
+  LABELS integration)
+
+add_test(NAME cli.plugins_listed COMMAND mrcompare plugins)
+set_tests_properties(cli.plugins_listed PROPERTIES PASS_REGULAR_EXPRESSION "pts.*mrc_format_pts" LABELS integration)
+
+add_test(NAME xr.probe COMMAND mrcompare-xr)
+set_tests_properties(xr.probe PROPERTIES PASS_REGULAR_EXPRESSION "OpenXR loader API 1\\.0\\." LABELS integration)
+
+# No binary or library we build may load Qt 5 (the find_package(PCL) trap).
+add_test(NAME build.no_qt5_linked
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt5.cmake)
+set_tests_properties(build.no_qt5_linked PROPERTIES LABELS integration)
+
+# Every message in every .ts file has a translation (none unfinished or empty).
+add_test(NAME translations.complete
+  COMMAND ${CMAKE_COMMAND} -DTS_DIR=${PROJECT_SOURCE_DIR}/translations -P ${CMAKE_CURRENT_SOURCE_DIR}/check_translations.cmake)
+set_tests_properties(translations.complete PROPERTIES LABELS integration)

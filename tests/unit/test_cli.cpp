@@ -1,0 +1,100 @@
+#include "mrc/cli/cli.h"
+#include "mrc/io/ply_formats.h"
+#include "test_helpers.h"
+
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+
+namespace {
+
+struct CliResult {
+    int status;
+    std::string out, err;
+};
+
+CliResult runCli(std::vector<std::string> args) {
+    args.insert(args.begin(), "mrcompare");
+    std::vector<const char*> argv;
+    for (const auto& a : args) argv.push_back(a.c_str());
+    std::ostringstream out, err;
+    const int status = mrc::cli::run(static_cast<int>(argv.size()), argv.data(), out, err);
+    return {status, out.str(), err.str()};
+}
+
+int lineCount(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+
+}  // namespace
+
+TEST(Cli, VersionAndHelp) {
+    const auto version = runCli({"--version"});
+    EXPECT_EQ(version.status, 0);
+    EXPECT_NE(version.out.find("mrcompare 0."), std::string::npos);
+    const auto help = runCli({"info", "--help"});
+    EXPECT_EQ(help.status, 0);
+    EXPECT_NE(help.out.find("files"), std::string::npos);
+}
+
+TEST(Cli, UnknownSubcommandIsOneClearLine) {
+    const auto r = runCli({"regster", "a.ply"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(lineCount(r.err), 1);
+    EXPECT_NE(r.err.find("unknown command 'regster'"), std::string::npos) << r.err;
+}
+
+TEST(Cli, MissingFileNamesTheFile) {
+    const auto r = runCli({"info", "/nonexistent/room.ply"});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(lineCount(r.err), 1);
+    EXPECT_NE(r.err.find("/nonexistent/room.ply"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("no such file"), std::string::npos) << r.err;
+}
+
+TEST(Cli, TruncatedPlyNamesFileAndOffset) {
+    const std::string dir = mrc::test::tempDir("cli_trunc");
+    mrc::PointCloud cloud;
+    for (int i = 0; i < 100; ++i) cloud.addPoint({float(i), 0, 0});
+    mrc::io::writePlyPointCloud(dir + "/full.ply", cloud);
+    std::ifstream in(dir + "/full.ply", std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    mrc::test::writeText(dir + "/cut.ply", bytes.substr(0, bytes.size() - 100));
+    const auto r = runCli({"info", dir + "/cut.ply"});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_EQ(lineCount(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find("cut.ply: byte "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("truncated"), std::string::npos) << r.err;
+}
+
+TEST(Cli, InfoJsonForGoodAndBadFiles) {
+    const std::string dir = mrc::test::tempDir("cli_json");
+    mrc::PointCloud cloud;
+    cloud.addPoint({0, 0, 0});
+    cloud.addPoint({1, 2, 3});
+    mrc::io::writePlyPointCloud(dir + "/a.ply", cloud);
+    mrc::test::writeText(dir + "/b.ply", "not a ply");
+    const auto r = runCli({"info", "--json", dir + "/a.ply", dir + "/b.ply"});
+    EXPECT_EQ(r.status, 1);  // one file failed
+    const auto json = nlohmann::json::parse(r.out);
+    ASSERT_EQ(json.size(), 1u);
+    EXPECT_EQ(json[0]["count"], 2);
+    EXPECT_EQ(json[0]["bounds"]["max"][2], 3.0);
+    EXPECT_NE(r.err.find("b.ply"), std::string::npos);
+}
+
+TEST(Cli, NoArgumentsIsAUsageError) {
+    const auto r = runCli({});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_FALSE(r.err.empty());
+}
+
+TEST(Cli, DemoWritesAndDescribesTheSample) {
+    const std::string dir = mrc::test::tempDir("cli_demo");
+    const auto r = runCli({"demo", "--out", dir, "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto json = nlohmann::json::parse(r.out);
+    EXPECT_EQ(json["scan"]["count"], 60000);
+    EXPECT_EQ(json["reconstruction"]["count"], 40000);
+    EXPECT_EQ(json["reconstruction"]["sh_degree"], 1);
+    EXPECT_LT(json["reconstruction"]["anisotropy"]["median"].get<double>(), 0.2);
+    EXPECT_TRUE(std::filesystem::exists(dir + "/ground_truth.json"));
+}

@@ -1,0 +1,60 @@
+#include "mrc/util/atomic_file.h"
+#include "mrc/util/error.h"
+#include "mrc/util/hash.h"
+#include "mrc/util/mapped_file.h"
+#include "mrc/util/random.h"
+#include "test_helpers.h"
+
+using namespace mrc;
+
+TEST(Util, ContentHashIsStableAndDistinguishes) {
+    const std::uint8_t a[] = {1, 2, 3};
+    const std::uint8_t b[] = {1, 2, 4};
+    EXPECT_EQ(contentHash(a), contentHash(a));
+    EXPECT_NE(contentHash(a), contentHash(b));
+    EXPECT_EQ(contentHash(a).rfind("xxh3-128:", 0), 0u);
+    EXPECT_EQ(contentHash(a).size(), 9u + 32u);
+}
+
+TEST(Util, AtomicWriteReplacesOrLeavesTheOldFile) {
+    const std::string path = test::tempDir("atomic") + "/project.json";
+    writeFileAtomically(path, [](std::ostream& out) { out << "first"; });
+    EXPECT_THROW(writeFileAtomically(path,
+                                     [](std::ostream& out) {
+                                         out << "half";
+                                         throw Error("interrupted");
+                                     }),
+                 Error);
+    const MappedFile file(path);
+    EXPECT_EQ(std::string(reinterpret_cast<const char*>(file.data()), file.size()), "first");
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(std::filesystem::path(path).parent_path()), {}), 1);
+}
+
+TEST(Util, MappedFileErrors) {
+    EXPECT_THROW(MappedFile("/nonexistent/x"), FileError);
+    EXPECT_THROW(MappedFile(test::tempDir("mapped")), FileError);
+    const std::string empty = test::tempDir("mapped_empty") + "/e";
+    test::writeText(empty, "");
+    EXPECT_EQ(MappedFile(empty).size(), 0u);
+}
+
+TEST(Util, RandomIsReproducibleAndRoughlyNormal) {
+    Random a(42), b(42);
+    for (int i = 0; i < 10; ++i) EXPECT_EQ(a.next(), b.next());
+    Random r(1);
+    double sum = 0, sum2 = 0;
+    const int n = 20000;
+    for (int i = 0; i < n; ++i) {
+        const double x = r.normal();
+        sum += x;
+        sum2 += x * x;
+    }
+    EXPECT_NEAR(sum / n, 0.0, 0.03);
+    EXPECT_NEAR(sum2 / n, 1.0, 0.05);
+}
+
+TEST(Util, FileErrorFormatsPlace) {
+    const FileError e("a.ply", "bad", FileLocation::atElement("vertex", 3));
+    EXPECT_STREQ(e.what(), "a.ply: vertex 3: bad");
+    EXPECT_STREQ(FileError("b.ply", "worse").what(), "b.ply: worse");
+}

@@ -1,0 +1,66 @@
+#!/usr/bin/env python3
+"""Fills the studio's .ts files from the phrase book below (run after `update_translations`).
+
+Translations live here, reviewed in one place, so that a new string added to the sources shows up
+as missing in tests/gui's translation check until it is translated here too."""
+import sys
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+# source text -> (German, Simplified Chinese). Plural forms: a tuple of forms per language.
+PHRASES = {
+    "MR-Compare Studio": ("MR-Compare Studio", "MR-Compare Studio"),
+    "&File": ("&Datei", "文件(&F)"),
+    "&Open...": ("&Öffnen...", "打开(&O)..."),
+    "&Quit": ("&Beenden", "退出(&Q)"),
+    "&Help": ("&Hilfe", "帮助(&H)"),
+    "&About MR-Compare Studio": ("Ü&ber MR-Compare Studio", "关于 MR-Compare Studio(&A)"),
+    "Open a reconstruction or a scan (File > Open) to see what it holds.":
+        ("Öffnen Sie eine Rekonstruktion oder einen Scan (Datei > Öffnen), um seinen Inhalt zu sehen.",
+         "打开一个重建或扫描（文件 > 打开）以查看其内容。"),
+    "Ready": ("Bereit", "就绪"),
+    "Error: %1": ("Fehler: %1", "错误：%1"),
+    "Opened %n file(s)": (("%n Datei geöffnet", "%n Dateien geöffnet"), ("已打开 %n 个文件",)),
+    "Open reconstructions and scans": ("Rekonstruktionen und Scans öffnen", "打开重建和扫描"),
+    "3D files (*.ply *.pts);;All files (*)": ("3D-Dateien (*.ply *.pts);;Alle Dateien (*)",
+                                              "三维文件 (*.ply *.pts);;所有文件 (*)"),
+    "About MR-Compare Studio": ("Über MR-Compare Studio", "关于 MR-Compare Studio"),
+    "MR-Compare Studio %1\nCompare 3D reconstructions with the room they came from.":
+        ("MR-Compare Studio %1\nVergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.",
+         "MR-Compare Studio %1\n将三维重建与其来源的真实房间进行比较。"),
+}
+
+LANGUAGES = {"de": 0, "zh_CN": 1}
+
+
+def fill(path: Path, language: str) -> int:
+    tree = ET.parse(path)
+    missing = 0
+    for message in tree.iter("message"):
+        source = message.findtext("source")
+        translation = message.find("translation")
+        if language == "en":
+            entry = source if message.get("numerus") != "yes" else ("%n file", "%n files")
+        elif source in PHRASES:
+            entry = PHRASES[source][LANGUAGES[language]]
+        else:
+            print(f"{path}: no translation for {source!r}", file=sys.stderr)
+            missing += 1
+            continue
+        translation.attrib.pop("type", None)
+        if message.get("numerus") == "yes":
+            for child in list(translation):
+                translation.remove(child)
+            forms = entry if isinstance(entry, tuple) else (entry,)
+            for form in forms:
+                ET.SubElement(translation, "numerusform").text = form
+        else:
+            translation.text = entry
+    tree.write(path, encoding="utf-8", xml_declaration=True)
+    return missing
+
+
+if __name__ == "__main__":
+    folder = Path(__file__).resolve().parent.parent / "translations"
+    total = sum(fill(folder / f"mrcompare_{code}.ts", code) for code in ("en", "de", "zh_CN"))
+    sys.exit(1 if total else 0)

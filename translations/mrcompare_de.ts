@@ -1,0 +1,65 @@
+<?xml version='1.0' encoding='utf-8'?>
+<TS version="2.1" language="de_DE">
+<context>
+    <name>mrc::studio::MainWindow</name>
+    <message>
+        <source>MR-Compare Studio</source>
+        <translation>MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;Datei</translation>
+    </message>
+    <message>
+        <source>&amp;Open...</source>
+        <translation>&amp;Öffnen...</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Beenden</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Hilfe</translation>
+    </message>
+    <message>
+        <source>&amp;About MR-Compare Studio</source>
+        <translation>Ü&amp;ber MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>Open a reconstruction or a scan (File &gt; Open) to see what it holds.</source>
+        <translation>Öffnen Sie eine Rekonstruktion oder einen Scan (Datei &gt; Öffnen), um seinen Inhalt zu sehen.</translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation>Bereit</translation>
+    </message>
+    <message>
+        <source>Error: %1</source>
+        <translation>Fehler: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Opened %n file(s)</source>
+        <translation>
+            <numerusform>%n Datei geöffnet</numerusform><numerusform>%n Dateien geöffnet</numerusform></translation>
+    </message>
+    <message>
+        <source>Open reconstructions and scans</source>
+        <translation>Rekonstruktionen und Scans öffnen</translation>
+    </message>
+    <message>
+        <source>3D files (*.ply *.pts);;All files (*)</source>
+        <translation>3D-Dateien (*.ply *.pts);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>About MR-Compare Studio</source>
+        <translation>Über MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>MR-Compare Studio %1
+Compare 3D reconstructions with the room they came from.</source>
+        <translation>MR-Compare Studio %1
+Vergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,65 @@
+<?xml version='1.0' encoding='utf-8'?>
+<TS version="2.1" language="en_US">
+<context>
+    <name>mrc::studio::MainWindow</name>
+    <message>
+        <source>MR-Compare Studio</source>
+        <translation>MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;File</translation>
+    </message>
+    <message>
+        <source>&amp;Open...</source>
+        <translation>&amp;Open...</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quit</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Help</translation>
+    </message>
+    <message>
+        <source>&amp;About MR-Compare Studio</source>
+        <translation>&amp;About MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>Open a reconstruction or a scan (File &gt; Open) to see what it holds.</source>
+        <translation>Open a reconstruction or a scan (File &gt; Open) to see what it holds.</translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation>Ready</translation>
+    </message>
+    <message>
+        <source>Error: %1</source>
+        <translation>Error: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Opened %n file(s)</source>
+        <translation>
+            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
+    </message>
+    <message>
+        <source>Open reconstructions and scans</source>
+        <translation>Open reconstructions and scans</translation>
+    </message>
+    <message>
+        <source>3D files (*.ply *.pts);;All files (*)</source>
+        <translation>3D files (*.ply *.pts);;All files (*)</translation>
+    </message>
+    <message>
+        <source>About MR-Compare Studio</source>
+        <translation>About MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>MR-Compare Studio %1
+Compare 3D reconstructions with the room they came from.</source>
+        <translation>MR-Compare Studio %1
+Compare 3D reconstructions with the room they came from.</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,65 @@
+<?xml version='1.0' encoding='utf-8'?>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>mrc::studio::MainWindow</name>
+    <message>
+        <source>MR-Compare Studio</source>
+        <translation>MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Open...</source>
+        <translation>打开(&amp;O)...</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;About MR-Compare Studio</source>
+        <translation>关于 MR-Compare Studio(&amp;A)</translation>
+    </message>
+    <message>
+        <source>Open a reconstruction or a scan (File &gt; Open) to see what it holds.</source>
+        <translation>打开一个重建或扫描（文件 &gt; 打开）以查看其内容。</translation>
+    </message>
+    <message>
+        <source>Ready</source>
+        <translation>就绪</translation>
+    </message>
+    <message>
+        <source>Error: %1</source>
+        <translation>错误：%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Opened %n file(s)</source>
+        <translation>
+            <numerusform>已打开 %n 个文件</numerusform></translation>
+    </message>
+    <message>
+        <source>Open reconstructions and scans</source>
+        <translation>打开重建和扫描</translation>
+    </message>
+    <message>
+        <source>3D files (*.ply *.pts);;All files (*)</source>
+        <translation>三维文件 (*.ply *.pts);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>About MR-Compare Studio</source>
+        <translation>关于 MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>MR-Compare Studio %1
+Compare 3D reconstructions with the room they came from.</source>
+        <translation>MR-Compare Studio %1
+将三维重建与其来源的真实房间进行比较。</translation>
+    </message>
+</context>
+</TS>
