@@ -14,6 +14,11 @@ add_library(mrc_core SHARED
   src/model/scene.cpp
   src/io/ply.cpp
   src/io/ply_formats.cpp
+  src/io/gaussian_sanitize.cpp
+  src/io/compression.cpp
+  src/io/spz.cpp
+  src/io/splat_web.cpp
+  src/io/compressed_ply.cpp
   src/io/load.cpp
   src/io/builtin_formats.cpp
   src/plugin/parameters.cpp
@@ -30,7 +35,7 @@ target_include_directories(mrc_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_link_libraries(mrc_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE mrc_project_options PkgConfig::XXHASH Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE mrc_project_options PkgConfig::XXHASH PkgConfig::ZSTD ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(mrc_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # The command line: a library (tests call it in-process) and the `mrcompare` executable.

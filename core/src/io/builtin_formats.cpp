@@ -1,10 +1,12 @@
 // The built-in importers and exporters, wrapping the format readers and writers for the registry.
 #include "mrc/io/load.h"
 #include "mrc/io/ply_formats.h"
+#include "mrc/io/splat_formats.h"
 #include "mrc/util/error.h"
 #include "mrc/util/mapped_file.h"
 
 #include <cstring>
+#include <filesystem>
 
 namespace mrc::io {
 
@@ -18,7 +20,7 @@ class PlyImporter final : public plugin::Importer {
 public:
     std::string name() const override { return "ply"; }
     std::string description() const override {
-        return "PLY point clouds and INRIA-layout 3DGS files (INRIA, Nerfstudio, gsplat, Postshot), ASCII and binary";
+        return "PLY point clouds, INRIA-layout 3DGS (INRIA, Nerfstudio, gsplat, Postshot) and PlayCanvas compressed PLY";
     }
     std::vector<std::string> extensions() const override { return {"ply"}; }
     int probe(std::span<const std::uint8_t> head, const std::string&) const override { return hasPlyMagic(head) ? 90 : 0; }
@@ -27,6 +29,9 @@ public:
         const ply::Header header = ply::parseHeader(file.bytes(), path);
         plugin::ImportResult result{PointCloud{}, {}, LengthUnit::Metres};
         switch (classifyPly(header)) {
+            case PlyContent::CompressedGaussians:
+                result.data = readCompressedPly(file.bytes(), path, result.report);
+                break;
             case PlyContent::Gaussians: result.data = readPlyGaussians(file.bytes(), path, result.report); break;
             case PlyContent::Mesh:
                 result.report.warn(path + ": faces ignored, reading the vertices as a point cloud");
@@ -65,12 +70,115 @@ public:
     }
 };
 
+std::uint32_t leU32(std::span<const std::uint8_t> head, std::size_t offset) {
+    std::uint32_t v = 0;
+    if (head.size() >= offset + 4) std::memcpy(&v, head.data() + offset, 4);
+    return v;
+}
+
+class SpzImporter final : public plugin::Importer {
+public:
+    std::string name() const override { return "spz"; }
+    std::string description() const override { return "SPZ (Niantic, Scaniverse) versions 1-4"; }
+    std::vector<plugin::ParameterSpec> parameters() const override {
+        return {{"axes", plugin::ParameterType::Choice,
+                 "Axes the file's coordinates are in: auto (RUB for versions 3-4 as the specification says, RDF for "
+                 "older files), RUB or RDF; splats are converted to RDF",
+                 "", std::string("auto"), {}, {}, {"auto", "RDF", "RUB"}}};
+    }
+    std::vector<std::string> extensions() const override { return {"spz"}; }
+    int probe(std::span<const std::uint8_t> head, const std::string& path) const override {
+        const std::uint32_t version = leU32(head, 4);
+        if (leU32(head, 0) == 0x5053474e && version >= 1 && version <= 4) return 100;
+        if (head.size() >= 2 && head[0] == 0x1f && head[1] == 0x8b) return extensionOf(path) == "spz" ? 95 : 10;
+        return 0;
+    }
+    plugin::ImportResult read(const std::string& path, const plugin::ParameterValues& options) const override {
+        const MappedFile file(path);
+        SpzReadOptions spz;
+        const std::string axes = options.getString(parameters(), "axes");
+        spz.file_axes = axes == "auto" ? AxisConvention::Unknown : axisConventionFromString(axes);
+        plugin::ImportResult result{GaussianCloud{}, {}, LengthUnit::Metres};
+        result.data = readSpz(file.bytes(), path, result.report, spz);
+        return result;
+    }
+};
+
+class SplatImporter final : public plugin::Importer {
+public:
+    std::string name() const override { return "splat"; }
+    std::string description() const override { return "antimatter15 .splat (32 bytes per splat, no SH)"; }
+    std::vector<std::string> extensions() const override { return {"splat"}; }
+    int probe(std::span<const std::uint8_t>, const std::string& path) const override {
+        // Headerless: only the name can tell.
+        return extensionOf(path) == "splat" ? 60 : 0;
+    }
+    plugin::ImportResult read(const std::string& path, const plugin::ParameterValues&) const override {
+        const MappedFile file(path);
+        plugin::ImportResult result{GaussianCloud{}, {}, LengthUnit::Metres};
+        result.data = readSplat(file.bytes(), path, result.report);
+        return result;
+    }
+};
+
+class KsplatImporter final : public plugin::Importer {
+public:
+    std::string name() const override { return "ksplat"; }
+    std::string description() const override { return "GaussianSplats3D .ksplat, compression levels 0-2"; }
+    std::vector<std::string> extensions() const override { return {"ksplat"}; }
+    int probe(std::span<const std::uint8_t> head, const std::string& path) const override {
+        std::error_code ec;
+        const auto size = std::filesystem::file_size(path, ec);
+        if (ec || !looksLikeKsplat(head, size)) return 0;
+        return extensionOf(path) == "ksplat" ? 95 : 20;
+    }
+    plugin::ImportResult read(const std::string& path, const plugin::ParameterValues&) const override {
+        const MappedFile file(path);
+        plugin::ImportResult result{GaussianCloud{}, {}, LengthUnit::Metres};
+        result.data = readKsplat(file.bytes(), path, result.report);
+        return result;
+    }
+};
+
+class SpzExporter final : public plugin::Exporter {
+public:
+    std::string name() const override { return "spz"; }
+    std::string description() const override { return "SPZ version 4 (ZSTD streams) or 3 (gzip)"; }
+    std::vector<plugin::ParameterSpec> parameters() const override {
+        return {{"version", plugin::ParameterType::Int, "SPZ version to write: 4 (ZSTD) or 3 (gzip)", "",
+                 std::int64_t{4}, 3.0, 4.0}};
+    }
+    std::vector<std::string> extensions() const override { return {"spz"}; }
+    bool accepts(AssetKind kind) const override { return kind == AssetKind::GaussianCloud; }
+    void write(const std::string& path, const AssetData& data, const plugin::ParameterValues& options) const override {
+        SpzWriteOptions spz;
+        spz.version = static_cast<int>(options.getInt(parameters(), "version"));
+        writeSpz(path, std::get<GaussianCloud>(data), spz);
+    }
+};
+
+class SplatExporter final : public plugin::Exporter {
+public:
+    std::string name() const override { return "splat"; }
+    std::string description() const override { return "antimatter15 .splat (drops SH bands above 0)"; }
+    std::vector<std::string> extensions() const override { return {"splat"}; }
+    bool accepts(AssetKind kind) const override { return kind == AssetKind::GaussianCloud; }
+    void write(const std::string& path, const AssetData& data, const plugin::ParameterValues&) const override {
+        writeSplat(path, std::get<GaussianCloud>(data));
+    }
+};
+
 }  // namespace
 
 void registerBuiltinFormats(plugin::Registry& registry) {
     registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<PlyImporter>()));
     registry.add(std::shared_ptr<const plugin::Exporter>(std::make_shared<PlyPointCloudExporter>()));
     registry.add(std::shared_ptr<const plugin::Exporter>(std::make_shared<InriaPlyExporter>()));
+    registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<SpzImporter>()));
+    registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<SplatImporter>()));
+    registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<KsplatImporter>()));
+    registry.add(std::shared_ptr<const plugin::Exporter>(std::make_shared<SpzExporter>()));
+    registry.add(std::shared_ptr<const plugin::Exporter>(std::make_shared<SplatExporter>()));
 }
 
 }  // namespace mrc::io

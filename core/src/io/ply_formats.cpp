@@ -1,5 +1,7 @@
 #include "mrc/io/ply_formats.h"
 
+#include "gaussian_sanitize.h"
+
 #include "mrc/util/atomic_file.h"
 #include "mrc/util/error.h"
 
@@ -46,6 +48,9 @@ void reportDropped(ReadReport& report, const std::string& path, std::size_t drop
 
 PlyContent classifyPly(const ply::Header& header) {
     const int vertex = header.findElement("vertex");
+    if (vertex >= 0 && header.findElement("chunk") >= 0 &&
+        header.elements[static_cast<std::size_t>(vertex)].findProperty("packed_position") >= 0)
+        return PlyContent::CompressedGaussians;
     if (vertex >= 0) {
         const ply::Element& element = header.elements[static_cast<std::size_t>(vertex)];
         const bool gaussian_colour = element.findProperty("f_dc_0") >= 0;
@@ -207,39 +212,7 @@ GaussianCloud readPlyGaussians(std::span<const std::uint8_t> bytes, const std::s
     if (cloud.surfels)
         for (std::size_t i = 0; i < n; ++i) cloud.log_scales[3 * i + 2] = -std::numeric_limits<float>::infinity();
 
-    // Drop splats with non-finite values; repair zero quaternions; normalise the rest.
-    std::vector<std::uint8_t> keep(n, 1);
-    std::size_t dropped = 0, first_dropped = 0, repaired = 0, first_repaired = 0;
-    const std::size_t rest_stride = 3 * rest_per_channel;
-    for (std::size_t i = 0; i < n; ++i) {
-        bool finite = std::isfinite(cloud.opacity_logits[i]);
-        for (int k = 0; k < 3; ++k)
-            finite = finite && std::isfinite(cloud.means[3 * i + k]) && std::isfinite(cloud.sh_dc[3 * i + k]) &&
-                     (std::isfinite(cloud.log_scales[3 * i + k]) || (cloud.surfels && k == 2));
-        for (std::size_t k = 0; k < rest_stride && finite; ++k) finite = std::isfinite(cloud.sh_rest[i * rest_stride + k]);
-        float* q = &cloud.rotations[4 * i];
-        const float norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-        finite = finite && std::isfinite(norm);
-        if (!finite) {
-            if (dropped++ == 0) first_dropped = i;
-            keep[i] = 0;
-            continue;
-        }
-        if (norm < 1e-12f) {
-            if (repaired++ == 0) first_repaired = i;
-            q[0] = 1.0f;
-            q[1] = q[2] = q[3] = 0.0f;
-        } else {
-            for (int k = 0; k < 4; ++k) q[k] /= norm;
-        }
-    }
-    if (dropped) {
-        cloud.compact(keep);
-        reportDropped(report, path, dropped, first_dropped, "splats");
-    }
-    if (repaired)
-        report.warn(path + ": vertex " + std::to_string(first_repaired) + ": " + std::to_string(repaired) +
-                    " splats had a zero rotation quaternion, replaced by identity (this is the first)");
+    sanitizeGaussians(cloud, path, report);
     return cloud;
 }
 

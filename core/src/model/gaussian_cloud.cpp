@@ -65,6 +65,25 @@ void GaussianCloud::compact(std::span<const std::uint8_t> keep) {
     compactRecords(opacity_logits, 1, keep);
 }
 
+void flipRdfRub(GaussianCloud& cloud) {
+    // Sign of each real SH basis function (bands 1..3, m = -l..l) under (x, y, z) -> (x, -y, -z).
+    constexpr float kShSign[15] = {-1, -1, 1, -1, 1, 1, -1, 1, -1, 1, -1, -1, 1, -1, 1};
+    const std::size_t n = cloud.size();
+    const std::size_t k_count = static_cast<std::size_t>(cloud.shRestPerChannel());
+    for (std::size_t i = 0; i < n; ++i) {
+        cloud.means[3 * i + 1] = -cloud.means[3 * i + 1];
+        cloud.means[3 * i + 2] = -cloud.means[3 * i + 2];
+        // R' = S R S with S = diag(1, -1, -1): the quaternion's y and z parts change sign.
+        cloud.rotations[4 * i + 2] = -cloud.rotations[4 * i + 2];
+        cloud.rotations[4 * i + 3] = -cloud.rotations[4 * i + 3];
+        for (std::size_t k = 0; k < k_count; ++k)
+            if (kShSign[k] < 0)
+                for (std::size_t c = 0; c < 3; ++c) cloud.sh_rest[(i * k_count + k) * 3 + c] *= -1.0f;
+    }
+    if (cloud.convention == AxisConvention::RDF) cloud.convention = AxisConvention::RUB;
+    else if (cloud.convention == AxisConvention::RUB) cloud.convention = AxisConvention::RDF;
+}
+
 void GaussianCloud::validate() const {
     const std::size_t n = size();
     auto check = [&](const std::vector<float>& array, std::size_t per, const char* what) {

@@ -13,7 +13,7 @@
 
 namespace mrc::io {
 
-enum class PlyContent { PointCloud, Gaussians, Mesh };
+enum class PlyContent { PointCloud, Gaussians, CompressedGaussians, Mesh };
 // What a PLY header describes, from its element and property names.
 PlyContent classifyPly(const ply::Header& header);
 

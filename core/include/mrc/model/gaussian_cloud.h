@@ -89,4 +89,9 @@ public:
     std::size_t memoryBytes() const;
 };
 
+// Converts between RDF (PLY, COLMAP) and RUB (OpenGL, the SPZ specification): a half turn about x,
+// (x, y, z) -> (x, -y, -z), applied to means, rotations and the SH coefficients whose basis
+// functions change sign. The map is its own inverse; `convention` is swapped accordingly.
+void flipRdfRub(GaussianCloud& cloud);
+
 }  // namespace mrc

@@ -42,7 +42,11 @@ public:
     }
 
     void resize(std::size_t n, bool with_normals = false, bool with_colors = false);
-    void addPoint(const Eigen::Vector3f& p) { positions.insert(positions.end(), {p.x(), p.y(), p.z()}); }
+    void addPoint(const Eigen::Vector3f& p) {
+        positions.push_back(p.x());
+        positions.push_back(p.y());
+        positions.push_back(p.z());
+    }
 
     const ScalarField* findScalarField(const std::string& name) const;
     ScalarField& addScalarField(const std::string& name);  // sized to size(), zero-filled
