@@ -8,6 +8,10 @@ find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
+find_package(assimp 5.2 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_path(MRC_LZF_INCLUDE_DIR lzf.h PATH_SUFFIXES liblzf REQUIRED)
+find_library(MRC_LZF_LIBRARY lzf REQUIRED)
 
 # PCL: never find_package(PCL). Its config pulls in VTK::GUISupportQt, which links Qt 5 and breaks
 # the Qt 6 build. We locate headers and the non-visualisation libraries ourselves.

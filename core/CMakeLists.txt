@@ -19,6 +19,9 @@ add_library(mrc_core SHARED
   src/io/spz.cpp
   src/io/splat_web.cpp
   src/io/compressed_ply.cpp
+  src/io/pcd.cpp
+  src/io/text_points.cpp
+  src/io/mesh_assimp.cpp
   src/io/load.cpp
   src/io/builtin_formats.cpp
   src/plugin/parameters.cpp
@@ -30,12 +33,13 @@ add_library(mrc_core SHARED
   src/sample/sample_scene.cpp
 )
 add_library(MRC::core ALIAS mrc_core)
+target_include_directories(mrc_core PRIVATE ${MRC_LZF_INCLUDE_DIR} ${OpenCV_INCLUDE_DIRS})
 target_include_directories(mrc_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_link_libraries(mrc_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE mrc_project_options PkgConfig::XXHASH PkgConfig::ZSTD ZLIB::ZLIB Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE mrc_project_options PkgConfig::XXHASH PkgConfig::ZSTD ZLIB::ZLIB ${MRC_LZF_LIBRARY} assimp::assimp opencv_imgcodecs opencv_imgproc opencv_core Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(mrc_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # The command line: a library (tests call it in-process) and the `mrcompare` executable.
@@ -43,7 +47,8 @@ add_library(mrc_cli STATIC
   src/cli/cli.cpp
   src/cli/commands/info.cpp
   src/cli/commands/demo.cpp
-  src/cli/commands/plugins.cpp)
+  src/cli/commands/plugins.cpp
+  src/cli/commands/convert.cpp)
 target_link_libraries(mrc_cli PUBLIC mrc_core PRIVATE mrc_project_options CLI11::CLI11)
 
 add_executable(mrcompare src/cli/main.cpp)

@@ -1,5 +1,6 @@
 #include "mrc/cli/cli.h"
 #include "mrc/io/ply_formats.h"
+#include "mrc/sample/sample_scene.h"
 #include "test_helpers.h"
 
 #include <nlohmann/json.hpp>
@@ -97,4 +98,25 @@ TEST(Cli, DemoWritesAndDescribesTheSample) {
     EXPECT_EQ(json["reconstruction"]["sh_degree"], 1);
     EXPECT_LT(json["reconstruction"]["anisotropy"]["median"].get<double>(), 0.2);
     EXPECT_TRUE(std::filesystem::exists(dir + "/ground_truth.json"));
+}
+
+TEST(Cli, ConvertBetweenFormatsWithOptions) {
+    const std::string dir = mrc::test::tempDir("cli_convert");
+    mrc::sample::SampleSceneParams params;
+    params.scan_points = 500;
+    params.splats = 300;
+    const auto files = mrc::sample::writeSampleScene(mrc::sample::generateSampleScene(params), dir);
+    auto r = runCli({"convert", files.reconstruction, dir + "/r.spz", "--write-option", "version=3"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = runCli({"convert", "--json", dir + "/r.spz", dir + "/r.splat"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["output"]["count"], 300);
+    r = runCli({"convert", files.scan, dir + "/s.pcd", "--write-option", "encoding=binary_compressed"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    r = runCli({"convert", files.scan, dir + "/s.spz"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("no exporter writes a point_cloud"), std::string::npos) << r.err;
+    r = runCli({"convert", files.scan, dir + "/s.pcd", "--write-option", "level=9"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("has no option 'level'"), std::string::npos) << r.err;
 }

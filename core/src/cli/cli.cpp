@@ -25,6 +25,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     app.fallthrough();  // --json may come after the subcommand too
     addInfoCommand(app, context);
     addDemoCommand(app, context);
+    addConvertCommand(app, context);
     addPluginsCommand(app, context);
 
     // An unknown first word is a mistyped command, said as such rather than as an "extra argument".

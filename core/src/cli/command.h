@@ -21,6 +21,7 @@ struct Context {
 void addInfoCommand(CLI::App& app, Context& context);
 void addDemoCommand(CLI::App& app, Context& context);
 void addPluginsCommand(CLI::App& app, Context& context);
+void addConvertCommand(CLI::App& app, Context& context);
 
 // "mrcompare: error: <message>"; returns 1 for use as an exit code.
 int reportError(Context& context, const std::string& message);

@@ -58,6 +58,8 @@ AssetInfo describe(const std::string& path, const io::LoadResult& loaded) {
     std::error_code ec;
     info.file_bytes = static_cast<std::size_t>(std::filesystem::file_size(path, ec));
     info.warnings = loaded.report.warnings;
+    info.units = loaded.units;
+    info.up_axis = loaded.up_axis;
     if (const auto* cloud = std::get_if<PointCloud>(&loaded.data)) {
         info.count = cloud->size();
         info.bounds = boundsOf(cloud->positions);
@@ -104,6 +106,8 @@ nlohmann::json toJson(const AssetInfo& info) {
                         {"count", info.count},
                         {"has_normals", info.has_normals},
                         {"has_colors", info.has_colors},
+                        {"units", toString(info.units)},
+                        {"up_axis", info.up_axis},
                         {"warnings", info.warnings}};
     if (info.kind == AssetKind::Mesh) j["faces"] = info.faces;
     if (!info.scalar_fields.empty()) j["scalar_fields"] = info.scalar_fields;
@@ -137,6 +141,7 @@ std::string toText(const AssetInfo& info) {
     const char* noun = info.kind == AssetKind::GaussianCloud ? "splats" : info.kind == AssetKind::Mesh ? "vertices" : "points";
     out << "  " << std::left << std::setw(14) << noun << info.count << "\n";
     if (info.kind == AssetKind::Mesh) out << "  faces         " << info.faces << "\n";
+    out << "  units         " << toString(info.units) << (info.up_axis.empty() ? "" : "; up axis " + info.up_axis) << "\n";
     out << std::setprecision(4) << std::fixed;
     if (info.bounds.valid) {
         const Eigen::Vector3d size = info.bounds.max - info.bounds.min;

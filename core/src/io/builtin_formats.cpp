@@ -2,6 +2,8 @@
 #include "mrc/io/load.h"
 #include "mrc/io/ply_formats.h"
 #include "mrc/io/splat_formats.h"
+#include "mrc/io/mesh_formats.h"
+#include "mrc/io/point_formats.h"
 #include "mrc/util/error.h"
 #include "mrc/util/mapped_file.h"
 
@@ -33,9 +35,7 @@ public:
                 result.data = readCompressedPly(file.bytes(), path, result.report);
                 break;
             case PlyContent::Gaussians: result.data = readPlyGaussians(file.bytes(), path, result.report); break;
-            case PlyContent::Mesh:
-                result.report.warn(path + ": faces ignored, reading the vertices as a point cloud");
-                [[fallthrough]];
+            case PlyContent::Mesh: result.data = readMesh(path, result.report); break;
             case PlyContent::PointCloud: result.data = readPlyPointCloud(file.bytes(), path, result.report); break;
         }
         return result;
@@ -168,6 +168,155 @@ public:
     }
 };
 
+const plugin::ParameterSpec kUnitsSpec{
+    "units", plugin::ParameterType::Choice,
+    "Length unit of the file's coordinates: auto (what the file states; otherwise metres, or millimetres when the model "
+    "is over 100 units across, with a warning), m, cm, mm, in or ft",
+    "", std::string("auto"), {}, {}, {"auto", "m", "cm", "mm", "in", "ft"}};
+
+// The unit the user chose, else the file's own, else a guess from the extent (reported).
+LengthUnit resolveUnits(const std::string& choice, const std::optional<LengthUnit>& stated, const std::vector<float>& xyz,
+                        const std::string& path, io::ReadReport& report) {
+    if (choice != "auto") return lengthUnitFromString(choice);
+    if (stated) return *stated;
+    float extent = 0.0f;
+    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3)
+        for (int k = 0; k < 3; ++k) extent = std::max(extent, std::abs(xyz[i + k]));
+    if (extent > 100.0f) {
+        report.warn(path + ": the file states no unit and spans " + std::to_string(static_cast<int>(2 * extent)) +
+                    " units: taken as millimetres (set the units option to override)");
+        return LengthUnit::Millimetres;
+    }
+    return LengthUnit::Metres;
+}
+
+class MeshImporter final : public plugin::Importer {
+public:
+    std::string name() const override { return "mesh"; }
+    std::string description() const override { return "Meshes through assimp: OBJ+MTL, glTF/GLB, FBX, PLY, DAE, STL"; }
+    std::vector<plugin::ParameterSpec> parameters() const override { return {kUnitsSpec}; }
+    std::vector<std::string> extensions() const override { return {"obj", "gltf", "glb", "fbx", "dae", "stl", "3ds", "off"}; }
+    int probe(std::span<const std::uint8_t> head, const std::string& path) const override {
+        const std::string extension = extensionOf(path);
+        if (extension == "glb" && head.size() >= 4 && std::memcmp(head.data(), "glTF", 4) == 0) return 100;
+        if (extension == "fbx" && head.size() >= 18 && std::memcmp(head.data(), "Kaydara FBX Binary", 18) == 0) return 100;
+        return extension != "ply" && meshExtensionSupported(extension) ? 60 : 0;
+    }
+    plugin::ImportResult read(const std::string& path, const plugin::ParameterValues& options) const override {
+        plugin::ImportResult result{TriangleMesh{}, {}, LengthUnit::Metres};
+        MeshFileFacts facts;
+        TriangleMesh mesh = readMesh(path, result.report, &facts);
+        result.units = resolveUnits(options.getString(parameters(), "units"), facts.stated_units, mesh.vertices, path,
+                                    result.report);
+        result.up_axis = facts.up_axis;
+        result.data = std::move(mesh);
+        return result;
+    }
+};
+
+class PcdImporter final : public plugin::Importer {
+public:
+    std::string name() const override { return "pcd"; }
+    std::string description() const override { return "PCL point clouds (PCD v0.7: ascii, binary, binary_compressed)"; }
+    std::vector<std::string> extensions() const override { return {"pcd"}; }
+    int probe(std::span<const std::uint8_t> head, const std::string& path) const override {
+        if (looksLikePcd(head)) return 100;
+        return extensionOf(path) == "pcd" ? 50 : 0;
+    }
+    plugin::ImportResult read(const std::string& path, const plugin::ParameterValues&) const override {
+        const MappedFile file(path);
+        plugin::ImportResult result{PointCloud{}, {}, LengthUnit::Metres};
+        result.data = readPcd(file.bytes(), path, result.report);
+        return result;
+    }
+};
+
+class TextPointsImporter final : public plugin::Importer {
+public:
+    std::string name() const override { return "xyz"; }
+    std::string description() const override { return "Text point lists (XYZ, CSV, TXT, ASC), optional header line"; }
+    std::vector<std::string> extensions() const override { return {"xyz", "csv", "txt", "asc"}; }
+    int probe(std::span<const std::uint8_t>, const std::string& path) const override {
+        const auto e = extensions();
+        return std::find(e.begin(), e.end(), extensionOf(path)) != e.end() ? 60 : 0;
+    }
+    plugin::ImportResult read(const std::string& path, const plugin::ParameterValues&) const override {
+        const MappedFile file(path);
+        plugin::ImportResult result{PointCloud{}, {}, LengthUnit::Metres};
+        result.data = readTextPoints(file.bytes(), path, result.report);
+        return result;
+    }
+};
+
+class QuestScanImporter final : public plugin::Importer {
+public:
+    std::string name() const override { return "quest-scan"; }
+    std::string description() const override {
+        return "MR-Compare Quest 3 scan (int32 count, float32 x y z, anchor-relative, Unity axes)";
+    }
+    std::vector<plugin::ParameterSpec> parameters() const override {
+        return {{"unity_axes", plugin::ParameterType::Bool,
+                 "The points are in Unity's left-handed axes (as the headset app writes them): negate z into the "
+                 "right-handed frame",
+                 "", true}};
+    }
+    std::vector<std::string> extensions() const override { return {"bin", "qscan"}; }
+    int probe(std::span<const std::uint8_t> head, const std::string& path) const override {
+        std::error_code ec;
+        const auto size = std::filesystem::file_size(path, ec);
+        if (ec || !looksLikeQuestScan(head, size)) return 0;
+        const auto e = extensions();
+        return std::find(e.begin(), e.end(), extensionOf(path)) != e.end() ? 90 : 30;
+    }
+    plugin::ImportResult read(const std::string& path, const plugin::ParameterValues& options) const override {
+        const MappedFile file(path);
+        plugin::ImportResult result{PointCloud{}, {}, LengthUnit::Metres};
+        result.data = readQuestScan(file.bytes(), path, result.report, options.getBool(parameters(), "unity_axes"));
+        return result;
+    }
+};
+
+class PcdExporter final : public plugin::Exporter {
+public:
+    std::string name() const override { return "pcd"; }
+    std::string description() const override { return "PCD v0.7 point cloud"; }
+    std::vector<plugin::ParameterSpec> parameters() const override {
+        return {{"encoding", plugin::ParameterType::Choice, "binary, binary_compressed (LZF) or ascii", "",
+                 std::string("binary"), {}, {}, {"binary", "binary_compressed", "ascii"}}};
+    }
+    std::vector<std::string> extensions() const override { return {"pcd"}; }
+    bool accepts(AssetKind kind) const override { return kind == AssetKind::PointCloud; }
+    void write(const std::string& path, const AssetData& data, const plugin::ParameterValues& options) const override {
+        const std::string encoding = options.getString(parameters(), "encoding");
+        writePcd(path, std::get<PointCloud>(data),
+                 encoding == "ascii" ? PcdEncoding::Ascii
+                 : encoding == "binary_compressed" ? PcdEncoding::BinaryCompressed
+                                                   : PcdEncoding::Binary);
+    }
+};
+
+class TextPointsExporter final : public plugin::Exporter {
+public:
+    std::string name() const override { return "xyz"; }
+    std::string description() const override { return "Text point list with a header line (comma-separated for .csv)"; }
+    std::vector<std::string> extensions() const override { return {"xyz", "csv", "txt"}; }
+    bool accepts(AssetKind kind) const override { return kind == AssetKind::PointCloud; }
+    void write(const std::string& path, const AssetData& data, const plugin::ParameterValues&) const override {
+        writeTextPoints(path, std::get<PointCloud>(data), extensionOf(path) == "csv" ? ',' : ' ');
+    }
+};
+
+class QuestScanExporter final : public plugin::Exporter {
+public:
+    std::string name() const override { return "quest-scan"; }
+    std::string description() const override { return "MR-Compare Quest 3 scan (Unity axes)"; }
+    std::vector<std::string> extensions() const override { return {"bin", "qscan"}; }
+    bool accepts(AssetKind kind) const override { return kind == AssetKind::PointCloud; }
+    void write(const std::string& path, const AssetData& data, const plugin::ParameterValues&) const override {
+        writeQuestScan(path, std::get<PointCloud>(data));
+    }
+};
+
 }  // namespace
 
 void registerBuiltinFormats(plugin::Registry& registry) {
@@ -179,6 +328,13 @@ void registerBuiltinFormats(plugin::Registry& registry) {
     registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<KsplatImporter>()));
     registry.add(std::shared_ptr<const plugin::Exporter>(std::make_shared<SpzExporter>()));
     registry.add(std::shared_ptr<const plugin::Exporter>(std::make_shared<SplatExporter>()));
+    registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<MeshImporter>()));
+    registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<PcdImporter>()));
+    registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<TextPointsImporter>()));
+    registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<QuestScanImporter>()));
+    registry.add(std::shared_ptr<const plugin::Exporter>(std::make_shared<PcdExporter>()));
+    registry.add(std::shared_ptr<const plugin::Exporter>(std::make_shared<TextPointsExporter>()));
+    registry.add(std::shared_ptr<const plugin::Exporter>(std::make_shared<QuestScanExporter>()));
 }
 
 }  // namespace mrc::io

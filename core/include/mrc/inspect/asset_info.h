@@ -47,6 +47,8 @@ struct AssetInfo {
     bool surfels = false, antialiased = false;
     std::string convention;
     std::optional<double> mean_opacity;
+    LengthUnit units = LengthUnit::Metres;
+    std::string up_axis;
     std::vector<std::string> warnings;
 };
 

@@ -20,6 +20,7 @@ struct LoadResult {
     std::string format;  // the importer that read it
     ReadReport report;
     LengthUnit units = LengthUnit::Metres;
+    std::string up_axis;  // as the format or file states it; "" when unknown
 };
 
 // The importer that reads `path` best; throws FileError when none recognises it.

@@ -29,6 +29,7 @@ struct ImportResult {
     AssetData data;
     io::ReadReport report;
     LengthUnit units = LengthUnit::Metres;
+    std::string up_axis;  // "y", "z" when the format or file states it; "" when unknown
 };
 
 class Importer : public Component {
