@@ -20,8 +20,9 @@ add_executable(mrc_unit_tests
   unit/test_metrics.cpp
   unit/test_splat_formats.cpp
   unit/test_point_formats.cpp
-  unit/test_meshes.cpp)
-target_link_libraries(mrc_unit_tests PRIVATE mrc_cli mrc_core GTest::gtest_main mrc_project_options)
+  unit/test_meshes.cpp
+  unit/test_sog.cpp)
+target_link_libraries(mrc_unit_tests PRIVATE mrc_cli mrc_core GTest::gtest_main mrc_project_options PkgConfig::WEBP PkgConfig::LIBZIP nlohmann_json::nlohmann_json)
 target_compile_definitions(mrc_unit_tests PRIVATE
   MRC_SHARED_DATA_DIR="${MRC_SHARED_DATA_DIR}"
   MRC_PLUGIN_DIR="${MRC_PLUGIN_OUTPUT_DIRECTORY}"

@@ -140,6 +140,21 @@ public:
     }
 };
 
+class SogImporter final : public plugin::Importer {
+public:
+    std::string name() const override { return "sog"; }
+    std::string description() const override { return "PlayCanvas SOG version 2 (.sog bundle or meta.json folder)"; }
+    std::vector<std::string> extensions() const override { return {"sog", "json"}; }
+    int probe(std::span<const std::uint8_t> head, const std::string& path) const override {
+        return looksLikeSog(head, path) ? 95 : 0;
+    }
+    plugin::ImportResult read(const std::string& path, const plugin::ParameterValues&) const override {
+        plugin::ImportResult result{GaussianCloud{}, {}, LengthUnit::Metres};
+        result.data = readSog(path, result.report);
+        return result;
+    }
+};
+
 class SpzExporter final : public plugin::Exporter {
 public:
     std::string name() const override { return "spz"; }
@@ -326,6 +341,7 @@ void registerBuiltinFormats(plugin::Registry& registry) {
     registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<SpzImporter>()));
     registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<SplatImporter>()));
     registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<KsplatImporter>()));
+    registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<SogImporter>()));
     registry.add(std::shared_ptr<const plugin::Exporter>(std::make_shared<SpzExporter>()));
     registry.add(std::shared_ptr<const plugin::Exporter>(std::make_shared<SplatExporter>()));
     registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<MeshImporter>()));

@@ -52,3 +52,18 @@ bool looksLikeKsplat(std::span<const std::uint8_t> head, std::size_t file_size);
 GaussianCloud readCompressedPly(std::span<const std::uint8_t> bytes, const std::string& path, ReadReport& report);
 
 }  // namespace mrc::io
+
+namespace mrc::io {
+
+// PlayCanvas SOG version 2: meta.json plus lossless WebP textures (means as 16-bit lerp of
+// log-transformed positions, smallest-three quaternions, codebook-indexed scales and colours,
+// optional palette SH), either bundled in a .sog zip or as a folder with meta.json. Every zip entry
+// is read only up to the size the textures need, so a zip bomb is refused.
+GaussianCloud readSog(const std::string& path, ReadReport& report);
+bool looksLikeSog(std::span<const std::uint8_t> head, const std::string& path);
+
+// Limits on what a SOG bundle may decompress to (one entry, and meta.json).
+inline constexpr std::size_t kSogMaxEntryBytes = std::size_t(1) << 30;
+inline constexpr std::size_t kSogMaxMetaBytes = std::size_t(16) << 20;
+
+}  // namespace mrc::io
