@@ -7,7 +7,8 @@
 #   ./mrc build          install and build only
 #   ./mrc bench [ARGS]   build, then run the benchmarks in tests/bench
 #   ./mrc studio [FILES] build, then open the desktop studio
-#   ./mrc clean          remove the build folder
+#   ./mrc fuzz [T] [S]   build the libFuzzer targets (clang) and fuzz target T (default: all) S seconds each
+#   ./mrc clean          remove the build folders
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
@@ -93,11 +94,38 @@ case "$command" in
     build
     exec "$BUILD_DIR/bin/mrcompare-studio" "$@"
     ;;
+  fuzz)
+    install_packages
+    FUZZ_DIR="$ROOT/build/fuzz"
+    if [ ! -f "$FUZZ_DIR/CMakeCache.txt" ]; then
+      say "configuring $FUZZ_DIR (clang, ASan + UBSan + libFuzzer)"
+      flags="-fsanitize=address,undefined,fuzzer-no-link -fno-omit-frame-pointer -g"
+      CC=clang CXX=clang++ cmake -S "$ROOT" -B "$FUZZ_DIR" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+        -DMRC_BUILD_FUZZERS=ON -DMRC_BUILD_TESTS=OFF -DMRC_BUILD_STUDIO=OFF -DMRC_BUILD_XR=OFF \
+        -DMRC_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
+        -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+        -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
+    fi
+    cmake --build "$FUZZ_DIR" --parallel "$JOBS"
+    targets="${1:-all}"; seconds="${2:-60}"
+    [ "$targets" = all ] && targets="$(cd "$ROOT/tests/fuzz/corpus" && ls)"
+    mkdir -p "$FUZZ_DIR/crashes"
+    status=0
+    for target in $targets; do
+      # Work on a copy of the committed corpus; crashers land in build/fuzz/crashes/ (copy each one
+      # into tests/fuzz/corpus/<target>/ once fixed, so ctest replays it forever).
+      work="$FUZZ_DIR/corpus/$target"; mkdir -p "$work"; cp -n "$ROOT/tests/fuzz/corpus/$target"/* "$work"/ 2>/dev/null || true
+      say "fuzzing $target for ${seconds} s"
+      "$FUZZ_DIR/bin/fuzz_$target" -max_total_time="$seconds" -rss_limit_mb=4096 -malloc_limit_mb=2048 \
+        -artifact_prefix="$FUZZ_DIR/crashes/$target-" -print_final_stats=1 "$work" 2>&1 | tail -n 12 || status=1
+    done
+    exit $status
+    ;;
   clean)
-    rm -rf "$BUILD_DIR"
+    rm -rf "$BUILD_DIR" "$ROOT/build/fuzz"
     ;;
   help|-h|--help)
-    sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
     ;;
   *)
     die "unknown command '$command' (see ./mrc help)"

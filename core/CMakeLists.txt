@@ -23,6 +23,7 @@ add_library(mrc_core SHARED
   src/io/sog.cpp
   src/io/text_points.cpp
   src/io/mesh_assimp.cpp
+  src/io/obj_reader.cpp
   src/io/load.cpp
   src/io/builtin_formats.cpp
   src/plugin/parameters.cpp
@@ -40,7 +41,7 @@ target_include_directories(mrc_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_link_libraries(mrc_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE mrc_project_options PkgConfig::XXHASH PkgConfig::ZSTD ZLIB::ZLIB ${MRC_LZF_LIBRARY} assimp::assimp PkgConfig::WEBP PkgConfig::LIBZIP opencv_imgcodecs opencv_imgproc opencv_core Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE mrc_project_options TBB::tbb PkgConfig::XXHASH PkgConfig::ZSTD ZLIB::ZLIB ${MRC_LZF_LIBRARY} assimp::assimp PkgConfig::WEBP PkgConfig::LIBZIP opencv_imgcodecs opencv_imgproc opencv_core Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(mrc_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # The command line: a library (tests call it in-process) and the `mrcompare` executable.

@@ -37,7 +37,7 @@ PointCloud readPts(const std::string& path, io::ReadReport& report) {
     const MappedFile file(path);
     const std::string_view text(reinterpret_cast<const char*>(file.data()), file.size());
     PointCloud cloud;
-    std::vector<float> intensity;
+    FloatArray intensity;
     std::size_t position = 0;
     std::uint64_t line_number = 0;
     std::uint64_t remaining_in_block = 0;

@@ -1,3 +1,3 @@
 find_package(benchmark REQUIRED)
-add_executable(mrc_bench_ply bench_ply.cpp)
-target_link_libraries(mrc_bench_ply PRIVATE mrc_core benchmark::benchmark mrc_project_options)
+add_executable(mrc_bench_formats bench_formats.cpp)
+target_link_libraries(mrc_bench_formats PRIVATE mrc_core benchmark::benchmark mrc_project_options)

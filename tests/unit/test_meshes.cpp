@@ -60,3 +60,52 @@ TEST(Meshes, BrokenMeshFilesAreErrors) {
     test::writeText(dir + "/bad.glb", "glTF\x02\0\0\0garbage");
     EXPECT_THROW(io::load(dir + "/bad.glb"), FileError);
 }
+
+TEST(Meshes, ObjCornersPolygonsNegativeIndicesAndTextures) {
+    const std::string dir = test::tempDir("obj");
+    // A 2x2 RGB PNG texture.
+    test::writeText(dir + "/room.mtl", "newmtl wall\nKd 0.5 0.25 1\nmap_Kd -s 1 1 1 tex.png\nnewmtl floor\nKd 1 1 1\nd 0.5\n");
+    {
+        const unsigned char png[] = {
+            0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44, 0x52, 0x00, 0x00,
+            0x00, 0x02, 0x00, 0x00, 0x00, 0x02, 0x08, 0x02, 0x00, 0x00, 0x00, 0xfd, 0xd4, 0x9a, 0x73, 0x00, 0x00, 0x00,
+            0x11, 0x49, 0x44, 0x41, 0x54, 0x78, 0x9c, 0x63, 0xf8, 0xcf, 0xc0, 0xc0, 0xf0, 0x1f, 0x8c, 0x80, 0x18, 0x00,
+            0x1d, 0xf0, 0x03, 0xfd, 0xd3, 0xd0, 0x7d, 0x26, 0x00, 0x00, 0x00, 0x00, 0x49, 0x45, 0x4e, 0x44, 0xae, 0x42,
+            0x60, 0x82};
+        std::ofstream out(dir + "/tex.png", std::ios::binary);
+        out.write(reinterpret_cast<const char*>(png), sizeof png);
+    }
+    test::writeText(dir + "/room.obj",
+                    "mtllib room.mtl\n"
+                    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                    "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 0.5 0.5\n"
+                    "vn 0 0 1\n"
+                    "usemtl wall\n"
+                    "f 1/1/1 2/2/1 3/3/1 4/4/1\n"     // a quad: two triangles
+                    "usemtl floor\n"
+                    "f -4/5/1 -2/3/1 -1/4/1\n"        // negative indices; corner 1 reuses v1 with another uv
+                    "f 1/1/1 2/2/1 9/1/1\n");         // out of range: skipped with a warning
+    const io::LoadResult loaded = io::load(dir + "/room.obj");
+    const auto& mesh = std::get<TriangleMesh>(loaded.data);
+    EXPECT_EQ(mesh.faceCount(), 3u);
+    EXPECT_EQ(mesh.vertexCount(), 5u);  // (1,1) (2,2) (3,3) (4,4) and (1,5)
+    EXPECT_EQ(mesh.uvs.size(), 10u);
+    ASSERT_EQ(mesh.materials.size(), 2u);
+    EXPECT_EQ(mesh.face_materials[0], 0);
+    EXPECT_EQ(mesh.face_materials[2], 1);
+    EXPECT_FLOAT_EQ(mesh.materials[0].diffuse_color.y(), 0.25f);
+    EXPECT_FLOAT_EQ(mesh.materials[1].opacity, 0.5f);
+    ASSERT_EQ(mesh.textures.size(), 1u);
+    EXPECT_EQ(mesh.textures[0].width, 2);
+    EXPECT_EQ(mesh.materials[0].diffuse_texture, 0);
+    ASSERT_EQ(loaded.report.warnings.size(), 1u);
+    EXPECT_NE(loaded.report.warnings[0].find("skipped 1 faces"), std::string::npos);
+    mesh.validate();
+    test::writeText(dir + "/bad.obj", "v 0 0 0\nv 1 x 0\n");
+    try {
+        io::load(dir + "/bad.obj");
+        FAIL();
+    } catch (const FileError& e) {
+        EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
+    }
+}

@@ -14,7 +14,7 @@ PointCloud sampleCloud() {
         cloud.normals.insert(cloud.normals.end(), {0.0f, 0.6f, 0.8f});
         cloud.colors.insert(cloud.colors.end(), {std::uint8_t(i), std::uint8_t(255 - i), 7});
     }
-    cloud.scalar_fields.push_back({"intensity", std::vector<float>(50)});
+    cloud.scalar_fields.push_back({"intensity", mrc::FloatArray(50)});
     for (int i = 0; i < 50; ++i) cloud.scalar_fields[0].values[i] = 0.25f * i;
     return cloud;
 }
@@ -131,4 +131,22 @@ TEST(PointFormats, QuestScanUnityAxes) {
     EXPECT_EQ(std::get<PointCloud>(loaded.data).positions, cloud.positions);
     test::writeText(dir + "/cut.bin", std::string("\x05\0\0\0", 4) + std::string(20, '\0'));
     EXPECT_THROW(io::load(dir + "/cut.bin", {"quest-scan", {}}), FileError);
+}
+
+TEST(PointFormats, TransformAndTrajectoryTextIsNotTakenForPoints) {
+    const std::string dir = test::tempDir("xyz_not_points");
+    test::writeText(dir + "/T.txt", "# a pose\n1 0 0 0.5\n0 1 0 0\n0 0 1 2\n0 0 0 1\n");
+    try {
+        io::load(dir + "/T.txt");
+        FAIL();
+    } catch (const FileError& e) {
+        EXPECT_NE(std::string(e.what()).find("4x4 transform"), std::string::npos) << e.what();
+    }
+    test::writeText(dir + "/traj.txt", "1305031102.175304 1.3405 0.6266 1.6575 0.6574 0.6126 -0.2949 -0.3248\n");
+    try {
+        io::load(dir + "/traj.txt");
+        FAIL();
+    } catch (const FileError& e) {
+        EXPECT_NE(std::string(e.what()).find("TUM trajectory"), std::string::npos) << e.what();
+    }
 }

@@ -10,7 +10,7 @@
 
 namespace mrc::inspect {
 
-Bounds boundsOf(const std::vector<float>& xyz) {
+Bounds boundsOf(const FloatArray& xyz) {
     Bounds bounds;
     if (xyz.size() < 3) return bounds;
     Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());

@@ -190,7 +190,7 @@ const plugin::ParameterSpec kUnitsSpec{
     "", std::string("auto"), {}, {}, {"auto", "m", "cm", "mm", "in", "ft"}};
 
 // The unit the user chose, else the file's own, else a guess from the extent (reported).
-LengthUnit resolveUnits(const std::string& choice, const std::optional<LengthUnit>& stated, const std::vector<float>& xyz,
+LengthUnit resolveUnits(const std::string& choice, const std::optional<LengthUnit>& stated, const FloatArray& xyz,
                         const std::string& path, io::ReadReport& report) {
     if (choice != "auto") return lengthUnitFromString(choice);
     if (stated) return *stated;

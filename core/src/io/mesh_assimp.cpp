@@ -91,6 +91,10 @@ bool meshExtensionSupported(const std::string& extension) {
 TriangleMesh readMesh(const std::string& path, ReadReport& report, MeshFileFacts* facts) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec)) throw FileError(path, "no such file");
+    if (extensionOf(path) == "obj") {
+        if (facts) facts->source_format = "obj";
+        return readObj(path, report);
+    }
     Assimp::Importer importer;
     // Points and lines are not surfaces: let assimp drop them.
     importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
@@ -172,8 +176,8 @@ TriangleMesh readMesh(const std::string& path, ReadReport& report, MeshFileFacts
     if (!normals) mesh.computeVertexNormals();
     // Drop vertices with NaN coordinates by collapsing the faces that use them.
     std::size_t bad_faces = 0;
-    std::vector<std::uint32_t> good_faces;
-    std::vector<std::int32_t> good_materials;
+    LargeArray<std::uint32_t> good_faces;
+    LargeArray<std::int32_t> good_materials;
     good_faces.reserve(mesh.faces.size());
     for (std::size_t f = 0; f < mesh.faceCount(); ++f) {
         bool finite = true;

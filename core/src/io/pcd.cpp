@@ -209,7 +209,7 @@ PointCloud readPcd(std::span<const std::uint8_t> bytes, const std::string& path,
         else if (f.name == "_") sink = std::vector<std::pair<float*, std::size_t>>(static_cast<std::size_t>(f.count), {nullptr, 0});  // padding
         else {
             for (int e = 0; e < f.count; ++e) {
-                cloud.scalar_fields.push_back({f.count == 1 ? f.name : f.name + "_" + std::to_string(e), std::vector<float>(n)});
+                cloud.scalar_fields.push_back({f.count == 1 ? f.name : f.name + "_" + std::to_string(e), FloatArray(n)});
                 sink.push_back({cloud.scalar_fields.back().values.data(), 1});
             }
         }

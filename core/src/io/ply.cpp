@@ -2,6 +2,9 @@
 
 #include "mrc/util/error.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <bit>
 #include <charconv>
@@ -389,7 +392,22 @@ struct CompiledTarget {
 
 }  // namespace
 
-void Reader::read(int element_index, std::span<const Target> targets) const {
+bool Reader::canReadBlock(int element_index, const TransposedBlock& block) const {
+    if (header_.encoding != Encoding::BinaryLittleEndian || element_index < 0 ||
+        element_index >= static_cast<int>(header_.elements.size()))
+        return false;
+    const Element& element = header_.elements[static_cast<std::size_t>(element_index)];
+    if (!element.hasFixedSize() || block.first_property < 0 ||
+        block.first_property + block.rows * block.columns > static_cast<int>(element.properties.size()))
+        return false;
+    for (int p = block.first_property; p < block.first_property + block.rows * block.columns; ++p)
+        if (element.properties[static_cast<std::size_t>(p)].type != Type::Float32) return false;
+    return true;
+}
+
+void Reader::read(int element_index, std::span<const Target> targets, std::span<const TransposedBlock> blocks) const {
+    for (const TransposedBlock& block : blocks)
+        if (!canReadBlock(element_index, block)) throw Error("PLY reader: a transposed block does not fit this element");
     if (element_index < 0 || element_index >= static_cast<int>(header_.elements.size()))
         throw Error("PLY reader: element index out of range");
     const Element& element = header_.elements[static_cast<std::size_t>(element_index)];
@@ -470,14 +488,67 @@ void Reader::read(int element_index, std::span<const Target> targets) const {
                             t.destination_type, t.stride * destinationSize(t.destination_type),
                             source_type == Type::Float32 && t.destination_type == Type::Float32 && !swap});
     }
-    const std::uint8_t* base = bytes_.data() + position;
-    for (std::uint64_t i = 0; i < element.count; ++i) {
-        const std::uint8_t* source = base + i * record;
-        for (const CompiledTarget& t : compiled) {
-            std::uint8_t* destination = t.destination + i * t.destination_stride_bytes;
-            if (t.plain_copy) std::memcpy(destination, source + t.source_offset, 4);
-            else storeValue(destination, t.destination_type, loadValue(source + t.source_offset, t.source_type, swap));
+    // Merge plain float copies that are consecutive in both the record and the destination (x y z
+    // into means, rot_0..3 into rotations) into runs copied with one memcpy.
+    struct Run {
+        std::size_t source_offset;
+        std::uint8_t* destination;
+        std::size_t stride_bytes;
+        std::size_t bytes;
+    };
+    std::vector<Run> runs;
+    std::vector<CompiledTarget> converted;
+    std::sort(compiled.begin(), compiled.end(),
+              [](const CompiledTarget& a, const CompiledTarget& b) { return a.source_offset < b.source_offset; });
+    for (const CompiledTarget& t : compiled) {
+        if (!t.plain_copy) {
+            converted.push_back(t);
+            continue;
         }
+        if (!runs.empty()) {
+            Run& last = runs.back();
+            if (last.stride_bytes == t.destination_stride_bytes && last.source_offset + last.bytes == t.source_offset &&
+                last.destination + last.bytes == t.destination) {
+                last.bytes += 4;
+                continue;
+            }
+        }
+        runs.push_back({t.source_offset, t.destination, t.destination_stride_bytes, 4});
+    }
+    struct Block {
+        std::size_t source_offset;
+        int rows, columns;
+        float* destination;
+        std::size_t stride;
+    };
+    std::vector<Block> transposes;
+    for (const TransposedBlock& b : blocks)
+        transposes.push_back({element.propertyOffset(b.first_property), b.rows, b.columns, b.destination, b.stride});
+
+    const std::uint8_t* base = bytes_.data() + position;
+    auto scatter = [&](std::uint64_t first, std::uint64_t last) {
+        for (std::uint64_t i = first; i < last; ++i) {
+            const std::uint8_t* source = base + i * record;
+            for (const Run& r : runs) std::memcpy(r.destination + i * r.stride_bytes, source + r.source_offset, r.bytes);
+            for (const CompiledTarget& t : converted)
+                storeValue(t.destination + i * t.destination_stride_bytes, t.destination_type,
+                           loadValue(source + t.source_offset, t.source_type, swap));
+            for (const Block& b : transposes) {
+                float values[64];
+                const int count = std::min(b.rows * b.columns, 64);
+                std::memcpy(values, source + b.source_offset, static_cast<std::size_t>(count) * 4);
+                float* out = b.destination + i * b.stride;
+                for (int r = 0; r < b.rows; ++r)
+                    for (int c = 0; c < b.columns; ++c) out[c * b.rows + r] = values[r * b.columns + c];
+            }
+        }
+    };
+    constexpr std::uint64_t kParallelGrain = 16384;
+    if (element.count < 2 * kParallelGrain) {
+        scatter(0, element.count);
+    } else {
+        tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, element.count, kParallelGrain),
+                          [&](const tbb::blocked_range<std::uint64_t>& range) { scatter(range.begin(), range.end()); });
     }
 }
 

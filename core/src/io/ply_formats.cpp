@@ -103,7 +103,7 @@ PointCloud readPlyPointCloud(std::span<const std::uint8_t> bytes, const std::str
     for (std::size_t p = 0; p < element.properties.size(); ++p) {
         const ply::Property& property = element.properties[p];
         if (used.count(static_cast<int>(p)) || property.is_list) continue;
-        cloud.scalar_fields.push_back({property.name, std::vector<float>(n)});
+        cloud.scalar_fields.push_back({property.name, FloatArray(n)});
         targets.push_back({static_cast<int>(p), cloud.scalar_fields.back().values.data(), Type::Float32, 1});
     }
     reader.read(vertex, targets);
@@ -182,12 +182,24 @@ GaussianCloud readPlyGaussians(std::span<const std::uint8_t> bytes, const std::s
     } else {
         throw FileError(path, "Gaussian PLY has neither f_dc_0..2 nor red, green, blue");
     }
-    // File: f_rest[c * K + k] (channel-major). Model: sh_rest[(i * K + k) * 3 + c].
-    for (int j = 0; j < rest_count; ++j) {
-        const std::string name = "f_rest_" + std::to_string(j);
-        known.insert(name);
-        const std::size_t c = static_cast<std::size_t>(j) / rest_per_channel, k = static_cast<std::size_t>(j) % rest_per_channel;
-        targets.push_back({element.findProperty(name), cloud.sh_rest.data() + k * 3 + c, Type::Float32, 3 * rest_per_channel});
+    // File: f_rest[c * K + k] (channel-major). Model: sh_rest[(i * K + k) * 3 + c]. Read as one
+    // transposed block where the f_rest properties are consecutive floats, else one by one.
+    std::vector<ply::TransposedBlock> blocks;
+    for (int j = 0; j < rest_count; ++j) known.insert("f_rest_" + std::to_string(j));
+    if (rest_count > 0) {
+        const ply::TransposedBlock block{element.findProperty("f_rest_0"), 3, static_cast<int>(rest_per_channel),
+                                         cloud.sh_rest.data(), 3 * rest_per_channel};
+        bool consecutive = true;
+        for (int j = 0; j < rest_count; ++j) consecutive = consecutive && element.findProperty("f_rest_" + std::to_string(j)) == block.first_property + j;
+        if (consecutive && reader.canReadBlock(vertex, block)) {
+            blocks.push_back(block);
+        } else {
+            for (int j = 0; j < rest_count; ++j) {
+                const std::size_t c = static_cast<std::size_t>(j) / rest_per_channel, k = static_cast<std::size_t>(j) % rest_per_channel;
+                targets.push_back({element.findProperty("f_rest_" + std::to_string(j)), cloud.sh_rest.data() + k * 3 + c,
+                                   Type::Float32, 3 * rest_per_channel});
+            }
+        }
     }
     targets.push_back({use("opacity"), cloud.opacity_logits.data(), Type::Float32, 1});
     cloud.surfels = element.findProperty("scale_2") < 0;
@@ -205,7 +217,7 @@ GaussianCloud readPlyGaussians(std::span<const std::uint8_t> bytes, const std::s
         if (!known.count(p.name)) unknown += (unknown.empty() ? "" : ", ") + p.name;
     if (!unknown.empty()) report.warn(path + ": ignored vertex properties: " + unknown);
 
-    reader.read(vertex, targets);
+    reader.read(vertex, targets, blocks);
 
     if (!rgb.empty())
         for (std::size_t i = 0; i < 3 * n; ++i) cloud.sh_dc[i] = (rgb[i] / 255.0f - 0.5f) / kShC0;

@@ -76,7 +76,7 @@ PointCloud readTextPoints(std::span<const std::uint8_t> bytes, const std::string
     PointCloud cloud;
     std::size_t position = 0, dropped = 0;
     std::uint64_t line_number = 0;
-    bool has_colour = false, has_normals = false;
+    bool has_colour = false, has_normals = false, headerless_four = false;
     while (position < text.size()) {
         const std::size_t end = std::min(text.find('\n', position), text.size());
         std::string_view line = text.substr(position, end - position);
@@ -93,10 +93,15 @@ PointCloud readTextPoints(std::span<const std::uint8_t> bytes, const std::string
                 for (const auto& f : fields) names.push_back(lower(f));
             } else {
                 names = defaultColumns(fields.size());
+                if (fields.size() == 8)
+                    throw FileError(path, "8 columns without a header: this looks like a TUM trajectory "
+                                          "(t tx ty tz qx qy qz qw), not a point list",
+                                    FileLocation::atLine(line_number));
                 if (names.empty())
                     throw FileError(path, std::to_string(fields.size()) +
                                               " columns without a header line: add one naming the columns (x y z ...)",
                                     FileLocation::atLine(line_number));
+                headerless_four = fields.size() == 4;
             }
             for (const auto& name : names) roles.push_back(roleOf(name));
             for (Role r : {Role::X, Role::Y, Role::Z})
@@ -146,6 +151,10 @@ PointCloud readTextPoints(std::span<const std::uint8_t> bytes, const std::string
             for (double v : n) cloud.normals.push_back(static_cast<float>(v));
     }
     if (roles.empty()) throw FileError(path, "no points in the file");
+    // Four rows of four numbers ending in 0 0 0 1 is a transform matrix, not four points.
+    if (headerless_four && cloud.size() == 4 && cloud.positions[9] == 0 && cloud.positions[10] == 0 &&
+        cloud.positions[11] == 0 && cloud.scalar_fields[0].values[3] == 1)
+        throw FileError(path, "this is a 4x4 transform matrix (last row 0 0 0 1), not a point list");
     if (has_colour) {
         const bool unit_range = std::all_of(colour_values.begin(), colour_values.end(), [](double v) { return v <= 1.0; });
         const double scale = unit_range ? 255.0 : 1.0;

@@ -86,7 +86,7 @@ void flipRdfRub(GaussianCloud& cloud) {
 
 void GaussianCloud::validate() const {
     const std::size_t n = size();
-    auto check = [&](const std::vector<float>& array, std::size_t per, const char* what) {
+    auto check = [&](const FloatArray& array, std::size_t per, const char* what) {
         if (array.size() != per * n)
             throw Error(std::string("Gaussian cloud: ") + what + " has " + std::to_string(array.size()) +
                         " values, expected " + std::to_string(per * n));

@@ -20,7 +20,7 @@ const ScalarField* PointCloud::findScalarField(const std::string& name) const {
 
 ScalarField& PointCloud::addScalarField(const std::string& name) {
     if (findScalarField(name)) throw Error("point cloud already has a scalar field '" + name + "'");
-    scalar_fields.push_back({name, std::vector<float>(size(), 0.0f)});
+    scalar_fields.push_back({name, FloatArray(size(), 0.0f)});
     return scalar_fields.back();
 }
 

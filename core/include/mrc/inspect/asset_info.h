@@ -18,7 +18,7 @@ struct Bounds {
     Eigen::Vector3d max = Eigen::Vector3d::Zero();
     bool valid = false;  // false for an empty asset
 };
-Bounds boundsOf(const std::vector<float>& xyz);
+Bounds boundsOf(const FloatArray& xyz);
 
 // Histogram of log10 ρ on a fixed grid from 1e-7 to 1 (the τ slider's range), half a decade a bin;
 // values below 1e-7 count in the first bin.

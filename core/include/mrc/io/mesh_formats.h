@@ -17,6 +17,10 @@ struct MeshFileFacts {
     std::string source_format;               // assimp's name for the format
 };
 
+// Wavefront OBJ (+ MTL) with our own streaming reader: memory stays under twice the mesh.
+TriangleMesh readObj(const std::string& path, ReadReport& report);
+
+// Any supported mesh file: OBJ through readObj, the rest through assimp.
 TriangleMesh readMesh(const std::string& path, ReadReport& report, MeshFileFacts* facts = nullptr);
 bool meshExtensionSupported(const std::string& extension);
 

@@ -59,6 +59,16 @@ struct Target {
     std::size_t stride = 1;  // in destination elements
 };
 
+// A block of rows x columns consecutive float properties (first_property, first_property + 1, ...)
+// stored transposed: property r * columns + c goes to destination[i * stride + c * rows + r]. This
+// is how INRIA PLY's channel-major f_rest_* become the model's coefficient-major SH.
+struct TransposedBlock {
+    int first_property = -1;
+    int rows = 0, columns = 0;
+    float* destination = nullptr;
+    std::size_t stride = 0;  // floats per record
+};
+
 class Reader {
 public:
     // Parses and checks the header: every element must fit in what the file holds, so a hostile
@@ -71,7 +81,10 @@ public:
     // Reads all records of an element into the targets (properties without a target are skipped).
     // Throws FileError naming the element index and byte offset (binary) or line (ASCII) on a
     // truncated or malformed record.
-    void read(int element_index, std::span<const Target> targets) const;
+    void read(int element_index, std::span<const Target> targets, std::span<const TransposedBlock> blocks = {}) const;
+    // True when `block` can be read as one: its properties exist, are consecutive float32 and the
+    // file is binary little-endian (otherwise read its properties as single targets).
+    bool canReadBlock(int element_index, const TransposedBlock& block) const;
 
     // Reads a list property (e.g. face vertex_indices) as a flat array plus one offset per record
     // (offsets.size() == count + 1). Scalar properties of that element are skipped.

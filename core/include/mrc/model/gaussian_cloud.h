@@ -3,6 +3,8 @@
 // coefficients) so a load-save round trip is lossless; accessors give the activated values.
 #pragma once
 
+#include "mrc/util/large_array.h"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -38,15 +40,15 @@ inline float logit(float p) { return std::log(p / (1.0f - p)); }
 class GaussianCloud {
 public:
     // Per-splat arrays, all contiguous.
-    std::vector<float> means;           // 3 per splat, x y z
-    std::vector<float> log_scales;      // 3 per splat, natural log of the per-axis standard deviation σ
-    std::vector<float> rotations;       // 4 per splat, unit quaternion in (w, x, y, z) order
-    std::vector<float> opacity_logits;  // 1 per splat, alpha = sigmoid(logit)
-    std::vector<float> sh_dc;           // 3 per splat, RGB DC coefficients; colour = 0.5 + C0 * dc
+    FloatArray means;           // 3 per splat, x y z
+    FloatArray log_scales;      // 3 per splat, natural log of the per-axis standard deviation σ
+    FloatArray rotations;       // 4 per splat, unit quaternion in (w, x, y, z) order
+    FloatArray opacity_logits;  // 1 per splat, alpha = sigmoid(logit)
+    FloatArray sh_dc;           // 3 per splat, RGB DC coefficients; colour = 0.5 + C0 * dc
     // Higher SH bands: per splat, coefficient-major with the RGB channel innermost:
     //   sh_rest[(i * K + k) * 3 + c], K = shRestCoefficientCount(sh_degree), k = 0 is band 1, m = -1.
     // (INRIA PLY stores f_rest channel-major, f_rest[c * K + k]; loaders and writers convert.)
-    std::vector<float> sh_rest;
+    FloatArray sh_rest;
     int sh_degree = 0;  // 0..3
 
     AxisConvention convention = AxisConvention::Unknown;

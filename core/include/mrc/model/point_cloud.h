@@ -1,6 +1,8 @@
 // A point cloud: what depth scans, laser scans and registration sources are.
 #pragma once
 
+#include "mrc/util/large_array.h"
+
 #include <Eigen/Core>
 
 #include <cstddef>
@@ -14,7 +16,7 @@ namespace mrc {
 // A named per-point value (intensity, confidence, curvature, a PLY property we do not interpret).
 struct ScalarField {
     std::string name;
-    std::vector<float> values;  // one per point
+    FloatArray values;  // one per point
 };
 
 // Positions are stored contiguously as x0 y0 z0 x1 y1 z1 ... in metres (unless the asset's units
@@ -22,9 +24,9 @@ struct ScalarField {
 // are either empty or hold exactly one entry per point.
 class PointCloud {
 public:
-    std::vector<float> positions;       // 3 per point
-    std::vector<float> normals;         // 3 per point, or empty
-    std::vector<std::uint8_t> colors;   // RGB, 3 per point, or empty
+    FloatArray positions;               // 3 per point
+    FloatArray normals;                 // 3 per point, or empty
+    LargeArray<std::uint8_t> colors;    // RGB, 3 per point, or empty
     std::vector<ScalarField> scalar_fields;
 
     std::size_t size() const { return positions.size() / 3; }

@@ -1,6 +1,8 @@
 // A triangle mesh: what RealityScan and Polycam export, and what the scanner simulator ray-casts.
 #pragma once
 
+#include "mrc/util/large_array.h"
+
 #include <Eigen/Core>
 
 #include <cstddef>
@@ -30,12 +32,12 @@ struct Material {
 
 class TriangleMesh {
 public:
-    std::vector<float> vertices;          // 3 per vertex
-    std::vector<float> normals;           // 3 per vertex, or empty
-    std::vector<float> uvs;               // 2 per vertex, or empty
-    std::vector<std::uint8_t> colors;     // RGB, 3 per vertex, or empty
-    std::vector<std::uint32_t> faces;     // 3 vertex indices per triangle
-    std::vector<std::int32_t> face_materials;  // 1 per triangle (index into materials), or empty
+    FloatArray vertices;          // 3 per vertex
+    FloatArray normals;           // 3 per vertex, or empty
+    FloatArray uvs;               // 2 per vertex, or empty
+    LargeArray<std::uint8_t> colors;     // RGB, 3 per vertex, or empty
+    LargeArray<std::uint32_t> faces;     // 3 vertex indices per triangle
+    LargeArray<std::int32_t> face_materials;  // 1 per triangle (index into materials), or empty
     std::vector<Material> materials;
     std::vector<Image> textures;
 

@@ -9,8 +9,8 @@
 namespace mrc {
 
 // Keeps record i (of `width` values) where keep[i] != 0, in order; an empty array stays empty.
-template <typename T>
-void compactRecords(std::vector<T>& array, std::size_t width, std::span<const std::uint8_t> keep) {
+template <typename Array>
+void compactRecords(Array& array, std::size_t width, std::span<const std::uint8_t> keep) {
     if (array.empty()) return;
     std::size_t out = 0;
     for (std::size_t i = 0; i < keep.size(); ++i) {
