@@ -110,6 +110,7 @@ TEST(Sog, RefusesBadBundles) {
         }
     };
     expectError(bundle(meta(5)), "pixels");  // more splats than texels
+    expectError(bundle(meta(std::int64_t(1) << 27)), "more than a");  // refused before allocating
     auto missing = bundle(meta());
     missing.pop_back();
     expectError(missing, "no entry 'sh0.webp'");

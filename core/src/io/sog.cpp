@@ -151,6 +151,16 @@ GaussianCloud readSog(const std::string& path, ReadReport& report) {
         if (signed_count < 0 || signed_count > (std::int64_t(1) << 28))
             throw FileError(path, "meta.json count " + std::to_string(signed_count) + " is out of range");
         const std::size_t n = static_cast<std::size_t>(signed_count);
+        // Real bundles take several bytes per splat even compressed; a count far beyond what the
+        // file could hold (a constant texture inflates to any size) is refused before allocating.
+        std::error_code ec;
+        const std::uintmax_t bundle_bytes = std::filesystem::is_directory(std::filesystem::path(path).parent_path(), ec) &&
+                                                    extensionOf(path) == "json"
+                                                ? std::uintmax_t(1) << 40
+                                                : std::filesystem::file_size(path, ec);
+        if (!ec && n > bundle_bytes * 64)
+            throw FileError(path, "meta.json count " + std::to_string(n) + " is more than a " +
+                                      std::to_string(bundle_bytes) + "-byte bundle can hold");
         const auto& means = meta.at("means");
         const auto mins = means.at("mins").get<std::vector<float>>();
         const auto maxs = means.at("maxs").get<std::vector<float>>();
