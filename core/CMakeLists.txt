@@ -31,6 +31,14 @@ add_library(mrc_core SHARED
   src/plugin/loader.cpp
   src/plugin/builtins.cpp
   src/metrics/image_metrics.cpp
+  src/ann/kdtree.cpp
+  src/filters/filters.cpp
+  src/registration/preprocess.cpp
+  src/registration/matching.cpp
+  src/registration/umeyama.cpp
+  src/registration/max_clique.cpp
+  src/registration/tls_clique.cpp
+  src/registration/fine.cpp
   src/inspect/asset_info.cpp
   src/sample/sample_scene.cpp
 )
@@ -41,7 +49,7 @@ target_include_directories(mrc_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_link_libraries(mrc_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE mrc_project_options TBB::tbb PkgConfig::XXHASH PkgConfig::ZSTD ZLIB::ZLIB ${MRC_LZF_LIBRARY} assimp::assimp PkgConfig::WEBP PkgConfig::LIBZIP opencv_imgcodecs opencv_imgproc opencv_core Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE mrc_project_options TBB::tbb MRC::PCL PkgConfig::XXHASH PkgConfig::ZSTD ZLIB::ZLIB ${MRC_LZF_LIBRARY} assimp::assimp PkgConfig::WEBP PkgConfig::LIBZIP opencv_imgcodecs opencv_imgproc opencv_core Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(mrc_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # The command line: a library (tests call it in-process) and the `mrcompare` executable.

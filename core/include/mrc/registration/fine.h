@@ -1,0 +1,35 @@
+// Fine registration from an initial pose: ICP (point-to-point, point-to-plane), GICP (Segal et al.
+// 2009) and VGICP (Koide et al. 2021), one Levenberg-Marquardt loop on SE(3) with the residual
+// and its information matrix chosen by the method. Multi-threaded; every iteration is recorded.
+#pragma once
+
+#include "mrc/model/point_cloud.h"
+#include "mrc/registration/estimates.h"
+
+#include <atomic>
+#include <functional>
+
+namespace mrc::registration {
+
+enum class FineMethod { IcpPointToPoint, IcpPointToPlane, Gicp, Vgicp };
+const char* toString(FineMethod method);
+FineMethod fineMethodFromString(const std::string& name);  // "icp", "icp-plane", "gicp", "vgicp"
+
+struct FineParams {
+    FineMethod method = FineMethod::Vgicp;
+    double max_correspondence_m = 0.2;   // paper: 0.2 m
+    double voxel_resolution_m = 0.3;     // VGICP's voxel size (paper: 0.3 m)
+    int covariance_neighbours = 20;      // k for per-point covariances (GICP, VGICP)
+    int max_iterations = 300;            // paper: at most 300
+    double rotation_epsilon_rad = 1e-4;  // converged when an update rotates less than this ...
+    double translation_epsilon_m = 1e-4; // ... and moves less than this
+    double initial_lambda = 1e-6;        // Levenberg-Marquardt damping start
+};
+
+// Called after each iteration; return false to cancel (the result so far is returned, marked invalid).
+using FineProgress = std::function<bool(int iteration, const FineIteration&)>;
+
+FineEstimate refine(const PointCloud& source, const PointCloud& target, const Transform& initial,
+                    const FineParams& params = {}, const FineProgress& progress = {});
+
+}  // namespace mrc::registration

@@ -1,0 +1,25 @@
+// Point preprocessing for registration: voxel downsampling, normals and FPFH descriptors.
+#pragma once
+
+#include "mrc/model/point_cloud.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace mrc::registration {
+
+// Centroid of the points in each cubic voxel of `voxel_m` (hash grid, O(N)), in order of first
+// occupancy. Normals and colours are averaged too when present.
+PointCloud voxelDownsample(const PointCloud& cloud, float voxel_m);
+
+// PCA normals from the neighbours within `radius_m` (at least 3 needed; else the normal is +z and
+// flagged with a curvature of 1). Oriented towards `viewpoint`. Multi-threaded.
+void estimateNormals(PointCloud& cloud, float radius_m, const Eigen::Vector3f& viewpoint = Eigen::Vector3f::Zero());
+
+// Fast Point Feature Histograms (Rusu et al. 2009): 33 bins (11 per angle), from neighbours within
+// `radius_m`; needs normals. Multi-threaded.
+using Fpfh = std::array<float, 33>;
+std::vector<Fpfh> computeFpfh(const PointCloud& cloud, float radius_m);
+
+}  // namespace mrc::registration

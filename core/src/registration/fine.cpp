@@ -1,0 +1,245 @@
+#include "mrc/registration/fine.h"
+
+#include "mrc/ann/kdtree.h"
+#include "mrc/util/error.h"
+#include "mrc/util/voxel_grid.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+namespace mrc::registration {
+
+const char* toString(FineMethod method) {
+    switch (method) {
+        case FineMethod::IcpPointToPoint: return "icp";
+        case FineMethod::IcpPointToPlane: return "icp-plane";
+        case FineMethod::Gicp: return "gicp";
+        case FineMethod::Vgicp: return "vgicp";
+    }
+    return "?";
+}
+
+FineMethod fineMethodFromString(const std::string& name) {
+    for (FineMethod m : {FineMethod::IcpPointToPoint, FineMethod::IcpPointToPlane, FineMethod::Gicp, FineMethod::Vgicp})
+        if (name == toString(m)) return m;
+    throw ParameterError("unknown fine method '" + name + "' (icp, icp-plane, gicp, vgicp)");
+}
+
+namespace {
+
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+
+// Covariance of each point's k nearest neighbours, regularised to a plane (eigenvalues 1, 1, 1e-3
+// times the point spacing squared) as GICP does: flat in the surface, thin across it.
+std::vector<Eigen::Matrix3d> pointCovariances(const PointCloud& cloud, int k) {
+    const ann::KdTree3 tree(cloud.positions);
+    std::vector<Eigen::Matrix3d> covariances(cloud.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cloud.size(), 1024), [&](const auto& range) {
+        std::vector<int> nn;
+        std::vector<float> d2;
+        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+            tree.knn(&cloud.positions[3 * i], k, nn, d2);
+            Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+            for (int j : nn) mean += cloud.position(static_cast<std::size_t>(j)).cast<double>();
+            mean /= std::max<std::size_t>(nn.size(), 1);
+            Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+            for (int j : nn) {
+                const Eigen::Vector3d d = cloud.position(static_cast<std::size_t>(j)).cast<double>() - mean;
+                c += d * d.transpose();
+            }
+            if (nn.size() < 3) {
+                covariances[i] = Eigen::Matrix3d::Identity() * 1e-4;
+                continue;
+            }
+            const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(c / static_cast<double>(nn.size()));
+            const Eigen::Vector3d values(1e-3, 1.0, 1.0);  // ascending eigenvalues: the normal first
+            covariances[i] = eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
+        }
+    });
+    return covariances;
+}
+
+struct Voxel {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    double count = 0;
+};
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+    Eigen::Matrix3d s;
+    s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+    return s;
+}
+
+Transform exponential(const Vector6& xi, const Transform& pose) {
+    const Eigen::Vector3d omega = xi.head<3>();
+    const double angle = omega.norm();
+    const Eigen::Quaterniond dq = angle > 1e-12 ? Eigen::Quaterniond(Eigen::AngleAxisd(angle, omega / angle))
+                                                : Eigen::Quaterniond(1, 0.5 * omega.x(), 0.5 * omega.y(), 0.5 * omega.z()).normalized();
+    const Transform delta = Transform::fromQuaternionTranslation(dq, xi.tail<3>());
+    return delta * pose;
+}
+
+struct Linearisation {
+    Matrix6 H = Matrix6::Zero();
+    Vector6 b = Vector6::Zero();
+    double cost = 0;
+    std::size_t inliers = 0;
+    Linearisation operator+(const Linearisation& o) const {
+        return {H + o.H, b + o.b, cost + o.cost, inliers + o.inliers};
+    }
+};
+
+}  // namespace
+
+FineEstimate refine(const PointCloud& source, const PointCloud& target, const Transform& initial, const FineParams& params,
+                    const FineProgress& progress) {
+    if (!(params.max_correspondence_m > 0)) throw ParameterError("fine: the correspondence distance must be positive");
+    if (params.method == FineMethod::Vgicp && !(params.voxel_resolution_m > 0))
+        throw ParameterError("VGICP: the voxel resolution must be positive");
+    if (params.max_iterations < 1) throw ParameterError("fine: at least one iteration");
+    FineEstimate result;
+    result.transform = initial;
+    if (source.size() < 3 || target.size() < 3) {
+        result.validity.reasons.push_back("fine stage needs at least 3 points on each side");
+        return result;
+    }
+    if (params.method == FineMethod::IcpPointToPlane && !target.hasNormals())
+        throw ParameterError("point-to-plane ICP needs target normals");
+
+    const bool uses_covariances = params.method == FineMethod::Gicp || params.method == FineMethod::Vgicp;
+    std::vector<Eigen::Matrix3d> source_cov, target_cov;
+    if (uses_covariances) {
+        source_cov = pointCovariances(source, params.covariance_neighbours);
+        target_cov = pointCovariances(target, params.covariance_neighbours);
+    }
+    // VGICP: the target as voxels holding the mean of their points and of their covariances.
+    std::vector<Voxel> voxels;
+    VoxelTable table(target.size() / 4 + 16);
+    const float inverse_resolution = static_cast<float>(1.0 / params.voxel_resolution_m);
+    std::unique_ptr<ann::KdTree3> tree;
+    if (params.method == FineMethod::Vgicp) {
+        for (std::size_t i = 0; i < target.size(); ++i) {
+            const std::uint32_t slot = table.insert(voxelKey(voxelOf(target.position(i), inverse_resolution)));
+            if (slot == voxels.size()) voxels.emplace_back();
+            voxels[slot].mean += target.position(i).cast<double>();
+            voxels[slot].covariance += target_cov[i];
+            voxels[slot].count += 1;
+        }
+        for (Voxel& v : voxels) {
+            v.mean /= v.count;
+            v.covariance /= v.count;
+        }
+    } else {
+        tree = std::make_unique<ann::KdTree3>(target.positions);
+    }
+    const double max_distance2 = params.max_correspondence_m * params.max_correspondence_m;
+
+    auto linearise = [&](const Transform& pose) {
+        const Eigen::Matrix3d r = pose.rotationMatrix();
+        return tbb::parallel_reduce(
+            tbb::blocked_range<std::size_t>(0, source.size(), 2048), Linearisation{},
+            [&](const tbb::blocked_range<std::size_t>& range, Linearisation acc) {
+                std::vector<int> nn;
+                std::vector<float> d2;
+                for (std::size_t i = range.begin(); i < range.end(); ++i) {
+                    const Eigen::Vector3d q = pose.apply(source.position(i).cast<double>());
+                    Eigen::Vector3d mean;
+                    Eigen::Matrix3d information;
+                    if (params.method == FineMethod::Vgicp) {
+                        const std::int64_t slot = table.find(voxelKey(voxelOf(q.cast<float>(), inverse_resolution)));
+                        if (slot < 0) continue;
+                        const Voxel& v = voxels[static_cast<std::size_t>(slot)];
+                        mean = v.mean;
+                        if ((mean - q).squaredNorm() > max_distance2) continue;
+                        information = (v.covariance + r * source_cov[i] * r.transpose()).inverse();
+                    } else {
+                        const Eigen::Vector3f qf = q.cast<float>();
+                        tree->knn(qf.data(), 1, nn, d2);
+                        if (nn.empty() || d2[0] > max_distance2) continue;
+                        const std::size_t j = static_cast<std::size_t>(nn[0]);
+                        mean = target.position(j).cast<double>();
+                        if (params.method == FineMethod::IcpPointToPoint) {
+                            information = Eigen::Matrix3d::Identity();
+                        } else if (params.method == FineMethod::IcpPointToPlane) {
+                            const Eigen::Vector3d n = target.normal(j).cast<double>();
+                            information = n * n.transpose();
+                        } else {
+                            information = (target_cov[j] + r * source_cov[i] * r.transpose()).inverse();
+                        }
+                    }
+                    const Eigen::Vector3d d = mean - q;
+                    Eigen::Matrix<double, 3, 6> J;
+                    J.leftCols<3>() = skew(q);            // d(residual)/d(rotation) for a left perturbation
+                    J.rightCols<3>() = -Eigen::Matrix3d::Identity();
+                    const Eigen::Matrix<double, 6, 3> JtM = J.transpose() * information;
+                    acc.H += JtM * J;
+                    acc.b += JtM * d;
+                    acc.cost += d.dot(information * d);
+                    ++acc.inliers;
+                }
+                return acc;
+            },
+            [](const Linearisation& a, const Linearisation& b) { return a + b; });
+    };
+
+    Transform pose = initial;
+    Linearisation current = linearise(pose);
+    double lambda = params.initial_lambda;
+    for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
+        if (current.inliers < 6) {
+            result.validity.reasons.push_back("fine stage lost its correspondences (" + std::to_string(current.inliers) +
+                                              " within " + std::to_string(params.max_correspondence_m) + " m)");
+            break;
+        }
+        // Levenberg-Marquardt: raise the damping until a step lowers the cost.
+        bool accepted = false;
+        Vector6 step = Vector6::Zero();
+        Transform candidate = pose;
+        Linearisation next;
+        for (int tries = 0; tries < 10 && !accepted; ++tries) {
+            const Matrix6 damped = current.H + lambda * Matrix6(current.H.diagonal().asDiagonal()) + 1e-12 * Matrix6::Identity();
+            step = damped.ldlt().solve(-current.b);
+            candidate = exponential(step, pose);
+            next = linearise(candidate);
+            // Costs over different inlier sets are compared per inlier.
+            const double before = current.cost / static_cast<double>(current.inliers);
+            const double after = next.inliers ? next.cost / static_cast<double>(next.inliers) : std::numeric_limits<double>::infinity();
+            if (after <= before || next.inliers > current.inliers) {
+                accepted = true;
+                lambda = std::max(lambda / 10.0, 1e-12);
+            } else {
+                lambda *= 10.0;
+            }
+        }
+        if (!accepted) {
+            result.converged = true;  // no step improves: at a minimum
+            break;
+        }
+        pose = candidate;
+        current = next;
+        const FineIteration record{current.cost, current.inliers, step.norm()};
+        result.history.push_back(record);
+        if (progress && !progress(iteration, record)) {
+            result.validity.reasons.push_back("cancelled");
+            result.transform = pose;
+            return result;
+        }
+        if (step.head<3>().norm() < params.rotation_epsilon_rad && step.tail<3>().norm() < params.translation_epsilon_m) {
+            result.converged = true;
+            break;
+        }
+    }
+    result.transform = pose;
+    result.validity.valid = result.converged && current.inliers >= 6;
+    if (!result.converged && result.validity.reasons.empty())
+        result.validity.reasons.push_back("did not converge in " + std::to_string(params.max_iterations) + " iterations");
+    return result;
+}
+
+}  // namespace mrc::registration

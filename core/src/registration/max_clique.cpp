@@ -1,0 +1,198 @@
+#include "mrc/registration/max_clique.h"
+
+#include <algorithm>
+#include <bit>
+#include <chrono>
+
+namespace mrc::registration {
+
+CompatibilityGraph::CompatibilityGraph(std::size_t vertices)
+    : n_(vertices), words_((vertices + 63) / 64), bits_(vertices * ((vertices + 63) / 64), 0) {}
+
+void CompatibilityGraph::connect(std::size_t a, std::size_t b) {
+    if (a == b) return;
+    row(a)[b >> 6] |= std::uint64_t(1) << (b & 63);
+    row(b)[a >> 6] |= std::uint64_t(1) << (a & 63);
+}
+
+std::size_t CompatibilityGraph::degree(std::size_t a) const {
+    std::size_t d = 0;
+    const std::uint64_t* r = row(a);
+    for (std::size_t w = 0; w < words_; ++w) d += static_cast<std::size_t>(std::popcount(r[w]));
+    return d;
+}
+
+std::size_t CompatibilityGraph::edgeCount() const {
+    std::size_t total = 0;
+    for (std::size_t a = 0; a < n_; ++a) total += degree(a);
+    return total / 2;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class Search {
+public:
+    Search(const CompatibilityGraph& g, Clock::time_point deadline) : g_(g), deadline_(deadline) {}
+
+    // Core numbers and a degeneracy order (vertices removed lowest degree first).
+    void cores(std::vector<std::size_t>& core, std::vector<std::uint32_t>& order) const {
+        const std::size_t n = g_.size();
+        std::vector<std::size_t> degree(n);
+        std::size_t max_degree = 0;
+        for (std::size_t v = 0; v < n; ++v) max_degree = std::max(max_degree, degree[v] = g_.degree(v));
+        std::vector<std::vector<std::uint32_t>> buckets(max_degree + 1);
+        for (std::size_t v = 0; v < n; ++v) buckets[degree[v]].push_back(static_cast<std::uint32_t>(v));
+        std::vector<std::uint8_t> removed(n, 0);
+        core.assign(n, 0);
+        order.clear();
+        std::size_t current = 0;
+        for (std::size_t d = 0; d <= max_degree;) {
+            if (buckets[d].empty()) {
+                ++d;
+                continue;
+            }
+            const std::uint32_t v = buckets[d].back();
+            buckets[d].pop_back();
+            if (removed[v] || degree[v] != d) continue;  // stale entry
+            removed[v] = 1;
+            current = std::max(current, d);
+            core[v] = current;
+            order.push_back(v);
+            const std::uint64_t* r = g_.row(v);
+            for (std::size_t w = 0; w < g_.words(); ++w)
+                for (std::uint64_t bits = r[w]; bits; bits &= bits - 1) {
+                    const std::size_t u = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                    if (!removed[u] && degree[u] > 0) {
+                        --degree[u];
+                        buckets[degree[u]].push_back(static_cast<std::uint32_t>(u));
+                        if (degree[u] < d) d = degree[u];
+                    }
+                }
+        }
+    }
+
+    // Branch and bound over candidate set P (a bitset), growing clique C.
+    void expand(std::vector<std::uint32_t>& clique, std::vector<std::uint64_t> candidates) {
+        if (timedOut()) return;
+        // Greedy colouring of the candidates gives, per vertex, a bound on the clique size it can reach.
+        std::vector<std::uint32_t> order;
+        std::vector<std::uint32_t> colour;
+        colourSort(candidates, order, colour);
+        for (std::size_t k = order.size(); k-- > 0;) {
+            if (clique.size() + colour[k] <= best_.size()) return;
+            const std::uint32_t v = order[k];
+            clique.push_back(v);
+            std::vector<std::uint64_t> next(g_.words());
+            bool any = false;
+            const std::uint64_t* r = g_.row(v);
+            for (std::size_t w = 0; w < g_.words(); ++w) any |= (next[w] = candidates[w] & r[w]) != 0;
+            if (!any) {
+                if (clique.size() > best_.size()) best_ = clique;
+            } else {
+                expand(clique, std::move(next));
+            }
+            clique.pop_back();
+            candidates[v >> 6] &= ~(std::uint64_t(1) << (v & 63));
+            if (timedOut()) return;
+        }
+    }
+
+    bool timedOut() {
+        if ((++steps_ & 255) == 0 && Clock::now() > deadline_) timed_out_ = true;
+        return timed_out_;
+    }
+
+    std::vector<std::uint32_t> best_;
+    bool timed_out_ = false;
+
+private:
+    void colourSort(const std::vector<std::uint64_t>& candidates, std::vector<std::uint32_t>& order,
+                    std::vector<std::uint32_t>& colour) const {
+        std::vector<std::uint64_t> uncoloured = candidates;
+        std::uint32_t c = 0;
+        bool remaining = true;
+        while (remaining) {
+            ++c;
+            std::vector<std::uint64_t> available = uncoloured;
+            remaining = false;
+            for (std::size_t w = 0; w < g_.words(); ++w) {
+                while (available[w]) {
+                    const int bit = std::countr_zero(available[w]);
+                    const std::size_t v = w * 64 + static_cast<std::size_t>(bit);
+                    available[w] &= ~(std::uint64_t(1) << bit);
+                    uncoloured[w] &= ~(std::uint64_t(1) << bit);
+                    const std::uint64_t* r = g_.row(v);
+                    for (std::size_t x = w; x < g_.words(); ++x) available[x] &= ~r[x];
+                    order.push_back(static_cast<std::uint32_t>(v));
+                    colour.push_back(c);
+                }
+            }
+            for (std::uint64_t word : uncoloured) remaining |= word != 0;
+        }
+    }
+
+    const CompatibilityGraph& g_;
+    Clock::time_point deadline_;
+    std::size_t steps_ = 0;
+};
+
+}  // namespace
+
+CliqueResult maxClique(const CompatibilityGraph& graph, double time_budget_s) {
+    CliqueResult result;
+    const std::size_t n = graph.size();
+    if (n == 0) return result;
+    Search search(graph, Clock::now() + std::chrono::microseconds(static_cast<long>(time_budget_s * 1e6)));
+    std::vector<std::size_t> core;
+    std::vector<std::uint32_t> order;
+    search.cores(core, order);
+    result.max_core = *std::max_element(core.begin(), core.end());
+    std::vector<std::size_t> position(n);
+    for (std::size_t i = 0; i < order.size(); ++i) position[order[i]] = i;
+
+    // Greedy start: from each of the highest-core vertices, add neighbours by decreasing core.
+    std::vector<std::uint32_t> by_core(order.rbegin(), order.rend());
+    for (std::size_t start = 0; start < std::min<std::size_t>(by_core.size(), 64); ++start) {
+        const std::uint32_t v = by_core[start];
+        if (core[v] + 1 <= search.best_.size()) break;
+        std::vector<std::uint32_t> clique = {v};
+        for (std::uint32_t u : by_core) {
+            if (u == v || core[u] + 1 <= search.best_.size()) continue;
+            bool all = true;
+            for (std::uint32_t c : clique) all = all && graph.connected(u, c);
+            if (all) clique.push_back(u);
+        }
+        if (clique.size() > search.best_.size()) search.best_ = clique;
+    }
+    // Exact search: each vertex with the neighbours that come after it in the degeneracy order
+    // (each clique is found from its earliest vertex), skipping cores that cannot beat the best.
+    for (std::size_t i = order.size(); i-- > 0 && !search.timed_out_;) {
+        const std::uint32_t v = order[i];
+        if (core[v] + 1 <= search.best_.size()) continue;
+        std::vector<std::uint64_t> candidates(graph.words(), 0);
+        const std::uint64_t* r = graph.row(v);
+        bool any = false;
+        for (std::size_t w = 0; w < graph.words(); ++w)
+            for (std::uint64_t bits = r[w]; bits; bits &= bits - 1) {
+                const std::size_t u = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+                if (position[u] > i && core[u] + 1 > search.best_.size()) {
+                    candidates[w] |= std::uint64_t(1) << (u & 63);
+                    any = true;
+                }
+            }
+        std::vector<std::uint32_t> clique = {v};
+        if (!any) {
+            if (search.best_.empty()) search.best_ = clique;
+            continue;
+        }
+        search.expand(clique, std::move(candidates));
+    }
+    result.vertices = search.best_;
+    std::sort(result.vertices.begin(), result.vertices.end());
+    result.exact = !search.timed_out_;
+    return result;
+}
+
+}  // namespace mrc::registration

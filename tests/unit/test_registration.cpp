@@ -1,0 +1,148 @@
+#include "mrc/filters/filters.h"
+#include "mrc/registration/fine.h"
+#include "mrc/registration/max_clique.h"
+#include "mrc/registration/tls_clique.h"
+#include "mrc/registration/umeyama.h"
+#include "mrc/sample/sample_scene.h"
+#include "mrc/util/error.h"
+#include "mrc/util/random.h"
+
+#include <gtest/gtest.h>
+
+using namespace mrc;
+using namespace mrc::registration;
+
+namespace {
+
+Transform someMotion(double degrees, double metres) {
+    return Transform::fromQuaternionTranslation(
+        Eigen::Quaterniond(Eigen::AngleAxisd(degrees * M_PI / 180.0, Eigen::Vector3d(0.3, 1.0, -0.2).normalized())),
+        Eigen::Vector3d(0.6, -0.2, 0.35).normalized() * metres);
+}
+
+// n correspondences in a 5 m room, the share `outliers` of them replaced by random targets.
+Correspondences syntheticCorrespondences(std::size_t n, double outliers, const Transform& truth, std::uint64_t seed,
+                                         double noise_m = 0.01) {
+    Random random(seed);
+    Correspondences c;
+    c.source.resize(3, static_cast<Eigen::Index>(n));
+    c.target.resize(3, static_cast<Eigen::Index>(n));
+    const std::size_t bad = static_cast<std::size_t>(outliers * static_cast<double>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::Vector3d p(random.uniform(0, 5), random.uniform(0, 3), random.uniform(0, 4));
+        c.source.col(static_cast<Eigen::Index>(i)) = p;
+        if (i < bad)
+            c.target.col(static_cast<Eigen::Index>(i)) = Eigen::Vector3d(random.uniform(-2, 6), random.uniform(-2, 4), random.uniform(-2, 5));
+        else
+            c.target.col(static_cast<Eigen::Index>(i)) =
+                truth.apply(p) + Eigen::Vector3d(random.normal(0, noise_m), random.normal(0, noise_m), random.normal(0, noise_m));
+    }
+    return c;
+}
+
+}  // namespace
+
+TEST(Umeyama, ExactRecoveryRigidAndSimilarity) {
+    const Transform truth = Transform::fromWxyz({0.8, 0.2, -0.3, 0.4}, Eigen::Vector3d(1, -2, 3), 1.7);
+    Random random(3);
+    Eigen::Matrix3Xd source(3, 20), target(3, 20);
+    for (int i = 0; i < 20; ++i) {
+        source.col(i) = Eigen::Vector3d(random.normal(), random.normal(), random.normal());
+        target.col(i) = truth.apply(source.col(i));
+    }
+    EXPECT_TRUE(umeyama(source, target, {}, true).isApprox(truth, 1e-9));
+    const Transform rigid_truth = Transform::fromWxyz({0.8, 0.2, -0.3, 0.4}, Eigen::Vector3d(1, -2, 3));
+    for (int i = 0; i < 20; ++i) target.col(i) = rigid_truth.apply(source.col(i));
+    EXPECT_TRUE(umeyama(source, target).isApprox(rigid_truth, 1e-9));
+    Eigen::Matrix3Xd line(3, 5);
+    for (int i = 0; i < 5; ++i) line.col(i) = Eigen::Vector3d(i, 2 * i, 0);
+    EXPECT_THROW(umeyama(line, line), ParameterError);
+}
+
+TEST(MaxClique, FindsAPlantedClique) {
+    Random random(11);
+    CompatibilityGraph graph(300);
+    for (std::size_t a = 0; a < 300; ++a)
+        for (std::size_t b = a + 1; b < 300; ++b)
+            if (random.uniform() < 0.1) graph.connect(a, b);
+    std::vector<std::uint32_t> planted;
+    for (std::uint32_t v = 7; v < 300; v += 13) planted.push_back(v);  // 23 vertices
+    for (std::size_t i = 0; i < planted.size(); ++i)
+        for (std::size_t j = i + 1; j < planted.size(); ++j) graph.connect(planted[i], planted[j]);
+    const CliqueResult result = maxClique(graph, 2.0);
+    EXPECT_TRUE(result.exact);
+    EXPECT_EQ(result.vertices, planted);
+}
+
+class TlsOutliers : public ::testing::TestWithParam<double> {};
+
+TEST_P(TlsOutliers, RecoversRotationWithinTwoDegrees) {
+    const Transform truth = someMotion(30, 0.5);
+    const Correspondences c = syntheticCorrespondences(2000, GetParam(), truth, 5);
+    TlsCliqueReport report;
+    const CoarseEstimate estimate = estimateTlsClique(c, {}, &report);
+    EXPECT_TRUE(estimate.validity.valid) << report.max_clique;
+    EXPECT_LT(estimate.transform.rotationErrorDegrees(truth), 2.0);
+    EXPECT_LT(estimate.transform.translationErrorMetres(truth), 0.05);
+}
+INSTANTIATE_TEST_SUITE_P(Outliers, TlsOutliers, ::testing::Values(0.5, 0.9, 0.95, 0.99));
+
+TEST(TlsClique, PureNoiseIsInvalid) {
+    const Correspondences c = syntheticCorrespondences(2000, 1.0, Transform(), 9);
+    TlsCliqueReport report;
+    const CoarseEstimate estimate = estimateTlsClique(c, {}, &report);
+    EXPECT_FALSE(estimate.validity.valid) << "max clique " << report.max_clique;
+    ASSERT_FALSE(estimate.validity.reasons.empty());
+    EXPECT_NE(estimate.validity.reasons[0].find("unreliable"), std::string::npos) << estimate.validity.reasons[0];
+}
+
+TEST(Fine, EveryMethodRefinesTheSampleRoomFromANearbyPose) {
+    sample::SampleSceneParams params;
+    params.scan_points = 40000;
+    params.splats = 30000;
+    params.floater_fraction = 0.0;
+    const auto scene = sample::generateSampleScene(params);
+    const PointCloud source = filters::gaussianCentres(scene.reconstruction, {});
+    const Transform truth = scene.reconstruction_to_scan;
+    const Transform start = someMotion(3, 0.05) * truth;
+    PointCloud target = scene.scan;
+    for (FineMethod method : {FineMethod::IcpPointToPoint, FineMethod::Gicp, FineMethod::Vgicp}) {
+        FineParams fine;
+        fine.method = method;
+        const FineEstimate estimate = refine(source, target, start, fine);
+        EXPECT_TRUE(estimate.validity.valid) << toString(method);
+        EXPECT_LT(estimate.transform.rotationErrorDegrees(truth), 0.5) << toString(method);
+        EXPECT_LT(estimate.transform.translationErrorMetres(truth), 0.01) << toString(method);
+        EXPECT_FALSE(estimate.history.empty());
+    }
+}
+
+TEST(Filters, CropDensityAnisotropyAndOpacity) {
+    GaussianCloud g;
+    g.resize(6, 0);
+    const float xyz[6][3] = {{0, 0, 0}, {0.01f, 0, 0}, {0.02f, 0, 0}, {5, 5, 5}, {20, 0, 0}, {0.03f, 0, 0}};
+    const float rho[6] = {1e-3f, 1e-2f, 0.5f, 1e-4f, 1e-3f, 1.0f};
+    for (int i = 0; i < 6; ++i) {
+        for (int k = 0; k < 3; ++k) g.means[3 * i + k] = xyz[i][k];
+        g.log_scales[3 * i] = 0.0f;
+        g.log_scales[3 * i + 1] = 0.0f;
+        g.log_scales[3 * i + 2] = std::log(rho[i]);
+        g.rotations[4 * i] = 1.0f;
+        g.opacity_logits[i] = i == 5 ? -5.0f : 2.0f;
+    }
+    filters::FilterStats stats;
+    const auto cropped = filters::sphereCrop(g.means, {}, Eigen::Vector3f::Zero(), 10.0f, &stats);
+    EXPECT_EQ(cropped, (filters::Indices{0, 1, 2, 3, 5}));
+    EXPECT_EQ(stats.kept, 5u);
+    const auto dense = filters::voxelDensity(g.means, cropped, 0.2f, 3);
+    EXPECT_EQ(dense, (filters::Indices{0, 1, 2, 5}));  // the lone splat at (5, 5, 5) goes
+    const filters::AnisotropyIndex index(g, dense);
+    EXPECT_FLOAT_EQ(index.medianRho(), 0.5f * (1e-2f + 0.5f));
+    EXPECT_EQ(index.kept(0.1f), (filters::Indices{0, 1}));
+    EXPECT_EQ(index.countKept(1.0f), 4u);
+    EXPECT_THROW(index.kept(0.0f), ParameterError);
+    EXPECT_THROW(index.kept(std::nanf("")), ParameterError);
+    EXPECT_EQ(filters::opacityAtLeast(g, dense, 0.5f), (filters::Indices{0, 1, 2}));
+    EXPECT_THROW(filters::sphereCrop(g.means, {}, Eigen::Vector3f::Zero(), -1.0f), ParameterError);
+    EXPECT_THROW(filters::voxelDensity(g.means, {}, 0.0f, 3), ParameterError);
+}
