@@ -12,6 +12,7 @@ add_library(mrc_core SHARED
   src/model/triangle_mesh.cpp
   src/model/transform.cpp
   src/model/scene.cpp
+  src/model/apply_transform.cpp
   src/io/ply.cpp
   src/io/ply_formats.cpp
   src/io/gaussian_sanitize.cpp
@@ -39,6 +40,7 @@ add_library(mrc_core SHARED
   src/registration/max_clique.cpp
   src/registration/tls_clique.cpp
   src/registration/fine.cpp
+  src/registration/pipeline.cpp
   src/inspect/asset_info.cpp
   src/sample/sample_scene.cpp
 )
@@ -58,7 +60,8 @@ add_library(mrc_cli STATIC
   src/cli/commands/info.cpp
   src/cli/commands/demo.cpp
   src/cli/commands/plugins.cpp
-  src/cli/commands/convert.cpp)
+  src/cli/commands/convert.cpp
+  src/cli/commands/register.cpp)
 target_link_libraries(mrc_cli PUBLIC mrc_core PRIVATE mrc_project_options CLI11::CLI11)
 
 add_executable(mrcompare src/cli/main.cpp)

@@ -12,7 +12,7 @@ set_tests_properties(cli.missing_file PROPERTIES PASS_REGULAR_EXPRESSION "does-n
 
 add_test(NAME cli.demo COMMAND mrcompare demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo)
 set_tests_properties(cli.demo PROPERTIES
-  PASS_REGULAR_EXPRESSION "splats +40000.*anisotropy"
+  PASS_REGULAR_EXPRESSION "splats +40000.*anisotropy.*Registration.*VALID.*error against the ground truth"
   LABELS integration)
 
 add_test(NAME cli.plugins_listed COMMAND mrcompare plugins)

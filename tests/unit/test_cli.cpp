@@ -1,5 +1,6 @@
 #include "mrc/cli/cli.h"
 #include "mrc/io/ply_formats.h"
+#include "mrc/model/scene.h"
 #include "mrc/sample/sample_scene.h"
 #include "test_helpers.h"
 
@@ -119,4 +120,35 @@ TEST(Cli, ConvertBetweenFormatsWithOptions) {
     r = runCli({"convert", files.scan, dir + "/s.pcd", "--write-option", "level=9"});
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("has no option 'level'"), std::string::npos) << r.err;
+}
+
+TEST(Cli, RegisterWritesResultAndAlignedSource) {
+    const std::string dir = mrc::test::tempDir("cli_register");
+    mrc::sample::SampleSceneParams params;
+    params.scan_points = 30000;
+    params.splats = 20000;
+    const auto scene = mrc::sample::generateSampleScene(params);
+    const auto files = mrc::sample::writeSampleScene(scene, dir);
+    auto r = runCli({"register", files.reconstruction, files.scan, "--out", dir + "/result.json", "--aligned",
+                     dir + "/aligned.ply"});
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("VALID"), std::string::npos);
+    std::ifstream in(dir + "/result.json");
+    const auto json = nlohmann::json::parse(in);
+    EXPECT_EQ(json["schema"], "mrcompare.registration/1");
+    EXPECT_EQ(json["source"]["format"], "ply");
+    EXPECT_EQ(json["source"]["content_hash"].get<std::string>().rfind("xxh3-128:", 0), 0u);
+    const mrc::Transform found = mrc::transformFromJson(json["transform"]);
+    EXPECT_LT(found.rotationErrorDegrees(scene.reconstruction_to_scan), 0.3);
+    EXPECT_TRUE(std::filesystem::exists(dir + "/aligned.ply"));
+    // Fine-only from the result's pose.
+    r = runCli({"register", files.reconstruction, files.scan, "--coarse", "none", "--initial", dir + "/result.json",
+                "--fine", "gicp"});
+    EXPECT_EQ(r.status, 0) << r.out << r.err;
+    r = runCli({"register", files.reconstruction, files.scan, "--tau", "2"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--tau"), std::string::npos);
+    r = runCli({"register", files.reconstruction, files.scan, "--coarse", "magic"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("unknown coarse method"), std::string::npos) << r.err;
 }

@@ -22,6 +22,7 @@ void addInfoCommand(CLI::App& app, Context& context);
 void addDemoCommand(CLI::App& app, Context& context);
 void addPluginsCommand(CLI::App& app, Context& context);
 void addConvertCommand(CLI::App& app, Context& context);
+void addRegisterCommand(CLI::App& app, Context& context);
 
 // "mrcompare: error: <message>"; returns 1 for use as an exit code.
 int reportError(Context& context, const std::string& message);

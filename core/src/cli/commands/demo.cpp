@@ -1,17 +1,21 @@
 // mrcompare demo: the main job on the built-in sample scene (what `./mrc demo` runs).
 #include "../command.h"
 #include "mrc/inspect/asset_info.h"
+#include "mrc/registration/pipeline.h"
 #include "mrc/sample/sample_scene.h"
 
 #include <nlohmann/json.hpp>
 
+#include "mrc/util/atomic_file.h"
+
 #include <chrono>
+#include <filesystem>
 #include <iomanip>
 
 namespace mrc::cli {
 
 void addDemoCommand(CLI::App& app, Context& context) {
-    auto* command = app.add_subcommand("demo", "Generate the sample room scan and reconstruction, and inspect them");
+    auto* command = app.add_subcommand("demo", "Generate the sample room scan and reconstruction, inspect and register them");
     auto folder = std::make_shared<std::string>("mrc-demo");
     auto seed = std::make_shared<std::uint64_t>(sample::SampleSceneParams{}.seed);
     command->add_option("--out", *folder, "Folder for the sample's files")->capture_default_str();
@@ -30,11 +34,24 @@ void addDemoCommand(CLI::App& app, Context& context) {
             const inspect::AssetInfo reconstruction = inspect::describe(files.reconstruction, io::load(files.reconstruction));
             const Transform& truth = scene.reconstruction_to_scan;
             const double angle_deg = truth.rotation().angularDistance(Eigen::Quaterniond::Identity()) * 180.0 / M_PI;
+
+            // The main job: register the reconstruction to the scan and compare with the truth.
+            const registration::PipelineParams pipeline = registration::preset("paper-realworld");
+            const io::LoadResult source = io::load(files.reconstruction), target = io::load(files.scan);
+            const registration::RegistrationResult result =
+                registration::registerAssets(source.data, std::get<PointCloud>(target.data), pipeline);
+            nlohmann::json document = registration::toJson(result, pipeline);
+            const double rotation_error_deg = result.transform.rotationErrorDegrees(truth);
+            const double translation_error_m = result.transform.translationErrorMetres(truth);
+            document["error_against_ground_truth"] = {{"rotation_deg", rotation_error_deg}, {"translation_m", translation_error_m}};
+            const std::string result_path = (std::filesystem::path(*folder) / "registration.json").string();
+            writeFileAtomically(result_path, [&](std::ostream& out) { out << document.dump(2) << "\n"; });
             if (context.json) {
                 context.out << nlohmann::json{{"scan", inspect::toJson(scan)},
                                               {"reconstruction", inspect::toJson(reconstruction)},
                                               {"ground_truth", files.ground_truth},
                                               {"reconstruction_to_scan", toJson(truth)},
+                                              {"registration", document},
                                               {"generate_seconds", generate_s}}
                                    .dump(2)
                                << "\n";
@@ -48,8 +65,18 @@ void addDemoCommand(CLI::App& app, Context& context) {
                         << inspect::toText(reconstruction) << "\n"
                         << "Ground truth (" << files.ground_truth << "): the reconstruction sits "
                         << std::setprecision(1) << angle_deg << " deg / " << std::setprecision(3)
-                        << truth.translation().norm() << " m away from the scan.\n";
-            return 0;
+                        << truth.translation().norm() << " m away from the scan.\n\n";
+            context.out << "Registration (" << pipeline.features.voxel_m << " m features, TLS-clique + "
+                        << registration::toString(pipeline.fine.method) << "): " << (result.validity.valid ? "VALID" : "INVALID")
+                        << "\n  error against the ground truth: " << std::setprecision(3) << rotation_error_deg << " deg, "
+                        << std::setprecision(1) << translation_error_m * 1000.0 << " mm\n  fitness " << result.fitness * 100.0
+                        << " % of the source within " << pipeline.fitness_distance_m * 1000.0 << " mm of the scan\n  time";
+            context.out << std::setprecision(3);
+            for (const auto& stage : result.timings) context.out << " " << stage.stage << " " << stage.seconds << " s,";
+            context.out << " total " << result.total_seconds << " s\n";
+            for (const auto& reason : result.validity.reasons) context.out << "  note: " << reason << "\n";
+            context.out << "  result written to " << result_path << "\n";
+            return result.validity.valid ? 0 : 1;
         };
     });
 }

@@ -1,0 +1,93 @@
+// The MR-Compare registration pipeline: source filters, downsampling, FPFH matching, a coarse
+// estimate, a fine refinement, then metrics and an honest verdict. T_total = ΔT_fine · T_coarse.
+// Parameters default to the paper's real-world setting.
+#pragma once
+
+#include "mrc/model/scene.h"
+#include "mrc/registration/fine.h"
+#include "mrc/registration/matching.h"
+#include "mrc/registration/tls_clique.h"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace mrc::registration {
+
+enum class CoarseMethod { TlsClique, None };
+const char* toString(CoarseMethod method);
+CoarseMethod coarseMethodFromString(const std::string& name);  // "tls", "none"
+
+struct PipelineParams {
+    struct SourceFilters {
+        bool enabled = true;
+        double crop_radius_m = 10.0;                      // about the model's origin (paper: 10 m)
+        double density_cell_m = 0.2;                      // voxel-hash density filter (paper: 0.2 m ...
+        int density_min_points = 3;                       // ... and 3 points)
+        double tau = -1.0;                                // anisotropy threshold; negative = auto (median ρ)
+        double min_opacity = 0.0;                         // optional opacity threshold (0 = off)
+        std::size_t mesh_surface_samples = 0;             // meshes: area-weighted samples instead of vertices (0 = vertices)
+    } source;
+    struct TargetFilters {
+        bool density = true;                              // transient returns of headset scans
+        double density_cell_m = 0.2;
+        int density_min_points = 3;
+    } target;
+    struct Features {
+        double voxel_m = 0.1;                             // paper: 0.1 m
+        double normal_radius_m = 0.4;                     // paper: 0.4 m
+        double fpfh_radius_m = 0.8;                       // paper: 0.8 m
+        MatchParams match;
+    } features;
+    CoarseMethod coarse = CoarseMethod::TlsClique;
+    TlsCliqueParams tls;
+    bool fine_enabled = true;
+    FineParams fine;
+    double fine_voxel_m = 0.05;                           // both clouds downsampled for the fine stage
+    double fitness_distance_m = 0.05;                     // a source point within this of the target is an inlier
+    double min_fitness = 0.3;                             // below this share the result is invalid
+};
+
+// Named presets: "paper-realworld" (the defaults), "paper-replica" (simulated scans: no target
+// density filter, tighter noise bound), "fast" (coarser voxels, fewer correspondences), "robust"
+// (larger noise bound and correspondence budget).
+PipelineParams preset(const std::string& name);
+std::vector<std::string> presetNames();
+
+struct StageTiming {
+    std::string stage;
+    double seconds = 0.0;
+};
+
+struct RegistrationResult {
+    Transform transform;         // maps the source into the target frame
+    Transform coarse_transform;
+    Validity validity;
+    double fitness = 0.0;        // share of fine-stage source points within fitness_distance_m of the target
+    double inlier_rmse_m = 0.0;  // RMS distance of those points
+    std::size_t source_points = 0, source_after_filters = 0, target_points = 0, target_after_filters = 0;
+    std::size_t source_keypoints = 0, target_keypoints = 0, correspondences = 0, coarse_inliers = 0;
+    TlsCliqueReport tls;
+    MatchStats matching;
+    std::vector<FineIteration> fine_history;
+    std::vector<StageTiming> timings;
+    double total_seconds = 0.0;
+    float tau_used = 0.0f;
+};
+
+// Stage names reported to progress: "filter", "downsample", "features", "match", "coarse", "fine".
+// Return false to cancel: the result is returned invalid with the reason "cancelled".
+using PipelineProgress = std::function<bool(const std::string& stage, double fraction)>;
+
+// The source is a reconstruction (Gaussian centres, mesh vertices or a point cloud); the target a
+// scan. With `initial` (and coarse = None) the fine stage starts there.
+RegistrationResult registerAssets(const AssetData& source, const PointCloud& target, const PipelineParams& params = {},
+                                  const Transform& initial = {}, const PipelineProgress& progress = {});
+
+nlohmann::json toJson(const PipelineParams& params);
+// The result document (schema "mrcompare.registration/1", see docs/registration-result.md).
+nlohmann::json toJson(const RegistrationResult& result, const PipelineParams& params);
+
+}  // namespace mrc::registration

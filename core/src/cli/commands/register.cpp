@@ -1,0 +1,192 @@
+// mrcompare register SOURCE TARGET: the registration pipeline from the command line.
+#include "../command.h"
+#include "mrc/io/load.h"
+#include "mrc/model/apply_transform.h"
+#include "mrc/registration/pipeline.h"
+#include "mrc/util/atomic_file.h"
+#include "mrc/util/error.h"
+#include "mrc/util/hash.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <tuple>
+
+namespace mrc::cli {
+
+namespace {
+
+// A transform from a result/transform JSON or a row-major 4x4 text file.
+Transform readTransformFile(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw FileError(path, "cannot open");
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string content = text.str();
+    const auto first = content.find_first_not_of(" \t\r\n");
+    if (first != std::string::npos && content[first] == '{') {
+        try {
+            const auto json = nlohmann::json::parse(content);
+            return transformFromJson(json.contains("transform") ? json.at("transform") : json);
+        } catch (const nlohmann::json::exception& e) {
+            throw FileError(path, std::string("not a transform JSON: ") + e.what());
+        }
+    }
+    Eigen::Matrix4d m;
+    std::istringstream lines(content);
+    std::string line;
+    int row = 0;
+    while (std::getline(lines, line) && row < 4) {
+        if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+        std::istringstream values(line);
+        for (int c = 0; c < 4; ++c)
+            if (!(values >> m(row, c))) throw FileError(path, "a 4x4 matrix needs 4 numbers per row", FileLocation::atLine(static_cast<std::uint64_t>(row + 1)));
+        ++row;
+    }
+    if (row != 4) throw FileError(path, "a 4x4 matrix needs 4 rows");
+    return Transform::fromMatrix(m);
+}
+
+nlohmann::json fileFacts(const std::string& path, const io::LoadResult& loaded) {
+    return {{"path", path}, {"content_hash", contentHashOfFile(path)}, {"format", loaded.format},
+            {"kind", toString(kindOf(loaded.data))}};
+}
+
+}  // namespace
+
+void addRegisterCommand(CLI::App& app, Context& context) {
+    auto* command = app.add_subcommand("register", "Register a reconstruction (source) to a scan (target)");
+    struct Arguments {
+        std::string source, target, preset = "paper-realworld", coarse, fine, tau, density, initial, out, aligned;
+        double radius = -1, voxel = -1, noise_bound = -1, normal_radius = -1, fpfh_radius = -1, ratio = -1;
+        bool no_mutual = false;
+    };
+    auto a = std::make_shared<Arguments>();
+    command->add_option("source", a->source, "Reconstruction: 3DGS, mesh or point cloud")->required();
+    command->add_option("target", a->target, "Scan of the room (point cloud)")->required();
+    command->add_option("--preset", a->preset, "paper-realworld, paper-replica, fast or robust")->capture_default_str();
+    command->add_option("--coarse", a->coarse, "Coarse estimator: tls or none (default: the preset's)");
+    command->add_option("--fine", a->fine, "Fine estimator: vgicp, gicp, icp, icp-plane or none");
+    command->add_option("--tau", a->tau, "Anisotropy threshold: auto (median ρ) or a value in [1e-7, 1]");
+    command->add_option("--radius", a->radius, "Source crop radius about the model origin, m");
+    command->add_option("--density", a->density, "Density filter S,N (cell m, min points) or off");
+    command->add_option("--voxel", a->voxel, "Feature voxel size, m");
+    command->add_option("--noise-bound", a->noise_bound, "TLS-clique noise bound β, m");
+    command->add_option("--normal-radius", a->normal_radius, "Normal estimation radius, m");
+    command->add_option("--fpfh-radius", a->fpfh_radius, "FPFH radius, m");
+    command->add_option("--ratio", a->ratio, "Feature ratio test threshold in (0, 1]; 1 turns it off");
+    command->add_flag("--no-mutual", a->no_mutual, "Keep matches that are not mutual nearest neighbours");
+    command->add_option("--initial", a->initial, "Initial source-to-target transform (JSON or 4x4 text), for --coarse none");
+    command->add_option("--out", a->out, "Write the result JSON here (schema mrcompare.registration/1)");
+    command->add_option("--aligned", a->aligned, "Write the source moved into the target frame here");
+    command->callback([&context, a] {
+        context.action = [&context, a] {
+            registration::PipelineParams params = registration::preset(a->preset);
+            if (!a->coarse.empty()) params.coarse = registration::coarseMethodFromString(a->coarse);
+            if (!a->fine.empty()) {
+                params.fine_enabled = a->fine != "none";
+                if (params.fine_enabled) params.fine.method = registration::fineMethodFromString(a->fine);
+            }
+            if (!a->tau.empty()) {
+                if (a->tau == "auto") {
+                    params.source.tau = -1;
+                } else {
+                    try {
+                        params.source.tau = std::stod(a->tau);
+                    } catch (...) {
+                        throw ParameterError("--tau must be auto or a number in [1e-7, 1], not '" + a->tau + "'");
+                    }
+                    if (!(params.source.tau >= 1e-7 && params.source.tau <= 1.0))
+                        throw ParameterError("--tau must be in [1e-7, 1]");
+                }
+            }
+            if (a->radius >= 0) {
+                if (!(a->radius > 0)) throw ParameterError("--radius must be positive");
+                params.source.crop_radius_m = a->radius;
+            }
+            if (!a->density.empty()) {
+                if (a->density == "off") {
+                    params.source.density_min_points = 1;
+                    params.target.density = false;
+                } else {
+                    const auto comma = a->density.find(',');
+                    try {
+                        params.source.density_cell_m = params.target.density_cell_m = std::stod(a->density.substr(0, comma));
+                        params.source.density_min_points = params.target.density_min_points =
+                            comma == std::string::npos ? 3 : std::stoi(a->density.substr(comma + 1));
+                    } catch (...) {
+                        throw ParameterError("--density must be S,N (e.g. 0.2,3) or off");
+                    }
+                    if (!(params.source.density_cell_m > 0) || params.source.density_min_points < 1)
+                        throw ParameterError("--density needs a positive cell size and at least 1 point");
+                }
+            }
+            if (a->voxel >= 0) {
+                if (!(a->voxel > 0)) throw ParameterError("--voxel must be positive");
+                params.features.voxel_m = a->voxel;
+            }
+            for (auto [value, target, name] : {std::tuple{a->normal_radius, &params.features.normal_radius_m, "--normal-radius"},
+                                               std::tuple{a->fpfh_radius, &params.features.fpfh_radius_m, "--fpfh-radius"}}) {
+                if (value < 0) continue;
+                if (!(value > 0)) throw ParameterError(std::string(name) + " must be positive");
+                *target = value;
+            }
+            if (a->ratio >= 0) {
+                if (!(a->ratio > 0 && a->ratio <= 1)) throw ParameterError("--ratio must be in (0, 1]");
+                params.features.match.ratio = static_cast<float>(a->ratio);
+            }
+            if (a->no_mutual) params.features.match.mutual = false;
+            if (a->noise_bound >= 0) {
+                if (!(a->noise_bound > 0)) throw ParameterError("--noise-bound must be positive");
+                params.tls.noise_bound_m = a->noise_bound;
+            }
+            Transform initial;
+            if (!a->initial.empty()) initial = readTransformFile(a->initial);
+
+            const io::LoadResult source = io::load(a->source);
+            const io::LoadResult target = io::load(a->target);
+            const PointCloud* target_cloud = std::get_if<PointCloud>(&target.data);
+            PointCloud target_points;
+            if (!target_cloud) {
+                // A mesh or splats as target: register against its vertices / centres.
+                if (const auto* mesh = std::get_if<TriangleMesh>(&target.data)) target_points.positions = mesh->vertices;
+                else target_points.positions = std::get<GaussianCloud>(target.data).means;
+                target_cloud = &target_points;
+            }
+            const registration::RegistrationResult result =
+                registration::registerAssets(source.data, *target_cloud, params, initial);
+            nlohmann::json document = registration::toJson(result, params);
+            document["source"] = fileFacts(a->source, source);
+            document["target"] = fileFacts(a->target, target);
+            if (!a->out.empty())
+                writeFileAtomically(a->out, [&](std::ostream& out) { out << document.dump(2) << "\n"; });
+            if (!a->aligned.empty()) {
+                AssetData moved = source.data;
+                applyTransform(moved, result.transform);
+                io::save(a->aligned, moved);
+            }
+            if (context.json) {
+                context.out << document.dump(2) << "\n";
+            } else {
+                const auto q = result.transform.quaternionWxyz();
+                const Eigen::Vector3d& t = result.transform.translation();
+                context.out << std::fixed << std::setprecision(4) << (result.validity.valid ? "VALID" : "INVALID")
+                            << " registration of " << a->source << " to " << a->target << "\n"
+                            << "  fitness " << result.fitness * 100 << " % within " << params.fitness_distance_m * 1000
+                            << " mm, inlier RMSE " << result.inlier_rmse_m * 1000 << " mm\n"
+                            << "  rotation (w x y z) " << q[0] << " " << q[1] << " " << q[2] << " " << q[3]
+                            << ", translation " << t.x() << " " << t.y() << " " << t.z() << " m\n"
+                            << "  correspondences " << result.correspondences << ", max clique " << result.tls.max_clique
+                            << ", τ " << std::setprecision(6) << result.tau_used << std::setprecision(3) << "\n  time";
+                for (const auto& s : result.timings) context.out << " " << s.stage << " " << s.seconds << " s,";
+                context.out << " total " << result.total_seconds << " s\n";
+                for (const auto& reason : result.validity.reasons) context.out << "  note: " << reason << "\n";
+            }
+            return result.validity.valid ? 0 : 1;
+        };
+    });
+}
+
+}  // namespace mrc::cli

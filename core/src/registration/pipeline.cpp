@@ -1,0 +1,312 @@
+#include "mrc/registration/pipeline.h"
+
+#include "mrc/ann/kdtree.h"
+#include "mrc/filters/filters.h"
+#include "mrc/registration/preprocess.h"
+#include "mrc/util/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
+#include <chrono>
+
+namespace mrc::registration {
+
+const char* toString(CoarseMethod method) {
+    switch (method) {
+        case CoarseMethod::TlsClique: return "tls";
+        case CoarseMethod::None: return "none";
+    }
+    return "?";
+}
+
+CoarseMethod coarseMethodFromString(const std::string& name) {
+    if (name == "tls") return CoarseMethod::TlsClique;
+    if (name == "none") return CoarseMethod::None;
+    throw ParameterError("unknown coarse method '" + name + "' (tls, none)");
+}
+
+std::vector<std::string> presetNames() { return {"paper-realworld", "paper-replica", "fast", "robust"}; }
+
+PipelineParams preset(const std::string& name) {
+    PipelineParams p;
+    if (name == "paper-realworld") return p;
+    if (name == "paper-replica") {
+        // Simulated scans carry no transient returns; their noise is a few millimetres.
+        p.target.density = false;
+        p.tls.noise_bound_m = 0.05;
+        return p;
+    }
+    if (name == "fast") {
+        p.features.voxel_m = 0.15;
+        p.features.normal_radius_m = 0.5;
+        p.features.fpfh_radius_m = 1.0;
+        p.features.match.max_correspondences = 3000;
+        p.fine_voxel_m = 0.08;
+        p.fine.max_iterations = 30;
+        return p;
+    }
+    if (name == "robust") {
+        p.tls.noise_bound_m = 0.15;
+        p.tls.max_clique_time_s = 1.0;
+        p.features.match.ratio = 0.9f;
+        p.features.match.max_correspondences = 20000;
+        return p;
+    }
+    std::string names;
+    for (const auto& n : presetNames()) names += (names.empty() ? "" : ", ") + n;
+    throw ParameterError("unknown preset '" + name + "' (" + names + ")");
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+class Stages {
+public:
+    Stages(RegistrationResult& result, const PipelineProgress& progress) : result_(result), progress_(progress) {}
+    // Ends the running stage and starts `next`; false when the user cancelled.
+    bool begin(const std::string& next) {
+        finish();
+        current_ = next;
+        start_ = Clock::now();
+        return !progress_ || progress_(next, 0.0);
+    }
+    void finish() {
+        if (!current_.empty())
+            result_.timings.push_back({current_, std::chrono::duration<double>(Clock::now() - start_).count()});
+        current_.clear();
+    }
+
+private:
+    RegistrationResult& result_;
+    const PipelineProgress& progress_;
+    std::string current_;
+    Clock::time_point start_;
+};
+
+PointCloud subset(const PointCloud& cloud, const filters::Indices& keep) {
+    PointCloud out;
+    out.positions.resize(3 * keep.size());
+    for (std::size_t i = 0; i < keep.size(); ++i) std::memcpy(&out.positions[3 * i], &cloud.positions[3 * keep[i]], 12);
+    return out;
+}
+
+RegistrationResult cancelled(RegistrationResult result) {
+    result.validity.valid = false;
+    result.validity.reasons.push_back("cancelled");
+    return result;
+}
+
+}  // namespace
+
+RegistrationResult registerAssets(const AssetData& source_data, const PointCloud& target_cloud, const PipelineParams& params,
+                                  const Transform& initial, const PipelineProgress& progress) {
+    const auto start = Clock::now();
+    RegistrationResult result;
+    Stages stages(result, progress);
+    if (!stages.begin("filter")) return cancelled(result);
+
+    // Source points and filters.
+    PointCloud source;
+    const auto& sf = params.source;
+    if (const auto* splats = std::get_if<GaussianCloud>(&source_data)) {
+        result.source_points = splats->size();
+        filters::Indices keep = filters::allIndices(splats->size());
+        if (sf.enabled) {
+            keep = filters::sphereCrop(splats->means, keep, Eigen::Vector3f::Zero(), static_cast<float>(sf.crop_radius_m));
+            keep = filters::voxelDensity(splats->means, keep, static_cast<float>(sf.density_cell_m), sf.density_min_points);
+            if (sf.min_opacity > 0) keep = filters::opacityAtLeast(*splats, keep, static_cast<float>(sf.min_opacity));
+            const filters::AnisotropyIndex index(*splats, keep);
+            result.tau_used = sf.tau < 0 ? index.medianRho() : static_cast<float>(sf.tau);
+            if (index.size() > 0) keep = index.kept(std::clamp(result.tau_used, 1e-7f, 1.0f));
+        }
+        source = filters::gaussianCentres(*splats, keep);
+    } else {
+        if (const auto* mesh = std::get_if<TriangleMesh>(&source_data))
+            source = sf.mesh_surface_samples ? filters::sampleMeshSurface(*mesh, sf.mesh_surface_samples) : filters::meshVertices(*mesh);
+        else
+            source = std::get<PointCloud>(source_data);
+        result.source_points = source.size();
+        if (sf.enabled) {
+            filters::Indices keep = filters::sphereCrop(source.positions, {}, Eigen::Vector3f::Zero(), static_cast<float>(sf.crop_radius_m));
+            keep = filters::voxelDensity(source.positions, keep, static_cast<float>(sf.density_cell_m), sf.density_min_points);
+            source = subset(source, keep);
+        }
+    }
+    result.source_after_filters = source.size();
+    PointCloud target;
+    result.target_points = target_cloud.size();
+    if (params.target.density) {
+        const auto keep = filters::voxelDensity(target_cloud.positions, {}, static_cast<float>(params.target.density_cell_m),
+                                                params.target.density_min_points);
+        target = subset(target_cloud, keep);
+    } else {
+        target.positions = target_cloud.positions;
+    }
+    result.target_after_filters = target.size();
+    if (source.size() < 3 || target.size() < 3) {
+        stages.finish();
+        result.validity.reasons.push_back("after filtering, " + std::to_string(source.size()) + " source and " +
+                                          std::to_string(target.size()) + " target points remain: too few to register");
+        return result;
+    }
+
+    Transform coarse = initial;
+    if (params.coarse != CoarseMethod::None) {
+        if (!stages.begin("downsample")) return cancelled(result);
+        PointCloud source_keys = voxelDownsample(source, static_cast<float>(params.features.voxel_m));
+        PointCloud target_keys = voxelDownsample(target, static_cast<float>(params.features.voxel_m));
+        result.source_keypoints = source_keys.size();
+        result.target_keypoints = target_keys.size();
+        if (!stages.begin("features")) return cancelled(result);
+        estimateNormals(source_keys, static_cast<float>(params.features.normal_radius_m));
+        estimateNormals(target_keys, static_cast<float>(params.features.normal_radius_m));
+        const auto source_features = computeFpfh(source_keys, static_cast<float>(params.features.fpfh_radius_m));
+        const auto target_features = computeFpfh(target_keys, static_cast<float>(params.features.fpfh_radius_m));
+        if (!stages.begin("match")) return cancelled(result);
+        const Correspondences correspondences =
+            matchFeatures(source_keys, source_features, target_keys, target_features, params.features.match, &result.matching);
+        result.correspondences = correspondences.size();
+        if (!stages.begin("coarse")) return cancelled(result);
+        const CoarseEstimate estimate = estimateTlsClique(correspondences, params.tls, &result.tls);
+        coarse = estimate.transform;
+        result.coarse_inliers = estimate.inliers.size();
+        if (!estimate.validity.valid) {
+            result.validity = estimate.validity;
+            result.coarse_transform = result.transform = coarse;
+            stages.finish();
+            result.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+            return result;
+        }
+        for (const auto& reason : estimate.validity.reasons) result.validity.reasons.push_back(reason);
+    }
+    result.coarse_transform = coarse;
+    result.transform = coarse;
+
+    if (!stages.begin("fine")) return cancelled(result);
+    const PointCloud source_fine = voxelDownsample(source, static_cast<float>(params.fine_voxel_m));
+    const PointCloud target_fine = voxelDownsample(target, static_cast<float>(params.fine_voxel_m));
+    bool fine_valid = true;
+    if (params.fine_enabled) {
+        const FineEstimate fine = refine(source_fine, target_fine, coarse, params.fine, [&](int, const FineIteration&) {
+            return !progress || progress("fine", 0.5);
+        });
+        result.transform = fine.transform;
+        result.fine_history = fine.history;
+        fine_valid = fine.validity.valid;
+        for (const auto& reason : fine.validity.reasons) result.validity.reasons.push_back("fine: " + reason);
+    }
+    stages.finish();
+
+    // Metrics: nearest target point for each fine-stage source point.
+    const ann::KdTree3 tree(target_fine.positions);
+    const double limit2 = params.fitness_distance_m * params.fitness_distance_m;
+    struct Sum {
+        std::size_t inliers = 0;
+        double squared = 0;
+    };
+    const Sum sum = tbb::parallel_reduce(
+        tbb::blocked_range<std::size_t>(0, source_fine.size(), 4096), Sum{},
+        [&](const auto& range, Sum s) {
+            std::vector<int> nn;
+            std::vector<float> d2;
+            for (std::size_t i = range.begin(); i < range.end(); ++i) {
+                const Eigen::Vector3f q = result.transform.apply(source_fine.position(i).cast<double>()).cast<float>();
+                tree.knn(q.data(), 1, nn, d2);
+                if (!nn.empty() && d2[0] <= limit2) {
+                    ++s.inliers;
+                    s.squared += d2[0];
+                }
+            }
+            return s;
+        },
+        [](Sum a, Sum b) { return Sum{a.inliers + b.inliers, a.squared + b.squared}; });
+    result.fitness = source_fine.empty() ? 0.0 : static_cast<double>(sum.inliers) / static_cast<double>(source_fine.size());
+    result.inlier_rmse_m = sum.inliers ? std::sqrt(sum.squared / static_cast<double>(sum.inliers)) : 0.0;
+    result.validity.valid = fine_valid && result.fitness >= params.min_fitness;
+    if (result.fitness < params.min_fitness) {
+        char text[160];
+        std::snprintf(text, sizeof text, "only %.0f%% of the source lies within %.0f mm of the target (%.0f%% required)",
+                      100.0 * result.fitness, 1000.0 * params.fitness_distance_m, 100.0 * params.min_fitness);
+        result.validity.reasons.push_back(text);
+    }
+    result.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return result;
+}
+
+nlohmann::json toJson(const PipelineParams& p) {
+    return {{"source_filters",
+             {{"enabled", p.source.enabled},
+              {"crop_radius_m", p.source.crop_radius_m},
+              {"density_cell_m", p.source.density_cell_m},
+              {"density_min_points", p.source.density_min_points},
+              {"tau", p.source.tau < 0 ? nlohmann::json("auto") : nlohmann::json(p.source.tau)},
+              {"min_opacity", p.source.min_opacity},
+              {"mesh_surface_samples", p.source.mesh_surface_samples}}},
+            {"target_filters",
+             {{"density", p.target.density},
+              {"density_cell_m", p.target.density_cell_m},
+              {"density_min_points", p.target.density_min_points}}},
+            {"features",
+             {{"voxel_m", p.features.voxel_m},
+              {"normal_radius_m", p.features.normal_radius_m},
+              {"fpfh_radius_m", p.features.fpfh_radius_m},
+              {"mutual", p.features.match.mutual},
+              {"ratio", p.features.match.ratio},
+              {"tuple_test", p.features.match.tuple_test},
+              {"max_correspondences", p.features.match.max_correspondences}}},
+            {"coarse",
+             {{"method", toString(p.coarse)},
+              {"noise_bound_m", p.tls.noise_bound_m},
+              {"max_clique_time_s", p.tls.max_clique_time_s},
+              {"gnc_factor", p.tls.gnc.factor},
+              {"gnc_max_iterations", p.tls.gnc.max_iterations},
+              {"gnc_cost_threshold", p.tls.gnc.cost_threshold},
+              {"estimate_scale", p.tls.estimate_scale},
+              {"min_inliers", p.tls.min_inliers}}},
+            {"fine",
+             {{"method", p.fine_enabled ? toString(p.fine.method) : "none"},
+              {"voxel_resolution_m", p.fine.voxel_resolution_m},
+              {"max_correspondence_m", p.fine.max_correspondence_m},
+              {"max_iterations", p.fine.max_iterations},
+              {"covariance_neighbours", p.fine.covariance_neighbours},
+              {"downsample_voxel_m", p.fine_voxel_m}}},
+            {"fitness_distance_m", p.fitness_distance_m},
+            {"min_fitness", p.min_fitness}};
+}
+
+nlohmann::json toJson(const RegistrationResult& r, const PipelineParams& params) {
+    nlohmann::json timings = nlohmann::json::object();
+    for (const auto& t : r.timings) timings[t.stage] = t.seconds;
+    timings["total"] = r.total_seconds;
+    nlohmann::json history = nlohmann::json::array();
+    for (const auto& h : r.fine_history) history.push_back({{"cost", h.cost}, {"inliers", h.inliers}, {"step", h.step_norm}});
+    return {{"schema", "mrcompare.registration/1"},
+            {"transform", toJson(r.transform)},
+            {"coarse_transform", toJson(r.coarse_transform)},
+            {"verdict", {{"valid", r.validity.valid}, {"reasons", r.validity.reasons}}},
+            {"metrics",
+             {{"fitness", r.fitness},
+              {"inlier_rmse_m", r.inlier_rmse_m},
+              {"fitness_distance_m", params.fitness_distance_m},
+              {"correspondences", r.correspondences},
+              {"coarse_inliers", r.coarse_inliers},
+              {"max_clique", r.tls.max_clique},
+              {"max_clique_exact", r.tls.clique_exact},
+              {"tau_used", r.tau_used}}},
+            {"counts",
+             {{"source_points", r.source_points},
+              {"source_after_filters", r.source_after_filters},
+              {"target_points", r.target_points},
+              {"target_after_filters", r.target_after_filters},
+              {"source_keypoints", r.source_keypoints},
+              {"target_keypoints", r.target_keypoints}}},
+            {"timings_s", timings},
+            {"parameters", toJson(params)},
+            {"fine_history", history}};
+}
+
+}  // namespace mrc::registration
