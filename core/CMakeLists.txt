@@ -33,6 +33,7 @@ add_library(mrc_core SHARED
   src/plugin/builtins.cpp
   src/metrics/image_metrics.cpp
   src/ann/kdtree.cpp
+  src/ann/radius_grid.cpp
   src/filters/filters.cpp
   src/registration/preprocess.cpp
   src/registration/matching.cpp
