@@ -42,6 +42,7 @@ add_library(mrc_core SHARED
   src/registration/tls_clique.cpp
   src/registration/fine.cpp
   src/registration/pipeline.cpp
+  src/registration/builtin_estimators.cpp
   src/inspect/asset_info.cpp
   src/sample/sample_scene.cpp
 )

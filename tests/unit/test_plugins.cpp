@@ -12,6 +12,14 @@ TEST(Plugins, BuiltinsAreRegistered) {
     EXPECT_NE(registry.importer("ply"), nullptr);
     EXPECT_NE(registry.exporter("inria-ply"), nullptr);
     EXPECT_NE(registry.imageMetric("psnr"), nullptr);
+    EXPECT_NE(registry.coarseEstimator("tls-clique"), nullptr);
+    EXPECT_NE(registry.fineEstimator("vgicp"), nullptr);
+    EXPECT_NE(registry.fineEstimator("icp"), nullptr);
+    // A registry component runs with its documented defaults and validates its parameters.
+    const auto tls = registry.coarseEstimator("tls-clique");
+    plugin::ParameterValues bad;
+    bad.set("noise_bound_m", -1.0);
+    EXPECT_THROW(plugin::validate(tls->name(), tls->parameters(), bad), ParameterError);
     EXPECT_EQ(registry.importer("no-such-format"), nullptr);
 }
 
