@@ -40,6 +40,7 @@ add_library(mrc_core SHARED
   src/registration/umeyama.cpp
   src/registration/max_clique.cpp
   src/registration/tls_clique.cpp
+  src/registration/coarse.cpp
   src/registration/fine.cpp
   src/registration/pipeline.cpp
   src/registration/builtin_estimators.cpp

@@ -118,3 +118,23 @@ TEST(Pipeline, PresetsAndBadParameters) {
     const RegistrationResult empty = registerAssets(PointCloud{}, PointCloud{}, PipelineParams{});
     EXPECT_FALSE(empty.validity.valid);
 }
+
+TEST(Pipeline, EveryCoarseAndFineCombinationOnASyntheticRoom) {
+    sample::SampleSceneParams scene_params;
+    scene_params.scan_points = 40000;
+    scene_params.splats = 30000;
+    scene_params.offset_rotation_deg = 30.0;
+    scene_params.offset_translation_m = 0.5;
+    const auto scene = sample::generateSampleScene(scene_params);
+    for (CoarseMethod coarse : {CoarseMethod::TlsClique, CoarseMethod::TurboClique, CoarseMethod::Ransac, CoarseMethod::Fgr})
+        for (FineMethod fine : {FineMethod::Vgicp, FineMethod::Gicp, FineMethod::IcpPointToPoint}) {
+            PipelineParams params = preset("paper-realworld");
+            params.coarse = coarse;
+            params.fine.method = fine;
+            const RegistrationResult result = registerAssets(scene.reconstruction, scene.scan, params);
+            const std::string what = std::string(toString(coarse)) + " + " + toString(fine);
+            EXPECT_TRUE(result.validity.valid) << what;
+            EXPECT_LT(result.transform.rotationErrorDegrees(scene.reconstruction_to_scan), 1.0) << what;
+            EXPECT_LT(result.transform.translationErrorMetres(scene.reconstruction_to_scan), 0.02) << what;
+        }
+}

@@ -1,4 +1,5 @@
 #include "mrc/filters/filters.h"
+#include "mrc/registration/coarse.h"
 #include "mrc/registration/fine.h"
 #include "mrc/registration/max_clique.h"
 #include "mrc/registration/tls_clique.h"
@@ -145,4 +146,36 @@ TEST(Filters, CropDensityAnisotropyAndOpacity) {
     EXPECT_EQ(filters::opacityAtLeast(g, dense, 0.5f), (filters::Indices{0, 1, 2}));
     EXPECT_THROW(filters::sphereCrop(g.means, {}, Eigen::Vector3f::Zero(), -1.0f), ParameterError);
     EXPECT_THROW(filters::voxelDensity(g.means, {}, 0.0f, 3), ParameterError);
+}
+
+class TurboOutliers : public ::testing::TestWithParam<double> {};
+
+TEST_P(TurboOutliers, RecoversRotationWithinTwoDegrees) {
+    const Transform truth = someMotion(30, 0.5);
+    const Correspondences c = syntheticCorrespondences(2000, GetParam(), truth, 6);
+    const CoarseEstimate estimate = estimateTurboClique(c);
+    EXPECT_TRUE(estimate.validity.valid) << estimate.inliers.size();
+    EXPECT_LT(estimate.transform.rotationErrorDegrees(truth), 2.0);
+}
+INSTANTIATE_TEST_SUITE_P(Outliers, TurboOutliers, ::testing::Values(0.5, 0.9, 0.95));
+
+TEST(TurboClique, PureNoiseIsInvalid) {
+    const Correspondences c = syntheticCorrespondences(2000, 1.0, Transform(), 10);
+    EXPECT_FALSE(estimateTurboClique(c).validity.valid);
+}
+
+TEST(RansacAndFgr, RecoverFromHalfOutliers) {
+    const Transform truth = someMotion(30, 0.5);
+    const Correspondences c = syntheticCorrespondences(1000, 0.5, truth, 7);
+    RansacParams ransac;
+    ransac.iterations = 2000;
+    const CoarseEstimate r = estimateRansac(c, ransac);
+    EXPECT_TRUE(r.validity.valid);
+    EXPECT_LT(r.transform.rotationErrorDegrees(truth), 2.0);
+    // FGR starts from identity; with a 30 degree offset and half outliers it still converges.
+    const CoarseEstimate f = estimateFgr(c);
+    EXPECT_TRUE(f.validity.valid);
+    EXPECT_LT(f.transform.rotationErrorDegrees(truth), 2.0);
+    // Deterministic for a seed.
+    EXPECT_TRUE(estimateRansac(c, ransac).transform.isApprox(r.transform, 0.0));
 }

@@ -1,8 +1,11 @@
 // The built-in coarse and fine estimators as registry components, so the CLI, the studio and
 // plugins see them the same way (name, description, typed parameters with units and defaults).
 #include "mrc/plugin/registry.h"
+#include "mrc/registration/coarse.h"
 #include "mrc/registration/fine.h"
 #include "mrc/registration/tls_clique.h"
+
+#include <functional>
 
 namespace mrc::registration {
 
@@ -40,6 +43,31 @@ public:
         p.min_inliers = static_cast<std::size_t>(v.getInt(specs, "min_inliers"));
         return estimateTlsClique(c, p);
     }
+};
+
+// A coarse estimator whose parameters are plain doubles/ints of a Params struct.
+template <typename Params>
+class SimpleCoarseComponent final : public plugin::CoarseEstimator {
+public:
+    using Bind = std::function<void(Params&, const plugin::ParameterValues&, const std::vector<ParameterSpec>&)>;
+    using Run = std::function<CoarseEstimate(const Correspondences&, const Params&)>;
+    SimpleCoarseComponent(std::string name, std::string description, std::vector<ParameterSpec> specs, Bind bind, Run run)
+        : name_(std::move(name)), description_(std::move(description)), specs_(std::move(specs)), bind_(std::move(bind)),
+          run_(std::move(run)) {}
+    std::string name() const override { return name_; }
+    std::string description() const override { return description_; }
+    std::vector<ParameterSpec> parameters() const override { return specs_; }
+    CoarseEstimate estimate(const Correspondences& c, const plugin::ParameterValues& v) const override {
+        Params p;
+        bind_(p, v, specs_);
+        return run_(c, p);
+    }
+
+private:
+    std::string name_, description_;
+    std::vector<ParameterSpec> specs_;
+    Bind bind_;
+    Run run_;
 };
 
 class FineComponent final : public plugin::FineEstimator {
@@ -89,6 +117,50 @@ private:
 
 void registerBuiltinEstimators(plugin::Registry& registry) {
     registry.add(std::shared_ptr<const plugin::CoarseEstimator>(std::make_shared<TlsCliqueComponent>()));
+    const TurboCliqueParams turbo;
+    registry.add(std::shared_ptr<const plugin::CoarseEstimator>(std::make_shared<SimpleCoarseComponent<TurboCliqueParams>>(
+        "turbo-clique", "TurboReg-style: second-order compatibility, top-K pivots, 3-cliques, batched Kabsch",
+        std::vector<ParameterSpec>{
+            {"compatibility_m", ParameterType::Double, "Length difference of compatible matches", "m", turbo.compatibility_m, 1e-6, 100.0},
+            {"pivots", ParameterType::Int, "Pivot edges tried", "", std::int64_t(turbo.pivots), 1.0, 1e7},
+            {"inlier_threshold_m", ParameterType::Double, "Inlier distance of a hypothesis", "m", turbo.inlier_threshold_m, 1e-6, 100.0}},
+        [](TurboCliqueParams& p, const plugin::ParameterValues& v, const std::vector<ParameterSpec>& s) {
+            p.compatibility_m = v.getDouble(s, "compatibility_m");
+            p.pivots = static_cast<std::size_t>(v.getInt(s, "pivots"));
+            p.inlier_threshold_m = v.getDouble(s, "inlier_threshold_m");
+        },
+        [](const Correspondences& c, const TurboCliqueParams& p) { return estimateTurboClique(c, p); })));
+    const RansacParams ransac;
+    registry.add(std::shared_ptr<const plugin::CoarseEstimator>(std::make_shared<SimpleCoarseComponent<RansacParams>>(
+        "ransac", "RANSAC on 3-point samples with edge-length prerejection",
+        std::vector<ParameterSpec>{
+            {"iterations", ParameterType::Int, "Samples drawn", "", std::int64_t{ransac.iterations}, 1.0, 1e9},
+            {"inlier_distance_m", ParameterType::Double, "Inlier distance", "m", ransac.inlier_distance_m, 1e-6, 100.0},
+            {"min_sample_distance_m", ParameterType::Double, "Sampled points at least this far apart", "m",
+             ransac.min_sample_distance_m, 0.0, 100.0},
+            {"edge_similarity", ParameterType::Double, "Prerejection edge-length ratio", "", ransac.edge_similarity, 0.01, 1.0},
+            {"seed", ParameterType::Int, "Random seed", "", std::int64_t(ransac.seed), 0.0, 9e18}},
+        [](RansacParams& p, const plugin::ParameterValues& v, const std::vector<ParameterSpec>& s) {
+            p.iterations = static_cast<int>(v.getInt(s, "iterations"));
+            p.inlier_distance_m = v.getDouble(s, "inlier_distance_m");
+            p.min_sample_distance_m = v.getDouble(s, "min_sample_distance_m");
+            p.edge_similarity = v.getDouble(s, "edge_similarity");
+            p.seed = static_cast<std::uint64_t>(v.getInt(s, "seed"));
+        },
+        [](const Correspondences& c, const RansacParams& p) { return estimateRansac(c, p); })));
+    const FgrParams fgr;
+    registry.add(std::shared_ptr<const plugin::CoarseEstimator>(std::make_shared<SimpleCoarseComponent<FgrParams>>(
+        "fgr", "Fast Global Registration: Geman-McClure with graduated non-convexity",
+        std::vector<ParameterSpec>{
+            {"division_factor", ParameterType::Double, "GNC division factor", "", fgr.division_factor, 1.0001, 10.0},
+            {"iterations", ParameterType::Int, "Iterations", "", std::int64_t{fgr.iterations}, 1.0, 1e6},
+            {"max_correspondence_m", ParameterType::Double, "Final kernel scale", "m", fgr.max_correspondence_m, 1e-6, 100.0}},
+        [](FgrParams& p, const plugin::ParameterValues& v, const std::vector<ParameterSpec>& s) {
+            p.division_factor = v.getDouble(s, "division_factor");
+            p.iterations = static_cast<int>(v.getInt(s, "iterations"));
+            p.max_correspondence_m = v.getDouble(s, "max_correspondence_m");
+        },
+        [](const Correspondences& c, const FgrParams& p) { return estimateFgr(c, p); })));
     for (FineMethod m : {FineMethod::Vgicp, FineMethod::Gicp, FineMethod::IcpPointToPoint, FineMethod::IcpPointToPlane})
         registry.add(std::shared_ptr<const plugin::FineEstimator>(std::make_shared<FineComponent>(m)));
 }

@@ -17,15 +17,19 @@ namespace mrc::registration {
 const char* toString(CoarseMethod method) {
     switch (method) {
         case CoarseMethod::TlsClique: return "tls";
+        case CoarseMethod::TurboClique: return "turbo";
+        case CoarseMethod::Ransac: return "ransac";
+        case CoarseMethod::Fgr: return "fgr";
         case CoarseMethod::None: return "none";
     }
     return "?";
 }
 
 CoarseMethod coarseMethodFromString(const std::string& name) {
-    if (name == "tls") return CoarseMethod::TlsClique;
-    if (name == "none") return CoarseMethod::None;
-    throw ParameterError("unknown coarse method '" + name + "' (tls, none)");
+    for (CoarseMethod m : {CoarseMethod::TlsClique, CoarseMethod::TurboClique, CoarseMethod::Ransac, CoarseMethod::Fgr,
+                           CoarseMethod::None})
+        if (name == toString(m)) return m;
+    throw ParameterError("unknown coarse method '" + name + "' (tls, turbo, ransac, fgr, none)");
 }
 
 std::vector<std::string> presetNames() { return {"paper-realworld", "paper-replica", "fast", "robust"}; }
@@ -51,6 +55,8 @@ PipelineParams preset(const std::string& name) {
     if (name == "robust") {
         p.tls.noise_bound_m = 0.15;
         p.tls.max_clique_time_s = 1.0;
+        p.turbo.compatibility_m = p.turbo.inlier_threshold_m = 0.15;
+        p.ransac.iterations = 100000;
         p.features.match.ratio = 0.9f;
         p.features.match.max_correspondences = 20000;
         return p;
@@ -171,7 +177,14 @@ RegistrationResult registerAssets(const AssetData& source_data, const PointCloud
             matchFeatures(source_keys, source_features, target_keys, target_features, params.features.match, &result.matching);
         result.correspondences = correspondences.size();
         if (!stages.begin("coarse")) return cancelled(result);
-        const CoarseEstimate estimate = estimateTlsClique(correspondences, params.tls, &result.tls);
+        CoarseEstimate estimate;
+        switch (params.coarse) {
+            case CoarseMethod::TlsClique: estimate = estimateTlsClique(correspondences, params.tls, &result.tls); break;
+            case CoarseMethod::TurboClique: estimate = estimateTurboClique(correspondences, params.turbo); break;
+            case CoarseMethod::Ransac: estimate = estimateRansac(correspondences, params.ransac); break;
+            case CoarseMethod::Fgr: estimate = estimateFgr(correspondences, params.fgr); break;
+            case CoarseMethod::None: break;
+        }
         coarse = estimate.transform;
         result.coarse_inliers = estimate.inliers.size();
         if (!estimate.validity.valid) {
@@ -266,7 +279,14 @@ nlohmann::json toJson(const PipelineParams& p) {
               {"gnc_max_iterations", p.tls.gnc.max_iterations},
               {"gnc_cost_threshold", p.tls.gnc.cost_threshold},
               {"estimate_scale", p.tls.estimate_scale},
-              {"min_inliers", p.tls.min_inliers}}},
+              {"min_inliers", p.tls.min_inliers},
+              {"turbo", {{"compatibility_m", p.turbo.compatibility_m}, {"pivots", p.turbo.pivots},
+                         {"inlier_threshold_m", p.turbo.inlier_threshold_m}}},
+              {"ransac", {{"iterations", p.ransac.iterations}, {"inlier_distance_m", p.ransac.inlier_distance_m},
+                          {"min_sample_distance_m", p.ransac.min_sample_distance_m},
+                          {"edge_similarity", p.ransac.edge_similarity}, {"seed", p.ransac.seed}}},
+              {"fgr", {{"division_factor", p.fgr.division_factor}, {"iterations", p.fgr.iterations},
+                       {"max_correspondence_m", p.fgr.max_correspondence_m}}}}},
             {"fine",
              {{"method", p.fine_enabled ? toString(p.fine.method) : "none"},
               {"voxel_resolution_m", p.fine.voxel_resolution_m},

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "mrc/model/scene.h"
+#include "mrc/registration/coarse.h"
 #include "mrc/registration/fine.h"
 #include "mrc/registration/matching.h"
 #include "mrc/registration/tls_clique.h"
@@ -16,9 +17,9 @@
 
 namespace mrc::registration {
 
-enum class CoarseMethod { TlsClique, None };
+enum class CoarseMethod { TlsClique, TurboClique, Ransac, Fgr, None };
 const char* toString(CoarseMethod method);
-CoarseMethod coarseMethodFromString(const std::string& name);  // "tls", "none"
+CoarseMethod coarseMethodFromString(const std::string& name);  // "tls", "turbo", "ransac", "fgr", "none"
 
 struct PipelineParams {
     struct SourceFilters {
@@ -43,6 +44,9 @@ struct PipelineParams {
     } features;
     CoarseMethod coarse = CoarseMethod::TlsClique;
     TlsCliqueParams tls;
+    TurboCliqueParams turbo;
+    RansacParams ransac;
+    FgrParams fgr;
     bool fine_enabled = true;
     FineParams fine;
     double fine_voxel_m = 0.05;                           // both clouds downsampled for the fine stage

@@ -67,7 +67,7 @@ void addRegisterCommand(CLI::App& app, Context& context) {
     command->add_option("source", a->source, "Reconstruction: 3DGS, mesh or point cloud")->required();
     command->add_option("target", a->target, "Scan of the room (point cloud)")->required();
     command->add_option("--preset", a->preset, "paper-realworld, paper-replica, fast or robust")->capture_default_str();
-    command->add_option("--coarse", a->coarse, "Coarse estimator: tls or none (default: the preset's)");
+    command->add_option("--coarse", a->coarse, "Coarse estimator: tls, turbo, ransac, fgr or none (default: tls)");
     command->add_option("--fine", a->fine, "Fine estimator: vgicp, gicp, icp, icp-plane or none");
     command->add_option("--tau", a->tau, "Anisotropy threshold: auto (median ρ) or a value in [1e-7, 1]");
     command->add_option("--radius", a->radius, "Source crop radius about the model origin, m");
