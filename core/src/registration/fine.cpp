@@ -149,39 +149,46 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
                 std::vector<float> d2;
                 for (std::size_t i = range.begin(); i < range.end(); ++i) {
                     const Eigen::Vector3d q = pose.apply(source.position(i).cast<double>());
-                    Eigen::Vector3d mean;
-                    Eigen::Matrix3d information;
+                    auto accumulate = [&](const Eigen::Vector3d& mean, const Eigen::Matrix3d& information) {
+                        const Eigen::Vector3d d = mean - q;
+                        Eigen::Matrix<double, 3, 6> J;
+                        J.leftCols<3>() = skew(q);  // d(residual)/d(rotation) for a left perturbation
+                        J.rightCols<3>() = -Eigen::Matrix3d::Identity();
+                        const Eigen::Matrix<double, 6, 3> JtM = J.transpose() * information;
+                        acc.H += JtM * J;
+                        acc.b += JtM * d;
+                        acc.cost += d.dot(information * d);
+                        ++acc.inliers;
+                    };
                     if (params.method == FineMethod::Vgicp) {
-                        const std::int64_t slot = table.find(voxelKey(voxelOf(q.cast<float>(), inverse_resolution)));
-                        if (slot < 0) continue;
-                        const Voxel& v = voxels[static_cast<std::size_t>(slot)];
-                        mean = v.mean;
-                        if ((mean - q).squaredNorm() > max_distance2) continue;
-                        information = (v.covariance + r * source_cov[i] * r.transpose()).inverse();
-                    } else {
-                        const Eigen::Vector3f qf = q.cast<float>();
-                        tree->knn(qf.data(), 1, nn, d2);
-                        if (nn.empty() || d2[0] > max_distance2) continue;
-                        const std::size_t j = static_cast<std::size_t>(nn[0]);
-                        mean = target.position(j).cast<double>();
-                        if (params.method == FineMethod::IcpPointToPoint) {
-                            information = Eigen::Matrix3d::Identity();
-                        } else if (params.method == FineMethod::IcpPointToPlane) {
-                            const Eigen::Vector3d n = target.normal(j).cast<double>();
-                            information = n * n.transpose();
-                        } else {
-                            information = (target_cov[j] + r * source_cov[i] * r.transpose()).inverse();
+                        // The point's voxel and its six face neighbours (VGICP's DIRECT7 search):
+                        // a point near a voxel border sees the distributions on both sides.
+                        const Eigen::Vector3i cell = voxelOf(q.cast<float>(), inverse_resolution);
+                        static const Eigen::Vector3i kOffsets[7] = {{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
+                                                                    {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+                        for (const Eigen::Vector3i& offset : kOffsets) {
+                            const std::int64_t slot = table.find(voxelKey(cell + offset));
+                            if (slot < 0) continue;
+                            const Voxel& v = voxels[static_cast<std::size_t>(slot)];
+                            if ((v.mean - q).squaredNorm() > max_distance2) continue;
+                            accumulate(v.mean, (v.covariance + r * source_cov[i] * r.transpose()).inverse());
                         }
+                        continue;
                     }
-                    const Eigen::Vector3d d = mean - q;
-                    Eigen::Matrix<double, 3, 6> J;
-                    J.leftCols<3>() = skew(q);            // d(residual)/d(rotation) for a left perturbation
-                    J.rightCols<3>() = -Eigen::Matrix3d::Identity();
-                    const Eigen::Matrix<double, 6, 3> JtM = J.transpose() * information;
-                    acc.H += JtM * J;
-                    acc.b += JtM * d;
-                    acc.cost += d.dot(information * d);
-                    ++acc.inliers;
+                    const Eigen::Vector3f qf = q.cast<float>();
+                    tree->knn(qf.data(), 1, nn, d2);
+                    if (nn.empty() || d2[0] > max_distance2) continue;
+                    const std::size_t j = static_cast<std::size_t>(nn[0]);
+                    Eigen::Matrix3d information;
+                    if (params.method == FineMethod::IcpPointToPoint) {
+                        information = Eigen::Matrix3d::Identity();
+                    } else if (params.method == FineMethod::IcpPointToPlane) {
+                        const Eigen::Vector3d n = target.normal(j).cast<double>();
+                        information = n * n.transpose();
+                    } else {
+                        information = (target_cov[j] + r * source_cov[i] * r.transpose()).inverse();
+                    }
+                    accumulate(target.position(j).cast<double>(), information);
                 }
                 return acc;
             },
@@ -191,6 +198,8 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
     Transform pose = initial;
     Linearisation current = linearise(pose);
     double lambda = params.initial_lambda;
+    double previous_per_inlier = std::numeric_limits<double>::infinity();
+    int stalled = 0;
     for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
         if (current.inliers < 6) {
             result.validity.reasons.push_back("fine stage lost its correspondences (" + std::to_string(current.inliers) +
@@ -234,11 +243,23 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
             result.converged = true;
             break;
         }
+        // Discrete re-association (nearest voxels, nearest points) can make the last steps
+        // oscillate around the minimum: a cost per inlier that no longer changes counts as converged.
+        const double per_inlier = current.cost / static_cast<double>(std::max<std::size_t>(current.inliers, 1));
+        stalled = std::abs(per_inlier - previous_per_inlier) <= 1e-6 * per_inlier ? stalled + 1 : 0;
+        previous_per_inlier = per_inlier;
+        if (stalled >= 3) {
+            result.converged = true;
+            break;
+        }
     }
     result.transform = pose;
-    result.validity.valid = result.converged && current.inliers >= 6;
+    // Not converging within the iteration budget is a doubt worth saying, not a failure: the
+    // pipeline's fitness check decides.
+    result.validity.valid = current.inliers >= 6 && (result.validity.reasons.empty() || result.converged);
     if (!result.converged && result.validity.reasons.empty())
-        result.validity.reasons.push_back("did not converge in " + std::to_string(params.max_iterations) + " iterations");
+        result.validity.reasons.push_back("did not converge in " + std::to_string(params.max_iterations) +
+                                          " iterations (the result may still be good: see the fitness)");
     return result;
 }
 

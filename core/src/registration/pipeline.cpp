@@ -57,7 +57,6 @@ PipelineParams preset(const std::string& name) {
         p.tls.max_clique_time_s = 1.0;
         p.turbo.compatibility_m = p.turbo.inlier_threshold_m = 0.15;
         p.ransac.iterations = 100000;
-        p.features.match.ratio = 0.9f;
         p.features.match.max_correspondences = 20000;
         return p;
     }

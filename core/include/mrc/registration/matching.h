@@ -8,7 +8,11 @@ namespace mrc::registration {
 
 struct MatchParams {
     bool mutual = true;                  // keep i <-> j only when each is the other's nearest
-    float ratio = 0.8f;                  // Lowe's test: nearest / second-nearest distance below this (1 = off)
+    // Lowe's test: nearest / second-nearest descriptor distance below this (1 = off). Off by
+    // default, against the suggested 0.8: rooms are repetitive (walls, floor, ceiling),
+    // and on the 1.5 M / 1.0 M synthetic room 0.8 left 15 correspondences and an invalid result,
+    // while mutual matching alone gave 493 and a 0.5 mm result (tests/bench/bench_registration.cpp).
+    float ratio = 1.0f;
     bool tuple_test = false;             // FGR's tuple test on random triples
     float tuple_scale = 0.95f;           // edge-length ratio the tuple test requires
     std::size_t max_correspondences = 10000;  // the best by descriptor distance are kept

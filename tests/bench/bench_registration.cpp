@@ -1,0 +1,167 @@
+// Registration speed, accuracy and memory on a synthetic room (the Registration issue's setting:
+// 1.5 M target points, σ 2 mm; 1.0 M source splats, σ 3 mm, 30° / 0.5 m apart), ours against
+// PCL's classic pipeline (VoxelGrid, FPFHEstimationOMP, SampleConsensusPrerejective, GICP) on the
+// same inputs, in the same run. Prints one table; run with ./mrc bench.
+#include "heap_accounting.h"
+#include "mrc/filters/filters.h"
+#include "mrc/registration/max_clique.h"
+#include "mrc/registration/pipeline.h"
+#include "mrc/registration/preprocess.h"
+#include "mrc/registration/tls_clique.h"
+#include "mrc/sample/sample_scene.h"
+#include "mrc/util/random.h"
+
+#include <pcl/features/fpfh_omp.h>
+#include <pcl/features/normal_3d_omp.h>
+#include <pcl/filters/voxel_grid.h>
+#include <pcl/registration/gicp.h>
+#include <pcl/registration/sample_consensus_prerejective.h>
+#include <pcl/search/kdtree.h>
+
+#include <chrono>
+#include <cstdio>
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+struct Errors {
+    double rotation_deg, translation_mm;
+};
+Errors errors(const mrc::Transform& found, const mrc::Transform& truth) {
+    return {found.rotationErrorDegrees(truth), 1000.0 * found.translationErrorMetres(truth)};
+}
+
+void printRow(const char* name, double seconds, Errors e) {
+    std::printf("  %-44s %8.3f s   %7.3f deg  %8.2f mm\n", name, seconds, e.rotation_deg, e.translation_mm);
+}
+
+mrc::Transform pclPipeline(const mrc::PointCloud& source, const mrc::PointCloud& target, double& fpfh_s, double& ransac_s) {
+    using Cloud = pcl::PointCloud<pcl::PointNormal>;
+    auto toPcl = [](const mrc::PointCloud& c) {
+        auto out = std::make_shared<Cloud>();
+        out->resize(c.size());
+        for (std::size_t i = 0; i < c.size(); ++i) (*out)[i].getVector3fMap() = c.position(i);
+        return out;
+    };
+    auto downsample = [](const Cloud::Ptr& in) {
+        pcl::VoxelGrid<pcl::PointNormal> grid;
+        grid.setLeafSize(0.1f, 0.1f, 0.1f);
+        grid.setInputCloud(in);
+        auto out = std::make_shared<Cloud>();
+        grid.filter(*out);
+        return out;
+    };
+    auto s = downsample(toPcl(source)), t = downsample(toPcl(target));
+    const auto f0 = Clock::now();
+    auto features = [](const Cloud::Ptr& c) {
+        pcl::NormalEstimationOMP<pcl::PointNormal, pcl::PointNormal> normals(2);
+        normals.setInputCloud(c);
+        normals.setRadiusSearch(0.4);
+        normals.compute(*c);
+        pcl::FPFHEstimationOMP<pcl::PointNormal, pcl::PointNormal, pcl::FPFHSignature33> fpfh(2);
+        fpfh.setInputCloud(c);
+        fpfh.setInputNormals(c);
+        fpfh.setRadiusSearch(0.8);
+        auto out = std::make_shared<pcl::PointCloud<pcl::FPFHSignature33>>();
+        fpfh.compute(*out);
+        return out;
+    };
+    auto sf = features(s), tf = features(t);
+    fpfh_s = since(f0);
+    const auto r0 = Clock::now();
+    pcl::SampleConsensusPrerejective<pcl::PointNormal, pcl::PointNormal, pcl::FPFHSignature33> ransac;
+    ransac.setInputSource(s);
+    ransac.setSourceFeatures(sf);
+    ransac.setInputTarget(t);
+    ransac.setTargetFeatures(tf);
+    ransac.setMaximumIterations(50000);
+    ransac.setNumberOfSamples(3);
+    ransac.setCorrespondenceRandomness(5);
+    ransac.setSimilarityThreshold(0.9f);
+    ransac.setMaxCorrespondenceDistance(0.25f);
+    ransac.setInlierFraction(0.25f);
+    Cloud aligned;
+    ransac.align(aligned);
+    ransac_s = since(r0);
+    pcl::GeneralizedIterativeClosestPoint<pcl::PointNormal, pcl::PointNormal> gicp;
+    gicp.setInputSource(s);
+    gicp.setInputTarget(t);
+    gicp.setMaxCorrespondenceDistance(0.2);
+    gicp.align(aligned, ransac.getFinalTransformation());
+    return mrc::Transform::fromMatrix(gicp.getFinalTransformation().cast<double>(), 1e-3);
+}
+
+}  // namespace
+
+int main() {
+    mrc::sample::SampleSceneParams params;
+    params.scan_points = 1'500'000;
+    params.scan_noise_m = 0.002;
+    params.splats = 1'000'000;
+    params.splat_position_noise_m = 0.003;
+    params.offset_rotation_deg = 30.0;
+    params.offset_translation_m = 0.5;
+    std::printf("Generating the synthetic room (1.5 M scan points, 1.0 M splats, 30 deg / 0.5 m apart)...\n");
+    const auto scene = mrc::sample::generateSampleScene(params);
+    const mrc::Transform& truth = scene.reconstruction_to_scan;
+    const std::size_t input_bytes = scene.scan.memoryBytes() + scene.reconstruction.memoryBytes();
+
+    std::printf("\nStage timings, ours (2 threads):\n");
+    const auto d0 = Clock::now();
+    const mrc::PointCloud merged = [&] {
+        mrc::PointCloud m = scene.scan;
+        const auto centres = mrc::filters::gaussianCentres(scene.reconstruction, {});
+        m.positions.insert(m.positions.end(), centres.positions.begin(), centres.positions.end());
+        m.colors.clear();
+        return m;
+    }();
+    const double merge_s = since(d0);
+    const auto ds0 = Clock::now();
+    const auto down = mrc::registration::voxelDownsample(merged, 0.1f);
+    std::printf("  downsampling %zu points to %zu: %.3f s (goal <= 0.060 s)\n", merged.size(), down.size(), since(ds0));
+    (void)merge_s;
+
+    // TLS-clique alone on 5 000 synthetic correspondences (60 % outliers).
+    {
+        mrc::Random random(3);
+        mrc::Correspondences c;
+        c.source.resize(3, 5000);
+        c.target.resize(3, 5000);
+        for (int i = 0; i < 5000; ++i) {
+            const Eigen::Vector3d p(random.uniform(0, 5), random.uniform(0, 3), random.uniform(0, 4));
+            c.source.col(i) = p;
+            c.target.col(i) = i < 3000 ? Eigen::Vector3d(random.uniform(0, 5), random.uniform(0, 3), random.uniform(0, 4)) : truth.apply(p);
+        }
+        const auto t0 = Clock::now();
+        mrc::registration::estimateTlsClique(c);
+        std::printf("  TLS-clique on 5 000 correspondences: %.3f s (goal <= 0.050 s)\n", since(t0));
+    }
+
+    g_peak.store(g_current.load());
+    const std::size_t before = g_current.load();
+    const mrc::registration::PipelineParams pipeline = mrc::registration::preset("paper-realworld");
+    const auto o0 = Clock::now();
+    const auto result = mrc::registration::registerAssets(scene.reconstruction, scene.scan, pipeline);
+    const double ours_s = since(o0);
+    const double peak_ratio = static_cast<double>(g_peak.load() - before) / static_cast<double>(input_bytes);
+    for (const auto& stage : result.timings) std::printf("  %-10s %.3f s\n", stage.stage.c_str(), stage.seconds);
+    std::printf("  verdict: %s; %zu -> %zu source points after filters (tau %.2e), %zu correspondences, clique %zu\n",
+                result.validity.valid ? "valid" : "INVALID", result.source_points, result.source_after_filters,
+                static_cast<double>(result.tau_used), result.correspondences, result.tls.max_clique);
+    std::printf("  peak heap during registration: %.2f x the input clouds (goal <= 2)\n", peak_ratio);
+
+    double pcl_fpfh = 0, pcl_ransac = 0;
+    const auto p0 = Clock::now();
+    const mrc::Transform pcl_found = pclPipeline(mrc::filters::gaussianCentres(scene.reconstruction, {}), scene.scan, pcl_fpfh, pcl_ransac);
+    const double pcl_s = since(p0);
+
+    std::printf("\nEnd to end on the same room:                        time      rotation   translation\n");
+    printRow("ours: filters + FPFH + TLS-clique + VGICP", ours_s, errors(result.transform, truth));
+    printRow("PCL: VoxelGrid + FPFH + RANSAC-prerejective + GICP", pcl_s, errors(pcl_found, truth));
+    std::printf("  PCL stages: FPFH %.3f s, RANSAC %.3f s\n", pcl_fpfh, pcl_ransac);
+    std::printf("\nRatio: ours is %.1fx faster than PCL end to end (goal: >= 3x the faster baseline).\n", pcl_s / ours_s);
+    std::printf("Open3D baseline: not built (libopen3d-dev is not among the installed packages).\n");
+    return 0;
+}
