@@ -3,8 +3,11 @@ add_executable(mrc_bench_formats bench_formats.cpp heap_accounting.h)
 target_link_libraries(mrc_bench_formats PRIVATE mrc_core benchmark::benchmark mrc_project_options)
 
 # PCL's pipeline as the baseline: its templates stay in this one benchmark translation unit.
-add_executable(mrc_bench_registration bench_registration.cpp heap_accounting.h)
-target_link_libraries(mrc_bench_registration PRIVATE mrc_core MRC::PCL TBB::tbb mrc_project_options)
+# Open3D's pipelines as the second baseline (Debian's libopen3d-dev, built without -march=native,
+# as is this project: the Eigen ABI matches).
+find_package(Open3D REQUIRED)  # Debian ships 0.16.1; its version file accepts exact matches only
+add_executable(mrc_bench_registration bench_registration.cpp heap_accounting.h open3d_baseline.cpp open3d_baseline.h)
+target_link_libraries(mrc_bench_registration PRIVATE mrc_core MRC::PCL TBB::tbb Open3D::Open3D mrc_project_options)
 # GCC 12 warns (-Warray-bounds) inside Eigen's SSE loads as PCL's registration templates
 # instantiate them; the code is PCL's and Eigen's, not ours.
 target_compile_options(mrc_bench_registration PRIVATE -Wno-array-bounds)

@@ -3,6 +3,7 @@
 // PCL's classic pipeline (VoxelGrid, FPFHEstimationOMP, SampleConsensusPrerejective, GICP) on the
 // same inputs, in the same run. Prints one table; run with ./mrc bench.
 #include "heap_accounting.h"
+#include "open3d_baseline.h"
 #include "mrc/filters/filters.h"
 #include "mrc/registration/max_clique.h"
 #include "mrc/registration/pipeline.h"
@@ -139,6 +140,19 @@ int main() {
         std::printf("  TLS-clique on 5 000 correspondences: %.3f s (goal <= 0.050 s)\n", since(t0));
     }
 
+    // The τ slider: re-filtering 1 M splats for a new τ.
+    {
+        const auto b0 = Clock::now();
+        const mrc::filters::AnisotropyIndex index(scene.reconstruction, {});
+        const double build_s = since(b0);
+        std::vector<std::uint8_t> mask;
+        const auto k0 = Clock::now();
+        int changes = 0;
+        for (float tau = 1e-4f; tau < 1.0f; tau *= 1.5f, ++changes) index.keptMask(tau, mask);
+        std::printf("  anisotropy index of 1 M splats: built once in %.3f s; a new tau costs %.2f ms (goal <= 16 ms)\n",
+                    build_s, 1000.0 * since(k0) / changes);
+    }
+
     g_peak.store(g_current.load());
     const std::size_t before = g_current.load();
     const mrc::registration::PipelineParams pipeline = mrc::registration::preset("paper-realworld");
@@ -147,6 +161,15 @@ int main() {
     const double ours_s = since(o0);
     const double peak_ratio = static_cast<double>(g_peak.load() - before) / static_cast<double>(input_bytes);
     for (const auto& stage : result.timings) std::printf("  %-10s %.3f s\n", stage.stage.c_str(), stage.seconds);
+    {
+        // VGICP alone from the coarse pose, on the fine-stage clouds (covariances included).
+        const auto source = mrc::registration::voxelDownsample(mrc::filters::gaussianCentres(scene.reconstruction, {}), 0.05f);
+        const auto target = mrc::registration::voxelDownsample(scene.scan, 0.05f);
+        const auto v0 = Clock::now();
+        mrc::registration::refine(source, target, result.coarse_transform, pipeline.fine);
+        std::printf("  VGICP from the coarse pose (%zu / %zu points): %.3f s (goal <= 0.030 s)\n", source.size(), target.size(),
+                    since(v0));
+    }
     std::printf("  verdict: %s; %zu -> %zu source points after filters (tau %.2e), %zu correspondences, clique %zu\n",
                 result.validity.valid ? "valid" : "INVALID", result.source_points, result.source_after_filters,
                 static_cast<double>(result.tau_used), result.correspondences, result.tls.max_clique);
@@ -157,11 +180,20 @@ int main() {
     const mrc::Transform pcl_found = pclPipeline(mrc::filters::gaussianCentres(scene.reconstruction, {}), scene.scan, pcl_fpfh, pcl_ransac);
     const double pcl_s = since(p0);
 
-    std::printf("\nEnd to end on the same room:                        time      rotation   translation\n");
+    const mrc::PointCloud centres = mrc::filters::gaussianCentres(scene.reconstruction, {});
+    const auto open3d_ransac = mrc::bench::open3dPipeline(centres, scene.scan, false);
+    const auto open3d_fgr = mrc::bench::open3dPipeline(centres, scene.scan, true);
+
+    std::printf("\nEnd to end on the same room:                            time      rotation   translation\n");
     printRow("ours: filters + FPFH + TLS-clique + VGICP", ours_s, errors(result.transform, truth));
     printRow("PCL: VoxelGrid + FPFH + RANSAC-prerejective + GICP", pcl_s, errors(pcl_found, truth));
+    printRow("Open3D 0.16: FPFH + RANSAC + ICP", open3d_ransac.total_seconds, errors(open3d_ransac.transform, truth));
+    printRow("Open3D 0.16: FPFH + FGR + ICP", open3d_fgr.total_seconds, errors(open3d_fgr.transform, truth));
     std::printf("  PCL stages: FPFH %.3f s, RANSAC %.3f s\n", pcl_fpfh, pcl_ransac);
-    std::printf("\nRatio: ours is %.1fx faster than PCL end to end (goal: >= 3x the faster baseline).\n", pcl_s / ours_s);
-    std::printf("Open3D baseline: not built (libopen3d-dev is not among the installed packages).\n");
+    std::printf("  Open3D stages: FPFH %.3f s, RANSAC %.3f s / FGR %.3f s, ICP %.3f s\n", open3d_ransac.fpfh_seconds,
+                open3d_ransac.coarse_seconds, open3d_fgr.coarse_seconds, open3d_ransac.fine_seconds);
+    const double fastest = std::min({pcl_s, open3d_ransac.total_seconds, open3d_fgr.total_seconds});
+    std::printf("\nRatio: ours is %.1fx faster than the fastest baseline end to end (goal: >= 3x), %.1fx faster than PCL.\n",
+                fastest / ours_s, pcl_s / ours_s);
     return 0;
 }

@@ -1,0 +1,60 @@
+#include "open3d_baseline.h"
+
+#include <open3d/geometry/KDTreeSearchParam.h>
+#include <open3d/geometry/PointCloud.h>
+#include <open3d/pipelines/registration/FastGlobalRegistration.h>
+#include <open3d/pipelines/registration/Feature.h>
+#include <open3d/pipelines/registration/Registration.h>
+
+#include <chrono>
+
+namespace mrc::bench {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::shared_ptr<open3d::geometry::PointCloud> toOpen3d(const PointCloud& cloud) {
+    auto out = std::make_shared<open3d::geometry::PointCloud>();
+    out->points_.resize(cloud.size());
+    for (std::size_t i = 0; i < cloud.size(); ++i) out->points_[i] = cloud.position(i).cast<double>();
+    return out;
+}
+}  // namespace
+
+BaselineRun open3dPipeline(const PointCloud& source_cloud, const PointCloud& target_cloud, bool use_fgr) {
+    namespace reg = open3d::pipelines::registration;
+    BaselineRun run;
+    const auto start = Clock::now();
+    auto source = toOpen3d(source_cloud)->VoxelDownSample(0.1);
+    auto target = toOpen3d(target_cloud)->VoxelDownSample(0.1);
+    const auto f0 = Clock::now();
+    source->EstimateNormals(open3d::geometry::KDTreeSearchParamRadius(0.4));
+    target->EstimateNormals(open3d::geometry::KDTreeSearchParamRadius(0.4));
+    const auto source_fpfh = reg::ComputeFPFHFeature(*source, open3d::geometry::KDTreeSearchParamRadius(0.8));
+    const auto target_fpfh = reg::ComputeFPFHFeature(*target, open3d::geometry::KDTreeSearchParamRadius(0.8));
+    run.fpfh_seconds = since(f0);
+    const auto c0 = Clock::now();
+    reg::RegistrationResult coarse;
+    if (use_fgr) {
+        reg::FastGlobalRegistrationOption option;
+        option.maximum_correspondence_distance_ = 0.05;
+        coarse = reg::FastGlobalRegistrationBasedOnFeatureMatching(*source, *target, *source_fpfh, *target_fpfh, option);
+    } else {
+        const reg::CorrespondenceCheckerBasedOnEdgeLength edge(0.9);
+        const reg::CorrespondenceCheckerBasedOnDistance distance(0.25);
+        coarse = reg::RegistrationRANSACBasedOnFeatureMatching(
+            *source, *target, *source_fpfh, *target_fpfh, true, 0.25, reg::TransformationEstimationPointToPoint(false), 3,
+            {edge, distance}, reg::RANSACConvergenceCriteria(100000, 0.999));
+    }
+    run.coarse_seconds = since(c0);
+    const auto i0 = Clock::now();
+    const auto fine = reg::RegistrationICP(*source, *target, 0.2, coarse.transformation_,
+                                           reg::TransformationEstimationPointToPoint(false));
+    run.fine_seconds = since(i0);
+    run.total_seconds = since(start);
+    run.transform = Transform::fromMatrix(fine.transformation_, 1e-4);
+    return run;
+}
+
+}  // namespace mrc::bench
