@@ -49,7 +49,9 @@ struct PipelineParams {
     FgrParams fgr;
     bool fine_enabled = true;
     FineParams fine;
-    double fine_voxel_m = 0.05;                           // both clouds downsampled for the fine stage
+    // Both clouds are downsampled to this for the fine stage. Measured on the 1.5 M / 1.0 M
+    // synthetic room: 0.05 m gave 0.6 mm in 0.36 s, 0.08 m 0.9 mm in 0.15 s, 0.1 m 1.1 mm in 0.11 s.
+    double fine_voxel_m = 0.08;
     double fitness_distance_m = 0.05;                     // a source point within this of the target is an inlier
     double min_fitness = 0.3;                             // below this share the result is invalid
 };

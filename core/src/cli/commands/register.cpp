@@ -60,7 +60,7 @@ void addRegisterCommand(CLI::App& app, Context& context) {
     auto* command = app.add_subcommand("register", "Register a reconstruction (source) to a scan (target)");
     struct Arguments {
         std::string source, target, preset = "paper-realworld", coarse, fine, tau, density, initial, out, aligned;
-        double radius = -1, voxel = -1, noise_bound = -1, normal_radius = -1, fpfh_radius = -1, ratio = -1;
+        double radius = -1, voxel = -1, noise_bound = -1, normal_radius = -1, fpfh_radius = -1, ratio = -1, fine_voxel = -1;
         bool no_mutual = false;
     };
     auto a = std::make_shared<Arguments>();
@@ -76,6 +76,7 @@ void addRegisterCommand(CLI::App& app, Context& context) {
     command->add_option("--noise-bound", a->noise_bound, "TLS-clique noise bound β, m");
     command->add_option("--normal-radius", a->normal_radius, "Normal estimation radius, m");
     command->add_option("--fpfh-radius", a->fpfh_radius, "FPFH radius, m");
+    command->add_option("--fine-voxel", a->fine_voxel, "Voxel size both clouds are downsampled to for the fine stage, m");
     command->add_option("--ratio", a->ratio, "Feature ratio test threshold in (0, 1]; 1 turns it off");
     command->add_flag("--no-mutual", a->no_mutual, "Keep matches that are not mutual nearest neighbours");
     command->add_option("--initial", a->initial, "Initial source-to-target transform (JSON or 4x4 text), for --coarse none");
@@ -128,7 +129,8 @@ void addRegisterCommand(CLI::App& app, Context& context) {
                 params.features.voxel_m = a->voxel;
             }
             for (auto [value, target, name] : {std::tuple{a->normal_radius, &params.features.normal_radius_m, "--normal-radius"},
-                                               std::tuple{a->fpfh_radius, &params.features.fpfh_radius_m, "--fpfh-radius"}}) {
+                                               std::tuple{a->fpfh_radius, &params.features.fpfh_radius_m, "--fpfh-radius"},
+                std::tuple{a->fine_voxel, &params.fine_voxel_m, "--fine-voxel"}}) {
                 if (value < 0) continue;
                 if (!(value > 0)) throw ParameterError(std::string(name) + " must be positive");
                 *target = value;
