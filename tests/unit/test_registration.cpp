@@ -144,6 +144,10 @@ TEST(Filters, CropDensityAnisotropyAndOpacity) {
     EXPECT_THROW(index.kept(0.0f), ParameterError);
     EXPECT_THROW(index.kept(std::nanf("")), ParameterError);
     EXPECT_EQ(filters::opacityAtLeast(g, dense, 0.5f), (filters::Indices{0, 1, 2}));
+    float tau_used = 0;
+    EXPECT_EQ(filters::anisotropyAtMost(g, dense, -1.0f, &tau_used), (filters::Indices{0, 1}));  // median of 4 values
+    EXPECT_FLOAT_EQ(tau_used, index.medianRho());
+    EXPECT_EQ(filters::anisotropyAtMost(g, dense, 1.0f), dense);
     EXPECT_THROW(filters::sphereCrop(g.means, {}, Eigen::Vector3f::Zero(), -1.0f), ParameterError);
     EXPECT_THROW(filters::voxelDensity(g.means, {}, 0.0f, 3), ParameterError);
 }

@@ -44,7 +44,7 @@ std::uint32_t indexAt(std::span<const std::uint32_t> input, std::size_t i) {
 // Keeps the inputs for which keep(index) is true, in order; parallel over blocks.
 template <typename Predicate>
 Indices select(std::size_t count, std::span<const std::uint32_t> input, Predicate keep) {
-    std::vector<std::uint8_t> mask(count);
+    LargeArray<std::uint8_t> mask(count);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, count, 16384), [&](const auto& range) {
         for (std::size_t i = range.begin(); i < range.end(); ++i) mask[i] = keep(indexAt(input, i)) ? 1 : 0;
     });
@@ -96,12 +96,12 @@ Indices voxelDensity(const FloatArray& xyz, std::span<const std::uint32_t> input
     const std::size_t n = inputSize(xyz, input);
     const Timer timer{stats, "voxel density", n};
     const float inverse = 1.0f / spacing_m;
-    std::vector<std::uint64_t> keys(n);
+    LargeArray<std::uint64_t> keys(n);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
         for (std::size_t i = range.begin(); i < range.end(); ++i) keys[i] = voxelKey(voxelOf(point(xyz, indexAt(input, i)), inverse));
     });
     VoxelTable table(n / 4 + 16);
-    std::vector<std::uint32_t> slot(n), counts;
+    LargeArray<std::uint32_t> slot(n), counts;
     for (std::size_t i = 0; i < n; ++i) {
         slot[i] = table.insert(keys[i]);
         if (slot[i] == counts.size()) counts.push_back(0);
@@ -133,7 +133,7 @@ Indices statisticalOutliers(const FloatArray& xyz, std::span<const std::uint32_t
     if (!(std_ratio > 0)) throw ParameterError("outlier filter: the standard-deviation ratio must be positive");
     const std::size_t n = inputSize(xyz, input);
     const Timer timer{stats, "statistical outliers", n};
-    const Indices subset(input.begin(), input.end());
+    const std::vector<std::uint32_t> subset(input.begin(), input.end());
     const ann::KdTree3 tree(xyz, subset);
     std::vector<float> mean_distance(n);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 2048), [&](const auto& range) {
@@ -210,6 +210,35 @@ Indices AnisotropyIndex::kept(float tau, FilterStats* stats) const {
     kept.reserve(countKept(tau));
     for (std::size_t i = 0; i < mask.size(); ++i)
         if (mask[i]) kept.push_back(static_cast<std::uint32_t>(i));
+    timer.finish(kept.size());
+    return kept;
+}
+
+Indices anisotropyAtMost(const GaussianCloud& cloud, std::span<const std::uint32_t> input, float tau, float* tau_used,
+                         FilterStats* stats) {
+    if (tau >= 0) checkTau(tau);
+    const std::size_t n = input.empty() ? cloud.size() : input.size();
+    const Timer timer{stats, "anisotropy", n};
+    std::vector<float> rho(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i < range.end(); ++i) rho[i] = cloud.anisotropy(indexAt(input, i));
+    });
+    float threshold = tau;
+    if (tau < 0) {
+        if (n == 0) {
+            threshold = 1.0f;
+        } else {
+            std::vector<float> copy = rho;
+            auto middle = copy.begin() + static_cast<std::ptrdiff_t>(n / 2);
+            std::nth_element(copy.begin(), middle, copy.end());
+            threshold = *middle;
+            if (n % 2 == 0) threshold = 0.5f * (threshold + *std::max_element(copy.begin(), middle));
+        }
+    }
+    if (tau_used) *tau_used = threshold;
+    Indices kept;
+    for (std::size_t i = 0; i < n; ++i)
+        if (rho[i] <= threshold) kept.push_back(indexAt(input, i));
     timer.finish(kept.size());
     return kept;
 }

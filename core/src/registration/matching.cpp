@@ -52,6 +52,7 @@ Correspondences matchFeatures(const PointCloud& source, const std::vector<Fpfh>&
     if (source.size() != source_features.size() || target.size() != target_features.size())
         throw ParameterError("matching: one descriptor per point is needed");
     if (!(params.ratio > 0.0f && params.ratio <= 1.0f)) throw ParameterError("matching: the ratio must be in (0, 1]");
+    if (!(params.search_epsilon >= 0.0f)) throw ParameterError("matching: the search epsilon must be >= 0");
     MatchStats local;
     MatchStats& s = stats ? *stats : local;
     s = {};
@@ -59,6 +60,8 @@ Correspondences matchFeatures(const PointCloud& source, const std::vector<Fpfh>&
     if (source.empty() || target.empty()) return result;
 
     pcl::KdTreeFLANN<pcl::FPFHSignature33> target_tree, source_tree;
+    target_tree.setEpsilon(params.search_epsilon);
+    source_tree.setEpsilon(params.search_epsilon);
     target_tree.setInputCloud(toPcl(target_features));
     const auto forward = nearest(source_features, target_tree, 2);
     std::vector<Neighbour> backward;

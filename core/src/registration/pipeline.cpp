@@ -124,9 +124,7 @@ RegistrationResult registerAssets(const AssetData& source_data, const PointCloud
             keep = filters::sphereCrop(splats->means, keep, Eigen::Vector3f::Zero(), static_cast<float>(sf.crop_radius_m));
             keep = filters::voxelDensity(splats->means, keep, static_cast<float>(sf.density_cell_m), sf.density_min_points);
             if (sf.min_opacity > 0) keep = filters::opacityAtLeast(*splats, keep, static_cast<float>(sf.min_opacity));
-            const filters::AnisotropyIndex index(*splats, keep);
-            result.tau_used = sf.tau < 0 ? index.medianRho() : static_cast<float>(sf.tau);
-            if (index.size() > 0) keep = index.kept(std::clamp(result.tau_used, 1e-7f, 1.0f));
+            keep = filters::anisotropyAtMost(*splats, keep, sf.tau < 0 ? -1.0f : static_cast<float>(sf.tau), &result.tau_used);
         }
         source = filters::gaussianCentres(*splats, keep);
     } else {

@@ -127,11 +127,13 @@ std::vector<Fpfh> computeFpfh(const PointCloud& cloud, float radius_m) {
     const std::size_t n = cloud.size();
     const ann::RadiusGrid grid(cloud.positions, radius_m);
     // Simplified point feature histograms, then each point's weighted sum over its neighbours.
+    // The neighbours are searched again in the second pass rather than stored: a grid query is
+    // cheap next to the pair features, and lists of hundreds of neighbours per point are not.
     std::vector<Fpfh> spfh(n);
-    std::vector<std::vector<std::pair<std::uint32_t, float>>> neighbours(n);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& range) {
+        std::vector<std::pair<std::uint32_t, float>> list;
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
-            auto& list = neighbours[i];
+            list.clear();
             grid.forEachNeighbour(&cloud.positions[3 * i], [&](std::uint32_t j, float d2) {
                 if (j != i) list.emplace_back(j, d2);
             });
@@ -156,11 +158,11 @@ std::vector<Fpfh> computeFpfh(const PointCloud& cloud, float radius_m) {
             h.fill(0.0f);
             // Neighbours weighted by 1 / d², each of the three sub-histograms normalised to 100.
             float sums[3] = {0, 0, 0};
-            for (const auto& [j, d2] : neighbours[i]) {
-                if (d2 <= 0.0f) continue;
+            grid.forEachNeighbour(&cloud.positions[3 * i], [&](std::uint32_t j, float d2) {
+                if (j == i || d2 <= 0.0f) return;
                 const float weight = 1.0f / d2;
                 for (std::size_t b = 0; b < 33; ++b) h[b] += weight * spfh[j][b];
-            }
+            });
             for (int s = 0; s < 3; ++s)
                 for (int b = 0; b < kBins; ++b) sums[s] += h[static_cast<std::size_t>(s * kBins + b)];
             for (int s = 0; s < 3; ++s) {

@@ -17,7 +17,8 @@
 
 namespace mrc::filters {
 
-using Indices = std::vector<std::uint32_t>;
+// Large arrays (huge pages): these run to millions of entries.
+using Indices = LargeArray<std::uint32_t>;
 
 struct FilterStats {
     std::string name;
@@ -77,6 +78,11 @@ private:
     std::vector<float> sorted_rho_;              // ascending
     std::vector<std::uint32_t> sorted_indices_;  // splat index of each sorted ρ
 };
+
+// One-shot anisotropy filter (no sorted index): keeps ρ <= tau, or ρ <= the median ρ of the input
+// when tau < 0; O(N). `tau_used` receives the threshold applied.
+Indices anisotropyAtMost(const GaussianCloud& cloud, std::span<const std::uint32_t> input, float tau, float* tau_used = nullptr,
+                         FilterStats* stats = nullptr);
 
 // Validated τ: "auto" is represented by a negative value.
 void checkTau(float tau);

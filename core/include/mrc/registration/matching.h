@@ -16,6 +16,10 @@ struct MatchParams {
     bool tuple_test = false;             // FGR's tuple test on random triples
     float tuple_scale = 0.95f;           // edge-length ratio the tuple test requires
     std::size_t max_correspondences = 10000;  // the best by descriptor distance are kept
+    // Approximate nearest neighbours in descriptor space: a returned neighbour is within (1 + ε)
+    // of the nearest. Measured on the synthetic room: ε = 1 halves matching time (0.26 -> 0.15 s)
+    // and keeps 491 of 493 correspondences.
+    float search_epsilon = 1.0f;
     std::uint64_t seed = 1;              // for the tuple test's sampling
 };
 

@@ -3,6 +3,8 @@
 // target of VGICP. O(N), no per-entry allocation.
 #pragma once
 
+#include "mrc/util/large_array.h"
+
 #include <Eigen/Core>
 
 #include <cmath>
@@ -66,8 +68,8 @@ private:
         return static_cast<std::size_t>(key);
     }
     void grow() {
-        std::vector<std::uint64_t> keys(keys_.size() * 2, kEmpty);
-        std::vector<std::uint32_t> slots(keys.size());
+        LargeArray<std::uint64_t> keys(keys_.size() * 2, kEmpty);
+        LargeArray<std::uint32_t> slots(keys.size());
         const std::size_t mask = keys.size() - 1;
         for (std::size_t i = 0; i < keys_.size(); ++i) {
             if (keys_[i] == kEmpty) continue;
@@ -80,8 +82,8 @@ private:
         slots_.swap(slots);
         mask_ = mask;
     }
-    std::vector<std::uint64_t> keys_;
-    std::vector<std::uint32_t> slots_;
+    LargeArray<std::uint64_t> keys_;
+    LargeArray<std::uint32_t> slots_;
     std::size_t mask_ = 0;
     std::size_t size_ = 0;
 };
