@@ -138,3 +138,22 @@ TEST(Pipeline, EveryCoarseAndFineCombinationOnASyntheticRoom) {
             EXPECT_LT(result.transform.translationErrorMetres(scene.reconstruction_to_scan), 0.02) << what;
         }
 }
+
+TEST(Pipeline, ProgressReportsStagesAndCancels) {
+    sample::SampleSceneParams scene_params;
+    scene_params.scan_points = 20000;
+    scene_params.splats = 15000;
+    const auto scene = sample::generateSampleScene(scene_params);
+    std::vector<std::string> stages;
+    const RegistrationResult full = registerAssets(scene.reconstruction, scene.scan, {}, {}, [&](const std::string& stage, double) {
+        if (stages.empty() || stages.back() != stage) stages.push_back(stage);
+        return true;
+    });
+    EXPECT_EQ(stages, (std::vector<std::string>{"filter", "downsample", "features", "match", "coarse", "fine"}));
+    EXPECT_TRUE(full.validity.valid);
+    const RegistrationResult cancelled = registerAssets(scene.reconstruction, scene.scan, {}, {},
+                                                        [](const std::string& stage, double) { return stage != "match"; });
+    EXPECT_FALSE(cancelled.validity.valid);
+    ASSERT_FALSE(cancelled.validity.reasons.empty());
+    EXPECT_EQ(cancelled.validity.reasons.back(), "cancelled");
+}

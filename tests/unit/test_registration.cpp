@@ -60,6 +60,23 @@ TEST(Umeyama, ExactRecoveryRigidAndSimilarity) {
     EXPECT_THROW(umeyama(line, line), ParameterError);
 }
 
+TEST(MaxClique, MirroringTheUpperTriangleMakesASymmetricGraph) {
+    Random random(4);
+    const std::size_t n = 300;  // not a multiple of 64
+    CompatibilityGraph graph(n);
+    std::vector<std::pair<std::size_t, std::size_t>> edges;
+    for (std::size_t a = 0; a < n; ++a)
+        for (std::size_t b = a + 1; b < n; ++b)
+            if (random.uniform() < 0.05) {
+                graph.row(a)[b >> 6] |= std::uint64_t(1) << (b & 63);
+                edges.emplace_back(a, b);
+            }
+    graph.mirrorUpperTriangle();
+    for (const auto& [a, b] : edges) ASSERT_TRUE(graph.connected(b, a));
+    EXPECT_EQ(graph.edgeCount(), edges.size());
+    for (std::size_t a = 0; a < n; ++a) ASSERT_FALSE(graph.connected(a, a));
+}
+
 TEST(MaxClique, FindsAPlantedClique) {
     Random random(11);
     CompatibilityGraph graph(300);

@@ -15,6 +15,39 @@ void CompatibilityGraph::connect(std::size_t a, std::size_t b) {
     row(b)[a >> 6] |= std::uint64_t(1) << (a & 63);
 }
 
+namespace {
+
+// In-place transpose of a 64x64 bit matrix, bit c of word r being element (r, c).
+void transpose64(std::uint64_t a[64]) {
+    std::uint64_t mask = 0x00000000FFFFFFFFull;
+    for (int j = 32; j != 0; j >>= 1, mask ^= mask << j)
+        for (int k = 0; k < 64; k = ((k | j) + 1) & ~j) {
+            const std::uint64_t t = ((a[k] >> j) ^ a[k | j]) & mask;
+            a[k] ^= t << j;
+            a[k | j] ^= t;
+        }
+}
+
+}  // namespace
+
+void CompatibilityGraph::mirrorUpperTriangle() {
+    const std::size_t blocks = words_;
+    std::uint64_t block[64];
+    for (std::size_t bi = 0; bi < blocks; ++bi)
+        for (std::size_t bj = bi; bj < blocks; ++bj) {
+            // Block (bi, bj): rows 64 bi .. , columns 64 bj ..; its transpose goes to block (bj, bi).
+            for (std::size_t r = 0; r < 64; ++r) {
+                const std::size_t row_index = bi * 64 + r;
+                block[r] = row_index < n_ ? row(row_index)[bj] : 0;
+            }
+            transpose64(block);
+            for (std::size_t r = 0; r < 64; ++r) {
+                const std::size_t row_index = bj * 64 + r;
+                if (row_index < n_) row(row_index)[bi] |= block[r];
+            }
+        }
+}
+
 std::size_t CompatibilityGraph::degree(std::size_t a) const {
     std::size_t d = 0;
     const std::uint64_t* r = row(a);
@@ -152,19 +185,29 @@ CliqueResult maxClique(const CompatibilityGraph& graph, double time_budget_s) {
     std::vector<std::size_t> position(n);
     for (std::size_t i = 0; i < order.size(); ++i) position[order[i]] = i;
 
-    // Greedy start: from each of the highest-core vertices, add neighbours by decreasing core.
+    // Greedy start: from each of the highest-core vertices, add neighbours by decreasing core. The
+    // candidates (common neighbours of the clique so far) are kept as a bitset.
     std::vector<std::uint32_t> by_core(order.rbegin(), order.rend());
-    for (std::size_t start = 0; start < std::min<std::size_t>(by_core.size(), 64); ++start) {
+    std::vector<std::uint64_t> candidates(graph.words());
+    for (std::size_t start = 0; start < std::min<std::size_t>(by_core.size(), 16); ++start) {
         const std::uint32_t v = by_core[start];
         if (core[v] + 1 <= search.best_.size()) break;
         std::vector<std::uint32_t> clique = {v};
+        std::copy(graph.row(v), graph.row(v) + graph.words(), candidates.begin());
         for (std::uint32_t u : by_core) {
-            if (u == v || core[u] + 1 <= search.best_.size()) continue;
-            bool all = true;
-            for (std::uint32_t c : clique) all = all && graph.connected(u, c);
-            if (all) clique.push_back(u);
+            if (!((candidates[u >> 6] >> (u & 63)) & 1)) continue;
+            clique.push_back(u);
+            const std::uint64_t* r = graph.row(u);
+            for (std::size_t w = 0; w < graph.words(); ++w) candidates[w] &= r[w];
         }
         if (clique.size() > search.best_.size()) search.best_ = clique;
+    }
+    // A clique as large as the degeneracy bound (max core + 1) is maximum: no search needed.
+    if (search.best_.size() >= result.max_core + 1) {
+        result.vertices = search.best_;
+        std::sort(result.vertices.begin(), result.vertices.end());
+        result.exact = true;
+        return result;
     }
     // Exact search: each vertex with the neighbours that come after it in the degeneracy order
     // (each clique is found from its earliest vertex), skipping cores that cannot beat the best.

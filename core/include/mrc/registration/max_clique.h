@@ -19,6 +19,10 @@ public:
     const std::uint64_t* row(std::size_t a) const { return bits_.data() + a * words_; }
     std::uint64_t* row(std::size_t a) { return bits_.data() + a * words_; }
     std::size_t degree(std::size_t a) const;
+    // Completes a graph whose edges were written only as row a, column b > a (so rows can be
+    // filled in parallel without sharing words): copies them to row b, column a by 64x64 bit-block
+    // transposes.
+    void mirrorUpperTriangle();
     std::size_t edgeCount() const;
 
 private:
