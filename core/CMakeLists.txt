@@ -15,7 +15,7 @@ add_library(mrc_core SHARED
   src/model/apply_transform.cpp
   src/io/ply.cpp
   src/io/ply_formats.cpp
-  src/io/gaussian_sanitize.cpp
+  src/io/sanitize.cpp
   src/io/compression.cpp
   src/io/spz.cpp
   src/io/splat_web.cpp

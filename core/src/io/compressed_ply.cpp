@@ -1,5 +1,5 @@
 // PlayCanvas / SuperSplat compressed PLY.
-#include "gaussian_sanitize.h"
+#include "sanitize.h"
 #include "mrc/io/ply.h"
 #include "mrc/io/splat_formats.h"
 #include "mrc/util/error.h"

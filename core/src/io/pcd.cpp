@@ -1,4 +1,6 @@
 #include "mrc/io/point_formats.h"
+
+#include "sanitize.h"
 #include "mrc/util/atomic_file.h"
 #include "mrc/util/error.h"
 
@@ -305,20 +307,7 @@ PointCloud readPcd(std::span<const std::uint8_t> bytes, const std::string& path,
         cloud.colors[3 * i + 1] = (c >> 8) & 0xff;
         cloud.colors[3 * i + 2] = c & 0xff;
     }
-    // Organised clouds mark missing returns with NaN: drop them.
-    std::vector<std::uint8_t> keep(n, 1);
-    std::size_t dropped = 0, first = 0;
-    for (std::uint64_t i = 0; i < n; ++i)
-        if (!std::isfinite(cloud.positions[3 * i]) || !std::isfinite(cloud.positions[3 * i + 1]) ||
-            !std::isfinite(cloud.positions[3 * i + 2])) {
-            if (dropped++ == 0) first = i;
-            keep[i] = 0;
-        }
-    if (dropped) {
-        cloud.compact(keep);
-        report.warn(path + ": point " + std::to_string(first) + ": dropped " + std::to_string(dropped) +
-                    " points with NaN or infinite coordinates (this is the first)");
-    }
+    dropNonFinitePoints(cloud, path, "point", report);
     return cloud;
 }
 

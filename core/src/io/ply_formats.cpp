@@ -1,6 +1,6 @@
 #include "mrc/io/ply_formats.h"
 
-#include "gaussian_sanitize.h"
+#include "sanitize.h"
 
 #include "mrc/util/atomic_file.h"
 #include "mrc/util/error.h"
@@ -35,13 +35,6 @@ bool allFound(const std::array<int, 3>& p) { return p[0] >= 0 && p[1] >= 0 && p[
 void addFloatTargets(std::vector<Target>& targets, const std::array<int, 3>& properties, float* destination,
                      std::size_t stride) {
     for (int k = 0; k < 3; ++k) targets.push_back({properties[k], destination + k, Type::Float32, stride});
-}
-
-// "dropped 3 points with non-finite values (first: vertex 17)"
-void reportDropped(ReadReport& report, const std::string& path, std::size_t dropped, std::size_t first, const char* what) {
-    if (dropped == 0) return;
-    report.warn(path + ": vertex " + std::to_string(first) + ": dropped " + std::to_string(dropped) + " " + what +
-                " with NaN or infinite values (this is the first)");
 }
 
 }  // namespace
@@ -114,18 +107,7 @@ PointCloud readPlyPointCloud(std::span<const std::uint8_t> bytes, const std::str
             cloud.colors[i] = !(v > 0.0f) ? 0 : v >= 255.0f ? 255 : static_cast<std::uint8_t>(v);
         }
 
-    std::vector<std::uint8_t> keep(n, 1);
-    std::size_t dropped = 0, first = 0;
-    for (std::size_t i = 0; i < n; ++i)
-        if (!std::isfinite(cloud.positions[3 * i]) || !std::isfinite(cloud.positions[3 * i + 1]) ||
-            !std::isfinite(cloud.positions[3 * i + 2])) {
-            if (dropped++ == 0) first = i;
-            keep[i] = 0;
-        }
-    if (dropped) {
-        cloud.compact(keep);
-        reportDropped(report, path, dropped, first, "points");
-    }
+    dropNonFinitePoints(cloud, path, "vertex", report);
     return cloud;
 }
 

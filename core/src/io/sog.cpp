@@ -1,5 +1,5 @@
 // PlayCanvas SOG (version 2).
-#include "gaussian_sanitize.h"
+#include "sanitize.h"
 #include "mrc/io/load.h"
 #include "mrc/io/splat_formats.h"
 #include "mrc/util/error.h"

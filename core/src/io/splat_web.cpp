@@ -1,5 +1,5 @@
 // antimatter15 .splat and GaussianSplats3D .ksplat.
-#include "gaussian_sanitize.h"
+#include "sanitize.h"
 #include "mrc/io/splat_formats.h"
 #include "mrc/util/atomic_file.h"
 #include "mrc/util/bytes.h"

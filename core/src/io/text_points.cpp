@@ -1,5 +1,7 @@
 // XYZ / CSV / TXT point lists and the MR-Compare Quest scan dump.
 #include "mrc/io/point_formats.h"
+
+#include "sanitize.h"
 #include "mrc/util/atomic_file.h"
 #include "mrc/util/error.h"
 
@@ -224,14 +226,7 @@ PointCloud readQuestScan(std::span<const std::uint8_t> bytes, const std::string&
     std::memcpy(cloud.positions.data(), bytes.data() + 4, 12 * static_cast<std::size_t>(count));
     if (from_unity)
         for (std::size_t i = 0; i < cloud.size(); ++i) cloud.positions[3 * i + 2] = -cloud.positions[3 * i + 2];
-    std::vector<std::uint8_t> keep(cloud.size(), 1);
-    std::size_t dropped = 0;
-    for (std::size_t i = 0; i < cloud.size(); ++i)
-        if (!cloud.position(i).allFinite()) keep[i] = 0, ++dropped;
-    if (dropped) {
-        cloud.compact(keep);
-        report.warn(path + ": dropped " + std::to_string(dropped) + " points with NaN or infinite coordinates");
-    }
+    dropNonFinitePoints(cloud, path, "point", report);
     return cloud;
 }
 

@@ -1,4 +1,4 @@
-#include "gaussian_sanitize.h"
+#include "sanitize.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_reduce.h>
@@ -65,6 +65,22 @@ void sanitizeGaussians(GaussianCloud& cloud, const std::string& path, ReadReport
     if (tally.repaired)
         report.warn(path + ": splat " + std::to_string(tally.first_repaired) + ": " + std::to_string(tally.repaired) +
                     " splats had a zero rotation quaternion, replaced by identity (this is the first)");
+}
+
+void dropNonFinitePoints(PointCloud& cloud, const std::string& path, const char* element, ReadReport& report) {
+    const std::size_t n = cloud.size();
+    std::vector<std::uint8_t> keep(n, 1);
+    std::size_t dropped = 0, first = 0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!std::isfinite(cloud.positions[3 * i]) || !std::isfinite(cloud.positions[3 * i + 1]) ||
+            !std::isfinite(cloud.positions[3 * i + 2])) {
+            if (dropped++ == 0) first = i;
+            keep[i] = 0;
+        }
+    if (!dropped) return;
+    cloud.compact(keep);
+    report.warn(path + ": " + element + " " + std::to_string(first) + ": dropped " + std::to_string(dropped) +
+                " points with NaN or infinite coordinates (this is the first)");
 }
 
 }  // namespace mrc::io
