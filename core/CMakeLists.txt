@@ -44,6 +44,7 @@ add_library(mrc_core SHARED
   src/registration/fine.cpp
   src/registration/pipeline.cpp
   src/registration/builtin_estimators.cpp
+  src/eval/trajectory.cpp
   src/inspect/asset_info.cpp
   src/sample/sample_scene.cpp
 )
