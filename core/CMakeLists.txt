@@ -45,6 +45,7 @@ add_library(mrc_core SHARED
   src/registration/pipeline.cpp
   src/registration/builtin_estimators.cpp
   src/eval/trajectory.cpp
+  src/sim/depth_scanner.cpp
   src/inspect/asset_info.cpp
   src/sample/sample_scene.cpp
 )
@@ -55,7 +56,7 @@ target_include_directories(mrc_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_link_libraries(mrc_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE mrc_project_options TBB::tbb MRC::PCL PkgConfig::XXHASH PkgConfig::ZSTD ZLIB::ZLIB ${MRC_LZF_LIBRARY} assimp::assimp PkgConfig::WEBP PkgConfig::LIBZIP opencv_imgcodecs opencv_imgproc opencv_core Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE mrc_project_options TBB::tbb MRC::PCL PkgConfig::XXHASH PkgConfig::ZSTD ZLIB::ZLIB ${MRC_LZF_LIBRARY} assimp::assimp PkgConfig::WEBP PkgConfig::LIBZIP embree opencv_imgcodecs opencv_imgproc opencv_core Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(mrc_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # The command line: a library (tests call it in-process) and the `mrcompare` executable.
@@ -65,7 +66,8 @@ add_library(mrc_cli STATIC
   src/cli/commands/demo.cpp
   src/cli/commands/plugins.cpp
   src/cli/commands/convert.cpp
-  src/cli/commands/register.cpp)
+  src/cli/commands/register.cpp
+  src/cli/commands/scan_sim.cpp)
 target_link_libraries(mrc_cli PUBLIC mrc_core PRIVATE mrc_project_options CLI11::CLI11)
 
 add_executable(mrcompare src/cli/main.cpp)

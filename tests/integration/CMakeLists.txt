@@ -30,3 +30,11 @@ set_tests_properties(build.no_qt5_linked PROPERTIES LABELS integration)
 add_test(NAME translations.complete
   COMMAND ${CMAKE_COMMAND} -DTS_DIR=${PROJECT_SOURCE_DIR}/translations -P ${CMAKE_CURRENT_SOURCE_DIR}/check_translations.cmake)
 set_tests_properties(translations.complete PROPERTIES LABELS integration)
+
+# The simulated depth scanner on the shared Cornell box (millimetres, scaled to metres).
+get_filename_component(MRC_SHARED ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+if(EXISTS ${MRC_SHARED}/meshes/tinyobjloader-cornell_box.obj)
+  add_test(NAME cli.scan_sim COMMAND mrcompare scan-sim ${MRC_SHARED}/meshes/tinyobjloader-cornell_box.obj
+           --duration 3 --out ${CMAKE_CURRENT_BINARY_DIR}/cornell-scan.ply)
+  set_tests_properties(cli.scan_sim PROPERTIES PASS_REGULAR_EXPRESSION "scans, [0-9]+ rays, [1-9][0-9]+ points" LABELS integration)
+endif()

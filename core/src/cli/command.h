@@ -23,6 +23,7 @@ void addDemoCommand(CLI::App& app, Context& context);
 void addPluginsCommand(CLI::App& app, Context& context);
 void addConvertCommand(CLI::App& app, Context& context);
 void addRegisterCommand(CLI::App& app, Context& context);
+void addScanSimCommand(CLI::App& app, Context& context);
 
 // "mrcompare: error: <message>"; returns 1 for use as an exit code.
 int reportError(Context& context, const std::string& message);

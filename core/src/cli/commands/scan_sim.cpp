@@ -1,0 +1,88 @@
+// mrcompare scan-sim MESH --out SCAN.ply: the simulated Quest 3 depth scanner walking through a room.
+#include "../command.h"
+#include "mrc/io/load.h"
+#include "mrc/io/ply_formats.h"
+#include "mrc/model/apply_transform.h"
+#include "mrc/sim/depth_scanner.h"
+#include "mrc/util/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <iomanip>
+
+namespace mrc::cli {
+
+void addScanSimCommand(CLI::App& app, Context& context) {
+    auto* command = app.add_subcommand("scan-sim", "Simulate a Quest 3-like depth scan of a room mesh along a walk");
+    struct Arguments {
+        std::string mesh, out, up = "y";
+        double duration_s = 20.0, eye_height_m = 1.6, speed = 0.5;
+        std::uint64_t seed = 1;
+        int resolution = sim::DepthScannerParams{}.resolution;
+        bool unity = false;
+    };
+    auto a = std::make_shared<Arguments>();
+    command->add_option("mesh", a->mesh, "Room mesh (OBJ, GLB, PLY, ...), metres")->required();
+    command->add_option("--out", a->out, "Scan to write (PLY)")->required();
+    command->add_option("--up", a->up, "The mesh's up axis: y or z")->capture_default_str();
+    command->add_option("--duration", a->duration_s, "Length of the walk, s (one scan every 0.15 s)")->capture_default_str();
+    command->add_option("--eye-height", a->eye_height_m, "Height of the headset above the floor, m")->capture_default_str();
+    command->add_option("--speed", a->speed, "Walking speed, m/s")->capture_default_str();
+    command->add_option("--resolution", a->resolution, "Rays per image side (R)")->capture_default_str();
+    command->add_option("--seed", a->seed, "Seed of the noise, dropout and drift")->capture_default_str();
+    command->add_flag("--unity", a->unity, "Write Unity's left-handed axes (z negated)");
+    command->callback([&context, a] {
+        context.action = [&context, a] {
+            if (a->up != "y" && a->up != "z") throw ParameterError("--up must be y or z");
+            const io::LoadResult loaded = io::load(a->mesh);
+            const auto* mesh_in = std::get_if<TriangleMesh>(&loaded.data);
+            if (!mesh_in) throw ParameterError(a->mesh + ": the scanner needs a mesh, not a " + toString(kindOf(loaded.data)));
+            TriangleMesh mesh = *mesh_in;
+            if (loaded.units != LengthUnit::Metres) {
+                const double s = metresPerUnit(loaded.units);
+                for (float& v : mesh.vertices) v = static_cast<float>(v * s);
+            }
+            if (a->up == "z") {  // into the scanner's y-up world: (x, y, z) -> (x, z, -y)
+                Eigen::Matrix3d basis;
+                basis << 1, 0, 0, 0, 0, 1, 0, -1, 0;
+                applyTransform(mesh, Transform::fromQuaternionTranslation(Eigen::Quaterniond(basis), Eigen::Vector3d::Zero()));
+            }
+            Eigen::AlignedBox3d bounds;
+            for (std::size_t i = 0; i < mesh.vertexCount(); ++i) bounds.extend(mesh.vertex(i).cast<double>());
+            double eye = a->eye_height_m;
+            if (eye >= 0.9 * bounds.sizes().y()) {  // a small model (a Cornell box): walk inside it
+                eye = 0.5 * bounds.sizes().y();
+                context.err << "mrcompare: warning: " << a->mesh << " is " << bounds.sizes().y()
+                            << " m tall: scanning from half its height (" << eye << " m) instead\n";
+            }
+            sim::DepthScannerParams params;
+            params.seed = a->seed;
+            params.resolution = a->resolution;
+            const auto poses = sim::roomWalk(bounds, eye, a->duration_s, params.scan_interval_s, a->speed);
+            const sim::DepthScanner scanner(mesh);
+            sim::ScanStats stats;
+            PointCloud scan = scanner.scan(poses, params, &stats);
+            if (a->unity)
+                for (std::size_t i = 0; i < scan.size(); ++i) scan.positions[3 * i + 2] = -scan.positions[3 * i + 2];
+            io::writePlyPointCloud(a->out, scan);
+            const double rays_per_s = stats.seconds > 0 ? static_cast<double>(stats.rays) / stats.seconds : 0.0;
+            if (context.json) {
+                context.out << nlohmann::json{{"out", a->out}, {"scans", stats.scans}, {"rays", stats.rays},
+                                              {"points", stats.points}, {"no_hit", stats.no_hit}, {"too_far", stats.too_far},
+                                              {"grazing", stats.grazing}, {"edge", stats.edge}, {"dropped", stats.dropped},
+                                              {"bursts", stats.bursts}, {"seconds", stats.seconds}, {"rays_per_second", rays_per_s}}
+                                   .dump(2)
+                            << "\n";
+            } else {
+                context.out << std::fixed << std::setprecision(2) << stats.scans << " scans, " << stats.rays << " rays, "
+                            << stats.points << " points -> " << a->out << " in " << stats.seconds << " s ("
+                            << rays_per_s / 1e6 << " M rays/s); rejected: " << stats.no_hit << " no hit, " << stats.too_far
+                            << " beyond d_max, " << stats.grazing << " grazing, " << stats.edge << " edges, " << stats.dropped
+                            << " dropped; " << stats.bursts << " drift bursts\n";
+            }
+            return 0;
+        };
+    });
+}
+
+}  // namespace mrc::cli

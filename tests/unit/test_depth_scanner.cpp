@@ -1,0 +1,112 @@
+#include "mrc/io/load.h"
+#include "mrc/sim/depth_scanner.h"
+#include "mrc/util/error.h"
+#include "test_helpers.h"
+
+using namespace mrc;
+
+namespace {
+
+// A 40 x 40 m wall facing +z at z = -distance.
+TriangleMesh wall(double distance) {
+    TriangleMesh mesh;
+    const float z = static_cast<float>(-distance);
+    mesh.vertices = {-20, -20, z, 20, -20, z, 20, 20, z, -20, 20, z};
+    mesh.faces = {0, 1, 2, 0, 2, 3};
+    return mesh;
+}
+
+sim::DepthScannerParams cleanParams() {
+    sim::DepthScannerParams p;
+    p.field_of_view_deg = 10.0;   // near-normal incidence everywhere
+    p.resolution = 100;
+    p.bad_threshold = 2.0;        // no bad regions
+    p.dropout = 0.0;
+    p.burst_probability = 0.0;
+    p.quantisation_m = 0.0;
+    return p;
+}
+
+// Standard deviation of the range error of points on the wall.
+double rangeNoise(const PointCloud& cloud, double distance) {
+    double sum = 0, sum2 = 0;
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        const Eigen::Vector3d p = cloud.position(i).cast<double>();
+        const double true_range = distance * p.norm() / std::abs(p.z());
+        const double e = p.norm() - true_range;
+        sum += e;
+        sum2 += e * e;
+    }
+    const double n = static_cast<double>(cloud.size());
+    return std::sqrt(sum2 / n - (sum / n) * (sum / n));
+}
+
+}  // namespace
+
+TEST(DepthScanner, AxialNoiseMatchesTheModelAtOneAndThreeMetres) {
+    for (double distance : {1.0, 3.0}) {
+        const sim::DepthScanner scanner(wall(distance));
+        const std::vector<Pose> poses(8, Pose());
+        sim::ScanStats stats;
+        const PointCloud cloud = scanner.scan(poses, cleanParams(), &stats);
+        ASSERT_GT(cloud.size(), 70000u);
+        const double expected = sim::axialNoiseSigma(cleanParams(), distance, 0.0);
+        EXPECT_NEAR(rangeNoise(cloud, distance), expected, 0.1 * expected) << distance << " m";
+    }
+}
+
+TEST(DepthScanner, NothingBeyondMaximumDepthAndDropoutRate) {
+    sim::DepthScannerParams p = cleanParams();
+    EXPECT_EQ(sim::DepthScanner(wall(6.0)).scan({Pose()}, p).size(), 0u);  // d_max 5 m
+    p.dropout = 0.2;
+    sim::ScanStats stats;
+    const sim::DepthScanner scanner(wall(2.0));
+    scanner.scan(std::vector<Pose>(10, Pose()), p, &stats);
+    EXPECT_NEAR(static_cast<double>(stats.dropped) / static_cast<double>(stats.rays), 0.2, 0.01);
+    for (std::size_t i = 0; i < 3; ++i) EXPECT_LE(scanner.scan({Pose()}, p).size(), 100u * 100u);
+}
+
+TEST(DepthScanner, DeterministicForASeed) {
+    const sim::DepthScanner scanner(wall(2.0));
+    sim::DepthScannerParams p;  // the paper's defaults, bursts and bad regions included
+    p.burst_probability = 0.5;
+    const std::vector<Pose> poses(6, Pose());
+    const PointCloud a = scanner.scan(poses, p), b = scanner.scan(poses, p);
+    EXPECT_EQ(a.positions, b.positions);
+    p.seed = 2;
+    EXPECT_NE(scanner.scan(poses, p).positions, a.positions);
+}
+
+TEST(DepthScanner, WalkThroughTheSharedRoom) {
+    MRC_REQUIRE_SHARED_DATA("meshes/habitat-simple_room.glb");
+    TriangleMesh room = std::get<TriangleMesh>(io::load(test::sharedData("meshes/habitat-simple_room.glb")).data);
+    // The room is z-up; the scanner's world is y-up: (x, y, z) -> (x, z, -y).
+    for (std::size_t i = 0; i < room.vertexCount(); ++i) {
+        const float y = room.vertices[3 * i + 1], z = room.vertices[3 * i + 2];
+        room.vertices[3 * i + 1] = z;
+        room.vertices[3 * i + 2] = -y;
+    }
+    Eigen::AlignedBox3d bounds;
+    for (std::size_t i = 0; i < room.vertexCount(); ++i) bounds.extend(room.vertex(i).cast<double>());
+    const auto poses = sim::roomWalk(bounds, 1.5, 6.0, 0.15);
+    EXPECT_EQ(poses.size(), 40u);
+    const sim::DepthScanner scanner(room);
+    sim::ScanStats stats;
+    const PointCloud scan = scanner.scan(poses, {}, &stats);
+    EXPECT_GT(scan.size(), 100000u);
+    EXPECT_GT(stats.rays, 40u * 160u * 160u - 1);
+    Eigen::AlignedBox3d grown = bounds;
+    grown.extend(bounds.min() - Eigen::Vector3d::Constant(0.2));
+    grown.extend(bounds.max() + Eigen::Vector3d::Constant(0.2));
+    std::size_t outside = 0;
+    for (std::size_t i = 0; i < scan.size(); ++i) outside += !grown.contains(scan.position(i).cast<double>());
+    EXPECT_LT(outside, scan.size() / 1000);
+}
+
+TEST(DepthScanner, BadParameters) {
+    const sim::DepthScanner scanner(wall(2.0));
+    sim::DepthScannerParams p;
+    p.resolution = 1;
+    EXPECT_THROW(scanner.scan({Pose()}, p), ParameterError);
+    EXPECT_THROW(sim::DepthScanner(TriangleMesh{}), ParameterError);
+}
