@@ -46,6 +46,7 @@ add_library(mrc_core SHARED
   src/registration/builtin_estimators.cpp
   src/eval/trajectory.cpp
   src/sim/depth_scanner.cpp
+  src/sim/procedural_scene.cpp
   src/inspect/asset_info.cpp
   src/sample/sample_scene.cpp
 )

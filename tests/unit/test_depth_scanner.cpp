@@ -1,5 +1,6 @@
 #include "mrc/io/load.h"
 #include "mrc/sim/depth_scanner.h"
+#include "mrc/sim/procedural_scene.h"
 #include "mrc/util/error.h"
 #include "test_helpers.h"
 
@@ -109,4 +110,31 @@ TEST(DepthScanner, BadParameters) {
     p.resolution = 1;
     EXPECT_THROW(scanner.scan({Pose()}, p), ParameterError);
     EXPECT_THROW(sim::DepthScanner(TriangleMesh{}), ParameterError);
+}
+
+TEST(ProceduralScenes, EightDeterministicRoomsThatTheScannerSees) {
+    const auto names = sim::sceneNames();
+    ASSERT_EQ(names.size(), 8u);
+    double previous_area = 0;
+    for (const auto& name : names) {
+        const TriangleMesh room = sim::proceduralScene(name, 3);
+        room.validate();
+        Eigen::AlignedBox3d bounds;
+        for (std::size_t i = 0; i < room.vertexCount(); ++i) bounds.extend(room.vertex(i).cast<double>());
+        const double floor_area = bounds.sizes().x() * bounds.sizes().z();
+        EXPECT_GE(bounds.sizes().x(), 3.0 - 1e-6) << name;
+        EXPECT_LE(bounds.sizes().x(), 7.0 + 1e-6) << name;
+        EXPECT_GE(floor_area, previous_area) << name;
+        previous_area = floor_area;
+        EXPECT_EQ(sim::proceduralScene(name, 3).vertices, room.vertices);
+        EXPECT_NE(sim::proceduralScene(name, 4).vertices, room.vertices);
+    }
+    const TriangleMesh office = sim::proceduralScene("office");
+    Eigen::AlignedBox3d bounds;
+    for (std::size_t i = 0; i < office.vertexCount(); ++i) bounds.extend(office.vertex(i).cast<double>());
+    const sim::DepthScanner scanner(office);
+    sim::ScanStats stats;
+    const PointCloud scan = scanner.scan(sim::roomWalk(bounds, 1.6, 3.0, 0.15), {}, &stats);
+    EXPECT_GT(scan.size(), stats.rays / 2);  // a closed room: most rays return
+    EXPECT_THROW(sim::proceduralScene("castle"), ParameterError);
 }

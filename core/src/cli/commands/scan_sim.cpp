@@ -4,6 +4,7 @@
 #include "mrc/io/ply_formats.h"
 #include "mrc/model/apply_transform.h"
 #include "mrc/sim/depth_scanner.h"
+#include "mrc/sim/procedural_scene.h"
 #include "mrc/util/error.h"
 
 #include <nlohmann/json.hpp>
@@ -15,14 +16,17 @@ namespace mrc::cli {
 void addScanSimCommand(CLI::App& app, Context& context) {
     auto* command = app.add_subcommand("scan-sim", "Simulate a Quest 3-like depth scan of a room mesh along a walk");
     struct Arguments {
-        std::string mesh, out, up = "y";
+        std::string mesh, scene, scene_mesh, out, up = "y";
         double duration_s = 20.0, eye_height_m = 1.6, speed = 0.5;
         std::uint64_t seed = 1;
         int resolution = sim::DepthScannerParams{}.resolution;
         bool unity = false;
     };
     auto a = std::make_shared<Arguments>();
-    command->add_option("mesh", a->mesh, "Room mesh (OBJ, GLB, PLY, ...), metres")->required();
+    command->add_option("mesh", a->mesh, "Room mesh (OBJ, GLB, PLY, ...), metres");
+    command->add_option("--scene", a->scene, "A built-in procedural room instead of a mesh: closet, bedroom, office, kitchen, "
+                                             "studio, lab, lounge or hall (the seed varies its furniture)");
+    command->add_option("--scene-mesh", a->scene_mesh, "Also write the procedural room's vertices here (PLY)");
     command->add_option("--out", a->out, "Scan to write (PLY)")->required();
     command->add_option("--up", a->up, "The mesh's up axis: y or z")->capture_default_str();
     command->add_option("--duration", a->duration_s, "Length of the walk, s (one scan every 0.15 s)")->capture_default_str();
@@ -34,10 +38,19 @@ void addScanSimCommand(CLI::App& app, Context& context) {
     command->callback([&context, a] {
         context.action = [&context, a] {
             if (a->up != "y" && a->up != "z") throw ParameterError("--up must be y or z");
-            const io::LoadResult loaded = io::load(a->mesh);
+            if (a->mesh.empty() == a->scene.empty()) throw ParameterError("give either a mesh file or --scene NAME");
+            io::LoadResult loaded{TriangleMesh{}, "procedural", {}, LengthUnit::Metres};
+            if (!a->scene.empty()) loaded.data = sim::proceduralScene(a->scene, a->seed);
+            else loaded = io::load(a->mesh);
             const auto* mesh_in = std::get_if<TriangleMesh>(&loaded.data);
             if (!mesh_in) throw ParameterError(a->mesh + ": the scanner needs a mesh, not a " + toString(kindOf(loaded.data)));
             TriangleMesh mesh = *mesh_in;
+            if (!a->scene_mesh.empty()) {
+                PointCloud vertices;
+                vertices.positions = mesh.vertices;
+                vertices.normals = mesh.normals;
+                io::writePlyPointCloud(a->scene_mesh, vertices);
+            }
             if (loaded.units != LengthUnit::Metres) {
                 const double s = metresPerUnit(loaded.units);
                 for (float& v : mesh.vertices) v = static_cast<float>(v * s);
