@@ -47,6 +47,7 @@ add_library(mrc_core SHARED
   src/eval/trajectory.cpp
   src/sim/depth_scanner.cpp
   src/sim/procedural_scene.cpp
+  src/sim/synthetic_reconstruction.cpp
   src/inspect/asset_info.cpp
   src/sample/sample_scene.cpp
 )

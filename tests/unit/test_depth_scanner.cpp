@@ -1,6 +1,7 @@
 #include "mrc/io/load.h"
 #include "mrc/sim/depth_scanner.h"
 #include "mrc/sim/procedural_scene.h"
+#include "mrc/sim/synthetic_reconstruction.h"
 #include "mrc/util/error.h"
 #include "test_helpers.h"
 
@@ -137,4 +138,38 @@ TEST(ProceduralScenes, EightDeterministicRoomsThatTheScannerSees) {
     const PointCloud scan = scanner.scan(sim::roomWalk(bounds, 1.6, 3.0, 0.15), {}, &stats);
     EXPECT_GT(scan.size(), stats.rays / 2);  // a closed room: most rays return
     EXPECT_THROW(sim::proceduralScene("castle"), ParameterError);
+}
+
+TEST(SyntheticReconstruction, ProfilesSimilarityAndDeterminism) {
+    const TriangleMesh room = sim::proceduralScene("office", 2);
+    Eigen::AlignedBox3d bounds;
+    for (std::size_t i = 0; i < room.vertexCount(); ++i) bounds.extend(room.vertex(i).cast<double>());
+    const auto poses = sim::roomWalk(bounds, 1.6, 6.0, 0.15);
+    sim::SyntheticReconstructionParams params;
+    params.splats = 30000;
+    params.pose_noise_m = 0.0;
+    params.pose_noise_deg = 0.0;
+    const auto mcmc = sim::synthesizeSplats(room, poses, sim::SplatProfile::Mcmc, params);
+    const auto standard = sim::synthesizeSplats(room, poses, sim::SplatProfile::Standard, params);
+    auto median = [](const GaussianCloud& g) {
+        std::vector<float> rho(g.size());
+        for (std::size_t i = 0; i < g.size(); ++i) rho[i] = g.anisotropy(i);
+        std::nth_element(rho.begin(), rho.begin() + static_cast<std::ptrdiff_t>(rho.size() / 2), rho.end());
+        return rho[rho.size() / 2];
+    };
+    EXPECT_NEAR(std::log10(median(mcmc.splats)), std::log10(5e-4), 0.3);
+    EXPECT_NEAR(std::log10(median(standard.splats)), std::log10(5e-2), 0.5);
+    // Standard reconstructions have far-field splats: beyond 10 m of the room, in world units.
+    const Transform sfm_to_world = standard.world_to_sfm.inverse();
+    std::size_t far = 0;
+    for (std::size_t i = 0; i < standard.splats.size(); ++i)
+        far += (sfm_to_world.apply(standard.splats.mean(i).cast<double>()) - bounds.center()).norm() > 10.0;
+    EXPECT_GT(far, standard.splats.size() / 50);
+    // Without pose noise the SfM poses are the true poses under the similarity, exactly.
+    ASSERT_EQ(mcmc.estimated_poses.size(), poses.size());
+    EXPECT_TRUE((mcmc.world_to_sfm * poses[7]).isApprox(mcmc.estimated_poses[7], 1e-9));
+    EXPECT_EQ(sim::synthesizeSplats(room, poses, sim::SplatProfile::Mcmc, params).splats.means, mcmc.splats.means);
+    const PointCloud dense = sim::synthesizeMeshSource(room, mcmc.world_to_sfm, sim::MeshSourceProfile::Dense);
+    const PointCloud sparse = sim::synthesizeMeshSource(room, mcmc.world_to_sfm, sim::MeshSourceProfile::Sparse);
+    EXPECT_GT(dense.size(), 5 * sparse.size());
 }

@@ -1,0 +1,146 @@
+#include "mrc/sim/synthetic_reconstruction.h"
+
+#include "mrc/filters/filters.h"
+#include "mrc/model/apply_transform.h"
+#include "mrc/util/error.h"
+#include "mrc/util/random.h"
+
+#include <cmath>
+
+namespace mrc::sim {
+
+const char* toString(SplatProfile profile) { return profile == SplatProfile::Mcmc ? "mcmc" : "standard"; }
+
+SplatProfile splatProfileFromString(const std::string& name) {
+    if (name == "mcmc") return SplatProfile::Mcmc;
+    if (name == "standard") return SplatProfile::Standard;
+    throw ParameterError("unknown splat profile '" + name + "' (mcmc, standard)");
+}
+
+namespace {
+
+Eigen::Quaterniond randomRotation(Random& random) {
+    return Eigen::Quaterniond(random.normal(), random.normal(), random.normal(), random.normal()).normalized();
+}
+
+Eigen::Matrix3d frameFromNormal(const Eigen::Vector3d& n, Random& random) {
+    Eigen::Vector3d t = n.unitOrthogonal();
+    const double spin = random.uniform(0, 2 * M_PI);
+    t = Eigen::AngleAxisd(spin, n) * t;
+    Eigen::Matrix3d frame;
+    frame << t, n.cross(t), n;
+    return frame;
+}
+
+void setSplat(GaussianCloud& g, std::size_t i, const Eigen::Vector3d& mean, const Eigen::Matrix3d& frame,
+              const Eigen::Vector3d& sigma, double alpha, const Eigen::Vector3d& colour) {
+    const Eigen::Quaterniond q(frame);
+    for (int k = 0; k < 3; ++k) {
+        g.means[3 * i + k] = static_cast<float>(mean[k]);
+        g.log_scales[3 * i + k] = static_cast<float>(std::log(sigma[k]));
+        g.sh_dc[3 * i + k] = static_cast<float>((colour[k] - 0.5) / kShC0);
+    }
+    g.rotations[4 * i] = static_cast<float>(q.w());
+    g.rotations[4 * i + 1] = static_cast<float>(q.x());
+    g.rotations[4 * i + 2] = static_cast<float>(q.y());
+    g.rotations[4 * i + 3] = static_cast<float>(q.z());
+    g.opacity_logits[i] = logit(static_cast<float>(std::clamp(alpha, 0.01, 0.99)));
+}
+
+}  // namespace
+
+SyntheticReconstruction synthesizeSplats(const TriangleMesh& scene, const std::vector<Pose>& true_poses, SplatProfile profile,
+                                         const SyntheticReconstructionParams& p) {
+    if (p.splats == 0) throw ParameterError("a synthetic reconstruction needs at least one splat");
+    if (!(p.min_sfm_scale > 0 && p.max_sfm_scale >= p.min_sfm_scale)) throw ParameterError("SfM scale range must be positive");
+    Random random(p.seed * 0x2545F4914F6CDD1Dull + 17);
+    SyntheticReconstruction out;
+    // The unknown similarity of the SfM frame: log-uniform scale, any rotation, a few metres away.
+    const double scale = std::exp(random.uniform(std::log(p.min_sfm_scale), std::log(p.max_sfm_scale)));
+    out.world_to_sfm = Transform::fromQuaternionTranslation(
+        randomRotation(random), Eigen::Vector3d(random.uniform(-3, 3), random.uniform(-3, 3), random.uniform(-3, 3)), scale);
+    for (const Pose& pose : true_poses) {
+        const Transform noise = Transform::fromQuaternionTranslation(
+            Eigen::Quaterniond(Eigen::AngleAxisd(random.normal(0, p.pose_noise_deg * M_PI / 180.0),
+                                                 Eigen::Vector3d(random.normal(), random.normal(), random.normal()).normalized())),
+            Eigen::Vector3d(random.normal(0, p.pose_noise_m), random.normal(0, p.pose_noise_m), random.normal(0, p.pose_noise_m)));
+        out.estimated_poses.push_back(out.world_to_sfm * noise * pose);
+    }
+
+    // Splats in the world first, then moved into the SfM frame.
+    Eigen::AlignedBox3d bounds;
+    for (std::size_t i = 0; i < scene.vertexCount(); ++i) bounds.extend(scene.vertex(i).cast<double>());
+    const double floaters = profile == SplatProfile::Standard ? 0.05 : 0.0, sky = profile == SplatProfile::Standard ? 0.03 : 0.0;
+    const std::size_t n_float = static_cast<std::size_t>(floaters * static_cast<double>(p.splats));
+    const std::size_t n_sky = static_cast<std::size_t>(sky * static_cast<double>(p.splats));
+    const std::size_t n_surface = p.splats - n_float - n_sky;
+    const PointCloud surface = filters::sampleMeshSurface(scene, n_surface, p.seed * 31 + 7);
+    GaussianCloud& g = out.splats;
+    g.resize(p.splats, 0);
+    const double log_rho_median = profile == SplatProfile::Mcmc ? std::log(5e-4) : std::log(5e-2);
+    for (std::size_t i = 0; i < n_surface; ++i) {
+        const Eigen::Vector3d n = surface.normal(i).cast<double>();
+        const Eigen::Vector3d mean = surface.position(i).cast<double>() + n * random.normal(0, p.surface_noise_m);
+        const double tangent = std::exp(random.normal(std::log(0.012), 0.4));
+        double rho = std::exp(random.normal(log_rho_median, 0.8));
+        if (profile == SplatProfile::Standard && random.uniform() < 0.3) rho = random.uniform(0.3, 1.0);  // near-spherical
+        rho = std::clamp(rho, 1e-6, 1.0);
+        const Eigen::Vector3d sigma(tangent, tangent * random.uniform(0.5, 1.0), tangent * rho);
+        const Eigen::Vector3d colour = Eigen::Vector3d::Constant(random.uniform(0.2, 0.9));
+        setSplat(g, i, mean, frameFromNormal(n, random), sigma, random.uniform(0.5, 0.99), colour);
+    }
+    for (std::size_t i = n_surface; i < n_surface + n_float; ++i) {  // floaters: faint, round, anywhere in the room
+        const Eigen::Vector3d mean = bounds.min() + bounds.sizes().cwiseProduct(
+                                                        Eigen::Vector3d(random.uniform(), random.uniform(), random.uniform()));
+        const double s = random.uniform(0.02, 0.08);
+        setSplat(g, i, mean, randomRotation(random).toRotationMatrix(), Eigen::Vector3d(s, s * random.uniform(0.6, 1), s * random.uniform(0.6, 1)),
+                 random.uniform(0.02, 0.3), Eigen::Vector3d::Constant(0.6));
+    }
+    for (std::size_t i = n_surface + n_float; i < p.splats; ++i) {  // sky: large splats 12-30 m away
+        const Eigen::Vector3d direction = Eigen::Vector3d(random.normal(), std::abs(random.normal()), random.normal()).normalized();
+        const Eigen::Vector3d mean = bounds.center() + direction * random.uniform(12.0, 30.0);
+        const double s = random.uniform(0.3, 1.5);
+        setSplat(g, i, mean, randomRotation(random).toRotationMatrix(), Eigen::Vector3d(s, s * random.uniform(0.3, 1), s * random.uniform(0.1, 1)),
+                 random.uniform(0.3, 0.9), Eigen::Vector3d(0.5, 0.7, 0.9));
+    }
+    applyTransform(g, out.world_to_sfm);
+    g.convention = AxisConvention::Unknown;
+    g.comments = {std::string("synthetic ") + toString(profile) + " reconstruction (seed " + std::to_string(p.seed) + ")"};
+    return out;
+}
+
+PointCloud synthesizeMeshSource(const TriangleMesh& scene, const Transform& world_to_sfm, MeshSourceProfile profile,
+                                std::uint64_t seed) {
+    Random random(seed * 977 + 5);
+    const bool dense = profile == MeshSourceProfile::Dense;
+    PointCloud points = filters::sampleMeshSurface(scene, dense ? 400000 : 40000, seed * 13 + 1);
+    Eigen::AlignedBox3d bounds;
+    for (std::size_t i = 0; i < scene.vertexCount(); ++i) bounds.extend(scene.vertex(i).cast<double>());
+    // Holes: spheres with nothing in them.
+    std::vector<std::pair<Eigen::Vector3f, float>> holes;
+    for (int h = 0; h < (dense ? 12 : 4); ++h)
+        holes.push_back({(bounds.min() + bounds.sizes().cwiseProduct(Eigen::Vector3d(random.uniform(), random.uniform(),
+                                                                                      random.uniform())))
+                             .cast<float>(),
+                         static_cast<float>(random.uniform(0.1, 0.35))});
+    std::vector<std::uint8_t> keep(points.size(), 1);
+    for (std::size_t i = 0; i < points.size(); ++i)
+        for (const auto& [centre, radius] : holes)
+            if ((points.position(i) - centre).norm() < radius) keep[i] = 0;
+    points.compact(keep);
+    const double noise = dense ? 0.003 : 0.02;
+    const double warp = dense ? 0.0 : 0.03;  // a low-frequency distortion of mobile scans
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        Eigen::Map<Eigen::Vector3f> p(&points.positions[3 * i]);
+        const Eigen::Vector3f n = points.normal(i);
+        float offset = static_cast<float>(random.normal(0, noise));
+        if (dense && random.uniform() < 0.001) offset += static_cast<float>(random.uniform(0.1, 0.5));  // spikes
+        p += n * offset;
+        p.y() += static_cast<float>(warp * std::sin(0.7 * p.x()) * std::cos(0.5 * p.z()));
+    }
+    points.normals.clear();
+    applyTransform(points, world_to_sfm);
+    return points;
+}
+
+}  // namespace mrc::sim
