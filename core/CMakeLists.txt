@@ -45,6 +45,7 @@ add_library(mrc_core SHARED
   src/registration/pipeline.cpp
   src/registration/builtin_estimators.cpp
   src/eval/trajectory.cpp
+  src/eval/controlled.cpp
   src/sim/depth_scanner.cpp
   src/sim/procedural_scene.cpp
   src/sim/synthetic_reconstruction.cpp

@@ -1,9 +1,12 @@
+#include "mrc/eval/controlled.h"
 #include "mrc/io/load.h"
 #include "mrc/sim/depth_scanner.h"
 #include "mrc/sim/procedural_scene.h"
 #include "mrc/sim/synthetic_reconstruction.h"
 #include "mrc/util/error.h"
 #include "test_helpers.h"
+
+#include <nlohmann/json.hpp>
 
 using namespace mrc;
 
@@ -172,4 +175,19 @@ TEST(SyntheticReconstruction, ProfilesSimilarityAndDeterminism) {
     const PointCloud dense = sim::synthesizeMeshSource(room, mcmc.world_to_sfm, sim::MeshSourceProfile::Dense);
     const PointCloud sparse = sim::synthesizeMeshSource(room, mcmc.world_to_sfm, sim::MeshSourceProfile::Sparse);
     EXPECT_GT(dense.size(), 5 * sparse.size());
+}
+
+TEST(ControlledBenchmark, ProtocolRecoversTheScaleAndScoresPoses) {
+    eval::ControlledCase c;
+    c.scene = "closet";
+    c.splats = 20000;
+    c.walk_seconds = 3.0;
+    const eval::ControlledResult r = eval::runControlledCase(c);
+    EXPECT_GT(r.scan_points, 100000u);
+    EXPECT_NEAR(r.recovered_scale / r.true_scale, 1.0, 0.02);  // Sim(3) of the SfM trajectory
+    EXPECT_TRUE(std::isfinite(r.translation_error_m));
+    EXPECT_EQ(r.success, r.translation_error_m <= 0.05 && r.rotation_error_deg <= 5.0);
+    const auto json = eval::toJson(r);
+    EXPECT_EQ(json["method"], "tls+vgicp");
+    EXPECT_EQ(eval::controlledMethods().size(), 7u);
 }
