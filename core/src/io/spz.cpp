@@ -140,7 +140,8 @@ GaussianCloud decode(const SpzHeader& h, std::span<const std::uint8_t> positions
     return g;
 }
 
-SpzHeader readLegacyHeader(ByteReader& in, const std::string& path) {
+// The fields both header layouts share, in the same places: magic to flags (15 bytes).
+SpzHeader readHeaderStart(ByteReader& in) {
     if (in.read<std::uint32_t>("SPZ magic") != kSpzMagic) in.fail(0, "not an SPZ payload (bad magic)");
     SpzHeader h;
     h.version = in.read<std::uint32_t>("version");
@@ -148,16 +149,20 @@ SpzHeader readLegacyHeader(ByteReader& in, const std::string& path) {
     h.sh_degree = in.read<std::uint8_t>("SH degree");
     h.fractional_bits = in.read<std::uint8_t>("fractional bits");
     h.flags = in.read<std::uint8_t>("flags");
+    return h;
+}
+
+SpzHeader readLegacyHeader(ByteReader& in) {
+    const SpzHeader h = readHeaderStart(in);
     in.read<std::uint8_t>("reserved");
     if (h.version == 4) in.fail(4, "version 4 data inside a gzip stream");
-    (void)path;
     return h;
 }
 
 GaussianCloud readLegacy(std::span<const std::uint8_t> payload, std::size_t file_size, const std::string& path,
                          ReadReport& report, const SpzReadOptions& options, bool compressed) {
     ByteReader in(payload, path);
-    const SpzHeader h = readLegacyHeader(in, path);
+    const SpzHeader h = readLegacyHeader(in);
     checkHeader(h, compressed ? file_size : payload.size() * kMaxPointsPerFileByte, path);
     const AttributeSizes sizes = attributeSizes(h);
     const char* where = compressed ? " (offsets are in the decompressed stream)" : "";
@@ -182,13 +187,7 @@ GaussianCloud readLegacy(std::span<const std::uint8_t> payload, std::size_t file
 GaussianCloud readNgsp(std::span<const std::uint8_t> bytes, const std::string& path, ReadReport& report,
                        const SpzReadOptions& options) {
     ByteReader in(bytes, path);
-    in.read<std::uint32_t>("magic");
-    SpzHeader h;
-    h.version = in.read<std::uint32_t>("version");
-    h.num_points = in.read<std::uint32_t>("point count");
-    h.sh_degree = in.read<std::uint8_t>("SH degree");
-    h.fractional_bits = in.read<std::uint8_t>("fractional bits");
-    h.flags = in.read<std::uint8_t>("flags");
+    const SpzHeader h = readHeaderStart(in);
     const std::uint8_t stream_count = in.read<std::uint8_t>("stream count");
     const std::uint32_t toc_offset = in.read<std::uint32_t>("TOC offset");
     in.take(12, "reserved header bytes");
@@ -338,7 +337,7 @@ GaussianCloud readSpz(std::span<const std::uint8_t> bytes, const std::string& pa
     // Read the header first, then allow exactly what it declares (plus room for extension records).
     const std::vector<std::uint8_t> head = gunzip(bytes, kLegacyHeaderBytes, path, true);
     ByteReader header_reader(head, path);
-    const SpzHeader h = readLegacyHeader(header_reader, path);
+    const SpzHeader h = readLegacyHeader(header_reader);
     checkHeader(h, bytes.size(), path);
     const std::size_t limit = kLegacyHeaderBytes + attributeSizes(h).total() + (1u << 20);
     const std::vector<std::uint8_t> payload = gunzip(bytes, limit, path);

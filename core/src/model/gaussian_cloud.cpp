@@ -55,6 +55,21 @@ Eigen::Matrix3f GaussianCloud::covariance(std::size_t i) const {
     return r * s.cwiseProduct(s).asDiagonal() * r.transpose();
 }
 
+void GaussianCloud::setSplat(std::size_t i, const Eigen::Vector3d& mean, const Eigen::Quaterniond& rotation,
+                             const Eigen::Vector3d& sigma, double alpha, const Eigen::Vector3d& colour) {
+    const Eigen::Quaterniond q = rotation.normalized();
+    for (int k = 0; k < 3; ++k) {
+        means[3 * i + k] = static_cast<float>(mean[k]);
+        log_scales[3 * i + k] = static_cast<float>(std::log(sigma[k]));
+        sh_dc[3 * i + k] = static_cast<float>((colour[k] - 0.5) / kShC0);
+    }
+    rotations[4 * i] = static_cast<float>(q.w());
+    rotations[4 * i + 1] = static_cast<float>(q.x());
+    rotations[4 * i + 2] = static_cast<float>(q.y());
+    rotations[4 * i + 3] = static_cast<float>(q.z());
+    opacity_logits[i] = logit(static_cast<float>(std::clamp(alpha, 1e-4, 1.0 - 1e-4)));
+}
+
 void GaussianCloud::compact(std::span<const std::uint8_t> keep) {
     if (keep.size() != size()) throw Error("Gaussian cloud: keep mask does not match the splat count");
     compactRecords(means, 3, keep);

@@ -148,18 +148,8 @@ SampleScene generateSampleScene(const SampleSceneParams& params) {
             color = Eigen::Vector3d::Constant(splat_random.uniform(0.3, 0.9));
             alpha = splat_random.uniform(0.05, 0.3);
         }
-        const Eigen::Vector3d moved = room_to_reconstruction.apply(position);
-        const Eigen::Quaterniond q = (room_to_reconstruction.rotation() * Eigen::Quaterniond(frame)).normalized();
-        for (int k = 0; k < 3; ++k) {
-            g.means[3 * i + k] = static_cast<float>(moved[k]);
-            g.log_scales[3 * i + k] = static_cast<float>(std::log(sigma[k]));
-            g.sh_dc[3 * i + k] = static_cast<float>((color[k] - 0.5) / kShC0);
-        }
-        g.rotations[4 * i] = static_cast<float>(q.w());
-        g.rotations[4 * i + 1] = static_cast<float>(q.x());
-        g.rotations[4 * i + 2] = static_cast<float>(q.y());
-        g.rotations[4 * i + 3] = static_cast<float>(q.z());
-        g.opacity_logits[i] = logit(static_cast<float>(alpha));
+        g.setSplat(i, room_to_reconstruction.apply(position), room_to_reconstruction.rotation() * Eigen::Quaterniond(frame),
+                   sigma, alpha, color);
         for (std::size_t k = 0; k < 9; ++k) g.sh_rest[9 * i + k] = static_cast<float>(splat_random.normal(0.0, 0.03));
     }
     return scene;

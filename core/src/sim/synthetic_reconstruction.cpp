@@ -32,21 +32,6 @@ Eigen::Matrix3d frameFromNormal(const Eigen::Vector3d& n, Random& random) {
     return frame;
 }
 
-void setSplat(GaussianCloud& g, std::size_t i, const Eigen::Vector3d& mean, const Eigen::Matrix3d& frame,
-              const Eigen::Vector3d& sigma, double alpha, const Eigen::Vector3d& colour) {
-    const Eigen::Quaterniond q(frame);
-    for (int k = 0; k < 3; ++k) {
-        g.means[3 * i + k] = static_cast<float>(mean[k]);
-        g.log_scales[3 * i + k] = static_cast<float>(std::log(sigma[k]));
-        g.sh_dc[3 * i + k] = static_cast<float>((colour[k] - 0.5) / kShC0);
-    }
-    g.rotations[4 * i] = static_cast<float>(q.w());
-    g.rotations[4 * i + 1] = static_cast<float>(q.x());
-    g.rotations[4 * i + 2] = static_cast<float>(q.y());
-    g.rotations[4 * i + 3] = static_cast<float>(q.z());
-    g.opacity_logits[i] = logit(static_cast<float>(std::clamp(alpha, 0.01, 0.99)));
-}
-
 }  // namespace
 
 SyntheticReconstruction synthesizeSplats(const TriangleMesh& scene, const std::vector<Pose>& true_poses, SplatProfile profile,
@@ -87,20 +72,20 @@ SyntheticReconstruction synthesizeSplats(const TriangleMesh& scene, const std::v
         rho = std::clamp(rho, 1e-6, 1.0);
         const Eigen::Vector3d sigma(tangent, tangent * random.uniform(0.5, 1.0), tangent * rho);
         const Eigen::Vector3d colour = Eigen::Vector3d::Constant(random.uniform(0.2, 0.9));
-        setSplat(g, i, mean, frameFromNormal(n, random), sigma, random.uniform(0.5, 0.99), colour);
+        g.setSplat(i, mean, Eigen::Quaterniond(frameFromNormal(n, random)), sigma, random.uniform(0.5, 0.99), colour);
     }
     for (std::size_t i = n_surface; i < n_surface + n_float; ++i) {  // floaters: faint, round, anywhere in the room
         const Eigen::Vector3d mean = bounds.min() + bounds.sizes().cwiseProduct(
                                                         Eigen::Vector3d(random.uniform(), random.uniform(), random.uniform()));
         const double s = random.uniform(0.02, 0.08);
-        setSplat(g, i, mean, randomRotation(random).toRotationMatrix(), Eigen::Vector3d(s, s * random.uniform(0.6, 1), s * random.uniform(0.6, 1)),
+        g.setSplat(i, mean, randomRotation(random), Eigen::Vector3d(s, s * random.uniform(0.6, 1), s * random.uniform(0.6, 1)),
                  random.uniform(0.02, 0.3), Eigen::Vector3d::Constant(0.6));
     }
     for (std::size_t i = n_surface + n_float; i < p.splats; ++i) {  // sky: large splats 12-30 m away
         const Eigen::Vector3d direction = Eigen::Vector3d(random.normal(), std::abs(random.normal()), random.normal()).normalized();
         const Eigen::Vector3d mean = bounds.center() + direction * random.uniform(12.0, 30.0);
         const double s = random.uniform(0.3, 1.5);
-        setSplat(g, i, mean, randomRotation(random).toRotationMatrix(), Eigen::Vector3d(s, s * random.uniform(0.3, 1), s * random.uniform(0.1, 1)),
+        g.setSplat(i, mean, randomRotation(random), Eigen::Vector3d(s, s * random.uniform(0.3, 1), s * random.uniform(0.1, 1)),
                  random.uniform(0.3, 0.9), Eigen::Vector3d(0.5, 0.7, 0.9));
     }
     applyTransform(g, out.world_to_sfm);

@@ -84,6 +84,11 @@ public:
     // Covariance Σ = R S² Rᵀ in the cloud's frame.
     Eigen::Matrix3f covariance(std::size_t i) const;
 
+    // Sets splat i from activated values: linear σ per axis, alpha in (0, 1), base colour in 0..1
+    // (its DC coefficients; higher bands untouched).
+    void setSplat(std::size_t i, const Eigen::Vector3d& mean, const Eigen::Quaterniond& rotation, const Eigen::Vector3d& sigma,
+                  double alpha, const Eigen::Vector3d& colour);
+
     // Keeps splat i where keep[i] != 0, preserving order, in place (keep.size() == size()).
     void compact(std::span<const std::uint8_t> keep);
 
