@@ -13,6 +13,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <array>
 #include <cmath>
 
 namespace mrc::registration {
@@ -20,39 +21,59 @@ namespace mrc::registration {
 PointCloud voxelDownsample(const PointCloud& cloud, float voxel_m) {
     if (!(voxel_m > 0) || !std::isfinite(voxel_m)) throw ParameterError("voxel size must be a positive number of metres");
     const float inverse = 1.0f / voxel_m;
-    VoxelTable table(cloud.size() / 8 + 16);
-    std::vector<std::uint32_t> slots(cloud.size());
-    std::vector<std::uint32_t> counts;
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-        slots[i] = table.insert(voxelKey(voxelOf(cloud.position(i), inverse)));
-        if (slots[i] == counts.size()) counts.push_back(0);
-        ++counts[slots[i]];
-    }
-    const std::size_t voxels = counts.size();
+    const std::size_t n = cloud.size();
     const bool normals = cloud.hasNormals(), colours = cloud.hasColors();
-    std::vector<Eigen::Vector3d> sums(voxels, Eigen::Vector3d::Zero()), normal_sums, colour_sums;
-    if (normals) normal_sums.assign(voxels, Eigen::Vector3d::Zero());
-    if (colours) colour_sums.assign(voxels, Eigen::Vector3d::Zero());
-    for (std::size_t i = 0; i < cloud.size(); ++i) {
-        const std::uint32_t v = slots[i];
-        sums[v] += cloud.position(i).cast<double>();
-        if (normals) normal_sums[v] += cloud.normal(i).cast<double>();
-        if (colours) colour_sums[v] += Eigen::Vector3d(cloud.colors[3 * i], cloud.colors[3 * i + 1], cloud.colors[3 * i + 2]);
-    }
+    LargeArray<std::uint64_t> keys(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i < range.end(); ++i) keys[i] = voxelKey(voxelOf(cloud.position(i), inverse));
+    });
+    // The voxels are split into a fixed number of shards by key, each accumulated by one task in
+    // one pass; a fixed count (not the core count) keeps the output order the same everywhere.
+    constexpr std::size_t kShards = 4;
+    struct Shard {
+        std::vector<Eigen::Vector3d> sums, normal_sums, colour_sums;
+        std::vector<std::uint32_t> counts;
+    };
+    std::array<Shard, kShards> shards;
+    auto shardOf = [](std::uint64_t key) { return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 62); };
+    tbb::parallel_for(std::size_t(0), kShards, [&](std::size_t s) {
+        Shard& shard = shards[s];
+        VoxelTable table(n / (8 * kShards) + 16);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (shardOf(keys[i]) != s) continue;
+            const std::uint32_t v = table.insert(keys[i]);
+            if (v == shard.counts.size()) {
+                shard.counts.push_back(0);
+                shard.sums.emplace_back(Eigen::Vector3d::Zero());
+                if (normals) shard.normal_sums.emplace_back(Eigen::Vector3d::Zero());
+                if (colours) shard.colour_sums.emplace_back(Eigen::Vector3d::Zero());
+            }
+            ++shard.counts[v];
+            shard.sums[v] += cloud.position(i).cast<double>();
+            if (normals) shard.normal_sums[v] += cloud.normal(i).cast<double>();
+            if (colours)
+                shard.colour_sums[v] += Eigen::Vector3d(cloud.colors[3 * i], cloud.colors[3 * i + 1], cloud.colors[3 * i + 2]);
+        }
+    });
+    std::size_t voxels = 0;
+    for (const Shard& shard : shards) voxels += shard.counts.size();
     PointCloud out;
     out.positions.resize(3 * voxels);
     if (normals) out.normals.resize(3 * voxels);
     if (colours) out.colors.resize(3 * voxels);
-    for (std::size_t v = 0; v < voxels; ++v) {
-        const Eigen::Vector3d c = sums[v] / counts[v];
-        for (int k = 0; k < 3; ++k) out.positions[3 * v + k] = static_cast<float>(c[k]);
-        if (normals) {
-            const Eigen::Vector3d n = normal_sums[v].norm() > 0 ? normal_sums[v].normalized() : Eigen::Vector3d::UnitZ();
-            for (int k = 0; k < 3; ++k) out.normals[3 * v + k] = static_cast<float>(n[k]);
+    std::size_t o = 0;
+    for (const Shard& shard : shards)
+        for (std::size_t v = 0; v < shard.counts.size(); ++v, ++o) {
+            const Eigen::Vector3d c = shard.sums[v] / shard.counts[v];
+            for (int k = 0; k < 3; ++k) out.positions[3 * o + k] = static_cast<float>(c[k]);
+            if (normals) {
+                const Eigen::Vector3d nn = shard.normal_sums[v].norm() > 0 ? shard.normal_sums[v].normalized() : Eigen::Vector3d::UnitZ();
+                for (int k = 0; k < 3; ++k) out.normals[3 * o + k] = static_cast<float>(nn[k]);
+            }
+            if (colours)
+                for (int k = 0; k < 3; ++k)
+                    out.colors[3 * o + k] = static_cast<std::uint8_t>(shard.colour_sums[v][k] / shard.counts[v] + 0.5);
         }
-        if (colours)
-            for (int k = 0; k < 3; ++k) out.colors[3 * v + k] = static_cast<std::uint8_t>(colour_sums[v][k] / counts[v] + 0.5);
-    }
     return out;
 }
 
