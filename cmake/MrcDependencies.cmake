@@ -16,7 +16,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_path(MRC_LZF_INCLUDE_DIR lzf.h PATH_SUFFIXES liblzf REQUIRED)
 find_library(MRC_LZF_LIBRARY lzf REQUIRED)
 
-# PCL: never find_package(PCL). Its config pulls in VTK::GUISupportQt, which links Qt 5 and breaks
+# PCL: never through PCL's own CMake package config, which pulls in VTK::GUISupportQt, links Qt 5 and breaks
 # the Qt 6 build. We locate headers and the non-visualisation libraries ourselves.
 find_path(MRC_PCL_INCLUDE_DIR pcl/point_types.h PATH_SUFFIXES pcl-1.13 pcl-1.12 REQUIRED)
 add_library(mrc_pcl INTERFACE)

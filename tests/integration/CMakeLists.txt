@@ -21,7 +21,7 @@ set_tests_properties(cli.plugins_listed PROPERTIES PASS_REGULAR_EXPRESSION "pts.
 add_test(NAME xr.probe COMMAND mrcompare-xr)
 set_tests_properties(xr.probe PROPERTIES PASS_REGULAR_EXPRESSION "OpenXR loader API 1\\.0\\." LABELS integration)
 
-# No binary or library we build may load Qt 5 (the find_package(PCL) trap).
+# No binary or library we build may load Qt 5 (the trap of PCL's CMake package config).
 add_test(NAME build.no_qt5_linked
   COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_no_qt5.cmake)
 set_tests_properties(build.no_qt5_linked PROPERTIES LABELS integration)
