@@ -14,6 +14,15 @@ namespace mrc::io {
 
 namespace {
 
+// Maps the file and hands its bytes and the report to `read`, which returns the asset data.
+template <typename Read>
+plugin::ImportResult readMapped(const std::string& path, Read read) {
+    const MappedFile file(path);
+    plugin::ImportResult result{PointCloud{}, {}, LengthUnit::Metres};
+    result.data = read(file.bytes(), result.report);
+    return result;
+}
+
 bool hasPlyMagic(std::span<const std::uint8_t> head) {
     return head.size() >= 4 && std::memcmp(head.data(), "ply", 3) == 0 && (head[3] == '\n' || head[3] == '\r');
 }
@@ -94,13 +103,10 @@ public:
         return 0;
     }
     plugin::ImportResult read(const std::string& path, const plugin::ParameterValues& options) const override {
-        const MappedFile file(path);
         SpzReadOptions spz;
         const std::string axes = options.getString(parameters(), "axes");
         spz.file_axes = axes == "auto" ? AxisConvention::Unknown : axisConventionFromString(axes);
-        plugin::ImportResult result{GaussianCloud{}, {}, LengthUnit::Metres};
-        result.data = readSpz(file.bytes(), path, result.report, spz);
-        return result;
+        return readMapped(path, [&](auto bytes, io::ReadReport& report) { return readSpz(bytes, path, report, spz); });
     }
 };
 
@@ -114,10 +120,7 @@ public:
         return extensionOf(path) == "splat" ? 60 : 0;
     }
     plugin::ImportResult read(const std::string& path, const plugin::ParameterValues&) const override {
-        const MappedFile file(path);
-        plugin::ImportResult result{GaussianCloud{}, {}, LengthUnit::Metres};
-        result.data = readSplat(file.bytes(), path, result.report);
-        return result;
+        return readMapped(path, [&](auto bytes, io::ReadReport& report) { return readSplat(bytes, path, report); });
     }
 };
 
@@ -133,10 +136,7 @@ public:
         return extensionOf(path) == "ksplat" ? 95 : 20;
     }
     plugin::ImportResult read(const std::string& path, const plugin::ParameterValues&) const override {
-        const MappedFile file(path);
-        plugin::ImportResult result{GaussianCloud{}, {}, LengthUnit::Metres};
-        result.data = readKsplat(file.bytes(), path, result.report);
-        return result;
+        return readMapped(path, [&](auto bytes, io::ReadReport& report) { return readKsplat(bytes, path, report); });
     }
 };
 
@@ -239,10 +239,7 @@ public:
         return extensionOf(path) == "pcd" ? 50 : 0;
     }
     plugin::ImportResult read(const std::string& path, const plugin::ParameterValues&) const override {
-        const MappedFile file(path);
-        plugin::ImportResult result{PointCloud{}, {}, LengthUnit::Metres};
-        result.data = readPcd(file.bytes(), path, result.report);
-        return result;
+        return readMapped(path, [&](auto bytes, io::ReadReport& report) { return readPcd(bytes, path, report); });
     }
 };
 
@@ -256,10 +253,7 @@ public:
         return std::find(e.begin(), e.end(), extensionOf(path)) != e.end() ? 60 : 0;
     }
     plugin::ImportResult read(const std::string& path, const plugin::ParameterValues&) const override {
-        const MappedFile file(path);
-        plugin::ImportResult result{PointCloud{}, {}, LengthUnit::Metres};
-        result.data = readTextPoints(file.bytes(), path, result.report);
-        return result;
+        return readMapped(path, [&](auto bytes, io::ReadReport& report) { return readTextPoints(bytes, path, report); });
     }
 };
 
@@ -284,10 +278,8 @@ public:
         return std::find(e.begin(), e.end(), extensionOf(path)) != e.end() ? 90 : 30;
     }
     plugin::ImportResult read(const std::string& path, const plugin::ParameterValues& options) const override {
-        const MappedFile file(path);
-        plugin::ImportResult result{PointCloud{}, {}, LengthUnit::Metres};
-        result.data = readQuestScan(file.bytes(), path, result.report, options.getBool(parameters(), "unity_axes"));
-        return result;
+        const bool unity_axes = options.getBool(parameters(), "unity_axes");
+        return readMapped(path, [&](auto bytes, io::ReadReport& report) { return readQuestScan(bytes, path, report, unity_axes); });
     }
 };
 

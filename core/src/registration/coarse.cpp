@@ -57,18 +57,7 @@ CoarseEstimate estimateTurboClique(const Correspondences& c, const TurboCliquePa
         return best;
     }
     // Hard compatibility C as a bitset graph.
-    CompatibilityGraph graph(n);
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 64), [&](const auto& range) {
-        for (std::size_t i = range.begin(); i < range.end(); ++i) {
-            std::uint64_t* row = graph.row(i);
-            for (std::size_t j = 0; j < n; ++j) {
-                if (j == i) continue;
-                const double ds = (c.source.col(static_cast<Eigen::Index>(i)) - c.source.col(static_cast<Eigen::Index>(j))).norm();
-                const double dt = (c.target.col(static_cast<Eigen::Index>(i)) - c.target.col(static_cast<Eigen::Index>(j))).norm();
-                if (std::abs(ds - dt) < p.compatibility_m) row[j >> 6] |= std::uint64_t(1) << (j & 63);
-            }
-        }
-    });
+    const CompatibilityGraph graph = lengthConsistencyGraph(c, 1.0, p.compatibility_m);
     // Second-order compatibility SC² = (C·C) ⊙ C: common neighbours of compatible pairs, computed
     // only on C's edges (the sparse structure) by popcounts of row intersections.
     auto sc2 = [&](std::size_t i, std::size_t j) {

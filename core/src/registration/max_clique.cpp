@@ -1,5 +1,8 @@
 #include "mrc/registration/max_clique.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <bit>
 #include <chrono>
@@ -59,6 +62,44 @@ std::size_t CompatibilityGraph::edgeCount() const {
     std::size_t total = 0;
     for (std::size_t a = 0; a < n_; ++a) total += degree(a);
     return total / 2;
+}
+
+CompatibilityGraph lengthConsistencyGraph(const Correspondences& c, double scale, double max_difference_m) {
+    const std::size_t n = c.size();
+    // Rows are filled 64 columns at a time from structure-of-arrays floats, so the distance
+    // tests vectorise; each thread writes only its own rows, and only columns after the row (the
+    // upper triangle), which mirrorUpperTriangle then completes.
+    CompatibilityGraph graph(n);
+    std::vector<float> soa(6 * n);
+    for (std::size_t j = 0; j < n; ++j)
+        for (int k = 0; k < 3; ++k) {
+            soa[k * n + j] = static_cast<float>(scale * c.source(k, static_cast<Eigen::Index>(j)));
+            soa[(3 + k) * n + j] = static_cast<float>(c.target(k, static_cast<Eigen::Index>(j)));
+        }
+    const float bound = static_cast<float>(max_difference_m);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 64), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+            std::uint64_t* row = graph.row(i);
+            const float ax = soa[i], ay = soa[n + i], az = soa[2 * n + i];
+            const float bx = soa[3 * n + i], by = soa[4 * n + i], bz = soa[5 * n + i];
+            for (std::size_t block = i / 64 * 64; block < n; block += 64) {
+                const std::size_t end = std::min(n, block + 64);
+                std::uint8_t ok[64] = {0};
+                for (std::size_t j = block; j < end; ++j) {
+                    const float sx = ax - soa[j], sy = ay - soa[n + j], sz = az - soa[2 * n + j];
+                    const float tx = bx - soa[3 * n + j], ty = by - soa[4 * n + j], tz = bz - soa[5 * n + j];
+                    const float ds = std::sqrt(sx * sx + sy * sy + sz * sz), dt = std::sqrt(tx * tx + ty * ty + tz * tz);
+                    ok[j - block] = std::abs(ds - dt) <= bound;
+                }
+                std::uint64_t bits = 0;
+                for (std::size_t k = 0; k < end - block; ++k) bits |= std::uint64_t(ok[k]) << k;
+                row[block >> 6] = bits;
+            }
+            row[i >> 6] &= ~((std::uint64_t(2) << (i & 63)) - 1);  // keep columns after i only
+        }
+    });
+    graph.mirrorUpperTriangle();
+    return graph;
 }
 
 namespace {

@@ -4,6 +4,8 @@
 // heuristic so a time-out still returns a large clique.
 #pragma once
 
+#include "mrc/registration/estimates.h"
+
 #include <cstdint>
 #include <vector>
 
@@ -35,6 +37,10 @@ struct CliqueResult {
     bool exact = false;                   // false when the time budget ran out first
     std::size_t max_core = 0;             // the graph's degeneracy (an upper bound is max_core + 1)
 };
+
+// Matches i and j are consistent when the lengths |s_i - s_j| (times `scale`) and |t_i - t_j|
+// differ by at most `max_difference_m`: the pairwise-invariant test of TEASER++ and TurboReg.
+CompatibilityGraph lengthConsistencyGraph(const Correspondences& correspondences, double scale, double max_difference_m);
 
 CliqueResult maxClique(const CompatibilityGraph& graph, double time_budget_s = 0.2);
 
