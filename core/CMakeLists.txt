@@ -46,6 +46,8 @@ add_library(mrc_core SHARED
   src/registration/builtin_estimators.cpp
   src/eval/trajectory.cpp
   src/eval/controlled.cpp
+  src/eval/controlled_bench.cpp
+  src/eval/plots.cpp
   src/sim/depth_scanner.cpp
   src/sim/procedural_scene.cpp
   src/sim/synthetic_reconstruction.cpp
@@ -70,7 +72,8 @@ add_library(mrc_cli STATIC
   src/cli/commands/plugins.cpp
   src/cli/commands/convert.cpp
   src/cli/commands/register.cpp
-  src/cli/commands/scan_sim.cpp)
+  src/cli/commands/scan_sim.cpp
+  src/cli/commands/bench.cpp)
 target_link_libraries(mrc_cli PUBLIC mrc_core PRIVATE mrc_project_options CLI11::CLI11)
 
 add_executable(mrcompare src/cli/main.cpp)

@@ -38,3 +38,20 @@ if(EXISTS ${MRC_SHARED}/meshes/tinyobjloader-cornell_box.obj)
            --duration 3 --out ${CMAKE_CURRENT_BINARY_DIR}/cornell-scan.ply)
   set_tests_properties(cli.scan_sim PROPERTIES PASS_REGULAR_EXPRESSION "scans, [0-9]+ rays, [1-9][0-9]+ points" LABELS integration)
 endif()
+
+# The controlled benchmark's quick run (about 10 s here), then its report checked.
+add_test(NAME cli.bench_controlled_quick
+         COMMAND mrcompare bench controlled --quick --out ${CMAKE_CURRENT_BINARY_DIR}/controlled-quick)
+set_tests_properties(cli.bench_controlled_quick PROPERTIES
+  PASS_REGULAR_EXPRESSION "With radius crop \\+ density filters.*Total.*Without filters.*Tau sweep.*Report written"
+  FIXTURES_SETUP controlled_quick LABELS integration TIMEOUT 120)
+add_test(NAME cli.bench_controlled_quick_report
+  COMMAND ${CMAKE_COMMAND} -DREPORT=${CMAKE_CURRENT_BINARY_DIR}/controlled-quick -P ${CMAKE_CURRENT_SOURCE_DIR}/check_controlled_quick.cmake)
+set_tests_properties(cli.bench_controlled_quick_report PROPERTIES FIXTURES_REQUIRED controlled_quick LABELS integration)
+add_test(NAME cli.bench_controlled_rerun
+         COMMAND mrcompare bench controlled --rerun ${CMAKE_CURRENT_BINARY_DIR}/controlled-quick/runs/closet-s1-mcmc-tls+vgicp-filters-tau1.json)
+set_tests_properties(cli.bench_controlled_rerun PROPERTIES
+  PASS_REGULAR_EXPRESSION "\"method\": \"tls\\+vgicp\".*\"success\": true"
+  FIXTURES_REQUIRED controlled_quick LABELS integration)
+add_test(NAME cli.bench_controlled_bad_scene COMMAND mrcompare bench controlled --scenes attic --out ${CMAKE_CURRENT_BINARY_DIR}/bad)
+set_tests_properties(cli.bench_controlled_bad_scene PROPERTIES PASS_REGULAR_EXPRESSION "unknown scene 'attic'" LABELS integration)

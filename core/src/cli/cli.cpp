@@ -28,6 +28,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addConvertCommand(app, context);
     addRegisterCommand(app, context);
     addScanSimCommand(app, context);
+    addBenchCommand(app, context);
     addPluginsCommand(app, context);
 
     // An unknown first word is a mistyped command, said as such rather than as an "extra argument".

@@ -2,11 +2,15 @@
 
 #include "mrc/eval/trajectory.h"
 #include "mrc/model/apply_transform.h"
+#include "mrc/registration/pipeline.h"
 #include "mrc/sim/depth_scanner.h"
 #include "mrc/sim/procedural_scene.h"
 #include "mrc/util/error.h"
 
 #include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
 
 namespace mrc::eval {
 
@@ -14,91 +18,129 @@ std::vector<std::string> controlledMethods() {
     return {"icp", "gicp", "vgicp", "tls+vgicp", "turbo+vgicp", "ransac+vgicp", "fgr+vgicp"};
 }
 
-ControlledResult runControlledCase(const ControlledCase& c) {
-    ControlledResult result;
-    result.input = c;
-    const TriangleMesh scene = sim::proceduralScene(c.scene, c.seed);
+PreparedControlledScene prepareControlledScene(const ControlledSceneParams& params) {
+    const auto start = std::chrono::steady_clock::now();
+    PreparedControlledScene prepared;
+    prepared.params = params;
+    const TriangleMesh scene = sim::proceduralScene(params.scene, params.seed);
     Eigen::AlignedBox3d bounds;
     for (std::size_t i = 0; i < scene.vertexCount(); ++i) bounds.extend(scene.vertex(i).cast<double>());
-    const std::vector<Pose> truth = sim::roomWalk(bounds, 1.6, c.walk_seconds, sim::DepthScannerParams{}.scan_interval_s);
+    prepared.true_poses = sim::roomWalk(bounds, 1.6, params.walk_seconds, sim::DepthScannerParams{}.scan_interval_s);
     sim::DepthScannerParams scanner_params;
-    scanner_params.seed = c.seed;
-    const PointCloud scan = sim::DepthScanner(scene).scan(truth, scanner_params);
-    result.scan_points = scan.size();
+    scanner_params.seed = params.seed;
+    prepared.scan = sim::DepthScanner(scene).scan(prepared.true_poses, scanner_params);
 
     sim::SyntheticReconstructionParams recon_params;
-    recon_params.splats = c.splats;
-    recon_params.seed = c.seed;
-    sim::SyntheticReconstruction recon = sim::synthesizeSplats(scene, truth, c.profile, recon_params);
-    result.true_scale = 1.0 / recon.world_to_sfm.scale();
+    recon_params.splats = params.splats;
+    recon_params.seed = params.seed;
+    sim::SyntheticReconstruction recon = sim::synthesizeSplats(scene, prepared.true_poses, params.profile, recon_params);
+    prepared.true_scale = 1.0 / recon.world_to_sfm.scale();
 
     // Scale from the trajectories (as evo does), applied to the reconstruction and its poses.
     Trajectory reference, estimate;
-    for (std::size_t i = 0; i < truth.size(); ++i) {
-        reference.push_back({static_cast<double>(i), truth[i]});
+    for (std::size_t i = 0; i < prepared.true_poses.size(); ++i) {
+        reference.push_back({static_cast<double>(i), prepared.true_poses[i]});
         estimate.push_back({static_cast<double>(i), recon.estimated_poses[i]});
     }
     const double scale = alignTrajectories(reference, estimate, true).estimate_to_reference.scale();
-    result.recovered_scale = scale;
+    prepared.recovered_scale = scale;
     const Transform scaling = Transform::fromQuaternionTranslation(Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero(), scale);
     applyTransform(recon.splats, scaling);
-    std::vector<Pose> scaled_poses;
+    prepared.source = std::move(recon.splats);
+    prepared.true_transform = recon.world_to_sfm.inverse() * scaling.inverse();
     for (const Pose& p : recon.estimated_poses) {
         const Transform s = scaling * p;  // position scaled, orientation kept
-        scaled_poses.push_back(Transform::fromQuaternionTranslation(s.rotation(), s.translation()));
+        prepared.scaled_poses.push_back(Transform::fromQuaternionTranslation(s.rotation(), s.translation()));
     }
+    prepared.prepare_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return prepared;
+}
+
+ControlledResult runControlled(const PreparedControlledScene& scene, const ControlledRunParams& run) {
+    ControlledResult result;
+    static_cast<ControlledSceneParams&>(result.input) = scene.params;
+    static_cast<ControlledRunParams&>(result.input) = run;
+    result.scan_points = scene.scan.size();
+    result.true_scale = scene.true_scale;
+    result.recovered_scale = scene.recovered_scale;
 
     registration::PipelineParams params = registration::preset("paper-replica");
-    params.source.enabled = c.filters || c.tau >= 0;
-    if (!c.filters) {
+    params.source.enabled = run.filters || run.tau < 1.0;  // tau < 0 (auto) prunes too
+    if (!run.filters) {
         params.source.crop_radius_m = 1e6;
         params.source.density_min_points = 1;
     }
-    params.source.tau = c.tau;
-    const auto plus = c.method.find('+');
+    params.source.tau = run.tau;
+    const auto plus = run.method.find('+');
     if (plus == std::string::npos) {
         params.coarse = registration::CoarseMethod::None;
-        params.fine.method = registration::fineMethodFromString(c.method);
+        params.fine.method = registration::fineMethodFromString(run.method);
     } else {
-        params.coarse = registration::coarseMethodFromString(c.method.substr(0, plus));
-        params.fine.method = registration::fineMethodFromString(c.method.substr(plus + 1));
+        params.coarse = registration::coarseMethodFromString(run.method.substr(0, plus));
+        params.fine.method = registration::fineMethodFromString(run.method.substr(plus + 1));
     }
-    const registration::RegistrationResult registered = registration::registerAssets(recon.splats, scan, params);
+    const registration::RegistrationResult registered = registration::registerAssets(scene.source, scene.scan, params);
     result.valid = registered.validity.valid;
     result.registration_seconds = registered.total_seconds;
+    result.tau_used = params.source.enabled ? registered.tau_used : 1.0;
     result.retention = registered.source_points
                            ? static_cast<double>(registered.source_after_filters) / static_cast<double>(registered.source_points)
                            : 0.0;
-    double t_sum = 0.0, r_sum = 0.0;
-    for (std::size_t i = 0; i < truth.size(); ++i) {
-        const PoseError e = poseError(registered.transform * scaled_poses[i], truth[i]);
+    double t_sum = 0.0, r_sum = 0.0, registration_sq = 0.0;
+    for (std::size_t i = 0; i < scene.true_poses.size(); ++i) {
+        const PoseError e = poseError(registered.transform * scene.scaled_poses[i], scene.true_poses[i]);
         t_sum += e.translation_m;
         r_sum += e.rotation_deg;
+        const Eigen::Vector3d c = scene.scaled_poses[i].translation();
+        registration_sq += (registered.transform.apply(c) - scene.true_transform.apply(c)).squaredNorm();
     }
-    result.translation_error_m = t_sum / static_cast<double>(truth.size());
-    result.rotation_error_deg = r_sum / static_cast<double>(truth.size());
-    result.success = result.translation_error_m <= 0.05 && result.rotation_error_deg <= 5.0;
+    const double n = static_cast<double>(scene.true_poses.size());
+    result.translation_error_m = t_sum / n;
+    result.rotation_error_deg = r_sum / n;
+    result.registration_error_m = std::sqrt(registration_sq / n);
+    result.success = result.translation_error_m <= kSuccessTranslationM && result.rotation_error_deg <= kSuccessRotationDeg;
     return result;
 }
+
+ControlledResult runControlledCase(const ControlledCase& c) { return runControlled(prepareControlledScene(c), c); }
 
 nlohmann::json toJson(const ControlledResult& r) {
     return {{"scene", r.input.scene},
             {"seed", r.input.seed},
             {"profile", sim::toString(r.input.profile)},
+            {"splats", r.input.splats},
+            {"walk_seconds", r.input.walk_seconds},
             {"method", r.input.method},
             {"filters", r.input.filters},
             {"tau", r.input.tau < 0 ? nlohmann::json("auto") : nlohmann::json(r.input.tau)},
-            {"splats", r.input.splats},
-            {"walk_seconds", r.input.walk_seconds},
+            {"tau_used", r.tau_used},
             {"success", r.success},
             {"valid", r.valid},
             {"translation_error_m", r.translation_error_m},
             {"rotation_error_deg", r.rotation_error_deg},
+            {"registration_error_m", r.registration_error_m},
             {"recovered_scale", r.recovered_scale},
             {"true_scale", r.true_scale},
             {"retention", r.retention},
             {"registration_seconds", r.registration_seconds},
             {"scan_points", r.scan_points}};
+}
+
+ControlledCase controlledCaseFromJson(const nlohmann::json& j) {
+    try {
+        ControlledCase c;
+        c.scene = j.at("scene").get<std::string>();
+        c.seed = j.at("seed").get<std::uint64_t>();
+        c.profile = sim::splatProfileFromString(j.at("profile").get<std::string>());
+        c.splats = j.at("splats").get<std::size_t>();
+        c.walk_seconds = j.at("walk_seconds").get<double>();
+        c.method = j.at("method").get<std::string>();
+        c.filters = j.at("filters").get<bool>();
+        c.tau = j.at("tau").is_string() ? -1.0 : j.at("tau").get<double>();
+        return c;
+    } catch (const nlohmann::json::exception& e) {
+        throw ParameterError(std::string("controlled-benchmark run description: ") + e.what());
+    }
 }
 
 }  // namespace mrc::eval

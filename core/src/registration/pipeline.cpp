@@ -99,6 +99,12 @@ PointCloud subset(const PointCloud& cloud, const filters::Indices& keep) {
     return out;
 }
 
+Eigen::Vector3f centroid(const PointCloud& cloud) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < cloud.size(); ++i) sum += cloud.position(i).cast<double>();
+    return cloud.size() ? Eigen::Vector3f((sum / static_cast<double>(cloud.size())).cast<float>()) : Eigen::Vector3f::Zero();
+}
+
 RegistrationResult cancelled(RegistrationResult result) {
     result.validity.valid = false;
     result.validity.reasons.push_back("cancelled");
@@ -120,13 +126,17 @@ RegistrationResult registerAssets(const AssetData& source_data, const PointCloud
     if (const auto* splats = std::get_if<GaussianCloud>(&source_data)) {
         result.source_points = splats->size();
         filters::Indices keep = filters::allIndices(splats->size());
+        // The filters read an empty index list as "all", so the chain stops once nothing is left.
         if (sf.enabled) {
             keep = filters::sphereCrop(splats->means, keep, Eigen::Vector3f::Zero(), static_cast<float>(sf.crop_radius_m));
-            keep = filters::voxelDensity(splats->means, keep, static_cast<float>(sf.density_cell_m), sf.density_min_points);
-            if (sf.min_opacity > 0) keep = filters::opacityAtLeast(*splats, keep, static_cast<float>(sf.min_opacity));
-            keep = filters::anisotropyAtMost(*splats, keep, sf.tau < 0 ? -1.0f : static_cast<float>(sf.tau), &result.tau_used);
+            if (!keep.empty())
+                keep = filters::voxelDensity(splats->means, keep, static_cast<float>(sf.density_cell_m), sf.density_min_points);
+            if (!keep.empty() && sf.min_opacity > 0)
+                keep = filters::opacityAtLeast(*splats, keep, static_cast<float>(sf.min_opacity));
+            if (!keep.empty())
+                keep = filters::anisotropyAtMost(*splats, keep, sf.tau < 0 ? -1.0f : static_cast<float>(sf.tau), &result.tau_used);
         }
-        source = filters::gaussianCentres(*splats, keep);
+        if (!keep.empty()) source = filters::gaussianCentres(*splats, keep);
     } else {
         if (const auto* mesh = std::get_if<TriangleMesh>(&source_data))
             source = sf.mesh_surface_samples ? filters::sampleMeshSurface(*mesh, sf.mesh_surface_samples) : filters::meshVertices(*mesh);
@@ -135,7 +145,8 @@ RegistrationResult registerAssets(const AssetData& source_data, const PointCloud
         result.source_points = source.size();
         if (sf.enabled) {
             filters::Indices keep = filters::sphereCrop(source.positions, {}, Eigen::Vector3f::Zero(), static_cast<float>(sf.crop_radius_m));
-            keep = filters::voxelDensity(source.positions, keep, static_cast<float>(sf.density_cell_m), sf.density_min_points);
+            if (!keep.empty())
+                keep = filters::voxelDensity(source.positions, keep, static_cast<float>(sf.density_cell_m), sf.density_min_points);
             source = subset(source, keep);
         }
     }
@@ -165,8 +176,12 @@ RegistrationResult registerAssets(const AssetData& source_data, const PointCloud
         result.source_keypoints = source_keys.size();
         result.target_keypoints = target_keys.size();
         if (!stages.begin("features")) return cancelled(result);
-        estimateNormals(source_keys, static_cast<float>(params.features.normal_radius_m));
-        estimateNormals(target_keys, static_cast<float>(params.features.normal_radius_m));
+        // FPFH depends on the sign of the normals, so both clouds must orient them alike: towards
+        // their own centroid, which for a room (scanned or reconstructed from inside) lies inside it
+        // and for an object inside the object. A frame origin is no good: a scan's origin can lie on
+        // its floor, which leaves the floor's normals with random signs.
+        estimateNormals(source_keys, static_cast<float>(params.features.normal_radius_m), centroid(source_keys));
+        estimateNormals(target_keys, static_cast<float>(params.features.normal_radius_m), centroid(target_keys));
         const auto source_features = computeFpfh(source_keys, static_cast<float>(params.features.fpfh_radius_m));
         const auto target_features = computeFpfh(target_keys, static_cast<float>(params.features.fpfh_radius_m));
         if (!stages.begin("match")) return cancelled(result);

@@ -1,6 +1,7 @@
 #include "mrc/sim/synthetic_reconstruction.h"
 
 #include "mrc/filters/filters.h"
+#include "mrc/sim/depth_scanner.h"
 #include "mrc/model/apply_transform.h"
 #include "mrc/util/error.h"
 #include "mrc/util/random.h"
@@ -32,6 +33,46 @@ Eigen::Matrix3d frameFromNormal(const Eigen::Vector3d& n, Random& random) {
     return frame;
 }
 
+// Surface samples that some capture camera sees: in its field of view, in range, facing it and
+// unoccluded. Candidates are drawn in rounds until `count` are found or the rounds run out (a
+// trajectory that sees little of the scene gives fewer).
+PointCloud visibleSurfaceSamples(const TriangleMesh& scene, const std::vector<Pose>& cameras, std::size_t count,
+                                 const SyntheticReconstructionParams& p) {
+    const DepthScanner caster(scene);
+    const double cos_half_fov = std::cos(0.5 * p.capture_field_of_view_deg * M_PI / 180.0);
+    PointCloud out;
+    std::vector<float> positions, normals;
+    Random order(p.seed * 977 + 3);
+    for (int round = 0; round < 8 && positions.size() < 3 * count; ++round) {
+        const PointCloud candidates = filters::sampleMeshSurface(scene, 2 * count, p.seed * 31 + 7 + 1000003ull * round);
+        for (std::size_t i = 0; i < candidates.size() && positions.size() < 3 * count; ++i) {
+            const Eigen::Vector3d x = candidates.position(i).cast<double>();
+            Eigen::Vector3d n = candidates.normal(i).cast<double>();
+            const std::size_t first = static_cast<std::size_t>(order.uniform() * static_cast<double>(cameras.size()));
+            for (std::size_t k = 0; k < std::min<std::size_t>(cameras.size(), 24); ++k) {  // a few cameras, from a random one
+                const Pose& camera = cameras[(first + k * 7) % cameras.size()];
+                Eigen::Vector3d to_camera = camera.translation() - x;
+                const double distance = to_camera.norm();
+                if (distance < 1e-6 || distance > p.capture_max_distance_m) continue;
+                to_camera /= distance;
+                const Eigen::Vector3d forward = -(camera.rotation() * Eigen::Vector3d::UnitZ());
+                if (forward.dot(-to_camera) < cos_half_fov) continue;
+                if (n.dot(to_camera) < 0) n = -n;  // either side of a thin panel
+                if (n.dot(to_camera) < 0.05) continue;
+                if (caster.castRay(x + 1e-3 * n, to_camera) < distance - 2e-3) continue;  // occluded
+                for (int c = 0; c < 3; ++c) {
+                    positions.push_back(static_cast<float>(x[c]));
+                    normals.push_back(static_cast<float>(n[c]));
+                }
+                break;
+            }
+        }
+    }
+    out.positions.assign(positions.begin(), positions.end());
+    out.normals.assign(normals.begin(), normals.end());
+    return out;
+}
+
 }  // namespace
 
 SyntheticReconstruction synthesizeSplats(const TriangleMesh& scene, const std::vector<Pose>& true_poses, SplatProfile profile,
@@ -40,10 +81,15 @@ SyntheticReconstruction synthesizeSplats(const TriangleMesh& scene, const std::v
     if (!(p.min_sfm_scale > 0 && p.max_sfm_scale >= p.min_sfm_scale)) throw ParameterError("SfM scale range must be positive");
     Random random(p.seed * 0x2545F4914F6CDD1Dull + 17);
     SyntheticReconstruction out;
-    // The unknown similarity of the SfM frame: log-uniform scale, any rotation, a few metres away.
+    // The unknown similarity of the SfM frame: log-uniform scale, any rotation, and the origin near
+    // the cameras' centroid (within 0.5 m), as Nerfstudio's pose centring leaves it; the source's
+    // radius crop is about that origin.
     const double scale = std::exp(random.uniform(std::log(p.min_sfm_scale), std::log(p.max_sfm_scale)));
-    out.world_to_sfm = Transform::fromQuaternionTranslation(
-        randomRotation(random), Eigen::Vector3d(random.uniform(-3, 3), random.uniform(-3, 3), random.uniform(-3, 3)), scale);
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const Pose& pose : true_poses) centroid += pose.translation() / static_cast<double>(true_poses.size());
+    const Eigen::Quaterniond rotation = randomRotation(random);
+    const Eigen::Vector3d offset_m(random.uniform(-0.5, 0.5), random.uniform(-0.5, 0.5), random.uniform(-0.5, 0.5));
+    out.world_to_sfm = Transform::fromQuaternionTranslation(rotation, -scale * (rotation * (centroid + offset_m)), scale);
     for (const Pose& pose : true_poses) {
         const Transform noise = Transform::fromQuaternionTranslation(
             Eigen::Quaterniond(Eigen::AngleAxisd(random.normal(0, p.pose_noise_deg * M_PI / 180.0),
@@ -59,18 +105,28 @@ SyntheticReconstruction synthesizeSplats(const TriangleMesh& scene, const std::v
     const std::size_t n_float = static_cast<std::size_t>(floaters * static_cast<double>(p.splats));
     const std::size_t n_sky = static_cast<std::size_t>(sky * static_cast<double>(p.splats));
     const std::size_t n_surface = p.splats - n_float - n_sky;
-    const PointCloud surface = filters::sampleMeshSurface(scene, n_surface, p.seed * 31 + 7);
+    const PointCloud surface = p.visible_surfaces_only && !true_poses.empty()
+                                   ? visibleSurfaceSamples(scene, true_poses, n_surface, p)
+                                   : filters::sampleMeshSurface(scene, n_surface, p.seed * 31 + 7);
+    if (surface.size() < n_surface)
+        throw ParameterError("the capture trajectory sees too little of the scene: " + std::to_string(surface.size()) + " of " +
+                             std::to_string(n_surface) + " visible surface samples found");
     GaussianCloud& g = out.splats;
     g.resize(p.splats, 0);
     const double log_rho_median = profile == SplatProfile::Mcmc ? std::log(5e-4) : std::log(5e-2);
     for (std::size_t i = 0; i < n_surface; ++i) {
         const Eigen::Vector3d n = surface.normal(i).cast<double>();
-        const Eigen::Vector3d mean = surface.position(i).cast<double>() + n * random.normal(0, p.surface_noise_m);
-        const double tangent = std::exp(random.normal(std::log(0.012), 0.4));
+        double tangent = std::exp(random.normal(std::log(0.012), 0.4));
         double rho = std::exp(random.normal(log_rho_median, 0.8));
-        if (profile == SplatProfile::Standard && random.uniform() < 0.3) rho = random.uniform(0.3, 1.0);  // near-spherical
+        if (profile == SplatProfile::Standard && random.uniform() < 0.3) {  // near-spherical blobs, larger
+            rho = random.uniform(0.3, 1.0);
+            tangent *= 2.0;
+        }
         rho = std::clamp(rho, 1e-6, 1.0);
         const Eigen::Vector3d sigma(tangent, tangent * random.uniform(0.5, 1.0), tangent * rho);
+        // A splat's centre is uncertain along the normal by about its thickness: thin splats sit on
+        // the surface, round blobs (standing in for poorly constrained geometry) off it.
+        const Eigen::Vector3d mean = surface.position(i).cast<double>() + n * random.normal(0, p.surface_noise_m + sigma.z());
         const Eigen::Vector3d colour = Eigen::Vector3d::Constant(random.uniform(0.2, 0.9));
         g.setSplat(i, mean, Eigen::Quaterniond(frameFromNormal(n, random)), sigma, random.uniform(0.5, 0.99), colour);
     }

@@ -26,9 +26,20 @@ enum class MeshSourceProfile { Dense, Sparse };
 
 struct SyntheticReconstructionParams {
     std::size_t splats = 200000;
-    double pose_noise_m = 0.01;       // SfM camera-centre noise (in the world's metres)
-    double pose_noise_deg = 0.5;
+    // SfM pose noise (in the world's metres). A well-covered COLMAP capture is good to a few mm and
+    // a fraction of a degree; the per-pose error floor this sets (with the scale recovered from the
+    // noisy trajectory) is about 1.5 cm, well under the 5 cm success bound.
+    double pose_noise_m = 0.005;
+    double pose_noise_deg = 0.2;
     double surface_noise_m = 0.004;   // splat centres off the surfaces
+    // 3DGS only reconstructs what its cameras saw: surface splats are placed where a capture
+    // camera on the trajectory (this field of view, this range) has an unoccluded view. Without
+    // it, a room reconstruction carries hidden faces (under tables, behind shelves, unseen walls)
+    // that no scan has, and on the controlled scenes FPFH matching fell from 30-45 % correct
+    // correspondences to 2-5 %.
+    bool visible_surfaces_only = true;
+    double capture_field_of_view_deg = 110.0;  // a phone's wide camera
+    double capture_max_distance_m = 8.0;
     double min_sfm_scale = 0.3, max_sfm_scale = 3.0;  // the unknown SfM scale is drawn in this range
     std::uint64_t seed = 1;
 };

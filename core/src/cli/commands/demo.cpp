@@ -1,5 +1,6 @@
 // mrcompare demo: the main job on the built-in sample scene (what `./mrc demo` runs).
 #include "../command.h"
+#include "mrc/eval/controlled_bench.h"
 #include "mrc/inspect/asset_info.h"
 #include "mrc/registration/pipeline.h"
 #include "mrc/sample/sample_scene.h"
@@ -76,6 +77,18 @@ void addDemoCommand(CLI::App& app, Context& context) {
             context.out << " total " << result.total_seconds << " s\n";
             for (const auto& reason : result.validity.reasons) context.out << "  note: " << reason << "\n";
             context.out << "  result written to " << result_path << "\n";
+
+            // A slice of the controlled benchmark: simulated headset scans of two procedural rooms,
+            // synthetic 3DGS / 3DGS-MCMC reconstructions in unknown SfM frames, scored per camera pose.
+            eval::ControlledBenchParams bench = eval::ControlledBenchParams::quick();
+            bench.methods = {"vgicp", "tls+vgicp", "turbo+vgicp"};
+            bench.tau_sweep = false;
+            const eval::ControlledBenchReport controlled = eval::runControlledBench(bench);
+            const std::string controlled_dir = (std::filesystem::path(*folder) / "controlled").string();
+            eval::writeControlledBenchReport(controlled, controlled_dir);
+            context.out << "\nControlled benchmark (quick slice, " << std::setprecision(1) << controlled.seconds
+                        << " s; the full run: mrcompare bench controlled --out DIR):\n\n"
+                        << eval::successTableMarkdown(controlled) << "  report written to " << controlled_dir << "\n";
             return result.validity.valid ? 0 : 1;
         };
     });

@@ -1,0 +1,116 @@
+// mrcompare bench controlled: the paper's controlled benchmark (success table and tau sweep).
+#include "../command.h"
+#include "mrc/eval/controlled_bench.h"
+#include "mrc/registration/pipeline.h"
+#include "mrc/util/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+namespace mrc::cli {
+namespace {
+
+nlohmann::json readJsonFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw FileError(path, "cannot open");
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    try {
+        return nlohmann::json::parse(buffer.str());
+    } catch (const nlohmann::json::parse_error& e) {
+        throw FileError(path, std::string("not valid JSON: ") + e.what(), FileLocation::atByte(e.byte));
+    }
+}
+
+void addControlledCommand(CLI::App& bench, Context& context) {
+    auto* command = bench.add_subcommand("controlled", "The controlled benchmark: simulated scans of procedural rooms, synthetic "
+                                                       "3DGS reconstructions, success table and anisotropy (tau) sweep");
+    struct Arguments {
+        std::vector<std::string> scenes, methods, filters, profiles;
+        std::vector<std::uint64_t> seeds;
+        std::vector<double> taus;
+        std::string out, rerun;
+        bool quick = false, sweep_only = false, no_sweep = false;
+        std::size_t splats = 0;
+        double walk_seconds = 0.0;
+    };
+    auto a = std::make_shared<Arguments>();
+    command->add_option("--scenes", a->scenes, "Rooms (default: all eight)")->delimiter(',');
+    command->add_option("--seeds", a->seeds, "Seeds of rooms, scans and reconstructions (default: 1)")->delimiter(',');
+    command->add_option("--methods", a->methods, "Methods of the table (default: icp,gicp,vgicp,tls+vgicp,turbo+vgicp,"
+                                                 "ransac+vgicp,fgr+vgicp)")->delimiter(',');
+    command->add_option("--filters", a->filters, "Filter settings of the table: on, off or on,off (default)")->delimiter(',');
+    command->add_option("--profiles", a->profiles, "Reconstruction profiles: standard, mcmc (default both)")->delimiter(',');
+    command->add_option("--tau", a->taus, "Tau grid of the sweep (default 1,1e-1,...,1e-7; the median is always added)")
+        ->delimiter(',');
+    command->add_flag("--tau-sweep", a->sweep_only, "Run only the tau sweep");
+    command->add_flag("--no-tau-sweep", a->no_sweep, "Run only the success table");
+    command->add_flag("--quick", a->quick, "2 scenes, 3 tau values, smaller reconstructions (about a minute)");
+    command->add_option("--splats", a->splats, "Splats per reconstruction (default 60000; quick 30000)");
+    command->add_option("--walk", a->walk_seconds, "Length of each scan walk, s (default 6; quick 4.5)");
+    command->add_option("--out", a->out, "Report folder (tables, CSV, PNG charts, runs/*.json)");
+    command->add_option("--rerun", a->rerun, "Re-run one cell from its runs/*.json and print the result");
+    command->callback([&context, a] {
+        context.action = [&context, a] {
+            if (!a->rerun.empty()) {
+                const eval::ControlledResult r = eval::runControlledCase(eval::controlledCaseFromJson(readJsonFile(a->rerun)));
+                context.out << eval::toJson(r).dump(2) << "\n";
+                return r.success ? 0 : 1;
+            }
+            if (a->out.empty()) throw ParameterError("--out DIR is required (or --rerun FILE)");
+            if (a->sweep_only && a->no_sweep) throw ParameterError("--tau-sweep and --no-tau-sweep exclude each other");
+            eval::ControlledBenchParams p = a->quick ? eval::ControlledBenchParams::quick() : eval::ControlledBenchParams{};
+            if (!a->scenes.empty()) p.scenes = a->scenes;
+            if (!a->seeds.empty()) p.seeds = a->seeds;
+            if (!a->methods.empty()) p.methods = a->methods;
+            if (!a->taus.empty()) p.tau_values = a->taus;
+            if (a->splats) p.splats = a->splats;
+            if (a->walk_seconds > 0) p.walk_seconds = a->walk_seconds;
+            if (!a->filters.empty()) {
+                p.filters.clear();
+                for (const std::string& f : a->filters) {
+                    if (f != "on" && f != "off") throw ParameterError("--filters takes on, off or on,off, not '" + f + "'");
+                    p.filters.push_back(f == "on");
+                }
+            }
+            if (!a->profiles.empty()) {
+                p.profiles.clear();
+                for (const std::string& name : a->profiles) p.profiles.push_back(sim::splatProfileFromString(name));
+            }
+            for (const std::string& m : p.methods) {  // fail before an hour of work, not in the middle
+                const auto plus = m.find('+');
+                if (plus != std::string::npos) registration::coarseMethodFromString(m.substr(0, plus));
+                registration::fineMethodFromString(plus == std::string::npos ? m : m.substr(plus + 1));
+            }
+            p.success_table = !a->sweep_only;
+            p.tau_sweep = !a->no_sweep;
+            const eval::ControlledBenchReport report =
+                eval::runControlledBench(p, [&context](const std::string& line) {
+                    context.err << line << "\n";
+                    return true;
+                });
+            eval::writeControlledBenchReport(report, a->out);
+            if (context.json) {
+                std::ifstream summary(a->out + "/summary.json");
+                context.out << summary.rdbuf();
+            } else {
+                if (p.success_table) context.out << eval::successTableMarkdown(report) << "\n";
+                if (p.tau_sweep) context.out << "Tau sweep:\n" << eval::tauSweepSummary(report) << "\n";
+                context.out << "Report written to " << a->out << " in " << report.seconds << " s\n";
+            }
+            return 0;
+        };
+    });
+}
+
+}  // namespace
+
+void addBenchCommand(CLI::App& app, Context& context) {
+    auto* bench = app.add_subcommand("bench", "Benchmarks that measure accuracy and speed");
+    bench->require_subcommand(1);
+    addControlledCommand(*bench, context);
+}
+
+}  // namespace mrc::cli

@@ -1,0 +1,168 @@
+#include "plots.h"
+
+#include "mrc/util/error.h"
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace mrc::eval::plots {
+namespace {
+
+const cv::Scalar kBlack(0, 0, 0), kGrey(150, 150, 150), kLightGrey(225, 225, 225), kWhite(255, 255, 255);
+constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+
+void text(cv::Mat& image, const std::string& s, cv::Point at, double scale = 0.45, bool centred = false,
+          const cv::Scalar& colour = kBlack) {
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(s, kFont, scale, 1, &baseline);
+    if (centred) at.x -= size.width / 2;
+    cv::putText(image, s, at, kFont, scale, colour, 1, cv::LINE_AA);
+}
+
+std::string format(double v) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, std::fabs(v) >= 100 ? "%.0f" : std::fabs(v) >= 10 ? "%.1f" : "%.2f", v);
+    return buffer;
+}
+
+void write(const std::string& path, const cv::Mat& image) {
+    bool ok = false;
+    try {
+        ok = cv::imwrite(path, image);
+    } catch (const cv::Exception& e) {
+        throw FileError(path, std::string("cannot write the chart: ") + e.what());
+    }
+    if (!ok) throw FileError(path, "cannot write the chart");
+}
+
+// Viridis-like ramp from dark blue (low) to yellow (high), in BGR.
+cv::Scalar ramp(double t) {
+    static const std::array<cv::Vec3d, 5> stops = {cv::Vec3d(84, 1, 68), cv::Vec3d(139, 82, 59), cv::Vec3d(142, 145, 33),
+                                                   cv::Vec3d(98, 201, 94), cv::Vec3d(37, 231, 253)};
+    t = std::clamp(t, 0.0, 1.0) * (stops.size() - 1);
+    const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(t), stops.size() - 2);
+    const cv::Vec3d c = stops[i] * (1.0 - (t - i)) + stops[i + 1] * (t - i);
+    return cv::Scalar(c[0], c[1], c[2]);
+}
+
+constexpr int kCell = 54, kRowLabelWidth = 120, kTop = 50, kColourBarWidth = 70;
+
+cv::Mat drawHeatmap(const Heatmap& h) {
+    const int rows = static_cast<int>(h.row_labels.size()), cols = static_cast<int>(h.column_labels.size());
+    cv::Mat image(kTop + rows * kCell + 60, kRowLabelWidth + cols * kCell + kColourBarWidth + 20, CV_8UC3, kWhite);
+    text(image, h.title, {image.cols / 2, 25}, 0.55, true);
+    const double span = std::max(h.max_value - h.min_value, 1e-12);
+    for (int r = 0; r < rows; ++r) {
+        text(image, h.row_labels[r], {6, kTop + r * kCell + kCell / 2 + 5});
+        for (int c = 0; c < cols; ++c) {
+            const cv::Rect cell(kRowLabelWidth + c * kCell, kTop + r * kCell, kCell, kCell);
+            const bool masked = h.masked[r][c] || !std::isfinite(h.values[r][c]);
+            if (masked) {
+                cv::rectangle(image, cell, kLightGrey, cv::FILLED);
+                for (int k = -kCell; k < kCell; k += 9)  // hatching
+                    cv::line(image, {cell.x + std::max(k, 0), cell.y + std::max(-k, 0)},
+                             {cell.x + std::min(k + kCell, kCell), cell.y + std::min(kCell - k, kCell)}, kGrey, 1);
+                continue;
+            }
+            const double t = (h.values[r][c] - h.min_value) / span;
+            cv::rectangle(image, cell, ramp(t), cv::FILLED);
+            text(image, format(h.values[r][c]), {cell.x + kCell / 2, cell.y + kCell / 2 + 5}, 0.4, true,
+                 t > 0.6 ? kBlack : kWhite);
+        }
+    }
+    for (int c = 0; c < cols; ++c)
+        text(image, h.column_labels[c], {kRowLabelWidth + c * kCell + kCell / 2, kTop + rows * kCell + 20}, 0.4, true);
+    text(image, "tau", {kRowLabelWidth + cols * kCell / 2, kTop + rows * kCell + 45}, 0.45, true);
+    // Colour bar with its range; a hatched swatch says what masked cells mean.
+    const int x0 = kRowLabelWidth + cols * kCell + 20, height = rows * kCell;
+    for (int y = 0; y < height; ++y)
+        cv::line(image, {x0, kTop + y}, {x0 + 16, kTop + y}, ramp(1.0 - static_cast<double>(y) / std::max(height - 1, 1)));
+    text(image, format(h.max_value), {x0 + 20, kTop + 10}, 0.38);
+    text(image, format(h.min_value), {x0 + 20, kTop + height}, 0.38);
+    text(image, h.value_label, {x0, kTop - 8}, 0.4);
+    text(image, "grey: failed", {x0 - 10, kTop + height + 45}, 0.35);
+    return image;
+}
+
+cv::Mat drawLineChart(const LineChart& chart) {
+    constexpr int width = 460, height = 340, left = 70, right = 20, top = 45, bottom = 60;
+    cv::Mat image(height, width, CV_8UC3, kWhite);
+    text(image, chart.title, {width / 2, 25}, 0.55, true);
+    double lo = INFINITY, hi = -INFINITY;
+    for (const Series& s : chart.series)
+        for (std::size_t i = 0; i < s.mean.size(); ++i) {
+            if (!std::isfinite(s.mean[i])) continue;
+            const double d = s.sd.empty() || !std::isfinite(s.sd[i]) ? 0.0 : s.sd[i];
+            lo = std::min(lo, s.mean[i] - d);
+            hi = std::max(hi, s.mean[i] + d);
+        }
+    if (!std::isfinite(lo)) lo = 0, hi = 1;
+    if (hi - lo < 1e-9) hi = lo + 1;
+    const bool non_negative = lo >= 0;
+    lo -= 0.05 * (hi - lo);
+    if (non_negative) lo = std::max(lo, 0.0);  // no negative percentages or seconds on the axis
+    hi += 0.05 * (hi - lo);
+    const int n = static_cast<int>(chart.x_labels.size());
+    auto px = [&](int i) { return left + (n > 1 ? i * (width - left - right) / (n - 1) : (width - left - right) / 2); };
+    auto py = [&](double v) { return top + static_cast<int>(std::lround((hi - v) / (hi - lo) * (height - top - bottom))); };
+    cv::rectangle(image, {left, top}, {width - right, height - bottom}, kBlack);
+    for (int k = 0; k <= 4; ++k) {
+        const double v = lo + (hi - lo) * k / 4.0;
+        cv::line(image, {left, py(v)}, {width - right, py(v)}, kLightGrey);
+        text(image, format(v), {6, py(v) + 4}, 0.38);
+    }
+    for (int i = 0; i < n; ++i) text(image, chart.x_labels[i], {px(i), height - bottom + 18}, 0.36, true);
+    text(image, chart.x_label, {width / 2, height - 15}, 0.42, true);
+    text(image, chart.y_label, {6, top - 8}, 0.4);
+    int legend_y = top + 16;
+    for (const Series& s : chart.series) {
+        const cv::Scalar colour(s.rgb[2], s.rgb[1], s.rgb[0]);
+        const cv::Scalar band(255 - (255 - s.rgb[2]) / 4, 255 - (255 - s.rgb[1]) / 4, 255 - (255 - s.rgb[0]) / 4);
+        std::vector<cv::Point> upper, lower, line;
+        for (int i = 0; i < n && i < static_cast<int>(s.mean.size()); ++i) {
+            if (!std::isfinite(s.mean[i])) continue;
+            const double d = s.sd.empty() || !std::isfinite(s.sd[i]) ? 0.0 : s.sd[i];
+            upper.push_back({px(i), py(s.mean[i] + d)});
+            lower.push_back({px(i), py(s.mean[i] - d)});
+            line.push_back({px(i), py(s.mean[i])});
+        }
+        if (line.empty()) continue;
+        std::vector<cv::Point> polygon = upper;
+        polygon.insert(polygon.end(), lower.rbegin(), lower.rend());
+        if (line.size() > 1) cv::fillPoly(image, std::vector<std::vector<cv::Point>>{polygon}, band, cv::LINE_AA);
+        cv::polylines(image, line, false, colour, 2, cv::LINE_AA);
+        for (const cv::Point& p : line) cv::circle(image, p, 3, colour, cv::FILLED, cv::LINE_AA);
+        cv::line(image, {width - right - 120, legend_y - 4}, {width - right - 100, legend_y - 4}, colour, 2);
+        text(image, s.label, {width - right - 95, legend_y}, 0.4);
+        legend_y += 18;
+    }
+    cv::rectangle(image, {left, top}, {width - right, height - bottom}, kBlack);
+    return image;
+}
+
+template <class Panel, class Draw>
+void writePanels(const std::string& path, const std::vector<Panel>& panels, Draw draw) {
+    std::vector<cv::Mat> images;
+    int height = 0;
+    for (const Panel& p : panels) {
+        images.push_back(draw(p));
+        height = std::max(height, images.back().rows);
+    }
+    for (cv::Mat& m : images)
+        if (m.rows < height) cv::copyMakeBorder(m, m, 0, height - m.rows, 0, 0, cv::BORDER_CONSTANT, kWhite);
+    cv::Mat figure;
+    if (images.empty()) figure = cv::Mat(10, 10, CV_8UC3, kWhite);
+    else cv::hconcat(images, figure);
+    write(path, figure);
+}
+
+}  // namespace
+
+void writeHeatmaps(const std::string& path, const std::vector<Heatmap>& panels) { writePanels(path, panels, drawHeatmap); }
+void writeLineCharts(const std::string& path, const std::vector<LineChart>& panels) { writePanels(path, panels, drawLineChart); }
+
+}  // namespace mrc::eval::plots

@@ -1,0 +1,37 @@
+# Checks the report of `mrcompare bench controlled --quick`: the success table has the paper's
+# shape (2 scenes x {standard, mcmc} x 7 methods x {filters, none}), TLS-clique + VGICP succeeds on
+# every quick scene with the filters on, and the tau sweep's files exist.
+# Usage: cmake -DREPORT=dir -P check_controlled_quick.cmake
+foreach(name success_table.md success_table.csv tau_sweep.csv tau_sweep_summary.txt summary.json
+             tau_sweep_translation.png tau_sweep_rotation.png tau_sweep_retention.png tau_sweep_runtime.png)
+  if(NOT EXISTS ${REPORT}/${name})
+    message(FATAL_ERROR "the report lacks ${name}")
+  endif()
+endforeach()
+file(STRINGS ${REPORT}/success_table.csv rows)
+list(LENGTH rows count)
+if(NOT count EQUAL 57)
+  message(FATAL_ERROR "success_table.csv has ${count} lines, expected 57 (header + 2 x 2 x 7 x 2 cells)")
+endif()
+set(tls_with_filters 0)
+foreach(row IN LISTS rows)
+  if(row MATCHES "^[a-z]+,[0-9]+,(standard|mcmc),tls\\+vgicp,1,[^,]+,([01]),")
+    math(EXPR tls_with_filters "${tls_with_filters} + 1")
+    if(NOT CMAKE_MATCH_2 STREQUAL "1")
+      message(FATAL_ERROR "TLS-clique + VGICP with filters failed: ${row}")
+    endif()
+  endif()
+endforeach()
+if(NOT tls_with_filters EQUAL 4)
+  message(FATAL_ERROR "expected 4 TLS-clique + VGICP cells with filters, found ${tls_with_filters}")
+endif()
+file(STRINGS ${REPORT}/tau_sweep.csv sweep)
+list(LENGTH sweep sweep_count)
+if(NOT sweep_count EQUAL 17)
+  message(FATAL_ERROR "tau_sweep.csv has ${sweep_count} lines, expected 17 (header + 2 scenes x 2 profiles x 4 tau)")
+endif()
+file(GLOB runs ${REPORT}/runs/*.json)
+list(LENGTH runs run_count)
+if(NOT run_count EQUAL 68)  # 56 + 16, less the 4 cells table and sweep share
+  message(FATAL_ERROR "${run_count} per-run JSON files, expected 68")
+endif()

@@ -1,0 +1,115 @@
+#include "mrc/eval/controlled_bench.h"
+#include "mrc/registration/pipeline.h"
+#include "mrc/sample/sample_scene.h"
+#include "mrc/util/error.h"
+#include "test_helpers.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace mrc;
+
+namespace {
+
+eval::ControlledBenchParams smallBench() {
+    eval::ControlledBenchParams p;
+    p.scenes = {"closet"};
+    p.profiles = {sim::SplatProfile::Mcmc};
+    p.methods = {"vgicp", "tls+vgicp"};
+    p.filters = {true, false};
+    p.tau_values = {1.0, 1e-2};
+    p.splats = 20000;
+    p.walk_seconds = 4.5;
+    return p;
+}
+
+std::string readAll(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+}  // namespace
+
+TEST(ControlledBench, TableAndSweepHaveThePapersShape) {
+    std::vector<std::string> lines;
+    const eval::ControlledBenchReport report = eval::runControlledBench(smallBench(), [&](const std::string& line) {
+        lines.push_back(line);
+        return true;
+    });
+    ASSERT_EQ(report.table_runs.size(), 4u);  // 1 scene x 1 profile x 2 filter settings x 2 methods
+    ASSERT_EQ(report.sweep_runs.size(), 3u);  // tau 1, 1e-2 and the median
+    EXPECT_EQ(lines.size(), 7u);
+    for (const auto& r : report.table_runs) {
+        EXPECT_EQ(r.input.tau, 1.0);  // the table's filters are crop + density only
+        EXPECT_EQ(r.success, r.translation_error_m <= 0.05 && r.rotation_error_deg <= 5.0);
+        if (r.input.method == "vgicp") {
+            EXPECT_FALSE(r.success) << "a fine method alone cannot undo an arbitrary SfM frame";
+        }
+        if (r.input.method == "tls+vgicp" && r.input.filters) {
+            EXPECT_TRUE(r.success) << r.translation_error_m << " m";
+            EXPECT_LT(r.registration_error_m, 0.03);
+        }
+    }
+    EXPECT_LT(report.sweep_runs[2].tau_used, 1e-2);  // mcmc: median ρ near 5e-4
+    EXPECT_NEAR(report.sweep_runs[2].retention, 0.5, 0.05);
+
+    const std::string table = eval::successTableMarkdown(report);
+    EXPECT_NE(table.find("With radius crop + density filters"), std::string::npos);
+    EXPECT_NE(table.find("Without filters"), std::string::npos);
+    EXPECT_NE(table.find("| closet | MCMC |"), std::string::npos);
+    EXPECT_NE(table.find("**0/1**"), std::string::npos);  // vgicp alone
+    const std::string summary = eval::tauSweepSummary(report);
+    EXPECT_NE(summary.find("tau auto"), std::string::npos);
+
+    const std::string dir = test::tempDir("controlled_bench");
+    eval::writeControlledBenchReport(report, dir);
+    for (const char* name : {"success_table.md", "success_table.csv", "tau_sweep.csv", "summary.json", "tau_sweep_translation.png",
+                             "tau_sweep_retention.png"}) {
+        const std::string content = readAll(dir + "/" + name);
+        EXPECT_GT(content.size(), 50u) << name;
+        if (std::string(name).ends_with(".png")) {
+            EXPECT_EQ(content.substr(1, 3), "PNG") << name;
+        }
+    }
+    const auto summary_json = nlohmann::json::parse(readAll(dir + "/summary.json"));
+    EXPECT_EQ(summary_json["success_table"]["filters"]["vgicp"]["runs"], 1);
+    EXPECT_EQ(summary_json["tau_sweep"]["mcmc"].size(), 3u);
+
+    // Any cell can be re-run alone from its JSON, with the same result (determinism).
+    const auto& cell = report.table_runs[1];
+    const std::string run_file = dir + "/runs/" + eval::runFileName(cell);
+    ASSERT_TRUE(std::filesystem::exists(run_file)) << run_file;
+    const eval::ControlledResult again = eval::runControlledCase(eval::controlledCaseFromJson(nlohmann::json::parse(readAll(run_file))));
+    EXPECT_EQ(again.input.method, cell.input.method);
+    EXPECT_EQ(again.success, cell.success);
+    EXPECT_DOUBLE_EQ(again.translation_error_m, cell.translation_error_m);
+}
+
+TEST(ControlledBench, BadParametersAreRefused) {
+    auto p = smallBench();
+    p.scenes = {"attic"};
+    EXPECT_THROW(eval::runControlledBench(p), ParameterError);
+    p = smallBench();
+    p.tau_values = {0.0};
+    EXPECT_THROW(eval::runControlledBench(p), ParameterError);
+    p = smallBench();
+    p.methods = {};
+    p.filters = {};
+    EXPECT_THROW(eval::runControlledBench(p), ParameterError);
+    EXPECT_THROW(eval::controlledCaseFromJson(nlohmann::json{{"scene", "closet"}}), ParameterError);
+}
+
+TEST(Pipeline, FiltersThatRemoveEverythingGiveAClearVerdict) {
+    // The filters read an empty index list as "all": a threshold that keeps nothing must not
+    // silently register the unfiltered source.
+    const auto scene = sample::generateSampleScene({});
+    auto params = registration::preset("paper-realworld");
+    params.source.tau = 1e-7;  // the smallest allowed; the sample's splats are all rounder
+    const auto result = registration::registerAssets(scene.reconstruction, scene.scan, params);
+    EXPECT_FALSE(result.validity.valid);
+    EXPECT_EQ(result.source_after_filters, 0u);
+    ASSERT_FALSE(result.validity.reasons.empty());
+    EXPECT_NE(result.validity.reasons[0].find("too few to register"), std::string::npos);
+}
