@@ -64,6 +64,28 @@ target_link_libraries(mrc_core
   PRIVATE mrc_project_options TBB::tbb MRC::PCL PkgConfig::XXHASH PkgConfig::ZSTD ZLIB::ZLIB ${MRC_LZF_LIBRARY} assimp::assimp PkgConfig::WEBP PkgConfig::LIBZIP embree opencv_imgcodecs opencv_imgproc opencv_core Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(mrc_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
+# The renderer, a library of its own (OpenGL 4.5 through libepoxy, headless contexts through EGL;
+# no Qt), shared by the CLI, the studio and the headset. Its shaders are embedded from resources/.
+set(MRC_SHADER_DIR ${PROJECT_SOURCE_DIR}/resources/shaders)
+file(READ ${MRC_SHADER_DIR}/splat.vert MRC_SPLAT_VERT)
+file(READ ${MRC_SHADER_DIR}/splat.frag MRC_SPLAT_FRAG)
+configure_file(src/render/shaders.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/mrc/render/shaders.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MRC_SHADER_DIR}/splat.vert ${MRC_SHADER_DIR}/splat.frag)
+add_library(mrc_render SHARED
+  src/render/camera.cpp
+  src/render/image.cpp
+  src/render/splat_math.cpp
+  src/render/splat_prepare.cpp
+  src/render/sort.cpp
+  src/render/cpu_rasterizer.cpp
+  src/render/gl_context.cpp
+  src/render/renderer.cpp)
+target_include_directories(mrc_render PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(mrc_render
+  PUBLIC mrc_core
+  PRIVATE mrc_project_options TBB::tbb PkgConfig::EPOXY opencv_imgcodecs opencv_imgproc opencv_core)
+set_target_properties(mrc_render PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
 # The command line: a library (tests call it in-process) and the `mrcompare` executable.
 add_library(mrc_cli STATIC
   src/cli/cli.cpp
@@ -73,11 +95,12 @@ add_library(mrc_cli STATIC
   src/cli/commands/convert.cpp
   src/cli/commands/register.cpp
   src/cli/commands/scan_sim.cpp
-  src/cli/commands/bench.cpp)
-target_link_libraries(mrc_cli PUBLIC mrc_core PRIVATE mrc_project_options CLI11::CLI11)
+  src/cli/commands/bench.cpp
+  src/cli/commands/render.cpp)
+target_link_libraries(mrc_cli PUBLIC mrc_core mrc_render PRIVATE mrc_project_options CLI11::CLI11)
 
 add_executable(mrcompare src/cli/main.cpp)
 target_link_libraries(mrcompare PRIVATE mrc_cli mrc_project_options)
 set_target_properties(mrcompare PROPERTIES BUILD_RPATH "$ORIGIN/../lib")
 
-install(TARGETS mrc_core mrcompare)
+install(TARGETS mrc_core mrc_render mrcompare)

@@ -27,8 +27,9 @@ add_executable(mrc_unit_tests
   unit/test_features.cpp
   unit/test_trajectory.cpp
   unit/test_depth_scanner.cpp
-  unit/test_controlled_bench.cpp)
-target_link_libraries(mrc_unit_tests PRIVATE mrc_cli mrc_core GTest::gtest_main mrc_project_options PkgConfig::WEBP PkgConfig::LIBZIP nlohmann_json::nlohmann_json MRC::PCL)
+  unit/test_controlled_bench.cpp
+  unit/test_render.cpp)
+target_link_libraries(mrc_unit_tests PRIVATE mrc_cli mrc_core mrc_render GTest::gtest_main mrc_project_options PkgConfig::WEBP PkgConfig::LIBZIP nlohmann_json::nlohmann_json MRC::PCL)
 target_compile_definitions(mrc_unit_tests PRIVATE
   MRC_SHARED_DATA_DIR="${MRC_SHARED_DATA_DIR}"
   MRC_PLUGIN_DIR="${MRC_PLUGIN_OUTPUT_DIRECTORY}"

@@ -55,3 +55,16 @@ set_tests_properties(cli.bench_controlled_rerun PROPERTIES
   FIXTURES_REQUIRED controlled_quick LABELS integration)
 add_test(NAME cli.bench_controlled_bad_scene COMMAND mrcompare bench controlled --scenes attic --out ${CMAKE_CURRENT_BINARY_DIR}/bad)
 set_tests_properties(cli.bench_controlled_bad_scene PROPERTIES PASS_REGULAR_EXPRESSION "unknown scene 'attic'" LABELS integration)
+
+# Rendering a shared 3DGS file on the headless GL path and on the CPU reference.
+if(EXISTS ${MRC_SHARED}/gaussians/biker.spz)
+  add_test(NAME cli.render_gl COMMAND mrcompare render ${MRC_SHARED}/gaussians/biker.spz --size 320x240
+           --out ${CMAKE_CURRENT_BINARY_DIR}/biker-gl.png)
+  set_tests_properties(cli.render_gl PROPERTIES PASS_REGULAR_EXPRESSION "152746 splats rendered at 320x240 on .*biker-gl.png"
+                       LABELS integration)
+  add_test(NAME cli.render_cpu COMMAND mrcompare render ${MRC_SHARED}/gaussians/biker.spz --size 320x240 --cpu --mode rho
+           --out ${CMAKE_CURRENT_BINARY_DIR}/biker-cpu.png)
+  set_tests_properties(cli.render_cpu PROPERTIES PASS_REGULAR_EXPRESSION "on CPU reference" LABELS integration)
+endif()
+add_test(NAME cli.render_bad_size COMMAND mrcompare render nothing.ply --size 0x5 --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+set_tests_properties(cli.render_bad_size PROPERTIES PASS_REGULAR_EXPRESSION "--size must be WIDTHxHEIGHT" LABELS integration)

@@ -29,6 +29,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addRegisterCommand(app, context);
     addScanSimCommand(app, context);
     addBenchCommand(app, context);
+    addRenderCommand(app, context);
     addPluginsCommand(app, context);
 
     // An unknown first word is a mistyped command, said as such rather than as an "extra argument".

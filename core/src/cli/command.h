@@ -25,6 +25,7 @@ void addConvertCommand(CLI::App& app, Context& context);
 void addRegisterCommand(CLI::App& app, Context& context);
 void addScanSimCommand(CLI::App& app, Context& context);
 void addBenchCommand(CLI::App& app, Context& context);
+void addRenderCommand(CLI::App& app, Context& context);
 
 // "mrcompare: error: <message>"; returns 1 for use as an exit code.
 int reportError(Context& context, const std::string& message);

@@ -1,0 +1,132 @@
+// mrcompare render FILE... --out image.png: draws 3DGS files with the GL renderer (headless EGL)
+// or the CPU reference, from an automatic or given camera.
+#include "../command.h"
+#include "mrc/io/load.h"
+#include "mrc/render/cpu_rasterizer.h"
+#include "mrc/render/gl_context.h"
+#include "mrc/render/renderer.h"
+#include "mrc/util/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <fstream>
+#include <sstream>
+
+namespace mrc::cli {
+namespace {
+
+std::pair<int, int> parseSize(const std::string& text) {
+    int w = 0, h = 0;
+    char x = 0, extra = 0;
+    std::istringstream in(text);
+    if (!(in >> w >> x >> h) || (x != 'x' && x != 'X') || (in >> extra) || w <= 0 || h <= 0 || w > 16384 || h > 16384)
+        throw ParameterError("--size must be WIDTHxHEIGHT, 1..16384 each (got '" + text + "')");
+    return {w, h};
+}
+
+render::SplatStyle styleFor(const std::string& mode, const GaussianCloud& cloud) {
+    render::SplatStyle style;
+    if (mode == "sh") return style;
+    if (mode == "tint") {
+        style.mode = render::ColourMode::Tint;
+        return style;
+    }
+    if (mode == "rho") {  // anisotropy on a log scale: 1e-4 (flat) .. 1 (round)
+        style.mode = render::ColourMode::Scalar;
+        style.scalar.resize(cloud.size());
+        for (std::size_t i = 0; i < cloud.size(); ++i) style.scalar[i] = std::log10(std::max(cloud.anisotropy(i), 1e-6f));
+        style.scalar_min = -4.0f;
+        style.scalar_max = 0.0f;
+        return style;
+    }
+    throw ParameterError("--mode must be sh, rho or tint (got '" + mode + "')");
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app, Context& context) {
+    auto* command = app.add_subcommand("render", "Render 3DGS files to a PNG (GPU through headless OpenGL, or the CPU reference)");
+    struct Arguments {
+        std::vector<std::string> files;
+        std::string camera = "auto", size = "1280x720", mode = "sh", out;
+        std::vector<float> background{0.0f, 0.0f, 0.0f};
+        bool cpu = false;
+    };
+    auto a = std::make_shared<Arguments>();
+    command->add_option("files", a->files, "3DGS files (PLY, SPZ, .splat, .ksplat, SOG, ...)")->required();
+    command->add_option("--camera", a->camera, "auto, or a JSON file or text {\"eye\":[..],\"target\":[..],\"fov_y_deg\":50}")
+        ->capture_default_str();
+    command->add_option("--size", a->size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    command->add_option("--mode", a->mode, "Colour: sh (as captured), rho (anisotropy map), tint")->capture_default_str();
+    command->add_option("--background", a->background, "Background colour r,g,b in 0..1")->delimiter(',')->expected(3);
+    command->add_flag("--cpu", a->cpu, "Use the CPU reference rasteriser instead of OpenGL");
+    command->add_option("--out", a->out, "PNG to write")->required();
+    command->callback([&context, a] {
+        context.action = [&context, a] {
+            const auto [width, height] = parseSize(a->size);
+            const Eigen::Vector3f background(a->background[0], a->background[1], a->background[2]);
+            if (!background.allFinite() || background.minCoeff() < 0 || background.maxCoeff() > 1)
+                throw ParameterError("--background components must lie in 0..1");
+            std::vector<GaussianCloud> clouds;
+            Eigen::AlignedBox3d bounds;
+            for (const std::string& file : a->files) {
+                io::LoadResult loaded = io::load(file);
+                auto* cloud = std::get_if<GaussianCloud>(&loaded.data);
+                if (!cloud)
+                    throw ParameterError(file + ": the renderer draws Gaussian splats; meshes and point clouds are not drawn yet");
+                for (std::size_t i = 0; i < cloud->size(); ++i) bounds.extend(cloud->mean(i).cast<double>());
+                clouds.push_back(std::move(*cloud));
+            }
+            render::View view;
+            if (a->camera == "auto") {
+                // INRIA PLY and the SPZ reader's output are RDF (y down): look at them upright.
+                const bool y_down = clouds[0].convention == AxisConvention::RDF;
+                view = render::autoView(bounds, width, height, Eigen::Vector3d(0.0, y_down ? -1.0 : 1.0, 0.0));
+            } else {
+                std::string text = a->camera;
+                if (!text.empty() && text.front() != '{') {
+                    std::ifstream in(a->camera);
+                    if (!in) throw FileError(a->camera, "cannot open the camera file");
+                    std::stringstream buffer;
+                    buffer << in.rdbuf();
+                    text = buffer.str();
+                }
+                nlohmann::json j;
+                try {
+                    j = nlohmann::json::parse(text);
+                } catch (const nlohmann::json::parse_error& e) {
+                    throw ParameterError(std::string("--camera: not valid JSON: ") + e.what());
+                }
+                view = render::viewFromJson(j, width, height);
+            }
+            const auto start = std::chrono::steady_clock::now();
+            render::RenderImage image;
+            std::string device = "CPU reference";
+            if (a->cpu) {
+                if (clouds.size() != 1) throw ParameterError("--cpu renders one file at a time");
+                image = render::renderSplatsCpu(clouds[0], Eigen::Matrix4d::Identity(), view, styleFor(a->mode, clouds[0]),
+                                                {background});
+            } else {
+                render::HeadlessGlContext gl;
+                render::Renderer renderer;
+                for (const GaussianCloud& cloud : clouds) renderer.setStyle(renderer.upload(cloud), styleFor(a->mode, cloud));
+                image = renderer.renderToImage(view, background);
+                device = gl.renderer();
+            }
+            const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            render::writePng(a->out, image);
+            std::size_t splats = 0;
+            for (const auto& c : clouds) splats += c.size();
+            if (context.json)
+                context.out << nlohmann::json{{"out", a->out}, {"width", width}, {"height", height}, {"splats", splats},
+                                              {"device", device}, {"seconds", seconds}}.dump(2) << "\n";
+            else
+                context.out << splats << " splats rendered at " << width << "x" << height << " on " << device << " in " << seconds
+                            << " s -> " << a->out << "\n";
+            return 0;
+        };
+    });
+}
+
+}  // namespace mrc::cli

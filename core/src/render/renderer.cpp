@@ -1,0 +1,334 @@
+#include "mrc/render/renderer.h"
+
+#include "mrc/render/shaders.h"
+#include "mrc/render/sort.h"
+#include "mrc/render/splat_math.h"
+#include "mrc/util/error.h"
+#include "splat_prepare.h"
+
+#include <epoxy/gl.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+
+namespace mrc::render {
+namespace {
+
+GLuint compile(GLenum type, const char* source, const char* name) {
+    const GLuint shader = glCreateShader(type);
+    glShaderSource(shader, 1, &source, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+        glDeleteShader(shader);
+        throw Error(std::string("renderer: the ") + name + " shader does not compile: " + log);
+    }
+    return shader;
+}
+
+GLuint buffer(const void* data, std::size_t bytes) {
+    GLuint b = 0;
+    glCreateBuffers(1, &b);
+    glNamedBufferData(b, static_cast<GLsizeiptr>(std::max<std::size_t>(bytes, 16)), bytes ? data : nullptr, GL_DYNAMIC_DRAW);
+    return b;
+}
+
+struct SplatObject {
+    GLuint splats = 0, harmonics = 0, order = 0, scalars = 0, mask = 0;
+    std::size_t count = 0;
+    int sh_degree = 0;
+    bool antialiased = false;
+    std::vector<float> means;  // kept for the per-frame depth keys
+    Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
+    ColourMode mode = ColourMode::Sh;
+    float scalar_min = 0, scalar_max = 1, dim_opacity = 0.1f;
+    Eigen::Vector3f tint{0.85f, 0.55f, 0.2f};
+    int mask_mode = 0;
+    bool visible = true;
+    // The last sort: for which centre-eye model-view, and how many splats lie in front.
+    Eigen::Matrix4f sorted_for = Eigen::Matrix4f::Zero();
+    std::size_t draw_count = 0;
+    std::vector<std::uint32_t> keys, sorted;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+    GLuint program = 0, vao = 0;
+    std::map<ObjectId, SplatObject> objects;
+    ObjectId next_id = 1;
+    FrameStats stats;
+    GLuint fbo = 0, colour_texture = 0, depth_buffer = 0;
+    int fbo_width = 0, fbo_height = 0;
+    std::map<std::string, GLint> uniforms;
+
+    GLint uniform(const char* name) {
+        auto it = uniforms.find(name);
+        if (it == uniforms.end()) it = uniforms.emplace(name, glGetUniformLocation(program, name)).first;
+        return it->second;
+    }
+    SplatObject& object(ObjectId id) {
+        const auto it = objects.find(id);
+        if (it == objects.end()) throw ParameterError("renderer: no object " + std::to_string(id));
+        return it->second;
+    }
+    void sortIfNeeded(SplatObject& o, const Eigen::Matrix4f& model_view);
+    void ensureTarget(int width, int height);
+};
+
+Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
+    if (!epoxy_has_gl_extension("GL_ARB_shader_storage_buffer_object") && epoxy_gl_version() < 43)
+        throw Error("renderer: the OpenGL context lacks shader storage buffers (needs GL 4.3)");
+    const GLuint vs = compile(GL_VERTEX_SHADER, shaders::kSplatVertex, "splat vertex");
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, shaders::kSplatFragment, "splat fragment");
+    impl_->program = glCreateProgram();
+    glAttachShader(impl_->program, vs);
+    glAttachShader(impl_->program, fs);
+    glLinkProgram(impl_->program);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(impl_->program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        glGetProgramInfoLog(impl_->program, sizeof log, nullptr, log);
+        throw Error(std::string("renderer: the splat program does not link: ") + log);
+    }
+    glCreateVertexArrays(1, &impl_->vao);
+}
+
+Renderer::~Renderer() {
+    for (auto& [id, o] : impl_->objects) {
+        const GLuint buffers[] = {o.splats, o.harmonics, o.order, o.scalars, o.mask};
+        glDeleteBuffers(5, buffers);
+    }
+    if (impl_->fbo) {
+        glDeleteFramebuffers(1, &impl_->fbo);
+        glDeleteTextures(1, &impl_->colour_texture);
+        glDeleteRenderbuffers(1, &impl_->depth_buffer);
+    }
+    glDeleteVertexArrays(1, &impl_->vao);
+    glDeleteProgram(impl_->program);
+}
+
+ObjectId Renderer::upload(const GaussianCloud& cloud) {
+    cloud.validate();
+    SplatObject o;
+    o.count = cloud.size();
+    o.sh_degree = cloud.sh_degree;
+    o.antialiased = cloud.antialiased;
+    o.means.assign(cloud.means.begin(), cloud.means.end());
+    // Σ is built once here, in the cloud's frame, and written straight into GL's memory (a
+    // persistent-free mapped range: no intermediate copy, whose page faults dominated on this VM).
+    // The higher SH bands go up as they are stored in the cloud.
+    glCreateBuffers(1, &o.splats);
+    glNamedBufferStorage(o.splats, static_cast<GLsizeiptr>(std::max<std::size_t>(o.count * 16 * sizeof(float), 16)), nullptr,
+                         GL_MAP_WRITE_BIT);
+    if (o.count) {
+        auto* packed = static_cast<float*>(glMapNamedBufferRange(o.splats, 0, static_cast<GLsizeiptr>(o.count * 16 * sizeof(float)),
+                                                                 GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
+        if (!packed) throw Error("renderer: cannot map the splat buffer (" + std::to_string(o.count) + " splats)");
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, o.count, 8192), [&](const auto& range) {
+            for (std::size_t i = range.begin(); i < range.end(); ++i) {
+                const Eigen::Matrix3f s = cloud.covariance(i);
+                float* p = &packed[16 * i];
+                p[0] = cloud.means[3 * i], p[1] = cloud.means[3 * i + 1], p[2] = cloud.means[3 * i + 2], p[3] = cloud.alpha(i);
+                p[4] = s(0, 0), p[5] = s(0, 1), p[6] = s(0, 2), p[7] = s(1, 1);
+                p[8] = s(1, 2), p[9] = s(2, 2), p[10] = cloud.sh_dc[3 * i], p[11] = cloud.sh_dc[3 * i + 1];
+                p[12] = cloud.sh_dc[3 * i + 2], p[13] = p[14] = p[15] = 0.0f;
+            }
+        });
+        glUnmapNamedBuffer(o.splats);
+    }
+    o.harmonics = buffer(cloud.sh_rest.data(), cloud.sh_rest.size() * sizeof(float));
+    o.order = buffer(nullptr, o.count * sizeof(std::uint32_t));
+    o.scalars = buffer(nullptr, 16);
+    o.mask = buffer(nullptr, 16);
+    const ObjectId id = impl_->next_id++;
+    impl_->objects.emplace(id, std::move(o));
+    return id;
+}
+
+void Renderer::remove(ObjectId id) {
+    SplatObject& o = impl_->object(id);
+    const GLuint buffers[] = {o.splats, o.harmonics, o.order, o.scalars, o.mask};
+    glDeleteBuffers(5, buffers);
+    impl_->objects.erase(id);
+}
+
+void Renderer::setModelTransform(ObjectId id, const Eigen::Matrix4d& model_to_world) {
+    if (!model_to_world.allFinite()) throw ParameterError("renderer: the model transform is not finite");
+    impl_->object(id).model = model_to_world;
+}
+
+void Renderer::setVisible(ObjectId id, bool visible) { impl_->object(id).visible = visible; }
+
+void Renderer::setStyle(ObjectId id, const SplatStyle& style) {
+    SplatObject& o = impl_->object(id);
+    GaussianCloud sizes;  // checkStyle only needs the count
+    sizes.opacity_logits.resize(o.count);
+    detail::checkStyle(sizes, style);
+    o.mode = style.mode;
+    o.scalar_min = style.scalar_min;
+    o.scalar_max = style.scalar_max;
+    o.tint = style.tint;
+    o.dim_opacity = style.dim_opacity;
+    if (style.mode == ColourMode::Scalar) {
+        glDeleteBuffers(1, &o.scalars);
+        o.scalars = buffer(style.scalar.data(), style.scalar.size() * sizeof(float));
+    }
+    o.mask_mode = 0;
+    if (!style.mask.empty()) {
+        std::vector<std::uint32_t> bits((o.count + 31) / 32, 0);
+        for (std::size_t i = 0; i < o.count; ++i)
+            if (style.mask[i]) bits[i >> 5] |= 1u << (i & 31);
+        glDeleteBuffers(1, &o.mask);
+        o.mask = buffer(bits.data(), bits.size() * sizeof(std::uint32_t));
+        o.mask_mode = style.mask_effect == MaskEffect::Hide ? 1 : 2;
+    }
+}
+
+void Renderer::Impl::sortIfNeeded(SplatObject& o, const Eigen::Matrix4f& model_view) {
+    if (model_view == o.sorted_for) return;
+    const auto start = std::chrono::steady_clock::now();
+    o.keys.resize(o.count);
+    const Eigen::Vector4f row = model_view.row(2);  // eye z of a point: depth = -z
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, o.count, 16384), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+            const float depth = -(row.x() * o.means[3 * i] + row.y() * o.means[3 * i + 1] + row.z() * o.means[3 * i + 2] + row.w());
+            o.keys[i] = depth > kNearDepth ? backToFrontKey(depth) : 0xFFFFFFFFu;
+        }
+    });
+    radixSortIndices(o.keys, o.sorted);
+    std::size_t count = o.count;
+    while (count > 0 && o.keys[o.sorted[count - 1]] == 0xFFFFFFFFu) --count;
+    o.draw_count = count;
+    glNamedBufferSubData(o.order, 0, static_cast<GLsizeiptr>(count * sizeof(std::uint32_t)), o.sorted.data());
+    o.sorted_for = model_view;
+    stats.sorted = true;
+    stats.sort_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+void Renderer::render(std::span<const View> views) {
+    Impl& r = *impl_;
+    r.stats = {};
+    if (views.empty()) return;
+    // The centre eye: the first view's orientation at the mean eye position (one sort for both eyes).
+    Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+    for (const View& v : views) centre += v.eyePosition() / static_cast<double>(views.size());
+    Eigen::Matrix4d centre_view = views[0].view;
+    centre_view.block<3, 1>(0, 3) = -centre_view.topLeftCorner<3, 3>() * centre;
+
+    glUseProgram(r.program);
+    glBindVertexArray(r.vao);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glEnable(GL_DEPTH_TEST);  // splats are tested against opaque geometry, never write depth
+    glDepthFunc(GL_LEQUAL);
+    glDepthMask(GL_FALSE);
+    glDisable(GL_CULL_FACE);
+    for (auto& [id, o] : r.objects) {
+        if (!o.visible || o.count == 0) continue;
+        r.sortIfNeeded(o, (centre_view * o.model).cast<float>());
+        if (o.draw_count == 0) continue;
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, o.splats);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, o.harmonics);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, o.order);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, o.scalars);
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, o.mask);
+        glUniform1i(r.uniform("u_sh_degree"), o.sh_degree);
+        glUniform1i(r.uniform("u_colour_mode"), static_cast<int>(o.mode));
+        glUniform1f(r.uniform("u_scalar_min"), o.scalar_min);
+        glUniform1f(r.uniform("u_scalar_max"), o.scalar_max);
+        glUniform3fv(r.uniform("u_tint"), 1, o.tint.data());
+        glUniform1i(r.uniform("u_mask_mode"), o.mask_mode);
+        glUniform1f(r.uniform("u_dim_opacity"), o.dim_opacity);
+        glUniform1i(r.uniform("u_antialiased"), o.antialiased ? 1 : 0);
+        const Eigen::Matrix4d model_inverse = o.model.inverse();
+        for (const View& v : views) {
+            glViewport(v.viewport.x, v.viewport.y, v.viewport.width, v.viewport.height);
+            const Eigen::Matrix4f model_view = (v.view * o.model).cast<float>();
+            const Eigen::Matrix4f projection = v.projection.cast<float>();
+            const Eigen::Vector3f eye = (model_inverse * v.eyePosition().homogeneous()).head<3>().cast<float>();
+            glUniformMatrix4fv(r.uniform("u_model_view"), 1, GL_FALSE, model_view.data());  // Eigen is column-major, as GL
+            glUniformMatrix4fv(r.uniform("u_projection"), 1, GL_FALSE, projection.data());
+            glUniform2f(r.uniform("u_viewport_size"), static_cast<float>(v.viewport.width), static_cast<float>(v.viewport.height));
+            glUniform2f(r.uniform("u_viewport_origin"), static_cast<float>(v.viewport.x), static_cast<float>(v.viewport.y));
+            glUniform3fv(r.uniform("u_eye_in_model"), 1, eye.data());
+            glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(o.draw_count));
+        }
+        r.stats.splats_drawn += o.draw_count;
+    }
+    glDepthMask(GL_TRUE);
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+void Renderer::Impl::ensureTarget(int width, int height) {
+    if (fbo && width == fbo_width && height == fbo_height) return;
+    if (fbo) {
+        glDeleteFramebuffers(1, &fbo);
+        glDeleteTextures(1, &colour_texture);
+        glDeleteRenderbuffers(1, &depth_buffer);
+    }
+    // Float colour so that hundreds of blended layers do not round at every step, as RGBA8 would.
+    glCreateTextures(GL_TEXTURE_2D, 1, &colour_texture);
+    glTextureStorage2D(colour_texture, 1, GL_RGBA32F, width, height);
+    glCreateRenderbuffers(1, &depth_buffer);
+    glNamedRenderbufferStorage(depth_buffer, GL_DEPTH_COMPONENT24, width, height);
+    glCreateFramebuffers(1, &fbo);
+    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, colour_texture, 0);
+    glNamedFramebufferRenderbuffer(fbo, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_buffer);
+    if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+        throw Error("renderer: the offscreen float framebuffer is incomplete");
+    fbo_width = width;
+    fbo_height = height;
+}
+
+RenderImage Renderer::renderToImage(const View& view_in, const Eigen::Vector3f& background) {
+    const int width = view_in.viewport.width, height = view_in.viewport.height;
+    if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
+        throw ParameterError("renderer: image size " + std::to_string(width) + "x" + std::to_string(height) + " out of range");
+    Impl& r = *impl_;
+    GLint previous = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+    r.ensureTarget(width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, r.fbo);
+    glViewport(0, 0, width, height);
+    glClearColor(0, 0, 0, 0);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    View view = view_in;
+    view.viewport.x = view.viewport.y = 0;
+    render(std::span<const View>(&view, 1));
+    std::vector<float> pixels(static_cast<std::size_t>(width) * height * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, pixels.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+
+    RenderImage image;
+    image.width = width;
+    image.height = height;
+    image.rgba.resize(pixels.size());
+    image.depth.assign(static_cast<std::size_t>(width) * height, std::numeric_limits<float>::infinity());
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const float* p = &pixels[(static_cast<std::size_t>(y) * width + x) * 4];
+            std::uint8_t* out = image.pixel(x, height - 1 - y);
+            const float transmittance = 1.0f - p[3];
+            for (int c = 0; c < 3; ++c)
+                out[c] = static_cast<std::uint8_t>(std::lround(std::clamp(p[c] + transmittance * background[c], 0.0f, 1.0f) * 255.0f));
+            out[3] = static_cast<std::uint8_t>(std::lround(std::clamp(p[3], 0.0f, 1.0f) * 255.0f));
+        }
+    return image;
+}
+
+const FrameStats& Renderer::lastFrame() const { return impl_->stats; }
+
+}  // namespace mrc::render

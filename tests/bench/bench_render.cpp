@@ -1,0 +1,121 @@
+// Renderer speed: the CPU depth sort of 1 M keys (against std::stable_sort in the same run), the
+// upload of 1 M splats, and frame times on whatever GL the headless context finds (llvmpipe here).
+#include "mrc/io/load.h"
+#include "mrc/render/cpu_rasterizer.h"
+#include "mrc/render/gl_context.h"
+#include "mrc/render/renderer.h"
+#include "mrc/render/sort.h"
+#include "mrc/util/random.h"
+
+#include <benchmark/benchmark.h>
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+#include <numeric>
+
+using namespace mrc;
+using namespace mrc::render;
+
+namespace {
+
+std::vector<std::uint32_t> depthKeys(std::size_t n) {
+    Random random(1);
+    std::vector<std::uint32_t> keys(n);
+    for (auto& k : keys) k = backToFrontKey(static_cast<float>(random.uniform(0.1, 30.0)));
+    return keys;
+}
+
+GaussianCloud randomCloud(std::size_t n) {
+    GaussianCloud g;
+    g.resize(n, 3);
+    Random random(2);
+    for (std::size_t i = 0; i < n; ++i)
+        g.setSplat(i, {random.uniform(-2, 2), random.uniform(-2, 2), random.uniform(-6, -2)}, Eigen::Quaterniond::UnitRandom(),
+                   {random.uniform(0.002, 0.02), random.uniform(0.002, 0.02), random.uniform(0.0005, 0.02)}, random.uniform(0.1, 0.9),
+                   {random.uniform(), random.uniform(), random.uniform()});
+    for (float& c : g.sh_rest) c = static_cast<float>(random.normal(0, 0.1));
+    return g;
+}
+
+HeadlessGlContext& gl() {
+    static HeadlessGlContext context;
+    return context;
+}
+
+void BM_RadixSort1M(benchmark::State& state) {
+    const auto keys = depthKeys(1 << 20);
+    std::vector<std::uint32_t> order;
+    for (auto _ : state) {
+        radixSortIndices(keys, order);
+        benchmark::DoNotOptimize(order.data());
+    }
+}
+BENCHMARK(BM_RadixSort1M)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_StdStableSort1M_Baseline(benchmark::State& state) {
+    const auto keys = depthKeys(1 << 20);
+    std::vector<std::uint32_t> order(keys.size());
+    for (auto _ : state) {
+        std::iota(order.begin(), order.end(), 0u);
+        std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
+        benchmark::DoNotOptimize(order.data());
+    }
+}
+BENCHMARK(BM_StdStableSort1M_Baseline)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Upload1MSplats(benchmark::State& state) {
+    const GaussianCloud cloud = randomCloud(1 << 20);
+    gl().makeCurrent();
+    Renderer renderer;
+    for (auto _ : state) {
+        const ObjectId id = renderer.upload(cloud);
+        glFinish();
+        state.PauseTiming();
+        renderer.remove(id);
+        state.ResumeTiming();
+    }
+}
+BENCHMARK(BM_Upload1MSplats)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+
+void BM_BikerFrame640x480(benchmark::State& state) {
+    const std::string path = "../shared/data/gaussians/biker.spz";
+    if (!std::filesystem::exists(path)) {
+        state.SkipWithError("../shared/data/gaussians/biker.spz not found (run from the repository root)");
+        return;
+    }
+    const GaussianCloud cloud = std::get<GaussianCloud>(io::load(path).data);
+    Eigen::AlignedBox3d bounds;
+    for (std::size_t i = 0; i < cloud.size(); ++i) bounds.extend(cloud.mean(i).cast<double>());
+    View view = autoView(bounds, 640, 480, Eigen::Vector3d(0, -1, 0));
+    gl().makeCurrent();
+    Renderer renderer;
+    renderer.upload(cloud);
+    int frame = 0;
+    for (auto _ : state) {
+        // Orbit a little every frame so that each frame sorts, as when the user drags the view.
+        view.view = view.view * Eigen::Affine3d(Eigen::AngleAxisd(0.002 * (++frame % 2 ? 1 : -1), Eigen::Vector3d::UnitY())).matrix();
+        benchmark::DoNotOptimize(renderer.renderToImage(view).rgba.data());
+    }
+    state.SetLabel(gl().renderer());
+}
+BENCHMARK(BM_BikerFrame640x480)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+
+void BM_BikerCpuReference640x480(benchmark::State& state) {
+    const std::string path = "../shared/data/gaussians/biker.spz";
+    if (!std::filesystem::exists(path)) {
+        state.SkipWithError("biker.spz not found");
+        return;
+    }
+    const GaussianCloud cloud = std::get<GaussianCloud>(io::load(path).data);
+    Eigen::AlignedBox3d bounds;
+    for (std::size_t i = 0; i < cloud.size(); ++i) bounds.extend(cloud.mean(i).cast<double>());
+    const View view = autoView(bounds, 640, 480, Eigen::Vector3d(0, -1, 0));
+    for (auto _ : state) benchmark::DoNotOptimize(renderSplatsCpu(cloud, Eigen::Matrix4d::Identity(), view).rgba.data());
+}
+BENCHMARK(BM_BikerCpuReference640x480)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,246 @@
+#include "mrc/io/load.h"
+#include "mrc/model/apply_transform.h"
+#include "mrc/render/cpu_rasterizer.h"
+#include "mrc/render/gl_context.h"
+#include "mrc/render/renderer.h"
+#include "mrc/render/sort.h"
+#include "mrc/render/splat_math.h"
+#include "mrc/sim/depth_scanner.h"
+#include "mrc/sim/procedural_scene.h"
+#include "mrc/sim/synthetic_reconstruction.h"
+#include "mrc/util/error.h"
+#include "mrc/util/random.h"
+#include "test_helpers.h"
+
+#include <algorithm>
+#include <memory>
+#include <numeric>
+
+using namespace mrc;
+using namespace mrc::render;
+
+namespace {
+
+View squareView(int size = 200) {
+    View v;
+    v.viewport = {0, 0, size, size};
+    v.projection = perspective(90.0, 1.0, 0.1, 100.0);  // P00 = P11 = 1: fx = fy = size / 2
+    return v;
+}
+
+// One context for the whole test program; null (and the GL tests skipped) where EGL is missing.
+HeadlessGlContext* glContext() {
+    static std::unique_ptr<HeadlessGlContext> context = [] {
+        try {
+            return std::make_unique<HeadlessGlContext>();
+        } catch (const Error&) {
+            return std::unique_ptr<HeadlessGlContext>();
+        }
+    }();
+    return context.get();
+}
+
+GaussianCloud syntheticSplats(sim::SplatProfile profile, std::size_t n) {
+    const TriangleMesh room = sim::proceduralScene("closet", 3);
+    Eigen::AlignedBox3d bounds;
+    for (std::size_t i = 0; i < room.vertexCount(); ++i) bounds.extend(room.vertex(i).cast<double>());
+    const auto walk = sim::roomWalk(bounds, 1.6, 3.0, 0.15);
+    sim::SyntheticReconstructionParams params;
+    params.splats = n;
+    params.min_sfm_scale = params.max_sfm_scale = 1.0;
+    auto recon = sim::synthesizeSplats(room, walk, profile, params);
+    GaussianCloud g = std::move(recon.splats);
+    applyTransform(g, recon.world_to_sfm.inverse());  // back into the room's frame
+    // Give the splats SH degree 2 with varied coefficients so that view dependence is exercised.
+    GaussianCloud out;
+    out.resize(g.size(), 2);
+    out.means = g.means;
+    out.log_scales = g.log_scales;
+    out.rotations = g.rotations;
+    out.opacity_logits = g.opacity_logits;
+    out.sh_dc = g.sh_dc;
+    Random random(5);
+    for (float& c : out.sh_rest) c = static_cast<float>(random.normal(0.0, 0.15));
+    return out;
+}
+
+}  // namespace
+
+TEST(SplatMath, ProjectionMatchesHandComputedCovariances) {
+    const View v = squareView();
+    const Eigen::Matrix4f mv = Eigen::Matrix4f::Identity(), proj = v.projection.cast<float>();
+    // Isotropic σ = 0.1 m at 2 m straight ahead: J = diag(100/2, 100/2), Σ2D = 50² · 0.01 = 25 (+0.3).
+    ProjectedSplat p = projectSplat({0, 0, -2}, Eigen::Matrix3f::Identity() * 0.01f, mv, proj, 200, 200, false);
+    ASSERT_TRUE(p.visible);
+    EXPECT_NEAR(p.centre.x(), 100.0f, 1e-4);
+    EXPECT_NEAR(p.centre.y(), 100.0f, 1e-4);
+    EXPECT_NEAR(p.conic.x(), 1.0f / 25.3f, 1e-6);
+    EXPECT_NEAR(p.conic.y(), 0.0f, 1e-7);
+    EXPECT_FLOAT_EQ(p.radius, std::ceil(3.0f * std::sqrt(25.3f + std::sqrt(0.1f))));
+    EXPECT_FLOAT_EQ(p.depth, 2.0f);
+    // Off-axis at x = 0.5: J row 0 = (fx/z, 0, fx·x/z²) = (50, 0, 12.5); Σ = diag(0.04, 0.0025, 0.01).
+    Eigen::Matrix3f sigma = Eigen::Vector3f(0.04f, 0.0025f, 0.01f).asDiagonal();
+    p = projectSplat({0.5f, 0, -2}, sigma, mv, proj, 200, 200, false);
+    const float a = 50.0f * 50.0f * 0.04f + 12.5f * 12.5f * 0.01f + 0.3f, c = 50.0f * 50.0f * 0.0025f + 0.3f;
+    EXPECT_NEAR(p.conic.x(), c / (a * c), 1e-6);
+    EXPECT_NEAR(p.conic.z(), a / (a * c), 1e-6);
+    EXPECT_NEAR(p.centre.x(), 100.0f + 100.0f * 0.25f, 1e-3);
+    // Antialiased: opacity × √(det Σ / det(Σ + 0.3 I)).
+    p = projectSplat({0.5f, 0, -2}, sigma, mv, proj, 200, 200, true);
+    EXPECT_NEAR(p.opacity_scale, std::sqrt(((a - 0.3f) * (c - 0.3f)) / (a * c)), 1e-5);
+    // Far off-screen the Jacobian's x/z is clamped at 1.3 (NDC): the splat stays finite and culled.
+    p = projectSplat({10.0f, 0, -2}, sigma, mv, proj, 200, 200, false);
+    EXPECT_FALSE(p.visible);
+    // Behind the camera: culled.
+    EXPECT_FALSE(projectSplat({0, 0, 2}, sigma, mv, proj, 200, 200, false).visible);
+}
+
+TEST(SplatMath, ShEvaluationFollowsTheFormula) {
+    const float dc[3] = {1.0f, 0.0f, -1.0f};
+    std::vector<float> rest(15 * 3, 0.0f);
+    const Eigen::Vector3f d = Eigen::Vector3f(0.3f, -0.5f, 0.8f).normalized();
+    Eigen::Vector3f c = shColour(0, dc, nullptr, d);
+    EXPECT_NEAR(c.x(), 0.5f + 0.28209479f, 1e-6);
+    EXPECT_NEAR(c.z(), 0.5f - 0.28209479f, 1e-6);
+    rest[1 * 3 + 0] = 1.0f;  // band 1, m = 0: C1 · z, red
+    rest[5 * 3 + 1] = 1.0f;  // band 2, m = 0: C2[2] · (2z² - x² - y²), green
+    rest[11 * 3 + 2] = 1.0f; // band 3, m = 0: C3[3] · z (2z² - 3x² - 3y²), blue
+    c = shColour(3, dc, rest.data(), d);
+    const float x = d.x(), y = d.y(), z = d.z();
+    EXPECT_NEAR(c.x(), 0.5f + 0.28209479f + 0.48860251f * z, 1e-5);
+    EXPECT_NEAR(c.y(), 0.5f + 0.31539157f * (2 * z * z - x * x - y * y), 1e-5);
+    EXPECT_NEAR(c.z(), std::max(0.0f, 0.5f - 0.28209479f + 0.37317633f * z * (2 * z * z - 3 * x * x - 3 * y * y)), 1e-5);
+    // Degree 1 ignores higher bands even when the buffer holds them.
+    EXPECT_NEAR(shColour(1, dc, rest.data(), d).y(), 0.5f, 1e-6);
+    // Colour ramp ends.
+    EXPECT_TRUE(colourRamp(0.0f).isApprox(Eigen::Vector3f(0.267f, 0.005f, 0.329f)));
+    EXPECT_TRUE(colourRamp(7.0f).isApprox(Eigen::Vector3f(0.992f, 0.906f, 0.145f)));
+}
+
+TEST(SplatSort, RadixSortIsCorrectAndStable) {
+    Random random(3);
+    std::vector<std::uint32_t> keys(300000);
+    for (auto& k : keys) k = static_cast<std::uint32_t>(random.uniform() * 5000.0) * 977u;  // many equal keys
+    std::vector<std::uint32_t> order, expected(keys.size());
+    radixSortIndices(keys, order);
+    std::iota(expected.begin(), expected.end(), 0u);
+    std::stable_sort(expected.begin(), expected.end(), [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
+    EXPECT_EQ(order, expected);
+    // Depth keys: far first, non-positive depths last.
+    EXPECT_LT(backToFrontKey(10.0f), backToFrontKey(1.0f));
+    EXPECT_LT(backToFrontKey(1.0f), backToFrontKey(0.999f));
+    EXPECT_EQ(backToFrontKey(-1.0f), 0xFFFFFFFFu);
+    radixSortIndices({}, order);
+    EXPECT_TRUE(order.empty());
+}
+
+TEST(CpuRasterizer, MaskHidesAndDimsWithoutChangingTheRest) {
+    GaussianCloud g;
+    g.resize(2, 0);
+    g.setSplat(0, {-0.3, 0, -2}, Eigen::Quaterniond::Identity(), {0.1, 0.1, 0.1}, 0.9, {1, 0, 0});
+    g.setSplat(1, {0.3, 0, -2}, Eigen::Quaterniond::Identity(), {0.1, 0.1, 0.1}, 0.9, {0, 0, 1});
+    const View v = squareView();
+    SplatStyle style;
+    const RenderImage both = renderSplatsCpu(g, Eigen::Matrix4d::Identity(), v, style);
+    style.mask = {1, 0};
+    const RenderImage hidden = renderSplatsCpu(g, Eigen::Matrix4d::Identity(), v, style);
+    style.mask_effect = MaskEffect::Dim;
+    const RenderImage dimmed = renderSplatsCpu(g, Eigen::Matrix4d::Identity(), v, style);
+    const int left = 100 - 15, right = 100 + 15;  // splat centres: x = 100 ∓ 100·0.15
+    EXPECT_GT(both.pixel(left, 100)[0], 200);
+    EXPECT_EQ(hidden.pixel(left, 100)[0], 0);
+    EXPECT_GT(dimmed.pixel(left, 100)[0], 5);
+    EXPECT_LT(dimmed.pixel(left, 100)[0], 40);
+    EXPECT_EQ(hidden.pixel(right, 100)[2], both.pixel(right, 100)[2]);
+    style = {};
+    style.mode = ColourMode::Scalar;
+    style.scalar = {0.0f, 1.0f};
+    EXPECT_THROW(renderSplatsCpu(g, Eigen::Matrix4d::Identity(), v, SplatStyle{ColourMode::Scalar}), ParameterError);
+    const RenderImage mapped = renderSplatsCpu(g, Eigen::Matrix4d::Identity(), v, style);
+    EXPECT_GT(mapped.pixel(right, 100)[0], 200);  // yellow end of the ramp
+    EXPECT_GT(mapped.pixel(right, 100)[1], 180);
+}
+
+class GlRenderer : public ::testing::Test {
+protected:
+    void SetUp() override {
+        if (!glContext()) GTEST_SKIP() << "no headless OpenGL (EGL surfaceless) context here";
+        glContext()->makeCurrent();
+        renderer_ = std::make_unique<Renderer>();
+    }
+    // Renders with both paths and returns the PSNR.
+    double compare(const GaussianCloud& cloud, const View& view, const SplatStyle& style = {}, const std::string& name = "") {
+        const ObjectId id = renderer_->upload(cloud);
+        renderer_->setStyle(id, style);
+        const RenderImage gpu = renderer_->renderToImage(view, Eigen::Vector3f(0.1f, 0.1f, 0.1f));
+        const RenderImage cpu = renderSplatsCpu(cloud, Eigen::Matrix4d::Identity(), view, style, {Eigen::Vector3f(0.1f, 0.1f, 0.1f)});
+        renderer_->remove(id);
+        if (!name.empty()) {
+            writePng(test::tempDir("render-" + name) + "/gpu.png", gpu);
+            writePng(test::tempDir("render-" + name + "-cpu") + "/cpu.png", cpu);
+        }
+        std::size_t lit = 0;
+        for (std::size_t i = 0; i < cpu.rgba.size(); i += 4) lit += cpu.rgba[i + 3] > 10;
+        EXPECT_GT(lit, cpu.rgba.size() / 4 / 50) << "the test view shows almost nothing";
+        const double psnr = psnrRgb(gpu, cpu);
+        std::cout << "GL vs CPU reference: " << psnr << " dB\n";
+        return psnr;
+    }
+    std::unique_ptr<Renderer> renderer_;
+};
+
+TEST_F(GlRenderer, MatchesTheCpuReferenceOnSharedFiles) {
+    for (const char* file : {"gaussians/splatapult-test.ply", "gaussians/guitar.compressed.ply", "gaussians/biker.spz"}) {
+        if (!std::filesystem::exists(test::sharedData(file))) {
+            std::cout << "skipping " << file << ": shared data not found\n";
+            continue;
+        }
+        const GaussianCloud cloud = std::get<GaussianCloud>(io::load(test::sharedData(file)).data);
+        Eigen::AlignedBox3d bounds;
+        for (std::size_t i = 0; i < cloud.size(); ++i) bounds.extend(cloud.mean(i).cast<double>());
+        const View view = autoView(bounds, 320, 240, Eigen::Vector3d(0, -1, 0));
+        EXPECT_GE(compare(cloud, view), 40.0) << file;
+    }
+}
+
+TEST_F(GlRenderer, MatchesTheCpuReferenceOnAnisotropicAndRoundSplats) {
+    for (const auto profile : {sim::SplatProfile::Mcmc, sim::SplatProfile::Standard}) {
+        const GaussianCloud cloud = syntheticSplats(profile, 30000);
+        View view;
+        view.viewport = {0, 0, 320, 240};
+        view.view = lookAt({0.4, 1.5, 0.5}, {2.5, 1.0, 2.5}, Eigen::Vector3d::UnitY());  // inside the room, looking across
+        view.projection = perspective(70.0, 320.0 / 240.0, 0.05, 100.0);
+        EXPECT_GE(compare(cloud, view), 40.0) << sim::toString(profile);
+        SplatStyle style;
+        style.mode = ColourMode::Scalar;
+        style.scalar.resize(cloud.size());
+        style.mask.resize(cloud.size());
+        for (std::size_t i = 0; i < cloud.size(); ++i) {
+            style.scalar[i] = std::log10(cloud.anisotropy(i));
+            style.mask[i] = i % 3 == 0;
+        }
+        style.scalar_min = -4.0f;
+        style.scalar_max = 0.0f;
+        EXPECT_GE(compare(cloud, view, style), 40.0) << sim::toString(profile) << " scalar + mask";
+    }
+}
+
+TEST_F(GlRenderer, SortsOnlyWhenTheViewChanges) {
+    const GaussianCloud cloud = syntheticSplats(sim::SplatProfile::Mcmc, 5000);
+    const ObjectId id = renderer_->upload(cloud);
+    View view = squareView(128);
+    view.view = lookAt({0.4, 1.5, 0.5}, {2.5, 1.0, 2.5}, Eigen::Vector3d::UnitY());
+    renderer_->renderToImage(view);
+    EXPECT_TRUE(renderer_->lastFrame().sorted);
+    EXPECT_GT(renderer_->lastFrame().splats_drawn, 0u);
+    renderer_->renderToImage(view);
+    EXPECT_FALSE(renderer_->lastFrame().sorted);
+    renderer_->setModelTransform(id, Eigen::Affine3d(Eigen::Translation3d(0.01, 0, 0)).matrix());
+    renderer_->renderToImage(view);
+    EXPECT_TRUE(renderer_->lastFrame().sorted);  // moving the object re-sorts, without re-upload
+    EXPECT_THROW(renderer_->setModelTransform(99, Eigen::Matrix4d::Identity()), ParameterError);
+    SplatStyle bad;
+    bad.mask = {1, 0};
+    EXPECT_THROW(renderer_->setStyle(id, bad), ParameterError);
+    EXPECT_THROW(renderer_->renderToImage(squareView(0)), ParameterError);
+}
