@@ -39,6 +39,20 @@ GaussianCloud randomCloud(std::size_t n) {
     return g;
 }
 
+// The shared biker scene and its automatic view; false (and the benchmark skipped) when absent.
+bool loadBiker(benchmark::State& state, GaussianCloud& cloud, View& view) {
+    const std::string path = "../shared/data/gaussians/biker.spz";
+    if (!std::filesystem::exists(path)) {
+        state.SkipWithError("../shared/data/gaussians/biker.spz not found (run from the repository root)");
+        return false;
+    }
+    cloud = std::get<GaussianCloud>(io::load(path).data);
+    Eigen::AlignedBox3d bounds;
+    for (std::size_t i = 0; i < cloud.size(); ++i) bounds.extend(cloud.mean(i).cast<double>());
+    view = autoView(bounds, 640, 480, Eigen::Vector3d(0, -1, 0));
+    return true;
+}
+
 HeadlessGlContext& gl() {
     static HeadlessGlContext context;
     return context;
@@ -80,15 +94,9 @@ void BM_Upload1MSplats(benchmark::State& state) {
 BENCHMARK(BM_Upload1MSplats)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
 void BM_BikerFrame640x480(benchmark::State& state) {
-    const std::string path = "../shared/data/gaussians/biker.spz";
-    if (!std::filesystem::exists(path)) {
-        state.SkipWithError("../shared/data/gaussians/biker.spz not found (run from the repository root)");
-        return;
-    }
-    const GaussianCloud cloud = std::get<GaussianCloud>(io::load(path).data);
-    Eigen::AlignedBox3d bounds;
-    for (std::size_t i = 0; i < cloud.size(); ++i) bounds.extend(cloud.mean(i).cast<double>());
-    View view = autoView(bounds, 640, 480, Eigen::Vector3d(0, -1, 0));
+    GaussianCloud cloud;
+    View view;
+    if (!loadBiker(state, cloud, view)) return;
     gl().makeCurrent();
     Renderer renderer;
     renderer.upload(cloud);
@@ -103,15 +111,9 @@ void BM_BikerFrame640x480(benchmark::State& state) {
 BENCHMARK(BM_BikerFrame640x480)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
 void BM_BikerCpuReference640x480(benchmark::State& state) {
-    const std::string path = "../shared/data/gaussians/biker.spz";
-    if (!std::filesystem::exists(path)) {
-        state.SkipWithError("biker.spz not found");
-        return;
-    }
-    const GaussianCloud cloud = std::get<GaussianCloud>(io::load(path).data);
-    Eigen::AlignedBox3d bounds;
-    for (std::size_t i = 0; i < cloud.size(); ++i) bounds.extend(cloud.mean(i).cast<double>());
-    const View view = autoView(bounds, 640, 480, Eigen::Vector3d(0, -1, 0));
+    GaussianCloud cloud;
+    View view;
+    if (!loadBiker(state, cloud, view)) return;
     for (auto _ : state) benchmark::DoNotOptimize(renderSplatsCpu(cloud, Eigen::Matrix4d::Identity(), view).rgba.data());
 }
 BENCHMARK(BM_BikerCpuReference640x480)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);

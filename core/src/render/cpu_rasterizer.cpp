@@ -13,7 +13,7 @@ namespace mrc::render {
 
 RenderImage renderSplatsCpu(const GaussianCloud& cloud, const Eigen::Matrix4d& model, const View& view, const SplatStyle& style,
                             const CpuRenderOptions& options) {
-    detail::checkStyle(cloud, style);
+    detail::checkStyle(cloud.size(), style);
     const int width = view.viewport.width, height = view.viewport.height;
     RenderImage image;
     image.width = width;

@@ -55,6 +55,11 @@ struct SplatObject {
     Eigen::Matrix4f sorted_for = Eigen::Matrix4f::Zero();
     std::size_t draw_count = 0;
     std::vector<std::uint32_t> keys, sorted;
+
+    void release() {
+        const GLuint buffers[] = {splats, harmonics, order, scalars, mask};
+        glDeleteBuffers(5, buffers);
+    }
 };
 
 }  // namespace
@@ -104,10 +109,7 @@ Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
 }
 
 Renderer::~Renderer() {
-    for (auto& [id, o] : impl_->objects) {
-        const GLuint buffers[] = {o.splats, o.harmonics, o.order, o.scalars, o.mask};
-        glDeleteBuffers(5, buffers);
-    }
+    for (auto& [id, o] : impl_->objects) o.release();
     if (impl_->fbo) {
         glDeleteFramebuffers(1, &impl_->fbo);
         glDeleteTextures(1, &impl_->colour_texture);
@@ -156,9 +158,7 @@ ObjectId Renderer::upload(const GaussianCloud& cloud) {
 }
 
 void Renderer::remove(ObjectId id) {
-    SplatObject& o = impl_->object(id);
-    const GLuint buffers[] = {o.splats, o.harmonics, o.order, o.scalars, o.mask};
-    glDeleteBuffers(5, buffers);
+    impl_->object(id).release();
     impl_->objects.erase(id);
 }
 
@@ -171,9 +171,7 @@ void Renderer::setVisible(ObjectId id, bool visible) { impl_->object(id).visible
 
 void Renderer::setStyle(ObjectId id, const SplatStyle& style) {
     SplatObject& o = impl_->object(id);
-    GaussianCloud sizes;  // checkStyle only needs the count
-    sizes.opacity_logits.resize(o.count);
-    detail::checkStyle(sizes, style);
+    detail::checkStyle(o.count, style);
     o.mode = style.mode;
     o.scalar_min = style.scalar_min;
     o.scalar_max = style.scalar_max;

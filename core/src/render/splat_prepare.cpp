@@ -25,12 +25,12 @@ float styledOpacity(const GaussianCloud& cloud, std::size_t i, const SplatStyle&
     return style.mask_effect == MaskEffect::Hide ? 0.0f : alpha * style.dim_opacity;
 }
 
-void checkStyle(const GaussianCloud& cloud, const SplatStyle& style) {
-    if (style.mode == ColourMode::Scalar && style.scalar.size() != cloud.size())
-        throw ParameterError("scalar colour mode needs one value per splat (" + std::to_string(cloud.size()) + "), got " +
+void checkStyle(std::size_t splat_count, const SplatStyle& style) {
+    if (style.mode == ColourMode::Scalar && style.scalar.size() != splat_count)
+        throw ParameterError("scalar colour mode needs one value per splat (" + std::to_string(splat_count) + "), got " +
                              std::to_string(style.scalar.size()));
-    if (!style.mask.empty() && style.mask.size() != cloud.size())
-        throw ParameterError("the splat mask needs one entry per splat (" + std::to_string(cloud.size()) + "), got " +
+    if (!style.mask.empty() && style.mask.size() != splat_count)
+        throw ParameterError("the splat mask needs one entry per splat (" + std::to_string(splat_count) + "), got " +
                              std::to_string(style.mask.size()));
     if (!(style.dim_opacity >= 0.0f && style.dim_opacity <= 1.0f)) throw ParameterError("dim opacity must be in [0, 1]");
 }

@@ -22,6 +22,6 @@ Eigen::Vector3f styledColour(const GaussianCloud& cloud, std::size_t i, const Sp
 // Opacity after the mask (hidden: 0, dimmed: × dim_opacity).
 float styledOpacity(const GaussianCloud& cloud, std::size_t i, const SplatStyle& style);
 
-void checkStyle(const GaussianCloud& cloud, const SplatStyle& style);  // throws ParameterError
+void checkStyle(std::size_t splat_count, const SplatStyle& style);  // throws ParameterError
 
 }  // namespace mrc::render::detail
