@@ -6,9 +6,18 @@
 #include "mrc/version.h"
 
 #include <algorithm>
+#include <fstream>
 #include <sstream>
 
 namespace mrc::cli {
+
+std::string readTextFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw FileError(path, "cannot open");
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
 
 int reportError(Context& context, const std::string& message) {
     context.err << "mrcompare: error: " << message << "\n";

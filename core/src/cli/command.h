@@ -27,6 +27,10 @@ void addScanSimCommand(CLI::App& app, Context& context);
 void addBenchCommand(CLI::App& app, Context& context);
 void addRenderCommand(CLI::App& app, Context& context);
 
+// The whole of a small text file given on the command line (a transform, a camera, a run's JSON);
+// throws FileError when it cannot be opened.
+std::string readTextFile(const std::string& path);
+
 // "mrcompare: error: <message>"; returns 1 for use as an exit code.
 int reportError(Context& context, const std::string& message);
 

@@ -13,12 +13,9 @@ namespace mrc::cli {
 namespace {
 
 nlohmann::json readJsonFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FileError(path, "cannot open");
-    std::stringstream buffer;
-    buffer << in.rdbuf();
+    const std::string text = readTextFile(path);
     try {
-        return nlohmann::json::parse(buffer.str());
+        return nlohmann::json::parse(text);
     } catch (const nlohmann::json::parse_error& e) {
         throw FileError(path, std::string("not valid JSON: ") + e.what(), FileLocation::atByte(e.byte));
     }

@@ -20,11 +20,7 @@ namespace {
 
 // A transform from a result/transform JSON or a row-major 4x4 text file.
 Transform readTransformFile(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw FileError(path, "cannot open");
-    std::stringstream text;
-    text << in.rdbuf();
-    const std::string content = text.str();
+    const std::string content = readTextFile(path);
     const auto first = content.find_first_not_of(" \t\r\n");
     if (first != std::string::npos && content[first] == '{') {
         try {

@@ -85,13 +85,7 @@ void addRenderCommand(CLI::App& app, Context& context) {
                 view = render::autoView(bounds, width, height, Eigen::Vector3d(0.0, y_down ? -1.0 : 1.0, 0.0));
             } else {
                 std::string text = a->camera;
-                if (!text.empty() && text.front() != '{') {
-                    std::ifstream in(a->camera);
-                    if (!in) throw FileError(a->camera, "cannot open the camera file");
-                    std::stringstream buffer;
-                    buffer << in.rdbuf();
-                    text = buffer.str();
-                }
+                if (!text.empty() && text.front() != '{') text = readTextFile(a->camera);
                 nlohmann::json j;
                 try {
                     j = nlohmann::json::parse(text);
