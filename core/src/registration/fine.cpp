@@ -140,9 +140,11 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
     }
     const double max_distance2 = params.max_correspondence_m * params.max_correspondence_m;
 
+    // Deterministic reduction: a fixed split tree, so the floating-point sums (and the result) do
+    // not depend on how busy the machine is — the same inputs give the same transform.
     auto linearise = [&](const Transform& pose) {
         const Eigen::Matrix3d r = pose.rotationMatrix();
-        return tbb::parallel_reduce(
+        return tbb::parallel_deterministic_reduce(
             tbb::blocked_range<std::size_t>(0, source.size(), 2048), Linearisation{},
             [&](const tbb::blocked_range<std::size_t>& range, Linearisation acc) {
                 std::vector<int> nn;

@@ -233,7 +233,7 @@ RegistrationResult registerAssets(const AssetData& source_data, const PointCloud
         std::size_t inliers = 0;
         double squared = 0;
     };
-    const Sum sum = tbb::parallel_reduce(
+    const Sum sum = tbb::parallel_deterministic_reduce(
         tbb::blocked_range<std::size_t>(0, source_fine.size(), 4096), Sum{},
         [&](const auto& range, Sum s) {
             std::vector<int> nn;
