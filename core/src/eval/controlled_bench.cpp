@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <sstream>
 
 namespace mrc::eval {
@@ -119,15 +120,20 @@ ControlledBenchReport runControlledBench(const ControlledBenchParams& params, co
                 scene_params.splats = p.splats;
                 scene_params.walk_seconds = p.walk_seconds;
                 const PreparedControlledScene prepared = prepareControlledScene(scene_params);
+                std::optional<std::size_t> shared;  // the table cell the sweep's tau = 1 column repeats
                 if (p.success_table)
                     for (bool filters : p.filters)
                         for (const std::string& method : p.methods) {
                             report.table_runs.push_back(runControlled(prepared, {method, filters, kTableTau}));
+                            if (filters && method == p.tau_sweep_method) shared = report.table_runs.size() - 1;
                             if (!say(report.table_runs.back(), "table")) return report;
                         }
                 if (p.tau_sweep)
                     for (double tau : tauColumns(p)) {
-                        report.sweep_runs.push_back(runControlled(prepared, {p.tau_sweep_method, true, tau}));
+                        // Registration is deterministic, so that cell is not run a second time.
+                        report.sweep_runs.push_back(shared && tau == kTableTau
+                                                        ? report.table_runs[*shared]
+                                                        : runControlled(prepared, {p.tau_sweep_method, true, tau}));
                         if (!say(report.sweep_runs.back(), "sweep")) return report;
                     }
             }
@@ -266,7 +272,7 @@ std::string tauSweepSummary(const ControlledBenchReport& report) {
     return out.str();
 }
 
-void writeControlledBenchReport(const ControlledBenchReport& report, const std::string& dir) {
+nlohmann::json writeControlledBenchReport(const ControlledBenchReport& report, const std::string& dir) {
     namespace fs = std::filesystem;
     std::error_code ec;
     fs::create_directories(fs::path(dir) / "runs", ec);
@@ -393,6 +399,7 @@ void writeControlledBenchReport(const ControlledBenchReport& report, const std::
         summary["tau_sweep"] = sweep_json;
     }
     writeText("summary.json", summary.dump(2) + "\n");
+    return summary;
 }
 
 }  // namespace mrc::eval

@@ -5,6 +5,8 @@
 
 #include "mrc/eval/controlled.h"
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <functional>
 #include <string>
 #include <vector>
@@ -51,7 +53,8 @@ std::string tauSweepSummary(const ControlledBenchReport& report);
 // Writes into `dir` (created): success_table.md/.csv, tau_sweep.csv, tau_sweep_translation.png,
 // tau_sweep_rotation.png, tau_sweep_retention.png, tau_sweep_runtime.png, summary.json and
 // runs/<cell>.json (every parameter of the cell: `mrcompare bench controlled --rerun FILE`).
-void writeControlledBenchReport(const ControlledBenchReport& report, const std::string& dir);
+// Returns what summary.json holds.
+nlohmann::json writeControlledBenchReport(const ControlledBenchReport& report, const std::string& dir);
 
 std::string runFileName(const ControlledResult& r);  // "office-s1-mcmc-tls+vgicp-filters.json"
 

@@ -88,10 +88,9 @@ void addControlledCommand(CLI::App& bench, Context& context) {
                     context.err << line << "\n";
                     return true;
                 });
-            eval::writeControlledBenchReport(report, a->out);
+            const nlohmann::json summary = eval::writeControlledBenchReport(report, a->out);
             if (context.json) {
-                std::ifstream summary(a->out + "/summary.json");
-                context.out << summary.rdbuf();
+                context.out << summary.dump(2) << "\n";
             } else {
                 if (p.success_table) context.out << eval::successTableMarkdown(report) << "\n";
                 if (p.tau_sweep) context.out << "Tau sweep:\n" << eval::tauSweepSummary(report) << "\n";
