@@ -61,8 +61,9 @@ HeadlessGlContext& gl() {
 void BM_RadixSort1M(benchmark::State& state) {
     const auto keys = depthKeys(1 << 20);
     std::vector<std::uint32_t> order;
+    RadixSorter sorter;  // as the renderer holds one per object
     for (auto _ : state) {
-        radixSortIndices(keys, order);
+        sorter.sort(keys, order);
         benchmark::DoNotOptimize(order.data());
     }
 }

@@ -132,6 +132,14 @@ TEST(SplatSort, RadixSortIsCorrectAndStable) {
     EXPECT_EQ(backToFrontKey(-1.0f), 0xFFFFFFFFu);
     radixSortIndices({}, order);
     EXPECT_TRUE(order.empty());
+    // A sorter reused for a smaller input (its scratch buffers are larger) still sorts right.
+    RadixSorter sorter;
+    sorter.sort(keys, order);
+    const std::vector<std::uint32_t> few = {5, 1, 5, 0};
+    sorter.sort(few, order);
+    EXPECT_EQ(order, (std::vector<std::uint32_t>{3, 1, 0, 2}));
+    sorter.sort(std::vector<std::uint32_t>{7}, order);
+    EXPECT_EQ(order, std::vector<std::uint32_t>{0});
 }
 
 TEST(CpuRasterizer, MaskHidesAndDimsWithoutChangingTheRest) {

@@ -55,6 +55,7 @@ struct SplatObject {
     Eigen::Matrix4f sorted_for = Eigen::Matrix4f::Zero();
     std::size_t draw_count = 0;
     std::vector<std::uint32_t> keys, sorted;
+    RadixSorter sorter;
 
     void release() {
         const GLuint buffers[] = {splats, harmonics, order, scalars, mask};
@@ -203,7 +204,7 @@ void Renderer::Impl::sortIfNeeded(SplatObject& o, const Eigen::Matrix4f& model_v
             o.keys[i] = depth > kNearDepth ? backToFrontKey(depth) : 0xFFFFFFFFu;
         }
     });
-    radixSortIndices(o.keys, o.sorted);
+    o.sorter.sort(o.keys, o.sorted);
     std::size_t count = o.count;
     while (count > 0 && o.keys[o.sorted[count - 1]] == 0xFFFFFFFFu) --count;
     o.draw_count = count;
