@@ -11,6 +11,7 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <numeric>
@@ -93,6 +94,30 @@ void BM_Upload1MSplats(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_Upload1MSplats)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+
+// The floor under the upload on this machine: writing as many bytes into fresh GL buffers as the
+// upload of 1 M SH-3 splats creates (64 B packed + 180 B of SH + 4 B of order per splat). With
+// llvmpipe on a VM, first-touch page faults of fresh memory dominate both.
+void BM_FreshGlBuffers1MSplats_Baseline(benchmark::State& state) {
+    gl().makeCurrent();
+    const std::size_t splats = 1 << 20;
+    for (auto _ : state) {
+        GLuint buffers[3];
+        glCreateBuffers(3, buffers);
+        const std::size_t bytes[3] = {splats * 64, splats * 180, splats * 4};
+        for (int k = 0; k < 3; ++k) {
+            glNamedBufferStorage(buffers[k], static_cast<GLsizeiptr>(bytes[k]), nullptr, GL_MAP_WRITE_BIT);
+            void* p = glMapNamedBufferRange(buffers[k], 0, static_cast<GLsizeiptr>(bytes[k]), GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT);
+            std::memset(p, 1, bytes[k]);
+            glUnmapNamedBuffer(buffers[k]);
+        }
+        glFinish();
+        state.PauseTiming();
+        glDeleteBuffers(3, buffers);
+        state.ResumeTiming();
+    }
+}
+BENCHMARK(BM_FreshGlBuffers1MSplats_Baseline)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
 void BM_BikerFrame640x480(benchmark::State& state) {
     GaussianCloud cloud;
