@@ -69,8 +69,12 @@ set_target_properties(mrc_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION $
 set(MRC_SHADER_DIR ${PROJECT_SOURCE_DIR}/resources/shaders)
 file(READ ${MRC_SHADER_DIR}/splat.vert MRC_SPLAT_VERT)
 file(READ ${MRC_SHADER_DIR}/splat.frag MRC_SPLAT_FRAG)
+file(READ ${MRC_SHADER_DIR}/common.glsl MRC_COMMON_GLSL)
+file(READ ${MRC_SHADER_DIR}/geometry.vert MRC_GEOMETRY_VERT)
+file(READ ${MRC_SHADER_DIR}/geometry.frag MRC_GEOMETRY_FRAG)
 configure_file(src/render/shaders.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/mrc/render/shaders.h @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MRC_SHADER_DIR}/splat.vert ${MRC_SHADER_DIR}/splat.frag)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MRC_SHADER_DIR}/splat.vert ${MRC_SHADER_DIR}/splat.frag
+             ${MRC_SHADER_DIR}/common.glsl ${MRC_SHADER_DIR}/geometry.vert ${MRC_SHADER_DIR}/geometry.frag)
 add_library(mrc_render SHARED
   src/render/camera.cpp
   src/render/image.cpp
@@ -79,6 +83,8 @@ add_library(mrc_render SHARED
   src/render/sort.cpp
   src/render/cpu_rasterizer.cpp
   src/render/gl_context.cpp
+  src/render/gl_program.cpp
+  src/render/gl_geometry.cpp
   src/render/renderer.cpp)
 target_include_directories(mrc_render PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(mrc_render

@@ -1,4 +1,3 @@
-#version 450 core
 // Gaussian falloff and premultiplied output; blended back to front with (ONE, ONE_MINUS_SRC_ALPHA).
 flat in vec3 v_colour;
 flat in float v_opacity;

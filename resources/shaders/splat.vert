@@ -1,5 +1,4 @@
-#version 450 core
-// One instanced quad per splat, in back-to-front order. Mirrors render::projectSplat and
+// One instanced quad per splat (after common.glsl), in back-to-front order. Mirrors render::projectSplat and
 // render::shColour (core/src/render/splat_math.cpp) step for step; keep them in sync.
 
 layout(std430, binding = 0) readonly buffer Splats { vec4 splat_data[]; };  // 4 per splat: mean+alpha, Σ xx xy xz yy, Σ yz zz + dc rg, dc b
@@ -31,13 +30,6 @@ const float kFrustumClamp = 1.3;
 const float kExtentSigmas = 3.0;
 const float kNearDepth = 0.01;
 
-vec3 ramp(float t) {
-    const vec3 stops[5] = vec3[](vec3(0.267, 0.005, 0.329), vec3(0.231, 0.322, 0.545), vec3(0.129, 0.569, 0.553),
-                                 vec3(0.369, 0.788, 0.384), vec3(0.992, 0.906, 0.145));
-    float s = clamp(isnan(t) || isinf(t) ? 0.0 : t, 0.0, 1.0) * 4.0;
-    int i = min(int(s), 3);
-    return stops[i] + (stops[i + 1] - stops[i]) * (s - float(i));
-}
 
 vec3 shColour(uint i, vec3 dc, vec3 d) {
     const float c0 = 0.28209479177387814, c1 = 0.4886025119029199;

@@ -60,7 +60,7 @@ set_tests_properties(cli.bench_controlled_bad_scene PROPERTIES PASS_REGULAR_EXPR
 if(EXISTS ${MRC_SHARED}/gaussians/biker.spz)
   add_test(NAME cli.render_gl COMMAND mrcompare render ${MRC_SHARED}/gaussians/biker.spz --size 320x240
            --out ${CMAKE_CURRENT_BINARY_DIR}/biker-gl.png)
-  set_tests_properties(cli.render_gl PROPERTIES PASS_REGULAR_EXPRESSION "152746 splats rendered at 320x240 on .*biker-gl.png"
+  set_tests_properties(cli.render_gl PROPERTIES PASS_REGULAR_EXPRESSION "152746 splats\\) rendered at 320x240 on .*biker-gl.png"
                        LABELS integration)
   add_test(NAME cli.render_cpu COMMAND mrcompare render ${MRC_SHARED}/gaussians/biker.spz --size 320x240 --cpu --mode rho
            --out ${CMAKE_CURRENT_BINARY_DIR}/biker-cpu.png)

@@ -252,3 +252,120 @@ TEST_F(GlRenderer, SortsOnlyWhenTheViewChanges) {
     EXPECT_THROW(renderer_->setStyle(id, bad), ParameterError);
     EXPECT_THROW(renderer_->renderToImage(squareView(0)), ParameterError);
 }
+
+namespace {
+
+// A square facing +z at depth `z`, `half` metres wide, one colour per vertex.
+TriangleMesh square(float z, float half, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    TriangleMesh m;
+    m.vertices.assign({-half, -half, z, half, -half, z, half, half, z, -half, half, z});
+    for (int k = 0; k < 4; ++k) m.colors.insert(m.colors.end(), {r, g, b});
+    m.faces.assign({0, 1, 2, 0, 2, 3});
+    return m;
+}
+
+}  // namespace
+
+TEST_F(GlRenderer, OpaqueGeometryAndSplatsShareTheDepthBuffer) {
+    View view = squareView(100);
+    GaussianCloud splat;
+    splat.resize(1, 0);
+    splat.setSplat(0, {0, 0, -3}, Eigen::Quaterniond::Identity(), {1.0, 1.0, 1.0}, 0.99, {0, 0, 1});
+    const ObjectId blue = renderer_->upload(splat);
+    const ObjectId wall = renderer_->upload(square(-2.0f, 0.2f, 255, 0, 0));  // in front of the splat, covering the centre
+    render::GeometryStyle unlit;
+    unlit.lit = false;
+    renderer_->setStyle(wall, unlit);
+    RenderImage image = renderer_->renderToImage(view);
+    EXPECT_EQ(image.pixel(50, 50)[0], 255);  // the opaque wall hides the splat behind it
+    EXPECT_EQ(image.pixel(50, 50)[2], 0);
+    EXPECT_NEAR(image.depth[50 * 100 + 50], 2.0f, 1e-3);
+    EXPECT_GT(image.pixel(50, 65)[2], 100);  // beside the wall (5 px half-width) the splat shows
+    EXPECT_TRUE(std::isinf(image.depth[5 * 100 + 5]));
+    // Behind the splat, the wall is covered by it (blended over).
+    renderer_->setModelTransform(wall, Eigen::Affine3d(Eigen::Translation3d(0, 0, -2)).matrix());
+    image = renderer_->renderToImage(view);
+    EXPECT_GT(image.pixel(50, 50)[2], 200);
+    EXPECT_LT(image.pixel(50, 50)[0], 30);
+    EXPECT_NEAR(image.depth[50 * 100 + 50], 4.0f, 2e-3);
+    renderer_->remove(blue);
+    renderer_->remove(wall);
+    EXPECT_THROW(renderer_->remove(wall), ParameterError);
+}
+
+TEST_F(GlRenderer, PointCloudsInPixelsOrMetresAndScalarColour) {
+    View view = squareView(100);
+    PointCloud points;
+    points.addPoint({0, 0, -2});
+    const ObjectId id = renderer_->upload(points);
+    render::GeometryStyle style;
+    style.mode = render::GeometryColour::Uniform;
+    style.colour = {0, 1, 0};
+    style.point_size = 9.0f;  // pixels: a disc of radius 4.5 around (50, 50)
+    renderer_->setStyle(id, style);
+    RenderImage image = renderer_->renderToImage(view);
+    EXPECT_EQ(image.pixel(50, 50)[1], 255);
+    EXPECT_EQ(image.pixel(53, 50)[1], 255);
+    EXPECT_EQ(image.pixel(56, 50)[1], 0);
+    style.point_size = 0.4f;  // metres at 2 m: 0.4 * 50 / 2 = 10 px wide
+    style.point_size_in_metres = true;
+    renderer_->setStyle(id, style);
+    image = renderer_->renderToImage(view);
+    EXPECT_EQ(image.pixel(54, 50)[1], 255);
+    EXPECT_EQ(image.pixel(57, 50)[1], 0);
+    style.mode = render::GeometryColour::Scalar;
+    style.scalar = {1.0f};
+    renderer_->setStyle(id, style);
+    image = renderer_->renderToImage(view);
+    EXPECT_GT(image.pixel(50, 50)[0], 240);  // the ramp's yellow end
+    style.scalar = {1.0f, 2.0f};
+    EXPECT_THROW(renderer_->setStyle(id, style), ParameterError);
+    EXPECT_THROW(renderer_->setStyle(id, SplatStyle{}), ParameterError);  // not a splat object
+}
+
+TEST_F(GlRenderer, TexturedSharedMeshDraws) {
+    MRC_REQUIRE_SHARED_DATA("meshes/assimp-BoxTextured.glb");
+    const auto mesh = std::get<TriangleMesh>(io::load(test::sharedData("meshes/assimp-BoxTextured.glb")).data);
+    Eigen::AlignedBox3d bounds;
+    for (std::size_t i = 0; i < mesh.vertexCount(); ++i) bounds.extend(mesh.vertex(i).cast<double>());
+    renderer_->upload(mesh);
+    const RenderImage image = renderer_->renderToImage(autoView(bounds, 160, 120));
+    std::size_t covered = 0, coloured = 0;
+    for (std::size_t i = 0; i < image.depth.size(); ++i) {
+        covered += std::isfinite(image.depth[i]);
+        const std::uint8_t* p = &image.rgba[4 * i];
+        coloured += std::abs(int(p[0]) - int(p[2])) > 40;  // the texture's blue sky and green hills, not grey
+    }
+    EXPECT_GT(covered, image.depth.size() / 5);
+    EXPECT_GT(coloured, covered / 10);
+}
+
+TEST_F(GlRenderer, StereoViewsSideBySideMatchSingleEyeRenders) {
+    const GaussianCloud cloud = syntheticSplats(sim::SplatProfile::Standard, 20000);
+    renderer_->upload(cloud);
+    // Two eyes 64 mm apart with the asymmetric (inward-narrower) FOVs of a headset.
+    const Eigen::Vector3d centre(0.4, 1.5, 0.5), target(2.5, 1.0, 2.5);
+    const Eigen::Matrix4d centre_view = lookAt(centre, target, Eigen::Vector3d::UnitY());
+    std::array<View, 2> eyes;
+    for (int e = 0; e < 2; ++e) {
+        const double side = e == 0 ? -0.032 : 0.032;
+        eyes[e].view = Eigen::Affine3d(Eigen::Translation3d(-side, 0, 0)).matrix() * centre_view;
+        const double inner = 0.80, outer = 0.90;  // half-angles, radians
+        eyes[e].projection = e == 0 ? perspectiveFromFov(-outer, inner, -0.85, 0.8, 0.05, 100)
+                                    : perspectiveFromFov(-inner, outer, -0.85, 0.8, 0.05, 100);
+        eyes[e].viewport = {e * 160, 0, 160, 160};
+    }
+    const RenderImage both = renderer_->renderToImage(eyes, 320, 160);
+    EXPECT_TRUE(renderer_->lastFrame().sorted);
+    for (int e = 0; e < 2; ++e) {
+        const RenderImage single = renderer_->renderToImage(eyes[e]);
+        RenderImage half;
+        half.width = half.height = 160;
+        half.rgba.resize(160 * 160 * 4);
+        for (int y = 0; y < 160; ++y) std::copy_n(both.pixel(e * 160, y), 160 * 4, half.pixel(0, y));
+        // Only the depth order differs (centre eye against the eye's own): well above 40 dB.
+        EXPECT_GE(psnrRgb(half, single), 40.0) << "eye " << e;
+    }
+    const RenderImage left = renderer_->renderToImage(eyes[0]), right = renderer_->renderToImage(eyes[1]);
+    EXPECT_LT(psnrRgb(left, right), 30.0) << "the two eyes must see different images";
+}

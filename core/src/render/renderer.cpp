@@ -1,6 +1,8 @@
 #include "mrc/render/renderer.h"
 
 #include "mrc/render/shaders.h"
+#include "gl_geometry.h"
+#include "gl_program.h"
 #include "mrc/render/sort.h"
 #include "mrc/render/splat_math.h"
 #include "mrc/util/error.h"
@@ -12,25 +14,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 
 namespace mrc::render {
 namespace {
-
-GLuint compile(GLenum type, const char* source, const char* name) {
-    const GLuint shader = glCreateShader(type);
-    glShaderSource(shader, 1, &source, nullptr);
-    glCompileShader(shader);
-    GLint ok = 0;
-    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[4096];
-        glGetShaderInfoLog(shader, sizeof log, nullptr, log);
-        glDeleteShader(shader);
-        throw Error(std::string("renderer: the ") + name + " shader does not compile: " + log);
-    }
-    return shader;
-}
 
 GLuint buffer(const void* data, std::size_t bytes) {
     GLuint b = 0;
@@ -45,12 +33,10 @@ struct SplatObject {
     int sh_degree = 0;
     bool antialiased = false;
     std::vector<float> means;  // kept for the per-frame depth keys
-    Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
     ColourMode mode = ColourMode::Sh;
     float scalar_min = 0, scalar_max = 1, dim_opacity = 0.1f;
     Eigen::Vector3f tint{0.85f, 0.55f, 0.2f};
     int mask_mode = 0;
-    bool visible = true;
     // The last sort: for which centre-eye model-view, and how many splats lie in front.
     Eigen::Matrix4f sorted_for = Eigen::Matrix4f::Zero();
     std::size_t draw_count = 0;
@@ -66,58 +52,60 @@ struct SplatObject {
 }  // namespace
 
 struct Renderer::Impl {
-    GLuint program = 0, vao = 0;
-    std::map<ObjectId, SplatObject> objects;
+    struct Placement {
+        Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
+        bool visible = true;
+    };
+    detail::GlProgram splat_program{shaders::kSplatVertex, shaders::kSplatFragment, "splat"};
+    detail::GlProgram geometry_program{shaders::kGeometryVertex, shaders::kGeometryFragment, "geometry"};
+    GLuint vao = 0;  // empty: the splat shader reads SSBOs only
+    std::map<ObjectId, SplatObject> splats;
+    std::map<ObjectId, detail::GeometryObject> geometry;
+    std::map<ObjectId, Placement> placements;  // of every object, either kind
     ObjectId next_id = 1;
     FrameStats stats;
-    GLuint fbo = 0, colour_texture = 0, depth_buffer = 0;
+    GLuint fbo = 0, colour_texture = 0, depth_texture = 0;
     int fbo_width = 0, fbo_height = 0;
-    std::map<std::string, GLint> uniforms;
 
-    GLint uniform(const char* name) {
-        auto it = uniforms.find(name);
-        if (it == uniforms.end()) it = uniforms.emplace(name, glGetUniformLocation(program, name)).first;
+    Placement& placement(ObjectId id) {
+        const auto it = placements.find(id);
+        if (it == placements.end()) throw ParameterError("renderer: no object " + std::to_string(id));
         return it->second;
     }
-    SplatObject& object(ObjectId id) {
-        const auto it = objects.find(id);
-        if (it == objects.end()) throw ParameterError("renderer: no object " + std::to_string(id));
+    SplatObject& splat(ObjectId id) {
+        const auto it = splats.find(id);
+        if (it == splats.end()) throw ParameterError("renderer: no splat object " + std::to_string(id));
         return it->second;
+    }
+    detail::GeometryObject& mesh(ObjectId id) {
+        const auto it = geometry.find(id);
+        if (it == geometry.end()) throw ParameterError("renderer: no mesh or point-cloud object " + std::to_string(id));
+        return it->second;
+    }
+    ObjectId add() {
+        placements.emplace(next_id, Placement{});
+        return next_id++;
     }
     void sortIfNeeded(SplatObject& o, const Eigen::Matrix4f& model_view);
     void ensureTarget(int width, int height);
 };
 
-Renderer::Renderer() : impl_(std::make_unique<Impl>()) {
+Renderer::Renderer() {
     if (!epoxy_has_gl_extension("GL_ARB_shader_storage_buffer_object") && epoxy_gl_version() < 43)
         throw Error("renderer: the OpenGL context lacks shader storage buffers (needs GL 4.3)");
-    const GLuint vs = compile(GL_VERTEX_SHADER, shaders::kSplatVertex, "splat vertex");
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, shaders::kSplatFragment, "splat fragment");
-    impl_->program = glCreateProgram();
-    glAttachShader(impl_->program, vs);
-    glAttachShader(impl_->program, fs);
-    glLinkProgram(impl_->program);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(impl_->program, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[4096];
-        glGetProgramInfoLog(impl_->program, sizeof log, nullptr, log);
-        throw Error(std::string("renderer: the splat program does not link: ") + log);
-    }
+    impl_ = std::make_unique<Impl>();  // compiles the programs
     glCreateVertexArrays(1, &impl_->vao);
 }
 
 Renderer::~Renderer() {
-    for (auto& [id, o] : impl_->objects) o.release();
+    for (auto& [id, o] : impl_->splats) o.release();
+    for (auto& [id, o] : impl_->geometry) o.release();
     if (impl_->fbo) {
         glDeleteFramebuffers(1, &impl_->fbo);
-        glDeleteTextures(1, &impl_->colour_texture);
-        glDeleteRenderbuffers(1, &impl_->depth_buffer);
+        const GLuint textures[] = {impl_->colour_texture, impl_->depth_texture};
+        glDeleteTextures(2, textures);
     }
     glDeleteVertexArrays(1, &impl_->vao);
-    glDeleteProgram(impl_->program);
 }
 
 ObjectId Renderer::upload(const GaussianCloud& cloud) {
@@ -153,25 +141,49 @@ ObjectId Renderer::upload(const GaussianCloud& cloud) {
     o.order = buffer(nullptr, o.count * sizeof(std::uint32_t));
     o.scalars = buffer(nullptr, 16);
     o.mask = buffer(nullptr, 16);
-    const ObjectId id = impl_->next_id++;
-    impl_->objects.emplace(id, std::move(o));
+    const ObjectId id = impl_->add();
+    impl_->splats.emplace(id, std::move(o));
+    return id;
+}
+
+ObjectId Renderer::upload(const TriangleMesh& mesh) {
+    detail::GeometryObject o = detail::makeMeshObject(mesh);
+    const ObjectId id = impl_->add();
+    impl_->geometry.emplace(id, std::move(o));
+    return id;
+}
+
+ObjectId Renderer::upload(const PointCloud& cloud) {
+    detail::GeometryObject o = detail::makePointObject(cloud);
+    const ObjectId id = impl_->add();
+    impl_->geometry.emplace(id, std::move(o));
     return id;
 }
 
 void Renderer::remove(ObjectId id) {
-    impl_->object(id).release();
-    impl_->objects.erase(id);
+    impl_->placement(id);  // throws for an unknown id
+    if (const auto it = impl_->splats.find(id); it != impl_->splats.end()) {
+        it->second.release();
+        impl_->splats.erase(it);
+    }
+    if (const auto it = impl_->geometry.find(id); it != impl_->geometry.end()) {
+        it->second.release();
+        impl_->geometry.erase(it);
+    }
+    impl_->placements.erase(id);
 }
 
 void Renderer::setModelTransform(ObjectId id, const Eigen::Matrix4d& model_to_world) {
     if (!model_to_world.allFinite()) throw ParameterError("renderer: the model transform is not finite");
-    impl_->object(id).model = model_to_world;
+    impl_->placement(id).model = model_to_world;
 }
 
-void Renderer::setVisible(ObjectId id, bool visible) { impl_->object(id).visible = visible; }
+void Renderer::setVisible(ObjectId id, bool visible) { impl_->placement(id).visible = visible; }
+
+void Renderer::setStyle(ObjectId id, const GeometryStyle& style) { detail::setGeometryStyle(impl_->mesh(id), style); }
 
 void Renderer::setStyle(ObjectId id, const SplatStyle& style) {
-    SplatObject& o = impl_->object(id);
+    SplatObject& o = impl_->splat(id);
     detail::checkStyle(o.count, style);
     o.mode = style.mode;
     o.scalar_min = style.scalar_min;
@@ -218,53 +230,71 @@ void Renderer::render(std::span<const View> views) {
     Impl& r = *impl_;
     r.stats = {};
     if (views.empty()) return;
-    // The centre eye: the first view's orientation at the mean eye position (one sort for both eyes).
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+
+    // 1. Opaque meshes and point clouds, with depth.
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glEnable(GL_PROGRAM_POINT_SIZE);
+    glUseProgram(r.geometry_program.id());
+    for (const auto& [id, o] : r.geometry) {
+        const Impl::Placement& place = r.placements.at(id);
+        if (!place.visible) continue;
+        for (const View& v : views) {
+            glViewport(v.viewport.x, v.viewport.y, v.viewport.width, v.viewport.height);
+            detail::drawGeometry(o, r.geometry_program, v, place.model);
+        }
+    }
+
+    // 2. Splats, back to front, tested against that depth but not writing it. The centre eye (the
+    // first view's orientation at the mean eye position) orders them for all views.
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
     for (const View& v : views) centre += v.eyePosition() / static_cast<double>(views.size());
     Eigen::Matrix4d centre_view = views[0].view;
     centre_view.block<3, 1>(0, 3) = -centre_view.topLeftCorner<3, 3>() * centre;
-
-    glUseProgram(r.program);
+    detail::GlProgram& program = r.splat_program;
+    glUseProgram(program.id());
     glBindVertexArray(r.vao);
     glEnable(GL_BLEND);
     glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    glEnable(GL_DEPTH_TEST);  // splats are tested against opaque geometry, never write depth
-    glDepthFunc(GL_LEQUAL);
     glDepthMask(GL_FALSE);
-    glDisable(GL_CULL_FACE);
-    for (auto& [id, o] : r.objects) {
-        if (!o.visible || o.count == 0) continue;
-        r.sortIfNeeded(o, (centre_view * o.model).cast<float>());
+    for (auto& [id, o] : r.splats) {
+        const Impl::Placement& place = r.placements.at(id);
+        if (!place.visible || o.count == 0) continue;
+        r.sortIfNeeded(o, (centre_view * place.model).cast<float>());
         if (o.draw_count == 0) continue;
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, o.splats);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, o.harmonics);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, o.order);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, o.scalars);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, o.mask);
-        glUniform1i(r.uniform("u_sh_degree"), o.sh_degree);
-        glUniform1i(r.uniform("u_colour_mode"), static_cast<int>(o.mode));
-        glUniform1f(r.uniform("u_scalar_min"), o.scalar_min);
-        glUniform1f(r.uniform("u_scalar_max"), o.scalar_max);
-        glUniform3fv(r.uniform("u_tint"), 1, o.tint.data());
-        glUniform1i(r.uniform("u_mask_mode"), o.mask_mode);
-        glUniform1f(r.uniform("u_dim_opacity"), o.dim_opacity);
-        glUniform1i(r.uniform("u_antialiased"), o.antialiased ? 1 : 0);
-        const Eigen::Matrix4d model_inverse = o.model.inverse();
+        glUniform1i(program.uniform("u_sh_degree"), o.sh_degree);
+        glUniform1i(program.uniform("u_colour_mode"), static_cast<int>(o.mode));
+        glUniform1f(program.uniform("u_scalar_min"), o.scalar_min);
+        glUniform1f(program.uniform("u_scalar_max"), o.scalar_max);
+        glUniform3fv(program.uniform("u_tint"), 1, o.tint.data());
+        glUniform1i(program.uniform("u_mask_mode"), o.mask_mode);
+        glUniform1f(program.uniform("u_dim_opacity"), o.dim_opacity);
+        glUniform1i(program.uniform("u_antialiased"), o.antialiased ? 1 : 0);
+        const Eigen::Matrix4d model_inverse = place.model.inverse();
         for (const View& v : views) {
             glViewport(v.viewport.x, v.viewport.y, v.viewport.width, v.viewport.height);
-            const Eigen::Matrix4f model_view = (v.view * o.model).cast<float>();
+            const Eigen::Matrix4f model_view = (v.view * place.model).cast<float>();
             const Eigen::Matrix4f projection = v.projection.cast<float>();
             const Eigen::Vector3f eye = (model_inverse * v.eyePosition().homogeneous()).head<3>().cast<float>();
-            glUniformMatrix4fv(r.uniform("u_model_view"), 1, GL_FALSE, model_view.data());  // Eigen is column-major, as GL
-            glUniformMatrix4fv(r.uniform("u_projection"), 1, GL_FALSE, projection.data());
-            glUniform2f(r.uniform("u_viewport_size"), static_cast<float>(v.viewport.width), static_cast<float>(v.viewport.height));
-            glUniform2f(r.uniform("u_viewport_origin"), static_cast<float>(v.viewport.x), static_cast<float>(v.viewport.y));
-            glUniform3fv(r.uniform("u_eye_in_model"), 1, eye.data());
+            glUniformMatrix4fv(program.uniform("u_model_view"), 1, GL_FALSE, model_view.data());  // Eigen is column-major, as GL
+            glUniformMatrix4fv(program.uniform("u_projection"), 1, GL_FALSE, projection.data());
+            glUniform2f(program.uniform("u_viewport_size"), static_cast<float>(v.viewport.width), static_cast<float>(v.viewport.height));
+            glUniform2f(program.uniform("u_viewport_origin"), static_cast<float>(v.viewport.x), static_cast<float>(v.viewport.y));
+            glUniform3fv(program.uniform("u_eye_in_model"), 1, eye.data());
             glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, static_cast<GLsizei>(o.draw_count));
         }
         r.stats.splats_drawn += o.draw_count;
     }
     glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
     glBindVertexArray(0);
     glUseProgram(0);
 }
@@ -273,17 +303,17 @@ void Renderer::Impl::ensureTarget(int width, int height) {
     if (fbo && width == fbo_width && height == fbo_height) return;
     if (fbo) {
         glDeleteFramebuffers(1, &fbo);
-        glDeleteTextures(1, &colour_texture);
-        glDeleteRenderbuffers(1, &depth_buffer);
+        const GLuint textures[] = {colour_texture, depth_texture};
+        glDeleteTextures(2, textures);
     }
     // Float colour so that hundreds of blended layers do not round at every step, as RGBA8 would.
     glCreateTextures(GL_TEXTURE_2D, 1, &colour_texture);
     glTextureStorage2D(colour_texture, 1, GL_RGBA32F, width, height);
-    glCreateRenderbuffers(1, &depth_buffer);
-    glNamedRenderbufferStorage(depth_buffer, GL_DEPTH_COMPONENT24, width, height);
+    glCreateTextures(GL_TEXTURE_2D, 1, &depth_texture);
+    glTextureStorage2D(depth_texture, 1, GL_DEPTH_COMPONENT32F, width, height);
     glCreateFramebuffers(1, &fbo);
     glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, colour_texture, 0);
-    glNamedFramebufferRenderbuffer(fbo, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_buffer);
+    glNamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, depth_texture, 0);
     if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
         throw Error("renderer: the offscreen float framebuffer is incomplete");
     fbo_width = width;
@@ -291,7 +321,13 @@ void Renderer::Impl::ensureTarget(int width, int height) {
 }
 
 RenderImage Renderer::renderToImage(const View& view_in, const Eigen::Vector3f& background) {
-    const int width = view_in.viewport.width, height = view_in.viewport.height;
+    View view = view_in;
+    view.viewport.x = view.viewport.y = 0;
+    return renderToImage(std::span<const View>(&view, 1), view.viewport.width, view.viewport.height, background);
+}
+
+RenderImage Renderer::renderToImage(std::span<const View> views, int width, int height, const Eigen::Vector3f& background) {
+    if (views.empty()) throw ParameterError("renderer: no view to render");
     if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
         throw ParameterError("renderer: image size " + std::to_string(width) + "x" + std::to_string(height) + " out of range");
     Impl& r = *impl_;
@@ -303,13 +339,15 @@ RenderImage Renderer::renderToImage(const View& view_in, const Eigen::Vector3f& 
     glClearColor(0, 0, 0, 0);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    View view = view_in;
-    view.viewport.x = view.viewport.y = 0;
-    render(std::span<const View>(&view, 1));
+    render(views);
     std::vector<float> pixels(static_cast<std::size_t>(width) * height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, pixels.data());
+    std::vector<float> window_depth(static_cast<std::size_t>(width) * height);
+    glReadPixels(0, 0, width, height, GL_DEPTH_COMPONENT, GL_FLOAT, window_depth.data());
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    // Window depth back to eye depth: ndc = 2d - 1 and depth = P23 / (ndc + P22) for a perspective.
+    const double p22 = views[0].projection(2, 2), p23 = views[0].projection(2, 3);  // the views' near/far agree
 
     RenderImage image;
     image.width = width;
@@ -324,6 +362,9 @@ RenderImage Renderer::renderToImage(const View& view_in, const Eigen::Vector3f& 
             for (int c = 0; c < 3; ++c)
                 out[c] = static_cast<std::uint8_t>(std::lround(std::clamp(p[c] + transmittance * background[c], 0.0f, 1.0f) * 255.0f));
             out[3] = static_cast<std::uint8_t>(std::lround(std::clamp(p[3], 0.0f, 1.0f) * 255.0f));
+            const float d = window_depth[static_cast<std::size_t>(y) * width + x];
+            if (d < 1.0f)
+                image.depth[static_cast<std::size_t>(height - 1 - y) * width + x] = static_cast<float>(p23 / (2.0 * d - 1.0 + p22));
         }
     return image;
 }

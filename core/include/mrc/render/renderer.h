@@ -1,11 +1,15 @@
-// The OpenGL 4.5 splat renderer shared by the studio's viewports and the headset: objects are
-// uploaded once, moved by model transforms, restyled (colour mode, mask) without re-upload, and
-// drawn for one or more views (stereo: one sort per frame from the centre eye, projection and SH
-// per eye). Needs a current GL 4.3+ context with shader storage buffers.
+// The OpenGL 4.5 renderer shared by the studio's viewports and the headset: splats, meshes and
+// point clouds are uploaded once, moved by model transforms, restyled (colour mode, mask) without
+// re-upload, and drawn for one or more views (stereo: one sort per frame from the centre eye,
+// projection and SH per eye). Opaque geometry is drawn first with depth; splats are depth-tested
+// against it and blended. Needs a current GL 4.3+ context with shader storage buffers.
 #pragma once
 
 #include "mrc/model/gaussian_cloud.h"
+#include "mrc/model/point_cloud.h"
+#include "mrc/model/triangle_mesh.h"
 #include "mrc/render/camera.h"
+#include "mrc/render/geometry_style.h"
 #include "mrc/render/image.h"
 #include "mrc/render/splat_style.h"
 
@@ -30,16 +34,24 @@ public:
     Renderer& operator=(const Renderer&) = delete;
 
     ObjectId upload(const GaussianCloud& cloud);
+    ObjectId upload(const TriangleMesh& mesh);   // vertex colours or materials with their textures
+    ObjectId upload(const PointCloud& cloud);
     void remove(ObjectId id);
     void setModelTransform(ObjectId id, const Eigen::Matrix4d& model_to_world);
-    void setStyle(ObjectId id, const SplatStyle& style);  // scalars and mask re-uploaded, splats not
+    void setStyle(ObjectId id, const SplatStyle& style);        // a splat object: scalars and mask re-uploaded, splats not
+    void setStyle(ObjectId id, const GeometryStyle& style);     // a mesh or point cloud
     void setVisible(ObjectId id, bool visible);
 
     // Draws every visible object into the currently bound framebuffer, one pass per view (the
     // caller clears). Premultiplied colour, alpha = coverage.
     void render(std::span<const View> views);
-    // Renders into an offscreen float target and reads it back over `background`.
+    // Renders into an offscreen float target and reads it back over `background`; the depth image
+    // holds the opaque geometry's eye depth (splats do not write depth).
     RenderImage renderToImage(const View& view, const Eigen::Vector3f& background = Eigen::Vector3f::Zero());
+    // Several views into one width x height image (stereo side by side, as a headset's swapchain
+    // holds both eyes); each view's viewport places it.
+    RenderImage renderToImage(std::span<const View> views, int width, int height,
+                              const Eigen::Vector3f& background = Eigen::Vector3f::Zero());
 
     const FrameStats& lastFrame() const;
 

@@ -46,7 +46,7 @@ render::SplatStyle styleFor(const std::string& mode, const GaussianCloud& cloud)
 }  // namespace
 
 void addRenderCommand(CLI::App& app, Context& context) {
-    auto* command = app.add_subcommand("render", "Render 3DGS files to a PNG (GPU through headless OpenGL, or the CPU reference)");
+    auto* command = app.add_subcommand("render", "Render 3DGS files, meshes and point clouds to a PNG (GPU through headless OpenGL, or the CPU reference)");
     struct Arguments {
         std::vector<std::string> files;
         std::string camera = "auto", size = "1280x720", mode = "sh", out;
@@ -54,7 +54,7 @@ void addRenderCommand(CLI::App& app, Context& context) {
         bool cpu = false;
     };
     auto a = std::make_shared<Arguments>();
-    command->add_option("files", a->files, "3DGS files (PLY, SPZ, .splat, .ksplat, SOG, ...)")->required();
+    command->add_option("files", a->files, "3DGS files (PLY, SPZ, .splat, .ksplat, SOG, ...), meshes and point clouds, drawn in one frame")->required();
     command->add_option("--camera", a->camera, "auto, or a JSON file or text {\"eye\":[..],\"target\":[..],\"fov_y_deg\":50}")
         ->capture_default_str();
     command->add_option("--size", a->size, "Image size WIDTHxHEIGHT")->capture_default_str();
@@ -68,20 +68,24 @@ void addRenderCommand(CLI::App& app, Context& context) {
             const Eigen::Vector3f background(a->background[0], a->background[1], a->background[2]);
             if (!background.allFinite() || background.minCoeff() < 0 || background.maxCoeff() > 1)
                 throw ParameterError("--background components must lie in 0..1");
-            std::vector<GaussianCloud> clouds;
+            std::vector<io::LoadResult> assets;
             Eigen::AlignedBox3d bounds;
+            bool y_down = false;
             for (const std::string& file : a->files) {
-                io::LoadResult loaded = io::load(file);
-                auto* cloud = std::get_if<GaussianCloud>(&loaded.data);
-                if (!cloud)
-                    throw ParameterError(file + ": the renderer draws Gaussian splats; meshes and point clouds are not drawn yet");
-                for (std::size_t i = 0; i < cloud->size(); ++i) bounds.extend(cloud->mean(i).cast<double>());
-                clouds.push_back(std::move(*cloud));
+                assets.push_back(io::load(file));
+                if (const auto* cloud = std::get_if<GaussianCloud>(&assets.back().data)) {
+                    for (std::size_t i = 0; i < cloud->size(); ++i) bounds.extend(cloud->mean(i).cast<double>());
+                    y_down = y_down || (assets.size() == 1 && cloud->convention == AxisConvention::RDF);
+                } else if (const auto* mesh = std::get_if<TriangleMesh>(&assets.back().data)) {
+                    for (std::size_t i = 0; i < mesh->vertexCount(); ++i) bounds.extend(mesh->vertex(i).cast<double>());
+                } else {
+                    const auto& points = std::get<PointCloud>(assets.back().data);
+                    for (std::size_t i = 0; i < points.size(); ++i) bounds.extend(points.position(i).cast<double>());
+                }
             }
             render::View view;
             if (a->camera == "auto") {
                 // INRIA PLY and the SPZ reader's output are RDF (y down): look at them upright.
-                const bool y_down = clouds[0].convention == AxisConvention::RDF;
                 view = render::autoView(bounds, width, height, Eigen::Vector3d(0.0, y_down ? -1.0 : 1.0, 0.0));
             } else {
                 std::string text = a->camera;
@@ -97,26 +101,34 @@ void addRenderCommand(CLI::App& app, Context& context) {
             const auto start = std::chrono::steady_clock::now();
             render::RenderImage image;
             std::string device = "CPU reference";
+            std::size_t splats = 0;
+            for (const auto& asset : assets)
+                if (const auto* cloud = std::get_if<GaussianCloud>(&asset.data)) splats += cloud->size();
             if (a->cpu) {
-                if (clouds.size() != 1) throw ParameterError("--cpu renders one file at a time");
-                image = render::renderSplatsCpu(clouds[0], Eigen::Matrix4d::Identity(), view, styleFor(a->mode, clouds[0]),
-                                                {background});
+                const auto* cloud = assets.size() == 1 ? std::get_if<GaussianCloud>(&assets[0].data) : nullptr;
+                if (!cloud) throw ParameterError("--cpu renders one 3DGS file (the CPU reference draws splats only)");
+                image = render::renderSplatsCpu(*cloud, Eigen::Matrix4d::Identity(), view, styleFor(a->mode, *cloud), {background});
             } else {
                 render::HeadlessGlContext gl;
                 render::Renderer renderer;
-                for (const GaussianCloud& cloud : clouds) renderer.setStyle(renderer.upload(cloud), styleFor(a->mode, cloud));
+                for (const auto& asset : assets) {
+                    if (const auto* cloud = std::get_if<GaussianCloud>(&asset.data))
+                        renderer.setStyle(renderer.upload(*cloud), styleFor(a->mode, *cloud));
+                    else if (const auto* mesh = std::get_if<TriangleMesh>(&asset.data))
+                        renderer.upload(*mesh);
+                    else
+                        renderer.upload(std::get<PointCloud>(asset.data));
+                }
                 image = renderer.renderToImage(view, background);
                 device = gl.renderer();
             }
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             render::writePng(a->out, image);
-            std::size_t splats = 0;
-            for (const auto& c : clouds) splats += c.size();
             if (context.json)
                 context.out << nlohmann::json{{"out", a->out}, {"width", width}, {"height", height}, {"splats", splats},
                                               {"device", device}, {"seconds", seconds}}.dump(2) << "\n";
             else
-                context.out << splats << " splats rendered at " << width << "x" << height << " on " << device << " in " << seconds
+                context.out << a->files.size() << (a->files.size() == 1 ? " file (" : " files (") << splats << " splats) rendered at " << width << "x" << height << " on " << device << " in " << seconds
                             << " s -> " << a->out << "\n";
             return 0;
         };

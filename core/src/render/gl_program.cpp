@@ -1,0 +1,60 @@
+#include "gl_program.h"
+
+#include "mrc/render/shaders.h"
+#include "mrc/util/error.h"
+
+namespace mrc::render::detail {
+namespace {
+
+GLuint compile(GLenum type, const char* source, const std::string& name) {
+    const GLuint shader = glCreateShader(type);
+    const char* parts[] = {"#version 450 core\n", shaders::kCommon, "\n#line 1\n", source};
+    glShaderSource(shader, 4, parts, nullptr);
+    glCompileShader(shader);
+    GLint ok = 0;
+    glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        glGetShaderInfoLog(shader, sizeof log, nullptr, log);
+        glDeleteShader(shader);
+        throw Error("renderer: the " + name + (type == GL_VERTEX_SHADER ? " vertex" : " fragment") + " shader does not compile: " + log);
+    }
+    return shader;
+}
+
+}  // namespace
+
+GlProgram::GlProgram(const char* vertex_source, const char* fragment_source, const std::string& name) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, vertex_source, name);
+    GLuint fs = 0;
+    try {
+        fs = compile(GL_FRAGMENT_SHADER, fragment_source, name);
+    } catch (...) {
+        glDeleteShader(vs);
+        throw;
+    }
+    id_ = glCreateProgram();
+    glAttachShader(id_, vs);
+    glAttachShader(id_, fs);
+    glLinkProgram(id_);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(id_, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        glGetProgramInfoLog(id_, sizeof log, nullptr, log);
+        glDeleteProgram(id_);
+        throw Error("renderer: the " + name + " program does not link: " + log);
+    }
+}
+
+GlProgram::~GlProgram() { glDeleteProgram(id_); }
+
+GLint GlProgram::uniform(const char* name) {
+    auto it = uniforms_.find(name);
+    if (it == uniforms_.end()) it = uniforms_.emplace(name, glGetUniformLocation(id_, name)).first;
+    return it->second;
+}
+
+}  // namespace mrc::render::detail
