@@ -25,6 +25,7 @@ add_library(mrc_core SHARED
   src/io/text_points.cpp
   src/io/mesh_assimp.cpp
   src/io/obj_reader.cpp
+  src/io/image.cpp
   src/io/load.cpp
   src/io/builtin_formats.cpp
   src/plugin/parameters.cpp
@@ -67,14 +68,14 @@ set_target_properties(mrc_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION $
 # The renderer, a library of its own (OpenGL 4.5 through libepoxy, headless contexts through EGL;
 # no Qt), shared by the CLI, the studio and the headset. Its shaders are embedded from resources/.
 set(MRC_SHADER_DIR ${PROJECT_SOURCE_DIR}/resources/shaders)
-file(READ ${MRC_SHADER_DIR}/splat.vert MRC_SPLAT_VERT)
-file(READ ${MRC_SHADER_DIR}/splat.frag MRC_SPLAT_FRAG)
-file(READ ${MRC_SHADER_DIR}/common.glsl MRC_COMMON_GLSL)
-file(READ ${MRC_SHADER_DIR}/geometry.vert MRC_GEOMETRY_VERT)
-file(READ ${MRC_SHADER_DIR}/geometry.frag MRC_GEOMETRY_FRAG)
+# Each file becomes MRC_<NAME>_<EXT> (mask.vert -> MRC_MASK_VERT) for shaders.h.in.
+foreach(stage common.glsl splat.vert splat.frag geometry.vert geometry.frag mask.vert mask.frag composite.vert composite.frag)
+  string(TOUPPER ${stage} variable)
+  string(REPLACE "." "_" variable "MRC_${variable}")
+  file(READ ${MRC_SHADER_DIR}/${stage} ${variable})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MRC_SHADER_DIR}/${stage})
+endforeach()
 configure_file(src/render/shaders.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/mrc/render/shaders.h @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MRC_SHADER_DIR}/splat.vert ${MRC_SHADER_DIR}/splat.frag
-             ${MRC_SHADER_DIR}/common.glsl ${MRC_SHADER_DIR}/geometry.vert ${MRC_SHADER_DIR}/geometry.frag)
 add_library(mrc_render SHARED
   src/render/camera.cpp
   src/render/image.cpp
@@ -85,6 +86,8 @@ add_library(mrc_render SHARED
   src/render/gl_context.cpp
   src/render/gl_program.cpp
   src/render/gl_geometry.cpp
+  src/render/gl_target.cpp
+  src/render/mask_layer.cpp
   src/render/renderer.cpp)
 target_include_directories(mrc_render PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(mrc_render

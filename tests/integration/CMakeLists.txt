@@ -11,7 +11,7 @@ add_test(NAME cli.missing_file COMMAND mrcompare info ${CMAKE_CURRENT_BINARY_DIR
 set_tests_properties(cli.missing_file PROPERTIES PASS_REGULAR_EXPRESSION "does-not-exist.ply: no such file" LABELS integration)
 
 add_test(NAME cli.demo COMMAND mrcompare demo --out ${CMAKE_CURRENT_BINARY_DIR}/demo)
-set_tests_properties(cli.demo PROPERTIES
+set_tests_properties(cli.demo PROPERTIES FIXTURES_SETUP demo_output
   PASS_REGULAR_EXPRESSION "splats +40000.*anisotropy.*Registration.*VALID.*error against the ground truth"
   LABELS integration)
 
@@ -68,3 +68,13 @@ if(EXISTS ${MRC_SHARED}/gaussians/biker.spz)
 endif()
 add_test(NAME cli.render_bad_size COMMAND mrcompare render nothing.ply --size 0x5 --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
 set_tests_properties(cli.render_bad_size PROPERTIES PASS_REGULAR_EXPRESSION "--size must be WIDTHxHEIGHT" LABELS integration)
+# The 3D Slider on the desktop: the demo's reconstruction placed by its registration, the scan
+# revealed through a hemisphere.
+set(MRC_DEMO_OUT ${CMAKE_CURRENT_BINARY_DIR}/demo)
+add_test(NAME cli.render_slider
+  COMMAND mrcompare render ${MRC_DEMO_OUT}/reconstruction.ply --transform ${MRC_DEMO_OUT}/registration.json
+          --reveal ${MRC_DEMO_OUT}/scan.ply --slider 2,1.3,1.5,0.9 --size 160x120 --out ${CMAKE_CURRENT_BINARY_DIR}/slider.png)
+set_tests_properties(cli.render_slider PROPERTIES PASS_REGULAR_EXPRESSION "40000 splats\\) rendered at 160x120"
+                     FIXTURES_REQUIRED demo_output LABELS integration)
+add_test(NAME cli.render_reveal_needs_slider COMMAND mrcompare render a.ply --reveal b.ply --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
+set_tests_properties(cli.render_reveal_needs_slider PROPERTIES PASS_REGULAR_EXPRESSION "--reveal needs --slider" LABELS integration)

@@ -369,3 +369,69 @@ TEST_F(GlRenderer, StereoViewsSideBySideMatchSingleEyeRenders) {
     const RenderImage left = renderer_->renderToImage(eyes[0]), right = renderer_->renderToImage(eyes[1]);
     EXPECT_LT(psnrRgb(left, right), 30.0) << "the two eyes must see different images";
 }
+
+TEST(MaskLayer, AlphaFormulaWithAndWithoutInversion) {
+    EXPECT_FLOAT_EQ(maskAlpha(0.25f, 0.0f), 0.25f);
+    EXPECT_FLOAT_EQ(maskAlpha(0.25f, 1.0f), 0.75f);
+    EXPECT_FLOAT_EQ(maskAlpha(0.25f, 0.5f), 0.5f);
+    EXPECT_FLOAT_EQ(maskAlpha(1.0f, 0.0f), 1.0f);
+    EXPECT_FLOAT_EQ(maskAlpha(1.0f, 1.0f), 0.0f);
+}
+
+TEST_F(GlRenderer, MaskLayerRevealsTheOtherLayerThroughItsTexture) {
+    const View view = squareView(100);
+    render::GeometryStyle unlit;
+    unlit.lit = false;
+    const ObjectId reconstruction = renderer_->upload(square(-3.0f, 10.0f, 255, 0, 0));
+    const ObjectId revealed = renderer_->upload(square(-3.0f, 10.0f, 0, 255, 0));
+    renderer_->setStyle(reconstruction, unlit);
+    renderer_->setStyle(revealed, unlit);
+    renderer_->setLayer(revealed, Layer::Revealed);
+    EXPECT_EQ(renderer_->renderToImage(view).pixel(50, 50)[1], 0) << "without a mask the revealed layer stays hidden";
+
+    // A plane mask over the left half of the view (x in [-2, 0] at 2 m), T = 64/255 everywhere.
+    MaskLayer mask;
+    mask.mesh = square(-2.0f, 2.0f, 0, 0, 0);
+    mask.mesh.vertices[3] = mask.mesh.vertices[6] = 0.0f;  // right edge at x = 0
+    mask.mesh.uvs.assign({0, 0, 1, 0, 1, 1, 0, 1});
+    mask.texture = Image{2, 2, 1, std::vector<std::uint8_t>(4, 64), "test"};
+    const float t = 64.0f / 255.0f;
+    for (const float lambda : {0.0f, 1.0f}) {
+        mask.lambda = lambda;
+        renderer_->setMaskLayer(mask);
+        const RenderImage image = renderer_->renderToImage(view);
+        const float alpha = maskAlpha(t, lambda);
+        EXPECT_NEAR(image.pixel(20, 50)[0], 255.0f * (1.0f - alpha), 1.5f) << "λ " << lambda;
+        EXPECT_NEAR(image.pixel(20, 50)[1], 255.0f * alpha, 1.5f) << "λ " << lambda;
+        EXPECT_EQ(image.pixel(80, 50)[0], 255) << "outside the mask only the reconstruction";
+        EXPECT_EQ(image.pixel(80, 50)[1], 0);
+        EXPECT_NEAR(image.depth[50 * 100 + 80], 3.0f, 2e-3);
+    }
+    // The headset's case: nothing on the revealed layer, so the output alpha opens to passthrough.
+    renderer_->setVisible(revealed, false);
+    mask.lambda = 0.0f;
+    mask.texture = {};  // T = 1: fully cut away
+    renderer_->setMaskLayer(mask);
+    RenderImage image = renderer_->renderToImage(view);
+    EXPECT_EQ(image.pixel(20, 50)[3], 0);
+    EXPECT_EQ(image.pixel(80, 50)[3], 255);
+    // Moving the slider moves the cut.
+    renderer_->setMaskPose(Eigen::Affine3d(Eigen::Translation3d(2.0, 0, 0)).matrix());
+    image = renderer_->renderToImage(view);
+    EXPECT_EQ(image.pixel(20, 50)[3], 255);
+    EXPECT_EQ(image.pixel(80, 50)[3], 0);
+    renderer_->clearMaskLayer();
+    EXPECT_EQ(renderer_->renderToImage(view).pixel(20, 50)[3], 255);
+
+    MaskLayer bad = mask;
+    bad.lambda = 2.0f;
+    EXPECT_THROW(renderer_->setMaskLayer(bad), ParameterError);
+    bad = mask;
+    bad.mesh.faces.clear();
+    EXPECT_THROW(renderer_->setMaskLayer(bad), ParameterError);
+    bad = mask;
+    bad.texture = Image{1, 1, 1, {128}, "test"};
+    bad.mesh.uvs.clear();
+    EXPECT_THROW(renderer_->setMaskLayer(bad), ParameterError);
+    EXPECT_THROW(renderer_->setMaskPose(Eigen::Matrix4d::Identity()), ParameterError);
+}

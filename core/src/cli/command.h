@@ -2,6 +2,8 @@
 // sets the action to run after parsing.
 #pragma once
 
+#include "mrc/model/transform.h"
+
 #include <CLI/CLI.hpp>
 
 #include <functional>
@@ -30,6 +32,9 @@ void addRenderCommand(CLI::App& app, Context& context);
 // The whole of a small text file given on the command line (a transform, a camera, a run's JSON);
 // throws FileError when it cannot be opened.
 std::string readTextFile(const std::string& path);
+
+// A transform from a registration result or transform JSON, or a row-major 4x4 text file.
+Transform readTransformFile(const std::string& path);
 
 // "mrcompare: error: <message>"; returns 1 for use as an exit code.
 int reportError(Context& context, const std::string& message);

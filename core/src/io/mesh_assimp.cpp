@@ -1,6 +1,7 @@
 #include "mrc/io/load.h"
 #include "mrc/io/mesh_formats.h"
 #include "mrc/util/error.h"
+#include "image_codec.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/material.h>
@@ -17,25 +18,7 @@ namespace mrc::io {
 
 namespace {
 
-Image toImage(const cv::Mat& decoded, const std::string& source) {
-    Image image;
-    if (decoded.empty()) return image;
-    cv::Mat rgb;
-    const int channels = decoded.channels();
-    if (channels == 1) rgb = decoded;
-    else if (channels == 3) cv::cvtColor(decoded, rgb, cv::COLOR_BGR2RGB);
-    else cv::cvtColor(decoded, rgb, cv::COLOR_BGRA2RGBA);
-    if (rgb.depth() != CV_8U) rgb.convertTo(rgb, CV_8U, rgb.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
-    image.width = rgb.cols;
-    image.height = rgb.rows;
-    image.channels = rgb.channels();
-    image.source = source;
-    image.pixels.resize(static_cast<std::size_t>(image.width) * image.height * image.channels);
-    for (int y = 0; y < rgb.rows; ++y)
-        std::memcpy(image.pixels.data() + static_cast<std::size_t>(y) * image.width * image.channels, rgb.ptr(y),
-                    static_cast<std::size_t>(image.width) * image.channels);
-    return image;
-}
+using detail::toImage;
 
 // Loads a material's diffuse (or glTF base colour) texture; -1 when it has none or it fails.
 int loadTexture(const aiScene& scene, const aiMaterial& material, const std::filesystem::path& folder, TriangleMesh& mesh,

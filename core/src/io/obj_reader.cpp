@@ -4,6 +4,7 @@
 // (position, uv, normal) index triple with a compact per-position chain, so peak memory stays
 // under twice the loaded mesh (measured in tests/bench/bench_formats.cpp).
 #include "mrc/io/mesh_formats.h"
+#include "image_codec.h"
 #include "mrc/util/error.h"
 #include "mrc/util/mapped_file.h"
 
@@ -74,21 +75,7 @@ std::uint32_t resolve(std::int64_t index, std::size_t count) {
 }
 
 Image loadImage(const std::filesystem::path& file) {
-    Image image;
-    cv::Mat decoded = cv::imread(file.string(), cv::IMREAD_UNCHANGED);
-    if (decoded.empty()) return image;
-    if (decoded.channels() == 3) cv::cvtColor(decoded, decoded, cv::COLOR_BGR2RGB);
-    else if (decoded.channels() == 4) cv::cvtColor(decoded, decoded, cv::COLOR_BGRA2RGBA);
-    if (decoded.depth() != CV_8U) decoded.convertTo(decoded, CV_8U, decoded.depth() == CV_16U ? 1.0 / 257.0 : 1.0);
-    image.width = decoded.cols;
-    image.height = decoded.rows;
-    image.channels = decoded.channels();
-    image.source = file.string();
-    image.pixels.resize(static_cast<std::size_t>(image.width) * image.height * image.channels);
-    for (int y = 0; y < decoded.rows; ++y)
-        std::memcpy(image.pixels.data() + static_cast<std::size_t>(y) * image.width * image.channels, decoded.ptr(y),
-                    static_cast<std::size_t>(image.width) * image.channels);
-    return image;
+    return detail::toImage(cv::imread(file.string(), cv::IMREAD_UNCHANGED), file.string());
 }
 
 void readMtl(const std::filesystem::path& file, TriangleMesh& mesh, std::map<std::string, int>& by_name,

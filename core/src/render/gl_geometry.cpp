@@ -23,7 +23,9 @@ void attach(GLuint vao, GLuint location, GLuint buffer, int components, GLenum t
     glEnableVertexArrayAttrib(vao, location);
 }
 
-GLuint texture(const Image& image) {
+}  // namespace
+
+GLuint makeTexture(const Image& image) {
     if (image.empty() || image.width <= 0 || image.height <= 0) return 0;
     const GLenum format = image.channels == 4 ? GL_RGBA : image.channels == 3 ? GL_RGB : GL_RED;
     GLuint t = 0;
@@ -46,8 +48,6 @@ GLuint texture(const Image& image) {
     glTextureParameteri(t, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     return t;
 }
-
-}  // namespace
 
 void GeometryObject::release() {
     const GLuint buffers[] = {positions, normals, colours, uvs, scalars, indices};
@@ -77,7 +77,7 @@ GeometryObject makeMeshObject(const TriangleMesh& mesh) {
         o.uvs = arrayBuffer(mesh.uvs.data(), mesh.uvs.size() * sizeof(float));
         attach(o.vao, 3, o.uvs, 2, GL_FLOAT, false, 8);
     }
-    for (const Image& image : mesh.textures) o.textures.push_back(texture(image));
+    for (const Image& image : mesh.textures) o.textures.push_back(makeTexture(image));
 
     // Faces grouped by material into one index buffer, one draw range per material.
     const std::size_t faces = mesh.faceCount();

@@ -32,6 +32,7 @@ struct GeometryObject {
 };
 
 GeometryObject makeMeshObject(const TriangleMesh& mesh);
+GLuint makeTexture(const Image& image);  // RGBA8 with mipmaps, rows flipped to GL's bottom-up; 0 when empty
 GeometryObject makePointObject(const PointCloud& cloud);
 void setGeometryStyle(GeometryObject& object, const GeometryStyle& style);  // throws ParameterError
 void drawGeometry(const GeometryObject& object, GlProgram& program, const View& view, const Eigen::Matrix4d& model);

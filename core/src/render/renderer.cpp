@@ -3,6 +3,7 @@
 #include "mrc/render/shaders.h"
 #include "gl_geometry.h"
 #include "gl_program.h"
+#include "gl_target.h"
 #include "mrc/render/sort.h"
 #include "mrc/render/splat_math.h"
 #include "mrc/util/error.h"
@@ -16,6 +17,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 
 namespace mrc::render {
 namespace {
@@ -55,17 +57,28 @@ struct Renderer::Impl {
     struct Placement {
         Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
         bool visible = true;
+        Layer layer = Layer::Reconstruction;
+    };
+    struct Mask {
+        detail::GeometryObject mesh;  // positions, UVs and faces are what the mask pass reads
+        GLuint texture = 0;
+        float lambda = 0.0f;
+        Eigen::Matrix4d model = Eigen::Matrix4d::Identity();
     };
     detail::GlProgram splat_program{shaders::kSplatVertex, shaders::kSplatFragment, "splat"};
     detail::GlProgram geometry_program{shaders::kGeometryVertex, shaders::kGeometryFragment, "geometry"};
+    detail::GlProgram mask_program{shaders::kMaskVertex, shaders::kMaskFragment, "mask"};
+    detail::GlProgram composite_program{shaders::kCompositeVertex, shaders::kCompositeFragment, "composite"};
     GLuint vao = 0;  // empty: the splat shader reads SSBOs only
     std::map<ObjectId, SplatObject> splats;
     std::map<ObjectId, detail::GeometryObject> geometry;
     std::map<ObjectId, Placement> placements;  // of every object, either kind
     ObjectId next_id = 1;
     FrameStats stats;
-    GLuint fbo = 0, colour_texture = 0, depth_texture = 0;
-    int fbo_width = 0, fbo_height = 0;
+    std::optional<Mask> mask;
+    detail::OffscreenTarget image_target;                     // renderToImage
+    detail::OffscreenTarget reconstruction_target, revealed_target;
+    detail::OffscreenTarget mask_target{GL_R32F, false};
 
     Placement& placement(ObjectId id) {
         const auto it = placements.find(id);
@@ -87,7 +100,14 @@ struct Renderer::Impl {
         return next_id++;
     }
     void sortIfNeeded(SplatObject& o, const Eigen::Matrix4f& model_view);
-    void ensureTarget(int width, int height);
+    void drawLayer(std::span<const View> views, Layer layer);
+    void drawThroughMask(std::span<const View> views);
+    void releaseMask() {
+        if (!mask) return;
+        mask->mesh.release();
+        glDeleteTextures(1, &mask->texture);
+        mask.reset();
+    }
 };
 
 Renderer::Renderer() {
@@ -100,11 +120,9 @@ Renderer::Renderer() {
 Renderer::~Renderer() {
     for (auto& [id, o] : impl_->splats) o.release();
     for (auto& [id, o] : impl_->geometry) o.release();
-    if (impl_->fbo) {
-        glDeleteFramebuffers(1, &impl_->fbo);
-        const GLuint textures[] = {impl_->colour_texture, impl_->depth_texture};
-        glDeleteTextures(2, textures);
-    }
+    impl_->releaseMask();
+    for (detail::OffscreenTarget* t : {&impl_->image_target, &impl_->reconstruction_target, &impl_->revealed_target, &impl_->mask_target})
+        t->release();
     glDeleteVertexArrays(1, &impl_->vao);
 }
 
@@ -226,10 +244,8 @@ void Renderer::Impl::sortIfNeeded(SplatObject& o, const Eigen::Matrix4f& model_v
     stats.sort_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
-void Renderer::render(std::span<const View> views) {
-    Impl& r = *impl_;
-    r.stats = {};
-    if (views.empty()) return;
+void Renderer::Impl::drawLayer(std::span<const View> views, Layer layer) {
+    Impl& r = *this;
     glDisable(GL_CULL_FACE);
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
@@ -241,7 +257,7 @@ void Renderer::render(std::span<const View> views) {
     glUseProgram(r.geometry_program.id());
     for (const auto& [id, o] : r.geometry) {
         const Impl::Placement& place = r.placements.at(id);
-        if (!place.visible) continue;
+        if (!place.visible || place.layer != layer) continue;
         for (const View& v : views) {
             glViewport(v.viewport.x, v.viewport.y, v.viewport.width, v.viewport.height);
             detail::drawGeometry(o, r.geometry_program, v, place.model);
@@ -262,7 +278,7 @@ void Renderer::render(std::span<const View> views) {
     glDepthMask(GL_FALSE);
     for (auto& [id, o] : r.splats) {
         const Impl::Placement& place = r.placements.at(id);
-        if (!place.visible || o.count == 0) continue;
+        if (!place.visible || place.layer != layer || o.count == 0) continue;
         r.sortIfNeeded(o, (centre_view * place.model).cast<float>());
         if (o.draw_count == 0) continue;
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, o.splats);
@@ -299,26 +315,97 @@ void Renderer::render(std::span<const View> views) {
     glUseProgram(0);
 }
 
-void Renderer::Impl::ensureTarget(int width, int height) {
-    if (fbo && width == fbo_width && height == fbo_height) return;
-    if (fbo) {
-        glDeleteFramebuffers(1, &fbo);
-        const GLuint textures[] = {colour_texture, depth_texture};
-        glDeleteTextures(2, textures);
-    }
-    // Float colour so that hundreds of blended layers do not round at every step, as RGBA8 would.
-    glCreateTextures(GL_TEXTURE_2D, 1, &colour_texture);
-    glTextureStorage2D(colour_texture, 1, GL_RGBA32F, width, height);
-    glCreateTextures(GL_TEXTURE_2D, 1, &depth_texture);
-    glTextureStorage2D(depth_texture, 1, GL_DEPTH_COMPONENT32F, width, height);
-    glCreateFramebuffers(1, &fbo);
-    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, colour_texture, 0);
-    glNamedFramebufferTexture(fbo, GL_DEPTH_ATTACHMENT, depth_texture, 0);
-    if (glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw Error("renderer: the offscreen float framebuffer is incomplete");
-    fbo_width = width;
-    fbo_height = height;
+void Renderer::render(std::span<const View> views) {
+    impl_->stats = {};
+    if (views.empty()) return;
+    if (impl_->mask) impl_->drawThroughMask(views);
+    else impl_->drawLayer(views, Layer::Reconstruction);
 }
+
+// Both layers offscreen at the size the views span, the mask's α into a third target, then one
+// composite pass per view into the framebuffer that was bound.
+void Renderer::Impl::drawThroughMask(std::span<const View> views) {
+    GLint previous = 0;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
+    int width = 1, height = 1;
+    for (const View& v : views) {
+        width = std::max(width, v.viewport.x + v.viewport.width);
+        height = std::max(height, v.viewport.y + v.viewport.height);
+    }
+    for (const auto& [target, layer] : {std::pair{&reconstruction_target, Layer::Reconstruction}, std::pair{&revealed_target, Layer::Revealed}}) {
+        target->ensure(width, height);
+        target->bindAndClear();
+        drawLayer(views, layer);
+    }
+    mask_target.ensure(width, height);
+    mask_target.bindAndClear();
+    glDisable(GL_DEPTH_TEST);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_MAX);
+    glUseProgram(mask_program.id());
+    glUniform1i(mask_program.uniform("u_has_texture"), mask->texture ? 1 : 0);
+    glUniform1f(mask_program.uniform("u_lambda"), mask->lambda);
+    glUniform1i(mask_program.uniform("u_mask_texture"), 0);
+    if (mask->texture) glBindTextureUnit(0, mask->texture);
+    glBindVertexArray(mask->mesh.vao);
+    for (const View& v : views) {
+        glViewport(v.viewport.x, v.viewport.y, v.viewport.width, v.viewport.height);
+        const Eigen::Matrix4f model_view = (v.view * mask->model).cast<float>(), projection = v.projection.cast<float>();
+        glUniformMatrix4fv(mask_program.uniform("u_model_view"), 1, GL_FALSE, model_view.data());
+        glUniformMatrix4fv(mask_program.uniform("u_projection"), 1, GL_FALSE, projection.data());
+        for (const auto& range : mask->mesh.ranges)
+            glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(range.index_count), GL_UNSIGNED_INT,
+                           reinterpret_cast<const void*>(range.first_index * sizeof(std::uint32_t)));
+    }
+    glBlendEquation(GL_FUNC_ADD);
+    glDisable(GL_BLEND);
+
+    glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_ALWAYS);  // the composite replaces colour and depth
+    glDepthMask(GL_TRUE);
+    glUseProgram(composite_program.id());
+    const GLuint inputs[] = {reconstruction_target.colour, reconstruction_target.depth, revealed_target.colour, revealed_target.depth,
+                             mask_target.colour};
+    const char* names[] = {"u_reconstruction", "u_reconstruction_depth", "u_revealed", "u_revealed_depth", "u_mask"};
+    for (int unit = 0; unit < 5; ++unit) {
+        glBindTextureUnit(static_cast<GLuint>(unit), inputs[unit]);
+        glUniform1i(composite_program.uniform(names[unit]), unit);
+    }
+    glBindVertexArray(vao);
+    for (const View& v : views) {
+        glViewport(v.viewport.x, v.viewport.y, v.viewport.width, v.viewport.height);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+    for (int unit = 0; unit < 5; ++unit) glBindTextureUnit(static_cast<GLuint>(unit), 0);
+    glDepthFunc(GL_LEQUAL);
+    glBindVertexArray(0);
+    glUseProgram(0);
+}
+
+void Renderer::setLayer(ObjectId id, Layer layer) { impl_->placement(id).layer = layer; }
+
+void Renderer::setMaskLayer(const MaskLayer& layer) {
+    if (layer.mesh.faceCount() == 0) throw ParameterError("mask layer: the mesh has no faces");
+    if (!(layer.lambda >= 0.0f && layer.lambda <= 1.0f)) throw ParameterError("mask layer: λ must lie in [0, 1]");
+    if (!layer.texture.empty() && layer.mesh.uvs.size() != 2 * layer.mesh.vertexCount())
+        throw ParameterError("mask layer: a texture needs UVs on every vertex of the mesh");
+    if (!layer.model.allFinite()) throw ParameterError("mask layer: the pose is not finite");
+    TriangleMesh geometry = layer.mesh;  // one draw range: materials do not matter to the mask
+    geometry.face_materials.clear();
+    geometry.textures.clear();
+    Impl::Mask mask{detail::makeMeshObject(geometry), detail::makeTexture(layer.texture), layer.lambda, layer.model};
+    impl_->releaseMask();
+    impl_->mask = std::move(mask);
+}
+
+void Renderer::setMaskPose(const Eigen::Matrix4d& model_to_world) {
+    if (!impl_->mask) throw ParameterError("mask layer: none is set");
+    if (!model_to_world.allFinite()) throw ParameterError("mask layer: the pose is not finite");
+    impl_->mask->model = model_to_world;
+}
+
+void Renderer::clearMaskLayer() { impl_->releaseMask(); }
 
 RenderImage Renderer::renderToImage(const View& view_in, const Eigen::Vector3f& background) {
     View view = view_in;
@@ -330,15 +417,10 @@ RenderImage Renderer::renderToImage(std::span<const View> views, int width, int 
     if (views.empty()) throw ParameterError("renderer: no view to render");
     if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
         throw ParameterError("renderer: image size " + std::to_string(width) + "x" + std::to_string(height) + " out of range");
-    Impl& r = *impl_;
     GLint previous = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &previous);
-    r.ensureTarget(width, height);
-    glBindFramebuffer(GL_FRAMEBUFFER, r.fbo);
-    glViewport(0, 0, width, height);
-    glClearColor(0, 0, 0, 0);
-    glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    impl_->image_target.ensure(width, height);
+    impl_->image_target.bindAndClear();
     render(views);
     std::vector<float> pixels(static_cast<std::size_t>(width) * height * 4);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);

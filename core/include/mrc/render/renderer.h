@@ -11,6 +11,7 @@
 #include "mrc/render/camera.h"
 #include "mrc/render/geometry_style.h"
 #include "mrc/render/image.h"
+#include "mrc/render/mask_layer.h"
 #include "mrc/render/splat_style.h"
 
 #include <memory>
@@ -41,6 +42,14 @@ public:
     void setStyle(ObjectId id, const SplatStyle& style);        // a splat object: scalars and mask re-uploaded, splats not
     void setStyle(ObjectId id, const GeometryStyle& style);     // a mesh or point cloud
     void setVisible(ObjectId id, bool visible);
+    void setLayer(ObjectId id, Layer layer);  // Reconstruction by default; Revealed shows only through the mask
+
+    // The 3D Slider (see mask_layer.h). While set, render() draws both layers offscreen and
+    // composites them through the mask into the bound framebuffer; without it, only the
+    // reconstruction layer is drawn.
+    void setMaskLayer(const MaskLayer& mask);  // throws ParameterError (no faces, λ outside [0, 1], texture without UVs)
+    void setMaskPose(const Eigen::Matrix4d& model_to_world);  // moves the slider without re-upload
+    void clearMaskLayer();
 
     // Draws every visible object into the currently bound framebuffer, one pass per view (the
     // caller clears). Premultiplied colour, alpha = coverage.

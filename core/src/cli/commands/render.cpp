@@ -1,6 +1,7 @@
 // mrcompare render FILE... --out image.png: draws 3DGS files with the GL renderer (headless EGL)
 // or the CPU reference, from an automatic or given camera.
 #include "../command.h"
+#include "mrc/io/image.h"
 #include "mrc/io/load.h"
 #include "mrc/render/cpu_rasterizer.h"
 #include "mrc/render/gl_context.h"
@@ -48,7 +49,10 @@ render::SplatStyle styleFor(const std::string& mode, const GaussianCloud& cloud)
 void addRenderCommand(CLI::App& app, Context& context) {
     auto* command = app.add_subcommand("render", "Render 3DGS files, meshes and point clouds to a PNG (GPU through headless OpenGL, or the CPU reference)");
     struct Arguments {
-        std::vector<std::string> files;
+        std::vector<std::string> files, reveal;
+        std::vector<double> slider;
+        std::string slider_texture, transform;
+        float lambda = 0.0f;
         std::string camera = "auto", size = "1280x720", mode = "sh", out;
         std::vector<float> background{0.0f, 0.0f, 0.0f};
         bool cpu = false;
@@ -61,6 +65,12 @@ void addRenderCommand(CLI::App& app, Context& context) {
     command->add_option("--mode", a->mode, "Colour: sh (as captured), rho (anisotropy map), tint")->capture_default_str();
     command->add_option("--background", a->background, "Background colour r,g,b in 0..1")->delimiter(',')->expected(3);
     command->add_flag("--cpu", a->cpu, "Use the CPU reference rasteriser instead of OpenGL");
+    command->add_option("--transform", a->transform, "Place the first file by this transform (a registration result, "
+                                                     "transform JSON or 4x4 text), e.g. into its scan's frame");
+    command->add_option("--reveal", a->reveal, "Files shown only through the 3D Slider (a scan, another reconstruction)");
+    command->add_option("--slider", a->slider, "3D Slider: a hemisphere x,y,z,radius (m) facing the camera")->delimiter(',')->expected(4);
+    command->add_option("--slider-texture", a->slider_texture, "Grayscale image T(u,v) for the slider's alpha (default T = 1)");
+    command->add_option("--lambda", a->lambda, "Slider inversion: alpha = (1 - lambda) T + lambda (1 - T)")->capture_default_str();
     command->add_option("--out", a->out, "PNG to write")->required();
     command->callback([&context, a] {
         context.action = [&context, a] {
@@ -71,17 +81,29 @@ void addRenderCommand(CLI::App& app, Context& context) {
             std::vector<io::LoadResult> assets;
             Eigen::AlignedBox3d bounds;
             bool y_down = false;
-            for (const std::string& file : a->files) {
+            const std::size_t revealed_from = a->files.size();
+            std::vector<std::string> all_files = a->files;
+            all_files.insert(all_files.end(), a->reveal.begin(), a->reveal.end());
+            if (!a->reveal.empty() && a->slider.empty()) throw ParameterError("--reveal needs --slider (it shows only through it)");
+            // The first file may be placed by --transform: as the renderer's model transform, so
+            // that its SH stay in their own frame; the camera frames the placed bounds.
+            const Transform first_placement = a->transform.empty() ? Transform{} : readTransformFile(a->transform);
+            for (const std::string& file : all_files) {
                 assets.push_back(io::load(file));
+                Eigen::AlignedBox3d own;
                 if (const auto* cloud = std::get_if<GaussianCloud>(&assets.back().data)) {
-                    for (std::size_t i = 0; i < cloud->size(); ++i) bounds.extend(cloud->mean(i).cast<double>());
-                    y_down = y_down || (assets.size() == 1 && cloud->convention == AxisConvention::RDF);
+                    for (std::size_t i = 0; i < cloud->size(); ++i) own.extend(cloud->mean(i).cast<double>());
+                    y_down = y_down || (assets.size() == 1 && a->transform.empty() && cloud->convention == AxisConvention::RDF);
                 } else if (const auto* mesh = std::get_if<TriangleMesh>(&assets.back().data)) {
-                    for (std::size_t i = 0; i < mesh->vertexCount(); ++i) bounds.extend(mesh->vertex(i).cast<double>());
+                    for (std::size_t i = 0; i < mesh->vertexCount(); ++i) own.extend(mesh->vertex(i).cast<double>());
                 } else {
                     const auto& points = std::get<PointCloud>(assets.back().data);
-                    for (std::size_t i = 0; i < points.size(); ++i) bounds.extend(points.position(i).cast<double>());
+                    for (std::size_t i = 0; i < points.size(); ++i) own.extend(points.position(i).cast<double>());
                 }
+                if (own.isEmpty()) continue;
+                for (int corner = 0; corner < 8; ++corner)
+                    bounds.extend(assets.size() == 1 ? first_placement.apply(own.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)))
+                                                     : own.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
             }
             render::View view;
             if (a->camera == "auto") {
@@ -105,19 +127,38 @@ void addRenderCommand(CLI::App& app, Context& context) {
             for (const auto& asset : assets)
                 if (const auto* cloud = std::get_if<GaussianCloud>(&asset.data)) splats += cloud->size();
             if (a->cpu) {
+                if (!a->slider.empty()) throw ParameterError("--slider needs the GL path (not --cpu)");
                 const auto* cloud = assets.size() == 1 ? std::get_if<GaussianCloud>(&assets[0].data) : nullptr;
                 if (!cloud) throw ParameterError("--cpu renders one 3DGS file (the CPU reference draws splats only)");
-                image = render::renderSplatsCpu(*cloud, Eigen::Matrix4d::Identity(), view, styleFor(a->mode, *cloud), {background});
+                image = render::renderSplatsCpu(*cloud, first_placement.matrix(), view, styleFor(a->mode, *cloud), {background});
             } else {
                 render::HeadlessGlContext gl;
                 render::Renderer renderer;
-                for (const auto& asset : assets) {
-                    if (const auto* cloud = std::get_if<GaussianCloud>(&asset.data))
-                        renderer.setStyle(renderer.upload(*cloud), styleFor(a->mode, *cloud));
-                    else if (const auto* mesh = std::get_if<TriangleMesh>(&asset.data))
-                        renderer.upload(*mesh);
-                    else
-                        renderer.upload(std::get<PointCloud>(asset.data));
+                for (std::size_t k = 0; k < assets.size(); ++k) {
+                    const auto& asset = assets[k];
+                    render::ObjectId id = 0;
+                    if (const auto* cloud = std::get_if<GaussianCloud>(&asset.data)) {
+                        id = renderer.upload(*cloud);
+                        renderer.setStyle(id, styleFor(a->mode, *cloud));
+                    } else if (const auto* mesh = std::get_if<TriangleMesh>(&asset.data)) {
+                        id = renderer.upload(*mesh);
+                    } else {
+                        id = renderer.upload(std::get<PointCloud>(asset.data));
+                    }
+                    if (k >= revealed_from) renderer.setLayer(id, render::Layer::Revealed);
+                    if (k == 0) renderer.setModelTransform(id, first_placement.matrix());
+                }
+                if (!a->slider.empty()) {
+                    render::MaskLayer slider;
+                    slider.mesh = render::hemisphereMesh(a->slider[3]);
+                    if (!a->slider_texture.empty()) slider.texture = io::readImage(a->slider_texture);
+                    slider.lambda = a->lambda;
+                    const Eigen::Vector3d centre(a->slider[0], a->slider[1], a->slider[2]);
+                    const Eigen::Vector3d towards_eye = (view.eyePosition() - centre).normalized();
+                    Eigen::Affine3d pose = Eigen::Translation3d(centre) *
+                                           Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), towards_eye);
+                    slider.model = pose.matrix();
+                    renderer.setMaskLayer(slider);
                 }
                 image = renderer.renderToImage(view, background);
                 device = gl.renderer();
