@@ -198,12 +198,15 @@ protected:
 };
 
 TEST_F(GlRenderer, MatchesTheCpuReferenceOnSharedFiles) {
-    for (const char* file : {"gaussians/splatapult-test.ply", "gaussians/guitar.compressed.ply", "gaussians/biker.spz"}) {
-        if (!std::filesystem::exists(test::sharedData(file))) {
-            std::cout << "skipping " << file << ": shared data not found\n";
-            continue;
-        }
-        const GaussianCloud cloud = std::get<GaussianCloud>(io::load(test::sharedData(file)).data);
+    // Every shared 3DGS file, from a fixed (automatic) camera; the golden image is the CPU
+    // reference's, made here rather than stored.
+    MRC_REQUIRE_SHARED_DATA("gaussians");
+    std::vector<std::string> files;
+    for (const auto& entry : std::filesystem::directory_iterator(test::sharedData("gaussians"))) files.push_back(entry.path().string());
+    std::sort(files.begin(), files.end());
+    ASSERT_GE(files.size(), 3u);
+    for (const std::string& file : files) {
+        const GaussianCloud cloud = std::get<GaussianCloud>(io::load(file).data);
         Eigen::AlignedBox3d bounds;
         for (std::size_t i = 0; i < cloud.size(); ++i) bounds.extend(cloud.mean(i).cast<double>());
         const View view = autoView(bounds, 320, 240, Eigen::Vector3d(0, -1, 0));
