@@ -69,7 +69,8 @@ set_target_properties(mrc_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION $
 # no Qt), shared by the CLI, the studio and the headset. Its shaders are embedded from resources/.
 set(MRC_SHADER_DIR ${PROJECT_SOURCE_DIR}/resources/shaders)
 # Each file becomes MRC_<NAME>_<EXT> (mask.vert -> MRC_MASK_VERT) for shaders.h.in.
-foreach(stage common.glsl splat.vert splat.frag geometry.vert geometry.frag mask.vert mask.frag composite.vert composite.frag)
+foreach(stage common.glsl splat.vert splat.frag geometry.vert geometry.frag mask.vert mask.frag composite.vert composite.frag
+               sort_keys.comp bitonic.comp)
   string(TOUPPER ${stage} variable)
   string(REPLACE "." "_" variable "MRC_${variable}")
   file(READ ${MRC_SHADER_DIR}/${stage} ${variable})

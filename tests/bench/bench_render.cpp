@@ -81,6 +81,30 @@ void BM_StdStableSort1M_Baseline(benchmark::State& state) {
 }
 BENCHMARK(BM_StdStableSort1M_Baseline)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The compute-shader bitonic sort of 1 M splats (keys included), as Auto would time it.
+void BM_GpuSort1M(benchmark::State& state) {
+    const GaussianCloud cloud = randomCloud(1 << 20);
+    gl().makeCurrent();
+    Renderer renderer;
+    if (!renderer.hasGpuSort()) {
+        state.SkipWithError("no compute shaders");
+        return;
+    }
+    renderer.setSortBackend(SortBackend::Gpu);
+    renderer.upload(cloud);
+    View view;
+    view.viewport = {0, 0, 8, 8};  // a tiny image: the sort dominates
+    view.projection = perspective(60, 1, 0.1, 100);
+    int frame = 0;
+    for (auto _ : state) {
+        view.view = Eigen::Affine3d(Eigen::AngleAxisd(0.001 * ++frame, Eigen::Vector3d::UnitY())).matrix();
+        renderer.renderToImage(view);
+        state.SetIterationTime(renderer.lastFrame().sort_ms / 1000.0);
+    }
+    state.SetLabel(gl().renderer());
+}
+BENCHMARK(BM_GpuSort1M)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(3);
+
 void BM_Upload1MSplats(benchmark::State& state) {
     const GaussianCloud cloud = randomCloud(1 << 20);
     gl().makeCurrent();

@@ -438,3 +438,29 @@ TEST_F(GlRenderer, MaskLayerRevealsTheOtherLayerThroughItsTexture) {
     EXPECT_THROW(renderer_->setMaskLayer(bad), ParameterError);
     EXPECT_THROW(renderer_->setMaskPose(Eigen::Matrix4d::Identity()), ParameterError);
 }
+
+TEST_F(GlRenderer, GpuSortGivesTheCpuOrderAndAutoPicksByMeasurement) {
+    if (!renderer_->hasGpuSort()) GTEST_SKIP() << "no compute shaders in this context";
+    GaussianCloud cloud = syntheticSplats(sim::SplatProfile::Standard, 3000);
+    // Equal depths and splats behind the eye, to exercise the tie-break and the culled tail.
+    for (std::size_t i = 0; i < 300; ++i) std::copy_n(&cloud.means[0], 3, &cloud.means[3 * (i + 1)]);
+    View view = squareView(128);
+    view.view = lookAt({1.5, 1.5, 1.5}, {2.5, 1.0, 2.5}, Eigen::Vector3d::UnitY());  // part of the room behind
+    const ObjectId id = renderer_->upload(cloud);
+    renderer_->setSortBackend(SortBackend::Cpu);
+    const RenderImage cpu = renderer_->renderToImage(view);
+    EXPECT_EQ(renderer_->lastFrame().sort_backend, SortBackend::Cpu);
+    renderer_->setSortBackend(SortBackend::Gpu);
+    const RenderImage gpu = renderer_->renderToImage(view);
+    EXPECT_EQ(renderer_->lastFrame().sort_backend, SortBackend::Gpu);
+    EXPECT_EQ(psnrRgb(cpu, gpu), std::numeric_limits<double>::infinity()) << "the same order, so the same image";
+    renderer_->setSortBackend(SortBackend::Auto);
+    renderer_->renderToImage(view);
+    EXPECT_TRUE(renderer_->lastFrame().sorted);
+    view.view = view.view * Eigen::Affine3d(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitY())).matrix();
+    renderer_->renderToImage(view);  // the second sort uses the measured pick
+    const SortBackend picked = renderer_->lastFrame().sort_backend;
+    EXPECT_TRUE(picked == SortBackend::Cpu || picked == SortBackend::Gpu);
+    std::cout << "auto picked the " << (picked == SortBackend::Gpu ? "GPU" : "CPU") << " sort\n";
+    renderer_->remove(id);
+}

@@ -17,9 +17,27 @@ GLuint compile(GLenum type, const char* source, const std::string& name) {
         char log[4096];
         glGetShaderInfoLog(shader, sizeof log, nullptr, log);
         glDeleteShader(shader);
-        throw Error("renderer: the " + name + (type == GL_VERTEX_SHADER ? " vertex" : " fragment") + " shader does not compile: " + log);
+        const char* stage = type == GL_VERTEX_SHADER ? " vertex" : type == GL_FRAGMENT_SHADER ? " fragment" : " compute";
+        throw Error("renderer: the " + name + stage + " shader does not compile: " + log);
     }
     return shader;
+}
+
+// Links the compiled stages (deleting them) into id_, or throws with the log.
+GLuint link(std::initializer_list<GLuint> stages, const std::string& name) {
+    const GLuint program = glCreateProgram();
+    for (GLuint s : stages) glAttachShader(program, s);
+    glLinkProgram(program);
+    for (GLuint s : stages) glDeleteShader(s);
+    GLint ok = 0;
+    glGetProgramiv(program, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[4096];
+        glGetProgramInfoLog(program, sizeof log, nullptr, log);
+        glDeleteProgram(program);
+        throw Error("renderer: the " + name + " program does not link: " + log);
+    }
+    return program;
 }
 
 }  // namespace
@@ -33,20 +51,11 @@ GlProgram::GlProgram(const char* vertex_source, const char* fragment_source, con
         glDeleteShader(vs);
         throw;
     }
-    id_ = glCreateProgram();
-    glAttachShader(id_, vs);
-    glAttachShader(id_, fs);
-    glLinkProgram(id_);
-    glDeleteShader(vs);
-    glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(id_, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[4096];
-        glGetProgramInfoLog(id_, sizeof log, nullptr, log);
-        glDeleteProgram(id_);
-        throw Error("renderer: the " + name + " program does not link: " + log);
-    }
+    id_ = link({vs, fs}, name);
+}
+
+GlProgram::GlProgram(const char* compute_source, const std::string& name) {
+    id_ = link({compile(GL_COMPUTE_SHADER, compute_source, name)}, name);
 }
 
 GlProgram::~GlProgram() { glDeleteProgram(id_); }

@@ -12,6 +12,7 @@ namespace mrc::render::detail {
 class GlProgram {
 public:
     GlProgram(const char* vertex_source, const char* fragment_source, const std::string& name);  // throws Error with the log
+    GlProgram(const char* compute_source, const std::string& name);                             // a compute program
     ~GlProgram();
     GlProgram(const GlProgram&) = delete;
     GlProgram& operator=(const GlProgram&) = delete;

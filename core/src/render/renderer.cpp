@@ -13,6 +13,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -44,10 +45,13 @@ struct SplatObject {
     std::size_t draw_count = 0;
     std::vector<std::uint32_t> keys, sorted;
     RadixSorter sorter;
+    GLuint gpu_keys = 0;                 // the GPU sort's keys, padded to a power of two
+    std::size_t padded = 0;              // entries of `order` (and gpu_keys): a power of two >= count
+    std::optional<SortBackend> chosen;   // Auto's pick for this object
 
     void release() {
-        const GLuint buffers[] = {splats, harmonics, order, scalars, mask};
-        glDeleteBuffers(5, buffers);
+        const GLuint buffers[] = {splats, harmonics, order, scalars, mask, gpu_keys};
+        glDeleteBuffers(6, buffers);
     }
 };
 
@@ -76,6 +80,8 @@ struct Renderer::Impl {
     ObjectId next_id = 1;
     FrameStats stats;
     std::optional<Mask> mask;
+    SortBackend sort_backend = SortBackend::Auto;
+    std::unique_ptr<detail::GlProgram> key_program, bitonic_program;  // null without compute shaders
     detail::OffscreenTarget image_target;                     // renderToImage
     detail::OffscreenTarget reconstruction_target, revealed_target;
     detail::OffscreenTarget mask_target{GL_R32F, false};
@@ -100,6 +106,8 @@ struct Renderer::Impl {
         return next_id++;
     }
     void sortIfNeeded(SplatObject& o, const Eigen::Matrix4f& model_view);
+    void sortOnCpu(SplatObject& o, const Eigen::Matrix4f& model_view);
+    void sortOnGpu(SplatObject& o, const Eigen::Matrix4f& model_view);
     void drawLayer(std::span<const View> views, Layer layer);
     void drawThroughMask(std::span<const View> views);
     void releaseMask() {
@@ -115,6 +123,10 @@ Renderer::Renderer() {
         throw Error("renderer: the OpenGL context lacks shader storage buffers (needs GL 4.3)");
     impl_ = std::make_unique<Impl>();  // compiles the programs
     glCreateVertexArrays(1, &impl_->vao);
+    if (epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_ARB_compute_shader")) {
+        impl_->key_program = std::make_unique<detail::GlProgram>(shaders::kSortKeysCompute, "sort keys");
+        impl_->bitonic_program = std::make_unique<detail::GlProgram>(shaders::kBitonicCompute, "bitonic sort");
+    }
 }
 
 Renderer::~Renderer() {
@@ -156,7 +168,8 @@ ObjectId Renderer::upload(const GaussianCloud& cloud) {
         glUnmapNamedBuffer(o.splats);
     }
     o.harmonics = buffer(cloud.sh_rest.data(), cloud.sh_rest.size() * sizeof(float));
-    o.order = buffer(nullptr, o.count * sizeof(std::uint32_t));
+    o.padded = std::bit_ceil(std::max<std::size_t>(o.count, 1));  // the GPU sort works on powers of two
+    o.order = buffer(nullptr, o.padded * sizeof(std::uint32_t));
     o.scalars = buffer(nullptr, 16);
     o.mask = buffer(nullptr, 16);
     const ObjectId id = impl_->add();
@@ -225,7 +238,34 @@ void Renderer::setStyle(ObjectId id, const SplatStyle& style) {
 
 void Renderer::Impl::sortIfNeeded(SplatObject& o, const Eigen::Matrix4f& model_view) {
     if (model_view == o.sorted_for) return;
-    const auto start = std::chrono::steady_clock::now();
+    using Clock = std::chrono::steady_clock;
+    SortBackend backend = sort_backend;
+    if (backend == SortBackend::Auto && !key_program) backend = SortBackend::Cpu;
+    if (backend == SortBackend::Auto && o.chosen) backend = *o.chosen;
+    if (backend == SortBackend::Auto) {  // first sort of this object: time both, keep the faster
+        auto start = Clock::now();
+        sortOnCpu(o, model_view);
+        glFinish();
+        const double cpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        start = Clock::now();
+        sortOnGpu(o, model_view);
+        glFinish();
+        const double gpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        o.chosen = gpu_ms < cpu_ms ? SortBackend::Gpu : SortBackend::Cpu;
+        stats.sort_ms += cpu_ms + gpu_ms;
+        backend = SortBackend::Gpu;  // its order is in the buffer now (the same order either way)
+    } else {
+        const auto start = Clock::now();
+        if (backend == SortBackend::Gpu) sortOnGpu(o, model_view);
+        else sortOnCpu(o, model_view);
+        stats.sort_ms += std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    }
+    o.sorted_for = model_view;
+    stats.sorted = true;
+    stats.sort_backend = backend;
+}
+
+void Renderer::Impl::sortOnCpu(SplatObject& o, const Eigen::Matrix4f& model_view) {
     o.keys.resize(o.count);
     const Eigen::Vector4f row = model_view.row(2);  // eye z of a point: depth = -z
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, o.count, 16384), [&](const auto& range) {
@@ -239,9 +279,37 @@ void Renderer::Impl::sortIfNeeded(SplatObject& o, const Eigen::Matrix4f& model_v
     while (count > 0 && o.keys[o.sorted[count - 1]] == 0xFFFFFFFFu) --count;
     o.draw_count = count;
     glNamedBufferSubData(o.order, 0, static_cast<GLsizeiptr>(count * sizeof(std::uint32_t)), o.sorted.data());
-    o.sorted_for = model_view;
-    stats.sorted = true;
-    stats.sort_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Keys in a compute pass, then log2(n)(log2(n)+1)/2 bitonic merge passes over (key, index). The
+// splats behind the eye sort last and are culled by the vertex shader, so all `count` are drawn.
+void Renderer::Impl::sortOnGpu(SplatObject& o, const Eigen::Matrix4f& model_view) {
+    if (!o.gpu_keys) {
+        glCreateBuffers(1, &o.gpu_keys);
+        glNamedBufferStorage(o.gpu_keys, static_cast<GLsizeiptr>(o.padded * sizeof(std::uint32_t)), nullptr, 0);
+    }
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, o.splats);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, o.order);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, o.gpu_keys);
+    const auto groups = static_cast<GLuint>((o.padded + 255) / 256);
+    glUseProgram(key_program->id());
+    const Eigen::Vector4f row = model_view.row(2);
+    glUniform4fv(key_program->uniform("u_depth_row"), 1, row.data());
+    glUniform1ui(key_program->uniform("u_count"), static_cast<GLuint>(o.count));
+    glUniform1ui(key_program->uniform("u_padded"), static_cast<GLuint>(o.padded));
+    glDispatchCompute(groups, 1, 1);
+    glUseProgram(bitonic_program->id());
+    glUniform1ui(bitonic_program->uniform("u_padded"), static_cast<GLuint>(o.padded));
+    const GLint k_location = bitonic_program->uniform("u_k"), j_location = bitonic_program->uniform("u_j");
+    for (std::size_t k = 2; k <= o.padded; k <<= 1)
+        for (std::size_t j = k >> 1; j > 0; j >>= 1) {
+            glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+            glUniform1ui(k_location, static_cast<GLuint>(k));
+            glUniform1ui(j_location, static_cast<GLuint>(j));
+            glDispatchCompute(groups, 1, 1);
+        }
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    o.draw_count = o.count;
 }
 
 void Renderer::Impl::drawLayer(std::span<const View> views, Layer layer) {
@@ -281,6 +349,7 @@ void Renderer::Impl::drawLayer(std::span<const View> views, Layer layer) {
         if (!place.visible || place.layer != layer || o.count == 0) continue;
         r.sortIfNeeded(o, (centre_view * place.model).cast<float>());
         if (o.draw_count == 0) continue;
+        glUseProgram(program.id());  // the GPU sort binds its own
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, o.splats);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, o.harmonics);
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, o.order);
@@ -452,5 +521,13 @@ RenderImage Renderer::renderToImage(std::span<const View> views, int width, int 
 }
 
 const FrameStats& Renderer::lastFrame() const { return impl_->stats; }
+
+bool Renderer::hasGpuSort() const { return impl_->key_program != nullptr; }
+
+void Renderer::setSortBackend(SortBackend backend) {
+    if (backend == SortBackend::Gpu && !hasGpuSort()) throw ParameterError("renderer: this OpenGL context has no compute shaders");
+    impl_->sort_backend = backend;
+    for (auto& [id, o] : impl_->splats) o.sorted_for.setZero();  // re-sort with the new backend
+}
 
 }  // namespace mrc::render

@@ -21,9 +21,14 @@ namespace mrc::render {
 
 using ObjectId = int;
 
+// Where the per-frame depth sort runs. Auto times both on an object's first sort and keeps the
+// faster: the CPU radix sort wins on llvmpipe, a compute-shader bitonic sort on discrete GPUs.
+enum class SortBackend { Auto, Cpu, Gpu };
+
 struct FrameStats {
     bool sorted = false;       // false when the view had not changed and the last order was reused
     double sort_ms = 0.0;
+    SortBackend sort_backend = SortBackend::Cpu;  // what the last sort used
     std::size_t splats_drawn = 0;
 };
 
@@ -63,6 +68,9 @@ public:
                               const Eigen::Vector3f& background = Eigen::Vector3f::Zero());
 
     const FrameStats& lastFrame() const;
+    // Cpu or Gpu forces one (Gpu throws ParameterError without compute shaders); Auto measures.
+    void setSortBackend(SortBackend backend);
+    bool hasGpuSort() const;
 
 private:
     struct Impl;
