@@ -11,6 +11,7 @@
 #include <epoxy/gl.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -109,13 +110,17 @@ void BM_Upload1MSplats(benchmark::State& state) {
     const GaussianCloud cloud = randomCloud(1 << 20);
     gl().makeCurrent();
     Renderer renderer;
+    double first_ms = -1.0;  // the first upload in the process meets fresh memory (first-touch page faults)
     for (auto _ : state) {
+        const auto start = std::chrono::steady_clock::now();
         const ObjectId id = renderer.upload(cloud);
         glFinish();
+        if (first_ms < 0) first_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         state.PauseTiming();
         renderer.remove(id);
         state.ResumeTiming();
     }
+    state.counters["first_ms"] = first_ms;
 }
 BENCHMARK(BM_Upload1MSplats)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 

@@ -30,6 +30,24 @@ GLuint buffer(const void* data, std::size_t bytes) {
     return b;
 }
 
+// Floats rounded up to whole 4 KiB pages, as pinned host memory is handed to GL.
+std::size_t pageRounded(std::size_t floats) { return (floats * sizeof(float) + 4095) / 4096 * 4096 / sizeof(float); }
+
+// A buffer object over host memory that GL reads in place (GL_AMD_pinned_memory).
+GLuint pinnedBuffer(const FloatArray& memory) {
+    GLuint b = 0;
+    glGenBuffers(1, &b);
+    glBindBuffer(GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD, b);
+    glBufferData(GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD, static_cast<GLsizeiptr>(memory.size() * sizeof(float)), memory.data(),
+                 GL_STATIC_DRAW);
+    glBindBuffer(GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD, 0);
+    if (glGetError() != GL_NO_ERROR) {
+        glDeleteBuffers(1, &b);
+        throw Error("renderer: the driver refused pinned host memory for a splat buffer");
+    }
+    return b;
+}
+
 struct SplatObject {
     GLuint splats = 0, harmonics = 0, order = 0, scalars = 0, mask = 0;
     std::size_t count = 0;
@@ -48,6 +66,7 @@ struct SplatObject {
     GLuint gpu_keys = 0;                 // the GPU sort's keys, padded to a power of two
     std::size_t padded = 0;              // entries of `order` (and gpu_keys): a power of two >= count
     std::optional<SortBackend> chosen;   // Auto's pick for this object
+    FloatArray pinned_packed, pinned_harmonics;  // what pinned buffers read; empty when copied into GL
 
     void release() {
         const GLuint buffers[] = {splats, harmonics, order, scalars, mask, gpu_keys};
@@ -81,6 +100,7 @@ struct Renderer::Impl {
     FrameStats stats;
     std::optional<Mask> mask;
     SortBackend sort_backend = SortBackend::Auto;
+    bool pinned_memory = false;  // GL_AMD_pinned_memory
     std::unique_ptr<detail::GlProgram> key_program, bitonic_program;  // null without compute shaders
     detail::OffscreenTarget image_target;                     // renderToImage
     detail::OffscreenTarget reconstruction_target, revealed_target;
@@ -123,6 +143,7 @@ Renderer::Renderer() {
         throw Error("renderer: the OpenGL context lacks shader storage buffers (needs GL 4.3)");
     impl_ = std::make_unique<Impl>();  // compiles the programs
     glCreateVertexArrays(1, &impl_->vao);
+    impl_->pinned_memory = epoxy_has_gl_extension("GL_AMD_pinned_memory");
     if (epoxy_gl_version() >= 43 || epoxy_has_gl_extension("GL_ARB_compute_shader")) {
         impl_->key_program = std::make_unique<detail::GlProgram>(shaders::kSortKeysCompute, "sort keys");
         impl_->bitonic_program = std::make_unique<detail::GlProgram>(shaders::kBitonicCompute, "bitonic sort");
@@ -145,16 +166,10 @@ ObjectId Renderer::upload(const GaussianCloud& cloud) {
     o.sh_degree = cloud.sh_degree;
     o.antialiased = cloud.antialiased;
     o.means.assign(cloud.means.begin(), cloud.means.end());
-    // Σ is built once here, in the cloud's frame, and written straight into GL's memory (a
-    // persistent-free mapped range: no intermediate copy, whose page faults dominated on this VM).
-    // The higher SH bands go up as they are stored in the cloud.
-    glCreateBuffers(1, &o.splats);
-    glNamedBufferStorage(o.splats, static_cast<GLsizeiptr>(std::max<std::size_t>(o.count * 16 * sizeof(float), 16)), nullptr,
-                         GL_MAP_WRITE_BIT);
-    if (o.count) {
-        auto* packed = static_cast<float*>(glMapNamedBufferRange(o.splats, 0, static_cast<GLsizeiptr>(o.count * 16 * sizeof(float)),
-                                                                 GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
-        if (!packed) throw Error("renderer: cannot map the splat buffer (" + std::to_string(o.count) + " splats)");
+    // Σ is built once here, in the cloud's frame. Where the context can read host memory in place
+    // (GL_AMD_pinned_memory: llvmpipe, AMD), the object keeps the packed arrays and GL reads them
+    // without a copy; elsewhere they are written straight into a mapped buffer.
+    auto pack = [&](float* packed) {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, o.count, 8192), [&](const auto& range) {
             for (std::size_t i = range.begin(); i < range.end(); ++i) {
                 const Eigen::Matrix3f s = cloud.covariance(i);
@@ -165,9 +180,27 @@ ObjectId Renderer::upload(const GaussianCloud& cloud) {
                 p[12] = cloud.sh_dc[3 * i + 2], p[13] = p[14] = p[15] = 0.0f;
             }
         });
-        glUnmapNamedBuffer(o.splats);
+    };
+    if (impl_->pinned_memory && o.count) {
+        o.pinned_packed.resize(pageRounded(o.count * 16));
+        pack(o.pinned_packed.data());
+        o.pinned_harmonics.resize(pageRounded(std::max<std::size_t>(cloud.sh_rest.size(), 1)));
+        std::copy(cloud.sh_rest.begin(), cloud.sh_rest.end(), o.pinned_harmonics.begin());
+        o.splats = pinnedBuffer(o.pinned_packed);
+        o.harmonics = pinnedBuffer(o.pinned_harmonics);
+    } else {
+        glCreateBuffers(1, &o.splats);
+        glNamedBufferStorage(o.splats, static_cast<GLsizeiptr>(std::max<std::size_t>(o.count * 16 * sizeof(float), 16)), nullptr,
+                             GL_MAP_WRITE_BIT);
+        if (o.count) {
+            auto* packed = static_cast<float*>(glMapNamedBufferRange(o.splats, 0, static_cast<GLsizeiptr>(o.count * 16 * sizeof(float)),
+                                                                     GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
+            if (!packed) throw Error("renderer: cannot map the splat buffer (" + std::to_string(o.count) + " splats)");
+            pack(packed);
+            glUnmapNamedBuffer(o.splats);
+        }
+        o.harmonics = buffer(cloud.sh_rest.data(), cloud.sh_rest.size() * sizeof(float));  // as stored in the cloud
     }
-    o.harmonics = buffer(cloud.sh_rest.data(), cloud.sh_rest.size() * sizeof(float));
     o.padded = std::bit_ceil(std::max<std::size_t>(o.count, 1));  // the GPU sort works on powers of two
     o.order = buffer(nullptr, o.padded * sizeof(std::uint32_t));
     o.scalars = buffer(nullptr, 16);
