@@ -1,7 +1,8 @@
 // One instanced quad per splat (after common.glsl), in back-to-front order. Mirrors render::projectSplat and
 // render::shColour (core/src/render/splat_math.cpp) step for step; keep them in sync.
 
-layout(std430, binding = 0) readonly buffer Splats { vec4 splat_data[]; };  // 4 per splat: mean+alpha, Σ xx xy xz yy, Σ yz zz + dc rg, dc b
+// 3 per splat: (mean xyz, Σxx), (Σxy, Σxz, Σyy, Σyz), (Σzz, half2 dc rg, half2 dc b + alpha, 0), float bits
+layout(std430, binding = 0) readonly buffer Splats { uvec4 splat_data[]; };
 layout(std430, binding = 1) readonly buffer Harmonics { float sh[]; };       // per splat: bands 1.. (K x 3), as GaussianCloud::sh_rest
 layout(std430, binding = 2) readonly buffer Order { uint order[]; };
 layout(std430, binding = 3) readonly buffer Scalars { float scalars[]; };
@@ -79,16 +80,18 @@ void cull() {
 void main() {
     const vec2 corners[4] = vec2[](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0), vec2(1.0, 1.0));
     uint i = order[gl_InstanceID];
-    vec4 mean_alpha = splat_data[4 * i];
-    vec4 ca = splat_data[4 * i + 1];
-    vec4 cb = splat_data[4 * i + 2];
-    vec3 dc = vec3(cb.z, cb.w, splat_data[4 * i + 3].x);
-    float opacity = mean_alpha.w;
+    vec4 s0 = uintBitsToFloat(splat_data[3 * i]);
+    vec4 s1 = uintBitsToFloat(splat_data[3 * i + 1]);
+    uvec4 s2 = splat_data[3 * i + 2];
+    vec2 dc_rg = unpackHalf2x16(s2.y), dc_b_alpha = unpackHalf2x16(s2.z);
+    vec3 mean = s0.xyz;
+    vec3 dc = vec3(dc_rg, dc_b_alpha.x);
+    float opacity = dc_b_alpha.y;
     if (u_mask_mode != 0 && (mask_bits[i >> 5] & (1u << (i & 31u))) != 0u) {
         if (u_mask_mode == 1) { cull(); return; }
         opacity *= u_dim_opacity;
     }
-    vec4 t = u_model_view * vec4(mean_alpha.xyz, 1.0);
+    vec4 t = u_model_view * vec4(mean, 1.0);
     float depth = -t.z;
     if (!(depth > kNearDepth)) { cull(); return; }
     vec4 clip = u_projection * t;
@@ -103,7 +106,7 @@ void main() {
     mat3 w = mat3(u_model_view);
     vec3 jw0 = transpose(w) * j0;  // row 0 of J W
     vec3 jw1 = transpose(w) * j1;
-    mat3 sigma = mat3(ca.x, ca.y, ca.z, ca.y, ca.w, cb.x, ca.z, cb.x, cb.y);
+    mat3 sigma = mat3(s0.w, s1.x, s1.y, s1.x, s1.z, s1.w, s1.y, s1.w, uintBitsToFloat(s2.x));
     float a = dot(jw0, sigma * jw0), b = dot(jw0, sigma * jw1), c = dot(jw1, sigma * jw1);
     float det_unfiltered = a * c - b * b;
     a += kLowPassPixels;
@@ -124,7 +127,7 @@ void main() {
     } else if (u_colour_mode == 2) {
         v_colour = u_tint;
     } else {
-        v_colour = shColour(i, dc, normalize(mean_alpha.xyz - u_eye_in_model));
+        v_colour = shColour(i, dc, normalize(mean - u_eye_in_model));
     }
     v_opacity = opacity;
     v_conic = vec3(c / det, -b / det, a / det);

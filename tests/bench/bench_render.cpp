@@ -106,14 +106,17 @@ void BM_GpuSort1M(benchmark::State& state) {
 }
 BENCHMARK(BM_GpuSort1M)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(3);
 
+// Upload of 1 M SH-3 splats; range(0) = 1 shares the cloud (as the studio's scene assets are),
+// 0 copies it.
 void BM_Upload1MSplats(benchmark::State& state) {
-    const GaussianCloud cloud = randomCloud(1 << 20);
+    const auto cloud = std::make_shared<const GaussianCloud>(randomCloud(1 << 20));
+    const bool shared = state.range(0) == 1;
     gl().makeCurrent();
     Renderer renderer;
     double first_ms = -1.0;  // the first upload in the process meets fresh memory (first-touch page faults)
     for (auto _ : state) {
         const auto start = std::chrono::steady_clock::now();
-        const ObjectId id = renderer.upload(cloud);
+        const ObjectId id = shared ? renderer.upload(cloud) : renderer.upload(*cloud);
         glFinish();
         if (first_ms < 0) first_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         state.PauseTiming();
@@ -121,8 +124,9 @@ void BM_Upload1MSplats(benchmark::State& state) {
         state.ResumeTiming();
     }
     state.counters["first_ms"] = first_ms;
+    state.SetLabel(shared ? "shared" : "copied");
 }
-BENCHMARK(BM_Upload1MSplats)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(BM_Upload1MSplats)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
 // The floor under the upload on this machine: writing as many bytes into fresh GL buffers as the
 // upload of 1 M SH-3 splats creates (64 B packed + 180 B of SH + 4 B of order per splat). With

@@ -1,4 +1,5 @@
 #include "mrc/util/atomic_file.h"
+#include "mrc/util/bytes.h"
 #include "mrc/util/error.h"
 #include "mrc/util/hash.h"
 #include "mrc/util/mapped_file.h"
@@ -57,4 +58,22 @@ TEST(Util, FileErrorFormatsPlace) {
     const FileError e("a.ply", "bad", FileLocation::atElement("vertex", 3));
     EXPECT_STREQ(e.what(), "a.ply: vertex 3: bad");
     EXPECT_STREQ(FileError("b.ply", "worse").what(), "b.ply: worse");
+}
+
+TEST(Util, FloatToHalfRoundsToNearestEvenAndRoundTrips) {
+    EXPECT_EQ(floatToHalf(0.0f), 0x0000);
+    EXPECT_EQ(floatToHalf(-0.0f), 0x8000);
+    EXPECT_EQ(floatToHalf(1.0f), 0x3c00);
+    EXPECT_EQ(floatToHalf(-2.0f), 0xc000);
+    EXPECT_EQ(floatToHalf(65504.0f), 0x7bff);             // the largest half
+    EXPECT_EQ(floatToHalf(1e6f), 0x7c00);                 // overflow: +inf
+    EXPECT_EQ(floatToHalf(5.9604645e-8f), 0x0001);        // the smallest subnormal
+    EXPECT_EQ(floatToHalf(1.0f + 1.0f / 2048.0f), 0x3c00);  // halfway: to even (down)
+    EXPECT_EQ(floatToHalf(1.0f + 3.0f / 2048.0f), 0x3c02);  // halfway: to even (up)
+    EXPECT_NE(floatToHalf(std::nanf("")) & 0x3ff, 0);
+    // Every finite half survives half -> float -> half.
+    for (std::uint32_t h = 0; h < 0x10000; ++h) {
+        if (((h >> 10) & 0x1f) == 0x1f) continue;  // inf and NaN
+        ASSERT_EQ(floatToHalf(halfToFloat(static_cast<std::uint16_t>(h))), h) << h;
+    }
 }

@@ -6,6 +6,7 @@
 #include "gl_target.h"
 #include "mrc/render/sort.h"
 #include "mrc/render/splat_math.h"
+#include "mrc/util/bytes.h"
 #include "mrc/util/error.h"
 #include "splat_prepare.h"
 
@@ -15,6 +16,7 @@
 
 #include <bit>
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -30,16 +32,16 @@ GLuint buffer(const void* data, std::size_t bytes) {
     return b;
 }
 
-// Floats rounded up to whole 4 KiB pages, as pinned host memory is handed to GL.
-std::size_t pageRounded(std::size_t floats) { return (floats * sizeof(float) + 4095) / 4096 * 4096 / sizeof(float); }
+// Bytes rounded up to whole 4 KiB pages, as pinned host memory is handed to GL.
+std::size_t pageRounded(std::size_t bytes) { return (bytes + 4095) / 4096 * 4096; }
 
-// A buffer object over host memory that GL reads in place (GL_AMD_pinned_memory).
-GLuint pinnedBuffer(const FloatArray& memory) {
+// A buffer object over host memory that GL reads in place (GL_AMD_pinned_memory); the memory
+// must outlive it.
+GLuint pinnedBuffer(const void* memory, std::size_t bytes) {
     GLuint b = 0;
     glGenBuffers(1, &b);
     glBindBuffer(GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD, b);
-    glBufferData(GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD, static_cast<GLsizeiptr>(memory.size() * sizeof(float)), memory.data(),
-                 GL_STATIC_DRAW);
+    glBufferData(GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD, static_cast<GLsizeiptr>(bytes), memory, GL_STATIC_DRAW);
     glBindBuffer(GL_EXTERNAL_VIRTUAL_MEMORY_BUFFER_AMD, 0);
     if (glGetError() != GL_NO_ERROR) {
         glDeleteBuffers(1, &b);
@@ -53,7 +55,7 @@ struct SplatObject {
     std::size_t count = 0;
     int sh_degree = 0;
     bool antialiased = false;
-    std::vector<float> means;  // kept for the per-frame depth keys
+    std::shared_ptr<const GaussianCloud> cloud;  // kept: its means give the depth keys, its SH may be pinned
     ColourMode mode = ColourMode::Sh;
     float scalar_min = 0, scalar_max = 1, dim_opacity = 0.1f;
     Eigen::Vector3f tint{0.85f, 0.55f, 0.2f};
@@ -66,7 +68,7 @@ struct SplatObject {
     GLuint gpu_keys = 0;                 // the GPU sort's keys, padded to a power of two
     std::size_t padded = 0;              // entries of `order` (and gpu_keys): a power of two >= count
     std::optional<SortBackend> chosen;   // Auto's pick for this object
-    FloatArray pinned_packed, pinned_harmonics;  // what pinned buffers read; empty when copied into GL
+    LargeArray<std::uint32_t> pinned_packed;  // what the pinned splat buffer reads; empty when copied into GL
 
     void release() {
         const GLuint buffers[] = {splats, harmonics, order, scalars, mask, gpu_keys};
@@ -159,48 +161,58 @@ Renderer::~Renderer() {
     glDeleteVertexArrays(1, &impl_->vao);
 }
 
-ObjectId Renderer::upload(const GaussianCloud& cloud) {
+ObjectId Renderer::upload(const GaussianCloud& cloud) { return upload(std::make_shared<const GaussianCloud>(cloud)); }
+
+ObjectId Renderer::upload(std::shared_ptr<const GaussianCloud> shared) {
+    if (!shared) throw ParameterError("renderer: no cloud to upload");
+    const GaussianCloud& cloud = *shared;
     cloud.validate();
     SplatObject o;
+    o.cloud = std::move(shared);
     o.count = cloud.size();
     o.sh_degree = cloud.sh_degree;
     o.antialiased = cloud.antialiased;
-    o.means.assign(cloud.means.begin(), cloud.means.end());
-    // Σ is built once here, in the cloud's frame. Where the context can read host memory in place
-    // (GL_AMD_pinned_memory: llvmpipe, AMD), the object keeps the packed arrays and GL reads them
-    // without a copy; elsewhere they are written straight into a mapped buffer.
-    auto pack = [&](float* packed) {
+    // 48 bytes per splat: mean, Σ (built once here, in the cloud's frame) and, as halves, the DC
+    // colour and alpha. Where the context reads host memory in place (GL_AMD_pinned_memory:
+    // llvmpipe, AMD) the object keeps the packed array and GL reads the cloud's SH bands where
+    // they lie; elsewhere both are written into GL buffers.
+    auto pack = [&](std::uint32_t* packed) {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, o.count, 8192), [&](const auto& range) {
             for (std::size_t i = range.begin(); i < range.end(); ++i) {
                 const Eigen::Matrix3f s = cloud.covariance(i);
-                float* p = &packed[16 * i];
-                p[0] = cloud.means[3 * i], p[1] = cloud.means[3 * i + 1], p[2] = cloud.means[3 * i + 2], p[3] = cloud.alpha(i);
-                p[4] = s(0, 0), p[5] = s(0, 1), p[6] = s(0, 2), p[7] = s(1, 1);
-                p[8] = s(1, 2), p[9] = s(2, 2), p[10] = cloud.sh_dc[3 * i], p[11] = cloud.sh_dc[3 * i + 1];
-                p[12] = cloud.sh_dc[3 * i + 2], p[13] = p[14] = p[15] = 0.0f;
+                const float floats[9] = {cloud.means[3 * i], cloud.means[3 * i + 1], cloud.means[3 * i + 2], s(0, 0), s(0, 1),
+                                         s(0, 2),           s(1, 1),                 s(1, 2),                 s(2, 2)};
+                std::uint32_t* p = &packed[12 * i];
+                std::memcpy(p, floats, 4 * 8);
+                std::memcpy(p + 8, &floats[8], 4);
+                p[9] = floatToHalf(cloud.sh_dc[3 * i]) | static_cast<std::uint32_t>(floatToHalf(cloud.sh_dc[3 * i + 1])) << 16;
+                p[10] = floatToHalf(cloud.sh_dc[3 * i + 2]) | static_cast<std::uint32_t>(floatToHalf(cloud.alpha(i))) << 16;
+                p[11] = 0;
             }
         });
     };
+    const std::size_t packed_bytes = o.count * 12 * sizeof(std::uint32_t);
     if (impl_->pinned_memory && o.count) {
-        o.pinned_packed.resize(pageRounded(o.count * 16));
+        o.pinned_packed.resize(pageRounded(packed_bytes) / sizeof(std::uint32_t));
         pack(o.pinned_packed.data());
-        o.pinned_harmonics.resize(pageRounded(std::max<std::size_t>(cloud.sh_rest.size(), 1)));
-        std::copy(cloud.sh_rest.begin(), cloud.sh_rest.end(), o.pinned_harmonics.begin());
-        o.splats = pinnedBuffer(o.pinned_packed);
-        o.harmonics = pinnedBuffer(o.pinned_harmonics);
+        o.splats = pinnedBuffer(o.pinned_packed.data(), o.pinned_packed.size() * sizeof(std::uint32_t));
     } else {
         glCreateBuffers(1, &o.splats);
-        glNamedBufferStorage(o.splats, static_cast<GLsizeiptr>(std::max<std::size_t>(o.count * 16 * sizeof(float), 16)), nullptr,
-                             GL_MAP_WRITE_BIT);
+        glNamedBufferStorage(o.splats, static_cast<GLsizeiptr>(std::max<std::size_t>(packed_bytes, 16)), nullptr, GL_MAP_WRITE_BIT);
         if (o.count) {
-            auto* packed = static_cast<float*>(glMapNamedBufferRange(o.splats, 0, static_cast<GLsizeiptr>(o.count * 16 * sizeof(float)),
-                                                                     GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
+            auto* packed = static_cast<std::uint32_t*>(
+                glMapNamedBufferRange(o.splats, 0, static_cast<GLsizeiptr>(packed_bytes), GL_MAP_WRITE_BIT | GL_MAP_INVALIDATE_BUFFER_BIT));
             if (!packed) throw Error("renderer: cannot map the splat buffer (" + std::to_string(o.count) + " splats)");
             pack(packed);
             glUnmapNamedBuffer(o.splats);
         }
-        o.harmonics = buffer(cloud.sh_rest.data(), cloud.sh_rest.size() * sizeof(float));  // as stored in the cloud
     }
+    // A large FloatArray lies on 2 MiB boundaries and its allocation runs to the next one, so the
+    // page-rounded range GL is given stays inside it.
+    const auto& sh = cloud.sh_rest;
+    const bool pin_sh = impl_->pinned_memory && sh.capacity() * sizeof(float) >= HugePageAllocator<float>::kThresholdBytes &&
+                        reinterpret_cast<std::uintptr_t>(sh.data()) % 4096 == 0;
+    o.harmonics = pin_sh ? pinnedBuffer(sh.data(), pageRounded(sh.size() * sizeof(float))) : buffer(sh.data(), sh.size() * sizeof(float));
     o.padded = std::bit_ceil(std::max<std::size_t>(o.count, 1));  // the GPU sort works on powers of two
     o.order = buffer(nullptr, o.padded * sizeof(std::uint32_t));
     o.scalars = buffer(nullptr, 16);
@@ -303,7 +315,8 @@ void Renderer::Impl::sortOnCpu(SplatObject& o, const Eigen::Matrix4f& model_view
     const Eigen::Vector4f row = model_view.row(2);  // eye z of a point: depth = -z
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, o.count, 16384), [&](const auto& range) {
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
-            const float depth = -(row.x() * o.means[3 * i] + row.y() * o.means[3 * i + 1] + row.z() * o.means[3 * i + 2] + row.w());
+            const float* m = &o.cloud->means[3 * i];
+            const float depth = -(row.x() * m[0] + row.y() * m[1] + row.z() * m[2] + row.w());
             o.keys[i] = depth > kNearDepth ? backToFrontKey(depth) : 0xFFFFFFFFu;
         }
     });

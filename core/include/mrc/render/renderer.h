@@ -39,7 +39,10 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    ObjectId upload(const GaussianCloud& cloud);
+    ObjectId upload(const GaussianCloud& cloud);  // copies the cloud
+    // Shares it instead (a scene's asset): no copy, and its SH bands are read in place where the
+    // context allows. The cloud must not change while uploaded.
+    ObjectId upload(std::shared_ptr<const GaussianCloud> cloud);
     ObjectId upload(const TriangleMesh& mesh);   // vertex colours or materials with their textures
     ObjectId upload(const PointCloud& cloud);
     void remove(ObjectId id);

@@ -135,11 +135,12 @@ void addRenderCommand(CLI::App& app, Context& context) {
                 render::HeadlessGlContext gl;
                 render::Renderer renderer;
                 for (std::size_t k = 0; k < assets.size(); ++k) {
-                    const auto& asset = assets[k];
+                    auto& asset = assets[k];
                     render::ObjectId id = 0;
-                    if (const auto* cloud = std::get_if<GaussianCloud>(&asset.data)) {
-                        id = renderer.upload(*cloud);
-                        renderer.setStyle(id, styleFor(a->mode, *cloud));
+                    if (auto* cloud = std::get_if<GaussianCloud>(&asset.data)) {
+                        const render::SplatStyle style = styleFor(a->mode, *cloud);
+                        id = renderer.upload(std::make_shared<const GaussianCloud>(std::move(*cloud)));  // shared, not copied
+                        renderer.setStyle(id, style);
                     } else if (const auto* mesh = std::get_if<TriangleMesh>(&asset.data)) {
                         id = renderer.upload(*mesh);
                     } else {
