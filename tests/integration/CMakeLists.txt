@@ -78,3 +78,13 @@ set_tests_properties(cli.render_slider PROPERTIES PASS_REGULAR_EXPRESSION "40000
                      FIXTURES_REQUIRED demo_output LABELS integration)
 add_test(NAME cli.render_reveal_needs_slider COMMAND mrcompare render a.ply --reveal b.ply --out ${CMAKE_CURRENT_BINARY_DIR}/x.png)
 set_tests_properties(cli.render_reveal_needs_slider PROPERTIES PASS_REGULAR_EXPRESSION "--reveal needs --slider" LABELS integration)
+# Where EGL finds no driver, one 3DGS file falls back to the CPU reference with a warning.
+if(EXISTS ${MRC_SHARED}/gaussians/splatapult-test.ply)
+  add_test(NAME cli.render_without_gl_falls_back
+           COMMAND ${CMAKE_COMMAND} -E env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json
+                   $<TARGET_FILE:mrcompare> render ${MRC_SHARED}/gaussians/splatapult-test.ply --size 64x48
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/fallback.png)
+  set_tests_properties(cli.render_without_gl_falls_back PROPERTIES
+                       PASS_REGULAR_EXPRESSION "using the CPU reference renderer.*on CPU reference|on CPU reference.*using the CPU reference renderer"
+                       LABELS integration)
+endif()

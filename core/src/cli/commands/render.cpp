@@ -126,13 +126,23 @@ void addRenderCommand(CLI::App& app, Context& context) {
             std::size_t splats = 0;
             for (const auto& asset : assets)
                 if (const auto* cloud = std::get_if<GaussianCloud>(&asset.data)) splats += cloud->size();
-            if (a->cpu) {
+            // Without GL (no EGL or no GL 4.3 here), one 3DGS file falls back to the CPU reference.
+            std::unique_ptr<render::HeadlessGlContext> gl;
+            if (!a->cpu) {
+                try {
+                    gl = std::make_unique<render::HeadlessGlContext>();
+                } catch (const Error& e) {
+                    const bool fallback = assets.size() == 1 && std::holds_alternative<GaussianCloud>(assets[0].data) && a->slider.empty();
+                    if (!fallback) throw;
+                    context.err << "mrcompare: warning: " << e.what() << "; using the CPU reference renderer\n";
+                }
+            }
+            if (!gl) {
                 if (!a->slider.empty()) throw ParameterError("--slider needs the GL path (not --cpu)");
                 const auto* cloud = assets.size() == 1 ? std::get_if<GaussianCloud>(&assets[0].data) : nullptr;
                 if (!cloud) throw ParameterError("--cpu renders one 3DGS file (the CPU reference draws splats only)");
                 image = render::renderSplatsCpu(*cloud, first_placement.matrix(), view, styleFor(a->mode, *cloud), {background});
             } else {
-                render::HeadlessGlContext gl;
                 render::Renderer renderer;
                 for (std::size_t k = 0; k < assets.size(); ++k) {
                     auto& asset = assets[k];
@@ -162,7 +172,7 @@ void addRenderCommand(CLI::App& app, Context& context) {
                     renderer.setMaskLayer(slider);
                 }
                 image = renderer.renderToImage(view, background);
-                device = gl.renderer();
+                device = gl->renderer();
             }
             const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             render::writePng(a->out, image);
