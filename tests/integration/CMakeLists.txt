@@ -88,3 +88,14 @@ if(EXISTS ${MRC_SHARED}/gaussians/splatapult-test.ply)
                        PASS_REGULAR_EXPRESSION "using the CPU reference renderer.*on CPU reference|on CPU reference.*using the CPU reference renderer"
                        LABELS integration)
 endif()
+# A scene JSON (the project's scene form): its assets, relative to the JSON, with their transforms.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render-scene.json [=[
+{"assets": [
+  {"name": "recon", "path": "demo/reconstruction.ply", "kind": "gaussian_cloud", "units": "m",
+   "import_transform": {"matrix_row_major": [[1,0,0,0.5],[0,1,0,0],[0,0,1,0],[0,0,0,1]]}},
+  {"name": "scan", "path": "demo/scan.ply", "kind": "point_cloud", "units": "m"}]}
+]=])
+add_test(NAME cli.render_scene COMMAND mrcompare render ${CMAKE_CURRENT_BINARY_DIR}/render-scene.json --size 120x90
+         --out ${CMAKE_CURRENT_BINARY_DIR}/scene.png)
+set_tests_properties(cli.render_scene PROPERTIES PASS_REGULAR_EXPRESSION "40000 splats\\) rendered at 120x90"
+                     FIXTURES_REQUIRED demo_output LABELS integration)

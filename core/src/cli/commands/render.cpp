@@ -3,6 +3,7 @@
 #include "../command.h"
 #include "mrc/io/image.h"
 #include "mrc/io/load.h"
+#include "mrc/model/scene.h"
 #include "mrc/render/cpu_rasterizer.h"
 #include "mrc/render/gl_context.h"
 #include "mrc/render/renderer.h"
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -58,7 +60,7 @@ void addRenderCommand(CLI::App& app, Context& context) {
         bool cpu = false;
     };
     auto a = std::make_shared<Arguments>();
-    command->add_option("files", a->files, "3DGS files (PLY, SPZ, .splat, .ksplat, SOG, ...), meshes and point clouds, drawn in one frame")->required();
+    command->add_option("files", a->files, "3DGS files (PLY, SPZ, .splat, .ksplat, SOG, ...), meshes, point clouds, or a scene JSON with their transforms, drawn in one frame")->required();
     command->add_option("--camera", a->camera, "auto, or a JSON file or text {\"eye\":[..],\"target\":[..],\"fov_y_deg\":50}")
         ->capture_default_str();
     command->add_option("--size", a->size, "Image size WIDTHxHEIGHT")->capture_default_str();
@@ -87,23 +89,48 @@ void addRenderCommand(CLI::App& app, Context& context) {
             if (!a->reveal.empty() && a->slider.empty()) throw ParameterError("--reveal needs --slider (it shows only through it)");
             // The first file may be placed by --transform: as the renderer's model transform, so
             // that its SH stay in their own frame; the camera frames the placed bounds.
-            const Transform first_placement = a->transform.empty() ? Transform{} : readTransformFile(a->transform);
-            for (const std::string& file : all_files) {
+            // Placements: a scene JSON (mrcompare's project scene) brings its assets with their
+            // transforms; --transform places the first file. Placements become the renderer's
+            // model transforms, so splat SH stay in their own frame; the camera frames the placed bounds.
+            std::vector<Transform> placements;
+            std::vector<bool> revealed;
+            for (std::size_t f = 0; f < all_files.size(); ++f) {
+                const std::string& file = all_files[f];
+                if (std::filesystem::path(file).extension() == ".json") {
+                    nlohmann::json j;
+                    try {
+                        j = nlohmann::json::parse(readTextFile(file));
+                    } catch (const nlohmann::json::parse_error& e) {
+                        throw FileError(file, std::string("not valid JSON: ") + e.what(), FileLocation::atByte(e.byte));
+                    }
+                    const Scene scene = sceneFromJson(j);
+                    for (const Asset& asset : scene.assets()) {
+                        std::filesystem::path path = asset.path;
+                        if (path.is_relative()) path = std::filesystem::path(file).parent_path() / path;
+                        assets.push_back(io::load(path.string()));
+                        placements.push_back(asset.import_transform);
+                        revealed.push_back(f >= revealed_from);
+                    }
+                    continue;
+                }
                 assets.push_back(io::load(file));
+                placements.push_back(f == 0 && !a->transform.empty() ? readTransformFile(a->transform) : Transform{});
+                revealed.push_back(f >= revealed_from);
+            }
+            for (std::size_t k = 0; k < assets.size(); ++k) {
                 Eigen::AlignedBox3d own;
-                if (const auto* cloud = std::get_if<GaussianCloud>(&assets.back().data)) {
+                if (const auto* cloud = std::get_if<GaussianCloud>(&assets[k].data)) {
                     for (std::size_t i = 0; i < cloud->size(); ++i) own.extend(cloud->mean(i).cast<double>());
-                    y_down = y_down || (assets.size() == 1 && a->transform.empty() && cloud->convention == AxisConvention::RDF);
-                } else if (const auto* mesh = std::get_if<TriangleMesh>(&assets.back().data)) {
+                    y_down = y_down || (k == 0 && placements[0].matrix().isIdentity() && cloud->convention == AxisConvention::RDF);
+                } else if (const auto* mesh = std::get_if<TriangleMesh>(&assets[k].data)) {
                     for (std::size_t i = 0; i < mesh->vertexCount(); ++i) own.extend(mesh->vertex(i).cast<double>());
                 } else {
-                    const auto& points = std::get<PointCloud>(assets.back().data);
+                    const auto& points = std::get<PointCloud>(assets[k].data);
                     for (std::size_t i = 0; i < points.size(); ++i) own.extend(points.position(i).cast<double>());
                 }
                 if (own.isEmpty()) continue;
                 for (int corner = 0; corner < 8; ++corner)
-                    bounds.extend(assets.size() == 1 ? first_placement.apply(own.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)))
-                                                     : own.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner)));
+                    bounds.extend(placements[k].apply(own.corner(static_cast<Eigen::AlignedBox3d::CornerType>(corner))));
             }
             render::View view;
             if (a->camera == "auto") {
@@ -141,7 +168,7 @@ void addRenderCommand(CLI::App& app, Context& context) {
                 if (!a->slider.empty()) throw ParameterError("--slider needs the GL path (not --cpu)");
                 const auto* cloud = assets.size() == 1 ? std::get_if<GaussianCloud>(&assets[0].data) : nullptr;
                 if (!cloud) throw ParameterError("--cpu renders one 3DGS file (the CPU reference draws splats only)");
-                image = render::renderSplatsCpu(*cloud, first_placement.matrix(), view, styleFor(a->mode, *cloud), {background});
+                image = render::renderSplatsCpu(*cloud, placements[0].matrix(), view, styleFor(a->mode, *cloud), {background});
             } else {
                 render::Renderer renderer;
                 for (std::size_t k = 0; k < assets.size(); ++k) {
@@ -156,8 +183,8 @@ void addRenderCommand(CLI::App& app, Context& context) {
                     } else {
                         id = renderer.upload(std::get<PointCloud>(asset.data));
                     }
-                    if (k >= revealed_from) renderer.setLayer(id, render::Layer::Revealed);
-                    if (k == 0) renderer.setModelTransform(id, first_placement.matrix());
+                    if (revealed[k]) renderer.setLayer(id, render::Layer::Revealed);
+                    renderer.setModelTransform(id, placements[k].matrix());
                 }
                 if (!a->slider.empty()) {
                     render::MaskLayer slider;
@@ -180,7 +207,7 @@ void addRenderCommand(CLI::App& app, Context& context) {
                 context.out << nlohmann::json{{"out", a->out}, {"width", width}, {"height", height}, {"splats", splats},
                                               {"device", device}, {"seconds", seconds}}.dump(2) << "\n";
             else
-                context.out << a->files.size() << (a->files.size() == 1 ? " file (" : " files (") << splats << " splats) rendered at " << width << "x" << height << " on " << device << " in " << seconds
+                context.out << assets.size() << (assets.size() == 1 ? " asset (" : " assets (") << splats << " splats) rendered at " << width << "x" << height << " on " << device << " in " << seconds
                             << " s -> " << a->out << "\n";
             return 0;
         };
