@@ -1,12 +1,22 @@
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets)
+# Only the VTK modules the viewport needs: never GUISupportQt, which is Qt 5 on Debian.
+find_package(VTK REQUIRED COMPONENTS CommonCore RenderingCore RenderingOpenGL2 InteractionStyle InteractionWidgets
+             RenderingAnnotation)
 set(CMAKE_AUTOMOC ON)
 
 # Everything but main() lives in a library the GUI tests link.
 add_library(mrc_studio_app STATIC
   app/main_window.cpp app/main_window.h
-  app/language.cpp app/language.h)
+  app/language.cpp app/language.h
+  viewport/vtk_viewport.cpp viewport/vtk_viewport.h
+  viewport/splat_prop.cpp viewport/splat_prop.h
+  viewport/asset_props.cpp viewport/asset_props.h)
 target_include_directories(mrc_studio_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mrc_studio_app PUBLIC mrc_core Qt6::Widgets PRIVATE mrc_project_options)
+target_link_libraries(mrc_studio_app
+  PUBLIC mrc_core mrc_render Qt6::Widgets Qt6::OpenGLWidgets VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2
+         VTK::InteractionStyle VTK::InteractionWidgets VTK::RenderingAnnotation
+  PRIVATE mrc_project_options PkgConfig::EPOXY)
+vtk_module_autoinit(TARGETS mrc_studio_app MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
 add_executable(mrcompare-studio main.cpp)
 target_link_libraries(mrcompare-studio PRIVATE mrc_studio_app mrc_project_options)

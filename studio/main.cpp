@@ -1,12 +1,16 @@
 #include "app/language.h"
 #include "app/main_window.h"
+#include "viewport/vtk_viewport.h"
 
 #include "mrc/plugin/loader.h"
 #include "mrc/version.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QImage>
 #include <QTimer>
+
+#include <cstdio>
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
@@ -21,8 +25,15 @@ int main(int argc, char** argv) {
     QCommandLineOption language_option("language", "User interface language (en, de, zh_CN).", "code");
     QCommandLineOption quit_option("quit-after", "Quit after showing the window for this many milliseconds (for tests).",
                                    "ms");
+    QCommandLineOption screenshot_option("screenshot", "Load the files, render one frame of the viewport to this PNG and exit.",
+                                         "png");
+    QCommandLineOption size_option("size", "Viewport size for --screenshot, WIDTHxHEIGHT.", "size", "1280x720");
+    QCommandLineOption view_option("view", "Camera for --screenshot: iso, top or front.", "view", "iso");
     parser.addOption(language_option);
     parser.addOption(quit_option);
+    parser.addOption(screenshot_option);
+    parser.addOption(size_option);
+    parser.addOption(view_option);
     parser.addPositionalArgument("files", "Reconstructions and scans to open.", "[files...]");
     parser.process(app);
 
@@ -32,6 +43,35 @@ int main(int argc, char** argv) {
     for (const auto& problem : mrc::plugin::loadDefaultPlugins().errors) qWarning("%s", problem.c_str());
 
     mrc::studio::MainWindow window;
+    if (parser.isSet(screenshot_option)) {
+        // For automation and bug reports: one frame of the viewport, then exit.
+        const QStringList size = parser.value(size_option).split('x');
+        const int width = size.size() == 2 ? size[0].toInt() : 0, height = size.size() == 2 ? size[1].toInt() : 0;
+        const QString view = parser.value(view_option);
+        if (width <= 0 || height <= 0 || width > 8192 || height > 8192) {
+            std::fprintf(stderr, "mrcompare-studio: error: --size must be WIDTHxHEIGHT (got '%s')\n", qPrintable(parser.value(size_option)));
+            return 2;
+        }
+        if (view != "iso" && view != "top" && view != "front") {
+            std::fprintf(stderr, "mrcompare-studio: error: --view must be iso, top or front (got '%s')\n", qPrintable(view));
+            return 2;
+        }
+        window.viewport()->setFixedSize(width, height);
+        window.show();
+        const int loaded = window.openFiles(parser.positionalArguments());
+        window.viewport()->setStandardView(view == "top"     ? mrc::studio::StandardView::Top
+                                           : view == "front" ? mrc::studio::StandardView::Front
+                                                             : mrc::studio::StandardView::Iso);
+        QApplication::processEvents();
+        const QImage image = window.viewport()->grabFramebuffer();
+        if (image.isNull() || !image.save(parser.value(screenshot_option))) {
+            std::fprintf(stderr, "mrcompare-studio: error: %s: cannot write the screenshot\n", qPrintable(parser.value(screenshot_option)));
+            return 1;
+        }
+        std::printf("%d file(s) loaded; %dx%d screenshot written to %s\n", loaded, image.width(), image.height(),
+                    qPrintable(parser.value(screenshot_option)));
+        return loaded == parser.positionalArguments().size() ? 0 : 1;
+    }
     window.show();
     window.openFiles(parser.positionalArguments());
     if (parser.isSet(quit_option)) QTimer::singleShot(parser.value(quit_option).toInt(), &app, &QApplication::quit);

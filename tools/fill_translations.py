@@ -22,8 +22,10 @@ PHRASES = {
     "Error: %1": ("Fehler: %1", "错误：%1"),
     "Opened %n file(s)": (("%n Datei geöffnet", "%n Dateien geöffnet"), ("已打开 %n 个文件",)),
     "Open reconstructions and scans": ("Rekonstruktionen und Scans öffnen", "打开重建和扫描"),
-    "3D files (*.ply *.pts);;All files (*)": ("3D-Dateien (*.ply *.pts);;Alle Dateien (*)",
-                                              "三维文件 (*.ply *.pts);;所有文件 (*)"),
+    "3D files (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;All files (*)":
+        ("3D-Dateien (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;Alle Dateien (*)",
+         "三维文件 (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;所有文件 (*)"),
+    "Log": ("Protokoll", "日志"),
     "About MR-Compare Studio": ("Über MR-Compare Studio", "关于 MR-Compare Studio"),
     "MR-Compare Studio %1\nCompare 3D reconstructions with the room they came from.":
         ("MR-Compare Studio %1\nVergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.",

@@ -48,10 +48,6 @@
         <translation>Rekonstruktionen und Scans öffnen</translation>
     </message>
     <message>
-        <source>3D files (*.ply *.pts);;All files (*)</source>
-        <translation>3D-Dateien (*.ply *.pts);;Alle Dateien (*)</translation>
-    </message>
-    <message>
         <source>About MR-Compare Studio</source>
         <translation>Über MR-Compare Studio</translation>
     </message>
@@ -60,6 +56,14 @@
 Compare 3D reconstructions with the room they came from.</source>
         <translation>MR-Compare Studio %1
 Vergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>Protokoll</translation>
+    </message>
+    <message>
+        <source>3D files (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;All files (*)</source>
+        <translation>3D-Dateien (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;Alle Dateien (*)</translation>
     </message>
 </context>
 </TS>

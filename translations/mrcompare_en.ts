@@ -48,10 +48,6 @@
         <translation>Open reconstructions and scans</translation>
     </message>
     <message>
-        <source>3D files (*.ply *.pts);;All files (*)</source>
-        <translation>3D files (*.ply *.pts);;All files (*)</translation>
-    </message>
-    <message>
         <source>About MR-Compare Studio</source>
         <translation>About MR-Compare Studio</translation>
     </message>
@@ -60,6 +56,14 @@
 Compare 3D reconstructions with the room they came from.</source>
         <translation>MR-Compare Studio %1
 Compare 3D reconstructions with the room they came from.</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>Log</translation>
+    </message>
+    <message>
+        <source>3D files (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;All files (*)</source>
+        <translation>3D files (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;All files (*)</translation>
     </message>
 </context>
 </TS>

@@ -48,10 +48,6 @@
         <translation>打开重建和扫描</translation>
     </message>
     <message>
-        <source>3D files (*.ply *.pts);;All files (*)</source>
-        <translation>三维文件 (*.ply *.pts);;所有文件 (*)</translation>
-    </message>
-    <message>
         <source>About MR-Compare Studio</source>
         <translation>关于 MR-Compare Studio</translation>
     </message>
@@ -60,6 +56,14 @@
 Compare 3D reconstructions with the room they came from.</source>
         <translation>MR-Compare Studio %1
 将三维重建与其来源的真实房间进行比较。</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>日志</translation>
+    </message>
+    <message>
+        <source>3D files (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;All files (*)</source>
+        <translation>三维文件 (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;所有文件 (*)</translation>
     </message>
 </context>
 </TS>

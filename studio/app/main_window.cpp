@@ -1,11 +1,15 @@
 #include "app/main_window.h"
 
+#include "viewport/asset_props.h"
+#include "viewport/vtk_viewport.h"
+
 #include "mrc/inspect/asset_info.h"
 #include "mrc/util/error.h"
 #include "mrc/version.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QDockWidget>
 #include <QEvent>
 #include <QFileDialog>
 #include <QFontDatabase>
@@ -14,13 +18,20 @@
 #include <QPlainTextEdit>
 #include <QStatusBar>
 
+#include <vtkRenderer.h>
+
 namespace mrc::studio {
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+    viewport_ = new VtkViewport(this);
+    setCentralWidget(viewport_);
     log_ = new QPlainTextEdit(this);
     log_->setReadOnly(true);
     log_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
-    setCentralWidget(log_);
+    log_dock_ = new QDockWidget(this);
+    log_dock_->setObjectName("log");
+    log_dock_->setWidget(log_);
+    addDockWidget(Qt::BottomDockWidgetArea, log_dock_);
     createMenus();
     retranslate();
     resize(1100, 720);
@@ -45,6 +56,7 @@ void MainWindow::retranslate() {
     help_menu_->setTitle(tr("&Help"));
     about_action_->setText(tr("&About MR-Compare Studio"));
     log_->setPlaceholderText(tr("Open a reconstruction or a scan (File > Open) to see what it holds."));
+    log_dock_->setWindowTitle(tr("Log"));
     statusBar()->showMessage(tr("Ready"));
 }
 
@@ -58,13 +70,18 @@ int MainWindow::openFiles(const QStringList& paths) {
     for (const QString& path : paths) {
         const std::string file = path.toStdString();
         try {
-            const io::LoadResult result = io::load(file);
+            io::LoadResult result = io::load(file);
+            if (const auto* cloud = std::get_if<GaussianCloud>(&result.data); cloud && loaded == 0)
+                viewport_->setYDown(cloud->convention == AxisConvention::RDF);
             log_->appendPlainText(QString::fromStdString(inspect::toText(inspect::describe(file, result))));
+            const AssetProp asset = makeAssetProp(std::make_shared<const AssetData>(std::move(result.data)));
+            viewport_->renderer()->AddViewProp(asset.prop);
             ++loaded;
         } catch (const Error& e) {
             log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));
         }
     }
+    if (loaded) viewport_->setStandardView(StandardView::Iso);
     statusBar()->showMessage(tr("Opened %n file(s)", nullptr, loaded));
     return loaded;
 }
@@ -74,7 +91,7 @@ QString MainWindow::logText() const { return log_->toPlainText(); }
 void MainWindow::showOpenDialog() {
     const QStringList paths = QFileDialog::getOpenFileNames(
         this, tr("Open reconstructions and scans"), QString(),
-        tr("3D files (*.ply *.pts);;All files (*)"));
+        tr("3D files (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;All files (*)"));
     if (!paths.isEmpty()) openFiles(paths);
 }
 

@@ -1,14 +1,17 @@
-// The studio's main window. In this first version: menus, a log of what was opened and the facts
-// core reports about each file; the 3D viewports arrive with the studio issues.
+// The studio's main window: the 3D viewport in the centre, a log dock with what was opened and the
+// facts core reports about each file, menus. (Scene tree, properties and filters follow.)
 #pragma once
 
 #include <QMainWindow>
 
 class QPlainTextEdit;
+class QDockWidget;
 class QMenu;
 class QAction;
 
 namespace mrc::studio {
+
+class VtkViewport;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -18,6 +21,7 @@ public:
     // Loads files through core and logs their facts (or the error). Returns how many loaded.
     int openFiles(const QStringList& paths);
     QString logText() const;
+    VtkViewport* viewport() const { return viewport_; }
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -28,6 +32,8 @@ private:
     void showOpenDialog();
     void showAbout();
 
+    VtkViewport* viewport_ = nullptr;
+    QDockWidget* log_dock_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
     QMenu* file_menu_ = nullptr;
     QMenu* help_menu_ = nullptr;

@@ -2,10 +2,19 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Test Widgets)
 set(CMAKE_AUTOMOC ON)
 add_executable(mrc_gui_tests test_main_window.cpp)
 target_link_libraries(mrc_gui_tests PRIVATE mrc_studio_app Qt6::Test mrc_project_options)
-target_compile_definitions(mrc_gui_tests PRIVATE MRC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+get_filename_component(MRC_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+target_compile_definitions(mrc_gui_tests PRIVATE MRC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp" MRC_SHARED_DATA_DIR="${MRC_SHARED_DATA_DIR}")
 # GUI tests need a display: ./mrc test provides one with xvfb-run where none exists.
 add_test(NAME gui.main_window COMMAND mrc_gui_tests)
 set_tests_properties(gui.main_window PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
 add_test(NAME gui.studio_starts COMMAND mrcompare-studio --quit-after 200)
 set_tests_properties(gui.studio_starts PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# One frame of the viewport from the command line, as bug reports and automation use it.
+if(EXISTS ${MRC_SHARED_DATA_DIR}/gaussians/guitar.compressed.ply)
+  add_test(NAME gui.studio_screenshot COMMAND mrcompare-studio --screenshot ${CMAKE_CURRENT_BINARY_DIR}/tmp/studio-guitar.png
+           --size 640x400 --view front ${MRC_SHARED_DATA_DIR}/gaussians/guitar.compressed.ply)
+  set_tests_properties(gui.studio_screenshot PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb"
+                       PASS_REGULAR_EXPRESSION "1 file\\(s\\) loaded; 640x400 screenshot written")
+endif()

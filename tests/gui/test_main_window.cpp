@@ -1,6 +1,7 @@
 // The studio's main window under a real display (Xvfb with the xcb platform in CI).
 #include "app/language.h"
 #include "app/main_window.h"
+#include "viewport/vtk_viewport.h"
 
 #include "mrc/io/ply_formats.h"
 
@@ -38,6 +39,29 @@ private slots:
         mrc::studio::MainWindow window;
         QCOMPARE(window.openFiles({path}), 0);
         QVERIFY(window.logText().contains("bad.ply"));
+    }
+
+    // The viewport shows a shared 3DGS file: a good share of its pixels differ from the empty view.
+    void viewportShowsTheSplats() {
+        const QString biker = QString(MRC_SHARED_DATA_DIR) + "/gaussians/biker.spz";
+        if (!QFile::exists(biker)) QSKIP("shared data not found: gaussians/biker.spz");
+        mrc::studio::MainWindow window;
+        window.viewport()->setFixedSize(480, 320);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        const QImage empty = window.viewport()->grabFramebuffer();
+        QCOMPARE(window.openFiles({biker}), 1);
+        const QImage shown = window.viewport()->grabFramebuffer();
+        empty.save(QString(MRC_TEST_TMP_DIR) + "/viewport-empty.png");
+        shown.save(QString(MRC_TEST_TMP_DIR) + "/viewport-biker.png");
+        QCOMPARE(shown.size(), empty.size());
+        int changed = 0;
+        for (int y = 0; y < shown.height(); ++y)
+            for (int x = 0; x < shown.width(); ++x) {
+                const QColor a = empty.pixelColor(x, y), b = shown.pixelColor(x, y);
+                changed += std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue()) > 24;  // a dark suit on a dark background
+            }
+        QVERIFY2(changed > shown.width() * shown.height() / 20, qPrintable(QString("only %1 pixels changed").arg(changed)));
     }
 
     void germanMenus() {

@@ -1,0 +1,59 @@
+// A VTK render window inside a Qt 6 QOpenGLWidget (Debian's VTK Qt widget is Qt 5 only): the
+// widget owns the GL context and VTK renders into its own framebuffers, which paintGL blits into
+// the widget's framebuffer. Mouse and keys drive a trackball camera; axes show the orientation.
+#pragma once
+
+#include <QOpenGLWidget>
+
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+
+class vtkGenericOpenGLRenderWindow;
+class vtkGenericRenderWindowInteractor;
+class vtkInteractorStyleTrackballCamera;
+class vtkObject;
+class vtkOrientationMarkerWidget;
+class vtkRenderer;
+
+namespace mrc::studio {
+
+enum class StandardView { Iso, Top, Front };
+
+class VtkViewport : public QOpenGLWidget {
+    Q_OBJECT
+public:
+    explicit VtkViewport(QWidget* parent = nullptr);
+    ~VtkViewport() override;
+
+    vtkRenderer* renderer() const;
+    vtkGenericOpenGLRenderWindow* renderWindow() const;
+
+    void resetView();                         // frames everything visible
+    void setStandardView(StandardView view);  // and frames it
+    // Which world axis is up for the standard views: +y, or -y for RDF captures (INRIA PLY, COLMAP).
+    void setYDown(bool y_down) { y_down_ = y_down; }
+
+protected:
+    void initializeGL() override;
+    void resizeGL(int width, int height) override;
+    void paintGL() override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+
+private:
+    void onWindowEvent(vtkObject* caller, unsigned long event, void* data);
+    void forwardMouse(QMouseEvent* event, unsigned long vtk_event);
+
+    vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+    vtkSmartPointer<vtkRenderer> renderer_;
+    vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
+    vtkSmartPointer<vtkInteractorStyleTrackballCamera> style_;
+    vtkSmartPointer<vtkOrientationMarkerWidget> axes_;
+    bool in_paint_ = false;
+    bool y_down_ = false;
+};
+
+}  // namespace mrc::studio
