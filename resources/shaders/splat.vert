@@ -17,7 +17,8 @@ uniform int u_colour_mode;     // 0 SH, 1 scalar ramp, 2 tint
 uniform float u_scalar_min;
 uniform float u_scalar_max;
 uniform vec3 u_tint;
-uniform int u_mask_mode;       // 0 none, 1 hide, 2 dim
+uniform int u_mask_mode;       // 0 none, 1 hide, 2 dim, 3 highlight
+uniform vec3 u_highlight;
 uniform float u_dim_opacity;
 uniform int u_antialiased;
 
@@ -87,10 +88,9 @@ void main() {
     vec3 mean = s0.xyz;
     vec3 dc = vec3(dc_rg, dc_b_alpha.x);
     float opacity = dc_b_alpha.y;
-    if (u_mask_mode != 0 && (mask_bits[i >> 5] & (1u << (i & 31u))) != 0u) {
-        if (u_mask_mode == 1) { cull(); return; }
-        opacity *= u_dim_opacity;
-    }
+    bool masked = u_mask_mode != 0 && (mask_bits[i >> 5] & (1u << (i & 31u))) != 0u;
+    if (masked && u_mask_mode == 1) { cull(); return; }
+    if (masked && u_mask_mode == 2) opacity *= u_dim_opacity;
     vec4 t = u_model_view * vec4(mean, 1.0);
     float depth = -t.z;
     if (!(depth > kNearDepth)) { cull(); return; }
@@ -121,7 +121,9 @@ void main() {
     if (centre.x + radius <= 0.0 || centre.x - radius >= u_viewport_size.x || centre.y + radius <= 0.0 ||
         centre.y - radius >= u_viewport_size.y || opacity <= 0.0) { cull(); return; }
 
-    if (u_colour_mode == 1) {
+    if (masked && u_mask_mode == 3) {
+        v_colour = u_highlight;
+    } else if (u_colour_mode == 1) {
         float span = u_scalar_max - u_scalar_min;
         v_colour = ramp(span != 0.0 ? (scalars[i] - u_scalar_min) / span : 0.0);
     } else if (u_colour_mode == 2) {

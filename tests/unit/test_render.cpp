@@ -160,6 +160,11 @@ TEST(CpuRasterizer, MaskHidesAndDimsWithoutChangingTheRest) {
     EXPECT_GT(dimmed.pixel(left, 100)[0], 5);
     EXPECT_LT(dimmed.pixel(left, 100)[0], 40);
     EXPECT_EQ(hidden.pixel(right, 100)[2], both.pixel(right, 100)[2]);
+    style.mask_effect = MaskEffect::Highlight;
+    style.highlight = {0, 1, 0};
+    const RenderImage highlighted = renderSplatsCpu(g, Eigen::Matrix4d::Identity(), v, style);
+    EXPECT_GT(highlighted.pixel(left, 100)[1], 200);  // the masked red splat drawn green
+    EXPECT_LT(highlighted.pixel(left, 100)[0], 30);
     style = {};
     style.mode = ColourMode::Scalar;
     style.scalar = {0.0f, 1.0f};
@@ -233,6 +238,8 @@ TEST_F(GlRenderer, MatchesTheCpuReferenceOnAnisotropicAndRoundSplats) {
         style.scalar_min = -4.0f;
         style.scalar_max = 0.0f;
         EXPECT_GE(compare(cloud, view, style), 40.0) << sim::toString(profile) << " scalar + mask";
+        style.mask_effect = MaskEffect::Highlight;
+        EXPECT_GE(compare(cloud, view, style), 40.0) << sim::toString(profile) << " highlighted mask";
     }
 }
 

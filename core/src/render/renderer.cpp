@@ -58,6 +58,7 @@ struct SplatObject {
     std::shared_ptr<const GaussianCloud> cloud;  // kept: its means give the depth keys, its SH may be pinned
     ColourMode mode = ColourMode::Sh;
     float scalar_min = 0, scalar_max = 1, dim_opacity = 0.1f;
+    Eigen::Vector3f highlight{0.9f, 0.15f, 0.1f};
     Eigen::Vector3f tint{0.85f, 0.55f, 0.2f};
     int mask_mode = 0;
     // The last sort: for which centre-eye model-view, and how many splats lie in front.
@@ -266,6 +267,7 @@ void Renderer::setStyle(ObjectId id, const SplatStyle& style) {
     o.scalar_max = style.scalar_max;
     o.tint = style.tint;
     o.dim_opacity = style.dim_opacity;
+    o.highlight = style.highlight;
     if (style.mode == ColourMode::Scalar) {
         glDeleteBuffers(1, &o.scalars);
         o.scalars = buffer(style.scalar.data(), style.scalar.size() * sizeof(float));
@@ -277,7 +279,7 @@ void Renderer::setStyle(ObjectId id, const SplatStyle& style) {
             if (style.mask[i]) bits[i >> 5] |= 1u << (i & 31);
         glDeleteBuffers(1, &o.mask);
         o.mask = buffer(bits.data(), bits.size() * sizeof(std::uint32_t));
-        o.mask_mode = style.mask_effect == MaskEffect::Hide ? 1 : 2;
+        o.mask_mode = style.mask_effect == MaskEffect::Hide ? 1 : style.mask_effect == MaskEffect::Dim ? 2 : 3;
     }
 }
 
@@ -408,6 +410,7 @@ void Renderer::Impl::drawLayer(std::span<const View> views, Layer layer) {
         glUniform3fv(program.uniform("u_tint"), 1, o.tint.data());
         glUniform1i(program.uniform("u_mask_mode"), o.mask_mode);
         glUniform1f(program.uniform("u_dim_opacity"), o.dim_opacity);
+        glUniform3fv(program.uniform("u_highlight"), 1, o.highlight.data());
         glUniform1i(program.uniform("u_antialiased"), o.antialiased ? 1 : 0);
         const Eigen::Matrix4d model_inverse = place.model.inverse();
         for (const View& v : views) {

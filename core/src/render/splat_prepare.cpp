@@ -5,6 +5,7 @@
 namespace mrc::render::detail {
 
 Eigen::Vector3f styledColour(const GaussianCloud& cloud, std::size_t i, const SplatStyle& style, const Eigen::Vector3f& eye_in_model) {
+    if (style.mask_effect == MaskEffect::Highlight && !style.mask.empty() && style.mask[i]) return style.highlight;
     switch (style.mode) {
         case ColourMode::Scalar: {
             const float span = style.scalar_max - style.scalar_min;
@@ -21,7 +22,7 @@ Eigen::Vector3f styledColour(const GaussianCloud& cloud, std::size_t i, const Sp
 
 float styledOpacity(const GaussianCloud& cloud, std::size_t i, const SplatStyle& style) {
     const float alpha = cloud.alpha(i);
-    if (style.mask.empty() || !style.mask[i]) return alpha;
+    if (style.mask.empty() || !style.mask[i] || style.mask_effect == MaskEffect::Highlight) return alpha;
     return style.mask_effect == MaskEffect::Hide ? 0.0f : alpha * style.dim_opacity;
 }
 

@@ -14,7 +14,8 @@ enum class ColourMode {
     Tint,    // one colour for all, shaded by opacity only
 };
 
-enum class MaskEffect { Hide, Dim };
+// What happens to masked splats (a filter's removed set): hidden, dimmed, or drawn in one colour.
+enum class MaskEffect { Hide, Dim, Highlight };
 
 struct SplatStyle {
     ColourMode mode = ColourMode::Sh;
@@ -24,6 +25,7 @@ struct SplatStyle {
     std::vector<std::uint8_t> mask;             // one per splat, non-zero = masked; empty = none
     MaskEffect mask_effect = MaskEffect::Hide;
     float dim_opacity = 0.1f;                   // opacity factor of dimmed splats
+    Eigen::Vector3f highlight{0.9f, 0.15f, 0.1f};  // colour of highlighted splats
 };
 
 // The ramp of Scalar mode (viridis-like, dark blue to yellow), t in [0, 1]; GLSL mirrors it.
