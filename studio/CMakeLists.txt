@@ -10,7 +10,10 @@ add_library(mrc_studio_app STATIC
   app/language.cpp app/language.h
   viewport/vtk_viewport.cpp viewport/vtk_viewport.h
   viewport/splat_prop.cpp viewport/splat_prop.h
-  viewport/asset_props.cpp viewport/asset_props.h)
+  viewport/asset_props.cpp viewport/asset_props.h
+  filters/live_filters.cpp filters/live_filters.h
+  filters/rho_histogram.cpp filters/rho_histogram.h
+  filters/filter_panel.cpp filters/filter_panel.h)
 target_include_directories(mrc_studio_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mrc_studio_app
   PUBLIC mrc_core mrc_render Qt6::Widgets Qt6::OpenGLWidgets VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2

@@ -1,6 +1,69 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>mrc::studio::FilterPanel</name>
+    <message>
+        <source>Source filters of the selected reconstruction</source>
+        <translation>Quellfilter der ausgewählten Rekonstruktion</translation>
+    </message>
+    <message>
+        <source>Radius crop</source>
+        <translation>Radiuszuschnitt</translation>
+    </message>
+    <message>
+        <source>Density (cell, min. splats)</source>
+        <translation>Dichte (Zelle, min. Splats)</translation>
+    </message>
+    <message>
+        <source>Minimum opacity</source>
+        <translation>Mindestdeckkraft</translation>
+    </message>
+    <message>
+        <source>Auto (median)</source>
+        <translation>Automatisch (Median)</translation>
+    </message>
+    <message>
+        <source>Removed splats:</source>
+        <translation>Entfernte Splats:</translation>
+    </message>
+    <message>
+        <source>Hide</source>
+        <translation>Ausblenden</translation>
+    </message>
+    <message>
+        <source>Dim</source>
+        <translation>Abblenden</translation>
+    </message>
+    <message>
+        <source>Show in red</source>
+        <translation>Rot anzeigen</translation>
+    </message>
+    <message>
+        <source>Colour by anisotropy ρ</source>
+        <translation>Nach Anisotropie ρ einfärben</translation>
+    </message>
+    <message>
+        <source>Open a reconstruction to filter it.</source>
+        <translation>Öffnen Sie eine Rekonstruktion, um sie zu filtern.</translation>
+    </message>
+    <message>
+        <source>Anisotropy threshold τ</source>
+        <translation>Anisotropie-Schwelle τ</translation>
+    </message>
+    <message>
+        <source>Anisotropy threshold τ = %1</source>
+        <translation>Anisotropie-Schwelle τ = %1</translation>
+    </message>
+    <message>
+        <source>Anisotropy threshold τ = %1 (median)</source>
+        <translation>Anisotropie-Schwelle τ = %1 (Median)</translation>
+    </message>
+    <message>
+        <source>Kept %L1 of %L2 splats (%3 %), filtered in %4 ms</source>
+        <translation>%L1 von %L2 Splats behalten (%3 %), gefiltert in %4 ms</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::MainWindow</name>
     <message>
         <source>MR-Compare Studio</source>
@@ -64,6 +127,10 @@ Vergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.</translat
     <message>
         <source>3D files (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;All files (*)</source>
         <translation>3D-Dateien (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>Filters</source>
+        <translation>Filter</translation>
     </message>
 </context>
 </TS>

@@ -1,6 +1,69 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="en_US">
 <context>
+    <name>mrc::studio::FilterPanel</name>
+    <message>
+        <source>Source filters of the selected reconstruction</source>
+        <translation>Source filters of the selected reconstruction</translation>
+    </message>
+    <message>
+        <source>Radius crop</source>
+        <translation>Radius crop</translation>
+    </message>
+    <message>
+        <source>Density (cell, min. splats)</source>
+        <translation>Density (cell, min. splats)</translation>
+    </message>
+    <message>
+        <source>Minimum opacity</source>
+        <translation>Minimum opacity</translation>
+    </message>
+    <message>
+        <source>Auto (median)</source>
+        <translation>Auto (median)</translation>
+    </message>
+    <message>
+        <source>Removed splats:</source>
+        <translation>Removed splats:</translation>
+    </message>
+    <message>
+        <source>Hide</source>
+        <translation>Hide</translation>
+    </message>
+    <message>
+        <source>Dim</source>
+        <translation>Dim</translation>
+    </message>
+    <message>
+        <source>Show in red</source>
+        <translation>Show in red</translation>
+    </message>
+    <message>
+        <source>Colour by anisotropy ρ</source>
+        <translation>Colour by anisotropy ρ</translation>
+    </message>
+    <message>
+        <source>Open a reconstruction to filter it.</source>
+        <translation>Open a reconstruction to filter it.</translation>
+    </message>
+    <message>
+        <source>Anisotropy threshold τ</source>
+        <translation>Anisotropy threshold τ</translation>
+    </message>
+    <message>
+        <source>Anisotropy threshold τ = %1</source>
+        <translation>Anisotropy threshold τ = %1</translation>
+    </message>
+    <message>
+        <source>Anisotropy threshold τ = %1 (median)</source>
+        <translation>Anisotropy threshold τ = %1 (median)</translation>
+    </message>
+    <message>
+        <source>Kept %L1 of %L2 splats (%3 %), filtered in %4 ms</source>
+        <translation>Kept %L1 of %L2 splats (%3 %), filtered in %4 ms</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::MainWindow</name>
     <message>
         <source>MR-Compare Studio</source>
@@ -64,6 +127,10 @@ Compare 3D reconstructions with the room they came from.</translation>
     <message>
         <source>3D files (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;All files (*)</source>
         <translation>3D files (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;All files (*)</translation>
+    </message>
+    <message>
+        <source>Filters</source>
+        <translation>Filters</translation>
     </message>
 </context>
 </TS>

@@ -1,6 +1,69 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>mrc::studio::FilterPanel</name>
+    <message>
+        <source>Source filters of the selected reconstruction</source>
+        <translation>所选重建的源过滤器</translation>
+    </message>
+    <message>
+        <source>Radius crop</source>
+        <translation>半径裁剪</translation>
+    </message>
+    <message>
+        <source>Density (cell, min. splats)</source>
+        <translation>密度（单元，最少高斯点数）</translation>
+    </message>
+    <message>
+        <source>Minimum opacity</source>
+        <translation>最小不透明度</translation>
+    </message>
+    <message>
+        <source>Auto (median)</source>
+        <translation>自动（中位数）</translation>
+    </message>
+    <message>
+        <source>Removed splats:</source>
+        <translation>被移除的高斯点：</translation>
+    </message>
+    <message>
+        <source>Hide</source>
+        <translation>隐藏</translation>
+    </message>
+    <message>
+        <source>Dim</source>
+        <translation>变暗</translation>
+    </message>
+    <message>
+        <source>Show in red</source>
+        <translation>以红色显示</translation>
+    </message>
+    <message>
+        <source>Colour by anisotropy ρ</source>
+        <translation>按各向异性 ρ 着色</translation>
+    </message>
+    <message>
+        <source>Open a reconstruction to filter it.</source>
+        <translation>打开一个重建以进行过滤。</translation>
+    </message>
+    <message>
+        <source>Anisotropy threshold τ</source>
+        <translation>各向异性阈值 τ</translation>
+    </message>
+    <message>
+        <source>Anisotropy threshold τ = %1</source>
+        <translation>各向异性阈值 τ = %1</translation>
+    </message>
+    <message>
+        <source>Anisotropy threshold τ = %1 (median)</source>
+        <translation>各向异性阈值 τ = %1（中位数）</translation>
+    </message>
+    <message>
+        <source>Kept %L1 of %L2 splats (%3 %), filtered in %4 ms</source>
+        <translation>保留 %L2 个高斯点中的 %L1 个（%3 %），过滤用时 %4 毫秒</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::MainWindow</name>
     <message>
         <source>MR-Compare Studio</source>
@@ -64,6 +127,10 @@ Compare 3D reconstructions with the room they came from.</source>
     <message>
         <source>3D files (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;All files (*)</source>
         <translation>三维文件 (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Filters</source>
+        <translation>过滤器</translation>
     </message>
 </context>
 </TS>

@@ -1,6 +1,8 @@
 #include "app/main_window.h"
 
+#include "filters/filter_panel.h"
 #include "viewport/asset_props.h"
+#include "viewport/splat_prop.h"
 #include "viewport/vtk_viewport.h"
 
 #include "mrc/inspect/asset_info.h"
@@ -32,6 +34,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     log_dock_->setObjectName("log");
     log_dock_->setWidget(log_);
     addDockWidget(Qt::BottomDockWidgetArea, log_dock_);
+    filter_panel_ = new FilterPanel(this);
+    filter_dock_ = new QDockWidget(this);
+    filter_dock_->setObjectName("filters");
+    filter_dock_->setWidget(filter_panel_);
+    addDockWidget(Qt::RightDockWidgetArea, filter_dock_);
+    connect(filter_panel_, &FilterPanel::styleChanged, this, [this](const render::SplatStyle& style) {
+        if (!filtered_prop_) return;
+        filtered_prop_->setStyle(style);  // the mask changes, the splats stay uploaded
+        viewport_->update();
+    });
     createMenus();
     retranslate();
     resize(1100, 720);
@@ -57,6 +69,7 @@ void MainWindow::retranslate() {
     about_action_->setText(tr("&About MR-Compare Studio"));
     log_->setPlaceholderText(tr("Open a reconstruction or a scan (File > Open) to see what it holds."));
     log_dock_->setWindowTitle(tr("Log"));
+    filter_dock_->setWindowTitle(tr("Filters"));
     statusBar()->showMessage(tr("Ready"));
 }
 
@@ -74,8 +87,13 @@ int MainWindow::openFiles(const QStringList& paths) {
             if (const auto* cloud = std::get_if<GaussianCloud>(&result.data); cloud && loaded == 0)
                 viewport_->setYDown(cloud->convention == AxisConvention::RDF);
             log_->appendPlainText(QString::fromStdString(inspect::toText(inspect::describe(file, result))));
-            const AssetProp asset = makeAssetProp(std::make_shared<const AssetData>(std::move(result.data)));
+            const auto data = std::make_shared<const AssetData>(std::move(result.data));
+            const AssetProp asset = makeAssetProp(data);
             viewport_->renderer()->AddViewProp(asset.prop);
+            if (auto* splats = SplatProp::SafeDownCast(asset.prop)) {  // the newest reconstruction gets the Filters panel
+                filtered_prop_ = splats;
+                filter_panel_->setCloud(std::shared_ptr<const GaussianCloud>(data, &std::get<GaussianCloud>(*data)));
+            }
             ++loaded;
         } catch (const Error& e) {
             log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));

@@ -12,6 +12,8 @@ class QAction;
 namespace mrc::studio {
 
 class VtkViewport;
+class FilterPanel;
+class SplatProp;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -22,6 +24,7 @@ public:
     int openFiles(const QStringList& paths);
     QString logText() const;
     VtkViewport* viewport() const { return viewport_; }
+    FilterPanel* filterPanel() const { return filter_panel_; }
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -34,6 +37,9 @@ private:
 
     VtkViewport* viewport_ = nullptr;
     QDockWidget* log_dock_ = nullptr;
+    QDockWidget* filter_dock_ = nullptr;
+    FilterPanel* filter_panel_ = nullptr;
+    SplatProp* filtered_prop_ = nullptr;  // the reconstruction the Filters panel acts on
     QPlainTextEdit* log_ = nullptr;
     QMenu* file_menu_ = nullptr;
     QMenu* help_menu_ = nullptr;

@@ -1,7 +1,13 @@
 // The studio's main window under a real display (Xvfb with the xcb platform in CI).
 #include "app/language.h"
 #include "app/main_window.h"
+#include "filters/filter_panel.h"
 #include "viewport/vtk_viewport.h"
+
+#include "mrc/filters/filters.h"
+#include "mrc/io/load.h"
+
+#include <QSlider>
 
 #include "mrc/io/ply_formats.h"
 
@@ -62,6 +68,35 @@ private slots:
                 changed += std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue()) > 24;  // a dark suit on a dark background
             }
         QVERIFY2(changed > shown.width() * shown.height() / 20, qPrintable(QString("only %1 pixels changed").arg(changed)));
+    }
+
+    // Moving the τ slider refilters live: the kept count matches core's filter and the view changes.
+    void tauSliderFiltersLive() {
+        const QString biker = QString(MRC_SHARED_DATA_DIR) + "/gaussians/biker.spz";
+        if (!QFile::exists(biker)) QSKIP("shared data not found: gaussians/biker.spz");
+        mrc::studio::MainWindow window;
+        window.viewport()->setFixedSize(480, 320);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.openFiles({biker}), 1);
+        const auto cloud = std::get<mrc::GaussianCloud>(mrc::io::load(biker.toStdString()).data);
+        mrc::studio::FilterPanel* panel = window.filterPanel();
+        QVERIFY(panel->isEnabled());
+        float median = 0.0f;
+        mrc::filters::anisotropyAtMost(cloud, {}, -1.0f, &median);
+        QCOMPARE(panel->lastResult().kept, mrc::filters::anisotropyAtMost(cloud, {}, median).size());  // auto at first
+        const QImage before = window.viewport()->grabFramebuffer();
+        double slowest_ms = 0.0;
+        for (const int value : {650, 500, 300}) {  // τ = 10^(-7 + 7 v / 700)
+            panel->tauSlider()->setValue(value);
+            const float tau = static_cast<float>(std::pow(10.0, -7.0 + 7.0 * value / 700.0));
+            QCOMPARE(panel->lastResult().kept, mrc::filters::anisotropyAtMost(cloud, {}, tau).size());
+            slowest_ms = std::max(slowest_ms, panel->lastResult().milliseconds);
+        }
+        const QImage after = window.viewport()->grabFramebuffer();
+        QVERIFY(after != before);
+        window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-tau-slider.png");
+        qInfo("slowest τ refilter on %zu splats: %.2f ms", cloud.size(), slowest_ms);
     }
 
     void germanMenus() {

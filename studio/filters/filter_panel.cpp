@@ -1,0 +1,186 @@
+#include "filters/filter_panel.h"
+
+#include "filters/rho_histogram.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace mrc::studio {
+namespace {
+constexpr int kSliderSteps = 700;  // log10 τ from -7 to 0 in steps of 0.01
+}
+
+double FilterPanel::tauFromSlider(int value) { return std::pow(10.0, -7.0 + 7.0 * value / kSliderSteps); }
+int FilterPanel::sliderFromTau(double tau) {
+    return static_cast<int>(std::lround((std::log10(std::clamp(tau, 1e-7, 1.0)) + 7.0) / 7.0 * kSliderSteps));
+}
+
+FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent) {
+    auto* layout = new QVBoxLayout(this);
+    title_ = new QLabel(this);
+    layout->addWidget(title_);
+    auto* form = new QFormLayout;
+    crop_ = new QCheckBox(this);
+    crop_radius_ = new QDoubleSpinBox(this);
+    crop_radius_->setRange(0.1, 1000.0);
+    crop_radius_->setValue(BaseFilterSettings{}.crop_radius_m);
+    crop_radius_->setSuffix(" m");
+    form->addRow(crop_, crop_radius_);
+    density_ = new QCheckBox(this);
+    auto* density_row = new QHBoxLayout;
+    density_cell_ = new QDoubleSpinBox(this);
+    density_cell_->setRange(0.01, 10.0);
+    density_cell_->setSingleStep(0.05);
+    density_cell_->setValue(BaseFilterSettings{}.density_cell_m);
+    density_cell_->setSuffix(" m");
+    density_min_ = new QSpinBox(this);
+    density_min_->setRange(1, 1000);
+    density_min_->setValue(BaseFilterSettings{}.density_min_points);
+    density_row->addWidget(density_cell_);
+    density_row->addWidget(density_min_);
+    form->addRow(density_, density_row);
+    opacity_label_ = new QLabel(this);
+    min_opacity_ = new QDoubleSpinBox(this);
+    min_opacity_->setRange(0.0, 1.0);
+    min_opacity_->setSingleStep(0.05);
+    form->addRow(opacity_label_, min_opacity_);
+    layout->addLayout(form);
+
+    auto* tau_row = new QHBoxLayout;
+    tau_label_ = new QLabel(this);
+    tau_slider_ = new QSlider(Qt::Horizontal, this);
+    tau_slider_->setRange(0, kSliderSteps);
+    tau_slider_->setValue(kSliderSteps);
+    auto_tau_ = new QPushButton(this);
+    tau_row->addWidget(tau_slider_, 1);
+    tau_row->addWidget(auto_tau_);
+    layout->addWidget(tau_label_);
+    layout->addLayout(tau_row);
+    histogram_ = new RhoHistogram(this);
+    layout->addWidget(histogram_);
+    kept_ = new QLabel(this);
+    layout->addWidget(kept_);
+    auto* effect_row = new QHBoxLayout;
+    removed_label_ = new QLabel(this);
+    removed_effect_ = new QComboBox(this);
+    removed_effect_->addItems({QString(), QString(), QString()});
+    removed_effect_->setCurrentIndex(2);
+    effect_row->addWidget(removed_label_);
+    effect_row->addWidget(removed_effect_, 1);
+    layout->addLayout(effect_row);
+    colour_by_rho_ = new QCheckBox(this);
+    layout->addWidget(colour_by_rho_);
+    layout->addStretch(1);
+
+    for (QCheckBox* box : {crop_, density_}) connect(box, &QCheckBox::toggled, this, &FilterPanel::baseChanged);
+    for (QDoubleSpinBox* spin : {crop_radius_, density_cell_, min_opacity_})
+        connect(spin, &QDoubleSpinBox::valueChanged, this, &FilterPanel::baseChanged);
+    connect(density_min_, &QSpinBox::valueChanged, this, &FilterPanel::baseChanged);
+    connect(tau_slider_, &QSlider::valueChanged, this, [this](int value) {
+        tau_ = tauFromSlider(value);
+        refilter();
+    });
+    connect(auto_tau_, &QPushButton::clicked, this, [this] { setTau(std::nullopt); });
+    connect(removed_effect_, &QComboBox::currentIndexChanged, this, &FilterPanel::refilter);
+    connect(colour_by_rho_, &QCheckBox::toggled, this, &FilterPanel::refilter);
+    retranslate();
+    setEnabled(false);
+}
+
+void FilterPanel::changeEvent(QEvent* event) {
+    if (event->type() == QEvent::LanguageChange) retranslate();
+    QWidget::changeEvent(event);
+}
+
+void FilterPanel::retranslate() {
+    title_->setText(tr("Source filters of the selected reconstruction"));
+    crop_->setText(tr("Radius crop"));
+    density_->setText(tr("Density (cell, min. splats)"));
+    opacity_label_->setText(tr("Minimum opacity"));
+    auto_tau_->setText(tr("Auto (median)"));
+    removed_label_->setText(tr("Removed splats:"));
+    removed_effect_->setItemText(0, tr("Hide"));
+    removed_effect_->setItemText(1, tr("Dim"));
+    removed_effect_->setItemText(2, tr("Show in red"));
+    colour_by_rho_->setText(tr("Colour by anisotropy ρ"));
+    refilter();
+}
+
+void FilterPanel::setCloud(std::shared_ptr<const GaussianCloud> cloud) {
+    filters_ = cloud ? std::make_unique<LiveSourceFilters>(std::move(cloud)) : nullptr;
+    log_rho_.clear();
+    setEnabled(filters_ != nullptr);
+    baseChanged();
+}
+
+void FilterPanel::setTau(std::optional<double> tau) {
+    tau_ = tau;
+    if (filters_) {
+        const QSignalBlocker block(tau_slider_);
+        tau_slider_->setValue(sliderFromTau(tau ? *tau : std::max<double>(filters_->index().medianRho(), 1e-7)));
+    }
+    refilter();
+}
+
+void FilterPanel::baseChanged() {
+    if (!filters_) return;
+    BaseFilterSettings s;
+    s.crop = crop_->isChecked();
+    s.crop_radius_m = crop_radius_->value();
+    s.density = density_->isChecked();
+    s.density_cell_m = density_cell_->value();
+    s.density_min_points = density_min_->value();
+    s.min_opacity = min_opacity_->value();
+    filters_->setBase(s);
+    histogram_->setValues(filters_->index().sortedRho());
+    if (!tau_) setTau(std::nullopt);
+    else refilter();
+}
+
+void FilterPanel::refilter() {
+    if (!filters_) {
+        kept_->setText(tr("Open a reconstruction to filter it."));
+        tau_label_->setText(tr("Anisotropy threshold τ"));
+        return;
+    }
+    result_ = filters_->apply(tau_ ? std::optional<float>(static_cast<float>(*tau_)) : std::nullopt, removed_);
+    histogram_->setTau(result_.tau_used);
+    tau_label_->setText(tau_ ? tr("Anisotropy threshold τ = %1").arg(result_.tau_used, 0, 'g', 3)
+                             : tr("Anisotropy threshold τ = %1 (median)").arg(result_.tau_used, 0, 'g', 3));
+    const double share = result_.total ? 100.0 * static_cast<double>(result_.kept) / static_cast<double>(result_.total) : 0.0;
+    kept_->setText(tr("Kept %L1 of %L2 splats (%3 %), filtered in %4 ms")
+                       .arg(result_.kept)
+                       .arg(result_.total)
+                       .arg(share, 0, 'f', 1)
+                       .arg(result_.milliseconds, 0, 'f', 1));
+    render::SplatStyle style;
+    style.mask = removed_;
+    style.mask_effect = removed_effect_->currentIndex() == 0   ? render::MaskEffect::Hide
+                        : removed_effect_->currentIndex() == 1 ? render::MaskEffect::Dim
+                                                               : render::MaskEffect::Highlight;
+    if (colour_by_rho_->isChecked()) {
+        const GaussianCloud& cloud = filters_->cloud();
+        if (log_rho_.size() != cloud.size()) {
+            log_rho_.resize(cloud.size());
+            for (std::size_t i = 0; i < cloud.size(); ++i) log_rho_[i] = std::log10(std::max(cloud.anisotropy(i), 1e-7f));
+        }
+        style.mode = render::ColourMode::Scalar;
+        style.scalar = log_rho_;
+        style.scalar_min = -4.0f;
+        style.scalar_max = 0.0f;
+    }
+    emit styleChanged(style);
+}
+
+}  // namespace mrc::studio

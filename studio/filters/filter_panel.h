@@ -1,0 +1,74 @@
+// The Filters panel for the selected reconstruction: radius crop, voxel-hash density, opacity and
+// the anisotropy threshold τ on a logarithmic slider (1e-7 .. 1) with "Auto (median)". Each change
+// refilters live and emits the splat style that hides, dims or highlights what was removed.
+#pragma once
+
+#include "filters/live_filters.h"
+#include "mrc/render/splat_style.h"
+
+#include <QWidget>
+
+#include <memory>
+#include <optional>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QPushButton;
+class QSlider;
+class QSpinBox;
+
+namespace mrc::studio {
+
+class RhoHistogram;
+
+class FilterPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit FilterPanel(QWidget* parent = nullptr);
+
+    void setCloud(std::shared_ptr<const GaussianCloud> cloud);  // null: nothing to filter
+    void setTau(std::optional<double> tau);                      // nullopt = auto (median)
+    QSlider* tauSlider() const { return tau_slider_; }
+    const LiveFilterResult& lastResult() const { return result_; }
+    const std::vector<std::uint8_t>& removedMask() const { return removed_; }
+
+signals:
+    void styleChanged(const mrc::render::SplatStyle& style);
+
+protected:
+    void changeEvent(QEvent* event) override;
+
+private:
+    void retranslate();
+    void baseChanged();
+    void refilter();
+    static double tauFromSlider(int value);
+    static int sliderFromTau(double tau);
+
+    std::unique_ptr<LiveSourceFilters> filters_;
+    std::optional<double> tau_;  // nullopt = auto
+    std::vector<std::uint8_t> removed_;
+    std::vector<float> log_rho_;  // per splat, for "colour by ρ" (computed on first use)
+    LiveFilterResult result_;
+
+    QLabel* title_ = nullptr;
+    QCheckBox* crop_ = nullptr;
+    QDoubleSpinBox* crop_radius_ = nullptr;
+    QCheckBox* density_ = nullptr;
+    QDoubleSpinBox* density_cell_ = nullptr;
+    QSpinBox* density_min_ = nullptr;
+    QLabel* opacity_label_ = nullptr;
+    QDoubleSpinBox* min_opacity_ = nullptr;
+    QLabel* tau_label_ = nullptr;
+    QSlider* tau_slider_ = nullptr;
+    QPushButton* auto_tau_ = nullptr;
+    QLabel* removed_label_ = nullptr;
+    QComboBox* removed_effect_ = nullptr;
+    QCheckBox* colour_by_rho_ = nullptr;
+    RhoHistogram* histogram_ = nullptr;
+    QLabel* kept_ = nullptr;
+};
+
+}  // namespace mrc::studio

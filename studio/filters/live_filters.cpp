@@ -1,0 +1,40 @@
+#include "filters/live_filters.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace mrc::studio {
+
+LiveSourceFilters::LiveSourceFilters(std::shared_ptr<const GaussianCloud> cloud) : cloud_(std::move(cloud)) { setBase({}); }
+
+void LiveSourceFilters::setBase(const BaseFilterSettings& settings) {
+    base_ = settings;
+    filters::Indices keep = filters::allIndices(cloud_->size());
+    // The filters read an empty list as "all": stop once nothing is left.
+    if (settings.crop && !keep.empty())
+        keep = filters::sphereCrop(cloud_->means, keep, Eigen::Vector3f::Zero(), static_cast<float>(settings.crop_radius_m));
+    if (settings.density && !keep.empty())
+        keep = filters::voxelDensity(cloud_->means, keep, static_cast<float>(settings.density_cell_m), settings.density_min_points);
+    if (settings.min_opacity > 0 && !keep.empty())
+        keep = filters::opacityAtLeast(*cloud_, keep, static_cast<float>(settings.min_opacity));
+    nothing_left_ = keep.empty();
+    index_ = std::make_unique<filters::AnisotropyIndex>(*cloud_, keep);  // (indexes all when nothing is left: unused then)
+}
+
+LiveFilterResult LiveSourceFilters::apply(std::optional<float> tau, std::vector<std::uint8_t>& removed) const {
+    const auto start = std::chrono::steady_clock::now();
+    LiveFilterResult result;
+    result.total = cloud_->size();
+    if (nothing_left_) {  // the base filters removed everything
+        removed.assign(cloud_->size(), 1);
+        return result;
+    }
+    result.tau_used = std::clamp(tau ? *tau : index_->medianRho(), 1e-7f, 1.0f);
+    index_->keptMask(result.tau_used, removed);
+    for (std::uint8_t& m : removed) m = m ? 0 : 1;
+    result.kept = index_->countKept(result.tau_used);
+    result.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+}  // namespace mrc::studio

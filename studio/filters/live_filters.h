@@ -1,0 +1,53 @@
+// The source filters of one reconstruction, recomputed live as the user moves the controls: the
+// base filters (radius crop about the origin, voxel-hash density, opacity) when their settings
+// change, then the anisotropy threshold τ — a lookup in a sorted index, cheap enough for every
+// slider step on a million splats.
+#pragma once
+
+#include "mrc/filters/filters.h"
+#include "mrc/model/gaussian_cloud.h"
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace mrc::studio {
+
+// Defaults as registration::PipelineParams::SourceFilters (the paper's), switched off until asked.
+struct BaseFilterSettings {
+    bool crop = false;
+    double crop_radius_m = 10.0;
+    bool density = false;
+    double density_cell_m = 0.2;
+    int density_min_points = 3;
+    double min_opacity = 0.0;  // 0 = off
+};
+
+struct LiveFilterResult {
+    std::size_t kept = 0, total = 0;
+    float tau_used = 1.0f;
+    double milliseconds = 0.0;  // this update's filter time
+};
+
+class LiveSourceFilters {
+public:
+    explicit LiveSourceFilters(std::shared_ptr<const GaussianCloud> cloud);
+
+    void setBase(const BaseFilterSettings& settings);  // reruns the base filters and rebuilds the τ index
+    const BaseFilterSettings& base() const { return base_; }
+
+    // τ in [1e-7, 1], or nullopt for the median ρ of what the base filters kept. `removed` gets one
+    // entry per splat, 1 where a filter removed it.
+    LiveFilterResult apply(std::optional<float> tau, std::vector<std::uint8_t>& removed) const;
+
+    const filters::AnisotropyIndex& index() const { return *index_; }
+    const GaussianCloud& cloud() const { return *cloud_; }
+
+private:
+    std::shared_ptr<const GaussianCloud> cloud_;
+    BaseFilterSettings base_;
+    std::unique_ptr<filters::AnisotropyIndex> index_;
+    bool nothing_left_ = false;
+};
+
+}  // namespace mrc::studio
