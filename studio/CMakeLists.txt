@@ -8,6 +8,7 @@ set(CMAKE_AUTOMOC ON)
 add_library(mrc_studio_app STATIC
   app/main_window.cpp app/main_window.h
   app/language.cpp app/language.h
+  app/asset_loader.cpp app/asset_loader.h
   viewport/vtk_viewport.cpp viewport/vtk_viewport.h
   viewport/splat_prop.cpp viewport/splat_prop.h
   viewport/asset_props.cpp viewport/asset_props.h

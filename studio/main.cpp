@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
         return loaded == parser.positionalArguments().size() ? 0 : 1;
     }
     window.show();
-    window.openFiles(parser.positionalArguments());
+    window.openInBackground(parser.positionalArguments());
     if (parser.isSet(quit_option)) QTimer::singleShot(parser.value(quit_option).toInt(), &app, &QApplication::quit);
     return app.exec();
 }

@@ -1,6 +1,13 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>mrc::studio::AssetLoader</name>
+    <message>
+        <source>%1: out of memory</source>
+        <translation>%1: nicht genug Arbeitsspeicher</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::FilterPanel</name>
     <message>
         <source>Source filters of the selected reconstruction</source>
@@ -131,6 +138,31 @@ Vergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.</translat
     <message>
         <source>Filters</source>
         <translation>Filter</translation>
+    </message>
+    <message>
+        <source>Loading cancelled.</source>
+        <translation>Laden abgebrochen.</translation>
+    </message>
+    <message>
+        <source>Loading cancelled</source>
+        <translation>Laden abgebrochen</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>&amp;Zuletzt geöffnet</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>Still loading; try again when it is done</source>
+        <translation>Es wird noch geladen; bitte danach erneut versuchen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Loading %n file(s)...</source>
+        <translation>
+            <numerusform>Lade %n Datei...</numerusform><numerusform>Lade %n Dateien...</numerusform></translation>
     </message>
 </context>
 </TS>

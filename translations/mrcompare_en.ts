@@ -1,6 +1,13 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="en_US">
 <context>
+    <name>mrc::studio::AssetLoader</name>
+    <message>
+        <source>%1: out of memory</source>
+        <translation>%1: out of memory</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::FilterPanel</name>
     <message>
         <source>Source filters of the selected reconstruction</source>
@@ -131,6 +138,31 @@ Compare 3D reconstructions with the room they came from.</translation>
     <message>
         <source>Filters</source>
         <translation>Filters</translation>
+    </message>
+    <message>
+        <source>Loading cancelled.</source>
+        <translation>Loading cancelled.</translation>
+    </message>
+    <message>
+        <source>Loading cancelled</source>
+        <translation>Loading cancelled</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>Open &amp;Recent</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancel</translation>
+    </message>
+    <message>
+        <source>Still loading; try again when it is done</source>
+        <translation>Still loading; try again when it is done</translation>
+    </message>
+    <message numerus="yes">
+        <source>Loading %n file(s)...</source>
+        <translation>
+            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
     </message>
 </context>
 </TS>

@@ -1,6 +1,13 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>mrc::studio::AssetLoader</name>
+    <message>
+        <source>%1: out of memory</source>
+        <translation>%1：内存不足</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::FilterPanel</name>
     <message>
         <source>Source filters of the selected reconstruction</source>
@@ -131,6 +138,31 @@ Compare 3D reconstructions with the room they came from.</source>
     <message>
         <source>Filters</source>
         <translation>过滤器</translation>
+    </message>
+    <message>
+        <source>Loading cancelled.</source>
+        <translation>已取消加载。</translation>
+    </message>
+    <message>
+        <source>Loading cancelled</source>
+        <translation>已取消加载</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>最近打开(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Still loading; try again when it is done</source>
+        <translation>仍在加载中；请稍后再试</translation>
+    </message>
+    <message numerus="yes">
+        <source>Loading %n file(s)...</source>
+        <translation>
+            <numerusform>正在加载 %n 个文件...</numerusform></translation>
     </message>
 </context>
 </TS>

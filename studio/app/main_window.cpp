@@ -1,5 +1,7 @@
 #include "app/main_window.h"
 
+#include "app/asset_loader.h"
+
 #include "filters/filter_panel.h"
 #include "viewport/asset_props.h"
 #include "viewport/splat_prop.h"
@@ -14,9 +16,16 @@
 #include <QDockWidget>
 #include <QEvent>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFontDatabase>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QPlainTextEdit>
 #include <QStatusBar>
 
@@ -39,6 +48,36 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     filter_dock_->setObjectName("filters");
     filter_dock_->setWidget(filter_panel_);
     addDockWidget(Qt::RightDockWidgetArea, filter_dock_);
+    setAcceptDrops(true);
+
+    // Loading off the GUI thread, with progress and cancel in the status bar.
+    loader_ = new AssetLoader(this);
+    progress_ = new QProgressBar(this);
+    progress_->setMaximumWidth(220);
+    cancel_ = new QPushButton(this);
+    statusBar()->addPermanentWidget(progress_);
+    statusBar()->addPermanentWidget(cancel_);
+    progress_->hide();
+    cancel_->hide();
+    connect(cancel_, &QPushButton::clicked, this, &MainWindow::cancelLoading);
+    connect(loader_, &AssetLoader::loaded, this,
+            [this](const QString& path, std::shared_ptr<io::LoadResult> result, const QString& description) {
+                addLoaded(path, *result, description);
+            });
+    connect(loader_, &AssetLoader::failed, this, [this](const QString&, const QString& message) {
+        log_->appendPlainText(tr("Error: %1").arg(message));
+        statusBar()->showMessage(tr("Error: %1").arg(message), 8000);  // non-blocking notice
+    });
+    connect(loader_, &AssetLoader::progress, this, [this](int done, int total) {
+        progress_->setRange(0, total);
+        progress_->setValue(done);
+    });
+    connect(loader_, &AssetLoader::finished, this, [this](bool cancelled) {
+        progress_->hide();
+        cancel_->hide();
+        if (cancelled) log_->appendPlainText(tr("Loading cancelled."));
+        statusBar()->showMessage(cancelled ? tr("Loading cancelled") : tr("Ready"), 5000);
+    });
     connect(filter_panel_, &FilterPanel::styleChanged, this, [this](const render::SplatStyle& style) {
         if (!filtered_prop_) return;
         filtered_prop_->setStyle(style);  // the mask changes, the splats stay uploaded
@@ -53,6 +92,7 @@ void MainWindow::createMenus() {
     file_menu_ = menuBar()->addMenu(QString());
     open_action_ = file_menu_->addAction(QString(), this, &MainWindow::showOpenDialog);
     open_action_->setShortcut(QKeySequence::Open);
+    recent_menu_ = file_menu_->addMenu(QString());
     file_menu_->addSeparator();
     quit_action_ = file_menu_->addAction(QString(), qApp, &QApplication::quit);
     quit_action_->setShortcut(QKeySequence::Quit);
@@ -64,6 +104,9 @@ void MainWindow::retranslate() {
     setWindowTitle(tr("MR-Compare Studio"));
     file_menu_->setTitle(tr("&File"));
     open_action_->setText(tr("&Open..."));
+    recent_menu_->setTitle(tr("Open &Recent"));
+    cancel_->setText(tr("Cancel"));
+    rebuildRecentMenu();
     quit_action_->setText(tr("&Quit"));
     help_menu_->setTitle(tr("&Help"));
     about_action_->setText(tr("&About MR-Compare Studio"));
@@ -81,27 +124,82 @@ void MainWindow::changeEvent(QEvent* event) {
 int MainWindow::openFiles(const QStringList& paths) {
     int loaded = 0;
     for (const QString& path : paths) {
-        const std::string file = path.toStdString();
         try {
-            io::LoadResult result = io::load(file);
-            if (const auto* cloud = std::get_if<GaussianCloud>(&result.data); cloud && loaded == 0)
-                viewport_->setYDown(cloud->convention == AxisConvention::RDF);
-            log_->appendPlainText(QString::fromStdString(inspect::toText(inspect::describe(file, result))));
-            const auto data = std::make_shared<const AssetData>(std::move(result.data));
-            const AssetProp asset = makeAssetProp(data);
-            viewport_->renderer()->AddViewProp(asset.prop);
-            if (auto* splats = SplatProp::SafeDownCast(asset.prop)) {  // the newest reconstruction gets the Filters panel
-                filtered_prop_ = splats;
-                filter_panel_->setCloud(std::shared_ptr<const GaussianCloud>(data, &std::get<GaussianCloud>(*data)));
-            }
-            ++loaded;
+            io::LoadResult result = io::load(path.toStdString());
+            const QString description = QString::fromStdString(inspect::toText(inspect::describe(path.toStdString(), result)));
+            loaded += addLoaded(path, result, description) ? 1 : 0;
         } catch (const Error& e) {
             log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));
         }
     }
-    if (loaded) viewport_->setStandardView(StandardView::Iso);
     statusBar()->showMessage(tr("Opened %n file(s)", nullptr, loaded));
     return loaded;
+}
+
+void MainWindow::openInBackground(const QStringList& paths) {
+    if (paths.isEmpty()) return;
+    if (loader_->busy()) {
+        statusBar()->showMessage(tr("Still loading; try again when it is done"), 5000);
+        return;
+    }
+    progress_->setRange(0, 0);  // busy until the first file is in
+    progress_->show();
+    cancel_->show();
+    statusBar()->showMessage(tr("Loading %n file(s)...", nullptr, static_cast<int>(paths.size())));
+    loader_->start(paths);
+}
+
+bool MainWindow::isLoading() const { return loader_->busy(); }
+void MainWindow::cancelLoading() { loader_->cancel(); }
+
+bool MainWindow::addLoaded(const QString& path, io::LoadResult& result, const QString& description) {
+    log_->appendPlainText(description);
+    if (const auto* cloud = std::get_if<GaussianCloud>(&result.data); cloud && first_view_pending_)
+        viewport_->setYDown(cloud->convention == AxisConvention::RDF);
+    const auto data = std::make_shared<const AssetData>(std::move(result.data));
+    const AssetProp asset = makeAssetProp(data);
+    viewport_->renderer()->AddViewProp(asset.prop);
+    if (auto* splats = SplatProp::SafeDownCast(asset.prop)) {  // the newest reconstruction gets the Filters panel
+        filtered_prop_ = splats;
+        filter_panel_->setCloud(std::shared_ptr<const GaussianCloud>(data, &std::get<GaussianCloud>(*data)));
+    }
+    if (first_view_pending_) viewport_->setStandardView(StandardView::Iso);
+    first_view_pending_ = false;
+    viewport_->update();
+    rememberRecent(path);
+    return true;
+}
+
+QStringList MainWindow::recentFiles() const { return QSettings().value("recentFiles").toStringList(); }
+
+void MainWindow::rememberRecent(const QString& path) {
+    QStringList recent = recentFiles();
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    recent.removeAll(absolute);
+    recent.prepend(absolute);
+    while (recent.size() > 10) recent.removeLast();
+    QSettings().setValue("recentFiles", recent);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    if (!recent_menu_) return;
+    recent_menu_->clear();
+    for (const QString& path : recentFiles())
+        recent_menu_->addAction(QFileInfo(path).fileName(), this, [this, path] { openInBackground({path}); })->setToolTip(path);
+    recent_menu_->setEnabled(!recent_menu_->isEmpty());
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+    if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+    QStringList paths;
+    for (const QUrl& url : event->mimeData()->urls())
+        if (url.isLocalFile()) paths << url.toLocalFile();
+    openInBackground(paths);
+    event->acceptProposedAction();
 }
 
 QString MainWindow::logText() const { return log_->toPlainText(); }
@@ -110,7 +208,7 @@ void MainWindow::showOpenDialog() {
     const QStringList paths = QFileDialog::getOpenFileNames(
         this, tr("Open reconstructions and scans"), QString(),
         tr("3D files (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;All files (*)"));
-    if (!paths.isEmpty()) openFiles(paths);
+    openInBackground(paths);
 }
 
 void MainWindow::showAbout() {

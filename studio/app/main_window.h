@@ -2,12 +2,18 @@
 // facts core reports about each file, menus. (Scene tree, properties and filters follow.)
 #pragma once
 
+#include "mrc/io/load.h"
+
 #include <QMainWindow>
 
 class QPlainTextEdit;
 class QDockWidget;
 class QMenu;
 class QAction;
+class QDragEnterEvent;
+class QDropEvent;
+class QProgressBar;
+class QPushButton;
 
 namespace mrc::studio {
 
@@ -20,20 +26,32 @@ class MainWindow : public QMainWindow {
 public:
     explicit MainWindow(QWidget* parent = nullptr);
 
-    // Loads files through core and logs their facts (or the error). Returns how many loaded.
+    // Loads files through core now and logs their facts (or the error); returns how many loaded.
+    // For scripts and tests; the menu, drag and drop and the command line use openInBackground.
     int openFiles(const QStringList& paths);
+    // Loads on a worker thread with progress and a cancel button in the status bar.
+    void openInBackground(const QStringList& paths);
+    bool isLoading() const;
+    void cancelLoading();
+    QStringList recentFiles() const;
     QString logText() const;
     VtkViewport* viewport() const { return viewport_; }
     FilterPanel* filterPanel() const { return filter_panel_; }
 
 protected:
     void changeEvent(QEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
 
 private:
     void createMenus();
     void retranslate();
     void showOpenDialog();
     void showAbout();
+    // Into the scene and the viewport; `description` as inspect::toText gives it.
+    bool addLoaded(const QString& path, io::LoadResult& result, const QString& description);
+    void rememberRecent(const QString& path);
+    void rebuildRecentMenu();
 
     VtkViewport* viewport_ = nullptr;
     QDockWidget* log_dock_ = nullptr;
@@ -44,6 +62,11 @@ private:
     QMenu* file_menu_ = nullptr;
     QMenu* help_menu_ = nullptr;
     QAction* open_action_ = nullptr;
+    QMenu* recent_menu_ = nullptr;
+    class AssetLoader* loader_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QPushButton* cancel_ = nullptr;
+    bool first_view_pending_ = true;  // frame the view on the first asset
     QAction* quit_action_ = nullptr;
     QAction* about_action_ = nullptr;
 };

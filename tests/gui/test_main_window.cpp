@@ -7,7 +7,9 @@
 #include "mrc/filters/filters.h"
 #include "mrc/io/load.h"
 
+#include <QElapsedTimer>
 #include <QSlider>
+#include <QTimer>
 
 #include "mrc/io/ply_formats.h"
 
@@ -97,6 +99,53 @@ private slots:
         QVERIFY(after != before);
         window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-tau-slider.png");
         qInfo("slowest τ refilter on %zu splats: %.2f ms", cloud.size(), slowest_ms);
+    }
+
+    // Loading runs off the GUI thread: cancel drops it at once; a load that runs to the end adds the
+    // asset; the event loop keeps turning meanwhile (the longest gap between timer ticks is logged).
+    void backgroundLoadingAndCancel() {
+        mrc::GaussianCloud cloud;
+        cloud.resize(1 << 20, 3);
+        for (std::size_t i = 0; i < cloud.size(); ++i)
+            cloud.setSplat(i, {double(i % 1000) * 0.01, double(i / 1000 % 1000) * 0.01, 0.0}, Eigen::Quaterniond::Identity(),
+                           {0.01, 0.01, 0.001}, 0.5, {0.5, 0.5, 0.5});
+        const QString path = QString(MRC_TEST_TMP_DIR) + "/million.ply";
+        mrc::io::writePlyGaussians(path.toStdString(), cloud);
+        mrc::studio::MainWindow window;
+        window.viewport()->setFixedSize(320, 240);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+
+        window.openInBackground({path, path});
+        QVERIFY(window.isLoading());
+        window.cancelLoading();
+        QVERIFY(!window.isLoading());
+        QTest::qWait(1500);  // whatever the worker finishes now is dropped
+        QVERIFY(!window.filterPanel()->isEnabled());
+        QVERIFY(window.logText().contains("Loading cancelled."));
+
+        // Gaps between timer ticks while the worker reads the file, until the handover to the GUI
+        // thread (after which the first frame renders: with llvmpipe, software rendering).
+        QElapsedTimer clock;
+        qint64 last = 0, longest_while_loading = 0, loaded_ms = -1;
+        QTimer ticker;
+        connect(&ticker, &QTimer::timeout, [&] {
+            if (loaded_ms < 0 && window.filterPanel()->isEnabled()) loaded_ms = clock.elapsed();
+            if (loaded_ms < 0) longest_while_loading = std::max(longest_while_loading, clock.elapsed() - last);
+            last = clock.elapsed();
+        });
+        clock.start();
+        ticker.start(10);
+        window.openInBackground({path});
+        QTRY_VERIFY_WITH_TIMEOUT(!window.isLoading(), 20000);
+        QTRY_VERIFY_WITH_TIMEOUT(loaded_ms >= 0, 20000);
+        const qint64 first_frame_done = clock.elapsed();
+        ticker.stop();
+        QVERIFY(window.filterPanel()->isEnabled());
+        QCOMPARE(window.filterPanel()->lastResult().total, cloud.size());
+        QVERIFY2(longest_while_loading < 1000, "the GUI thread stalled while the worker was loading");
+        qInfo("1 M-splat file: on screen after %lld ms; longest GUI-thread gap while the worker loaded %lld ms",
+              first_frame_done, longest_while_loading);
     }
 
     void germanMenus() {

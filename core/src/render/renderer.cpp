@@ -16,6 +16,8 @@
 
 #include <bit>
 #include <chrono>
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <cmath>
 #include <limits>
@@ -130,7 +132,7 @@ struct Renderer::Impl {
     }
     void sortIfNeeded(SplatObject& o, const Eigen::Matrix4f& model_view);
     void sortOnCpu(SplatObject& o, const Eigen::Matrix4f& model_view);
-    void sortOnGpu(SplatObject& o, const Eigen::Matrix4f& model_view);
+    void sortOnGpu(SplatObject& o, const Eigen::Matrix4f& model_view, std::size_t limit = SIZE_MAX);
     void drawLayer(std::span<const View> views, Layer layer);
     void drawThroughMask(std::span<const View> views);
     void releaseMask() {
@@ -289,18 +291,23 @@ void Renderer::Impl::sortIfNeeded(SplatObject& o, const Eigen::Matrix4f& model_v
     SortBackend backend = sort_backend;
     if (backend == SortBackend::Auto && !key_program) backend = SortBackend::Cpu;
     if (backend == SortBackend::Auto && o.chosen) backend = *o.chosen;
-    if (backend == SortBackend::Auto) {  // first sort of this object: time both, keep the faster
+    if (backend == SortBackend::Auto) {
+        // First sort of this object: a GPU trial on at most 64 Ki splats, scaled by the bitonic
+        // sort's n log² n to the full count (a full trial took ~1 s on llvmpipe for 1 M), against
+        // the CPU sort of everything, which then provides this frame's order.
+        const std::size_t trial = std::min<std::size_t>(o.padded, 65536);
         auto start = Clock::now();
-        sortOnCpu(o, model_view);
+        sortOnGpu(o, model_view, trial);
         glFinish();
-        const double cpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        const auto cost = [](double n) { return n * std::log2(n) * std::log2(n); };
+        const double gpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count() *
+                              cost(static_cast<double>(o.padded)) / cost(static_cast<double>(std::max<std::size_t>(trial, 2)));
         start = Clock::now();
-        sortOnGpu(o, model_view);
-        glFinish();
-        const double gpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        sortOnCpu(o, model_view);
+        const double cpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         o.chosen = gpu_ms < cpu_ms ? SortBackend::Gpu : SortBackend::Cpu;
-        stats.sort_ms += cpu_ms + gpu_ms;
-        backend = SortBackend::Gpu;  // its order is in the buffer now (the same order either way)
+        stats.sort_ms += cpu_ms;
+        backend = SortBackend::Cpu;  // its order is in the buffer now
     } else {
         const auto start = Clock::now();
         if (backend == SortBackend::Gpu) sortOnGpu(o, model_view);
@@ -331,7 +338,8 @@ void Renderer::Impl::sortOnCpu(SplatObject& o, const Eigen::Matrix4f& model_view
 
 // Keys in a compute pass, then log2(n)(log2(n)+1)/2 bitonic merge passes over (key, index). The
 // splats behind the eye sort last and are culled by the vertex shader, so all `count` are drawn.
-void Renderer::Impl::sortOnGpu(SplatObject& o, const Eigen::Matrix4f& model_view) {
+void Renderer::Impl::sortOnGpu(SplatObject& o, const Eigen::Matrix4f& model_view, std::size_t limit) {
+    const std::size_t padded = std::min(limit, o.padded);  // a power of two; below o.padded only for Auto's trial
     if (!o.gpu_keys) {
         glCreateBuffers(1, &o.gpu_keys);
         glNamedBufferStorage(o.gpu_keys, static_cast<GLsizeiptr>(o.padded * sizeof(std::uint32_t)), nullptr, 0);
@@ -339,17 +347,17 @@ void Renderer::Impl::sortOnGpu(SplatObject& o, const Eigen::Matrix4f& model_view
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, o.splats);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, o.order);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, o.gpu_keys);
-    const auto groups = static_cast<GLuint>((o.padded + 255) / 256);
+    const auto groups = static_cast<GLuint>((padded + 255) / 256);
     glUseProgram(key_program->id());
     const Eigen::Vector4f row = model_view.row(2);
     glUniform4fv(key_program->uniform("u_depth_row"), 1, row.data());
-    glUniform1ui(key_program->uniform("u_count"), static_cast<GLuint>(o.count));
-    glUniform1ui(key_program->uniform("u_padded"), static_cast<GLuint>(o.padded));
+    glUniform1ui(key_program->uniform("u_count"), static_cast<GLuint>(std::min(o.count, padded)));
+    glUniform1ui(key_program->uniform("u_padded"), static_cast<GLuint>(padded));
     glDispatchCompute(groups, 1, 1);
     glUseProgram(bitonic_program->id());
-    glUniform1ui(bitonic_program->uniform("u_padded"), static_cast<GLuint>(o.padded));
+    glUniform1ui(bitonic_program->uniform("u_padded"), static_cast<GLuint>(padded));
     const GLint k_location = bitonic_program->uniform("u_k"), j_location = bitonic_program->uniform("u_j");
-    for (std::size_t k = 2; k <= o.padded; k <<= 1)
+    for (std::size_t k = 2; k <= padded; k <<= 1)
         for (std::size_t j = k >> 1; j > 0; j >>= 1) {
             glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
             glUniform1ui(k_location, static_cast<GLuint>(k));

@@ -21,8 +21,9 @@ namespace mrc::render {
 
 using ObjectId = int;
 
-// Where the per-frame depth sort runs. Auto times both on an object's first sort and keeps the
-// faster: the CPU radix sort wins on llvmpipe, a compute-shader bitonic sort on discrete GPUs.
+// Where the per-frame depth sort runs. Auto times both on an object's first sort (the GPU on a
+// 64 Ki-splat trial scaled by n log² n) and keeps the faster: the CPU radix sort wins on llvmpipe,
+// a compute-shader bitonic sort on discrete GPUs.
 enum class SortBackend { Auto, Cpu, Gpu };
 
 struct FrameStats {
