@@ -9,6 +9,8 @@ add_library(mrc_studio_app STATIC
   app/main_window.cpp app/main_window.h
   app/language.cpp app/language.h
   app/asset_loader.cpp app/asset_loader.h
+  scene/studio_asset.h
+  scene/scene_tree.cpp scene/scene_tree.h
   viewport/vtk_viewport.cpp viewport/vtk_viewport.h
   viewport/splat_prop.cpp viewport/splat_prop.h
   viewport/asset_props.cpp viewport/asset_props.h

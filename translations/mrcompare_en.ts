@@ -164,5 +164,62 @@ Compare 3D reconstructions with the room they came from.</translation>
         <translation>
             <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
     </message>
+    <message>
+        <source>Scene</source>
+        <translation>Scene</translation>
+    </message>
+    <message>
+        <source>Properties</source>
+        <translation>Properties</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;View</translation>
+    </message>
+    <message>
+        <source>&amp;Reset view</source>
+        <translation>&amp;Reset view</translation>
+    </message>
+    <message>
+        <source>&amp;Isometric</source>
+        <translation>&amp;Isometric</translation>
+    </message>
+    <message>
+        <source>&amp;Top</source>
+        <translation>&amp;Top</translation>
+    </message>
+    <message>
+        <source>&amp;Front</source>
+        <translation>&amp;Front</translation>
+    </message>
+    <message>
+        <source>File: %1
+Format: %2
+
+%3</source>
+        <translation>File: %1
+Format: %2
+
+%3</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::SceneTree</name>
+    <message>
+        <source>Asset</source>
+        <translation>Asset</translation>
+    </message>
+    <message>
+        <source>Elements</source>
+        <translation>Elements</translation>
+    </message>
+    <message>
+        <source>Reconstructions</source>
+        <translation>Reconstructions</translation>
+    </message>
+    <message>
+        <source>Scans</source>
+        <translation>Scans</translation>
+    </message>
 </context>
 </TS>

@@ -164,5 +164,62 @@ Compare 3D reconstructions with the room they came from.</source>
         <translation>
             <numerusform>正在加载 %n 个文件...</numerusform></translation>
     </message>
+    <message>
+        <source>Scene</source>
+        <translation>场景</translation>
+    </message>
+    <message>
+        <source>Properties</source>
+        <translation>属性</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Reset view</source>
+        <translation>重置视图(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Isometric</source>
+        <translation>等轴测(&amp;I)</translation>
+    </message>
+    <message>
+        <source>&amp;Top</source>
+        <translation>顶视图(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;Front</source>
+        <translation>前视图(&amp;F)</translation>
+    </message>
+    <message>
+        <source>File: %1
+Format: %2
+
+%3</source>
+        <translation>文件：%1
+格式：%2
+
+%3</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::SceneTree</name>
+    <message>
+        <source>Asset</source>
+        <translation>资源</translation>
+    </message>
+    <message>
+        <source>Elements</source>
+        <translation>元素数</translation>
+    </message>
+    <message>
+        <source>Reconstructions</source>
+        <translation>重建</translation>
+    </message>
+    <message>
+        <source>Scans</source>
+        <translation>扫描</translation>
+    </message>
 </context>
 </TS>

@@ -3,6 +3,7 @@
 #include "app/asset_loader.h"
 
 #include "filters/filter_panel.h"
+#include "scene/scene_tree.h"
 #include "viewport/asset_props.h"
 #include "viewport/splat_prop.h"
 #include "viewport/vtk_viewport.h"
@@ -14,6 +15,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
+#include <QKeySequence>
 #include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -48,6 +50,23 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     filter_dock_->setObjectName("filters");
     filter_dock_->setWidget(filter_panel_);
     addDockWidget(Qt::RightDockWidgetArea, filter_dock_);
+    scene_tree_ = new SceneTree(this);
+    scene_dock_ = new QDockWidget(this);
+    scene_dock_->setObjectName("scene");
+    scene_dock_->setWidget(scene_tree_);
+    addDockWidget(Qt::LeftDockWidgetArea, scene_dock_);
+    properties_ = new QPlainTextEdit(this);
+    properties_->setReadOnly(true);
+    properties_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+    properties_dock_ = new QDockWidget(this);
+    properties_dock_->setObjectName("properties");
+    properties_dock_->setWidget(properties_);
+    addDockWidget(Qt::LeftDockWidgetArea, properties_dock_);
+    connect(scene_tree_, &SceneTree::assetSelected, this, &MainWindow::selectAsset);
+    connect(scene_tree_, &SceneTree::visibilityChanged, this, [this](int index, bool visible) {
+        assets_.at(static_cast<std::size_t>(index)).prop->SetVisibility(visible ? 1 : 0);
+        viewport_->update();
+    });
     setAcceptDrops(true);
 
     // Loading off the GUI thread, with progress and cancel in the status bar.
@@ -96,6 +115,13 @@ void MainWindow::createMenus() {
     file_menu_->addSeparator();
     quit_action_ = file_menu_->addAction(QString(), qApp, &QApplication::quit);
     quit_action_->setShortcut(QKeySequence::Quit);
+    view_menu_ = menuBar()->addMenu(QString());
+    reset_view_action_ = view_menu_->addAction(QString(), this, [this] { viewport_->resetView(); });
+    reset_view_action_->setShortcut(Qt::Key_R);
+    view_menu_->addSeparator();
+    iso_view_action_ = view_menu_->addAction(QString(), this, [this] { viewport_->setStandardView(StandardView::Iso); });
+    top_view_action_ = view_menu_->addAction(QString(), this, [this] { viewport_->setStandardView(StandardView::Top); });
+    front_view_action_ = view_menu_->addAction(QString(), this, [this] { viewport_->setStandardView(StandardView::Front); });
     help_menu_ = menuBar()->addMenu(QString());
     about_action_ = help_menu_->addAction(QString(), this, &MainWindow::showAbout);
 }
@@ -112,6 +138,14 @@ void MainWindow::retranslate() {
     about_action_->setText(tr("&About MR-Compare Studio"));
     log_->setPlaceholderText(tr("Open a reconstruction or a scan (File > Open) to see what it holds."));
     log_dock_->setWindowTitle(tr("Log"));
+    scene_dock_->setWindowTitle(tr("Scene"));
+    properties_dock_->setWindowTitle(tr("Properties"));
+    scene_tree_->retranslate();
+    view_menu_->setTitle(tr("&View"));
+    reset_view_action_->setText(tr("&Reset view"));
+    iso_view_action_->setText(tr("&Isometric"));
+    top_view_action_->setText(tr("&Top"));
+    front_view_action_->setText(tr("&Front"));
     filter_dock_->setWindowTitle(tr("Filters"));
     statusBar()->showMessage(tr("Ready"));
 }
@@ -156,19 +190,37 @@ bool MainWindow::addLoaded(const QString& path, io::LoadResult& result, const QS
     log_->appendPlainText(description);
     if (const auto* cloud = std::get_if<GaussianCloud>(&result.data); cloud && first_view_pending_)
         viewport_->setYDown(cloud->convention == AxisConvention::RDF);
-    const auto data = std::make_shared<const AssetData>(std::move(result.data));
-    const AssetProp asset = makeAssetProp(data);
+    StudioAsset asset;
+    asset.path = path;
+    asset.format = QString::fromStdString(result.format);
+    asset.description = description;
+    asset.data = std::make_shared<const AssetData>(std::move(result.data));
+    asset.prop = makeAssetProp(asset.data).prop;
     viewport_->renderer()->AddViewProp(asset.prop);
-    if (auto* splats = SplatProp::SafeDownCast(asset.prop)) {  // the newest reconstruction gets the Filters panel
-        filtered_prop_ = splats;
-        filter_panel_->setCloud(std::shared_ptr<const GaussianCloud>(data, &std::get<GaussianCloud>(*data)));
-    }
+    assets_.push_back(asset);
+    scene_tree_->addAsset(static_cast<int>(assets_.size() - 1), assets_.back());  // selects it
     if (first_view_pending_) viewport_->setStandardView(StandardView::Iso);
     first_view_pending_ = false;
     viewport_->update();
     rememberRecent(path);
     return true;
 }
+
+void MainWindow::selectAsset(int index) {
+    if (index < 0 || index >= static_cast<int>(assets_.size())) {
+        properties_->clear();
+        return;
+    }
+    const StudioAsset& asset = assets_[static_cast<std::size_t>(index)];
+    properties_->setPlainText(tr("File: %1\nFormat: %2\n\n%3").arg(asset.path, asset.format, asset.description));
+    if (auto* splats = SplatProp::SafeDownCast(asset.prop); splats && splats != filtered_prop_) {
+        if (filtered_prop_) filtered_prop_->setStyle({});  // the previous one shows unfiltered again
+        filtered_prop_ = splats;
+        filter_panel_->setCloud(std::shared_ptr<const GaussianCloud>(asset.data, &std::get<GaussianCloud>(*asset.data)));
+    }
+}
+
+QString MainWindow::propertiesText() const { return properties_->toPlainText(); }
 
 QStringList MainWindow::recentFiles() const { return QSettings().value("recentFiles").toStringList(); }
 

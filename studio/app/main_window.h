@@ -3,6 +3,7 @@
 #pragma once
 
 #include "mrc/io/load.h"
+#include "scene/studio_asset.h"
 
 #include <QMainWindow>
 
@@ -19,6 +20,7 @@ namespace mrc::studio {
 
 class VtkViewport;
 class FilterPanel;
+class SceneTree;
 class SplatProp;
 
 class MainWindow : public QMainWindow {
@@ -37,6 +39,9 @@ public:
     QString logText() const;
     VtkViewport* viewport() const { return viewport_; }
     FilterPanel* filterPanel() const { return filter_panel_; }
+    SceneTree* sceneTree() const { return scene_tree_; }
+    const std::vector<StudioAsset>& assets() const { return assets_; }
+    QString propertiesText() const;
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -52,10 +57,21 @@ private:
     bool addLoaded(const QString& path, io::LoadResult& result, const QString& description);
     void rememberRecent(const QString& path);
     void rebuildRecentMenu();
+    void selectAsset(int index);  // properties, and the Filters panel for a splat reconstruction
 
     VtkViewport* viewport_ = nullptr;
     QDockWidget* log_dock_ = nullptr;
     QDockWidget* filter_dock_ = nullptr;
+    QDockWidget* scene_dock_ = nullptr;
+    QDockWidget* properties_dock_ = nullptr;
+    SceneTree* scene_tree_ = nullptr;
+    QPlainTextEdit* properties_ = nullptr;
+    std::vector<StudioAsset> assets_;
+    QMenu* view_menu_ = nullptr;
+    QAction* reset_view_action_ = nullptr;
+    QAction* iso_view_action_ = nullptr;
+    QAction* top_view_action_ = nullptr;
+    QAction* front_view_action_ = nullptr;
     FilterPanel* filter_panel_ = nullptr;
     SplatProp* filtered_prop_ = nullptr;  // the reconstruction the Filters panel acts on
     QPlainTextEdit* log_ = nullptr;

@@ -2,6 +2,7 @@
 #include "app/language.h"
 #include "app/main_window.h"
 #include "filters/filter_panel.h"
+#include "scene/scene_tree.h"
 #include "viewport/vtk_viewport.h"
 
 #include "mrc/filters/filters.h"
@@ -15,6 +16,7 @@
 
 #include <QApplication>
 #include <QDir>
+#include <QFileInfo>
 #include <QMenuBar>
 #include <QtTest>
 
@@ -146,6 +148,38 @@ private slots:
         QVERIFY2(longest_while_loading < 1000, "the GUI thread stalled while the worker was loading");
         qInfo("1 M-splat file: on screen after %lld ms; longest GUI-thread gap while the worker loaded %lld ms",
               first_frame_done, longest_while_loading);
+    }
+
+    // Every shared 3DGS file and a shared scan: the scene tree groups them with the right counts,
+    // the properties show the selected one, and hiding an asset changes the view.
+    void sceneTreeAndProperties() {
+        const QString dir = QString(MRC_SHARED_DATA_DIR);
+        const QString scan = dir + "/scans/open3d-redwood-livingroom-fragment.pcd";
+        if (!QFile::exists(scan)) QSKIP("shared data not found");
+        QStringList files = QDir(dir + "/gaussians").entryList(QDir::Files, QDir::Name);
+        for (QString& f : files) f = dir + "/gaussians/" + f;
+        mrc::studio::MainWindow window;
+        window.viewport()->setFixedSize(400, 300);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.openFiles(files), files.size());
+        QCOMPARE(window.openFiles({scan}), 1);
+        mrc::studio::SceneTree* tree = window.sceneTree();
+        QCOMPARE(tree->topLevelItem(0)->childCount(), files.size());  // reconstructions
+        QCOMPARE(tree->topLevelItem(1)->childCount(), 1);             // scans
+        for (int i = 0; i < files.size(); ++i) {
+            const auto cloud = std::get<mrc::GaussianCloud>(mrc::io::load(files[i].toStdString()).data);
+            QCOMPARE(tree->topLevelItem(0)->child(i)->text(1), QLocale().toString(static_cast<qulonglong>(cloud.size())));
+        }
+        const auto points = std::get<mrc::PointCloud>(mrc::io::load(scan.toStdString()).data);
+        QCOMPARE(tree->topLevelItem(1)->child(0)->text(1), QLocale().toString(static_cast<qulonglong>(points.size())));
+        QVERIFY(window.propertiesText().contains("open3d-redwood-livingroom-fragment.pcd"));  // the newest is selected
+        tree->setCurrentItem(tree->topLevelItem(0)->child(0));
+        QVERIFY(window.propertiesText().contains(QFileInfo(files[0]).fileName()));
+        const QImage shown = window.viewport()->grabFramebuffer();
+        tree->topLevelItem(1)->child(0)->setCheckState(0, Qt::Unchecked);  // hide the scan
+        QVERIFY(window.viewport()->grabFramebuffer() != shown);
+        window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-scene.png");
     }
 
     void germanMenus() {

@@ -1,0 +1,61 @@
+#include "scene/scene_tree.h"
+
+#include <QFileInfo>
+#include <QHeaderView>
+
+namespace mrc::studio {
+namespace {
+constexpr int kIndexRole = Qt::UserRole + 1;
+}
+
+SceneTree::SceneTree(QWidget* parent) : QTreeWidget(parent) {
+    setColumnCount(2);
+    header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    reconstructions_ = new QTreeWidgetItem(this);
+    scans_ = new QTreeWidgetItem(this);
+    for (QTreeWidgetItem* group : {reconstructions_, scans_}) {
+        group->setFlags(Qt::ItemIsEnabled);
+        group->setExpanded(true);
+    }
+    connect(this, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item, int column) {
+        const QVariant index = item->data(0, kIndexRole);
+        if (column == 0 && index.isValid()) emit visibilityChanged(index.toInt(), item->checkState(0) == Qt::Checked);
+    });
+    connect(this, &QTreeWidget::itemSelectionChanged, this, [this] { emit assetSelected(selectedAsset()); });
+    retranslate();
+}
+
+void SceneTree::retranslate() {
+    setHeaderLabels({tr("Asset"), tr("Elements")});
+    reconstructions_->setText(0, tr("Reconstructions"));
+    scans_->setText(0, tr("Scans"));
+}
+
+void SceneTree::addAsset(int index, const StudioAsset& asset) {
+    std::size_t elements = 0;
+    if (const auto* splats = std::get_if<GaussianCloud>(asset.data.get())) elements = splats->size();
+    else if (const auto* points = std::get_if<PointCloud>(asset.data.get())) elements = points->size();
+    else elements = std::get<TriangleMesh>(*asset.data).faceCount();
+    QTreeWidgetItem* item = nullptr;
+    {
+        const QSignalBlocker block(this);  // building the item is no user's visibility change
+        item = new QTreeWidgetItem(asset.isReconstruction() ? reconstructions_ : scans_);
+        item->setText(0, QFileInfo(asset.path).fileName());
+        item->setToolTip(0, asset.path);
+        item->setText(1, QLocale().toString(static_cast<qulonglong>(elements)));
+        item->setData(0, kIndexRole, index);
+        item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsUserCheckable);
+        item->setCheckState(0, Qt::Checked);
+    }
+    setCurrentItem(item);
+}
+
+int SceneTree::selectedAsset() const {
+    const auto items = selectedItems();
+    if (items.isEmpty()) return -1;
+    const QVariant index = items.first()->data(0, kIndexRole);
+    return index.isValid() ? index.toInt() : -1;
+}
+
+}  // namespace mrc::studio

@@ -1,0 +1,24 @@
+// One asset open in the studio: its data (shared with the viewport's prop and the filters), the
+// prop that shows it, and what core said about the file.
+#pragma once
+
+#include "mrc/model/scene.h"
+
+#include <QString>
+
+#include <vtkSmartPointer.h>
+
+#include <memory>
+
+class vtkProp;
+
+namespace mrc::studio {
+
+struct StudioAsset {
+    QString path, format, description;
+    std::shared_ptr<const AssetData> data;
+    vtkSmartPointer<vtkProp> prop;
+    bool isReconstruction() const { return std::holds_alternative<GaussianCloud>(*data) || std::holds_alternative<TriangleMesh>(*data); }
+};
+
+}  // namespace mrc::studio
