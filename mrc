@@ -2,7 +2,7 @@
 # MR-Compare Studio's one entry point: installs what is missing (Debian packages listed in
 # tools/debian-packages.txt), configures and builds incrementally, then runs what you asked for.
 #
-#   ./mrc demo [ARGS]    build, then run the main job on the built-in sample
+#   ./mrc demo [ARGS]    build, run the main job on the built-in sample, then open it in the studio
 #   ./mrc test [ARGS]    build, then run the whole test suite (ARGS go to ctest, e.g. -R Ply)
 #   ./mrc build          install and build only
 #   ./mrc bench [ARGS]   build, then run the benchmarks in tests/bench
@@ -73,7 +73,21 @@ command="${1:-help}"
 case "$command" in
   demo)
     build
-    exec "$BUILD_DIR/bin/mrcompare" demo --out "$ROOT/build/demo" "$@"
+    demo_dir="$ROOT/build/demo"
+    status=0
+    "$BUILD_DIR/bin/mrcompare" demo --out "$demo_dir" "$@" || status=$?
+    # Then the studio with the sample reconstruction (placed by its registration) and scan, where
+    # there is a display; MRC_NO_STUDIO=1 skips it.
+    if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -z "${MRC_NO_STUDIO:-}" ] && [ -f "$demo_dir/registration.json" ]; then
+      say "opening the studio with the sample (close its window to finish)"
+      "$BUILD_DIR/bin/mrcompare-studio" --transform "$demo_dir/registration.json" \
+        "$demo_dir/reconstruction.ply" "$demo_dir/scan.ply" || true
+    else
+      say "no display here: to look at the sample in the studio, on a desktop run"
+      echo "  $BUILD_DIR/bin/mrcompare-studio --transform $demo_dir/registration.json $demo_dir/reconstruction.ply $demo_dir/scan.ply"
+      echo "  (or write a picture: xvfb-run -a $BUILD_DIR/bin/mrcompare-studio --screenshot view.png --transform ... FILES)"
+    fi
+    exit "$status"
     ;;
   test)
     build

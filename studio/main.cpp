@@ -2,11 +2,16 @@
 #include "app/main_window.h"
 #include "viewport/vtk_viewport.h"
 
+#include "mrc/model/scene.h"
 #include "mrc/plugin/loader.h"
+#include "mrc/util/error.h"
 #include "mrc/version.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QFile>
+
+#include <nlohmann/json.hpp>
 #include <QImage>
 #include <QTimer>
 
@@ -34,6 +39,8 @@ int main(int argc, char** argv) {
     parser.addOption(screenshot_option);
     parser.addOption(size_option);
     parser.addOption(view_option);
+    QCommandLineOption transform_option("transform", "Place the first file by this registration result or transform JSON.", "json");
+    parser.addOption(transform_option);
     parser.addPositionalArgument("files", "Reconstructions and scans to open.", "[files...]");
     parser.process(app);
 
@@ -43,6 +50,18 @@ int main(int argc, char** argv) {
     for (const auto& problem : mrc::plugin::loadDefaultPlugins().errors) qWarning("%s", problem.c_str());
 
     mrc::studio::MainWindow window;
+    if (parser.isSet(transform_option) && !parser.positionalArguments().isEmpty()) {
+        QFile file(parser.value(transform_option));
+        try {
+            if (!file.open(QIODevice::ReadOnly)) throw mrc::FileError(file.fileName().toStdString(), "cannot open");
+            const auto json = nlohmann::json::parse(file.readAll().toStdString());
+            window.setPlacement(parser.positionalArguments().first(),
+                                mrc::transformFromJson(json.contains("transform") ? json.at("transform") : json));
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "mrcompare-studio: error: %s: %s\n", qPrintable(parser.value(transform_option)), e.what());
+            return 2;
+        }
+    }
     if (parser.isSet(screenshot_option)) {
         // For automation and bug reports: one frame of the viewport, then exit.
         const QStringList size = parser.value(size_option).split('x');

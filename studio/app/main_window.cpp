@@ -31,6 +31,9 @@
 #include <QPlainTextEdit>
 #include <QStatusBar>
 
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkProp3D.h>
 #include <vtkRenderer.h>
 
 namespace mrc::studio {
@@ -196,6 +199,17 @@ bool MainWindow::addLoaded(const QString& path, io::LoadResult& result, const QS
     asset.description = description;
     asset.data = std::make_shared<const AssetData>(std::move(result.data));
     asset.prop = makeAssetProp(asset.data).prop;
+    if (const auto placed = placements_.find(path); placed != placements_.end()) {
+        const Eigen::Matrix4d m = placed->second.matrix();
+        if (auto* splats = SplatProp::SafeDownCast(asset.prop)) {
+            splats->setModelTransform(m);  // the renderer's model transform: SH stay in the splats' frame
+        } else if (auto* actor = vtkProp3D::SafeDownCast(asset.prop)) {
+            vtkNew<vtkMatrix4x4> matrix;
+            for (int r = 0; r < 4; ++r)
+                for (int c = 0; c < 4; ++c) matrix->SetElement(r, c, m(r, c));
+            actor->SetUserMatrix(matrix);
+        }
+    }
     viewport_->renderer()->AddViewProp(asset.prop);
     assets_.push_back(asset);
     scene_tree_->addAsset(static_cast<int>(assets_.size() - 1), assets_.back());  // selects it
@@ -221,6 +235,8 @@ void MainWindow::selectAsset(int index) {
 }
 
 QString MainWindow::propertiesText() const { return properties_->toPlainText(); }
+
+void MainWindow::setPlacement(const QString& path, const Transform& transform) { placements_[path] = transform; }
 
 QStringList MainWindow::recentFiles() const { return QSettings().value("recentFiles").toStringList(); }
 

@@ -7,6 +7,8 @@
 
 #include <QMainWindow>
 
+#include <map>
+
 class QPlainTextEdit;
 class QDockWidget;
 class QMenu;
@@ -36,6 +38,8 @@ public:
     bool isLoading() const;
     void cancelLoading();
     QStringList recentFiles() const;
+    // Places the file, when it is opened, by this transform (e.g. a registration result).
+    void setPlacement(const QString& path, const Transform& transform);
     QString logText() const;
     VtkViewport* viewport() const { return viewport_; }
     FilterPanel* filterPanel() const { return filter_panel_; }
@@ -67,6 +71,7 @@ private:
     SceneTree* scene_tree_ = nullptr;
     QPlainTextEdit* properties_ = nullptr;
     std::vector<StudioAsset> assets_;
+    std::map<QString, Transform> placements_;
     QMenu* view_menu_ = nullptr;
     QAction* reset_view_action_ = nullptr;
     QAction* iso_view_action_ = nullptr;

@@ -75,7 +75,7 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent) {
     removed_label_ = new QLabel(this);
     removed_effect_ = new QComboBox(this);
     removed_effect_->addItems({QString(), QString(), QString()});
-    removed_effect_->setCurrentIndex(2);
+    removed_effect_->setCurrentIndex(1);  // dim: the reconstruction still reads as itself on opening
     effect_row->addWidget(removed_label_);
     effect_row->addWidget(removed_effect_, 1);
     layout->addLayout(effect_row);
