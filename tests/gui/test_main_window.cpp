@@ -148,6 +148,17 @@ private slots:
         QVERIFY2(longest_while_loading < 1000, "the GUI thread stalled while the worker was loading");
         qInfo("1 M-splat file: on screen after %lld ms; longest GUI-thread gap while the worker loaded %lld ms",
               first_frame_done, longest_while_loading);
+        // τ slider latency on the million: the filter update and the mask handed to the renderer.
+        double slowest_filter_ms = 0.0, slowest_change_ms = 0.0;
+        for (const int value : {100, 300, 500, 650, 699}) {
+            QElapsedTimer change;
+            change.start();
+            window.filterPanel()->tauSlider()->setValue(value);
+            slowest_change_ms = std::max(slowest_change_ms, change.nsecsElapsed() / 1e6);
+            slowest_filter_ms = std::max(slowest_filter_ms, window.filterPanel()->lastResult().milliseconds);
+        }
+        qInfo("τ slider on 1 M splats: filter at most %.2f ms, whole change (filter, mask, style) at most %.2f ms",
+              slowest_filter_ms, slowest_change_ms);
     }
 
     // Every shared 3DGS file and a shared scan: the scene tree groups them with the right counts,
