@@ -28,6 +28,7 @@ PHRASES = {
     "Log": ("Protokoll", "日志"),
     "Filters": ("Filter", "过滤器"),
     "Scene": ("Szene", "场景"),
+    "&Side by side (reconstructions | scans)": ("&Nebeneinander (Rekonstruktionen | Scans)", "并排显示（重建 | 扫描）(&S)"),
     "Properties": ("Eigenschaften", "属性"),
     "&View": ("&Ansicht", "视图(&V)"),
     "&Reset view": ("Ansicht &zurücksetzen", "重置视图(&R)"),

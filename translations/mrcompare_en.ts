@@ -202,6 +202,10 @@ Format: %2
 
 %3</translation>
     </message>
+    <message>
+        <source>&amp;Side by side (reconstructions | scans)</source>
+        <translation>&amp;Side by side (reconstructions | scans)</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::SceneTree</name>

@@ -202,6 +202,10 @@ Format: %2
 
 %3</translation>
     </message>
+    <message>
+        <source>&amp;Side by side (reconstructions | scans)</source>
+        <translation>并排显示（重建 | 扫描）(&amp;S)</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::SceneTree</name>

@@ -15,6 +15,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
+#include <QSplitter>
 #include <QKeySequence>
 #include <QEvent>
 #include <QFileDialog>
@@ -39,8 +40,16 @@
 namespace mrc::studio {
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
-    viewport_ = new VtkViewport(this);
-    setCentralWidget(viewport_);
+    views_ = new QSplitter(this);
+    viewport_ = new VtkViewport(views_);
+    second_viewport_ = new VtkViewport(views_);
+    second_viewport_->shareCamera(viewport_);
+    second_viewport_->hide();
+    views_->addWidget(viewport_);
+    views_->addWidget(second_viewport_);
+    setCentralWidget(views_);
+    connect(viewport_, &VtkViewport::cameraChanged, second_viewport_, qOverload<>(&QWidget::update));
+    connect(second_viewport_, &VtkViewport::cameraChanged, viewport_, qOverload<>(&QWidget::update));
     log_ = new QPlainTextEdit(this);
     log_->setReadOnly(true);
     log_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
@@ -67,8 +76,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     addDockWidget(Qt::LeftDockWidgetArea, properties_dock_);
     connect(scene_tree_, &SceneTree::assetSelected, this, &MainWindow::selectAsset);
     connect(scene_tree_, &SceneTree::visibilityChanged, this, [this](int index, bool visible) {
-        assets_.at(static_cast<std::size_t>(index)).prop->SetVisibility(visible ? 1 : 0);
+        StudioAsset& asset = assets_.at(static_cast<std::size_t>(index));
+        for (vtkProp* prop : {asset.prop.Get(), asset.second_prop.Get()})
+            if (prop) prop->SetVisibility(visible ? 1 : 0);
         viewport_->update();
+        second_viewport_->update();
     });
     setAcceptDrops(true);
 
@@ -121,6 +133,9 @@ void MainWindow::createMenus() {
     view_menu_ = menuBar()->addMenu(QString());
     reset_view_action_ = view_menu_->addAction(QString(), this, [this] { viewport_->resetView(); });
     reset_view_action_->setShortcut(Qt::Key_R);
+    side_by_side_action_ = view_menu_->addAction(QString(), this, [this](bool on) { setSideBySide(on); });
+    side_by_side_action_->setCheckable(true);
+    side_by_side_action_->setShortcut(Qt::Key_J);
     view_menu_->addSeparator();
     iso_view_action_ = view_menu_->addAction(QString(), this, [this] { viewport_->setStandardView(StandardView::Iso); });
     top_view_action_ = view_menu_->addAction(QString(), this, [this] { viewport_->setStandardView(StandardView::Top); });
@@ -146,6 +161,7 @@ void MainWindow::retranslate() {
     scene_tree_->retranslate();
     view_menu_->setTitle(tr("&View"));
     reset_view_action_->setText(tr("&Reset view"));
+    side_by_side_action_->setText(tr("&Side by side (reconstructions | scans)"));
     iso_view_action_->setText(tr("&Isometric"));
     top_view_action_->setText(tr("&Top"));
     front_view_action_->setText(tr("&Front"));
@@ -210,8 +226,8 @@ bool MainWindow::addLoaded(const QString& path, io::LoadResult& result, const QS
             actor->SetUserMatrix(matrix);
         }
     }
-    viewport_->renderer()->AddViewProp(asset.prop);
     assets_.push_back(asset);
+    placeProps(assets_.back());
     scene_tree_->addAsset(static_cast<int>(assets_.size() - 1), assets_.back());  // selects it
     if (first_view_pending_) viewport_->setStandardView(StandardView::Iso);
     first_view_pending_ = false;
@@ -237,6 +253,41 @@ void MainWindow::selectAsset(int index) {
 QString MainWindow::propertiesText() const { return properties_->toPlainText(); }
 
 void MainWindow::setPlacement(const QString& path, const Transform& transform) { placements_[path] = transform; }
+
+void MainWindow::placeProps(StudioAsset& asset) {
+    const bool right = side_by_side_ && !asset.isReconstruction();
+    vtkRenderer* left_renderer = viewport_->renderer();
+    vtkRenderer* right_renderer = second_viewport_->renderer();
+    if (right && !asset.second_prop) {  // a prop of its own: GL objects belong to one window's context
+        asset.second_prop = makeAssetProp(asset.data).prop;
+        if (auto* source = vtkProp3D::SafeDownCast(asset.prop); source && source->GetUserMatrix())
+            vtkProp3D::SafeDownCast(asset.second_prop)->SetUserMatrix(source->GetUserMatrix());
+        asset.second_prop->SetVisibility(asset.prop->GetVisibility());
+    }
+    if (right) {
+        left_renderer->RemoveViewProp(asset.prop);
+        if (!right_renderer->HasViewProp(asset.second_prop)) right_renderer->AddViewProp(asset.second_prop);
+    } else {
+        if (asset.second_prop) right_renderer->RemoveViewProp(asset.second_prop);
+        if (!left_renderer->HasViewProp(asset.prop)) left_renderer->AddViewProp(asset.prop);
+    }
+}
+
+void MainWindow::setSideBySide(bool on) {
+    side_by_side_ = on;
+    {
+        const QSignalBlocker block(side_by_side_action_);
+        side_by_side_action_->setChecked(on);
+    }
+    for (StudioAsset& asset : assets_) placeProps(asset);
+    second_viewport_->setVisible(on);
+    if (on) {
+        const int half = std::max(1, views_->width() / 2);
+        views_->setSizes({half, half});
+    }
+    viewport_->resetView();
+    second_viewport_->update();
+}
 
 QStringList MainWindow::recentFiles() const { return QSettings().value("recentFiles").toStringList(); }
 

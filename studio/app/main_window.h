@@ -16,6 +16,7 @@ class QAction;
 class QDragEnterEvent;
 class QDropEvent;
 class QProgressBar;
+class QSplitter;
 class QPushButton;
 
 namespace mrc::studio {
@@ -42,6 +43,10 @@ public:
     void setPlacement(const QString& path, const Transform& transform);
     QString logText() const;
     VtkViewport* viewport() const { return viewport_; }
+    VtkViewport* secondViewport() const { return second_viewport_; }
+    // Juxtaposition: reconstructions on the left, scans on the right, one camera for both.
+    void setSideBySide(bool on);
+    bool sideBySide() const { return side_by_side_; }
     FilterPanel* filterPanel() const { return filter_panel_; }
     SceneTree* sceneTree() const { return scene_tree_; }
     const std::vector<StudioAsset>& assets() const { return assets_; }
@@ -61,9 +66,14 @@ private:
     bool addLoaded(const QString& path, io::LoadResult& result, const QString& description);
     void rememberRecent(const QString& path);
     void rebuildRecentMenu();
-    void selectAsset(int index);  // properties, and the Filters panel for a splat reconstruction
+    void selectAsset(int index);
+    void placeProps(StudioAsset& asset);  // in which viewport(s) its props belong now  // properties, and the Filters panel for a splat reconstruction
 
     VtkViewport* viewport_ = nullptr;
+    VtkViewport* second_viewport_ = nullptr;
+    QSplitter* views_ = nullptr;
+    bool side_by_side_ = false;
+    QAction* side_by_side_action_ = nullptr;
     QDockWidget* log_dock_ = nullptr;
     QDockWidget* filter_dock_ = nullptr;
     QDockWidget* scene_dock_ = nullptr;

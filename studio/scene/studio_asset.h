@@ -17,7 +17,8 @@ namespace mrc::studio {
 struct StudioAsset {
     QString path, format, description;
     std::shared_ptr<const AssetData> data;
-    vtkSmartPointer<vtkProp> prop;
+    vtkSmartPointer<vtkProp> prop;         // in the main viewport
+    vtkSmartPointer<vtkProp> second_prop;  // in the second viewport (side by side), made on demand
     bool isReconstruction() const { return std::holds_alternative<GaussianCloud>(*data) || std::holds_alternative<TriangleMesh>(*data); }
 };
 

@@ -5,6 +5,8 @@
 #include <QOpenGLExtraFunctions>
 #include <QWheelEvent>
 
+#include <algorithm>
+
 #include <vtkAxesActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
@@ -89,6 +91,9 @@ void VtkViewport::resizeGL(int width, int height) {
 }
 
 void VtkViewport::paintGL() {
+    // Near and far from this viewport's own props: a camera shared with another viewport was
+    // last clipped for that one's.
+    renderer_->ResetCameraClippingRange();
     in_paint_ = true;
     window_->Render();
     in_paint_ = false;
@@ -108,8 +113,28 @@ void VtkViewport::paintGL() {
 }
 
 void VtkViewport::resetView() {
-    renderer_->ResetCamera();
+    double bounds[6];
+    renderer_->ComputeVisiblePropBounds(bounds);
+    for (VtkViewport* other : framed_with_)  // juxtaposed viewports frame everything they show
+        if (other->isVisible()) {
+            double more[6];
+            other->renderer()->ComputeVisiblePropBounds(more);
+            if (more[0] <= more[1])
+                for (int k = 0; k < 3; ++k) {
+                    bounds[2 * k] = bounds[0] <= bounds[1] ? std::min(bounds[2 * k], more[2 * k]) : more[2 * k];
+                    bounds[2 * k + 1] = bounds[0] <= bounds[1] ? std::max(bounds[2 * k + 1], more[2 * k + 1]) : more[2 * k + 1];
+                }
+        }
+    if (bounds[0] <= bounds[1]) renderer_->ResetCamera(bounds);
+    else renderer_->ResetCamera();
     update();
+    emit cameraChanged();
+}
+
+void VtkViewport::shareCamera(VtkViewport* other) {
+    renderer_->SetActiveCamera(other->renderer()->GetActiveCamera());
+    framed_with_.push_back(other);
+    other->framed_with_.push_back(this);
 }
 
 void VtkViewport::setStandardView(StandardView view) {
@@ -141,6 +166,8 @@ void VtkViewport::forwardMouse(QMouseEvent* event, unsigned long vtk_event) {
                                           (event->modifiers() & Qt::ShiftModifier) ? 1 : 0);
     interactor_->InvokeEvent(vtk_event, event);
     update();
+    if (vtk_event == vtkCommand::MouseMoveEvent && event->buttons() != Qt::NoButton) emit cameraChanged();
+    if (vtk_event != vtkCommand::MouseMoveEvent) emit cameraChanged();
 }
 
 void VtkViewport::mousePressEvent(QMouseEvent* event) {
@@ -178,6 +205,7 @@ void VtkViewport::mouseDoubleClickEvent(QMouseEvent* event) {
     }
     doneCurrent();
     update();
+    emit cameraChanged();
 }
 
 void VtkViewport::wheelEvent(QWheelEvent* event) {
@@ -187,6 +215,7 @@ void VtkViewport::wheelEvent(QWheelEvent* event) {
     interactor_->InvokeEvent(event->angleDelta().y() > 0 ? vtkCommand::MouseWheelForwardEvent : vtkCommand::MouseWheelBackwardEvent,
                              event);
     update();
+    emit cameraChanged();
 }
 
 }  // namespace mrc::studio

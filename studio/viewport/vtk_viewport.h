@@ -8,6 +8,8 @@
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
+#include <vector>
+
 class vtkGenericOpenGLRenderWindow;
 class vtkGenericRenderWindowInteractor;
 class vtkInteractorStyleTrackballCamera;
@@ -32,6 +34,11 @@ public:
     void setStandardView(StandardView view);  // and frames it
     // Which world axis is up for the standard views: +y, or -y for RDF captures (INRIA PLY, COLMAP).
     void setYDown(bool y_down) { y_down_ = y_down; }
+    // Shares `other`'s camera (juxtaposed viewports move together).
+    void shareCamera(VtkViewport* other);
+
+signals:
+    void cameraChanged();  // after an interaction moved the camera
 
 protected:
     void initializeGL() override;
@@ -54,6 +61,7 @@ private:
     vtkSmartPointer<vtkOrientationMarkerWidget> axes_;
     bool in_paint_ = false;
     bool y_down_ = false;
+    std::vector<VtkViewport*> framed_with_;  // viewports sharing the camera
 };
 
 }  // namespace mrc::studio

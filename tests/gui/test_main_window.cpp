@@ -15,6 +15,8 @@
 #include "mrc/io/ply_formats.h"
 
 #include <QApplication>
+
+#include <vtkRenderer.h>
 #include <QDir>
 #include <QFileInfo>
 #include <QMenuBar>
@@ -191,6 +193,35 @@ private slots:
         tree->topLevelItem(1)->child(0)->setCheckState(0, Qt::Unchecked);  // hide the scan
         QVERIFY(window.viewport()->grabFramebuffer() != shown);
         window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-scene.png");
+    }
+
+    // Juxtaposition: reconstructions left, scans right, one camera.
+    void sideBySideViewportsShareTheCamera() {
+        const QString dir = QString(MRC_SHARED_DATA_DIR);
+        const QString biker = dir + "/gaussians/biker.spz", scan = dir + "/scans/open3d-redwood-livingroom-fragment.pcd";
+        if (!QFile::exists(biker) || !QFile::exists(scan)) QSKIP("shared data not found");
+        mrc::studio::MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.openFiles({biker, scan}), 2);
+        window.setSideBySide(true);
+        QVERIFY(window.secondViewport()->isVisible());
+        QTest::qWait(100);
+        vtkRenderer* left = window.viewport()->renderer();
+        vtkRenderer* right = window.secondViewport()->renderer();
+        const auto& assets = window.assets();
+        QVERIFY(left->HasViewProp(assets[0].prop));  // the splats
+        QVERIFY(!left->HasViewProp(assets[1].prop) && right->HasViewProp(assets[1].second_prop));  // the scan
+        QCOMPARE(window.viewport()->renderer()->GetActiveCamera(), window.secondViewport()->renderer()->GetActiveCamera());
+        const QImage right_image = window.secondViewport()->grabFramebuffer();
+        window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-side-by-side.png");
+        window.viewport()->setStandardView(mrc::studio::StandardView::Top);  // moves both
+        const QImage right_top = window.secondViewport()->grabFramebuffer();
+        right_top.save(QString(MRC_TEST_TMP_DIR) + "/side-by-side-right-top.png");
+        QVERIFY(right_top != right_image);
+        window.setSideBySide(false);
+        QVERIFY(left->HasViewProp(assets[0].prop) && left->HasViewProp(assets[1].prop));
+        QVERIFY(!right->HasViewProp(assets[1].second_prop));
     }
 
     void germanMenus() {
