@@ -18,7 +18,10 @@ void LiveSourceFilters::setBase(const BaseFilterSettings& settings) {
     if (settings.min_opacity > 0 && !keep.empty())
         keep = filters::opacityAtLeast(*cloud_, keep, static_cast<float>(settings.min_opacity));
     nothing_left_ = keep.empty();
-    index_ = std::make_unique<filters::AnisotropyIndex>(*cloud_, keep);  // (indexes all when nothing is left: unused then)
+    // An empty list would index every splat (the filters' "all"): index nothing instead.
+    static const GaussianCloud kNothing;
+    index_ = nothing_left_ ? std::make_unique<filters::AnisotropyIndex>(kNothing, filters::Indices{})
+                           : std::make_unique<filters::AnisotropyIndex>(*cloud_, keep);
 }
 
 LiveFilterResult LiveSourceFilters::apply(std::optional<float> tau, std::vector<std::uint8_t>& removed) const {
