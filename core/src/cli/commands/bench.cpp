@@ -6,8 +6,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <fstream>
-#include <sstream>
 
 namespace mrc::cli {
 namespace {
