@@ -11,9 +11,12 @@ add_library(mrc_studio_app STATIC
   app/asset_loader.cpp app/asset_loader.h
   scene/studio_asset.h
   scene/scene_tree.cpp scene/scene_tree.h
+  scene/asset_panel.cpp scene/asset_panel.h
+  widgets/parameter_editor.cpp widgets/parameter_editor.h
   viewport/vtk_viewport.cpp viewport/vtk_viewport.h
   viewport/splat_prop.cpp viewport/splat_prop.h
   viewport/asset_props.cpp viewport/asset_props.h
+  viewport/region_widgets.cpp viewport/region_widgets.h
   filters/live_filters.cpp filters/live_filters.h
   filters/rho_histogram.cpp filters/rho_histogram.h
   filters/filter_panel.cpp filters/filter_panel.h)

@@ -67,6 +67,26 @@ PHRASES = {
     "MR-Compare Studio %1\nCompare 3D reconstructions with the room they came from.":
         ("MR-Compare Studio %1\nVergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.",
          "MR-Compare Studio %1\n将三维重建与其来源的真实房间进行比较。"),
+    "Colour of the asset": ("Farbe des Objekts", "资源颜色"),
+    "Appearance": ("Darstellung", "外观"),
+    "Colours": ("Farben", "颜色"),
+    "Own colours": ("Eigene Farben", "自身颜色"),
+    "Single colour": ("Einheitliche Farbe", "单一颜色"),
+    "Choose the single colour": ("Einheitliche Farbe wählen", "选择单一颜色"),
+    "Point size": ("Punktgröße", "点大小"),
+    "Opacity": ("Deckkraft", "不透明度"),
+    "Import options": ("Importoptionen", "导入选项"),
+    "Reload with these options": ("Mit diesen Optionen neu laden", "使用这些选项重新加载"),
+    "Select an asset in the scene to see its properties.": ("Wählen Sie ein Objekt in der Szene, um seine Eigenschaften zu sehen.", "在场景中选择一个资源以查看其属性。"),
+    "Crop centre (m)": ("Zuschnittmitte (m)", "裁剪中心 (m)"),
+    "Box region": ("Quaderbereich", "长方体区域"),
+    "Fit to splats": ("An Splats anpassen", "适配到高斯点"),
+    "Place the box around the splats, a tenth inside each side": ("Den Quader um die Splats legen, an jeder Seite ein Zehntel nach innen", "将长方体放在高斯点周围，每侧向内缩进十分之一"),
+    "%1 × %2 × %3 m": ("%1 × %2 × %3 m", "%1 × %2 × %3 米"),
+    "Point (%1, %2, %3) m": ("Punkt (%1, %2, %3) m", "点 (%1, %2, %3) 米"),
+    "Picked: %1": ("Ausgewählt: %1", "已拾取：%1"),
+    "Reloading %1...": ("%1 wird neu geladen...", "正在重新加载 %1..."),
+    "%1\nDefault: %2": ("%1\nStandard: %2", "%1\n默认值：%2"),
 }
 
 LANGUAGES = {"de": 0, "zh_CN": 1}

@@ -8,6 +8,63 @@
     </message>
 </context>
 <context>
+    <name>mrc::studio::AssetPanel</name>
+    <message>
+        <source>Colour of the asset</source>
+        <translation>Farbe des Objekts</translation>
+    </message>
+    <message>
+        <source>Appearance</source>
+        <translation>Darstellung</translation>
+    </message>
+    <message>
+        <source>Colours</source>
+        <translation>Farben</translation>
+    </message>
+    <message>
+        <source>Own colours</source>
+        <translation>Eigene Farben</translation>
+    </message>
+    <message>
+        <source>Single colour</source>
+        <translation>Einheitliche Farbe</translation>
+    </message>
+    <message>
+        <source>Choose the single colour</source>
+        <translation>Einheitliche Farbe wählen</translation>
+    </message>
+    <message>
+        <source>Point size</source>
+        <translation>Punktgröße</translation>
+    </message>
+    <message>
+        <source>Opacity</source>
+        <translation>Deckkraft</translation>
+    </message>
+    <message>
+        <source>Import options</source>
+        <translation>Importoptionen</translation>
+    </message>
+    <message>
+        <source>Reload with these options</source>
+        <translation>Mit diesen Optionen neu laden</translation>
+    </message>
+    <message>
+        <source>Select an asset in the scene to see its properties.</source>
+        <translation>Wählen Sie ein Objekt in der Szene, um seine Eigenschaften zu sehen.</translation>
+    </message>
+    <message>
+        <source>File: %1
+Format: %2
+
+%3</source>
+        <translation>Datei: %1
+Format: %2
+
+%3</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::FilterPanel</name>
     <message>
         <source>Source filters of the selected reconstruction</source>
@@ -68,6 +125,26 @@
     <message>
         <source>Kept %L1 of %L2 splats (%3 %), filtered in %4 ms</source>
         <translation>%L1 von %L2 Splats behalten (%3 %), gefiltert in %4 ms</translation>
+    </message>
+    <message>
+        <source>Crop centre (m)</source>
+        <translation>Zuschnittmitte (m)</translation>
+    </message>
+    <message>
+        <source>Box region</source>
+        <translation>Quaderbereich</translation>
+    </message>
+    <message>
+        <source>Fit to splats</source>
+        <translation>An Splats anpassen</translation>
+    </message>
+    <message>
+        <source>Place the box around the splats, a tenth inside each side</source>
+        <translation>Den Quader um die Splats legen, an jeder Seite ein Zehntel nach innen</translation>
+    </message>
+    <message>
+        <source>%1 × %2 × %3 m</source>
+        <translation>%1 × %2 × %3 m</translation>
     </message>
 </context>
 <context>
@@ -193,18 +270,29 @@ Vergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.</translat
         <translation>&amp;Vorne</translation>
     </message>
     <message>
-        <source>File: %1
-Format: %2
-
-%3</source>
-        <translation>Datei: %1
-Format: %2
-
-%3</translation>
-    </message>
-    <message>
         <source>&amp;Side by side (reconstructions | scans)</source>
         <translation>&amp;Nebeneinander (Rekonstruktionen | Scans)</translation>
+    </message>
+    <message>
+        <source>Point (%1, %2, %3) m</source>
+        <translation>Punkt (%1, %2, %3) m</translation>
+    </message>
+    <message>
+        <source>Picked: %1</source>
+        <translation>Ausgewählt: %1</translation>
+    </message>
+    <message>
+        <source>Reloading %1...</source>
+        <translation>%1 wird neu geladen...</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::ParameterEditor</name>
+    <message>
+        <source>%1
+Default: %2</source>
+        <translation>%1
+Standard: %2</translation>
     </message>
 </context>
 <context>

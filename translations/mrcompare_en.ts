@@ -8,6 +8,63 @@
     </message>
 </context>
 <context>
+    <name>mrc::studio::AssetPanel</name>
+    <message>
+        <source>Colour of the asset</source>
+        <translation>Colour of the asset</translation>
+    </message>
+    <message>
+        <source>Appearance</source>
+        <translation>Appearance</translation>
+    </message>
+    <message>
+        <source>Colours</source>
+        <translation>Colours</translation>
+    </message>
+    <message>
+        <source>Own colours</source>
+        <translation>Own colours</translation>
+    </message>
+    <message>
+        <source>Single colour</source>
+        <translation>Single colour</translation>
+    </message>
+    <message>
+        <source>Choose the single colour</source>
+        <translation>Choose the single colour</translation>
+    </message>
+    <message>
+        <source>Point size</source>
+        <translation>Point size</translation>
+    </message>
+    <message>
+        <source>Opacity</source>
+        <translation>Opacity</translation>
+    </message>
+    <message>
+        <source>Import options</source>
+        <translation>Import options</translation>
+    </message>
+    <message>
+        <source>Reload with these options</source>
+        <translation>Reload with these options</translation>
+    </message>
+    <message>
+        <source>Select an asset in the scene to see its properties.</source>
+        <translation>Select an asset in the scene to see its properties.</translation>
+    </message>
+    <message>
+        <source>File: %1
+Format: %2
+
+%3</source>
+        <translation>File: %1
+Format: %2
+
+%3</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::FilterPanel</name>
     <message>
         <source>Source filters of the selected reconstruction</source>
@@ -68,6 +125,26 @@
     <message>
         <source>Kept %L1 of %L2 splats (%3 %), filtered in %4 ms</source>
         <translation>Kept %L1 of %L2 splats (%3 %), filtered in %4 ms</translation>
+    </message>
+    <message>
+        <source>Crop centre (m)</source>
+        <translation>Crop centre (m)</translation>
+    </message>
+    <message>
+        <source>Box region</source>
+        <translation>Box region</translation>
+    </message>
+    <message>
+        <source>Fit to splats</source>
+        <translation>Fit to splats</translation>
+    </message>
+    <message>
+        <source>Place the box around the splats, a tenth inside each side</source>
+        <translation>Place the box around the splats, a tenth inside each side</translation>
+    </message>
+    <message>
+        <source>%1 × %2 × %3 m</source>
+        <translation>%1 × %2 × %3 m</translation>
     </message>
 </context>
 <context>
@@ -193,18 +270,29 @@ Compare 3D reconstructions with the room they came from.</translation>
         <translation>&amp;Front</translation>
     </message>
     <message>
-        <source>File: %1
-Format: %2
-
-%3</source>
-        <translation>File: %1
-Format: %2
-
-%3</translation>
-    </message>
-    <message>
         <source>&amp;Side by side (reconstructions | scans)</source>
         <translation>&amp;Side by side (reconstructions | scans)</translation>
+    </message>
+    <message>
+        <source>Point (%1, %2, %3) m</source>
+        <translation>Point (%1, %2, %3) m</translation>
+    </message>
+    <message>
+        <source>Picked: %1</source>
+        <translation>Picked: %1</translation>
+    </message>
+    <message>
+        <source>Reloading %1...</source>
+        <translation>Reloading %1...</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::ParameterEditor</name>
+    <message>
+        <source>%1
+Default: %2</source>
+        <translation>%1
+Default: %2</translation>
     </message>
 </context>
 <context>

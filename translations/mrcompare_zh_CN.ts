@@ -8,6 +8,63 @@
     </message>
 </context>
 <context>
+    <name>mrc::studio::AssetPanel</name>
+    <message>
+        <source>Colour of the asset</source>
+        <translation>资源颜色</translation>
+    </message>
+    <message>
+        <source>Appearance</source>
+        <translation>外观</translation>
+    </message>
+    <message>
+        <source>Colours</source>
+        <translation>颜色</translation>
+    </message>
+    <message>
+        <source>Own colours</source>
+        <translation>自身颜色</translation>
+    </message>
+    <message>
+        <source>Single colour</source>
+        <translation>单一颜色</translation>
+    </message>
+    <message>
+        <source>Choose the single colour</source>
+        <translation>选择单一颜色</translation>
+    </message>
+    <message>
+        <source>Point size</source>
+        <translation>点大小</translation>
+    </message>
+    <message>
+        <source>Opacity</source>
+        <translation>不透明度</translation>
+    </message>
+    <message>
+        <source>Import options</source>
+        <translation>导入选项</translation>
+    </message>
+    <message>
+        <source>Reload with these options</source>
+        <translation>使用这些选项重新加载</translation>
+    </message>
+    <message>
+        <source>Select an asset in the scene to see its properties.</source>
+        <translation>在场景中选择一个资源以查看其属性。</translation>
+    </message>
+    <message>
+        <source>File: %1
+Format: %2
+
+%3</source>
+        <translation>文件：%1
+格式：%2
+
+%3</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::FilterPanel</name>
     <message>
         <source>Source filters of the selected reconstruction</source>
@@ -68,6 +125,26 @@
     <message>
         <source>Kept %L1 of %L2 splats (%3 %), filtered in %4 ms</source>
         <translation>保留 %L2 个高斯点中的 %L1 个（%3 %），过滤用时 %4 毫秒</translation>
+    </message>
+    <message>
+        <source>Crop centre (m)</source>
+        <translation>裁剪中心 (m)</translation>
+    </message>
+    <message>
+        <source>Box region</source>
+        <translation>长方体区域</translation>
+    </message>
+    <message>
+        <source>Fit to splats</source>
+        <translation>适配到高斯点</translation>
+    </message>
+    <message>
+        <source>Place the box around the splats, a tenth inside each side</source>
+        <translation>将长方体放在高斯点周围，每侧向内缩进十分之一</translation>
+    </message>
+    <message>
+        <source>%1 × %2 × %3 m</source>
+        <translation>%1 × %2 × %3 米</translation>
     </message>
 </context>
 <context>
@@ -193,18 +270,29 @@ Compare 3D reconstructions with the room they came from.</source>
         <translation>前视图(&amp;F)</translation>
     </message>
     <message>
-        <source>File: %1
-Format: %2
-
-%3</source>
-        <translation>文件：%1
-格式：%2
-
-%3</translation>
-    </message>
-    <message>
         <source>&amp;Side by side (reconstructions | scans)</source>
         <translation>并排显示（重建 | 扫描）(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Point (%1, %2, %3) m</source>
+        <translation>点 (%1, %2, %3) 米</translation>
+    </message>
+    <message>
+        <source>Picked: %1</source>
+        <translation>已拾取：%1</translation>
+    </message>
+    <message>
+        <source>Reloading %1...</source>
+        <translation>正在重新加载 %1...</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::ParameterEditor</name>
+    <message>
+        <source>%1
+Default: %2</source>
+        <translation>%1
+默认值：%2</translation>
     </message>
 </context>
 <context>

@@ -20,6 +20,7 @@ uniform vec3 u_tint;
 uniform int u_mask_mode;       // 0 none, 1 hide, 2 dim, 3 highlight
 uniform vec3 u_highlight;
 uniform float u_dim_opacity;
+uniform float u_opacity;         // factor on every splat's opacity
 uniform int u_antialiased;
 
 flat out vec3 v_colour;
@@ -78,6 +79,10 @@ void cull() {
     gl_Position = vec4(0.0, 0.0, 2.0, 1.0);  // beyond the far plane: no fragments
 }
 
+// Dimmed splats read as ghosts: grey at 60 % of their luminance (opacity alone is not enough, a
+// dense reconstruction stacks tens of them per pixel). As render::dimmedColour.
+vec3 dimmedColour(vec3 c) { return vec3(0.6 * dot(c, vec3(0.2126, 0.7152, 0.0722))); }
+
 void main() {
     const vec2 corners[4] = vec2[](vec2(-1.0, -1.0), vec2(1.0, -1.0), vec2(-1.0, 1.0), vec2(1.0, 1.0));
     uint i = order[gl_InstanceID];
@@ -87,7 +92,7 @@ void main() {
     vec2 dc_rg = unpackHalf2x16(s2.y), dc_b_alpha = unpackHalf2x16(s2.z);
     vec3 mean = s0.xyz;
     vec3 dc = vec3(dc_rg, dc_b_alpha.x);
-    float opacity = dc_b_alpha.y;
+    float opacity = dc_b_alpha.y * u_opacity;
     bool masked = u_mask_mode != 0 && (mask_bits[i >> 5] & (1u << (i & 31u))) != 0u;
     if (masked && u_mask_mode == 1) { cull(); return; }
     if (masked && u_mask_mode == 2) opacity *= u_dim_opacity;
@@ -131,6 +136,7 @@ void main() {
     } else {
         v_colour = shColour(i, dc, normalize(mean - u_eye_in_model));
     }
+    if (masked && u_mask_mode == 2) v_colour = dimmedColour(v_colour);
     v_opacity = opacity;
     v_conic = vec3(c / det, -b / det, a / det);
     v_centre = centre;

@@ -17,12 +17,18 @@ AssetLoader::~AssetLoader() {
 }
 
 void AssetLoader::start(const QStringList& paths) {
-    if (busy_ || paths.isEmpty()) return;
+    QList<Request> requests;
+    for (const QString& path : paths) requests.push_back({path, {}});
+    start(requests);
+}
+
+void AssetLoader::start(const QList<Request>& requests) {
+    if (busy_ || requests.isEmpty()) return;
     busy_ = true;
     cancelled_ = std::make_shared<std::atomic<bool>>(false);
     const auto cancelled = cancelled_;
     const QPointer<AssetLoader> self(this);
-    QThreadPool::globalInstance()->start([paths, cancelled, self] {
+    QThreadPool::globalInstance()->start([requests, cancelled, self] {
         // Results travel to the GUI thread as queued calls on the application object (it outlives
         // every window); there each checks that the loader lives and the batch was not cancelled.
         auto post = [&](auto&& function) {
@@ -30,10 +36,13 @@ void AssetLoader::start(const QStringList& paths) {
                 qApp, [self, cancelled, function] { if (self && !*cancelled) function(*self); }, Qt::QueuedConnection);
         };
         int done = 0;
-        for (const QString& path : paths) {
+        for (const Request& request : requests) {
             if (*cancelled) break;
+            const QString& path = request.path;
             try {
-                auto result = std::make_shared<io::LoadResult>(io::load(path.toStdString()));
+                io::LoadOptions options;
+                options.options = request.options;
+                auto result = std::make_shared<io::LoadResult>(io::load(path.toStdString(), options));
                 const QString description = QString::fromStdString(inspect::toText(inspect::describe(path.toStdString(), *result)));
                 post([path, result, description](AssetLoader& loader) { emit loader.loaded(path, result, description); });
             } catch (const Error& e) {
@@ -42,7 +51,7 @@ void AssetLoader::start(const QStringList& paths) {
                 post([path](AssetLoader& loader) { emit loader.failed(path, tr("%1: out of memory").arg(path)); });
             }
             ++done;
-            post([done, total = static_cast<int>(paths.size())](AssetLoader& loader) { emit loader.progress(done, total); });
+            post([done, total = static_cast<int>(requests.size())](AssetLoader& loader) { emit loader.progress(done, total); });
         }
         QMetaObject::invokeMethod(
                 qApp, [self, cancelled] {

@@ -20,7 +20,12 @@ public:
     explicit AssetLoader(QObject* parent = nullptr);
     ~AssetLoader() override;
 
+    struct Request {
+        QString path;
+        plugin::ParameterValues options;  // the importer's
+    };
     void start(const QStringList& paths);  // ignored while busy
+    void start(const QList<Request>& requests);
     void cancel();
     bool busy() const { return busy_; }
 

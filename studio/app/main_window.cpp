@@ -3,8 +3,10 @@
 #include "app/asset_loader.h"
 
 #include "filters/filter_panel.h"
+#include "scene/asset_panel.h"
 #include "scene/scene_tree.h"
 #include "viewport/asset_props.h"
+#include "viewport/region_widgets.h"
 #include "viewport/splat_prop.h"
 #include "viewport/vtk_viewport.h"
 
@@ -67,20 +69,29 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     scene_dock_->setObjectName("scene");
     scene_dock_->setWidget(scene_tree_);
     addDockWidget(Qt::LeftDockWidgetArea, scene_dock_);
-    properties_ = new QPlainTextEdit(this);
-    properties_->setReadOnly(true);
-    properties_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+    asset_panel_ = new AssetPanel(this);
     properties_dock_ = new QDockWidget(this);
     properties_dock_->setObjectName("properties");
-    properties_dock_->setWidget(properties_);
+    properties_dock_->setWidget(asset_panel_);
     addDockWidget(Qt::LeftDockWidgetArea, properties_dock_);
     connect(scene_tree_, &SceneTree::assetSelected, this, &MainWindow::selectAsset);
     connect(scene_tree_, &SceneTree::visibilityChanged, this, [this](int index, bool visible) {
         StudioAsset& asset = assets_.at(static_cast<std::size_t>(index));
         for (vtkProp* prop : {asset.prop.Get(), asset.second_prop.Get()})
             if (prop) prop->SetVisibility(visible ? 1 : 0);
-        viewport_->update();
-        second_viewport_->update();
+        updateViewports();
+    });
+    connect(asset_panel_, &AssetPanel::appearanceChanged, this, [this](const AssetAppearance& appearance) {
+        const int index = scene_tree_->selectedAsset();
+        if (index < 0) return;
+        StudioAsset& asset = assets_[static_cast<std::size_t>(index)];
+        asset.appearance = appearance;
+        for (vtkProp* prop : {asset.prop.Get(), asset.second_prop.Get()})
+            if (prop) applyAppearance(prop, *asset.data, appearance);
+        updateViewports();
+    });
+    connect(asset_panel_, &AssetPanel::reloadRequested, this, [this](const plugin::ParameterValues& options) {
+        if (const int index = scene_tree_->selectedAsset(); index >= 0) reloadAsset(index, options);
     });
     setAcceptDrops(true);
 
@@ -98,7 +109,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             [this](const QString& path, std::shared_ptr<io::LoadResult> result, const QString& description) {
                 addLoaded(path, *result, description);
             });
-    connect(loader_, &AssetLoader::failed, this, [this](const QString&, const QString& message) {
+    connect(loader_, &AssetLoader::failed, this, [this](const QString& path, const QString& message) {
+        pending_reloads_.erase(path);
         log_->appendPlainText(tr("Error: %1").arg(message));
         statusBar()->showMessage(tr("Error: %1").arg(message), 8000);  // non-blocking notice
     });
@@ -110,8 +122,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         progress_->hide();
         cancel_->hide();
         if (cancelled) log_->appendPlainText(tr("Loading cancelled."));
+        pending_reloads_.clear();
         statusBar()->showMessage(cancelled ? tr("Loading cancelled") : tr("Ready"), 5000);
     });
+    region_widgets_ = new RegionWidgets(viewport_);
+    connect(filter_panel_, &FilterPanel::regionsChanged, this, [this](const BaseFilterSettings& settings) {
+        if (filtered_asset_ < 0) return region_widgets_->hide();
+        region_widgets_->show(settings, assets_.at(static_cast<std::size_t>(filtered_asset_)).placement.matrix());
+    });
+    connect(region_widgets_, &RegionWidgets::sphereMoved, filter_panel_, &FilterPanel::setCropSphere);
+    connect(region_widgets_, &RegionWidgets::boxMoved, filter_panel_, &FilterPanel::setBox);
+    for (VtkViewport* view : {viewport_, second_viewport_})
+        connect(view, &VtkViewport::pointPicked, this, [this](const Eigen::Vector3d& p) {
+            const QString text = tr("Point (%1, %2, %3) m").arg(p.x(), 0, 'f', 3).arg(p.y(), 0, 'f', 3).arg(p.z(), 0, 'f', 3);
+            statusBar()->showMessage(text, 10000);
+            log_->appendPlainText(tr("Picked: %1").arg(text));
+        });
     connect(filter_panel_, &FilterPanel::styleChanged, this, [this](const render::SplatStyle& style) {
         if (!filtered_prop_) return;
         filtered_prop_->setStyle(style);  // the mask changes, the splats stay uploaded
@@ -207,6 +233,28 @@ void MainWindow::cancelLoading() { loader_->cancel(); }
 
 bool MainWindow::addLoaded(const QString& path, io::LoadResult& result, const QString& description) {
     log_->appendPlainText(description);
+    if (const auto reload = pending_reloads_.find(path); reload != pending_reloads_.end()) {
+        // The same file read again with other import options: it keeps its place, look and filters' panel.
+        const int index = reload->second.first;
+        StudioAsset& asset = assets_.at(static_cast<std::size_t>(index));
+        asset.import_options = reload->second.second;
+        pending_reloads_.erase(reload);
+        asset.format = QString::fromStdString(result.format);
+        asset.description = description;
+        asset.data = std::make_shared<const AssetData>(std::move(result.data));
+        const bool was_filtered = filtered_prop_ && filtered_prop_ == SplatProp::SafeDownCast(asset.prop);
+        if (was_filtered) filtered_prop_ = nullptr, filtered_asset_ = -1;
+        for (vtkRenderer* renderer : {viewport_->renderer(), second_viewport_->renderer()})
+            for (vtkProp* prop : {asset.prop.Get(), asset.second_prop.Get()})
+                if (prop) renderer->RemoveViewProp(prop);
+        asset.second_prop = nullptr;
+        makeProps(asset);
+        placeProps(asset);
+        scene_tree_->updateAsset(index, asset);
+        if (scene_tree_->selectedAsset() == index) selectAsset(index);
+        updateViewports();
+        return true;
+    }
     if (const auto* cloud = std::get_if<GaussianCloud>(&result.data); cloud && first_view_pending_)
         viewport_->setYDown(cloud->convention == AxisConvention::RDF);
     StudioAsset asset;
@@ -214,18 +262,8 @@ bool MainWindow::addLoaded(const QString& path, io::LoadResult& result, const QS
     asset.format = QString::fromStdString(result.format);
     asset.description = description;
     asset.data = std::make_shared<const AssetData>(std::move(result.data));
-    asset.prop = makeAssetProp(asset.data).prop;
-    if (const auto placed = placements_.find(path); placed != placements_.end()) {
-        const Eigen::Matrix4d m = placed->second.matrix();
-        if (auto* splats = SplatProp::SafeDownCast(asset.prop)) {
-            splats->setModelTransform(m);  // the renderer's model transform: SH stay in the splats' frame
-        } else if (auto* actor = vtkProp3D::SafeDownCast(asset.prop)) {
-            vtkNew<vtkMatrix4x4> matrix;
-            for (int r = 0; r < 4; ++r)
-                for (int c = 0; c < 4; ++c) matrix->SetElement(r, c, m(r, c));
-            actor->SetUserMatrix(matrix);
-        }
-    }
+    if (const auto placed = placements_.find(path); placed != placements_.end()) asset.placement = placed->second;
+    makeProps(asset);
     assets_.push_back(asset);
     placeProps(assets_.back());
     scene_tree_->addAsset(static_cast<int>(assets_.size() - 1), assets_.back());  // selects it
@@ -236,21 +274,55 @@ bool MainWindow::addLoaded(const QString& path, io::LoadResult& result, const QS
     return true;
 }
 
+void MainWindow::makeProps(StudioAsset& asset) {
+    asset.prop = makeAssetProp(asset.data).prop;
+    applyAppearance(asset.prop, *asset.data, asset.appearance);
+    setPropTransform(asset.prop, asset.placement.matrix());
+}
+
+void MainWindow::setAssetPlacement(int index, const Transform& placement) {
+    StudioAsset& asset = assets_.at(static_cast<std::size_t>(index));
+    asset.placement = placement;
+    for (vtkProp* prop : {asset.prop.Get(), asset.second_prop.Get()})
+        if (prop) setPropTransform(prop, placement.matrix());
+    updateViewports();
+}
+
+void MainWindow::reloadAsset(int index, const plugin::ParameterValues& options) {
+    const StudioAsset& asset = assets_.at(static_cast<std::size_t>(index));
+    if (loader_->busy()) {
+        statusBar()->showMessage(tr("Still loading; try again when it is done"), 5000);
+        return;
+    }
+    pending_reloads_[asset.path] = {index, options};
+    progress_->setRange(0, 0);
+    progress_->show();
+    cancel_->show();
+    statusBar()->showMessage(tr("Reloading %1...").arg(QFileInfo(asset.path).fileName()));
+    loader_->start(QList<AssetLoader::Request>{{asset.path, options}});
+}
+
+void MainWindow::updateViewports() {
+    viewport_->update();
+    second_viewport_->update();
+}
+
 void MainWindow::selectAsset(int index) {
     if (index < 0 || index >= static_cast<int>(assets_.size())) {
-        properties_->clear();
+        asset_panel_->setAsset(nullptr);
         return;
     }
     const StudioAsset& asset = assets_[static_cast<std::size_t>(index)];
-    properties_->setPlainText(tr("File: %1\nFormat: %2\n\n%3").arg(asset.path, asset.format, asset.description));
+    asset_panel_->setAsset(&asset);
     if (auto* splats = SplatProp::SafeDownCast(asset.prop); splats && splats != filtered_prop_) {
         if (filtered_prop_) filtered_prop_->setStyle({});  // the previous one shows unfiltered again
         filtered_prop_ = splats;
+        filtered_asset_ = index;
         filter_panel_->setCloud(std::shared_ptr<const GaussianCloud>(asset.data, &std::get<GaussianCloud>(*asset.data)));
     }
 }
 
-QString MainWindow::propertiesText() const { return properties_->toPlainText(); }
+QString MainWindow::propertiesText() const { return asset_panel_->factsText(); }
 
 void MainWindow::setPlacement(const QString& path, const Transform& transform) { placements_[path] = transform; }
 
@@ -260,8 +332,8 @@ void MainWindow::placeProps(StudioAsset& asset) {
     vtkRenderer* right_renderer = second_viewport_->renderer();
     if (right && !asset.second_prop) {  // a prop of its own: GL objects belong to one window's context
         asset.second_prop = makeAssetProp(asset.data).prop;
-        if (auto* source = vtkProp3D::SafeDownCast(asset.prop); source && source->GetUserMatrix())
-            vtkProp3D::SafeDownCast(asset.second_prop)->SetUserMatrix(source->GetUserMatrix());
+        applyAppearance(asset.second_prop, *asset.data, asset.appearance);
+        setPropTransform(asset.second_prop, asset.placement.matrix());
         asset.second_prop->SetVisibility(asset.prop->GetVisibility());
     }
     if (right) {

@@ -25,6 +25,8 @@ class VtkViewport;
 class FilterPanel;
 class SceneTree;
 class SplatProp;
+class AssetPanel;
+class RegionWidgets;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -51,6 +53,10 @@ public:
     SceneTree* sceneTree() const { return scene_tree_; }
     const std::vector<StudioAsset>& assets() const { return assets_; }
     QString propertiesText() const;
+    AssetPanel* assetPanel() const { return asset_panel_; }
+    RegionWidgets* regionWidgets() const { return region_widgets_; }
+    // Moves an asset (e.g. by a registration result) and redraws.
+    void setAssetPlacement(int index, const Transform& placement);
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -67,7 +73,10 @@ private:
     void rememberRecent(const QString& path);
     void rebuildRecentMenu();
     void selectAsset(int index);
-    void placeProps(StudioAsset& asset);  // in which viewport(s) its props belong now  // properties, and the Filters panel for a splat reconstruction
+    void placeProps(StudioAsset& asset);  // in which viewport(s) its props belong now
+    void makeProps(StudioAsset& asset);   // (re)makes its props with its appearance and placement
+    void reloadAsset(int index, const plugin::ParameterValues& options);
+    void updateViewports();
 
     VtkViewport* viewport_ = nullptr;
     VtkViewport* second_viewport_ = nullptr;
@@ -79,7 +88,8 @@ private:
     QDockWidget* scene_dock_ = nullptr;
     QDockWidget* properties_dock_ = nullptr;
     SceneTree* scene_tree_ = nullptr;
-    QPlainTextEdit* properties_ = nullptr;
+    AssetPanel* asset_panel_ = nullptr;
+    std::map<QString, std::pair<int, plugin::ParameterValues>> pending_reloads_;  // path -> asset, options
     std::vector<StudioAsset> assets_;
     std::map<QString, Transform> placements_;
     QMenu* view_menu_ = nullptr;
@@ -89,6 +99,8 @@ private:
     QAction* front_view_action_ = nullptr;
     FilterPanel* filter_panel_ = nullptr;
     SplatProp* filtered_prop_ = nullptr;  // the reconstruction the Filters panel acts on
+    int filtered_asset_ = -1;
+    RegionWidgets* region_widgets_ = nullptr;  // its crop sphere and box in the viewport
     QPlainTextEdit* log_ = nullptr;
     QMenu* file_menu_ = nullptr;
     QMenu* help_menu_ = nullptr;

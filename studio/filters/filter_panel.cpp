@@ -37,6 +37,23 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent) {
     crop_radius_->setValue(BaseFilterSettings{}.crop_radius_m);
     crop_radius_->setSuffix(" m");
     form->addRow(crop_, crop_radius_);
+    centre_label_ = new QLabel(this);
+    auto* centre_row = new QHBoxLayout;
+    for (QDoubleSpinBox*& spin : centre_) {
+        spin = new QDoubleSpinBox(this);
+        spin->setRange(-1e5, 1e5);
+        spin->setDecimals(2);
+        spin->setSingleStep(0.1);
+        centre_row->addWidget(spin);
+    }
+    form->addRow(centre_label_, centre_row);
+    box_ = new QCheckBox(this);
+    auto* box_row = new QHBoxLayout;
+    box_extent_ = new QLabel(this);
+    fit_box_ = new QPushButton(this);
+    box_row->addWidget(box_extent_, 1);
+    box_row->addWidget(fit_box_);
+    form->addRow(box_, box_row);
     density_ = new QCheckBox(this);
     auto* density_row = new QHBoxLayout;
     density_cell_ = new QDoubleSpinBox(this);
@@ -83,9 +100,13 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent) {
     layout->addWidget(colour_by_rho_);
     layout->addStretch(1);
 
-    for (QCheckBox* box : {crop_, density_}) connect(box, &QCheckBox::toggled, this, &FilterPanel::baseChanged);
-    for (QDoubleSpinBox* spin : {crop_radius_, density_cell_, min_opacity_})
+    for (QCheckBox* box : {crop_, density_, box_}) connect(box, &QCheckBox::toggled, this, &FilterPanel::baseChanged);
+    for (QDoubleSpinBox* spin : {crop_radius_, density_cell_, min_opacity_, centre_[0], centre_[1], centre_[2]})
         connect(spin, &QDoubleSpinBox::valueChanged, this, &FilterPanel::baseChanged);
+    connect(fit_box_, &QPushButton::clicked, this, [this] {
+        fitBoxToCloud();
+        baseChanged();
+    });
     connect(density_min_, &QSpinBox::valueChanged, this, &FilterPanel::baseChanged);
     connect(tau_slider_, &QSlider::valueChanged, this, [this](int value) {
         tau_ = tauFromSlider(value);
@@ -106,6 +127,10 @@ void FilterPanel::changeEvent(QEvent* event) {
 void FilterPanel::retranslate() {
     title_->setText(tr("Source filters of the selected reconstruction"));
     crop_->setText(tr("Radius crop"));
+    centre_label_->setText(tr("Crop centre (m)"));
+    box_->setText(tr("Box region"));
+    fit_box_->setText(tr("Fit to splats"));
+    fit_box_->setToolTip(tr("Place the box around the splats, a tenth inside each side"));
     density_->setText(tr("Density (cell, min. splats)"));
     opacity_label_->setText(tr("Minimum opacity"));
     auto_tau_->setText(tr("Auto (median)"));
@@ -121,7 +146,41 @@ void FilterPanel::setCloud(std::shared_ptr<const GaussianCloud> cloud) {
     filters_ = cloud ? std::make_unique<LiveSourceFilters>(std::move(cloud)) : nullptr;
     log_rho_.clear();
     setEnabled(filters_ != nullptr);
+    fitBoxToCloud();  // a box that fits this reconstruction, applied when the user enables it
     baseChanged();
+}
+
+void FilterPanel::fitBoxToCloud() {
+    if (!filters_) return;
+    // The splats' own box, shrunk by a tenth each side: a first region that visibly cuts.
+    Eigen::AlignedBox3d bounds;
+    const GaussianCloud& cloud = filters_->cloud();
+    for (std::size_t i = 0; i < cloud.size(); ++i) bounds.extend(cloud.mean(i).cast<double>());
+    if (bounds.isEmpty()) return;
+    const Eigen::Vector3d margin = 0.1 * bounds.sizes();
+    base_.box_m = Eigen::AlignedBox3d(bounds.min() + margin, bounds.max() - margin);
+}
+
+void FilterPanel::setCropSphere(const Eigen::Vector3d& centre_m, double radius_m) {
+    {
+        const QSignalBlocker b0(centre_[0]), b1(centre_[1]), b2(centre_[2]), b3(crop_radius_);
+        for (int k = 0; k < 3; ++k) centre_[k]->setValue(centre_m[k]);
+        crop_radius_->setValue(radius_m);
+    }
+    baseChanged();
+}
+
+void FilterPanel::setBox(const Eigen::AlignedBox3d& box_m) {
+    base_.box_m = box_m;
+    baseChanged();
+}
+
+void FilterPanel::setCropEnabled(bool on) { crop_->setChecked(on); }
+void FilterPanel::setBoxEnabled(bool on) { box_->setChecked(on); }
+
+void FilterPanel::showBox() {
+    const Eigen::Vector3d size = base_.box_m.isEmpty() ? Eigen::Vector3d::Zero().eval() : base_.box_m.sizes().eval();
+    box_extent_->setText(tr("%1 × %2 × %3 m").arg(size.x(), 0, 'f', 2).arg(size.y(), 0, 'f', 2).arg(size.z(), 0, 'f', 2));
 }
 
 void FilterPanel::setTau(std::optional<double> tau) {
@@ -134,15 +193,19 @@ void FilterPanel::setTau(std::optional<double> tau) {
 }
 
 void FilterPanel::baseChanged() {
-    if (!filters_) return;
-    BaseFilterSettings s;
+    BaseFilterSettings& s = base_;
     s.crop = crop_->isChecked();
     s.crop_radius_m = crop_radius_->value();
+    for (int k = 0; k < 3; ++k) s.crop_centre_m[k] = centre_[k]->value();
+    s.box = box_->isChecked();
+    showBox();
+    if (!filters_) return;
     s.density = density_->isChecked();
     s.density_cell_m = density_cell_->value();
     s.density_min_points = density_min_->value();
     s.min_opacity = min_opacity_->value();
     filters_->setBase(s);
+    emit regionsChanged(s);
     histogram_->setValues(filters_->index().sortedRho());
     if (!tau_) setTau(std::nullopt);
     else refilter();

@@ -31,11 +31,19 @@ public:
     void setCloud(std::shared_ptr<const GaussianCloud> cloud);  // null: nothing to filter
     void setTau(std::optional<double> tau);                      // nullopt = auto (median)
     QSlider* tauSlider() const { return tau_slider_; }
+    // From the viewport's widgets (model frame of the reconstruction); refilter as if typed.
+    void setCropSphere(const Eigen::Vector3d& centre_m, double radius_m);
+    void setBox(const Eigen::AlignedBox3d& box_m);
+    void setCropEnabled(bool on);
+    void setBoxEnabled(bool on);
+    const BaseFilterSettings& baseSettings() const { return base_; }
     const LiveFilterResult& lastResult() const { return result_; }
     const std::vector<std::uint8_t>& removedMask() const { return removed_; }
 
 signals:
     void styleChanged(const mrc::render::SplatStyle& style);
+    // The crop sphere and box as they are now, for the viewport's widgets (model frame).
+    void regionsChanged(const mrc::studio::BaseFilterSettings& settings);
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -47,7 +55,11 @@ private:
     static double tauFromSlider(int value);
     static int sliderFromTau(double tau);
 
+    void showBox();
+    void fitBoxToCloud();
+
     std::unique_ptr<LiveSourceFilters> filters_;
+    BaseFilterSettings base_;
     std::optional<double> tau_;  // nullopt = auto
     std::vector<std::uint8_t> removed_;
     std::vector<float> log_rho_;  // per splat, for "colour by ρ" (computed on first use)
@@ -56,6 +68,11 @@ private:
     QLabel* title_ = nullptr;
     QCheckBox* crop_ = nullptr;
     QDoubleSpinBox* crop_radius_ = nullptr;
+    QLabel* centre_label_ = nullptr;
+    QDoubleSpinBox* centre_[3] = {};
+    QCheckBox* box_ = nullptr;
+    QPushButton* fit_box_ = nullptr;
+    QLabel* box_extent_ = nullptr;
     QCheckBox* density_ = nullptr;
     QDoubleSpinBox* density_cell_ = nullptr;
     QSpinBox* density_min_ = nullptr;

@@ -12,7 +12,9 @@ void LiveSourceFilters::setBase(const BaseFilterSettings& settings) {
     filters::Indices keep = filters::allIndices(cloud_->size());
     // The filters read an empty list as "all": stop once nothing is left.
     if (settings.crop && !keep.empty())
-        keep = filters::sphereCrop(cloud_->means, keep, Eigen::Vector3f::Zero(), static_cast<float>(settings.crop_radius_m));
+        keep = filters::sphereCrop(cloud_->means, keep, settings.crop_centre_m.cast<float>(), static_cast<float>(settings.crop_radius_m));
+    if (settings.box && !keep.empty())
+        keep = filters::boxCrop(cloud_->means, keep, settings.box_m.cast<float>());
     if (settings.density && !keep.empty())
         keep = filters::voxelDensity(cloud_->means, keep, static_cast<float>(settings.density_cell_m), settings.density_min_points);
     if (settings.min_opacity > 0 && !keep.empty())

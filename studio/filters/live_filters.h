@@ -7,6 +7,8 @@
 #include "mrc/filters/filters.h"
 #include "mrc/model/gaussian_cloud.h"
 
+#include <Eigen/Geometry>
+
 #include <memory>
 #include <optional>
 #include <vector>
@@ -14,9 +16,13 @@
 namespace mrc::studio {
 
 // Defaults as registration::PipelineParams::SourceFilters (the paper's), switched off until asked.
+// Positions are in the reconstruction's own frame, where the paper's crop is about the origin.
 struct BaseFilterSettings {
     bool crop = false;
     double crop_radius_m = 10.0;
+    Eigen::Vector3d crop_centre_m = Eigen::Vector3d::Zero();
+    bool box = false;  // box region of interest
+    Eigen::AlignedBox3d box_m{Eigen::Vector3d::Constant(-1.0), Eigen::Vector3d::Constant(1.0)};
     bool density = false;
     double density_cell_m = 0.2;
     int density_min_points = 3;

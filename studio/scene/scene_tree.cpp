@@ -32,11 +32,28 @@ void SceneTree::retranslate() {
     scans_->setText(0, tr("Scans"));
 }
 
+std::size_t SceneTree::elementsOf(const StudioAsset& asset) {
+    if (const auto* splats = std::get_if<GaussianCloud>(asset.data.get())) return splats->size();
+    if (const auto* points = std::get_if<PointCloud>(asset.data.get())) return points->size();
+    return std::get<TriangleMesh>(*asset.data).faceCount();
+}
+
+QTreeWidgetItem* SceneTree::itemOf(int index) const {
+    for (QTreeWidgetItem* group : {reconstructions_, scans_})
+        for (int i = 0; i < group->childCount(); ++i)
+            if (group->child(i)->data(0, kIndexRole).toInt() == index) return group->child(i);
+    return nullptr;
+}
+
+void SceneTree::updateAsset(int index, const StudioAsset& asset) {
+    if (QTreeWidgetItem* item = itemOf(index)) {
+        const QSignalBlocker block(this);
+        item->setText(1, QLocale().toString(static_cast<qulonglong>(elementsOf(asset))));
+    }
+}
+
 void SceneTree::addAsset(int index, const StudioAsset& asset) {
-    std::size_t elements = 0;
-    if (const auto* splats = std::get_if<GaussianCloud>(asset.data.get())) elements = splats->size();
-    else if (const auto* points = std::get_if<PointCloud>(asset.data.get())) elements = points->size();
-    else elements = std::get<TriangleMesh>(*asset.data).faceCount();
+    const std::size_t elements = elementsOf(asset);
     QTreeWidgetItem* item = nullptr;
     {
         const QSignalBlocker block(this);  // building the item is no user's visibility change

@@ -15,6 +15,7 @@ class SceneTree : public QTreeWidget {
 public:
     explicit SceneTree(QWidget* parent = nullptr);
     void addAsset(int index, const StudioAsset& asset);  // `index` into the window's asset list
+    void updateAsset(int index, const StudioAsset& asset);  // after a reload: new counts
     int selectedAsset() const;                           // -1 when none
     void retranslate();
 
@@ -23,6 +24,8 @@ signals:
     void assetSelected(int index);
 
 private:
+    QTreeWidgetItem* itemOf(int index) const;
+    static std::size_t elementsOf(const StudioAsset& asset);
     QTreeWidgetItem* reconstructions_ = nullptr;
     QTreeWidgetItem* scans_ = nullptr;
 };

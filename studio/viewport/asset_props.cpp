@@ -3,6 +3,7 @@
 #include "viewport/splat_prop.h"
 
 #include <vtkActor.h>
+#include <vtkMatrix4x4.h>
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkPointData.h>
@@ -10,6 +11,8 @@
 #include <vtkPolyData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
+#include <vtkNew.h>
+#include <vtkProp3D.h>
 #include <vtkUnsignedCharArray.h>
 
 namespace mrc::studio {
@@ -32,6 +35,13 @@ vtkSmartPointer<vtkUnsignedCharArray> colours(const LargeArray<std::uint8_t>& rg
     c->SetNumberOfTuples(static_cast<vtkIdType>(rgb.size() / 3));
     std::copy(rgb.begin(), rgb.end(), c->GetPointer(0));
     return c;
+}
+
+// What an asset without per-vertex colours is drawn in: its first material, or neutral grey.
+Eigen::Vector3f naturalColour(const AssetData& data) {
+    if (const auto* mesh = std::get_if<TriangleMesh>(&data); mesh && !mesh->materials.empty())
+        return mesh->materials.front().diffuse_color.cast<float>();
+    return {0.85f, 0.85f, 0.85f};
 }
 
 vtkSmartPointer<vtkActor> actorFor(vtkPolyData* data) {
@@ -61,7 +71,7 @@ AssetProp makeAssetProp(std::shared_ptr<const AssetData> data) {
         if (cloud->hasColors()) poly->GetPointData()->SetScalars(colours(cloud->colors));
         auto actor = actorFor(poly);
         actor->GetProperty()->SetPointSize(2.0f);
-        if (!cloud->hasColors()) actor->GetProperty()->SetColor(0.85, 0.85, 0.85);
+        if (!cloud->hasColors()) actor->GetProperty()->SetColor(0.85, 0.85, 0.85);  // naturalColour
         out.prop = actor;
         out.elements = cloud->size();
     } else {
@@ -84,6 +94,36 @@ AssetProp makeAssetProp(std::shared_ptr<const AssetData> data) {
         out.elements = mesh.faceCount();
     }
     return out;
+}
+
+void applyAppearance(vtkProp* prop, const AssetData& data, const AssetAppearance& appearance) {
+    if (auto* splats = SplatProp::SafeDownCast(prop)) {
+        splats->setAppearance(appearance);
+        return;
+    }
+    auto* actor = vtkActor::SafeDownCast(prop);
+    if (!actor) return;
+    const bool own = !appearance.single_colour && actor->GetMapper()->GetInput() &&
+                     actor->GetMapper()->GetInput()->GetPointData()->GetScalars();
+    actor->GetMapper()->SetScalarVisibility(own ? 1 : 0);
+    if (appearance.single_colour) actor->GetProperty()->SetColor(appearance.colour[0], appearance.colour[1], appearance.colour[2]);
+    else if (!own) {  // no per-vertex colours: the colour it was made with
+        const Eigen::Vector3f c = naturalColour(data);
+        actor->GetProperty()->SetColor(c.x(), c.y(), c.z());
+    }
+    actor->GetProperty()->SetPointSize(appearance.point_size_px);
+    actor->GetProperty()->SetOpacity(appearance.opacity);
+}
+
+void setPropTransform(vtkProp* prop, const Eigen::Matrix4d& m) {
+    if (auto* splats = SplatProp::SafeDownCast(prop)) {
+        splats->setModelTransform(m);  // the renderer's model transform: SH stay in the splats' frame
+    } else if (auto* actor = vtkProp3D::SafeDownCast(prop)) {
+        vtkNew<vtkMatrix4x4> matrix;
+        for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < 4; ++c) matrix->SetElement(r, c, m(r, c));
+        actor->SetUserMatrix(matrix);
+    }
 }
 
 }  // namespace mrc::studio

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "mrc/model/scene.h"
+#include "scene/studio_asset.h"
 
 #include <vtkSmartPointer.h>
 
@@ -19,5 +20,11 @@ struct AssetProp {
 };
 
 AssetProp makeAssetProp(std::shared_ptr<const AssetData> data);
+
+// Colour, point size and opacity onto a prop makeAssetProp made.
+void applyAppearance(vtkProp* prop, const AssetData& data, const AssetAppearance& appearance);
+
+// The placement (model-to-world transform) of a prop makeAssetProp made.
+void setPropTransform(vtkProp* prop, const Eigen::Matrix4d& model_to_world);
 
 }  // namespace mrc::studio

@@ -7,10 +7,14 @@
 
 #include "mrc/model/gaussian_cloud.h"
 #include "mrc/render/renderer.h"
+#include "scene/studio_asset.h"
 
 #include <vtkProp.h>
 
 #include <memory>
+#include <optional>
+
+class vtkRenderer;
 
 namespace mrc::studio {
 
@@ -22,6 +26,8 @@ public:
     // The cloud is shared with the scene, not copied; uploaded on the next render.
     void setCloud(std::shared_ptr<const GaussianCloud> cloud);
     void setStyle(const render::SplatStyle& style);  // mask and colour mode, without re-upload
+    // The user's single colour and opacity, on top of the style (a scalar colouring wins over the colour).
+    void setAppearance(const AssetAppearance& appearance);
     void setModelTransform(const Eigen::Matrix4d& model_to_world);
 
     double* GetBounds() override;
@@ -29,6 +35,10 @@ public:
     void ReleaseGraphicsResources(vtkWindow* window) override;
 
     const render::FrameStats* lastFrame() const;
+
+    // The world point of the front-most visible splat centre within `radius_px` of the display
+    // point (VTK display coordinates, origin bottom left) in `renderer`'s view; nullopt when none.
+    std::optional<Eigen::Vector3d> pick(vtkRenderer* renderer, double display_x, double display_y, double radius_px = 6.0) const;
 
 protected:
     SplatProp();
@@ -40,8 +50,10 @@ private:
     render::ObjectId object_ = 0;
     bool upload_pending_ = false, style_pending_ = false;
     render::SplatStyle style_;
+    AssetAppearance appearance_;
     Eigen::Matrix4d model_ = Eigen::Matrix4d::Identity();
-    double bounds_[6] = {-1, 1, -1, 1, -1, 1};
+    double model_bounds_[6] = {-1, 1, -1, 1, -1, 1};
+    double bounds_[6] = {-1, 1, -1, 1, -1, 1};  // in the world
 };
 
 }  // namespace mrc::studio

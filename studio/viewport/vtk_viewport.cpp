@@ -1,11 +1,14 @@
 #include "viewport/vtk_viewport.h"
 
+#include "viewport/splat_prop.h"
+
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLExtraFunctions>
 #include <QWheelEvent>
 
 #include <algorithm>
+#include <cmath>
 
 #include <vtkAxesActor.h>
 #include <vtkCallbackCommand.h>
@@ -16,6 +19,8 @@
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkOpenGLFramebufferObject.h>
 #include <vtkOrientationMarkerWidget.h>
+#include <vtkPointPicker.h>
+#include <vtkPropCollection.h>
 #include <vtkPropPicker.h>
 #include <vtkRenderer.h>
 
@@ -48,6 +53,42 @@ VtkViewport::~VtkViewport() {
 
 vtkRenderer* VtkViewport::renderer() const { return renderer_; }
 vtkGenericOpenGLRenderWindow* VtkViewport::renderWindow() const { return window_; }
+vtkGenericRenderWindowInteractor* VtkViewport::interactor() const { return interactor_; }
+
+std::optional<Eigen::Vector3d> VtkViewport::pickPoint(const QPointF& position) {
+    const double ratio = devicePixelRatioF();
+    const double x = position.x() * ratio, y = (height() - position.y()) * ratio;
+    vtkCamera* camera = renderer_->GetActiveCamera();
+    Eigen::Vector3d eye;
+    camera->GetPosition(eye.data());
+    std::optional<Eigen::Vector3d> best;
+    auto consider = [&](const Eigen::Vector3d& p) {
+        if (!best || (p - eye).squaredNorm() < (*best - eye).squaredNorm()) best = p;
+    };
+    // VTK's actors by a hardware pick of their surfaces, points within a few pixels by a point pick.
+    makeCurrent();
+    vtkNew<vtkPropPicker> surface;
+    if (surface->Pick(x, y, 0, renderer_) && surface->GetViewProp()) {
+        Eigen::Vector3d p;
+        surface->GetPickPosition(p.data());
+        consider(p);
+    } else {
+        vtkNew<vtkPointPicker> points;
+        points->SetTolerance(4.0 / std::max(1.0, std::hypot(width() * ratio, height() * ratio)));
+        if (points->Pick(x, y, 0, renderer_) && points->GetPointId() >= 0) {
+            Eigen::Vector3d p;
+            points->GetPickPosition(p.data());
+            consider(p);
+        }
+    }
+    doneCurrent();
+    vtkPropCollection* props = renderer_->GetViewProps();
+    props->InitTraversal();
+    while (vtkProp* prop = props->GetNextProp())
+        if (auto* splats = SplatProp::SafeDownCast(prop))
+            if (const auto p = splats->pick(renderer_, x, y, 6.0 * ratio)) consider(*p);
+    return best;
+}
 
 void VtkViewport::onWindowEvent(vtkObject*, unsigned long event, void* data) {
     switch (event) {
@@ -192,18 +233,11 @@ void VtkViewport::mouseMoveEvent(QMouseEvent* event) { forwardMouse(event, vtkCo
 
 void VtkViewport::mouseDoubleClickEvent(QMouseEvent* event) {
     // Fly to the picked point: it becomes the centre of rotation.
-    const double ratio = devicePixelRatioF();
-    const int x = static_cast<int>(event->position().x() * ratio);
-    const int y = static_cast<int>((height() - event->position().y()) * ratio);
-    vtkNew<vtkPropPicker> picker;
-    makeCurrent();
-    if (picker->Pick(x, y, 0, renderer_)) {
-        double picked[3];
-        picker->GetPickPosition(picked);
-        renderer_->GetActiveCamera()->SetFocalPoint(picked);
+    if (const auto picked = pickPoint(event->position())) {
+        renderer_->GetActiveCamera()->SetFocalPoint(picked->data());
         renderer_->ResetCameraClippingRange();
+        emit pointPicked(*picked);
     }
-    doneCurrent();
     update();
     emit cameraChanged();
 }

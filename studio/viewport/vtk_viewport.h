@@ -8,6 +8,9 @@
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
 
+#include <Eigen/Core>
+
+#include <optional>
 #include <vector>
 
 class vtkGenericOpenGLRenderWindow;
@@ -29,6 +32,11 @@ public:
 
     vtkRenderer* renderer() const;
     vtkGenericOpenGLRenderWindow* renderWindow() const;
+    vtkGenericRenderWindowInteractor* interactor() const;
+
+    // The 3D point under a widget position (logical pixels): the nearest of VTK's actors (meshes,
+    // points) and the splat props' visible centres; nullopt over empty space.
+    std::optional<Eigen::Vector3d> pickPoint(const QPointF& position);
 
     void resetView();                         // frames everything visible
     void setStandardView(StandardView view);  // and frames it
@@ -39,6 +47,7 @@ public:
 
 signals:
     void cameraChanged();  // after an interaction moved the camera
+    void pointPicked(const Eigen::Vector3d& world_m);  // double-click on something
 
 protected:
     void initializeGL() override;

@@ -2,13 +2,17 @@
 #include "app/language.h"
 #include "app/main_window.h"
 #include "filters/filter_panel.h"
+#include "scene/asset_panel.h"
 #include "scene/scene_tree.h"
+#include "viewport/region_widgets.h"
 #include "viewport/vtk_viewport.h"
+#include "widgets/parameter_editor.h"
 
 #include "mrc/filters/filters.h"
 #include "mrc/io/load.h"
 
 #include <QElapsedTimer>
+#include <QPushButton>
 #include <QSlider>
 #include <QTimer>
 
@@ -16,7 +20,12 @@
 
 #include <QApplication>
 
+#include <vtkBoxRepresentation.h>
+#include <vtkBoxWidget2.h>
+#include <vtkCommand.h>
 #include <vtkRenderer.h>
+#include <vtkSphereRepresentation.h>
+#include <vtkSphereWidget2.h>
 #include <QDir>
 #include <QFileInfo>
 #include <QMenuBar>
@@ -222,6 +231,149 @@ private slots:
         window.setSideBySide(false);
         QVERIFY(left->HasViewProp(assets[0].prop) && left->HasViewProp(assets[1].prop));
         QVERIFY(!right->HasViewProp(assets[1].second_prop));
+    }
+
+    // The crop sphere and the box region in the viewport: the panel shows them, a finished drag
+    // refilters with the new region, and the kept count is core's for that region.
+    void regionWidgetsDriveTheFilters() {
+        const QString biker = QString(MRC_SHARED_DATA_DIR) + "/gaussians/biker.spz";
+        if (!QFile::exists(biker)) QSKIP("shared data not found: gaussians/biker.spz");
+        mrc::studio::MainWindow window;
+        window.viewport()->setFixedSize(480, 320);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.openFiles({biker}), 1);
+        const auto cloud = std::get<mrc::GaussianCloud>(mrc::io::load(biker.toStdString()).data);
+        mrc::studio::FilterPanel* panel = window.filterPanel();
+        mrc::studio::RegionWidgets* regions = window.regionWidgets();
+        QVERIFY(!regions->sphereShown() && !regions->boxShown());
+        panel->setTau(1.0);  // keep every shape: the regions alone decide
+        panel->setCropEnabled(true);
+        QVERIFY(regions->sphereShown());
+        // A drag of the sphere as the widget finishes it: centre on the first splat, radius 0.3 m.
+        const Eigen::Vector3d centre = cloud.mean(0).cast<double>();
+        auto* sphere = vtkSphereRepresentation::SafeDownCast(regions->sphereWidget()->GetRepresentation());
+        sphere->SetCenter(const_cast<double*>(centre.data()));
+        sphere->SetRadius(0.3);
+        regions->sphereWidget()->InvokeEvent(vtkCommand::EndInteractionEvent);
+        QVERIFY((panel->baseSettings().crop_centre_m - centre).norm() < 0.01);  // the panel shows 2 decimals
+        const auto in_sphere = mrc::filters::sphereCrop(cloud.means, mrc::filters::allIndices(cloud.size()),
+                                                        panel->baseSettings().crop_centre_m.cast<float>(), 0.3f);
+        QCOMPARE(panel->lastResult().kept, mrc::filters::anisotropyAtMost(cloud, in_sphere, 1.0f).size());
+        QVERIFY(panel->lastResult().kept < cloud.size());
+        window.viewport()->grabFramebuffer().save(QString(MRC_TEST_TMP_DIR) + "/viewport-crop-sphere.png");
+        window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-crop-sphere.png");
+
+        panel->setCropEnabled(false);
+        panel->setBoxEnabled(true);
+        QVERIFY(!regions->sphereShown() && regions->boxShown());
+        const Eigen::AlignedBox3d fitted = panel->baseSettings().box_m;
+        QVERIFY((regions->box().min() - fitted.min()).norm() < 1e-6);
+        // Drag the box to its lower half in y.
+        Eigen::AlignedBox3d half = fitted;
+        half.max().y() = fitted.center().y();
+        double bounds[6] = {half.min().x(), half.max().x(), half.min().y(), half.max().y(), half.min().z(), half.max().z()};
+        vtkBoxRepresentation::SafeDownCast(regions->boxWidget()->GetRepresentation())->PlaceWidget(bounds);
+        regions->boxWidget()->InvokeEvent(vtkCommand::EndInteractionEvent);
+        QVERIFY((panel->baseSettings().box_m.max() - half.max()).norm() < 1e-6);
+        const auto in_box = mrc::filters::boxCrop(cloud.means, mrc::filters::allIndices(cloud.size()), half.cast<float>());
+        QCOMPARE(panel->lastResult().kept, mrc::filters::anisotropyAtMost(cloud, in_box, 1.0f).size());
+        window.viewport()->grabFramebuffer();  // renders the refiltered frame
+        window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-box-region.png");
+    }
+
+    // The picker: a splat wall at z = 0 behind a point-cloud wall at z = -0.5, seen from the front
+    // (the PLY splats are RDF: the front camera looks along +z);
+    // the point under the centre is on the nearer one, then on the splats once the points hide.
+    void pickerReportsThePointUnderTheCursor() {
+        mrc::GaussianCloud splats;
+        splats.resize(101 * 101, 0);
+        for (int i = 0; i <= 100; ++i)
+            for (int j = 0; j <= 100; ++j)
+                splats.setSplat(static_cast<std::size_t>(i * 101 + j), {-1.0 + 0.02 * i, -1.0 + 0.02 * j, 0.0},
+                                Eigen::Quaterniond::Identity(), {0.01, 0.01, 0.01}, 0.9, {0.8, 0.3, 0.2});
+        mrc::PointCloud wall;
+        for (int i = 0; i <= 60; ++i)
+            for (int j = 0; j <= 60; ++j) wall.addPoint({float(-0.3 + 0.01 * i), float(-0.3 + 0.01 * j), -0.5f});
+        const QString splat_path = QString(MRC_TEST_TMP_DIR) + "/splat-wall.ply", wall_path = QString(MRC_TEST_TMP_DIR) + "/point-wall.ply";
+        mrc::io::writePlyGaussians(splat_path.toStdString(), splats);
+        mrc::io::writePlyPointCloud(wall_path.toStdString(), wall);
+        mrc::studio::MainWindow window;
+        window.viewport()->setFixedSize(400, 400);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.openFiles({splat_path, wall_path}), 2);
+        window.viewport()->setStandardView(mrc::studio::StandardView::Front);
+        QTest::qWait(50);
+        const QPointF centre(200, 200);
+        auto picked = window.viewport()->pickPoint(centre);
+        QVERIFY(picked.has_value());
+        QVERIFY2(std::abs(picked->z() + 0.5) < 1e-3 && picked->head<2>().norm() < 0.03,
+                 qPrintable(QString("picked %1 %2 %3").arg(picked->x()).arg(picked->y()).arg(picked->z())));
+        window.sceneTree()->topLevelItem(1)->child(0)->setCheckState(0, Qt::Unchecked);  // hide the points
+        picked = window.viewport()->pickPoint(centre);
+        QVERIFY(picked.has_value());
+        QVERIFY2(std::abs(picked->z()) < 1e-3 && picked->head<2>().norm() < 0.03,
+                 qPrintable(QString("picked %1 %2 %3").arg(picked->x()).arg(picked->y()).arg(picked->z())));
+        QVERIFY(!window.viewport()->pickPoint(QPointF(2, 2)).has_value());  // empty space in the corner
+        // A double-click there flies to it and reports it.
+        QSignalSpy spy(window.viewport(), &mrc::studio::VtkViewport::pointPicked);
+        QTest::mouseDClick(window.viewport(), Qt::LeftButton, {}, centre.toPoint());
+        QCOMPARE(spy.count(), 1);
+        QVERIFY(window.logText().contains("Picked: "));
+    }
+
+    // Appearance per asset: a single colour tints the splats, opacity 0 leaves the empty view; a
+    // reload with other import options (SPZ axes) reads the file again in place.
+    void appearanceAndImportOptions() {
+        const QString biker = QString(MRC_SHARED_DATA_DIR) + "/gaussians/biker.spz";
+        if (!QFile::exists(biker)) QSKIP("shared data not found: gaussians/biker.spz");
+        mrc::studio::MainWindow window;
+        window.viewport()->setFixedSize(320, 240);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        const QImage empty = window.viewport()->grabFramebuffer();
+        QCOMPARE(window.openFiles({biker}), 1);
+        const QImage own = window.viewport()->grabFramebuffer();
+        mrc::studio::AssetPanel* panel = window.assetPanel();
+        mrc::studio::AssetAppearance look = panel->appearance();
+        look.single_colour = true;
+        look.colour = {0.0f, 1.0f, 0.0f};
+        panel->setAppearance(look);
+        QVERIFY(window.assets()[0].appearance.single_colour);
+        const QImage green = window.viewport()->grabFramebuffer();
+        green.save(QString(MRC_TEST_TMP_DIR) + "/viewport-biker-green.png");
+        int greener = 0;
+        for (int y = 0; y < green.height(); ++y)
+            for (int x = 0; x < green.width(); ++x)
+                greener += green.pixelColor(x, y).green() > own.pixelColor(x, y).green() + 20;
+        QVERIFY2(greener > green.width() * green.height() / 20, qPrintable(QString("%1 greener pixels").arg(greener)));
+        look.opacity = 0.0f;
+        panel->setAppearance(look);
+        const QImage none = window.viewport()->grabFramebuffer();
+        int differ = 0;  // outside the orientation axes in the lower left, which turned with the camera
+        for (int y = 0; y < none.height() * 3 / 4; ++y)
+            for (int x = 0; x < none.width(); ++x) differ += none.pixel(x, y) != empty.pixel(x, y);
+        QCOMPARE(differ, 0);
+
+        // Import options: the SPZ importer's axes, read as RDF instead of the version's default.
+        QVERIFY(!panel->importOptions()->specs().empty());
+        QVERIFY(panel->importOptions()->editorFor("axes") != nullptr);
+        const auto before = std::get<mrc::GaussianCloud>(*window.assets()[0].data).means;
+        const auto as_rdf = std::get<mrc::GaussianCloud>(*[&] {
+            mrc::io::LoadOptions options;
+            options.options.set("axes", std::string("RDF"));
+            return std::make_shared<mrc::AssetData>(mrc::io::load(biker.toStdString(), options).data);
+        }());
+        panel->importOptions()->setValue("axes", std::string("RDF"));
+        panel->reloadButton()->click();
+        QTRY_VERIFY_WITH_TIMEOUT(!window.isLoading(), 20000);
+        QCOMPARE(window.assets().size(), std::size_t(1));
+        const auto& after = std::get<mrc::GaussianCloud>(*window.assets()[0].data);
+        QCOMPARE(after.means[1], as_rdf.means[1]);
+        QVERIFY(window.assets()[0].import_options.has("axes"));
+        QVERIFY(window.assets()[0].appearance.single_colour);  // the look stays
+        qInfo("first splat y: %g as loaded, %g as RDF", double(before[1]), double(after.means[1]));
     }
 
     void germanMenus() {

@@ -157,13 +157,22 @@ TEST(CpuRasterizer, MaskHidesAndDimsWithoutChangingTheRest) {
     const int left = 100 - 15, right = 100 + 15;  // splat centres: x = 100 ∓ 100·0.15
     EXPECT_GT(both.pixel(left, 100)[0], 200);
     EXPECT_EQ(hidden.pixel(left, 100)[0], 0);
-    EXPECT_GT(dimmed.pixel(left, 100)[0], 5);
-    EXPECT_LT(dimmed.pixel(left, 100)[0], 40);
+    EXPECT_GT(dimmed.pixel(left, 100)[3], 5);  // still there, faint, and grey
+    EXPECT_LT(dimmed.pixel(left, 100)[3], 40);
+    EXPECT_GT(dimmed.pixel(left, 100)[0], 0);
+    EXPECT_NEAR(dimmed.pixel(left, 100)[0], dimmed.pixel(left, 100)[1], 1);
     EXPECT_EQ(hidden.pixel(right, 100)[2], both.pixel(right, 100)[2]);
     style.mask_effect = MaskEffect::Highlight;
     style.highlight = {0, 1, 0};
     const RenderImage highlighted = renderSplatsCpu(g, Eigen::Matrix4d::Identity(), v, style);
     EXPECT_GT(highlighted.pixel(left, 100)[1], 200);  // the masked red splat drawn green
+    SplatStyle faint;
+    faint.opacity = 0.25f;
+    const RenderImage faded = renderSplatsCpu(g, Eigen::Matrix4d::Identity(), v, faint);
+    EXPECT_LT(faded.pixel(left, 100)[0], both.pixel(left, 100)[0] / 2);
+    EXPECT_GT(faded.pixel(left, 100)[0], 20);
+    faint.opacity = 1.5f;
+    EXPECT_THROW(renderSplatsCpu(g, Eigen::Matrix4d::Identity(), v, faint), ParameterError);
     EXPECT_LT(highlighted.pixel(left, 100)[0], 30);
     style = {};
     style.mode = ColourMode::Scalar;
@@ -240,6 +249,10 @@ TEST_F(GlRenderer, MatchesTheCpuReferenceOnAnisotropicAndRoundSplats) {
         EXPECT_GE(compare(cloud, view, style), 40.0) << sim::toString(profile) << " scalar + mask";
         style.mask_effect = MaskEffect::Highlight;
         EXPECT_GE(compare(cloud, view, style), 40.0) << sim::toString(profile) << " highlighted mask";
+        SplatStyle see_through;  // the studio's opacity control for overlays
+        see_through.opacity = 0.4f;
+        see_through.mode = ColourMode::Tint;
+        EXPECT_GE(compare(cloud, view, see_through), 40.0) << sim::toString(profile) << " tinted at 40 % opacity";
     }
 }
 

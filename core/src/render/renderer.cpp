@@ -59,7 +59,7 @@ struct SplatObject {
     bool antialiased = false;
     std::shared_ptr<const GaussianCloud> cloud;  // kept: its means give the depth keys, its SH may be pinned
     ColourMode mode = ColourMode::Sh;
-    float scalar_min = 0, scalar_max = 1, dim_opacity = 0.1f;
+    float scalar_min = 0, scalar_max = 1, dim_opacity = 0.1f, opacity = 1.0f;
     Eigen::Vector3f highlight{0.9f, 0.15f, 0.1f};
     Eigen::Vector3f tint{0.85f, 0.55f, 0.2f};
     int mask_mode = 0;
@@ -269,6 +269,7 @@ void Renderer::setStyle(ObjectId id, const SplatStyle& style) {
     o.scalar_max = style.scalar_max;
     o.tint = style.tint;
     o.dim_opacity = style.dim_opacity;
+    o.opacity = style.opacity;
     o.highlight = style.highlight;
     if (style.mode == ColourMode::Scalar) {
         glDeleteBuffers(1, &o.scalars);
@@ -418,6 +419,7 @@ void Renderer::Impl::drawLayer(std::span<const View> views, Layer layer) {
         glUniform3fv(program.uniform("u_tint"), 1, o.tint.data());
         glUniform1i(program.uniform("u_mask_mode"), o.mask_mode);
         glUniform1f(program.uniform("u_dim_opacity"), o.dim_opacity);
+        glUniform1f(program.uniform("u_opacity"), o.opacity);
         glUniform3fv(program.uniform("u_highlight"), 1, o.highlight.data());
         glUniform1i(program.uniform("u_antialiased"), o.antialiased ? 1 : 0);
         const Eigen::Matrix4d model_inverse = place.model.inverse();

@@ -87,6 +87,10 @@ Eigen::Vector3f shColour(int degree, const float* dc, const float* rest, const E
     return colour;
 }
 
+Eigen::Vector3f dimmedColour(const Eigen::Vector3f& colour) {
+    return Eigen::Vector3f::Constant(0.6f * colour.dot(Eigen::Vector3f(0.2126f, 0.7152f, 0.0722f)));
+}
+
 Eigen::Vector3f colourRamp(float t) {
     static const std::array<Eigen::Vector3f, 5> stops = {Eigen::Vector3f(0.267f, 0.005f, 0.329f), Eigen::Vector3f(0.231f, 0.322f, 0.545f),
                                                          Eigen::Vector3f(0.129f, 0.569f, 0.553f), Eigen::Vector3f(0.369f, 0.788f, 0.384f),

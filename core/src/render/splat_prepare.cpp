@@ -5,7 +5,13 @@
 namespace mrc::render::detail {
 
 Eigen::Vector3f styledColour(const GaussianCloud& cloud, std::size_t i, const SplatStyle& style, const Eigen::Vector3f& eye_in_model) {
-    if (style.mask_effect == MaskEffect::Highlight && !style.mask.empty() && style.mask[i]) return style.highlight;
+    const bool masked = !style.mask.empty() && style.mask[i];
+    if (style.mask_effect == MaskEffect::Highlight && masked) return style.highlight;
+    const Eigen::Vector3f colour = unmaskedColour(cloud, i, style, eye_in_model);
+    return masked && style.mask_effect == MaskEffect::Dim ? dimmedColour(colour) : colour;
+}
+
+Eigen::Vector3f unmaskedColour(const GaussianCloud& cloud, std::size_t i, const SplatStyle& style, const Eigen::Vector3f& eye_in_model) {
     switch (style.mode) {
         case ColourMode::Scalar: {
             const float span = style.scalar_max - style.scalar_min;
@@ -21,7 +27,7 @@ Eigen::Vector3f styledColour(const GaussianCloud& cloud, std::size_t i, const Sp
 }
 
 float styledOpacity(const GaussianCloud& cloud, std::size_t i, const SplatStyle& style) {
-    const float alpha = cloud.alpha(i);
+    const float alpha = cloud.alpha(i) * style.opacity;
     if (style.mask.empty() || !style.mask[i] || style.mask_effect == MaskEffect::Highlight) return alpha;
     return style.mask_effect == MaskEffect::Hide ? 0.0f : alpha * style.dim_opacity;
 }
@@ -34,6 +40,7 @@ void checkStyle(std::size_t splat_count, const SplatStyle& style) {
         throw ParameterError("the splat mask needs one entry per splat (" + std::to_string(splat_count) + "), got " +
                              std::to_string(style.mask.size()));
     if (!(style.dim_opacity >= 0.0f && style.dim_opacity <= 1.0f)) throw ParameterError("dim opacity must be in [0, 1]");
+    if (!(style.opacity >= 0.0f && style.opacity <= 1.0f)) throw ParameterError("splat opacity factor must be in [0, 1]");
 }
 
 }  // namespace mrc::render::detail

@@ -19,6 +19,8 @@ struct PreparedSplat {
 
 // The splat's colour under `style` for a camera at `eye_in_model` (the cloud's frame).
 Eigen::Vector3f styledColour(const GaussianCloud& cloud, std::size_t i, const SplatStyle& style, const Eigen::Vector3f& eye_in_model);
+// The same before the mask's effect.
+Eigen::Vector3f unmaskedColour(const GaussianCloud& cloud, std::size_t i, const SplatStyle& style, const Eigen::Vector3f& eye_in_model);
 // Opacity after the mask (hidden: 0, dimmed: × dim_opacity).
 float styledOpacity(const GaussianCloud& cloud, std::size_t i, const SplatStyle& style);
 

@@ -1,0 +1,167 @@
+#include "widgets/parameter_editor.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QLineEdit>
+#include <QSpinBox>
+
+#include <cmath>
+#include <limits>
+
+namespace mrc::studio {
+namespace {
+
+// Unit suffixes the names carry; they go into the editor, not the label.
+constexpr const char* kUnitSuffixes[] = {"_m", "_deg", "_s", "_px", "_mm", "_cm"};
+
+QString defaultText(const plugin::ParameterSpec& spec) {
+    QString text = QString::fromStdString(plugin::formatParameterValue(spec.default_value));
+    if (!spec.unit.empty()) text += " " + QString::fromStdString(spec.unit);
+    return text;
+}
+
+int decimalsFor(const plugin::ParameterSpec& spec) {
+    // Enough digits for the default and the minimum (e.g. 1e-6 cost thresholds).
+    double smallest = std::abs(std::get<double>(spec.default_value));
+    if (spec.minimum && *spec.minimum > 0) smallest = std::min(smallest > 0 ? smallest : *spec.minimum, *spec.minimum);
+    if (!(smallest > 0)) return 3;
+    return std::clamp(static_cast<int>(std::ceil(-std::log10(smallest))) + 2, 2, 9);
+}
+
+}  // namespace
+
+QString parameterLabel(const plugin::ParameterSpec& spec) {
+    std::string name = spec.name;
+    if (const auto dot = name.rfind('.'); dot != std::string::npos) name = name.substr(dot + 1);
+    for (const char* suffix : kUnitSuffixes) {
+        const std::string s(suffix);
+        if (name.size() > s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0) {
+            name.resize(name.size() - s.size());
+            break;
+        }
+    }
+    QString label = QString::fromStdString(name).replace('_', ' ');
+    if (!label.isEmpty()) label[0] = label[0].toUpper();
+    return label;
+}
+
+ParameterEditor::ParameterEditor(QWidget* parent) : QWidget(parent) {
+    form_ = new QFormLayout(this);
+    form_->setContentsMargins(0, 0, 0, 0);
+}
+
+void ParameterEditor::setParameters(const std::vector<plugin::ParameterSpec>& specs, const plugin::ParameterValues& values) {
+    while (form_->rowCount() > 0) form_->removeRow(0);
+    specs_ = specs;
+    editors_.clear();
+    for (const plugin::ParameterSpec& spec : specs_) {
+        const plugin::ParameterValue value = values.has(spec.name) ? values.all().at(spec.name) : spec.default_value;
+        QWidget* editor = nullptr;
+        const QString unit = spec.unit.empty() ? QString() : " " + QString::fromStdString(spec.unit);
+        switch (spec.type) {
+        case plugin::ParameterType::Bool: {
+            auto* box = new QCheckBox(this);
+            box->setChecked(std::get<bool>(value));
+            connect(box, &QCheckBox::toggled, this, &ParameterEditor::changed);
+            editor = box;
+            break;
+        }
+        case plugin::ParameterType::Int: {
+            auto* spin = new QSpinBox(this);
+            spin->setRange(spec.minimum ? static_cast<int>(*spec.minimum) : 0,
+                           spec.maximum ? static_cast<int>(std::min(*spec.maximum, 2e9)) : std::numeric_limits<int>::max());
+            spin->setValue(static_cast<int>(std::get<std::int64_t>(value)));
+            spin->setSuffix(unit);
+            connect(spin, &QSpinBox::valueChanged, this, &ParameterEditor::changed);
+            editor = spin;
+            break;
+        }
+        case plugin::ParameterType::Double: {
+            auto* spin = new QDoubleSpinBox(this);
+            spin->setDecimals(decimalsFor(spec));
+            spin->setRange(spec.minimum ? *spec.minimum : -1e9, spec.maximum ? *spec.maximum : 1e9);
+            const double v = std::get<double>(value);
+            spin->setSingleStep(v != 0 ? std::pow(10.0, std::floor(std::log10(std::abs(v)))) / 2 : 0.1);
+            spin->setValue(v);
+            spin->setSuffix(unit);
+            connect(spin, &QDoubleSpinBox::valueChanged, this, &ParameterEditor::changed);
+            editor = spin;
+            break;
+        }
+        case plugin::ParameterType::String: {
+            auto* line = new QLineEdit(QString::fromStdString(std::get<std::string>(value)), this);
+            connect(line, &QLineEdit::editingFinished, this, &ParameterEditor::changed);
+            editor = line;
+            break;
+        }
+        case plugin::ParameterType::Choice: {
+            auto* combo = new QComboBox(this);
+            for (const std::string& choice : spec.choices) combo->addItem(QString::fromStdString(choice));
+            combo->setCurrentText(QString::fromStdString(std::get<std::string>(value)));
+            connect(combo, &QComboBox::currentIndexChanged, this, &ParameterEditor::changed);
+            editor = combo;
+            break;
+        }
+        }
+        editor->setObjectName(QString::fromStdString(spec.name));
+        // Core's descriptions are English; the frame around them is translated.
+        editor->setToolTip(tr("%1\nDefault: %2").arg(QString::fromStdString(spec.description), defaultText(spec)));
+        form_->addRow(parameterLabel(spec), editor);
+        editors_.push_back(editor);
+    }
+}
+
+plugin::ParameterValue ParameterEditor::valueOf(std::size_t i) const {
+    QWidget* editor = editors_[i];
+    switch (specs_[i].type) {
+    case plugin::ParameterType::Bool: return static_cast<QCheckBox*>(editor)->isChecked();
+    case plugin::ParameterType::Int: return static_cast<std::int64_t>(static_cast<QSpinBox*>(editor)->value());
+    case plugin::ParameterType::Double: return static_cast<QDoubleSpinBox*>(editor)->value();
+    case plugin::ParameterType::String: return static_cast<QLineEdit*>(editor)->text().toStdString();
+    case plugin::ParameterType::Choice: return static_cast<QComboBox*>(editor)->currentText().toStdString();
+    }
+    return {};
+}
+
+plugin::ParameterValues ParameterEditor::values() const {
+    plugin::ParameterValues out;
+    for (std::size_t i = 0; i < specs_.size(); ++i) out.set(specs_[i].name, valueOf(i));
+    return out;
+}
+
+plugin::ParameterValues ParameterEditor::changedValues() const {
+    plugin::ParameterValues out;
+    for (std::size_t i = 0; i < specs_.size(); ++i) {
+        const plugin::ParameterValue v = valueOf(i);
+        bool same = v == specs_[i].default_value;
+        // Spin boxes round to their decimals: compare doubles at that precision.
+        if (const auto* d = std::get_if<double>(&v))
+            same = std::abs(*d - std::get<double>(specs_[i].default_value)) <=
+                   0.5 * std::pow(10.0, -static_cast<QDoubleSpinBox*>(editors_[i])->decimals());
+        if (!same) out.set(specs_[i].name, v);
+    }
+    return out;
+}
+
+void ParameterEditor::setValue(const std::string& name, const plugin::ParameterValue& value) {
+    for (std::size_t i = 0; i < specs_.size(); ++i) {
+        if (specs_[i].name != name) continue;
+        QWidget* editor = editors_[i];
+        if (const auto* b = std::get_if<bool>(&value)) static_cast<QCheckBox*>(editor)->setChecked(*b);
+        else if (const auto* n = std::get_if<std::int64_t>(&value)) static_cast<QSpinBox*>(editor)->setValue(static_cast<int>(*n));
+        else if (const auto* d = std::get_if<double>(&value)) static_cast<QDoubleSpinBox*>(editor)->setValue(*d);
+        else if (specs_[i].type == plugin::ParameterType::Choice)
+            static_cast<QComboBox*>(editor)->setCurrentText(QString::fromStdString(std::get<std::string>(value)));
+        else static_cast<QLineEdit*>(editor)->setText(QString::fromStdString(std::get<std::string>(value)));
+    }
+}
+
+QWidget* ParameterEditor::editorFor(const std::string& name) const {
+    for (std::size_t i = 0; i < specs_.size(); ++i)
+        if (specs_[i].name == name) return editors_[i];
+    return nullptr;
+}
+
+}  // namespace mrc::studio
