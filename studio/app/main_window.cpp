@@ -130,6 +130,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         if (filtered_asset_ < 0) return region_widgets_->hide();
         region_widgets_->show(settings, assets_.at(static_cast<std::size_t>(filtered_asset_)).placement.matrix());
     });
+    connect(filter_panel_, &FilterPanel::settingsChanged, this, [this](const FilterSettings& settings) {
+        if (filtered_asset_ >= 0) assets_.at(static_cast<std::size_t>(filtered_asset_)).filters = settings;
+    });
     connect(region_widgets_, &RegionWidgets::sphereMoved, filter_panel_, &FilterPanel::setCropSphere);
     connect(region_widgets_, &RegionWidgets::boxMoved, filter_panel_, &FilterPanel::setBox);
     for (VtkViewport* view : {viewport_, second_viewport_})
@@ -318,7 +321,8 @@ void MainWindow::selectAsset(int index) {
         if (filtered_prop_) filtered_prop_->setStyle({});  // the previous one shows unfiltered again
         filtered_prop_ = splats;
         filtered_asset_ = index;
-        filter_panel_->setCloud(std::shared_ptr<const GaussianCloud>(asset.data, &std::get<GaussianCloud>(*asset.data)));
+        const std::optional<FilterSettings> saved = asset.filters;  // the panel writes the asset's settings back as it shows them
+        filter_panel_->setCloud(std::shared_ptr<const GaussianCloud>(asset.data, &std::get<GaussianCloud>(*asset.data)), saved);
     }
 }
 

@@ -142,12 +142,40 @@ void FilterPanel::retranslate() {
     refilter();
 }
 
-void FilterPanel::setCloud(std::shared_ptr<const GaussianCloud> cloud) {
+void FilterPanel::setCloud(std::shared_ptr<const GaussianCloud> cloud, const std::optional<FilterSettings>& settings) {
     filters_ = cloud ? std::make_unique<LiveSourceFilters>(std::move(cloud)) : nullptr;
     log_rho_.clear();
     setEnabled(filters_ != nullptr);
-    fitBoxToCloud();  // a box that fits this reconstruction, applied when the user enables it
+    const FilterSettings s = settings.value_or(FilterSettings{});
+    {
+        // Showing the asset's settings is not the user changing them: one refilter at the end.
+        const QSignalBlocker b0(crop_), b1(crop_radius_), b2(centre_[0]), b3(centre_[1]), b4(centre_[2]), b5(box_), b6(density_),
+            b7(density_cell_), b8(density_min_), b9(min_opacity_), b10(removed_effect_), b11(colour_by_rho_);
+        crop_->setChecked(s.base.crop);
+        crop_radius_->setValue(s.base.crop_radius_m);
+        for (int k = 0; k < 3; ++k) centre_[k]->setValue(s.base.crop_centre_m[k]);
+        box_->setChecked(s.base.box);
+        density_->setChecked(s.base.density);
+        density_cell_->setValue(s.base.density_cell_m);
+        density_min_->setValue(s.base.density_min_points);
+        min_opacity_->setValue(s.base.min_opacity);
+        removed_effect_->setCurrentIndex(std::clamp(s.removed_effect, 0, 2));
+        colour_by_rho_->setChecked(s.colour_by_rho);
+    }
+    base_.box_m = s.base.box_m;
+    tau_ = s.tau;
+    if (!settings) fitBoxToCloud();  // a box that fits this reconstruction, applied when the user enables it
     baseChanged();
+    if (tau_) setTau(tau_);  // the slider to the saved τ
+}
+
+FilterSettings FilterPanel::settings() const {
+    FilterSettings s;
+    s.base = base_;
+    s.tau = tau_;
+    s.removed_effect = removed_effect_->currentIndex();
+    s.colour_by_rho = colour_by_rho_->isChecked();
+    return s;
 }
 
 void FilterPanel::fitBoxToCloud() {
@@ -244,6 +272,7 @@ void FilterPanel::refilter() {
         style.scalar_max = 0.0f;
     }
     emit styleChanged(style);
+    emit settingsChanged(settings());
 }
 
 }  // namespace mrc::studio

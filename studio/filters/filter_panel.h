@@ -28,7 +28,9 @@ class FilterPanel : public QWidget {
 public:
     explicit FilterPanel(QWidget* parent = nullptr);
 
-    void setCloud(std::shared_ptr<const GaussianCloud> cloud);  // null: nothing to filter
+    // null: nothing to filter. Without settings the defaults, with a box fitted to the splats.
+    void setCloud(std::shared_ptr<const GaussianCloud> cloud, const std::optional<FilterSettings>& settings = std::nullopt);
+    FilterSettings settings() const;
     void setTau(std::optional<double> tau);                      // nullopt = auto (median)
     QSlider* tauSlider() const { return tau_slider_; }
     // From the viewport's widgets (model frame of the reconstruction); refilter as if typed.
@@ -44,6 +46,7 @@ signals:
     void styleChanged(const mrc::render::SplatStyle& style);
     // The crop sphere and box as they are now, for the viewport's widgets (model frame).
     void regionsChanged(const mrc::studio::BaseFilterSettings& settings);
+    void settingsChanged(const mrc::studio::FilterSettings& settings);  // after every refilter
 
 protected:
     void changeEvent(QEvent* event) override;

@@ -29,6 +29,14 @@ struct BaseFilterSettings {
     double min_opacity = 0.0;  // 0 = off
 };
 
+// Everything the Filters panel holds for one reconstruction; kept with the asset and its project.
+struct FilterSettings {
+    BaseFilterSettings base;
+    std::optional<double> tau;  // nullopt = auto (median ρ)
+    int removed_effect = 1;     // 0 hide, 1 dim, 2 highlight in red
+    bool colour_by_rho = false;
+};
+
 struct LiveFilterResult {
     std::size_t kept = 0, total = 0;
     float tau_used = 1.0f;

@@ -4,6 +4,7 @@
 
 #include "mrc/model/scene.h"
 #include "mrc/model/transform.h"
+#include "filters/live_filters.h"
 #include "mrc/plugin/parameters.h"
 
 #include <QString>
@@ -31,6 +32,7 @@ struct StudioAsset {
     plugin::ParameterValues import_options;  // what the importer was given (e.g. SPZ axes)
     AssetAppearance appearance;
     Transform placement;                     // model to world (a registration result moves the source)
+    std::optional<FilterSettings> filters;   // splats: the Filters panel's settings, once touched
     vtkSmartPointer<vtkProp> prop;         // in the main viewport
     vtkSmartPointer<vtkProp> second_prop;  // in the second viewport (side by side), made on demand
     bool isReconstruction() const { return std::holds_alternative<GaussianCloud>(*data) || std::holds_alternative<TriangleMesh>(*data); }

@@ -280,6 +280,22 @@ private slots:
         QCOMPARE(panel->lastResult().kept, mrc::filters::anisotropyAtMost(cloud, in_box, 1.0f).size());
         window.viewport()->grabFramebuffer();  // renders the refiltered frame
         window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-box-region.png");
+
+        // The settings belong to the asset: select another reconstruction and come back.
+        mrc::GaussianCloud other;
+        other.resize(10, 0);
+        for (std::size_t i = 0; i < other.size(); ++i)
+            other.setSplat(i, {double(i), 0, 0}, Eigen::Quaterniond::Identity(), {0.1, 0.1, 0.1}, 0.5, {0.5, 0.5, 0.5});
+        const QString other_path = QString(MRC_TEST_TMP_DIR) + "/ten-splats.ply";
+        mrc::io::writePlyGaussians(other_path.toStdString(), other);
+        const std::size_t kept_in_box = panel->lastResult().kept;
+        QCOMPARE(window.openFiles({other_path}), 1);  // selected: the panel shows its defaults
+        QVERIFY(!panel->settings().base.box);
+        QCOMPARE(panel->lastResult().total, std::size_t(10));
+        window.sceneTree()->setCurrentItem(window.sceneTree()->topLevelItem(0)->child(0));
+        QVERIFY(panel->settings().base.box && panel->settings().tau && *panel->settings().tau == 1.0);
+        QCOMPARE(panel->lastResult().kept, kept_in_box);
+        QVERIFY(regions->boxShown());
     }
 
     // The picker: a splat wall at z = 0 behind a point-cloud wall at z = -0.5, seen from the front
