@@ -44,6 +44,9 @@ add_library(mrc_core SHARED
   src/registration/coarse.cpp
   src/registration/fine.cpp
   src/registration/pipeline.cpp
+  src/registration/pipeline_parameters.cpp
+  src/registration/residuals.cpp
+  src/registration/result_export.cpp
   src/registration/builtin_estimators.cpp
   src/eval/trajectory.cpp
   src/eval/controlled.cpp

@@ -1,6 +1,9 @@
 #include "mrc/io/load.h"
 #include "mrc/model/apply_transform.h"
 #include "mrc/registration/pipeline.h"
+#include "mrc/registration/pipeline_parameters.h"
+#include "mrc/registration/residuals.h"
+#include "mrc/registration/result_export.h"
 #include "mrc/sample/sample_scene.h"
 #include "mrc/util/error.h"
 #include "mrc/util/random.h"
@@ -117,6 +120,140 @@ TEST(Pipeline, PresetsAndBadParameters) {
     EXPECT_THROW(registerAssets(GaussianCloud{}, PointCloud{}, params), ParameterError);
     const RegistrationResult empty = registerAssets(PointCloud{}, PointCloud{}, PipelineParams{});
     EXPECT_FALSE(empty.validity.valid);
+}
+
+TEST(Pipeline, ParametersByNameRoundTripAndValidate) {
+    const auto specs = pipelineParameterSpecs();
+    EXPECT_GT(specs.size(), 30u);
+    for (const auto& spec : specs) EXPECT_FALSE(spec.description.empty()) << spec.name;
+    // Defaults are PipelineParams' own.
+    const PipelineParams defaults;
+    const auto values = pipelineParameterValues(defaults);
+    for (const auto& spec : specs) EXPECT_EQ(values.all().at(spec.name), spec.default_value) << spec.name;
+    PipelineParams p = preset("robust");
+    plugin::ParameterValues changes;
+    changes.set("tls.noise_bound_m", 0.07);
+    changes.set("features.max_correspondences", std::int64_t(1234));
+    changes.set("target.density", false);
+    changes.set("features.ratio", 0.9);
+    applyPipelineParameters(p, changes);
+    EXPECT_DOUBLE_EQ(p.tls.noise_bound_m, 0.07);
+    EXPECT_EQ(p.features.match.max_correspondences, 1234u);
+    EXPECT_FALSE(p.target.density);
+    EXPECT_FLOAT_EQ(p.features.match.ratio, 0.9f);
+    EXPECT_EQ(p.ransac.iterations, 100000);  // untouched: the preset's
+    PipelineParams copy;
+    applyPipelineParameters(copy, pipelineParameterValues(p));
+    EXPECT_EQ(toJson(copy).dump(), toJson(p).dump());
+    plugin::ParameterValues bad;
+    bad.set("tls.noise_bound_m", -1.0);
+    EXPECT_THROW(applyPipelineParameters(p, bad), ParameterError);
+    plugin::ParameterValues unknown;
+    unknown.set("tls.magic", 1.0);
+    EXPECT_THROW(applyPipelineParameters(p, unknown), ParameterError);
+    plugin::ParameterValues wrong_type;
+    wrong_type.set("fine.max_iterations", 2.5);
+    EXPECT_THROW(applyPipelineParameters(p, wrong_type), ParameterError);
+}
+
+TEST(Residuals, NearestPointAndLocalPlaneOnAnOffsetPlane) {
+    PointCloud target;  // z = 0 on a 5 cm grid
+    for (int i = 0; i < 40; ++i)
+        for (int j = 0; j < 40; ++j) target.addPoint({0.05f * i, 0.05f * j, 0.0f});
+    FloatArray source;
+    for (int i = 5; i < 35; ++i)
+        for (int j = 5; j < 35; ++j)
+            for (float v : {0.05f * i + 0.013f, 0.05f * j + 0.021f, -0.5f}) source.push_back(v);  // off the grid, 0.5 m below
+    const Transform lift = Transform::fromMatrix([] {
+        Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+        m(2, 3) = 0.515;  // moves the source to 15 mm above the plane
+        return m;
+    }(), 1e-9);
+    const Residuals nearest = computeResiduals(source, lift, target);
+    ResidualParams plane_params;
+    plane_params.mode = ResidualMode::LocalPlane;
+    const Residuals plane = computeResiduals(source, lift, target, plane_params);
+    ASSERT_EQ(plane.distance_m.size(), 900u);
+    for (float d : plane.distance_m) EXPECT_NEAR(d, 0.015f, 1e-4f);
+    for (float d : nearest.distance_m) EXPECT_GT(d, 0.02f);  // the grid spacing adds to it
+    EXPECT_DOUBLE_EQ(plane.within_1cm, 0.0);
+    EXPECT_DOUBLE_EQ(plane.within_2cm, 1.0);
+    EXPECT_NEAR(plane.median_m, 0.015, 1e-4);
+    EXPECT_LT(nearest.within_2cm, 0.01);
+    const auto histogram = residualHistogram(plane.distance_m, 0.05, 5);  // 1 cm bins
+    EXPECT_EQ(histogram[1], 900u);
+    EXPECT_THROW(computeResiduals(source, lift, PointCloud{}), ParameterError);
+    EXPECT_THROW(residualHistogram(plane.distance_m, 0.0, 5), ParameterError);
+}
+
+TEST(ResultExport, AnchoredDocumentUnityConventionAndReadingBack) {
+    const Transform t = Transform::fromMatrix([] {
+        Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+        m.block<3, 3>(0, 0) = Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.3, 1.0, -0.2).normalized()).toRotationMatrix();
+        m.block<3, 1>(0, 3) = Eigen::Vector3d(0.5, -1.25, 2.0);
+        return m;
+    }());
+    RegistrationResult result;
+    result.transform = result.coarse_transform = t;
+    result.validity.valid = true;
+    AnchorFrame anchor;
+    anchor.kind = "spatial_anchor";
+    anchor.name = "living-room";
+    anchor.uuid = "0f8fad5b-d9cb-469f-a165-70867728950e";
+    const auto doc = anchoredDocument(result, preset("fast"), anchor, nullptr, nullptr);
+    EXPECT_EQ(doc["schema"], "mrcompare.registration/1");
+    EXPECT_EQ(doc["anchor"]["uuid"], anchor.uuid);
+    EXPECT_EQ(doc["handedness"], "right");
+    EXPECT_EQ(doc["methods"]["coarse"], "tls");
+    EXPECT_DOUBLE_EQ(doc["parameter_values"]["features.voxel_m"].get<double>(), 0.15);  // the preset's
+    EXPECT_EQ(anchorFromDocument(doc).name, "living-room");
+    // Unity: the matrix is S M S, and its quaternion (x, y, z, w) gives the same rotation.
+    const auto& u = doc["unity"];
+    Eigen::Matrix4d mu;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) mu(r, c) = u["matrix_row_major"][r][c].get<double>();
+    const Eigen::Matrix4d s = Eigen::Vector4d(1, 1, -1, 1).asDiagonal();
+    EXPECT_LT((mu - s * t.matrix() * s).norm(), 1e-12);
+    const Eigen::Quaterniond qu(u["quaternion_xyzw"][3].get<double>(), u["quaternion_xyzw"][0].get<double>(),
+                                u["quaternion_xyzw"][1].get<double>(), u["quaternion_xyzw"][2].get<double>());
+    EXPECT_LT((qu.toRotationMatrix() - mu.block<3, 3>(0, 0)).norm(), 1e-9);
+    EXPECT_DOUBLE_EQ(u["position_m"][2].get<double>(), -2.0);
+    // Reading back: the document, and the 4x4 text.
+    const std::string dir = test::tempDir("result-export");
+    {
+        std::ofstream(dir + "/result.json") << doc.dump(2);
+        std::ofstream(dir + "/matrix.txt") << matrixText(t, "source to scan");
+    }
+    EXPECT_LT((readTransformFile(dir + "/result.json").matrix() - t.matrix()).norm(), 1e-9);
+    EXPECT_LT((readTransformFile(dir + "/matrix.txt").matrix() - t.matrix()).norm(), 1e-12);
+    std::ofstream(dir + "/short.txt") << "1 0 0 0\n0 1 0\n";
+    try {
+        readTransformFile(dir + "/short.txt");
+        FAIL() << "a short matrix was read";
+    } catch (const FileError& e) {
+        EXPECT_NE(std::string(e.what()).find("short.txt"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
+    }
+    anchor.uuid = "not-a-uuid";
+    EXPECT_THROW(anchoredDocument(result, PipelineParams{}, anchor, nullptr, nullptr), ParameterError);
+}
+
+TEST(Pipeline, CropCentreAndBoxSelectTheSource) {
+    sample::SampleSceneParams params;
+    const auto scene = sample::generateSampleScene(params);
+    PipelineParams p = preset("paper-realworld");
+    p.source.box_m = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(1e3), Eigen::Vector3d::Constant(1e3 + 1));  // far from everything
+    const RegistrationResult nothing = registerAssets(scene.reconstruction, scene.scan, p);
+    EXPECT_FALSE(nothing.validity.valid);
+    EXPECT_EQ(nothing.source_after_filters, 0u);
+    p.source.box_m.reset();
+    p.source.crop_centre_m = Eigen::Vector3d::Constant(1e3);
+    EXPECT_EQ(registerAssets(scene.reconstruction, scene.scan, p).source_after_filters, 0u);
+    p.source.crop_centre_m.setZero();
+    const RegistrationResult all = registerAssets(scene.reconstruction, scene.scan, p);
+    EXPECT_TRUE(all.validity.valid);
+    EXPECT_EQ(all.coarse_correspondences.size(), all.correspondences);
+    EXPECT_EQ(all.coarse_inlier_indices.size(), all.coarse_inliers);
 }
 
 TEST(Pipeline, EveryCoarseAndFineCombinationOnASyntheticRoom) {

@@ -22,32 +22,6 @@ std::string readTextFile(const std::string& path) {
     return text.str();
 }
 
-Transform readTransformFile(const std::string& path) {
-    const std::string content = readTextFile(path);
-    const auto first = content.find_first_not_of(" \t\r\n");
-    if (first != std::string::npos && content[first] == '{') {
-        try {
-            const auto json = nlohmann::json::parse(content);
-            return transformFromJson(json.contains("transform") ? json.at("transform") : json);
-        } catch (const nlohmann::json::exception& e) {
-            throw FileError(path, std::string("not a transform JSON: ") + e.what());
-        }
-    }
-    Eigen::Matrix4d m;
-    std::istringstream lines(content);
-    std::string line;
-    int row = 0;
-    while (std::getline(lines, line) && row < 4) {
-        if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
-        std::istringstream values(line);
-        for (int c = 0; c < 4; ++c)
-            if (!(values >> m(row, c))) throw FileError(path, "a 4x4 matrix needs 4 numbers per row", FileLocation::atLine(static_cast<std::uint64_t>(row + 1)));
-        ++row;
-    }
-    if (row != 4) throw FileError(path, "a 4x4 matrix needs 4 rows");
-    return Transform::fromMatrix(m);
-}
-
 int reportError(Context& context, const std::string& message) {
     context.err << "mrcompare: error: " << message << "\n";
     return 1;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "mrc/model/transform.h"
+#include "mrc/registration/result_export.h"
 
 #include <CLI/CLI.hpp>
 
@@ -33,8 +34,8 @@ void addRenderCommand(CLI::App& app, Context& context);
 // throws FileError when it cannot be opened.
 std::string readTextFile(const std::string& path);
 
-// A transform from a registration result or transform JSON, or a row-major 4x4 text file.
-Transform readTransformFile(const std::string& path);
+// Transforms from files: registration::readTransformFile (mrc/registration/result_export.h).
+using mrc::registration::readTransformFile;
 
 // "mrcompare: error: <message>"; returns 1 for use as an exit code.
 int reportError(Context& context, const std::string& message);

@@ -128,7 +128,8 @@ RegistrationResult registerAssets(const AssetData& source_data, const PointCloud
         filters::Indices keep = filters::allIndices(splats->size());
         // The filters read an empty index list as "all", so the chain stops once nothing is left.
         if (sf.enabled) {
-            keep = filters::sphereCrop(splats->means, keep, Eigen::Vector3f::Zero(), static_cast<float>(sf.crop_radius_m));
+            keep = filters::sphereCrop(splats->means, keep, sf.crop_centre_m.cast<float>(), static_cast<float>(sf.crop_radius_m));
+            if (!keep.empty() && sf.box_m) keep = filters::boxCrop(splats->means, keep, sf.box_m->cast<float>());
             if (!keep.empty())
                 keep = filters::voxelDensity(splats->means, keep, static_cast<float>(sf.density_cell_m), sf.density_min_points);
             if (!keep.empty() && sf.min_opacity > 0)
@@ -144,7 +145,8 @@ RegistrationResult registerAssets(const AssetData& source_data, const PointCloud
             source = std::get<PointCloud>(source_data);
         result.source_points = source.size();
         if (sf.enabled) {
-            filters::Indices keep = filters::sphereCrop(source.positions, {}, Eigen::Vector3f::Zero(), static_cast<float>(sf.crop_radius_m));
+            filters::Indices keep = filters::sphereCrop(source.positions, {}, sf.crop_centre_m.cast<float>(), static_cast<float>(sf.crop_radius_m));
+            if (!keep.empty() && sf.box_m) keep = filters::boxCrop(source.positions, keep, sf.box_m->cast<float>());
             if (!keep.empty())
                 keep = filters::voxelDensity(source.positions, keep, static_cast<float>(sf.density_cell_m), sf.density_min_points);
             source = subset(source, keep);
@@ -199,6 +201,8 @@ RegistrationResult registerAssets(const AssetData& source_data, const PointCloud
         }
         coarse = estimate.transform;
         result.coarse_inliers = estimate.inliers.size();
+        result.coarse_correspondences = correspondences;
+        result.coarse_inlier_indices = estimate.inliers;
         if (!estimate.validity.valid) {
             result.validity = estimate.validity;
             result.coarse_transform = result.transform = coarse;
@@ -266,6 +270,10 @@ nlohmann::json toJson(const PipelineParams& p) {
     return {{"source_filters",
              {{"enabled", p.source.enabled},
               {"crop_radius_m", p.source.crop_radius_m},
+              {"crop_centre_m", {p.source.crop_centre_m.x(), p.source.crop_centre_m.y(), p.source.crop_centre_m.z()}},
+              {"box_m", p.source.box_m ? nlohmann::json{{"min", {p.source.box_m->min().x(), p.source.box_m->min().y(), p.source.box_m->min().z()}},
+                                                         {"max", {p.source.box_m->max().x(), p.source.box_m->max().y(), p.source.box_m->max().z()}}}
+                                       : nlohmann::json(nullptr)},
               {"density_cell_m", p.source.density_cell_m},
               {"density_min_points", p.source.density_min_points},
               {"tau", p.source.tau < 0 ? nlohmann::json("auto") : nlohmann::json(p.source.tau)},

@@ -11,7 +11,10 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <Eigen/Geometry>
+
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,7 +27,9 @@ CoarseMethod coarseMethodFromString(const std::string& name);  // "tls", "turbo"
 struct PipelineParams {
     struct SourceFilters {
         bool enabled = true;
-        double crop_radius_m = 10.0;                      // about the model's origin (paper: 10 m)
+        double crop_radius_m = 10.0;                      // about the crop centre (paper: 10 m about the model's origin)
+        Eigen::Vector3d crop_centre_m = Eigen::Vector3d::Zero();  // in the source's own frame
+        std::optional<Eigen::AlignedBox3d> box_m;         // a region of interest in the source's frame (none: no box)
         double density_cell_m = 0.2;                      // voxel-hash density filter (paper: 0.2 m ...
         int density_min_points = 3;                       // ... and 3 points)
         double tau = -1.0;                                // anisotropy threshold; negative = auto (median ρ)
@@ -78,6 +83,10 @@ struct RegistrationResult {
     TlsCliqueReport tls;
     MatchStats matching;
     std::vector<FineIteration> fine_history;
+    // The coarse stage's input and verdict, for drawing: keypoint pairs (source frame, target
+    // frame) and which of them the estimate kept.
+    Correspondences coarse_correspondences;
+    std::vector<std::uint32_t> coarse_inlier_indices;
     std::vector<StageTiming> timings;
     double total_seconds = 0.0;
     float tau_used = 0.0f;

@@ -18,11 +18,6 @@ namespace mrc::cli {
 namespace {
 
 
-nlohmann::json fileFacts(const std::string& path, const io::LoadResult& loaded) {
-    return {{"path", path}, {"content_hash", contentHashOfFile(path)}, {"format", loaded.format},
-            {"kind", toString(kindOf(loaded.data))}};
-}
-
 }  // namespace
 
 void addRegisterCommand(CLI::App& app, Context& context) {
@@ -129,8 +124,8 @@ void addRegisterCommand(CLI::App& app, Context& context) {
             const registration::RegistrationResult result =
                 registration::registerAssets(source.data, *target_cloud, params, initial);
             nlohmann::json document = registration::toJson(result, params);
-            document["source"] = fileFacts(a->source, source);
-            document["target"] = fileFacts(a->target, target);
+            document["source"] = registration::fileFacts(a->source, source);
+            document["target"] = registration::fileFacts(a->target, target);
             if (!a->out.empty())
                 writeFileAtomically(a->out, [&](std::ostream& out) { out << document.dump(2) << "\n"; });
             if (!a->aligned.empty()) {

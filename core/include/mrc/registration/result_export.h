@@ -1,0 +1,49 @@
+// What leaves the product after a registration: the result document anchored to a frame the
+// headset knows (schema mrcompare.registration/1, docs/registration-result.md), the same transform
+// in Unity's left-handed convention, a plain 4x4 text file, and reading any of them back.
+#pragma once
+
+#include "mrc/io/load.h"
+#include "mrc/registration/pipeline.h"
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <string>
+
+namespace mrc::registration {
+
+// The frame the transform is anchored to: the scan's own frame, or a named spatial anchor (a Quest
+// spatial anchor's UUID, for example) in which the scan was taken.
+struct AnchorFrame {
+    std::string kind = "scan_frame";  // "scan_frame" or "spatial_anchor"
+    std::string name = "scan";
+    std::string uuid;                 // optional; 8-4-4-4-12 hex when given
+    std::string up_axis = "+y";       // of the target frame: "+y" (OpenXR, Quest), "+z", "-y" (RDF captures)
+};
+
+// Path, content hash, importer and kind of an input file, as the document records them.
+nlohmann::json fileFacts(const std::string& path, const io::LoadResult& loaded);
+
+// The complete result document: toJson(result, params) plus `anchor`, `handedness` ("right"),
+// `unity` (the transform in Unity's left-handed, z-flipped convention), `methods` and
+// `parameter_values` (every parameter by name, enough to repeat the run), and the input files
+// when given (objects from fileFacts; null leaves them out). Throws ParameterError on a malformed UUID.
+nlohmann::json anchoredDocument(const RegistrationResult& result, const PipelineParams& params, const AnchorFrame& anchor,
+                                const nlohmann::json& source_facts, const nlohmann::json& target_facts);
+
+// Unity is left-handed with +y up and +z forward: the right-handed transform conjugated by the z
+// mirror S = diag(1, 1, -1): M' = S M S. Gives matrix_row_major, quaternion_xyzw (Unity's order),
+// position_m and scale.
+nlohmann::json unityTransformJson(const Transform& transform);
+
+// "r00 r01 r02 r03\n..." four rows, full precision, with a comment line saying what it maps.
+std::string matrixText(const Transform& transform, const std::string& comment = "");
+
+// Reads a transform from a result document (its `transform`), a bare transform object, or a 4x4
+// text matrix; throws FileError naming the file and line.
+Transform readTransformFile(const std::string& path);
+
+// The anchor of a result document (defaults where the document has none).
+AnchorFrame anchorFromDocument(const nlohmann::json& document);
+
+}  // namespace mrc::registration
