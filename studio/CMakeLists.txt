@@ -19,7 +19,13 @@ add_library(mrc_studio_app STATIC
   viewport/region_widgets.cpp viewport/region_widgets.h
   filters/live_filters.cpp filters/live_filters.h
   filters/rho_histogram.cpp filters/rho_histogram.h
-  filters/filter_panel.cpp filters/filter_panel.h)
+  filters/filter_panel.cpp filters/filter_panel.h
+  registration/registration_run.h
+  registration/registration_runner.cpp registration/registration_runner.h
+  registration/registration_panel.cpp registration/registration_panel.h
+  registration/result_charts.cpp registration/result_charts.h
+  registration/result_view.cpp registration/result_view.h
+  registration/run_export.cpp registration/run_export.h)
 target_include_directories(mrc_studio_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mrc_studio_app
   PUBLIC mrc_core mrc_render Qt6::Widgets Qt6::OpenGLWidgets VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2

@@ -3,6 +3,9 @@
 #include "app/asset_loader.h"
 
 #include "filters/filter_panel.h"
+#include "registration/registration_panel.h"
+#include "registration/result_view.h"
+#include "registration/run_export.h"
 #include "scene/asset_panel.h"
 #include "scene/scene_tree.h"
 #include "viewport/asset_props.h"
@@ -11,6 +14,7 @@
 #include "viewport/vtk_viewport.h"
 
 #include "mrc/inspect/asset_info.h"
+#include "mrc/registration/result_export.h"
 #include "mrc/util/error.h"
 #include "mrc/version.h"
 
@@ -18,6 +22,7 @@
 #include <QApplication>
 #include <QDockWidget>
 #include <QSplitter>
+#include <QScrollArea>
 #include <QKeySequence>
 #include <QEvent>
 #include <QFileDialog>
@@ -64,6 +69,41 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     filter_dock_->setObjectName("filters");
     filter_dock_->setWidget(filter_panel_);
     addDockWidget(Qt::RightDockWidgetArea, filter_dock_);
+    registration_panel_ = new RegistrationPanel(this);
+    registration_panel_->setAssets(&assets_);
+    auto* registration_scroll = new QScrollArea(this);
+    registration_scroll->setWidget(registration_panel_);
+    registration_scroll->setWidgetResizable(true);
+    registration_dock_ = new QDockWidget(this);
+    registration_dock_->setObjectName("registration");
+    registration_dock_->setWidget(registration_scroll);
+    addDockWidget(Qt::RightDockWidgetArea, registration_dock_);
+    tabifyDockWidget(filter_dock_, registration_dock_);
+    filter_dock_->raise();
+    result_view_ = new ResultView(this);
+    connect(registration_panel_, &RegistrationPanel::message, this, [this](const QString& text) {
+        log_->appendPlainText(text);
+        statusBar()->showMessage(text, 8000);
+    });
+    connect(registration_panel_, &RegistrationPanel::runFinished, this, [this](int index) {
+        const RegistrationRun& run = *registration_panel_->runs().at(static_cast<std::size_t>(index));
+        log_->appendPlainText(tr("Registration %1 (%2): %3, fitness %4 %, RMSE %5 cm, %6 s")
+                                  .arg(run.id)
+                                  .arg(run.methodText())
+                                  .arg(run.result.validity.valid ? tr("valid") : tr("invalid"))
+                                  .arg(run.result.fitness * 100, 0, 'f', 1)
+                                  .arg(run.result.inlier_rmse_m * 100, 0, 'f', 2)
+                                  .arg(run.result.total_seconds, 0, 'f', 2));
+        for (const auto& reason : run.result.validity.reasons) log_->appendPlainText("  " + QString::fromStdString(reason));
+    });
+    connect(registration_panel_, &RegistrationPanel::runSelected, this, [this](int index) {
+        result_view_->show(registration_panel_->runs().at(static_cast<std::size_t>(index)), registration_panel_->display());
+    });
+    connect(registration_panel_, &RegistrationPanel::displayChanged, this, [this](const ResultDisplay& display) {
+        const int index = registration_panel_->selectedRun();
+        if (index >= 0) result_view_->show(registration_panel_->runs().at(static_cast<std::size_t>(index)), display);
+    });
+    connect(registration_panel_, &RegistrationPanel::exportRequested, this, &MainWindow::showExportDialog);
     scene_tree_ = new SceneTree(this);
     scene_dock_ = new QDockWidget(this);
     scene_dock_->setObjectName("scene");
@@ -156,6 +196,16 @@ void MainWindow::createMenus() {
     open_action_ = file_menu_->addAction(QString(), this, &MainWindow::showOpenDialog);
     open_action_->setShortcut(QKeySequence::Open);
     recent_menu_ = file_menu_->addMenu(QString());
+    import_transform_action_ = file_menu_->addAction(QString(), this, [this] {
+        const int index = scene_tree_->selectedAsset();
+        if (index < 0) {
+            statusBar()->showMessage(tr("Select the asset to place first"), 5000);
+            return;
+        }
+        const QString path = QFileDialog::getOpenFileName(this, tr("Import a transform"), QString(),
+                                                          tr("Transforms (*.json *.txt);;All files (*)"));
+        if (!path.isEmpty()) importTransform(index, path);
+    });
     file_menu_->addSeparator();
     quit_action_ = file_menu_->addAction(QString(), qApp, &QApplication::quit);
     quit_action_->setShortcut(QKeySequence::Quit);
@@ -178,6 +228,7 @@ void MainWindow::retranslate() {
     file_menu_->setTitle(tr("&File"));
     open_action_->setText(tr("&Open..."));
     recent_menu_->setTitle(tr("Open &Recent"));
+    import_transform_action_->setText(tr("&Import transform for the selected asset..."));
     cancel_->setText(tr("Cancel"));
     rebuildRecentMenu();
     quit_action_->setText(tr("&Quit"));
@@ -195,6 +246,7 @@ void MainWindow::retranslate() {
     top_view_action_->setText(tr("&Top"));
     front_view_action_->setText(tr("&Front"));
     filter_dock_->setWindowTitle(tr("Filters"));
+    registration_dock_->setWindowTitle(tr("Registration"));
     statusBar()->showMessage(tr("Ready"));
 }
 
@@ -270,6 +322,7 @@ bool MainWindow::addLoaded(const QString& path, io::LoadResult& result, const QS
     assets_.push_back(asset);
     placeProps(assets_.back());
     scene_tree_->addAsset(static_cast<int>(assets_.size() - 1), assets_.back());  // selects it
+    registration_panel_->setAssets(&assets_);
     if (first_view_pending_) viewport_->setStandardView(StandardView::Iso);
     first_view_pending_ = false;
     viewport_->update();
@@ -303,6 +356,42 @@ void MainWindow::reloadAsset(int index, const plugin::ParameterValues& options) 
     cancel_->show();
     statusBar()->showMessage(tr("Reloading %1...").arg(QFileInfo(asset.path).fileName()));
     loader_->start(QList<AssetLoader::Request>{{asset.path, options}});
+}
+
+QStringList MainWindow::exportRunTo(int index, const QString& json_path, bool write_aligned_source) {
+    const RegistrationRun& run = *registration_panel_->runs().at(static_cast<std::size_t>(index));
+    return exportRun(run, assets_.at(static_cast<std::size_t>(run.source_index)), assets_.at(static_cast<std::size_t>(run.target_index)),
+                     registration_panel_->anchor(), json_path, write_aligned_source);
+}
+
+bool MainWindow::importTransform(int index, const QString& path) {
+    try {
+        const Transform t = registration::readTransformFile(path.toStdString());
+        setAssetPlacement(index, t);
+        log_->appendPlainText(tr("Placed %1 by %2").arg(QFileInfo(assets_.at(static_cast<std::size_t>(index)).path).fileName(), path));
+        return true;
+    } catch (const Error& e) {
+        log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));
+        statusBar()->showMessage(tr("Error: %1").arg(QString::fromStdString(e.what())), 8000);
+        return false;
+    }
+}
+
+void MainWindow::showExportDialog(int index) {
+    const RegistrationRun& run = *registration_panel_->runs().at(static_cast<std::size_t>(index));
+    const QString suggested = QFileInfo(run.source_path).absolutePath() + "/" + QFileInfo(run.source_path).completeBaseName() + ".registration.json";
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export the transform"), suggested, tr("Registration result (*.json)"));
+    if (path.isEmpty()) return;
+    const bool aligned = QMessageBox::question(this, tr("Export the transform"), tr("Also write the source moved into the scan's frame (PLY)?")) ==
+                         QMessageBox::Yes;
+    try {
+        const QStringList written = exportRunTo(index, path, aligned);
+        log_->appendPlainText(tr("Exported: %1").arg(written.join(", ")));
+        statusBar()->showMessage(tr("Exported %n file(s)", nullptr, static_cast<int>(written.size())), 8000);
+    } catch (const Error& e) {
+        log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));
+        statusBar()->showMessage(tr("Error: %1").arg(QString::fromStdString(e.what())), 8000);
+    }
 }
 
 void MainWindow::updateViewports() {

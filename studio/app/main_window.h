@@ -27,6 +27,8 @@ class SceneTree;
 class SplatProp;
 class AssetPanel;
 class RegionWidgets;
+class RegistrationPanel;
+class ResultView;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -55,6 +57,13 @@ public:
     QString propertiesText() const;
     AssetPanel* assetPanel() const { return asset_panel_; }
     RegionWidgets* regionWidgets() const { return region_widgets_; }
+    RegistrationPanel* registrationPanel() const { return registration_panel_; }
+    ResultView* resultView() const { return result_view_; }
+    // Writes the run's transform files (and the moved source) without a dialog; returns the paths.
+    QStringList exportRunTo(int run, const QString& json_path, bool write_aligned_source);
+    // Places an asset by a transform file (a result document or a 4x4 text); false and a logged
+    // error when the file is no transform.
+    bool importTransform(int asset, const QString& path);
     // Moves an asset (e.g. by a registration result) and redraws.
     void setAssetPlacement(int index, const Transform& placement);
 
@@ -77,6 +86,7 @@ private:
     void makeProps(StudioAsset& asset);   // (re)makes its props with its appearance and placement
     void reloadAsset(int index, const plugin::ParameterValues& options);
     void updateViewports();
+    void showExportDialog(int run);
 
     VtkViewport* viewport_ = nullptr;
     VtkViewport* second_viewport_ = nullptr;
@@ -101,10 +111,14 @@ private:
     SplatProp* filtered_prop_ = nullptr;  // the reconstruction the Filters panel acts on
     int filtered_asset_ = -1;
     RegionWidgets* region_widgets_ = nullptr;  // its crop sphere and box in the viewport
+    RegistrationPanel* registration_panel_ = nullptr;
+    QDockWidget* registration_dock_ = nullptr;
+    ResultView* result_view_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
     QMenu* file_menu_ = nullptr;
     QMenu* help_menu_ = nullptr;
     QAction* open_action_ = nullptr;
+    QAction* import_transform_action_ = nullptr;
     QMenu* recent_menu_ = nullptr;
     class AssetLoader* loader_ = nullptr;
     QProgressBar* progress_ = nullptr;

@@ -2,7 +2,10 @@
 
 #include "viewport/splat_prop.h"
 
+#include "mrc/render/splat_style.h"
+
 #include <vtkActor.h>
+#include <vtkLookupTable.h>
 #include <vtkMatrix4x4.h>
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
@@ -112,6 +115,50 @@ void applyAppearance(vtkProp* prop, const AssetData& data, const AssetAppearance
         actor->GetProperty()->SetColor(c.x(), c.y(), c.z());
     }
     actor->GetProperty()->SetPointSize(appearance.point_size_px);
+    actor->GetProperty()->SetOpacity(appearance.opacity);
+}
+
+vtkSmartPointer<vtkLookupTable> rampLookupTable(double min, double max) {
+    auto lut = vtkSmartPointer<vtkLookupTable>::New();
+    lut->SetNumberOfTableValues(256);
+    for (int i = 0; i < 256; ++i) {
+        const Eigen::Vector3f c = render::colourRamp(static_cast<float>(i) / 255.0f);
+        lut->SetTableValue(i, c.x(), c.y(), c.z(), 1.0);
+    }
+    lut->SetTableRange(min, max);
+    lut->SetRange(min, max);
+    return lut;
+}
+
+void setScalarColouring(vtkProp* prop, const AssetData& data, const AssetAppearance& appearance, const std::vector<float>* values,
+                        float min, float max) {
+    if (auto* splats = SplatProp::SafeDownCast(prop)) {
+        splats->setScalarOverride(values ? *values : std::vector<float>{}, min, max);
+        return;
+    }
+    auto* actor = vtkActor::SafeDownCast(prop);
+    auto* poly = actor ? vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput()) : nullptr;
+    if (!poly) return;
+    auto* mapper = actor->GetMapper();
+    if (!values || values->size() != static_cast<std::size_t>(poly->GetNumberOfPoints())) {
+        poly->GetPointData()->RemoveArray("scalar-colouring");
+        mapper->SetScalarModeToUsePointData();
+        mapper->SetColorModeToDefault();
+        applyAppearance(prop, data, appearance);
+        return;
+    }
+    auto array = vtkSmartPointer<vtkFloatArray>::New();
+    array->SetName("scalar-colouring");
+    array->SetNumberOfTuples(static_cast<vtkIdType>(values->size()));
+    std::copy(values->begin(), values->end(), array->GetPointer(0));
+    poly->GetPointData()->AddArray(array);
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray("scalar-colouring");
+    mapper->SetColorModeToMapScalars();
+    mapper->SetLookupTable(rampLookupTable(min, max));
+    mapper->SetScalarRange(min, max);
+    mapper->UseLookupTableScalarRangeOff();
+    mapper->ScalarVisibilityOn();
     actor->GetProperty()->SetOpacity(appearance.opacity);
 }
 

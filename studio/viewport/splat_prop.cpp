@@ -64,6 +64,14 @@ void SplatProp::setAppearance(const AssetAppearance& appearance) {
     Modified();
 }
 
+void SplatProp::setScalarOverride(std::vector<float> values, float min, float max) {
+    override_scalars_ = std::move(values);
+    override_min_ = min;
+    override_max_ = max;
+    style_pending_ = true;
+    Modified();
+}
+
 void SplatProp::setModelTransform(const Eigen::Matrix4d& model_to_world) {
     model_ = model_to_world;
     Modified();
@@ -137,6 +145,12 @@ int SplatProp::RenderOverlay(vtkViewport* viewport) {
         if (appearance_.single_colour && style.mode == render::ColourMode::Sh) {
             style.mode = render::ColourMode::Tint;
             style.tint = Eigen::Vector3f(appearance_.colour[0], appearance_.colour[1], appearance_.colour[2]);
+        }
+        if (!override_scalars_.empty() && override_scalars_.size() == cloud_->size()) {
+            style.mode = render::ColourMode::Scalar;
+            style.scalar = override_scalars_;
+            style.scalar_min = override_min_;
+            style.scalar_max = override_max_;
         }
         renderer_->setStyle(object_, style);
         style_pending_ = false;

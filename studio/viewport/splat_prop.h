@@ -28,6 +28,9 @@ public:
     void setStyle(const render::SplatStyle& style);  // mask and colour mode, without re-upload
     // The user's single colour and opacity, on top of the style (a scalar colouring wins over the colour).
     void setAppearance(const AssetAppearance& appearance);
+    // A per-splat value coloured with the ramp over [min, max] (a residual map), over everything
+    // else; empty values: none.
+    void setScalarOverride(std::vector<float> values, float min, float max);
     void setModelTransform(const Eigen::Matrix4d& model_to_world);
 
     double* GetBounds() override;
@@ -51,6 +54,8 @@ private:
     bool upload_pending_ = false, style_pending_ = false;
     render::SplatStyle style_;
     AssetAppearance appearance_;
+    std::vector<float> override_scalars_;
+    float override_min_ = 0.0f, override_max_ = 1.0f;
     Eigen::Matrix4d model_ = Eigen::Matrix4d::Identity();
     double model_bounds_[6] = {-1, 1, -1, 1, -1, 1};
     double bounds_[6] = {-1, 1, -1, 1, -1, 1};  // in the world

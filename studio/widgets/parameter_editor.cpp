@@ -27,7 +27,7 @@ int decimalsFor(const plugin::ParameterSpec& spec) {
     double smallest = std::abs(std::get<double>(spec.default_value));
     if (spec.minimum && *spec.minimum > 0) smallest = std::min(smallest > 0 ? smallest : *spec.minimum, *spec.minimum);
     if (!(smallest > 0)) return 3;
-    return std::clamp(static_cast<int>(std::ceil(-std::log10(smallest))) + 2, 2, 9);
+    return std::clamp(static_cast<int>(std::ceil(-std::log10(smallest))) + 2, 4, 9);  // at least 4: τ and shares
 }
 
 }  // namespace

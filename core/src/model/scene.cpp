@@ -92,6 +92,19 @@ std::string Scene::uniqueName(const std::string& base) const {
     }
 }
 
+const FloatArray& positionsOf(const AssetData& data) {
+    if (const auto* splats = std::get_if<GaussianCloud>(&data)) return splats->means;
+    if (const auto* mesh = std::get_if<TriangleMesh>(&data)) return mesh->vertices;
+    return std::get<PointCloud>(data).positions;
+}
+
+PointCloud asPointCloud(const AssetData& data) {
+    if (const auto* points = std::get_if<PointCloud>(&data)) return *points;
+    PointCloud cloud;
+    cloud.positions = positionsOf(data);
+    return cloud;
+}
+
 nlohmann::json toJson(const Transform& transform) {
     const Eigen::Matrix4d m = transform.matrix();
     nlohmann::json rows = nlohmann::json::array();

@@ -29,6 +29,10 @@ double metresPerUnit(LengthUnit unit);
 // The decoded content of an asset.
 using AssetData = std::variant<PointCloud, GaussianCloud, TriangleMesh>;
 AssetKind kindOf(const AssetData& data);
+// Where an asset's elements are: splat centres, mesh vertices or points (x, y, z each).
+const FloatArray& positionsOf(const AssetData& data);
+// The asset as a point cloud of those positions (a registration target that is no scan).
+PointCloud asPointCloud(const AssetData& data);
 
 struct Asset {
     std::string name;           // unique within the scene

@@ -115,10 +115,8 @@ void addRegisterCommand(CLI::App& app, Context& context) {
             const io::LoadResult target = io::load(a->target);
             const PointCloud* target_cloud = std::get_if<PointCloud>(&target.data);
             PointCloud target_points;
-            if (!target_cloud) {
-                // A mesh or splats as target: register against its vertices / centres.
-                if (const auto* mesh = std::get_if<TriangleMesh>(&target.data)) target_points.positions = mesh->vertices;
-                else target_points.positions = std::get<GaussianCloud>(target.data).means;
+            if (!target_cloud) {  // a mesh or splats as target: register against its vertices / centres
+                target_points = asPointCloud(target.data);
                 target_cloud = &target_points;
             }
             const registration::RegistrationResult result =

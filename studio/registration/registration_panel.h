@@ -1,0 +1,159 @@
+// The Registration panel: pick source and target, a preset and the methods, edit any parameter
+// (with its unit, default and what it does), run in the background with per-stage progress and
+// cancel, and keep the runs in a results list to compare. The selected run's verdict and metrics
+// are shown prominently, with its convergence and residual charts and how to display it.
+#pragma once
+
+#include "registration/registration_run.h"
+#include "scene/studio_asset.h"
+
+#include <QWidget>
+
+#include <memory>
+#include <vector>
+
+class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
+class QGroupBox;
+class QLabel;
+class QLineEdit;
+class QProgressBar;
+class QPushButton;
+class QSlider;
+class QTableWidget;
+class QToolButton;
+
+namespace mrc::studio {
+
+class ConvergencePlot;
+class ParameterEditor;
+class RegistrationRunner;
+class ResidualHistogram;
+
+// How the selected run is shown in the viewport.
+struct ResultDisplay {
+    enum class Pose { Before, Coarse, Final } pose = Pose::Final;
+    bool animate = false;          // move between the coarse and the final pose, back and forth
+    bool overlay_colours = true;   // source orange, target blue
+    bool residual_map = false;     // source coloured by its distance to the target
+    double residual_range_m = 0.05;
+    bool correspondences = false;  // the coarse stage's pairs: inliers green, outliers red
+    int correspondence_percent = 100;  // thinning: this share of the pairs is drawn
+};
+
+class RegistrationPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit RegistrationPanel(QWidget* parent = nullptr);
+    ~RegistrationPanel() override;
+
+    // The window's assets; call again when they change (the pickers list them).
+    void setAssets(const std::vector<StudioAsset>* assets);
+    void setSource(int asset_index);
+    void setTarget(int asset_index);
+    void setPreset(const QString& name);
+    ParameterEditor* parameters() const { return parameters_; }
+    QComboBox* coarseChooser() const { return coarse_; }
+    QComboBox* fineChooser() const { return fine_; }
+    QCheckBox* useFilterPanel() const { return use_filters_; }
+
+    // The parameters the panel would run with now (preset, methods, edits, the source's filters).
+    registration::PipelineParams currentParams() const;
+    void run();                 // as the Run button; needs a source and a target
+    void refineFromCurrentPose();  // the fine stage only, from the source's placement now
+    void cancel();
+    bool running() const;
+
+    const std::vector<std::shared_ptr<RegistrationRun>>& runs() const { return runs_; }
+    void addRun(std::shared_ptr<RegistrationRun> run);  // e.g. read back from a project
+    void clearRuns();
+    int selectedRun() const;    // index into runs(), -1 when none
+    void selectRun(int index);
+    const ResultDisplay& display() const { return display_; }
+    void setDisplay(const ResultDisplay& display);  // as the user would set the controls
+    QString verdictText() const;
+    QTableWidget* resultsTable() const { return results_; }
+    const ResidualHistogram* residualHistogram() const { return histogram_; }
+    const ConvergencePlot* convergencePlot() const { return convergence_; }
+
+    // The anchor the export writes (from the panel's fields).
+    struct Anchor {
+        QString kind = "scan_frame", name = "scan", uuid, up_axis = "+y";
+    };
+    Anchor anchor() const;
+    void setAnchor(const Anchor& anchor);
+
+signals:
+    void runFinished(int index);  // a new entry in runs()
+    void runSelected(int index);
+    void displayChanged(const mrc::studio::ResultDisplay& display);
+    void exportRequested(int index);
+    void reportRequested(int index);
+    void pointPairsRequested();
+    void message(const QString& text);  // for the log
+
+protected:
+    void changeEvent(QEvent* event) override;
+
+private:
+    void retranslate();
+    void refreshPickers();
+    void loadPreset();
+    void start(RegistrationRun run);
+    void showRun(int index);
+    void emitDisplay();
+
+    const std::vector<StudioAsset>* assets_ = nullptr;
+    RegistrationRunner* runner_ = nullptr;
+    std::vector<std::shared_ptr<RegistrationRun>> runs_;
+    ResultDisplay display_;
+
+    QLabel* source_label_ = nullptr;
+    QComboBox* source_ = nullptr;
+    QLabel* target_label_ = nullptr;
+    QComboBox* target_ = nullptr;
+    QLabel* preset_label_ = nullptr;
+    QComboBox* preset_ = nullptr;
+    QLabel* coarse_label_ = nullptr;
+    QComboBox* coarse_ = nullptr;
+    QLabel* fine_label_ = nullptr;
+    QComboBox* fine_ = nullptr;
+    QCheckBox* use_filters_ = nullptr;
+    QToolButton* parameters_toggle_ = nullptr;
+    ParameterEditor* parameters_ = nullptr;
+    QWidget* parameters_area_ = nullptr;
+    QPushButton* run_ = nullptr;
+    QPushButton* refine_ = nullptr;
+    QPushButton* cancel_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QLabel* stage_ = nullptr;
+    QTableWidget* results_ = nullptr;
+    QLabel* verdict_ = nullptr;
+    QLabel* metrics_ = nullptr;
+    ConvergencePlot* convergence_ = nullptr;
+    ResidualHistogram* histogram_ = nullptr;
+    QGroupBox* display_box_ = nullptr;
+    QComboBox* pose_ = nullptr;
+    QCheckBox* animate_ = nullptr;
+    QCheckBox* overlay_ = nullptr;
+    QCheckBox* residual_map_ = nullptr;
+    QDoubleSpinBox* residual_range_ = nullptr;
+    QCheckBox* correspondences_ = nullptr;
+    QSlider* thinning_ = nullptr;
+    QGroupBox* export_box_ = nullptr;
+    QComboBox* anchor_kind_ = nullptr;
+    QLineEdit* anchor_name_ = nullptr;
+    QLineEdit* anchor_uuid_ = nullptr;
+    QComboBox* up_axis_ = nullptr;
+    QPushButton* export_ = nullptr;
+    QPushButton* report_ = nullptr;
+    QPushButton* point_pairs_ = nullptr;
+    QLabel* anchor_kind_label_ = nullptr;
+    QLabel* anchor_name_label_ = nullptr;
+    QLabel* anchor_uuid_label_ = nullptr;
+    QLabel* up_axis_label_ = nullptr;
+    QLabel* pose_label_ = nullptr;
+};
+
+}  // namespace mrc::studio

@@ -1,0 +1,173 @@
+// Studio part 2 under a real display: registration from the panel, inspection, export.
+#include "app/main_window.h"
+#include "registration/registration_panel.h"
+#include "registration/result_charts.h"
+#include "registration/result_view.h"
+#include "viewport/vtk_viewport.h"
+#include "widgets/parameter_editor.h"
+
+#include "mrc/registration/result_export.h"
+#include "mrc/util/error.h"
+
+#include <QComboBox>
+#include <QDir>
+#include <QProcess>
+#include <QTableWidget>
+#include <QtTest>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+namespace {
+
+const QString kSource = QString(MRC_SHARED_DATA_DIR) + "/registration/smallgicp-source.ply";
+const QString kTarget = QString(MRC_SHARED_DATA_DIR) + "/registration/smallgicp-target.ply";
+
+double matrixDifference(const mrc::Transform& a, const mrc::Transform& b) { return (a.matrix() - b.matrix()).norm(); }
+
+}  // namespace
+
+class RegistrationPanelTest : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("MR-Compare-tests");
+        QDir().mkpath(MRC_TEST_TMP_DIR);
+    }
+
+    // The panel's run gives the CLI's result for the same parameters (the pipeline is
+    // deterministic), shows the verdict, and its files export and read back.
+    void runFromThePanelMatchesTheCli() {
+        if (!QFile::exists(kSource)) QSKIP("shared data not found: registration/smallgicp-*.ply");
+        mrc::studio::MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.openFiles({kSource, kTarget}), 2);
+        mrc::studio::RegistrationPanel* panel = window.registrationPanel();
+        panel->setSource(0);
+        panel->setTarget(1);
+        panel->setPreset("paper-realworld");
+        panel->run();
+        QVERIFY2(panel->running(), qPrintable(window.logText().right(300)));
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->running(), 120000);
+        QCOMPARE(panel->runs().size(), std::size_t(1));
+        const auto& run = *panel->runs().front();
+        QVERIFY(run.result.validity.valid);
+        QVERIFY2(panel->verdictText().contains("Registered"), qPrintable(panel->verdictText()));
+        QVERIFY(panel->verdictText().contains("within 1 cm"));
+        QCOMPARE(panel->resultsTable()->rowCount(), 1);
+        QVERIFY(panel->convergencePlot()->iterations() > 0);
+        QVERIFY(!panel->residualHistogram()->bins().empty());
+        // The source now sits where the result puts it.
+        QVERIFY(matrixDifference(window.assets()[0].placement, run.result.transform) < 1e-9);
+
+        const QString cli_json = QString(MRC_TEST_TMP_DIR) + "/cli-smallgicp.json";
+        QProcess cli;
+        cli.start(MRC_CLI_PATH, {"register", kSource, kTarget, "--preset", "paper-realworld", "--out", cli_json});
+        QVERIFY(cli.waitForFinished(120000));
+        QCOMPARE(cli.exitCode(), 0);
+        const mrc::Transform from_cli = mrc::registration::readTransformFile(cli_json.toStdString());
+        QVERIFY2(matrixDifference(from_cli, run.result.transform) < 1e-9,
+                 qPrintable(QString("panel and CLI differ by %1").arg(matrixDifference(from_cli, run.result.transform))));
+        window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-registered.png");
+
+        // Export with an anchor, read back, and apply it to a moved source.
+        mrc::studio::RegistrationPanel::Anchor anchor;
+        anchor.kind = "spatial_anchor";
+        anchor.name = "lab";
+        anchor.uuid = "0f8fad5b-d9cb-469f-a165-70867728950e";
+        panel->setAnchor(anchor);
+        const QString exported = QString(MRC_TEST_TMP_DIR) + "/smallgicp.registration.json";
+        const QStringList written = window.exportRunTo(0, exported, true);
+        QCOMPARE(written.size(), 4);
+        for (const QString& file : written) QVERIFY2(QFile::exists(file), qPrintable(file));
+        QVERIFY(written.contains(QString(MRC_TEST_TMP_DIR) + "/smallgicp.matrix.txt"));
+        nlohmann::json doc;
+        std::ifstream(exported.toStdString()) >> doc;
+        QCOMPARE(QString::fromStdString(doc["anchor"]["uuid"]), anchor.uuid);
+        QVERIFY(doc["source"]["content_hash"].get<std::string>().rfind("xxh3-128:", 0) == 0);
+        QVERIFY(doc.contains("residuals"));
+        window.setAssetPlacement(0, mrc::Transform{});
+        QVERIFY(window.importTransform(0, exported));
+        QVERIFY(matrixDifference(window.assets()[0].placement, run.result.transform) < 1e-9);
+        QVERIFY(window.importTransform(0, QString(MRC_TEST_TMP_DIR) + "/smallgicp.matrix.txt"));
+        QVERIFY(matrixDifference(window.assets()[0].placement, run.result.transform) < 1e-9);
+        QVERIFY(!window.importTransform(0, exported + ".missing"));  // logged, not thrown
+        QVERIFY(window.logText().contains(".missing"));
+        // A malformed anchor UUID is refused with a message, nothing is written.
+        anchor.uuid = "lab-1";
+        panel->setAnchor(anchor);
+        bool refused = false;
+        try {
+            window.exportRunTo(0, QString(MRC_TEST_TMP_DIR) + "/bad.registration.json", false);
+        } catch (const mrc::Error&) {
+            refused = true;
+        }
+        QVERIFY(refused);
+        QVERIFY(!QFile::exists(QString(MRC_TEST_TMP_DIR) + "/bad.registration.json"));
+    }
+
+    // Cancel stops a run: no result is added and the panel says so.
+    void cancelMidRun() {
+        if (!QFile::exists(kSource)) QSKIP("shared data not found");
+        mrc::studio::MainWindow window;
+        QCOMPARE(window.openFiles({kSource, kTarget}), 2);
+        mrc::studio::RegistrationPanel* panel = window.registrationPanel();
+        panel->setPreset("robust");  // the longest
+        panel->run();
+        QVERIFY(panel->running());
+        panel->cancel();
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->running(), 60000);
+        QCOMPARE(panel->runs().size(), std::size_t(0));
+        QVERIFY(window.logText().contains("Registration cancelled."));
+    }
+
+    // Inspecting: correspondences as lines (thinned), the residual map with its colour bar, the
+    // before and coarse poses, and the animation between coarse and final.
+    void inspectTheResult() {
+        if (!QFile::exists(kSource)) QSKIP("shared data not found");
+        mrc::studio::MainWindow window;
+        window.viewport()->setFixedSize(640, 420);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.openFiles({kSource, kTarget}), 2);
+        mrc::studio::RegistrationPanel* panel = window.registrationPanel();
+        panel->run();
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->running(), 120000);
+        QCOMPARE(panel->runs().size(), std::size_t(1));
+        const auto& run = *panel->runs().front();
+        mrc::studio::ResultView* view = window.resultView();
+        QCOMPARE(view->correspondencesDrawn(), std::size_t(0));
+        mrc::studio::ResultDisplay display = panel->display();
+        display.correspondences = true;
+        display.residual_map = true;
+        panel->setDisplay(display);
+        QCOMPARE(view->correspondencesDrawn(), run.result.coarse_correspondences.size());
+        QVERIFY(view->colourBarShown());
+        window.viewport()->grabFramebuffer().save(QString(MRC_TEST_TMP_DIR) + "/viewport-residuals-correspondences.png");
+        display.correspondence_percent = 10;
+        panel->setDisplay(display);
+        QVERIFY(view->correspondencesDrawn() <= run.result.coarse_correspondences.size() / 10 + 1);
+        display.pose = mrc::studio::ResultDisplay::Pose::Before;
+        panel->setDisplay(display);
+        QVERIFY(matrixDifference(window.assets()[0].placement, mrc::Transform{}) < 1e-12);
+        display.pose = mrc::studio::ResultDisplay::Pose::Coarse;
+        display.residual_map = false;
+        panel->setDisplay(display);
+        QVERIFY(!view->colourBarShown());
+        QVERIFY(matrixDifference(view->shownPose(), run.result.coarse_transform) < 1e-12);
+        display.animate = true;
+        panel->setDisplay(display);
+        QTest::qWait(500);
+        const mrc::Transform mid = view->shownPose();
+        QVERIFY(matrixDifference(mid, run.result.coarse_transform) > 0 || matrixDifference(mid, run.result.transform) > 0);
+        display = {};
+        panel->setDisplay(display);
+        QVERIFY(matrixDifference(window.assets()[0].placement, run.result.transform) < 1e-9);
+        window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-inspect.png");
+    }
+};
+
+QTEST_MAIN(RegistrationPanelTest)
+#include "test_registration_panel.moc"
