@@ -2,6 +2,8 @@
 
 #include "app/asset_loader.h"
 
+#include "alignment/alignment_panel.h"
+#include "alignment/placement_command.h"
 #include "filters/filter_panel.h"
 #include "registration/registration_panel.h"
 #include "registration/result_view.h"
@@ -38,6 +40,7 @@
 #include <QDropEvent>
 #include <QPlainTextEdit>
 #include <QStatusBar>
+#include <QUndoStack>
 
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
@@ -81,6 +84,21 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     tabifyDockWidget(filter_dock_, registration_dock_);
     filter_dock_->raise();
     result_view_ = new ResultView(this);
+    undo_stack_ = new QUndoStack(this);
+    alignment_panel_ = new AlignmentPanel(this, this);
+    alignment_dock_ = new QDockWidget(this);
+    alignment_dock_->setObjectName("alignment");
+    alignment_dock_->setWidget(alignment_panel_);
+    addDockWidget(Qt::RightDockWidgetArea, alignment_dock_);
+    tabifyDockWidget(registration_dock_, alignment_dock_);
+    filter_dock_->raise();
+    connect(registration_panel_, &RegistrationPanel::assetsChosen, alignment_panel_, &AlignmentPanel::setAssets);
+    connect(registration_panel_, &RegistrationPanel::pointPairsRequested, this, [this] {
+        alignment_dock_->show();
+        alignment_dock_->raise();
+        if (!side_by_side_) setSideBySide(true);
+    });
+    connect(alignment_panel_, &AlignmentPanel::message, this, [this](const QString& text) { log_->appendPlainText(text); });
     connect(registration_panel_, &RegistrationPanel::message, this, [this](const QString& text) {
         log_->appendPlainText(text);
         statusBar()->showMessage(text, 8000);
@@ -95,6 +113,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                                   .arg(run.result.inlier_rmse_m * 100, 0, 'f', 2)
                                   .arg(run.result.total_seconds, 0, 'f', 2));
         for (const auto& reason : run.result.validity.reasons) log_->appendPlainText("  " + QString::fromStdString(reason));
+        const Transform after = Transform::fromMatrix(
+            assets_.at(static_cast<std::size_t>(run.target_index)).placement.matrix() * run.result.transform.matrix(), 1e-6);
+        moveAsset(run.source_index, after, tr("Apply registration %1").arg(run.id));
     });
     connect(registration_panel_, &RegistrationPanel::runSelected, this, [this](int index) {
         result_view_->show(registration_panel_->runs().at(static_cast<std::size_t>(index)), registration_panel_->display());
@@ -177,6 +198,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(region_widgets_, &RegionWidgets::boxMoved, filter_panel_, &FilterPanel::setBox);
     for (VtkViewport* view : {viewport_, second_viewport_})
         connect(view, &VtkViewport::pointPicked, this, [this](const Eigen::Vector3d& p) {
+            if (alignment_dock_->isVisible()) alignment_panel_->addPickedPoint(p);  // picking point pairs
             const QString text = tr("Point (%1, %2, %3) m").arg(p.x(), 0, 'f', 3).arg(p.y(), 0, 'f', 3).arg(p.z(), 0, 'f', 3);
             statusBar()->showMessage(text, 10000);
             log_->appendPlainText(tr("Picked: %1").arg(text));
@@ -209,6 +231,13 @@ void MainWindow::createMenus() {
     file_menu_->addSeparator();
     quit_action_ = file_menu_->addAction(QString(), qApp, &QApplication::quit);
     quit_action_->setShortcut(QKeySequence::Quit);
+    edit_menu_ = menuBar()->addMenu(QString());
+    undo_action_ = undo_stack_->createUndoAction(this);
+    undo_action_->setShortcut(QKeySequence::Undo);
+    redo_action_ = undo_stack_->createRedoAction(this);
+    redo_action_->setShortcut(QKeySequence::Redo);
+    edit_menu_->addAction(undo_action_);
+    edit_menu_->addAction(redo_action_);
     view_menu_ = menuBar()->addMenu(QString());
     reset_view_action_ = view_menu_->addAction(QString(), this, [this] { viewport_->resetView(); });
     reset_view_action_->setShortcut(Qt::Key_R);
@@ -240,6 +269,8 @@ void MainWindow::retranslate() {
     properties_dock_->setWindowTitle(tr("Properties"));
     scene_tree_->retranslate();
     view_menu_->setTitle(tr("&View"));
+    edit_menu_->setTitle(tr("&Edit"));
+    alignment_dock_->setWindowTitle(tr("Manual alignment"));
     reset_view_action_->setText(tr("&Reset view"));
     side_by_side_action_->setText(tr("&Side by side (reconstructions | scans)"));
     iso_view_action_->setText(tr("&Isometric"));
@@ -364,10 +395,16 @@ QStringList MainWindow::exportRunTo(int index, const QString& json_path, bool wr
                      registration_panel_->anchor(), json_path, write_aligned_source);
 }
 
+void MainWindow::moveAsset(int index, const Transform& placement, const QString& description, int merge_key) {
+    const Transform before = assets_.at(static_cast<std::size_t>(index)).placement;
+    undo_stack_->push(new PlacementCommand([this](int asset, const Transform& t) { setAssetPlacement(asset, t); }, index, before,
+                                           placement, description, merge_key));
+}
+
 bool MainWindow::importTransform(int index, const QString& path) {
     try {
         const Transform t = registration::readTransformFile(path.toStdString());
-        setAssetPlacement(index, t);
+        moveAsset(index, t, tr("Import transform"));
         log_->appendPlainText(tr("Placed %1 by %2").arg(QFileInfo(assets_.at(static_cast<std::size_t>(index)).path).fileName(), path));
         return true;
     } catch (const Error& e) {

@@ -18,6 +18,7 @@ class QDropEvent;
 class QProgressBar;
 class QSplitter;
 class QPushButton;
+class QUndoStack;
 
 namespace mrc::studio {
 
@@ -29,6 +30,7 @@ class AssetPanel;
 class RegionWidgets;
 class RegistrationPanel;
 class ResultView;
+class AlignmentPanel;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -64,6 +66,10 @@ public:
     // Places an asset by a transform file (a result document or a 4x4 text); false and a logged
     // error when the file is no transform.
     bool importTransform(int asset, const QString& path);
+    // Moves an asset as a user's step: undoable (Edit > Undo); `merge_key` merges consecutive steps.
+    void moveAsset(int asset, const Transform& placement, const QString& description, int merge_key = 0);
+    QUndoStack* undoStack() const { return undo_stack_; }
+    AlignmentPanel* alignmentPanel() const { return alignment_panel_; }
     // Moves an asset (e.g. by a registration result) and redraws.
     void setAssetPlacement(int index, const Transform& placement);
 
@@ -114,6 +120,12 @@ private:
     RegistrationPanel* registration_panel_ = nullptr;
     QDockWidget* registration_dock_ = nullptr;
     ResultView* result_view_ = nullptr;
+    AlignmentPanel* alignment_panel_ = nullptr;
+    QDockWidget* alignment_dock_ = nullptr;
+    QUndoStack* undo_stack_ = nullptr;
+    QMenu* edit_menu_ = nullptr;
+    QAction* undo_action_ = nullptr;
+    QAction* redo_action_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
     QMenu* file_menu_ = nullptr;
     QMenu* help_menu_ = nullptr;

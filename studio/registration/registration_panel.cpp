@@ -194,6 +194,8 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
     layout->addStretch(1);
 
     connect(preset_, &QComboBox::currentIndexChanged, this, &RegistrationPanel::loadPreset);
+    for (QComboBox* picker : {source_, target_})
+        connect(picker, &QComboBox::currentIndexChanged, this, [this] { emit assetsChosen(sourceIndex(), targetIndex()); });
     connect(parameters_toggle_, &QToolButton::toggled, this, [this](bool open) {
         parameters_area_->setVisible(open);
         parameters_toggle_->setArrowType(open ? Qt::DownArrow : Qt::RightArrow);
@@ -333,7 +335,11 @@ void RegistrationPanel::refreshPickers() {
     const int t = target_->findData(target) >= 0 && target != s ? target : first(false, s);
     source_->setCurrentIndex(source_->findData(s));
     target_->setCurrentIndex(target_->findData(t));
+    emit assetsChosen(sourceIndex(), targetIndex());  // the pickers were refilled behind blocked signals
 }
+
+int RegistrationPanel::sourceIndex() const { return source_->currentData().isValid() ? source_->currentData().toInt() : -1; }
+int RegistrationPanel::targetIndex() const { return target_->currentData().isValid() ? target_->currentData().toInt() : -1; }
 
 void RegistrationPanel::setSource(int asset_index) { source_->setCurrentIndex(source_->findData(asset_index)); }
 void RegistrationPanel::setTarget(int asset_index) { target_->setCurrentIndex(target_->findData(asset_index)); }

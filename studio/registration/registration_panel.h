@@ -50,6 +50,8 @@ public:
 
     // The window's assets; call again when they change (the pickers list them).
     void setAssets(const std::vector<StudioAsset>* assets);
+    int sourceIndex() const;  // -1 when none
+    int targetIndex() const;
     void setSource(int asset_index);
     void setTarget(int asset_index);
     void setPreset(const QString& name);
@@ -86,6 +88,7 @@ public:
 
 signals:
     void runFinished(int index);  // a new entry in runs()
+    void assetsChosen(int source, int target);
     void runSelected(int index);
     void displayChanged(const mrc::studio::ResultDisplay& display);
     void exportRequested(int index);

@@ -1,4 +1,5 @@
 // Studio part 2 under a real display: registration from the panel, inspection, export.
+#include "alignment/alignment_panel.h"
 #include "app/main_window.h"
 #include "registration/registration_panel.h"
 #include "registration/result_charts.h"
@@ -13,6 +14,8 @@
 #include <QDir>
 #include <QProcess>
 #include <QTableWidget>
+#include <QUndoStack>
+#include <QCheckBox>
 #include <QtTest>
 
 #include <nlohmann/json.hpp>
@@ -166,6 +169,63 @@ private slots:
         panel->setDisplay(display);
         QVERIFY(matrixDifference(window.assets()[0].placement, run.result.transform) < 1e-9);
         window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-inspect.png");
+    }
+
+    // Manual alignment: three point pairs, solved with Umeyama (rigid, then with scale), each pair's
+    // residual shown; the move, nudges and a registration all undo and redo.
+    void pointPairsNudgesAndUndo() {
+        const QString scan = QString(MRC_SHARED_DATA_DIR) + "/scans/open3d-redwood-livingroom-fragment.pcd";
+        if (!QFile::exists(scan) || !QFile::exists(kSource)) QSKIP("shared data not found");
+        mrc::studio::MainWindow window;
+        QCOMPARE(window.openFiles({kSource, scan}), 2);
+        mrc::studio::AlignmentPanel* align = window.alignmentPanel();
+        QCOMPARE(align->source(), 0);
+        QCOMPARE(align->target(), 1);
+        // A known motion: 30° about z, then (1, -2, 0.5) m; four pairs from it (the last for a residual check).
+        Eigen::Matrix4d m = Eigen::Matrix4d::Identity();
+        m.block<3, 3>(0, 0) = Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        m.block<3, 1>(0, 3) = Eigen::Vector3d(1, -2, 0.5);
+        const mrc::Transform truth = mrc::Transform::fromMatrix(m);
+        const std::vector<Eigen::Vector3d> picks = {{0, 0, 0}, {2, 0, 0}, {0, 3, 0.2}};
+        align->addPair(picks[0], truth.apply(picks[0]));
+        align->addPair(picks[1], truth.apply(picks[1]));
+        QVERIFY(!align->solve());  // two are not enough
+        // The third as picked in the viewport (world points; the target sits at identity).
+        align->addPickedPoint(picks[2]);
+        align->addPickedPoint(truth.apply(picks[2]));
+        QCOMPARE(align->pairCount(), std::size_t(3));
+        const auto solved = align->solve();
+        QVERIFY(solved.has_value());
+        QVERIFY(matrixDifference(*solved, truth) < 1e-9);
+        QCOMPARE(align->pairResidualsM().size(), std::size_t(3));
+        for (double r : align->pairResidualsM()) QVERIFY(r < 1e-9);
+        QVERIFY(align->apply());
+        QVERIFY(matrixDifference(window.assets()[0].placement, truth) < 1e-9);
+        // With scale: target points twice as far apart.
+        align->clearPairs();
+        for (const auto& p : picks) align->addPair(p, 2.0 * p);
+        align->withScale()->setChecked(true);
+        const auto scaled = align->solve();
+        QVERIFY(scaled && std::abs(scaled->scale() - 2.0) < 1e-9);
+        align->withScale()->setChecked(false);
+        // Collinear pairs cannot be solved: a message, no move.
+        align->clearPairs();
+        for (int i = 0; i < 3; ++i) align->addPair(Eigen::Vector3d(i, 0, 0), Eigen::Vector3d(i, 0, 0));
+        QVERIFY(!align->apply());
+
+        QUndoStack* undo = window.undoStack();
+        const int steps = undo->count();
+        align->nudge(0, +1, false);  // +x by the step (1 cm)
+        align->nudge(0, +1, false);  // merges with the first
+        QCOMPARE(undo->count(), steps + 1);
+        QVERIFY((window.assets()[0].placement.translation() - truth.translation() - Eigen::Vector3d(0.02, 0, 0)).norm() < 1e-9);
+        align->nudge(2, -1, true);  // turns about the source's centre: the merge key is the same, one step still
+        undo->undo();
+        QVERIFY(matrixDifference(window.assets()[0].placement, truth) < 1e-9);
+        undo->undo();  // the point-pair alignment
+        QVERIFY(matrixDifference(window.assets()[0].placement, mrc::Transform{}) < 1e-12);
+        undo->redo();
+        QVERIFY(matrixDifference(window.assets()[0].placement, truth) < 1e-9);
     }
 };
 
