@@ -27,7 +27,8 @@ add_library(mrc_studio_app STATIC
   registration/result_view.cpp registration/result_view.h
   registration/run_export.cpp registration/run_export.h
   alignment/placement_command.cpp alignment/placement_command.h
-  alignment/alignment_panel.cpp alignment/alignment_panel.h)
+  alignment/alignment_panel.cpp alignment/alignment_panel.h
+  project/project_file.cpp project/project_file.h)
 target_include_directories(mrc_studio_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mrc_studio_app
   PUBLIC mrc_core mrc_render Qt6::Widgets Qt6::OpenGLWidgets VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2

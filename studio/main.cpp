@@ -10,6 +10,9 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFile>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QDateTime>
 
 #include <nlohmann/json.hpp>
 #include <QImage>
@@ -41,6 +44,14 @@ int main(int argc, char** argv) {
     parser.addOption(view_option);
     QCommandLineOption transform_option("transform", "Place the first file by this registration result or transform JSON.", "json");
     parser.addOption(transform_option);
+    QCommandLineOption project_option("project", "Open this project (.mrcproj).", "file");
+    QCommandLineOption autosave_option("autosave-interval", "Autosave the session this often while it has changes (0: never).", "ms", "60000");
+    QCommandLineOption autosave_dir_option("autosave-dir", "Where autosaves go (default: the application data folder).", "folder");
+    QCommandLineOption no_recovery_option("no-recovery", "Do not offer to recover sessions that ended without closing.");
+    parser.addOption(project_option);
+    parser.addOption(autosave_option);
+    parser.addOption(autosave_dir_option);
+    parser.addOption(no_recovery_option);
     parser.addPositionalArgument("files", "Reconstructions and scans to open.", "[files...]");
     parser.process(app);
 
@@ -92,6 +103,22 @@ int main(int argc, char** argv) {
         return loaded == parser.positionalArguments().size() ? 0 : 1;
     }
     window.show();
+    const QString autosave_dir = parser.isSet(autosave_dir_option) ? parser.value(autosave_dir_option)
+                                                                   : mrc::studio::MainWindow::defaultAutosaveDirectory();
+    if (const int interval = parser.value(autosave_option).toInt(); interval > 0) window.setAutosave(interval, autosave_dir);
+    if (parser.isSet(project_option)) window.openProject(parser.value(project_option));
+    if (!parser.isSet(no_recovery_option) && !parser.isSet(quit_option) && !parser.isSet(project_option) &&
+        parser.positionalArguments().isEmpty()) {
+        // A session that ended without closing (a crash, a kill) left its autosave: offer it.
+        const QStringList lost = mrc::studio::MainWindow::recoverableSessions(autosave_dir);
+        if (!lost.isEmpty() &&
+            QMessageBox::question(&window, QObject::tr("Recover"),
+                                  QObject::tr("A session ended without closing on %1. Recover its work?")
+                                      .arg(QFileInfo(lost.first()).lastModified().toString())) == QMessageBox::Yes &&
+            window.openProject(lost.first()))
+            window.markRecovered(lost.first());
+        for (const QString& file : lost) QFile::remove(file);  // recovered into this session, or declined
+    }
     window.openInBackground(parser.positionalArguments());
     if (parser.isSet(quit_option)) QTimer::singleShot(parser.value(quit_option).toInt(), &app, &QApplication::quit);
     return app.exec();

@@ -41,6 +41,13 @@
 #include <QPlainTextEdit>
 #include <QStatusBar>
 #include <QUndoStack>
+#include <QCloseEvent>
+#include <QCoreApplication>
+#include <QDir>
+#include <QStandardPaths>
+#include <QTimer>
+
+#include <vtkCamera.h>
 
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
@@ -147,6 +154,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         if (index < 0) return;
         StudioAsset& asset = assets_[static_cast<std::size_t>(index)];
         asset.appearance = appearance;
+        markModified();
         for (vtkProp* prop : {asset.prop.Get(), asset.second_prop.Get()})
             if (prop) applyAppearance(prop, *asset.data, appearance);
         updateViewports();
@@ -192,7 +200,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         region_widgets_->show(settings, assets_.at(static_cast<std::size_t>(filtered_asset_)).placement.matrix());
     });
     connect(filter_panel_, &FilterPanel::settingsChanged, this, [this](const FilterSettings& settings) {
-        if (filtered_asset_ >= 0) assets_.at(static_cast<std::size_t>(filtered_asset_)).filters = settings;
+        if (filtered_asset_ < 0) return;
+        auto& filters = assets_.at(static_cast<std::size_t>(filtered_asset_)).filters;
+        if (filters && sameSettings(*filters, settings)) return;  // showing is not changing
+        if (filters) markModified();
+        filters = settings;
     });
     connect(region_widgets_, &RegionWidgets::sphereMoved, filter_panel_, &FilterPanel::setCropSphere);
     connect(region_widgets_, &RegionWidgets::boxMoved, filter_panel_, &FilterPanel::setBox);
@@ -218,6 +230,30 @@ void MainWindow::createMenus() {
     open_action_ = file_menu_->addAction(QString(), this, &MainWindow::showOpenDialog);
     open_action_->setShortcut(QKeySequence::Open);
     recent_menu_ = file_menu_->addMenu(QString());
+    file_menu_->addSeparator();
+    open_project_action_ = file_menu_->addAction(QString(), this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open a project"), QString(), tr("MR-Compare projects (*.mrcproj)"));
+        if (path.isEmpty()) return;
+        if (!assets_.empty()) {  // a project opens in a window of its own
+            auto* other = new MainWindow;
+            other->setAttribute(Qt::WA_DeleteOnClose);
+            other->show();
+            other->openProject(path);
+        } else {
+            openProject(path);
+        }
+    });
+    save_project_action_ = file_menu_->addAction(QString(), this, [this] {
+        if (project_path_.isEmpty()) save_project_as_action_->trigger();
+        else saveProject(project_path_);
+    });
+    save_project_action_->setShortcut(QKeySequence::Save);
+    save_project_as_action_ = file_menu_->addAction(QString(), this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save the project"), project_path_, tr("MR-Compare projects (*.mrcproj)"));
+        if (!path.isEmpty()) saveProject(path.endsWith(".mrcproj") ? path : path + ".mrcproj");
+    });
+    save_project_as_action_->setShortcut(QKeySequence::SaveAs);
+    file_menu_->addSeparator();
     import_transform_action_ = file_menu_->addAction(QString(), this, [this] {
         const int index = scene_tree_->selectedAsset();
         if (index < 0) {
@@ -253,11 +289,14 @@ void MainWindow::createMenus() {
 }
 
 void MainWindow::retranslate() {
-    setWindowTitle(tr("MR-Compare Studio"));
+    updateTitle();
     file_menu_->setTitle(tr("&File"));
     open_action_->setText(tr("&Open..."));
     recent_menu_->setTitle(tr("Open &Recent"));
     import_transform_action_->setText(tr("&Import transform for the selected asset..."));
+    open_project_action_->setText(tr("Open &project..."));
+    save_project_action_->setText(tr("&Save project"));
+    save_project_as_action_->setText(tr("Save project &as..."));
     cancel_->setText(tr("Cancel"));
     rebuildRecentMenu();
     quit_action_->setText(tr("&Quit"));
@@ -354,6 +393,7 @@ bool MainWindow::addLoaded(const QString& path, io::LoadResult& result, const QS
     placeProps(assets_.back());
     scene_tree_->addAsset(static_cast<int>(assets_.size() - 1), assets_.back());  // selects it
     registration_panel_->setAssets(&assets_);
+    markModified();
     if (first_view_pending_) viewport_->setStandardView(StandardView::Iso);
     first_view_pending_ = false;
     viewport_->update();
@@ -369,6 +409,7 @@ void MainWindow::makeProps(StudioAsset& asset) {
 
 void MainWindow::setAssetPlacement(int index, const Transform& placement) {
     StudioAsset& asset = assets_.at(static_cast<std::size_t>(index));
+    if ((asset.placement.matrix() - placement.matrix()).norm() > 0) markModified();
     asset.placement = placement;
     for (vtkProp* prop : {asset.prop.Get(), asset.second_prop.Get()})
         if (prop) setPropTransform(prop, placement.matrix());
@@ -530,6 +571,175 @@ void MainWindow::showOpenDialog() {
         this, tr("Open reconstructions and scans"), QString(),
         tr("3D files (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;All files (*)"));
     openInBackground(paths);
+}
+
+void MainWindow::markModified() {
+    if (!modified_) {
+        modified_ = true;
+        updateTitle();
+    }
+    autosave_pending_ = true;
+}
+
+void MainWindow::updateTitle() {
+    const QString name = project_path_.isEmpty() ? tr("Untitled") : QFileInfo(project_path_).fileName();
+    setWindowTitle(tr("%1%2 — MR-Compare Studio").arg(name, modified_ ? QStringLiteral(" *") : QString()));
+}
+
+ProjectState MainWindow::projectState() const {
+    ProjectState state;
+    for (const StudioAsset& a : assets_)
+        state.assets.push_back({QFileInfo(a.path).absoluteFilePath(), a.import_options, a.appearance, a.placement, a.filters,
+                                a.prop && a.prop->GetVisibility() != 0});
+    state.runs = registration_panel_->runs();
+    vtkCamera* camera = viewport_->renderer()->GetActiveCamera();
+    ProjectState::Camera c;
+    camera->GetPosition(c.position.data());
+    camera->GetFocalPoint(c.focal_point.data());
+    camera->GetViewUp(c.view_up.data());
+    c.view_angle_deg = camera->GetViewAngle();
+    state.camera = c;
+    state.side_by_side = side_by_side_;
+    state.anchor = registration_panel_->anchor();
+    state.selected_run = registration_panel_->selectedRun();
+    return state;
+}
+
+bool MainWindow::saveProject(const QString& path) {
+    try {
+        writeProject(path, projectState());
+    } catch (const Error& e) {
+        log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));
+        statusBar()->showMessage(tr("Error: %1").arg(QString::fromStdString(e.what())), 8000);
+        return false;
+    }
+    project_path_ = path;
+    modified_ = false;
+    updateTitle();
+    log_->appendPlainText(tr("Saved the project %1").arg(path));
+    statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 5000);
+    return true;
+}
+
+bool MainWindow::openProject(const QString& path) {
+    ProjectState state;
+    try {
+        state = readProject(path);
+    } catch (const Error& e) {
+        log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));
+        statusBar()->showMessage(tr("Error: %1").arg(QString::fromStdString(e.what())), 8000);
+        return false;
+    }
+    if (!assets_.empty()) {
+        log_->appendPlainText(tr("Error: a project opens into an empty window"));
+        return false;
+    }
+    int missing = 0;
+    for (const ProjectState::Asset& a : state.assets) {
+        try {
+            io::LoadOptions options;
+            options.options = a.import_options;
+            io::LoadResult result = io::load(a.path.toStdString(), options);
+            const QString description = QString::fromStdString(inspect::toText(inspect::describe(a.path.toStdString(), result)));
+            placements_[a.path] = a.placement;
+            addLoaded(a.path, result, description);
+        } catch (const Error& e) {
+            // The project still opens; the runs that need this asset are dropped below.
+            log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));
+            ++missing;
+            continue;
+        }
+        StudioAsset& asset = assets_.back();
+        asset.import_options = a.import_options;
+        asset.appearance = a.appearance;
+        asset.filters = a.filters;
+        applyAppearance(asset.prop, *asset.data, asset.appearance);
+        asset.prop->SetVisibility(a.visible ? 1 : 0);
+        scene_tree_->setAssetVisible(static_cast<int>(assets_.size() - 1), a.visible);
+    }
+    if (missing == 0) {
+        for (const auto& run : state.runs) registration_panel_->addRun(run);
+    } else {
+        log_->appendPlainText(tr("%n asset(s) of the project could not be opened; its registrations are left out.", nullptr, missing));
+    }
+    registration_panel_->setAnchor(state.anchor);
+    if (state.side_by_side) setSideBySide(true);
+    if (state.camera) {
+        vtkCamera* camera = viewport_->renderer()->GetActiveCamera();
+        camera->SetPosition(state.camera->position.data());
+        camera->SetFocalPoint(state.camera->focal_point.data());
+        camera->SetViewUp(state.camera->view_up.data());
+        camera->SetViewAngle(state.camera->view_angle_deg);
+        viewport_->renderer()->ResetCameraClippingRange();
+    }
+    if (const int selected = scene_tree_->selectedAsset(); selected >= 0) selectAsset(selected);  // the Filters panel shows the saved settings
+    if (missing == 0 && state.selected_run >= 0) registration_panel_->selectRun(state.selected_run);
+    // Showing the selected run may move its source: the saved placement is the truth.
+    for (std::size_t i = 0; missing == 0 && i < state.assets.size(); ++i) setAssetPlacement(static_cast<int>(i), state.assets[i].placement);
+    undo_stack_->clear();
+    project_path_ = path;
+    modified_ = false;
+    autosave_pending_ = false;
+    updateTitle();
+    updateViewports();
+    log_->appendPlainText(tr("Opened the project %1").arg(path));
+    return missing == 0;
+}
+
+QString MainWindow::defaultAutosaveDirectory() {
+    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/autosave";
+}
+
+void MainWindow::setAutosave(int interval_ms, const QString& directory) {
+    autosave_directory_ = directory;
+    if (!autosave_timer_) {
+        autosave_timer_ = new QTimer(this);
+        connect(autosave_timer_, &QTimer::timeout, this, [this] {
+            if (autosave_pending_) autosaveNow();
+        });
+    }
+    autosave_timer_->start(interval_ms);
+}
+
+QString MainWindow::autosavePath() const {
+    if (autosave_directory_.isEmpty()) return {};
+    return autosave_directory_ + QStringLiteral("/autosave-%1.mrcproj").arg(QCoreApplication::applicationPid());
+}
+
+bool MainWindow::autosaveNow() {
+    if (autosave_directory_.isEmpty() || assets_.empty()) return false;
+    QDir().mkpath(autosave_directory_);
+    try {
+        writeProject(autosavePath(), projectState());  // atomic: a crash mid-write leaves the last one whole
+    } catch (const Error& e) {
+        log_->appendPlainText(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())));
+        return false;
+    }
+    autosave_pending_ = false;
+    return true;
+}
+
+QStringList MainWindow::recoverableSessions(const QString& directory) {
+    QStringList found;
+    const QStringList files = QDir(directory).entryList({"autosave-*.mrcproj"}, QDir::Files, QDir::Time);
+    for (const QString& name : files) {
+        const QString pid = name.mid(9, name.size() - 9 - 8);  // autosave-<pid>.mrcproj
+        if (pid.toLongLong() == QCoreApplication::applicationPid()) continue;
+        // A session whose process still runs is not lost (Linux: its /proc entry).
+        if (QFileInfo::exists("/proc/" + pid) && QFileInfo::exists("/proc/self")) continue;
+        found << QDir(directory).absoluteFilePath(name);
+    }
+    return found;
+}
+
+void MainWindow::markRecovered(const QString& autosave) {
+    project_path_.clear();
+    markModified();
+    log_->appendPlainText(tr("Recovered the session autosaved in %1; save it as a project to keep it.").arg(autosave));
+}
+
+MainWindow::~MainWindow() {
+    if (!autosave_directory_.isEmpty()) QFile::remove(autosavePath());  // a clean end: nothing to recover
 }
 
 void MainWindow::showAbout() {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "mrc/io/load.h"
+#include "project/project_file.h"
 #include "scene/studio_asset.h"
 
 #include <QMainWindow>
@@ -19,6 +20,7 @@ class QProgressBar;
 class QSplitter;
 class QPushButton;
 class QUndoStack;
+class QTimer;
 
 namespace mrc::studio {
 
@@ -36,6 +38,7 @@ class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
     explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
 
     // Loads files through core now and logs their facts (or the error); returns how many loaded.
     // For scripts and tests; the menu, drag and drop and the command line use openInBackground.
@@ -70,6 +73,22 @@ public:
     void moveAsset(int asset, const Transform& placement, const QString& description, int merge_key = 0);
     QUndoStack* undoStack() const { return undo_stack_; }
     AlignmentPanel* alignmentPanel() const { return alignment_panel_; }
+
+    // Projects (.mrcproj): false and a logged error when it fails; the window is unchanged then.
+    ProjectState projectState() const;
+    bool saveProject(const QString& path);
+    bool openProject(const QString& path);  // into an empty window
+    QString projectPath() const { return project_path_; }
+    bool isModified() const { return modified_; }
+    // Autosave: every `interval_ms` while modified, to DIR/autosave-<pid>.mrcproj (removed on a
+    // clean close). Sessions that died leave theirs behind: recoverableSessions() lists them.
+    void setAutosave(int interval_ms, const QString& directory);
+    QString autosavePath() const;
+    bool autosaveNow();
+    static QStringList recoverableSessions(const QString& directory);
+    static QString defaultAutosaveDirectory();
+    // After opening a recovered autosave: untitled and modified, so it is saved somewhere real.
+    void markRecovered(const QString& autosave);
     // Moves an asset (e.g. by a registration result) and redraws.
     void setAssetPlacement(int index, const Transform& placement);
 
@@ -93,6 +112,8 @@ private:
     void reloadAsset(int index, const plugin::ParameterValues& options);
     void updateViewports();
     void showExportDialog(int run);
+    void markModified();
+    void updateTitle();
 
     VtkViewport* viewport_ = nullptr;
     VtkViewport* second_viewport_ = nullptr;
@@ -123,6 +144,13 @@ private:
     AlignmentPanel* alignment_panel_ = nullptr;
     QDockWidget* alignment_dock_ = nullptr;
     QUndoStack* undo_stack_ = nullptr;
+    QString project_path_;
+    bool modified_ = false, autosave_pending_ = false;
+    QTimer* autosave_timer_ = nullptr;
+    QString autosave_directory_;
+    QAction* open_project_action_ = nullptr;
+    QAction* save_project_action_ = nullptr;
+    QAction* save_project_as_action_ = nullptr;
     QMenu* edit_menu_ = nullptr;
     QAction* undo_action_ = nullptr;
     QAction* redo_action_ = nullptr;

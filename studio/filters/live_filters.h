@@ -37,6 +37,8 @@ struct FilterSettings {
     bool colour_by_rho = false;
 };
 
+bool sameSettings(const FilterSettings& a, const FilterSettings& b);
+
 struct LiveFilterResult {
     std::size_t kept = 0, total = 0;
     float tau_used = 1.0f;

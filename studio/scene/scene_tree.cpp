@@ -52,6 +52,13 @@ void SceneTree::updateAsset(int index, const StudioAsset& asset) {
     }
 }
 
+void SceneTree::setAssetVisible(int index, bool visible) {
+    if (QTreeWidgetItem* item = itemOf(index)) {
+        const QSignalBlocker block(this);
+        item->setCheckState(0, visible ? Qt::Checked : Qt::Unchecked);
+    }
+}
+
 void SceneTree::addAsset(int index, const StudioAsset& asset) {
     const std::size_t elements = elementsOf(asset);
     QTreeWidgetItem* item = nullptr;

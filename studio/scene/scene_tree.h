@@ -16,6 +16,7 @@ public:
     explicit SceneTree(QWidget* parent = nullptr);
     void addAsset(int index, const StudioAsset& asset);  // `index` into the window's asset list
     void updateAsset(int index, const StudioAsset& asset);  // after a reload: new counts
+    void setAssetVisible(int index, bool visible);         // the check box, without a visibilityChanged
     int selectedAsset() const;                           // -1 when none
     void retranslate();
 

@@ -11,11 +11,12 @@ set_tests_properties(gui.main_window PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_P
 add_executable(mrc_gui_registration_tests test_registration_panel.cpp)
 target_link_libraries(mrc_gui_registration_tests PRIVATE mrc_studio_app Qt6::Test mrc_project_options)
 target_compile_definitions(mrc_gui_registration_tests PRIVATE MRC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
-                           MRC_SHARED_DATA_DIR="${MRC_SHARED_DATA_DIR}" MRC_CLI_PATH="$<TARGET_FILE:mrcompare>")
+                           MRC_SHARED_DATA_DIR="${MRC_SHARED_DATA_DIR}" MRC_CLI_PATH="$<TARGET_FILE:mrcompare>"
+                           MRC_STUDIO_PATH="$<TARGET_FILE:mrcompare-studio>")
 add_test(NAME gui.registration_panel COMMAND mrc_gui_registration_tests)
 set_tests_properties(gui.registration_panel PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
-add_test(NAME gui.studio_starts COMMAND mrcompare-studio --quit-after 200)
+add_test(NAME gui.studio_starts COMMAND mrcompare-studio --quit-after 200 --no-recovery)
 set_tests_properties(gui.studio_starts PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
 # One frame of the viewport from the command line, as bug reports and automation use it.

@@ -227,6 +227,79 @@ private slots:
         undo->redo();
         QVERIFY(matrixDifference(window.assets()[0].placement, truth) < 1e-9);
     }
+
+    // Projects: save and open again (assets, looks, placements, runs, anchor); a killed session's
+    // autosave is found and recovered; a broken project file is refused with its name.
+    void projectSaveOpenKillAndRecover() {
+        if (!QFile::exists(kSource)) QSKIP("shared data not found");
+        const QString project = QString(MRC_TEST_TMP_DIR) + "/pair.mrcproj";
+        mrc::Transform registered;
+        {
+            mrc::studio::MainWindow window;
+            QCOMPARE(window.openFiles({kSource, kTarget}), 2);
+            QVERIFY(window.isModified());
+            mrc::studio::RegistrationPanel* panel = window.registrationPanel();
+            panel->setPreset("fast");
+            panel->run();
+            QTRY_VERIFY_WITH_TIMEOUT(!panel->running(), 120000);
+            QCOMPARE(panel->runs().size(), std::size_t(1));
+            registered = panel->runs().front()->result.transform;
+            mrc::studio::RegistrationPanel::Anchor anchor;
+            anchor.name = "office";
+            panel->setAnchor(anchor);
+            QVERIFY(window.saveProject(project));
+            QVERIFY(!window.isModified());
+            QVERIFY(window.windowTitle().startsWith("pair.mrcproj"));
+        }
+        {
+            mrc::studio::MainWindow window;
+            QVERIFY(window.openProject(project));
+            QCOMPARE(window.assets().size(), std::size_t(2));
+            QVERIFY(matrixDifference(window.assets()[0].placement, registered) < 1e-9);
+            mrc::studio::RegistrationPanel* panel = window.registrationPanel();
+            QCOMPARE(panel->runs().size(), std::size_t(1));
+            QVERIFY(matrixDifference(panel->runs().front()->result.transform, registered) < 1e-9);
+            QCOMPARE(panel->runs().front()->params.features.voxel_m, mrc::registration::preset("fast").features.voxel_m);
+            QCOMPARE(panel->anchor().name, QString("office"));
+            QVERIFY(!window.isModified());
+        }
+        // A killed studio leaves its autosave; a new session finds it and recovers the assets.
+        const QString autosaves = QString(MRC_TEST_TMP_DIR) + "/autosave";
+        QDir(autosaves).removeRecursively();
+        QProcess studio;
+        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+        environment.insert("QT_QPA_PLATFORM", "xcb");
+        studio.setProcessEnvironment(environment);
+        studio.start(MRC_STUDIO_PATH, {"--autosave-interval", "200", "--autosave-dir", autosaves, "--no-recovery", kSource, kTarget});
+        QVERIFY(studio.waitForStarted());
+        const QString autosave = autosaves + QStringLiteral("/autosave-%1.mrcproj").arg(studio.processId());
+        QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(autosave), 30000);
+        QTest::qWait(500);  // both files loaded and autosaved
+        studio.kill();
+        QVERIFY(studio.waitForFinished(10000));
+        const QStringList lost = mrc::studio::MainWindow::recoverableSessions(autosaves);
+        QCOMPARE(lost.size(), 1);
+        {
+            mrc::studio::MainWindow window;
+            QVERIFY(window.openProject(lost.first()));
+            window.markRecovered(lost.first());
+            QVERIFY(window.assets().size() >= 1);
+            QVERIFY(window.isModified());
+            QVERIFY(window.projectPath().isEmpty());
+        }
+        // Broken projects: truncated, or another kind of JSON.
+        const QString broken = QString(MRC_TEST_TMP_DIR) + "/broken.mrcproj";
+        QFile file(broken);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        QFile saved(project);
+        QVERIFY(saved.open(QIODevice::ReadOnly));
+        file.write(saved.readAll().left(300));
+        file.close();
+        mrc::studio::MainWindow window;
+        QVERIFY(!window.openProject(broken));
+        QVERIFY(window.logText().contains("broken.mrcproj"));
+        QVERIFY(window.assets().empty());
+    }
 };
 
 QTEST_MAIN(RegistrationPanelTest)

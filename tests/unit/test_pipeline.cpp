@@ -234,6 +234,29 @@ TEST(ResultExport, AnchoredDocumentUnityConventionAndReadingBack) {
         EXPECT_NE(std::string(e.what()).find("short.txt"), std::string::npos);
         EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
     }
+    // The document reads back into a result and the parameters that made it.
+    RegistrationResult full = result;
+    full.fitness = 0.8;
+    full.fine_history.push_back({1.5, 120, 0.01});
+    full.validity.reasons.push_back("a doubt");
+    PipelineParams made = preset("robust");
+    made.coarse = CoarseMethod::Fgr;
+    made.fine.method = FineMethod::Gicp;
+    made.source.box_m = Eigen::AlignedBox3d(Eigen::Vector3d(-1, -2, -3), Eigen::Vector3d(1, 2, 3));
+    const auto written = anchoredDocument(full, made, {}, nullptr, nullptr);
+    const RegistrationResult back = resultFromDocument(written);
+    EXPECT_LT((back.transform.matrix() - t.matrix()).norm(), 1e-12);
+    EXPECT_DOUBLE_EQ(back.fitness, 0.8);
+    ASSERT_EQ(back.fine_history.size(), 1u);
+    EXPECT_EQ(back.fine_history[0].inliers, 120u);
+    EXPECT_EQ(back.validity.reasons, full.validity.reasons);
+    const PipelineParams params_back = paramsFromDocument(written);
+    EXPECT_EQ(toJson(params_back).dump(), toJson(made).dump());
+    nlohmann::json broken = written;
+    broken["transform"].erase("matrix_row_major");
+    broken["transform"].erase("quaternion_wxyz");
+    EXPECT_THROW(resultFromDocument(broken), ParameterError);
+    EXPECT_THROW(resultFromDocument(nlohmann::json{{"schema", "other/1"}}), ParameterError);
     anchor.uuid = "not-a-uuid";
     EXPECT_THROW(anchoredDocument(result, PipelineParams{}, anchor, nullptr, nullptr), ParameterError);
 }

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <cctype>
 #include <fstream>
 #include <iomanip>
@@ -122,6 +123,85 @@ Transform readTransformFile(const std::string& path) {
     } catch (const ParameterError& e) {
         throw FileError(path, e.what());
     }
+}
+
+RegistrationResult resultFromDocument(const nlohmann::json& doc) {
+    try {
+        if (doc.value("schema", std::string()) != "mrcompare.registration/1")
+            throw ParameterError("schema is '" + doc.value("schema", std::string()) + "', not mrcompare.registration/1");
+        RegistrationResult r;
+        r.transform = transformFromJson(doc.at("transform"));
+        r.coarse_transform = transformFromJson(doc.at("coarse_transform"));
+        r.validity.valid = doc.at("verdict").at("valid").get<bool>();
+        r.validity.reasons = doc.at("verdict").at("reasons").get<std::vector<std::string>>();
+        const auto& m = doc.at("metrics");
+        r.fitness = m.at("fitness").get<double>();
+        r.inlier_rmse_m = m.at("inlier_rmse_m").get<double>();
+        r.correspondences = m.value("correspondences", std::size_t(0));
+        r.coarse_inliers = m.value("coarse_inliers", std::size_t(0));
+        r.tls.max_clique = m.value("max_clique", std::size_t(0));
+        r.tls.clique_exact = m.value("max_clique_exact", false);
+        r.tau_used = m.value("tau_used", 0.0f);
+        if (doc.contains("counts")) {
+            const auto& c = doc.at("counts");
+            r.source_points = c.value("source_points", std::size_t(0));
+            r.source_after_filters = c.value("source_after_filters", std::size_t(0));
+            r.target_points = c.value("target_points", std::size_t(0));
+            r.target_after_filters = c.value("target_after_filters", std::size_t(0));
+            r.source_keypoints = c.value("source_keypoints", std::size_t(0));
+            r.target_keypoints = c.value("target_keypoints", std::size_t(0));
+        }
+        if (doc.contains("timings_s"))
+            for (const auto& [stage, seconds] : doc.at("timings_s").items()) {
+                if (stage == "total") r.total_seconds = seconds.get<double>();
+                else r.timings.push_back({stage, seconds.get<double>()});
+            }
+        if (doc.contains("fine_history"))
+            for (const auto& h : doc.at("fine_history"))
+                r.fine_history.push_back({h.at("cost").get<double>(), h.at("inliers").get<std::size_t>(), h.at("step").get<double>()});
+        return r;
+    } catch (const nlohmann::json::exception& e) {
+        throw ParameterError(std::string("registration result document: ") + e.what());
+    }
+}
+
+PipelineParams paramsFromDocument(const nlohmann::json& doc) {
+    PipelineParams p;
+    try {
+        if (doc.contains("methods")) {
+            p.coarse = coarseMethodFromString(doc.at("methods").at("coarse").get<std::string>());
+            const std::string fine = doc.at("methods").at("fine").get<std::string>();
+            p.fine_enabled = fine != "none";
+            if (p.fine_enabled) p.fine.method = fineMethodFromString(fine);
+        }
+        if (doc.contains("parameter_values")) {
+            const auto specs = pipelineParameterSpecs();
+            plugin::ParameterValues values;
+            for (const auto& spec : specs) {
+                if (!doc.at("parameter_values").contains(spec.name)) continue;
+                const auto& v = doc.at("parameter_values").at(spec.name);
+                switch (spec.type) {
+                    case plugin::ParameterType::Bool: values.set(spec.name, v.get<bool>()); break;
+                    case plugin::ParameterType::Int: values.set(spec.name, v.get<std::int64_t>()); break;
+                    case plugin::ParameterType::Double: values.set(spec.name, v.get<double>()); break;
+                    default: values.set(spec.name, v.get<std::string>()); break;
+                }
+            }
+            applyPipelineParameters(p, values);
+        }
+        const auto& filters = doc.contains("parameters") ? doc.at("parameters").value("source_filters", nlohmann::json::object()) : nlohmann::json::object();
+        if (filters.contains("crop_centre_m")) {
+            const auto c = filters.at("crop_centre_m").get<std::array<double, 3>>();
+            p.source.crop_centre_m = Eigen::Vector3d(c[0], c[1], c[2]);
+        }
+        if (filters.contains("box_m") && !filters.at("box_m").is_null()) {
+            const auto lo = filters.at("box_m").at("min").get<std::array<double, 3>>(), hi = filters.at("box_m").at("max").get<std::array<double, 3>>();
+            p.source.box_m = Eigen::AlignedBox3d(Eigen::Vector3d(lo[0], lo[1], lo[2]), Eigen::Vector3d(hi[0], hi[1], hi[2]));
+        }
+    } catch (const nlohmann::json::exception& e) {
+        throw ParameterError(std::string("registration parameters in the document: ") + e.what());
+    }
+    return p;
 }
 
 AnchorFrame anchorFromDocument(const nlohmann::json& document) {

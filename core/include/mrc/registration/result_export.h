@@ -43,6 +43,12 @@ std::string matrixText(const Transform& transform, const std::string& comment = 
 // text matrix; throws FileError naming the file and line.
 Transform readTransformFile(const std::string& path);
 
+// A result document read back (what toJson / anchoredDocument wrote): the result without the
+// per-correspondence data, and the parameters from `methods` and `parameter_values` (the preset's
+// defaults where a document has none). Throws ParameterError naming the field that is wrong.
+RegistrationResult resultFromDocument(const nlohmann::json& document);
+PipelineParams paramsFromDocument(const nlohmann::json& document);
+
 // The anchor of a result document (defaults where the document has none).
 AnchorFrame anchorFromDocument(const nlohmann::json& document);
 
