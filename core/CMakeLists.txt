@@ -99,6 +99,12 @@ target_link_libraries(mrc_render
   PRIVATE mrc_project_options TBB::tbb PkgConfig::EPOXY opencv_imgcodecs opencv_imgproc opencv_core)
 set_target_properties(mrc_render PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
+# Reports: HTML with offscreen-rendered pictures and charts (the PDF is Qt's printing of it, in
+# mrcompare-pdf), so it needs the renderer as well as the engine.
+add_library(mrc_report STATIC src/report/registration_report.cpp)
+target_include_directories(mrc_report PUBLIC include PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(mrc_report PUBLIC mrc_core mrc_render PRIVATE mrc_project_options nlohmann_json::nlohmann_json)
+
 # The command line: a library (tests call it in-process) and the `mrcompare` executable.
 add_library(mrc_cli STATIC
   src/cli/cli.cpp
@@ -109,8 +115,9 @@ add_library(mrc_cli STATIC
   src/cli/commands/register.cpp
   src/cli/commands/scan_sim.cpp
   src/cli/commands/bench.cpp
-  src/cli/commands/render.cpp)
-target_link_libraries(mrc_cli PUBLIC mrc_core mrc_render PRIVATE mrc_project_options CLI11::CLI11)
+  src/cli/commands/render.cpp
+  src/cli/commands/report.cpp)
+target_link_libraries(mrc_cli PUBLIC mrc_core mrc_render mrc_report PRIVATE mrc_project_options CLI11::CLI11)
 
 add_executable(mrcompare src/cli/main.cpp)
 target_link_libraries(mrcompare PRIVATE mrc_cli mrc_project_options)

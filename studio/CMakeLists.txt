@@ -1,4 +1,4 @@
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGLWidgets)
 # Only the VTK modules the viewport needs: never GUISupportQt, which is Qt 5 on Debian.
 find_package(VTK REQUIRED COMPONENTS CommonCore RenderingCore RenderingOpenGL2 InteractionStyle InteractionWidgets
              RenderingAnnotation)
@@ -31,10 +31,18 @@ add_library(mrc_studio_app STATIC
   project/project_file.cpp project/project_file.h)
 target_include_directories(mrc_studio_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mrc_studio_app
-  PUBLIC mrc_core mrc_render Qt6::Widgets Qt6::OpenGLWidgets VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2
+  PUBLIC mrc_core mrc_render mrc_report mrc_html_to_pdf Qt6::Widgets Qt6::OpenGLWidgets VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2
          VTK::InteractionStyle VTK::InteractionWidgets VTK::RenderingAnnotation
   PRIVATE mrc_project_options PkgConfig::EPOXY)
 vtk_module_autoinit(TARGETS mrc_studio_app MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+
+# Printing report pages to PDF needs Qt's GUI module only: a small tool for the CLI, linked into the studio too.
+add_library(mrc_html_to_pdf STATIC report/html_to_pdf.cpp report/html_to_pdf.h)
+target_include_directories(mrc_html_to_pdf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mrc_html_to_pdf PUBLIC Qt6::Gui PRIVATE mrc_project_options)
+add_executable(mrcompare-pdf report/pdf_main.cpp)
+target_link_libraries(mrcompare-pdf PRIVATE mrc_html_to_pdf mrc_project_options)
+install(TARGETS mrcompare-pdf)
 
 add_executable(mrcompare-studio main.cpp)
 target_link_libraries(mrcompare-studio PRIVATE mrc_studio_app mrc_project_options)

@@ -1,6 +1,94 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>mrc::studio::AlignmentPanel</name>
+    <message>
+        <source>Double-click a point on the source, then the same point on the target; three or more pairs, spread out, fix the pose. View &gt; Side by side shows the two apart.</source>
+        <translation>Doppelklicken Sie einen Punkt auf der Quelle, dann denselben Punkt auf dem Ziel; drei oder mehr gut verteilte Paare legen die Lage fest. Ansicht &gt; Nebeneinander zeigt beide getrennt.</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>Nr.</translation>
+    </message>
+    <message>
+        <source>Source (m)</source>
+        <translation>Quelle (m)</translation>
+    </message>
+    <message>
+        <source>Target (m)</source>
+        <translation>Ziel (m)</translation>
+    </message>
+    <message>
+        <source>Residual (cm)</source>
+        <translation>Restfehler (cm)</translation>
+    </message>
+    <message>
+        <source>With scale</source>
+        <translation>Mit Maßstab</translation>
+    </message>
+    <message>
+        <source>Solve a similarity (for reconstructions of unknown scale) instead of a rigid transform</source>
+        <translation>Eine Ähnlichkeitstransformation (für Rekonstruktionen unbekannten Maßstabs) statt einer starren lösen</translation>
+    </message>
+    <message>
+        <source>Solve and apply</source>
+        <translation>Lösen und anwenden</translation>
+    </message>
+    <message>
+        <source>Remove last</source>
+        <translation>Letztes entfernen</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Leeren</translation>
+    </message>
+    <message>
+        <source>Nudge the source</source>
+        <translation>Quelle verschieben</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(keines)</translation>
+    </message>
+    <message>
+        <source>Moves %1 onto %2 (as chosen in the Registration panel)</source>
+        <translation>Bewegt %1 auf %2 (wie im Registrierungsbereich gewählt)</translation>
+    </message>
+    <message>
+        <source>Pick at least three pairs (%1 so far).</source>
+        <translation>Wählen Sie mindestens drei Paare (bisher %1).</translation>
+    </message>
+    <message>
+        <source>RMS of the pairs %1 cm%2</source>
+        <translation>RMS der Paare %1 cm%2</translation>
+    </message>
+    <message>
+        <source>, scale %1</source>
+        <translation>, Maßstab %1</translation>
+    </message>
+    <message>
+        <source>Cannot solve: %1</source>
+        <translation>Nicht lösbar: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Align by %n point pair(s)</source>
+        <translation>
+            <numerusform>Ausrichten an %n Punktpaar(en)</numerusform></translation>
+    </message>
+    <message>
+        <source>Aligned by point pairs: %1</source>
+        <translation>An Punktpaaren ausgerichtet: %1</translation>
+    </message>
+    <message>
+        <source>Nudge</source>
+        <translation>Verschieben</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::AssetLoader</name>
     <message>
         <source>%1: out of memory</source>
@@ -62,6 +150,26 @@ Format: %2
 Format: %2
 
 %3</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::ConvergencePlot</name>
+    <message>
+        <source>No fine stage</source>
+        <translation>Keine Feinregistrierung</translation>
+    </message>
+    <message>
+        <source>cost %1 → %2</source>
+        <translation>Kosten %1 → %2</translation>
+    </message>
+    <message>
+        <source>inliers (max %L1)</source>
+        <translation>Inlier (max. %L1)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n iteration(s)</source>
+        <translation>
+            <numerusform>%n Iteration(en)</numerusform></translation>
     </message>
 </context>
 <context>
@@ -149,10 +257,6 @@ Format: %2
 </context>
 <context>
     <name>mrc::studio::MainWindow</name>
-    <message>
-        <source>MR-Compare Studio</source>
-        <translation>MR-Compare Studio</translation>
-    </message>
     <message>
         <source>&amp;File</source>
         <translation>&amp;Datei</translation>
@@ -285,6 +389,160 @@ Vergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.</translat
         <source>Reloading %1...</source>
         <translation>%1 wird neu geladen...</translation>
     </message>
+    <message>
+        <source>Registration %1 (%2): %3, fitness %4 %, RMSE %5 cm, %6 s</source>
+        <translation>Registrierung %1 (%2): %3, Fitness %4 %, RMSE %5 cm, %6 s</translation>
+    </message>
+    <message>
+        <source>valid</source>
+        <translation>gültig</translation>
+    </message>
+    <message>
+        <source>invalid</source>
+        <translation>ungültig</translation>
+    </message>
+    <message>
+        <source>Apply registration %1</source>
+        <translation>Registrierung %1 anwenden</translation>
+    </message>
+    <message>
+        <source>Open a project</source>
+        <translation>Projekt öffnen</translation>
+    </message>
+    <message>
+        <source>MR-Compare projects (*.mrcproj)</source>
+        <translation>MR-Compare-Projekte (*.mrcproj)</translation>
+    </message>
+    <message>
+        <source>Save the project</source>
+        <translation>Projekt speichern</translation>
+    </message>
+    <message>
+        <source>Select the asset to place first</source>
+        <translation>Wählen Sie zuerst das zu platzierende Objekt</translation>
+    </message>
+    <message>
+        <source>Import a transform</source>
+        <translation>Transformation importieren</translation>
+    </message>
+    <message>
+        <source>Transforms (*.json *.txt);;All files (*)</source>
+        <translation>Transformationen (*.json *.txt);;Alle Dateien (*)</translation>
+    </message>
+    <message>
+        <source>&amp;Import transform for the selected asset...</source>
+        <translation>Transformation für das gewählte Objekt &amp;importieren...</translation>
+    </message>
+    <message>
+        <source>Open &amp;project...</source>
+        <translation>&amp;Projekt öffnen...</translation>
+    </message>
+    <message>
+        <source>&amp;Save project</source>
+        <translation>Projekt &amp;speichern</translation>
+    </message>
+    <message>
+        <source>Save project &amp;as...</source>
+        <translation>Projekt speichern &amp;unter...</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Bearbeiten</translation>
+    </message>
+    <message>
+        <source>Manual alignment</source>
+        <translation>Manuelle Ausrichtung</translation>
+    </message>
+    <message>
+        <source>Registration</source>
+        <translation>Registrierung</translation>
+    </message>
+    <message>
+        <source>Import transform</source>
+        <translation>Transformation importieren</translation>
+    </message>
+    <message>
+        <source>Placed %1 by %2</source>
+        <translation>%1 mit %2 platziert</translation>
+    </message>
+    <message>
+        <source>Writing the report...</source>
+        <translation>Bericht wird geschrieben...</translation>
+    </message>
+    <message>
+        <source>Report: %1</source>
+        <translation>Bericht: %1</translation>
+    </message>
+    <message>
+        <source>Report written: %1%2</source>
+        <translation>Bericht geschrieben: %1%2</translation>
+    </message>
+    <message>
+        <source>Write the report</source>
+        <translation>Bericht schreiben</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Export the transform</source>
+        <translation>Transformation exportieren</translation>
+    </message>
+    <message>
+        <source>Registration result (*.json)</source>
+        <translation>Registrierungsergebnis (*.json)</translation>
+    </message>
+    <message>
+        <source>Also write the source moved into the scan's frame (PLY)?</source>
+        <translation>Auch die in den Rahmen des Scans bewegte Quelle schreiben (PLY)?</translation>
+    </message>
+    <message>
+        <source>Exported: %1</source>
+        <translation>Exportiert: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Exported %n file(s)</source>
+        <translation>
+            <numerusform>%n Datei(en) exportiert</numerusform></translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Unbenannt</translation>
+    </message>
+    <message>
+        <source>%1%2 — MR-Compare Studio</source>
+        <translation>%1%2 — MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>Saved the project %1</source>
+        <translation>Projekt %1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 gespeichert</translation>
+    </message>
+    <message>
+        <source>Error: a project opens into an empty window</source>
+        <translation>Fehler: Ein Projekt öffnet sich nur in einem leeren Fenster</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n asset(s) of the project could not be opened; its registrations are left out.</source>
+        <translation>
+            <numerusform>%n Objekt(e) des Projekts konnten nicht geöffnet werden; seine Registrierungen fehlen.</numerusform></translation>
+    </message>
+    <message>
+        <source>Opened the project %1</source>
+        <translation>Projekt %1 geöffnet</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Automatisches Speichern fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Recovered the session autosaved in %1; save it as a project to keep it.</source>
+        <translation>Die in %1 automatisch gespeicherte Sitzung wurde wiederhergestellt; speichern Sie sie als Projekt, um sie zu behalten.</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>
@@ -293,6 +551,341 @@ Vergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.</translat
 Default: %2</source>
         <translation>%1
 Standard: %2</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::RegistrationPanel</name>
+    <message>
+        <source>Filtering</source>
+        <translation>Filtern</translation>
+    </message>
+    <message>
+        <source>Downsampling</source>
+        <translation>Ausdünnen</translation>
+    </message>
+    <message>
+        <source>Computing features</source>
+        <translation>Merkmale berechnen</translation>
+    </message>
+    <message>
+        <source>Matching</source>
+        <translation>Zuordnen</translation>
+    </message>
+    <message>
+        <source>Coarse alignment</source>
+        <translation>Grobausrichtung</translation>
+    </message>
+    <message>
+        <source>Fine alignment</source>
+        <translation>Feinausrichtung</translation>
+    </message>
+    <message>
+        <source>Residual map</source>
+        <translation>Restfehlerkarte</translation>
+    </message>
+    <message>
+        <source>Cancelled</source>
+        <translation>Abgebrochen</translation>
+    </message>
+    <message>
+        <source>Registration cancelled.</source>
+        <translation>Registrierung abgebrochen.</translation>
+    </message>
+    <message>
+        <source>Done in %1 s</source>
+        <translation>Fertig in %1 s</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Registration failed: %1</source>
+        <translation>Registrierung fehlgeschlagen: %1</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Quelle</translation>
+    </message>
+    <message>
+        <source>The reconstruction to move: splats, a mesh or points</source>
+        <translation>Die zu bewegende Rekonstruktion: Splats, ein Netz oder Punkte</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <source>The scan of the room it is registered to</source>
+        <translation>Der Scan des Raums, auf den registriert wird</translation>
+    </message>
+    <message>
+        <source>Preset</source>
+        <translation>Voreinstellung</translation>
+    </message>
+    <message>
+        <source>paper-realworld: the paper's settings for headset scans; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</source>
+        <translation>paper-realworld: die Einstellungen des Artikels für Headset-Scans; paper-replica: simulierte Scans; fast: gröbere Voxel; robust: größere Rauschgrenze und Budgets</translation>
+    </message>
+    <message>
+        <source>Coarse</source>
+        <translation>Grob</translation>
+    </message>
+    <message>
+        <source>TLS-clique (TEASER++-style)</source>
+        <translation>TLS-Clique (wie TEASER++)</translation>
+    </message>
+    <message>
+        <source>TurboClique</source>
+        <translation>TurboClique</translation>
+    </message>
+    <message>
+        <source>RANSAC</source>
+        <translation>RANSAC</translation>
+    </message>
+    <message>
+        <source>FGR</source>
+        <translation>FGR</translation>
+    </message>
+    <message>
+        <source>None (start from the current pose)</source>
+        <translation>Keine (von der aktuellen Lage aus)</translation>
+    </message>
+    <message>
+        <source>Fine</source>
+        <translation>Fein</translation>
+    </message>
+    <message>
+        <source>VGICP</source>
+        <translation>VGICP</translation>
+    </message>
+    <message>
+        <source>GICP</source>
+        <translation>GICP</translation>
+    </message>
+    <message>
+        <source>ICP (point to point)</source>
+        <translation>ICP (Punkt zu Punkt)</translation>
+    </message>
+    <message>
+        <source>ICP (point to plane)</source>
+        <translation>ICP (Punkt zu Ebene)</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>Keine</translation>
+    </message>
+    <message>
+        <source>Filter the source as the Filters panel shows</source>
+        <translation>Die Quelle so filtern, wie der Filterbereich zeigt</translation>
+    </message>
+    <message>
+        <source>On: crop, box, density, opacity and τ as set in the Filters panel. Off: the preset's source filters (the paper's: 10 m crop, 0.2 m / 3 density, τ at the median)</source>
+        <translation>An: Zuschnitt, Quader, Dichte, Deckkraft und τ wie im Filterbereich. Aus: die Quellfilter der Voreinstellung (die des Artikels: 10 m Zuschnitt, Dichte 0,2 m / 3, τ beim Median)</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>Run registration</source>
+        <translation>Registrierung starten</translation>
+    </message>
+    <message>
+        <source>Refine from here</source>
+        <translation>Von hier verfeinern</translation>
+    </message>
+    <message>
+        <source>Only the fine stage, starting from the source's current placement</source>
+        <translation>Nur die Feinregistrierung, ab der aktuellen Platzierung der Quelle</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Abbrechen</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>Nr.</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Verfahren</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Zeit (s)</translation>
+    </message>
+    <message>
+        <source>Fitness</source>
+        <translation>Fitness</translation>
+    </message>
+    <message>
+        <source>RMSE (cm)</source>
+        <translation>RMSE (cm)</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Urteil</translation>
+    </message>
+    <message>
+        <source>Display</source>
+        <translation>Anzeige</translation>
+    </message>
+    <message>
+        <source>Pose</source>
+        <translation>Lage</translation>
+    </message>
+    <message>
+        <source>Before</source>
+        <translation>Vorher</translation>
+    </message>
+    <message>
+        <source>Final</source>
+        <translation>Endgültig</translation>
+    </message>
+    <message>
+        <source>Animate coarse ↔ final</source>
+        <translation>Grob ↔ endgültig animieren</translation>
+    </message>
+    <message>
+        <source>Contrasting colours (source orange, target blue)</source>
+        <translation>Kontrastfarben (Quelle orange, Ziel blau)</translation>
+    </message>
+    <message>
+        <source>Residual map up to</source>
+        <translation>Restfehlerkarte bis</translation>
+    </message>
+    <message>
+        <source>Correspondences</source>
+        <translation>Korrespondenzen</translation>
+    </message>
+    <message>
+        <source>Share of the correspondences drawn</source>
+        <translation>Anteil der gezeichneten Korrespondenzen</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Export</translation>
+    </message>
+    <message>
+        <source>Anchored to</source>
+        <translation>Verankert an</translation>
+    </message>
+    <message>
+        <source>Scan frame</source>
+        <translation>Rahmen des Scans</translation>
+    </message>
+    <message>
+        <source>Spatial anchor</source>
+        <translation>Räumlicher Anker</translation>
+    </message>
+    <message>
+        <source>Anchor name</source>
+        <translation>Name des Ankers</translation>
+    </message>
+    <message>
+        <source>Anchor UUID</source>
+        <translation>UUID des Ankers</translation>
+    </message>
+    <message>
+        <source>Up axis</source>
+        <translation>Hochachse</translation>
+    </message>
+    <message>
+        <source>Export transform...</source>
+        <translation>Transformation exportieren...</translation>
+    </message>
+    <message>
+        <source>Report...</source>
+        <translation>Bericht...</translation>
+    </message>
+    <message>
+        <source>Align by point pairs...</source>
+        <translation>An Punktpaaren ausrichten...</translation>
+    </message>
+    <message>
+        <source>Open a reconstruction and a scan first.</source>
+        <translation>Öffnen Sie zuerst eine Rekonstruktion und einen Scan.</translation>
+    </message>
+    <message>
+        <source>Source and target are the same asset.</source>
+        <translation>Quelle und Ziel sind dasselbe Objekt.</translation>
+    </message>
+    <message>
+        <source>Registration parameters: %1</source>
+        <translation>Registrierungsparameter: %1</translation>
+    </message>
+    <message>
+        <source>Starting...</source>
+        <translation>Startet...</translation>
+    </message>
+    <message>
+        <source>Registering %1 to %2 (%3)</source>
+        <translation>%1 wird auf %2 registriert (%3)</translation>
+    </message>
+    <message>
+        <source>invalid</source>
+        <translation>ungültig</translation>
+    </message>
+    <message>
+        <source>valid</source>
+        <translation>gültig</translation>
+    </message>
+    <message>
+        <source>valid, with warnings</source>
+        <translation>gültig, mit Warnungen</translation>
+    </message>
+    <message>
+        <source>No registration selected. Pick a source and a target and press Run.</source>
+        <translation>Keine Registrierung gewählt. Wählen Sie Quelle und Ziel und starten Sie.</translation>
+    </message>
+    <message>
+        <source>✘ Registration failed</source>
+        <translation>✘ Registrierung fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>⚠ Registered, with doubts</source>
+        <translation>⚠ Registriert, mit Zweifeln</translation>
+    </message>
+    <message>
+        <source>✔ Registered</source>
+        <translation>✔ Registriert</translation>
+    </message>
+    <message>
+        <source>%1 % of the source within %2 cm of the scan, RMSE %3 cm</source>
+        <translation>%1 % der Quelle innerhalb %2 cm vom Scan, RMSE %3 cm</translation>
+    </message>
+    <message>
+        <source>Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm (median %4 cm)</source>
+        <translation>Restfehler: %1 % innerhalb 1 cm, %2 % innerhalb 2 cm, %3 % innerhalb 5 cm (Median %4 cm)</translation>
+    </message>
+    <message>
+        <source>%1 in %2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
+rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
+        <translation>%1 in %2 s · %L3 → %L4 Quellpunkte, %L5 → %L6 Scanpunkte · %L7 Korrespondenzen, %L8 grobe Inlier
+Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::ResidualHistogram</name>
+    <message>
+        <source>No residuals</source>
+        <translation>Keine Restfehler</translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+    <message>
+        <source>≥ %1 cm</source>
+        <translation>≥ %1 cm</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::ResultView</name>
+    <message>
+        <source>cm to scan</source>
+        <translation>cm zum Scan</translation>
     </message>
 </context>
 <context>

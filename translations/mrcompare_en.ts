@@ -1,6 +1,94 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="en_US">
 <context>
+    <name>mrc::studio::AlignmentPanel</name>
+    <message>
+        <source>Double-click a point on the source, then the same point on the target; three or more pairs, spread out, fix the pose. View &gt; Side by side shows the two apart.</source>
+        <translation>Double-click a point on the source, then the same point on the target; three or more pairs, spread out, fix the pose. View &gt; Side by side shows the two apart.</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>Source (m)</source>
+        <translation>Source (m)</translation>
+    </message>
+    <message>
+        <source>Target (m)</source>
+        <translation>Target (m)</translation>
+    </message>
+    <message>
+        <source>Residual (cm)</source>
+        <translation>Residual (cm)</translation>
+    </message>
+    <message>
+        <source>With scale</source>
+        <translation>With scale</translation>
+    </message>
+    <message>
+        <source>Solve a similarity (for reconstructions of unknown scale) instead of a rigid transform</source>
+        <translation>Solve a similarity (for reconstructions of unknown scale) instead of a rigid transform</translation>
+    </message>
+    <message>
+        <source>Solve and apply</source>
+        <translation>Solve and apply</translation>
+    </message>
+    <message>
+        <source>Remove last</source>
+        <translation>Remove last</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Clear</translation>
+    </message>
+    <message>
+        <source>Nudge the source</source>
+        <translation>Nudge the source</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Step</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>(none)</translation>
+    </message>
+    <message>
+        <source>Moves %1 onto %2 (as chosen in the Registration panel)</source>
+        <translation>Moves %1 onto %2 (as chosen in the Registration panel)</translation>
+    </message>
+    <message>
+        <source>Pick at least three pairs (%1 so far).</source>
+        <translation>Pick at least three pairs (%1 so far).</translation>
+    </message>
+    <message>
+        <source>RMS of the pairs %1 cm%2</source>
+        <translation>RMS of the pairs %1 cm%2</translation>
+    </message>
+    <message>
+        <source>, scale %1</source>
+        <translation>, scale %1</translation>
+    </message>
+    <message>
+        <source>Cannot solve: %1</source>
+        <translation>Cannot solve: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Align by %n point pair(s)</source>
+        <translation>
+            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
+    </message>
+    <message>
+        <source>Aligned by point pairs: %1</source>
+        <translation>Aligned by point pairs: %1</translation>
+    </message>
+    <message>
+        <source>Nudge</source>
+        <translation>Nudge</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::AssetLoader</name>
     <message>
         <source>%1: out of memory</source>
@@ -62,6 +150,26 @@ Format: %2
 Format: %2
 
 %3</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::ConvergencePlot</name>
+    <message>
+        <source>No fine stage</source>
+        <translation>No fine stage</translation>
+    </message>
+    <message>
+        <source>cost %1 → %2</source>
+        <translation>cost %1 → %2</translation>
+    </message>
+    <message>
+        <source>inliers (max %L1)</source>
+        <translation>inliers (max %L1)</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n iteration(s)</source>
+        <translation>
+            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
     </message>
 </context>
 <context>
@@ -149,10 +257,6 @@ Format: %2
 </context>
 <context>
     <name>mrc::studio::MainWindow</name>
-    <message>
-        <source>MR-Compare Studio</source>
-        <translation>MR-Compare Studio</translation>
-    </message>
     <message>
         <source>&amp;File</source>
         <translation>&amp;File</translation>
@@ -285,6 +389,160 @@ Compare 3D reconstructions with the room they came from.</translation>
         <source>Reloading %1...</source>
         <translation>Reloading %1...</translation>
     </message>
+    <message>
+        <source>Registration %1 (%2): %3, fitness %4 %, RMSE %5 cm, %6 s</source>
+        <translation>Registration %1 (%2): %3, fitness %4 %, RMSE %5 cm, %6 s</translation>
+    </message>
+    <message>
+        <source>valid</source>
+        <translation>valid</translation>
+    </message>
+    <message>
+        <source>invalid</source>
+        <translation>invalid</translation>
+    </message>
+    <message>
+        <source>Apply registration %1</source>
+        <translation>Apply registration %1</translation>
+    </message>
+    <message>
+        <source>Open a project</source>
+        <translation>Open a project</translation>
+    </message>
+    <message>
+        <source>MR-Compare projects (*.mrcproj)</source>
+        <translation>MR-Compare projects (*.mrcproj)</translation>
+    </message>
+    <message>
+        <source>Save the project</source>
+        <translation>Save the project</translation>
+    </message>
+    <message>
+        <source>Select the asset to place first</source>
+        <translation>Select the asset to place first</translation>
+    </message>
+    <message>
+        <source>Import a transform</source>
+        <translation>Import a transform</translation>
+    </message>
+    <message>
+        <source>Transforms (*.json *.txt);;All files (*)</source>
+        <translation>Transforms (*.json *.txt);;All files (*)</translation>
+    </message>
+    <message>
+        <source>&amp;Import transform for the selected asset...</source>
+        <translation>&amp;Import transform for the selected asset...</translation>
+    </message>
+    <message>
+        <source>Open &amp;project...</source>
+        <translation>Open &amp;project...</translation>
+    </message>
+    <message>
+        <source>&amp;Save project</source>
+        <translation>&amp;Save project</translation>
+    </message>
+    <message>
+        <source>Save project &amp;as...</source>
+        <translation>Save project &amp;as...</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>&amp;Edit</translation>
+    </message>
+    <message>
+        <source>Manual alignment</source>
+        <translation>Manual alignment</translation>
+    </message>
+    <message>
+        <source>Registration</source>
+        <translation>Registration</translation>
+    </message>
+    <message>
+        <source>Import transform</source>
+        <translation>Import transform</translation>
+    </message>
+    <message>
+        <source>Placed %1 by %2</source>
+        <translation>Placed %1 by %2</translation>
+    </message>
+    <message>
+        <source>Writing the report...</source>
+        <translation>Writing the report...</translation>
+    </message>
+    <message>
+        <source>Report: %1</source>
+        <translation>Report: %1</translation>
+    </message>
+    <message>
+        <source>Report written: %1%2</source>
+        <translation>Report written: %1%2</translation>
+    </message>
+    <message>
+        <source>Write the report</source>
+        <translation>Write the report</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Export the transform</source>
+        <translation>Export the transform</translation>
+    </message>
+    <message>
+        <source>Registration result (*.json)</source>
+        <translation>Registration result (*.json)</translation>
+    </message>
+    <message>
+        <source>Also write the source moved into the scan's frame (PLY)?</source>
+        <translation>Also write the source moved into the scan's frame (PLY)?</translation>
+    </message>
+    <message>
+        <source>Exported: %1</source>
+        <translation>Exported: %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Exported %n file(s)</source>
+        <translation>
+            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Untitled</translation>
+    </message>
+    <message>
+        <source>%1%2 — MR-Compare Studio</source>
+        <translation>%1%2 — MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>Saved the project %1</source>
+        <translation>Saved the project %1</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Saved %1</translation>
+    </message>
+    <message>
+        <source>Error: a project opens into an empty window</source>
+        <translation>Error: a project opens into an empty window</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n asset(s) of the project could not be opened; its registrations are left out.</source>
+        <translation>
+            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
+    </message>
+    <message>
+        <source>Opened the project %1</source>
+        <translation>Opened the project %1</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>Autosave failed: %1</translation>
+    </message>
+    <message>
+        <source>Recovered the session autosaved in %1; save it as a project to keep it.</source>
+        <translation>Recovered the session autosaved in %1; save it as a project to keep it.</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>
@@ -293,6 +551,341 @@ Compare 3D reconstructions with the room they came from.</translation>
 Default: %2</source>
         <translation>%1
 Default: %2</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::RegistrationPanel</name>
+    <message>
+        <source>Filtering</source>
+        <translation>Filtering</translation>
+    </message>
+    <message>
+        <source>Downsampling</source>
+        <translation>Downsampling</translation>
+    </message>
+    <message>
+        <source>Computing features</source>
+        <translation>Computing features</translation>
+    </message>
+    <message>
+        <source>Matching</source>
+        <translation>Matching</translation>
+    </message>
+    <message>
+        <source>Coarse alignment</source>
+        <translation>Coarse alignment</translation>
+    </message>
+    <message>
+        <source>Fine alignment</source>
+        <translation>Fine alignment</translation>
+    </message>
+    <message>
+        <source>Residual map</source>
+        <translation>Residual map</translation>
+    </message>
+    <message>
+        <source>Cancelled</source>
+        <translation>Cancelled</translation>
+    </message>
+    <message>
+        <source>Registration cancelled.</source>
+        <translation>Registration cancelled.</translation>
+    </message>
+    <message>
+        <source>Done in %1 s</source>
+        <translation>Done in %1 s</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Failed: %1</translation>
+    </message>
+    <message>
+        <source>Registration failed: %1</source>
+        <translation>Registration failed: %1</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Source</translation>
+    </message>
+    <message>
+        <source>The reconstruction to move: splats, a mesh or points</source>
+        <translation>The reconstruction to move: splats, a mesh or points</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>Target</translation>
+    </message>
+    <message>
+        <source>The scan of the room it is registered to</source>
+        <translation>The scan of the room it is registered to</translation>
+    </message>
+    <message>
+        <source>Preset</source>
+        <translation>Preset</translation>
+    </message>
+    <message>
+        <source>paper-realworld: the paper's settings for headset scans; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</source>
+        <translation>paper-realworld: the paper's settings for headset scans; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</translation>
+    </message>
+    <message>
+        <source>Coarse</source>
+        <translation>Coarse</translation>
+    </message>
+    <message>
+        <source>TLS-clique (TEASER++-style)</source>
+        <translation>TLS-clique (TEASER++-style)</translation>
+    </message>
+    <message>
+        <source>TurboClique</source>
+        <translation>TurboClique</translation>
+    </message>
+    <message>
+        <source>RANSAC</source>
+        <translation>RANSAC</translation>
+    </message>
+    <message>
+        <source>FGR</source>
+        <translation>FGR</translation>
+    </message>
+    <message>
+        <source>None (start from the current pose)</source>
+        <translation>None (start from the current pose)</translation>
+    </message>
+    <message>
+        <source>Fine</source>
+        <translation>Fine</translation>
+    </message>
+    <message>
+        <source>VGICP</source>
+        <translation>VGICP</translation>
+    </message>
+    <message>
+        <source>GICP</source>
+        <translation>GICP</translation>
+    </message>
+    <message>
+        <source>ICP (point to point)</source>
+        <translation>ICP (point to point)</translation>
+    </message>
+    <message>
+        <source>ICP (point to plane)</source>
+        <translation>ICP (point to plane)</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>None</translation>
+    </message>
+    <message>
+        <source>Filter the source as the Filters panel shows</source>
+        <translation>Filter the source as the Filters panel shows</translation>
+    </message>
+    <message>
+        <source>On: crop, box, density, opacity and τ as set in the Filters panel. Off: the preset's source filters (the paper's: 10 m crop, 0.2 m / 3 density, τ at the median)</source>
+        <translation>On: crop, box, density, opacity and τ as set in the Filters panel. Off: the preset's source filters (the paper's: 10 m crop, 0.2 m / 3 density, τ at the median)</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Parameters</translation>
+    </message>
+    <message>
+        <source>Run registration</source>
+        <translation>Run registration</translation>
+    </message>
+    <message>
+        <source>Refine from here</source>
+        <translation>Refine from here</translation>
+    </message>
+    <message>
+        <source>Only the fine stage, starting from the source's current placement</source>
+        <translation>Only the fine stage, starting from the source's current placement</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancel</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>#</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Method</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Time (s)</translation>
+    </message>
+    <message>
+        <source>Fitness</source>
+        <translation>Fitness</translation>
+    </message>
+    <message>
+        <source>RMSE (cm)</source>
+        <translation>RMSE (cm)</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Verdict</translation>
+    </message>
+    <message>
+        <source>Display</source>
+        <translation>Display</translation>
+    </message>
+    <message>
+        <source>Pose</source>
+        <translation>Pose</translation>
+    </message>
+    <message>
+        <source>Before</source>
+        <translation>Before</translation>
+    </message>
+    <message>
+        <source>Final</source>
+        <translation>Final</translation>
+    </message>
+    <message>
+        <source>Animate coarse ↔ final</source>
+        <translation>Animate coarse ↔ final</translation>
+    </message>
+    <message>
+        <source>Contrasting colours (source orange, target blue)</source>
+        <translation>Contrasting colours (source orange, target blue)</translation>
+    </message>
+    <message>
+        <source>Residual map up to</source>
+        <translation>Residual map up to</translation>
+    </message>
+    <message>
+        <source>Correspondences</source>
+        <translation>Correspondences</translation>
+    </message>
+    <message>
+        <source>Share of the correspondences drawn</source>
+        <translation>Share of the correspondences drawn</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Export</translation>
+    </message>
+    <message>
+        <source>Anchored to</source>
+        <translation>Anchored to</translation>
+    </message>
+    <message>
+        <source>Scan frame</source>
+        <translation>Scan frame</translation>
+    </message>
+    <message>
+        <source>Spatial anchor</source>
+        <translation>Spatial anchor</translation>
+    </message>
+    <message>
+        <source>Anchor name</source>
+        <translation>Anchor name</translation>
+    </message>
+    <message>
+        <source>Anchor UUID</source>
+        <translation>Anchor UUID</translation>
+    </message>
+    <message>
+        <source>Up axis</source>
+        <translation>Up axis</translation>
+    </message>
+    <message>
+        <source>Export transform...</source>
+        <translation>Export transform...</translation>
+    </message>
+    <message>
+        <source>Report...</source>
+        <translation>Report...</translation>
+    </message>
+    <message>
+        <source>Align by point pairs...</source>
+        <translation>Align by point pairs...</translation>
+    </message>
+    <message>
+        <source>Open a reconstruction and a scan first.</source>
+        <translation>Open a reconstruction and a scan first.</translation>
+    </message>
+    <message>
+        <source>Source and target are the same asset.</source>
+        <translation>Source and target are the same asset.</translation>
+    </message>
+    <message>
+        <source>Registration parameters: %1</source>
+        <translation>Registration parameters: %1</translation>
+    </message>
+    <message>
+        <source>Starting...</source>
+        <translation>Starting...</translation>
+    </message>
+    <message>
+        <source>Registering %1 to %2 (%3)</source>
+        <translation>Registering %1 to %2 (%3)</translation>
+    </message>
+    <message>
+        <source>invalid</source>
+        <translation>invalid</translation>
+    </message>
+    <message>
+        <source>valid</source>
+        <translation>valid</translation>
+    </message>
+    <message>
+        <source>valid, with warnings</source>
+        <translation>valid, with warnings</translation>
+    </message>
+    <message>
+        <source>No registration selected. Pick a source and a target and press Run.</source>
+        <translation>No registration selected. Pick a source and a target and press Run.</translation>
+    </message>
+    <message>
+        <source>✘ Registration failed</source>
+        <translation>✘ Registration failed</translation>
+    </message>
+    <message>
+        <source>⚠ Registered, with doubts</source>
+        <translation>⚠ Registered, with doubts</translation>
+    </message>
+    <message>
+        <source>✔ Registered</source>
+        <translation>✔ Registered</translation>
+    </message>
+    <message>
+        <source>%1 % of the source within %2 cm of the scan, RMSE %3 cm</source>
+        <translation>%1 % of the source within %2 cm of the scan, RMSE %3 cm</translation>
+    </message>
+    <message>
+        <source>Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm (median %4 cm)</source>
+        <translation>Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm (median %4 cm)</translation>
+    </message>
+    <message>
+        <source>%1 in %2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
+rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
+        <translation>%1 in %2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
+rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::ResidualHistogram</name>
+    <message>
+        <source>No residuals</source>
+        <translation>No residuals</translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation>%1 cm</translation>
+    </message>
+    <message>
+        <source>≥ %1 cm</source>
+        <translation>≥ %1 cm</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::ResultView</name>
+    <message>
+        <source>cm to scan</source>
+        <translation>cm to scan</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,94 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>mrc::studio::AlignmentPanel</name>
+    <message>
+        <source>Double-click a point on the source, then the same point on the target; three or more pairs, spread out, fix the pose. View &gt; Side by side shows the two apart.</source>
+        <translation>先双击源上的一个点，再双击目标上的同一点；三对或更多分散的点对即可确定位姿。视图 &gt; 并排 可将两者分开显示。</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>序号</translation>
+    </message>
+    <message>
+        <source>Source (m)</source>
+        <translation>源 (米)</translation>
+    </message>
+    <message>
+        <source>Target (m)</source>
+        <translation>目标 (米)</translation>
+    </message>
+    <message>
+        <source>Residual (cm)</source>
+        <translation>残差 (厘米)</translation>
+    </message>
+    <message>
+        <source>With scale</source>
+        <translation>含尺度</translation>
+    </message>
+    <message>
+        <source>Solve a similarity (for reconstructions of unknown scale) instead of a rigid transform</source>
+        <translation>求解相似变换（用于尺度未知的重建）而非刚体变换</translation>
+    </message>
+    <message>
+        <source>Solve and apply</source>
+        <translation>求解并应用</translation>
+    </message>
+    <message>
+        <source>Remove last</source>
+        <translation>删除最后一个</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>清空</translation>
+    </message>
+    <message>
+        <source>Nudge the source</source>
+        <translation>微调源</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>步长</translation>
+    </message>
+    <message>
+        <source>(none)</source>
+        <translation>（无）</translation>
+    </message>
+    <message>
+        <source>Moves %1 onto %2 (as chosen in the Registration panel)</source>
+        <translation>将 %1 移到 %2 上（按配准面板中的选择）</translation>
+    </message>
+    <message>
+        <source>Pick at least three pairs (%1 so far).</source>
+        <translation>请至少选取三对点（目前 %1 对）。</translation>
+    </message>
+    <message>
+        <source>RMS of the pairs %1 cm%2</source>
+        <translation>点对均方根误差 %1 厘米%2</translation>
+    </message>
+    <message>
+        <source>, scale %1</source>
+        <translation>，尺度 %1</translation>
+    </message>
+    <message>
+        <source>Cannot solve: %1</source>
+        <translation>无法求解：%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Align by %n point pair(s)</source>
+        <translation>
+            <numerusform>按 %n 个点对对齐</numerusform></translation>
+    </message>
+    <message>
+        <source>Aligned by point pairs: %1</source>
+        <translation>已按点对对齐：%1</translation>
+    </message>
+    <message>
+        <source>Nudge</source>
+        <translation>微调</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::AssetLoader</name>
     <message>
         <source>%1: out of memory</source>
@@ -62,6 +150,26 @@ Format: %2
 格式：%2
 
 %3</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::ConvergencePlot</name>
+    <message>
+        <source>No fine stage</source>
+        <translation>无精配准阶段</translation>
+    </message>
+    <message>
+        <source>cost %1 → %2</source>
+        <translation>代价 %1 → %2</translation>
+    </message>
+    <message>
+        <source>inliers (max %L1)</source>
+        <translation>内点（最多 %L1）</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n iteration(s)</source>
+        <translation>
+            <numerusform>%n 次迭代</numerusform></translation>
     </message>
 </context>
 <context>
@@ -149,10 +257,6 @@ Format: %2
 </context>
 <context>
     <name>mrc::studio::MainWindow</name>
-    <message>
-        <source>MR-Compare Studio</source>
-        <translation>MR-Compare Studio</translation>
-    </message>
     <message>
         <source>&amp;File</source>
         <translation>文件(&amp;F)</translation>
@@ -285,6 +389,160 @@ Compare 3D reconstructions with the room they came from.</source>
         <source>Reloading %1...</source>
         <translation>正在重新加载 %1...</translation>
     </message>
+    <message>
+        <source>Registration %1 (%2): %3, fitness %4 %, RMSE %5 cm, %6 s</source>
+        <translation>配准 %1（%2）：%3，吻合度 %4 %，RMSE %5 厘米，%6 秒</translation>
+    </message>
+    <message>
+        <source>valid</source>
+        <translation>有效</translation>
+    </message>
+    <message>
+        <source>invalid</source>
+        <translation>无效</translation>
+    </message>
+    <message>
+        <source>Apply registration %1</source>
+        <translation>应用配准 %1</translation>
+    </message>
+    <message>
+        <source>Open a project</source>
+        <translation>打开项目</translation>
+    </message>
+    <message>
+        <source>MR-Compare projects (*.mrcproj)</source>
+        <translation>MR-Compare 项目 (*.mrcproj)</translation>
+    </message>
+    <message>
+        <source>Save the project</source>
+        <translation>保存项目</translation>
+    </message>
+    <message>
+        <source>Select the asset to place first</source>
+        <translation>请先选择要放置的资源</translation>
+    </message>
+    <message>
+        <source>Import a transform</source>
+        <translation>导入变换</translation>
+    </message>
+    <message>
+        <source>Transforms (*.json *.txt);;All files (*)</source>
+        <translation>变换 (*.json *.txt);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>&amp;Import transform for the selected asset...</source>
+        <translation>为所选资源导入变换(&amp;I)...</translation>
+    </message>
+    <message>
+        <source>Open &amp;project...</source>
+        <translation>打开项目(&amp;P)...</translation>
+    </message>
+    <message>
+        <source>&amp;Save project</source>
+        <translation>保存项目(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save project &amp;as...</source>
+        <translation>项目另存为(&amp;A)...</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>编辑(&amp;E)</translation>
+    </message>
+    <message>
+        <source>Manual alignment</source>
+        <translation>手动对齐</translation>
+    </message>
+    <message>
+        <source>Registration</source>
+        <translation>配准</translation>
+    </message>
+    <message>
+        <source>Import transform</source>
+        <translation>导入变换</translation>
+    </message>
+    <message>
+        <source>Placed %1 by %2</source>
+        <translation>已按 %2 放置 %1</translation>
+    </message>
+    <message>
+        <source>Writing the report...</source>
+        <translation>正在生成报告...</translation>
+    </message>
+    <message>
+        <source>Report: %1</source>
+        <translation>报告：%1</translation>
+    </message>
+    <message>
+        <source>Report written: %1%2</source>
+        <translation>报告已写入：%1%2</translation>
+    </message>
+    <message>
+        <source>Write the report</source>
+        <translation>生成报告</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF 文件 (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Export the transform</source>
+        <translation>导出变换</translation>
+    </message>
+    <message>
+        <source>Registration result (*.json)</source>
+        <translation>配准结果 (*.json)</translation>
+    </message>
+    <message>
+        <source>Also write the source moved into the scan's frame (PLY)?</source>
+        <translation>同时写出已移入扫描坐标系的源（PLY）？</translation>
+    </message>
+    <message>
+        <source>Exported: %1</source>
+        <translation>已导出：%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Exported %n file(s)</source>
+        <translation>
+            <numerusform>已导出 %n 个文件</numerusform></translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>未命名</translation>
+    </message>
+    <message>
+        <source>%1%2 — MR-Compare Studio</source>
+        <translation>%1%2 — MR-Compare 工作室</translation>
+    </message>
+    <message>
+        <source>Saved the project %1</source>
+        <translation>项目 %1 已保存</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>已保存 %1</translation>
+    </message>
+    <message>
+        <source>Error: a project opens into an empty window</source>
+        <translation>错误：项目只能在空窗口中打开</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n asset(s) of the project could not be opened; its registrations are left out.</source>
+        <translation>
+            <numerusform>项目中有 %n 个资源无法打开；其配准结果已略去。</numerusform></translation>
+    </message>
+    <message>
+        <source>Opened the project %1</source>
+        <translation>已打开项目 %1</translation>
+    </message>
+    <message>
+        <source>Autosave failed: %1</source>
+        <translation>自动保存失败：%1</translation>
+    </message>
+    <message>
+        <source>Recovered the session autosaved in %1; save it as a project to keep it.</source>
+        <translation>已恢复自动保存在 %1 的会话；请将其另存为项目以保留。</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>
@@ -293,6 +551,341 @@ Compare 3D reconstructions with the room they came from.</source>
 Default: %2</source>
         <translation>%1
 默认值：%2</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::RegistrationPanel</name>
+    <message>
+        <source>Filtering</source>
+        <translation>过滤中</translation>
+    </message>
+    <message>
+        <source>Downsampling</source>
+        <translation>降采样中</translation>
+    </message>
+    <message>
+        <source>Computing features</source>
+        <translation>计算特征中</translation>
+    </message>
+    <message>
+        <source>Matching</source>
+        <translation>匹配中</translation>
+    </message>
+    <message>
+        <source>Coarse alignment</source>
+        <translation>粗配准</translation>
+    </message>
+    <message>
+        <source>Fine alignment</source>
+        <translation>精配准</translation>
+    </message>
+    <message>
+        <source>Residual map</source>
+        <translation>残差图</translation>
+    </message>
+    <message>
+        <source>Cancelled</source>
+        <translation>已取消</translation>
+    </message>
+    <message>
+        <source>Registration cancelled.</source>
+        <translation>配准已取消。</translation>
+    </message>
+    <message>
+        <source>Done in %1 s</source>
+        <translation>用时 %1 秒完成</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>失败：%1</translation>
+    </message>
+    <message>
+        <source>Registration failed: %1</source>
+        <translation>配准失败：%1</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>源</translation>
+    </message>
+    <message>
+        <source>The reconstruction to move: splats, a mesh or points</source>
+        <translation>要移动的重建：高斯点、网格或点云</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <source>The scan of the room it is registered to</source>
+        <translation>配准所依据的房间扫描</translation>
+    </message>
+    <message>
+        <source>Preset</source>
+        <translation>预设</translation>
+    </message>
+    <message>
+        <source>paper-realworld: the paper's settings for headset scans; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</source>
+        <translation>paper-realworld：论文中用于头显扫描的设置；paper-replica：模拟扫描；fast：更粗的体素；robust：更大的噪声界与预算</translation>
+    </message>
+    <message>
+        <source>Coarse</source>
+        <translation>粗配准</translation>
+    </message>
+    <message>
+        <source>TLS-clique (TEASER++-style)</source>
+        <translation>TLS 团（TEASER++ 风格）</translation>
+    </message>
+    <message>
+        <source>TurboClique</source>
+        <translation>TurboClique 团</translation>
+    </message>
+    <message>
+        <source>RANSAC</source>
+        <translation>RANSAC 随机抽样</translation>
+    </message>
+    <message>
+        <source>FGR</source>
+        <translation>FGR 快速全局配准</translation>
+    </message>
+    <message>
+        <source>None (start from the current pose)</source>
+        <translation>无（从当前位姿开始）</translation>
+    </message>
+    <message>
+        <source>Fine</source>
+        <translation>精配准</translation>
+    </message>
+    <message>
+        <source>VGICP</source>
+        <translation>VGICP 体素化 GICP</translation>
+    </message>
+    <message>
+        <source>GICP</source>
+        <translation>GICP 广义 ICP</translation>
+    </message>
+    <message>
+        <source>ICP (point to point)</source>
+        <translation>ICP（点到点）</translation>
+    </message>
+    <message>
+        <source>ICP (point to plane)</source>
+        <translation>ICP（点到面）</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>Filter the source as the Filters panel shows</source>
+        <translation>按过滤面板的设置过滤源</translation>
+    </message>
+    <message>
+        <source>On: crop, box, density, opacity and τ as set in the Filters panel. Off: the preset's source filters (the paper's: 10 m crop, 0.2 m / 3 density, τ at the median)</source>
+        <translation>开：裁剪、长方体、密度、不透明度和 τ 均按过滤面板设置。关：使用预设的源过滤（论文的：10 米裁剪、0.2 米 / 3 密度、τ 取中位数）</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>Run registration</source>
+        <translation>运行配准</translation>
+    </message>
+    <message>
+        <source>Refine from here</source>
+        <translation>从此处精化</translation>
+    </message>
+    <message>
+        <source>Only the fine stage, starting from the source's current placement</source>
+        <translation>仅运行精配准阶段，从源的当前位置开始</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>#</source>
+        <translation>序号</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>方法</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>时间 (秒)</translation>
+    </message>
+    <message>
+        <source>Fitness</source>
+        <translation>吻合度</translation>
+    </message>
+    <message>
+        <source>RMSE (cm)</source>
+        <translation>RMSE (厘米)</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>结论</translation>
+    </message>
+    <message>
+        <source>Display</source>
+        <translation>显示</translation>
+    </message>
+    <message>
+        <source>Pose</source>
+        <translation>位姿</translation>
+    </message>
+    <message>
+        <source>Before</source>
+        <translation>之前</translation>
+    </message>
+    <message>
+        <source>Final</source>
+        <translation>最终</translation>
+    </message>
+    <message>
+        <source>Animate coarse ↔ final</source>
+        <translation>动画显示粗配准 ↔ 最终</translation>
+    </message>
+    <message>
+        <source>Contrasting colours (source orange, target blue)</source>
+        <translation>对比色（源橙色，目标蓝色）</translation>
+    </message>
+    <message>
+        <source>Residual map up to</source>
+        <translation>残差图上限</translation>
+    </message>
+    <message>
+        <source>Correspondences</source>
+        <translation>对应关系</translation>
+    </message>
+    <message>
+        <source>Share of the correspondences drawn</source>
+        <translation>绘制的对应关系比例</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>导出</translation>
+    </message>
+    <message>
+        <source>Anchored to</source>
+        <translation>锚定于</translation>
+    </message>
+    <message>
+        <source>Scan frame</source>
+        <translation>扫描坐标系</translation>
+    </message>
+    <message>
+        <source>Spatial anchor</source>
+        <translation>空间锚点</translation>
+    </message>
+    <message>
+        <source>Anchor name</source>
+        <translation>锚点名称</translation>
+    </message>
+    <message>
+        <source>Anchor UUID</source>
+        <translation>锚点 UUID</translation>
+    </message>
+    <message>
+        <source>Up axis</source>
+        <translation>向上轴</translation>
+    </message>
+    <message>
+        <source>Export transform...</source>
+        <translation>导出变换...</translation>
+    </message>
+    <message>
+        <source>Report...</source>
+        <translation>报告...</translation>
+    </message>
+    <message>
+        <source>Align by point pairs...</source>
+        <translation>按点对对齐...</translation>
+    </message>
+    <message>
+        <source>Open a reconstruction and a scan first.</source>
+        <translation>请先打开一个重建和一个扫描。</translation>
+    </message>
+    <message>
+        <source>Source and target are the same asset.</source>
+        <translation>源和目标是同一个资源。</translation>
+    </message>
+    <message>
+        <source>Registration parameters: %1</source>
+        <translation>配准参数：%1</translation>
+    </message>
+    <message>
+        <source>Starting...</source>
+        <translation>正在启动...</translation>
+    </message>
+    <message>
+        <source>Registering %1 to %2 (%3)</source>
+        <translation>正在将 %1 配准到 %2（%3）</translation>
+    </message>
+    <message>
+        <source>invalid</source>
+        <translation>无效</translation>
+    </message>
+    <message>
+        <source>valid</source>
+        <translation>有效</translation>
+    </message>
+    <message>
+        <source>valid, with warnings</source>
+        <translation>有效，但有警告</translation>
+    </message>
+    <message>
+        <source>No registration selected. Pick a source and a target and press Run.</source>
+        <translation>未选择配准。请选择源和目标，然后点击运行。</translation>
+    </message>
+    <message>
+        <source>✘ Registration failed</source>
+        <translation>✘ 配准失败</translation>
+    </message>
+    <message>
+        <source>⚠ Registered, with doubts</source>
+        <translation>⚠ 已配准，但存疑</translation>
+    </message>
+    <message>
+        <source>✔ Registered</source>
+        <translation>✔ 已配准</translation>
+    </message>
+    <message>
+        <source>%1 % of the source within %2 cm of the scan, RMSE %3 cm</source>
+        <translation>%1 % 的源点距扫描不超过 %2 厘米，RMSE %3 厘米</translation>
+    </message>
+    <message>
+        <source>Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm (median %4 cm)</source>
+        <translation>残差：%1 % 在 1 厘米内，%2 % 在 2 厘米内，%3 % 在 5 厘米内（中位数 %4 厘米）</translation>
+    </message>
+    <message>
+        <source>%1 in %2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
+rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
+        <translation>%1，用时 %2 秒 · 源点 %L3 → %L4，扫描点 %L5 → %L6 · %L7 个对应关系，%L8 个粗配准内点
+旋转 (w x y z) %9 %10 %11 %12 · 平移 %13 %14 %15 米</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::ResidualHistogram</name>
+    <message>
+        <source>No residuals</source>
+        <translation>无残差</translation>
+    </message>
+    <message>
+        <source>%1 cm</source>
+        <translation>%1 厘米</translation>
+    </message>
+    <message>
+        <source>≥ %1 cm</source>
+        <translation>≥ %1 厘米</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::ResultView</name>
+    <message>
+        <source>cm to scan</source>
+        <translation>到扫描的厘米数</translation>
     </message>
 </context>
 <context>

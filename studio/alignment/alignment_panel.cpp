@@ -189,7 +189,6 @@ bool AlignmentPanel::apply() {
     const std::optional<Transform> solved = solve();
     if (!solved) return false;
     const auto& assets = window_->assets();
-    const Transform before = assets[static_cast<std::size_t>(source_)].placement;
     const Transform after = Transform::fromMatrix(assets[static_cast<std::size_t>(target_)].placement.matrix() * solved->matrix(), 1e-6);
     window_->moveAsset(source_, after, tr("Align by %n point pair(s)", nullptr, static_cast<int>(residuals_m_.size())));
     emit message(tr("Aligned by point pairs: %1").arg(solution_->text()));

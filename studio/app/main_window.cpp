@@ -8,6 +8,9 @@
 #include "registration/registration_panel.h"
 #include "registration/result_view.h"
 #include "registration/run_export.h"
+#include "report/html_to_pdf.h"
+
+#include "mrc/report/registration_report.h"
 #include "scene/asset_panel.h"
 #include "scene/scene_tree.h"
 #include "viewport/asset_props.h"
@@ -46,6 +49,14 @@
 #include <QDir>
 #include <QStandardPaths>
 #include <QTimer>
+#include <QEventLoop>
+
+#include <atomic>
+#include <thread>
+#include <QDesktopServices>
+#include <QUrl>
+
+#include <nlohmann/json.hpp>
 
 #include <vtkCamera.h>
 
@@ -132,6 +143,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         if (index >= 0) result_view_->show(registration_panel_->runs().at(static_cast<std::size_t>(index)), display);
     });
     connect(registration_panel_, &RegistrationPanel::exportRequested, this, &MainWindow::showExportDialog);
+    connect(registration_panel_, &RegistrationPanel::reportRequested, this, &MainWindow::showReportDialog);
     scene_tree_ = new SceneTree(this);
     scene_dock_ = new QDockWidget(this);
     scene_dock_->setObjectName("scene");
@@ -453,6 +465,67 @@ bool MainWindow::importTransform(int index, const QString& path) {
         statusBar()->showMessage(tr("Error: %1").arg(QString::fromStdString(e.what())), 8000);
         return false;
     }
+}
+
+bool MainWindow::writeReport(int index, const QString& html_path, const QString& pdf_path) {
+    const RegistrationRun& run = *registration_panel_->runs().at(static_cast<std::size_t>(index));
+    const StudioAsset& source = assets_.at(static_cast<std::size_t>(run.source_index));
+    const StudioAsset& target = assets_.at(static_cast<std::size_t>(run.target_index));
+    try {
+        report::ReportInputs inputs;
+        inputs.source = source.data.get();
+        inputs.target = target.data.get();
+        report::ReportOptions options;
+        options.residual_range_m = registration_panel_->display().residual_range_m;
+        const nlohmann::json doc = runDocument(run, source, target, registration_panel_->anchor());
+        // On a thread of its own: the report renders offscreen in an EGL context, which cannot be
+        // made current on the GUI thread beside the viewports' context; the window stays live meanwhile.
+        report::ReportOutcome outcome;
+        std::exception_ptr failure;
+        std::atomic<bool> done = false;
+        std::thread worker([&] {
+            try {
+                outcome = report::writeRegistrationReport(doc, inputs, html_path.toStdString(), options);
+            } catch (...) {
+                failure = std::current_exception();
+            }
+            done = true;
+        });
+        statusBar()->showMessage(tr("Writing the report..."));
+        QEventLoop wait;
+        QTimer poll;
+        connect(&poll, &QTimer::timeout, &wait, [&] {
+            if (done) wait.quit();
+        });
+        poll.start(20);
+        wait.exec(QEventLoop::ExcludeUserInputEvents);
+        worker.join();
+        if (failure) std::rethrow_exception(failure);
+        for (const auto& warning : outcome.warnings) log_->appendPlainText(tr("Report: %1").arg(QString::fromStdString(warning)));
+    } catch (const Error& e) {
+        log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));
+        statusBar()->showMessage(tr("Error: %1").arg(QString::fromStdString(e.what())), 8000);
+        return false;
+    }
+    if (!pdf_path.isEmpty()) {
+        if (const QString error = htmlToPdf(html_path, pdf_path); !error.isEmpty()) {
+            log_->appendPlainText(tr("Error: %1").arg(error));
+            statusBar()->showMessage(tr("Error: %1").arg(error), 8000);
+            return false;
+        }
+    }
+    log_->appendPlainText(tr("Report written: %1%2").arg(html_path, pdf_path.isEmpty() ? QString() : ", " + pdf_path));
+    updateViewports();
+    return true;
+}
+
+void MainWindow::showReportDialog(int index) {
+    const RegistrationRun& run = *registration_panel_->runs().at(static_cast<std::size_t>(index));
+    const QString suggested = QFileInfo(run.source_path).absolutePath() + "/" + QFileInfo(run.source_path).completeBaseName() + "-report.pdf";
+    const QString pdf = QFileDialog::getSaveFileName(this, tr("Write the report"), suggested, tr("PDF (*.pdf)"));
+    if (pdf.isEmpty()) return;
+    const QString html = QFileInfo(pdf).absolutePath() + "/" + QFileInfo(pdf).completeBaseName() + ".html";
+    if (writeReport(index, html, pdf)) QDesktopServices::openUrl(QUrl::fromLocalFile(pdf));  // the user's PDF viewer
 }
 
 void MainWindow::showExportDialog(int index) {

@@ -69,6 +69,9 @@ public:
     // Places an asset by a transform file (a result document or a 4x4 text); false and a logged
     // error when the file is no transform.
     bool importTransform(int asset, const QString& path);
+    // The run's report as HTML (pictures beside it) and, when `pdf_path` is given, PDF; false and
+    // a logged error on failure.
+    bool writeReport(int run, const QString& html_path, const QString& pdf_path);
     // Moves an asset as a user's step: undoable (Edit > Undo); `merge_key` merges consecutive steps.
     void moveAsset(int asset, const Transform& placement, const QString& description, int merge_key = 0);
     QUndoStack* undoStack() const { return undo_stack_; }
@@ -112,6 +115,7 @@ private:
     void reloadAsset(int index, const plugin::ParameterValues& options);
     void updateViewports();
     void showExportDialog(int run);
+    void showReportDialog(int run);
     void markModified();
     void updateTitle();
 

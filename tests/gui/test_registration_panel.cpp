@@ -13,6 +13,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QTableWidget>
 #include <QUndoStack>
 #include <QCheckBox>
@@ -98,6 +99,24 @@ private slots:
         QVERIFY(matrixDifference(window.assets()[0].placement, run.result.transform) < 1e-9);
         QVERIFY(!window.importTransform(0, exported + ".missing"));  // logged, not thrown
         QVERIFY(window.logText().contains(".missing"));
+        // The report from the studio: HTML with its pictures and a three-page PDF (page 1 rendered to look at).
+        const QString html = QString(MRC_TEST_TMP_DIR) + "/studio-report.html", pdf = QString(MRC_TEST_TMP_DIR) + "/studio-report.pdf";
+        QVERIFY(window.writeReport(0, html, pdf));
+        QVERIFY2(QFile::exists(QString(MRC_TEST_TMP_DIR) + "/studio-report_files/overlay.png"), qPrintable(window.logText().right(400)));
+        QVERIFY(QFile::exists(pdf));
+        QProcess info;
+        info.start("pdfinfo", {pdf});
+        if (info.waitForFinished(20000) && info.exitCode() == 0) {
+            QVERIFY2(QString::fromUtf8(info.readAllStandardOutput()).contains(QRegularExpression("Pages:\\s+3\\b")), "the PDF has not 3 pages");
+            QProcess page;
+            page.start("pdftoppm", {"-r", "60", "-f", "1", "-l", "1", "-png", pdf, QString(MRC_TEST_TMP_DIR) + "/studio-report-page"});
+            QVERIFY(page.waitForFinished(20000) && page.exitCode() == 0);
+        } else {
+            qWarning("pdfinfo (poppler-utils) is not installed: the PDF's pages are not checked");
+        }
+        // The viewport still draws after the offscreen report rendering.
+        QVERIFY(!window.viewport()->grabFramebuffer().isNull());
+
         // A malformed anchor UUID is refused with a message, nothing is written.
         anchor.uuid = "lab-1";
         panel->setAnchor(anchor);

@@ -99,3 +99,17 @@ add_test(NAME cli.render_scene COMMAND mrcompare render ${CMAKE_CURRENT_BINARY_D
          --out ${CMAKE_CURRENT_BINARY_DIR}/scene.png)
 set_tests_properties(cli.render_scene PROPERTIES PASS_REGULAR_EXPRESSION "40000 splats\\) rendered at 120x90"
                      FIXTURES_REQUIRED demo_output LABELS integration)
+
+# The registration report from the command line, without a window: HTML with its pictures, and the
+# PDF (three pages: summary with the overlay, residuals and convergence, parameters).
+add_test(NAME cli.report
+  COMMAND mrcompare report ${MRC_DEMO_OUT}/registration.json --html ${CMAKE_CURRENT_BINARY_DIR}/report/demo-report.html
+          --pdf ${CMAKE_CURRENT_BINARY_DIR}/report/demo-report.pdf --size 800x600)
+set_tests_properties(cli.report PROPERTIES PASS_REGULAR_EXPRESSION "report: .*demo-report.html \\(4 pictures\\), .*demo-report.pdf"
+                     FIXTURES_REQUIRED demo_output FIXTURES_SETUP demo_report LABELS integration)
+add_test(NAME cli.report_pdf_pages
+  COMMAND ${CMAKE_COMMAND} -DPDF=${CMAKE_CURRENT_BINARY_DIR}/report/demo-report.pdf -DPAGES=3 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_pdf.cmake)
+set_tests_properties(cli.report_pdf_pages PROPERTIES FIXTURES_REQUIRED demo_report LABELS integration)
+add_test(NAME cli.report_not_a_result COMMAND mrcompare report ${MRC_DEMO_OUT}/ground_truth.json --html ${CMAKE_CURRENT_BINARY_DIR}/report/x.html)
+set_tests_properties(cli.report_not_a_result PROPERTIES PASS_REGULAR_EXPRESSION "registration result document"
+                     FIXTURES_REQUIRED demo_output LABELS integration)

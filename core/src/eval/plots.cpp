@@ -165,4 +165,33 @@ void writePanels(const std::string& path, const std::vector<Panel>& panels, Draw
 void writeHeatmaps(const std::string& path, const std::vector<Heatmap>& panels) { writePanels(path, panels, drawHeatmap); }
 void writeLineCharts(const std::string& path, const std::vector<LineChart>& panels) { writePanels(path, panels, drawLineChart); }
 
+void writeHistogram(const std::string& path, const Histogram& h) {
+    constexpr int width = 640, height = 300, left = 70, right = 20, top = 45, bottom = 55;
+    cv::Mat image(height, width, CV_8UC3, kWhite);
+    text(image, h.title, {width / 2, 25}, 0.55, true);
+    const double peak = h.counts.empty() ? 1.0 : std::max(1.0, *std::max_element(h.counts.begin(), h.counts.end()));
+    const int n = static_cast<int>(h.counts.size());
+    const double bar = n ? static_cast<double>(width - left - right) / n : 0.0;
+    const double span = std::max(h.x_max - h.x_min, 1e-12);
+    for (int i = 0; i < n; ++i) {
+        const int y = top + static_cast<int>(std::lround((1.0 - h.counts[i] / peak) * (height - top - bottom)));
+        const cv::Rect r(left + static_cast<int>(i * bar), y, std::max(1, static_cast<int>(bar) - 1), height - bottom - y);
+        cv::rectangle(image, r, h.ramp_colours ? ramp((i + 0.5) / n) : cv::Scalar(200, 130, 60), cv::FILLED);
+    }
+    cv::rectangle(image, {left, top}, {width - right, height - bottom}, kBlack);
+    for (const double mark : h.marks) {
+        if (mark <= h.x_min || mark >= h.x_max) continue;
+        const int x = left + static_cast<int>(std::lround((mark - h.x_min) / span * (width - left - right)));
+        for (int y = top; y < height - bottom; y += 8) cv::line(image, {x, y}, {x, std::min(y + 4, height - bottom)}, kBlack);
+    }
+    for (int k = 0; k <= 4; ++k) {
+        const double v = h.x_min + span * k / 4.0;
+        text(image, format(v), {left + k * (width - left - right) / 4, height - bottom + 18}, 0.38, true);
+        text(image, format(peak * (4 - k) / 4.0), {6, top + k * (height - top - bottom) / 4 + 4}, 0.38);
+    }
+    text(image, h.x_label, {width / 2, height - 12}, 0.42, true);
+    text(image, h.y_label, {6, top - 8}, 0.4);
+    write(path, image);
+}
+
 }  // namespace mrc::eval::plots

@@ -28,6 +28,16 @@ struct LineChart {
     std::vector<Series> series;
 };
 
+struct Histogram {
+    std::string title, x_label, y_label;
+    std::vector<double> counts;                     // equal bins over [x_min, x_max]
+    double x_min = 0.0, x_max = 1.0;
+    std::vector<double> marks;                      // dashed verticals at these x (1, 2, 5 cm)
+    bool ramp_colours = false;                      // bars in the renderer's colour ramp (a residual map's legend)
+};
+
+void writeHistogram(const std::string& path, const Histogram& histogram);
+
 // A figure: panels side by side (one per profile), written as PNG; throws FileError on failure.
 void writeHeatmaps(const std::string& path, const std::vector<Heatmap>& panels);
 void writeLineCharts(const std::string& path, const std::vector<LineChart>& panels);

@@ -1,0 +1,116 @@
+// mrcompare report RESULT.json --html out.html [--pdf out.pdf]: the registration report without a
+// window. The HTML and its pictures come from core (offscreen rendering); the PDF is Qt's printing
+// of that page, done by mrcompare-pdf beside this program (built with the studio).
+#include "../command.h"
+#include "mrc/io/load.h"
+#include "mrc/report/registration_report.h"
+#include "mrc/util/error.h"
+#include "mrc/util/hash.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+extern char** environ;
+
+namespace mrc::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path executableFolder() {
+    std::error_code error;
+    const fs::path self = fs::read_symlink("/proc/self/exe", error);
+    return error ? fs::path() : self.parent_path();
+}
+
+// Runs mrcompare-pdf HTML PDF on Qt's offscreen platform (no display needed); throws on failure.
+void printToPdf(const std::string& html, const std::string& pdf) {
+    const fs::path tool = executableFolder() / "mrcompare-pdf";
+    if (!fs::exists(tool))
+        throw Error("PDF output needs mrcompare-pdf next to mrcompare (" + tool.string() + "), which is built with the studio (Qt 6)");
+    std::vector<std::string> env_strings;
+    for (char** e = environ; *e; ++e)
+        if (std::string(*e).rfind("QT_QPA_PLATFORM=", 0) != 0) env_strings.emplace_back(*e);
+    env_strings.emplace_back("QT_QPA_PLATFORM=offscreen");
+    std::vector<char*> envp;
+    for (auto& s : env_strings) envp.push_back(s.data());
+    envp.push_back(nullptr);
+    std::string program = tool.string(), in = html, out = pdf;
+    char* argv[] = {program.data(), in.data(), out.data(), nullptr};
+    pid_t pid = 0;
+    if (posix_spawn(&pid, program.c_str(), nullptr, nullptr, argv, envp.data()) != 0) throw Error("cannot start " + program);
+    int status = 0;
+    if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        throw FileError(pdf, "mrcompare-pdf could not print the report");
+}
+
+}  // namespace
+
+void addReportCommand(CLI::App& app, Context& context) {
+    auto* command = app.add_subcommand("report", "Registration report (HTML with pictures, and PDF) from a result JSON");
+    struct Arguments {
+        std::string result, html, pdf, size = "1200x800";
+        double range_cm = 5.0;
+    };
+    auto a = std::make_shared<Arguments>();
+    command->add_option("result", a->result, "Registration result JSON (mrcompare register --out, or the studio's export)")->required();
+    command->add_option("--html", a->html, "HTML page to write (pictures go into NAME_files/ beside it)")->required();
+    command->add_option("--pdf", a->pdf, "PDF to print the page to");
+    command->add_option("--size", a->size, "Picture size WIDTHxHEIGHT")->capture_default_str();
+    command->add_option("--range-cm", a->range_cm, "Residual map: the colour ramp ends at this distance, cm")->capture_default_str();
+    command->callback([&context, a] {
+        context.action = [&context, a] {
+            nlohmann::json doc;
+            try {
+                doc = nlohmann::json::parse(readTextFile(a->result));
+            } catch (const nlohmann::json::parse_error& e) {
+                throw FileError(a->result, std::string("not valid JSON: ") + e.what(), FileLocation::atByte(e.byte));
+            }
+            report::ReportOptions options;
+            const auto x = a->size.find('x');
+            try {
+                options.picture_width_px = std::stoi(a->size.substr(0, x));
+                options.picture_height_px = std::stoi(a->size.substr(x + 1));
+            } catch (...) {
+                throw ParameterError("--size must be WIDTHxHEIGHT (got '" + a->size + "')");
+            }
+            if (x == std::string::npos) throw ParameterError("--size must be WIDTHxHEIGHT (got '" + a->size + "')");
+            options.residual_range_m = a->range_cm / 100.0;
+            // The inputs as the document names them (relative to it when relative); a changed file is
+            // still used, with a note.
+            report::ReportInputs inputs;
+            std::vector<io::LoadResult> loaded;
+            loaded.reserve(2);
+            for (const char* which : {"source", "target"}) {
+                if (!doc.is_object() || !doc.contains(which) || !doc[which].contains("path")) {
+                    inputs.notes.push_back(std::string("the document names no ") + which + " file");
+                    continue;
+                }
+                fs::path path = doc[which]["path"].get<std::string>();
+                if (path.is_relative()) path = fs::path(a->result).parent_path() / path;
+                try {
+                    loaded.push_back(io::load(path.string()));
+                    if (doc[which].contains("content_hash") && contentHashOfFile(path.string()) != doc[which]["content_hash"].get<std::string>())
+                        inputs.notes.push_back(std::string("the ") + which + " file " + path.string() + " changed since the registration");
+                    (std::string(which) == "source" ? inputs.source : inputs.target) = &loaded.back().data;
+                } catch (const Error& e) {
+                    inputs.notes.push_back(std::string("the ") + which + " file could not be read: " + e.what());
+                }
+            }
+            const report::ReportOutcome outcome = report::writeRegistrationReport(doc, inputs, a->html, options);
+            for (const auto& note : inputs.notes) context.err << "mrcompare: warning: " << note << "\n";
+            for (const auto& warning : outcome.warnings) context.err << "mrcompare: warning: " << warning << "\n";
+            if (!a->pdf.empty()) printToPdf(a->html, a->pdf);
+            context.out << "report: " << a->html << " (" << outcome.pictures.size() << " pictures)";
+            if (!a->pdf.empty()) context.out << ", " << a->pdf;
+            context.out << "\n";
+            return 0;
+        };
+    });
+}
+
+}  // namespace mrc::cli

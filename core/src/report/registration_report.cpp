@@ -1,0 +1,282 @@
+#include "mrc/report/registration_report.h"
+
+#include "../eval/plots.h"
+#include "mrc/registration/residuals.h"
+#include "mrc/render/gl_context.h"
+#include "mrc/render/image.h"
+#include "mrc/render/renderer.h"
+#include "mrc/util/atomic_file.h"
+#include "mrc/util/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <ctime>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+namespace mrc::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string escape(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        switch (c) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+std::string fixed(double v, int digits) {
+    std::ostringstream s;
+    s << std::fixed << std::setprecision(digits) << v;
+    return s.str();
+}
+
+std::string row(const std::string& name, const std::string& value) {
+    return "<tr><td style=\"padding-right:12px; color:#444444;\">" + escape(name) + "</td><td>" + value + "</td></tr>\n";
+}
+
+Eigen::Vector3d upAxis(const nlohmann::json& doc) {
+    const std::string up = doc.contains("anchor") ? doc["anchor"].value("up_axis", std::string("+y")) : std::string("+y");
+    if (up == "+z") return Eigen::Vector3d::UnitZ();
+    if (up == "-y") return -Eigen::Vector3d::UnitY();
+    return Eigen::Vector3d::UnitY();
+}
+
+Eigen::AlignedBox3d boundsOf(const FloatArray& xyz, const Eigen::Matrix4d& placement) {
+    Eigen::AlignedBox3d box;
+    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) box.extend((placement * Eigen::Vector4d(xyz[i], xyz[i + 1], xyz[i + 2], 1.0)).head<3>());
+    return box;
+}
+
+// Draws the source (placed) and the target; the source coloured by `residuals` when given, in
+// orange otherwise; the target in blue (overlay) or light grey (under a residual map).
+render::RenderImage renderPicture(render::Renderer& renderer, const AssetData& source, const AssetData& target, const Transform& transform,
+                                  const std::vector<float>* residuals, double range_m, const render::View& view) {
+    std::vector<render::ObjectId> ids;
+    auto add = [&](const AssetData& data, const Eigen::Matrix4d& placement, bool is_source) {
+        render::ObjectId id = 0;
+        const Eigen::Vector3f colour = is_source ? Eigen::Vector3f(0.95f, 0.55f, 0.15f)
+                                       : residuals ? Eigen::Vector3f(0.7f, 0.7f, 0.7f)
+                                                   : Eigen::Vector3f(0.2f, 0.55f, 0.95f);
+        if (const auto* splats = std::get_if<GaussianCloud>(&data)) {
+            id = renderer.upload(*splats);
+            render::SplatStyle style;
+            if (is_source && residuals) {
+                style.mode = render::ColourMode::Scalar;
+                style.scalar = *residuals;
+                style.scalar_max = static_cast<float>(range_m);
+            } else {
+                style.mode = render::ColourMode::Tint;
+                style.tint = colour;
+                style.opacity = is_source ? 0.6f : 1.0f;  // the scan shows through the overlaid source
+            }
+            renderer.setStyle(id, style);
+        } else {
+            id = std::holds_alternative<TriangleMesh>(data) ? renderer.upload(std::get<TriangleMesh>(data)) : renderer.upload(std::get<PointCloud>(data));
+            render::GeometryStyle style;
+            if (is_source && residuals) {
+                style.mode = render::GeometryColour::Scalar;
+                style.scalar = *residuals;
+                style.scalar_max = static_cast<float>(range_m);
+            } else {
+                style.mode = render::GeometryColour::Uniform;
+                style.colour = colour;
+            }
+            style.point_size = is_source ? 2.5f : 1.5f;
+            renderer.setStyle(id, style);
+        }
+        renderer.setModelTransform(id, placement);
+        ids.push_back(id);
+    };
+    add(target, Eigen::Matrix4d::Identity(), false);
+    add(source, transform.matrix(), true);
+    render::RenderImage image = renderer.renderToImage(view, Eigen::Vector3f(1.0f, 1.0f, 1.0f));
+    for (const auto id : ids) renderer.remove(id);
+    return image;
+}
+
+std::string picture(const std::string& folder_name, const std::string& file, const std::string& caption, int width_px) {
+    return "<p align=\"center\"><img src=\"" + escape(folder_name + "/" + file) + "\" width=\"" + std::to_string(width_px) +
+           "\"><br><i>" + escape(caption) + "</i></p>\n";
+}
+
+}  // namespace
+
+ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInputs& inputs, const std::string& html_path,
+                                      const ReportOptions& options) {
+    if (!doc.is_object() || doc.value("schema", std::string()) != "mrcompare.registration/1")
+        throw ParameterError("a report needs a registration result document (schema mrcompare.registration/1)");
+    if (options.picture_width_px < 64 || options.picture_height_px < 64 || options.picture_width_px > 8192 || options.picture_height_px > 8192)
+        throw ParameterError("report pictures must be 64..8192 pixels each way");
+    if (!(options.residual_range_m > 0)) throw ParameterError("the residual range must be positive");
+    ReportOutcome outcome;
+    const fs::path html(html_path);
+    const std::string folder_name = html.stem().string() + "_files";
+    const fs::path folder = html.parent_path() / folder_name;
+    std::error_code error;
+    fs::create_directories(folder, error);
+    if (error) throw FileError(folder.string(), "cannot create the pictures' folder: " + error.message());
+
+    const Transform transform = transformFromJson(doc.at("transform"));
+    const bool valid = doc.at("verdict").at("valid").get<bool>();
+    const auto reasons = doc.at("verdict").at("reasons").get<std::vector<std::string>>();
+    const auto& metrics = doc.at("metrics");
+
+    // Residuals and pictures need the data.
+    std::vector<float> residuals;
+    registration::Residuals stats;
+    bool have_residuals = false;
+    if (inputs.source && inputs.target) {
+        registration::ResidualParams params;
+        params.max_distance_m = static_cast<float>(std::max(0.5, options.residual_range_m * 2));
+        stats = registration::computeResiduals(positionsOf(*inputs.source), transform, asPointCloud(*inputs.target), params);
+        residuals = stats.distance_m;
+        have_residuals = true;
+        eval::plots::Histogram h;
+        h.title = "Distance of each source point to the scan";
+        h.x_label = "cm";
+        h.y_label = "points";
+        h.x_max = options.residual_range_m * 100;
+        h.marks = {1, 2, 5};
+        h.ramp_colours = true;
+        for (const auto count : registration::residualHistogram(residuals, options.residual_range_m, 50)) h.counts.push_back(count);
+        eval::plots::writeHistogram((folder / "residual_histogram.png").string(), h);
+        outcome.pictures.push_back((folder / "residual_histogram.png").string());
+    } else {
+        outcome.warnings.push_back("the source or target file is not available: no pictures and no residual map");
+    }
+    const auto& history = doc.value("fine_history", nlohmann::json::array());
+    if (!history.empty()) {
+        eval::plots::LineChart cost, inliers;
+        cost.title = "Fine stage: cost";
+        inliers.title = "Fine stage: inliers";
+        cost.x_label = inliers.x_label = "iteration";
+        eval::plots::Series c{"cost", {230, 120, 40}, {}, {}}, in{"inliers", {60, 140, 220}, {}, {}};
+        const std::size_t n = history.size(), every = std::max<std::size_t>(1, n / 6);
+        for (std::size_t i = 0; i < n; ++i) {
+            c.mean.push_back(history[i].at("cost").get<double>());
+            in.mean.push_back(history[i].at("inliers").get<double>());
+            const std::string label = i % every == 0 || i + 1 == n ? std::to_string(i + 1) : "";
+            cost.x_labels.push_back(label);
+            inliers.x_labels.push_back(label);
+        }
+        cost.series = {c};
+        inliers.series = {in};
+        eval::plots::writeLineCharts((folder / "convergence.png").string(), {cost, inliers});
+        outcome.pictures.push_back((folder / "convergence.png").string());
+    }
+    bool have_renders = false;
+    if (have_residuals) {
+        try {
+            render::HeadlessGlContext gl;  // throws saying what is missing (no EGL, no GL 4.5)
+            render::Renderer renderer;
+            Eigen::AlignedBox3d bounds = boundsOf(positionsOf(*inputs.target), Eigen::Matrix4d::Identity());
+            bounds.extend(boundsOf(positionsOf(*inputs.source), transform.matrix()));
+            const render::View view = render::autoView(bounds, options.picture_width_px, options.picture_height_px, upAxis(doc));
+            render::writePng((folder / "overlay.png").string(), renderPicture(renderer, *inputs.source, *inputs.target, transform, nullptr, 0, view));
+            render::writePng((folder / "residual_map.png").string(),
+                             renderPicture(renderer, *inputs.source, *inputs.target, transform, &residuals, options.residual_range_m, view));
+            outcome.pictures.push_back((folder / "overlay.png").string());
+            outcome.pictures.push_back((folder / "residual_map.png").string());
+            have_renders = true;
+        } catch (const Error& e) {
+            outcome.warnings.push_back(std::string("no overlay or residual-map picture: ") + e.what());
+        }
+    }
+
+    // The page. Qt's rich text understands this subset of HTML 4 and CSS (tables, images, page
+    // breaks), so the same page prints to PDF.
+    std::ostringstream page;
+    const std::time_t now = std::time(nullptr);
+    char stamp[64];
+    std::strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+    const double fitness = metrics.value("fitness", 0.0), rmse = metrics.value("inlier_rmse_m", 0.0);
+    const bool doubtful = valid && !reasons.empty();
+    page << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>Registration report</title></head>\n"
+         << "<body style=\"font-family: sans-serif; font-size: 10pt;\">\n"
+         << "<h1>Registration report</h1>\n<p>MR-Compare Studio, " << stamp << "</p>\n";
+    for (const auto& note : inputs.notes) page << "<p style=\"color:#a04000;\">" << escape(note) << "</p>\n";
+    for (const auto& warning : outcome.warnings) page << "<p style=\"color:#a04000;\">Note: " << escape(warning) << "</p>\n";
+    const std::string colour = !valid ? "#f4c7c3" : doubtful ? "#fbe3b3" : "#c8e6c9";
+    page << "<table width=\"100%\" cellpadding=\"8\" style=\"background-color:" << colour << ";\"><tr><td><span style=\"font-size:16pt;\"><b>"
+         << (!valid ? "Registration failed" : doubtful ? "Registered, with doubts" : "Registered") << "</b></span><br>"
+         << fixed(fitness * 100, 1) << " % of the source within " << fixed(metrics.value("fitness_distance_m", 0.05) * 100, 1)
+         << " cm of the scan, inlier RMSE " << fixed(rmse * 100, 2) << " cm";
+    if (have_residuals)
+        page << "<br>Residuals: " << fixed(stats.within_1cm * 100, 1) << " % within 1 cm, " << fixed(stats.within_2cm * 100, 1)
+             << " % within 2 cm, " << fixed(stats.within_5cm * 100, 1) << " % within 5 cm; median " << fixed(stats.median_m * 100, 2) << " cm";
+    for (const auto& reason : reasons) page << "<br>&#8226; " << escape(reason);
+    page << "</td></tr></table>\n";
+
+    page << "<h2>Inputs</h2>\n<table cellpadding=\"2\">\n";
+    for (const char* which : {"source", "target"}) {
+        if (!doc.contains(which)) continue;
+        const auto& f = doc.at(which);
+        page << row(std::string(which == std::string("source") ? "Source" : "Target"),
+                    escape(f.value("path", std::string())) + "<br><small>" + escape(f.value("format", std::string())) + ", " +
+                        escape(f.value("kind", std::string())) + ", " + escape(f.value("content_hash", std::string())) + "</small>");
+    }
+    if (doc.contains("counts")) {
+        const auto& c = doc.at("counts");
+        page << row("Points", std::to_string(c.value("source_points", 0)) + " source (" + std::to_string(c.value("source_after_filters", 0)) +
+                                  " after filters), " + std::to_string(c.value("target_points", 0)) + " target (" +
+                                  std::to_string(c.value("target_after_filters", 0)) + " after filters)");
+    }
+    if (doc.contains("anchor"))
+        page << row("Anchored to", escape(doc["anchor"].value("kind", std::string())) + " " + escape(doc["anchor"].value("name", std::string())) +
+                                       (doc["anchor"].contains("uuid") ? " " + escape(doc["anchor"]["uuid"].get<std::string>()) : "") +
+                                       ", up " + escape(doc["anchor"].value("up_axis", std::string("+y"))));
+    page << "</table>\n<h2>Transform (source to target, metres)</h2>\n<table cellpadding=\"2\" style=\"font-family: monospace;\">\n";
+    const Eigen::Matrix4d m = transform.matrix();
+    for (int r = 0; r < 4; ++r) {
+        page << "<tr>";
+        for (int c = 0; c < 4; ++c) page << "<td align=\"right\" style=\"padding-right:10px;\">" << fixed(m(r, c), 6) << "</td>";
+        page << "</tr>\n";
+    }
+    const auto q = transform.quaternionWxyz();
+    page << "</table>\n<p>Quaternion (w, x, y, z) " << fixed(q[0], 6) << ", " << fixed(q[1], 6) << ", " << fixed(q[2], 6) << ", " << fixed(q[3], 6)
+         << "; translation " << fixed(transform.translation().x(), 4) << ", " << fixed(transform.translation().y(), 4) << ", "
+         << fixed(transform.translation().z(), 4) << " m</p>\n";
+    if (doc.contains("methods"))
+        page << "<p>Methods: coarse " << escape(doc["methods"].value("coarse", std::string())) << ", fine "
+             << escape(doc["methods"].value("fine", std::string())) << "; " << metrics.value("correspondences", 0) << " correspondences, "
+             << metrics.value("coarse_inliers", 0) << " coarse inliers.</p>\n";
+    if (doc.contains("timings_s")) {
+        page << "<p>Time:";
+        for (const auto& [stage, seconds] : doc.at("timings_s").items()) page << " " << escape(stage) << " " << fixed(seconds.get<double>(), 3) << " s;";
+        page << "</p>\n";
+    }
+    if (have_renders) page << picture(folder_name, "overlay.png", "Overlay: the registered source in orange over the scan in blue", 560);
+
+    page << "<h2 style=\"page-break-before: always;\">Residuals and convergence</h2>\n";
+    if (have_renders)
+        page << picture(folder_name, "residual_map.png",
+                        "Residual map: each source point by its distance to the nearest scan point, dark blue 0 to yellow " +
+                            fixed(options.residual_range_m * 100, 1) + " cm and beyond",
+                        560);
+    if (have_residuals) page << picture(folder_name, "residual_histogram.png", "Residual histogram (dashed: 1, 2 and 5 cm)", 520);
+    if (!history.empty()) page << picture(folder_name, "convergence.png", "Fine stage: cost and inliers per iteration", 600);
+    else page << "<p>No fine stage ran.</p>\n";
+
+    page << "<h2 style=\"page-break-before: always;\">Parameters</h2>\n<table cellpadding=\"1\">\n";
+    if (doc.contains("parameter_values"))
+        for (const auto& [name, value] : doc.at("parameter_values").items()) page << row(name, escape(value.dump()));
+    else if (doc.contains("parameters"))
+        for (const auto& [group, values] : doc.at("parameters").items()) page << row(group, escape(values.dump()));
+    page << "</table>\n</body></html>\n";
+    writeFileAtomically(html_path, [&](std::ostream& out) { out << page.str(); });
+    return outcome;
+}
+
+}  // namespace mrc::report
