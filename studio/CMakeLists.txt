@@ -17,6 +17,8 @@ add_library(mrc_studio_app STATIC
   viewport/splat_prop.cpp viewport/splat_prop.h
   viewport/asset_props.cpp viewport/asset_props.h
   viewport/region_widgets.cpp viewport/region_widgets.h
+  viewport/render_bridge.cpp viewport/render_bridge.h
+  viewport/slider_preview_prop.cpp viewport/slider_preview_prop.h
   filters/live_filters.cpp filters/live_filters.h
   filters/rho_histogram.cpp filters/rho_histogram.h
   filters/filter_panel.cpp filters/filter_panel.h

@@ -227,6 +227,9 @@ PHRASES = {
     '%1 cm': ('%1 cm', '%1 厘米'),
     '≥ %1 cm': ('≥ %1 cm', '≥ %1 厘米'),
     'cm to scan': ('cm zum Scan', '到扫描的厘米数'),
+    '3D Slider preview': ('3D-Slider-Vorschau', '3D 滑块预览'),
+    "The target seen through a hemisphere in the source, as in the headset; drag the sphere's handles to move and size it": ('Das Ziel durch eine Halbkugel in der Quelle gesehen, wie im Headset; ziehen Sie an den Griffen der Kugel, um sie zu verschieben und zu skalieren', '如同在头显中一样，通过源中的半球观察目标；拖动球体的手柄可移动并调整大小'),
+    'Inverted': ('Umgekehrt', '反转'),
 }
 
 LANGUAGES = {"de": 0, "zh_CN": 1}

@@ -865,6 +865,18 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <translation>%1 in %2 s · %L3 → %L4 Quellpunkte, %L5 → %L6 Scanpunkte · %L7 Korrespondenzen, %L8 grobe Inlier
 Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
     </message>
+    <message>
+        <source>3D Slider preview</source>
+        <translation>3D-Slider-Vorschau</translation>
+    </message>
+    <message>
+        <source>The target seen through a hemisphere in the source, as in the headset; drag the sphere's handles to move and size it</source>
+        <translation>Das Ziel durch eine Halbkugel in der Quelle gesehen, wie im Headset; ziehen Sie an den Griffen der Kugel, um sie zu verschieben und zu skalieren</translation>
+    </message>
+    <message>
+        <source>Inverted</source>
+        <translation>Umgekehrt</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ResidualHistogram</name>

@@ -865,6 +865,18 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <translation>%1 in %2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
 rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
     </message>
+    <message>
+        <source>3D Slider preview</source>
+        <translation>3D Slider preview</translation>
+    </message>
+    <message>
+        <source>The target seen through a hemisphere in the source, as in the headset; drag the sphere's handles to move and size it</source>
+        <translation>The target seen through a hemisphere in the source, as in the headset; drag the sphere's handles to move and size it</translation>
+    </message>
+    <message>
+        <source>Inverted</source>
+        <translation>Inverted</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ResidualHistogram</name>

@@ -865,6 +865,18 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <translation>%1，用时 %2 秒 · 源点 %L3 → %L4，扫描点 %L5 → %L6 · %L7 个对应关系，%L8 个粗配准内点
 旋转 (w x y z) %9 %10 %11 %12 · 平移 %13 %14 %15 米</translation>
     </message>
+    <message>
+        <source>3D Slider preview</source>
+        <translation>3D 滑块预览</translation>
+    </message>
+    <message>
+        <source>The target seen through a hemisphere in the source, as in the headset; drag the sphere's handles to move and size it</source>
+        <translation>如同在头显中一样，通过源中的半球观察目标；拖动球体的手柄可移动并调整大小</translation>
+    </message>
+    <message>
+        <source>Inverted</source>
+        <translation>反转</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ResidualHistogram</name>

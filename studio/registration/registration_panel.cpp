@@ -162,6 +162,12 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
     pairs_row->addWidget(correspondences_);
     pairs_row->addWidget(thinning_, 1);
     display->addRow(pairs_row);
+    auto* slider_row = new QHBoxLayout;
+    slider_ = new QCheckBox(this);
+    slider_inverted_ = new QCheckBox(this);
+    slider_row->addWidget(slider_, 1);
+    slider_row->addWidget(slider_inverted_);
+    display->addRow(slider_row);
     layout->addWidget(display_box_);
 
     export_box_ = new QGroupBox(this);
@@ -238,7 +244,7 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
         if (index >= 0) emit runSelected(index);
     });
     connect(pose_, &QComboBox::currentIndexChanged, this, &RegistrationPanel::emitDisplay);
-    for (QCheckBox* box : {animate_, overlay_, residual_map_, correspondences_}) connect(box, &QCheckBox::toggled, this, &RegistrationPanel::emitDisplay);
+    for (QCheckBox* box : {animate_, overlay_, residual_map_, correspondences_, slider_, slider_inverted_}) connect(box, &QCheckBox::toggled, this, &RegistrationPanel::emitDisplay);
     connect(residual_range_, &QDoubleSpinBox::valueChanged, this, [this] {
         emitDisplay();
         showRun(selectedRun());
@@ -292,6 +298,9 @@ void RegistrationPanel::retranslate() {
     residual_map_->setText(tr("Residual map up to"));
     correspondences_->setText(tr("Correspondences"));
     thinning_->setToolTip(tr("Share of the correspondences drawn"));
+    slider_->setText(tr("3D Slider preview"));
+    slider_->setToolTip(tr("The target seen through a hemisphere in the source, as in the headset; drag the sphere's handles to move and size it"));
+    slider_inverted_->setText(tr("Inverted"));
     export_box_->setTitle(tr("Export"));
     anchor_kind_label_->setText(tr("Anchored to"));
     anchor_kind_->setItemText(0, tr("Scan frame"));
@@ -547,12 +556,17 @@ void RegistrationPanel::emitDisplay() {
     display_.residual_range_m = residual_range_->value() / 100.0;
     display_.correspondences = correspondences_->isChecked();
     display_.correspondence_percent = thinning_->value();
+    display_.slider = slider_->isChecked();
+    display_.slider_inverted = slider_inverted_->isChecked();
     emit displayChanged(display_);
 }
 
 void RegistrationPanel::setDisplay(const ResultDisplay& d) {
     {
-        const QSignalBlocker b0(pose_), b1(animate_), b2(overlay_), b3(residual_map_), b4(residual_range_), b5(correspondences_), b6(thinning_);
+        const QSignalBlocker b0(pose_), b1(animate_), b2(overlay_), b3(residual_map_), b4(residual_range_), b5(correspondences_), b6(thinning_),
+            b7(slider_), b8(slider_inverted_);
+        slider_->setChecked(d.slider);
+        slider_inverted_->setChecked(d.slider_inverted);
         pose_->setCurrentIndex(static_cast<int>(d.pose));
         animate_->setChecked(d.animate);
         overlay_->setChecked(d.overlay_colours);

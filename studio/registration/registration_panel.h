@@ -40,6 +40,8 @@ struct ResultDisplay {
     double residual_range_m = 0.05;
     bool correspondences = false;  // the coarse stage's pairs: inliers green, outliers red
     int correspondence_percent = 100;  // thinning: this share of the pairs is drawn
+    bool slider = false;           // desktop 3D Slider: the target seen through a hemisphere in the source
+    bool slider_inverted = false;  // λ = 1: the source inside the hemisphere, the target around it
 };
 
 class RegistrationPanel : public QWidget {
@@ -144,6 +146,8 @@ private:
     QDoubleSpinBox* residual_range_ = nullptr;
     QCheckBox* correspondences_ = nullptr;
     QSlider* thinning_ = nullptr;
+    QCheckBox* slider_ = nullptr;
+    QCheckBox* slider_inverted_ = nullptr;
     QGroupBox* export_box_ = nullptr;
     QComboBox* anchor_kind_ = nullptr;
     QLineEdit* anchor_name_ = nullptr;

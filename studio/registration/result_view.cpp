@@ -2,6 +2,7 @@
 
 #include "app/main_window.h"
 #include "viewport/asset_props.h"
+#include "viewport/slider_preview_prop.h"
 #include "viewport/vtk_viewport.h"
 
 #include <QVariantAnimation>
@@ -16,6 +17,10 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
+#include <vtkCommand.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkSphereRepresentation.h>
+#include <vtkSphereWidget2.h>
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -57,6 +62,68 @@ ResultView::ResultView(MainWindow* window) : QObject(window), window_(window) {
 
 ResultView::~ResultView() = default;
 
+bool ResultView::sliderShown() const { return slider_prop_ && window_->viewport()->renderer()->HasViewProp(slider_prop_); }
+SliderPreviewProp* ResultView::sliderProp() const { return slider_prop_; }
+vtkSphereWidget2* ResultView::sliderWidget() const { return slider_widget_; }
+
+void ResultView::showSlider(bool on) {
+    vtkRenderer* renderer = window_->viewport()->renderer();
+    const auto& assets = window_->assets();
+    for (const auto& [index, visible] : hidden_for_slider_)  // the assets' own props back, as the user left them
+        if (index < static_cast<int>(assets.size())) assets[static_cast<std::size_t>(index)].prop->SetVisibility(visible ? 1 : 0);
+    hidden_for_slider_.clear();
+    if (slider_prop_) renderer->RemoveViewProp(slider_prop_);
+    if (slider_widget_) slider_widget_->SetEnabled(0);
+    if (!on || !run_) return;
+    const StudioAsset& source = assets[static_cast<std::size_t>(run_->source_index)];
+    const StudioAsset& target = assets[static_cast<std::size_t>(run_->target_index)];
+    if (!slider_prop_) slider_prop_ = vtkSmartPointer<SliderPreviewProp>::New();
+    slider_prop_->setAssets(source.data, source.placement.matrix(), target.data, target.placement.matrix());
+    if (!slider_widget_) {
+        slider_widget_ = vtkSmartPointer<vtkSphereWidget2>::New();
+        auto* sphere = vtkSphereRepresentation::New();
+        sphere->SetRepresentationToWireframe();
+        sphere->SetThetaResolution(24);
+        sphere->SetPhiResolution(12);
+        sphere->HandleVisibilityOn();
+        sphere->HandleTextOff();
+        sphere->RadialLineOff();
+        sphere->GetSphereProperty()->SetColor(0.95, 0.95, 0.95);
+        sphere->GetSphereProperty()->SetOpacity(0.35);
+        slider_widget_->SetRepresentation(sphere);
+        sphere->Delete();
+        slider_widget_->SetInteractor(window_->viewport()->interactor());
+        slider_widget_->AddObserver(vtkCommand::InteractionEvent, this, &ResultView::onSliderDragged);
+        // A first place: the middle of the target, a fifth of its size.
+        double b[6];
+        std::copy_n(slider_prop_->GetBounds(), 6, b);
+        const Eigen::Vector3d centre(0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]));
+        const double radius = 0.2 * Eigen::Vector3d(b[1] - b[0], b[3] - b[2], b[5] - b[4]).norm();
+        sphere = vtkSphereRepresentation::SafeDownCast(slider_widget_->GetRepresentation());
+        sphere->SetCenter(const_cast<double*>(centre.data()));
+        sphere->SetRadius(std::max(radius, 0.05));
+    }
+    auto* sphere = vtkSphereRepresentation::SafeDownCast(slider_widget_->GetRepresentation());
+    Eigen::Vector3d centre;
+    sphere->GetCenter(centre.data());
+    slider_prop_->setSlider(centre, sphere->GetRadius(), display_.slider_inverted ? 1.0f : 0.0f);
+    slider_widget_->SetEnabled(1);
+    renderer->AddViewProp(slider_prop_);
+    for (const int index : {run_->source_index, run_->target_index}) {
+        vtkProp* prop = assets[static_cast<std::size_t>(index)].prop;
+        hidden_for_slider_.emplace_back(index, prop->GetVisibility() != 0);
+        prop->SetVisibility(0);
+    }
+}
+
+void ResultView::onSliderDragged(vtkObject*, unsigned long, void*) {
+    auto* sphere = vtkSphereRepresentation::SafeDownCast(slider_widget_->GetRepresentation());
+    Eigen::Vector3d centre;
+    sphere->GetCenter(centre.data());
+    slider_prop_->setSlider(centre, sphere->GetRadius(), display_.slider_inverted ? 1.0f : 0.0f);
+    window_->viewport()->update();
+}
+
 bool ResultView::colourBarShown() const { return colour_bar_ && window_->viewport()->renderer()->HasViewProp(colour_bar_); }
 
 void ResultView::restoreLooks() {
@@ -80,6 +147,7 @@ void ResultView::placeSource(const Transform& source_to_target) {
 
 void ResultView::show(std::shared_ptr<const RegistrationRun> run, const ResultDisplay& display) {
     animation_->stop();
+    showSlider(false);
     restoreLooks();
     vtkRenderer* renderer = window_->viewport()->renderer();
     if (lines_) renderer->RemoveViewProp(lines_);
@@ -143,6 +211,7 @@ void ResultView::show(std::shared_ptr<const RegistrationRun> run, const ResultDi
         animation_->setDirection(QAbstractAnimation::Forward);
         animation_->start();
     }
+    showSlider(display.slider);  // at the pose just set
     window_->viewport()->update();
 }
 

@@ -13,10 +13,13 @@
 class QVariantAnimation;
 class vtkActor;
 class vtkScalarBarActor;
+class vtkSphereWidget2;
+class vtkObject;
 
 namespace mrc::studio {
 
 class MainWindow;
+class SliderPreviewProp;
 
 class ResultView : public QObject {
     Q_OBJECT
@@ -31,11 +34,16 @@ public:
     Transform shownPose() const { return shown_; }
     std::size_t correspondencesDrawn() const { return correspondences_drawn_; }
     bool colourBarShown() const;
+    bool sliderShown() const;
+    SliderPreviewProp* sliderProp() const;
+    vtkSphereWidget2* sliderWidget() const;
 
 private:
     void restoreLooks();
     void placeSource(const Transform& source_to_target);
     void updateCorrespondences();
+    void showSlider(bool on);
+    void onSliderDragged(vtkObject*, unsigned long, void*);
 
     MainWindow* window_;
     std::shared_ptr<const RegistrationRun> run_;
@@ -44,6 +52,9 @@ private:
     QVariantAnimation* animation_ = nullptr;
     vtkSmartPointer<vtkActor> lines_;
     vtkSmartPointer<vtkScalarBarActor> colour_bar_;
+    vtkSmartPointer<SliderPreviewProp> slider_prop_;
+    vtkSmartPointer<vtkSphereWidget2> slider_widget_;
+    std::vector<std::pair<int, bool>> hidden_for_slider_;  // assets the slider preview stands in for, and whether they were shown
     std::size_t correspondences_drawn_ = 0;
     int styled_source_ = -1, styled_target_ = -1;  // assets whose look this view changed
 };

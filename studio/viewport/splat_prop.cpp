@@ -1,5 +1,7 @@
 #include "viewport/splat_prop.h"
 
+#include "viewport/render_bridge.h"
+
 #include <vtkCamera.h>
 #include <vtkMatrix4x4.h>
 #include <vtkObjectFactory.h>
@@ -11,30 +13,6 @@
 #include <epoxy/gl.h>
 
 namespace mrc::studio {
-namespace {
-
-Eigen::Matrix4d toEigen(vtkMatrix4x4* m) {
-    Eigen::Matrix4d out;
-    for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c) out(r, c) = m->GetElement(r, c);
-    return out;
-}
-
-// The renderer changes GL state behind VTK's cache: tell VTK what it is now.
-void resynchroniseVtkState(vtkOpenGLRenderWindow* window) {
-    vtkOpenGLState* state = window->GetState();
-    state->ResetGLBlendFuncState();
-    state->ResetGLBlendEquationState();
-    state->ResetGLDepthFuncState();
-    state->ResetGLDepthMaskState();
-    state->ResetGLViewportState();
-    state->ResetGLCullFaceState();
-    state->ResetGLActiveTexture();
-    for (const unsigned int cap : {GL_BLEND, GL_DEPTH_TEST, GL_CULL_FACE, GL_SCISSOR_TEST}) state->ResetEnumState(cap);
-    window->GetShaderCache()->ReleaseCurrentShader();
-}
-
-}  // namespace
 
 vtkStandardNewMacro(SplatProp);
 
@@ -157,13 +135,7 @@ int SplatProp::RenderOverlay(vtkViewport* viewport) {
     }
     renderer_->setModelTransform(object_, model_);
 
-    int width = 0, height = 0, x = 0, y = 0;
-    vtk_renderer->GetTiledSizeAndOrigin(&width, &height, &x, &y);
-    vtkCamera* camera = vtk_renderer->GetActiveCamera();
-    render::View view;
-    view.viewport = {x, y, width, height};
-    view.view = toEigen(camera->GetModelViewTransformMatrix());
-    view.projection = toEigen(camera->GetProjectionTransformMatrix(static_cast<double>(width) / std::max(height, 1), -1, 1));
+    const render::View view = viewOf(vtk_renderer);
     renderer_->render(std::span<const render::View>(&view, 1));
     resynchroniseVtkState(window);
     return 1;

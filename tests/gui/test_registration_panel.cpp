@@ -4,7 +4,13 @@
 #include "registration/registration_panel.h"
 #include "registration/result_charts.h"
 #include "registration/result_view.h"
+#include "viewport/slider_preview_prop.h"
 #include "viewport/vtk_viewport.h"
+
+#include <vtkCommand.h>
+#include <vtkProp.h>
+#include <vtkSphereRepresentation.h>
+#include <vtkSphereWidget2.h>
 #include "widgets/parameter_editor.h"
 
 #include "mrc/registration/result_export.h"
@@ -188,6 +194,31 @@ private slots:
         panel->setDisplay(display);
         QVERIFY(matrixDifference(window.assets()[0].placement, run.result.transform) < 1e-9);
         window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-inspect.png");
+
+        // The desktop 3D Slider: the scan inside a hemisphere in the source; moving it changes the view.
+        const QImage plain = window.viewport()->grabFramebuffer();
+        display.slider = true;
+        display.overlay_colours = false;
+        panel->setDisplay(display);
+        QVERIFY(view->sliderShown());
+        QVERIFY(!window.assets()[0].prop->GetVisibility() && !window.assets()[1].prop->GetVisibility());  // the preview stands in
+        const QImage with_slider = window.viewport()->grabFramebuffer();
+        with_slider.save(QString(MRC_TEST_TMP_DIR) + "/viewport-3d-slider.png");
+        auto* sphere = vtkSphereRepresentation::SafeDownCast(view->sliderWidget()->GetRepresentation());
+        double centre[3];
+        sphere->GetCenter(centre);
+        centre[0] += 5.0;
+        sphere->SetCenter(centre);
+        view->sliderWidget()->InvokeEvent(vtkCommand::InteractionEvent);
+        QVERIFY(std::abs(view->sliderProp()->sliderCentre().x() - centre[0]) < 1e-9);
+        const QImage moved = window.viewport()->grabFramebuffer();
+        moved.save(QString(MRC_TEST_TMP_DIR) + "/viewport-3d-slider-moved.png");
+        QVERIFY(moved != with_slider);
+        display.slider = false;
+        panel->setDisplay(display);
+        QVERIFY(!view->sliderShown());
+        QVERIFY(window.assets()[0].prop->GetVisibility() && window.assets()[1].prop->GetVisibility());
+        Q_UNUSED(plain);
     }
 
     // Manual alignment: three point pairs, solved with Umeyama (rigid, then with scale), each pair's

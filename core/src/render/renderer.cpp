@@ -490,8 +490,11 @@ void Renderer::Impl::drawThroughMask(std::span<const View> views) {
 
     glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(previous));
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_ALWAYS);  // the composite replaces colour and depth
+    glDepthFunc(GL_ALWAYS);  // the composite's depth replaces what is there
     glDepthMask(GL_TRUE);
+    // Premultiplied "over" what the framebuffer holds (a host's background and actors, e.g. VTK's).
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glUseProgram(composite_program.id());
     const GLuint inputs[] = {reconstruction_target.colour, reconstruction_target.depth, revealed_target.colour, revealed_target.depth,
                              mask_target.colour};
@@ -506,6 +509,7 @@ void Renderer::Impl::drawThroughMask(std::span<const View> views) {
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
     for (int unit = 0; unit < 5; ++unit) glBindTextureUnit(static_cast<GLuint>(unit), 0);
+    glDisable(GL_BLEND);
     glDepthFunc(GL_LEQUAL);
     glBindVertexArray(0);
     glUseProgram(0);
