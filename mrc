@@ -76,16 +76,23 @@ case "$command" in
     demo_dir="$ROOT/build/demo"
     status=0
     "$BUILD_DIR/bin/mrcompare" demo --out "$demo_dir" "$@" || status=$?
-    # Then the studio with the sample reconstruction (placed by its registration) and scan, where
-    # there is a display; MRC_NO_STUDIO=1 skips it.
+    # The report of that registration (HTML with pictures, and PDF), as `mrcompare report` makes it.
+    if [ "$status" -eq 0 ] && [ -f "$demo_dir/registration.json" ]; then
+      "$BUILD_DIR/bin/mrcompare" report "$demo_dir/registration.json" --html "$demo_dir/report.html" \
+        --pdf "$demo_dir/report.pdf" || status=$?
+    fi
+    # Then the studio with the sample reconstruction and scan as a user's files arrive (not yet
+    # registered), where there is a display; MRC_NO_STUDIO=1 skips it.
     if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -z "${MRC_NO_STUDIO:-}" ] && [ -f "$demo_dir/registration.json" ]; then
       say "opening the studio with the sample (close its window to finish)"
-      "$BUILD_DIR/bin/mrcompare-studio" --transform "$demo_dir/registration.json" \
-        "$demo_dir/reconstruction.ply" "$demo_dir/scan.ply" || true
+      echo "  In the studio: the Registration tab on the right, Run registration; the verdict says how well (cm);"
+      echo "  Export transform... and Report... write the anchored JSON and the PDF."
+      "$BUILD_DIR/bin/mrcompare-studio" "$demo_dir/reconstruction.ply" "$demo_dir/scan.ply" || true
     else
-      say "no display here: to look at the sample in the studio, on a desktop run"
-      echo "  $BUILD_DIR/bin/mrcompare-studio --transform $demo_dir/registration.json $demo_dir/reconstruction.ply $demo_dir/scan.ply"
-      echo "  (or write a picture: xvfb-run -a $BUILD_DIR/bin/mrcompare-studio --screenshot view.png --transform ... FILES)"
+      say "no display here: to register the sample in the studio, on a desktop run"
+      echo "  $BUILD_DIR/bin/mrcompare-studio $demo_dir/reconstruction.ply $demo_dir/scan.ply"
+      echo "  (the Registration tab on the right, Run registration; or see the registration placed:"
+      echo "   xvfb-run -a $BUILD_DIR/bin/mrcompare-studio --screenshot view.png --transform $demo_dir/registration.json FILES)"
     fi
     exit "$status"
     ;;

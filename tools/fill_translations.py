@@ -230,6 +230,13 @@ PHRASES = {
     '3D Slider preview': ('3D-Slider-Vorschau', '3D 滑块预览'),
     "The target seen through a hemisphere in the source, as in the headset; drag the sphere's handles to move and size it": ('Das Ziel durch eine Halbkugel in der Quelle gesehen, wie im Headset; ziehen Sie an den Griffen der Kugel, um sie zu verschieben und zu skalieren', '如同在头显中一样，通过源中的半球观察目标；拖动球体的手柄可移动并调整大小'),
     'Inverted': ('Umgekehrt', '反转'),
+    'to the nearest scan point': ('zum nächsten Scanpunkt', '到最近的扫描点'),
+    "to the scan's local plane": ('zur lokalen Ebene des Scans', '到扫描的局部平面'),
+    "Nearest point: cloud-to-cloud distance (includes the scan's point spacing). Local plane: distance to the plane through the 8 nearest scan points": ('Nächster Punkt: Abstand Wolke zu Wolke (enthält den Punktabstand des Scans). Lokale Ebene: Abstand zur Ebene durch die 8 nächsten Scanpunkte', '最近点：点云到点云的距离（包含扫描的点间距）。局部平面：到经过最近 8 个扫描点的平面的距离'),
+    'Residuals: %1': ('Restfehler: %1', '残差：%1'),
+    'Move and turn with handles in the viewport': ('Mit Griffen in der Ansicht verschieben und drehen', '在视图中用手柄移动和旋转'),
+    'Move with handles': ('Mit Griffen verschieben', '用手柄移动'),
+    'cm': ('cm', '厘米'),
 }
 
 LANGUAGES = {"de": 0, "zh_CN": 1}

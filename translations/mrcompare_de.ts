@@ -87,6 +87,14 @@
         <source>Nudge</source>
         <translation>Verschieben</translation>
     </message>
+    <message>
+        <source>Move and turn with handles in the viewport</source>
+        <translation>Mit Griffen in der Ansicht verschieben und drehen</translation>
+    </message>
+    <message>
+        <source>Move with handles</source>
+        <translation>Mit Griffen verschieben</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::AssetLoader</name>
@@ -877,6 +885,22 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
         <source>Inverted</source>
         <translation>Umgekehrt</translation>
     </message>
+    <message>
+        <source>to the nearest scan point</source>
+        <translation>zum nächsten Scanpunkt</translation>
+    </message>
+    <message>
+        <source>to the scan's local plane</source>
+        <translation>zur lokalen Ebene des Scans</translation>
+    </message>
+    <message>
+        <source>Nearest point: cloud-to-cloud distance (includes the scan's point spacing). Local plane: distance to the plane through the 8 nearest scan points</source>
+        <translation>Nächster Punkt: Abstand Wolke zu Wolke (enthält den Punktabstand des Scans). Lokale Ebene: Abstand zur Ebene durch die 8 nächsten Scanpunkte</translation>
+    </message>
+    <message>
+        <source>Residuals: %1</source>
+        <translation>Restfehler: %1</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ResidualHistogram</name>
@@ -896,8 +920,8 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
 <context>
     <name>mrc::studio::ResultView</name>
     <message>
-        <source>cm to scan</source>
-        <translation>cm zum Scan</translation>
+        <source>cm</source>
+        <translation>cm</translation>
     </message>
 </context>
 <context>

@@ -87,6 +87,14 @@
         <source>Nudge</source>
         <translation>Nudge</translation>
     </message>
+    <message>
+        <source>Move and turn with handles in the viewport</source>
+        <translation>Move and turn with handles in the viewport</translation>
+    </message>
+    <message>
+        <source>Move with handles</source>
+        <translation>Move with handles</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::AssetLoader</name>
@@ -877,6 +885,22 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
         <source>Inverted</source>
         <translation>Inverted</translation>
     </message>
+    <message>
+        <source>to the nearest scan point</source>
+        <translation>to the nearest scan point</translation>
+    </message>
+    <message>
+        <source>to the scan's local plane</source>
+        <translation>to the scan's local plane</translation>
+    </message>
+    <message>
+        <source>Nearest point: cloud-to-cloud distance (includes the scan's point spacing). Local plane: distance to the plane through the 8 nearest scan points</source>
+        <translation>Nearest point: cloud-to-cloud distance (includes the scan's point spacing). Local plane: distance to the plane through the 8 nearest scan points</translation>
+    </message>
+    <message>
+        <source>Residuals: %1</source>
+        <translation>Residuals: %1</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ResidualHistogram</name>
@@ -896,8 +920,8 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
 <context>
     <name>mrc::studio::ResultView</name>
     <message>
-        <source>cm to scan</source>
-        <translation>cm to scan</translation>
+        <source>cm</source>
+        <translation>cm</translation>
     </message>
 </context>
 <context>

@@ -87,6 +87,14 @@
         <source>Nudge</source>
         <translation>微调</translation>
     </message>
+    <message>
+        <source>Move and turn with handles in the viewport</source>
+        <translation>在视图中用手柄移动和旋转</translation>
+    </message>
+    <message>
+        <source>Move with handles</source>
+        <translation>用手柄移动</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::AssetLoader</name>
@@ -877,6 +885,22 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <source>Inverted</source>
         <translation>反转</translation>
     </message>
+    <message>
+        <source>to the nearest scan point</source>
+        <translation>到最近的扫描点</translation>
+    </message>
+    <message>
+        <source>to the scan's local plane</source>
+        <translation>到扫描的局部平面</translation>
+    </message>
+    <message>
+        <source>Nearest point: cloud-to-cloud distance (includes the scan's point spacing). Local plane: distance to the plane through the 8 nearest scan points</source>
+        <translation>最近点：点云到点云的距离（包含扫描的点间距）。局部平面：到经过最近 8 个扫描点的平面的距离</translation>
+    </message>
+    <message>
+        <source>Residuals: %1</source>
+        <translation>残差：%1</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ResidualHistogram</name>
@@ -896,8 +920,8 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
 <context>
     <name>mrc::studio::ResultView</name>
     <message>
-        <source>cm to scan</source>
-        <translation>到扫描的厘米数</translation>
+        <source>cm</source>
+        <translation>厘米</translation>
     </message>
 </context>
 <context>

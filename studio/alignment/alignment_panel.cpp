@@ -15,7 +15,20 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QUndoStack>
 #include <QVBoxLayout>
+
+#include "viewport/vtk_viewport.h"
+
+#include <vtkBoxRepresentation.h>
+#include <vtkBoxWidget2.h>
+#include <vtkCommand.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkProp.h>
+#include <vtkProperty.h>
+#include <vtkTransform.h>
 
 #include <Eigen/Geometry>
 
@@ -83,10 +96,16 @@ AlignmentPanel::AlignmentPanel(MainWindow* window, QWidget* parent) : QWidget(pa
                 connect(b, &QPushButton::clicked, this, [this, axis, sign, rotate] { nudge(axis, sign, rotate != 0); });
                 nudge_buttons_.push_back(b);
             }
+    show_handles_ = new QCheckBox(this);
+    grid->addWidget(show_handles_, 3, 0, 1, 6);
+    connect(show_handles_, &QCheckBox::toggled, this, &AlignmentPanel::setHandlesShown);
     layout->addWidget(nudge_box_);
     layout->addStretch(1);
 
     connect(solve_, &QPushButton::clicked, this, &AlignmentPanel::apply);
+    connect(window_->undoStack(), &QUndoStack::indexChanged, this, [this] {
+        if (handlesShown()) placeHandles();  // the handles follow an undone or redone move
+    });
     connect(clear_, &QPushButton::clicked, this, &AlignmentPanel::clearPairs);
     connect(remove_last_, &QPushButton::clicked, this, [this] {
         if (pairs_.empty()) return;
@@ -113,6 +132,7 @@ void AlignmentPanel::retranslate() {
     clear_->setText(tr("Clear"));
     nudge_box_->setTitle(tr("Nudge the source"));
     step_label_->setText(tr("Step"));
+    show_handles_->setText(tr("Move and turn with handles in the viewport"));
     setAssets(source_, target_);
 }
 
@@ -120,6 +140,7 @@ void AlignmentPanel::setAssets(int source, int target) {
     if (source != source_ || target != target_) clearPairs();
     source_ = source;
     target_ = target;
+    if (handlesShown()) placeHandles();
     const auto& assets = window_->assets();
     auto name = [&](int i) { return i >= 0 && i < static_cast<int>(assets.size()) ? QFileInfo(assets[static_cast<std::size_t>(i)].path).fileName() : tr("(none)"); };
     assets_label_->setText(tr("Moves %1 onto %2 (as chosen in the Registration panel)").arg(name(source_), name(target_)));
@@ -216,6 +237,57 @@ void AlignmentPanel::nudge(int axis, double sign, bool rotate) {
         step.block<3, 1>(0, 3) = sign * step_m_->value() * direction;
     }
     window_->moveAsset(source_, Transform::fromMatrix(step * asset.placement.matrix(), 1e-6), tr("Nudge"), kNudgeMergeKey);
+}
+
+bool AlignmentPanel::handlesShown() const { return handles_ && handles_->GetEnabled(); }
+vtkBoxWidget2* AlignmentPanel::handles() const { return handles_; }
+
+void AlignmentPanel::setHandlesShown(bool on) {
+    if (show_handles_->isChecked() != on) {
+        const QSignalBlocker block(show_handles_);
+        show_handles_->setChecked(on);
+    }
+    if (!on) {
+        if (handles_) handles_->SetEnabled(0);
+        window_->viewport()->update();
+        return;
+    }
+    if (!handles_) {
+        handles_ = vtkSmartPointer<vtkBoxWidget2>::New();
+        auto* box = vtkBoxRepresentation::New();
+        box->SetPlaceFactor(1.0);
+        box->GetOutlineProperty()->SetColor(0.95, 0.55, 0.15);
+        handles_->SetRepresentation(box);
+        box->Delete();
+        handles_->ScalingEnabledOff();  // a placement is rigid: move (centre handle) and turn (drag a face) only
+        handles_->MoveFacesEnabledOff();
+        handles_->SetInteractor(window_->viewport()->interactor());
+        handles_->AddObserver(vtkCommand::EndInteractionEvent, this, &AlignmentPanel::onHandlesDragged);
+    }
+    placeHandles();
+    handles_->SetEnabled(1);
+    window_->viewport()->update();
+}
+
+void AlignmentPanel::placeHandles() {
+    const auto& assets = window_->assets();
+    if (!handles_ || source_ < 0 || source_ >= static_cast<int>(assets.size())) return;
+    const StudioAsset& asset = assets[static_cast<std::size_t>(source_)];
+    placement_at_handles_ = asset.placement;
+    double bounds[6];
+    std::copy_n(asset.prop->GetBounds(), 6, bounds);  // in the world, as placed
+    vtkBoxRepresentation::SafeDownCast(handles_->GetRepresentation())->PlaceWidget(bounds);
+}
+
+void AlignmentPanel::onHandlesDragged(vtkObject*, unsigned long, void*) {
+    // The box's motion since it was placed, applied to the source's placement then.
+    vtkNew<vtkTransform> motion;
+    vtkBoxRepresentation::SafeDownCast(handles_->GetRepresentation())->GetTransform(motion);
+    Eigen::Matrix4d m;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) m(r, c) = motion->GetMatrix()->GetElement(r, c);
+    window_->moveAsset(source_, Transform::fromMatrix(m * placement_at_handles_.matrix(), 1e-6), tr("Move with handles"));
+    placeHandles();
 }
 
 void AlignmentPanel::refreshTable() {

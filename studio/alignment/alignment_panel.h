@@ -8,6 +8,8 @@
 
 #include <QWidget>
 
+#include <vtkSmartPointer.h>
+
 #include <Eigen/Core>
 
 #include <optional>
@@ -19,6 +21,8 @@ class QLabel;
 class QPushButton;
 class QTableWidget;
 class QGroupBox;
+class vtkBoxWidget2;
+class vtkObject;
 
 namespace mrc::studio {
 
@@ -49,6 +53,11 @@ public:
     QCheckBox* withScale() const { return with_scale_; }
     QDoubleSpinBox* stepSize() const { return step_m_; }
     QDoubleSpinBox* stepAngle() const { return step_deg_; }
+    // Handles in the viewport around the source: drag a face to move it, a corner... the box's
+    // rotation handles to turn it; a finished drag is one undoable step.
+    void setHandlesShown(bool on);
+    bool handlesShown() const;
+    vtkBoxWidget2* handles() const;
 
 signals:
     void message(const QString& text);
@@ -57,6 +66,9 @@ protected:
     void changeEvent(QEvent* event) override;
 
 private:
+    void placeHandles();
+    void onHandlesDragged(vtkObject*, unsigned long, void*);
+
     struct Pair {
         std::optional<Eigen::Vector3d> source, target;  // own frames
     };
@@ -80,6 +92,9 @@ private:
     QDoubleSpinBox* step_m_ = nullptr;
     QDoubleSpinBox* step_deg_ = nullptr;
     std::vector<QPushButton*> nudge_buttons_;
+    QCheckBox* show_handles_ = nullptr;
+    vtkSmartPointer<vtkBoxWidget2> handles_;
+    Transform placement_at_handles_;  // the source's placement when the handles were placed
 };
 
 }  // namespace mrc::studio

@@ -454,6 +454,11 @@ void MainWindow::moveAsset(int index, const Transform& placement, const QString&
                                            placement, description, merge_key));
 }
 
+void MainWindow::showRegistrationPanel() {
+    registration_dock_->show();
+    registration_dock_->raise();
+}
+
 bool MainWindow::importTransform(int index, const QString& path) {
     try {
         const Transform t = registration::readTransformFile(path.toStdString());

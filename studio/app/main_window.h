@@ -63,6 +63,7 @@ public:
     AssetPanel* assetPanel() const { return asset_panel_; }
     RegionWidgets* regionWidgets() const { return region_widgets_; }
     RegistrationPanel* registrationPanel() const { return registration_panel_; }
+    void showRegistrationPanel();  // raises its dock
     ResultView* resultView() const { return result_view_; }
     // Writes the run's transform files (and the moved source) without a dialog; returns the paths.
     QStringList exportRunTo(int run, const QString& json_path, bool write_aligned_source);

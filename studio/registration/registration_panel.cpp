@@ -151,8 +151,11 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
     residual_range_->setRange(0.1, 100.0);
     residual_range_->setValue(display_.residual_range_m * 100);
     residual_range_->setSuffix(" cm");
+    residual_mode_ = new QComboBox(this);
+    residual_mode_->addItems({QString(), QString()});
     residual_row->addWidget(residual_map_, 1);
     residual_row->addWidget(residual_range_);
+    residual_row->addWidget(residual_mode_);
     display->addRow(residual_row);
     auto* pairs_row = new QHBoxLayout;
     correspondences_ = new QCheckBox(this);
@@ -240,6 +243,7 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
     });
     connect(results_, &QTableWidget::itemSelectionChanged, this, [this] {
         const int index = selectedRun();
+        if (index >= 0 && display_.residual_map) ensureResiduals(*runs_[static_cast<std::size_t>(index)]);  // a project's run keeps none
         showRun(index);
         if (index >= 0) emit runSelected(index);
     });
@@ -250,6 +254,12 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
         showRun(selectedRun());
     });
     connect(thinning_, &QSlider::valueChanged, this, &RegistrationPanel::emitDisplay);
+    connect(residual_mode_, &QComboBox::currentIndexChanged, this, [this] {
+        display_.residual_to_plane = residual_mode_->currentIndex() == 1;
+        if (const int index = selectedRun(); index >= 0) ensureResiduals(*runs_[static_cast<std::size_t>(index)]);
+        showRun(selectedRun());
+        emitDisplay();
+    });
     connect(export_, &QPushButton::clicked, this, [this] { if (selectedRun() >= 0) emit exportRequested(selectedRun()); });
     connect(report_, &QPushButton::clicked, this, [this] { if (selectedRun() >= 0) emit reportRequested(selectedRun()); });
     connect(point_pairs_, &QPushButton::clicked, this, &RegistrationPanel::pointPairsRequested);
@@ -296,6 +306,10 @@ void RegistrationPanel::retranslate() {
     animate_->setText(tr("Animate coarse ↔ final"));
     overlay_->setText(tr("Contrasting colours (source orange, target blue)"));
     residual_map_->setText(tr("Residual map up to"));
+    residual_mode_->setItemText(0, tr("to the nearest scan point"));
+    residual_mode_->setItemText(1, tr("to the scan's local plane"));
+    residual_mode_->setToolTip(tr("Nearest point: cloud-to-cloud distance (includes the scan's point spacing). Local plane: distance to the plane "
+                                  "through the 8 nearest scan points"));
     correspondences_->setText(tr("Correspondences"));
     thinning_->setToolTip(tr("Share of the correspondences drawn"));
     slider_->setText(tr("3D Slider preview"));
@@ -554,6 +568,7 @@ void RegistrationPanel::emitDisplay() {
     display_.overlay_colours = overlay_->isChecked();
     display_.residual_map = residual_map_->isChecked();
     display_.residual_range_m = residual_range_->value() / 100.0;
+    display_.residual_to_plane = residual_mode_->currentIndex() == 1;
     display_.correspondences = correspondences_->isChecked();
     display_.correspondence_percent = thinning_->value();
     display_.slider = slider_->isChecked();
@@ -566,6 +581,8 @@ void RegistrationPanel::setDisplay(const ResultDisplay& d) {
         const QSignalBlocker b0(pose_), b1(animate_), b2(overlay_), b3(residual_map_), b4(residual_range_), b5(correspondences_), b6(thinning_),
             b7(slider_), b8(slider_inverted_);
         slider_->setChecked(d.slider);
+        const QSignalBlocker b9(residual_mode_);
+        residual_mode_->setCurrentIndex(d.residual_to_plane ? 1 : 0);
         slider_inverted_->setChecked(d.slider_inverted);
         pose_->setCurrentIndex(static_cast<int>(d.pose));
         animate_->setChecked(d.animate);
@@ -575,8 +592,28 @@ void RegistrationPanel::setDisplay(const ResultDisplay& d) {
         correspondences_->setChecked(d.correspondences);
         thinning_->setValue(d.correspondence_percent);
     }
+    if (const int index = selectedRun(); index >= 0) ensureResiduals(*runs_[static_cast<std::size_t>(index)]);  // in the mode shown
     showRun(selectedRun());
     emitDisplay();
+}
+
+void RegistrationPanel::ensureResiduals(RegistrationRun& run) {
+    const registration::ResidualMode mode = residual_mode_->currentIndex() == 1 ? registration::ResidualMode::LocalPlane
+                                                                                : registration::ResidualMode::NearestPoint;
+    if (!run.residuals.distance_m.empty() && run.residual_mode == mode) return;
+    if (!assets_ || run.source_index >= static_cast<int>(assets_->size()) || run.target_index >= static_cast<int>(assets_->size())) return;
+    const StudioAsset& source = (*assets_)[static_cast<std::size_t>(run.source_index)];
+    const StudioAsset& target = (*assets_)[static_cast<std::size_t>(run.target_index)];
+    registration::ResidualParams params;
+    params.mode = mode;
+    params.max_distance_m = 0.5f;
+    try {
+        // On the GUI thread: a million source points take about a second (a kd-tree query each).
+        run.residuals = registration::computeResiduals(positionsOf(*source.data), run.result.transform, asPointCloud(*target.data), params);
+        run.residual_mode = mode;
+    } catch (const std::exception& e) {
+        emit message(tr("Residuals: %1").arg(QString::fromStdString(e.what())));
+    }
 }
 
 RegistrationPanel::Anchor RegistrationPanel::anchor() const {

@@ -38,6 +38,7 @@ struct ResultDisplay {
     bool overlay_colours = true;   // source orange, target blue
     bool residual_map = false;     // source coloured by its distance to the target
     double residual_range_m = 0.05;
+    bool residual_to_plane = false;  // distance to the target's local plane instead of its nearest point
     bool correspondences = false;  // the coarse stage's pairs: inliers green, outliers red
     int correspondence_percent = 100;  // thinning: this share of the pairs is drawn
     bool slider = false;           // desktop 3D Slider: the target seen through a hemisphere in the source
@@ -108,6 +109,9 @@ private:
     void start(RegistrationRun run);
     void showRun(int index);
     void emitDisplay();
+    // The selected run's per-point residuals in the display's mode (after a mode change, or for a
+    // run read from a project, which keeps only their summary).
+    void ensureResiduals(RegistrationRun& run);
 
     const std::vector<StudioAsset>* assets_ = nullptr;
     RegistrationRunner* runner_ = nullptr;
@@ -144,6 +148,7 @@ private:
     QCheckBox* overlay_ = nullptr;
     QCheckBox* residual_map_ = nullptr;
     QDoubleSpinBox* residual_range_ = nullptr;
+    QComboBox* residual_mode_ = nullptr;
     QCheckBox* correspondences_ = nullptr;
     QSlider* thinning_ = nullptr;
     QCheckBox* slider_ = nullptr;

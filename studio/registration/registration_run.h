@@ -18,6 +18,7 @@ struct RegistrationRun {
     Transform placement_before;          // the source's placement in the world when the run started
     registration::RegistrationResult result;
     registration::Residuals residuals;   // per source element (splat, vertex, point), at result.transform
+    registration::ResidualMode residual_mode = registration::ResidualMode::NearestPoint;
 
     QString methodText() const;          // "TLS-clique + VGICP"
 };

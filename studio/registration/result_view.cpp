@@ -168,12 +168,16 @@ void ResultView::show(std::shared_ptr<const RegistrationRun> run, const ResultDi
 
     // Looks: residuals on the source (over the contrasting colours), contrasting colours otherwise.
     AssetAppearance source_look = source.appearance, target_look = target.appearance;
+    const bool residuals = display.residual_map && run_->residuals.distance_m.size() == positionsOf(*source.data).size() / 3;
     if (display.overlay_colours) {
         source_look.single_colour = target_look.single_colour = true;
         source_look.colour = kSourceColour;
         target_look.colour = kTargetColour;
     }
-    const bool residuals = display.residual_map && run_->residuals.distance_m.size() == positionsOf(*source.data).size() / 3;
+    if (residuals) {  // the ramp's blue is not to be mistaken for the target: grey under a residual map
+        target_look.single_colour = true;
+        target_look.colour = {0.75f, 0.75f, 0.75f};
+    }
     for (vtkProp* prop : {source.prop.Get(), source.second_prop.Get()})
         if (prop) {
             applyAppearance(prop, *source.data, source_look);
@@ -187,14 +191,14 @@ void ResultView::show(std::shared_ptr<const RegistrationRun> run, const ResultDi
             colour_bar_ = vtkSmartPointer<vtkScalarBarActor>::New();
             colour_bar_->SetNumberOfLabels(5);
             colour_bar_->SetMaximumWidthInPixels(90);
-            colour_bar_->SetPosition(0.88, 0.1);
+            colour_bar_->SetPosition(0.88, 0.08);
             colour_bar_->SetWidth(0.1);
-            colour_bar_->SetHeight(0.8);
+            colour_bar_->SetHeight(0.75);
             colour_bar_->GetLabelTextProperty()->SetFontSize(12);
             colour_bar_->GetTitleTextProperty()->SetFontSize(12);
         }
         colour_bar_->SetLookupTable(rampLookupTable(0.0, display.residual_range_m * 100.0));
-        colour_bar_->SetTitle(tr("cm to scan").toUtf8().constData());
+        colour_bar_->SetTitle(tr("cm").toUtf8().constData());
         renderer->AddViewProp(colour_bar_);
     }
 

@@ -7,17 +7,23 @@
 #include "viewport/slider_preview_prop.h"
 #include "viewport/vtk_viewport.h"
 
+#include <vtkBoxRepresentation.h>
+#include <vtkBoxWidget2.h>
 #include <vtkCommand.h>
+#include <vtkNew.h>
+#include <vtkTransform.h>
 #include <vtkProp.h>
 #include <vtkSphereRepresentation.h>
 #include <vtkSphereWidget2.h>
 #include "widgets/parameter_editor.h"
 
 #include "mrc/registration/result_export.h"
+#include "mrc/sample/sample_scene.h"
 #include "mrc/util/error.h"
 
 #include <QComboBox>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTableWidget>
@@ -136,6 +142,44 @@ private slots:
         QVERIFY(!QFile::exists(QString(MRC_TEST_TMP_DIR) + "/bad.registration.json"));
     }
 
+    // The demo's path: the built-in sample opened in the studio, registered from the panel, read
+    // off the screen, exported and reported. The window is saved for a person to look at.
+    void demoSampleEndToEnd() {
+        const QString folder = QString(MRC_TEST_TMP_DIR) + "/sample";
+        const mrc::sample::SampleScene scene = mrc::sample::generateSampleScene({});
+        const auto files = mrc::sample::writeSampleScene(scene, folder.toStdString());
+        mrc::studio::MainWindow window;
+        window.resize(1400, 900);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.openFiles({QString::fromStdString(files.reconstruction), QString::fromStdString(files.scan)}), 2);
+        window.showRegistrationPanel();
+        mrc::studio::RegistrationPanel* panel = window.registrationPanel();
+        QCOMPARE(panel->sourceIndex(), 0);  // the reconstruction
+        QCOMPARE(panel->targetIndex(), 1);  // the scan
+        QElapsedTimer clock;
+        clock.start();
+        panel->run();
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->running(), 120000);
+        QCOMPARE(panel->runs().size(), std::size_t(1));
+        const auto& run = *panel->runs().front();
+        const double rotation_deg = run.result.transform.rotationErrorDegrees(scene.reconstruction_to_scan);
+        const double translation_m = run.result.transform.translationErrorMetres(scene.reconstruction_to_scan);
+        QVERIFY2(rotation_deg < 0.5 && translation_m < 0.01, qPrintable(QString("%1 deg, %2 m").arg(rotation_deg).arg(translation_m)));
+        QVERIFY(panel->verdictText().contains("Registered"));
+        QVERIFY(panel->verdictText().contains("within 2 cm"));
+        qInfo("sample in the studio: %.2f s until the result was on screen (pipeline %.2f s); error %.3f deg, %.1f mm; verdict: %s",
+              clock.elapsed() / 1000.0, run.result.total_seconds, rotation_deg, translation_m * 1000,
+              qPrintable(QString(panel->verdictText()).remove(QRegularExpression("<[^>]*>"))));
+        mrc::studio::ResultDisplay display = panel->display();
+        display.residual_map = true;
+        panel->setDisplay(display);
+        QTest::qWait(100);
+        window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-demo-registered.png");
+        QCOMPARE(window.exportRunTo(0, folder + "/sample.registration.json", false).size(), 3);
+        QVERIFY(window.writeReport(0, folder + "/sample-report.html", folder + "/sample-report.pdf"));
+    }
+
     // Cancel stops a run: no result is added and the panel says so.
     void cancelMidRun() {
         if (!QFile::exists(kSource)) QSKIP("shared data not found");
@@ -174,6 +218,15 @@ private slots:
         QCOMPARE(view->correspondencesDrawn(), run.result.coarse_correspondences.size());
         QVERIFY(view->colourBarShown());
         window.viewport()->grabFramebuffer().save(QString(MRC_TEST_TMP_DIR) + "/viewport-residuals-correspondences.png");
+        // Residuals to the scan's local plane: smaller than to its nearest points (the spacing goes).
+        const double nearest_median = run.residuals.median_m;
+        display.residual_to_plane = true;
+        panel->setDisplay(display);
+        QVERIFY(run.residual_mode == mrc::registration::ResidualMode::LocalPlane);
+        QVERIFY2(run.residuals.median_m < nearest_median, qPrintable(QString("%1 vs %2").arg(run.residuals.median_m).arg(nearest_median)));
+        display.residual_to_plane = false;
+        panel->setDisplay(display);
+        QCOMPARE(run.residuals.median_m, nearest_median);
         display.correspondence_percent = 10;
         panel->setDisplay(display);
         QVERIFY(view->correspondencesDrawn() <= run.result.coarse_correspondences.size() / 10 + 1);
@@ -276,6 +329,19 @@ private slots:
         QVERIFY(matrixDifference(window.assets()[0].placement, mrc::Transform{}) < 1e-12);
         undo->redo();
         QVERIFY(matrixDifference(window.assets()[0].placement, truth) < 1e-9);
+
+        // The handles: a drag of the box by (0, 0.5, 0) m moves the source by as much, undoably.
+        align->setHandlesShown(true);
+        QVERIFY(align->handlesShown());
+        auto* box = vtkBoxRepresentation::SafeDownCast(align->handles()->GetRepresentation());
+        vtkNew<vtkTransform> shift;
+        shift->Translate(0, 0.5, 0);
+        box->SetTransform(shift);
+        align->handles()->InvokeEvent(vtkCommand::EndInteractionEvent);
+        QVERIFY((window.assets()[0].placement.translation() - truth.translation() - Eigen::Vector3d(0, 0.5, 0)).norm() < 1e-9);
+        undo->undo();
+        QVERIFY(matrixDifference(window.assets()[0].placement, truth) < 1e-9);
+        align->setHandlesShown(false);
     }
 
     // Projects: save and open again (assets, looks, placements, runs, anchor); a killed session's
