@@ -192,8 +192,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             });
     connect(loader_, &AssetLoader::failed, this, [this](const QString& path, const QString& message) {
         pending_reloads_.erase(path);
-        log_->appendPlainText(tr("Error: %1").arg(message));
-        statusBar()->showMessage(tr("Error: %1").arg(message), 8000);  // non-blocking notice
+        reportError(message);
     });
     connect(loader_, &AssetLoader::progress, this, [this](int done, int total) {
         progress_->setRange(0, total);
@@ -466,8 +465,7 @@ bool MainWindow::importTransform(int index, const QString& path) {
         log_->appendPlainText(tr("Placed %1 by %2").arg(QFileInfo(assets_.at(static_cast<std::size_t>(index)).path).fileName(), path));
         return true;
     } catch (const Error& e) {
-        log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));
-        statusBar()->showMessage(tr("Error: %1").arg(QString::fromStdString(e.what())), 8000);
+        reportError(QString::fromStdString(e.what()));
         return false;
     }
 }
@@ -508,14 +506,12 @@ bool MainWindow::writeReport(int index, const QString& html_path, const QString&
         if (failure) std::rethrow_exception(failure);
         for (const auto& warning : outcome.warnings) log_->appendPlainText(tr("Report: %1").arg(QString::fromStdString(warning)));
     } catch (const Error& e) {
-        log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));
-        statusBar()->showMessage(tr("Error: %1").arg(QString::fromStdString(e.what())), 8000);
+        reportError(QString::fromStdString(e.what()));
         return false;
     }
     if (!pdf_path.isEmpty()) {
         if (const QString error = htmlToPdf(html_path, pdf_path); !error.isEmpty()) {
-            log_->appendPlainText(tr("Error: %1").arg(error));
-            statusBar()->showMessage(tr("Error: %1").arg(error), 8000);
+            reportError(error);
             return false;
         }
     }
@@ -545,8 +541,7 @@ void MainWindow::showExportDialog(int index) {
         log_->appendPlainText(tr("Exported: %1").arg(written.join(", ")));
         statusBar()->showMessage(tr("Exported %n file(s)", nullptr, static_cast<int>(written.size())), 8000);
     } catch (const Error& e) {
-        log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));
-        statusBar()->showMessage(tr("Error: %1").arg(QString::fromStdString(e.what())), 8000);
+        reportError(QString::fromStdString(e.what()));
     }
 }
 
@@ -651,6 +646,11 @@ void MainWindow::showOpenDialog() {
     openInBackground(paths);
 }
 
+void MainWindow::reportError(const QString& message) {
+    log_->appendPlainText(tr("Error: %1").arg(message));
+    statusBar()->showMessage(tr("Error: %1").arg(message), 8000);  // a notice that blocks nothing
+}
+
 void MainWindow::markModified() {
     if (!modified_) {
         modified_ = true;
@@ -687,8 +687,7 @@ bool MainWindow::saveProject(const QString& path) {
     try {
         writeProject(path, projectState());
     } catch (const Error& e) {
-        log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));
-        statusBar()->showMessage(tr("Error: %1").arg(QString::fromStdString(e.what())), 8000);
+        reportError(QString::fromStdString(e.what()));
         return false;
     }
     project_path_ = path;
@@ -704,8 +703,7 @@ bool MainWindow::openProject(const QString& path) {
     try {
         state = readProject(path);
     } catch (const Error& e) {
-        log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));
-        statusBar()->showMessage(tr("Error: %1").arg(QString::fromStdString(e.what())), 8000);
+        reportError(QString::fromStdString(e.what()));
         return false;
     }
     if (!assets_.empty()) {

@@ -118,6 +118,7 @@ private:
     void showExportDialog(int run);
     void showReportDialog(int run);
     void markModified();
+    void reportError(const QString& message);  // in the log and, for a while, the status bar
     void updateTitle();
 
     VtkViewport* viewport_ = nullptr;

@@ -403,45 +403,40 @@ registration::PipelineParams RegistrationPanel::currentParams() const {
     return p;
 }
 
-void RegistrationPanel::run() {
-    if (!assets_ || source_->currentIndex() < 0 || target_->currentIndex() < 0) {
+std::optional<RegistrationRun> RegistrationPanel::prepareRun() {
+    if (!assets_ || sourceIndex() < 0 || targetIndex() < 0) {
         emit message(tr("Open a reconstruction and a scan first."));
-        return;
+        return std::nullopt;
     }
     RegistrationRun r;
-    r.source_index = source_->currentData().toInt();
-    r.target_index = target_->currentData().toInt();
+    r.source_index = sourceIndex();
+    r.target_index = targetIndex();
     if (r.source_index == r.target_index) {
         emit message(tr("Source and target are the same asset."));
-        return;
+        return std::nullopt;
     }
     try {
         r.params = currentParams();
     } catch (const std::exception& e) {
         emit message(tr("Registration parameters: %1").arg(QString::fromStdString(e.what())));
-        return;
+        return std::nullopt;
     }
-    start(std::move(r));
+    return r;
+}
+
+void RegistrationPanel::run() {
+    if (auto r = prepareRun()) start(std::move(*r));
 }
 
 void RegistrationPanel::refineFromCurrentPose() {
-    if (!assets_ || source_->currentIndex() < 0 || target_->currentIndex() < 0) return;
-    RegistrationRun r;
-    r.source_index = source_->currentData().toInt();
-    r.target_index = target_->currentData().toInt();
-    if (r.source_index == r.target_index) return;
-    try {
-        r.params = currentParams();
-    } catch (const std::exception& e) {
-        emit message(tr("Registration parameters: %1").arg(QString::fromStdString(e.what())));
-        return;
-    }
-    r.params.coarse = registration::CoarseMethod::None;
-    if (!r.params.fine_enabled) r.params.fine_enabled = true;  // refining needs a fine stage
-    const StudioAsset& target = (*assets_)[static_cast<std::size_t>(r.target_index)];
+    auto r = prepareRun();
+    if (!r) return;
+    r->params.coarse = registration::CoarseMethod::None;
+    r->params.fine_enabled = true;  // refining needs a fine stage
+    const StudioAsset& target = (*assets_)[static_cast<std::size_t>(r->target_index)];
     // The pipeline works in the target's own frame: the source's pose relative to the target.
-    r.initial = Transform::fromMatrix(target.placement.matrix().inverse() * (*assets_)[static_cast<std::size_t>(r.source_index)].placement.matrix());
-    start(std::move(r));
+    r->initial = Transform::fromMatrix(target.placement.matrix().inverse() * (*assets_)[static_cast<std::size_t>(r->source_index)].placement.matrix());
+    start(std::move(*r));
 }
 
 void RegistrationPanel::start(RegistrationRun r) {
@@ -604,13 +599,9 @@ void RegistrationPanel::ensureResiduals(RegistrationRun& run) {
     if (!assets_ || run.source_index >= static_cast<int>(assets_->size()) || run.target_index >= static_cast<int>(assets_->size())) return;
     const StudioAsset& source = (*assets_)[static_cast<std::size_t>(run.source_index)];
     const StudioAsset& target = (*assets_)[static_cast<std::size_t>(run.target_index)];
-    registration::ResidualParams params;
-    params.mode = mode;
-    params.max_distance_m = 0.5f;
     try {
         // On the GUI thread: a million source points take about a second (a kd-tree query each).
-        run.residuals = registration::computeResiduals(positionsOf(*source.data), run.result.transform, asPointCloud(*target.data), params);
-        run.residual_mode = mode;
+        computeRunResiduals(run, *source.data, asPointCloud(*target.data), mode);
     } catch (const std::exception& e) {
         emit message(tr("Residuals: %1").arg(QString::fromStdString(e.what())));
     }

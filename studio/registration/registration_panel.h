@@ -10,6 +10,7 @@
 #include <QWidget>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 class QCheckBox;
@@ -106,6 +107,7 @@ private:
     void retranslate();
     void refreshPickers();
     void loadPreset();
+    std::optional<RegistrationRun> prepareRun();  // the chosen assets and parameters; nullopt with a message
     void start(RegistrationRun run);
     void showRun(int index);
     void emitDisplay();

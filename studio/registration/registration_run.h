@@ -23,4 +23,7 @@ struct RegistrationRun {
     QString methodText() const;          // "TLS-clique + VGICP"
 };
 
+// The run's residual map in `mode`, per source element at the run's result (distances clamped at 0.5 m).
+void computeRunResiduals(RegistrationRun& run, const AssetData& source, const PointCloud& target, registration::ResidualMode mode);
+
 }  // namespace mrc::studio

@@ -28,6 +28,14 @@ QString RegistrationRun::methodText() const {
     return QStringLiteral("%1 + %2").arg(QString::fromUtf8(coarse), QString::fromUtf8(fine));
 }
 
+void computeRunResiduals(RegistrationRun& run, const AssetData& source, const PointCloud& target, registration::ResidualMode mode) {
+    registration::ResidualParams params;
+    params.mode = mode;
+    params.max_distance_m = 0.5f;
+    run.residuals = registration::computeResiduals(positionsOf(source), run.result.transform, target, params);
+    run.residual_mode = mode;
+}
+
 RegistrationRunner::RegistrationRunner(QObject* parent) : QObject(parent) {}
 
 RegistrationRunner::~RegistrationRunner() {
@@ -55,9 +63,7 @@ void RegistrationRunner::start(RegistrationRun run, std::shared_ptr<const AssetD
                 });
             if (!*cancelled && !target_points.empty()) {
                 post([](RegistrationRunner& r) { emit r.stageChanged(QStringLiteral("residuals"), 0.0); });
-                registration::ResidualParams residual_params;
-                residual_params.max_distance_m = 0.5f;
-                job->residuals = registration::computeResiduals(positionsOf(*source), job->result.transform, target_points, residual_params);
+                computeRunResiduals(*job, *source, target_points, registration::ResidualMode::NearestPoint);
             }
             post([job](RegistrationRunner& r) {
                 r.busy_ = false;
