@@ -16,6 +16,11 @@
 
 #include <cmath>
 
+#include <QApplication>
+#include <QMetaObject>
+#include <QPointer>
+#include <QThreadPool>
+
 namespace mrc::studio {
 namespace {
 constexpr int kSliderSteps = 700;  // log10 τ from -7 to 0 in steps of 0.01
@@ -143,9 +148,12 @@ void FilterPanel::retranslate() {
 }
 
 void FilterPanel::setCloud(std::shared_ptr<const GaussianCloud> cloud, const std::optional<FilterSettings>& settings) {
-    filters_ = cloud ? std::make_unique<LiveSourceFilters>(std::move(cloud)) : nullptr;
+    cloud_ = std::move(cloud);
+    filters_ = nullptr;  // made by baseChanged below, with the asset's settings
+    pending_generation_ = 0;
+    ++generation_;
     log_rho_.clear();
-    setEnabled(filters_ != nullptr);
+    setEnabled(cloud_ != nullptr);
     const FilterSettings s = settings.value_or(FilterSettings{});
     {
         // Showing the asset's settings is not the user changing them: one refilter at the end.
@@ -166,7 +174,6 @@ void FilterPanel::setCloud(std::shared_ptr<const GaussianCloud> cloud, const std
     tau_ = s.tau;
     if (!settings) fitBoxToCloud();  // a box that fits this reconstruction, applied when the user enables it
     baseChanged();
-    if (tau_) setTau(tau_);  // the slider to the saved τ
 }
 
 FilterSettings FilterPanel::settings() const {
@@ -179,10 +186,10 @@ FilterSettings FilterPanel::settings() const {
 }
 
 void FilterPanel::fitBoxToCloud() {
-    if (!filters_) return;
+    if (!cloud_) return;
     // The splats' own box, shrunk by a tenth each side: a first region that visibly cuts.
     Eigen::AlignedBox3d bounds;
-    const GaussianCloud& cloud = filters_->cloud();
+    const GaussianCloud& cloud = *cloud_;
     for (std::size_t i = 0; i < cloud.size(); ++i) bounds.extend(cloud.mean(i).cast<double>());
     if (bounds.isEmpty()) return;
     const Eigen::Vector3d margin = 0.1 * bounds.sizes();
@@ -227,16 +234,42 @@ void FilterPanel::baseChanged() {
     for (int k = 0; k < 3; ++k) s.crop_centre_m[k] = centre_[k]->value();
     s.box = box_->isChecked();
     showBox();
-    if (!filters_) return;
+    if (!cloud_) return;
     s.density = density_->isChecked();
     s.density_cell_m = density_cell_->value();
     s.density_min_points = density_min_->value();
     s.min_opacity = min_opacity_->value();
-    filters_->setBase(s);
     emit regionsChanged(s);
+    // Below a few hundred thousand splats the base filters take a few milliseconds: at once. Larger
+    // clouds (64 ms for a million here, more for more) are refiltered on a worker; a newer request
+    // supersedes an older one that is still running.
+    constexpr std::size_t kWorkerFrom = 300000;
+    const std::uint64_t generation = ++generation_;
+    if (cloud_->size() < kWorkerFrom) {
+        baseReady(std::make_shared<LiveSourceFilters>(cloud_, s));
+        return;
+    }
+    pending_generation_ = generation;
+    kept_->setText(tr("Filtering %L1 splats...").arg(cloud_->size()));
+    const QPointer<FilterPanel> self(this);
+    QThreadPool::globalInstance()->start([self, cloud = cloud_, s, generation] {
+        auto filters = std::make_shared<LiveSourceFilters>(cloud, s);
+        QMetaObject::invokeMethod(
+            qApp,
+            [self, filters, generation] {
+                if (!self || generation != self->generation_) return;  // superseded, or another cloud by now
+                self->pending_generation_ = 0;
+                self->baseReady(filters);
+            },
+            Qt::QueuedConnection);
+    });
+}
+
+void FilterPanel::baseReady(std::shared_ptr<LiveSourceFilters> filters) {
+    filters_ = std::move(filters);
     histogram_->setValues(filters_->index().sortedRho());
     if (!tau_) setTau(std::nullopt);
-    else refilter();
+    else setTau(tau_);  // the slider to τ, and refilter
 }
 
 void FilterPanel::refilter() {

@@ -39,6 +39,9 @@ public:
     void setCropEnabled(bool on);
     void setBoxEnabled(bool on);
     const BaseFilterSettings& baseSettings() const { return base_; }
+    // True while the base filters of a large cloud are recomputed on a worker (the τ slider keeps
+    // working on the previous result meanwhile).
+    bool filtering() const { return pending_generation_ != 0; }
     const LiveFilterResult& lastResult() const { return result_; }
     const std::vector<std::uint8_t>& removedMask() const { return removed_; }
 
@@ -61,7 +64,11 @@ private:
     void showBox();
     void fitBoxToCloud();
 
-    std::unique_ptr<LiveSourceFilters> filters_;
+    void baseReady(std::shared_ptr<LiveSourceFilters> filters);
+
+    std::shared_ptr<const GaussianCloud> cloud_;
+    std::shared_ptr<LiveSourceFilters> filters_;
+    std::uint64_t generation_ = 0, pending_generation_ = 0;  // of the newest base request, and of one running
     BaseFilterSettings base_;
     std::optional<double> tau_;  // nullopt = auto
     std::vector<std::uint8_t> removed_;

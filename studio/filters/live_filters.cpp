@@ -13,7 +13,10 @@ bool sameSettings(const FilterSettings& a, const FilterSettings& b) {
            a.tau == b.tau && a.removed_effect == b.removed_effect && a.colour_by_rho == b.colour_by_rho;
 }
 
-LiveSourceFilters::LiveSourceFilters(std::shared_ptr<const GaussianCloud> cloud) : cloud_(std::move(cloud)) { setBase({}); }
+LiveSourceFilters::LiveSourceFilters(std::shared_ptr<const GaussianCloud> cloud, const BaseFilterSettings& settings)
+    : cloud_(std::move(cloud)) {
+    setBase(settings);
+}
 
 void LiveSourceFilters::setBase(const BaseFilterSettings& settings) {
     base_ = settings;

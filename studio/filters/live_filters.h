@@ -47,7 +47,7 @@ struct LiveFilterResult {
 
 class LiveSourceFilters {
 public:
-    explicit LiveSourceFilters(std::shared_ptr<const GaussianCloud> cloud);
+    explicit LiveSourceFilters(std::shared_ptr<const GaussianCloud> cloud, const BaseFilterSettings& settings = {});
 
     void setBase(const BaseFilterSettings& settings);  // reruns the base filters and rebuilds the τ index
     const BaseFilterSettings& base() const { return base_; }

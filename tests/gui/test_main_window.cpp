@@ -12,6 +12,7 @@
 #include "mrc/io/load.h"
 
 #include <QElapsedTimer>
+#include <QCheckBox>
 #include <QPushButton>
 #include <QSlider>
 #include <QTimer>
@@ -155,6 +156,7 @@ private slots:
         const qint64 first_frame_done = clock.elapsed();
         ticker.stop();
         QVERIFY(window.filterPanel()->isEnabled());
+        QTRY_VERIFY_WITH_TIMEOUT(!window.filterPanel()->filtering(), 20000);  // a million: filtered on a worker
         QCOMPARE(window.filterPanel()->lastResult().total, cloud.size());
         QVERIFY2(longest_while_loading < 1000, "the GUI thread stalled while the worker was loading");
         qInfo("1 M-splat file: on screen after %lld ms; longest GUI-thread gap while the worker loaded %lld ms",
@@ -170,6 +172,21 @@ private slots:
         }
         qInfo("τ slider on 1 M splats: filter at most %.2f ms, whole change (filter, mask, style) at most %.2f ms",
               slowest_filter_ms, slowest_change_ms);
+        // A base filter change (density on) refilters the million and rebuilds the τ index on a
+        // worker: the GUI thread only starts it.
+        QElapsedTimer base;
+        base.start();
+        window.filterPanel()->findChildren<QCheckBox*>().at(2)->setChecked(true);  // crop, box, density
+        const double gui_ms = base.nsecsElapsed() / 1e6;
+        QVERIFY(window.filterPanel()->filtering());
+        QTRY_VERIFY_WITH_TIMEOUT(!window.filterPanel()->filtering(), 20000);
+        QVERIFY(window.filterPanel()->baseSettings().density);
+        const auto dense = mrc::filters::voxelDensity(cloud.means, mrc::filters::allIndices(cloud.size()), 0.2f, 3);
+        const float last_tau = static_cast<float>(std::pow(10.0, -7.0 + 7.0 * 699 / 700.0));
+        QCOMPARE(window.filterPanel()->lastResult().kept, mrc::filters::anisotropyAtMost(cloud, dense, last_tau).size());
+        // (the wait includes drawing the million on llvmpipe, seconds a frame)
+        qInfo("density filter switched on for 1 M splats: GUI thread busy %.2f ms, result shown after %.1f ms", gui_ms,
+              base.nsecsElapsed() / 1e6);
     }
 
     // Every shared 3DGS file and a shared scan: the scene tree groups them with the right counts,
