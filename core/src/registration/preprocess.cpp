@@ -11,6 +11,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
 #include <array>
@@ -109,6 +110,19 @@ namespace {
 
 constexpr int kBins = 11;
 
+// atan2 to 2e-4 rad, 0.01° (a polynomial on [0, 1] after range reduction): the FPFH bins are
+// 0.57 rad wide, and libm's atan2f was a fifth of the feature time (perf, synthetic room).
+float fastAtan2(float y, float x) {
+    const float ax = std::abs(x), ay = std::abs(y);
+    const float hi = std::max(ax, ay);
+    if (hi == 0.0f) return 0.0f;
+    const float a = std::min(ax, ay) / hi, s = a * a;
+    float r = ((-0.0464964749f * s + 0.15931422f) * s - 0.327622764f) * s * a + a;
+    if (ay > ax) r = static_cast<float>(M_PI_2) - r;
+    if (x < 0.0f) r = static_cast<float>(M_PI) - r;
+    return y < 0.0f ? -r : r;
+}
+
 // PCL's computePairFeatures: the Darboux-frame angles between two oriented points.
 bool pairFeatures(const Eigen::Vector3f& p1, const Eigen::Vector3f& n1, const Eigen::Vector3f& p2, const Eigen::Vector3f& n2,
                   float& f1, float& f2, float& f3) {
@@ -131,7 +145,7 @@ bool pairFeatures(const Eigen::Vector3f& p1, const Eigen::Vector3f& n1, const Ei
     v /= v_norm;
     const Eigen::Vector3f w = a.cross(v);
     f2 = v.dot(b);
-    f1 = std::atan2(w.dot(b), a.dot(b));
+    f1 = fastAtan2(w.dot(b), a.dot(b));
     return true;
 }
 
@@ -148,28 +162,47 @@ std::vector<Fpfh> computeFpfh(const PointCloud& cloud, float radius_m) {
     const std::size_t n = cloud.size();
     const ann::RadiusGrid grid(cloud.positions, radius_m);
     // Simplified point feature histograms, then each point's weighted sum over its neighbours.
+    // The pair features of i and j are the same seen from either end (the Darboux frame is built
+    // on whichever normal is more parallel to the line, and f3 changes sign with the direction as
+    // the swap does), so each unordered pair is computed once, from its lower index, and counted
+    // in both histograms: per-thread raw counts, summed and scaled to 100 / neighbours afterwards.
     // The neighbours are searched again in the second pass rather than stored: a grid query is
     // cheap next to the pair features, and lists of hundreds of neighbours per point are not.
-    std::vector<Fpfh> spfh(n);
+    struct Counts {
+        std::vector<std::array<std::uint32_t, 33>> bins;
+        std::vector<std::uint32_t> neighbours;
+    };
+    tbb::enumerable_thread_specific<Counts> per_thread([n] {
+        return Counts{std::vector<std::array<std::uint32_t, 33>>(n, std::array<std::uint32_t, 33>{}), std::vector<std::uint32_t>(n, 0)};
+    });
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& range) {
-        std::vector<std::pair<std::uint32_t, float>> list;
+        Counts& local = per_thread.local();
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
-            list.clear();
-            grid.forEachNeighbour(&cloud.positions[3 * i], [&](std::uint32_t j, float d2) {
-                if (j != i) list.emplace_back(j, d2);
-            });
-            Fpfh& h = spfh[i];
-            h.fill(0.0f);
-            if (list.empty()) continue;
-            const float increment = 100.0f / static_cast<float>(list.size());
             const Eigen::Vector3f p = cloud.position(i), np = cloud.normal(i);
-            for (const auto& [j, d2] : list) {
+            grid.forEachNeighbour(&cloud.positions[3 * i], [&](std::uint32_t j, float) {
+                if (j <= i) return;
+                ++local.neighbours[i];
+                ++local.neighbours[j];
                 float f1, f2, f3;
-                if (!pairFeatures(p, np, cloud.position(j), cloud.normal(j), f1, f2, f3)) continue;
-                h[static_cast<std::size_t>(bin(f1, -static_cast<float>(M_PI), static_cast<float>(M_PI)))] += increment;
-                h[static_cast<std::size_t>(kBins + bin(f2, -1.0f, 1.0f))] += increment;
-                h[static_cast<std::size_t>(2 * kBins + bin(f3, -1.0f, 1.0f))] += increment;
+                if (!pairFeatures(p, np, cloud.position(j), cloud.normal(j), f1, f2, f3)) return;
+                const std::size_t b1 = static_cast<std::size_t>(bin(f1, -static_cast<float>(M_PI), static_cast<float>(M_PI)));
+                const std::size_t b2 = static_cast<std::size_t>(kBins + bin(f2, -1.0f, 1.0f));
+                const std::size_t b3 = static_cast<std::size_t>(2 * kBins + bin(f3, -1.0f, 1.0f));
+                for (auto* h : {&local.bins[i], &local.bins[j]}) ++(*h)[b1], ++(*h)[b2], ++(*h)[b3];
+            });
+        }
+    });
+    std::vector<Fpfh> spfh(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+            std::array<std::uint32_t, 33> bins{};
+            std::uint32_t neighbours = 0;
+            for (const Counts& c : per_thread) {
+                for (std::size_t b = 0; b < 33; ++b) bins[b] += c.bins[i][b];
+                neighbours += c.neighbours[i];
             }
+            const float increment = neighbours ? 100.0f / static_cast<float>(neighbours) : 0.0f;
+            for (std::size_t b = 0; b < 33; ++b) spfh[i][b] = static_cast<float>(bins[b]) * increment;
         }
     });
     std::vector<Fpfh> out(n);
