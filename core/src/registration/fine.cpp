@@ -1,6 +1,7 @@
 #include "mrc/registration/fine.h"
 
 #include "mrc/ann/kdtree.h"
+#include "mrc/ann/radius_grid.h"
 #include "mrc/util/error.h"
 #include "mrc/util/voxel_grid.h"
 
@@ -8,6 +9,8 @@
 #include <Eigen/Eigenvalues>
 
 #include <tbb/blocked_range.h>
+#include <algorithm>
+#include <memory>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
@@ -36,14 +39,46 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 
 // Covariance of each point's k nearest neighbours, regularised to a plane (eigenvalues 1, 1, 1e-3
 // times the point spacing squared) as GICP does: flat in the surface, thin across it.
+// The neighbours come from a radius grid (27 cells) rather than the k-d tree: the radius is 1.5 x
+// the median k-th neighbour distance of a sample, so nearly every point finds its k within it and
+// keeps the k nearest of them; the few that do not (sparse borders) ask the k-d tree. On the
+// synthetic room's fine clouds (65 k / 55 k points) the k-d tree's queries were most of VGICP's time.
 std::vector<Eigen::Matrix3d> pointCovariances(const PointCloud& cloud, int k) {
     const ann::KdTree3 tree(cloud.positions);
-    std::vector<Eigen::Matrix3d> covariances(cloud.size());
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cloud.size(), 1024), [&](const auto& range) {
+    const std::size_t n = cloud.size();
+    std::vector<float> kth;
+    {
         std::vector<int> nn;
         std::vector<float> d2;
-        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+        const std::size_t step = std::max<std::size_t>(1, n / 512);
+        for (std::size_t i = 0; i < n; i += step) {
             tree.knn(&cloud.positions[3 * i], k, nn, d2);
+            if (static_cast<int>(d2.size()) == k) kth.push_back(d2.back());
+        }
+    }
+    float radius = 0.0f;
+    if (!kth.empty()) {
+        std::nth_element(kth.begin(), kth.begin() + static_cast<std::ptrdiff_t>(kth.size() / 2), kth.end());
+        radius = 1.5f * std::sqrt(kth[kth.size() / 2]);
+    }
+    std::unique_ptr<ann::RadiusGrid> grid;
+    if (radius > 0.0f && std::isfinite(radius)) grid = std::make_unique<ann::RadiusGrid>(cloud.positions, radius);
+    std::vector<Eigen::Matrix3d> covariances(n);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& range) {
+        std::vector<int> nn;
+        std::vector<float> d2;
+        std::vector<std::pair<float, std::uint32_t>> found;
+        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+            nn.clear();
+            if (grid) {
+                found.clear();
+                grid->forEachNeighbour(&cloud.positions[3 * i], [&](std::uint32_t j, float dd) { found.emplace_back(dd, j); });
+                if (static_cast<int>(found.size()) >= k) {
+                    std::nth_element(found.begin(), found.begin() + (k - 1), found.end());
+                    for (int m = 0; m < k; ++m) nn.push_back(static_cast<int>(found[static_cast<std::size_t>(m)].second));
+                }
+            }
+            if (nn.empty()) tree.knn(&cloud.positions[3 * i], k, nn, d2);
             Eigen::Vector3d mean = Eigen::Vector3d::Zero();
             for (int j : nn) mean += cloud.position(static_cast<std::size_t>(j)).cast<double>();
             mean /= std::max<std::size_t>(nn.size(), 1);
