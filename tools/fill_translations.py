@@ -237,6 +237,9 @@ PHRASES = {
     'Move and turn with handles in the viewport': ('Mit Griffen in der Ansicht verschieben und drehen', '在视图中用手柄移动和旋转'),
     'Move with handles': ('Mit Griffen verschieben', '用手柄移动'),
     'cm': ('cm', '厘米'),
+    'max clique %L1 (exact)': ('größte Clique %L1 (exakt)', '最大团 %L1（精确）'),
+    'max clique %L1 (the exact search hit its time budget: the best found)': ('größte Clique %L1 (die exakte Suche erreichte ihr Zeitbudget: die beste gefundene)', '最大团 %L1（精确搜索已用尽时间预算：为已找到的最佳）'),
+    'Filtering %L1 splats...': ('%L1 Splats werden gefiltert...', '正在过滤 %L1 个高斯点...'),
 }
 
 LANGUAGES = {"de": 0, "zh_CN": 1}

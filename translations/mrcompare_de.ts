@@ -262,6 +262,10 @@ Format: %2
         <source>%1 × %2 × %3 m</source>
         <translation>%1 × %2 × %3 m</translation>
     </message>
+    <message>
+        <source>Filtering %L1 splats...</source>
+        <translation>%L1 Splats werden gefiltert...</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::MainWindow</name>
@@ -900,6 +904,14 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
     <message>
         <source>Residuals: %1</source>
         <translation>Restfehler: %1</translation>
+    </message>
+    <message>
+        <source>max clique %L1 (exact)</source>
+        <translation>größte Clique %L1 (exakt)</translation>
+    </message>
+    <message>
+        <source>max clique %L1 (the exact search hit its time budget: the best found)</source>
+        <translation>größte Clique %L1 (die exakte Suche erreichte ihr Zeitbudget: die beste gefundene)</translation>
     </message>
 </context>
 <context>

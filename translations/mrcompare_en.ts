@@ -262,6 +262,10 @@ Format: %2
         <source>%1 × %2 × %3 m</source>
         <translation>%1 × %2 × %3 m</translation>
     </message>
+    <message>
+        <source>Filtering %L1 splats...</source>
+        <translation>Filtering %L1 splats...</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::MainWindow</name>
@@ -900,6 +904,14 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
     <message>
         <source>Residuals: %1</source>
         <translation>Residuals: %1</translation>
+    </message>
+    <message>
+        <source>max clique %L1 (exact)</source>
+        <translation>max clique %L1 (exact)</translation>
+    </message>
+    <message>
+        <source>max clique %L1 (the exact search hit its time budget: the best found)</source>
+        <translation>max clique %L1 (the exact search hit its time budget: the best found)</translation>
     </message>
 </context>
 <context>

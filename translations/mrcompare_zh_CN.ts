@@ -262,6 +262,10 @@ Format: %2
         <source>%1 × %2 × %3 m</source>
         <translation>%1 × %2 × %3 米</translation>
     </message>
+    <message>
+        <source>Filtering %L1 splats...</source>
+        <translation>正在过滤 %L1 个高斯点...</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::MainWindow</name>
@@ -900,6 +904,14 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
     <message>
         <source>Residuals: %1</source>
         <translation>残差：%1</translation>
+    </message>
+    <message>
+        <source>max clique %L1 (exact)</source>
+        <translation>最大团 %L1（精确）</translation>
+    </message>
+    <message>
+        <source>max clique %L1 (the exact search hit its time budget: the best found)</source>
+        <translation>最大团 %L1（精确搜索已用尽时间预算：为已找到的最佳）</translation>
     </message>
 </context>
 <context>

@@ -553,6 +553,10 @@ void RegistrationPanel::showRun(int index) {
                           .arg(t.x(), 0, 'f', 4)
                           .arg(t.y(), 0, 'f', 4)
                           .arg(t.z(), 0, 'f', 4));
+    if (res.tls.max_clique > 0)
+        metrics_->setText(metrics_->text() + "\n" +
+                          (res.tls.clique_exact ? tr("max clique %L1 (exact)").arg(res.tls.max_clique)
+                                                : tr("max clique %L1 (the exact search hit its time budget: the best found)").arg(res.tls.max_clique)));
     convergence_->setHistory(res.fine_history);
     histogram_->setDistances(r.residuals.distance_m, residual_range_->value() / 100.0);
 }

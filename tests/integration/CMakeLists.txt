@@ -113,3 +113,14 @@ set_tests_properties(cli.report_pdf_pages PROPERTIES FIXTURES_REQUIRED demo_repo
 add_test(NAME cli.report_not_a_result COMMAND mrcompare report ${MRC_DEMO_OUT}/ground_truth.json --html ${CMAKE_CURRENT_BINARY_DIR}/report/x.html)
 set_tests_properties(cli.report_not_a_result PROPERTIES PASS_REGULAR_EXPRESSION "registration result document"
                      FIXTURES_REQUIRED demo_output LABELS integration)
+
+# Every tr() string in the code is in the .ts files (a new string left out would reach users in English).
+find_package(Qt6 6.4 COMPONENTS LinguistTools)
+if(TARGET Qt6::lupdate)
+  add_test(NAME translations.up_to_date
+    COMMAND ${CMAKE_COMMAND} -DLUPDATE=$<TARGET_FILE:Qt6::lupdate> -DGENERATOR=${Qt6LinguistTools_DIR}/GenerateLUpdateProject.cmake
+            -DPROJECT_IN=${CMAKE_BINARY_DIR}/studio/.lupdate/mrc_studio_app_project.cmake
+            -DTS=${PROJECT_SOURCE_DIR}/translations/mrcompare_de.ts -DWORK=${CMAKE_CURRENT_BINARY_DIR}/ts-check
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_translations_current.cmake)
+  set_tests_properties(translations.up_to_date PROPERTIES LABELS integration)
+endif()

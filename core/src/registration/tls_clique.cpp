@@ -129,8 +129,12 @@ CoarseEstimate estimateTlsClique(const Correspondences& c, const TlsCliqueParams
         estimate.validity.reasons.push_back("max clique of " + std::to_string(members.size()) + " and " +
                                             std::to_string(estimate.inliers.size()) +
                                             " inliers: the coarse stage is unreliable");
-    if (!clique.exact)
-        estimate.validity.reasons.push_back("the clique search hit its time budget; the clique may not be maximal");
+    // An inexact clique (the exact search ran out of time) is a doubt only when it is small: a large
+    // consistent set is reliable whether or not a larger one exists; the report's max_clique_exact
+    // says which it was either way.
+    if (!clique.exact && members.size() < 3 * params.min_inliers)
+        estimate.validity.reasons.push_back("the clique search hit its time budget with a small clique (" +
+                                            std::to_string(members.size()) + "); a larger consistent set may exist");
     return estimate;
 }
 

@@ -251,7 +251,12 @@ ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInp
     if (doc.contains("methods"))
         page << "<p>Methods: coarse " << escape(doc["methods"].value("coarse", std::string())) << ", fine "
              << escape(doc["methods"].value("fine", std::string())) << "; " << metrics.value("correspondences", 0) << " correspondences, "
-             << metrics.value("coarse_inliers", 0) << " coarse inliers.</p>\n";
+             << metrics.value("coarse_inliers", 0) << " coarse inliers"
+             << (metrics.value("max_clique", 0) > 0
+                     ? "; max clique " + std::to_string(metrics.value("max_clique", 0)) +
+                           (metrics.value("max_clique_exact", false) ? " (exact)" : " (the exact search hit its time budget: the best found)")
+                     : std::string())
+             << ".</p>\n";
     if (doc.contains("timings_s")) {
         page << "<p>Time:";
         for (const auto& [stage, seconds] : doc.at("timings_s").items()) page << " " << escape(stage) << " " << fixed(seconds.get<double>(), 3) << " s;";
