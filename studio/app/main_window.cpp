@@ -123,13 +123,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     });
     connect(registration_panel_, &RegistrationPanel::runFinished, this, [this](int index) {
         const RegistrationRun& run = *registration_panel_->runs().at(static_cast<std::size_t>(index));
-        log_->appendPlainText(tr("Registration %1 (%2): %3, fitness %4 %, RMSE %5 cm, %6 s")
-                                  .arg(run.id)
-                                  .arg(run.methodText())
-                                  .arg(run.result.validity.valid ? tr("valid") : tr("invalid"))
-                                  .arg(run.result.fitness * 100, 0, 'f', 1)
-                                  .arg(run.result.inlier_rmse_m * 100, 0, 'f', 2)
-                                  .arg(run.result.total_seconds, 0, 'f', 2));
+        const QString summary = tr("Registration %1 (%2): %3, fitness %4 %, RMSE %5 cm, %6 s")
+                                    .arg(run.id)
+                                    .arg(run.methodText())
+                                    .arg(run.result.validity.valid ? tr("valid") : tr("invalid"))
+                                    .arg(run.result.fitness * 100, 0, 'f', 1)
+                                    .arg(run.result.inlier_rmse_m * 100, 0, 'f', 2)
+                                    .arg(run.result.total_seconds, 0, 'f', 2);
+        log_->appendPlainText(summary);
+        statusBar()->showMessage(summary, 15000);
         for (const auto& reason : run.result.validity.reasons) log_->appendPlainText("  " + QString::fromStdString(reason));
         const Transform after = Transform::fromMatrix(
             assets_.at(static_cast<std::size_t>(run.target_index)).placement.matrix() * run.result.transform.matrix(), 1e-6);
