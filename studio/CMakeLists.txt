@@ -7,6 +7,7 @@ set(CMAKE_AUTOMOC ON)
 # Everything but main() lives in a library the GUI tests link.
 add_library(mrc_studio_app STATIC
   app/main_window.cpp app/main_window.h
+  app/main_window_project.cpp app/main_window_results.cpp
   app/language.cpp app/language.h
   app/asset_loader.cpp app/asset_loader.h
   scene/studio_asset.h

@@ -7,10 +7,7 @@
 #include "filters/filter_panel.h"
 #include "registration/registration_panel.h"
 #include "registration/result_view.h"
-#include "registration/run_export.h"
-#include "report/html_to_pdf.h"
 
-#include "mrc/report/registration_report.h"
 #include "scene/asset_panel.h"
 #include "scene/scene_tree.h"
 #include "viewport/asset_props.h"
@@ -19,7 +16,6 @@
 #include "viewport/vtk_viewport.h"
 
 #include "mrc/inspect/asset_info.h"
-#include "mrc/registration/result_export.h"
 #include "mrc/util/error.h"
 #include "mrc/version.h"
 
@@ -45,20 +41,10 @@
 #include <QStatusBar>
 #include <QUndoStack>
 #include <QCloseEvent>
-#include <QCoreApplication>
-#include <QDir>
-#include <QStandardPaths>
 #include <QTimer>
-#include <QEventLoop>
 
-#include <atomic>
-#include <thread>
-#include <QDesktopServices>
-#include <QUrl>
 
-#include <nlohmann/json.hpp>
 
-#include <vtkCamera.h>
 
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
@@ -443,12 +429,6 @@ void MainWindow::reloadAsset(int index, const plugin::ParameterValues& options) 
     loader_->start(QList<AssetLoader::Request>{{asset.path, options}});
 }
 
-QStringList MainWindow::exportRunTo(int index, const QString& json_path, bool write_aligned_source) {
-    const RegistrationRun& run = *registration_panel_->runs().at(static_cast<std::size_t>(index));
-    return exportRun(run, assets_.at(static_cast<std::size_t>(run.source_index)), assets_.at(static_cast<std::size_t>(run.target_index)),
-                     registration_panel_->anchor(), json_path, write_aligned_source);
-}
-
 void MainWindow::moveAsset(int index, const Transform& placement, const QString& description, int merge_key) {
     const Transform before = assets_.at(static_cast<std::size_t>(index)).placement;
     undo_stack_->push(new PlacementCommand([this](int asset, const Transform& t) { setAssetPlacement(asset, t); }, index, before,
@@ -458,93 +438,6 @@ void MainWindow::moveAsset(int index, const Transform& placement, const QString&
 void MainWindow::showRegistrationPanel() {
     registration_dock_->show();
     registration_dock_->raise();
-}
-
-bool MainWindow::importTransform(int index, const QString& path) {
-    try {
-        const Transform t = registration::readTransformFile(path.toStdString());
-        moveAsset(index, t, tr("Import transform"));
-        log_->appendPlainText(tr("Placed %1 by %2").arg(QFileInfo(assets_.at(static_cast<std::size_t>(index)).path).fileName(), path));
-        return true;
-    } catch (const Error& e) {
-        reportError(QString::fromStdString(e.what()));
-        return false;
-    }
-}
-
-bool MainWindow::writeReport(int index, const QString& html_path, const QString& pdf_path) {
-    const RegistrationRun& run = *registration_panel_->runs().at(static_cast<std::size_t>(index));
-    const StudioAsset& source = assets_.at(static_cast<std::size_t>(run.source_index));
-    const StudioAsset& target = assets_.at(static_cast<std::size_t>(run.target_index));
-    try {
-        report::ReportInputs inputs;
-        inputs.source = source.data.get();
-        inputs.target = target.data.get();
-        report::ReportOptions options;
-        options.residual_range_m = registration_panel_->display().residual_range_m;
-        const nlohmann::json doc = runDocument(run, source, target, registration_panel_->anchor());
-        // On a thread of its own: the report renders offscreen in an EGL context, which cannot be
-        // made current on the GUI thread beside the viewports' context; the window stays live meanwhile.
-        report::ReportOutcome outcome;
-        std::exception_ptr failure;
-        std::atomic<bool> done = false;
-        std::thread worker([&] {
-            try {
-                outcome = report::writeRegistrationReport(doc, inputs, html_path.toStdString(), options);
-            } catch (...) {
-                failure = std::current_exception();
-            }
-            done = true;
-        });
-        statusBar()->showMessage(tr("Writing the report..."));
-        QEventLoop wait;
-        QTimer poll;
-        connect(&poll, &QTimer::timeout, &wait, [&] {
-            if (done) wait.quit();
-        });
-        poll.start(20);
-        wait.exec(QEventLoop::ExcludeUserInputEvents);
-        worker.join();
-        if (failure) std::rethrow_exception(failure);
-        for (const auto& warning : outcome.warnings) log_->appendPlainText(tr("Report: %1").arg(QString::fromStdString(warning)));
-    } catch (const Error& e) {
-        reportError(QString::fromStdString(e.what()));
-        return false;
-    }
-    if (!pdf_path.isEmpty()) {
-        if (const QString error = htmlToPdf(html_path, pdf_path); !error.isEmpty()) {
-            reportError(error);
-            return false;
-        }
-    }
-    log_->appendPlainText(tr("Report written: %1%2").arg(html_path, pdf_path.isEmpty() ? QString() : ", " + pdf_path));
-    updateViewports();
-    return true;
-}
-
-void MainWindow::showReportDialog(int index) {
-    const RegistrationRun& run = *registration_panel_->runs().at(static_cast<std::size_t>(index));
-    const QString suggested = QFileInfo(run.source_path).absolutePath() + "/" + QFileInfo(run.source_path).completeBaseName() + "-report.pdf";
-    const QString pdf = QFileDialog::getSaveFileName(this, tr("Write the report"), suggested, tr("PDF (*.pdf)"));
-    if (pdf.isEmpty()) return;
-    const QString html = QFileInfo(pdf).absolutePath() + "/" + QFileInfo(pdf).completeBaseName() + ".html";
-    if (writeReport(index, html, pdf)) QDesktopServices::openUrl(QUrl::fromLocalFile(pdf));  // the user's PDF viewer
-}
-
-void MainWindow::showExportDialog(int index) {
-    const RegistrationRun& run = *registration_panel_->runs().at(static_cast<std::size_t>(index));
-    const QString suggested = QFileInfo(run.source_path).absolutePath() + "/" + QFileInfo(run.source_path).completeBaseName() + ".registration.json";
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export the transform"), suggested, tr("Registration result (*.json)"));
-    if (path.isEmpty()) return;
-    const bool aligned = QMessageBox::question(this, tr("Export the transform"), tr("Also write the source moved into the scan's frame (PLY)?")) ==
-                         QMessageBox::Yes;
-    try {
-        const QStringList written = exportRunTo(index, path, aligned);
-        log_->appendPlainText(tr("Exported: %1").arg(written.join(", ")));
-        statusBar()->showMessage(tr("Exported %n file(s)", nullptr, static_cast<int>(written.size())), 8000);
-    } catch (const Error& e) {
-        reportError(QString::fromStdString(e.what()));
-    }
 }
 
 void MainWindow::updateViewports() {
@@ -664,160 +557,6 @@ void MainWindow::markModified() {
 void MainWindow::updateTitle() {
     const QString name = project_path_.isEmpty() ? tr("Untitled") : QFileInfo(project_path_).fileName();
     setWindowTitle(tr("%1%2 — MR-Compare Studio").arg(name, modified_ ? QStringLiteral(" *") : QString()));
-}
-
-ProjectState MainWindow::projectState() const {
-    ProjectState state;
-    for (const StudioAsset& a : assets_)
-        state.assets.push_back({QFileInfo(a.path).absoluteFilePath(), a.import_options, a.appearance, a.placement, a.filters,
-                                a.prop && a.prop->GetVisibility() != 0});
-    state.runs = registration_panel_->runs();
-    vtkCamera* camera = viewport_->renderer()->GetActiveCamera();
-    ProjectState::Camera c;
-    camera->GetPosition(c.position.data());
-    camera->GetFocalPoint(c.focal_point.data());
-    camera->GetViewUp(c.view_up.data());
-    c.view_angle_deg = camera->GetViewAngle();
-    state.camera = c;
-    state.side_by_side = side_by_side_;
-    state.anchor = registration_panel_->anchor();
-    state.selected_run = registration_panel_->selectedRun();
-    return state;
-}
-
-bool MainWindow::saveProject(const QString& path) {
-    try {
-        writeProject(path, projectState());
-    } catch (const Error& e) {
-        reportError(QString::fromStdString(e.what()));
-        return false;
-    }
-    project_path_ = path;
-    modified_ = false;
-    updateTitle();
-    log_->appendPlainText(tr("Saved the project %1").arg(path));
-    statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 5000);
-    return true;
-}
-
-bool MainWindow::openProject(const QString& path) {
-    ProjectState state;
-    try {
-        state = readProject(path);
-    } catch (const Error& e) {
-        reportError(QString::fromStdString(e.what()));
-        return false;
-    }
-    if (!assets_.empty()) {
-        log_->appendPlainText(tr("Error: a project opens into an empty window"));
-        return false;
-    }
-    int missing = 0;
-    for (const ProjectState::Asset& a : state.assets) {
-        try {
-            io::LoadOptions options;
-            options.options = a.import_options;
-            io::LoadResult result = io::load(a.path.toStdString(), options);
-            const QString description = QString::fromStdString(inspect::toText(inspect::describe(a.path.toStdString(), result)));
-            placements_[a.path] = a.placement;
-            addLoaded(a.path, result, description);
-        } catch (const Error& e) {
-            // The project still opens; the runs that need this asset are dropped below.
-            log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));
-            ++missing;
-            continue;
-        }
-        StudioAsset& asset = assets_.back();
-        asset.import_options = a.import_options;
-        asset.appearance = a.appearance;
-        asset.filters = a.filters;
-        applyAppearance(asset.prop, *asset.data, asset.appearance);
-        asset.prop->SetVisibility(a.visible ? 1 : 0);
-        scene_tree_->setAssetVisible(static_cast<int>(assets_.size() - 1), a.visible);
-    }
-    if (missing == 0) {
-        for (const auto& run : state.runs) registration_panel_->addRun(run);
-    } else {
-        log_->appendPlainText(tr("%n asset(s) of the project could not be opened; its registrations are left out.", nullptr, missing));
-    }
-    registration_panel_->setAnchor(state.anchor);
-    if (state.side_by_side) setSideBySide(true);
-    if (state.camera) {
-        vtkCamera* camera = viewport_->renderer()->GetActiveCamera();
-        camera->SetPosition(state.camera->position.data());
-        camera->SetFocalPoint(state.camera->focal_point.data());
-        camera->SetViewUp(state.camera->view_up.data());
-        camera->SetViewAngle(state.camera->view_angle_deg);
-        viewport_->renderer()->ResetCameraClippingRange();
-    }
-    if (const int selected = scene_tree_->selectedAsset(); selected >= 0) selectAsset(selected);  // the Filters panel shows the saved settings
-    if (missing == 0 && state.selected_run >= 0) registration_panel_->selectRun(state.selected_run);
-    // Showing the selected run may move its source: the saved placement is the truth.
-    for (std::size_t i = 0; missing == 0 && i < state.assets.size(); ++i) setAssetPlacement(static_cast<int>(i), state.assets[i].placement);
-    undo_stack_->clear();
-    project_path_ = path;
-    modified_ = false;
-    autosave_pending_ = false;
-    updateTitle();
-    updateViewports();
-    log_->appendPlainText(tr("Opened the project %1").arg(path));
-    return missing == 0;
-}
-
-QString MainWindow::defaultAutosaveDirectory() {
-    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + "/autosave";
-}
-
-void MainWindow::setAutosave(int interval_ms, const QString& directory) {
-    autosave_directory_ = directory;
-    if (!autosave_timer_) {
-        autosave_timer_ = new QTimer(this);
-        connect(autosave_timer_, &QTimer::timeout, this, [this] {
-            if (autosave_pending_) autosaveNow();
-        });
-    }
-    autosave_timer_->start(interval_ms);
-}
-
-QString MainWindow::autosavePath() const {
-    if (autosave_directory_.isEmpty()) return {};
-    return autosave_directory_ + QStringLiteral("/autosave-%1.mrcproj").arg(QCoreApplication::applicationPid());
-}
-
-bool MainWindow::autosaveNow() {
-    if (autosave_directory_.isEmpty() || assets_.empty()) return false;
-    QDir().mkpath(autosave_directory_);
-    try {
-        writeProject(autosavePath(), projectState());  // atomic: a crash mid-write leaves the last one whole
-    } catch (const Error& e) {
-        log_->appendPlainText(tr("Autosave failed: %1").arg(QString::fromStdString(e.what())));
-        return false;
-    }
-    autosave_pending_ = false;
-    return true;
-}
-
-QStringList MainWindow::recoverableSessions(const QString& directory) {
-    QStringList found;
-    const QStringList files = QDir(directory).entryList({"autosave-*.mrcproj"}, QDir::Files, QDir::Time);
-    for (const QString& name : files) {
-        const QString pid = name.mid(9, name.size() - 9 - 8);  // autosave-<pid>.mrcproj
-        if (pid.toLongLong() == QCoreApplication::applicationPid()) continue;
-        // A session whose process still runs is not lost (Linux: its /proc entry).
-        if (QFileInfo::exists("/proc/" + pid) && QFileInfo::exists("/proc/self")) continue;
-        found << QDir(directory).absoluteFilePath(name);
-    }
-    return found;
-}
-
-void MainWindow::markRecovered(const QString& autosave) {
-    project_path_.clear();
-    markModified();
-    log_->appendPlainText(tr("Recovered the session autosaved in %1; save it as a project to keep it.").arg(autosave));
-}
-
-MainWindow::~MainWindow() {
-    if (!autosave_directory_.isEmpty()) QFile::remove(autosavePath());  // a clean end: nothing to recover
 }
 
 void MainWindow::showAbout() {

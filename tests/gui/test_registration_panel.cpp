@@ -403,6 +403,22 @@ private slots:
             QVERIFY(window.isModified());
             QVERIFY(window.projectPath().isEmpty());
         }
+        // A project whose second asset went missing opens with the first, without the runs, and says so.
+        {
+            QFile saved_project(project);
+            QVERIFY(saved_project.open(QIODevice::ReadOnly));
+            nlohmann::json doc = nlohmann::json::parse(saved_project.readAll().toStdString());
+            doc["assets"][1]["path"] = "/nonexistent/scan.ply";
+            doc["assets"][1]["relative_path"] = nullptr;
+            const QString moved = QString(MRC_TEST_TMP_DIR) + "/missing-asset.mrcproj";
+            std::ofstream(moved.toStdString()) << doc.dump();
+            mrc::studio::MainWindow window;
+            QVERIFY(!window.openProject(moved));
+            QCOMPARE(window.assets().size(), std::size_t(1));
+            QCOMPARE(window.registrationPanel()->runs().size(), std::size_t(0));
+            QVERIFY(window.logText().contains("/nonexistent/scan.ply"));
+            QVERIFY(window.logText().contains("registrations are left out"));
+        }
         // Broken projects: truncated, or another kind of JSON.
         const QString broken = QString(MRC_TEST_TMP_DIR) + "/broken.mrcproj";
         QFile file(broken);
