@@ -44,6 +44,7 @@ struct ResultDisplay {
     int correspondence_percent = 100;  // thinning: this share of the pairs is drawn
     bool slider = false;           // desktop 3D Slider: the target seen through a hemisphere in the source
     bool slider_inverted = false;  // λ = 1: the source inside the hemisphere, the target around it
+    bool operator==(const ResultDisplay&) const = default;
 };
 
 class RegistrationPanel : public QWidget {

@@ -146,6 +146,17 @@ void ResultView::placeSource(const Transform& source_to_target) {
 }
 
 void ResultView::show(std::shared_ptr<const RegistrationRun> run, const ResultDisplay& display) {
+    // Dragging the thinning slider changes only the lines: redraw those, not the looks and poses
+    // (on a million splats each of those re-uploads styles).
+    ResultDisplay lines_only = display_;
+    lines_only.correspondences = display.correspondences;
+    lines_only.correspondence_percent = display.correspondence_percent;
+    if (run && run == run_ && lines_only == display) {
+        display_ = display;
+        updateCorrespondences();
+        window_->viewport()->update();
+        return;
+    }
     animation_->stop();
     showSlider(false);
     restoreLooks();
