@@ -3,6 +3,7 @@
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/mrc/version.h @ONLY)
 
 add_library(mrc_core SHARED
+  src/util/text_file.cpp
   src/util/error.cpp
   src/util/mapped_file.cpp
   src/util/hash.cpp

@@ -3,6 +3,7 @@
 #include "mrc/registration/result_export.h"
 #include "mrc/util/atomic_file.h"
 #include "mrc/util/error.h"
+#include "mrc/util/text_file.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -10,8 +11,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include <fstream>
-#include <sstream>
 
 namespace mrc::studio {
 namespace {
@@ -157,13 +156,10 @@ void writeProject(const QString& path, const ProjectState& state) {
 
 ProjectState readProject(const QString& path) {
     const std::string file = path.toStdString();
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw FileError(file, "cannot open");
-    std::stringstream text;
-    text << in.rdbuf();
+    const std::string text = readTextFile(file);
     ProjectState state;
     try {
-        const nlohmann::json doc = nlohmann::json::parse(text.str());
+        const nlohmann::json doc = nlohmann::json::parse(text);
         if (!doc.is_object() || doc.value("schema", std::string()) != kSchema)
             throw FileError(file, "not an MR-Compare project (schema " + std::string(kSchema) + ")");
         const QDir folder = QFileInfo(path).absoluteDir();

@@ -14,13 +14,6 @@
 
 namespace mrc::cli {
 
-std::string readTextFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FileError(path, "cannot open");
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 int reportError(Context& context, const std::string& message) {
     context.err << "mrcompare: error: " << message << "\n";

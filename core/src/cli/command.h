@@ -4,6 +4,7 @@
 
 #include "mrc/model/transform.h"
 #include "mrc/registration/result_export.h"
+#include "mrc/util/text_file.h"
 
 #include <CLI/CLI.hpp>
 
@@ -33,7 +34,7 @@ void addReportCommand(CLI::App& app, Context& context);
 
 // The whole of a small text file given on the command line (a transform, a camera, a run's JSON);
 // throws FileError when it cannot be opened.
-std::string readTextFile(const std::string& path);
+using mrc::readTextFile;  // mrc/util/text_file.h
 
 // Transforms from files: registration::readTransformFile (mrc/registration/result_export.h).
 using mrc::registration::readTransformFile;

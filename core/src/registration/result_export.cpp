@@ -3,6 +3,7 @@
 #include "mrc/registration/pipeline_parameters.h"
 #include "mrc/util/error.h"
 #include "mrc/util/hash.h"
+#include "mrc/util/text_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -28,13 +29,6 @@ nlohmann::json toJson(const plugin::ParameterValue& v) {
     return std::visit([](const auto& x) { return nlohmann::json(x); }, v);
 }
 
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw FileError(path, "cannot open");
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
 
 }  // namespace
 
@@ -91,7 +85,7 @@ std::string matrixText(const Transform& transform, const std::string& comment) {
 }
 
 Transform readTransformFile(const std::string& path) {
-    const std::string content = readText(path);
+    const std::string content = readTextFile(path);
     const auto first = content.find_first_not_of(" \t\r\n");
     if (first != std::string::npos && content[first] == '{') {
         try {
