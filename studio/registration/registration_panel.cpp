@@ -475,12 +475,6 @@ void RegistrationPanel::addRun(std::shared_ptr<RegistrationRun> r) {
     }
 }
 
-void RegistrationPanel::clearRuns() {
-    runs_.clear();
-    results_->setRowCount(0);
-    showRun(-1);
-}
-
 int RegistrationPanel::selectedRun() const {
     const auto rows = results_->selectionModel() ? results_->selectionModel()->selectedRows() : QModelIndexList{};
     return rows.isEmpty() ? -1 : rows.first().row();

@@ -74,7 +74,6 @@ public:
 
     const std::vector<std::shared_ptr<RegistrationRun>>& runs() const { return runs_; }
     void addRun(std::shared_ptr<RegistrationRun> run);  // e.g. read back from a project
-    void clearRuns();
     int selectedRun() const;    // index into runs(), -1 when none
     void selectRun(int index);
     const ResultDisplay& display() const { return display_; }

@@ -5,6 +5,8 @@
 #include "viewport/slider_preview_prop.h"
 #include "viewport/vtk_viewport.h"
 
+#include "mrc/render/geometry_style.h"
+
 #include <QVariantAnimation>
 
 #include <vtkActor.h>
@@ -29,8 +31,7 @@
 namespace mrc::studio {
 namespace {
 
-constexpr std::array<float, 3> kSourceColour{0.95f, 0.55f, 0.15f};  // orange
-constexpr std::array<float, 3> kTargetColour{0.2f, 0.55f, 0.95f};   // blue
+std::array<float, 3> asArray(const Eigen::Vector3f& c) { return {c.x(), c.y(), c.z()}; }
 
 // Rigid interpolation between two poses: slerp of the rotation, lerp of the translation.
 Transform between(const Transform& a, const Transform& b, double t) {
@@ -182,8 +183,8 @@ void ResultView::show(std::shared_ptr<const RegistrationRun> run, const ResultDi
     const bool residuals = display.residual_map && run_->residuals.distance_m.size() == positionsOf(*source.data).size() / 3;
     if (display.overlay_colours) {
         source_look.single_colour = target_look.single_colour = true;
-        source_look.colour = kSourceColour;
-        target_look.colour = kTargetColour;
+        source_look.colour = asArray(render::kOverlaySourceColour);
+        target_look.colour = asArray(render::kOverlayTargetColour);
     }
     if (residuals) {  // the ramp's blue is not to be mistaken for the target: grey under a residual map
         target_look.single_colour = true;

@@ -36,7 +36,6 @@ struct StudioAsset {
     vtkSmartPointer<vtkProp> prop;         // in the main viewport
     vtkSmartPointer<vtkProp> second_prop;  // in the second viewport (side by side), made on demand
     bool isReconstruction() const { return std::holds_alternative<GaussianCloud>(*data) || std::holds_alternative<TriangleMesh>(*data); }
-    bool isSplats() const { return std::holds_alternative<GaussianCloud>(*data); }
     bool isPointCloud() const { return std::holds_alternative<PointCloud>(*data); }
 };
 

@@ -2,6 +2,7 @@
 
 #include "viewport/render_bridge.h"
 
+#include "mrc/render/geometry_style.h"
 #include "mrc/render/mask_layer.h"
 
 #include <vtkObjectFactory.h>
@@ -51,11 +52,8 @@ void SliderPreviewProp::setAssets(std::shared_ptr<const AssetData> reconstructio
     reconstruction_to_world_ = reconstruction_to_world;
     revealed_to_world_ = revealed_to_world;
     Eigen::AlignedBox3d box;
-    for (const auto& [data, placement] : {std::pair{reconstruction_.get(), reconstruction_to_world_}, std::pair{revealed_.get(), revealed_to_world_}}) {
-        if (!data) continue;
-        const FloatArray& xyz = positionsOf(*data);
-        for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) box.extend((placement * Eigen::Vector4d(xyz[i], xyz[i + 1], xyz[i + 2], 1.0)).head<3>());
-    }
+    if (reconstruction_) box.extend(placedBounds(positionsOf(*reconstruction_), reconstruction_to_world_));
+    if (revealed_) box.extend(placedBounds(positionsOf(*revealed_), revealed_to_world_));
     if (!box.isEmpty())
         for (int k = 0; k < 3; ++k) bounds_[2 * k] = box.min()[k], bounds_[2 * k + 1] = box.max()[k];
     upload_pending_ = true;
@@ -75,9 +73,9 @@ double* SliderPreviewProp::GetBounds() { return bounds_; }
 void SliderPreviewProp::upload() {
     renderer_ = std::make_unique<render::Renderer>();  // a fresh one: the previous objects and mask go with it
     if (reconstruction_)
-        renderer_->setModelTransform(uploadAsset(*renderer_, reconstruction_, {0.95f, 0.55f, 0.15f}), reconstruction_to_world_);
+        renderer_->setModelTransform(uploadAsset(*renderer_, reconstruction_, render::kOverlaySourceColour), reconstruction_to_world_);
     if (revealed_) {
-        const render::ObjectId id = uploadAsset(*renderer_, revealed_, {0.2f, 0.55f, 0.95f});
+        const render::ObjectId id = uploadAsset(*renderer_, revealed_, render::kOverlayTargetColour);
         renderer_->setModelTransform(id, revealed_to_world_);
         renderer_->setLayer(id, render::Layer::Revealed);
     }

@@ -22,9 +22,7 @@ SplatProp::~SplatProp() = default;  // ReleaseGraphicsResources frees GL objects
 void SplatProp::setCloud(std::shared_ptr<const GaussianCloud> cloud) {
     cloud_ = std::move(cloud);
     upload_pending_ = true;
-    Eigen::AlignedBox3d box;
-    if (cloud_)
-        for (std::size_t i = 0; i < cloud_->size(); ++i) box.extend(cloud_->mean(i).cast<double>());
+    const Eigen::AlignedBox3d box = cloud_ ? placedBounds(cloud_->means) : Eigen::AlignedBox3d();
     if (!box.isEmpty())
         for (int k = 0; k < 3; ++k) model_bounds_[2 * k] = box.min()[k], model_bounds_[2 * k + 1] = box.max()[k];
     Modified();

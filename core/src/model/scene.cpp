@@ -98,6 +98,12 @@ const FloatArray& positionsOf(const AssetData& data) {
     return std::get<PointCloud>(data).positions;
 }
 
+Eigen::AlignedBox3d placedBounds(const FloatArray& xyz, const Eigen::Matrix4d& placement) {
+    Eigen::AlignedBox3d box;
+    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) box.extend((placement * Eigen::Vector4d(xyz[i], xyz[i + 1], xyz[i + 2], 1.0)).head<3>());
+    return box;
+}
+
 PointCloud asPointCloud(const AssetData& data) {
     if (const auto* points = std::get_if<PointCloud>(&data)) return *points;
     PointCloud cloud;

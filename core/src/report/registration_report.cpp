@@ -53,12 +53,6 @@ Eigen::Vector3d upAxis(const nlohmann::json& doc) {
     return Eigen::Vector3d::UnitY();
 }
 
-Eigen::AlignedBox3d boundsOf(const FloatArray& xyz, const Eigen::Matrix4d& placement) {
-    Eigen::AlignedBox3d box;
-    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3) box.extend((placement * Eigen::Vector4d(xyz[i], xyz[i + 1], xyz[i + 2], 1.0)).head<3>());
-    return box;
-}
-
 // Draws the source (placed) and the target; the source coloured by `residuals` when given, in
 // orange otherwise; the target in blue (overlay) or light grey (under a residual map).
 render::RenderImage renderPicture(render::Renderer& renderer, const AssetData& source, const AssetData& target, const Transform& transform,
@@ -66,9 +60,9 @@ render::RenderImage renderPicture(render::Renderer& renderer, const AssetData& s
     std::vector<render::ObjectId> ids;
     auto add = [&](const AssetData& data, const Eigen::Matrix4d& placement, bool is_source) {
         render::ObjectId id = 0;
-        const Eigen::Vector3f colour = is_source ? Eigen::Vector3f(0.95f, 0.55f, 0.15f)
+        const Eigen::Vector3f colour = is_source ? render::kOverlaySourceColour
                                        : residuals ? Eigen::Vector3f(0.7f, 0.7f, 0.7f)
-                                                   : Eigen::Vector3f(0.2f, 0.55f, 0.95f);
+                                                   : render::kOverlayTargetColour;
         if (const auto* splats = std::get_if<GaussianCloud>(&data)) {
             id = renderer.upload(*splats);
             render::SplatStyle style;
@@ -181,8 +175,8 @@ ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInp
         try {
             render::HeadlessGlContext gl;  // throws saying what is missing (no EGL, no GL 4.5)
             render::Renderer renderer;
-            Eigen::AlignedBox3d bounds = boundsOf(positionsOf(*inputs.target), Eigen::Matrix4d::Identity());
-            bounds.extend(boundsOf(positionsOf(*inputs.source), transform.matrix()));
+            Eigen::AlignedBox3d bounds = placedBounds(positionsOf(*inputs.target));
+            bounds.extend(placedBounds(positionsOf(*inputs.source), transform.matrix()));
             const render::View view = render::autoView(bounds, options.picture_width_px, options.picture_height_px, upAxis(doc));
             render::writePng((folder / "overlay.png").string(), renderPicture(renderer, *inputs.source, *inputs.target, transform, nullptr, 0, view));
             render::writePng((folder / "residual_map.png").string(),

@@ -7,6 +7,7 @@
 #include "mrc/model/transform.h"
 #include "mrc/model/triangle_mesh.h"
 
+#include <Eigen/Geometry>
 #include <nlohmann/json_fwd.hpp>
 
 #include <memory>
@@ -31,6 +32,8 @@ using AssetData = std::variant<PointCloud, GaussianCloud, TriangleMesh>;
 AssetKind kindOf(const AssetData& data);
 // Where an asset's elements are: splat centres, mesh vertices or points (x, y, z each).
 const FloatArray& positionsOf(const AssetData& data);
+// The box of those positions (x, y, z each) after `placement`, point by point (exact for rotations).
+Eigen::AlignedBox3d placedBounds(const FloatArray& xyz, const Eigen::Matrix4d& placement = Eigen::Matrix4d::Identity());
 // The asset as a point cloud of those positions (a registration target that is no scan).
 PointCloud asPointCloud(const AssetData& data);
 

@@ -13,6 +13,11 @@ enum class GeometryColour {
     Scalar,   // the colour ramp over a per-vertex value (a residual distance, a scalar field)
 };
 
+// The contrasting pair of a source-over-target overlay (the studio's, the report's, the 3D Slider
+// preview's): the source orange, the target blue.
+inline const Eigen::Vector3f kOverlaySourceColour{0.95f, 0.55f, 0.15f};
+inline const Eigen::Vector3f kOverlayTargetColour{0.2f, 0.55f, 0.95f};
+
 struct GeometryStyle {
     GeometryColour mode = GeometryColour::Own;
     Eigen::Vector3f colour{0.75f, 0.75f, 0.75f};
