@@ -5,6 +5,7 @@
 #include "test_helpers.h"
 
 #include <cstring>
+#include <limits>
 
 using namespace mrc;
 
@@ -222,6 +223,33 @@ TEST(PlyGaussians, NerfstudioRgbSurfelsAndRepairs) {
     EXPECT_EQ(g.rotations[4], 1.0f);  // the zero quaternion of splat 1 became identity
     ASSERT_EQ(result.report.warnings.size(), 2u);
     EXPECT_EQ(g.comments.size(), 1u);
+}
+
+TEST(PlyGaussians, LargeBinaryFileIsCheckedSliceBySlice) {
+    // Enough splats for the parallel reader (its values are checked per slice of records): a NaN
+    // in the last SH coefficient of one splat, a zero quaternion in another, far apart.
+    constexpr std::size_t kSplats = 70'000, kNaN = 61'234, kZeroRotation = 40'001;
+    const std::vector<std::string> props = inriaProperties(45);
+    std::vector<std::vector<float>> rows(kSplats, std::vector<float>(props.size(), 0.0f));
+    for (std::size_t i = 0; i < kSplats; ++i) {
+        rows[i][0] = static_cast<float>(i);
+        rows[i][9 + 44] = 0.25f;                     // f_rest_44: the model's last coefficient, blue
+        rows[i][props.size() - 4] = 2.0f;            // rot_0 (w), normalised to 1 on load
+    }
+    rows[kNaN][9 + 44] = std::numeric_limits<float>::quiet_NaN();
+    rows[kZeroRotation][props.size() - 4] = 0.0f;
+    const std::string path = test::tempDir("ply_slices") + "/large.ply";
+    test::writeText(path, binaryPly(props, rows));
+    const io::LoadResult result = io::load(path);
+    const auto& g = std::get<GaussianCloud>(result.data);
+    ASSERT_EQ(g.size(), kSplats - 1);
+    EXPECT_EQ(g.means[3 * kNaN], static_cast<float>(kNaN + 1));  // the NaN splat is gone
+    EXPECT_EQ(g.sh_rest[g.sh_rest.size() - 1], 0.25f);
+    for (std::size_t i = 0; i < g.size(); ++i) ASSERT_EQ(g.rotations[4 * i], 1.0f) << "splat " << i;
+    ASSERT_EQ(result.report.warnings.size(), 2u);
+    EXPECT_NE(result.report.warnings[0].find("splat 61234: dropped 1"), std::string::npos) << result.report.warnings[0];
+    EXPECT_NE(result.report.warnings[1].find("splat 40001: 1 splats had a zero rotation"), std::string::npos)
+        << result.report.warnings[1];
 }
 
 TEST(PlyGaussians, BadRestCountIsAnError) {

@@ -2,9 +2,13 @@
 #include "mrc/util/bytes.h"
 #include "mrc/util/error.h"
 #include "mrc/util/hash.h"
+#include "mrc/util/large_array.h"
 #include "mrc/util/mapped_file.h"
 #include "mrc/util/random.h"
 #include "test_helpers.h"
+
+#include <algorithm>
+#include <vector>
 
 using namespace mrc;
 
@@ -75,5 +79,24 @@ TEST(Util, FloatToHalfRoundsToNearestEvenAndRoundTrips) {
     for (std::uint32_t h = 0; h < 0x10000; ++h) {
         if (((h >> 10) & 0x1f) == 0x1f) continue;  // inf and NaN
         ASSERT_EQ(floatToHalf(halfToFloat(static_cast<std::uint16_t>(h))), h) << h;
+    }
+}
+
+TEST(Util, LargeArraysAreZeroFilledOutsideASkipScope) {
+    for (const std::size_t n : {std::size_t(1000), std::size_t(3) << 20}) {  // below and above the huge-page threshold
+        {
+            LargeArray<std::uint32_t> dirty(n, 0xdeadbeefu);  // leaves its pages dirty for the next allocation
+        }
+        LargeArray<std::uint32_t> fresh(n);
+        EXPECT_EQ(std::count(fresh.begin(), fresh.end(), 0u), static_cast<std::ptrdiff_t>(n));
+        {
+            const SkipZeroFillScope skip;
+            LargeArray<std::vector<int>> objects(4);  // not trivial: still constructed
+            EXPECT_TRUE(objects[3].empty());
+        }
+        fresh.assign(n, 5u);
+        fresh.resize(2 * n);  // the scope has ended: zeros again
+        EXPECT_EQ(fresh[2 * n - 1], 0u);
+        EXPECT_EQ(fresh[n - 1], 5u);
     }
 }

@@ -392,6 +392,46 @@ struct CompiledTarget {
 
 }  // namespace
 
+namespace {
+
+// Consecutive plain floats of a record (x y z, rot_0..3) copied to consecutive destination floats.
+struct Run {
+    std::size_t source_offset;
+    std::uint8_t* destination;
+    std::size_t stride_bytes;
+    std::size_t bytes;
+};
+
+// Fixed-size copies for the usual run lengths (one to four floats) compile to plain moves; a
+// memcpy call of a run-time length costs more than the copy itself. (Copying one run at a time
+// over a slice of records instead was slower: 31-35 ms against 27-30 ms for 1 M SH3 splats.)
+inline void copyRun(std::uint8_t* destination, const std::uint8_t* source, std::size_t bytes) {
+    switch (bytes) {
+        case 4: std::memcpy(destination, source, 4); break;
+        case 8: std::memcpy(destination, source, 8); break;
+        case 12: std::memcpy(destination, source, 12); break;
+        case 16: std::memcpy(destination, source, 16); break;
+        default: std::memcpy(destination, source, bytes);
+    }
+}
+
+// The SH block of one record: rows x columns floats in, columns x rows out. Sizes known at
+// compile time let the compiler turn the usual ones (3 x 3, 8, 15) into shuffles.
+template <int Columns>
+inline void transposeRows3(const std::uint8_t* in, float* out) {
+    float values[3 * Columns];
+    std::memcpy(values, in, sizeof(values));
+    for (int c = 0; c < Columns; ++c)
+        for (int r = 0; r < 3; ++r) out[c * 3 + r] = values[r * Columns + c];
+}
+
+inline void transposeAny(const std::uint8_t* in, int rows, int columns, float* out) {
+    for (int r = 0; r < rows; ++r)
+        for (int c = 0; c < columns; ++c) std::memcpy(&out[c * rows + r], in + 4 * (r * columns + c), 4);
+}
+
+}  // namespace
+
 bool Reader::canReadBlock(int element_index, const TransposedBlock& block) const {
     if (header_.encoding != Encoding::BinaryLittleEndian || element_index < 0 ||
         element_index >= static_cast<int>(header_.elements.size()))
@@ -405,7 +445,8 @@ bool Reader::canReadBlock(int element_index, const TransposedBlock& block) const
     return true;
 }
 
-void Reader::read(int element_index, std::span<const Target> targets, std::span<const TransposedBlock> blocks) const {
+void Reader::read(int element_index, std::span<const Target> targets, std::span<const TransposedBlock> blocks,
+                  const RecordsDone& after_records) const {
     for (const TransposedBlock& block : blocks)
         if (!canReadBlock(element_index, block)) throw Error("PLY reader: a transposed block does not fit this element");
     if (element_index < 0 || element_index >= static_cast<int>(header_.elements.size()))
@@ -444,6 +485,7 @@ void Reader::read(int element_index, std::span<const Target> targets, std::span<
                                    i * t->stride * destinationSize(t->destination_type),
                                t->destination_type, value);
             }
+        if (after_records) after_records(0, element.count);
         return;
     }
 
@@ -469,6 +511,7 @@ void Reader::read(int element_index, std::span<const Target> targets, std::span<
                                    t.destination_type, loadValue(bytes_.data() + position, property.type, swap));
                 position += size;
             }
+        if (after_records) after_records(0, element.count);
         return;
     }
 
@@ -490,12 +533,6 @@ void Reader::read(int element_index, std::span<const Target> targets, std::span<
     }
     // Merge plain float copies that are consecutive in both the record and the destination (x y z
     // into means, rot_0..3 into rotations) into runs copied with one memcpy.
-    struct Run {
-        std::size_t source_offset;
-        std::uint8_t* destination;
-        std::size_t stride_bytes;
-        std::size_t bytes;
-    };
     std::vector<Run> runs;
     std::vector<CompiledTarget> converted;
     std::sort(compiled.begin(), compiled.end(),
@@ -529,26 +566,36 @@ void Reader::read(int element_index, std::span<const Target> targets, std::span<
     auto scatter = [&](std::uint64_t first, std::uint64_t last) {
         for (std::uint64_t i = first; i < last; ++i) {
             const std::uint8_t* source = base + i * record;
-            for (const Run& r : runs) std::memcpy(r.destination + i * r.stride_bytes, source + r.source_offset, r.bytes);
+            for (const Run& r : runs) copyRun(r.destination + i * r.stride_bytes, source + r.source_offset, r.bytes);
             for (const CompiledTarget& t : converted)
                 storeValue(t.destination + i * t.destination_stride_bytes, t.destination_type,
                            loadValue(source + t.source_offset, t.source_type, swap));
             for (const Block& b : transposes) {
-                float values[64];
-                const int count = std::min(b.rows * b.columns, 64);
-                std::memcpy(values, source + b.source_offset, static_cast<std::size_t>(count) * 4);
+                const std::uint8_t* in = source + b.source_offset;
                 float* out = b.destination + i * b.stride;
-                for (int r = 0; r < b.rows; ++r)
-                    for (int c = 0; c < b.columns; ++c) out[c * b.rows + r] = values[r * b.columns + c];
+                if (b.rows == 3 && b.columns == 15) transposeRows3<15>(in, out);  // SH degree 3
+                else if (b.rows == 3 && b.columns == 8) transposeRows3<8>(in, out);
+                else if (b.rows == 3 && b.columns == 3) transposeRows3<3>(in, out);
+                else transposeAny(in, b.rows, b.columns, out);
             }
+        }
+    };
+    // Records go out in cache-sized slices, each handed to `after_records` while still hot.
+    constexpr std::uint64_t kSliceBytes = 64 * 1024;
+    const std::uint64_t slice = std::max<std::uint64_t>(1, kSliceBytes / std::max<std::size_t>(record, 1));
+    auto scatterAndFinish = [&](std::uint64_t first, std::uint64_t last) {
+        for (std::uint64_t start = first; start < last; start += slice) {
+            const std::uint64_t end = std::min(last, start + slice);
+            scatter(start, end);
+            if (after_records) after_records(start, end);
         }
     };
     constexpr std::uint64_t kParallelGrain = 16384;
     if (element.count < 2 * kParallelGrain) {
-        scatter(0, element.count);
+        scatterAndFinish(0, element.count);
     } else {
         tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, element.count, kParallelGrain),
-                          [&](const tbb::blocked_range<std::uint64_t>& range) { scatter(range.begin(), range.end()); });
+                          [&](const tbb::blocked_range<std::uint64_t>& range) { scatterAndFinish(range.begin(), range.end()); });
     }
 }
 

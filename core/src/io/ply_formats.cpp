@@ -141,7 +141,10 @@ GaussianCloud readPlyGaussians(std::span<const std::uint8_t> bytes, const std::s
     const std::size_t rest_per_channel = static_cast<std::size_t>(rest_count / 3);
 
     GaussianCloud cloud;
-    cloud.resize(n, degree);
+    {
+        const SkipZeroFillScope every_value_is_read;  // each array is written in full below
+        cloud.resize(n, degree);
+    }
     cloud.convention = AxisConvention::RDF;
     cloud.comments = reader.header().comments;
     for (const auto& comment : cloud.comments)
@@ -199,14 +202,16 @@ GaussianCloud readPlyGaussians(std::span<const std::uint8_t> bytes, const std::s
         if (!known.count(p.name)) unknown += (unknown.empty() ? "" : ", ") + p.name;
     if (!unknown.empty()) report.warn(path + ": ignored vertex properties: " + unknown);
 
-    reader.read(vertex, targets, blocks);
-
-    if (!rgb.empty())
-        for (std::size_t i = 0; i < 3 * n; ++i) cloud.sh_dc[i] = (rgb[i] / 255.0f - 0.5f) / kShC0;
-    if (cloud.surfels)
-        for (std::size_t i = 0; i < n; ++i) cloud.log_scales[3 * i + 2] = -std::numeric_limits<float>::infinity();
-
-    sanitizeGaussians(cloud, path, report);
+    // Colours, surfels' third scale and the sanity checks per slice of records, while it is in cache.
+    GaussianSanitizer sanitizer(cloud);
+    reader.read(vertex, targets, blocks, [&](std::uint64_t first, std::uint64_t last) {
+        if (!rgb.empty())
+            for (std::size_t i = 3 * first; i < 3 * last; ++i) cloud.sh_dc[i] = (rgb[i] / 255.0f - 0.5f) / kShC0;
+        if (cloud.surfels)
+            for (std::size_t i = first; i < last; ++i) cloud.log_scales[3 * i + 2] = -std::numeric_limits<float>::infinity();
+        sanitizer.check(first, last);
+    });
+    sanitizer.finish(path, report);
     return cloud;
 }
 

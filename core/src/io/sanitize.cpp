@@ -1,70 +1,97 @@
 #include "sanitize.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
+#include <tbb/parallel_for.h>
 
 #include <cmath>
-#include <limits>
+#include <cstring>
+#include <algorithm>
 #include <vector>
 
 namespace mrc::io {
 
+GaussianSanitizer::GaussianSanitizer(GaussianCloud& cloud) : cloud_(cloud), keep_(cloud.size(), 1) {}
+
 namespace {
 
-struct Tally {
-    std::size_t dropped = 0, first_dropped = std::numeric_limits<std::size_t>::max();
-    std::size_t repaired = 0, first_repaired = std::numeric_limits<std::size_t>::max();
-    Tally merge(const Tally& o) const {
-        return {dropped + o.dropped, std::min(first_dropped, o.first_dropped), repaired + o.repaired,
-                std::min(first_repaired, o.first_repaired)};
-    }
-};
+// A float is NaN or infinite when its exponent bits are all ones. Or-ing that test needs no
+// branches, so the loops vectorise (and, compare, or in SSE2).
+constexpr std::uint32_t kExponent = 0x7f800000u;
+
+inline std::uint32_t nonFinite(const float& v) {
+    std::uint32_t bits;
+    std::memcpy(&bits, &v, 4);
+    return (bits & kExponent) == kExponent;
+}
+
+std::uint32_t anyNonFinite(const float* values, std::size_t count) {
+    std::uint32_t bad = 0;
+    for (std::size_t k = 0; k < count; ++k) bad |= nonFinite(values[k]);
+    return bad;
+}
 
 }  // namespace
 
-void sanitizeGaussians(GaussianCloud& cloud, const std::string& path, ReadReport& report) {
-    const std::size_t n = cloud.size();
+void GaussianSanitizer::check(std::size_t first, std::size_t last) {
+    GaussianCloud& cloud = cloud_;
     const std::size_t rest_stride = 3 * static_cast<std::size_t>(cloud.shRestPerChannel());
-    std::vector<std::uint8_t> keep(n, 1);
-    // One parallel pass: check every value, normalise quaternions, repair zero ones.
-    const Tally tally = tbb::parallel_reduce(
-        tbb::blocked_range<std::size_t>(0, n, 8192), Tally{},
-        [&](const tbb::blocked_range<std::size_t>& range, Tally t) {
-            for (std::size_t i = range.begin(); i < range.end(); ++i) {
-                bool finite = std::isfinite(cloud.opacity_logits[i]);
-                for (int k = 0; k < 3; ++k)
-                    finite = finite && std::isfinite(cloud.means[3 * i + k]) && std::isfinite(cloud.sh_dc[3 * i + k]) &&
-                             (std::isfinite(cloud.log_scales[3 * i + k]) || (cloud.surfels && k == 2));
-                const float* rest = cloud.sh_rest.data() + i * rest_stride;
-                float sum = 0.0f;  // a NaN or infinity anywhere makes the sum non-finite
-                for (std::size_t k = 0; k < rest_stride; ++k) sum += rest[k] * 0.0f;
-                finite = finite && std::isfinite(sum);
-                float* q = &cloud.rotations[4 * i];
-                const float norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-                if (!finite || !std::isfinite(norm)) {
-                    keep[i] = 0;
-                    if (t.dropped++ == 0 || i < t.first_dropped) t.first_dropped = std::min(t.first_dropped, i);
-                } else if (norm < 1e-12f) {
-                    q[0] = 1.0f;
-                    q[1] = q[2] = q[3] = 0.0f;
-                    ++t.repaired;
-                    t.first_repaired = std::min(t.first_repaired, i);
-                } else {
-                    const float inverse = 1.0f / norm;
-                    for (int k = 0; k < 4; ++k) q[k] *= inverse;
-                }
-            }
-            return t;
-        },
-        [](const Tally& a, const Tally& b) { return a.merge(b); });
-    if (tally.dropped) {
-        cloud.compact(keep);
-        report.warn(path + ": splat " + std::to_string(tally.first_dropped) + ": dropped " + std::to_string(tally.dropped) +
+    const std::size_t n = last - first;
+    // Almost every file is clean: test each array's range as a whole first (long vectorised
+    // loops) and go splat by splat only where that finds something.
+    const bool all_finite =
+        !(anyNonFinite(cloud.opacity_logits.data() + first, n) | anyNonFinite(cloud.means.data() + 3 * first, 3 * n) |
+          anyNonFinite(cloud.sh_dc.data() + 3 * first, 3 * n) | anyNonFinite(cloud.sh_rest.data() + rest_stride * first, rest_stride * n) |
+          (cloud.surfels ? 0u : anyNonFinite(cloud.log_scales.data() + 3 * first, 3 * n)));
+    auto splatIsFinite = [&](std::size_t i) {
+        if (all_finite) return true;
+        std::uint32_t bad = nonFinite(cloud.opacity_logits[i]);
+        for (int k = 0; k < 3; ++k) bad |= nonFinite(cloud.means[3 * i + k]) | nonFinite(cloud.sh_dc[3 * i + k]);
+        bad |= nonFinite(cloud.log_scales[3 * i]) | nonFinite(cloud.log_scales[3 * i + 1]);
+        if (!cloud.surfels) bad |= nonFinite(cloud.log_scales[3 * i + 2]);  // a surfel's is -inf
+        return !(bad | anyNonFinite(cloud.sh_rest.data() + i * rest_stride, rest_stride));
+    };
+    std::size_t dropped = 0, first_dropped = kNone, repaired = 0, first_repaired = kNone;
+    for (std::size_t i = first; i < last; ++i) {
+        // A surfel's first two log scales are checked here; its third is -inf by design.
+        const bool finite = splatIsFinite(i) && (!cloud.surfels || !(nonFinite(cloud.log_scales[3 * i]) | nonFinite(cloud.log_scales[3 * i + 1])));
+        float* q = &cloud.rotations[4 * i];
+        const float norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+        if (!finite || !std::isfinite(norm)) {
+            keep_[i] = 0;
+            if (dropped++ == 0) first_dropped = i;
+        } else if (norm < 1e-12f) {
+            q[0] = 1.0f;
+            q[1] = q[2] = q[3] = 0.0f;
+            if (repaired++ == 0) first_repaired = i;
+        } else {
+            const float inverse = 1.0f / norm;
+            for (int k = 0; k < 4; ++k) q[k] *= inverse;
+        }
+    }
+    if (!dropped && !repaired) return;
+    const std::lock_guard lock(mutex_);
+    dropped_ += dropped;
+    first_dropped_ = std::min(first_dropped_, first_dropped);
+    repaired_ += repaired;
+    first_repaired_ = std::min(first_repaired_, first_repaired);
+}
+
+void GaussianSanitizer::finish(const std::string& path, ReadReport& report) {
+    if (dropped_) {
+        cloud_.compact(keep_);
+        report.warn(path + ": splat " + std::to_string(first_dropped_) + ": dropped " + std::to_string(dropped_) +
                     " splats with NaN or infinite values (this is the first)");
     }
-    if (tally.repaired)
-        report.warn(path + ": splat " + std::to_string(tally.first_repaired) + ": " + std::to_string(tally.repaired) +
+    if (repaired_)
+        report.warn(path + ": splat " + std::to_string(first_repaired_) + ": " + std::to_string(repaired_) +
                     " splats had a zero rotation quaternion, replaced by identity (this is the first)");
+}
+
+void sanitizeGaussians(GaussianCloud& cloud, const std::string& path, ReadReport& report) {
+    GaussianSanitizer sanitizer(cloud);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cloud.size(), 8192),
+                      [&](const tbb::blocked_range<std::size_t>& range) { sanitizer.check(range.begin(), range.end()); });
+    sanitizer.finish(path, report);
 }
 
 void dropNonFinitePoints(PointCloud& cloud, const std::string& path, const char* element, ReadReport& report) {

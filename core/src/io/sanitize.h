@@ -5,9 +5,31 @@
 #include "mrc/model/gaussian_cloud.h"
 #include "mrc/model/point_cloud.h"
 
+#include <cstdint>
+#include <limits>
+#include <mutex>
 #include <string>
+#include <vector>
 
 namespace mrc::io {
+
+// Checks and repairs decoded splats range by range, so that a reader can do it while a range's
+// records are still in cache. Ranges may be checked concurrently; finish() drops the bad splats
+// and reports, once every range has been checked.
+class GaussianSanitizer {
+public:
+    explicit GaussianSanitizer(GaussianCloud& cloud);
+    void check(std::size_t first, std::size_t last);
+    void finish(const std::string& path, ReadReport& report);
+
+private:
+    static constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+    GaussianCloud& cloud_;
+    std::vector<std::uint8_t> keep_;  // 0 for a splat to drop
+    std::mutex mutex_;                // guards the counts below
+    std::size_t dropped_ = 0, first_dropped_ = kNone;
+    std::size_t repaired_ = 0, first_repaired_ = kNone;
+};
 
 // Drops splats with any NaN or infinite value (a surfel's third log scale excepted), replaces zero
 // quaternions by identity and normalises the rest; reports both with the first index affected.

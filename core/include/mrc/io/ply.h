@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -81,7 +82,12 @@ public:
     // Reads all records of an element into the targets (properties without a target are skipped).
     // Throws FileError naming the element index and byte offset (binary) or line (ASCII) on a
     // truncated or malformed record.
-    void read(int element_index, std::span<const Target> targets, std::span<const TransposedBlock> blocks = {}) const;
+    // `after_records`, when set, is called for consecutive ranges of records once their values are
+    // stored (concurrently for different ranges), so a caller can post-process them while they
+    // are in cache.
+    using RecordsDone = std::function<void(std::uint64_t first, std::uint64_t last)>;
+    void read(int element_index, std::span<const Target> targets, std::span<const TransposedBlock> blocks = {},
+              const RecordsDone& after_records = {}) const;
     // True when `block` can be read as one: its properties exist, are consecutive float32 and the
     // file is binary little-endian (otherwise read its properties as single targets).
     bool canReadBlock(int element_index, const TransposedBlock& block) const;

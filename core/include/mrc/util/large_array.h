@@ -7,11 +7,32 @@
 #include <cstddef>
 #include <cstdint>
 #include <new>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include <sys/mman.h>
 
 namespace mrc {
+
+namespace detail {
+inline thread_local bool skip_zero_fill = false;
+}
+
+// While one is alive on this thread, growing a LargeArray of a trivial type (resize(n), a
+// constructor with a count) leaves the new elements uninitialised. For readers that overwrite
+// every element: zero-filling first would touch each fresh page on one thread, and the page
+// faults then dominate a large load (they cost more than the parse itself for a 248 MB PLY).
+class SkipZeroFillScope {
+public:
+    SkipZeroFillScope() noexcept : previous_(detail::skip_zero_fill) { detail::skip_zero_fill = true; }
+    ~SkipZeroFillScope() { detail::skip_zero_fill = previous_; }
+    SkipZeroFillScope(const SkipZeroFillScope&) = delete;
+    SkipZeroFillScope& operator=(const SkipZeroFillScope&) = delete;
+
+private:
+    bool previous_;
+};
 
 template <typename T>
 struct HugePageAllocator {
@@ -35,6 +56,20 @@ struct HugePageAllocator {
     void deallocate(T* p, std::size_t n) noexcept {
         if (n * sizeof(T) < kThresholdBytes) ::operator delete(p);
         else ::operator delete(p, std::align_val_t{kHugePageBytes});
+    }
+    template <typename U>
+    void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+        if constexpr (std::is_trivially_default_constructible_v<U>) {
+            if (detail::skip_zero_fill) {
+                ::new (static_cast<void*>(p)) U;  // default-initialised: left as the page was
+                return;
+            }
+        }
+        ::new (static_cast<void*>(p)) U();
+    }
+    template <typename U, typename... Args>
+    void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
     }
     template <typename U>
     bool operator==(const HugePageAllocator<U>&) const noexcept {
