@@ -21,6 +21,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 
 namespace {
 
@@ -94,6 +95,18 @@ mrc::Transform pclPipeline(const mrc::PointCloud& source, const mrc::PointCloud&
     return mrc::Transform::fromMatrix(gicp.getFinalTransformation().cast<double>(), 1e-3);
 }
 
+
+// The clique search of TLS-clique alone: the consistency graph, then the maximum clique.
+void printCliqueSearch(const char* what, const mrc::Correspondences& c, const mrc::registration::TlsCliqueParams& tls) {
+    const auto g0 = Clock::now();
+    const auto graph = mrc::registration::lengthConsistencyGraph(c, 1.0, 2.0 * tls.noise_bound_m);
+    const double graph_s = since(g0);
+    const auto q0 = Clock::now();
+    const auto clique = mrc::registration::maxClique(graph, tls.max_clique_time_s);
+    std::printf("    max clique of %s %zu correspondences: graph %.4f s, clique %zu (%s, max core %zu) %.4f s\n", what, c.size(),
+                graph_s, clique.vertices.size(), clique.exact ? "exact" : "budget ran out", clique.max_core, since(q0));
+}
+
 }  // namespace
 
 int main() {
@@ -138,6 +151,7 @@ int main() {
         const auto t0 = Clock::now();
         mrc::registration::estimateTlsClique(c);
         std::printf("  TLS-clique on 5 000 correspondences: %.3f s (goal <= 0.050 s)\n", since(t0));
+        printCliqueSearch("5 000 synthetic", c, {});
     }
 
     // The τ slider: re-filtering 1 M splats for a new τ.
@@ -153,6 +167,13 @@ int main() {
                     build_s, 1000.0 * since(k0) / changes);
     }
 
+    if (const char* repeat = std::getenv("MRC_BENCH_PROFILE_PIPELINE")) {  // TEMP
+        for (int i = 0; i < std::atoi(repeat); ++i) {
+            const auto r = mrc::registration::registerAssets(scene.reconstruction, scene.scan, mrc::registration::preset("paper-realworld"));
+            std::printf("run %d: %.3f s\n", i, r.total_seconds);
+        }
+        return 0;
+    }
     g_peak.store(g_current.load());
     const std::size_t before = g_current.load();
     const mrc::registration::PipelineParams pipeline = mrc::registration::preset("paper-realworld");
@@ -170,10 +191,13 @@ int main() {
         std::printf("  VGICP from the coarse pose (%zu / %zu points): %.3f s (goal <= 0.030 s)\n", source.size(), target.size(),
                     since(v0));
     }
+    printCliqueSearch("the room's", result.coarse_correspondences, pipeline.tls);
     std::printf("  verdict: %s; %zu -> %zu source points after filters (tau %.2e), %zu correspondences, clique %zu\n",
                 result.validity.valid ? "valid" : "INVALID", result.source_points, result.source_after_filters,
                 static_cast<double>(result.tau_used), result.correspondences, result.tls.max_clique);
     std::printf("  peak heap during registration: %.2f x the input clouds (goal <= 2)\n", peak_ratio);
+
+    if (std::getenv("MRC_BENCH_OURS_ONLY")) return 0;  // quick turns while tuning: no baselines
 
     double pcl_fpfh = 0, pcl_ransac = 0;
     const auto p0 = Clock::now();

@@ -92,6 +92,51 @@ TEST(MaxClique, FindsAPlantedClique) {
     EXPECT_EQ(result.vertices, planted);
 }
 
+namespace {
+
+// Reference: Bron–Kerbosch with pivoting, the size of the largest maximal clique.
+std::size_t referenceMaxClique(const CompatibilityGraph& g, std::vector<std::uint32_t> r, std::vector<std::uint32_t> p,
+                               std::vector<std::uint32_t> x) {
+    if (p.empty() && x.empty()) return r.size();
+    std::size_t best = 0;
+    const std::uint32_t pivot = !p.empty() ? p[0] : x[0];
+    const std::vector<std::uint32_t> candidates = p;
+    for (std::uint32_t v : candidates) {
+        if (g.connected(pivot, v)) continue;
+        std::vector<std::uint32_t> r2 = r, p2, x2;
+        r2.push_back(v);
+        for (std::uint32_t u : p) if (g.connected(v, u)) p2.push_back(u);
+        for (std::uint32_t u : x) if (g.connected(v, u)) x2.push_back(u);
+        best = std::max(best, referenceMaxClique(g, r2, p2, x2));
+        p.erase(std::find(p.begin(), p.end(), v));
+        x.push_back(v);
+    }
+    return best;
+}
+
+}  // namespace
+
+TEST(MaxClique, ExactOnDenseRandomGraphs) {
+    // Dense graphs are where the colouring bound and the vertex numbering matter.
+    for (const double density : {0.3, 0.6, 0.85})
+        for (int seed = 0; seed < 4; ++seed) {
+            Random random(100 + static_cast<std::uint64_t>(seed));
+            const std::size_t n = density > 0.8 ? 40 : 60;  // the reference is exponential
+            CompatibilityGraph graph(n);
+            for (std::size_t a = 0; a < n; ++a)
+                for (std::size_t b = a + 1; b < n; ++b)
+                    if (random.uniform() < density) graph.connect(a, b);
+            std::vector<std::uint32_t> all(n);
+            for (std::uint32_t v = 0; v < n; ++v) all[v] = v;
+            const CliqueResult result = maxClique(graph, 10.0);
+            ASSERT_TRUE(result.exact);
+            EXPECT_EQ(result.vertices.size(), referenceMaxClique(graph, {}, all, {})) << "density " << density << " seed " << seed;
+            for (std::size_t i = 0; i < result.vertices.size(); ++i)
+                for (std::size_t j = i + 1; j < result.vertices.size(); ++j)
+                    ASSERT_TRUE(graph.connected(result.vertices[i], result.vertices[j]));
+        }
+}
+
 class TlsOutliers : public ::testing::TestWithParam<double> {};
 
 TEST_P(TlsOutliers, RecoversRotationWithinTwoDegrees) {

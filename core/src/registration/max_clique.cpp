@@ -214,28 +214,62 @@ private:
 
 }  // namespace
 
-CliqueResult maxClique(const CompatibilityGraph& graph, double time_budget_s) {
-    CliqueResult result;
-    const std::size_t n = graph.size();
-    if (n == 0) return result;
-    Search search(graph, Clock::now() + std::chrono::microseconds(static_cast<long>(time_budget_s * 1e6)));
-    std::vector<std::size_t> core;
-    std::vector<std::uint32_t> order;
-    search.cores(core, order);
-    result.max_core = *std::max_element(core.begin(), core.end());
-    std::vector<std::size_t> position(n);
-    for (std::size_t i = 0; i < order.size(); ++i) position[order[i]] = i;
+namespace {
 
-    // Greedy start: from each of the highest-core vertices, add neighbours by decreasing core. The
-    // candidates (common neighbours of the clique so far) are kept as a bitset.
-    std::vector<std::uint32_t> by_core(order.rbegin(), order.rend());
+// The graph with vertex v renamed to rank[v]. The search colours candidates greedily in index
+// order, and that colouring bounds the clique it can still find: numbering the vertices of the
+// highest cores first (BBMC's initial order) makes the bound far tighter than the input's order.
+CompatibilityGraph renumbered(const CompatibilityGraph& graph, const std::vector<std::uint32_t>& rank) {
+    CompatibilityGraph out(graph.size());
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, graph.size(), 64), [&](const auto& range) {
+        for (std::size_t v = range.begin(); v < range.end(); ++v) {
+            std::uint64_t* to = out.row(rank[v]);
+            const std::uint64_t* from = graph.row(v);
+            for (std::size_t w = 0; w < graph.words(); ++w)
+                for (std::uint64_t bits = from[w]; bits; bits &= bits - 1) {
+                    const std::uint32_t u = rank[w * 64 + static_cast<std::size_t>(std::countr_zero(bits))];
+                    to[u >> 6] |= std::uint64_t(1) << (u & 63);
+                }
+        }
+    });
+    return out;
+}
+
+}  // namespace
+
+CliqueResult maxClique(const CompatibilityGraph& input, double time_budget_s) {
+    CliqueResult result;
+    const std::size_t n = input.size();
+    if (n == 0) return result;
+    const auto deadline = Clock::now() + std::chrono::microseconds(static_cast<long>(time_budget_s * 1e6));
+    std::vector<std::size_t> input_core;
+    std::vector<std::uint32_t> order;  // degeneracy order: lowest core removed first
+    Search(input, deadline).cores(input_core, order);
+    result.max_core = *std::max_element(input_core.begin(), input_core.end());
+
+    // From here on vertex x is the input's vertex order[n - 1 - x]: the last removed (highest
+    // core) is 0, and a vertex's later neighbours in the degeneracy order have smaller numbers.
+    std::vector<std::uint32_t> rank(n);
+    for (std::size_t i = 0; i < n; ++i) rank[order[i]] = static_cast<std::uint32_t>(n - 1 - i);
+    const CompatibilityGraph graph = renumbered(input, rank);
+    std::vector<std::size_t> core(n);
+    for (std::size_t v = 0; v < n; ++v) core[rank[v]] = input_core[v];
+    Search search(graph, deadline);
+    auto finish = [&](bool exact) {
+        for (std::uint32_t x : search.best_) result.vertices.push_back(order[n - 1 - x]);
+        std::sort(result.vertices.begin(), result.vertices.end());
+        result.exact = exact;
+        return result;
+    };
+
+    // Greedy start: from each of the highest-core vertices, add neighbours by decreasing core
+    // (increasing number). The candidates (common neighbours so far) are kept as a bitset.
     std::vector<std::uint64_t> candidates(graph.words());
-    for (std::size_t start = 0; start < std::min<std::size_t>(by_core.size(), 16); ++start) {
-        const std::uint32_t v = by_core[start];
+    for (std::uint32_t v = 0; v < std::min<std::size_t>(n, 16); ++v) {
         if (core[v] + 1 <= search.best_.size()) break;
         std::vector<std::uint32_t> clique = {v};
         std::copy(graph.row(v), graph.row(v) + graph.words(), candidates.begin());
-        for (std::uint32_t u : by_core) {
+        for (std::uint32_t u = 0; u < n; ++u) {
             if (!((candidates[u >> 6] >> (u & 63)) & 1)) continue;
             clique.push_back(u);
             const std::uint64_t* r = graph.row(u);
@@ -244,39 +278,35 @@ CliqueResult maxClique(const CompatibilityGraph& graph, double time_budget_s) {
         if (clique.size() > search.best_.size()) search.best_ = clique;
     }
     // A clique as large as the degeneracy bound (max core + 1) is maximum: no search needed.
-    if (search.best_.size() >= result.max_core + 1) {
-        result.vertices = search.best_;
-        std::sort(result.vertices.begin(), result.vertices.end());
-        result.exact = true;
-        return result;
-    }
-    // Exact search: each vertex with the neighbours that come after it in the degeneracy order
-    // (each clique is found from its earliest vertex), skipping cores that cannot beat the best.
-    for (std::size_t i = order.size(); i-- > 0 && !search.timed_out_;) {
-        const std::uint32_t v = order[i];
+    if (search.best_.size() >= result.max_core + 1) return finish(true);
+
+    // Exact search: each vertex with its neighbours that come later in the degeneracy order (here:
+    // smaller numbers; each clique is found from its earliest vertex), skipping cores that
+    // cannot beat the best.
+    for (std::uint32_t v = 0; v < n && !search.timed_out_; ++v) {
         if (core[v] + 1 <= search.best_.size()) continue;
-        std::vector<std::uint64_t> candidates(graph.words(), 0);
+        std::fill(candidates.begin(), candidates.end(), 0);
         const std::uint64_t* r = graph.row(v);
         bool any = false;
-        for (std::size_t w = 0; w < graph.words(); ++w)
-            for (std::uint64_t bits = r[w]; bits; bits &= bits - 1) {
+        for (std::size_t w = 0; w <= (v >> 6); ++w) {
+            std::uint64_t bits = r[w];
+            if (w == (v >> 6)) bits &= (std::uint64_t(1) << (v & 63)) - 1;  // numbers below v only
+            for (; bits; bits &= bits - 1) {
                 const std::size_t u = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
-                if (position[u] > i && core[u] + 1 > search.best_.size()) {
+                if (core[u] + 1 > search.best_.size()) {
                     candidates[w] |= std::uint64_t(1) << (u & 63);
                     any = true;
                 }
             }
+        }
         std::vector<std::uint32_t> clique = {v};
         if (!any) {
             if (search.best_.empty()) search.best_ = clique;
             continue;
         }
-        search.expand(clique, std::move(candidates));
+        search.expand(clique, candidates);
     }
-    result.vertices = search.best_;
-    std::sort(result.vertices.begin(), result.vertices.end());
-    result.exact = !search.timed_out_;
-    return result;
+    return finish(!search.timed_out_);
 }
 
 }  // namespace mrc::registration
