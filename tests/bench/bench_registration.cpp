@@ -167,7 +167,8 @@ int main() {
                     build_s, 1000.0 * since(k0) / changes);
     }
 
-    if (const char* repeat = std::getenv("MRC_BENCH_PROFILE_PIPELINE")) {  // TEMP
+    // MRC_BENCH_PROFILE_PIPELINE=N: only the pipeline, N times (for perf record), then stop.
+    if (const char* repeat = std::getenv("MRC_BENCH_PROFILE_PIPELINE")) {
         for (int i = 0; i < std::atoi(repeat); ++i) {
             const auto r = mrc::registration::registerAssets(scene.reconstruction, scene.scan, mrc::registration::preset("paper-realworld"));
             std::printf("run %d: %.3f s\n", i, r.total_seconds);

@@ -19,7 +19,11 @@ RadiusGrid::RadiusGrid(const FloatArray& xyz, float radius_m)
     for (std::size_t c = 0; c < counts.size(); ++c) start_[c + 1] = start_[c] + counts[c];
     order_.resize(n);
     std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order_[fill[slot[i]]++] = static_cast<std::uint32_t>(i);
+    position_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        position_[i] = fill[slot[i]]++;
+        order_[position_[i]] = static_cast<std::uint32_t>(i);
+    }
 }
 
 }  // namespace mrc::ann

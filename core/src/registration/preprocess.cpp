@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 
 namespace mrc::registration {
 
@@ -110,64 +111,105 @@ namespace {
 
 constexpr int kBins = 11;
 
-// atan2 to 2e-4 rad, 0.01° (a polynomial on [0, 1] after range reduction): the FPFH bins are
-// 0.57 rad wide, and libm's atan2f was a fifth of the feature time (perf, synthetic room).
-float fastAtan2(float y, float x) {
-    const float ax = std::abs(x), ay = std::abs(y);
-    const float hi = std::max(ax, ay);
-    if (hi == 0.0f) return 0.0f;
-    const float a = std::min(ax, ay) / hi, s = a * a;
-    float r = ((-0.0464964749f * s + 0.15931422f) * s - 0.327622764f) * s * a + a;
-    if (ay > ax) r = static_cast<float>(M_PI_2) - r;
-    if (x < 0.0f) r = static_cast<float>(M_PI) - r;
-    return y < 0.0f ? -r : r;
-}
-
-// PCL's computePairFeatures: the Darboux-frame angles between two oriented points.
-bool pairFeatures(const Eigen::Vector3f& p1, const Eigen::Vector3f& n1, const Eigen::Vector3f& p2, const Eigen::Vector3f& n2,
-                  float& f1, float& f2, float& f3) {
-    Eigen::Vector3f d = p2 - p1;
-    const float length = d.norm();
-    if (length == 0.0f) return false;
-    Eigen::Vector3f a = n1, b = n2;
-    const float angle1 = n1.dot(d) / length, angle2 = n2.dot(d) / length;
-    if (std::abs(angle1) < std::abs(angle2)) {  // acos(|a1|) > acos(|a2|): acos decreases
-        a = n2;
-        b = n1;
-        d = -d;
-        f3 = -angle2;
-    } else {
-        f3 = angle1;
+// The three FPFH bins of point p against a batch of neighbours: PCL's computePairFeatures (the
+// Darboux-frame angles between two oriented points, the frame built on the normal more parallel
+// to the line) and its 11 bins per angle, over structure-of-arrays input and without branches
+// (selects for the swap, a polynomial atan2), so that the loop vectorises. bins[k] packs
+// b1 | b2 << 8 | b3 << 16, or is ~0u for a degenerate pair (coincident points, or a line
+// parallel to the normal), which PCL skips too.
+struct NeighbourBatch {
+    std::vector<float> x, y, z, nx, ny, nz;
+    std::vector<std::uint32_t> index, bins;
+    std::size_t size = 0;
+    void clear() { size = 0; }
+    void push(std::uint32_t j, const float* p, const float* n) {
+        if (size == index.size()) {
+            const std::size_t grown = std::max<std::size_t>(64, 2 * size);
+            for (auto* v : {&x, &y, &z, &nx, &ny, &nz}) v->resize(grown);
+            index.resize(grown);
+            bins.resize(grown);
+        }
+        x[size] = p[0], y[size] = p[1], z[size] = p[2];
+        nx[size] = n[0], ny[size] = n[1], nz[size] = n[2];
+        index[size++] = j;
     }
-    Eigen::Vector3f v = d.cross(a);
-    const float v_norm = v.norm();
-    if (v_norm == 0.0f) return false;
-    v /= v_norm;
-    const Eigen::Vector3f w = a.cross(v);
-    f2 = v.dot(b);
-    f1 = fastAtan2(w.dot(b), a.dot(b));
-    return true;
-}
+};
 
-int bin(float value, float lo, float hi) {
-    const int b = static_cast<int>(std::floor(kBins * (value - lo) / (hi - lo)));
-    return std::clamp(b, 0, kBins - 1);
+void pairBins(const float* p1, const float* n1, NeighbourBatch& batch) {
+    const float px = p1[0], py = p1[1], pz = p1[2], ax1 = n1[0], ay1 = n1[1], az1 = n1[2];
+    const float* __restrict x = batch.x.data();
+    const float* __restrict y = batch.y.data();
+    const float* __restrict z = batch.z.data();
+    const float* __restrict nx = batch.nx.data();
+    const float* __restrict ny = batch.ny.data();
+    const float* __restrict nz = batch.nz.data();
+    std::uint32_t* __restrict out = batch.bins.data();
+    const float pi = static_cast<float>(M_PI), half_pi = static_cast<float>(M_PI_2);
+    for (std::size_t k = 0; k < batch.size; ++k) {
+        float dx = x[k] - px, dy = y[k] - py, dz = z[k] - pz;
+        const float length2 = dx * dx + dy * dy + dz * dz;
+        const float inverse_length = 1.0f / std::sqrt(std::max(length2, 1e-30f));
+        const float angle1 = (ax1 * dx + ay1 * dy + az1 * dz) * inverse_length;
+        const float angle2 = (nx[k] * dx + ny[k] * dy + nz[k] * dz) * inverse_length;
+        const bool swap = std::abs(angle1) < std::abs(angle2);
+        const float ax = swap ? nx[k] : ax1, ay = swap ? ny[k] : ay1, az = swap ? nz[k] : az1;
+        const float bx = swap ? ax1 : nx[k], by = swap ? ay1 : ny[k], bz = swap ? az1 : nz[k];
+        const float sign = swap ? -1.0f : 1.0f;
+        dx *= sign, dy *= sign, dz *= sign;
+        const float f3 = swap ? -angle2 : angle1;
+        float vx = dy * az - dz * ay, vy = dz * ax - dx * az, vz = dx * ay - dy * ax;  // d × a
+        const float v_norm2 = vx * vx + vy * vy + vz * vz;
+        const float inverse_v = 1.0f / std::sqrt(std::max(v_norm2, 1e-30f));
+        vx *= inverse_v, vy *= inverse_v, vz *= inverse_v;
+        const float wx = ay * vz - az * vy, wy = az * vx - ax * vz, wz = ax * vy - ay * vx;  // a × v
+        const float f2 = vx * bx + vy * by + vz * bz;
+        // f1 = atan2(w·b, a·b) to 2e-4 rad (0.01°) by a polynomial after range reduction: the
+        // bins are 0.57 rad wide, and libm's atan2f was a fifth of the feature time.
+        const float ty = wx * bx + wy * by + wz * bz, tx = ax * bx + ay * by + az * bz;
+        const float abs_x = std::abs(tx), abs_y = std::abs(ty);
+        const float hi = std::max(std::max(abs_x, abs_y), 1e-30f);
+        const float a = std::min(abs_x, abs_y) / hi, s2 = a * a;
+        float r = ((-0.0464964749f * s2 + 0.15931422f) * s2 - 0.327622764f) * s2 * a + a;
+        r = abs_y > abs_x ? half_pi - r : r;
+        r = tx < 0.0f ? pi - r : r;
+        const float f1 = ty < 0.0f ? -r : r;
+        // Bins as bin(): 11 per range, clamped; truncation equals floor for the values >= lo
+        // and the clamp catches the rest.
+        auto binOf = [](float unit) {  // unit: the value mapped to [0, 1]
+            return std::min(std::max(static_cast<int>(static_cast<float>(kBins) * unit), 0), kBins - 1);
+        };
+        const int b1 = binOf((f1 + pi) * (0.5f / pi)), b2 = binOf((f2 + 1.0f) * 0.5f), b3 = binOf((f3 + 1.0f) * 0.5f);
+        const bool valid = length2 > 0.0f && v_norm2 > 0.0f;
+        out[k] = valid ? static_cast<std::uint32_t>(b1 | (kBins + b2) << 8 | (2 * kBins + b3) << 16) : ~0u;
+    }
 }
 
 }  // namespace
 
-std::vector<Fpfh> computeFpfh(const PointCloud& cloud, float radius_m) {
-    if (!cloud.hasNormals()) throw ParameterError("FPFH needs normals: estimate them first");
+std::vector<Fpfh> computeFpfh(const PointCloud& input, float radius_m) {
+    if (!input.hasNormals()) throw ParameterError("FPFH needs normals: estimate them first");
     if (!(radius_m > 0)) throw ParameterError("FPFH radius must be a positive number of metres");
-    const std::size_t n = cloud.size();
+    const std::size_t n = input.size();
+    // Work on a copy in grid order: a point's neighbours then lie close together in memory (the
+    // downsampled clouds come in hash order, which scatters them). Mapped back at the end.
+    const std::vector<std::uint32_t> order = ann::RadiusGrid(input.positions, radius_m).order();
+    PointCloud cloud;
+    cloud.positions.resize(3 * n);
+    cloud.normals.resize(3 * n);
+    for (std::size_t k = 0; k < n; ++k) {
+        std::memcpy(&cloud.positions[3 * k], &input.positions[3 * std::size_t(order[k])], 12);
+        std::memcpy(&cloud.normals[3 * k], &input.normals[3 * std::size_t(order[k])], 12);
+    }
     const ann::RadiusGrid grid(cloud.positions, radius_m);
     // Simplified point feature histograms, then each point's weighted sum over its neighbours.
     // The pair features of i and j are the same seen from either end (the Darboux frame is built
     // on whichever normal is more parallel to the line, and f3 changes sign with the direction as
-    // the swap does), so each unordered pair is computed once, from its lower index, and counted
+    // the swap does), so each unordered pair is computed once (forEachLaterNeighbour) and counted
     // in both histograms: per-thread raw counts, summed and scaled to 100 / neighbours afterwards.
     // The neighbours are searched again in the second pass rather than stored: a grid query is
     // cheap next to the pair features, and lists of hundreds of neighbours per point are not.
+    // (The pair features run over each point's batch of later neighbours at once: 0.12 → 0.07 s
+    // for the room's two clouds once the loop vectorised.)
     struct Counts {
         std::vector<std::array<std::uint32_t, 33>> bins;
         std::vector<std::uint32_t> neighbours;
@@ -175,21 +217,24 @@ std::vector<Fpfh> computeFpfh(const PointCloud& cloud, float radius_m) {
     tbb::enumerable_thread_specific<Counts> per_thread([n] {
         return Counts{std::vector<std::array<std::uint32_t, 33>>(n, std::array<std::uint32_t, 33>{}), std::vector<std::uint32_t>(n, 0)};
     });
+    tbb::enumerable_thread_specific<NeighbourBatch> batches;
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& range) {
         Counts& local = per_thread.local();
+        NeighbourBatch& batch = batches.local();
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
-            const Eigen::Vector3f p = cloud.position(i), np = cloud.normal(i);
-            grid.forEachNeighbour(&cloud.positions[3 * i], [&](std::uint32_t j, float) {
-                if (j <= i) return;
-                ++local.neighbours[i];
-                ++local.neighbours[j];
-                float f1, f2, f3;
-                if (!pairFeatures(p, np, cloud.position(j), cloud.normal(j), f1, f2, f3)) return;
-                const std::size_t b1 = static_cast<std::size_t>(bin(f1, -static_cast<float>(M_PI), static_cast<float>(M_PI)));
-                const std::size_t b2 = static_cast<std::size_t>(kBins + bin(f2, -1.0f, 1.0f));
-                const std::size_t b3 = static_cast<std::size_t>(2 * kBins + bin(f3, -1.0f, 1.0f));
-                for (auto* h : {&local.bins[i], &local.bins[j]}) ++(*h)[b1], ++(*h)[b2], ++(*h)[b3];
+            batch.clear();
+            grid.forEachLaterNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j, float) {
+                batch.push(j, &cloud.positions[3 * std::size_t(j)], &cloud.normals[3 * std::size_t(j)]);
             });
+            pairBins(&cloud.positions[3 * i], &cloud.normals[3 * i], batch);
+            local.neighbours[i] += static_cast<std::uint32_t>(batch.size);
+            for (std::size_t k = 0; k < batch.size; ++k) {
+                const std::uint32_t j = batch.index[k], packed = batch.bins[k];
+                ++local.neighbours[j];
+                if (packed == ~0u) continue;
+                for (auto* h : {&local.bins[i], &local.bins[j]})
+                    ++(*h)[packed & 0xff], ++(*h)[(packed >> 8) & 0xff], ++(*h)[packed >> 16];
+            }
         }
     });
     std::vector<Fpfh> spfh(n);
@@ -205,27 +250,47 @@ std::vector<Fpfh> computeFpfh(const PointCloud& cloud, float radius_m) {
             for (std::size_t b = 0; b < 33; ++b) spfh[i][b] = static_cast<float>(bins[b]) * increment;
         }
     });
+    // Second pass, each pair once again: i gains w·spfh[j] and j gains w·spfh[i], w = 1 / d².
+    // What j gains goes to the accumulator of i's chunk; chunks are fixed ranges, each run by one
+    // task and summed in chunk order, so the sums do not depend on the thread count or timing.
+    constexpr std::size_t kChunks = 4;
+    const std::size_t chunk_size = (n + kChunks - 1) / kChunks;
+    std::vector<std::vector<Fpfh>> gained(kChunks);
+    tbb::parallel_for(std::size_t(0), kChunks, [&](std::size_t c) {
+        std::vector<Fpfh>& to = gained[c];
+        to.assign(n, Fpfh{});
+        std::vector<std::pair<std::uint32_t, float>> later;  // (j, weight)
+        for (std::size_t i = c * chunk_size; i < std::min(n, (c + 1) * chunk_size); ++i) {
+            later.clear();
+            grid.forEachLaterNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j, float d2) {
+                if (d2 > 0.0f) later.emplace_back(j, 1.0f / d2);
+            });
+            Fpfh& own = to[i];
+            const Fpfh& mine = spfh[i];
+            for (const auto& [j, weight] : later) {
+                const Fpfh& theirs = spfh[j];
+                Fpfh& their = to[j];
+                for (std::size_t b = 0; b < 33; ++b) {
+                    own[b] += weight * theirs[b];
+                    their[b] += weight * mine[b];
+                }
+            }
+        }
+    }, tbb::simple_partitioner());
     std::vector<Fpfh> out(n);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 256), [&](const auto& range) {
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
-            Fpfh& h = out[i];
-            h.fill(0.0f);
-            // Neighbours weighted by 1 / d², each of the three sub-histograms normalised to 100.
-            float sums[3] = {0, 0, 0};
-            grid.forEachNeighbour(&cloud.positions[3 * i], [&](std::uint32_t j, float d2) {
-                if (j == i || d2 <= 0.0f) return;
-                const float weight = 1.0f / d2;
-                for (std::size_t b = 0; b < 33; ++b) h[b] += weight * spfh[j][b];
-            });
-            for (int s = 0; s < 3; ++s)
-                for (int b = 0; b < kBins; ++b) sums[s] += h[static_cast<std::size_t>(s * kBins + b)];
-            for (int s = 0; s < 3; ++s) {
-                const float scale = sums[s] > 0 ? 100.0f / sums[s] : 0.0f;
-                for (int b = 0; b < kBins; ++b) {
-                    float& v = h[static_cast<std::size_t>(s * kBins + b)];
-                    v *= scale;
-                }
+            Fpfh h = gained[0][i];
+            for (std::size_t c = 1; c < kChunks; ++c)
+                for (std::size_t b = 0; b < 33; ++b) h[b] += gained[c][i][b];
+            // Each of the three sub-histograms normalised to 100.
+            for (int sub = 0; sub < 3; ++sub) {
+                float sum = 0.0f;
+                for (int b = 0; b < kBins; ++b) sum += h[static_cast<std::size_t>(sub * kBins + b)];
+                const float scale = sum > 0 ? 100.0f / sum : 0.0f;
+                for (int b = 0; b < kBins; ++b) h[static_cast<std::size_t>(sub * kBins + b)] *= scale;
             }
+            out[order[i]] = h;
         }
     });
     return out;

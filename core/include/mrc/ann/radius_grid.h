@@ -36,13 +36,47 @@ public:
                 }
     }
 
+    // Calls visit(j, squared_distance) for the neighbours j of point i that come after it: in
+    // its own cell those later in order(), in the other cells those of the 13 cells in the
+    // forward half of its 26 neighbours. Over all i, each unordered pair of points within the
+    // radius is visited exactly once, at half the cost of full queries.
+    template <typename Visit>
+    void forEachLaterNeighbour(std::uint32_t i, Visit&& visit) const {
+        const float* p = &xyz_[3 * static_cast<std::size_t>(i)];
+        const Eigen::Vector3f q(p[0], p[1], p[2]);
+        const Eigen::Vector3i cell = voxelOf(q, inverse_cell_);
+        auto scan = [&](std::uint32_t first, std::uint32_t last) {
+            for (std::uint32_t k = first; k < last; ++k) {
+                const std::uint32_t j = order_[k];
+                const float* o = &xyz_[3 * static_cast<std::size_t>(j)];
+                const float ex = o[0] - q.x(), ey = o[1] - q.y(), ez = o[2] - q.z();
+                const float d2 = ex * ex + ey * ey + ez * ez;
+                if (d2 <= radius2_) visit(j, d2);
+            }
+        };
+        const std::int64_t own = table_.find(voxelKey(cell));
+        scan(position_[i] + 1, start_[static_cast<std::size_t>(own) + 1]);
+        for (int dz = 0; dz <= 1; ++dz)
+            for (int dy = dz ? -1 : 0; dy <= 1; ++dy)
+                for (int dx = (dz || dy) ? -1 : 1; dx <= 1; ++dx) {
+                    const std::int64_t slot = table_.find(voxelKey(cell + Eigen::Vector3i(dx, dy, dz)));
+                    if (slot >= 0) scan(start_[static_cast<std::size_t>(slot)], start_[static_cast<std::size_t>(slot) + 1]);
+                }
+    }
+
+    // Point indices grouped by cell (cells in order of first occupancy, points in input order
+    // within a cell). A cloud copied in this order gives a grid whose order is the identity and
+    // whose neighbours lie close in memory.
+    const std::vector<std::uint32_t>& order() const { return order_; }
+
 private:
     const FloatArray& xyz_;
     float radius2_;
     float inverse_cell_;
     VoxelTable table_;
     std::vector<std::uint32_t> start_;  // per cell slot: first position in order_ (plus a sentinel)
-    std::vector<std::uint32_t> order_;  // point indices grouped by cell
+    std::vector<std::uint32_t> order_;     // point indices grouped by cell
+    std::vector<std::uint32_t> position_;  // per point: its position in order_
 };
 
 }  // namespace mrc::ann
