@@ -8,6 +8,7 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <algorithm>
 #include <numeric>
@@ -29,14 +30,17 @@ struct Neighbour {
     float first = 0, second = 0;  // squared descriptor distances to the nearest and second nearest
 };
 
+// The k (1 or 2) nearest descriptors of the queries; only of those flagged in `wanted` when it
+// is not empty (the others stay index -1).
 std::vector<Neighbour> nearest(const std::vector<Fpfh>& queries, const pcl::KdTreeFLANN<pcl::FPFHSignature33>& tree,
-                               int k) {
+                               int k, const std::vector<std::uint8_t>& wanted = {}) {
     std::vector<Neighbour> result(queries.size());
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, queries.size(), 256), [&](const auto& range) {
         std::vector<int> indices(static_cast<std::size_t>(k));
         std::vector<float> squared(static_cast<std::size_t>(k));
         pcl::FPFHSignature33 q;
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
+            if (!wanted.empty() && !wanted[i]) continue;
             std::copy(queries[i].begin(), queries[i].end(), q.histogram);
             const int found = tree.nearestKSearch(q, k, indices, squared);
             if (found >= 1) result[i] = {indices[0], squared[0], found >= 2 ? squared[1] : std::numeric_limits<float>::max()};
@@ -62,12 +66,25 @@ Correspondences matchFeatures(const PointCloud& source, const std::vector<Fpfh>&
     pcl::KdTreeFLANN<pcl::FPFHSignature33> target_tree, source_tree;
     target_tree.setEpsilon(params.search_epsilon);
     source_tree.setEpsilon(params.search_epsilon);
-    target_tree.setInputCloud(toPcl(target_features));
-    const auto forward = nearest(source_features, target_tree, 2);
+    // The source tree (for the mutual check) is built while the forward search runs.
+    std::vector<Neighbour> forward;
+    tbb::parallel_invoke(
+        [&] {
+            target_tree.setInputCloud(toPcl(target_features));
+            // The second nearest only serves the ratio test; a 2-nearest search prunes less than a 1-nearest.
+            forward = nearest(source_features, target_tree, params.ratio < 1.0f ? 2 : 1);
+        },
+        [&] {
+            if (params.mutual) source_tree.setInputCloud(toPcl(source_features));
+        });
     std::vector<Neighbour> backward;
     if (params.mutual) {
-        source_tree.setInputCloud(toPcl(source_features));
-        backward = nearest(target_features, source_tree, 1);
+        // The mutual check reads the backward match only of targets that some source point chose:
+        // search from those alone (on the synthetic room, about half of the targets).
+        std::vector<std::uint8_t> chosen(target.size(), 0);
+        for (const Neighbour& n : forward)
+            if (n.index >= 0) chosen[static_cast<std::size_t>(n.index)] = 1;
+        backward = nearest(target_features, source_tree, 1, chosen);
     }
     struct Pair {
         std::uint32_t source, target;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
 #include <chrono>
@@ -94,8 +95,14 @@ private:
 
 PointCloud subset(const PointCloud& cloud, const filters::Indices& keep) {
     PointCloud out;
-    out.positions.resize(3 * keep.size());
-    for (std::size_t i = 0; i < keep.size(); ++i) std::memcpy(&out.positions[3 * i], &cloud.positions[3 * keep[i]], 12);
+    {
+        const SkipZeroFillScope every_point_is_copied;  // zero-filling first cost as much as the copy
+        out.positions.resize(3 * keep.size());
+    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, keep.size(), 16384), [&](const auto& range) {
+        for (std::size_t i = range.begin(); i < range.end(); ++i)
+            std::memcpy(&out.positions[3 * i], &cloud.positions[3 * std::size_t(keep[i])], 12);
+    });
     return out;
 }
 
