@@ -183,6 +183,8 @@ int main() {
     const double ours_s = since(o0);
     const double peak_ratio = static_cast<double>(g_peak.load() - before) / static_cast<double>(input_bytes);
     for (const auto& stage : result.timings) std::printf("  %-10s %.3f s\n", stage.stage.c_str(), stage.seconds);
+    std::printf("  end to end %.3f s (goal <= 0.5 s), error %.3f deg / %.2f mm (goal <= 0.1 deg / 2 mm)\n", ours_s,
+                errors(result.transform, truth).rotation_deg, errors(result.transform, truth).translation_mm);
     {
         // VGICP alone from the coarse pose, on the fine-stage clouds (covariances included).
         const auto source = mrc::registration::voxelDownsample(mrc::filters::gaussianCentres(scene.reconstruction, {}), 0.05f);

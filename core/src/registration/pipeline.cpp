@@ -120,7 +120,37 @@ RegistrationResult cancelled(RegistrationResult result) {
 
 }  // namespace
 
-RegistrationResult registerAssets(const AssetData& source_data, const PointCloud& target_cloud, const PipelineParams& params,
+namespace {
+
+// The source by reference, whichever kind it is.
+using SourceRef = std::variant<const PointCloud*, const GaussianCloud*, const TriangleMesh*>;
+
+RegistrationResult registerSource(SourceRef source_data, const PointCloud& target_cloud, const PipelineParams& params,
+                                  const Transform& initial, const PipelineProgress& progress);
+
+}  // namespace
+
+RegistrationResult registerAssets(const AssetData& source, const PointCloud& target, const PipelineParams& params,
+                                  const Transform& initial, const PipelineProgress& progress) {
+    const SourceRef ref = std::visit([](const auto& data) { return SourceRef(&data); }, source);
+    return registerSource(ref, target, params, initial, progress);
+}
+RegistrationResult registerAssets(const GaussianCloud& source, const PointCloud& target, const PipelineParams& params,
+                                  const Transform& initial, const PipelineProgress& progress) {
+    return registerSource(&source, target, params, initial, progress);
+}
+RegistrationResult registerAssets(const PointCloud& source, const PointCloud& target, const PipelineParams& params,
+                                  const Transform& initial, const PipelineProgress& progress) {
+    return registerSource(&source, target, params, initial, progress);
+}
+RegistrationResult registerAssets(const TriangleMesh& source, const PointCloud& target, const PipelineParams& params,
+                                  const Transform& initial, const PipelineProgress& progress) {
+    return registerSource(&source, target, params, initial, progress);
+}
+
+namespace {
+
+RegistrationResult registerSource(SourceRef source_data, const PointCloud& target_cloud, const PipelineParams& params,
                                   const Transform& initial, const PipelineProgress& progress) {
     const auto start = Clock::now();
     RegistrationResult result;
@@ -130,7 +160,8 @@ RegistrationResult registerAssets(const AssetData& source_data, const PointCloud
     // Source points and filters.
     PointCloud source;
     const auto& sf = params.source;
-    if (const auto* splats = std::get_if<GaussianCloud>(&source_data)) {
+    if (const auto* const* splat_source = std::get_if<const GaussianCloud*>(&source_data)) {
+        const GaussianCloud* splats = *splat_source;
         result.source_points = splats->size();
         filters::Indices keep = filters::allIndices(splats->size());
         // The filters read an empty index list as "all", so the chain stops once nothing is left.
@@ -146,10 +177,10 @@ RegistrationResult registerAssets(const AssetData& source_data, const PointCloud
         }
         if (!keep.empty()) source = filters::gaussianCentres(*splats, keep);
     } else {
-        if (const auto* mesh = std::get_if<TriangleMesh>(&source_data))
-            source = sf.mesh_surface_samples ? filters::sampleMeshSurface(*mesh, sf.mesh_surface_samples) : filters::meshVertices(*mesh);
+        if (const auto* const* mesh = std::get_if<const TriangleMesh*>(&source_data))
+            source = sf.mesh_surface_samples ? filters::sampleMeshSurface(**mesh, sf.mesh_surface_samples) : filters::meshVertices(**mesh);
         else
-            source = std::get<PointCloud>(source_data);
+            source = *std::get<const PointCloud*>(source_data);
         result.source_points = source.size();
         if (sf.enabled) {
             filters::Indices keep = filters::sphereCrop(source.positions, {}, sf.crop_centre_m.cast<float>(), static_cast<float>(sf.crop_radius_m));
@@ -272,6 +303,8 @@ RegistrationResult registerAssets(const AssetData& source_data, const PointCloud
     result.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;
 }
+
+}  // namespace
 
 nlohmann::json toJson(const PipelineParams& p) {
     return {{"source_filters",

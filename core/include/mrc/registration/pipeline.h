@@ -100,6 +100,14 @@ using PipelineProgress = std::function<bool(const std::string& stage, double fra
 // scan. With `initial` (and coarse = None) the fine stage starts there.
 RegistrationResult registerAssets(const AssetData& source, const PointCloud& target, const PipelineParams& params = {},
                                   const Transform& initial = {}, const PipelineProgress& progress = {});
+// The same for a source held on its own: without these, passing a GaussianCloud would build a
+// temporary AssetData, a copy of every splat (about 50 ms for a million at SH degree 3).
+RegistrationResult registerAssets(const GaussianCloud& source, const PointCloud& target, const PipelineParams& params = {},
+                                  const Transform& initial = {}, const PipelineProgress& progress = {});
+RegistrationResult registerAssets(const PointCloud& source, const PointCloud& target, const PipelineParams& params = {},
+                                  const Transform& initial = {}, const PipelineProgress& progress = {});
+RegistrationResult registerAssets(const TriangleMesh& source, const PointCloud& target, const PipelineParams& params = {},
+                                  const Transform& initial = {}, const PipelineProgress& progress = {});
 
 nlohmann::json toJson(const PipelineParams& params);
 // The result document (schema "mrcompare.registration/1", see docs/registration-result.md).
