@@ -2,6 +2,8 @@
 
 #include "mrc/util/error.h"
 
+#include <cstring>
+
 namespace mrc::ann {
 
 RadiusGrid::RadiusGrid(const FloatArray& xyz, float radius_m)
@@ -20,9 +22,11 @@ RadiusGrid::RadiusGrid(const FloatArray& xyz, float radius_m)
     order_.resize(n);
     std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
     position_.resize(n);
+    grouped_xyz_.resize(3 * n);
     for (std::size_t i = 0; i < n; ++i) {
         position_[i] = fill[slot[i]]++;
         order_[position_[i]] = static_cast<std::uint32_t>(i);
+        std::memcpy(&grouped_xyz_[3 * std::size_t(position_[i])], &xyz[3 * i], 12);
     }
 }
 

@@ -10,6 +10,7 @@
 
 #include <tbb/blocked_range.h>
 #include <algorithm>
+#include <chrono>
 #include <memory>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
@@ -61,8 +62,14 @@ std::vector<Eigen::Matrix3d> pointCovariances(const PointCloud& cloud, int k) {
         std::nth_element(kth.begin(), kth.begin() + static_cast<std::ptrdiff_t>(kth.size() / 2), kth.end());
         radius = 1.5f * std::sqrt(kth[kth.size() / 2]);
     }
-    std::unique_ptr<ann::RadiusGrid> grid;
-    if (radius > 0.0f && std::isfinite(radius)) grid = std::make_unique<ann::RadiusGrid>(cloud.positions, radius);
+    // A second grid, 1.3 x coarser, catches most of the rest: on noisy splat centres a quarter of
+    // the points had fewer than k within the first radius, and their k-d tree queries were half
+    // of the covariances' time (65 k points: 0.14 → 0.10 s; 1.6x, 2x and 2.5x were slower).
+    std::vector<ann::RadiusGrid> grids;
+    if (radius > 0.0f && std::isfinite(radius)) {
+        grids.emplace_back(cloud.positions, radius);
+        grids.emplace_back(cloud.positions, 1.3f * radius);
+    }
     std::vector<Eigen::Matrix3d> covariances(n);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& range) {
         std::vector<int> nn;
@@ -70,12 +77,13 @@ std::vector<Eigen::Matrix3d> pointCovariances(const PointCloud& cloud, int k) {
         std::vector<std::pair<float, std::uint32_t>> found;
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
             nn.clear();
-            if (grid) {
+            for (const ann::RadiusGrid& grid : grids) {
                 found.clear();
-                grid->forEachNeighbour(&cloud.positions[3 * i], [&](std::uint32_t j, float dd) { found.emplace_back(dd, j); });
+                grid.forEachNeighbour(&cloud.positions[3 * i], [&](std::uint32_t j, float dd) { found.emplace_back(dd, j); });
                 if (static_cast<int>(found.size()) >= k) {
                     std::nth_element(found.begin(), found.begin() + (k - 1), found.end());
                     for (int m = 0; m < k; ++m) nn.push_back(static_cast<int>(found[static_cast<std::size_t>(m)].second));
+                    break;
                 }
             }
             if (nn.empty()) tree.knn(&cloud.positions[3 * i], k, nn, d2);
@@ -91,7 +99,10 @@ std::vector<Eigen::Matrix3d> pointCovariances(const PointCloud& cloud, int k) {
                 covariances[i] = Eigen::Matrix3d::Identity() * 1e-4;
                 continue;
             }
-            const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(c / static_cast<double>(nn.size()));
+            // The closed-form 3x3 solver: a few times faster than the iterative one, and the
+            // regularisation below keeps only the eigenvectors.
+            Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+            eigen.computeDirect(c / static_cast<double>(nn.size()));
             const Eigen::Vector3d values(1e-3, 1.0, 1.0);  // ascending eigenvalues: the normal first
             covariances[i] = eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
         }
@@ -149,6 +160,8 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
 
     const bool uses_covariances = params.method == FineMethod::Gicp || params.method == FineMethod::Vgicp;
     std::vector<Eigen::Matrix3d> source_cov, target_cov;
+    using Clock = std::chrono::steady_clock;
+    const auto preparation_start = Clock::now();
     if (uses_covariances) {
         source_cov = pointCovariances(source, params.covariance_neighbours);
         target_cov = pointCovariances(target, params.covariance_neighbours);
@@ -174,6 +187,9 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
         tree = std::make_unique<ann::KdTree3>(target.positions);
     }
     const double max_distance2 = params.max_correspondence_m * params.max_correspondence_m;
+    const auto iterations_start = Clock::now();
+    result.preparation_seconds = std::chrono::duration<double>(iterations_start - preparation_start).count();
+    auto finish = [&] { result.iteration_seconds = std::chrono::duration<double>(Clock::now() - iterations_start).count(); };
 
     // Deterministic reduction: a fixed split tree, so the floating-point sums (and the result) do
     // not depend on how busy the machine is — the same inputs give the same transform.
@@ -274,6 +290,7 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
         if (progress && !progress(iteration, record)) {
             result.validity.reasons.push_back("cancelled");
             result.transform = pose;
+            finish();
             return result;
         }
         if (step.head<3>().norm() < params.rotation_epsilon_rad && step.tail<3>().norm() < params.translation_epsilon_m) {
@@ -291,6 +308,7 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
         }
     }
     result.transform = pose;
+    finish();
     // Not converging within the iteration budget is a doubt worth saying, not a failure: the
     // pipeline's fitness check decides.
     result.validity.valid = current.inliers >= 6 && (result.validity.reasons.empty() || result.converged);

@@ -263,6 +263,8 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
         });
         result.transform = fine.transform;
         result.fine_history = fine.history;
+        result.fine_preparation_seconds = fine.preparation_seconds;
+        result.fine_iteration_seconds = fine.iteration_seconds;
         fine_valid = fine.validity.valid;
         for (const auto& reason : fine.validity.reasons) result.validity.reasons.push_back("fine: " + reason);
     }

@@ -35,6 +35,7 @@ PointCloud voxelDownsample(const PointCloud& cloud, float voxel_m) {
     struct Shard {
         std::vector<Eigen::Vector3d> sums, normal_sums, colour_sums;
         std::vector<std::uint32_t> counts;
+        std::vector<std::uint64_t> keys;
     };
     std::array<Shard, kShards> shards;
     auto shardOf = [](std::uint64_t key) { return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 62); };
@@ -46,6 +47,7 @@ PointCloud voxelDownsample(const PointCloud& cloud, float voxel_m) {
             const std::uint32_t v = table.insert(keys[i]);
             if (v == shard.counts.size()) {
                 shard.counts.push_back(0);
+                shard.keys.push_back(keys[i]);
                 shard.sums.emplace_back(Eigen::Vector3d::Zero());
                 if (normals) shard.normal_sums.emplace_back(Eigen::Vector3d::Zero());
                 if (colours) shard.colour_sums.emplace_back(Eigen::Vector3d::Zero());
@@ -57,16 +59,26 @@ PointCloud voxelDownsample(const PointCloud& cloud, float voxel_m) {
                 shard.colour_sums[v] += Eigen::Vector3d(cloud.colors[3 * i], cloud.colors[3 * i + 1], cloud.colors[3 * i + 2]);
         }
     });
-    std::size_t voxels = 0;
-    for (const Shard& shard : shards) voxels += shard.counts.size();
+    // Out in Morton order of the voxels, so that points near in space are near in memory: the
+    // neighbour searches of normals, FPFH and the fine stage's covariances then hit the cache
+    // (the fine stage's covariances of 65 k splat centres: 0.14 s in hash order, 0.10 s in Morton order).
+    struct Entry {
+        std::uint64_t morton;
+        std::uint32_t shard, voxel;
+    };
+    std::vector<Entry> entries;
+    for (std::uint32_t sh = 0; sh < kShards; ++sh)
+        for (std::uint32_t v = 0; v < shards[sh].counts.size(); ++v) entries.push_back({mortonOfVoxelKey(shards[sh].keys[v]), sh, v});
+    std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.morton < b.morton; });
+    const std::size_t voxels = entries.size();
     PointCloud out;
     out.positions.resize(3 * voxels);
     if (normals) out.normals.resize(3 * voxels);
     if (colours) out.colors.resize(3 * voxels);
-    std::size_t o = 0;
-    for (const Shard& shard : shards)
-        for (std::size_t v = 0; v < shard.counts.size(); ++v, ++o) {
-            const Eigen::Vector3d c = shard.sums[v] / shard.counts[v];
+    for (std::size_t o = 0; o < voxels; ++o) {
+        const Shard& shard = shards[entries[o].shard];
+        const std::size_t v = entries[o].voxel;
+        const Eigen::Vector3d c = shard.sums[v] / shard.counts[v];
             for (int k = 0; k < 3; ++k) out.positions[3 * o + k] = static_cast<float>(c[k]);
             if (normals) {
                 const Eigen::Vector3d nn = shard.normal_sums[v].norm() > 0 ? shard.normal_sums[v].normalized() : Eigen::Vector3d::UnitZ();

@@ -42,6 +42,8 @@ struct FineEstimate {
     std::vector<FineIteration> history;
     bool converged = false;
     Validity validity;
+    // Wall time of the preparation (per-point covariances, the voxel map) and of the iterations.
+    double preparation_seconds = 0, iteration_seconds = 0;
 };
 
 }  // namespace mrc

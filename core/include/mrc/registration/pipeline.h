@@ -83,6 +83,7 @@ struct RegistrationResult {
     TlsCliqueReport tls;
     MatchStats matching;
     std::vector<FineIteration> fine_history;
+    double fine_preparation_seconds = 0, fine_iteration_seconds = 0;  // the fine stage's split (its downsampling aside)
     // The coarse stage's input and verdict, for drawing: keypoint pairs (source frame, target
     // frame) and which of them the estimate kept.
     Correspondences coarse_correspondences;

@@ -19,6 +19,20 @@ inline std::uint64_t voxelKey(const Eigen::Vector3i& v) {
     return (static_cast<std::uint64_t>(v.x() + kOffset) & 0x1fffff) | ((static_cast<std::uint64_t>(v.y() + kOffset) & 0x1fffff) << 21) |
            ((static_cast<std::uint64_t>(v.z() + kOffset) & 0x1fffff) << 42);
 }
+// The key's three 21-bit coordinates interleaved (x lowest): sorting by it puts voxels near in
+// space mostly near in order (a Z-order curve).
+inline std::uint64_t mortonOfVoxelKey(std::uint64_t key) {
+    auto spread = [](std::uint64_t v) {  // bit i of v to bit 3i
+        v &= 0x1fffff;
+        v = (v | v << 32) & 0x1f00000000ffffull;
+        v = (v | v << 16) & 0x1f0000ff0000ffull;
+        v = (v | v << 8) & 0x100f00f00f00f00full;
+        v = (v | v << 4) & 0x10c30c30c30c30c3ull;
+        v = (v | v << 2) & 0x1249249249249249ull;
+        return v;
+    };
+    return spread(key) | spread(key >> 21) << 1 | spread(key >> 42) << 2;
+}
 inline Eigen::Vector3i voxelOf(const Eigen::Vector3f& p, float inverse_size) {
     return Eigen::Vector3i(static_cast<int>(std::floor(p.x() * inverse_size)), static_cast<int>(std::floor(p.y() * inverse_size)),
                            static_cast<int>(std::floor(p.z() * inverse_size)));
