@@ -11,6 +11,7 @@ target_link_libraries(mrc_bench_registration PRIVATE mrc_core MRC::PCL TBB::tbb 
 # GCC 12 warns (-Warray-bounds) inside Eigen's SSE loads as PCL's registration templates
 # instantiate them; the code is PCL's and Eigen's, not ours.
 target_compile_options(mrc_bench_registration PRIVATE -Wno-array-bounds)
+target_compile_definitions(mrc_bench_registration PRIVATE MRC_SHARED_DATA_DIR="${MRC_SHARED_DATA_DIR}")
 
 add_executable(mrc_bench_render bench_render.cpp)
 target_link_libraries(mrc_bench_render PRIVATE mrc_render mrc_core benchmark::benchmark PkgConfig::EPOXY mrc_project_options)

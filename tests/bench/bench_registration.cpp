@@ -5,6 +5,8 @@
 #include "heap_accounting.h"
 #include "open3d_baseline.h"
 #include "mrc/filters/filters.h"
+#include "mrc/io/load.h"
+#include "mrc/registration/result_export.h"
 #include "mrc/registration/max_clique.h"
 #include "mrc/registration/pipeline.h"
 #include "mrc/registration/preprocess.h"
@@ -22,6 +24,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 
 namespace {
 
@@ -105,6 +108,35 @@ void printCliqueSearch(const char* what, const mrc::Correspondences& c, const mr
     const auto clique = mrc::registration::maxClique(graph, tls.max_clique_time_s);
     std::printf("    max clique of %s %zu correspondences: graph %.4f s, clique %zu (%s, max core %zu) %.4f s\n", what, c.size(),
                 graph_s, clique.vertices.size(), clique.exact ? "exact" : "budget ran out", clique.max_core, since(q0));
+}
+
+// small_gicp's outdoor LiDAR pair (../shared/data/registration) against its reference pose: the
+// same three pipelines with the same parameters. Skipped with a message when the data is absent.
+void compareOnSharedLidarPair() {
+    const std::string dir = MRC_SHARED_DATA_DIR "/registration/";
+    if (!std::filesystem::exists(dir + "smallgicp-source.ply")) {
+        std::printf("\nShared LiDAR pair: not found in %s, skipped.\n", dir.c_str());
+        return;
+    }
+    const auto source = std::get<mrc::PointCloud>(mrc::io::load(dir + "smallgicp-source.ply").data);
+    const auto target = std::get<mrc::PointCloud>(mrc::io::load(dir + "smallgicp-target.ply").data);
+    const mrc::Transform reference = mrc::registration::readTransformFile(dir + "smallgicp-T_target_source.txt");
+    const auto o0 = Clock::now();
+    const auto ours = mrc::registration::registerAssets(source, target, mrc::registration::preset("paper-realworld"));
+    const double ours_s = since(o0);
+    double fpfh = 0, ransac = 0;
+    const auto p0 = Clock::now();
+    const mrc::Transform pcl_found = pclPipeline(source, target, fpfh, ransac);
+    const double pcl_s = since(p0);
+    const auto o3d_ransac = mrc::bench::open3dPipeline(source, target, false);
+    const auto o3d_fgr = mrc::bench::open3dPipeline(source, target, true);
+    std::printf("\nShared LiDAR pair (small_gicp, %zu / %zu points), against its reference pose:\n", source.size(), target.size());
+    printRow(ours.validity.valid ? "ours (valid)" : "ours (INVALID)", ours_s, errors(ours.transform, reference));
+    printRow("PCL: VoxelGrid + FPFH + RANSAC-prerejective + GICP", pcl_s, errors(pcl_found, reference));
+    printRow("Open3D 0.16: FPFH + RANSAC + ICP", o3d_ransac.total_seconds, errors(o3d_ransac.transform, reference));
+    printRow("Open3D 0.16: FPFH + FGR + ICP", o3d_fgr.total_seconds, errors(o3d_fgr.transform, reference));
+    const double fastest = std::min({pcl_s, o3d_ransac.total_seconds, o3d_fgr.total_seconds});
+    std::printf("Ratio on the LiDAR pair: ours is %.1fx faster than the fastest baseline (goal: >= 3x).\n", fastest / ours_s);
 }
 
 }  // namespace
@@ -228,5 +260,6 @@ int main() {
     const double fastest = std::min({pcl_s, open3d_ransac.total_seconds, open3d_fgr.total_seconds});
     std::printf("\nRatio: ours is %.1fx faster than the fastest baseline end to end (goal: >= 3x), %.1fx faster than PCL.\n",
                 fastest / ours_s, pcl_s / ours_s);
+    compareOnSharedLidarPair();
     return 0;
 }
