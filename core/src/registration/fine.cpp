@@ -13,6 +13,7 @@
 #include <chrono>
 #include <memory>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/parallel_reduce.h>
 
 namespace mrc::registration {
@@ -163,8 +164,9 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
     using Clock = std::chrono::steady_clock;
     const auto preparation_start = Clock::now();
     if (uses_covariances) {
-        source_cov = pointCovariances(source, params.covariance_neighbours);
-        target_cov = pointCovariances(target, params.covariance_neighbours);
+        // Side by side: each has serial parts (its k-d tree and grids) that the other's loop fills.
+        tbb::parallel_invoke([&] { source_cov = pointCovariances(source, params.covariance_neighbours); },
+                             [&] { target_cov = pointCovariances(target, params.covariance_neighbours); });
     }
     // VGICP: the target as voxels holding the mean of their points and of their covariances.
     std::vector<Voxel> voxels;
@@ -202,15 +204,24 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
                 std::vector<float> d2;
                 for (std::size_t i = range.begin(); i < range.end(); ++i) {
                     const Eigen::Vector3d q = pose.apply(source.position(i).cast<double>());
-                    auto accumulate = [&](const Eigen::Vector3d& mean, const Eigen::Matrix3d& information) {
+                    // The source covariance in the target frame, once per point (not per voxel).
+                    const Eigen::Matrix3d rotated = uses_covariances ? Eigen::Matrix3d(r * source_cov[i] * r.transpose())
+                                                                     : Eigen::Matrix3d::Zero();
+                    // The Jacobian of residual d = mean - q is J = [S, -I] with S = skew(q) (a left
+                    // perturbation), so JᵀMJ = [[SᵀMS, -SᵀM], [-MS, M]] and JᵀMd = [SᵀMd; -Md]:
+                    // written in 3x3 blocks, a third of the work of the 6x6 products.
+                    const Eigen::Matrix3d S = skew(q);
+                    auto accumulate = [&](const Eigen::Vector3d& mean, const Eigen::Matrix3d& M) {
                         const Eigen::Vector3d d = mean - q;
-                        Eigen::Matrix<double, 3, 6> J;
-                        J.leftCols<3>() = skew(q);  // d(residual)/d(rotation) for a left perturbation
-                        J.rightCols<3>() = -Eigen::Matrix3d::Identity();
-                        const Eigen::Matrix<double, 6, 3> JtM = J.transpose() * information;
-                        acc.H += JtM * J;
-                        acc.b += JtM * d;
-                        acc.cost += d.dot(information * d);
+                        const Eigen::Matrix3d MS = M * S;
+                        const Eigen::Vector3d Md = M * d;
+                        acc.H.topLeftCorner<3, 3>() += S.transpose() * MS;
+                        acc.H.topRightCorner<3, 3>() -= MS.transpose();
+                        acc.H.bottomLeftCorner<3, 3>() -= MS;
+                        acc.H.bottomRightCorner<3, 3>() += M;
+                        acc.b.head<3>() += S.transpose() * Md;
+                        acc.b.tail<3>() -= Md;
+                        acc.cost += d.dot(Md);
                         ++acc.inliers;
                     };
                     if (params.method == FineMethod::Vgicp) {
@@ -224,7 +235,7 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
                             if (slot < 0) continue;
                             const Voxel& v = voxels[static_cast<std::size_t>(slot)];
                             if ((v.mean - q).squaredNorm() > max_distance2) continue;
-                            accumulate(v.mean, (v.covariance + r * source_cov[i] * r.transpose()).inverse());
+                            accumulate(v.mean, (v.covariance + rotated).inverse());
                         }
                         continue;
                     }
@@ -239,7 +250,7 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
                         const Eigen::Vector3d n = target.normal(j).cast<double>();
                         information = n * n.transpose();
                     } else {
-                        information = (target_cov[j] + r * source_cov[i] * r.transpose()).inverse();
+                        information = (target_cov[j] + rotated).inverse();
                     }
                     accumulate(target.position(j).cast<double>(), information);
                 }
@@ -267,6 +278,9 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
         for (int tries = 0; tries < 10 && !accepted; ++tries) {
             const Matrix6 damped = current.H + lambda * Matrix6(current.H.diagonal().asDiagonal()) + 1e-12 * Matrix6::Identity();
             step = damped.ldlt().solve(-current.b);
+            // A step below the tolerances changes nothing worth a linearisation: converged. (Before
+            // this, reaching the minimum cost ten rejected tries, each a full linearisation.)
+            if (step.head<3>().norm() < params.rotation_epsilon_rad && step.tail<3>().norm() < params.translation_epsilon_m) break;
             candidate = exponential(step, pose);
             next = linearise(candidate);
             // Costs over different inlier sets are compared per inlier.
@@ -280,7 +294,7 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
             }
         }
         if (!accepted) {
-            result.converged = true;  // no step improves: at a minimum
+            result.converged = true;  // no step improves, or the step is negligible: at a minimum
             break;
         }
         pose = candidate;
