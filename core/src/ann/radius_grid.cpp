@@ -13,8 +13,12 @@ RadiusGrid::RadiusGrid(const FloatArray& xyz, float radius_m)
     std::vector<std::uint32_t> slot(n);
     std::vector<std::uint32_t> counts;
     for (std::size_t i = 0; i < n; ++i) {
-        slot[i] = table_.insert(voxelKey(voxelOf(Eigen::Vector3f(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]), inverse_cell_)));
-        if (slot[i] == counts.size()) counts.push_back(0);
+        const Eigen::Vector3i cell = voxelOf(Eigen::Vector3f(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]), inverse_cell_);
+        slot[i] = table_.insert(voxelKey(cell));
+        if (slot[i] == counts.size()) {
+            counts.push_back(0);
+            cells_.push_back(cell);
+        }
         ++counts[slot[i]];
     }
     start_.assign(counts.size() + 1, 0);
@@ -28,6 +32,25 @@ RadiusGrid::RadiusGrid(const FloatArray& xyz, float radius_m)
         order_[position_[i]] = static_cast<std::uint32_t>(i);
         std::memcpy(&grouped_xyz_[3 * std::size_t(position_[i])], &xyz[3 * i], 12);
     }
+}
+
+void RadiusGrid::gatherCandidates(std::size_t c, Candidates& out) const {
+    out.index.clear();
+    out.x.clear();
+    out.y.clear();
+    out.z.clear();
+    for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const std::int64_t slot = table_.find(voxelKey(cells_[c] + Eigen::Vector3i(dx, dy, dz)));
+                if (slot < 0) continue;
+                for (std::uint32_t k = start_[static_cast<std::size_t>(slot)]; k < start_[static_cast<std::size_t>(slot) + 1]; ++k) {
+                    out.index.push_back(order_[k]);
+                    out.x.push_back(grouped_xyz_[3 * std::size_t(k)]);
+                    out.y.push_back(grouped_xyz_[3 * std::size_t(k) + 1]);
+                    out.z.push_back(grouped_xyz_[3 * std::size_t(k) + 2]);
+                }
+            }
 }
 
 }  // namespace mrc::ann

@@ -10,6 +10,7 @@
 
 #include <tbb/blocked_range.h>
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <memory>
 #include <tbb/parallel_for.h>
@@ -72,40 +73,78 @@ std::vector<Eigen::Matrix3d> pointCovariances(const PointCloud& cloud, int k) {
         grids.emplace_back(cloud.positions, 1.3f * radius);
     }
     std::vector<Eigen::Matrix3d> covariances(n);
+    auto covarianceOf = [&](const std::vector<int>& nn) -> Eigen::Matrix3d {
+        if (nn.size() < 3) return Eigen::Matrix3d::Identity() * 1e-4;
+        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+        for (int j : nn) mean += cloud.position(static_cast<std::size_t>(j)).cast<double>();
+        mean /= static_cast<double>(nn.size());
+        Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+        for (int j : nn) {
+            const Eigen::Vector3d d = cloud.position(static_cast<std::size_t>(j)).cast<double>() - mean;
+            c += d * d.transpose();
+        }
+        // The closed-form 3x3 solver: a few times faster than the iterative one, and the
+        // regularisation below keeps only the eigenvectors.
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+        eigen.computeDirect(c / static_cast<double>(nn.size()));
+        const Eigen::Vector3d values(1e-3, 1.0, 1.0);  // ascending eigenvalues: the normal first
+        return eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
+    };
+    // Most points: cell by cell over the first grid, the cell's candidates gathered once and
+    // their distances computed in one vectorised loop per point (the 0.05 m room clouds: 0.16 → 0.14 s).
+    std::vector<std::uint8_t> pending(n, grids.empty() ? 1 : 0);
+    if (!grids.empty()) {
+        const ann::RadiusGrid& grid = grids.front();
+        const float radius2 = radius * radius;
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, grid.cellCount(), 16), [&](const auto& range) {
+            ann::RadiusGrid::Candidates candidates;
+            std::vector<float> d2;
+            std::vector<std::pair<float, std::uint32_t>> found;
+            std::vector<int> nn;
+            for (std::size_t c = range.begin(); c < range.end(); ++c) {
+                grid.gatherCandidates(c, candidates);
+                const std::size_t m = candidates.index.size();
+                d2.resize(m);
+                for (const std::uint32_t i : grid.cellPoints(c)) {
+                    const float qx = cloud.positions[3 * std::size_t(i)], qy = cloud.positions[3 * std::size_t(i) + 1],
+                                qz = cloud.positions[3 * std::size_t(i) + 2];
+                    for (std::size_t t = 0; t < m; ++t) {
+                        const float ex = candidates.x[t] - qx, ey = candidates.y[t] - qy, ez = candidates.z[t] - qz;
+                        d2[t] = ex * ex + ey * ey + ez * ez;
+                    }
+                    found.clear();
+                    for (std::size_t t = 0; t < m; ++t)
+                        if (d2[t] <= radius2) found.emplace_back(d2[t], candidates.index[t]);
+                    if (static_cast<int>(found.size()) < k) {
+                        pending[i] = 1;
+                        continue;
+                    }
+                    std::nth_element(found.begin(), found.begin() + (k - 1), found.end());
+                    nn.clear();
+                    for (int q = 0; q < k; ++q) nn.push_back(static_cast<int>(found[static_cast<std::size_t>(q)].second));
+                    covariances[i] = covarianceOf(nn);
+                }
+            }
+        });
+    }
+    // The rest (sparse places): the coarser grid, then the k-d tree.
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& range) {
         std::vector<int> nn;
         std::vector<float> d2;
         std::vector<std::pair<float, std::uint32_t>> found;
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
+            if (!pending[i]) continue;
             nn.clear();
-            for (const ann::RadiusGrid& grid : grids) {
+            for (std::size_t g = 1; g < grids.size() && nn.empty(); ++g) {
                 found.clear();
-                grid.forEachNeighbour(&cloud.positions[3 * i], [&](std::uint32_t j, float dd) { found.emplace_back(dd, j); });
+                grids[g].forEachNeighbour(&cloud.positions[3 * i], [&](std::uint32_t j, float dd) { found.emplace_back(dd, j); });
                 if (static_cast<int>(found.size()) >= k) {
                     std::nth_element(found.begin(), found.begin() + (k - 1), found.end());
-                    for (int m = 0; m < k; ++m) nn.push_back(static_cast<int>(found[static_cast<std::size_t>(m)].second));
-                    break;
+                    for (int q = 0; q < k; ++q) nn.push_back(static_cast<int>(found[static_cast<std::size_t>(q)].second));
                 }
             }
             if (nn.empty()) tree.knn(&cloud.positions[3 * i], k, nn, d2);
-            Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-            for (int j : nn) mean += cloud.position(static_cast<std::size_t>(j)).cast<double>();
-            mean /= std::max<std::size_t>(nn.size(), 1);
-            Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
-            for (int j : nn) {
-                const Eigen::Vector3d d = cloud.position(static_cast<std::size_t>(j)).cast<double>() - mean;
-                c += d * d.transpose();
-            }
-            if (nn.size() < 3) {
-                covariances[i] = Eigen::Matrix3d::Identity() * 1e-4;
-                continue;
-            }
-            // The closed-form 3x3 solver: a few times faster than the iterative one, and the
-            // regularisation below keeps only the eigenvectors.
-            Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-            eigen.computeDirect(c / static_cast<double>(nn.size()));
-            const Eigen::Vector3d values(1e-3, 1.0, 1.0);  // ascending eigenvalues: the normal first
-            covariances[i] = eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
+            covariances[i] = covarianceOf(nn);
         }
     });
     return covariances;
@@ -115,7 +154,11 @@ struct Voxel {
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
     double count = 0;
+    Eigen::Vector3i cell = Eigen::Vector3i::Zero();
 };
+
+// The voxel and its six face neighbours (VGICP's DIRECT7 search).
+const Eigen::Vector3i kDirect7[7] = {{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
 
 Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
     Eigen::Matrix3d s;
@@ -170,13 +213,18 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
     }
     // VGICP: the target as voxels holding the mean of their points and of their covariances.
     std::vector<Voxel> voxels;
+    std::vector<std::array<std::int32_t, 7>> neighbourhoods;  // per voxel: its DIRECT7 slots, -1 where empty
     VoxelTable table(target.size() / 4 + 16);
     const float inverse_resolution = static_cast<float>(1.0 / params.voxel_resolution_m);
     std::unique_ptr<ann::KdTree3> tree;
     if (params.method == FineMethod::Vgicp) {
         for (std::size_t i = 0; i < target.size(); ++i) {
-            const std::uint32_t slot = table.insert(voxelKey(voxelOf(target.position(i), inverse_resolution)));
-            if (slot == voxels.size()) voxels.emplace_back();
+            const Eigen::Vector3i cell = voxelOf(target.position(i), inverse_resolution);
+            const std::uint32_t slot = table.insert(voxelKey(cell));
+            if (slot == voxels.size()) {
+                voxels.emplace_back();
+                voxels.back().cell = cell;
+            }
             voxels[slot].mean += target.position(i).cast<double>();
             voxels[slot].covariance += target_cov[i];
             voxels[slot].count += 1;
@@ -185,6 +233,13 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
             v.mean /= v.count;
             v.covariance /= v.count;
         }
+        // Each voxel's DIRECT7 neighbourhood as slots, once: a source point inside a target voxel
+        // then needs one table lookup per linearisation instead of seven.
+        neighbourhoods.resize(voxels.size());
+        for (std::size_t v = 0; v < voxels.size(); ++v)
+            for (int k = 0; k < 7; ++k)
+                neighbourhoods[v][static_cast<std::size_t>(k)] =
+                    static_cast<std::int32_t>(table.find(voxelKey(voxels[v].cell + kDirect7[k])));
     } else {
         tree = std::make_unique<ann::KdTree3>(target.positions);
     }
@@ -228,10 +283,11 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
                         // The point's voxel and its six face neighbours (VGICP's DIRECT7 search):
                         // a point near a voxel border sees the distributions on both sides.
                         const Eigen::Vector3i cell = voxelOf(q.cast<float>(), inverse_resolution);
-                        static const Eigen::Vector3i kOffsets[7] = {{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0},
-                                                                    {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-                        for (const Eigen::Vector3i& offset : kOffsets) {
-                            const std::int64_t slot = table.find(voxelKey(cell + offset));
+                        const std::int64_t own = table.find(voxelKey(cell));
+                        for (int k = 0; k < 7; ++k) {
+                            const std::int64_t slot = own >= 0 ? neighbourhoods[static_cast<std::size_t>(own)][static_cast<std::size_t>(k)]
+                                                     : k == 0 ? -1
+                                                              : table.find(voxelKey(cell + kDirect7[k]));
                             if (slot < 0) continue;
                             const Voxel& v = voxels[static_cast<std::size_t>(slot)];
                             if ((v.mean - q).squaredNorm() > max_distance2) continue;

@@ -7,6 +7,7 @@
 #include "mrc/util/voxel_grid.h"
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace mrc::ann {
@@ -62,6 +63,20 @@ public:
                 }
     }
 
+    // Cell by cell: the points of one cell share their candidates (the points of the cell and
+    // its 26 neighbours, a superset of each one's neighbours within the radius), so a caller that
+    // walks cells gathers them once per cell, contiguously, instead of per point.
+    struct Candidates {
+        std::vector<std::uint32_t> index;
+        std::vector<float> x, y, z;
+    };
+    std::size_t cellCount() const { return cells_.size(); }
+    // The indices of cell c's points.
+    std::span<const std::uint32_t> cellPoints(std::size_t c) const {
+        return {order_.data() + start_[c], order_.data() + start_[c + 1]};
+    }
+    void gatherCandidates(std::size_t c, Candidates& out) const;
+
     // Point indices grouped by cell (cells in order of first occupancy, points in input order
     // within a cell). A cloud copied in this order gives a grid whose order is the identity and
     // whose neighbours lie close in memory.
@@ -78,6 +93,7 @@ private:
     // The points' coordinates in order_'s sequence: a cell's candidates are read contiguously,
     // not through the index (features of the room 0.16 → 0.13 s, covariances of 55 k points 0.074 → 0.065 s).
     FloatArray grouped_xyz_;
+    std::vector<Eigen::Vector3i> cells_;  // per cell slot: its integer coordinates
 };
 
 }  // namespace mrc::ann
