@@ -110,39 +110,44 @@ class Search {
 public:
     Search(const CompatibilityGraph& g, Clock::time_point deadline) : g_(g), deadline_(deadline) {}
 
-    // Core numbers and a degeneracy order (vertices removed lowest degree first).
+    // Core numbers and a degeneracy order (vertices removed lowest degree first), by Batagelj and
+    // Zaversnik's O(edges) bin sort: four arrays of n, no lists per degree. (Degree buckets of
+    // pushed entries, as before, wrote millions of stale entries on 5 000 correspondences, and on
+    // a first call their fresh memory cost 35 ms of page faults.)
     void cores(std::vector<std::size_t>& core, std::vector<std::uint32_t>& order) const {
         const std::size_t n = g_.size();
-        std::vector<std::size_t> degree(n);
-        std::size_t max_degree = 0;
-        for (std::size_t v = 0; v < n; ++v) max_degree = std::max(max_degree, degree[v] = g_.degree(v));
-        std::vector<std::vector<std::uint32_t>> buckets(max_degree + 1);
-        for (std::size_t v = 0; v < n; ++v) buckets[degree[v]].push_back(static_cast<std::uint32_t>(v));
-        std::vector<std::uint8_t> removed(n, 0);
-        core.assign(n, 0);
-        order.clear();
-        std::size_t current = 0;
-        for (std::size_t d = 0; d <= max_degree;) {
-            if (buckets[d].empty()) {
-                ++d;
-                continue;
+        std::vector<std::uint32_t> degree(n), position(n), bin_start;
+        std::uint32_t max_degree = 0;
+        for (std::size_t v = 0; v < n; ++v) max_degree = std::max(max_degree, degree[v] = static_cast<std::uint32_t>(g_.degree(v)));
+        bin_start.assign(max_degree + 2, 0);
+        for (std::size_t v = 0; v < n; ++v) ++bin_start[degree[v] + 1];
+        for (std::size_t d = 1; d < bin_start.size(); ++d) bin_start[d] += bin_start[d - 1];
+        order.assign(n, 0);  // vertices sorted by current degree
+        {
+            std::vector<std::uint32_t> fill(bin_start.begin(), bin_start.end() - 1);
+            for (std::size_t v = 0; v < n; ++v) {
+                position[v] = fill[degree[v]]++;
+                order[position[v]] = static_cast<std::uint32_t>(v);
             }
-            const std::uint32_t v = buckets[d].back();
-            buckets[d].pop_back();
-            if (removed[v] || degree[v] != d) continue;  // stale entry
-            removed[v] = 1;
-            current = std::max(current, d);
-            core[v] = current;
-            order.push_back(v);
+        }
+        core.assign(n, 0);
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint32_t v = order[i];  // the lowest current degree left
+            core[v] = degree[v];
             const std::uint64_t* r = g_.row(v);
             for (std::size_t w = 0; w < g_.words(); ++w)
                 for (std::uint64_t bits = r[w]; bits; bits &= bits - 1) {
-                    const std::size_t u = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
-                    if (!removed[u] && degree[u] > 0) {
-                        --degree[u];
-                        buckets[degree[u]].push_back(static_cast<std::uint32_t>(u));
-                        if (degree[u] < d) d = degree[u];
+                    const std::uint32_t u = static_cast<std::uint32_t>(w * 64 + static_cast<std::size_t>(std::countr_zero(bits)));
+                    if (degree[u] <= degree[v]) continue;  // removed already, or not above v's degree
+                    // Move u to the front of its degree's bin, then shrink that bin by one.
+                    const std::uint32_t du = degree[u], front = bin_start[du], first = order[front];
+                    if (first != u) {
+                        std::swap(order[front], order[position[u]]);
+                        position[first] = position[u];
+                        position[u] = front;
                     }
+                    ++bin_start[du];
+                    --degree[u];
                 }
         }
     }
