@@ -21,8 +21,12 @@ struct FineParams {
     double voxel_resolution_m = 0.3;     // VGICP's voxel size (paper: 0.3 m)
     int covariance_neighbours = 20;      // k for per-point covariances (GICP, VGICP)
     int max_iterations = 300;            // paper: at most 300
-    double rotation_epsilon_rad = 1e-4;  // converged when an update rotates less than this ...
-    double translation_epsilon_m = 1e-4; // ... and moves less than this
+    // Converged when an update rotates less than this (0.017°) and moves less than the next
+    // (0.3 mm): 6x below the registration goal of 0.1° / 2 mm, and stricter than small_gicp's
+    // 0.1° / 1 mm. At 1e-4 each the last iterations chased association noise: on the synthetic
+    // room's 0.05 m clouds 10 linearisations instead of 3, at the same error (0.02°, 0.8 mm).
+    double rotation_epsilon_rad = 3e-4;
+    double translation_epsilon_m = 3e-4;
     double initial_lambda = 1e-6;        // Levenberg-Marquardt damping start
 };
 
