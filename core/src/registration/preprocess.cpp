@@ -25,7 +25,11 @@ PointCloud voxelDownsample(const PointCloud& cloud, float voxel_m) {
     const float inverse = 1.0f / voxel_m;
     const std::size_t n = cloud.size();
     const bool normals = cloud.hasNormals(), colours = cloud.hasColors();
-    LargeArray<std::uint64_t> keys(n);
+    LargeArray<std::uint64_t> keys;
+    {
+        const SkipZeroFillScope written_below;  // 20 MB for 2.5 M points: zero-filling first cost 5-10 ms
+        keys.resize(n);
+    }
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
         for (std::size_t i = range.begin(); i < range.end(); ++i) keys[i] = voxelKey(voxelOf(cloud.position(i), inverse));
     });
@@ -41,7 +45,7 @@ PointCloud voxelDownsample(const PointCloud& cloud, float voxel_m) {
     auto shardOf = [](std::uint64_t key) { return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 62); };
     tbb::parallel_for(std::size_t(0), kShards, [&](std::size_t s) {
         Shard& shard = shards[s];
-        VoxelTable table(n / (8 * kShards) + 16);
+        VoxelTable table(n / (256 * kShards) + 16);  // grows when needed; small enough for the cache
         for (std::size_t i = 0; i < n; ++i) {
             if (shardOf(keys[i]) != s) continue;
             const std::uint32_t v = table.insert(keys[i]);
