@@ -83,15 +83,15 @@ PointCloud voxelDownsample(const PointCloud& cloud, float voxel_m) {
         const Shard& shard = shards[entries[o].shard];
         const std::size_t v = entries[o].voxel;
         const Eigen::Vector3d c = shard.sums[v] / shard.counts[v];
-            for (int k = 0; k < 3; ++k) out.positions[3 * o + k] = static_cast<float>(c[k]);
-            if (normals) {
-                const Eigen::Vector3d nn = shard.normal_sums[v].norm() > 0 ? shard.normal_sums[v].normalized() : Eigen::Vector3d::UnitZ();
-                for (int k = 0; k < 3; ++k) out.normals[3 * o + k] = static_cast<float>(nn[k]);
-            }
-            if (colours)
-                for (int k = 0; k < 3; ++k)
-                    out.colors[3 * o + k] = static_cast<std::uint8_t>(shard.colour_sums[v][k] / shard.counts[v] + 0.5);
+        for (int k = 0; k < 3; ++k) out.positions[3 * o + k] = static_cast<float>(c[k]);
+        if (normals) {
+            const Eigen::Vector3d nn = shard.normal_sums[v].norm() > 0 ? shard.normal_sums[v].normalized() : Eigen::Vector3d::UnitZ();
+            for (int k = 0; k < 3; ++k) out.normals[3 * o + k] = static_cast<float>(nn[k]);
         }
+        if (colours)
+            for (int k = 0; k < 3; ++k)
+                out.colors[3 * o + k] = static_cast<std::uint8_t>(shard.colour_sums[v][k] / shard.counts[v] + 0.5);
+    }
     return out;
 }
 
