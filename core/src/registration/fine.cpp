@@ -43,9 +43,10 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 // Covariance of each point's k nearest neighbours, regularised to a plane (eigenvalues 1, 1, 1e-3
 // times the point spacing squared) as GICP does: flat in the surface, thin across it.
 // The neighbours come from a radius grid (27 cells) rather than the k-d tree: the radius is 1.5 x
-// the median k-th neighbour distance of a sample, so nearly every point finds its k within it and
-// keeps the k nearest of them; the few that do not (sparse borders) ask the k-d tree. On the
-// synthetic room's fine clouds (65 k / 55 k points) the k-d tree's queries were most of VGICP's time.
+// the median k-th neighbour distance of a sample, so most points find their k within it and keep
+// the k nearest of them; those that do not (sparse borders, thick splat layers) try a coarser grid,
+// then the k-d tree. On the synthetic room's fine clouds (65 k / 55 k points) the k-d tree's
+// queries were most of VGICP's time.
 std::vector<Eigen::Matrix3d> pointCovariances(const PointCloud& cloud, int k) {
     const ann::KdTree3 tree(cloud.positions);
     const std::size_t n = cloud.size();

@@ -9,8 +9,9 @@
 
 namespace mrc::registration {
 
-// Centroid of the points in each cubic voxel of `voxel_m` (hash grid, O(N)), in order of first
-// occupancy. Normals and colours are averaged too when present.
+// Centroid of the points in each cubic voxel of `voxel_m` (hash grid, O(N)), in Morton (Z-curve)
+// order of the voxels, so that points near in space are near in memory. Normals and colours are
+// averaged too when present.
 PointCloud voxelDownsample(const PointCloud& cloud, float voxel_m);
 
 // PCA normals from the neighbours within `radius_m` (at least 3 needed; else the normal is +z and
