@@ -2,11 +2,13 @@
 #include "mrc/registration/coarse.h"
 #include "mrc/registration/fine.h"
 #include "mrc/registration/max_clique.h"
+#include "mrc/registration/preprocess.h"
 #include "mrc/registration/tls_clique.h"
 #include "mrc/registration/umeyama.h"
 #include "mrc/sample/sample_scene.h"
 #include "mrc/util/error.h"
 #include "mrc/util/random.h"
+#include "mrc/util/voxel_grid.h"
 
 #include <gtest/gtest.h>
 
@@ -42,6 +44,22 @@ Correspondences syntheticCorrespondences(std::size_t n, double outliers, const T
 }
 
 }  // namespace
+
+TEST(VoxelDownsample, CentroidsInMortonOrder) {
+    // Four points in two voxels of 1 m, given far-voxel first: the output follows the Z-curve
+    // (voxel (0,0,0) before (1,1,1)), one centroid per voxel.
+    PointCloud cloud;
+    cloud.positions = {1.5f, 1.5f, 1.5f, 0.2f, 0.2f, 0.2f, 1.7f, 1.7f, 1.7f, 0.4f, 0.4f, 0.4f};
+    const PointCloud down = registration::voxelDownsample(cloud, 1.0f);
+    ASSERT_EQ(down.size(), 2u);
+    EXPECT_NEAR(down.positions[0], 0.3f, 1e-6);
+    EXPECT_NEAR(down.positions[3], 1.6f, 1e-6);
+    const std::uint64_t origin = mortonOfVoxelKey(voxelKey({0, 0, 0}));
+    EXPECT_EQ(mortonOfVoxelKey(voxelKey({1, 0, 0})) - origin, 1u);  // x lowest, then y, then z
+    EXPECT_EQ(mortonOfVoxelKey(voxelKey({0, 1, 0})) - origin, 2u);
+    EXPECT_EQ(mortonOfVoxelKey(voxelKey({0, 0, 1})) - origin, 4u);
+    EXPECT_LT(mortonOfVoxelKey(voxelKey({1, 1, 1})), mortonOfVoxelKey(voxelKey({2, 0, 0})));
+}
 
 TEST(Umeyama, ExactRecoveryRigidAndSimilarity) {
     const Transform truth = Transform::fromWxyz({0.8, 0.2, -0.3, 0.4}, Eigen::Vector3d(1, -2, 3), 1.7);
