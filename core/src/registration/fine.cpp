@@ -65,9 +65,10 @@ std::vector<Eigen::Matrix3d> pointCovariances(const PointCloud& cloud, int k) {
         std::nth_element(kth.begin(), kth.begin() + static_cast<std::ptrdiff_t>(kth.size() / 2), kth.end());
         radius = 1.5f * std::sqrt(kth[kth.size() / 2]);
     }
-    // A second grid, 1.3 x coarser, catches most of the rest: on noisy splat centres a quarter of
-    // the points had fewer than k within the first radius, and their k-d tree queries were half
-    // of the covariances' time (65 k points: 0.14 → 0.10 s; 1.6x, 2x and 2.5x were slower).
+    // A second grid, 1.3 x coarser, catches almost all of the rest: on noisy splat centres a
+    // quarter of the points had fewer than k within the first radius (15 621 of 65 k; 46 left after
+    // the second grid), and their k-d tree queries were half of the covariances' time (65 k
+    // points: 0.14 → 0.10 s; 1.6x, 2x and 2.5x were slower).
     std::vector<ann::RadiusGrid> grids;
     if (radius > 0.0f && std::isfinite(radius)) {
         grids.emplace_back(cloud.positions, radius);
@@ -91,22 +92,26 @@ std::vector<Eigen::Matrix3d> pointCovariances(const PointCloud& cloud, int k) {
         const Eigen::Vector3d values(1e-3, 1.0, 1.0);  // ascending eigenvalues: the normal first
         return eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
     };
-    // Most points: cell by cell over the first grid, the cell's candidates gathered once and
-    // their distances computed in one vectorised loop per point (the 0.05 m room clouds: 0.16 → 0.14 s).
-    std::vector<std::uint8_t> pending(n, grids.empty() ? 1 : 0);
-    if (!grids.empty()) {
-        const ann::RadiusGrid& grid = grids.front();
-        const float radius2 = radius * radius;
+    // Cell by cell over each grid in turn, for the points still without k neighbours: a cell's
+    // candidates are gathered once and their distances computed in one vectorised loop per point
+    // (the 0.05 m room clouds: 0.16 → 0.14 s for the first grid alone). The rest: the k-d tree.
+    std::vector<std::uint8_t> pending(n, 1);
+    for (std::size_t g = 0; g < grids.size(); ++g) {
+        const ann::RadiusGrid& grid = grids[g];
+        const float radius2 = grid.radiusSquared();
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, grid.cellCount(), 16), [&](const auto& range) {
             ann::RadiusGrid::Candidates candidates;
             std::vector<float> d2;
             std::vector<std::pair<float, std::uint32_t>> found;
             std::vector<int> nn;
             for (std::size_t c = range.begin(); c < range.end(); ++c) {
+                const auto points = grid.cellPoints(c);
+                if (std::none_of(points.begin(), points.end(), [&](std::uint32_t i) { return pending[i] != 0; })) continue;
                 grid.gatherCandidates(c, candidates);
                 const std::size_t m = candidates.index.size();
                 d2.resize(m);
-                for (const std::uint32_t i : grid.cellPoints(c)) {
+                for (const std::uint32_t i : points) {
+                    if (!pending[i]) continue;
                     const float qx = cloud.positions[3 * std::size_t(i)], qy = cloud.positions[3 * std::size_t(i) + 1],
                                 qz = cloud.positions[3 * std::size_t(i) + 2];
                     for (std::size_t t = 0; t < m; ++t) {
@@ -116,35 +121,22 @@ std::vector<Eigen::Matrix3d> pointCovariances(const PointCloud& cloud, int k) {
                     found.clear();
                     for (std::size_t t = 0; t < m; ++t)
                         if (d2[t] <= radius2) found.emplace_back(d2[t], candidates.index[t]);
-                    if (static_cast<int>(found.size()) < k) {
-                        pending[i] = 1;
-                        continue;
-                    }
+                    if (static_cast<int>(found.size()) < k) continue;
                     std::nth_element(found.begin(), found.begin() + (k - 1), found.end());
                     nn.clear();
                     for (int q = 0; q < k; ++q) nn.push_back(static_cast<int>(found[static_cast<std::size_t>(q)].second));
                     covariances[i] = covarianceOf(nn);
+                    pending[i] = 0;
                 }
             }
         });
     }
-    // The rest (sparse places): the coarser grid, then the k-d tree.
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& range) {
         std::vector<int> nn;
         std::vector<float> d2;
-        std::vector<std::pair<float, std::uint32_t>> found;
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
             if (!pending[i]) continue;
-            nn.clear();
-            for (std::size_t g = 1; g < grids.size() && nn.empty(); ++g) {
-                found.clear();
-                grids[g].forEachNeighbour(&cloud.positions[3 * i], [&](std::uint32_t j, float dd) { found.emplace_back(dd, j); });
-                if (static_cast<int>(found.size()) >= k) {
-                    std::nth_element(found.begin(), found.begin() + (k - 1), found.end());
-                    for (int q = 0; q < k; ++q) nn.push_back(static_cast<int>(found[static_cast<std::size_t>(q)].second));
-                }
-            }
-            if (nn.empty()) tree.knn(&cloud.positions[3 * i], k, nn, d2);
+            tree.knn(&cloud.positions[3 * i], k, nn, d2);
             covariances[i] = covarianceOf(nn);
         }
     });

@@ -71,6 +71,7 @@ public:
         std::vector<float> x, y, z;
     };
     std::size_t cellCount() const { return cells_.size(); }
+    float radiusSquared() const { return radius2_; }
     // The indices of cell c's points.
     std::span<const std::uint32_t> cellPoints(std::size_t c) const {
         return {order_.data() + start_[c], order_.data() + start_[c + 1]};
