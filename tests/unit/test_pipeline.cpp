@@ -47,6 +47,10 @@ TEST(Pipeline, SampleRoomWithDefaults) {
     EXPECT_EQ(json["schema"], "mrcompare.registration/1");
     EXPECT_EQ(json["verdict"]["valid"], true);
     EXPECT_TRUE(json["timings_s"].contains("coarse"));
+    EXPECT_GT(json["fine_timings_s"]["preparation"].get<double>(), 0.0);
+    EXPECT_GT(json["fine_timings_s"]["iterations"].get<double>(), 0.0);
+    EXPECT_LT(json["fine_timings_s"]["preparation"].get<double>() + json["fine_timings_s"]["iterations"].get<double>(),
+              json["timings_s"]["fine"].get<double>());
     const auto rows = json["transform"]["matrix_row_major"];
     EXPECT_EQ(rows.size(), 4u);
 }
@@ -238,6 +242,8 @@ TEST(ResultExport, AnchoredDocumentUnityConventionAndReadingBack) {
     RegistrationResult full = result;
     full.fitness = 0.8;
     full.fine_history.push_back({1.5, 120, 0.01});
+    full.fine_preparation_seconds = 0.25;
+    full.fine_iteration_seconds = 0.125;
     full.validity.reasons.push_back("a doubt");
     PipelineParams made = preset("robust");
     made.coarse = CoarseMethod::Fgr;
@@ -249,6 +255,8 @@ TEST(ResultExport, AnchoredDocumentUnityConventionAndReadingBack) {
     EXPECT_DOUBLE_EQ(back.fitness, 0.8);
     ASSERT_EQ(back.fine_history.size(), 1u);
     EXPECT_EQ(back.fine_history[0].inliers, 120u);
+    EXPECT_DOUBLE_EQ(back.fine_preparation_seconds, 0.25);
+    EXPECT_DOUBLE_EQ(back.fine_iteration_seconds, 0.125);
     EXPECT_EQ(back.validity.reasons, full.validity.reasons);
     const PipelineParams params_back = paramsFromDocument(written);
     EXPECT_EQ(toJson(params_back).dump(), toJson(made).dump());

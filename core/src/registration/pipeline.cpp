@@ -387,6 +387,7 @@ nlohmann::json toJson(const RegistrationResult& r, const PipelineParams& params)
               {"source_keypoints", r.source_keypoints},
               {"target_keypoints", r.target_keypoints}}},
             {"timings_s", timings},
+            {"fine_timings_s", {{"preparation", r.fine_preparation_seconds}, {"iterations", r.fine_iteration_seconds}}},
             {"parameters", toJson(params)},
             {"fine_history", history}};
 }

@@ -150,6 +150,10 @@ RegistrationResult resultFromDocument(const nlohmann::json& doc) {
                 if (stage == "total") r.total_seconds = seconds.get<double>();
                 else r.timings.push_back({stage, seconds.get<double>()});
             }
+        if (doc.contains("fine_timings_s")) {
+            r.fine_preparation_seconds = doc.at("fine_timings_s").value("preparation", 0.0);
+            r.fine_iteration_seconds = doc.at("fine_timings_s").value("iterations", 0.0);
+        }
         if (doc.contains("fine_history"))
             for (const auto& h : doc.at("fine_history"))
                 r.fine_history.push_back({h.at("cost").get<double>(), h.at("inliers").get<std::size_t>(), h.at("step").get<double>()});
