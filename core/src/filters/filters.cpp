@@ -96,11 +96,7 @@ Indices voxelDensity(const FloatArray& xyz, std::span<const std::uint32_t> input
     const std::size_t n = inputSize(xyz, input);
     const Timer timer{stats, "voxel density", n};
     const float inverse = 1.0f / spacing_m;
-    LargeArray<std::uint64_t> keys;
-    {
-        const SkipZeroFillScope written_below;
-        keys.resize(n);
-    }
+    LargeArray<std::uint64_t> keys = uninitialisedArray<std::uint64_t>(n);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
         for (std::size_t i = range.begin(); i < range.end(); ++i) keys[i] = voxelKey(voxelOf(point(xyz, indexAt(input, i)), inverse));
     });
@@ -108,11 +104,7 @@ Indices voxelDensity(const FloatArray& xyz, std::span<const std::uint32_t> input
     // occupied cells, not the n / 4 it was once sized for, and a table that fits in cache made
     // this loop 3-5x faster (1.5 M scan points).
     VoxelTable table(n / 256 + 16);
-    LargeArray<std::uint32_t> slot;
-    {
-        const SkipZeroFillScope written_below;
-        slot.resize(n);
-    }
+    LargeArray<std::uint32_t> slot = uninitialisedArray<std::uint32_t>(n);
     std::vector<std::uint32_t> counts;
     for (std::size_t i = 0; i < n; ++i) {
         slot[i] = table.insert(keys[i]);

@@ -95,10 +95,7 @@ private:
 
 PointCloud subset(const PointCloud& cloud, const filters::Indices& keep) {
     PointCloud out;
-    {
-        const SkipZeroFillScope every_point_is_copied;  // zero-filling first cost as much as the copy
-        out.positions.resize(3 * keep.size());
-    }
+    out.positions = uninitialisedArray<float>(3 * keep.size());  // zero-filling first cost as much as the copy
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, keep.size(), 16384), [&](const auto& range) {
         for (std::size_t i = range.begin(); i < range.end(); ++i)
             std::memcpy(&out.positions[3 * i], &cloud.positions[3 * std::size_t(keep[i])], 12);

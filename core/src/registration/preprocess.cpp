@@ -25,11 +25,7 @@ PointCloud voxelDownsample(const PointCloud& cloud, float voxel_m) {
     const float inverse = 1.0f / voxel_m;
     const std::size_t n = cloud.size();
     const bool normals = cloud.hasNormals(), colours = cloud.hasColors();
-    LargeArray<std::uint64_t> keys;
-    {
-        const SkipZeroFillScope written_below;  // 20 MB for 2.5 M points: zero-filling first cost 5-10 ms
-        keys.resize(n);
-    }
+    LargeArray<std::uint64_t> keys = uninitialisedArray<std::uint64_t>(n);  // 20 MB for 2.5 M points: zero-filling cost 5-10 ms
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 16384), [&](const auto& range) {
         for (std::size_t i = range.begin(); i < range.end(); ++i) keys[i] = voxelKey(voxelOf(cloud.position(i), inverse));
     });
@@ -275,22 +271,19 @@ std::vector<Fpfh> computeFpfh(const PointCloud& input, float radius_m) {
     tbb::parallel_for(std::size_t(0), kChunks, [&](std::size_t c) {
         std::vector<Fpfh>& to = gained[c];
         to.assign(n, Fpfh{});
-        std::vector<std::pair<std::uint32_t, float>> later;  // (j, weight)
         for (std::size_t i = c * chunk_size; i < std::min(n, (c + 1) * chunk_size); ++i) {
-            later.clear();
-            grid.forEachLaterNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j, float d2) {
-                if (d2 > 0.0f) later.emplace_back(j, 1.0f / d2);
-            });
             Fpfh& own = to[i];
             const Fpfh& mine = spfh[i];
-            for (const auto& [j, weight] : later) {
+            grid.forEachLaterNeighbour(static_cast<std::uint32_t>(i), [&](std::uint32_t j, float d2) {
+                if (d2 <= 0.0f) return;
+                const float weight = 1.0f / d2;
                 const Fpfh& theirs = spfh[j];
                 Fpfh& their = to[j];
                 for (std::size_t b = 0; b < 33; ++b) {
                     own[b] += weight * theirs[b];
                     their[b] += weight * mine[b];
                 }
-            }
+            });
         }
     }, tbb::simple_partitioner());
     std::vector<Fpfh> out(n);

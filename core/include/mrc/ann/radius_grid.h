@@ -26,13 +26,7 @@ public:
             for (int dy = -1; dy <= 1; ++dy)
                 for (int dx = -1; dx <= 1; ++dx) {
                     const std::int64_t slot = table_.find(voxelKey(cell + Eigen::Vector3i(dx, dy, dz)));
-                    if (slot < 0) continue;
-                    for (std::uint32_t k = start_[static_cast<std::size_t>(slot)]; k < start_[static_cast<std::size_t>(slot) + 1]; ++k) {
-                        const float* p = &grouped_xyz_[3 * static_cast<std::size_t>(k)];
-                        const float ex = p[0] - q.x(), ey = p[1] - q.y(), ez = p[2] - q.z();
-                        const float d2 = ex * ex + ey * ey + ez * ez;
-                        if (d2 <= radius2_) visit(order_[k], d2);
-                    }
+                    if (slot >= 0) scan(q, start_[static_cast<std::size_t>(slot)], start_[static_cast<std::size_t>(slot) + 1], visit);
                 }
     }
 
@@ -45,21 +39,13 @@ public:
         const float* p = &xyz_[3 * static_cast<std::size_t>(i)];
         const Eigen::Vector3f q(p[0], p[1], p[2]);
         const Eigen::Vector3i cell = voxelOf(q, inverse_cell_);
-        auto scan = [&](std::uint32_t first, std::uint32_t last) {
-            for (std::uint32_t k = first; k < last; ++k) {
-                const float* o = &grouped_xyz_[3 * static_cast<std::size_t>(k)];
-                const float ex = o[0] - q.x(), ey = o[1] - q.y(), ez = o[2] - q.z();
-                const float d2 = ex * ex + ey * ey + ez * ez;
-                if (d2 <= radius2_) visit(order_[k], d2);
-            }
-        };
         const std::int64_t own = table_.find(voxelKey(cell));
-        scan(position_[i] + 1, start_[static_cast<std::size_t>(own) + 1]);
+        scan(q, position_[i] + 1, start_[static_cast<std::size_t>(own) + 1], visit);
         for (int dz = 0; dz <= 1; ++dz)
             for (int dy = dz ? -1 : 0; dy <= 1; ++dy)
                 for (int dx = (dz || dy) ? -1 : 1; dx <= 1; ++dx) {
                     const std::int64_t slot = table_.find(voxelKey(cell + Eigen::Vector3i(dx, dy, dz)));
-                    if (slot >= 0) scan(start_[static_cast<std::size_t>(slot)], start_[static_cast<std::size_t>(slot) + 1]);
+                    if (slot >= 0) scan(q, start_[static_cast<std::size_t>(slot)], start_[static_cast<std::size_t>(slot) + 1], visit);
                 }
     }
 
@@ -84,6 +70,17 @@ public:
     const std::vector<std::uint32_t>& order() const { return order_; }
 
 private:
+    // Visits the points at positions [first, last) of order_ that lie within the radius of q.
+    template <typename Visit>
+    void scan(const Eigen::Vector3f& q, std::uint32_t first, std::uint32_t last, Visit& visit) const {
+        for (std::uint32_t k = first; k < last; ++k) {
+            const float* p = &grouped_xyz_[3 * static_cast<std::size_t>(k)];
+            const float ex = p[0] - q.x(), ey = p[1] - q.y(), ez = p[2] - q.z();
+            const float d2 = ex * ex + ey * ey + ez * ez;
+            if (d2 <= radius2_) visit(order_[k], d2);
+        }
+    }
+
     const FloatArray& xyz_;
     float radius2_;
     float inverse_cell_;

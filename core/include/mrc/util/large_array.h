@@ -81,4 +81,11 @@ template <typename T>
 using LargeArray = std::vector<T, HugePageAllocator<T>>;
 using FloatArray = LargeArray<float>;
 
+// n elements left uninitialised (for trivial T), for code that writes every one of them.
+template <typename T>
+LargeArray<T> uninitialisedArray(std::size_t n) {
+    const SkipZeroFillScope every_element_is_written_by_the_caller;
+    return LargeArray<T>(n);
+}
+
 }  // namespace mrc
