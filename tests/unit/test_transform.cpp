@@ -116,3 +116,18 @@ TEST(Transform, BasisChangeZUpToYUp) {
     EXPECT_NEAR(std::abs(aa.axis().y()), 1.0, 1e-12);
     EXPECT_TRUE(y_up.translation().isApprox(Eigen::Vector3d(1, 3, -2), 1e-12));
 }
+
+TEST(Transform, PrintedMatrixProjectsToTheNearestRotation) {
+    // PCL's office pose as printed with four decimals: |RᵀR - I| is about 5e-5.
+    Eigen::Matrix4d m;
+    m << -0.6946, -0.7194, -0.0051, -3.6352, 0.7194, -0.6945, -0.0100, -2.3865, 0.0037, -0.0106, 0.9999, 0.7778, 0, 0, 0, 1;
+    EXPECT_THROW(Transform::fromMatrix(m), mrc::ParameterError);
+    const Transform t = Transform::fromMatrix(m, Transform::kPrintedMatrixTolerance);
+    const Eigen::Matrix3d r = t.rotationMatrix();
+    EXPECT_LT((r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((r - m.topLeftCorner<3, 3>()).cwiseAbs().maxCoeff(), 2e-4);  // no more than the rounding
+    EXPECT_DOUBLE_EQ(t.scale(), 1.0);
+    Eigen::Matrix4d sheared = m;
+    sheared(0, 1) += 0.01;
+    EXPECT_THROW(Transform::fromMatrix(sheared, Transform::kPrintedMatrixTolerance), mrc::ParameterError);
+}

@@ -133,7 +133,7 @@ Transform transformFromJson(const nlohmann::json& json) {
                 if (!rows[r].is_array() || rows[r].size() != 4) throw ParameterError("each matrix row must have 4 numbers");
                 for (int c = 0; c < 4; ++c) m(r, c) = rows[r][c].get<double>();
             }
-            return Transform::fromMatrix(m);
+            return Transform::fromMatrix(m, Transform::kPrintedMatrixTolerance);
         }
         const auto q = json.at("quaternion_wxyz").get<std::array<double, 4>>();
         const auto t = json.at("translation_m").get<std::array<double, 3>>();

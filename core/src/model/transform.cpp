@@ -2,6 +2,8 @@
 
 #include "mrc/util/error.h"
 
+#include <Eigen/SVD>
+
 #include <cmath>
 #include <sstream>
 
@@ -26,10 +28,11 @@ Transform Transform::fromMatrix(const Eigen::Matrix4d& matrix, double tolerance)
         message << "transform matrix is not a rotation times a uniform scale (|RᵀR - I| = " << orthogonality_error << ")";
         throw ParameterError(message.str());
     }
+    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
     Transform t;
-    t.rotation_ = Eigen::Quaterniond(r).normalized();
+    t.rotation_ = Eigen::Quaterniond(Eigen::Matrix3d(svd.matrixU() * svd.matrixV().transpose())).normalized();
     t.translation_ = matrix.topRightCorner<3, 1>();
-    t.scale_ = std::abs(scale - 1.0) < 1e-12 ? 1.0 : scale;
+    t.scale_ = std::abs(scale - 1.0) <= tolerance ? 1.0 : scale;  // within the rounding, rigid
     return t;
 }
 

@@ -113,7 +113,7 @@ Transform readTransformFile(const std::string& path) {
     }
     if (row != 4) throw FileError(path, "a 4x4 matrix needs 4 rows");
     try {
-        return Transform::fromMatrix(m);
+        return Transform::fromMatrix(m, Transform::kPrintedMatrixTolerance);
     } catch (const ParameterError& e) {
         throw FileError(path, e.what());
     }

@@ -15,8 +15,12 @@ public:
 
     // From a 4x4 homogeneous matrix. Accepts rotation times a positive uniform scale in the upper
     // 3x3 and (0 0 0 1) as the last row; anything else (shear, reflection, projective row, NaN)
-    // throws ParameterError. `tolerance` bounds |RᵀR - I| after removing the scale.
+    // throws ParameterError. `tolerance` bounds |RᵀR - I| after removing the scale; within it the
+    // rotation is the nearest one to the given 3x3 (SVD projection), and a scale within it of 1 is 1.
     static Transform fromMatrix(const Eigen::Matrix4d& matrix, double tolerance = 1e-5);
+    // The tolerance for matrices a person or another tool wrote as text: four printed decimals
+    // (PCL's test poses, for one) leave |RᵀR - I| near 1e-4, which is still a 0.006° rotation.
+    static constexpr double kPrintedMatrixTolerance = 1e-3;
     // From a quaternion (normalised here; a zero or non-finite quaternion throws) and a translation.
     static Transform fromQuaternionTranslation(const Eigen::Quaterniond& rotation, const Eigen::Vector3d& translation_m,
                                                double scale = 1.0);
