@@ -4,8 +4,10 @@
 // same inputs, in the same run. Prints one table; run with ./mrc bench.
 #include "heap_accounting.h"
 #include "open3d_baseline.h"
+#include "../common/shared_pair_settings.h"
 #include "mrc/filters/filters.h"
 #include "mrc/io/load.h"
+#include "mrc/registration/residuals.h"
 #include "mrc/registration/result_export.h"
 #include "mrc/registration/max_clique.h"
 #include "mrc/registration/pipeline.h"
@@ -22,9 +24,11 @@
 #include <pcl/search/kdtree.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 
 namespace {
 
@@ -42,7 +46,8 @@ void printRow(const char* name, double seconds, Errors e) {
     std::printf("  %-44s %8.3f s   %7.3f deg  %8.2f mm\n", name, seconds, e.rotation_deg, e.translation_mm);
 }
 
-mrc::Transform pclPipeline(const mrc::PointCloud& source, const mrc::PointCloud& target, double& fpfh_s, double& ransac_s) {
+mrc::Transform pclPipeline(const mrc::PointCloud& source, const mrc::PointCloud& target, double& fpfh_s, double& ransac_s,
+                           const mrc::bench::BaselineSettings& settings = {}) {
     using Cloud = pcl::PointCloud<pcl::PointNormal>;
     auto toPcl = [](const mrc::PointCloud& c) {
         auto out = std::make_shared<Cloud>();
@@ -50,9 +55,10 @@ mrc::Transform pclPipeline(const mrc::PointCloud& source, const mrc::PointCloud&
         for (std::size_t i = 0; i < c.size(); ++i) (*out)[i].getVector3fMap() = c.position(i);
         return out;
     };
-    auto downsample = [](const Cloud::Ptr& in) {
+    auto downsample = [&](const Cloud::Ptr& in) {
         pcl::VoxelGrid<pcl::PointNormal> grid;
-        grid.setLeafSize(0.1f, 0.1f, 0.1f);
+        const auto leaf = static_cast<float>(settings.voxel_m);
+        grid.setLeafSize(leaf, leaf, leaf);
         grid.setInputCloud(in);
         auto out = std::make_shared<Cloud>();
         grid.filter(*out);
@@ -60,15 +66,15 @@ mrc::Transform pclPipeline(const mrc::PointCloud& source, const mrc::PointCloud&
     };
     auto s = downsample(toPcl(source)), t = downsample(toPcl(target));
     const auto f0 = Clock::now();
-    auto features = [](const Cloud::Ptr& c) {
+    auto features = [&](const Cloud::Ptr& c) {
         pcl::NormalEstimationOMP<pcl::PointNormal, pcl::PointNormal> normals(2);
         normals.setInputCloud(c);
-        normals.setRadiusSearch(0.4);
+        normals.setRadiusSearch(settings.normal_radius_m);
         normals.compute(*c);
         pcl::FPFHEstimationOMP<pcl::PointNormal, pcl::PointNormal, pcl::FPFHSignature33> fpfh(2);
         fpfh.setInputCloud(c);
         fpfh.setInputNormals(c);
-        fpfh.setRadiusSearch(0.8);
+        fpfh.setRadiusSearch(settings.fpfh_radius_m);
         auto out = std::make_shared<pcl::PointCloud<pcl::FPFHSignature33>>();
         fpfh.compute(*out);
         return out;
@@ -85,7 +91,7 @@ mrc::Transform pclPipeline(const mrc::PointCloud& source, const mrc::PointCloud&
     ransac.setNumberOfSamples(3);
     ransac.setCorrespondenceRandomness(5);
     ransac.setSimilarityThreshold(0.9f);
-    ransac.setMaxCorrespondenceDistance(0.25f);
+    ransac.setMaxCorrespondenceDistance(static_cast<float>(settings.ransac_distance_m));
     ransac.setInlierFraction(0.25f);
     Cloud aligned;
     ransac.align(aligned);
@@ -93,7 +99,7 @@ mrc::Transform pclPipeline(const mrc::PointCloud& source, const mrc::PointCloud&
     pcl::GeneralizedIterativeClosestPoint<pcl::PointNormal, pcl::PointNormal> gicp;
     gicp.setInputSource(s);
     gicp.setInputTarget(t);
-    gicp.setMaxCorrespondenceDistance(0.2);
+    gicp.setMaxCorrespondenceDistance(settings.fine_distance_m);
     gicp.align(aligned, ransac.getFinalTransformation());
     return mrc::Transform::fromMatrix(gicp.getFinalTransformation().cast<double>(), 1e-3);
 }
@@ -110,38 +116,82 @@ void printCliqueSearch(const char* what, const mrc::Correspondences& c, const mr
                 graph_s, clique.vertices.size(), clique.exact ? "exact" : "budget ran out", clique.max_core, since(q0));
 }
 
-// small_gicp's outdoor LiDAR pair (../shared/data/registration) against its reference pose: the
-// same three pipelines with the same parameters. Skipped with a message when the data is absent.
-void compareOnSharedLidarPair() {
+// A real pair from ../shared/data/registration with its reference pose; ours and the baselines
+// run with the same settings.
+struct SharedPair {
+    const char* name;
+    std::string source, target, reference;  // file names in the folder
+    mrc::registration::PipelineParams ours;
+    mrc::bench::BaselineSettings baselines;
+};
+
+// Skipped with a message when the data is absent.
+void compareOnSharedPair(const SharedPair& pair) {
     const std::string dir = MRC_SHARED_DATA_DIR "/registration/";
-    if (!std::filesystem::exists(dir + "smallgicp-source.ply")) {
-        std::printf("\nShared LiDAR pair: not found in %s, skipped.\n", dir.c_str());
+    if (!std::filesystem::exists(dir + pair.source)) {
+        std::printf("\n%s: not found in %s, skipped.\n", pair.name, dir.c_str());
         return;
     }
-    const auto source = std::get<mrc::PointCloud>(mrc::io::load(dir + "smallgicp-source.ply").data);
-    const auto target = std::get<mrc::PointCloud>(mrc::io::load(dir + "smallgicp-target.ply").data);
-    const mrc::Transform reference = mrc::registration::readTransformFile(dir + "smallgicp-T_target_source.txt");
+    const auto source = std::get<mrc::PointCloud>(mrc::io::load(dir + pair.source).data);
+    const auto target = std::get<mrc::PointCloud>(mrc::io::load(dir + pair.target).data);
+    const mrc::Transform reference = mrc::registration::readTransformFile(dir + pair.reference);
     const auto o0 = Clock::now();
-    const auto ours = mrc::registration::registerAssets(source, target, mrc::registration::preset("paper-realworld"));
+    const auto ours = mrc::registration::registerAssets(source, target, pair.ours);
     const double ours_s = since(o0);
     double fpfh = 0, ransac = 0;
     const auto p0 = Clock::now();
-    const mrc::Transform pcl_found = pclPipeline(source, target, fpfh, ransac);
+    const mrc::Transform pcl_found = pclPipeline(source, target, fpfh, ransac, pair.baselines);
     const double pcl_s = since(p0);
-    const auto o3d_ransac = mrc::bench::open3dPipeline(source, target, false);
-    const auto o3d_fgr = mrc::bench::open3dPipeline(source, target, true);
-    std::printf("\nShared LiDAR pair (small_gicp, %zu / %zu points), against its reference pose:\n", source.size(), target.size());
-    printRow(ours.validity.valid ? "ours (valid)" : "ours (INVALID)", ours_s, errors(ours.transform, reference));
-    printRow("PCL: VoxelGrid + FPFH + RANSAC-prerejective + GICP", pcl_s, errors(pcl_found, reference));
-    printRow("Open3D 0.16: FPFH + RANSAC + ICP", o3d_ransac.total_seconds, errors(o3d_ransac.transform, reference));
-    printRow("Open3D 0.16: FPFH + FGR + ICP", o3d_fgr.total_seconds, errors(o3d_fgr.transform, reference));
+    const auto o3d_ransac = mrc::bench::open3dPipeline(source, target, false, pair.baselines);
+    const auto o3d_fgr = mrc::bench::open3dPipeline(source, target, true, pair.baselines);
+    std::printf("\n%s (%zu / %zu points), against its reference pose:\n", pair.name, source.size(), target.size());
+    // A judge that needs no reference: how far the moved source lies from the target's local
+    // planes, over all points (median, and the share within 2 cm).
+    auto printRowWithResiduals = [&](const char* name, double seconds, const mrc::Transform& found) {
+        mrc::registration::ResidualParams residual_params;
+        residual_params.mode = mrc::registration::ResidualMode::LocalPlane;
+        const auto r = mrc::registration::computeResiduals(source.positions, found, target, residual_params);
+        printRow(name, seconds, errors(found, reference));
+        std::printf("      point-to-plane residual: median %.2f mm, within 2 cm %.1f %%\n", 1000.0 * r.median_m, 100.0 * r.within_2cm);
+    };
+    printRowWithResiduals(ours.validity.valid ? "ours (valid)" : "ours (INVALID)", ours_s, ours.transform);
+    printRowWithResiduals("PCL: VoxelGrid + FPFH + RANSAC-prerejective + GICP", pcl_s, pcl_found);
+    printRowWithResiduals("Open3D 0.16: FPFH + RANSAC + ICP", o3d_ransac.total_seconds, o3d_ransac.transform);
+    printRowWithResiduals("Open3D 0.16: FPFH + FGR + ICP", o3d_fgr.total_seconds, o3d_fgr.transform);
+    printRowWithResiduals("the reference pose itself", 0.0, reference);
     const double fastest = std::min({pcl_s, o3d_ransac.total_seconds, o3d_fgr.total_seconds});
-    std::printf("Ratio on the LiDAR pair: ours is %.1fx faster than the fastest baseline (goal: >= 3x).\n", fastest / ours_s);
+    std::printf("Ratio: ours is %.1fx faster than the fastest baseline (goal: >= 3x).\n", fastest / ours_s);
+    // A baseline that lost the pose is no speed reference: also against those that found it.
+    double fastest_found = std::numeric_limits<double>::infinity();
+    for (const auto& [seconds, found] : {std::pair{pcl_s, pcl_found}, std::pair{o3d_ransac.total_seconds, o3d_ransac.transform},
+                                         std::pair{o3d_fgr.total_seconds, o3d_fgr.transform}})
+        if (found.rotationErrorDegrees(reference) < 2.0 && found.translationErrorMetres(reference) < 0.2)
+            fastest_found = std::min(fastest_found, seconds);
+    if (std::isfinite(fastest_found))
+        std::printf("       against the fastest baseline within 2 deg / 0.2 m of the reference: %.1fx\n", fastest_found / ours_s);
+    else
+        std::printf("       no baseline came within 2 deg / 0.2 m of the reference\n");
+}
+
+// small_gicp's outdoor LiDAR pair with the paper's settings; PCL's office keypoint pair with the
+// settings of tests/unit/test_pipeline.cpp (radii scaled to its 0.3 m keypoint spacing).
+void compareOnSharedPairs() {
+    compareOnSharedPair({"Shared LiDAR pair (small_gicp)", "smallgicp-source.ply", "smallgicp-target.ply",
+                         "smallgicp-T_target_source.txt", mrc::registration::preset("paper-realworld"), {}});
+    SharedPair office{"PCL office keypoint pair", "pcl-office1_keypoints.pcd", "pcl-office2_keypoints.pcd",
+                      "pcl-office1_to_office2.txt", mrc::test::officeKeypointParams(), {}};
+    office.baselines = {0.05, 3.0, 6.0, false, 0.3, 0.3, 0.5};  // the same radii and distances
+    compareOnSharedPair(office);
 }
 
 }  // namespace
 
 int main() {
+    // MRC_BENCH_SHARED_PAIRS_ONLY=1: only the shared real pairs (ours and the baselines).
+    if (std::getenv("MRC_BENCH_SHARED_PAIRS_ONLY")) {
+        compareOnSharedPairs();
+        return 0;
+    }
     mrc::sample::SampleSceneParams params;
     params.scan_points = 1'500'000;
     params.scan_noise_m = 0.002;
@@ -260,6 +310,6 @@ int main() {
     const double fastest = std::min({pcl_s, open3d_ransac.total_seconds, open3d_fgr.total_seconds});
     std::printf("\nRatio: ours is %.1fx faster than the fastest baseline end to end (goal: >= 3x), %.1fx faster than PCL.\n",
                 fastest / ours_s, pcl_s / ours_s);
-    compareOnSharedLidarPair();
+    compareOnSharedPairs();
     return 0;
 }

@@ -22,34 +22,35 @@ std::shared_ptr<open3d::geometry::PointCloud> toOpen3d(const PointCloud& cloud) 
 }
 }  // namespace
 
-BaselineRun open3dPipeline(const PointCloud& source_cloud, const PointCloud& target_cloud, bool use_fgr) {
+BaselineRun open3dPipeline(const PointCloud& source_cloud, const PointCloud& target_cloud, bool use_fgr,
+                           const BaselineSettings& settings) {
     namespace reg = open3d::pipelines::registration;
     BaselineRun run;
     const auto start = Clock::now();
-    auto source = toOpen3d(source_cloud)->VoxelDownSample(0.1);
-    auto target = toOpen3d(target_cloud)->VoxelDownSample(0.1);
+    auto source = toOpen3d(source_cloud)->VoxelDownSample(settings.voxel_m);
+    auto target = toOpen3d(target_cloud)->VoxelDownSample(settings.voxel_m);
     const auto f0 = Clock::now();
-    source->EstimateNormals(open3d::geometry::KDTreeSearchParamRadius(0.4));
-    target->EstimateNormals(open3d::geometry::KDTreeSearchParamRadius(0.4));
-    const auto source_fpfh = reg::ComputeFPFHFeature(*source, open3d::geometry::KDTreeSearchParamRadius(0.8));
-    const auto target_fpfh = reg::ComputeFPFHFeature(*target, open3d::geometry::KDTreeSearchParamRadius(0.8));
+    source->EstimateNormals(open3d::geometry::KDTreeSearchParamRadius(settings.normal_radius_m));
+    target->EstimateNormals(open3d::geometry::KDTreeSearchParamRadius(settings.normal_radius_m));
+    const auto source_fpfh = reg::ComputeFPFHFeature(*source, open3d::geometry::KDTreeSearchParamRadius(settings.fpfh_radius_m));
+    const auto target_fpfh = reg::ComputeFPFHFeature(*target, open3d::geometry::KDTreeSearchParamRadius(settings.fpfh_radius_m));
     run.fpfh_seconds = since(f0);
     const auto c0 = Clock::now();
     reg::RegistrationResult coarse;
     if (use_fgr) {
         reg::FastGlobalRegistrationOption option;
-        option.maximum_correspondence_distance_ = 0.05;
+        option.maximum_correspondence_distance_ = settings.fgr_distance_m;
         coarse = reg::FastGlobalRegistrationBasedOnFeatureMatching(*source, *target, *source_fpfh, *target_fpfh, option);
     } else {
         const reg::CorrespondenceCheckerBasedOnEdgeLength edge(0.9);
-        const reg::CorrespondenceCheckerBasedOnDistance distance(0.25);
+        const reg::CorrespondenceCheckerBasedOnDistance distance(settings.ransac_distance_m);
         coarse = reg::RegistrationRANSACBasedOnFeatureMatching(
-            *source, *target, *source_fpfh, *target_fpfh, true, 0.25, reg::TransformationEstimationPointToPoint(false), 3,
+            *source, *target, *source_fpfh, *target_fpfh, settings.mutual, settings.ransac_distance_m, reg::TransformationEstimationPointToPoint(false), 3,
             {edge, distance}, reg::RANSACConvergenceCriteria(100000, 0.999));
     }
     run.coarse_seconds = since(c0);
     const auto i0 = Clock::now();
-    const auto fine = reg::RegistrationICP(*source, *target, 0.2, coarse.transformation_,
+    const auto fine = reg::RegistrationICP(*source, *target, settings.fine_distance_m, coarse.transformation_,
                                            reg::TransformationEstimationPointToPoint(false));
     run.fine_seconds = since(i0);
     run.total_seconds = since(start);

@@ -143,8 +143,15 @@ TEST(Cli, RegisterWritesResultAndAlignedSource) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/aligned.ply"));
     // Fine-only from the result's pose.
     r = runCli({"register", files.reconstruction, files.scan, "--coarse", "none", "--initial", dir + "/result.json",
-                "--fine", "gicp"});
+                "--fine", "gicp", "--max-correspondence", "0.3", "--fitness-distance", "0.1", "--out", dir + "/fine.json"});
     EXPECT_EQ(r.status, 0) << r.out << r.err;
+    std::ifstream fine_in(dir + "/fine.json");
+    const auto fine = nlohmann::json::parse(fine_in);
+    EXPECT_DOUBLE_EQ(fine["parameters"]["fine"]["max_correspondence_m"].get<double>(), 0.3);
+    EXPECT_DOUBLE_EQ(fine["parameters"]["fitness_distance_m"].get<double>(), 0.1);
+    r = runCli({"register", files.reconstruction, files.scan, "--fitness-distance", "0"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--fitness-distance must be positive"), std::string::npos) << r.err;
     r = runCli({"register", files.reconstruction, files.scan, "--tau", "2"});
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--tau"), std::string::npos);

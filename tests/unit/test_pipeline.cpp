@@ -8,6 +8,7 @@
 #include "mrc/util/error.h"
 #include "mrc/util/random.h"
 #include "test_helpers.h"
+#include "../common/shared_pair_settings.h"
 
 #include <nlohmann/json.hpp>
 
@@ -15,24 +16,6 @@
 
 using namespace mrc;
 using namespace mrc::registration;
-
-namespace {
-
-Transform readMatrixFile(const std::string& path) {
-    std::ifstream in(path);
-    Eigen::Matrix4d m;
-    std::string line;
-    int row = 0;
-    while (std::getline(in, line) && row < 4) {
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream values(line);
-        for (int c = 0; c < 4; ++c) values >> m(row, c);
-        ++row;
-    }
-    return Transform::fromMatrix(m, 1e-4);
-}
-
-}  // namespace
 
 TEST(Pipeline, SampleRoomWithDefaults) {
     sample::SampleSceneParams params;
@@ -69,12 +52,25 @@ TEST(Pipeline, SmallGicpLidarPairAgainstItsReference) {
     MRC_REQUIRE_SHARED_DATA("registration/smallgicp-source.ply");
     const auto source = io::load(test::sharedData("registration/smallgicp-source.ply"));
     const auto target = io::load(test::sharedData("registration/smallgicp-target.ply"));
-    const Transform reference = readMatrixFile(test::sharedData("registration/smallgicp-T_target_source.txt"));
+    const Transform reference = readTransformFile(test::sharedData("registration/smallgicp-T_target_source.txt"));
     const RegistrationResult result = registerAssets(source.data, std::get<PointCloud>(target.data), preset("paper-realworld"));
     EXPECT_TRUE(result.validity.valid);
     // small_gicp's own tests accept 2.5 deg / 0.2 m against this reference.
     EXPECT_LT(result.transform.rotationErrorDegrees(reference), 0.5);
     EXPECT_LT(result.transform.translationErrorMetres(reference), 0.05);
+}
+
+TEST(Pipeline, PclOfficeKeypointPairAgainstItsGroundTruth) {
+    MRC_REQUIRE_SHARED_DATA("registration/pcl-office1_keypoints.pcd");
+    const auto source = io::load(test::sharedData("registration/pcl-office1_keypoints.pcd"));
+    const auto target = io::load(test::sharedData("registration/pcl-office2_keypoints.pcd"));
+    const Transform truth = readTransformFile(test::sharedData("registration/pcl-office1_to_office2.txt"));
+    const PipelineParams params = test::officeKeypointParams();  // radii scaled to the keypoints' spacing
+    const RegistrationResult result = registerAssets(source.data, std::get<PointCloud>(target.data), params);
+    EXPECT_TRUE(result.validity.valid);
+    // PCL's test accepts 10° / 1 m for its K-FPCS result on this pair.
+    EXPECT_LT(result.transform.rotationErrorDegrees(truth), 1.0);
+    EXPECT_LT(result.transform.translationErrorMetres(truth), 0.1);
 }
 
 TEST(Pipeline, BunnyUnderRandomMotionsWithOutliers) {

@@ -24,7 +24,8 @@ void addRegisterCommand(CLI::App& app, Context& context) {
     auto* command = app.add_subcommand("register", "Register a reconstruction (source) to a scan (target)");
     struct Arguments {
         std::string source, target, preset = "paper-realworld", coarse, fine, tau, density, initial, out, aligned;
-        double radius = -1, voxel = -1, noise_bound = -1, normal_radius = -1, fpfh_radius = -1, ratio = -1, fine_voxel = -1;
+        double radius = -1, voxel = -1, noise_bound = -1, normal_radius = -1, fpfh_radius = -1, ratio = -1, fine_voxel = -1,
+               max_correspondence = -1, fitness_distance = -1;
         bool no_mutual = false;
     };
     auto a = std::make_shared<Arguments>();
@@ -41,6 +42,10 @@ void addRegisterCommand(CLI::App& app, Context& context) {
     command->add_option("--normal-radius", a->normal_radius, "Normal estimation radius, m");
     command->add_option("--fpfh-radius", a->fpfh_radius, "FPFH radius, m");
     command->add_option("--fine-voxel", a->fine_voxel, "Voxel size both clouds are downsampled to for the fine stage, m");
+    command->add_option("--max-correspondence", a->max_correspondence,
+                        "Fine stage: farthest a source point's match may be, m (paper: 0.2)");
+    command->add_option("--fitness-distance", a->fitness_distance,
+                        "A source point within this of the target counts for fitness and the verdict, m (default 0.05)");
     command->add_option("--ratio", a->ratio, "Feature ratio test threshold in (0, 1]; 1 turns it off");
     command->add_flag("--no-mutual", a->no_mutual, "Keep matches that are not mutual nearest neighbours");
     command->add_option("--initial", a->initial, "Initial source-to-target transform (JSON or 4x4 text), for --coarse none");
@@ -94,7 +99,9 @@ void addRegisterCommand(CLI::App& app, Context& context) {
             }
             for (auto [value, target, name] : {std::tuple{a->normal_radius, &params.features.normal_radius_m, "--normal-radius"},
                                                std::tuple{a->fpfh_radius, &params.features.fpfh_radius_m, "--fpfh-radius"},
-                std::tuple{a->fine_voxel, &params.fine_voxel_m, "--fine-voxel"}}) {
+                                               std::tuple{a->fine_voxel, &params.fine_voxel_m, "--fine-voxel"},
+                                               std::tuple{a->max_correspondence, &params.fine.max_correspondence_m, "--max-correspondence"},
+                                               std::tuple{a->fitness_distance, &params.fitness_distance_m, "--fitness-distance"}}) {
                 if (value < 0) continue;
                 if (!(value > 0)) throw ParameterError(std::string(name) + " must be positive");
                 *target = value;
