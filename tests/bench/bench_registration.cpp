@@ -270,6 +270,8 @@ int main() {
     for (const auto& stage : result.timings) std::printf("  %-10s %.3f s\n", stage.stage.c_str(), stage.seconds);
     std::printf("  fine stage: iterations %.3f s, covariances and voxel map %.3f s (%zu iterations)\n",
                 result.fine_iteration_seconds, result.fine_preparation_seconds, result.fine_history.size());
+    std::printf("  VGICP from the coarse pose on the pipeline's fine clouds (%.2f m voxels), covariances included: "
+                "%.3f s (goal <= 0.030 s)\n", pipeline.fine_voxel_m, result.fine_iteration_seconds + result.fine_preparation_seconds);
     std::printf("  end to end %.3f s (goal <= 0.5 s), error %.3f deg / %.2f mm (goal <= 0.1 deg / 2 mm)\n", ours_s,
                 errors(result.transform, truth).rotation_deg, errors(result.transform, truth).translation_mm);
     {
@@ -278,7 +280,7 @@ int main() {
         const auto target = mrc::registration::voxelDownsample(scene.scan, 0.05f);
         const auto v0 = Clock::now();
         const auto fine = mrc::registration::refine(source, target, result.coarse_transform, pipeline.fine);
-        std::printf("  VGICP from the coarse pose (%zu / %zu points): %.3f s in all: iterations %.3f s (goal <= 0.030 s), "
+        std::printf("  VGICP from the coarse pose on 0.05 m clouds (%zu / %zu points): %.3f s in all: iterations %.3f s, "
                     "covariances and voxel map %.3f s\n", source.size(), target.size(), since(v0), fine.iteration_seconds,
                     fine.preparation_seconds);
     }

@@ -10,6 +10,7 @@
 
 #include <tbb/blocked_range.h>
 #include <algorithm>
+#include <cstring>
 #include <array>
 #include <chrono>
 #include <memory>
@@ -48,16 +49,26 @@ using Vector6 = Eigen::Matrix<double, 6, 1>;
 // then the k-d tree. On the synthetic room's fine clouds (65 k / 55 k points) the k-d tree's
 // queries were most of VGICP's time.
 std::vector<Eigen::Matrix3d> pointCovariances(const PointCloud& cloud, int k) {
-    const ann::KdTree3 tree(cloud.positions);
     const std::size_t n = cloud.size();
+    // The grids' radius from a k-d tree over a quarter of the points: there, the (k/4)-th nearest
+    // lies about as far as the k-th in the whole cloud (the expected count in a ball scales with
+    // the density, whatever the dimension). A tree over every point, as before, cost 2.6 ms of the
+    // 25 ms of covariances on the pipeline's 16 k-point fine clouds; one is now built only for
+    // the points that neither grid serves.
     std::vector<float> kth;
     {
+        constexpr std::size_t kThinning = 4;
+        const int k_thinned = std::max(2, static_cast<int>(k / kThinning));
+        std::vector<std::uint32_t> subset;
+        subset.reserve(n / kThinning + 1);
+        for (std::size_t i = 0; i < n; i += kThinning) subset.push_back(static_cast<std::uint32_t>(i));
+        const ann::KdTree3 thinned(cloud.positions, subset);
         std::vector<int> nn;
         std::vector<float> d2;
-        const std::size_t step = std::max<std::size_t>(1, n / 512);
-        for (std::size_t i = 0; i < n; i += step) {
-            tree.knn(&cloud.positions[3 * i], k, nn, d2);
-            if (static_cast<int>(d2.size()) == k) kth.push_back(d2.back());
+        const std::size_t step = std::max<std::size_t>(1, subset.size() / 512);
+        for (std::size_t s = 0; s < subset.size(); s += step) {
+            thinned.knn(&cloud.positions[3 * std::size_t(subset[s])], k_thinned, nn, d2);
+            if (static_cast<int>(d2.size()) == k_thinned) kth.push_back(d2.back());
         }
     }
     float radius = 0.0f;
@@ -75,26 +86,37 @@ std::vector<Eigen::Matrix3d> pointCovariances(const PointCloud& cloud, int k) {
         grids.emplace_back(cloud.positions, 1.3f * radius);
     }
     std::vector<Eigen::Matrix3d> covariances(n);
+    // The scatter of the neighbours, regularised: with the eigenvalues replaced by (ε, 1, 1) the
+    // covariance is I - (1 - ε) n nᵀ for the normal n (the smallest eigenvalue's eigenvector),
+    // which needs no product of the eigenvector matrices.
+    auto regularised = [](const Eigen::Vector3d& sum, const Eigen::Matrix3d& sum_of_squares, double count) -> Eigen::Matrix3d {
+        const Eigen::Vector3d mean = sum / count;
+        // The closed-form 3x3 solver: a few times faster than the iterative one.
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+        eigen.computeDirect(sum_of_squares / count - mean * mean.transpose());
+        const Eigen::Vector3d normal = eigen.eigenvectors().col(0);  // eigenvalues ascend
+        return Eigen::Matrix3d::Identity() - (1.0 - 1e-3) * normal * normal.transpose();
+    };
     auto covarianceOf = [&](const std::vector<int>& nn) -> Eigen::Matrix3d {
         if (nn.size() < 3) return Eigen::Matrix3d::Identity() * 1e-4;
-        Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-        for (int j : nn) mean += cloud.position(static_cast<std::size_t>(j)).cast<double>();
-        mean /= static_cast<double>(nn.size());
-        Eigen::Matrix3d c = Eigen::Matrix3d::Zero();
+        // About the first neighbour, so the sums of squares do not cancel far from the origin.
+        const Eigen::Vector3d origin = cloud.position(static_cast<std::size_t>(nn[0])).cast<double>();
+        Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+        Eigen::Matrix3d squares = Eigen::Matrix3d::Zero();
         for (int j : nn) {
-            const Eigen::Vector3d d = cloud.position(static_cast<std::size_t>(j)).cast<double>() - mean;
-            c += d * d.transpose();
+            const Eigen::Vector3d d = cloud.position(static_cast<std::size_t>(j)).cast<double>() - origin;
+            sum += d;
+            squares += d * d.transpose();
         }
-        // The closed-form 3x3 solver: a few times faster than the iterative one, and the
-        // regularisation below keeps only the eigenvectors.
-        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-        eigen.computeDirect(c / static_cast<double>(nn.size()));
-        const Eigen::Vector3d values(1e-3, 1.0, 1.0);  // ascending eigenvalues: the normal first
-        return eigen.eigenvectors() * values.asDiagonal() * eigen.eigenvectors().transpose();
+        return regularised(sum, squares, static_cast<double>(nn.size()));
     };
     // Cell by cell over each grid in turn, for the points still without k neighbours: a cell's
     // candidates are gathered once and their distances computed in one vectorised loop per point
     // (the 0.05 m room clouds: 0.16 → 0.14 s for the first grid alone). The rest: the k-d tree.
+    // Those within the radius are kept without branches as one 64-bit key each (the distance's
+    // bits, which order like the distance for non-negative floats, above the candidate's slot), so
+    // the k nearest are one nth_element over integers. (Pairs pushed back one by one, then
+    // nth_element over pairs, were a third of the covariances' time.)
     std::vector<std::uint8_t> pending(n, 1);
     for (std::size_t g = 0; g < grids.size(); ++g) {
         const ann::RadiusGrid& grid = grids[g];
@@ -102,14 +124,14 @@ std::vector<Eigen::Matrix3d> pointCovariances(const PointCloud& cloud, int k) {
         tbb::parallel_for(tbb::blocked_range<std::size_t>(0, grid.cellCount(), 16), [&](const auto& range) {
             ann::RadiusGrid::Candidates candidates;
             std::vector<float> d2;
-            std::vector<std::pair<float, std::uint32_t>> found;
-            std::vector<int> nn;
+            std::vector<std::uint64_t> keys;
             for (std::size_t c = range.begin(); c < range.end(); ++c) {
                 const auto points = grid.cellPoints(c);
                 if (std::none_of(points.begin(), points.end(), [&](std::uint32_t i) { return pending[i] != 0; })) continue;
                 grid.gatherCandidates(c, candidates);
                 const std::size_t m = candidates.index.size();
                 d2.resize(m);
+                keys.resize(m);
                 for (const std::uint32_t i : points) {
                     if (!pending[i]) continue;
                     const float qx = cloud.positions[3 * std::size_t(i)], qy = cloud.positions[3 * std::size_t(i) + 1],
@@ -118,19 +140,32 @@ std::vector<Eigen::Matrix3d> pointCovariances(const PointCloud& cloud, int k) {
                         const float ex = candidates.x[t] - qx, ey = candidates.y[t] - qy, ez = candidates.z[t] - qz;
                         d2[t] = ex * ex + ey * ey + ez * ez;
                     }
-                    found.clear();
-                    for (std::size_t t = 0; t < m; ++t)
-                        if (d2[t] <= radius2) found.emplace_back(d2[t], candidates.index[t]);
-                    if (static_cast<int>(found.size()) < k) continue;
-                    std::nth_element(found.begin(), found.begin() + (k - 1), found.end());
-                    nn.clear();
-                    for (int q = 0; q < k; ++q) nn.push_back(static_cast<int>(found[static_cast<std::size_t>(q)].second));
-                    covariances[i] = covarianceOf(nn);
+                    std::size_t found = 0;
+                    for (std::size_t t = 0; t < m; ++t) {
+                        std::uint32_t bits;
+                        std::memcpy(&bits, &d2[t], 4);
+                        keys[found] = (std::uint64_t(bits) << 32) | t;
+                        found += d2[t] <= radius2;
+                    }
+                    if (found < static_cast<std::size_t>(k)) continue;
+                    std::nth_element(keys.begin(), keys.begin() + (k - 1), keys.begin() + static_cast<std::ptrdiff_t>(found));
+                    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+                    Eigen::Matrix3d squares = Eigen::Matrix3d::Zero();
+                    for (int q = 0; q < k; ++q) {
+                        const std::size_t t = static_cast<std::uint32_t>(keys[static_cast<std::size_t>(q)]);
+                        // About the query point, so the sums of squares do not cancel far from the origin.
+                        const Eigen::Vector3d d(candidates.x[t] - qx, candidates.y[t] - qy, candidates.z[t] - qz);
+                        sum += d;
+                        squares += d * d.transpose();
+                    }
+                    covariances[i] = regularised(sum, squares, static_cast<double>(k));
                     pending[i] = 0;
                 }
             }
         });
     }
+    if (std::none_of(pending.begin(), pending.end(), [](std::uint8_t p) { return p != 0; })) return covariances;
+    const ann::KdTree3 tree(cloud.positions);
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024), [&](const auto& range) {
         std::vector<int> nn;
         std::vector<float> d2;
