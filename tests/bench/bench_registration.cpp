@@ -219,17 +219,23 @@ int main() {
     std::printf("  downsampling %zu points to %zu: %.3f s (goal <= 0.060 s)\n", merged.size(), down.size(), since(ds0));
     (void)merge_s;
 
-    // TLS-clique alone on 5 000 synthetic correspondences (60 % outliers).
-    {
+    // Synthetic correspondences in a room-sized box, the first 60 % outliers.
+    auto syntheticCorrespondences = [&](int count) {
         mrc::Random random(3);
         mrc::Correspondences c;
-        c.source.resize(3, 5000);
-        c.target.resize(3, 5000);
-        for (int i = 0; i < 5000; ++i) {
+        c.source.resize(3, count);
+        c.target.resize(3, count);
+        for (int i = 0; i < count; ++i) {
             const Eigen::Vector3d p(random.uniform(0, 5), random.uniform(0, 3), random.uniform(0, 4));
             c.source.col(i) = p;
-            c.target.col(i) = i < 3000 ? Eigen::Vector3d(random.uniform(0, 5), random.uniform(0, 3), random.uniform(0, 4)) : truth.apply(p);
+            c.target.col(i) = i < count * 3 / 5 ? Eigen::Vector3d(random.uniform(0, 5), random.uniform(0, 3), random.uniform(0, 4))
+                                                : truth.apply(p);
         }
+        return c;
+    };
+    // TLS-clique alone on 5 000 synthetic correspondences.
+    {
+        const mrc::Correspondences c = syntheticCorrespondences(5000);
         const auto t0 = Clock::now();
         mrc::registration::estimateTlsClique(c);
         const double first_s = since(t0);
@@ -237,6 +243,18 @@ int main() {
         mrc::registration::estimateTlsClique(c);
         std::printf("  TLS-clique on 5 000 correspondences: %.3f s (goal <= 0.050 s; the first call %.3f s)\n", since(t1), first_s);
         printCliqueSearch("5 000 synthetic", c, {});
+    }
+    // Bounded memory where TEASER++ needs O(N²) (50 GB at 30 000): time and peak heap.
+    for (const int count : {10000, 30000}) {
+        const mrc::Correspondences c = syntheticCorrespondences(count);
+        const std::size_t heap_before = g_current.load();
+        g_peak.store(heap_before);
+        const auto t0 = Clock::now();
+        const auto estimate = mrc::registration::estimateTlsClique(c);
+        const double seconds = since(t0);
+        std::printf("  TLS-clique on %d correspondences: %.3f s, peak heap %.1f MB (goal for 10 000: < 1 s, < 1 GB), "
+                    "error %.3f deg, %s\n", count, seconds, static_cast<double>(g_peak.load() - heap_before) / 1e6,
+                    estimate.transform.rotationErrorDegrees(truth), estimate.validity.valid ? "valid" : "INVALID");
     }
 
     // The τ slider: re-filtering 1 M splats for a new τ.
