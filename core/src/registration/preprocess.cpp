@@ -42,21 +42,34 @@ PointCloud voxelDownsample(const PointCloud& cloud, float voxel_m) {
     tbb::parallel_for(std::size_t(0), kShards, [&](std::size_t s) {
         Shard& shard = shards[s];
         VoxelTable table(n / (256 * kShards) + 16);  // grows when needed; small enough for the cache
-        for (std::size_t i = 0; i < n; ++i) {
-            if (shardOf(keys[i]) != s) continue;
-            const std::uint32_t v = table.insert(keys[i]);
-            if (v == shard.counts.size()) {
-                shard.counts.push_back(0);
-                shard.keys.push_back(keys[i]);
-                shard.sums.emplace_back(Eigen::Vector3d::Zero());
-                if (normals) shard.normal_sums.emplace_back(Eigen::Vector3d::Zero());
-                if (colours) shard.colour_sums.emplace_back(Eigen::Vector3d::Zero());
+        // A block's points of this shard are picked without branches first: testing the shard
+        // point by point mispredicts on about every fourth point (the downsampling of 2.5 M points
+        // spent a quarter of its time there).
+        constexpr std::size_t kBlock = 1024;
+        std::array<std::uint32_t, kBlock> mine;
+        for (std::size_t block = 0; block < n; block += kBlock) {
+            const std::size_t end = std::min(n, block + kBlock);
+            std::size_t count = 0;
+            for (std::size_t i = block; i < end; ++i) {
+                mine[count] = static_cast<std::uint32_t>(i - block);
+                count += shardOf(keys[i]) == s;
             }
-            ++shard.counts[v];
-            shard.sums[v] += cloud.position(i).cast<double>();
-            if (normals) shard.normal_sums[v] += cloud.normal(i).cast<double>();
-            if (colours)
-                shard.colour_sums[v] += Eigen::Vector3d(cloud.colors[3 * i], cloud.colors[3 * i + 1], cloud.colors[3 * i + 2]);
+            for (std::size_t m = 0; m < count; ++m) {
+                const std::size_t i = block + mine[m];
+                const std::uint32_t v = table.insert(keys[i]);
+                if (v == shard.counts.size()) {
+                    shard.counts.push_back(0);
+                    shard.keys.push_back(keys[i]);
+                    shard.sums.emplace_back(Eigen::Vector3d::Zero());
+                    if (normals) shard.normal_sums.emplace_back(Eigen::Vector3d::Zero());
+                    if (colours) shard.colour_sums.emplace_back(Eigen::Vector3d::Zero());
+                }
+                ++shard.counts[v];
+                shard.sums[v] += cloud.position(i).cast<double>();
+                if (normals) shard.normal_sums[v] += cloud.normal(i).cast<double>();
+                if (colours)
+                    shard.colour_sums[v] += Eigen::Vector3d(cloud.colors[3 * i], cloud.colors[3 * i + 1], cloud.colors[3 * i + 2]);
+            }
         }
     });
     // Out in Morton order of the voxels, so that points near in space are near in memory: the
