@@ -2,6 +2,9 @@
 
 #include "mrc/util/error.h"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -419,6 +422,30 @@ inline void copyRun(std::uint8_t* destination, const std::uint8_t* source, std::
 // compile time let the compiler turn the usual ones (3 x 3, 8, 15) into shuffles.
 template <int Columns>
 inline void transposeRows3(const std::uint8_t* in, float* out) {
+#if defined(__SSE2__)
+    if constexpr (Columns >= 4) {
+        // Four columns at a time: three row vectors in, three interleaved vectors out, by two
+        // unpacks and six shuffles. The last group overlaps the one before when Columns is not a
+        // multiple of four. (The compiler's version of the loop below goes through the stack float
+        // by float: 1 M SH3 splats, old and new alternated, 25.7-32.2 ms with it, 22.0-26.9 with this.)
+        auto group = [&](int c) {
+            const float* rows = reinterpret_cast<const float*>(in);  // _mm_loadu_ps: any alignment, may alias
+            const __m128 a = _mm_loadu_ps(rows + c), b = _mm_loadu_ps(rows + Columns + c), d = _mm_loadu_ps(rows + 2 * Columns + c);
+            const __m128 ab_low = _mm_unpacklo_ps(a, b);   // a0 b0 a1 b1
+            const __m128 ab_high = _mm_unpackhi_ps(a, b);  // a2 b2 a3 b3
+            const __m128 d0_a1 = _mm_shuffle_ps(d, ab_low, _MM_SHUFFLE(2, 2, 0, 0));       // d0 d0 a1 a1
+            const __m128 b1_d1 = _mm_shuffle_ps(ab_low, d, _MM_SHUFFLE(1, 1, 3, 3));       // b1 b1 d1 d1
+            const __m128 d2_a3 = _mm_shuffle_ps(d, ab_high, _MM_SHUFFLE(2, 2, 2, 2));      // d2 d2 a3 a3
+            const __m128 b3_d3 = _mm_shuffle_ps(ab_high, d, _MM_SHUFFLE(3, 3, 3, 3));      // b3 b3 d3 d3
+            _mm_storeu_ps(out + 3 * c, _mm_shuffle_ps(ab_low, d0_a1, _MM_SHUFFLE(2, 0, 1, 0)));      // a0 b0 d0 a1
+            _mm_storeu_ps(out + 3 * c + 4, _mm_shuffle_ps(b1_d1, ab_high, _MM_SHUFFLE(1, 0, 2, 0)));  // b1 d1 a2 b2
+            _mm_storeu_ps(out + 3 * c + 8, _mm_shuffle_ps(d2_a3, b3_d3, _MM_SHUFFLE(2, 0, 2, 0)));    // d2 a3 b3 d3
+        };
+        for (int c = 0; c + 4 <= Columns; c += 4) group(c);
+        if (Columns % 4 != 0) group(Columns - 4);
+        return;
+    }
+#endif
     float values[3 * Columns];
     std::memcpy(values, in, sizeof(values));
     for (int c = 0; c < Columns; ++c)
