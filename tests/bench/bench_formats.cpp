@@ -1,6 +1,6 @@
 // Format speed and memory, each against a baseline measured in the same run (the Formats issue):
 //  - INRIA PLY, 1 M splats at SH3 (248 MB), parsed from the page cache vs a one-thread memcpy of
-//    the same bytes; peak heap vs the decoded arrays.
+//    the same bytes; peak heap vs the decoded arrays. Also the whole io::load of that file.
 //  - SPZ v4, 1 M splats: decode vs ZSTD's own decompression of the same streams plus one pass
 //    writing the output arrays.
 //  - OBJ mesh (MRC_BENCH_OBJ_VERTICES, default 5 M vertices): peak heap vs the loaded mesh.
@@ -108,6 +108,23 @@ void BM_PlyParseInria1M(benchmark::State& state) {
     state.counters["peak_heap_over_arrays"] = peak_ratio;
 }
 
+// The whole load as a user gets it: io::load(path), which maps the file, sniffs the format and,
+// for a large binary PLY, reads the records in chunks instead of faulting in the mapping.
+void BM_PlyLoadInria1M(benchmark::State& state) {
+    const std::string& path = plyFile();
+    double peak_ratio = 0.0;
+    for (auto _ : state) {
+        const std::size_t before = g_current.load();
+        g_peak.store(before);
+        mrc::io::LoadResult loaded = mrc::io::load(path);
+        const auto& cloud = std::get<mrc::GaussianCloud>(loaded.data);
+        benchmark::DoNotOptimize(cloud.means.data());
+        peak_ratio = static_cast<double>(g_peak.load() - before) / static_cast<double>(cloud.memoryBytes());
+    }
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * std::filesystem::file_size(path)));
+    state.counters["peak_heap_over_arrays"] = peak_ratio;
+}
+
 // ZSTD alone on the file's streams, plus writing every output array once.
 void BM_SpzZstdBaseline(benchmark::State& state) {
     const mrc::MappedFile file(spzFile());
@@ -194,6 +211,7 @@ void BM_ObjMeshLoad(benchmark::State& state) {
 BENCHMARK(BM_PlyMemcpyBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyMemcpyFreshBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyParseInria1M)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_PlyLoadInria1M)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_SpzZstdBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_SpzDecodeV4_1M)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_ObjMeshLoad)->Unit(benchmark::kMillisecond)->Iterations(1);

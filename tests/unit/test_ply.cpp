@@ -2,6 +2,7 @@
 #include "mrc/io/ply_formats.h"
 #include "mrc/util/error.h"
 #include "mrc/util/mapped_file.h"
+#include <filesystem>
 #include "test_helpers.h"
 
 #include <cstring>
@@ -250,6 +251,35 @@ TEST(PlyGaussians, LargeBinaryFileIsCheckedSliceBySlice) {
     EXPECT_NE(result.report.warnings[0].find("splat 61234: dropped 1"), std::string::npos) << result.report.warnings[0];
     EXPECT_NE(result.report.warnings[1].find("splat 40001: 1 splats had a zero rotation"), std::string::npos)
         << result.report.warnings[1];
+    // 17 MB: io::load read it in three 8 MiB chunks; the same bytes through the mapping agree.
+    const MappedFile file(path);
+    io::ReadReport span_report;
+    const GaussianCloud mapped = io::readPlyGaussians(file.bytes(), path, span_report);
+    EXPECT_EQ(mapped.means, g.means);
+    EXPECT_EQ(mapped.sh_rest, g.sh_rest);
+    EXPECT_EQ(mapped.rotations, g.rotations);
+    EXPECT_EQ(span_report.warnings, result.report.warnings);
+    for (std::size_t i = 0; i + 1 < g.size(); ++i) ASSERT_LT(g.means[3 * i], g.means[3 * (i + 1)]) << "splat " << i;
+}
+
+TEST(MappedFile, ReadAtCopiesTheFileAndNamesAShorterFile) {
+    const std::string path = test::tempDir("mapped_read_at") + "/bytes.bin";
+    std::string content(100000, '\0');
+    for (std::size_t i = 0; i < content.size(); ++i) content[i] = static_cast<char>(i * 7);
+    test::writeText(path, content);
+    const MappedFile file(path);
+    std::vector<std::uint8_t> out(5000);
+    file.readAt(90000, out.data(), out.size());
+    EXPECT_EQ(0, std::memcmp(out.data(), content.data() + 90000, out.size()));
+    EXPECT_THROW(file.readAt(99000, out.data(), out.size()), FileError);  // past the end
+    std::filesystem::resize_file(path, 50000);
+    try {
+        file.readAt(60000, out.data(), out.size());
+        ADD_FAILURE() << "no error for a file that became shorter";
+    } catch (const FileError& e) {
+        EXPECT_NE(std::string(e.what()).find("became shorter"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("60000"), std::string::npos) << e.what();
+    }
 }
 
 TEST(PlyGaussians, BadRestCountIsAnError) {

@@ -43,9 +43,9 @@ public:
             case PlyContent::CompressedGaussians:
                 result.data = readCompressedPly(file.bytes(), path, result.report);
                 break;
-            case PlyContent::Gaussians: result.data = readPlyGaussians(file.bytes(), path, result.report); break;
+            case PlyContent::Gaussians: result.data = readPlyGaussians(file, result.report); break;
             case PlyContent::Mesh: result.data = readMesh(path, result.report); break;
-            case PlyContent::PointCloud: result.data = readPlyPointCloud(file.bytes(), path, result.report); break;
+            case PlyContent::PointCloud: result.data = readPlyPointCloud(file, result.report); break;
         }
         return result;
     }

@@ -1,6 +1,7 @@
 #include "mrc/io/ply.h"
 
 #include "mrc/util/error.h"
+#include "mrc/util/mapped_file.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -316,6 +317,8 @@ Header parseHeader(std::span<const std::uint8_t> bytes, const std::string& path)
     return header;
 }
 
+Reader::Reader(const MappedFile& file) : Reader(file.bytes(), file.path()) { file_ = &file; }
+
 Reader::Reader(std::span<const std::uint8_t> bytes, std::string path)
     : bytes_(bytes), path_(std::move(path)), header_(parseHeader(bytes_, path_)) {
     // The least each element's records can occupy; a count that needs more than the file holds is
@@ -589,10 +592,12 @@ void Reader::read(int element_index, std::span<const Target> targets, std::span<
     for (const TransposedBlock& b : blocks)
         transposes.push_back({element.propertyOffset(b.first_property), b.rows, b.columns, b.destination, b.stride});
 
-    const std::uint8_t* base = bytes_.data() + position;
+    // Records [chunk_first, ...) are at chunk_base: the mapping, or a buffer the file is read into.
+    const std::uint8_t* chunk_base = bytes_.data() + position;
+    std::uint64_t chunk_first = 0;
     auto scatter = [&](std::uint64_t first, std::uint64_t last) {
         for (std::uint64_t i = first; i < last; ++i) {
-            const std::uint8_t* source = base + i * record;
+            const std::uint8_t* source = chunk_base + (i - chunk_first) * record;
             for (const Run& r : runs) copyRun(r.destination + i * r.stride_bytes, source + r.source_offset, r.bytes);
             for (const CompiledTarget& t : converted)
                 storeValue(t.destination + i * t.destination_stride_bytes, t.destination_type,
@@ -617,12 +622,37 @@ void Reader::read(int element_index, std::span<const Target> targets, std::span<
             if (after_records) after_records(start, end);
         }
     };
-    constexpr std::uint64_t kParallelGrain = 16384;
-    if (element.count < 2 * kParallelGrain) {
-        scatterAndFinish(0, element.count);
-    } else {
-        tbb::parallel_for(tbb::blocked_range<std::uint64_t>(0, element.count, kParallelGrain),
+    constexpr std::uint64_t kParallelGrain = 4096;
+    auto scatterRange = [&](std::uint64_t first, std::uint64_t last) {
+        if (last - first < 2 * kParallelGrain) {
+            scatterAndFinish(first, last);
+            return;
+        }
+        tbb::parallel_for(tbb::blocked_range<std::uint64_t>(first, last, kParallelGrain),
                           [&](const tbb::blocked_range<std::uint64_t>& range) { scatterAndFinish(range.begin(), range.end()); });
+    };
+    // Chunks of 8 MiB: the buffer stays warm in memory (the peak grows by 3 % of 248 MB), and
+    // each chunk still splits into enough tasks for the cores.
+    constexpr std::uint64_t kChunkBytes = 8u << 20, kStreamFromBytes = 2 * kChunkBytes;
+    if (!file_ || element.count * record < kStreamFromBytes || record > kChunkBytes) {
+        scatterRange(0, element.count);
+        return;
+    }
+    const std::uint64_t chunk_records = kChunkBytes / record;
+    std::vector<std::uint8_t> buffer(chunk_records * record);
+    for (std::uint64_t first = 0; first < element.count; first += chunk_records) {
+        const std::uint64_t last = std::min(element.count, first + chunk_records);
+        const std::uint64_t bytes = (last - first) * record;
+        // Read in 1 MiB pieces on every core: pread copies from the page cache on the caller's thread.
+        constexpr std::uint64_t kPiece = 1u << 20;
+        tbb::parallel_for(std::uint64_t(0), (bytes + kPiece - 1) / kPiece, [&](std::uint64_t piece) {
+            const std::uint64_t begin = piece * kPiece;
+            file_->readAt(position + first * record + begin, buffer.data() + begin,
+                          static_cast<std::size_t>(std::min(kPiece, bytes - begin)));
+        });
+        chunk_base = buffer.data();
+        chunk_first = first;
+        scatterRange(first, last);
     }
 }
 

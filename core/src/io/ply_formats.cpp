@@ -1,5 +1,7 @@
 #include "mrc/io/ply_formats.h"
 
+#include "mrc/util/mapped_file.h"
+
 #include "sanitize.h"
 
 #include "mrc/util/atomic_file.h"
@@ -56,8 +58,24 @@ PlyContent classifyPly(const ply::Header& header) {
     return PlyContent::PointCloud;
 }
 
+namespace {
+PointCloud readPlyPointCloud(const ply::Reader& reader, ReadReport& report);
+GaussianCloud readPlyGaussians(const ply::Reader& reader, ReadReport& report);
+}  // namespace
+
 PointCloud readPlyPointCloud(std::span<const std::uint8_t> bytes, const std::string& path, ReadReport& report) {
-    ply::Reader reader(bytes, path);
+    return readPlyPointCloud(ply::Reader(bytes, path), report);
+}
+PointCloud readPlyPointCloud(const MappedFile& file, ReadReport& report) { return readPlyPointCloud(ply::Reader(file), report); }
+GaussianCloud readPlyGaussians(std::span<const std::uint8_t> bytes, const std::string& path, ReadReport& report) {
+    return readPlyGaussians(ply::Reader(bytes, path), report);
+}
+GaussianCloud readPlyGaussians(const MappedFile& file, ReadReport& report) { return readPlyGaussians(ply::Reader(file), report); }
+
+namespace {
+
+PointCloud readPlyPointCloud(const ply::Reader& reader, ReadReport& report) {
+    const std::string& path = reader.path();
     const int vertex = vertexElement(reader.header(), path);
     const ply::Element& element = reader.header().elements[static_cast<std::size_t>(vertex)];
     const auto xyz = findTriple(element, "x", "y", "z");
@@ -111,8 +129,8 @@ PointCloud readPlyPointCloud(std::span<const std::uint8_t> bytes, const std::str
     return cloud;
 }
 
-GaussianCloud readPlyGaussians(std::span<const std::uint8_t> bytes, const std::string& path, ReadReport& report) {
-    ply::Reader reader(bytes, path);
+GaussianCloud readPlyGaussians(const ply::Reader& reader, ReadReport& report) {
+    const std::string& path = reader.path();
     const int vertex = vertexElement(reader.header(), path);
     const ply::Element& element = reader.header().elements[static_cast<std::size_t>(vertex)];
     const std::size_t n = element.count;
@@ -214,6 +232,8 @@ GaussianCloud readPlyGaussians(std::span<const std::uint8_t> bytes, const std::s
     sanitizer.finish(path, report);
     return cloud;
 }
+
+}  // namespace
 
 namespace {
 

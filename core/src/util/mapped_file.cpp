@@ -35,15 +35,31 @@ MappedFile::MappedFile(std::string path) : path_(std::move(path)) {
         ::madvise(mapping, size_, MADV_SEQUENTIAL);
         data_ = static_cast<const std::uint8_t*>(mapping);
     }
-    ::close(fd);
+    descriptor_ = fd;
+}
+
+void MappedFile::readAt(std::uint64_t offset, std::uint8_t* out, std::size_t count) const {
+    if (offset > size_ || count > size_ - offset)
+        throw FileError(path_, "read past the end of the file", FileLocation::atByte(offset));
+    while (count > 0) {
+        const ssize_t got = ::pread(descriptor_, out, count, static_cast<off_t>(offset));
+        if (got < 0 && errno == EINTR) continue;
+        if (got <= 0)
+            throw FileError(path_, got == 0 ? "the file became shorter while it was read" : std::string("cannot read: ") + std::strerror(errno),
+                            FileLocation::atByte(offset));
+        out += got;
+        offset += static_cast<std::uint64_t>(got);
+        count -= static_cast<std::size_t>(got);
+    }
 }
 
 MappedFile::~MappedFile() { release(); }
 
 MappedFile::MappedFile(MappedFile&& other) noexcept
-    : path_(std::move(other.path_)), data_(other.data_), size_(other.size_) {
+    : path_(std::move(other.path_)), data_(other.data_), size_(other.size_), descriptor_(other.descriptor_) {
     other.data_ = nullptr;
     other.size_ = 0;
+    other.descriptor_ = -1;
 }
 
 MappedFile& MappedFile::operator=(MappedFile&& other) noexcept {
@@ -52,16 +68,20 @@ MappedFile& MappedFile::operator=(MappedFile&& other) noexcept {
         path_ = std::move(other.path_);
         data_ = other.data_;
         size_ = other.size_;
+        descriptor_ = other.descriptor_;
         other.data_ = nullptr;
         other.size_ = 0;
+        other.descriptor_ = -1;
     }
     return *this;
 }
 
 void MappedFile::release() noexcept {
     if (data_) ::munmap(const_cast<std::uint8_t*>(data_), size_);
+    if (descriptor_ >= 0) ::close(descriptor_);
     data_ = nullptr;
     size_ = 0;
+    descriptor_ = -1;
 }
 
 }  // namespace mrc

@@ -12,6 +12,10 @@
 #include <string_view>
 #include <vector>
 
+namespace mrc {
+class MappedFile;
+}
+
 namespace mrc::ply {
 
 enum class Encoding { Ascii, BinaryLittleEndian, BinaryBigEndian };
@@ -75,6 +79,11 @@ public:
     // Parses and checks the header: every element must fit in what the file holds, so a hostile
     // count is refused before anything is allocated.
     Reader(std::span<const std::uint8_t> bytes, std::string path);
+    // The same over a mapped file: large binary elements with fixed-size records are then read
+    // in chunks into one reused buffer (MappedFile::readAt) instead of through the mapping, whose
+    // page faults cost several times the parse on a virtual machine (1 M SH3 splats: io::load
+    // 125-148 ms through the mapping). The file must outlive the reader.
+    explicit Reader(const MappedFile& file);
 
     const Header& header() const { return header_; }
     const std::string& path() const { return path_; }
@@ -104,6 +113,7 @@ private:
     std::span<const std::uint8_t> bytes_;
     std::string path_;
     Header header_;
+    const MappedFile* file_ = nullptr;  // set: big elements are read from it in chunks
     mutable std::vector<std::size_t> element_starts_;  // cached, filled as elements are located
 };
 

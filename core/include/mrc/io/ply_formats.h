@@ -21,12 +21,15 @@ PlyContent classifyPly(const ply::Header& header);
 // optional; every other scalar property becomes a ScalarField. Points with a non-finite position
 // are dropped and reported.
 PointCloud readPlyPointCloud(std::span<const std::uint8_t> bytes, const std::string& path, ReadReport& report);
+// The same from a mapped file: a large binary file is read in chunks (see ply::Reader(MappedFile)).
+PointCloud readPlyPointCloud(const MappedFile& file, ReadReport& report);
 
 // Reads an INRIA-layout Gaussian PLY: properties by name in any order; SH degree from the count of
 // f_rest_* (0, 9, 24, 45; channel-major in the file); Nerfstudio's uchar red green blue instead of
 // f_dc_*; a file without scale_2 is a 2D Gaussian (surfel) file. Splats with any non-finite value
 // are dropped, zero quaternions replaced by identity, both reported.
 GaussianCloud readPlyGaussians(std::span<const std::uint8_t> bytes, const std::string& path, ReadReport& report);
+GaussianCloud readPlyGaussians(const MappedFile& file, ReadReport& report);  // chunked, as above
 
 enum class PlyEncodingChoice { BinaryLittleEndian, Ascii };
 // Writers replace the file atomically.
