@@ -196,6 +196,17 @@ TEST(Fine, EveryMethodRefinesTheSampleRoomFromANearbyPose) {
         EXPECT_LT(estimate.transform.translationErrorMetres(truth), 0.01) << toString(method);
         EXPECT_FALSE(estimate.history.empty());
     }
+    // A correspondence distance of a quarter of the room: too many points per grid cell, so ICP
+    // finds nearest points with the k-d tree instead, to the same pose.
+    FineParams far;
+    far.method = FineMethod::IcpPointToPoint;
+    far.max_correspondence_m = 1.0;
+    const FineEstimate by_tree = refine(source, target, start, far);
+    EXPECT_LT(by_tree.transform.rotationErrorDegrees(truth), 0.5);
+    EXPECT_LT(by_tree.transform.translationErrorMetres(truth), 0.01);
+    FineParams too_few;
+    too_few.covariance_neighbours = 2;
+    EXPECT_THROW(refine(source, target, start, too_few), ParameterError);
 }
 
 TEST(Filters, CropDensityAnisotropyAndOpacity) {

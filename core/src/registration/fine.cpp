@@ -221,6 +221,8 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
     if (params.method == FineMethod::Vgicp && !(params.voxel_resolution_m > 0))
         throw ParameterError("VGICP: the voxel resolution must be positive");
     if (params.max_iterations < 1) throw ParameterError("fine: at least one iteration");
+    if ((params.method == FineMethod::Gicp || params.method == FineMethod::Vgicp) && params.covariance_neighbours < 3)
+        throw ParameterError("GICP / VGICP: a covariance needs at least 3 neighbours (covariance_neighbours)");
     FineEstimate result;
     result.transform = initial;
     if (source.size() < 3 || target.size() < 3) {
