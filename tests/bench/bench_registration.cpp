@@ -28,6 +28,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 #include <limits>
 
 namespace {
@@ -116,6 +117,20 @@ void printCliqueSearch(const char* what, const mrc::Correspondences& c, const mr
                 graph_s, clique.vertices.size(), clique.exact ? "exact" : "budget ran out", clique.max_core, since(q0));
 }
 
+// A baseline that lost the pose is no speed reference: the ratio against the fastest of those
+// (seconds, pose) that came within 2° / 0.2 m of the reference.
+void printRatioAgainstThoseThatFound(double ours_s, const mrc::Transform& reference,
+                                     std::initializer_list<std::pair<double, mrc::Transform>> baselines) {
+    double fastest_found = std::numeric_limits<double>::infinity();
+    for (const auto& [seconds, found] : baselines)
+        if (found.rotationErrorDegrees(reference) < 2.0 && found.translationErrorMetres(reference) < 0.2)
+            fastest_found = std::min(fastest_found, seconds);
+    if (std::isfinite(fastest_found))
+        std::printf("       against the fastest baseline within 2 deg / 0.2 m of the reference: %.1fx\n", fastest_found / ours_s);
+    else
+        std::printf("       no baseline came within 2 deg / 0.2 m of the reference\n");
+}
+
 // A real pair from ../shared/data/registration with its reference pose; ours and the baselines
 // run with the same settings.
 struct SharedPair {
@@ -161,16 +176,8 @@ void compareOnSharedPair(const SharedPair& pair) {
     printRowWithResiduals("the reference pose itself", 0.0, reference);
     const double fastest = std::min({pcl_s, o3d_ransac.total_seconds, o3d_fgr.total_seconds});
     std::printf("Ratio: ours is %.1fx faster than the fastest baseline (goal: >= 3x).\n", fastest / ours_s);
-    // A baseline that lost the pose is no speed reference: also against those that found it.
-    double fastest_found = std::numeric_limits<double>::infinity();
-    for (const auto& [seconds, found] : {std::pair{pcl_s, pcl_found}, std::pair{o3d_ransac.total_seconds, o3d_ransac.transform},
-                                         std::pair{o3d_fgr.total_seconds, o3d_fgr.transform}})
-        if (found.rotationErrorDegrees(reference) < 2.0 && found.translationErrorMetres(reference) < 0.2)
-            fastest_found = std::min(fastest_found, seconds);
-    if (std::isfinite(fastest_found))
-        std::printf("       against the fastest baseline within 2 deg / 0.2 m of the reference: %.1fx\n", fastest_found / ours_s);
-    else
-        std::printf("       no baseline came within 2 deg / 0.2 m of the reference\n");
+    printRatioAgainstThoseThatFound(ours_s, reference, {{pcl_s, pcl_found}, {o3d_ransac.total_seconds, o3d_ransac.transform},
+                                                        {o3d_fgr.total_seconds, o3d_fgr.transform}});
 }
 
 // small_gicp's outdoor LiDAR pair with the paper's settings; PCL's office keypoint pair with the
@@ -330,6 +337,8 @@ int main() {
     const double fastest = std::min({pcl_s, open3d_ransac.total_seconds, open3d_fgr.total_seconds});
     std::printf("\nRatio: ours is %.1fx faster than the fastest baseline end to end (goal: >= 3x), %.1fx faster than PCL.\n",
                 fastest / ours_s, pcl_s / ours_s);
+    printRatioAgainstThoseThatFound(ours_s, truth, {{pcl_s, pcl_found}, {open3d_ransac.total_seconds, open3d_ransac.transform},
+                                                    {open3d_fgr.total_seconds, open3d_fgr.transform}});
     compareOnSharedPairs();
     return 0;
 }
