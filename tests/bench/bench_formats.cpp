@@ -13,6 +13,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
+#include <vector>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -106,6 +109,33 @@ void BM_PlyParseInria1M(benchmark::State& state) {
     }
     state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * file.size()));
     state.counters["peak_heap_over_arrays"] = peak_ratio;
+}
+
+// The ratio itself, from pairs measured back to back: a warm one-thread memcpy of the file, then
+// a parse of it, 30 times. This VM's memory bandwidth drifts by a third within minutes, so two
+// benchmarks run a few seconds apart can disagree on the ratio more than any change does.
+void BM_PlyParseOverMemcpyPaired(benchmark::State& state) {
+    const mrc::MappedFile file(plyFile());
+    std::vector<std::uint8_t> copy(file.size());
+    std::memcpy(copy.data(), file.data(), file.size());  // fault both sides in
+    std::vector<double> ratios;
+    for (auto _ : state) {
+        for (int pair = 0; pair < 30; ++pair) {
+            const auto c0 = std::chrono::steady_clock::now();
+            std::memcpy(copy.data(), file.data(), file.size());
+            benchmark::ClobberMemory();
+            const auto p0 = std::chrono::steady_clock::now();
+            mrc::io::ReadReport report;
+            auto cloud = mrc::io::readPlyGaussians(file.bytes(), file.path(), report);
+            benchmark::DoNotOptimize(cloud.means.data());
+            const auto p1 = std::chrono::steady_clock::now();
+            ratios.push_back(std::chrono::duration<double>(p0 - c0).count() / std::chrono::duration<double>(p1 - p0).count());
+        }
+    }
+    std::sort(ratios.begin(), ratios.end());
+    state.counters["speed_over_memcpy_median"] = ratios[ratios.size() / 2];
+    state.counters["speed_over_memcpy_p10"] = ratios[ratios.size() / 10];
+    state.counters["speed_over_memcpy_p90"] = ratios[ratios.size() * 9 / 10];
 }
 
 // The whole load as a user gets it: io::load(path), which maps the file, sniffs the format and,
@@ -212,6 +242,7 @@ BENCHMARK(BM_PlyMemcpyBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyMemcpyFreshBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyParseInria1M)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyLoadInria1M)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_PlyParseOverMemcpyPaired)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SpzZstdBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_SpzDecodeV4_1M)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_ObjMeshLoad)->Unit(benchmark::kMillisecond)->Iterations(1);
