@@ -282,6 +282,31 @@ TEST(MappedFile, ReadAtCopiesTheFileAndNamesAShorterFile) {
     }
 }
 
+TEST(PlyGaussians, NonFiniteRestCoefficientIsFoundAtEveryDegree) {
+    // The reader reports the SH block's finiteness as it transposes it (SSE groups of four at SH
+    // degree 2 and 3, plain code at degree 1); a NaN or infinity anywhere in it must still drop
+    // its splat.
+    for (const int rest : {9, 24, 45}) {
+        for (const int bad : {0, rest - 1}) {
+            const std::vector<std::string> props = inriaProperties(rest);
+            std::vector<std::vector<float>> rows(3, std::vector<float>(props.size(), 0.0f));
+            for (std::size_t i = 0; i < rows.size(); ++i) {
+                rows[i][0] = static_cast<float>(i);
+                rows[i][props.size() - 4] = 1.0f;  // rot_0
+            }
+            rows[1][9 + static_cast<std::size_t>(bad)] = bad ? std::numeric_limits<float>::infinity() : std::nanf("");
+            const std::string path = test::tempDir("ply_rest_nan") + "/g" + std::to_string(rest) + "_" + std::to_string(bad) + ".ply";
+            test::writeText(path, binaryPly(props, rows));
+            const io::LoadResult result = io::load(path);
+            const auto& g = std::get<GaussianCloud>(result.data);
+            ASSERT_EQ(g.size(), 2u) << rest << " f_rest, bad f_rest_" << bad;
+            EXPECT_EQ(g.means[3], 2.0f);
+            ASSERT_EQ(result.report.warnings.size(), 1u);
+            EXPECT_NE(result.report.warnings[0].find("splat 1: dropped 1"), std::string::npos) << result.report.warnings[0];
+        }
+    }
+}
+
 TEST(PlyGaussians, BadRestCountIsAnError) {
     std::vector<std::string> props = inriaProperties(9);
     props.erase(std::find(props.begin(), props.end(), "f_rest_8"));

@@ -423,10 +423,15 @@ inline void copyRun(std::uint8_t* destination, const std::uint8_t* source, std::
 
 // The SH block of one record: rows x columns floats in, columns x rows out. Sizes known at
 // compile time let the compiler turn the usual ones (3 x 3, 8, 15) into shuffles.
+// Also ors into `non_finite` a word whose bit 31 is set when some value is NaN or infinite (with
+// the sign cleared such a float's bits are >= 0x7f800000; adding 0x00800000 sets bit 31 exactly
+// then): the values are in registers here, so a caller's later check need not read them again.
 template <int Columns>
-inline void transposeRows3(const std::uint8_t* in, float* out) {
+inline void transposeRows3(const std::uint8_t* in, float* out, std::uint32_t& non_finite) {
 #if defined(__SSE2__)
     if constexpr (Columns >= 4) {
+        const __m128i magnitude = _mm_set1_epi32(0x7fffffff), carry = _mm_set1_epi32(0x00800000);
+        __m128i bad = _mm_setzero_si128();
         // Four columns at a time: three row vectors in, three interleaved vectors out, by two
         // unpacks and six shuffles. The last group overlaps the one before when Columns is not a
         // multiple of four. (The compiler's version of the loop below goes through the stack float
@@ -434,6 +439,7 @@ inline void transposeRows3(const std::uint8_t* in, float* out) {
         auto group = [&](int c) {
             const float* rows = reinterpret_cast<const float*>(in);  // _mm_loadu_ps: any alignment, may alias
             const __m128 a = _mm_loadu_ps(rows + c), b = _mm_loadu_ps(rows + Columns + c), d = _mm_loadu_ps(rows + 2 * Columns + c);
+            for (const __m128 v : {a, b, d}) bad = _mm_or_si128(bad, _mm_add_epi32(_mm_and_si128(_mm_castps_si128(v), magnitude), carry));
             const __m128 ab_low = _mm_unpacklo_ps(a, b);   // a0 b0 a1 b1
             const __m128 ab_high = _mm_unpackhi_ps(a, b);  // a2 b2 a3 b3
             const __m128 d0_a1 = _mm_shuffle_ps(d, ab_low, _MM_SHUFFLE(2, 2, 0, 0));       // d0 d0 a1 a1
@@ -444,8 +450,10 @@ inline void transposeRows3(const std::uint8_t* in, float* out) {
             _mm_storeu_ps(out + 3 * c + 4, _mm_shuffle_ps(b1_d1, ab_high, _MM_SHUFFLE(1, 0, 2, 0)));  // b1 d1 a2 b2
             _mm_storeu_ps(out + 3 * c + 8, _mm_shuffle_ps(d2_a3, b3_d3, _MM_SHUFFLE(2, 0, 2, 0)));    // d2 a3 b3 d3
         };
-        for (int c = 0; c + 4 <= Columns; c += 4) group(c);
-        if (Columns % 4 != 0) group(Columns - 4);
+        for (int c = 0; c < Columns; c += 4) group(std::min(c, Columns - 4));
+        alignas(16) std::uint32_t lanes[4];
+        _mm_store_si128(reinterpret_cast<__m128i*>(lanes), bad);
+        non_finite |= lanes[0] | lanes[1] | lanes[2] | lanes[3];
         return;
     }
 #endif
@@ -453,11 +461,21 @@ inline void transposeRows3(const std::uint8_t* in, float* out) {
     std::memcpy(values, in, sizeof(values));
     for (int c = 0; c < Columns; ++c)
         for (int r = 0; r < 3; ++r) out[c * 3 + r] = values[r * Columns + c];
+    for (const float v : values) {
+        std::uint32_t bits;
+        std::memcpy(&bits, &v, 4);
+        non_finite |= (bits & 0x7fffffffu) + 0x00800000u;
+    }
 }
 
-inline void transposeAny(const std::uint8_t* in, int rows, int columns, float* out) {
+inline void transposeAny(const std::uint8_t* in, int rows, int columns, float* out, std::uint32_t& non_finite) {
     for (int r = 0; r < rows; ++r)
-        for (int c = 0; c < columns; ++c) std::memcpy(&out[c * rows + r], in + 4 * (r * columns + c), 4);
+        for (int c = 0; c < columns; ++c) {
+            std::uint32_t bits;
+            std::memcpy(&bits, in + 4 * (r * columns + c), 4);
+            non_finite |= (bits & 0x7fffffffu) + 0x00800000u;
+            std::memcpy(&out[c * rows + r], &bits, 4);
+        }
 }
 
 }  // namespace
@@ -515,7 +533,7 @@ void Reader::read(int element_index, std::span<const Target> targets, std::span<
                                    i * t->stride * destinationSize(t->destination_type),
                                t->destination_type, value);
             }
-        if (after_records) after_records(0, element.count);
+        if (after_records) after_records(0, element.count, false);
         return;
     }
 
@@ -541,7 +559,7 @@ void Reader::read(int element_index, std::span<const Target> targets, std::span<
                                    t.destination_type, loadValue(bytes_.data() + position, property.type, swap));
                 position += size;
             }
-        if (after_records) after_records(0, element.count);
+        if (after_records) after_records(0, element.count, false);
         return;
     }
 
@@ -595,7 +613,9 @@ void Reader::read(int element_index, std::span<const Target> targets, std::span<
     // Records [chunk_first, ...) are at chunk_base: the mapping, or a buffer the file is read into.
     const std::uint8_t* chunk_base = bytes_.data() + position;
     std::uint64_t chunk_first = 0;
+    // Returns whether every value of the transposed blocks in these records is finite.
     auto scatter = [&](std::uint64_t first, std::uint64_t last) {
+        std::uint32_t non_finite = 0;
         for (std::uint64_t i = first; i < last; ++i) {
             const std::uint8_t* source = chunk_base + (i - chunk_first) * record;
             for (const Run& r : runs) copyRun(r.destination + i * r.stride_bytes, source + r.source_offset, r.bytes);
@@ -605,12 +625,13 @@ void Reader::read(int element_index, std::span<const Target> targets, std::span<
             for (const Block& b : transposes) {
                 const std::uint8_t* in = source + b.source_offset;
                 float* out = b.destination + i * b.stride;
-                if (b.rows == 3 && b.columns == 15) transposeRows3<15>(in, out);  // SH degree 3
-                else if (b.rows == 3 && b.columns == 8) transposeRows3<8>(in, out);
-                else if (b.rows == 3 && b.columns == 3) transposeRows3<3>(in, out);
-                else transposeAny(in, b.rows, b.columns, out);
+                if (b.rows == 3 && b.columns == 15) transposeRows3<15>(in, out, non_finite);  // SH degree 3
+                else if (b.rows == 3 && b.columns == 8) transposeRows3<8>(in, out, non_finite);
+                else if (b.rows == 3 && b.columns == 3) transposeRows3<3>(in, out, non_finite);
+                else transposeAny(in, b.rows, b.columns, out, non_finite);
             }
         }
+        return (non_finite >> 31) == 0;
     };
     // Records go out in cache-sized slices, each handed to `after_records` while still hot.
     constexpr std::uint64_t kSliceBytes = 64 * 1024;
@@ -618,8 +639,8 @@ void Reader::read(int element_index, std::span<const Target> targets, std::span<
     auto scatterAndFinish = [&](std::uint64_t first, std::uint64_t last) {
         for (std::uint64_t start = first; start < last; start += slice) {
             const std::uint64_t end = std::min(last, start + slice);
-            scatter(start, end);
-            if (after_records) after_records(start, end);
+            const bool blocks_finite = scatter(start, end);
+            if (after_records) after_records(start, end, blocks_finite);
         }
     };
     constexpr std::uint64_t kParallelGrain = 4096;

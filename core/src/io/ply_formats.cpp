@@ -222,12 +222,14 @@ GaussianCloud readPlyGaussians(const ply::Reader& reader, ReadReport& report) {
 
     // Colours, surfels' third scale and the sanity checks per slice of records, while it is in cache.
     GaussianSanitizer sanitizer(cloud);
-    reader.read(vertex, targets, blocks, [&](std::uint64_t first, std::uint64_t last) {
+    // The SH block's finiteness comes from the reader only when that block is the whole of sh_rest.
+    const bool rest_is_one_block = !blocks.empty();
+    reader.read(vertex, targets, blocks, [&](std::uint64_t first, std::uint64_t last, bool blocks_finite) {
         if (!rgb.empty())
             for (std::size_t i = 3 * first; i < 3 * last; ++i) cloud.sh_dc[i] = (rgb[i] / 255.0f - 0.5f) / kShC0;
         if (cloud.surfels)
             for (std::size_t i = first; i < last; ++i) cloud.log_scales[3 * i + 2] = -std::numeric_limits<float>::infinity();
-        sanitizer.check(first, last);
+        sanitizer.check(first, last, rest_is_one_block && blocks_finite);
     });
     sanitizer.finish(path, report);
     return cloud;

@@ -45,7 +45,7 @@ std::uint32_t anyNonFinite(const float* values, std::size_t count) {
 
 }  // namespace
 
-void GaussianSanitizer::check(std::size_t first, std::size_t last) {
+void GaussianSanitizer::check(std::size_t first, std::size_t last, bool sh_rest_finite) {
     GaussianCloud& cloud = cloud_;
     const std::size_t rest_stride = 3 * static_cast<std::size_t>(cloud.shRestPerChannel());
     const std::size_t n = last - first;
@@ -53,7 +53,7 @@ void GaussianSanitizer::check(std::size_t first, std::size_t last) {
     // loops) and go splat by splat only where that finds something.
     const bool all_finite =
         !(anyNonFinite(cloud.opacity_logits.data() + first, n) | anyNonFinite(cloud.means.data() + 3 * first, 3 * n) |
-          anyNonFinite(cloud.sh_dc.data() + 3 * first, 3 * n) | anyNonFinite(cloud.sh_rest.data() + rest_stride * first, rest_stride * n) |
+          anyNonFinite(cloud.sh_dc.data() + 3 * first, 3 * n) | (sh_rest_finite ? 0u : anyNonFinite(cloud.sh_rest.data() + rest_stride * first, rest_stride * n)) |
           (cloud.surfels ? 0u : anyNonFinite(cloud.log_scales.data() + 3 * first, 3 * n)));
     auto splatIsFinite = [&](std::size_t i) {
         if (all_finite) return true;

@@ -19,7 +19,8 @@ namespace mrc::io {
 class GaussianSanitizer {
 public:
     explicit GaussianSanitizer(GaussianCloud& cloud);
-    void check(std::size_t first, std::size_t last);
+    // `sh_rest_finite`: the caller already knows the range's higher SH coefficients are finite.
+    void check(std::size_t first, std::size_t last, bool sh_rest_finite = false);
     void finish(const std::string& path, ReadReport& report);
 
 private:

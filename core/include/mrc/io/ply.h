@@ -93,8 +93,10 @@ public:
     // truncated or malformed record.
     // `after_records`, when set, is called for consecutive ranges of records once their values are
     // stored (concurrently for different ranges), so a caller can post-process them while they
-    // are in cache.
-    using RecordsDone = std::function<void(std::uint64_t first, std::uint64_t last)>;
+    // are in cache. `blocks_finite` is true when the reader saw every value of the transposed
+    // blocks in the range and none was NaN or infinite (false: not known), so a check for such
+    // values can skip them.
+    using RecordsDone = std::function<void(std::uint64_t first, std::uint64_t last, bool blocks_finite)>;
     void read(int element_index, std::span<const Target> targets, std::span<const TransposedBlock> blocks = {},
               const RecordsDone& after_records = {}) const;
     // True when `block` can be read as one: its properties exist, are consecutive float32 and the
