@@ -187,7 +187,8 @@ void compareOnSharedPairs() {
                          "smallgicp-T_target_source.txt", mrc::registration::preset("paper-realworld"), {}});
     SharedPair office{"PCL office keypoint pair", "pcl-office1_keypoints.pcd", "pcl-office2_keypoints.pcd",
                       "pcl-office1_to_office2.txt", mrc::test::officeKeypointParams(), {}};
-    office.baselines = {0.05, 3.0, 6.0, false, 0.3, 0.3, 0.5};  // the same radii and distances
+    office.baselines = {.voxel_m = 0.05, .normal_radius_m = 3.0, .fpfh_radius_m = 6.0, .mutual = false,  // as ours
+                        .ransac_distance_m = 0.3, .fgr_distance_m = 0.3, .fine_distance_m = 0.5};
     compareOnSharedPair(office);
 }
 

@@ -1,6 +1,7 @@
 #include "mrc/io/ply.h"
 
 #include "mrc/util/error.h"
+#include "mrc/util/float_bits.h"
 #include "mrc/util/mapped_file.h"
 
 #if defined(__SSE2__)
@@ -421,11 +422,9 @@ inline void copyRun(std::uint8_t* destination, const std::uint8_t* source, std::
     }
 }
 
-// The SH block of one record: rows x columns floats in, columns x rows out. Sizes known at
-// compile time let the compiler turn the usual ones (3 x 3, 8, 15) into shuffles.
-// Also ors into `non_finite` a word whose bit 31 is set when some value is NaN or infinite (with
-// the sign cleared such a float's bits are >= 0x7f800000; adding 0x00800000 sets bit 31 exactly
-// then): the values are in registers here, so a caller's later check need not read them again.
+// The SH block of one record: rows x columns floats in, columns x rows out, for the usual sizes
+// (3 x 3, 8, 15) known at compile time. Also ors nonFiniteBit31 of every value into `non_finite`:
+// the values are in registers here, so a caller's later check need not read them again.
 template <int Columns>
 inline void transposeRows3(const std::uint8_t* in, float* out, std::uint32_t& non_finite) {
 #if defined(__SSE2__)
@@ -439,7 +438,8 @@ inline void transposeRows3(const std::uint8_t* in, float* out, std::uint32_t& no
         auto group = [&](int c) {
             const float* rows = reinterpret_cast<const float*>(in);  // _mm_loadu_ps: any alignment, may alias
             const __m128 a = _mm_loadu_ps(rows + c), b = _mm_loadu_ps(rows + Columns + c), d = _mm_loadu_ps(rows + 2 * Columns + c);
-            for (const __m128 v : {a, b, d}) bad = _mm_or_si128(bad, _mm_add_epi32(_mm_and_si128(_mm_castps_si128(v), magnitude), carry));
+            for (const __m128 v : {a, b, d})  // nonFiniteBit31, four lanes at a time
+                bad = _mm_or_si128(bad, _mm_add_epi32(_mm_and_si128(_mm_castps_si128(v), magnitude), carry));
             const __m128 ab_low = _mm_unpacklo_ps(a, b);   // a0 b0 a1 b1
             const __m128 ab_high = _mm_unpackhi_ps(a, b);  // a2 b2 a3 b3
             const __m128 d0_a1 = _mm_shuffle_ps(d, ab_low, _MM_SHUFFLE(2, 2, 0, 0));       // d0 d0 a1 a1
@@ -461,20 +461,16 @@ inline void transposeRows3(const std::uint8_t* in, float* out, std::uint32_t& no
     std::memcpy(values, in, sizeof(values));
     for (int c = 0; c < Columns; ++c)
         for (int r = 0; r < 3; ++r) out[c * 3 + r] = values[r * Columns + c];
-    for (const float v : values) {
-        std::uint32_t bits;
-        std::memcpy(&bits, &v, 4);
-        non_finite |= (bits & 0x7fffffffu) + 0x00800000u;
-    }
+    for (const float v : values) non_finite |= nonFiniteBit31(v);
 }
 
 inline void transposeAny(const std::uint8_t* in, int rows, int columns, float* out, std::uint32_t& non_finite) {
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < columns; ++c) {
-            std::uint32_t bits;
-            std::memcpy(&bits, in + 4 * (r * columns + c), 4);
-            non_finite |= (bits & 0x7fffffffu) + 0x00800000u;
-            std::memcpy(&out[c * rows + r], &bits, 4);
+            float value;
+            std::memcpy(&value, in + 4 * (r * columns + c), 4);
+            non_finite |= nonFiniteBit31(value);
+            std::memcpy(&out[c * rows + r], &value, 4);
         }
 }
 

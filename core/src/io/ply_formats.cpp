@@ -59,22 +59,9 @@ PlyContent classifyPly(const ply::Header& header) {
 }
 
 namespace {
-PointCloud readPlyPointCloud(const ply::Reader& reader, ReadReport& report);
-GaussianCloud readPlyGaussians(const ply::Reader& reader, ReadReport& report);
-}  // namespace
 
-PointCloud readPlyPointCloud(std::span<const std::uint8_t> bytes, const std::string& path, ReadReport& report) {
-    return readPlyPointCloud(ply::Reader(bytes, path), report);
-}
-PointCloud readPlyPointCloud(const MappedFile& file, ReadReport& report) { return readPlyPointCloud(ply::Reader(file), report); }
-GaussianCloud readPlyGaussians(std::span<const std::uint8_t> bytes, const std::string& path, ReadReport& report) {
-    return readPlyGaussians(ply::Reader(bytes, path), report);
-}
-GaussianCloud readPlyGaussians(const MappedFile& file, ReadReport& report) { return readPlyGaussians(ply::Reader(file), report); }
-
-namespace {
-
-PointCloud readPlyPointCloud(const ply::Reader& reader, ReadReport& report) {
+// The readers proper, over a Reader of either kind (bytes in memory, or a mapped file).
+PointCloud pointCloudFrom(const ply::Reader& reader, ReadReport& report) {
     const std::string& path = reader.path();
     const int vertex = vertexElement(reader.header(), path);
     const ply::Element& element = reader.header().elements[static_cast<std::size_t>(vertex)];
@@ -129,7 +116,7 @@ PointCloud readPlyPointCloud(const ply::Reader& reader, ReadReport& report) {
     return cloud;
 }
 
-GaussianCloud readPlyGaussians(const ply::Reader& reader, ReadReport& report) {
+GaussianCloud gaussiansFrom(const ply::Reader& reader, ReadReport& report) {
     const std::string& path = reader.path();
     const int vertex = vertexElement(reader.header(), path);
     const ply::Element& element = reader.header().elements[static_cast<std::size_t>(vertex)];
@@ -236,6 +223,15 @@ GaussianCloud readPlyGaussians(const ply::Reader& reader, ReadReport& report) {
 }
 
 }  // namespace
+
+PointCloud readPlyPointCloud(std::span<const std::uint8_t> bytes, const std::string& path, ReadReport& report) {
+    return pointCloudFrom(ply::Reader(bytes, path), report);
+}
+PointCloud readPlyPointCloud(const MappedFile& file, ReadReport& report) { return pointCloudFrom(ply::Reader(file), report); }
+GaussianCloud readPlyGaussians(std::span<const std::uint8_t> bytes, const std::string& path, ReadReport& report) {
+    return gaussiansFrom(ply::Reader(bytes, path), report);
+}
+GaussianCloud readPlyGaussians(const MappedFile& file, ReadReport& report) { return gaussiansFrom(ply::Reader(file), report); }
 
 namespace {
 

@@ -1,5 +1,7 @@
 #include "sanitize.h"
 
+#include "mrc/util/float_bits.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -14,31 +16,18 @@ GaussianSanitizer::GaussianSanitizer(GaussianCloud& cloud) : cloud_(cloud), keep
 
 namespace {
 
-// A float is NaN or infinite when its exponent bits are all ones. Or-ing that test needs no
-// branches, so the loops vectorise (and, compare, or in SSE2).
-constexpr std::uint32_t kExponent = 0x7f800000u;
+// 1 for a NaN or infinite value, else 0.
+inline std::uint32_t nonFinite(float v) { return nonFiniteBit31(v) >> 31; }
 
-inline std::uint32_t nonFinite(const float& v) {
-    std::uint32_t bits;
-    std::memcpy(&bits, &v, 4);
-    return (bits & kExponent) == kExponent;
-}
-
-// Eight independent lanes so the loop vectorises without reassociating anything: with the sign
-// cleared, a non-finite float's bits are >= 0x7f800000, so adding 0x00800000 sets bit 31 exactly
-// for those (and, add, or per vector, where the 0/1 test above also needs a compare and an and;
-// measured: this function's share of a 1 M splat PLY parse 12 % -> 7 %).
+// Eight independent lanes so the loop vectorises without reassociating anything (measured: this
+// function's share of a 1 M splat PLY parse 12 % -> 7 % against an exponent compare per value).
 std::uint32_t anyNonFinite(const float* values, std::size_t count) {
     std::uint32_t lanes[8] = {};
     std::size_t k = 0;
     for (; k + 8 <= count; k += 8)
-        for (int lane = 0; lane < 8; ++lane) {
-            std::uint32_t bits;
-            std::memcpy(&bits, &values[k + lane], 4);
-            lanes[lane] |= (bits & 0x7fffffffu) + 0x00800000u;
-        }
+        for (int lane = 0; lane < 8; ++lane) lanes[lane] |= nonFiniteBit31(values[k + lane]);
     std::uint32_t any = 0;
-    for (; k < count; ++k) any |= nonFinite(values[k]) << 31;
+    for (; k < count; ++k) any |= nonFiniteBit31(values[k]);
     for (const std::uint32_t lane : lanes) any |= lane;
     return any >> 31;
 }

@@ -215,8 +215,9 @@ std::vector<Fpfh> computeFpfh(const PointCloud& input, float radius_m) {
     if (!input.hasNormals()) throw ParameterError("FPFH needs normals: estimate them first");
     if (!(radius_m > 0)) throw ParameterError("FPFH radius must be a positive number of metres");
     const std::size_t n = input.size();
-    // Work on a copy in grid order: a point's neighbours then lie close together in memory (the
-    // downsampled clouds come in hash order, which scatters them). Mapped back at the end.
+    // Work on a copy in grid order: a point's neighbours then lie close together in memory (a
+    // cloud in scan or file order scatters them; voxelDownsample's Morton order is close to this
+    // already). Mapped back at the end.
     const std::vector<std::uint32_t> order = ann::RadiusGrid(input.positions, radius_m).order();
     PointCloud cloud;
     cloud.positions.resize(3 * n);
