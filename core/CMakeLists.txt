@@ -6,6 +6,7 @@ add_library(mrc_core SHARED
   src/util/text_file.cpp
   src/util/error.cpp
   src/util/mapped_file.cpp
+  src/util/large_block_pool.cpp
   src/util/hash.cpp
   src/util/atomic_file.cpp
   src/model/point_cloud.cpp

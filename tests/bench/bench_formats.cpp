@@ -1,6 +1,7 @@
 // Format speed and memory, each against a baseline measured in the same run (the Formats issue):
 //  - INRIA PLY, 1 M splats at SH3 (248 MB), parsed from the page cache vs a one-thread memcpy of
-//    the same bytes; peak heap vs the decoded arrays. Also the whole io::load of that file.
+//    the same bytes, as a first load (into fresh memory) and again (into retained blocks); peak
+//    heap vs the decoded arrays. Also the whole io::load of that file.
 //  - SPZ v4, 1 M splats: decode vs ZSTD's own decompression of the same streams plus one pass
 //    writing the output arrays.
 //  - OBJ mesh (MRC_BENCH_OBJ_VERTICES, default 5 M vertices): peak heap vs the loaded mesh.
@@ -81,29 +82,45 @@ void BM_PlyMemcpyBaseline(benchmark::State& state) {
     state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * file.size()));
 }
 
-// The same copy into freshly allocated memory, as any loader must: the allocation's page faults
-// are part of loading a file.
+// While one is alive, freed large arrays go straight back to the system: every parse then writes
+// fresh pages the kernel must zero first, as the first load in a process does.
+class NoRetainedBlocks {
+public:
+    NoRetainedBlocks() : limit_(mrc::largeBlockRetentionLimitBytes()) { mrc::setLargeBlockRetentionLimitBytes(0); }
+    ~NoRetainedBlocks() { mrc::setLargeBlockRetentionLimitBytes(limit_); }
+
+private:
+    std::size_t limit_;
+};
+
+// The same copy into freshly allocated memory, as a first load must: the allocation's page faults
+// and the kernel's zeroing of each new page are part of it.
 void BM_PlyMemcpyFreshBaseline(benchmark::State& state) {
     const mrc::MappedFile file(plyFile());
+    const NoRetainedBlocks fresh;
     for (auto _ : state) {
-        mrc::HugePageAllocator<std::uint8_t> allocator;
-        std::uint8_t* copy = allocator.allocate(file.size());
+        std::uint8_t* copy = static_cast<std::uint8_t*>(mrc::allocateLargeBlock(file.size()));
         std::memcpy(copy, file.data(), file.size());
         benchmark::DoNotOptimize(copy);
         benchmark::ClobberMemory();
-        allocator.deallocate(copy, file.size());
+        mrc::freeLargeBlock(copy, file.size());
     }
     state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * file.size()));
 }
 
+mrc::GaussianCloud parsePly(const mrc::MappedFile& file) {
+    mrc::io::ReadReport report;
+    return mrc::io::readPlyGaussians(file.bytes(), file.path(), report);
+}
+
+// A first load: into fresh memory, and its peak heap over the decoded arrays.
 void BM_PlyParseInria1M(benchmark::State& state) {
     const mrc::MappedFile file(plyFile());
+    const NoRetainedBlocks fresh;
     double peak_ratio = 0.0;
     for (auto _ : state) {
-        const std::size_t before = g_current.load();
-        g_peak.store(before);
-        mrc::io::ReadReport report;
-        auto cloud = mrc::io::readPlyGaussians(file.bytes(), file.path(), report);
+        const std::size_t before = startPeakMeasurement();
+        auto cloud = parsePly(file);
         benchmark::DoNotOptimize(cloud.means.data());
         peak_ratio = static_cast<double>(g_peak.load() - before) / static_cast<double>(cloud.memoryBytes());
     }
@@ -111,31 +128,67 @@ void BM_PlyParseInria1M(benchmark::State& state) {
     state.counters["peak_heap_over_arrays"] = peak_ratio;
 }
 
-// The ratio itself, from pairs measured back to back: a warm one-thread memcpy of the file, then
-// a parse of it, 30 times. This VM's memory bandwidth drifts by a third within minutes, so two
-// benchmarks run a few seconds apart can disagree on the ratio more than any change does.
+// A load again (the same file, or one with as many splats): into the previous cloud's retained
+// blocks, already paged in, like the memcpy baseline's destination.
+void BM_PlyParseInria1MAgain(benchmark::State& state) {
+    const mrc::MappedFile file(plyFile());
+    benchmark::DoNotOptimize(parsePly(file).means.data());  // its blocks are retained
+    for (auto _ : state) {
+        auto cloud = parsePly(file);
+        benchmark::DoNotOptimize(cloud.means.data());
+    }
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * file.size()));
+}
+
+double millisecondsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The ratios themselves, from triples measured back to back, 30 times: a one-thread memcpy of the
+// file into touched memory (the second of two in a row), a first parse (into fresh memory), a parse again (into retained
+// blocks). This VM's memory bandwidth drifts by a third within minutes, so benchmarks run a few
+// seconds apart can disagree on a ratio more than any change does.
 void BM_PlyParseOverMemcpyPaired(benchmark::State& state) {
     const mrc::MappedFile file(plyFile());
     std::vector<std::uint8_t> copy(file.size());
     std::memcpy(copy.data(), file.data(), file.size());  // fault both sides in
-    std::vector<double> ratios;
+    std::vector<double> first_ratios, again_ratios, memcpy_ms, first_ms, again_ms;
     for (auto _ : state) {
-        for (int pair = 0; pair < 30; ++pair) {
+        for (int triple = 0; triple < 30; ++triple) {
+            // Copied twice, the second timed: after a parse the first runs 30-60 % slower (caches
+            // and TLB cold), which would flatter the ratios.
+            std::memcpy(copy.data(), file.data(), file.size());
+            benchmark::ClobberMemory();
             const auto c0 = std::chrono::steady_clock::now();
             std::memcpy(copy.data(), file.data(), file.size());
             benchmark::ClobberMemory();
-            const auto p0 = std::chrono::steady_clock::now();
-            mrc::io::ReadReport report;
-            auto cloud = mrc::io::readPlyGaussians(file.bytes(), file.path(), report);
-            benchmark::DoNotOptimize(cloud.means.data());
-            const auto p1 = std::chrono::steady_clock::now();
-            ratios.push_back(std::chrono::duration<double>(p0 - c0).count() / std::chrono::duration<double>(p1 - p0).count());
+            memcpy_ms.push_back(millisecondsSince(c0));
+            mrc::releaseRetainedLargeBlocks();
+            {
+                const auto p0 = std::chrono::steady_clock::now();
+                auto cloud = parsePly(file);
+                benchmark::DoNotOptimize(cloud.means.data());
+                first_ms.push_back(millisecondsSince(p0));
+            }
+            {
+                const auto p0 = std::chrono::steady_clock::now();
+                auto cloud = parsePly(file);
+                benchmark::DoNotOptimize(cloud.means.data());
+                again_ms.push_back(millisecondsSince(p0));
+            }
+            first_ratios.push_back(memcpy_ms.back() / first_ms.back());
+            again_ratios.push_back(memcpy_ms.back() / again_ms.back());
         }
     }
-    std::sort(ratios.begin(), ratios.end());
-    state.counters["speed_over_memcpy_median"] = ratios[ratios.size() / 2];
-    state.counters["speed_over_memcpy_p10"] = ratios[ratios.size() / 10];
-    state.counters["speed_over_memcpy_p90"] = ratios[ratios.size() * 9 / 10];
+    for (auto* v : {&first_ratios, &again_ratios, &memcpy_ms, &first_ms, &again_ms}) std::sort(v->begin(), v->end());
+    auto median = [](const std::vector<double>& v) { return v[v.size() / 2]; };
+    state.counters["memcpy_ms_median"] = median(memcpy_ms);
+    state.counters["first_ms_median"] = median(first_ms);
+    state.counters["again_ms_median"] = median(again_ms);
+    state.counters["first_over_memcpy_median"] = median(first_ratios);
+    state.counters["first_over_memcpy_p10"] = first_ratios[first_ratios.size() / 10];
+    state.counters["again_over_memcpy_median"] = median(again_ratios);
+    state.counters["again_over_memcpy_p10"] = again_ratios[again_ratios.size() / 10];
 }
 
 // The whole load as a user gets it: io::load(path), which maps the file, sniffs the format and,
@@ -143,9 +196,9 @@ void BM_PlyParseOverMemcpyPaired(benchmark::State& state) {
 void BM_PlyLoadInria1M(benchmark::State& state) {
     const std::string& path = plyFile();
     double peak_ratio = 0.0;
+    const NoRetainedBlocks fresh;
     for (auto _ : state) {
-        const std::size_t before = g_current.load();
-        g_peak.store(before);
+        const std::size_t before = startPeakMeasurement();
         mrc::io::LoadResult loaded = mrc::io::load(path);
         const auto& cloud = std::get<mrc::GaussianCloud>(loaded.data);
         benchmark::DoNotOptimize(cloud.means.data());
@@ -165,6 +218,7 @@ void BM_SpzZstdBaseline(benchmark::State& state) {
     std::memcpy(&toc, d + 16, 4);
     std::uint32_t n;
     std::memcpy(&n, d + 8, 4);
+    const NoRetainedBlocks fresh;  // as a first load, like the decode below
     for (auto _ : state) {
         std::size_t offset = toc + 16u * streams;
         for (int s = 0; s < streams; ++s) {
@@ -183,6 +237,7 @@ void BM_SpzZstdBaseline(benchmark::State& state) {
 
 void BM_SpzDecodeV4_1M(benchmark::State& state) {
     const mrc::MappedFile file(spzFile());
+    const NoRetainedBlocks fresh;
     for (auto _ : state) {
         mrc::io::ReadReport report;
         auto cloud = mrc::io::readSpz(file.bytes(), file.path(), report);
@@ -224,9 +279,9 @@ const std::string& objFile() {
 void BM_ObjMeshLoad(benchmark::State& state) {
     const std::string& path = objFile();
     double peak_ratio = 0.0, vertices = 0.0;
+    const NoRetainedBlocks fresh;
     for (auto _ : state) {
-        const std::size_t before = g_current.load();
-        g_peak.store(before);
+        const std::size_t before = startPeakMeasurement();
         mrc::io::LoadResult loaded = mrc::io::load(path);
         const auto& mesh = std::get<mrc::TriangleMesh>(loaded.data);
         peak_ratio = static_cast<double>(g_peak.load() - before) / static_cast<double>(mesh.memoryBytes());
@@ -241,6 +296,7 @@ void BM_ObjMeshLoad(benchmark::State& state) {
 BENCHMARK(BM_PlyMemcpyBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyMemcpyFreshBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyParseInria1M)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_PlyParseInria1MAgain)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyLoadInria1M)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyParseOverMemcpyPaired)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SpzZstdBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0);

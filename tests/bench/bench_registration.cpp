@@ -255,8 +255,7 @@ int main() {
     // Bounded memory where TEASER++ needs O(N²) (50 GB at 30 000): time and peak heap.
     for (const int count : {10000, 30000}) {
         const mrc::Correspondences c = syntheticCorrespondences(count);
-        const std::size_t heap_before = g_current.load();
-        g_peak.store(heap_before);
+        const std::size_t heap_before = startPeakMeasurement();
         const auto t0 = Clock::now();
         const auto estimate = mrc::registration::estimateTlsClique(c);
         const double seconds = since(t0);
@@ -286,8 +285,7 @@ int main() {
         }
         return 0;
     }
-    g_peak.store(g_current.load());
-    const std::size_t before = g_current.load();
+    const std::size_t before = startPeakMeasurement();
     const mrc::registration::PipelineParams pipeline = mrc::registration::preset("paper-realworld");
     const auto o0 = Clock::now();
     const auto result = mrc::registration::registerAssets(scene.reconstruction, scene.scan, pipeline);

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <new>
 
+#include "mrc/util/large_block_pool.h"
+
 namespace {
 inline std::atomic<std::size_t> g_current{0}, g_peak{0};
 void noteAlloc(std::size_t n) {
@@ -14,6 +16,14 @@ void noteAlloc(std::size_t n) {
     std::size_t peak = g_peak.load();
     while (now > peak && !g_peak.compare_exchange_weak(peak, now)) {
     }
+}
+// Starts a peak measurement: returns the bytes in use now. Retained large blocks go back first, so
+// no allocation can reuse one unseen: the peak then counts every array, as on a first load.
+std::size_t startPeakMeasurement() {
+    mrc::releaseRetainedLargeBlocks();
+    const std::size_t now = g_current.load();
+    g_peak.store(now);
+    return now;
 }
 }  // namespace
 void* operator new(std::size_t n) {

@@ -84,10 +84,15 @@ TEST(Util, FloatToHalfRoundsToNearestEvenAndRoundTrips) {
 
 TEST(Util, LargeArraysAreZeroFilledOutsideASkipScope) {
     for (const std::size_t n : {std::size_t(1000), std::size_t(3) << 20}) {  // below and above the huge-page threshold
+        const std::uint32_t* dirty_block = nullptr;
         {
             LargeArray<std::uint32_t> dirty(n, 0xdeadbeefu);  // leaves its pages dirty for the next allocation
+            dirty_block = dirty.data();
         }
         LargeArray<std::uint32_t> fresh(n);
+        if (n * sizeof(std::uint32_t) >= HugePageAllocator<std::uint32_t>::kThresholdBytes && largeBlockRetentionLimitBytes() > 0) {
+            EXPECT_EQ(fresh.data(), dirty_block) << "the dirty block was retained and reused";
+        }
         EXPECT_EQ(std::count(fresh.begin(), fresh.end(), 0u), static_cast<std::ptrdiff_t>(n));
         {
             const SkipZeroFillScope skip;
@@ -98,5 +103,58 @@ TEST(Util, LargeArraysAreZeroFilledOutsideASkipScope) {
         fresh.resize(2 * n);  // the scope has ended: zeros again
         EXPECT_EQ(fresh[2 * n - 1], 0u);
         EXPECT_EQ(fresh[n - 1], 5u);
+    }
+}
+
+// Restores the pool's limit (and empties it) when a test ends.
+class RetentionLimit {
+public:
+    explicit RetentionLimit(std::size_t bytes) : previous_(largeBlockRetentionLimitBytes()) { setLargeBlockRetentionLimitBytes(bytes); }
+    ~RetentionLimit() { setLargeBlockRetentionLimitBytes(previous_); }
+
+private:
+    std::size_t previous_;
+};
+
+TEST(Util, FreedLargeBlocksServeTheNextOfTheirSizeAndNeverAddToAPeak) {
+    constexpr std::size_t MiB = std::size_t(1) << 20;
+    const RetentionLimit limit(64 * MiB);
+    void* a = allocateLargeBlock(5 * MiB);  // rounded to 6 MiB
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a) % kLargeBlockAlignmentBytes, 0u);
+    freeLargeBlock(a, 5 * MiB);
+    EXPECT_EQ(retainedLargeBlockBytes(), 6 * MiB);
+    void* again = allocateLargeBlock(6 * MiB);  // the same rounded size
+    EXPECT_EQ(again, a);
+    EXPECT_EQ(retainedLargeBlockBytes(), 0u);
+    static_cast<char*>(again)[6 * MiB - 1] = 1;  // all of it is usable
+    freeLargeBlock(again, 6 * MiB);
+
+    // A size nothing retained fits: every retained block goes back before it is allocated.
+    void* other = allocateLargeBlock(10 * MiB);
+    EXPECT_EQ(retainedLargeBlockBytes(), 0u);
+    freeLargeBlock(other, 10 * MiB);
+    EXPECT_EQ(retainedLargeBlockBytes(), 10 * MiB);
+    releaseRetainedLargeBlocks();
+    EXPECT_EQ(retainedLargeBlockBytes(), 0u);
+}
+
+TEST(Util, RetainedLargeBlocksStayUnderTheLimit) {
+    constexpr std::size_t MiB = std::size_t(1) << 20;
+    {
+        const RetentionLimit limit(16 * MiB);
+        void* blocks[3] = {allocateLargeBlock(8 * MiB), allocateLargeBlock(8 * MiB), allocateLargeBlock(8 * MiB)};
+        for (void* block : blocks) freeLargeBlock(block, 8 * MiB);
+        EXPECT_EQ(retainedLargeBlockBytes(), 16 * MiB);  // the oldest went back
+        EXPECT_EQ(allocateLargeBlock(8 * MiB), blocks[2]);  // the newest is reused first
+        freeLargeBlock(blocks[2], 8 * MiB);
+        void* too_large = allocateLargeBlock(32 * MiB);
+        freeLargeBlock(too_large, 32 * MiB);
+        EXPECT_EQ(retainedLargeBlockBytes(), 0u);  // over the limit on its own: not kept
+    }
+    {
+        const RetentionLimit off(0);
+        void* block = allocateLargeBlock(8 * MiB);
+        freeLargeBlock(block, 8 * MiB);
+        EXPECT_EQ(retainedLargeBlockBytes(), 0u);
     }
 }

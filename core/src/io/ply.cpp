@@ -2,6 +2,7 @@
 
 #include "mrc/util/error.h"
 #include "mrc/util/float_bits.h"
+#include "mrc/util/large_array.h"
 #include "mrc/util/mapped_file.h"
 
 #if defined(__SSE2__)
@@ -656,7 +657,8 @@ void Reader::read(int element_index, std::span<const Target> targets, std::span<
         return;
     }
     const std::uint64_t chunk_records = kChunkBytes / record;
-    std::vector<std::uint8_t> buffer(chunk_records * record);
+    // A large array: huge pages (4 faults instead of 2 000), and retained for the next load.
+    LargeArray<std::uint8_t> buffer = uninitialisedArray<std::uint8_t>(chunk_records * record);
     for (std::uint64_t first = 0; first < element.count; first += chunk_records) {
         const std::uint64_t last = std::min(element.count, first + chunk_records);
         const std::uint64_t bytes = (last - first) * record;

@@ -1,8 +1,11 @@
 // Arrays for per-point and per-splat data. Large ones are allocated on 2 MiB boundaries and
 // marked for transparent huge pages: filling a fresh 250 MB array then takes about 500 page faults
 // instead of 60 000. On the machines we measured (virtual machines, where a page fault costs
-// several microseconds) that cut zero-filling 248 MB from about 450 ms to about 20 ms.
+// several microseconds) that cut zero-filling 248 MB from about 450 ms to about 20 ms. Their
+// blocks come from large_block_pool.h, which also keeps freed ones for an array of the same size.
 #pragma once
+
+#include "mrc/util/large_block_pool.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -10,8 +13,6 @@
 #include <type_traits>
 #include <utility>
 #include <vector>
-
-#include <sys/mman.h>
 
 namespace mrc {
 
@@ -37,7 +38,6 @@ private:
 template <typename T>
 struct HugePageAllocator {
     using value_type = T;
-    static constexpr std::size_t kHugePageBytes = std::size_t(2) << 20;
     static constexpr std::size_t kThresholdBytes = std::size_t(4) << 20;
 
     HugePageAllocator() noexcept = default;
@@ -48,14 +48,11 @@ struct HugePageAllocator {
         if (n > std::size_t(-1) / sizeof(T)) throw std::bad_array_new_length();
         const std::size_t bytes = n * sizeof(T);
         if (bytes < kThresholdBytes) return static_cast<T*>(::operator new(bytes));
-        const std::size_t rounded = (bytes + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
-        void* p = ::operator new(rounded, std::align_val_t{kHugePageBytes});
-        ::madvise(p, rounded, MADV_HUGEPAGE);  // advice only: failure leaves ordinary pages
-        return static_cast<T*>(p);
+        return static_cast<T*>(allocateLargeBlock(bytes));
     }
     void deallocate(T* p, std::size_t n) noexcept {
         if (n * sizeof(T) < kThresholdBytes) ::operator delete(p);
-        else ::operator delete(p, std::align_val_t{kHugePageBytes});
+        else freeLargeBlock(p, n * sizeof(T));
     }
     template <typename U>
     void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
