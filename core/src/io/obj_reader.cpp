@@ -186,17 +186,17 @@ TriangleMesh readObj(const std::string& path, ReadReport& report) {
         ++line;
         const std::string_view key = c.word();
         if (key == "v") {
-            float x, y, z;
+            float x = 0.0f, y = 0.0f, z = 0.0f;  // fail() throws; clang cannot tell
             if (!c.number(x) || !c.number(y) || !c.number(z)) fail("a vertex needs three numbers");
             positions.insert(positions.end(), {x, y, z});
         } else if (key == "vt") {
-            float u, v = 0.0f;
+            float u = 0.0f, v = 0.0f;
             if (!c.number(u)) fail("a texture coordinate needs a number");
             c.skipSpaces();
             if (!c.atLineEnd()) c.number(v);
             uvs.insert(uvs.end(), {u, v});
         } else if (key == "vn") {
-            float x, y, z;
+            float x = 0.0f, y = 0.0f, z = 0.0f;
             if (!c.number(x) || !c.number(y) || !c.number(z)) fail("a normal needs three numbers");
             normals.insert(normals.end(), {x, y, z});
         } else if (key == "f") {

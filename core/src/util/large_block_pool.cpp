@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <mutex>
 #include <new>
 #include <vector>
@@ -37,7 +38,7 @@ std::size_t defaultLimitBytes() {
         const char* end = text + std::strlen(text);
         const auto [stop, error] = std::from_chars(text, end, megabytes);
         if (error == std::errc() && stop == end && megabytes <= (std::size_t(1) << 40)) return megabytes << 20;
-        std::fprintf(stderr, "mrcompare: ignoring MRC_RETAINED_BLOCKS_MB='%s' (expected a whole number of MiB)\n", text);
+        std::fprintf(stderr, "warning: MRC_RETAINED_BLOCKS_MB='%s' is not a whole number of MiB; ignored\n", text);
     }
     const long pages = ::sysconf(_SC_PHYS_PAGES), page_bytes = ::sysconf(_SC_PAGESIZE);
     const std::size_t physical = pages > 0 && page_bytes > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(page_bytes) : 0;
