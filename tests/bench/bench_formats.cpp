@@ -145,9 +145,9 @@ double millisecondsSince(std::chrono::steady_clock::time_point t0) {
 }
 
 // The ratios themselves, from triples measured back to back, 30 times: a one-thread memcpy of the
-// file into touched memory (the second of two in a row), a first parse (into fresh memory), a parse again (into retained
-// blocks). This VM's memory bandwidth drifts by a third within minutes, so benchmarks run a few
-// seconds apart can disagree on a ratio more than any change does.
+// file into touched memory (the second of two in a row), a first parse (into fresh memory) and a
+// parse again (into retained blocks). This VM's memory bandwidth drifts by a third within minutes,
+// so benchmarks run a few seconds apart can disagree on a ratio more than any change does.
 void BM_PlyParseOverMemcpyPaired(benchmark::State& state) {
     const mrc::MappedFile file(plyFile());
     std::vector<std::uint8_t> copy(file.size());
