@@ -84,13 +84,8 @@ void BM_PlyMemcpyBaseline(benchmark::State& state) {
 
 // While one is alive, freed large arrays go straight back to the system: every parse then writes
 // fresh pages the kernel must zero first, as the first load in a process does.
-class NoRetainedBlocks {
-public:
-    NoRetainedBlocks() : limit_(mrc::largeBlockRetentionLimitBytes()) { mrc::setLargeBlockRetentionLimitBytes(0); }
-    ~NoRetainedBlocks() { mrc::setLargeBlockRetentionLimitBytes(limit_); }
-
-private:
-    std::size_t limit_;
+struct NoRetainedBlocks : mrc::LargeBlockRetentionScope {
+    NoRetainedBlocks() : LargeBlockRetentionScope(0) {}
 };
 
 // The same copy into freshly allocated memory, as a first load must: the allocation's page faults

@@ -106,19 +106,9 @@ TEST(Util, LargeArraysAreZeroFilledOutsideASkipScope) {
     }
 }
 
-// Restores the pool's limit (and empties it) when a test ends.
-class RetentionLimit {
-public:
-    explicit RetentionLimit(std::size_t bytes) : previous_(largeBlockRetentionLimitBytes()) { setLargeBlockRetentionLimitBytes(bytes); }
-    ~RetentionLimit() { setLargeBlockRetentionLimitBytes(previous_); }
-
-private:
-    std::size_t previous_;
-};
-
 TEST(Util, FreedLargeBlocksServeTheNextOfTheirSizeAndNeverAddToAPeak) {
     constexpr std::size_t MiB = std::size_t(1) << 20;
-    const RetentionLimit limit(64 * MiB);
+    const LargeBlockRetentionScope limit(64 * MiB);
     void* a = allocateLargeBlock(5 * MiB);  // rounded to 6 MiB
     EXPECT_EQ(reinterpret_cast<std::uintptr_t>(a) % kLargeBlockAlignmentBytes, 0u);
     freeLargeBlock(a, 5 * MiB);
@@ -141,7 +131,7 @@ TEST(Util, FreedLargeBlocksServeTheNextOfTheirSizeAndNeverAddToAPeak) {
 TEST(Util, RetainedLargeBlocksStayUnderTheLimit) {
     constexpr std::size_t MiB = std::size_t(1) << 20;
     {
-        const RetentionLimit limit(16 * MiB);
+        const LargeBlockRetentionScope limit(16 * MiB);
         void* blocks[3] = {allocateLargeBlock(8 * MiB), allocateLargeBlock(8 * MiB), allocateLargeBlock(8 * MiB)};
         for (void* block : blocks) freeLargeBlock(block, 8 * MiB);
         EXPECT_EQ(retainedLargeBlockBytes(), 16 * MiB);  // the oldest went back
@@ -152,7 +142,7 @@ TEST(Util, RetainedLargeBlocksStayUnderTheLimit) {
         EXPECT_EQ(retainedLargeBlockBytes(), 0u);  // over the limit on its own: not kept
     }
     {
-        const RetentionLimit off(0);
+        const LargeBlockRetentionScope off(0);
         void* block = allocateLargeBlock(8 * MiB);
         freeLargeBlock(block, 8 * MiB);
         EXPECT_EQ(retainedLargeBlockBytes(), 0u);

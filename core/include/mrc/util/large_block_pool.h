@@ -38,4 +38,19 @@ void setLargeBlockRetentionLimitBytes(std::size_t bytes) noexcept;
 std::size_t largeBlockRetentionLimitBytes() noexcept;
 std::size_t retainedLargeBlockBytes() noexcept;
 
+// Sets the cap while it lives and restores the previous one after (both steps empty the pool): for
+// a measurement of first loads (0) or a test of the pool itself.
+class LargeBlockRetentionScope {
+public:
+    explicit LargeBlockRetentionScope(std::size_t limit_bytes) noexcept : previous_(largeBlockRetentionLimitBytes()) {
+        setLargeBlockRetentionLimitBytes(limit_bytes);
+    }
+    ~LargeBlockRetentionScope() { setLargeBlockRetentionLimitBytes(previous_); }
+    LargeBlockRetentionScope(const LargeBlockRetentionScope&) = delete;
+    LargeBlockRetentionScope& operator=(const LargeBlockRetentionScope&) = delete;
+
+private:
+    std::size_t previous_;
+};
+
 }  // namespace mrc
