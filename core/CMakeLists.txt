@@ -48,6 +48,7 @@ add_library(mrc_core SHARED
   src/registration/pipeline.cpp
   src/registration/pipeline_parameters.cpp
   src/registration/residuals.cpp
+  src/registration/pose_constraint.cpp
   src/registration/result_export.cpp
   src/registration/builtin_estimators.cpp
   src/eval/trajectory.cpp

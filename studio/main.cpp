@@ -60,8 +60,14 @@ int main(int argc, char** argv) {
         qWarning("No translation for language '%s'; using English.", qPrintable(language));
     for (const auto& problem : mrc::plugin::loadDefaultPlugins().errors) qWarning("%s", problem.c_str());
 
+    // --transform places the first file given: without one it would be dropped unseen.
+    if (parser.isSet(transform_option) && parser.positionalArguments().isEmpty()) {
+        std::fprintf(stderr, "mrcompare-studio: error: --transform %s places the first file given, and no file was given\n",
+                     qPrintable(parser.value(transform_option)));
+        return 2;
+    }
     mrc::studio::MainWindow window;
-    if (parser.isSet(transform_option) && !parser.positionalArguments().isEmpty()) {
+    if (parser.isSet(transform_option)) {
         QFile file(parser.value(transform_option));
         try {
             if (!file.open(QIODevice::ReadOnly)) throw mrc::FileError(file.fileName().toStdString(), "cannot open");

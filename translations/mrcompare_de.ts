@@ -555,6 +555,10 @@ Vergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.</translat
         <source>Recovered the session autosaved in %1; save it as a project to keep it.</source>
         <translation>Die in %1 automatisch gespeicherte Sitzung wurde wiederhergestellt; speichern Sie sie als Projekt, um sie zu behalten.</translation>
     </message>
+    <message>
+        <source>doubtful</source>
+        <translation>zweifelhaft</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>
@@ -912,6 +916,18 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
     <message>
         <source>max clique %L1 (the exact search hit its time budget: the best found)</source>
         <translation>größte Clique %L1 (die exakte Suche erreichte ihr Zeitbudget: die beste gefundene)</translation>
+    </message>
+    <message>
+        <source>Checking the result</source>
+        <translation>Ergebnis wird geprüft</translation>
+    </message>
+    <message>
+        <source>doubtful</source>
+        <translation>zweifelhaft</translation>
+    </message>
+    <message>
+        <source>⚠ Doubtful: the pose may be wrong</source>
+        <translation>⚠ Zweifelhaft: die Lage kann falsch sein</translation>
     </message>
 </context>
 <context>

@@ -555,6 +555,10 @@ Compare 3D reconstructions with the room they came from.</translation>
         <source>Recovered the session autosaved in %1; save it as a project to keep it.</source>
         <translation>Recovered the session autosaved in %1; save it as a project to keep it.</translation>
     </message>
+    <message>
+        <source>doubtful</source>
+        <translation>doubtful</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>
@@ -912,6 +916,18 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
     <message>
         <source>max clique %L1 (the exact search hit its time budget: the best found)</source>
         <translation>max clique %L1 (the exact search hit its time budget: the best found)</translation>
+    </message>
+    <message>
+        <source>Checking the result</source>
+        <translation>Checking the result</translation>
+    </message>
+    <message>
+        <source>doubtful</source>
+        <translation>doubtful</translation>
+    </message>
+    <message>
+        <source>⚠ Doubtful: the pose may be wrong</source>
+        <translation>⚠ Doubtful: the pose may be wrong</translation>
     </message>
 </context>
 <context>

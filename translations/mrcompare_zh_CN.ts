@@ -555,6 +555,10 @@ Compare 3D reconstructions with the room they came from.</source>
         <source>Recovered the session autosaved in %1; save it as a project to keep it.</source>
         <translation>已恢复自动保存在 %1 的会话；请将其另存为项目以保留。</translation>
     </message>
+    <message>
+        <source>doubtful</source>
+        <translation>存疑</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>
@@ -912,6 +916,18 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
     <message>
         <source>max clique %L1 (the exact search hit its time budget: the best found)</source>
         <translation>最大团 %L1（精确搜索已用尽时间预算：为已找到的最佳）</translation>
+    </message>
+    <message>
+        <source>Checking the result</source>
+        <translation>正在检查结果</translation>
+    </message>
+    <message>
+        <source>doubtful</source>
+        <translation>存疑</translation>
+    </message>
+    <message>
+        <source>⚠ Doubtful: the pose may be wrong</source>
+        <translation>⚠ 存疑：位姿可能有误</translation>
     </message>
 </context>
 <context>

@@ -112,7 +112,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         const QString summary = tr("Registration %1 (%2): %3, fitness %4 %, RMSE %5 cm, %6 s")
                                     .arg(run.id)
                                     .arg(run.methodText())
-                                    .arg(run.result.validity.valid ? tr("valid") : tr("invalid"))
+                                    .arg(run.result.validity.valid ? tr("valid") : run.result.validity.doubtful ? tr("doubtful") : tr("invalid"))
                                     .arg(run.result.fitness * 100, 0, 'f', 1)
                                     .arg(run.result.inlier_rmse_m * 100, 0, 'f', 2)
                                     .arg(run.result.total_seconds, 0, 'f', 2);

@@ -42,12 +42,13 @@ QString stageName(const QString& stage) {
     if (stage == "match") return RegistrationPanel::tr("Matching");
     if (stage == "coarse") return RegistrationPanel::tr("Coarse alignment");
     if (stage == "fine") return RegistrationPanel::tr("Fine alignment");
+    if (stage == "verdict") return RegistrationPanel::tr("Checking the result");
     if (stage == "residuals") return RegistrationPanel::tr("Residual map");
     return stage;
 }
 
 int stageNumber(const QString& stage) {
-    const QStringList order = {"filter", "downsample", "features", "match", "coarse", "fine", "residuals"};
+    const QStringList order = {"filter", "downsample", "features", "match", "coarse", "fine", "verdict", "residuals"};
     return std::max(0, static_cast<int>(order.indexOf(stage)));
 }
 
@@ -465,12 +466,16 @@ void RegistrationPanel::addRun(std::shared_ptr<RegistrationRun> r) {
     const QSignalBlocker block(results_);
     results_->insertRow(row);
     const auto& res = r->result;
-    const QString verdict = !res.validity.valid ? tr("invalid") : res.validity.reasons.empty() ? tr("valid") : tr("valid, with warnings");
+    const QString verdict = res.validity.doubtful ? tr("doubtful")
+                            : !res.validity.valid ? tr("invalid")
+                            : res.validity.reasons.empty() ? tr("valid")
+                                                           : tr("valid, with warnings");
     const QStringList cells = {QString::number(r->id), r->methodText(), QString::number(res.total_seconds, 'f', 2),
                                QStringLiteral("%1 %").arg(res.fitness * 100, 0, 'f', 1), QString::number(res.inlier_rmse_m * 100, 'f', 2), verdict};
     for (int c = 0; c < cells.size(); ++c) {
         auto* item = new QTableWidgetItem(cells[c]);
-        if (c == 5) item->setForeground(res.validity.valid ? QColor(30, 130, 50) : QColor(190, 40, 30));
+        if (c == 5)
+            item->setForeground(res.validity.valid ? QColor(30, 130, 50) : res.validity.doubtful ? QColor(180, 110, 0) : QColor(190, 40, 30));
         results_->setItem(row, c, item);
     }
 }
@@ -504,7 +509,11 @@ void RegistrationPanel::showRun(int index) {
     const auto& res = r.result;
     QString headline;
     QString colour;
-    if (!res.validity.valid) {
+    if (res.validity.doubtful) {
+        // Not a failure and not a result: the pose cannot be told apart from a wrong one.
+        headline = tr("⚠ Doubtful: the pose may be wrong");
+        colour = "#fbe3b3";
+    } else if (!res.validity.valid) {
         headline = tr("✘ Registration failed");
         colour = "#f4c7c3";
     } else if (!res.validity.reasons.empty()) {

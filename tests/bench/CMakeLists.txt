@@ -1,6 +1,6 @@
 find_package(benchmark REQUIRED)
 add_executable(mrc_bench_formats bench_formats.cpp heap_accounting.h)
-target_link_libraries(mrc_bench_formats PRIVATE mrc_core benchmark::benchmark mrc_project_options)
+target_link_libraries(mrc_bench_formats PRIVATE mrc_core TBB::tbb benchmark::benchmark mrc_project_options)
 
 # PCL's pipeline as the baseline: its templates stay in this one benchmark translation unit.
 # Open3D's pipelines as the second baseline (Debian's libopen3d-dev, built without -march=native,
@@ -14,4 +14,4 @@ target_compile_options(mrc_bench_registration PRIVATE -Wno-array-bounds)
 target_compile_definitions(mrc_bench_registration PRIVATE MRC_SHARED_DATA_DIR="${MRC_SHARED_DATA_DIR}")
 
 add_executable(mrc_bench_render bench_render.cpp)
-target_link_libraries(mrc_bench_render PRIVATE mrc_render mrc_core benchmark::benchmark PkgConfig::EPOXY mrc_project_options)
+target_link_libraries(mrc_bench_render PRIVATE mrc_render mrc_core TBB::tbb benchmark::benchmark PkgConfig::EPOXY mrc_project_options)

@@ -13,6 +13,8 @@
 #include "mrc/util/mapped_file.h"
 
 #include <benchmark/benchmark.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <chrono>
@@ -82,6 +84,25 @@ void BM_PlyMemcpyBaseline(benchmark::State& state) {
     state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * file.size()));
 }
 
+// The parse uses every core (TBB); a one-thread memcpy is not like for like. So the parse on one
+// thread, against the one-thread memcpy above (same-thread ratio), and a memcpy split over every
+// core, against the parse as it runs (all-cores ratio). Both into touched memory.
+void BM_PlyMemcpyAllCoresBaseline(benchmark::State& state) {
+    const mrc::MappedFile file(plyFile());
+    std::vector<std::uint8_t> copy(file.size());
+    std::memcpy(copy.data(), file.data(), file.size());
+    constexpr std::size_t kBlock = 8u << 20;
+    for (auto _ : state) {
+        tbb::parallel_for(std::size_t(0), (file.size() + kBlock - 1) / kBlock, [&](std::size_t b) {
+            const std::size_t begin = b * kBlock, end = std::min(file.size(), begin + kBlock);
+            std::memcpy(copy.data() + begin, file.data() + begin, end - begin);
+        });
+        benchmark::DoNotOptimize(copy.data());
+        benchmark::ClobberMemory();
+    }
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * file.size()));
+}
+
 // While one is alive, freed large arrays go straight back to the system: every parse then writes
 // fresh pages the kernel must zero first, as the first load in a process does.
 struct NoRetainedBlocks : mrc::LargeBlockRetentionScope {
@@ -133,6 +154,11 @@ void BM_PlyParseInria1MAgain(benchmark::State& state) {
         benchmark::DoNotOptimize(cloud.means.data());
     }
     state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * file.size()));
+}
+
+void BM_PlyParseInria1MAgain_OneThread(benchmark::State& state) {
+    const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+    BM_PlyParseInria1MAgain(state);
 }
 
 double millisecondsSince(std::chrono::steady_clock::time_point t0) {
@@ -292,6 +318,8 @@ BENCHMARK(BM_PlyMemcpyBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyMemcpyFreshBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyParseInria1M)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyParseInria1MAgain)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_PlyParseInria1MAgain_OneThread)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_PlyMemcpyAllCoresBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyLoadInria1M)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyParseOverMemcpyPaired)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_SpzZstdBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0);

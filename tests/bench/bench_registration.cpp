@@ -30,6 +30,7 @@
 #include <filesystem>
 #include <initializer_list>
 #include <limits>
+#include <thread>
 
 namespace {
 
@@ -68,11 +69,12 @@ mrc::Transform pclPipeline(const mrc::PointCloud& source, const mrc::PointCloud&
     auto s = downsample(toPcl(source)), t = downsample(toPcl(target));
     const auto f0 = Clock::now();
     auto features = [&](const Cloud::Ptr& c) {
-        pcl::NormalEstimationOMP<pcl::PointNormal, pcl::PointNormal> normals(2);
+        // 0: every core, as ours and Open3D use (pinned to 2 before, which handicapped PCL on larger machines).
+        pcl::NormalEstimationOMP<pcl::PointNormal, pcl::PointNormal> normals(0);
         normals.setInputCloud(c);
         normals.setRadiusSearch(settings.normal_radius_m);
         normals.compute(*c);
-        pcl::FPFHEstimationOMP<pcl::PointNormal, pcl::PointNormal, pcl::FPFHSignature33> fpfh(2);
+        pcl::FPFHEstimationOMP<pcl::PointNormal, pcl::PointNormal, pcl::FPFHSignature33> fpfh(0);
         fpfh.setInputCloud(c);
         fpfh.setInputNormals(c);
         fpfh.setRadiusSearch(settings.fpfh_radius_m);
@@ -105,6 +107,31 @@ mrc::Transform pclPipeline(const mrc::PointCloud& source, const mrc::PointCloud&
     return mrc::Transform::fromMatrix(gicp.getFinalTransformation().cast<double>(), 1e-3);
 }
 
+
+// What our pipeline registers after its filters: the source splats' centres that survive the
+// radius crop, the density filter and τ = the median, and the target after its density filter.
+// The baselines get exactly these, so that every method works on the same points.
+struct FilteredPair {
+    mrc::PointCloud source, target;
+};
+mrc::PointCloud pick(const mrc::FloatArray& xyz, const mrc::filters::Indices& keep) {
+    mrc::PointCloud out;
+    for (const auto i : keep) out.addPoint(Eigen::Vector3f(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]));
+    return out;
+}
+FilteredPair asTheFiltersLeaveIt(const mrc::GaussianCloud& splats, const mrc::PointCloud& scan,
+                                 const mrc::registration::PipelineParams& p) {
+    FilteredPair out;
+    auto keep = mrc::filters::sphereCrop(splats.means, mrc::filters::allIndices(splats.size()), p.source.crop_centre_m.cast<float>(),
+                                         static_cast<float>(p.source.crop_radius_m));
+    keep = mrc::filters::voxelDensity(splats.means, keep, static_cast<float>(p.source.density_cell_m), p.source.density_min_points);
+    keep = mrc::filters::anisotropyAtMost(splats, keep, p.source.tau < 0 ? -1.0f : static_cast<float>(p.source.tau));
+    out.source = mrc::filters::gaussianCentres(splats, keep);
+    out.target = p.target.density ? pick(scan.positions, mrc::filters::voxelDensity(scan.positions, {}, static_cast<float>(p.target.density_cell_m),
+                                                                                    p.target.density_min_points))
+                                  : scan;
+    return out;
+}
 
 // The clique search of TLS-clique alone: the consistency graph, then the maximum clique.
 void printCliqueSearch(const char* what, const mrc::Correspondences& c, const mrc::registration::TlsCliqueParams& tls) {
@@ -174,8 +201,8 @@ void compareOnSharedPair(const SharedPair& pair) {
     printRowWithResiduals("Open3D 0.16: FPFH + RANSAC + ICP", o3d_ransac.total_seconds, o3d_ransac.transform);
     printRowWithResiduals("Open3D 0.16: FPFH + FGR + ICP", o3d_fgr.total_seconds, o3d_fgr.transform);
     printRowWithResiduals("the reference pose itself", 0.0, reference);
-    const double fastest = std::min({pcl_s, o3d_ransac.total_seconds, o3d_fgr.total_seconds});
-    std::printf("Ratio: ours is %.1fx faster than the fastest baseline (goal: >= 3x).\n", fastest / ours_s);
+    // Only baselines that found the pose count for the ratio: a fast wrong answer is no reference.
+    std::printf("Ratio (goal: >= 3x):\n");
     printRatioAgainstThoseThatFound(ours_s, reference, {{pcl_s, pcl_found}, {o3d_ransac.total_seconds, o3d_ransac.transform},
                                                         {o3d_fgr.total_seconds, o3d_fgr.transform}});
 }
@@ -212,7 +239,8 @@ int main() {
     const mrc::Transform& truth = scene.reconstruction_to_scan;
     const std::size_t input_bytes = scene.scan.memoryBytes() + scene.reconstruction.memoryBytes();
 
-    std::printf("\nStage timings, ours (2 threads):\n");
+    const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+    std::printf("\nStage timings, ours (%u threads; PCL and Open3D get the same cores):\n", threads);
     const auto d0 = Clock::now();
     const mrc::PointCloud merged = [&] {
         mrc::PointCloud m = scene.scan;
@@ -316,14 +344,17 @@ int main() {
 
     if (std::getenv("MRC_BENCH_OURS_ONLY")) return 0;  // quick turns while tuning: no baselines
 
+    // The baselines start from the points our filters leave (their filtering is not timed; ours is).
+    const FilteredPair filtered = asTheFiltersLeaveIt(scene.reconstruction, scene.scan, pipeline);
+    std::printf("\nBaselines' input, as our filters leave it: %zu source / %zu target points\n", filtered.source.size(),
+                filtered.target.size());
     double pcl_fpfh = 0, pcl_ransac = 0;
     const auto p0 = Clock::now();
-    const mrc::Transform pcl_found = pclPipeline(mrc::filters::gaussianCentres(scene.reconstruction, {}), scene.scan, pcl_fpfh, pcl_ransac);
+    const mrc::Transform pcl_found = pclPipeline(filtered.source, filtered.target, pcl_fpfh, pcl_ransac);
     const double pcl_s = since(p0);
 
-    const mrc::PointCloud centres = mrc::filters::gaussianCentres(scene.reconstruction, {});
-    const auto open3d_ransac = mrc::bench::open3dPipeline(centres, scene.scan, false);
-    const auto open3d_fgr = mrc::bench::open3dPipeline(centres, scene.scan, true);
+    const auto open3d_ransac = mrc::bench::open3dPipeline(filtered.source, filtered.target, false);
+    const auto open3d_fgr = mrc::bench::open3dPipeline(filtered.source, filtered.target, true);
 
     std::printf("\nEnd to end on the same room:                            time      rotation   translation\n");
     printRow("ours: filters + FPFH + TLS-clique + VGICP", ours_s, errors(result.transform, truth));
@@ -333,9 +364,8 @@ int main() {
     std::printf("  PCL stages: FPFH %.3f s, RANSAC %.3f s\n", pcl_fpfh, pcl_ransac);
     std::printf("  Open3D stages: FPFH %.3f s, RANSAC %.3f s / FGR %.3f s, ICP %.3f s\n", open3d_ransac.fpfh_seconds,
                 open3d_ransac.coarse_seconds, open3d_fgr.coarse_seconds, open3d_ransac.fine_seconds);
-    const double fastest = std::min({pcl_s, open3d_ransac.total_seconds, open3d_fgr.total_seconds});
-    std::printf("\nRatio: ours is %.1fx faster than the fastest baseline end to end (goal: >= 3x), %.1fx faster than PCL.\n",
-                fastest / ours_s, pcl_s / ours_s);
+    // Only baselines that found the pose count for the ratio: a fast wrong answer is no reference.
+    std::printf("\nRatio, end to end (goal: >= 3x):\n");
     printRatioAgainstThoseThatFound(ours_s, truth, {{pcl_s, pcl_found}, {open3d_ransac.total_seconds, open3d_ransac.transform},
                                                     {open3d_fgr.total_seconds, open3d_fgr.transform}});
     compareOnSharedPairs();

@@ -10,7 +10,10 @@
 #include <benchmark/benchmark.h>
 #include <epoxy/gl.h>
 
+#include <tbb/global_control.h>
+
 #include <algorithm>
+#include <execution>
 #include <chrono>
 #include <cstring>
 #include <filesystem>
@@ -81,6 +84,33 @@ void BM_StdStableSort1M_Baseline(benchmark::State& state) {
     }
 }
 BENCHMARK(BM_StdStableSort1M_Baseline)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Like for like: ours on one thread against the serial std::stable_sort above (same-thread ratio),
+// and the standard library's parallel stable sort (TBB backend) against ours on every core
+// (all-cores ratio). The radix sort alone splits into 16 parallel chunks.
+void BM_RadixSort1M_OneThread(benchmark::State& state) {
+    const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+    const auto keys = depthKeys(1 << 20);
+    std::vector<std::uint32_t> order;
+    RadixSorter sorter;
+    for (auto _ : state) {
+        sorter.sort(keys, order);
+        benchmark::DoNotOptimize(order.data());
+    }
+}
+BENCHMARK(BM_RadixSort1M_OneThread)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_StdStableSortParallel1M_Baseline(benchmark::State& state) {
+    const auto keys = depthKeys(1 << 20);
+    std::vector<std::uint32_t> order(keys.size());
+    for (auto _ : state) {
+        std::iota(order.begin(), order.end(), 0u);
+        std::stable_sort(std::execution::par, order.begin(), order.end(),
+                         [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
+        benchmark::DoNotOptimize(order.data());
+    }
+}
+BENCHMARK(BM_StdStableSortParallel1M_Baseline)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The compute-shader bitonic sort of 1 M splats (keys included), as Auto would time it.
 void BM_GpuSort1M(benchmark::State& state) {

@@ -30,10 +30,14 @@ BaselineRun open3dPipeline(const PointCloud& source_cloud, const PointCloud& tar
     auto source = toOpen3d(source_cloud)->VoxelDownSample(settings.voxel_m);
     auto target = toOpen3d(target_cloud)->VoxelDownSample(settings.voxel_m);
     const auto f0 = Clock::now();
-    source->EstimateNormals(open3d::geometry::KDTreeSearchParamRadius(settings.normal_radius_m));
-    target->EstimateNormals(open3d::geometry::KDTreeSearchParamRadius(settings.normal_radius_m));
-    const auto source_fpfh = reg::ComputeFPFHFeature(*source, open3d::geometry::KDTreeSearchParamRadius(settings.fpfh_radius_m));
-    const auto target_fpfh = reg::ComputeFPFHFeature(*target, open3d::geometry::KDTreeSearchParamRadius(settings.fpfh_radius_m));
+    // As Open3D's global registration tutorial configures them: hybrid searches, at most 30
+    // neighbours for normals and 100 for FPFH (a radius-only search took 6.2 s on the room).
+    const open3d::geometry::KDTreeSearchParamHybrid normal_search(settings.normal_radius_m, 30);
+    const open3d::geometry::KDTreeSearchParamHybrid fpfh_search(settings.fpfh_radius_m, 100);
+    source->EstimateNormals(normal_search);
+    target->EstimateNormals(normal_search);
+    const auto source_fpfh = reg::ComputeFPFHFeature(*source, fpfh_search);
+    const auto target_fpfh = reg::ComputeFPFHFeature(*target, fpfh_search);
     run.fpfh_seconds = since(f0);
     const auto c0 = Clock::now();
     reg::RegistrationResult coarse;

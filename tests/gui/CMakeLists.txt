@@ -19,10 +19,18 @@ set_tests_properties(gui.registration_panel PROPERTIES LABELS gui ENVIRONMENT "Q
 add_test(NAME gui.studio_starts COMMAND mrcompare-studio --quit-after 200 --no-recovery)
 set_tests_properties(gui.studio_starts PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 
-# One frame of the viewport from the command line, as bug reports and automation use it.
-if(EXISTS ${MRC_SHARED_DATA_DIR}/gaussians/guitar.compressed.ply)
-  add_test(NAME gui.studio_screenshot COMMAND mrcompare-studio --screenshot ${CMAKE_CURRENT_BINARY_DIR}/tmp/studio-guitar.png
-           --size 640x400 --view front ${MRC_SHARED_DATA_DIR}/gaussians/guitar.compressed.ply)
-  set_tests_properties(gui.studio_screenshot PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb"
-                       PASS_REGULAR_EXPRESSION "1 file\\(s\\) loaded; 640x400 screenshot written")
-endif()
+# One frame of the viewport from the command line, as bug reports and automation use it; the exit
+# code is checked too (run_cli.cmake), and the test skips with a message without ../shared.
+add_test(NAME gui.studio_screenshot
+  COMMAND ${CMAKE_COMMAND} "-DNEEDS=${MRC_SHARED_DATA_DIR}/gaussians/guitar.compressed.ply" "-DENV=QT_QPA_PLATFORM=xcb"
+          "-DMATCH=1 file\\(s\\) loaded; 640x400 screenshot written"
+          -P ${PROJECT_SOURCE_DIR}/tests/integration/run_cli.cmake --
+          $<TARGET_FILE:mrcompare-studio> --screenshot ${CMAKE_CURRENT_BINARY_DIR}/tmp/studio-guitar.png
+          --size 640x400 --view front ${MRC_SHARED_DATA_DIR}/gaussians/guitar.compressed.ply)
+set_tests_properties(gui.studio_screenshot PROPERTIES LABELS gui SKIP_REGULAR_EXPRESSION "MRC-SKIPPED")
+
+# --transform places the first file given; without one it is refused, not dropped unseen.
+add_test(NAME gui.studio_transform_needs_a_file
+  COMMAND ${CMAKE_COMMAND} "-DENV=QT_QPA_PLATFORM=offscreen" -DEXPECT_EXIT=2 "-DMATCH=--transform .* no file was given"
+          -P ${PROJECT_SOURCE_DIR}/tests/integration/run_cli.cmake -- $<TARGET_FILE:mrcompare-studio> --transform result.json)
+set_tests_properties(gui.studio_transform_needs_a_file PROPERTIES LABELS gui)

@@ -25,6 +25,7 @@
 #include <QDir>
 #include <QElapsedTimer>
 #include <QProcess>
+#include <QStandardPaths>
 #include <QRegularExpression>
 #include <QTableWidget>
 #include <QUndoStack>
@@ -71,7 +72,10 @@ private slots:
         const auto& run = *panel->runs().front();
         QVERIFY(run.result.validity.valid);
         QVERIFY2(panel->verdictText().contains("Registered"), qPrintable(panel->verdictText()));
-        QVERIFY(panel->verdictText().contains("within 1 cm"));
+        // The residual shares on screen are the run's measured ones, not just the template's words.
+        QVERIFY2(panel->verdictText().contains(QString("%1 % within 1 cm").arg(run.residuals.within_1cm * 100, 0, 'f', 1)),
+                 qPrintable(panel->verdictText()));
+        QVERIFY(run.residuals.within_1cm > 0.0 && run.residuals.within_1cm < 1.0);
         QCOMPARE(panel->resultsTable()->rowCount(), 1);
         QVERIFY(panel->convergencePlot()->iterations() > 0);
         QVERIFY(!panel->residualHistogram()->bins().empty());
@@ -116,16 +120,15 @@ private slots:
         QVERIFY(window.writeReport(0, html, pdf));
         QVERIFY2(QFile::exists(QString(MRC_TEST_TMP_DIR) + "/studio-report_files/overlay.png"), qPrintable(window.logText().right(400)));
         QVERIFY(QFile::exists(pdf));
+        // poppler-utils is one of ./mrc's packages: without it this check fails rather than pass unseen.
+        QVERIFY2(!QStandardPaths::findExecutable("pdfinfo").isEmpty(), "pdfinfo (Debian poppler-utils) is not installed");
         QProcess info;
         info.start("pdfinfo", {pdf});
-        if (info.waitForFinished(20000) && info.exitCode() == 0) {
-            QVERIFY2(QString::fromUtf8(info.readAllStandardOutput()).contains(QRegularExpression("Pages:\\s+3\\b")), "the PDF has not 3 pages");
-            QProcess page;
-            page.start("pdftoppm", {"-r", "60", "-f", "1", "-l", "1", "-png", pdf, QString(MRC_TEST_TMP_DIR) + "/studio-report-page"});
-            QVERIFY(page.waitForFinished(20000) && page.exitCode() == 0);
-        } else {
-            qWarning("pdfinfo (poppler-utils) is not installed: the PDF's pages are not checked");
-        }
+        QVERIFY(info.waitForFinished(20000) && info.exitCode() == 0);
+        QVERIFY2(QString::fromUtf8(info.readAllStandardOutput()).contains(QRegularExpression("Pages:\\s+3\\b")), "the PDF has not 3 pages");
+        QProcess page;
+        page.start("pdftoppm", {"-r", "60", "-f", "1", "-l", "1", "-png", pdf, QString(MRC_TEST_TMP_DIR) + "/studio-report-page"});
+        QVERIFY(page.waitForFinished(20000) && page.exitCode() == 0);
         // The viewport still draws after the offscreen report rendering.
         QVERIFY(!window.viewport()->grabFramebuffer().isNull());
 
@@ -167,7 +170,9 @@ private slots:
         const double translation_m = run.result.transform.translationErrorMetres(scene.reconstruction_to_scan);
         QVERIFY2(rotation_deg < 0.5 && translation_m < 0.01, qPrintable(QString("%1 deg, %2 m").arg(rotation_deg).arg(translation_m)));
         QVERIFY(panel->verdictText().contains("Registered"));
-        QVERIFY(panel->verdictText().contains("within 2 cm"));
+        QVERIFY2(panel->verdictText().contains(QString("%1 % within 2 cm").arg(run.residuals.within_2cm * 100, 0, 'f', 1)),
+                 qPrintable(panel->verdictText()));
+        QVERIFY(run.residuals.within_2cm > 0.5);  // the sample lands within 1 cm: most residuals are small
         qInfo("sample in the studio: %.2f s until the result was on screen (pipeline %.2f s); error %.3f deg, %.1f mm; verdict: %s",
               clock.elapsed() / 1000.0, run.result.total_seconds, rotation_deg, translation_m * 1000,
               qPrintable(QString(panel->verdictText()).remove(QRegularExpression("<[^>]*>"))));
@@ -240,9 +245,21 @@ private slots:
         QVERIFY(matrixDifference(view->shownPose(), run.result.coarse_transform) < 1e-12);
         display.animate = true;
         panel->setDisplay(display);
-        QTest::qWait(500);
-        const mrc::Transform mid = view->shownPose();
-        QVERIFY(matrixDifference(mid, run.result.coarse_transform) > 0 || matrixDifference(mid, run.result.transform) > 0);
+        // The animation moves between the two poses: samples over its 1.6 s sweep lie strictly
+        // between them (farther than rounding from both) and differ from one another.
+        const double span = matrixDifference(run.result.coarse_transform, run.result.transform);
+        QVERIFY2(span > 1e-4, "coarse and final poses must differ for this check");
+        std::vector<mrc::Transform> samples;
+        for (int i = 0; i < 4; ++i) {
+            QTest::qWait(300);
+            samples.push_back(view->shownPose());
+        }
+        int between = 0;
+        for (const auto& pose : samples)
+            between += matrixDifference(pose, run.result.coarse_transform) > 1e-3 * span &&
+                       matrixDifference(pose, run.result.transform) > 1e-3 * span;
+        QVERIFY2(between >= 2, qPrintable(QString("%1 of 4 samples between the poses").arg(between)));
+        QVERIFY(matrixDifference(samples.front(), samples.back()) > 1e-3 * span);
         display = {};
         panel->setDisplay(display);
         QVERIFY(matrixDifference(window.assets()[0].placement, run.result.transform) < 1e-9);

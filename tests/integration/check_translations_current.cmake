@@ -1,6 +1,10 @@
 # Fails when the code has user-visible strings that the .ts file does not have yet: lupdate is run
 # on the sources into a copy of the German file, and any message it adds arrives unfinished.
 # (translations.complete checks the committed files; this one checks they are up to date.)
+if(NOT EXISTS "${LUPDATE}")
+  message("MRC-SKIPPED: lupdate was not found at configure time (Debian package qt6-l10n-tools)")
+  return()
+endif()
 file(MAKE_DIRECTORY ${WORK})
 execute_process(COMMAND ${CMAKE_COMMAND} -DIN_FILE=${PROJECT_IN} -DOUT_FILE=${WORK}/project.json -P ${GENERATOR}
                 RESULT_VARIABLE status)

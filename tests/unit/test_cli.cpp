@@ -132,7 +132,7 @@ TEST(Cli, RegisterWritesResultAndAlignedSource) {
     auto r = runCli({"register", files.reconstruction, files.scan, "--out", dir + "/result.json", "--aligned",
                      dir + "/aligned.ply"});
     ASSERT_EQ(r.status, 0) << r.out << r.err;
-    EXPECT_NE(r.out.find("VALID"), std::string::npos);
+    EXPECT_EQ(r.out.rfind("VALID registration of ", 0), 0u) << r.out;
     std::ifstream in(dir + "/result.json");
     const auto json = nlohmann::json::parse(in);
     EXPECT_EQ(json["schema"], "mrcompare.registration/1");
@@ -141,14 +141,38 @@ TEST(Cli, RegisterWritesResultAndAlignedSource) {
     const mrc::Transform found = mrc::transformFromJson(json["transform"]);
     EXPECT_LT(found.rotationErrorDegrees(scene.reconstruction_to_scan), 0.3);
     EXPECT_TRUE(std::filesystem::exists(dir + "/aligned.ply"));
-    // Fine-only from the result's pose.
-    r = runCli({"register", files.reconstruction, files.scan, "--coarse", "none", "--initial", dir + "/result.json",
+    // Fine-only from a start 5 cm and 1° off the truth: it must use that start and land on the
+    // truth (from identity the same run slides 0.45 m, see test_pose_constraint.cpp).
+    const mrc::Transform start =
+        mrc::Transform::fromQuaternionTranslation(Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 180.0, Eigen::Vector3d::UnitY())),
+                                                  Eigen::Vector3d(0.04, 0.0, -0.03)) *
+        scene.reconstruction_to_scan;
+    mrc::test::writeText(dir + "/start.json", nlohmann::json{{"transform", mrc::toJson(start)}}.dump());
+    r = runCli({"register", files.reconstruction, files.scan, "--coarse", "none", "--initial", dir + "/start.json",
                 "--fine", "gicp", "--max-correspondence", "0.3", "--fitness-distance", "0.1", "--out", dir + "/fine.json"});
     EXPECT_EQ(r.status, 0) << r.out << r.err;
     std::ifstream fine_in(dir + "/fine.json");
     const auto fine = nlohmann::json::parse(fine_in);
     EXPECT_DOUBLE_EQ(fine["parameters"]["fine"]["max_correspondence_m"].get<double>(), 0.3);
     EXPECT_DOUBLE_EQ(fine["parameters"]["fitness_distance_m"].get<double>(), 0.1);
+    const mrc::Transform refined = mrc::transformFromJson(fine["transform"]);
+    EXPECT_LT(refined.translationErrorMetres(scene.reconstruction_to_scan), 0.01);
+    EXPECT_LT(refined.rotationErrorDegrees(scene.reconstruction_to_scan), 0.2);
+    EXPECT_GT(start.translationErrorMetres(scene.reconstruction_to_scan), 0.04);
+    EXPECT_EQ(fine["verdict"]["status"], "valid");
+    // Without the start, the fine stage alone slides along the walls: never VALID.
+    r = runCli({"register", files.reconstruction, files.scan, "--coarse", "none", "--fine", "gicp", "--max-correspondence",
+                "0.3", "--fitness-distance", "0.1", "--out", dir + "/slid.json"});
+    EXPECT_EQ(r.status, 1) << r.out << r.err;
+    EXPECT_EQ(r.out.find("VALID registration"), std::string::npos) << r.out;
+    // A start given to a coarse stage that cannot take one is refused, not dropped.
+    r = runCli({"register", files.reconstruction, files.scan, "--initial", dir + "/start.json"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--initial"), std::string::npos) << r.err;
+    // The global --json on report prints JSON.
+    r = runCli({"report", "--json", dir + "/result.json", "--html", dir + "/report.html"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["html"], dir + "/report.html");
     r = runCli({"register", files.reconstruction, files.scan, "--fitness-distance", "0"});
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--fitness-distance must be positive"), std::string::npos) << r.err;

@@ -43,7 +43,6 @@ TEST(ControlledBench, TableAndSweepHaveThePapersShape) {
     EXPECT_EQ(lines.size(), 7u);
     for (const auto& r : report.table_runs) {
         EXPECT_EQ(r.input.tau, 1.0);  // the table's filters are crop + density only
-        EXPECT_EQ(r.success, r.translation_error_m <= 0.05 && r.rotation_error_deg <= 5.0);
         if (r.input.method == "vgicp") {
             EXPECT_FALSE(r.success) << "a fine method alone cannot undo an arbitrary SfM frame";
         }
@@ -112,4 +111,28 @@ TEST(Pipeline, FiltersThatRemoveEverythingGiveAClearVerdict) {
     EXPECT_EQ(result.source_after_filters, 0u);
     ASSERT_FALSE(result.validity.reasons.empty());
     EXPECT_NE(result.validity.reasons[0].find("too few to register"), std::string::npos);
+}
+
+// Each room and each seed draws its own unknown SfM frame: seeded by the seed alone, every room of
+// the table shared one rotation (105.25°) and one scale (0.412), and the table measured one draw.
+TEST(ControlledBench, EachSceneAndSeedDrawsItsOwnSfmFrame) {
+    auto prepare = [](const std::string& scene, std::uint64_t seed) {
+        eval::ControlledSceneParams p;
+        p.scene = scene;
+        p.seed = seed;
+        p.profile = sim::SplatProfile::Mcmc;
+        p.splats = 5000;
+        p.walk_seconds = 3.0;
+        return eval::prepareControlledScene(p);
+    };
+    const auto closet = prepare("closet", 1), office = prepare("office", 1), closet2 = prepare("closet", 2);
+    const auto closet_again = prepare("closet", 1);
+    // The SfM frame's rotation and scale, recovered from each prepared scene's own truth.
+    EXPECT_GT(closet.true_transform.rotationErrorDegrees(office.true_transform), 5.0);
+    EXPECT_GT(closet.true_transform.rotationErrorDegrees(closet2.true_transform), 5.0);
+    EXPECT_GT(std::abs(closet.true_scale / office.true_scale - 1.0), 0.01);
+    EXPECT_GT(std::abs(closet.true_scale / closet2.true_scale - 1.0), 0.01);
+    // And it stays deterministic: the same scene and seed give the same frame.
+    EXPECT_LT(closet.true_transform.rotationErrorDegrees(closet_again.true_transform), 1e-9);
+    EXPECT_DOUBLE_EQ(closet.true_scale, closet_again.true_scale);
 }

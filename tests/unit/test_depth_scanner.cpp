@@ -55,7 +55,10 @@ TEST(DepthScanner, AxialNoiseMatchesTheModelAtOneAndThreeMetres) {
         sim::ScanStats stats;
         const PointCloud cloud = scanner.scan(poses, cleanParams(), &stats);
         ASSERT_GT(cloud.size(), 70000u);
-        const double expected = sim::axialNoiseSigma(cleanParams(), distance, 0.0);
+        // The model's σ at normal incidence, β d² + σ0 (1 + α_d d²) with the documented β 0.002 /m,
+        // σ0 1.5 mm, α_d 0.08 /m², worked out by hand: 3.62 mm at 1 m, 20.58 mm at 3 m.
+        const double expected = distance == 1.0 ? 0.00362 : 0.02058;
+        EXPECT_NEAR(sim::axialNoiseSigma(cleanParams(), distance, 0.0), expected, 1e-9);
         EXPECT_NEAR(rangeNoise(cloud, distance), expected, 0.1 * expected) << distance << " m";
     }
 }
@@ -185,8 +188,10 @@ TEST(ControlledBenchmark, ProtocolRecoversTheScaleAndScoresPoses) {
     const eval::ControlledResult r = eval::runControlledCase(c);
     EXPECT_GT(r.scan_points, 100000u);
     EXPECT_NEAR(r.recovered_scale / r.true_scale, 1.0, 0.02);  // Sim(3) of the SfM trajectory
-    EXPECT_TRUE(std::isfinite(r.translation_error_m));
-    EXPECT_EQ(r.success, r.translation_error_m <= 0.05 && r.rotation_error_deg <= 5.0);
+    // TLS-clique + VGICP on the closet lands well inside the paper's 5 cm / 5° success bounds.
+    EXPECT_TRUE(r.success);
+    EXPECT_LT(r.translation_error_m, 0.03);
+    EXPECT_LT(r.rotation_error_deg, 2.0);
     const auto json = eval::toJson(r);
     EXPECT_EQ(json["method"], "tls+vgicp");
     EXPECT_EQ(eval::controlledMethods().size(), 7u);

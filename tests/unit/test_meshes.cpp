@@ -9,7 +9,9 @@ TEST(Meshes, CornellBoxObjInMillimetres) {
     const io::LoadResult loaded = io::load(test::sharedData("meshes/tinyobjloader-cornell_box.obj"));
     const auto& mesh = std::get<TriangleMesh>(loaded.data);
     EXPECT_EQ(mesh.faceCount(), 36u);  // 18 quads, triangulated
-    EXPECT_EQ(loaded.units, LengthUnit::Millimetres);  // no unit in OBJ; 556 units across
+    EXPECT_EQ(loaded.units, LengthUnit::Millimetres);  // no unit in OBJ; 556 x 549 x 559 units
+    ASSERT_FALSE(loaded.report.warnings.empty());
+    EXPECT_NE(loaded.report.warnings[0].find("spans 559 units"), std::string::npos) << loaded.report.warnings[0];
     EXPECT_GE(mesh.materials.size(), 5u);
     float max_x = 0;
     for (std::size_t v = 0; v < mesh.vertexCount(); ++v) max_x = std::max(max_x, mesh.vertex(v).x());
@@ -108,4 +110,29 @@ TEST(Meshes, ObjCornersPolygonsNegativeIndicesAndTextures) {
     } catch (const FileError& e) {
         EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
     }
+}
+
+// A PLY mesh states no unit either: over 100 units across it is taken as millimetres with a
+// warning that quotes its real extent, and units=m overrides (both were ignored by the PLY reader).
+TEST(Meshes, PlyMeshUnitsAreGuessedAndOverridable) {
+    const std::string dir = test::tempDir("ply_mesh_units");
+    const std::string path = dir + "/box.ply";
+    test::writeText(path, "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+                          "element face 2\nproperty list uchar int vertex_indices\nend_header\n"
+                          "0 0 0\n556 0 0\n556 549 0\n0 549 559\n3 0 1 2\n3 0 2 3\n");
+    const io::LoadResult guessed = io::load(path);
+    ASSERT_TRUE(std::holds_alternative<TriangleMesh>(guessed.data));
+    EXPECT_EQ(guessed.units, LengthUnit::Millimetres);
+    ASSERT_EQ(guessed.report.warnings.size(), 1u);
+    EXPECT_NE(guessed.report.warnings[0].find("spans 559 units"), std::string::npos) << guessed.report.warnings[0];
+    io::LoadOptions metres;
+    metres.options.set("units", std::string("m"));
+    const io::LoadResult as_metres = io::load(path, metres);
+    EXPECT_EQ(as_metres.units, LengthUnit::Metres);
+    EXPECT_TRUE(as_metres.report.warnings.empty());
+    // A small PLY mesh is metres without a word.
+    test::writeText(dir + "/small.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                                        "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                                        "0 0 0\n5 0 0\n0 5 0\n3 0 1 2\n");
+    EXPECT_EQ(io::load(dir + "/small.ply").units, LengthUnit::Metres);
 }

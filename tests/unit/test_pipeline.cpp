@@ -313,11 +313,48 @@ TEST(Pipeline, ProgressReportsStagesAndCancels) {
         if (stages.empty() || stages.back() != stage) stages.push_back(stage);
         return true;
     });
-    EXPECT_EQ(stages, (std::vector<std::string>{"filter", "downsample", "features", "match", "coarse", "fine"}));
+    EXPECT_EQ(stages, (std::vector<std::string>{"filter", "downsample", "features", "match", "coarse", "fine", "verdict"}));
     EXPECT_TRUE(full.validity.valid);
     const RegistrationResult cancelled = registerAssets(scene.reconstruction, scene.scan, {}, {},
                                                         [](const std::string& stage, double) { return stage != "match"; });
     EXPECT_FALSE(cancelled.validity.valid);
     ASSERT_FALSE(cancelled.validity.reasons.empty());
     EXPECT_EQ(cancelled.validity.reasons.back(), "cancelled");
+}
+
+// Point-to-plane ICP through the pipeline: the target's normals are estimated for the fine stage
+// (it used to throw "point-to-plane ICP needs target normals" whatever the scan held).
+TEST(Pipeline, PointToPlaneIcpRunsThroughThePipeline) {
+    sample::SampleSceneParams scene_params;
+    scene_params.scan_points = 60000;
+    scene_params.splats = 40000;
+    const auto scene = sample::generateSampleScene(scene_params);
+    PipelineParams params = preset("paper-realworld");
+    params.fine.method = FineMethod::IcpPointToPlane;
+    const RegistrationResult result = registerAssets(scene.reconstruction, scene.scan, params);
+    EXPECT_TRUE(result.validity.valid);
+    EXPECT_LT(result.transform.rotationErrorDegrees(scene.reconstruction_to_scan), 0.2);
+    EXPECT_LT(result.transform.translationErrorMetres(scene.reconstruction_to_scan), 0.005);
+    EXPECT_FALSE(result.fine_history.empty());
+}
+
+TEST(Pipeline, PointToPlaneIcpOnTheRedwoodScan) {
+    MRC_REQUIRE_SHARED_DATA("scans/open3d-redwood-livingroom-fragment.pcd");
+    const auto loaded = io::load(test::sharedData("scans/open3d-redwood-livingroom-fragment.pcd"));
+    const PointCloud& scan = std::get<PointCloud>(loaded.data);
+    ASSERT_TRUE(scan.hasNormals());
+    // The scan against itself moved by 3 cm / 1°, from identity: fine stage only.
+    const Transform truth = Transform::fromQuaternionTranslation(
+        Eigen::Quaterniond(Eigen::AngleAxisd(M_PI / 180.0, Eigen::Vector3d(0.3, 1.0, 0.2).normalized())),
+        Eigen::Vector3d(0.03, -0.02, 0.01));
+    PointCloud moved = scan;
+    applyTransform(moved, truth);
+    PipelineParams params = preset("paper-realworld");
+    params.coarse = CoarseMethod::None;
+    params.fine.method = FineMethod::IcpPointToPlane;
+    params.fine_voxel_m = 0.02;
+    const RegistrationResult result = registerAssets(scan, moved, params);
+    EXPECT_LT(result.transform.rotationErrorDegrees(truth), 0.1);
+    EXPECT_LT(result.transform.translationErrorMetres(truth), 0.003);
+    EXPECT_TRUE(result.validity.valid) << (result.validity.reasons.empty() ? "" : result.validity.reasons.back());
 }

@@ -336,5 +336,5 @@ TEST(PlyPointCloud, SharedSmallGicpPair) {
     MRC_REQUIRE_SHARED_DATA("registration/smallgicp-source.ply");
     const io::LoadResult result = io::load(test::sharedData("registration/smallgicp-source.ply"));
     ASSERT_TRUE(std::holds_alternative<PointCloud>(result.data));
-    EXPECT_GT(std::get<PointCloud>(result.data).size(), 1000u);
+    EXPECT_EQ(std::get<PointCloud>(result.data).size(), 69792u);  // the file's vertex count
 }

@@ -475,12 +475,19 @@ TEST_F(GlRenderer, GpuSortGivesTheCpuOrderAndAutoPicksByMeasurement) {
     EXPECT_EQ(renderer_->lastFrame().sort_backend, SortBackend::Gpu);
     EXPECT_EQ(psnrRgb(cpu, gpu), std::numeric_limits<double>::infinity()) << "the same order, so the same image";
     renderer_->setSortBackend(SortBackend::Auto);
-    renderer_->renderToImage(view);
-    EXPECT_TRUE(renderer_->lastFrame().sorted);
+    const RenderImage trial = renderer_->renderToImage(view);
+    const FrameStats first = renderer_->lastFrame();
+    EXPECT_TRUE(first.sorted);
+    // The first Auto sort of an object measures both ways...
+    ASSERT_GT(first.auto_gpu_estimate_ms, 0.0);
+    ASSERT_GT(first.auto_cpu_ms, 0.0);
+    EXPECT_EQ(psnrRgb(cpu, trial), std::numeric_limits<double>::infinity()) << "the trial frame is drawn in the CPU order";
     view.view = view.view * Eigen::Affine3d(Eigen::AngleAxisd(0.01, Eigen::Vector3d::UnitY())).matrix();
-    renderer_->renderToImage(view);  // the second sort uses the measured pick
-    const SortBackend picked = renderer_->lastFrame().sort_backend;
-    EXPECT_TRUE(picked == SortBackend::Cpu || picked == SortBackend::Gpu);
-    std::cout << "auto picked the " << (picked == SortBackend::Gpu ? "GPU" : "CPU") << " sort\n";
+    renderer_->renderToImage(view);  // ...and the next one uses the faster of the two, without a new trial
+    const SortBackend faster = first.auto_gpu_estimate_ms < first.auto_cpu_ms ? SortBackend::Gpu : SortBackend::Cpu;
+    EXPECT_EQ(renderer_->lastFrame().sort_backend, faster);
+    EXPECT_EQ(renderer_->lastFrame().auto_cpu_ms, 0.0);
+    std::cout << "auto picked the " << (faster == SortBackend::Gpu ? "GPU" : "CPU") << " sort (GPU about "
+              << first.auto_gpu_estimate_ms << " ms, CPU " << first.auto_cpu_ms << " ms)\n";
     renderer_->remove(id);
 }

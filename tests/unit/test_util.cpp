@@ -44,8 +44,11 @@ TEST(Util, MappedFileErrors) {
 }
 
 TEST(Util, RandomIsReproducibleAndRoughlyNormal) {
-    Random a(42), b(42);
-    for (int i = 0; i < 10; ++i) EXPECT_EQ(a.next(), b.next());
+    // SplitMix64's published sequence for seed 1234567 (Vigna's reference implementation).
+    Random a(1234567);
+    for (const std::uint64_t expected : {6457827717110365317ull, 3203168211198807973ull, 9817491932198370423ull,
+                                         4593380528125082431ull, 16408922859458223821ull})
+        EXPECT_EQ(a.next(), expected);
     Random r(1);
     double sum = 0, sum2 = 0;
     const int n = 20000;

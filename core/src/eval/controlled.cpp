@@ -18,6 +18,19 @@ std::vector<std::string> controlledMethods() {
     return {"icp", "gicp", "vgicp", "tls+vgicp", "turbo+vgicp", "ransac+vgicp", "fgr+vgicp"};
 }
 
+namespace {
+
+// Each (scene, seed) draws its own scan noise and its own unknown SfM frame: seeded by the seed
+// alone, every room got the same rotation and scale, and the success table measured one draw.
+std::uint64_t runSeed(const std::string& scene, std::uint64_t seed) {
+    std::uint64_t h = 0xcbf29ce484222325ull;  // FNV-1a over the scene's name, then the seed mixed in
+    for (const unsigned char c : scene) h = (h ^ c) * 0x100000001b3ull;
+    h ^= seed + 0x9E3779B97F4A7C15ull + (h << 6) + (h >> 2);
+    return h;
+}
+
+}  // namespace
+
 PreparedControlledScene prepareControlledScene(const ControlledSceneParams& params) {
     const auto start = std::chrono::steady_clock::now();
     PreparedControlledScene prepared;
@@ -27,12 +40,12 @@ PreparedControlledScene prepareControlledScene(const ControlledSceneParams& para
     for (std::size_t i = 0; i < scene.vertexCount(); ++i) bounds.extend(scene.vertex(i).cast<double>());
     prepared.true_poses = sim::roomWalk(bounds, 1.6, params.walk_seconds, sim::DepthScannerParams{}.scan_interval_s);
     sim::DepthScannerParams scanner_params;
-    scanner_params.seed = params.seed;
+    scanner_params.seed = runSeed(params.scene, params.seed);
     prepared.scan = sim::DepthScanner(scene).scan(prepared.true_poses, scanner_params);
 
     sim::SyntheticReconstructionParams recon_params;
     recon_params.splats = params.splats;
-    recon_params.seed = params.seed;
+    recon_params.seed = runSeed(params.scene, params.seed) + 1;
     sim::SyntheticReconstruction recon = sim::synthesizeSplats(scene, prepared.true_poses, params.profile, recon_params);
     prepared.true_scale = 1.0 / recon.world_to_sfm.scale();
 

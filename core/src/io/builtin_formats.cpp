@@ -7,6 +7,7 @@
 #include "mrc/util/error.h"
 #include "mrc/util/mapped_file.h"
 
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 
@@ -27,6 +28,34 @@ bool hasPlyMagic(std::span<const std::uint8_t> head) {
     return head.size() >= 4 && std::memcmp(head.data(), "ply", 3) == 0 && (head[3] == '\n' || head[3] == '\r');
 }
 
+const plugin::ParameterSpec kUnitsSpec{
+    "units", plugin::ParameterType::Choice,
+    "Length unit of the file's coordinates: auto (what the file states; otherwise metres, or millimetres when the model "
+    "is over 100 units across, with a warning), m, cm, mm, in or ft",
+    "", std::string("auto"), {}, {}, {"auto", "m", "cm", "mm", "in", "ft"}};
+
+// The unit the user chose, else the file's own, else a guess from the extent (reported).
+LengthUnit resolveUnits(const std::string& choice, const std::optional<LengthUnit>& stated, const FloatArray& xyz,
+                        const std::string& path, io::ReadReport& report) {
+    if (choice != "auto") return lengthUnitFromString(choice);
+    if (stated) return *stated;
+    // The model's extent: its bounding box's largest side (not twice the farthest coordinate).
+    float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3)
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], xyz[i + k]);
+            hi[k] = std::max(hi[k], xyz[i + k]);
+        }
+    float extent = 0.0f;
+    for (int k = 0; k < 3; ++k) extent = std::max(extent, hi[k] - lo[k]);
+    if (extent > 100.0f) {
+        report.warn(path + ": the file states no unit and spans " + std::to_string(static_cast<int>(std::lround(extent))) +
+                    " units: taken as millimetres (set the units option to override)");
+        return LengthUnit::Millimetres;
+    }
+    return LengthUnit::Metres;
+}
+
 class PlyImporter final : public plugin::Importer {
 public:
     std::string name() const override { return "ply"; }
@@ -34,19 +63,29 @@ public:
         return "PLY point clouds, INRIA-layout 3DGS (INRIA, Nerfstudio, gsplat, Postshot) and PlayCanvas compressed PLY";
     }
     std::vector<std::string> extensions() const override { return {"ply"}; }
+    // PLY states no unit. Meshes get the extent guess as other unitless mesh formats do; splats
+    // and scans are metres (what every 3DGS trainer and scanner writes) unless the user says.
+    std::vector<plugin::ParameterSpec> parameters() const override { return {kUnitsSpec}; }
     int probe(std::span<const std::uint8_t> head, const std::string&) const override { return hasPlyMagic(head) ? 90 : 0; }
-    plugin::ImportResult read(const std::string& path, const plugin::ParameterValues&) const override {
+    plugin::ImportResult read(const std::string& path, const plugin::ParameterValues& options) const override {
         const MappedFile file(path);
         const ply::Header header = ply::parseHeader(file.bytes(), path);
         plugin::ImportResult result{PointCloud{}, {}, LengthUnit::Metres};
+        const std::string units = options.getString(parameters(), "units");
         switch (classifyPly(header)) {
             case PlyContent::CompressedGaussians:
                 result.data = readCompressedPly(file.bytes(), path, result.report);
                 break;
             case PlyContent::Gaussians: result.data = readPlyGaussians(file, result.report); break;
-            case PlyContent::Mesh: result.data = readMesh(path, result.report); break;
+            case PlyContent::Mesh: {
+                TriangleMesh mesh = readMesh(path, result.report);
+                result.units = resolveUnits(units, std::nullopt, mesh.vertices, path, result.report);
+                result.data = std::move(mesh);
+                return result;
+            }
             case PlyContent::PointCloud: result.data = readPlyPointCloud(file, result.report); break;
         }
+        if (units != "auto") result.units = lengthUnitFromString(units);
         return result;
     }
 };
@@ -182,28 +221,6 @@ public:
         writeSplat(path, std::get<GaussianCloud>(data));
     }
 };
-
-const plugin::ParameterSpec kUnitsSpec{
-    "units", plugin::ParameterType::Choice,
-    "Length unit of the file's coordinates: auto (what the file states; otherwise metres, or millimetres when the model "
-    "is over 100 units across, with a warning), m, cm, mm, in or ft",
-    "", std::string("auto"), {}, {}, {"auto", "m", "cm", "mm", "in", "ft"}};
-
-// The unit the user chose, else the file's own, else a guess from the extent (reported).
-LengthUnit resolveUnits(const std::string& choice, const std::optional<LengthUnit>& stated, const FloatArray& xyz,
-                        const std::string& path, io::ReadReport& report) {
-    if (choice != "auto") return lengthUnitFromString(choice);
-    if (stated) return *stated;
-    float extent = 0.0f;
-    for (std::size_t i = 0; i + 2 < xyz.size(); i += 3)
-        for (int k = 0; k < 3; ++k) extent = std::max(extent, std::abs(xyz[i + k]));
-    if (extent > 100.0f) {
-        report.warn(path + ": the file states no unit and spans " + std::to_string(static_cast<int>(2 * extent)) +
-                    " units: taken as millimetres (set the units option to override)");
-        return LengthUnit::Millimetres;
-    }
-    return LengthUnit::Metres;
-}
 
 class MeshImporter final : public plugin::Importer {
 public:

@@ -252,7 +252,11 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
 
     if (!stages.begin("fine")) return cancelled(result);
     const PointCloud source_fine = voxelDownsample(source, static_cast<float>(params.fine_voxel_m));
-    const PointCloud target_fine = voxelDownsample(target, static_cast<float>(params.fine_voxel_m));
+    PointCloud target_fine = voxelDownsample(target, static_cast<float>(params.fine_voxel_m));
+    // Point-to-plane ICP needs the target's normals; the filters keep positions only, so they are
+    // estimated here, from neighbours counted rather than a radius, at whatever spacing the scan has.
+    if (params.fine_enabled && params.fine.method == FineMethod::IcpPointToPlane)
+        estimateNormalsKnn(target_fine, params.fine.covariance_neighbours);
     bool fine_valid = true;
     if (params.fine_enabled) {
         const FineEstimate fine = refine(source_fine, target_fine, coarse, params.fine, [&](int, const FineIteration&) {
@@ -298,6 +302,18 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
         std::snprintf(text, sizeof text, "only %.0f%% of the source lies within %.0f mm of the target (%.0f%% required)",
                       100.0 * result.fitness, 1000.0 * params.fitness_distance_m, 100.0 * params.min_fitness);
         result.validity.reasons.push_back(text);
+    }
+    // A fitness share cannot see a slide along planes: ask whether the inliers hold every direction.
+    if (result.validity.valid) {
+        if (!stages.begin("verdict")) return cancelled(result);
+        result.constraint = checkPoseConstraint(source_fine, target_fine, result.transform, params.fitness_distance_m,
+                                                params.constraint);
+        stages.finish();
+        if (result.constraint.doubtful) {
+            result.validity.valid = false;
+            result.validity.doubtful = true;
+            result.validity.reasons.push_back(result.constraint.reason);
+        }
     }
     result.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;
@@ -354,7 +370,11 @@ nlohmann::json toJson(const PipelineParams& p) {
               {"covariance_neighbours", p.fine.covariance_neighbours},
               {"downsample_voxel_m", p.fine_voxel_m}}},
             {"fitness_distance_m", p.fitness_distance_m},
-            {"min_fitness", p.min_fitness}};
+            {"min_fitness", p.min_fitness},
+            {"constraint",
+             {{"normal_neighbours", p.constraint.normal_neighbours},
+              {"min_held_share", p.constraint.min_held_share},
+              {"min_kept_ratio", p.constraint.min_kept_ratio}}}};
 }
 
 nlohmann::json toJson(const RegistrationResult& r, const PipelineParams& params) {
@@ -366,7 +386,9 @@ nlohmann::json toJson(const RegistrationResult& r, const PipelineParams& params)
     return {{"schema", "mrcompare.registration/1"},
             {"transform", toJson(r.transform)},
             {"coarse_transform", toJson(r.coarse_transform)},
-            {"verdict", {{"valid", r.validity.valid}, {"reasons", r.validity.reasons}}},
+            {"verdict", {{"valid", r.validity.valid},
+                         {"status", r.validity.valid ? "valid" : r.validity.doubtful ? "doubtful" : "invalid"},
+                         {"reasons", r.validity.reasons}}},
             {"metrics",
              {{"fitness", r.fitness},
               {"inlier_rmse_m", r.inlier_rmse_m},
@@ -375,7 +397,16 @@ nlohmann::json toJson(const RegistrationResult& r, const PipelineParams& params)
               {"coarse_inliers", r.coarse_inliers},
               {"max_clique", r.tls.max_clique},
               {"max_clique_exact", r.tls.clique_exact},
-              {"tau_used", r.tau_used}}},
+              {"tau_used", r.tau_used},
+              {"constraint",
+               r.constraint.judged
+                   ? nlohmann::json{{"held_share", r.constraint.held_share},
+                                    {"weakest_direction", {r.constraint.weakest_direction.x(), r.constraint.weakest_direction.y(),
+                                                           r.constraint.weakest_direction.z()}},
+                                    {"kept_ratio", r.constraint.kept_ratio},
+                                    {"kept_direction", {r.constraint.kept_direction.x(), r.constraint.kept_direction.y(),
+                                                        r.constraint.kept_direction.z()}}}
+                   : nlohmann::json(nullptr)}}},
             {"counts",
              {{"source_points", r.source_points},
               {"source_after_filters", r.source_after_filters},

@@ -4,6 +4,7 @@
 // in parallel: about 10x faster than PCL's OpenMP versions on the sample room.
 #include "mrc/registration/preprocess.h"
 
+#include "mrc/ann/kdtree.h"
 #include "mrc/ann/radius_grid.h"
 #include "mrc/util/error.h"
 #include "mrc/util/voxel_grid.h"
@@ -128,6 +129,35 @@ void estimateNormals(PointCloud& cloud, float radius_m, const Eigen::Vector3f& v
                 if (n.dot(viewpoint - cloud.position(i)) < 0) n = -n;  // face the viewpoint, as PCL does
             }
             for (int k = 0; k < 3; ++k) cloud.normals[3 * i + k] = n[k];
+        }
+    });
+}
+
+void estimateNormalsKnn(PointCloud& cloud, int k) {
+    if (k < 3) throw ParameterError("normals need at least 3 neighbours, not " + std::to_string(k));
+    cloud.normals.resize(3 * cloud.size());
+    if (cloud.empty()) return;
+    const ann::KdTree3 tree(cloud.positions);
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, cloud.size(), 1024), [&](const auto& range) {
+        std::vector<int> nn;
+        std::vector<float> d2;
+        for (std::size_t i = range.begin(); i < range.end(); ++i) {
+            tree.knn(&cloud.positions[3 * i], k, nn, d2);
+            Eigen::Vector3f n = Eigen::Vector3f::Zero();
+            if (nn.size() >= 3) {
+                Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+                for (int j : nn) mean += cloud.position(static_cast<std::size_t>(j)).cast<double>();
+                mean /= static_cast<double>(nn.size());
+                Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+                for (int j : nn) {
+                    const Eigen::Vector3d e = cloud.position(static_cast<std::size_t>(j)).cast<double>() - mean;
+                    covariance += e * e.transpose();
+                }
+                const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+                // Eigenvalues ascend; the middle one near zero means the neighbours lie on a line.
+                if (eigen.eigenvalues()[1] > 1e-3 * eigen.eigenvalues()[2]) n = eigen.eigenvectors().col(0).cast<float>();
+            }
+            for (int c = 0; c < 3; ++c) cloud.normals[3 * i + c] = n[c];
         }
     });
 }

@@ -128,6 +128,7 @@ RegistrationResult resultFromDocument(const nlohmann::json& doc) {
         r.coarse_transform = transformFromJson(doc.at("coarse_transform"));
         r.validity.valid = doc.at("verdict").at("valid").get<bool>();
         r.validity.reasons = doc.at("verdict").at("reasons").get<std::vector<std::string>>();
+        r.validity.doubtful = doc.at("verdict").value("status", std::string()) == "doubtful";
         const auto& m = doc.at("metrics");
         r.fitness = m.at("fitness").get<double>();
         r.inlier_rmse_m = m.at("inlier_rmse_m").get<double>();
@@ -136,6 +137,16 @@ RegistrationResult resultFromDocument(const nlohmann::json& doc) {
         r.tls.max_clique = m.value("max_clique", std::size_t(0));
         r.tls.clique_exact = m.value("max_clique_exact", false);
         r.tau_used = m.value("tau_used", 0.0f);
+        if (m.contains("constraint") && m.at("constraint").is_object()) {
+            const auto& c = m.at("constraint");
+            const auto vec = [](const nlohmann::json& v) { return Eigen::Vector3d(v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()); };
+            r.constraint.judged = true;
+            r.constraint.held_share = c.at("held_share").get<double>();
+            r.constraint.weakest_direction = vec(c.at("weakest_direction"));
+            r.constraint.kept_ratio = c.at("kept_ratio").get<double>();
+            r.constraint.kept_direction = vec(c.at("kept_direction"));
+            r.constraint.doubtful = r.validity.doubtful;
+        }
         if (doc.contains("counts")) {
             const auto& c = doc.at("counts");
             r.source_points = c.value("source_points", std::size_t(0));

@@ -307,6 +307,8 @@ void Renderer::Impl::sortIfNeeded(SplatObject& o, const Eigen::Matrix4f& model_v
         sortOnCpu(o, model_view);
         const double cpu_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         o.chosen = gpu_ms < cpu_ms ? SortBackend::Gpu : SortBackend::Cpu;
+        stats.auto_gpu_estimate_ms = gpu_ms;
+        stats.auto_cpu_ms = cpu_ms;
         stats.sort_ms += cpu_ms;
         backend = SortBackend::Cpu;  // its order is in the buffer now
     } else {

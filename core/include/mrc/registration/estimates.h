@@ -20,8 +20,11 @@ struct Correspondences {
 };
 
 // A verdict with its reasons, e.g. "max clique of 4: the coarse stage is unreliable".
+// `doubtful`: the checks passed but the result cannot be told apart from a wrong one (e.g. a room
+// slid along its walls); such a result is not valid either, and its reasons say why.
 struct Validity {
     bool valid = false;
+    bool doubtful = false;
     std::vector<std::string> reasons;
 };
 

@@ -19,7 +19,7 @@ struct FineParams {
     FineMethod method = FineMethod::Vgicp;
     double max_correspondence_m = 0.2;   // paper: 0.2 m
     double voxel_resolution_m = 0.3;     // VGICP's voxel size (paper: 0.3 m)
-    int covariance_neighbours = 20;      // k for per-point covariances (GICP, VGICP)
+    int covariance_neighbours = 20;      // k for per-point covariances (GICP, VGICP) and target normals (icp-plane)
     int max_iterations = 300;            // paper: at most 300
     // Converged when an update rotates less than this (0.017°) and moves less than the next
     // (0.3 mm): 6x below the registration goal of 0.1° / 2 mm, and stricter than small_gicp's

@@ -7,6 +7,7 @@
 #include "mrc/registration/coarse.h"
 #include "mrc/registration/fine.h"
 #include "mrc/registration/matching.h"
+#include "mrc/registration/pose_constraint.h"
 #include "mrc/registration/tls_clique.h"
 
 #include <nlohmann/json_fwd.hpp>
@@ -59,6 +60,8 @@ struct PipelineParams {
     double fine_voxel_m = 0.08;
     double fitness_distance_m = 0.05;                     // a source point within this of the target is an inlier
     double min_fitness = 0.3;                             // below this share the result is invalid
+    // Whether the inliers hold the pose in every direction (a slide along walls reads doubtful).
+    PoseConstraintParams constraint;
 };
 
 // Named presets: "paper-realworld" (the defaults), "paper-replica" (simulated scans: no target
@@ -88,12 +91,14 @@ struct RegistrationResult {
     // frame) and which of them the estimate kept.
     Correspondences coarse_correspondences;
     std::vector<std::uint32_t> coarse_inlier_indices;
+    PoseConstraint constraint;   // how firmly the inliers hold the final pose (see pose_constraint.h)
     std::vector<StageTiming> timings;
     double total_seconds = 0.0;
     float tau_used = 0.0f;
 };
 
-// Stage names reported to progress: "filter", "downsample", "features", "match", "coarse", "fine".
+// Stage names reported to progress: "filter", "downsample", "features", "match", "coarse", "fine",
+// "verdict".
 // Return false to cancel: the result is returned invalid with the reason "cancelled".
 using PipelineProgress = std::function<bool(const std::string& stage, double fraction)>;
 

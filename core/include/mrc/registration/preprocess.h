@@ -18,6 +18,11 @@ PointCloud voxelDownsample(const PointCloud& cloud, float voxel_m);
 // flagged with a curvature of 1). Oriented towards `viewpoint`. Multi-threaded.
 void estimateNormals(PointCloud& cloud, float radius_m, const Eigen::Vector3f& viewpoint = Eigen::Vector3f::Zero());
 
+// PCA normals from the k nearest neighbours, for any point spacing (the fine stage's point-to-plane
+// ICP, the verdict's constraint check). Unoriented. A point whose neighbours form no plane (a line,
+// one spot) gets a zero normal, so that it holds nothing. Multi-threaded.
+void estimateNormalsKnn(PointCloud& cloud, int k);
+
 // Fast Point Feature Histograms (Rusu et al. 2009): 33 bins (11 per angle), from neighbours within
 // `radius_m`; needs normals. Multi-threaded.
 using Fpfh = std::array<float, 33>;

@@ -30,6 +30,9 @@ struct FrameStats {
     bool sorted = false;       // false when the view had not changed and the last order was reused
     double sort_ms = 0.0;
     SortBackend sort_backend = SortBackend::Cpu;  // what the last sort used
+    // Auto's first sort of an object measures both: the GPU trial scaled to the full count and the
+    // CPU sort (ms); 0 on frames that made no such trial. Later sorts of that object use the faster.
+    double auto_gpu_estimate_ms = 0.0, auto_cpu_ms = 0.0;
     std::size_t splats_drawn = 0;
 };
 

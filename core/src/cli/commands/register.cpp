@@ -116,7 +116,13 @@ void addRegisterCommand(CLI::App& app, Context& context) {
                 params.tls.noise_bound_m = a->noise_bound;
             }
             Transform initial;
-            if (!a->initial.empty()) initial = readTransformFile(a->initial);
+            if (!a->initial.empty()) {
+                initial = readTransformFile(a->initial);
+                // The coarse stage searches globally and takes no start: a pose given with it would be dropped unseen.
+                if (params.coarse != registration::CoarseMethod::None)
+                    throw ParameterError("--initial is the fine stage's start and needs --coarse none (the coarse stage, " +
+                                         std::string(registration::toString(params.coarse)) + ", searches without one)");
+            }
 
             const io::LoadResult source = io::load(a->source);
             const io::LoadResult target = io::load(a->target);
@@ -143,7 +149,7 @@ void addRegisterCommand(CLI::App& app, Context& context) {
             } else {
                 const auto q = result.transform.quaternionWxyz();
                 const Eigen::Vector3d& t = result.transform.translation();
-                context.out << std::fixed << std::setprecision(4) << (result.validity.valid ? "VALID" : "INVALID")
+                context.out << std::fixed << std::setprecision(4) << (result.validity.valid ? "VALID" : result.validity.doubtful ? "DOUBTFUL" : "INVALID")
                             << " registration of " << a->source << " to " << a->target << "\n"
                             << "  fitness " << result.fitness * 100 << " % within " << params.fitness_distance_m * 1000
                             << " mm, inlier RMSE " << result.inlier_rmse_m * 1000 << " mm\n"

@@ -70,6 +70,10 @@ void addReportCommand(CLI::App& app, Context& context) {
             } catch (const nlohmann::json::parse_error& e) {
                 throw FileError(a->result, std::string("not valid JSON: ") + e.what(), FileLocation::atByte(e.byte));
             }
+            // A readable JSON of another kind (a ground truth, an anchored export's sidecar): name the file.
+            if (!doc.is_object() || doc.value("schema", std::string()) != "mrcompare.registration/1")
+                throw FileError(a->result, "not a registration result document (schema mrcompare.registration/1; "
+                                           "mrcompare register --out writes one)");
             report::ReportOptions options;
             const auto x = a->size.find('x');
             try {
@@ -105,6 +109,13 @@ void addReportCommand(CLI::App& app, Context& context) {
             for (const auto& note : inputs.notes) context.err << "mrcompare: warning: " << note << "\n";
             for (const auto& warning : outcome.warnings) context.err << "mrcompare: warning: " << warning << "\n";
             if (!a->pdf.empty()) printToPdf(a->html, a->pdf);
+            if (context.json) {
+                nlohmann::json summary = {{"html", a->html}, {"pictures", outcome.pictures},
+                                          {"pdf", a->pdf.empty() ? nlohmann::json(nullptr) : nlohmann::json(a->pdf)},
+                                          {"warnings", outcome.warnings}, {"notes", inputs.notes}};
+                context.out << summary.dump(2) << "\n";
+                return 0;
+            }
             context.out << "report: " << a->html << " (" << outcome.pictures.size() << " pictures)";
             if (!a->pdf.empty()) context.out << ", " << a->pdf;
             context.out << "\n";

@@ -1,0 +1,201 @@
+#include "mrc/registration/pose_constraint.h"
+
+#include "mrc/ann/kdtree.h"
+#include "mrc/registration/preprocess.h"
+#include "mrc/util/error.h"
+#include "mrc/util/voxel_grid.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
+
+#include <cmath>
+#include <cstdio>
+
+namespace mrc::registration {
+
+namespace {
+
+struct Sums {
+    Eigen::Matrix3d all = Eigen::Matrix3d::Zero(), in = Eigen::Matrix3d::Zero();
+    std::size_t with_normal = 0, inliers = 0;
+    Sums& operator+=(const Sums& o) {
+        all += o.all;
+        in += o.in;
+        with_normal += o.with_normal;
+        inliers += o.inliers;
+        return *this;
+    }
+};
+
+std::string direction(const Eigen::Vector3d& d) {
+    // Name the direction by its largest axis component when it is close to an axis: "x", "-z"...
+    char text[96];
+    const Eigen::Vector3d a = d.cwiseAbs();
+    int axis = 0;
+    a.maxCoeff(&axis);
+    if (a[axis] > 0.95) {
+        std::snprintf(text, sizeof text, "the %c axis", "xyz"[axis]);
+    } else {
+        std::snprintf(text, sizeof text, "(%.2f, %.2f, %.2f)", d.x(), d.y(), d.z());
+    }
+    return text;
+}
+
+// The best shift along each of `directions`: the share of `samples` (target frame) whose voxel,
+// moved by the shift, is occupied in the target's occupancy (each target point's voxel of
+// `cell_m` and its 26 neighbours, so "near" means within one to two cells), in steps of a cell.
+struct ShiftSearch {
+    Eigen::Vector3d best_shift = Eigen::Vector3d::Zero();
+    double best_share = 0, unshifted_share = 0;
+};
+
+ShiftSearch searchShifts(const std::vector<Eigen::Vector3f>& samples, const PointCloud& target, const Eigen::Matrix3d& directions,
+                         double cell_m, double range_m) {
+    const float inverse = static_cast<float>(1.0 / cell_m);
+    VoxelTable occupied(27 * target.size() / 4 + 16);
+    {
+        VoxelTable cells(target.size() + 16);
+        std::vector<Eigen::Vector3i> unique;
+        for (std::size_t i = 0; i < target.size(); ++i) {
+            const Eigen::Vector3i v = voxelOf(target.position(i), inverse);
+            if (cells.insert(voxelKey(v)) == unique.size()) unique.push_back(v);
+        }
+        for (const Eigen::Vector3i& v : unique)
+            for (int dx = -1; dx <= 1; ++dx)
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dz = -1; dz <= 1; ++dz) occupied.insert(voxelKey(v + Eigen::Vector3i(dx, dy, dz)));
+    }
+    const double step = cell_m;
+    const int steps = static_cast<int>(std::ceil(range_m / step));
+    // Shares for every (direction, step), in parallel over the shifts.
+    std::vector<double> shares(static_cast<std::size_t>(3 * (2 * steps + 1)));
+    tbb::parallel_for(std::size_t(0), shares.size(), [&](std::size_t job) {
+        const int axis = static_cast<int>(job / static_cast<std::size_t>(2 * steps + 1));
+        const int k = static_cast<int>(job % static_cast<std::size_t>(2 * steps + 1)) - steps;
+        const Eigen::Vector3f shift = (step * k * directions.col(axis)).cast<float>();
+        std::size_t near = 0;
+        for (const Eigen::Vector3f& p : samples) near += occupied.find(voxelKey(voxelOf(p + shift, inverse))) >= 0;
+        shares[job] = static_cast<double>(near) / static_cast<double>(samples.size());
+    });
+    ShiftSearch out;
+    out.unshifted_share = out.best_share = shares[static_cast<std::size_t>(steps)];
+    for (int axis = 0; axis < 3; ++axis)
+        for (int k = -steps; k <= steps; ++k) {
+            // Shifts of up to two cells are the result's own basin.
+            if (std::abs(k) <= 2) continue;
+            const double share = shares[static_cast<std::size_t>(axis * (2 * steps + 1) + k + steps)];
+            if (share > out.best_share) {
+                out.best_share = share;
+                out.best_shift = step * k * directions.col(axis);
+            }
+        }
+    return out;
+}
+
+}  // namespace
+
+PoseConstraint checkPoseConstraint(const PointCloud& source, const PointCloud& target, const Transform& source_to_target,
+                                   double inlier_distance_m, const PoseConstraintParams& params) {
+    if (params.normal_neighbours < 3) throw ParameterError("the pose constraint check needs at least 3 normal neighbours");
+    if (!(inlier_distance_m > 0)) throw ParameterError("the pose constraint check needs a positive inlier distance");
+    PoseConstraint out;
+    const std::size_t n = source.size();
+    if (n < static_cast<std::size_t>(params.normal_neighbours) || target.empty()) return out;
+
+    PointCloud oriented;
+    oriented.positions = source.positions;
+    estimateNormalsKnn(oriented, params.normal_neighbours);
+    const ann::KdTree3 target_tree(target.positions);
+    const Eigen::Matrix3d rotation = source_to_target.rotation().toRotationMatrix();
+    const float limit2 = static_cast<float>(inlier_distance_m * inlier_distance_m);
+    const Sums sums = tbb::parallel_deterministic_reduce(
+        tbb::blocked_range<std::size_t>(0, n, 2048), Sums{},
+        [&](const auto& range, Sums s) {
+            std::vector<int> nn;
+            std::vector<float> d2;
+            for (std::size_t i = range.begin(); i < range.end(); ++i) {
+                const Eigen::Vector3d normal = rotation * oriented.normal(i).cast<double>();
+                if (normal.squaredNorm() < 0.5) continue;  // no plane there: it holds nothing
+                const Eigen::Matrix3d outer = normal * normal.transpose();
+                s.all += outer;
+                ++s.with_normal;
+                const Eigen::Vector3f q = source_to_target.apply(source.position(i).cast<double>()).cast<float>();
+                target_tree.knn(q.data(), 1, nn, d2);
+                if (!nn.empty() && d2[0] <= limit2) {
+                    s.in += outer;
+                    ++s.inliers;
+                }
+            }
+            return s;
+        },
+        [](Sums a, const Sums& b) { return a += b; });
+    // Fewer than a few dozen oriented points say nothing reliable about directions.
+    if (sums.with_normal < 30 || sums.inliers == 0) return out;
+
+    out.judged = true;
+    const double count = static_cast<double>(sums.with_normal);
+    const Eigen::Matrix3d all = sums.all / count, in = sums.in / count;
+    out.inlier_share = static_cast<double>(sums.inliers) / count;
+
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> held(in);
+    out.held_share = std::max(0.0, held.eigenvalues()[0]);
+    out.weakest_direction = held.eigenvectors().col(0);
+    // Regularised, so a direction the source itself does not hold (a corridor's axis) reads as
+    // "kept nothing of little" rather than dividing by zero; that case is the held share's to report.
+    const double epsilon = 0.25 * params.min_held_share;
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix3d> kept(in, all + epsilon * Eigen::Matrix3d::Identity());
+    out.kept_ratio = std::max(0.0, kept.eigenvalues()[0]) / out.inlier_share;
+    out.kept_direction = kept.eigenvectors().col(0).normalized();
+
+    // The shift search, along the principal directions of the inliers' constraint.
+    std::vector<Eigen::Vector3f> samples;
+    const std::size_t stride = std::max<std::size_t>(1, n / std::max<std::size_t>(1, params.shift_samples));
+    for (std::size_t i = 0; i < n; i += stride)
+        samples.push_back(source_to_target.apply(source.position(i).cast<double>()).cast<float>());
+    // Cells of half the inlier distance: "near" is then within one half to one inlier distance.
+    const ShiftSearch shifts = searchShifts(samples, target, held.eigenvectors(), 0.5 * inlier_distance_m, params.shift_search_m);
+    out.unshifted_share = shifts.unshifted_share;
+    out.shifted_share = shifts.best_share;
+    out.best_shift_m = shifts.best_shift;
+
+    char text[320];
+    if (shifts.best_share >= shifts.unshifted_share + params.min_shift_gain) {
+        out.doubtful = true;
+        const double distance = shifts.best_shift.norm();
+        std::snprintf(text, sizeof text,
+                      "doubtful: moved %.2f m along %s it would lie on the target %.0f%% instead of %.0f%%: "
+                      "the pose may have slid and stopped short",
+                      distance, direction(shifts.best_shift / distance).c_str(), 100.0 * shifts.best_share,
+                      100.0 * shifts.unshifted_share);
+        out.reason = text;
+    } else if (out.held_share < params.min_held_share) {
+        out.doubtful = true;
+        const double offered = out.weakest_direction.dot(all * out.weakest_direction);
+        if (offered < 2 * params.min_held_share) {
+            std::snprintf(text, sizeof text,
+                          "doubtful: the geometry barely holds the pose along %s (%.1f%% of the source faces that way): "
+                          "it may have slid along it (a corridor, a single wall, a floor)",
+                          direction(out.weakest_direction).c_str(), 100.0 * offered);
+        } else {
+            std::snprintf(text, sizeof text,
+                          "doubtful: the surfaces facing %s lie off the target (%.1f%% of the source faces that way, "
+                          "%.1f%% of it on the target): the pose may have slid along them",
+                          direction(out.weakest_direction).c_str(), 100.0 * offered, 100.0 * out.held_share);
+        }
+        out.reason = text;
+    } else if (out.kept_ratio < params.min_kept_ratio) {
+        out.doubtful = true;
+        std::snprintf(text, sizeof text,
+                      "doubtful: along %s the inliers keep %.0f%% of what the source's surfaces offer, while %.0f%% of "
+                      "the source lies on the target: the surfaces facing that way lie off it, as after a slide",
+                      direction(out.kept_direction).c_str(), 100.0 * out.kept_ratio * out.inlier_share,
+                      100.0 * out.inlier_share);
+        out.reason = text;
+    }
+    return out;
+}
+
+}  // namespace mrc::registration

@@ -1,0 +1,165 @@
+// The verdict's slide check: a registration whose inliers do not hold the pose in some direction
+// reads doubtful, a correct one on a closed room does not.
+#include "mrc/io/load.h"
+#include "mrc/registration/pipeline.h"
+#include "mrc/registration/pose_constraint.h"
+#include "mrc/registration/result_export.h"
+#include "mrc/registration/preprocess.h"
+#include "mrc/sample/sample_scene.h"
+#include "mrc/util/error.h"
+#include "mrc/util/random.h"
+#include "test_helpers.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+
+using namespace mrc;
+using namespace mrc::registration;
+
+namespace {
+
+// Points on axis-aligned rectangles, 1 point per `spacing_m`² on average, with normal noise.
+struct Rectangle {
+    Eigen::Vector3d origin, u, v;
+};
+
+PointCloud samplePlanes(const std::vector<Rectangle>& planes, double spacing_m, double noise_m, std::uint64_t seed) {
+    Random random(seed);
+    PointCloud cloud;
+    for (const Rectangle& r : planes) {
+        const Eigen::Vector3d n = r.u.cross(r.v).normalized();
+        const auto count = static_cast<std::size_t>(r.u.cross(r.v).norm() / (spacing_m * spacing_m));
+        for (std::size_t i = 0; i < count; ++i) {
+            const Eigen::Vector3d p = r.origin + random.uniform() * r.u + random.uniform() * r.v + random.normal(0, noise_m) * n;
+            cloud.addPoint(p.cast<float>());
+        }
+    }
+    return cloud;
+}
+
+// A closed box room w x d x h (y up) with a table, the shape of most of the product's scans.
+std::vector<Rectangle> boxRoom(double w, double d, double h) {
+    const Eigen::Vector3d X(w, 0, 0), Y(0, h, 0), Z(0, 0, d);
+    std::vector<Rectangle> planes = {{{0, 0, 0}, X, Z}, {{0, h, 0}, X, Z}, {{0, 0, 0}, X, Y},
+                                     {{0, 0, d}, X, Y}, {{0, 0, 0}, Z, Y}, {{w, 0, 0}, Z, Y}};
+    const Eigen::Vector3d t0(0.8, 0.0, 0.9), tx(1.2, 0, 0), ty(0, 0.75, 0), tz(0, 0, 0.7);
+    planes.push_back({t0 + ty, tx, tz});       // table top
+    planes.push_back({t0, tx, ty});            // its sides
+    planes.push_back({t0 + tz, tx, ty});
+    planes.push_back({t0, tz, ty});
+    planes.push_back({t0 + tx, tz, ty});
+    return planes;
+}
+
+// A corridor along x without end walls: nothing holds a slide along it.
+std::vector<Rectangle> corridor(double length, double width, double height) {
+    const Eigen::Vector3d X(length, 0, 0), Y(0, height, 0), Z(0, 0, width);
+    return {{{0, 0, 0}, X, Z}, {{0, height, 0}, X, Z}, {{0, 0, 0}, X, Y}, {{0, 0, width}, X, Y}};
+}
+
+Transform translation(const Eigen::Vector3d& t) { return Transform::fromQuaternionTranslation(Eigen::Quaterniond::Identity(), t); }
+
+void print(const char* what, const PoseConstraint& c) {
+    std::printf("%-34s held %.4f kept %.3f inliers %.3f shift %.2f m %.3f vs %.3f doubtful %d  %s\n", what, c.held_share,
+                c.kept_ratio, c.inlier_share, c.best_shift_m.norm(), c.shifted_share, c.unshifted_share, c.doubtful ? 1 : 0,
+                c.reason.c_str());
+}
+
+}  // namespace
+
+TEST(PoseConstraint, ABoxRoomAtItsPoseIsHeldAndSlidIsDoubtful) {
+    const auto planes = boxRoom(4.0, 3.2, 2.6);
+    const PointCloud source = voxelDownsample(samplePlanes(planes, 0.03, 0.005, 1), 0.08f);
+    const PointCloud target = voxelDownsample(samplePlanes(planes, 0.025, 0.01, 2), 0.08f);
+    const PoseConstraint truth = checkPoseConstraint(source, target, Transform{}, 0.05);
+    print("box room at its pose", truth);
+    EXPECT_TRUE(truth.judged);
+    EXPECT_FALSE(truth.doubtful) << truth.reason;
+    EXPECT_GT(truth.held_share, 0.1);
+    for (const double slide : {0.1, 0.2, 0.3, 0.5}) {
+        for (const Eigen::Vector3d& direction : {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0.8, 0, 0.6)}) {
+            const PoseConstraint slid = checkPoseConstraint(source, target, translation(slide * direction), 0.05);
+            char what[64];
+            std::snprintf(what, sizeof what, "box room slid %.1f m (%.1f,%.1f,%.1f)", slide, direction.x(), direction.y(), direction.z());
+            print(what, slid);
+            EXPECT_TRUE(slid.doubtful) << what;
+            EXPECT_NE(slid.reason.find("slid"), std::string::npos) << slid.reason;
+            // The direction it names is the slide's (in the floor's plane, the walls that face it off the target).
+            const Eigen::Vector3d named = slid.held_share < PoseConstraintParams{}.min_held_share ? slid.weakest_direction : slid.kept_direction;
+            EXPECT_LT(std::abs(named.y()), 0.3) << what;
+        }
+    }
+}
+
+TEST(PoseConstraint, ACorridorCannotBeToldApartFromASlidOne) {
+    const auto planes = corridor(12.0, 2.0, 2.5);
+    const PointCloud source = voxelDownsample(samplePlanes(planes, 0.03, 0.005, 3), 0.08f);
+    const PointCloud target = voxelDownsample(samplePlanes(planes, 0.025, 0.01, 4), 0.08f);
+    for (const double slide : {0.0, 0.1, 0.3, 0.5}) {
+        const PoseConstraint c = checkPoseConstraint(source, target, translation({slide, 0, 0}), 0.05);
+        print(slide == 0 ? "corridor at its pose" : "corridor slid along its axis", c);
+        EXPECT_TRUE(c.doubtful);
+        EXPECT_GT(std::abs(c.weakest_direction.x()), 0.95);  // the corridor's axis
+        EXPECT_NE(c.reason.find("the x axis"), std::string::npos) << c.reason;
+    }
+}
+
+TEST(PoseConstraint, TooFewPointsAreNotJudgedAndBadParametersAreRefused) {
+    PointCloud few;
+    for (int i = 0; i < 5; ++i) few.addPoint(Eigen::Vector3f(float(i), 0, 0));
+    EXPECT_FALSE(checkPoseConstraint(few, few, Transform{}, 0.05).judged);
+    EXPECT_FALSE(checkPoseConstraint(few, few, Transform{}, 0.05).doubtful);
+    EXPECT_THROW(checkPoseConstraint(few, few, Transform{}, 0.0), ParameterError);
+    PoseConstraintParams bad;
+    bad.normal_neighbours = 2;
+    EXPECT_THROW(checkPoseConstraint(few, few, Transform{}, 0.05, bad), ParameterError);
+}
+
+// The sample room registered by the fine stage alone from identity (the demo's files without
+// --initial) slides 0.45 m along its walls and keeps 68 % of its points within 10 cm: the fitness
+// check passes it, the constraint check must not.
+TEST(PoseConstraint, TheSampleRoomSlidByAFineStageFromIdentityIsNotValid) {
+    const auto scene = sample::generateSampleScene({});
+    PipelineParams params = preset("paper-realworld");
+    params.coarse = CoarseMethod::None;
+    params.fine.method = FineMethod::Gicp;
+    params.fine.max_correspondence_m = 0.3;
+    params.fitness_distance_m = 0.1;
+    const RegistrationResult result = registerAssets(scene.reconstruction, scene.scan, params);
+    const double error_m = result.transform.translationErrorMetres(scene.reconstruction_to_scan);
+    print("sample slid by fine-only", result.constraint);
+    std::printf("  error %.3f m, fitness %.3f\n", error_m, result.fitness);
+    ASSERT_GT(error_m, 0.2) << "the premise: this run slides (if the fine stage now finds the room, pick another case)";
+    EXPECT_GT(result.fitness, params.min_fitness);  // what fooled the old verdict
+    EXPECT_FALSE(result.validity.valid);
+    EXPECT_TRUE(result.validity.doubtful);
+    // It names the way back: the shift that puts the room on its scan is the slide undone.
+    const Eigen::Vector3d slide = (result.transform * scene.reconstruction_to_scan.inverse()).translation();
+    EXPECT_LT((result.constraint.best_shift_m + slide).norm(), 0.06) << result.constraint.reason;
+    const auto document = toJson(result, params);
+    EXPECT_EQ(document["verdict"]["status"], "doubtful");
+    EXPECT_TRUE(document["metrics"]["constraint"].is_object());
+
+    // The same room registered properly holds every direction.
+    const RegistrationResult proper = registerAssets(scene.reconstruction, scene.scan, preset("paper-realworld"));
+    print("sample registered", proper.constraint);
+    EXPECT_TRUE(proper.validity.valid);
+    EXPECT_TRUE(proper.constraint.judged);
+    EXPECT_FALSE(proper.constraint.doubtful);
+    EXPECT_EQ(toJson(proper, preset("paper-realworld"))["verdict"]["status"], "valid");
+}
+
+// Correct results on the shared real pairs keep reading valid: the check is no blanket doubt.
+TEST(PoseConstraint, SharedRealPairsAtTheirReferencePosesAreHeld) {
+    MRC_REQUIRE_SHARED_DATA("registration/smallgicp-source.ply");
+    const auto source = io::load(test::sharedData("registration/smallgicp-source.ply"));
+    const auto target = io::load(test::sharedData("registration/smallgicp-target.ply"));
+    const Transform reference = readTransformFile(test::sharedData("registration/smallgicp-T_target_source.txt"));
+    const PointCloud s = voxelDownsample(std::get<PointCloud>(source.data), 0.08f);
+    const PointCloud t = voxelDownsample(std::get<PointCloud>(target.data), 0.08f);
+    const PoseConstraint c = checkPoseConstraint(s, t, reference, 0.05);
+    print("small_gicp LiDAR at reference", c);
+    EXPECT_TRUE(c.judged);
+    EXPECT_FALSE(c.doubtful) << c.reason;
+}
