@@ -186,6 +186,41 @@ private slots:
     }
 
     // Cancel stops a run: no result is added and the panel says so.
+    // "Refine from current pose" on a model that was never placed: the fine stage alone slides the
+    // sample room along its walls. The panel must not call that registered.
+    void refineFromAnUnplacedModelIsNotCalledRegistered() {
+        const QString folder = QString(MRC_TEST_TMP_DIR) + "/sample-unplaced";
+        const mrc::sample::SampleScene scene = mrc::sample::generateSampleScene({});
+        const auto files = mrc::sample::writeSampleScene(scene, folder.toStdString());
+        mrc::studio::MainWindow window;
+        window.resize(1400, 900);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.openFiles({QString::fromStdString(files.reconstruction), QString::fromStdString(files.scan)}), 2);
+        window.showRegistrationPanel();
+        mrc::studio::RegistrationPanel* panel = window.registrationPanel();
+        // GICP with the CLI's fine-only settings (0.3 m correspondences, fitness within 10 cm): the
+        // slide then keeps 68 % of the room on the scan, which the fitness test alone would pass.
+        panel->fineChooser()->setCurrentIndex(panel->fineChooser()->findData("gicp"));
+        panel->parameters()->setValue("fine.max_correspondence_m", 0.3);
+        panel->parameters()->setValue("fitness_distance_m", 0.1);
+        QCOMPARE(panel->currentParams().fitness_distance_m, 0.1);
+        panel->refineFromCurrentPose();
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->running(), 120000);
+        QCOMPARE(panel->runs().size(), std::size_t(1));
+        const auto& run = *panel->runs().front();
+        const double error_m = run.result.transform.translationErrorMetres(scene.reconstruction_to_scan);
+        const QString verdict = panel->verdictText();
+        window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-refine-unplaced.png");
+        qInfo("refine from identity: %.3f m from the truth; verdict: %s", error_m,
+              qPrintable(QString(verdict).remove(QRegularExpression("<[^>]*>"))));
+        QVERIFY2(error_m > 0.05, "the premise: from identity the fine stage alone does not find the room");
+        QVERIFY2(run.result.fitness > 0.3, "the premise: fitness alone would pass it");
+        QVERIFY2(run.result.validity.doubtful, qPrintable(verdict));
+        QVERIFY2(verdict.contains("Doubtful") && !verdict.contains("✔"), qPrintable(verdict));
+        QCOMPARE(panel->resultsTable()->item(0, 5)->text(), QString("doubtful"));
+    }
+
     void cancelMidRun() {
         if (!QFile::exists(kSource)) QSKIP("shared data not found");
         mrc::studio::MainWindow window;

@@ -16,6 +16,7 @@ namespace {
 eval::ControlledBenchParams smallBench() {
     eval::ControlledBenchParams p;
     p.scenes = {"closet"};
+    p.seeds = {1};
     p.profiles = {sim::SplatProfile::Mcmc};
     p.methods = {"vgicp", "tls+vgicp"};
     p.filters = {true, false};

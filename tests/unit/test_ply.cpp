@@ -4,6 +4,9 @@
 #include "mrc/util/mapped_file.h"
 #include <filesystem>
 #include "test_helpers.h"
+#include <algorithm>
+#include <sstream>
+#include <fstream>
 
 #include <cstring>
 #include <limits>
@@ -323,7 +326,35 @@ TEST(PlyGaussians, SharedSplatapultFile) {
     const auto& g = std::get<GaussianCloud>(result.data);
     EXPECT_EQ(g.size(), 16u);
     EXPECT_EQ(g.sh_degree, 3);
-    for (std::size_t i = 0; i < g.size(); ++i) EXPECT_NEAR(g.rotation(i).norm(), 1.0f, 1e-5);
+    // Every value as the file's own floats say, read here from its bytes by property name (the
+    // file's rotations are unit already, so sanitising must leave them as stored, in w x y z order).
+    std::ifstream in(path, std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    const std::size_t body = bytes.find("end_header\n") + 11;
+    std::vector<std::string> names;
+    std::istringstream header(bytes.substr(0, body));
+    for (std::string line; std::getline(header, line);)
+        if (line.rfind("property float ", 0) == 0) names.push_back(line.substr(15));
+    ASSERT_EQ(names.size(), 62u);
+    ASSERT_EQ(body + 16 * 62 * 4, bytes.size());
+    auto raw = [&](std::size_t splat, const std::string& name) {
+        const auto column = static_cast<std::size_t>(std::find(names.begin(), names.end(), name) - names.begin());
+        float v;
+        std::memcpy(&v, bytes.data() + body + 4 * (62 * splat + column), 4);
+        return v;
+    };
+    for (std::size_t i = 0; i < g.size(); ++i) {
+        for (int k = 0; k < 3; ++k) {
+            EXPECT_EQ(g.means[3 * i + k], raw(i, std::string(1, "xyz"[k]))) << i;
+            EXPECT_EQ(g.log_scales[3 * i + k], raw(i, "scale_" + std::to_string(k))) << i;
+            EXPECT_EQ(g.sh_dc[3 * i + k], raw(i, "f_dc_" + std::to_string(k))) << i;
+        }
+        for (int k = 0; k < 4; ++k) EXPECT_NEAR(g.rotations[4 * i + k], raw(i, "rot_" + std::to_string(k)), 1e-6f) << i;
+        EXPECT_EQ(g.opacity_logits[i], raw(i, "opacity")) << i;
+        // f_rest is channel-major in the file (all R, then G, then B); the model interleaves RGB.
+        EXPECT_EQ(g.shRest(i, 4, 1), raw(i, "f_rest_" + std::to_string(15 + 4))) << i;
+        EXPECT_EQ(g.shRest(i, 14, 2), raw(i, "f_rest_44")) << i;
+    }
     // Round trip through the writer keeps every value.
     const std::string copy = test::tempDir("ply_splatapult") + "/copy.ply";
     io::save(copy, result.data);

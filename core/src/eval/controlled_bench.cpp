@@ -70,6 +70,7 @@ std::string csvEscape(const std::string& s) { return s.find(',') == std::string:
 ControlledBenchParams ControlledBenchParams::quick() {
     ControlledBenchParams p;
     p.scenes = {"closet", "office"};
+    p.seeds = {1};
     p.tau_values = {1.0, 1e-2, 1e-4};
     p.splats = 30000;
     p.walk_seconds = 4.5;

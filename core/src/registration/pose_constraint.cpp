@@ -1,16 +1,17 @@
 #include "mrc/registration/pose_constraint.h"
 
 #include "mrc/ann/kdtree.h"
-#include "mrc/registration/preprocess.h"
 #include "mrc/util/error.h"
 #include "mrc/util/voxel_grid.h"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_reduce.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -31,7 +32,7 @@ struct Sums {
 };
 
 std::string direction(const Eigen::Vector3d& d) {
-    // Name the direction by its largest axis component when it is close to an axis: "x", "-z"...
+    // Name it by its axis when it is within 18° of one ("the x axis"), else by its components.
     char text[96];
     const Eigen::Vector3d a = d.cwiseAbs();
     int axis = 0;
@@ -68,8 +69,13 @@ ShiftSearch searchShifts(const std::vector<Eigen::Vector3f>& samples, const Poin
                 for (int dy = -1; dy <= 1; ++dy)
                     for (int dz = -1; dz <= 1; ++dz) occupied.insert(voxelKey(v + Eigen::Vector3i(dx, dy, dz)));
     }
-    const double step = cell_m;
-    const int steps = static_cast<int>(std::ceil(range_m / step));
+    // Steps of a cell (a peak of the profile is about two cells wide), at most 240 each way, over
+    // no more than half the target's diagonal (an object 15 cm across needs no 1.5 m search).
+    Eigen::AlignedBox3f bounds;
+    for (std::size_t i = 0; i < target.size(); ++i) bounds.extend(target.position(i));
+    range_m = std::min(range_m, 0.5 * static_cast<double>(bounds.diagonal().norm()));
+    const int steps = std::clamp(static_cast<int>(std::ceil(range_m / cell_m)), 1, 240);
+    const double step = range_m / steps;
     // Shares for every (direction, step), in parallel over the shifts.
     std::vector<double> shares(static_cast<std::size_t>(3 * (2 * steps + 1)));
     tbb::parallel_for(std::size_t(0), shares.size(), [&](std::size_t job) {
@@ -105,20 +111,38 @@ PoseConstraint checkPoseConstraint(const PointCloud& source, const PointCloud& t
     const std::size_t n = source.size();
     if (n < static_cast<std::size_t>(params.normal_neighbours) || target.empty()) return out;
 
-    PointCloud oriented;
-    oriented.positions = source.positions;
-    estimateNormalsKnn(oriented, params.normal_neighbours);
+    // The sums are averages: a spatially even subsample (the fine clouds are in Morton order, so
+    // every k-th point is spread over the whole cloud) gives them at a fraction of the cost.
+    const std::size_t stride = std::max<std::size_t>(1, n / std::max<std::size_t>(1, params.samples));
+    std::vector<std::size_t> picked;
+    for (std::size_t i = 0; i < n; i += stride) picked.push_back(i);
+    const ann::KdTree3 source_tree(source.positions);
     const ann::KdTree3 target_tree(target.positions);
     const Eigen::Matrix3d rotation = source_to_target.rotation().toRotationMatrix();
     const float limit2 = static_cast<float>(inlier_distance_m * inlier_distance_m);
+    const int k = params.normal_neighbours;
     const Sums sums = tbb::parallel_deterministic_reduce(
-        tbb::blocked_range<std::size_t>(0, n, 2048), Sums{},
+        tbb::blocked_range<std::size_t>(0, picked.size(), 256), Sums{},
         [&](const auto& range, Sums s) {
             std::vector<int> nn;
             std::vector<float> d2;
-            for (std::size_t i = range.begin(); i < range.end(); ++i) {
-                const Eigen::Vector3d normal = rotation * oriented.normal(i).cast<double>();
-                if (normal.squaredNorm() < 0.5) continue;  // no plane there: it holds nothing
+            for (std::size_t p = range.begin(); p < range.end(); ++p) {
+                const std::size_t i = picked[p];
+                source_tree.knn(&source.positions[3 * i], k, nn, d2);
+                if (nn.size() < 3) continue;
+                Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+                for (int j : nn) mean += source.position(static_cast<std::size_t>(j)).cast<double>();
+                mean /= static_cast<double>(nn.size());
+                Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+                for (int j : nn) {
+                    const Eigen::Vector3d e = source.position(static_cast<std::size_t>(j)).cast<double>() - mean;
+                    covariance += e * e.transpose();
+                }
+                Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+                eigen.computeDirect(covariance);  // closed form: a third of the iterative solver's time
+                // Points on a line or in one spot have no plane, hence no normal to hold the pose with.
+                if (!(eigen.eigenvalues()[1] > 1e-3 * eigen.eigenvalues()[2])) continue;
+                const Eigen::Vector3d normal = rotation * eigen.eigenvectors().col(0);
                 const Eigen::Matrix3d outer = normal * normal.transpose();
                 s.all += outer;
                 ++s.with_normal;
@@ -152,8 +176,8 @@ PoseConstraint checkPoseConstraint(const PointCloud& source, const PointCloud& t
 
     // The shift search, along the principal directions of the inliers' constraint.
     std::vector<Eigen::Vector3f> samples;
-    const std::size_t stride = std::max<std::size_t>(1, n / std::max<std::size_t>(1, params.shift_samples));
-    for (std::size_t i = 0; i < n; i += stride)
+    const std::size_t shift_stride = std::max<std::size_t>(1, n / std::max<std::size_t>(1, params.shift_samples));
+    for (std::size_t i = 0; i < n; i += shift_stride)
         samples.push_back(source_to_target.apply(source.position(i).cast<double>()).cast<float>());
     // Cells of half the inlier distance: "near" is then within one half to one inlier distance.
     const ShiftSearch shifts = searchShifts(samples, target, held.eigenvectors(), 0.5 * inlier_distance_m, params.shift_search_m);

@@ -153,7 +153,8 @@ void estimateNormalsKnn(PointCloud& cloud, int k) {
                     const Eigen::Vector3d e = cloud.position(static_cast<std::size_t>(j)).cast<double>() - mean;
                     covariance += e * e.transpose();
                 }
-                const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
+                Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+                eigen.computeDirect(covariance);
                 // Eigenvalues ascend; the middle one near zero means the neighbours lie on a line.
                 if (eigen.eigenvalues()[1] > 1e-3 * eigen.eigenvalues()[2]) n = eigen.eigenvectors().col(0).cast<float>();
             }

@@ -15,7 +15,9 @@ namespace mrc::eval {
 
 struct ControlledBenchParams {
     std::vector<std::string> scenes;    // empty = all eight procedural rooms
-    std::vector<std::uint64_t> seeds = {1};
+    // Several draws per room (scan noise, the unknown SfM frame), as the paper repeats its runs;
+    // a table of one seed is one rotation draw per room.
+    std::vector<std::uint64_t> seeds = {1, 2, 3};
     std::vector<sim::SplatProfile> profiles = {sim::SplatProfile::Standard, sim::SplatProfile::Mcmc};
     std::vector<std::string> methods;   // empty = controlledMethods()
     std::vector<bool> filters = {true, false};
@@ -26,7 +28,7 @@ struct ControlledBenchParams {
     std::size_t splats = 60000;
     double walk_seconds = 6.0;
 
-    // 2 scenes, 3 tau values, smaller reconstructions: a minute on the 2-core CI machine.
+    // 2 scenes, 1 seed, 3 tau values, smaller reconstructions: about 10 s on the 2-core CI machine.
     static ControlledBenchParams quick();
 };
 

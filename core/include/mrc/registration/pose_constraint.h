@@ -37,6 +37,9 @@ struct PoseConstraintParams {
     // Normals from the k nearest source points (k-nearest rather than a radius, so that the check
     // works at any spacing: room scans, keypoint sets 0.3 m apart, LiDAR).
     int normal_neighbours = 12;
+    // The constraint sums are taken on this many source points, evenly spread (their averages do
+    // not need all of them: on the bench room's 14.5 k fine points all of them cost 75 ms).
+    std::size_t samples = 4000;
     // Doubtful when fewer than this share of the source faces the least held direction and lies on
     // the target. Measured (docs/registration-result.md): correct results hold their weakest
     // direction with 0.06 (the small_gicp LiDAR pair) to 0.29 (closed rooms); a box room slid
@@ -48,8 +51,8 @@ struct PoseConstraintParams {
     double min_kept_ratio = 0.2;
     // The shift search: how far along each direction (m), on how many source points, and how much
     // larger a share of the source on the target a shift must give to make the result doubtful.
-    double shift_search_m = 1.5;
-    std::size_t shift_samples = 4000;
+    double shift_search_m = 1.0;
+    std::size_t shift_samples = 2000;
     double min_shift_gain = 0.1;
 };
 

@@ -33,7 +33,7 @@ void addControlledCommand(CLI::App& bench, Context& context) {
     };
     auto a = std::make_shared<Arguments>();
     command->add_option("--scenes", a->scenes, "Rooms (default: all eight)")->delimiter(',');
-    command->add_option("--seeds", a->seeds, "Seeds of rooms, scans and reconstructions (default: 1)")->delimiter(',');
+    command->add_option("--seeds", a->seeds, "Seeds of rooms, scans and reconstructions (default: 1,2,3; quick 1)")->delimiter(',');
     command->add_option("--methods", a->methods, "Methods of the table (default: icp,gicp,vgicp,tls+vgicp,turbo+vgicp,"
                                                  "ransac+vgicp,fgr+vgicp)")->delimiter(',');
     command->add_option("--filters", a->filters, "Filter settings of the table: on, off or on,off (default)")->delimiter(',');
