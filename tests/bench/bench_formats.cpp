@@ -156,6 +156,29 @@ void BM_PlyParseInria1MAgain(benchmark::State& state) {
     state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * file.size()));
 }
 
+void BM_PlyParseInria1M_OneThread(benchmark::State& state) {
+    const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+    BM_PlyParseInria1M(state);
+}
+
+// The fresh-memory copy split over every core, against the first load as it runs.
+void BM_PlyMemcpyFreshAllCoresBaseline(benchmark::State& state) {
+    const mrc::MappedFile file(plyFile());
+    const NoRetainedBlocks fresh;
+    constexpr std::size_t kBlock = 8u << 20;
+    for (auto _ : state) {
+        std::uint8_t* copy = static_cast<std::uint8_t*>(mrc::allocateLargeBlock(file.size()));
+        tbb::parallel_for(std::size_t(0), (file.size() + kBlock - 1) / kBlock, [&](std::size_t b) {
+            const std::size_t begin = b * kBlock, end = std::min(file.size(), begin + kBlock);
+            std::memcpy(copy + begin, file.data() + begin, end - begin);
+        });
+        benchmark::DoNotOptimize(copy);
+        benchmark::ClobberMemory();
+        mrc::freeLargeBlock(copy, file.size());
+    }
+    state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * file.size()));
+}
+
 void BM_PlyParseInria1MAgain_OneThread(benchmark::State& state) {
     const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
     BM_PlyParseInria1MAgain(state);
@@ -319,6 +342,8 @@ BENCHMARK(BM_PlyMemcpyFreshBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0
 BENCHMARK(BM_PlyParseInria1M)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyParseInria1MAgain)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyParseInria1MAgain_OneThread)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_PlyParseInria1M_OneThread)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_PlyMemcpyFreshAllCoresBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyMemcpyAllCoresBaseline)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyLoadInria1M)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 BENCHMARK(BM_PlyParseOverMemcpyPaired)->Unit(benchmark::kMillisecond)->Iterations(1);

@@ -43,6 +43,18 @@ const QString kTarget = QString(MRC_SHARED_DATA_DIR) + "/registration/smallgicp-
 
 double matrixDifference(const mrc::Transform& a, const mrc::Transform& b) { return (a.matrix() - b.matrix()).norm(); }
 
+// The built-in sample written to `folder` and opened as a user's two files in `window`, shown at
+// 1400 x 900 with the Registration panel up. False when a step fails.
+bool openSample(mrc::studio::MainWindow& window, const QString& folder, const mrc::sample::SampleScene& scene) {
+    const auto files = mrc::sample::writeSampleScene(scene, folder.toStdString());
+    window.resize(1400, 900);
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window)) return false;
+    if (window.openFiles({QString::fromStdString(files.reconstruction), QString::fromStdString(files.scan)}) != 2) return false;
+    window.showRegistrationPanel();
+    return true;
+}
+
 }  // namespace
 
 class RegistrationPanelTest : public QObject {
@@ -150,13 +162,8 @@ private slots:
     void demoSampleEndToEnd() {
         const QString folder = QString(MRC_TEST_TMP_DIR) + "/sample";
         const mrc::sample::SampleScene scene = mrc::sample::generateSampleScene({});
-        const auto files = mrc::sample::writeSampleScene(scene, folder.toStdString());
         mrc::studio::MainWindow window;
-        window.resize(1400, 900);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        QCOMPARE(window.openFiles({QString::fromStdString(files.reconstruction), QString::fromStdString(files.scan)}), 2);
-        window.showRegistrationPanel();
+        QVERIFY(openSample(window, folder, scene));
         mrc::studio::RegistrationPanel* panel = window.registrationPanel();
         QCOMPARE(panel->sourceIndex(), 0);  // the reconstruction
         QCOMPARE(panel->targetIndex(), 1);  // the scan
@@ -185,19 +192,12 @@ private slots:
         QVERIFY(window.writeReport(0, folder + "/sample-report.html", folder + "/sample-report.pdf"));
     }
 
-    // Cancel stops a run: no result is added and the panel says so.
     // "Refine from current pose" on a model that was never placed: the fine stage alone slides the
     // sample room along its walls. The panel must not call that registered.
     void refineFromAnUnplacedModelIsNotCalledRegistered() {
-        const QString folder = QString(MRC_TEST_TMP_DIR) + "/sample-unplaced";
         const mrc::sample::SampleScene scene = mrc::sample::generateSampleScene({});
-        const auto files = mrc::sample::writeSampleScene(scene, folder.toStdString());
         mrc::studio::MainWindow window;
-        window.resize(1400, 900);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        QCOMPARE(window.openFiles({QString::fromStdString(files.reconstruction), QString::fromStdString(files.scan)}), 2);
-        window.showRegistrationPanel();
+        QVERIFY(openSample(window, QString(MRC_TEST_TMP_DIR) + "/sample-unplaced", scene));
         mrc::studio::RegistrationPanel* panel = window.registrationPanel();
         // GICP with the CLI's fine-only settings (0.3 m correspondences, fitness within 10 cm): the
         // slide then keeps 68 % of the room on the scan, which the fitness test alone would pass.
@@ -221,6 +221,7 @@ private slots:
         QCOMPARE(panel->resultsTable()->item(0, 5)->text(), QString("doubtful"));
     }
 
+    // Cancel stops a run: no result is added and the panel says so.
     void cancelMidRun() {
         if (!QFile::exists(kSource)) QSKIP("shared data not found");
         mrc::studio::MainWindow window;

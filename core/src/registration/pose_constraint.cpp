@@ -1,6 +1,7 @@
 #include "mrc/registration/pose_constraint.h"
 
 #include "mrc/ann/kdtree.h"
+#include "mrc/registration/preprocess.h"
 #include "mrc/util/error.h"
 #include "mrc/util/voxel_grid.h"
 
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 namespace mrc::registration {
 
@@ -45,9 +47,63 @@ std::string direction(const Eigen::Vector3d& d) {
     return text;
 }
 
-// The best shift along each of `directions`: the share of `samples` (target frame) whose voxel,
-// moved by the shift, is occupied in the target's occupancy (each target point's voxel of
-// `cell_m` and its 26 neighbours, so "near" means within one to two cells), in steps of a cell.
+// Which places lie near the target: each target point's voxel of `cell_m` and its 26 neighbours,
+// so that a point counts as near within one to two cells. A bit grid over the target's bounds
+// where that is small (a room at 2.5 cm: 2 M cells, 256 KB; a lookup is an index and a bit test),
+// else a hash of the occupied cells (a 100 m LiDAR scan).
+class Occupancy {
+public:
+    Occupancy(const PointCloud& target, double cell_m) : inverse_(static_cast<float>(1.0 / cell_m)) {
+        Eigen::AlignedBox3f bounds;
+        for (std::size_t i = 0; i < target.size(); ++i) bounds.extend(target.position(i));
+        lo_ = voxelOf(bounds.min(), inverse_) - Eigen::Vector3i::Ones();
+        dims_ = voxelOf(bounds.max(), inverse_) - lo_ + Eigen::Vector3i::Constant(2);
+        const double cells = static_cast<double>(dims_.x()) * dims_.y() * dims_.z();
+        dense_ = cells <= kMaxDenseCells;
+        if (dense_) bits_.assign(static_cast<std::size_t>(cells / 64) + 1, 0);
+        else table_ = std::make_unique<VoxelTable>(27 * target.size() / 4 + 16);
+        for (std::size_t i = 0; i < target.size(); ++i) {
+            const Eigen::Vector3i v = voxelOf(target.position(i), inverse_);
+            for (int dx = -1; dx <= 1; ++dx)
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dz = -1; dz <= 1; ++dz) mark(v + Eigen::Vector3i(dx, dy, dz));
+        }
+    }
+    // The share of `points`, each moved by `shift`, that lie near the target.
+    double share(const std::vector<Eigen::Vector3f>& points, const Eigen::Vector3f& shift) const {
+        std::size_t near = 0;
+        for (const Eigen::Vector3f& p : points) near += occupied(voxelOf(p + shift, inverse_));
+        return points.empty() ? 0.0 : static_cast<double>(near) / static_cast<double>(points.size());
+    }
+
+private:
+    static constexpr double kMaxDenseCells = 64.0 * 1024 * 1024;  // 8 MB of bits
+    std::int64_t index(const Eigen::Vector3i& v) const {
+        const Eigen::Vector3i d = v - lo_;
+        if ((d.array() < 0).any() || (d.array() >= dims_.array()).any()) return -1;
+        return (static_cast<std::int64_t>(d.z()) * dims_.y() + d.y()) * dims_.x() + d.x();
+    }
+    void mark(const Eigen::Vector3i& v) {
+        if (!dense_) {
+            table_->insert(voxelKey(v));
+            return;
+        }
+        const std::int64_t i = index(v);
+        if (i >= 0) bits_[static_cast<std::size_t>(i) >> 6] |= std::uint64_t(1) << (i & 63);
+    }
+    bool occupied(const Eigen::Vector3i& v) const {
+        if (!dense_) return table_->find(voxelKey(v)) >= 0;
+        const std::int64_t i = index(v);
+        return i >= 0 && (bits_[static_cast<std::size_t>(i) >> 6] >> (i & 63)) & 1;
+    }
+    float inverse_;
+    Eigen::Vector3i lo_, dims_;
+    bool dense_ = false;
+    std::vector<std::uint64_t> bits_;
+    std::unique_ptr<VoxelTable> table_;
+};
+
+// The best shift along each of `directions`, in steps of about a cell.
 struct ShiftSearch {
     Eigen::Vector3d best_shift = Eigen::Vector3d::Zero();
     double best_share = 0, unshifted_share = 0;
@@ -55,20 +111,7 @@ struct ShiftSearch {
 
 ShiftSearch searchShifts(const std::vector<Eigen::Vector3f>& samples, const PointCloud& target, const Eigen::Matrix3d& directions,
                          double cell_m, double range_m) {
-    const float inverse = static_cast<float>(1.0 / cell_m);
-    VoxelTable occupied(27 * target.size() / 4 + 16);
-    {
-        VoxelTable cells(target.size() + 16);
-        std::vector<Eigen::Vector3i> unique;
-        for (std::size_t i = 0; i < target.size(); ++i) {
-            const Eigen::Vector3i v = voxelOf(target.position(i), inverse);
-            if (cells.insert(voxelKey(v)) == unique.size()) unique.push_back(v);
-        }
-        for (const Eigen::Vector3i& v : unique)
-            for (int dx = -1; dx <= 1; ++dx)
-                for (int dy = -1; dy <= 1; ++dy)
-                    for (int dz = -1; dz <= 1; ++dz) occupied.insert(voxelKey(v + Eigen::Vector3i(dx, dy, dz)));
-    }
+    const Occupancy occupancy(target, cell_m);
     // Steps of a cell (a peak of the profile is about two cells wide), at most 240 each way, over
     // no more than half the target's diagonal (an object 15 cm across needs no 1.5 m search).
     Eigen::AlignedBox3f bounds;
@@ -81,10 +124,7 @@ ShiftSearch searchShifts(const std::vector<Eigen::Vector3f>& samples, const Poin
     tbb::parallel_for(std::size_t(0), shares.size(), [&](std::size_t job) {
         const int axis = static_cast<int>(job / static_cast<std::size_t>(2 * steps + 1));
         const int k = static_cast<int>(job % static_cast<std::size_t>(2 * steps + 1)) - steps;
-        const Eigen::Vector3f shift = (step * k * directions.col(axis)).cast<float>();
-        std::size_t near = 0;
-        for (const Eigen::Vector3f& p : samples) near += occupied.find(voxelKey(voxelOf(p + shift, inverse))) >= 0;
-        shares[job] = static_cast<double>(near) / static_cast<double>(samples.size());
+        shares[job] = occupancy.share(samples, (step * k * directions.col(axis)).cast<float>());
     });
     ShiftSearch out;
     out.unshifted_share = out.best_share = shares[static_cast<std::size_t>(steps)];
@@ -129,20 +169,8 @@ PoseConstraint checkPoseConstraint(const PointCloud& source, const PointCloud& t
             for (std::size_t p = range.begin(); p < range.end(); ++p) {
                 const std::size_t i = picked[p];
                 source_tree.knn(&source.positions[3 * i], k, nn, d2);
-                if (nn.size() < 3) continue;
-                Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-                for (int j : nn) mean += source.position(static_cast<std::size_t>(j)).cast<double>();
-                mean /= static_cast<double>(nn.size());
-                Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-                for (int j : nn) {
-                    const Eigen::Vector3d e = source.position(static_cast<std::size_t>(j)).cast<double>() - mean;
-                    covariance += e * e.transpose();
-                }
-                Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-                eigen.computeDirect(covariance);  // closed form: a third of the iterative solver's time
-                // Points on a line or in one spot have no plane, hence no normal to hold the pose with.
-                if (!(eigen.eigenvalues()[1] > 1e-3 * eigen.eigenvalues()[2])) continue;
-                const Eigen::Vector3d normal = rotation * eigen.eigenvectors().col(0);
+                const Eigen::Vector3d normal = rotation * planeNormal(source, nn);
+                if (normal.squaredNorm() < 0.5) continue;  // no plane there: it holds nothing
                 const Eigen::Matrix3d outer = normal * normal.transpose();
                 s.all += outer;
                 ++s.with_normal;

@@ -133,6 +133,23 @@ void estimateNormals(PointCloud& cloud, float radius_m, const Eigen::Vector3f& v
     });
 }
 
+Eigen::Vector3d planeNormal(const PointCloud& cloud, std::span<const int> neighbours) {
+    if (neighbours.size() < 3) return Eigen::Vector3d::Zero();
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (int j : neighbours) mean += cloud.position(static_cast<std::size_t>(j)).cast<double>();
+    mean /= static_cast<double>(neighbours.size());
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (int j : neighbours) {
+        const Eigen::Vector3d e = cloud.position(static_cast<std::size_t>(j)).cast<double>() - mean;
+        covariance += e * e.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
+    eigen.computeDirect(covariance);  // closed form: a third of the iterative solver's time
+    // Eigenvalues ascend; the middle one near zero means the neighbours lie on a line.
+    if (!(eigen.eigenvalues()[1] > 1e-3 * eigen.eigenvalues()[2])) return Eigen::Vector3d::Zero();
+    return eigen.eigenvectors().col(0);
+}
+
 void estimateNormalsKnn(PointCloud& cloud, int k) {
     if (k < 3) throw ParameterError("normals need at least 3 neighbours, not " + std::to_string(k));
     cloud.normals.resize(3 * cloud.size());
@@ -143,21 +160,7 @@ void estimateNormalsKnn(PointCloud& cloud, int k) {
         std::vector<float> d2;
         for (std::size_t i = range.begin(); i < range.end(); ++i) {
             tree.knn(&cloud.positions[3 * i], k, nn, d2);
-            Eigen::Vector3f n = Eigen::Vector3f::Zero();
-            if (nn.size() >= 3) {
-                Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-                for (int j : nn) mean += cloud.position(static_cast<std::size_t>(j)).cast<double>();
-                mean /= static_cast<double>(nn.size());
-                Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-                for (int j : nn) {
-                    const Eigen::Vector3d e = cloud.position(static_cast<std::size_t>(j)).cast<double>() - mean;
-                    covariance += e * e.transpose();
-                }
-                Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen;
-                eigen.computeDirect(covariance);
-                // Eigenvalues ascend; the middle one near zero means the neighbours lie on a line.
-                if (eigen.eigenvalues()[1] > 1e-3 * eigen.eigenvalues()[2]) n = eigen.eigenvectors().col(0).cast<float>();
-            }
+            const Eigen::Vector3f n = planeNormal(cloud, nn).cast<float>();
             for (int c = 0; c < 3; ++c) cloud.normals[3 * i + c] = n[c];
         }
     });

@@ -39,7 +39,7 @@ struct PoseConstraintParams {
     int normal_neighbours = 12;
     // The constraint sums are taken on this many source points, evenly spread (their averages do
     // not need all of them: on the bench room's 14.5 k fine points all of them cost 75 ms).
-    std::size_t samples = 4000;
+    std::size_t samples = 2000;
     // Doubtful when fewer than this share of the source faces the least held direction and lies on
     // the target. Measured (docs/registration-result.md): correct results hold their weakest
     // direction with 0.06 (the small_gicp LiDAR pair) to 0.29 (closed rooms); a box room slid

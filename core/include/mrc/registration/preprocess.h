@@ -4,6 +4,7 @@
 #include "mrc/model/point_cloud.h"
 
 #include <array>
+#include <span>
 #include <cstdint>
 #include <vector>
 
@@ -17,6 +18,11 @@ PointCloud voxelDownsample(const PointCloud& cloud, float voxel_m);
 // PCA normals from the neighbours within `radius_m` (at least 3 needed; else the normal is +z and
 // flagged with a curvature of 1). Oriented towards `viewpoint`. Multi-threaded.
 void estimateNormals(PointCloud& cloud, float radius_m, const Eigen::Vector3f& viewpoint = Eigen::Vector3f::Zero());
+
+// The unit normal of the plane through the points `neighbours` (indices into `cloud`), by PCA:
+// the covariance's smallest eigenvector (closed-form solver). Zero where they form no plane (fewer
+// than 3, or on a line, or in one spot).
+Eigen::Vector3d planeNormal(const PointCloud& cloud, std::span<const int> neighbours);
 
 // PCA normals from the k nearest neighbours, for any point spacing (the fine stage's point-to-plane
 // ICP, the verdict's constraint check). Unoriented. A point whose neighbours form no plane (a line,
