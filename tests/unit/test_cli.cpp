@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
 #include <sstream>
 
 namespace {
@@ -165,6 +166,13 @@ TEST(Cli, RegisterWritesResultAndAlignedSource) {
                 "0.3", "--fitness-distance", "0.1", "--out", dir + "/slid.json"});
     EXPECT_EQ(r.status, 1) << r.out << r.err;
     EXPECT_EQ(r.out.find("VALID registration"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.rfind("DOUBTFUL registration of ", 0), 0u) << r.out;
+    // Its report says so in its headline.
+    r = runCli({"report", dir + "/slid.json", "--html", dir + "/slid.html"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::ifstream slid_html(dir + "/slid.html");
+    const std::string html((std::istreambuf_iterator<char>(slid_html)), {});
+    EXPECT_NE(html.find("Doubtful: the pose may be wrong"), std::string::npos);
     // A start given to a coarse stage that cannot take one is refused, not dropped.
     r = runCli({"register", files.reconstruction, files.scan, "--initial", dir + "/start.json"});
     EXPECT_EQ(r.status, 2);

@@ -196,15 +196,19 @@ ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInp
     char stamp[64];
     std::strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
     const double fitness = metrics.value("fitness", 0.0), rmse = metrics.value("inlier_rmse_m", 0.0);
-    const bool doubtful = valid && !reasons.empty();
+    // "with doubts": valid, with warnings; "doubtful": the verdict's own status, a pose that cannot
+    // be told apart from a wrong one (a slide along walls), not valid.
+    const bool with_doubts = valid && !reasons.empty();
+    const bool doubtful = !valid && doc.at("verdict").value("status", std::string()) == "doubtful";
     page << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>Registration report</title></head>\n"
          << "<body style=\"font-family: sans-serif; font-size: 10pt;\">\n"
          << "<h1>Registration report</h1>\n<p>MR-Compare Studio, " << stamp << "</p>\n";
     for (const auto& note : inputs.notes) page << "<p style=\"color:#a04000;\">" << escape(note) << "</p>\n";
     for (const auto& warning : outcome.warnings) page << "<p style=\"color:#a04000;\">Note: " << escape(warning) << "</p>\n";
-    const std::string colour = !valid ? "#f4c7c3" : doubtful ? "#fbe3b3" : "#c8e6c9";
+    const std::string colour = doubtful || with_doubts ? "#fbe3b3" : !valid ? "#f4c7c3" : "#c8e6c9";
     page << "<table width=\"100%\" cellpadding=\"8\" style=\"background-color:" << colour << ";\"><tr><td><span style=\"font-size:16pt;\"><b>"
-         << (!valid ? "Registration failed" : doubtful ? "Registered, with doubts" : "Registered") << "</b></span><br>"
+         << (doubtful ? "Doubtful: the pose may be wrong" : !valid ? "Registration failed" : with_doubts ? "Registered, with doubts" : "Registered")
+         << "</b></span><br>"
          << fixed(fitness * 100, 1) << " % of the source within " << fixed(metrics.value("fitness_distance_m", 0.05) * 100, 1)
          << " cm of the scan, inlier RMSE " << fixed(rmse * 100, 2) << " cm";
     if (have_residuals)
