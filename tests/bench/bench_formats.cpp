@@ -84,6 +84,15 @@ void BM_PlyMemcpyBaseline(benchmark::State& state) {
     state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * file.size()));
 }
 
+// memcpy in 8 MiB blocks over every core (TBB), the all-cores baseline.
+void parallelCopy(std::uint8_t* to, const std::uint8_t* from, std::size_t bytes) {
+    constexpr std::size_t kBlock = 8u << 20;
+    tbb::parallel_for(std::size_t(0), (bytes + kBlock - 1) / kBlock, [&](std::size_t b) {
+        const std::size_t begin = b * kBlock, end = std::min(bytes, begin + kBlock);
+        std::memcpy(to + begin, from + begin, end - begin);
+    });
+}
+
 // The parse uses every core (TBB); a one-thread memcpy is not like for like. So the parse on one
 // thread, against the one-thread memcpy above (same-thread ratio), and a memcpy split over every
 // core, against the parse as it runs (all-cores ratio). Both into touched memory.
@@ -91,12 +100,8 @@ void BM_PlyMemcpyAllCoresBaseline(benchmark::State& state) {
     const mrc::MappedFile file(plyFile());
     std::vector<std::uint8_t> copy(file.size());
     std::memcpy(copy.data(), file.data(), file.size());
-    constexpr std::size_t kBlock = 8u << 20;
     for (auto _ : state) {
-        tbb::parallel_for(std::size_t(0), (file.size() + kBlock - 1) / kBlock, [&](std::size_t b) {
-            const std::size_t begin = b * kBlock, end = std::min(file.size(), begin + kBlock);
-            std::memcpy(copy.data() + begin, file.data() + begin, end - begin);
-        });
+        parallelCopy(copy.data(), file.data(), file.size());
         benchmark::DoNotOptimize(copy.data());
         benchmark::ClobberMemory();
     }
@@ -165,13 +170,9 @@ void BM_PlyParseInria1M_OneThread(benchmark::State& state) {
 void BM_PlyMemcpyFreshAllCoresBaseline(benchmark::State& state) {
     const mrc::MappedFile file(plyFile());
     const NoRetainedBlocks fresh;
-    constexpr std::size_t kBlock = 8u << 20;
     for (auto _ : state) {
         std::uint8_t* copy = static_cast<std::uint8_t*>(mrc::allocateLargeBlock(file.size()));
-        tbb::parallel_for(std::size_t(0), (file.size() + kBlock - 1) / kBlock, [&](std::size_t b) {
-            const std::size_t begin = b * kBlock, end = std::min(file.size(), begin + kBlock);
-            std::memcpy(copy + begin, file.data() + begin, end - begin);
-        });
+        parallelCopy(copy, file.data(), file.size());
         benchmark::DoNotOptimize(copy);
         benchmark::ClobberMemory();
         mrc::freeLargeBlock(copy, file.size());

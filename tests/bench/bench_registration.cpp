@@ -108,31 +108,6 @@ mrc::Transform pclPipeline(const mrc::PointCloud& source, const mrc::PointCloud&
 }
 
 
-// What our pipeline registers after its filters: the source splats' centres that survive the
-// radius crop, the density filter and τ = the median, and the target after its density filter.
-// The baselines get exactly these, so that every method works on the same points.
-struct FilteredPair {
-    mrc::PointCloud source, target;
-};
-mrc::PointCloud pick(const mrc::FloatArray& xyz, const mrc::filters::Indices& keep) {
-    mrc::PointCloud out;
-    for (const auto i : keep) out.addPoint(Eigen::Vector3f(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]));
-    return out;
-}
-FilteredPair asTheFiltersLeaveIt(const mrc::GaussianCloud& splats, const mrc::PointCloud& scan,
-                                 const mrc::registration::PipelineParams& p) {
-    FilteredPair out;
-    auto keep = mrc::filters::sphereCrop(splats.means, mrc::filters::allIndices(splats.size()), p.source.crop_centre_m.cast<float>(),
-                                         static_cast<float>(p.source.crop_radius_m));
-    keep = mrc::filters::voxelDensity(splats.means, keep, static_cast<float>(p.source.density_cell_m), p.source.density_min_points);
-    keep = mrc::filters::anisotropyAtMost(splats, keep, p.source.tau < 0 ? -1.0f : static_cast<float>(p.source.tau));
-    out.source = mrc::filters::gaussianCentres(splats, keep);
-    out.target = p.target.density ? pick(scan.positions, mrc::filters::voxelDensity(scan.positions, {}, static_cast<float>(p.target.density_cell_m),
-                                                                                    p.target.density_min_points))
-                                  : scan;
-    return out;
-}
-
 // The clique search of TLS-clique alone: the consistency graph, then the maximum clique.
 void printCliqueSearch(const char* what, const mrc::Correspondences& c, const mrc::registration::TlsCliqueParams& tls) {
     const auto g0 = Clock::now();
@@ -345,7 +320,10 @@ int main() {
     if (std::getenv("MRC_BENCH_OURS_ONLY")) return 0;  // quick turns while tuning: no baselines
 
     // The baselines start from the points our filters leave (their filtering is not timed; ours is).
-    const FilteredPair filtered = asTheFiltersLeaveIt(scene.reconstruction, scene.scan, pipeline);
+    struct {
+        mrc::PointCloud source, target;
+    } const filtered{mrc::registration::sourcePointsAfterFilters(scene.reconstruction, pipeline.source),
+                     mrc::registration::targetPointsAfterFilters(scene.scan, pipeline.target)};
     std::printf("\nBaselines' input, as our filters leave it: %zu source / %zu target points\n", filtered.source.size(),
                 filtered.target.size());
     double pcl_fpfh = 0, pcl_ransac = 0;

@@ -74,14 +74,20 @@ void BM_RadixSort1M(benchmark::State& state) {
 }
 BENCHMARK(BM_RadixSort1M)->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_StdStableSort1M_Baseline(benchmark::State& state) {
+// The same keys' order by a standard sort: `sort(begin, end, less)`, serial or parallel.
+template <typename Sort>
+void stableSortBaseline(benchmark::State& state, Sort sort) {
     const auto keys = depthKeys(1 << 20);
     std::vector<std::uint32_t> order(keys.size());
     for (auto _ : state) {
         std::iota(order.begin(), order.end(), 0u);
-        std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
+        sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
         benchmark::DoNotOptimize(order.data());
     }
+}
+
+void BM_StdStableSort1M_Baseline(benchmark::State& state) {
+    stableSortBaseline(state, [](auto begin, auto end, auto less) { std::stable_sort(begin, end, less); });
 }
 BENCHMARK(BM_StdStableSort1M_Baseline)->Unit(benchmark::kMillisecond)->UseRealTime();
 
@@ -90,25 +96,12 @@ BENCHMARK(BM_StdStableSort1M_Baseline)->Unit(benchmark::kMillisecond)->UseRealTi
 // (all-cores ratio). The radix sort alone splits into 16 parallel chunks.
 void BM_RadixSort1M_OneThread(benchmark::State& state) {
     const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
-    const auto keys = depthKeys(1 << 20);
-    std::vector<std::uint32_t> order;
-    RadixSorter sorter;
-    for (auto _ : state) {
-        sorter.sort(keys, order);
-        benchmark::DoNotOptimize(order.data());
-    }
+    BM_RadixSort1M(state);
 }
 BENCHMARK(BM_RadixSort1M_OneThread)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_StdStableSortParallel1M_Baseline(benchmark::State& state) {
-    const auto keys = depthKeys(1 << 20);
-    std::vector<std::uint32_t> order(keys.size());
-    for (auto _ : state) {
-        std::iota(order.begin(), order.end(), 0u);
-        std::stable_sort(std::execution::par, order.begin(), order.end(),
-                         [&](std::uint32_t a, std::uint32_t b) { return keys[a] < keys[b]; });
-        benchmark::DoNotOptimize(order.data());
-    }
+    stableSortBaseline(state, [](auto begin, auto end, auto less) { std::stable_sort(std::execution::par, begin, end, less); });
 }
 BENCHMARK(BM_StdStableSortParallel1M_Baseline)->Unit(benchmark::kMillisecond)->UseRealTime();
 

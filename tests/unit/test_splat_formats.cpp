@@ -3,6 +3,7 @@
 #include "mrc/util/error.h"
 #include "mrc/util/atomic_file.h"
 #include "mrc/io/compression.h"
+#include "mrc/util/bytes.h"
 #include "mrc/util/mapped_file.h"
 #include "test_helpers.h"
 #include "mrc/ann/kdtree.h"
@@ -298,22 +299,6 @@ void append(std::vector<std::uint8_t>& bytes, T value) {
     put(bytes, bytes.size(), value);
 }
 
-// IEEE half-precision bit patterns of the values the tests below store (exact in half).
-std::uint16_t half(float v) {
-    if (v == 1.5f) return 0x3E00;
-    if (v == -2.0f) return 0xC000;
-    if (v == 0.25f) return 0x3400;
-    if (v == 0.5f) return 0x3800;
-    if (v == 3.0f) return 0x4200;
-    if (v == -0.125f) return 0xB000;
-    if (v == 0.0f) return 0x0000;
-    if (v == 1.0f) return 0x3C00;
-    if (v == 0.0625f) return 0x2C00;
-    if (v == 0.03125f) return 0x2800;
-    ADD_FAILURE() << "no half for " << v;
-    return 0;
-}
-
 // A .ksplat of one section and one partial bucket, after GaussianSplats3D's SplatBuffer layout:
 // a 4096-byte main header (version 0.1, section count at 4, splat count at 16, compression level
 // at 20, SH range at 36), a 1024-byte section header (count, capacity, bucket size, bucket count,
@@ -350,12 +335,12 @@ std::vector<std::uint8_t> ksplat(std::uint16_t level) {
     const float rotations[2][4] = {{1.0f, 0.0f, 0.0f, 0.0f}, {0.5f, 0.5f, 0.5f, 0.5f}};
     for (int i = 0; i < 2; ++i) {
         for (int k = 0; k < 3; ++k) append<std::uint16_t>(file, q[i][k]);
-        for (int k = 0; k < 3; ++k) append<std::uint16_t>(file, half(scales[i][k]));
-        for (int k = 0; k < 4; ++k) append<std::uint16_t>(file, half(rotations[i][k]));
+        for (int k = 0; k < 3; ++k) append<std::uint16_t>(file, floatToHalf(scales[i][k]));
+        for (int k = 0; k < 4; ++k) append<std::uint16_t>(file, floatToHalf(rotations[i][k]));
         for (std::uint8_t c : {std::uint8_t(255), std::uint8_t(128), std::uint8_t(0), std::uint8_t(204)}) append<std::uint8_t>(file, c);
         for (int j = 0; j < 9; ++j) {
             const float value = j == 0 ? 1.5f : j == 4 ? -2.0f : j == 8 ? 0.5f : 0.0f;  // R1, G2, B3
-            if (level == 1) append<std::uint16_t>(file, half(value));
+            if (level == 1) append<std::uint16_t>(file, floatToHalf(value));
             else append<std::uint8_t>(file, static_cast<std::uint8_t>(std::lround((value + 2.0f) / 4.0f * 255.0f)));
         }
     }
@@ -416,7 +401,7 @@ TEST(SplatFormats, SpzVersionOne) {
     append<std::uint8_t>(payload, 12); // fractional bits (unused by version 1)
     append<std::uint8_t>(payload, 0);
     append<std::uint8_t>(payload, 0);
-    for (float v : {1.5f, -2.0f, 0.25f, 0.5f, 3.0f, -0.125f}) append<std::uint16_t>(payload, half(v));
+    for (float v : {1.5f, -2.0f, 0.25f, 0.5f, 3.0f, -0.125f}) append<std::uint16_t>(payload, floatToHalf(v));
     for (std::uint8_t a : {std::uint8_t(51), std::uint8_t(255)}) append<std::uint8_t>(payload, a);
     // Colour bytes are 255 · (0.15 · dc + 0.5) (SPZ's colour scale 0.15).
     for (std::uint8_t c : {std::uint8_t(128), std::uint8_t(0), std::uint8_t(255), std::uint8_t(64), std::uint8_t(192), std::uint8_t(32)})

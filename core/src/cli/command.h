@@ -3,6 +3,7 @@
 #pragma once
 
 #include "mrc/model/transform.h"
+#include "mrc/registration/estimates.h"
 #include "mrc/registration/result_export.h"
 #include "mrc/util/text_file.h"
 
@@ -38,6 +39,13 @@ using mrc::readTextFile;  // mrc/util/text_file.h
 
 // Transforms from files: registration::readTransformFile (mrc/registration/result_export.h).
 using mrc::registration::readTransformFile;
+
+// The verdict as the summary line's first word: VALID, DOUBTFUL or INVALID.
+inline std::string verdictWord(const Validity& validity) {
+    std::string word = verdictStatus(validity);
+    for (char& c : word) c = static_cast<char>(c - 'a' + 'A');
+    return word;
+}
 
 // "mrcompare: error: <message>"; returns 1 for use as an exit code.
 int reportError(Context& context, const std::string& message);

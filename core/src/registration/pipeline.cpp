@@ -117,6 +117,29 @@ RegistrationResult cancelled(RegistrationResult result) {
 
 }  // namespace
 
+PointCloud sourcePointsAfterFilters(const GaussianCloud& splats, const PipelineParams::SourceFilters& sf, float* tau_used) {
+    filters::Indices keep = filters::allIndices(splats.size());
+    // The filters read an empty index list as "all", so the chain stops once nothing is left.
+    if (sf.enabled) {
+        keep = filters::sphereCrop(splats.means, keep, sf.crop_centre_m.cast<float>(), static_cast<float>(sf.crop_radius_m));
+        if (!keep.empty() && sf.box_m) keep = filters::boxCrop(splats.means, keep, sf.box_m->cast<float>());
+        if (!keep.empty())
+            keep = filters::voxelDensity(splats.means, keep, static_cast<float>(sf.density_cell_m), sf.density_min_points);
+        if (!keep.empty() && sf.min_opacity > 0) keep = filters::opacityAtLeast(splats, keep, static_cast<float>(sf.min_opacity));
+        if (!keep.empty()) keep = filters::anisotropyAtMost(splats, keep, sf.tau < 0 ? -1.0f : static_cast<float>(sf.tau), tau_used);
+    }
+    return keep.empty() ? PointCloud{} : filters::gaussianCentres(splats, keep);
+}
+
+PointCloud targetPointsAfterFilters(const PointCloud& scan, const PipelineParams::TargetFilters& tf) {
+    if (!tf.density) {
+        PointCloud out;
+        out.positions = scan.positions;
+        return out;
+    }
+    return subset(scan, filters::voxelDensity(scan.positions, {}, static_cast<float>(tf.density_cell_m), tf.density_min_points));
+}
+
 namespace {
 
 // The source by reference, whichever kind it is.
@@ -158,21 +181,8 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
     PointCloud source;
     const auto& sf = params.source;
     if (const auto* const* splat_source = std::get_if<const GaussianCloud*>(&source_data)) {
-        const GaussianCloud* splats = *splat_source;
-        result.source_points = splats->size();
-        filters::Indices keep = filters::allIndices(splats->size());
-        // The filters read an empty index list as "all", so the chain stops once nothing is left.
-        if (sf.enabled) {
-            keep = filters::sphereCrop(splats->means, keep, sf.crop_centre_m.cast<float>(), static_cast<float>(sf.crop_radius_m));
-            if (!keep.empty() && sf.box_m) keep = filters::boxCrop(splats->means, keep, sf.box_m->cast<float>());
-            if (!keep.empty())
-                keep = filters::voxelDensity(splats->means, keep, static_cast<float>(sf.density_cell_m), sf.density_min_points);
-            if (!keep.empty() && sf.min_opacity > 0)
-                keep = filters::opacityAtLeast(*splats, keep, static_cast<float>(sf.min_opacity));
-            if (!keep.empty())
-                keep = filters::anisotropyAtMost(*splats, keep, sf.tau < 0 ? -1.0f : static_cast<float>(sf.tau), &result.tau_used);
-        }
-        if (!keep.empty()) source = filters::gaussianCentres(*splats, keep);
+        result.source_points = (*splat_source)->size();
+        source = sourcePointsAfterFilters(**splat_source, sf, &result.tau_used);
     } else {
         if (const auto* const* mesh = std::get_if<const TriangleMesh*>(&source_data))
             source = sf.mesh_surface_samples ? filters::sampleMeshSurface(**mesh, sf.mesh_surface_samples) : filters::meshVertices(**mesh);
@@ -188,15 +198,8 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
         }
     }
     result.source_after_filters = source.size();
-    PointCloud target;
     result.target_points = target_cloud.size();
-    if (params.target.density) {
-        const auto keep = filters::voxelDensity(target_cloud.positions, {}, static_cast<float>(params.target.density_cell_m),
-                                                params.target.density_min_points);
-        target = subset(target_cloud, keep);
-    } else {
-        target.positions = target_cloud.positions;
-    }
+    const PointCloud target = targetPointsAfterFilters(target_cloud, params.target);
     result.target_after_filters = target.size();
     if (source.size() < 3 || target.size() < 3) {
         stages.finish();
@@ -387,7 +390,7 @@ nlohmann::json toJson(const RegistrationResult& r, const PipelineParams& params)
             {"transform", toJson(r.transform)},
             {"coarse_transform", toJson(r.coarse_transform)},
             {"verdict", {{"valid", r.validity.valid},
-                         {"status", r.validity.valid ? "valid" : r.validity.doubtful ? "doubtful" : "invalid"},
+                         {"status", verdictStatus(r.validity)},
                          {"reasons", r.validity.reasons}}},
             {"metrics",
              {{"fitness", r.fitness},

@@ -54,10 +54,9 @@ std::string direction(const Eigen::Vector3d& d) {
 class Occupancy {
 public:
     Occupancy(const PointCloud& target, double cell_m) : inverse_(static_cast<float>(1.0 / cell_m)) {
-        Eigen::AlignedBox3f bounds;
-        for (std::size_t i = 0; i < target.size(); ++i) bounds.extend(target.position(i));
-        lo_ = voxelOf(bounds.min(), inverse_) - Eigen::Vector3i::Ones();
-        dims_ = voxelOf(bounds.max(), inverse_) - lo_ + Eigen::Vector3i::Constant(2);
+        for (std::size_t i = 0; i < target.size(); ++i) bounds_.extend(target.position(i));
+        lo_ = voxelOf(bounds_.min(), inverse_) - Eigen::Vector3i::Ones();
+        dims_ = voxelOf(bounds_.max(), inverse_) - lo_ + Eigen::Vector3i::Constant(2);
         const double cells = static_cast<double>(dims_.x()) * dims_.y() * dims_.z();
         dense_ = cells <= kMaxDenseCells;
         if (dense_) bits_.assign(static_cast<std::size_t>(cells / 64) + 1, 0);
@@ -75,6 +74,7 @@ public:
         for (const Eigen::Vector3f& p : points) near += occupied(voxelOf(p + shift, inverse_));
         return points.empty() ? 0.0 : static_cast<double>(near) / static_cast<double>(points.size());
     }
+    const Eigen::AlignedBox3f& bounds() const { return bounds_; }  // the target's
 
 private:
     static constexpr double kMaxDenseCells = 64.0 * 1024 * 1024;  // 8 MB of bits
@@ -97,6 +97,7 @@ private:
         return i >= 0 && (bits_[static_cast<std::size_t>(i) >> 6] >> (i & 63)) & 1;
     }
     float inverse_;
+    Eigen::AlignedBox3f bounds_;
     Eigen::Vector3i lo_, dims_;
     bool dense_ = false;
     std::vector<std::uint64_t> bits_;
@@ -114,9 +115,7 @@ ShiftSearch searchShifts(const std::vector<Eigen::Vector3f>& samples, const Poin
     const Occupancy occupancy(target, cell_m);
     // Steps of a cell (a peak of the profile is about two cells wide), at most 240 each way, over
     // no more than half the target's diagonal (an object 15 cm across needs no 1.5 m search).
-    Eigen::AlignedBox3f bounds;
-    for (std::size_t i = 0; i < target.size(); ++i) bounds.extend(target.position(i));
-    range_m = std::min(range_m, 0.5 * static_cast<double>(bounds.diagonal().norm()));
+    range_m = std::min(range_m, 0.5 * static_cast<double>(occupancy.bounds().diagonal().norm()));
     const int steps = std::clamp(static_cast<int>(std::ceil(range_m / cell_m)), 1, 240);
     const double step = range_m / steps;
     // Shares for every (direction, step), in parallel over the shifts.
@@ -154,20 +153,18 @@ PoseConstraint checkPoseConstraint(const PointCloud& source, const PointCloud& t
     // The sums are averages: a spatially even subsample (the fine clouds are in Morton order, so
     // every k-th point is spread over the whole cloud) gives them at a fraction of the cost.
     const std::size_t stride = std::max<std::size_t>(1, n / std::max<std::size_t>(1, params.samples));
-    std::vector<std::size_t> picked;
-    for (std::size_t i = 0; i < n; i += stride) picked.push_back(i);
     const ann::KdTree3 source_tree(source.positions);
     const ann::KdTree3 target_tree(target.positions);
     const Eigen::Matrix3d rotation = source_to_target.rotation().toRotationMatrix();
     const float limit2 = static_cast<float>(inlier_distance_m * inlier_distance_m);
     const int k = params.normal_neighbours;
     const Sums sums = tbb::parallel_deterministic_reduce(
-        tbb::blocked_range<std::size_t>(0, picked.size(), 256), Sums{},
+        tbb::blocked_range<std::size_t>(0, (n + stride - 1) / stride, 256), Sums{},
         [&](const auto& range, Sums s) {
             std::vector<int> nn;
             std::vector<float> d2;
             for (std::size_t p = range.begin(); p < range.end(); ++p) {
-                const std::size_t i = picked[p];
+                const std::size_t i = p * stride;
                 source_tree.knn(&source.positions[3 * i], k, nn, d2);
                 const Eigen::Vector3d normal = rotation * planeNormal(source, nn);
                 if (normal.squaredNorm() < 0.5) continue;  // no plane there: it holds nothing

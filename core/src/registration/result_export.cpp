@@ -139,7 +139,7 @@ RegistrationResult resultFromDocument(const nlohmann::json& doc) {
         r.tau_used = m.value("tau_used", 0.0f);
         if (m.contains("constraint") && m.at("constraint").is_object()) {
             const auto& c = m.at("constraint");
-            const auto vec = [](const nlohmann::json& v) { return Eigen::Vector3d(v.at(0).get<double>(), v.at(1).get<double>(), v.at(2).get<double>()); };
+            const auto vec = [](const nlohmann::json& v) { return Eigen::Vector3d(v.get<std::array<double, 3>>().data()); };
             r.constraint.judged = true;
             r.constraint.held_share = c.at("held_share").get<double>();
             r.constraint.weakest_direction = vec(c.at("weakest_direction"));

@@ -27,6 +27,8 @@ struct Validity {
     bool doubtful = false;
     std::vector<std::string> reasons;
 };
+// "valid", "doubtful" or "invalid": the result document's verdict.status.
+inline const char* verdictStatus(const Validity& v) { return v.valid ? "valid" : v.doubtful ? "doubtful" : "invalid"; }
 
 struct CoarseEstimate {
     Transform transform;                 // maps source into target

@@ -115,6 +115,13 @@ RegistrationResult registerAssets(const PointCloud& source, const PointCloud& ta
 RegistrationResult registerAssets(const TriangleMesh& source, const PointCloud& target, const PipelineParams& params = {},
                                   const Transform& initial = {}, const PipelineProgress& progress = {});
 
+// The points the pipeline registers after its filters, as a step of their own (benchmarks give
+// baselines the same input): the splats' centres that survive the source filters (`tau_used`
+// receives the anisotropy threshold applied), and the scan after the target's density filter.
+PointCloud sourcePointsAfterFilters(const GaussianCloud& splats, const PipelineParams::SourceFilters& filters,
+                                    float* tau_used = nullptr);
+PointCloud targetPointsAfterFilters(const PointCloud& scan, const PipelineParams::TargetFilters& filters);
+
 nlohmann::json toJson(const PipelineParams& params);
 // The result document (schema "mrcompare.registration/1", see docs/registration-result.md).
 nlohmann::json toJson(const RegistrationResult& result, const PipelineParams& params);

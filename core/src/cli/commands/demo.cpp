@@ -74,7 +74,7 @@ void addDemoCommand(CLI::App& app, Context& context) {
                         << std::setprecision(1) << angle_deg << " deg / " << std::setprecision(3)
                         << truth.translation().norm() << " m away from the scan.\n\n";
             context.out << "Registration (" << pipeline.features.voxel_m << " m features, TLS-clique + "
-                        << registration::toString(pipeline.fine.method) << "): " << (result.validity.valid ? "VALID" : result.validity.doubtful ? "DOUBTFUL" : "INVALID")
+                        << registration::toString(pipeline.fine.method) << "): " << verdictWord(result.validity)
                         << "\n  error against the ground truth: " << std::setprecision(3) << rotation_error_deg << " deg, "
                         << std::setprecision(1) << translation_error_m * 1000.0 << " mm\n  fitness " << result.fitness * 100.0
                         << " % of the source within " << pipeline.fitness_distance_m * 1000.0 << " mm of the scan\n  time";

@@ -149,7 +149,7 @@ void addRegisterCommand(CLI::App& app, Context& context) {
             } else {
                 const auto q = result.transform.quaternionWxyz();
                 const Eigen::Vector3d& t = result.transform.translation();
-                context.out << std::fixed << std::setprecision(4) << (result.validity.valid ? "VALID" : result.validity.doubtful ? "DOUBTFUL" : "INVALID")
+                context.out << std::fixed << std::setprecision(4) << verdictWord(result.validity)
                             << " registration of " << a->source << " to " << a->target << "\n"
                             << "  fitness " << result.fitness * 100 << " % within " << params.fitness_distance_m * 1000
                             << " mm, inlier RMSE " << result.inlier_rmse_m * 1000 << " mm\n"
