@@ -15,6 +15,8 @@ add_library(mrc_core SHARED
   src/model/transform.cpp
   src/model/scene.cpp
   src/model/apply_transform.cpp
+  src/model/world_frame.cpp
+  src/model/sh_basis.cpp
   src/io/ply.cpp
   src/io/ply_formats.cpp
   src/io/sanitize.cpp
@@ -29,6 +31,7 @@ add_library(mrc_core SHARED
   src/io/obj_reader.cpp
   src/io/image.cpp
   src/io/load.cpp
+  src/io/world_import.cpp
   src/io/builtin_formats.cpp
   src/plugin/parameters.cpp
   src/plugin/registry.cpp

@@ -4,6 +4,7 @@
 
 #include "mrc/model/scene.h"
 #include "mrc/plugin/loader.h"
+#include "mrc/registration/result_export.h"
 #include "mrc/util/error.h"
 #include "mrc/version.h"
 
@@ -68,14 +69,12 @@ int main(int argc, char** argv) {
     }
     mrc::studio::MainWindow window;
     if (parser.isSet(transform_option)) {
-        QFile file(parser.value(transform_option));
+        // As File > Import transform reads it: a result document, a Unity transform (mirrored back) or a 4x4 matrix.
         try {
-            if (!file.open(QIODevice::ReadOnly)) throw mrc::FileError(file.fileName().toStdString(), "cannot open");
-            const auto json = nlohmann::json::parse(file.readAll().toStdString());
             window.setPlacement(parser.positionalArguments().first(),
-                                mrc::transformFromJson(json.contains("transform") ? json.at("transform") : json));
+                                mrc::registration::readTransformFile(parser.value(transform_option).toStdString()));
         } catch (const std::exception& e) {
-            std::fprintf(stderr, "mrcompare-studio: error: %s: %s\n", qPrintable(parser.value(transform_option)), e.what());
+            std::fprintf(stderr, "mrcompare-studio: error: %s\n", e.what());
             return 2;
         }
     }

@@ -243,6 +243,18 @@ PHRASES = {
     'max clique %L1 (exact)': ('größte Clique %L1 (exakt)', '最大团 %L1（精确）'),
     'max clique %L1 (the exact search hit its time budget: the best found)': ('größte Clique %L1 (die exakte Suche erreichte ihr Zeitbudget: die beste gefundene)', '最大团 %L1（精确搜索已用尽时间预算：为已找到的最佳）'),
     'Filtering %L1 splats...': ('%L1 Splats werden gefiltert...', '正在过滤 %L1 个高斯点...'),
+    "Show the filters in the view": ("Filter in der Ansicht zeigen", "在视图中显示过滤效果"),
+    "Off: the reconstruction as captured. On: what the filters below remove is hidden, dimmed or shown in red.":
+        ("Aus: die Rekonstruktion wie aufgenommen. An: was die Filter unten entfernen, wird ausgeblendet, abgedunkelt oder rot gezeigt.",
+         "关闭：按拍摄原样显示重建。开启：下方过滤器去除的部分将被隐藏、变暗或以红色显示。"),
+    "Registration filters its source with the preset's defaults (the paper's: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.":
+        ("Die Registrierung filtert ihre Quelle mit den Vorgaben des Presets (die des Artikels: τ = Median ρ, 10-m-Zuschnitt, Dichte 0,2 m × 3), "
+         "sofern die Registrierungsleiste nicht diese hier verwenden soll.",
+         "除非在配准面板中设置使用这些设置，配准会用预设的默认值过滤源（论文的默认值：τ = ρ 中位数、10 米裁剪、密度 0.2 米 × 3）。"),
+    "Some files of this project now read into the world frame differently (units or up axis); their placements and registrations were converted to match.":
+        ("Einige Dateien dieses Projekts werden jetzt anders in das Weltkoordinatensystem gelesen (Einheiten oder Hochachse); "
+         "ihre Platzierungen und Registrierungen wurden entsprechend umgerechnet.",
+         "此项目中的部分文件现在以不同方式读入世界坐标系（单位或向上轴）；其放置和配准已相应转换。"),
 }
 
 LANGUAGES = {"de": 0, "zh_CN": 1}

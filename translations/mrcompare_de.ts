@@ -266,6 +266,18 @@ Format: %2
         <source>Filtering %L1 splats...</source>
         <translation>%L1 Splats werden gefiltert...</translation>
     </message>
+    <message>
+        <source>Show the filters in the view</source>
+        <translation>Filter in der Ansicht zeigen</translation>
+    </message>
+    <message>
+        <source>Off: the reconstruction as captured. On: what the filters below remove is hidden, dimmed or shown in red.</source>
+        <translation>Aus: die Rekonstruktion wie aufgenommen. An: was die Filter unten entfernen, wird ausgeblendet, abgedunkelt oder rot gezeigt.</translation>
+    </message>
+    <message>
+        <source>Registration filters its source with the preset's defaults (the paper's: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</source>
+        <translation>Die Registrierung filtert ihre Quelle mit den Vorgaben des Presets (die des Artikels: τ = Median ρ, 10-m-Zuschnitt, Dichte 0,2 m × 3), sofern die Registrierungsleiste nicht diese hier verwenden soll.</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::MainWindow</name>
@@ -558,6 +570,10 @@ Vergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.</translat
     <message>
         <source>doubtful</source>
         <translation>zweifelhaft</translation>
+    </message>
+    <message>
+        <source>Some files of this project now read into the world frame differently (units or up axis); their placements and registrations were converted to match.</source>
+        <translation>Einige Dateien dieses Projekts werden jetzt anders in das Weltkoordinatensystem gelesen (Einheiten oder Hochachse); ihre Platzierungen und Registrierungen wurden entsprechend umgerechnet.</translation>
     </message>
 </context>
 <context>

@@ -266,6 +266,18 @@ Format: %2
         <source>Filtering %L1 splats...</source>
         <translation>Filtering %L1 splats...</translation>
     </message>
+    <message>
+        <source>Show the filters in the view</source>
+        <translation>Show the filters in the view</translation>
+    </message>
+    <message>
+        <source>Off: the reconstruction as captured. On: what the filters below remove is hidden, dimmed or shown in red.</source>
+        <translation>Off: the reconstruction as captured. On: what the filters below remove is hidden, dimmed or shown in red.</translation>
+    </message>
+    <message>
+        <source>Registration filters its source with the preset's defaults (the paper's: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</source>
+        <translation>Registration filters its source with the preset's defaults (the paper's: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::MainWindow</name>
@@ -558,6 +570,10 @@ Compare 3D reconstructions with the room they came from.</translation>
     <message>
         <source>doubtful</source>
         <translation>doubtful</translation>
+    </message>
+    <message>
+        <source>Some files of this project now read into the world frame differently (units or up axis); their placements and registrations were converted to match.</source>
+        <translation>Some files of this project now read into the world frame differently (units or up axis); their placements and registrations were converted to match.</translation>
     </message>
 </context>
 <context>

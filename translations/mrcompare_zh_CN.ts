@@ -266,6 +266,18 @@ Format: %2
         <source>Filtering %L1 splats...</source>
         <translation>正在过滤 %L1 个高斯点...</translation>
     </message>
+    <message>
+        <source>Show the filters in the view</source>
+        <translation>在视图中显示过滤效果</translation>
+    </message>
+    <message>
+        <source>Off: the reconstruction as captured. On: what the filters below remove is hidden, dimmed or shown in red.</source>
+        <translation>关闭：按拍摄原样显示重建。开启：下方过滤器去除的部分将被隐藏、变暗或以红色显示。</translation>
+    </message>
+    <message>
+        <source>Registration filters its source with the preset's defaults (the paper's: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</source>
+        <translation>除非在配准面板中设置使用这些设置，配准会用预设的默认值过滤源（论文的默认值：τ = ρ 中位数、10 米裁剪、密度 0.2 米 × 3）。</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::MainWindow</name>
@@ -558,6 +570,10 @@ Compare 3D reconstructions with the room they came from.</source>
     <message>
         <source>doubtful</source>
         <translation>存疑</translation>
+    </message>
+    <message>
+        <source>Some files of this project now read into the world frame differently (units or up axis); their placements and registrations were converted to match.</source>
+        <translation>此项目中的部分文件现在以不同方式读入世界坐标系（单位或向上轴）；其放置和配准已相应转换。</translation>
     </message>
 </context>
 <context>

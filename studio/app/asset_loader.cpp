@@ -42,7 +42,7 @@ void AssetLoader::start(const QList<Request>& requests) {
             try {
                 io::LoadOptions options;
                 options.options = request.options;
-                auto result = std::make_shared<io::LoadResult>(io::load(path.toStdString(), options));
+                auto result = std::make_shared<io::LoadResult>(io::loadIntoWorld(path.toStdString(), options));
                 const QString description = QString::fromStdString(inspect::toText(inspect::describe(path.toStdString(), *result)));
                 post([path, result, description](AssetLoader& loader) { emit loader.loaded(path, result, description); });
             } catch (const Error& e) {

@@ -4,7 +4,7 @@
 // window stays responsive throughout.
 #pragma once
 
-#include "mrc/io/load.h"
+#include "mrc/io/world_import.h"
 
 #include <QObject>
 #include <QStringList>

@@ -328,7 +328,7 @@ int MainWindow::openFiles(const QStringList& paths) {
     int loaded = 0;
     for (const QString& path : paths) {
         try {
-            io::LoadResult result = io::load(path.toStdString());
+            io::LoadResult result = io::loadIntoWorld(path.toStdString());
             const QString description = QString::fromStdString(inspect::toText(inspect::describe(path.toStdString(), result)));
             loaded += addLoaded(path, result, description) ? 1 : 0;
         } catch (const Error& e) {
@@ -365,6 +365,10 @@ bool MainWindow::addLoaded(const QString& path, io::LoadResult& result, const QS
         pending_reloads_.erase(reload);
         asset.format = QString::fromStdString(result.format);
         asset.description = description;
+        // Another up axis or unit turns the data: keep the model where the user had it in the world.
+        const io::ImportFrame frame = io::importFrameOf(result);
+        asset.placement = asset.placement * asset.import_frame.transform * frame.transform.inverse();
+        asset.import_frame = frame;
         asset.data = std::make_shared<const AssetData>(std::move(result.data));
         const bool was_filtered = filtered_prop_ && filtered_prop_ == SplatProp::SafeDownCast(asset.prop);
         if (was_filtered) filtered_prop_ = nullptr, filtered_asset_ = -1;
@@ -379,10 +383,9 @@ bool MainWindow::addLoaded(const QString& path, io::LoadResult& result, const QS
         updateViewports();
         return true;
     }
-    if (const auto* cloud = std::get_if<GaussianCloud>(&result.data); cloud && first_view_pending_)
-        viewport_->setYDown(cloud->convention == AxisConvention::RDF);
     StudioAsset asset;
     asset.path = path;
+    asset.import_frame = io::importFrameOf(result);
     asset.format = QString::fromStdString(result.format);
     asset.description = description;
     asset.data = std::make_shared<const AssetData>(std::move(result.data));

@@ -29,8 +29,8 @@ namespace mrc::studio {
 ProjectState MainWindow::projectState() const {
     ProjectState state;
     for (const StudioAsset& a : assets_)
-        state.assets.push_back({QFileInfo(a.path).absoluteFilePath(), a.import_options, a.appearance, a.placement, a.filters,
-                                a.prop && a.prop->GetVisibility() != 0});
+        state.assets.push_back({QFileInfo(a.path).absoluteFilePath(), a.import_options, a.appearance, a.placement,
+                                a.import_frame.transform, a.filters, a.prop && a.prop->GetVisibility() != 0});
     state.runs = registration_panel_->runs();
     vtkCamera* camera = viewport_->renderer()->GetActiveCamera();
     ProjectState::Camera c;
@@ -73,12 +73,17 @@ bool MainWindow::openProject(const QString& path) {
         return false;
     }
     int missing = 0;
-    for (const ProjectState::Asset& a : state.assets) {
+    std::vector<Transform> converted;  // per saved asset: its saved coordinates from today's (identity when they agree)
+    for (ProjectState::Asset& a : state.assets) {
         try {
             io::LoadOptions options;
             options.options = a.import_options;
-            io::LoadResult result = io::load(a.path.toStdString(), options);
+            io::LoadResult result = io::loadIntoWorld(a.path.toStdString(), options);
             const QString description = QString::fromStdString(inspect::toText(inspect::describe(a.path.toStdString(), result)));
+            // A file that comes into the world differently than when saved (a project from before
+            // the world frame, another up guess): the saved coordinates are C · today's.
+            converted.push_back(a.import_transform * result.import_transform.inverse());
+            a.placement = a.placement * converted.back();
             placements_[a.path] = a.placement;
             addLoaded(a.path, result, description);
         } catch (const Error& e) {
@@ -96,7 +101,24 @@ bool MainWindow::openProject(const QString& path) {
         scene_tree_->setAssetVisible(static_cast<int>(assets_.size() - 1), a.visible);
     }
     if (missing == 0) {
-        for (const auto& run : state.runs) registration_panel_->addRun(run);
+        bool any_converted = false;
+        for (const Transform& c : converted) any_converted = any_converted || !c.isApprox(Transform{}, 1e-9);
+        for (const auto& run : state.runs) {
+            if (any_converted && run->source_index >= 0 && run->target_index >= 0 &&
+                run->source_index < static_cast<int>(converted.size()) && run->target_index < static_cast<int>(converted.size())) {
+                // A run maps saved source coordinates to saved target ones: T' = C_t⁻¹ T C_s.
+                const Transform& cs = converted[static_cast<std::size_t>(run->source_index)];
+                const Transform cti = converted[static_cast<std::size_t>(run->target_index)].inverse();
+                run->result.transform = cti * run->result.transform * cs;
+                run->result.coarse_transform = cti * run->result.coarse_transform * cs;
+                run->initial = cti * run->initial * cs;
+                run->placement_before = run->placement_before * cs;
+            }
+            registration_panel_->addRun(run);
+        }
+        if (any_converted)
+            log_->appendPlainText(tr("Some files of this project now read into the world frame differently (units or up axis); "
+                                     "their placements and registrations were converted to match."));
     } else {
         log_->appendPlainText(tr("%n asset(s) of the project could not be opened; its registrations are left out.", nullptr, missing));
     }

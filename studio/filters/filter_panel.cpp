@@ -35,6 +35,12 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
     title_ = new QLabel(this);
     layout->addWidget(title_);
+    preview_ = new QCheckBox(this);
+    layout->addWidget(preview_);
+    registration_note_ = new QLabel(this);
+    registration_note_->setWordWrap(true);
+    registration_note_->setStyleSheet("color: palette(mid);");
+    layout->addWidget(registration_note_);
     auto* form = new QFormLayout;
     crop_ = new QCheckBox(this);
     crop_radius_ = new QDoubleSpinBox(this);
@@ -120,6 +126,13 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent) {
     connect(auto_tau_, &QPushButton::clicked, this, [this] { setTau(std::nullopt); });
     connect(removed_effect_, &QComboBox::currentIndexChanged, this, &FilterPanel::refilter);
     connect(colour_by_rho_, &QCheckBox::toggled, this, &FilterPanel::refilter);
+    connect(preview_, &QCheckBox::toggled, this, &FilterPanel::refilter);
+    // Reaching for a filter means wanting to see it: the user's own changes turn the preview on.
+    for (QCheckBox* box : {crop_, density_, box_, colour_by_rho_})
+        connect(box, &QCheckBox::clicked, this, [this] { setPreview(true); });
+    connect(tau_slider_, &QSlider::sliderMoved, this, [this] { setPreview(true); });
+    connect(auto_tau_, &QPushButton::clicked, this, [this] { setPreview(true); });
+    connect(removed_effect_, &QComboBox::activated, this, [this] { setPreview(true); });
     retranslate();
     setEnabled(false);
 }
@@ -131,6 +144,10 @@ void FilterPanel::changeEvent(QEvent* event) {
 
 void FilterPanel::retranslate() {
     title_->setText(tr("Source filters of the selected reconstruction"));
+    preview_->setText(tr("Show the filters in the view"));
+    preview_->setToolTip(tr("Off: the reconstruction as captured. On: what the filters below remove is hidden, dimmed or shown in red."));
+    registration_note_->setText(tr("Registration filters its source with the preset's defaults (the paper's: τ = median ρ, "
+                                   "10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these."));
     crop_->setText(tr("Radius crop"));
     centre_label_->setText(tr("Crop centre (m)"));
     box_->setText(tr("Box region"));
@@ -169,6 +186,8 @@ void FilterPanel::setCloud(std::shared_ptr<const GaussianCloud> cloud, const std
         min_opacity_->setValue(s.base.min_opacity);
         removed_effect_->setCurrentIndex(std::clamp(s.removed_effect, 0, 2));
         colour_by_rho_->setChecked(s.colour_by_rho);
+        const QSignalBlocker b12(preview_);
+        preview_->setChecked(s.preview);
     }
     base_.box_m = s.base.box_m;
     tau_ = s.tau;
@@ -182,6 +201,7 @@ FilterSettings FilterPanel::settings() const {
     s.tau = tau_;
     s.removed_effect = removed_effect_->currentIndex();
     s.colour_by_rho = colour_by_rho_->isChecked();
+    s.preview = preview_->isChecked();
     return s;
 }
 
@@ -211,6 +231,8 @@ void FilterPanel::setBox(const Eigen::AlignedBox3d& box_m) {
 }
 
 void FilterPanel::setCropEnabled(bool on) { crop_->setChecked(on); }
+void FilterPanel::setPreview(bool on) { preview_->setChecked(on); }
+bool FilterPanel::preview() const { return preview_->isChecked(); }
 void FilterPanel::setBoxEnabled(bool on) { box_->setChecked(on); }
 
 void FilterPanel::showBox() {
@@ -289,6 +311,11 @@ void FilterPanel::refilter() {
                        .arg(share, 0, 'f', 1)
                        .arg(result_.milliseconds, 0, 'f', 1));
     render::SplatStyle style;
+    if (!preview_->isChecked()) {  // as captured: the counts above still say what the filters would keep
+        emit styleChanged(style);
+        emit settingsChanged(settings());
+        return;
+    }
     style.mask = removed_;
     style.mask_effect = removed_effect_->currentIndex() == 0   ? render::MaskEffect::Hide
                         : removed_effect_->currentIndex() == 1 ? render::MaskEffect::Dim

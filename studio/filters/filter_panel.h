@@ -38,6 +38,9 @@ public:
     void setBox(const Eigen::AlignedBox3d& box_m);
     void setCropEnabled(bool on);
     void setBoxEnabled(bool on);
+    // Whether the view shows what the filters remove (off: the splats as captured).
+    void setPreview(bool on);
+    bool preview() const;
     const BaseFilterSettings& baseSettings() const { return base_; }
     // True while the base filters of a large cloud are recomputed on a worker (the τ slider keeps
     // working on the previous result meanwhile).
@@ -76,6 +79,8 @@ private:
     LiveFilterResult result_;
 
     QLabel* title_ = nullptr;
+    QCheckBox* preview_ = nullptr;
+    QLabel* registration_note_ = nullptr;
     QCheckBox* crop_ = nullptr;
     QDoubleSpinBox* crop_radius_ = nullptr;
     QLabel* centre_label_ = nullptr;

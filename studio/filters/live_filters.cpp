@@ -10,7 +10,7 @@ bool sameSettings(const FilterSettings& a, const FilterSettings& b) {
     return x.crop == y.crop && x.crop_radius_m == y.crop_radius_m && x.crop_centre_m == y.crop_centre_m && x.box == y.box &&
            x.box_m.min() == y.box_m.min() && x.box_m.max() == y.box_m.max() && x.density == y.density &&
            x.density_cell_m == y.density_cell_m && x.density_min_points == y.density_min_points && x.min_opacity == y.min_opacity &&
-           a.tau == b.tau && a.removed_effect == b.removed_effect && a.colour_by_rho == b.colour_by_rho;
+           a.tau == b.tau && a.removed_effect == b.removed_effect && a.colour_by_rho == b.colour_by_rho && a.preview == b.preview;
 }
 
 LiveSourceFilters::LiveSourceFilters(std::shared_ptr<const GaussianCloud> cloud, const BaseFilterSettings& settings)

@@ -35,6 +35,9 @@ struct FilterSettings {
     std::optional<double> tau;  // nullopt = auto (median ρ)
     int removed_effect = 1;     // 0 hide, 1 dim, 2 highlight in red
     bool colour_by_rho = false;
+    // Whether the view shows the filters at all: off until the user turns a filter on, so a
+    // reconstruction opens as it was captured.
+    bool preview = false;
 };
 
 bool sameSettings(const FilterSettings& a, const FilterSettings& b);

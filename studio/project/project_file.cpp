@@ -53,7 +53,8 @@ nlohmann::json toJson(const FilterSettings& f) {
             {"min_opacity", f.base.min_opacity},
             {"tau", f.tau ? nlohmann::json(*f.tau) : nlohmann::json("auto")},
             {"removed_effect", f.removed_effect},
-            {"colour_by_rho", f.colour_by_rho}};
+            {"colour_by_rho", f.colour_by_rho},
+            {"preview", f.preview}};
 }
 
 FilterSettings filtersFromJson(const nlohmann::json& j) {
@@ -70,6 +71,7 @@ FilterSettings filtersFromJson(const nlohmann::json& j) {
     if (j.at("tau").is_number()) f.tau = j.at("tau").get<double>();
     f.removed_effect = j.value("removed_effect", 1);
     f.colour_by_rho = j.value("colour_by_rho", false);
+    f.preview = j.value("preview", true);  // projects from before the switch showed their filters
     return f;
 }
 
@@ -130,6 +132,7 @@ void writeProject(const QString& path, const ProjectState& state) {
                             {"point_size_px", a.appearance.point_size_px},
                             {"opacity", a.appearance.opacity}}},
                           {"placement", mrc::toJson(a.placement)},
+                          {"import_transform", mrc::toJson(a.import_transform)},
                           {"filters", a.filters ? toJson(*a.filters) : nlohmann::json(nullptr)},
                           {"visible", a.visible}});
     }
@@ -178,6 +181,7 @@ ProjectState readProject(const QString& path) {
             asset.appearance.point_size_px = look.at("point_size_px").get<float>();
             asset.appearance.opacity = look.at("opacity").get<float>();
             asset.placement = transformFromJson(a.at("placement"));
+            if (a.contains("import_transform")) asset.import_transform = transformFromJson(a.at("import_transform"));
             if (a.contains("filters") && !a.at("filters").is_null()) asset.filters = filtersFromJson(a.at("filters"));
             asset.visible = a.value("visible", true);
             state.assets.push_back(std::move(asset));

@@ -23,6 +23,9 @@ struct ProjectState {
         plugin::ParameterValues import_options;
         AssetAppearance appearance;
         Transform placement;
+        // How the file came into the world when saved (identity in projects from before the
+        // world frame): placements and runs are converted when it reads in differently now.
+        Transform import_transform;
         std::optional<FilterSettings> filters;
         bool visible = true;
     };

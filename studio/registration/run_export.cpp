@@ -16,7 +16,7 @@ namespace {
 nlohmann::json facts(const StudioAsset& asset) {
     const std::string path = asset.path.toStdString();
     return {{"path", path}, {"content_hash", contentHashOfFile(path)}, {"format", asset.format.toStdString()},
-            {"kind", toString(kindOf(*asset.data))}};
+            {"kind", toString(kindOf(*asset.data))}, {"import", registration::importFacts(asset.import_frame)}};
 }
 
 registration::AnchorFrame toCore(const RegistrationPanel::Anchor& a) {

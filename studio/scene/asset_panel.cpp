@@ -2,6 +2,7 @@
 
 #include "widgets/parameter_editor.h"
 
+#include "mrc/io/world_import.h"
 #include "mrc/plugin/registry.h"
 
 #include <QColorDialog>
@@ -114,9 +115,10 @@ void AssetPanel::setAsset(const StudioAsset* asset) {
     point_size_->setEnabled(asset->isPointCloud());
     showAppearance();
     const auto importer = plugin::Registry::global().importer(asset->format.toStdString());
-    const auto specs = importer ? importer->parameters() : std::vector<plugin::ParameterSpec>{};
+    auto specs = importer ? importer->parameters() : std::vector<plugin::ParameterSpec>{};
+    specs.insert(specs.begin(), io::upAxisParameterSpec());  // every format: which way is up
     import_editor_->setParameters(specs, asset->import_options);
-    import_box_->setVisible(!specs.empty());
+    import_box_->show();
 }
 
 void AssetPanel::setAppearance(const AssetAppearance& appearance) {

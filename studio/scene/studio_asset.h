@@ -2,6 +2,7 @@
 // prop that shows it, how it was imported and how the user wants it drawn.
 #pragma once
 
+#include "mrc/io/world_import.h"
 #include "mrc/model/scene.h"
 #include "mrc/model/transform.h"
 #include "filters/live_filters.h"
@@ -29,7 +30,8 @@ struct AssetAppearance {
 struct StudioAsset {
     QString path, format, description;
     std::shared_ptr<const AssetData> data;
-    plugin::ParameterValues import_options;  // what the importer was given (e.g. SPZ axes)
+    plugin::ParameterValues import_options;  // what the importer was given (e.g. SPZ axes), and "up"
+    io::ImportFrame import_frame;            // how the file came into the world frame (data is already there)
     AssetAppearance appearance;
     Transform placement;                     // model to world (a registration result moves the source)
     std::optional<FilterSettings> filters;   // splats: the Filters panel's settings, once touched

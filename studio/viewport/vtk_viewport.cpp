@@ -1,5 +1,7 @@
 #include "viewport/vtk_viewport.h"
 
+#include "mrc/render/camera.h"
+
 #include "viewport/splat_prop.h"
 
 #include <QMouseEvent>
@@ -180,20 +182,24 @@ void VtkViewport::shareCamera(VtkViewport* other) {
 
 void VtkViewport::setStandardView(StandardView view) {
     vtkCamera* camera = renderer_->GetActiveCamera();
-    const double up = y_down_ ? -1.0 : 1.0;  // RDF: mirror the views through the xz plane
+    // Every asset is in the world frame (+y up), so the views are the same for every file, and
+    // Iso is the direction `mrcompare render` and the reports look from.
     camera->SetFocalPoint(0, 0, 0);
+    camera->SetViewAngle(render::kDefaultFovYDeg);
     switch (view) {
-        case StandardView::Iso:
-            camera->SetPosition(1, 0.8 * up, 1.4 * (y_down_ ? -1.0 : 1.0));
-            camera->SetViewUp(0, up, 0);
+        case StandardView::Iso: {
+            const Eigen::Vector3d d = render::defaultViewDirection();
+            camera->SetPosition(d.x(), d.y(), d.z());
+            camera->SetViewUp(0, 1, 0);
             break;
+        }
         case StandardView::Top:
-            camera->SetPosition(0, up, 0);
+            camera->SetPosition(0, 1, 0);
             camera->SetViewUp(0, 0, -1);
             break;
         case StandardView::Front:
-            camera->SetPosition(0, 0, y_down_ ? -1.0 : 1.0);
-            camera->SetViewUp(0, up, 0);
+            camera->SetPosition(0, 0, 1);
+            camera->SetViewUp(0, 1, 0);
             break;
     }
     resetView();

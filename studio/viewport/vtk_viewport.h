@@ -41,7 +41,6 @@ public:
     void resetView();                         // frames everything visible
     void setStandardView(StandardView view);  // and frames it
     // Which world axis is up for the standard views: +y, or -y for RDF captures (INRIA PLY, COLMAP).
-    void setYDown(bool y_down) { y_down_ = y_down; }
     // Shares `other`'s camera (juxtaposed viewports move together).
     void shareCamera(VtkViewport* other);
 
@@ -69,7 +68,6 @@ private:
     vtkSmartPointer<vtkInteractorStyleTrackballCamera> style_;
     vtkSmartPointer<vtkOrientationMarkerWidget> axes_;
     bool in_paint_ = false;
-    bool y_down_ = false;
     std::vector<VtkViewport*> framed_with_;  // viewports sharing the camera
 };
 

@@ -9,7 +9,7 @@
 #include "widgets/parameter_editor.h"
 
 #include "mrc/filters/filters.h"
-#include "mrc/io/load.h"
+#include "mrc/io/world_import.h"
 
 #include <QElapsedTimer>
 #include <QCheckBox>
@@ -95,7 +95,7 @@ private slots:
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         QCOMPARE(window.openFiles({biker}), 1);
-        const auto cloud = std::get<mrc::GaussianCloud>(mrc::io::load(biker.toStdString()).data);
+        const auto cloud = std::get<mrc::GaussianCloud>(mrc::io::loadIntoWorld(biker.toStdString()).data);  // as the studio holds it
         mrc::studio::FilterPanel* panel = window.filterPanel();
         QVERIFY(panel->isEnabled());
         float median = 0.0f;
@@ -109,9 +109,19 @@ private slots:
             QCOMPARE(panel->lastResult().kept, mrc::filters::anisotropyAtMost(cloud, {}, tau).size());
             slowest_ms = std::max(slowest_ms, panel->lastResult().milliseconds);
         }
+        // The reconstruction opened as captured and stays so until the user shows the filters.
+        QVERIFY(!panel->preview());
         const QImage after = window.viewport()->grabFramebuffer();
-        QVERIFY(after != before);
+        QVERIFY(after == before);
+        panel->setPreview(true);
+        const QImage shown = window.viewport()->grabFramebuffer();
+        QVERIFY(shown != before);
         window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-tau-slider.png");
+        // The user's own move of a filter control turns the preview on by itself.
+        panel->setPreview(false);
+        QVERIFY(window.viewport()->grabFramebuffer() == before);
+        emit panel->tauSlider()->sliderMoved(400);
+        QVERIFY(panel->preview());
         qInfo("slowest τ refilter on %zu splats: %.2f ms", cloud.size(), slowest_ms);
     }
 
@@ -176,7 +186,7 @@ private slots:
         // worker: the GUI thread only starts it.
         QElapsedTimer base;
         base.start();
-        window.filterPanel()->findChildren<QCheckBox*>().at(2)->setChecked(true);  // crop, box, density
+        window.filterPanel()->findChildren<QCheckBox*>().at(3)->setChecked(true);  // preview, crop, box, density
         const double gui_ms = base.nsecsElapsed() / 1e6;
         QVERIFY(window.filterPanel()->filtering());
         QTRY_VERIFY_WITH_TIMEOUT(!window.filterPanel()->filtering(), 20000);
@@ -260,7 +270,7 @@ private slots:
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         QCOMPARE(window.openFiles({biker}), 1);
-        const auto cloud = std::get<mrc::GaussianCloud>(mrc::io::load(biker.toStdString()).data);
+        const auto cloud = std::get<mrc::GaussianCloud>(mrc::io::loadIntoWorld(biker.toStdString()).data);  // as the studio holds it
         mrc::studio::FilterPanel* panel = window.filterPanel();
         mrc::studio::RegionWidgets* regions = window.regionWidgets();
         QVERIFY(!regions->sphereShown() && !regions->boxShown());
@@ -315,8 +325,8 @@ private slots:
         QVERIFY(regions->boxShown());
     }
 
-    // The picker: a splat wall at z = 0 behind a point-cloud wall at z = -0.5, seen from the front
-    // (the PLY splats are RDF: the front camera looks along +z);
+    // The picker: a splat wall at z = 0 behind a point-cloud wall at z = 0.5, seen from the front
+    // (the world's +z; the RDF splats turn about x, which leaves their wall at z = 0);
     // the point under the centre is on the nearer one, then on the splats once the points hide.
     void pickerReportsThePointUnderTheCursor() {
         mrc::GaussianCloud splats;
@@ -327,7 +337,7 @@ private slots:
                                 Eigen::Quaterniond::Identity(), {0.01, 0.01, 0.01}, 0.9, {0.8, 0.3, 0.2});
         mrc::PointCloud wall;
         for (int i = 0; i <= 60; ++i)
-            for (int j = 0; j <= 60; ++j) wall.addPoint({float(-0.3 + 0.01 * i), float(-0.3 + 0.01 * j), -0.5f});
+            for (int j = 0; j <= 60; ++j) wall.addPoint({float(-0.3 + 0.01 * i), float(-0.3 + 0.01 * j), 0.5f});
         const QString splat_path = QString(MRC_TEST_TMP_DIR) + "/splat-wall.ply", wall_path = QString(MRC_TEST_TMP_DIR) + "/point-wall.ply";
         mrc::io::writePlyGaussians(splat_path.toStdString(), splats);
         mrc::io::writePlyPointCloud(wall_path.toStdString(), wall);
@@ -341,7 +351,7 @@ private slots:
         const QPointF centre(200, 200);
         auto picked = window.viewport()->pickPoint(centre);
         QVERIFY(picked.has_value());
-        QVERIFY2(std::abs(picked->z() + 0.5) < 1e-3 && picked->head<2>().norm() < 0.03,
+        QVERIFY2(std::abs(picked->z() - 0.5) < 1e-3 && picked->head<2>().norm() < 0.03,
                  qPrintable(QString("picked %1 %2 %3").arg(picked->x()).arg(picked->y()).arg(picked->z())));
         window.sceneTree()->topLevelItem(1)->child(0)->setCheckState(0, Qt::Unchecked);  // hide the points
         picked = window.viewport()->pickPoint(centre);
@@ -396,7 +406,7 @@ private slots:
         const auto as_rdf = std::get<mrc::GaussianCloud>(*[&] {
             mrc::io::LoadOptions options;
             options.options.set("axes", std::string("RDF"));
-            return std::make_shared<mrc::AssetData>(mrc::io::load(biker.toStdString(), options).data);
+            return std::make_shared<mrc::AssetData>(mrc::io::loadIntoWorld(biker.toStdString(), options).data);
         }());
         panel->importOptions()->setValue("axes", std::string("RDF"));
         panel->reloadButton()->click();

@@ -125,6 +125,25 @@ private slots:
         QVERIFY(matrixDifference(window.assets()[0].placement, run.result.transform) < 1e-9);
         QVERIFY(window.importTransform(0, QString(MRC_TEST_TMP_DIR) + "/smallgicp.matrix.txt"));
         QVERIFY(matrixDifference(window.assets()[0].placement, run.result.transform) < 1e-9);
+        // Unity's file is left-handed: read back it is mirrored into the world again, not applied as is.
+        window.setAssetPlacement(0, mrc::Transform{});
+        QVERIFY(window.importTransform(0, QString(MRC_TEST_TMP_DIR) + "/smallgicp.unity.json"));
+        QVERIFY2(matrixDifference(window.assets()[0].placement, run.result.transform) < 1e-9,
+                 qPrintable(QString("the Unity file places it %1 off").arg(matrixDifference(window.assets()[0].placement, run.result.transform))));
+        // `render --transform` reads each exported file to the same placement: the same picture.
+        QByteArray first_png;
+        for (const QString& file : {exported, QString(MRC_TEST_TMP_DIR) + "/smallgicp.unity.json", QString(MRC_TEST_TMP_DIR) + "/smallgicp.matrix.txt"}) {
+            const QString png = file + ".png";
+            QProcess render;
+            render.start(MRC_CLI_PATH, {"render", kSource, kTarget, "--transform", file, "--size", "96x64", "--out", png});
+            QVERIFY(render.waitForFinished(60000));
+            QVERIFY2(render.exitCode() == 0, qPrintable(QString::fromUtf8(render.readAllStandardError())));
+            QFile picture(png);
+            QVERIFY(picture.open(QIODevice::ReadOnly));
+            const QByteArray bytes = picture.readAll();
+            if (first_png.isEmpty()) first_png = bytes;
+            QVERIFY2(bytes == first_png, qPrintable(file + " renders another placement than the result document"));
+        }
         QVERIFY(!window.importTransform(0, exported + ".missing"));  // logged, not thrown
         QVERIFY(window.logText().contains(".missing"));
         // The report from the studio: HTML with its pictures and a three-page PDF (page 1 rendered to look at).

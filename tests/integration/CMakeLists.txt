@@ -92,7 +92,7 @@ set(MRC_DEMO_OUT ${CMAKE_CURRENT_BINARY_DIR}/demo)
 mrc_cli_test(NAME cli.render_slider
              COMMAND ${MRC} render ${MRC_DEMO_OUT}/reconstruction.ply --transform ${MRC_DEMO_OUT}/registration.json
                      --reveal ${MRC_DEMO_OUT}/scan.ply --slider 2,1.3,1.5,0.9 --size 160x120 --out ${CMAKE_CURRENT_BINARY_DIR}/slider.png
-             MATCH "40000 splats\\) rendered at 160x120" PROPERTIES FIXTURES_REQUIRED demo_output)
+             MATCH "40000 splats, 60000 points\\) rendered at 160x120" PROPERTIES FIXTURES_REQUIRED demo_output)
 mrc_cli_test(NAME cli.render_reveal_needs_slider COMMAND ${MRC} render a.ply --reveal b.ply --out ${CMAKE_CURRENT_BINARY_DIR}/x.png
              EXIT 2 MATCH "--reveal needs --slider")
 # Where EGL finds no driver, one 3DGS file falls back to the CPU reference with a warning.
@@ -108,7 +108,7 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/render-scene.json [=[
   {"name": "scan", "path": "demo/scan.ply", "kind": "point_cloud", "units": "m"}]}
 ]=])
 mrc_cli_test(NAME cli.render_scene COMMAND ${MRC} render ${CMAKE_CURRENT_BINARY_DIR}/render-scene.json --size 120x90
-             --out ${CMAKE_CURRENT_BINARY_DIR}/scene.png MATCH "40000 splats\\) rendered at 120x90"
+             --out ${CMAKE_CURRENT_BINARY_DIR}/scene.png MATCH "40000 splats, 60000 points\\) rendered at 120x90"
              PROPERTIES FIXTURES_REQUIRED demo_output)
 
 # The registration report from the command line, without a window: HTML with its pictures, and the

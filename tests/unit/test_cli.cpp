@@ -141,6 +141,11 @@ TEST(Cli, RegisterWritesResultAndAlignedSource) {
     EXPECT_EQ(json["source"]["content_hash"].get<std::string>().rfind("xxh3-128:", 0), 0u);
     const mrc::Transform found = mrc::transformFromJson(json["transform"]);
     EXPECT_LT(found.rotationErrorDegrees(scene.reconstruction_to_scan), 0.3);
+    // Our PLY states its splats' axes ("Vertical axis: y"), so the reconstruction reads back upright
+    // and the document says how each file came into the world.
+    EXPECT_EQ(json["source"]["import"]["up_axis"], "+y") << json["source"].dump();
+    EXPECT_EQ(json["source"]["import"]["up_reason"], "the file states +y");
+    EXPECT_LT(mrc::transformFromJson(json["file_frame_transform"]).rotationErrorDegrees(found), 1e-9);
     EXPECT_TRUE(std::filesystem::exists(dir + "/aligned.ply"));
     // Fine-only from a start 5 cm and 1° off the truth: it must use that start and land on the
     // truth (from identity the same run slides 0.45 m, see test_pose_constraint.cpp).

@@ -31,7 +31,8 @@ TEST(Meshes, TexturedGlb) {
     EXPECT_EQ(mesh.vertexCount(), 24u);
     EXPECT_EQ(mesh.faceCount(), 12u);
     EXPECT_EQ(loaded.units, LengthUnit::Metres);
-    EXPECT_EQ(loaded.up_axis, "y");
+    EXPECT_EQ(loaded.up_axis, "+y");
+    EXPECT_TRUE(loaded.up_axis_by_format);
     ASSERT_EQ(mesh.textures.size(), 1u);
     EXPECT_GT(mesh.textures[0].width, 0);
     EXPECT_EQ(mesh.uvs.size(), 2 * mesh.vertexCount());

@@ -60,6 +60,8 @@ AssetInfo describe(const std::string& path, const io::LoadResult& loaded) {
     info.warnings = loaded.report.warnings;
     info.units = loaded.units;
     info.up_axis = loaded.up_axis;
+    info.world_up = loaded.world_up;
+    info.world_up_reason = loaded.world_up_reason;
     if (const auto* cloud = std::get_if<PointCloud>(&loaded.data)) {
         info.count = cloud->size();
         info.bounds = boundsOf(cloud->positions);
@@ -88,6 +90,7 @@ AssetInfo describe(const std::string& path, const io::LoadResult& loaded) {
         info.bounds = boundsOf(mesh->vertices);
         info.has_normals = !mesh->normals.empty();
         info.has_colors = !mesh->colors.empty() || !mesh->textures.empty();
+        info.textures = mesh->textures.size();
         info.memory_bytes = mesh->memoryBytes();
     }
     return info;
@@ -108,8 +111,10 @@ nlohmann::json toJson(const AssetInfo& info) {
                         {"has_colors", info.has_colors},
                         {"units", toString(info.units)},
                         {"up_axis", info.up_axis},
+                        {"world_up", info.world_up},
+                        {"world_up_reason", info.world_up_reason},
                         {"warnings", info.warnings}};
-    if (info.kind == AssetKind::Mesh) j["faces"] = info.faces;
+    if (info.kind == AssetKind::Mesh) j["faces"] = info.faces, j["textures"] = info.textures;
     if (!info.scalar_fields.empty()) j["scalar_fields"] = info.scalar_fields;
     if (info.bounds.valid) {
         j["bounds"] = {{"min", vec(info.bounds.min)}, {"max", vec(info.bounds.max)},
@@ -136,16 +141,21 @@ nlohmann::json toJson(const AssetInfo& info) {
 std::string toText(const AssetInfo& info) {
     std::ostringstream out;
     out << info.path << "\n";
-    out << "  format        " << info.format << " (" << toString(info.kind) << ")\n";
+    const char* kind_words = info.kind == AssetKind::GaussianCloud ? "3D Gaussian splats" : info.kind == AssetKind::Mesh ? "triangle mesh" : "point cloud";
+    out << "  format        " << kind_words << ", read by the '" << info.format << "' importer\n";
     out << "  file size     " << info.file_bytes << " bytes; in memory " << info.memory_bytes << " bytes\n";
     const char* noun = info.kind == AssetKind::GaussianCloud ? "splats" : info.kind == AssetKind::Mesh ? "vertices" : "points";
     out << "  " << std::left << std::setw(14) << noun << info.count << "\n";
-    if (info.kind == AssetKind::Mesh) out << "  faces         " << info.faces << "\n";
-    out << "  units         " << toString(info.units) << (info.up_axis.empty() ? "" : "; up axis " + info.up_axis) << "\n";
+    if (info.kind == AssetKind::Mesh) out << "  faces         " << info.faces << "; " << info.textures << " texture(s)\n";
+    out << "  units         " << toString(info.units) << (info.units != LengthUnit::Metres && !info.world_up.empty() ? ", scaled to metres" : "")
+        << (info.up_axis.empty() ? "" : "; the file's up axis " + info.up_axis) << "\n";
+    if (!info.world_up.empty())
+        out << "  up            " << (info.world_up == "+y" ? std::string("+y, as in the file") : "the file's " + info.world_up + ", turned to the world's +y")
+            << " (" << info.world_up_reason << ")\n";
     out << std::setprecision(4) << std::fixed;
     if (info.bounds.valid) {
         const Eigen::Vector3d size = info.bounds.max - info.bounds.min;
-        out << "  bounds        [" << info.bounds.min.x() << ", " << info.bounds.min.y() << ", " << info.bounds.min.z()
+        out << (info.world_up.empty() ? "  bounds        [" : "  bounds (m)    [")<< info.bounds.min.x() << ", " << info.bounds.min.y() << ", " << info.bounds.min.z()
             << "] .. [" << info.bounds.max.x() << ", " << info.bounds.max.y() << ", " << info.bounds.max.z() << "]\n";
         out << "  size          " << size.x() << " x " << size.y() << " x " << size.z() << "\n";
     }
@@ -172,7 +182,11 @@ std::string toText(const AssetInfo& info) {
             << " to " << a.histogram_log10_high << ")\n";
         const std::size_t peak = std::max<std::size_t>(1, *std::max_element(a.histogram.begin(), a.histogram.end()));
         const double width = (a.histogram_log10_high - a.histogram_log10_low) / static_cast<double>(a.histogram.size());
-        for (std::size_t b = 0; b < a.histogram.size(); ++b) {
+        // Rows from the first to the last filled bin: the fixed grid's empty ends say nothing.
+        std::size_t first = 0, last = a.histogram.size();
+        while (first < last && a.histogram[first] == 0) ++first;
+        while (last > first && a.histogram[last - 1] == 0) --last;
+        for (std::size_t b = first; b < last; ++b) {
             const double lo = a.histogram_log10_low + width * static_cast<double>(b);
             out << "    [" << std::setw(4) << lo << ", " << std::setw(4) << lo + width << ") " << std::setw(9)
                 << a.histogram[b] << " " << std::string(a.histogram[b] * 40 / peak, '#') << "\n";

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <sstream>
 #include <filesystem>
 
 namespace mrc::io {
@@ -56,6 +57,32 @@ LengthUnit resolveUnits(const std::string& choice, const std::optional<LengthUni
     return LengthUnit::Metres;
 }
 
+// The up axis a PLY header comment states: Nerfstudio writes "Vertical Axis: z", Brush
+// "Vertical axis: y" or a vector such as "0 -1 0". "" when no comment says.
+std::string upAxisOfPlyComments(const std::vector<std::string>& comments) {
+    for (const std::string& comment : comments) {
+        std::string lower;
+        for (char c : comment) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        const auto at = lower.find("vertical axis:");
+        if (at == std::string::npos) continue;
+        std::istringstream rest(lower.substr(at + 14));
+        std::string first;
+        rest >> first;
+        if (first == "x" || first == "y" || first == "z") return "+" + first;
+        if ((first.size() == 2) && (first[0] == '+' || first[0] == '-') && (first[1] == 'x' || first[1] == 'y' || first[1] == 'z')) return first;
+        // A vector: the axis of its largest component, with that component's sign.
+        double v[3] = {0, 0, 0};
+        std::istringstream numbers(lower.substr(at + 14));
+        if (!(numbers >> v[0] >> v[1] >> v[2])) continue;
+        int axis = 0;
+        for (int k = 1; k < 3; ++k)
+            if (std::abs(v[k]) > std::abs(v[axis])) axis = k;
+        if (v[axis] == 0.0) continue;
+        return std::string(v[axis] < 0 ? "-" : "+") + "xyz"[axis];
+    }
+    return "";
+}
+
 class PlyImporter final : public plugin::Importer {
 public:
     std::string name() const override { return "ply"; }
@@ -80,12 +107,14 @@ public:
             case PlyContent::Mesh: {
                 TriangleMesh mesh = readMesh(path, result.report);
                 result.units = resolveUnits(units, std::nullopt, mesh.vertices, path, result.report);
+                result.up_axis = upAxisOfPlyComments(header.comments);
                 result.data = std::move(mesh);
                 return result;
             }
             case PlyContent::PointCloud: result.data = readPlyPointCloud(file, result.report); break;
         }
         if (units != "auto") result.units = lengthUnitFromString(units);
+        result.up_axis = upAxisOfPlyComments(header.comments);
         return result;
     }
 };
@@ -218,7 +247,12 @@ public:
     std::vector<std::string> extensions() const override { return {"splat"}; }
     bool accepts(AssetKind kind) const override { return kind == AssetKind::GaussianCloud; }
     void write(const std::string& path, const AssetData& data, const plugin::ParameterValues&) const override {
-        writeSplat(path, std::get<GaussianCloud>(data));
+        // .splat states no axes and its readers take COLMAP's (RDF): world-frame splats (RUB) turn back.
+        const auto& cloud = std::get<GaussianCloud>(data);
+        if (cloud.convention != AxisConvention::RUB) return writeSplat(path, cloud);
+        GaussianCloud rdf = cloud;
+        flipRdfRub(rdf);
+        writeSplat(path, rdf);
     }
 };
 
@@ -241,6 +275,7 @@ public:
         result.units = resolveUnits(options.getString(parameters(), "units"), facts.stated_units, mesh.vertices, path,
                                     result.report);
         result.up_axis = facts.up_axis;
+        result.up_axis_by_format = facts.up_axis_by_format;
         result.data = std::move(mesh);
         return result;
     }

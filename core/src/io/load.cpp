@@ -61,8 +61,10 @@ LoadResult load(const std::string& path, const LoadOptions& options, const plugi
     plugin::validate(importer->name(), importer->parameters(), options.options);
     plugin::ImportResult imported = importer->read(path, options.options);
     std::visit([](const auto& data) { data.validate(); }, imported.data);
-    return {std::move(imported.data), importer->name(), std::move(imported.report), imported.units,
-            std::move(imported.up_axis)};
+    LoadResult result{std::move(imported.data), importer->name(), std::move(imported.report), imported.units,
+                      std::move(imported.up_axis)};
+    result.up_axis_by_format = imported.up_axis_by_format;
+    return result;
 }
 
 void save(const std::string& path, const AssetData& data, const std::string& format,

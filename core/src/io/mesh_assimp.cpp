@@ -183,7 +183,8 @@ TriangleMesh readMesh(const std::string& path, ReadReport& report, MeshFileFacts
         facts->source_format = extension;
         if (extension == "gltf" || extension == "glb") {
             facts->stated_units = LengthUnit::Metres;  // the glTF specification's unit
-            facts->up_axis = "y";
+            facts->up_axis = "+y";  // the specification's; habitat and Matterport scenes are z-up in glTF all the same
+            facts->up_axis_by_format = true;
         }
         if (scene->mMetaData) {
             double scale = 0.0;
@@ -191,7 +192,12 @@ TriangleMesh readMesh(const std::string& path, ReadReport& report, MeshFileFacts
             if (scene->mMetaData->Get("UnitScaleFactor", scale) || (scene->mMetaData->Get("UnitScaleFactor", scale_f) && (scale = scale_f)))
                 if (scale > 0) facts->stated_units = unitFromScale(scale / 100.0);  // FBX: centimetres per unit
             int up = -1;
-            if (scene->mMetaData->Get("UpAxis", up) && up >= 0 && up <= 2) facts->up_axis = std::string(1, "xyz"[up]);
+            if (scene->mMetaData->Get("UpAxis", up) && up >= 0 && up <= 2) {
+                int sign = 1;
+                scene->mMetaData->Get("UpAxisSign", sign);
+                facts->up_axis = std::string(sign < 0 ? "-" : "+") + "xyz"[up];
+                facts->up_axis_by_format = false;
+            }
         }
     }
     return mesh;

@@ -7,7 +7,9 @@
 #include "mrc/util/atomic_file.h"
 #include "mrc/util/error.h"
 
+#include <algorithm>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -300,6 +302,16 @@ void writePlyGaussians(const std::string& path, const GaussianCloud& cloud) {
     cloud.validate();
     ply::Header header;
     header.comments = cloud.comments;
+    if (cloud.convention == AxisConvention::RUB) {
+        // Splats in the world frame (y up, as loadIntoWorld leaves them): say so, as Brush does,
+        // or a reader would take the PLY for COLMAP's y-down axes. An older statement no longer holds.
+        std::erase_if(header.comments, [](const std::string& c) {
+            std::string lower;
+            for (char ch : c) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+            return lower.find("vertical axis") != std::string::npos;
+        });
+        header.comments.push_back("Vertical axis: y");
+    }
     ply::Element vertex{"vertex", cloud.size(), {}};
     const int rest_per_channel = cloud.shRestPerChannel();
     std::vector<std::string> names = {"x", "y", "z", "nx", "ny", "nz", "f_dc_0", "f_dc_1", "f_dc_2"};

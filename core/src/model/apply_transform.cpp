@@ -1,5 +1,7 @@
 #include "mrc/model/apply_transform.h"
 
+#include "mrc/model/sh_basis.h"
+
 #include <cmath>
 
 namespace mrc {
@@ -41,6 +43,16 @@ void applyTransform(GaussianCloud& cloud, const Transform& transform) {
         cloud.rotations[4 * i + 2] = q.y();
         cloud.rotations[4 * i + 3] = q.z();
         for (int k = 0; k < 3; ++k) cloud.log_scales[3 * i + k] += log_scale;
+    }
+    // View-dependent colour turns with the splat: c' = M c per colour channel.
+    const int k_count = shRestCoefficientCount(cloud.sh_degree);
+    if (cloud.sh_degree == 0 || transform.rotation().angularDistance(Eigen::Quaterniond::Identity()) < 1e-12) return;
+    const Eigen::MatrixXf m = shRotationMatrix(cloud.sh_degree, transform.rotationMatrix()).cast<float>();
+    Eigen::MatrixXf turned(k_count, 3);
+    for (std::size_t i = 0; i < cloud.size(); ++i) {
+        Eigen::Map<Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor>> c(&cloud.sh_rest[i * k_count * 3], k_count, 3);
+        turned.noalias() = m * c;
+        c = turned;
     }
 }
 

@@ -132,4 +132,23 @@ std::string formatParameterValue(const ParameterValue& value) {
     return std::get<std::string>(value);
 }
 
+ParameterValues parseParameterPairs(const std::vector<std::string>& pairs, const std::vector<ParameterSpec>& specs,
+                                    const std::string& component) {
+    ParameterValues values;
+    for (const auto& pair : pairs) {
+        const auto equals = pair.find('=');
+        if (equals == std::string::npos) throw ParameterError("option '" + pair + "' must be name=value");
+        const std::string name = pair.substr(0, equals);
+        const auto spec = std::find_if(specs.begin(), specs.end(), [&](const auto& s) { return s.name == name; });
+        if (spec == specs.end()) {
+            std::string known;
+            for (const auto& s : specs) known += (known.empty() ? "" : ", ") + s.name;
+            throw ParameterError(component + " has no option '" + name + "'" +
+                                 (known.empty() ? " (it takes none)" : " (options: " + known + ")"));
+        }
+        values.set(name, parseParameterValue(*spec, pair.substr(equals + 1)));
+    }
+    return values;
+}
+
 }  // namespace mrc::plugin

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <fstream>
@@ -32,9 +33,40 @@ nlohmann::json toJson(const plugin::ParameterValue& v) {
 
 }  // namespace
 
+nlohmann::json importFacts(const io::ImportFrame& frame) {
+    return {{"units", toString(frame.units)}, {"up_axis", frame.up}, {"up_reason", frame.up_reason}, {"transform", toJson(frame.transform)}};
+}
+
 nlohmann::json fileFacts(const std::string& path, const io::LoadResult& loaded) {
     return {{"path", path}, {"content_hash", contentHashOfFile(path)}, {"format", loaded.format},
-            {"kind", toString(kindOf(loaded.data))}};
+            {"kind", toString(kindOf(loaded.data))}, {"import", importFacts(io::importFrameOf(loaded))}};
+}
+
+io::LoadOptions loadOptionsFromFacts(const std::string& path, const nlohmann::json& facts) {
+    io::LoadOptions options;
+    if (!facts.is_object() || !facts.contains("import") || !facts["import"].is_object()) return options;
+    const auto& import = facts["import"];
+    if (import.contains("up_axis") && import["up_axis"].is_string()) options.up = import["up_axis"].get<std::string>();
+    if (import.contains("units") && import["units"].is_string()) {
+        const auto importer = io::detectImporter(path);
+        const auto specs = importer->parameters();
+        if (std::any_of(specs.begin(), specs.end(), [](const auto& s) { return s.name == "units"; }))
+            options.options.set("units", import["units"].get<std::string>());
+    }
+    return options;
+}
+
+void addFileFrameTransform(nlohmann::json& doc) {
+    try {
+        if (!doc.contains("source") || !doc.contains("target") || !doc["source"].contains("import") || !doc["target"].contains("import"))
+            return;
+        const Transform source_import = transformFromJson(doc["source"]["import"]["transform"]);
+        const Transform target_import = transformFromJson(doc["target"]["import"]["transform"]);
+        const Transform world = transformFromJson(doc.at("transform"));
+        doc["file_frame_transform"] = toJson(target_import.inverse() * world * source_import);
+    } catch (const nlohmann::json::exception& e) {
+        throw ParameterError(std::string("registration result document: ") + e.what());
+    }
 }
 
 nlohmann::json anchoredDocument(const RegistrationResult& result, const PipelineParams& params, const AnchorFrame& anchor,
@@ -56,6 +88,7 @@ nlohmann::json anchoredDocument(const RegistrationResult& result, const Pipeline
     doc["parameter_values"] = values;
     if (!source_facts.is_null()) doc["source"] = source_facts;
     if (!target_facts.is_null()) doc["target"] = target_facts;
+    addFileFrameTransform(doc);
     return doc;
 }
 
@@ -68,7 +101,9 @@ nlohmann::json unityTransformJson(const Transform& transform) {
     // The mirrored rotation's quaternion: (w, x, y, z) -> (w, -x, -y, z); Unity orders it x, y, z, w.
     const auto q = transform.quaternionWxyz();
     const Eigen::Vector3d& t = transform.translation();
-    return {{"convention", "left-handed, +y up, +z forward (Unity): right-handed with z negated"},
+    return {{"schema", "mrcompare.unity-transform/1"},
+            {"handedness", "left"},
+            {"convention", "left-handed, +y up, +z forward (Unity): right-handed with z negated"},
             {"matrix_row_major", rows},
             {"quaternion_xyzw", {-q[1], -q[2], q[3], q[0]}},
             {"position_m", {t.x(), t.y(), -t.z()}},
@@ -90,7 +125,16 @@ Transform readTransformFile(const std::string& path) {
     if (first != std::string::npos && content[first] == '{') {
         try {
             const auto json = nlohmann::json::parse(content);
-            return transformFromJson(json.contains("transform") ? json.at("transform") : json);
+            if (json.contains("transform")) return transformFromJson(json.at("transform"));  // a result document: right-handed
+            // A bare transform says its handedness: Unity's (left, z negated) is mirrored back.
+            const std::string handedness = json.value("handedness", std::string("right"));
+            if (handedness == "left") return Transform::fromUnity(transformFromJson(json));
+            if (handedness != "right")
+                throw FileError(path, "handedness '" + handedness + "' is neither right nor left");
+            if (json.contains("convention") && json.at("convention").is_string() &&
+                json.at("convention").get<std::string>().rfind("left-handed", 0) == 0)
+                return Transform::fromUnity(transformFromJson(json));  // written before `handedness` was
+            return transformFromJson(json);
         } catch (const nlohmann::json::exception& e) {
             throw FileError(path, std::string("not a transform JSON: ") + e.what());
         } catch (const ParameterError& e) {

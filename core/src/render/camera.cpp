@@ -53,11 +53,11 @@ View autoView(const Eigen::AlignedBox3d& bounds, int width, int height, const Ei
     v.viewport = {0, 0, width, height};
     const Eigen::Vector3d centre = bounds.isEmpty() ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(bounds.center());
     const double radius = bounds.isEmpty() ? 1.0 : std::max(0.5 * bounds.diagonal().norm(), 1e-3);
-    constexpr double fov_y_deg = 50.0;
+    constexpr double fov_y_deg = kDefaultFovYDeg;
     const double distance = radius / std::sin(0.5 * fov_y_deg * M_PI / 180.0);
     // Front-above-right, in a frame where `up` is up: rotate the y-up offset onto `up`.
     const Eigen::Quaterniond to_up = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitY(), up.normalized());
-    const Eigen::Vector3d eye = centre + distance * (to_up * Eigen::Vector3d(0.45, 0.35, 0.82).normalized());
+    const Eigen::Vector3d eye = centre + distance * (to_up * defaultViewDirection());
     v.view = lookAt(eye, centre, up);
     v.projection = perspective(fov_y_deg, static_cast<double>(width) / height, std::max(distance - radius, distance * 1e-3) * 0.5,
                                (distance + radius) * 2.0);

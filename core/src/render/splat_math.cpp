@@ -1,5 +1,7 @@
 #include "mrc/render/splat_math.h"
 
+#include "mrc/model/sh_basis.h"
+
 #include "mrc/render/splat_style.h"
 
 #include <algorithm>
@@ -47,36 +49,8 @@ ProjectedSplat projectSplat(const Eigen::Vector3f& mean, const Eigen::Matrix3f& 
 }
 
 Eigen::Vector3f shColour(int degree, const float* dc, const float* rest, const Eigen::Vector3f& d) {
-    // Real spherical-harmonic basis constants, bands 0-3, in the order 3DGS stores coefficients.
-    constexpr float c0 = 0.28209479177387814f, c1 = 0.4886025119029199f;
-    constexpr std::array<float, 5> c2 = {1.0925484305920792f, -1.0925484305920792f, 0.31539156525252005f, -1.0925484305920792f,
-                                         0.5462742152960396f};
-    constexpr std::array<float, 7> c3 = {-0.5900435899266435f, 2.890611442640554f, -0.4570457994644658f, 0.3731763325901154f,
-                                         -0.4570457994644658f, 1.445305721320277f, -0.5900435899266435f};
-    const float x = d.x(), y = d.y(), z = d.z();
-    std::array<float, 15> basis{};
-    if (degree > 0) {
-        basis[0] = -c1 * y;
-        basis[1] = c1 * z;
-        basis[2] = -c1 * x;
-    }
-    if (degree > 1) {
-        const float xx = x * x, yy = y * y, zz = z * z;
-        basis[3] = c2[0] * x * y;
-        basis[4] = c2[1] * y * z;
-        basis[5] = c2[2] * (2.0f * zz - xx - yy);
-        basis[6] = c2[3] * x * z;
-        basis[7] = c2[4] * (xx - yy);
-        if (degree > 2) {
-            basis[8] = c3[0] * y * (3.0f * xx - yy);
-            basis[9] = c3[1] * x * y * z;
-            basis[10] = c3[2] * y * (4.0f * zz - xx - yy);
-            basis[11] = c3[3] * z * (2.0f * zz - 3.0f * xx - 3.0f * yy);
-            basis[12] = c3[4] * x * (4.0f * zz - xx - yy);
-            basis[13] = c3[5] * z * (xx - yy);
-            basis[14] = c3[6] * x * (xx - 3.0f * yy);
-        }
-    }
+    constexpr float c0 = 0.28209479177387814f;
+    const std::array<float, 15> basis = shBasis(degree, d);
     const int k_count = (degree + 1) * (degree + 1) - 1;
     Eigen::Vector3f colour;
     for (int c = 0; c < 3; ++c) {

@@ -47,6 +47,9 @@ std::string row(const std::string& name, const std::string& value) {
 }
 
 Eigen::Vector3d upAxis(const nlohmann::json& doc) {
+    // Files read into the world frame (the document records how) are +y up; older documents say
+    // their target frame's up in the anchor.
+    if (doc.contains("target") && doc["target"].is_object() && doc["target"].contains("import")) return Eigen::Vector3d::UnitY();
     const std::string up = doc.contains("anchor") ? doc["anchor"].value("up_axis", std::string("+y")) : std::string("+y");
     if (up == "+z") return Eigen::Vector3d::UnitZ();
     if (up == "-y") return -Eigen::Vector3d::UnitY();
@@ -223,7 +226,12 @@ ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInp
         const auto& f = doc.at(which);
         page << row(std::string(which == std::string("source") ? "Source" : "Target"),
                     escape(f.value("path", std::string())) + "<br><small>" + escape(f.value("format", std::string())) + ", " +
-                        escape(f.value("kind", std::string())) + ", " + escape(f.value("content_hash", std::string())) + "</small>");
+                        escape(f.value("kind", std::string())) + ", " + escape(f.value("content_hash", std::string())) +
+                        (f.contains("import") && f["import"].is_object()
+                             ? "<br>read as " + escape(f["import"].value("units", std::string("m"))) + ", up " +
+                                   escape(f["import"].value("up_axis", std::string("+y"))) + " (" + escape(f["import"].value("up_reason", std::string())) + ")"
+                             : std::string()) +
+                        "</small>");
     }
     if (doc.contains("counts")) {
         const auto& c = doc.at("counts");

@@ -48,10 +48,14 @@ struct AssetInfo {
     std::string convention;
     std::optional<double> mean_opacity;
     LengthUnit units = LengthUnit::Metres;
-    std::string up_axis;
+    std::string up_axis;         // as the file or format states it
+    std::string world_up;        // the file's axis taken as up by loadIntoWorld; "" for a raw load
+    std::string world_up_reason;
+    std::size_t textures = 0;    // meshes: embedded or referenced images read
     std::vector<std::string> warnings;
 };
 
+// Bounds are of the data as loaded: in the world frame (metres, +y up) after io::loadIntoWorld.
 AssetInfo describe(const std::string& path, const io::LoadResult& loaded);
 nlohmann::json toJson(const AssetInfo& info);
 std::string toText(const AssetInfo& info);

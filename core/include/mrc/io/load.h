@@ -13,6 +13,10 @@ namespace mrc::io {
 struct LoadOptions {
     std::string format;                 // importer name; empty = detect
     plugin::ParameterValues options;    // the importer's own parameters
+    // The file's axis that points up, for loadIntoWorld (mrc/io/world_import.h): "auto" (what the
+    // file or its format states, else a guess from the shape) or "+x" ... "-z". Not an importer's
+    // parameter: every format takes it, as the read option "up".
+    std::string up = "auto";
 };
 
 struct LoadResult {
@@ -21,6 +25,12 @@ struct LoadResult {
     ReadReport report;
     LengthUnit units = LengthUnit::Metres;
     std::string up_axis;  // as the format or file states it; "" when unknown
+    bool up_axis_by_format = false;  // up_axis is the format's convention (glTF's +y), not the file's own word
+    // Set by loadIntoWorld: what took the file's coordinates into the world frame (scale by the
+    // units, turn the up axis to +y), the up axis taken and why. Identity and "" after load().
+    Transform import_transform;
+    std::string world_up;
+    std::string world_up_reason;
 };
 
 // The importer that reads `path` best; throws FileError when none recognises it.

@@ -13,7 +13,8 @@ namespace mrc::io {
 
 struct MeshFileFacts {
     std::optional<LengthUnit> stated_units;  // from the file (glTF: metres; FBX/DAE metadata), if any
-    std::string up_axis;                     // "y", "z", ... as the format or file states; "" unknown
+    std::string up_axis;                     // "+y", "-z", ... as the format or file states; "" unknown
+    bool up_axis_by_format = false;          // the format's convention (glTF), not the file's statement
     std::string source_format;               // assimp's name for the format
 };
 

@@ -29,7 +29,8 @@ struct ImportResult {
     AssetData data;
     io::ReadReport report;
     LengthUnit units = LengthUnit::Metres;
-    std::string up_axis;  // "y", "z" when the format or file states it; "" when unknown
+    std::string up_axis;  // "+y", "-z", ... when the format or file states it; "" when unknown
+    bool up_axis_by_format = false;  // up_axis is the format's convention, not the file's own statement
 };
 
 class Importer : public Component {

@@ -53,4 +53,9 @@ void validate(const std::string& component, const std::vector<ParameterSpec>& sp
 ParameterValue parseParameterValue(const ParameterSpec& spec, const std::string& text);
 std::string formatParameterValue(const ParameterValue& value);
 
+// "name=value" pairs checked against a component's specs; throws ParameterError naming the
+// component and, for an unknown name, listing the ones it takes.
+ParameterValues parseParameterPairs(const std::vector<std::string>& pairs, const std::vector<ParameterSpec>& specs,
+                                    const std::string& component);
+
 }  // namespace mrc::plugin

@@ -3,7 +3,7 @@
 // in Unity's left-handed convention, a plain 4x4 text file, and reading any of them back.
 #pragma once
 
-#include "mrc/io/load.h"
+#include "mrc/io/world_import.h"
 #include "mrc/registration/pipeline.h"
 
 #include <nlohmann/json_fwd.hpp>
@@ -21,8 +21,22 @@ struct AnchorFrame {
     std::string up_axis = "+y";       // of the target frame: "+y" (OpenXR, Quest), "+z", "-y" (RDF captures)
 };
 
-// Path, content hash, importer and kind of an input file, as the document records them.
+// How a file came into the world frame (io::loadIntoWorld): units, up axis and why, and the
+// import transform (file coordinates to world).
+nlohmann::json importFacts(const io::ImportFrame& frame);
+
+// Path, content hash, importer, kind and `import` (importFacts) of an input file, as the document
+// records them.
 nlohmann::json fileFacts(const std::string& path, const io::LoadResult& loaded);
+
+// How to read a document's input file again as it was read for the registration: its recorded
+// up axis, and its units where the file's importer takes a units option.
+io::LoadOptions loadOptionsFromFacts(const std::string& path, const nlohmann::json& file_facts);
+
+// Adds `file_frame_transform`: the result's transform between the two files' own coordinates,
+// target_import⁻¹ · transform · source_import (what a tool that reads the files as they are, with
+// no unit scaling or up turn, needs). Does nothing when the document lacks either file's import.
+void addFileFrameTransform(nlohmann::json& document);
 
 // The complete result document: toJson(result, params) plus `anchor`, `handedness` ("right"),
 // `unity` (the transform in Unity's left-handed, z-flipped convention), `methods` and
@@ -32,15 +46,17 @@ nlohmann::json anchoredDocument(const RegistrationResult& result, const Pipeline
                                 const nlohmann::json& source_facts, const nlohmann::json& target_facts);
 
 // Unity is left-handed with +y up and +z forward: the right-handed transform conjugated by the z
-// mirror S = diag(1, 1, -1): M' = S M S. Gives matrix_row_major, quaternion_xyzw (Unity's order),
-// position_m and scale.
+// mirror S = diag(1, 1, -1): M' = S M S. Gives schema, handedness "left", matrix_row_major,
+// quaternion_xyzw (Unity's order), position_m and scale; readTransformFile mirrors it back.
 nlohmann::json unityTransformJson(const Transform& transform);
 
 // "r00 r01 r02 r03\n..." four rows, full precision, with a comment line saying what it maps.
 std::string matrixText(const Transform& transform, const std::string& comment = "");
 
-// Reads a transform from a result document (its `transform`), a bare transform object, or a 4x4
-// text matrix; throws FileError naming the file and line.
+// Reads a transform from a result document (its `transform`), a bare transform object (a Unity
+// one, handedness "left", mirrored back into the right-handed world), or a 4x4 text matrix, so
+// that every file an export writes places the model where the export had it. Throws FileError
+// naming the file and line.
 Transform readTransformFile(const std::string& path);
 
 // A result document read back (what toJson / anchoredDocument wrote): the result without the

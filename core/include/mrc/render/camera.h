@@ -30,6 +30,11 @@ Eigen::Matrix4d perspectiveFromFov(double angle_left, double angle_right, double
                                    double far_m);
 Eigen::Matrix4d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up);
 
+// The default view of every tool (the studio's Iso view, `render`'s auto camera, the reports):
+// from front-above-right in the world's +y-up frame, 50° vertical field of view.
+inline Eigen::Vector3d defaultViewDirection() { return Eigen::Vector3d(0.45, 0.35, 0.82).normalized(); }
+constexpr double kDefaultFovYDeg = 50.0;
+
 // A camera that frames `bounds` from the front-above diagonal at a 50 degree vertical FOV, with
 // `up` up (-y for RDF captures such as INRIA PLY files).
 View autoView(const Eigen::AlignedBox3d& bounds, int width, int height, const Eigen::Vector3d& up = Eigen::Vector3d::UnitY());

@@ -7,29 +7,6 @@
 
 namespace mrc::cli {
 
-namespace {
-
-// "name=value" pairs checked against a component's parameter specs.
-plugin::ParameterValues parseOptions(const std::vector<std::string>& pairs, const std::vector<plugin::ParameterSpec>& specs,
-                                     const std::string& component) {
-    plugin::ParameterValues values;
-    for (const auto& pair : pairs) {
-        const auto equals = pair.find('=');
-        if (equals == std::string::npos) throw ParameterError("option '" + pair + "' must be name=value");
-        const std::string name = pair.substr(0, equals);
-        const auto spec = std::find_if(specs.begin(), specs.end(), [&](const auto& s) { return s.name == name; });
-        if (spec == specs.end()) {
-            std::string known;
-            for (const auto& s : specs) known += (known.empty() ? "" : ", ") + s.name;
-            throw ParameterError(component + " has no option '" + name + "'" +
-                                 (known.empty() ? " (it takes none)" : " (options: " + known + ")"));
-        }
-        values.set(name, plugin::parseParameterValue(*spec, pair.substr(equals + 1)));
-    }
-    return values;
-}
-
-}  // namespace
 
 void addConvertCommand(CLI::App& app, Context& context) {
     auto* command = app.add_subcommand("convert", "Convert between formats (splats, point clouds)");
@@ -52,7 +29,7 @@ void addConvertCommand(CLI::App& app, Context& context) {
             const auto importer = load.format.empty() ? io::detectImporter(args->input) : registry.importer(load.format);
             if (!importer) throw ParameterError("no importer named '" + load.format + "'");
             load.format = importer->name();
-            load.options = parseOptions(args->in_options, importer->parameters(), "importer '" + importer->name() + "'");
+            load.options = plugin::parseParameterPairs(args->in_options, importer->parameters(), "importer '" + importer->name() + "'");
             const io::LoadResult loaded = io::load(args->input, load);
             for (const auto& warning : loaded.report.warnings) context.err << "mrcompare: warning: " << warning << "\n";
 
@@ -76,7 +53,7 @@ void addConvertCommand(CLI::App& app, Context& context) {
                     throw ParameterError(args->output + ": no exporter writes a " + toString(kindOf(loaded.data)) + " as '." +
                                          io::extensionOf(args->output) + "'");
             }
-            const auto out_options = parseOptions(args->out_options, out_specs, "exporter '" + exporter_name + "'");
+            const auto out_options = plugin::parseParameterPairs(args->out_options, out_specs, "exporter '" + exporter_name + "'");
             io::save(args->output, loaded.data, exporter_name, out_options);
             const inspect::AssetInfo info = inspect::describe(args->output, io::load(args->output));
             if (context.json) {

@@ -1,5 +1,6 @@
 // mrcompare demo: the main job on the built-in sample scene (what `./mrc demo` runs).
 #include "../command.h"
+#include "mrc/io/world_import.h"
 #include "mrc/eval/controlled_bench.h"
 #include "mrc/inspect/asset_info.h"
 #include "mrc/registration/pipeline.h"
@@ -32,14 +33,14 @@ void addDemoCommand(CLI::App& app, Context& context) {
             const double generate_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
             // Inspect what was written by reading it back, as a user's files would be.
-            const inspect::AssetInfo scan = inspect::describe(files.scan, io::load(files.scan));
-            const inspect::AssetInfo reconstruction = inspect::describe(files.reconstruction, io::load(files.reconstruction));
+            const inspect::AssetInfo scan = inspect::describe(files.scan, io::loadIntoWorld(files.scan));
+            const inspect::AssetInfo reconstruction = inspect::describe(files.reconstruction, io::loadIntoWorld(files.reconstruction));
             const Transform& truth = scene.reconstruction_to_scan;
             const double angle_deg = truth.rotation().angularDistance(Eigen::Quaterniond::Identity()) * 180.0 / M_PI;
 
             // The main job: register the reconstruction to the scan and compare with the truth.
             const registration::PipelineParams pipeline = registration::preset("paper-realworld");
-            const io::LoadResult source = io::load(files.reconstruction), target = io::load(files.scan);
+            const io::LoadResult source = io::loadIntoWorld(files.reconstruction), target = io::loadIntoWorld(files.scan);
             const registration::RegistrationResult result =
                 registration::registerAssets(source.data, std::get<PointCloud>(target.data), pipeline);
             // The full document, as the studio exports it; paths relative to the document's folder.

@@ -1,6 +1,6 @@
 // mrcompare register SOURCE TARGET: the registration pipeline from the command line.
 #include "../command.h"
-#include "mrc/io/load.h"
+#include "mrc/io/world_import.h"
 #include "mrc/model/apply_transform.h"
 #include "mrc/registration/pipeline.h"
 #include "mrc/util/atomic_file.h"
@@ -24,6 +24,7 @@ void addRegisterCommand(CLI::App& app, Context& context) {
     auto* command = app.add_subcommand("register", "Register a reconstruction (source) to a scan (target)");
     struct Arguments {
         std::string source, target, preset = "paper-realworld", coarse, fine, tau, density, initial, out, aligned;
+        std::vector<std::string> source_options, target_options;
         double radius = -1, voxel = -1, noise_bound = -1, normal_radius = -1, fpfh_radius = -1, ratio = -1, fine_voxel = -1,
                max_correspondence = -1, fitness_distance = -1;
         bool no_mutual = false;
@@ -49,6 +50,8 @@ void addRegisterCommand(CLI::App& app, Context& context) {
     command->add_option("--ratio", a->ratio, "Feature ratio test threshold in (0, 1]; 1 turns it off");
     command->add_flag("--no-mutual", a->no_mutual, "Keep matches that are not mutual nearest neighbours");
     command->add_option("--initial", a->initial, "Initial source-to-target transform (JSON or 4x4 text), for --coarse none");
+    command->add_option("--source-option", a->source_options, "Read option for the source, name=value: up=+z, units=mm (repeatable)");
+    command->add_option("--target-option", a->target_options, "Read option for the target, name=value: up=+z, units=mm (repeatable)");
     command->add_option("--out", a->out, "Write the result JSON here (schema mrcompare.registration/1)");
     command->add_option("--aligned", a->aligned, "Write the source moved into the target frame here");
     command->callback([&context, a] {
@@ -124,8 +127,13 @@ void addRegisterCommand(CLI::App& app, Context& context) {
                                          std::string(registration::toString(params.coarse)) + ", searches without one)");
             }
 
-            const io::LoadResult source = io::load(a->source);
-            const io::LoadResult target = io::load(a->target);
+            // Both in the world frame (metres, +y up), as the studio reads them: the transform places
+            // the source there; file_frame_transform in the document is the same between the files' own axes.
+            const io::LoadResult source = io::loadIntoWorld(a->source, io::loadOptionsFromText(a->source, a->source_options));
+            const io::LoadResult target = io::loadIntoWorld(a->target, io::loadOptionsFromText(a->target, a->target_options));
+            if (!context.json)
+                for (const auto* loaded : {&source, &target})
+                    for (const auto& warning : loaded->report.warnings) context.err << "mrcompare: warning: " << warning << "\n";
             const PointCloud* target_cloud = std::get_if<PointCloud>(&target.data);
             PointCloud target_points;
             if (!target_cloud) {  // a mesh or splats as target: register against its vertices / centres
@@ -137,6 +145,7 @@ void addRegisterCommand(CLI::App& app, Context& context) {
             nlohmann::json document = registration::toJson(result, params);
             document["source"] = registration::fileFacts(a->source, source);
             document["target"] = registration::fileFacts(a->target, target);
+            registration::addFileFrameTransform(document);
             if (!a->out.empty())
                 writeFileAtomically(a->out, [&](std::ostream& out) { out << document.dump(2) << "\n"; });
             if (!a->aligned.empty()) {
@@ -155,8 +164,11 @@ void addRegisterCommand(CLI::App& app, Context& context) {
                             << " mm, inlier RMSE " << result.inlier_rmse_m * 1000 << " mm\n"
                             << "  rotation (w x y z) " << q[0] << " " << q[1] << " " << q[2] << " " << q[3]
                             << ", translation " << t.x() << " " << t.y() << " " << t.z() << " m\n"
-                            << "  correspondences " << result.correspondences << ", max clique " << result.tls.max_clique
-                            << ", τ " << std::setprecision(6) << result.tau_used << std::setprecision(3) << "\n  time";
+                            << "  correspondences " << result.correspondences << ", max clique " << result.tls.max_clique;
+                // τ filters splats only: a mesh or point cloud source has none to apply.
+                if (std::holds_alternative<GaussianCloud>(source.data)) context.out << ", τ " << std::setprecision(6) << result.tau_used;
+                else context.out << ", τ n/a (not splats)";
+                context.out << std::setprecision(3) << "\n  time";
                 for (const auto& s : result.timings) context.out << " " << s.stage << " " << s.seconds << " s,";
                 context.out << " total " << result.total_seconds << " s\n";
                 for (const auto& reason : result.validity.reasons) context.out << "  note: " << reason << "\n";

@@ -2,7 +2,7 @@
 // or the CPU reference, from an automatic or given camera.
 #include "../command.h"
 #include "mrc/io/image.h"
-#include "mrc/io/load.h"
+#include "mrc/io/world_import.h"
 #include "mrc/model/scene.h"
 #include "mrc/render/cpu_rasterizer.h"
 #include "mrc/render/gl_context.h"
@@ -50,12 +50,13 @@ render::SplatStyle styleFor(const std::string& mode, const GaussianCloud& cloud)
 void addRenderCommand(CLI::App& app, Context& context) {
     auto* command = app.add_subcommand("render", "Render 3DGS files, meshes and point clouds to a PNG (GPU through headless OpenGL, or the CPU reference)");
     struct Arguments {
-        std::vector<std::string> files, reveal;
+        std::vector<std::string> files, reveal, read_options;
         std::vector<double> slider;
         std::string slider_texture, transform;
         float lambda = 0.0f;
         std::string camera = "auto", size = "1280x720", mode = "sh", out;
-        std::vector<float> background{0.0f, 0.0f, 0.0f};
+        // A neutral mid grey: black-clad subjects and white walls both stand out from it.
+        std::vector<float> background{0.4f, 0.4f, 0.4f};
         bool cpu = false;
     };
     auto a = std::make_shared<Arguments>();
@@ -64,7 +65,8 @@ void addRenderCommand(CLI::App& app, Context& context) {
         ->capture_default_str();
     command->add_option("--size", a->size, "Image size WIDTHxHEIGHT")->capture_default_str();
     command->add_option("--mode", a->mode, "Colour: sh (as captured), rho (anisotropy map), tint")->capture_default_str();
-    command->add_option("--background", a->background, "Background colour r,g,b in 0..1")->delimiter(',')->expected(3);
+    command->add_option("--background", a->background, "Background colour r,g,b in 0..1 (default 0.4,0.4,0.4, a neutral grey)")->delimiter(',')->expected(3);
+    command->add_option("--read-option", a->read_options, "Importer option name=value for every file, e.g. up=+z or units=mm (repeatable)");
     command->add_flag("--cpu", a->cpu, "Use the CPU reference rasteriser instead of OpenGL");
     command->add_option("--transform", a->transform, "Place the first file by this transform (a registration result, "
                                                      "transform JSON or 4x4 text), e.g. into its scan's frame");
@@ -81,13 +83,11 @@ void addRenderCommand(CLI::App& app, Context& context) {
                 throw ParameterError("--background components must lie in 0..1");
             std::vector<io::LoadResult> assets;
             Eigen::AlignedBox3d bounds;
-            bool y_down = false;
             const std::size_t revealed_from = a->files.size();
             std::vector<std::string> all_files = a->files;
             all_files.insert(all_files.end(), a->reveal.begin(), a->reveal.end());
             if (!a->reveal.empty() && a->slider.empty()) throw ParameterError("--reveal needs --slider (it shows only through it)");
-            // The first file may be placed by --transform: as the renderer's model transform, so
-            // that its SH stay in their own frame; the camera frames the placed bounds.
+            // Every file comes into the world frame (metres, +y up) as the studio reads it.
             // Placements: a scene JSON (mrcompare's project scene) brings its assets with their
             // transforms; --transform places the first file. Placements become the renderer's
             // model transforms, so splat SH stay in their own frame; the camera frames the placed bounds.
@@ -106,13 +106,14 @@ void addRenderCommand(CLI::App& app, Context& context) {
                     for (const Asset& asset : scene.assets()) {
                         std::filesystem::path path = asset.path;
                         if (path.is_relative()) path = std::filesystem::path(file).parent_path() / path;
-                        assets.push_back(io::load(path.string()));
+                        assets.push_back(io::loadIntoWorld(path.string(), io::loadOptionsFromText(path.string(), a->read_options)));
                         placements.push_back(asset.import_transform);
                         revealed.push_back(f >= revealed_from);
                     }
                     continue;
                 }
-                assets.push_back(io::load(file));
+                assets.push_back(io::loadIntoWorld(file, io::loadOptionsFromText(file, a->read_options)));
+                for (const auto& warning : assets.back().report.warnings) context.err << "mrcompare: warning: " << warning << "\n";
                 placements.push_back(f == 0 && !a->transform.empty() ? readTransformFile(a->transform) : Transform{});
                 revealed.push_back(f >= revealed_from);
             }
@@ -120,7 +121,6 @@ void addRenderCommand(CLI::App& app, Context& context) {
                 Eigen::AlignedBox3d own;
                 if (const auto* cloud = std::get_if<GaussianCloud>(&assets[k].data)) {
                     for (std::size_t i = 0; i < cloud->size(); ++i) own.extend(cloud->mean(i).cast<double>());
-                    y_down = y_down || (k == 0 && placements[0].matrix().isIdentity() && cloud->convention == AxisConvention::RDF);
                 } else if (const auto* mesh = std::get_if<TriangleMesh>(&assets[k].data)) {
                     for (std::size_t i = 0; i < mesh->vertexCount(); ++i) own.extend(mesh->vertex(i).cast<double>());
                 } else {
@@ -133,8 +133,7 @@ void addRenderCommand(CLI::App& app, Context& context) {
             }
             render::View view;
             if (a->camera == "auto") {
-                // INRIA PLY and the SPZ reader's output are RDF (y down): look at them upright.
-                view = render::autoView(bounds, width, height, Eigen::Vector3d(0.0, y_down ? -1.0 : 1.0, 0.0));
+                view = render::autoView(bounds, width, height, Eigen::Vector3d::UnitY());
             } else {
                 std::string text = a->camera;
                 if (!text.empty() && text.front() != '{') text = readTextFile(a->camera);
@@ -149,9 +148,12 @@ void addRenderCommand(CLI::App& app, Context& context) {
             const auto start = std::chrono::steady_clock::now();
             render::RenderImage image;
             std::string device = "CPU reference";
-            std::size_t splats = 0;
-            for (const auto& asset : assets)
+            std::size_t splats = 0, points = 0, vertices = 0;
+            for (const auto& asset : assets) {
                 if (const auto* cloud = std::get_if<GaussianCloud>(&asset.data)) splats += cloud->size();
+                else if (const auto* mesh = std::get_if<TriangleMesh>(&asset.data)) vertices += mesh->vertexCount();
+                else points += std::get<PointCloud>(asset.data).size();
+            }
             // Without GL (no EGL or no GL 4.3 here), one 3DGS file falls back to the CPU reference.
             std::unique_ptr<render::HeadlessGlContext> gl;
             if (!a->cpu) {
@@ -204,10 +206,20 @@ void addRenderCommand(CLI::App& app, Context& context) {
             render::writePng(a->out, image);
             if (context.json)
                 context.out << nlohmann::json{{"out", a->out}, {"width", width}, {"height", height}, {"splats", splats},
-                                              {"device", device}, {"seconds", seconds}}.dump(2) << "\n";
-            else
-                context.out << assets.size() << (assets.size() == 1 ? " asset (" : " assets (") << splats << " splats) rendered at " << width << "x" << height << " on " << device << " in " << seconds
+                                              {"points", points}, {"mesh_vertices", vertices}, {"device", device}, {"seconds", seconds}}.dump(2) << "\n";
+            else {
+                // What was drawn, naming only the kinds present: "1 asset (152746 splats)", "2 assets (90854 splats, 12000 points)".
+                std::string what;
+                const auto add = [&](std::size_t n, const char* noun) {
+                    if (n) what += (what.empty() ? "" : ", ") + std::to_string(n) + " " + noun;
+                };
+                add(splats, "splats");
+                add(points, "points");
+                add(vertices, "mesh vertices");
+                if (what.empty()) what = "nothing to draw";
+                context.out << assets.size() << (assets.size() == 1 ? " asset (" : " assets (") << what << ") rendered at " << width << "x" << height << " on " << device << " in " << seconds
                             << " s -> " << a->out << "\n";
+            }
             return 0;
         };
     });

@@ -2,6 +2,7 @@
 // window. The HTML and its pictures come from core (offscreen rendering); the PDF is Qt's printing
 // of that page, done by mrcompare-pdf beside this program (built with the studio).
 #include "../command.h"
+#include "mrc/io/world_import.h"
 #include "mrc/io/load.h"
 #include "mrc/report/registration_report.h"
 #include "mrc/util/error.h"
@@ -97,7 +98,10 @@ void addReportCommand(CLI::App& app, Context& context) {
                 fs::path path = doc[which]["path"].get<std::string>();
                 if (path.is_relative()) path = fs::path(a->result).parent_path() / path;
                 try {
-                    loaded.push_back(io::load(path.string()));
+                    // A document from before the world frame (no `import`) relates the files' own coordinates.
+                    loaded.push_back(doc[which].contains("import")
+                                         ? io::loadIntoWorld(path.string(), registration::loadOptionsFromFacts(path.string(), doc[which]))
+                                         : io::load(path.string()));
                     if (doc[which].contains("content_hash") && contentHashOfFile(path.string()) != doc[which]["content_hash"].get<std::string>())
                         inputs.notes.push_back(std::string("the ") + which + " file " + path.string() + " changed since the registration");
                     (std::string(which) == "source" ? inputs.source : inputs.target) = &loaded.back().data;

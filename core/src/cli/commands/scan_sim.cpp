@@ -1,8 +1,7 @@
 // mrcompare scan-sim MESH --out SCAN.ply: the simulated Quest 3 depth scanner walking through a room.
 #include "../command.h"
-#include "mrc/io/load.h"
+#include "mrc/io/world_import.h"
 #include "mrc/io/ply_formats.h"
-#include "mrc/model/apply_transform.h"
 #include "mrc/sim/depth_scanner.h"
 #include "mrc/sim/procedural_scene.h"
 #include "mrc/util/error.h"
@@ -16,19 +15,22 @@ namespace mrc::cli {
 void addScanSimCommand(CLI::App& app, Context& context) {
     auto* command = app.add_subcommand("scan-sim", "Simulate a Quest 3-like depth scan of a room mesh along a walk");
     struct Arguments {
-        std::string mesh, scene, scene_mesh, out, up = "y";
+        std::string mesh, scene, scene_mesh, out, up = "auto";
+        std::vector<std::string> read_options;
         double duration_s = 20.0, eye_height_m = 1.6, speed = 0.5;
         std::uint64_t seed = 1;
         int resolution = sim::DepthScannerParams{}.resolution;
         bool unity = false;
     };
     auto a = std::make_shared<Arguments>();
-    command->add_option("mesh", a->mesh, "Room mesh (OBJ, GLB, PLY, ...), metres");
+    command->add_option("mesh", a->mesh, "Room mesh (OBJ, GLB, PLY, ...); brought into metres, +y up as everywhere");
     command->add_option("--scene", a->scene, "A built-in procedural room instead of a mesh: closet, bedroom, office, kitchen, "
                                              "studio, lab, lounge or hall (the seed varies its furniture)");
     command->add_option("--scene-mesh", a->scene_mesh, "Also write the procedural room's vertices here (PLY)");
     command->add_option("--out", a->out, "Scan to write (PLY)")->required();
-    command->add_option("--up", a->up, "The mesh's up axis: y or z")->capture_default_str();
+    command->add_option("--up", a->up, "The mesh's up axis: auto (as the file, its format or a room's shape says), +y, -y, +z, -z, +x, -x")
+        ->capture_default_str();
+    command->add_option("--read-option", a->read_options, "Importer option name=value, e.g. units=mm (repeatable)");
     command->add_option("--duration", a->duration_s, "Length of the walk, s (one scan every 0.15 s)")->capture_default_str();
     command->add_option("--eye-height", a->eye_height_m, "Height of the headset above the floor, m")->capture_default_str();
     command->add_option("--speed", a->speed, "Walking speed, m/s")->capture_default_str();
@@ -37,28 +39,24 @@ void addScanSimCommand(CLI::App& app, Context& context) {
     command->add_flag("--unity", a->unity, "Write Unity's left-handed axes (z negated)");
     command->callback([&context, a] {
         context.action = [&context, a] {
-            if (a->up != "y" && a->up != "z") throw ParameterError("--up must be y or z");
             if (a->mesh.empty() == a->scene.empty()) throw ParameterError("give either a mesh file or --scene NAME");
             io::LoadResult loaded{TriangleMesh{}, "procedural", {}, LengthUnit::Metres};
-            if (!a->scene.empty()) loaded.data = sim::proceduralScene(a->scene, a->seed);
-            else loaded = io::load(a->mesh);
+            if (!a->scene.empty()) {
+                loaded.data = sim::proceduralScene(a->scene, a->seed);  // metres, +y up already
+            } else {
+                io::LoadOptions options = io::loadOptionsFromText(a->mesh, a->read_options);
+                if (a->up != "auto") options.up = a->up.size() == 1 ? "+" + a->up : a->up;  // "z" as before: +z
+                loaded = io::loadIntoWorld(a->mesh, options);
+                for (const auto& warning : loaded.report.warnings) context.err << "mrcompare: warning: " << warning << "\n";
+            }
             const auto* mesh_in = std::get_if<TriangleMesh>(&loaded.data);
             if (!mesh_in) throw ParameterError(a->mesh + ": the scanner needs a mesh, not a " + toString(kindOf(loaded.data)));
-            TriangleMesh mesh = *mesh_in;
+            const TriangleMesh& mesh = *mesh_in;
             if (!a->scene_mesh.empty()) {
                 PointCloud vertices;
                 vertices.positions = mesh.vertices;
                 vertices.normals = mesh.normals;
                 io::writePlyPointCloud(a->scene_mesh, vertices);
-            }
-            if (loaded.units != LengthUnit::Metres) {
-                const double s = metresPerUnit(loaded.units);
-                for (float& v : mesh.vertices) v = static_cast<float>(v * s);
-            }
-            if (a->up == "z") {  // into the scanner's y-up world: (x, y, z) -> (x, z, -y)
-                Eigen::Matrix3d basis;
-                basis << 1, 0, 0, 0, 0, 1, 0, -1, 0;
-                applyTransform(mesh, Transform::fromQuaternionTranslation(Eigen::Quaterniond(basis), Eigen::Vector3d::Zero()));
             }
             Eigen::AlignedBox3d bounds;
             for (std::size_t i = 0; i < mesh.vertexCount(); ++i) bounds.extend(mesh.vertex(i).cast<double>());

@@ -1,0 +1,150 @@
+#include "mrc/io/world_import.h"
+
+#include "mrc/model/apply_transform.h"
+#include "mrc/util/error.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+namespace mrc::io {
+namespace {
+
+std::string metres(double m) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f m", m);
+    return text;
+}
+
+}  // namespace
+
+bool upAxisFromShape(const FloatArray& xyz, double metres_per_unit, UpAxis& up, std::string& reason) {
+    const std::size_t n = xyz.size() / 3;
+    if (n < 8) return false;
+    // Robust extents on at most 50 000 points: stray points (a splat floater, a LiDAR hit far out)
+    // must not decide which way is up.
+    const std::size_t stride = std::max<std::size_t>(1, n / 50000);
+    std::array<double, 3> extent{};
+    for (int k = 0; k < 3; ++k) {
+        std::vector<float> values;
+        values.reserve(n / stride + 1);
+        for (std::size_t i = 0; i < n; i += stride)
+            if (std::isfinite(xyz[3 * i + k])) values.push_back(xyz[3 * i + k]);
+        if (values.size() < 8) return false;
+        const auto at = [&](double q) {
+            auto it = values.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(values.size() - 1));
+            std::nth_element(values.begin(), it, values.end());
+            return static_cast<double>(*it);
+        };
+        const double lo = at(0.02), hi = at(0.98);
+        extent[k] = (hi - lo) * metres_per_unit;
+    }
+    std::array<int, 3> order{0, 1, 2};
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return extent[a] < extent[b]; });
+    // A room or a site: 3 m or more across, and its height plainly its smallest side.
+    if (extent[order[2]] < 3.0 || !(extent[order[0]] < 0.5 * extent[order[1]])) return false;
+    up = order[0] == 0 ? UpAxis::PosX : order[0] == 1 ? UpAxis::PosY : UpAxis::PosZ;
+    const char axis = "xyz"[order[0]];
+    reason = "guessed from the shape: " + metres(extent[order[0]]) + " along " + axis + " against " + metres(extent[order[1]]) +
+             " and " + metres(extent[order[2]]) + " (a room lies flat); set up=+y to keep the file's axes";
+    return true;
+}
+
+ImportFrame importFrameOf(const LoadResult& loaded) {
+    return {loaded.units, loaded.world_up.empty() ? std::string("+y") : loaded.world_up, loaded.world_up_reason, loaded.import_transform};
+}
+
+UpDecision decideUpAxis(const LoadResult& loaded, const std::string& choice) {
+    UpDecision d;
+    if (!choice.empty() && choice != "auto") {
+        d.up = upAxisFromString(choice);
+        d.reason = std::string("as chosen (up=") + toString(d.up) + ")";
+        return d;
+    }
+    if (!loaded.up_axis.empty() && !loaded.up_axis_by_format) {
+        d.up = upAxisFromString(loaded.up_axis);
+        d.reason = std::string("the file states ") + toString(d.up);
+        return d;
+    }
+    if (const auto* splats = std::get_if<GaussianCloud>(&loaded.data)) {
+        switch (splats->convention) {
+            case AxisConvention::RDF:
+                d.up = UpAxis::NegY;
+                d.reason = "3DGS in COLMAP's camera axes (RDF): y points down";
+                break;
+            case AxisConvention::RUB:
+            case AxisConvention::Unity:
+                d.reason = std::string("the format's axes (") + toString(splats->convention) + "): y points up";
+                break;
+            case AxisConvention::Unknown: d.reason = "no statement: +y, as the world"; break;
+        }
+        return d;
+    }
+    if (upAxisFromShape(positionsOf(loaded.data), metresPerUnit(loaded.units), d.up, d.reason)) {
+        if (!loaded.up_axis.empty() && upAxisFromString(loaded.up_axis) != d.up)
+            d.reason += std::string(" (the format's convention says ") + toString(upAxisFromString(loaded.up_axis)) + ")";
+        d.guessed = true;
+        return d;
+    }
+    if (!loaded.up_axis.empty()) {
+        d.up = upAxisFromString(loaded.up_axis);
+        d.reason = std::string("the format's convention: ") + toString(d.up);
+        return d;
+    }
+    d.reason = "no statement: +y, as the world";
+    return d;
+}
+
+LoadResult loadIntoWorld(const std::string& path, const LoadOptions& options, const plugin::Registry& registry) {
+    LoadOptions own = options;
+    std::string choice = options.up;
+    // The studio keeps the choice with the importer's options: take it out before they are checked.
+    if (own.options.has("up")) {
+        const auto& value = own.options.all().at("up");
+        if (const auto* text = std::get_if<std::string>(&value)) choice = *text;
+        plugin::ParameterValues rest;
+        for (const auto& [name, v] : own.options.all())
+            if (name != "up") rest.set(name, v);
+        own.options = rest;
+    }
+    if (!choice.empty() && choice != "auto") upAxisFromString(choice);  // a wrong axis fails before the file is read
+    LoadResult loaded = load(path, own, registry);
+    const UpDecision up = decideUpAxis(loaded, choice);
+    loaded.import_transform = importTransform(loaded.units, up.up);
+    loaded.world_up = toString(up.up);
+    loaded.world_up_reason = up.reason;
+    if (up.guessed) loaded.report.warn(path + ": up axis " + toString(up.up) + ", " + up.reason);
+    if (!loaded.import_transform.isApprox(Transform{}, 0.0)) applyTransform(loaded.data, loaded.import_transform);
+    // The world's axes are OpenGL's: what a writer states for splats (PLY's "Vertical axis: y", SPZ's RUB).
+    if (auto* splats = std::get_if<GaussianCloud>(&loaded.data)) splats->convention = AxisConvention::RUB;
+    return loaded;
+}
+
+plugin::ParameterSpec upAxisParameterSpec() {
+    return {"up", plugin::ParameterType::Choice,
+            "The file's axis that points up: auto (what the file or its format states, else a guess from a room's shape, "
+            "else +y), or +x, -x, +y, -y, +z, -z",
+            "", std::string("auto"), {}, {}, {"auto", "+y", "-y", "+z", "-z", "+x", "-x"}};
+}
+
+LoadOptions loadOptionsFromText(const std::string& path, const std::vector<std::string>& pairs, const std::string& format,
+                                const plugin::Registry& registry) {
+    LoadOptions options;
+    options.format = format;
+    if (pairs.empty()) return options;
+    std::shared_ptr<const plugin::Importer> importer;
+    if (format.empty()) importer = detectImporter(path, registry);
+    else importer = registry.importer(format);
+    if (!importer) throw ParameterError("no importer named '" + format + "'");
+    auto specs = importer->parameters();
+    specs.push_back(upAxisParameterSpec());
+    const plugin::ParameterValues all = plugin::parseParameterPairs(pairs, specs, "importer '" + importer->name() + "'");
+    for (const auto& [name, value] : all.all()) {
+        if (name == "up") options.up = std::get<std::string>(value);
+        else options.options.set(name, value);
+    }
+    return options;
+}
+
+}  // namespace mrc::io
