@@ -7,13 +7,14 @@ set(CMAKE_AUTOMOC ON)
 # Everything but main() lives in a library the GUI tests link.
 add_library(mrc_studio_app STATIC
   app/main_window.cpp app/main_window.h
-  app/main_window_project.cpp app/main_window_results.cpp
+  app/main_window_project.cpp app/main_window_results.cpp app/main_window_assets.cpp app/main_window_layout.cpp
   app/language.cpp app/language.h
   app/asset_loader.cpp app/asset_loader.h
   scene/studio_asset.h
   scene/scene_tree.cpp scene/scene_tree.h
   scene/asset_panel.cpp scene/asset_panel.h
   widgets/parameter_editor.cpp widgets/parameter_editor.h
+  widgets/function_command.h
   viewport/vtk_viewport.cpp viewport/vtk_viewport.h
   viewport/splat_prop.cpp viewport/splat_prop.h
   viewport/asset_props.cpp viewport/asset_props.h

@@ -20,41 +20,64 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <string>
+
+namespace {
+
+// The command line, built once for the help-only path and once for the real one.
+struct Options {
+    QCommandLineOption language{"language", "User interface language (en, de, zh_CN).", "code"};
+    QCommandLineOption quit{"quit-after", "Quit after showing the window for this many milliseconds (for tests).", "ms"};
+    QCommandLineOption screenshot{"screenshot", "Load the files, render one frame of the viewport to this PNG and exit.", "png"};
+    QCommandLineOption size{"size", "Viewport size for --screenshot, WIDTHxHEIGHT.", "size", "1280x720"};
+    QCommandLineOption view{"view", "Camera for --screenshot: iso, top or front.", "view", "iso"};
+    QCommandLineOption transform{"transform", "Place the first file by this registration result, Unity transform or 4x4 matrix.", "file"};
+    QCommandLineOption project{"project", "Open this project (.mrcproj).", "file"};
+    QCommandLineOption autosave{"autosave-interval", "Autosave the session this often while it has changes (0: never).", "ms", "60000"};
+    QCommandLineOption autosave_dir{"autosave-dir", "Where autosaves go (default: the application data folder).", "folder"};
+    QCommandLineOption no_recovery{"no-recovery", "Do not offer to recover sessions that ended without closing."};
+
+    void addTo(QCommandLineParser& parser) const {
+        parser.setApplicationDescription("MR-Compare Studio: compare 3D reconstructions with the room they came from.");
+        parser.addHelpOption();
+        parser.addVersionOption();
+        for (const QCommandLineOption* o : {&language, &quit, &screenshot, &size, &view, &transform, &project, &autosave, &autosave_dir, &no_recovery})
+            parser.addOption(*o);
+        parser.addPositionalArgument("files", "Reconstructions and scans to open.", "[files...]");
+    }
+};
+
+void nameApplication() {
+    QCoreApplication::setOrganizationName("MR-Compare");
+    QCoreApplication::setApplicationName("MR-Compare Studio");
+    QCoreApplication::setApplicationVersion(QString::fromUtf8(mrc::kVersion));
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
+    // --help and --version need no display: answer them before the GUI (which aborts without one).
+    for (int i = 1; i < argc; ++i) {
+        const std::string arg = argv[i];
+        if (arg == "-h" || arg == "--help" || arg == "--help-all" || arg == "-v" || arg == "--version") {
+            QCoreApplication core(argc, argv);
+            nameApplication();
+            QCommandLineParser parser;
+            Options().addTo(parser);
+            parser.process(core);  // prints and exits
+            return 0;
+        }
+    }
     QApplication app(argc, argv);
-    QApplication::setOrganizationName("MR-Compare");
-    QApplication::setApplicationName("MR-Compare Studio");
-    QApplication::setApplicationVersion(QString::fromUtf8(mrc::kVersion));
-
+    nameApplication();
+    const Options options;
     QCommandLineParser parser;
-    parser.setApplicationDescription("MR-Compare Studio: compare 3D reconstructions with the room they came from.");
-    parser.addHelpOption();
-    parser.addVersionOption();
-    QCommandLineOption language_option("language", "User interface language (en, de, zh_CN).", "code");
-    QCommandLineOption quit_option("quit-after", "Quit after showing the window for this many milliseconds (for tests).",
-                                   "ms");
-    QCommandLineOption screenshot_option("screenshot", "Load the files, render one frame of the viewport to this PNG and exit.",
-                                         "png");
-    QCommandLineOption size_option("size", "Viewport size for --screenshot, WIDTHxHEIGHT.", "size", "1280x720");
-    QCommandLineOption view_option("view", "Camera for --screenshot: iso, top or front.", "view", "iso");
-    parser.addOption(language_option);
-    parser.addOption(quit_option);
-    parser.addOption(screenshot_option);
-    parser.addOption(size_option);
-    parser.addOption(view_option);
-    QCommandLineOption transform_option("transform", "Place the first file by this registration result or transform JSON.", "json");
-    parser.addOption(transform_option);
-    QCommandLineOption project_option("project", "Open this project (.mrcproj).", "file");
-    QCommandLineOption autosave_option("autosave-interval", "Autosave the session this often while it has changes (0: never).", "ms", "60000");
-    QCommandLineOption autosave_dir_option("autosave-dir", "Where autosaves go (default: the application data folder).", "folder");
-    QCommandLineOption no_recovery_option("no-recovery", "Do not offer to recover sessions that ended without closing.");
-    parser.addOption(project_option);
-    parser.addOption(autosave_option);
-    parser.addOption(autosave_dir_option);
-    parser.addOption(no_recovery_option);
-    parser.addPositionalArgument("files", "Reconstructions and scans to open.", "[files...]");
+    options.addTo(parser);
     parser.process(app);
+    const QCommandLineOption &language_option = options.language, &quit_option = options.quit, &screenshot_option = options.screenshot,
+                             &size_option = options.size, &view_option = options.view, &transform_option = options.transform,
+                             &project_option = options.project, &autosave_option = options.autosave,
+                             &autosave_dir_option = options.autosave_dir, &no_recovery_option = options.no_recovery;
 
     const QString language = parser.isSet(language_option) ? parser.value(language_option) : mrc::studio::preferredLanguage();
     if (language != "en" && !mrc::studio::applyLanguage(app, language))
@@ -78,6 +101,8 @@ int main(int argc, char** argv) {
             return 2;
         }
     }
+    // Automated runs never stop at a question.
+    if (parser.isSet(screenshot_option) || parser.isSet(quit_option)) window.setConfirmClose(false);
     if (parser.isSet(screenshot_option)) {
         // For automation and bug reports: one frame of the viewport, then exit.
         const QStringList size = parser.value(size_option).split('x');

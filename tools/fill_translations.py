@@ -255,6 +255,28 @@ PHRASES = {
         ("Einige Dateien dieses Projekts werden jetzt anders in das Weltkoordinatensystem gelesen (Einheiten oder Hochachse); "
          "ihre Platzierungen und Registrierungen wurden entsprechend umgerechnet.",
          "此项目中的部分文件现在以不同方式读入世界坐标系（单位或向上轴）；其放置和配准已相应转换。"),
+    "Main toolbar": ("Hauptwerkzeugleiste", "主工具栏"),
+    "&Panels": ("&Bereiche", "面板(&P)"),
+    "Register": ("Registrieren", "配准"),
+    "Register the chosen source to the chosen target (Registration panel)":
+        ("Die gewählte Quelle auf das gewählte Ziel registrieren (Registrierungsbereich)", "将所选源配准到所选目标（配准面板）"),
+    "Report": ("Bericht", "报告"),
+    "Write a PDF report of the selected (or last) registration":
+        ("Einen PDF-Bericht der gewählten (oder letzten) Registrierung schreiben", "为所选（或最后一次）配准生成 PDF 报告"),
+    "Report written to %1": ("Bericht geschrieben nach %1", "报告已写入 %1"),
+    "No PDF viewer could be started; the report is at %1":
+        ("Kein PDF-Betrachter ließ sich starten; der Bericht liegt unter %1", "无法启动 PDF 查看器；报告位于 %1"),
+    "Remove %1": ("%1 entfernen", "移除 %1"),
+    "Removed %1 from the scene (Edit > Undo brings it back)":
+        ("%1 aus der Szene entfernt (Bearbeiten > Rückgängig holt es zurück)", "已从场景中移除 %1（编辑 > 撤销可恢复）"),
+    "Put %1 back into the scene": ("%1 wieder in die Szene gesetzt", "已将 %1 放回场景"),
+    "Register first: the report is of a registration":
+        ("Zuerst registrieren: der Bericht gilt einer Registrierung", "请先配准：报告针对一次配准"),
+    "Unsaved changes": ("Ungespeicherte Änderungen", "未保存的更改"),
+    "This session has changes that are in no project. Save them as a project?":
+        ("Diese Sitzung hat Änderungen, die in keinem Projekt stehen. Als Projekt speichern?", "此会话有尚未保存到任何项目的更改。是否另存为项目？"),
+    "Save the changes to %1?": ("Änderungen an %1 speichern?", "保存对 %1 的更改？"),
+    "Remove from the scene": ("Aus der Szene entfernen", "从场景中移除"),
 }
 
 LANGUAGES = {"de": 0, "zh_CN": 1}

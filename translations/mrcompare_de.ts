@@ -575,6 +575,66 @@ Vergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.</translat
         <source>Some files of this project now read into the world frame differently (units or up axis); their placements and registrations were converted to match.</source>
         <translation>Einige Dateien dieses Projekts werden jetzt anders in das Weltkoordinatensystem gelesen (Einheiten oder Hochachse); ihre Platzierungen und Registrierungen wurden entsprechend umgerechnet.</translation>
     </message>
+    <message>
+        <source>Main toolbar</source>
+        <translation>Hauptwerkzeugleiste</translation>
+    </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>&amp;Bereiche</translation>
+    </message>
+    <message>
+        <source>Register</source>
+        <translation>Registrieren</translation>
+    </message>
+    <message>
+        <source>Register the chosen source to the chosen target (Registration panel)</source>
+        <translation>Die gewählte Quelle auf das gewählte Ziel registrieren (Registrierungsbereich)</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>Bericht</translation>
+    </message>
+    <message>
+        <source>Write a PDF report of the selected (or last) registration</source>
+        <translation>Einen PDF-Bericht der gewählten (oder letzten) Registrierung schreiben</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>Bericht geschrieben nach %1</translation>
+    </message>
+    <message>
+        <source>No PDF viewer could be started; the report is at %1</source>
+        <translation>Kein PDF-Betrachter ließ sich starten; der Bericht liegt unter %1</translation>
+    </message>
+    <message>
+        <source>Remove %1</source>
+        <translation>%1 entfernen</translation>
+    </message>
+    <message>
+        <source>Removed %1 from the scene (Edit &gt; Undo brings it back)</source>
+        <translation>%1 aus der Szene entfernt (Bearbeiten &gt; Rückgängig holt es zurück)</translation>
+    </message>
+    <message>
+        <source>Put %1 back into the scene</source>
+        <translation>%1 wieder in die Szene gesetzt</translation>
+    </message>
+    <message>
+        <source>Register first: the report is of a registration</source>
+        <translation>Zuerst registrieren: der Bericht gilt einer Registrierung</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Ungespeicherte Änderungen</translation>
+    </message>
+    <message>
+        <source>This session has changes that are in no project. Save them as a project?</source>
+        <translation>Diese Sitzung hat Änderungen, die in keinem Projekt stehen. Als Projekt speichern?</translation>
+    </message>
+    <message>
+        <source>Save the changes to %1?</source>
+        <translation>Änderungen an %1 speichern?</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>
@@ -820,10 +880,6 @@ Standard: %2</translation>
         <translation>UUID des Ankers</translation>
     </message>
     <message>
-        <source>Up axis</source>
-        <translation>Hochachse</translation>
-    </message>
-    <message>
         <source>Export transform...</source>
         <translation>Transformation exportieren...</translation>
     </message>
@@ -985,6 +1041,10 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
     <message>
         <source>Scans</source>
         <translation>Scans</translation>
+    </message>
+    <message>
+        <source>Remove from the scene</source>
+        <translation>Aus der Szene entfernen</translation>
     </message>
 </context>
 </TS>

@@ -575,6 +575,66 @@ Compare 3D reconstructions with the room they came from.</translation>
         <source>Some files of this project now read into the world frame differently (units or up axis); their placements and registrations were converted to match.</source>
         <translation>Some files of this project now read into the world frame differently (units or up axis); their placements and registrations were converted to match.</translation>
     </message>
+    <message>
+        <source>Main toolbar</source>
+        <translation>Main toolbar</translation>
+    </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>&amp;Panels</translation>
+    </message>
+    <message>
+        <source>Register</source>
+        <translation>Register</translation>
+    </message>
+    <message>
+        <source>Register the chosen source to the chosen target (Registration panel)</source>
+        <translation>Register the chosen source to the chosen target (Registration panel)</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>Report</translation>
+    </message>
+    <message>
+        <source>Write a PDF report of the selected (or last) registration</source>
+        <translation>Write a PDF report of the selected (or last) registration</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>Report written to %1</translation>
+    </message>
+    <message>
+        <source>No PDF viewer could be started; the report is at %1</source>
+        <translation>No PDF viewer could be started; the report is at %1</translation>
+    </message>
+    <message>
+        <source>Remove %1</source>
+        <translation>Remove %1</translation>
+    </message>
+    <message>
+        <source>Removed %1 from the scene (Edit &gt; Undo brings it back)</source>
+        <translation>Removed %1 from the scene (Edit &gt; Undo brings it back)</translation>
+    </message>
+    <message>
+        <source>Put %1 back into the scene</source>
+        <translation>Put %1 back into the scene</translation>
+    </message>
+    <message>
+        <source>Register first: the report is of a registration</source>
+        <translation>Register first: the report is of a registration</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Unsaved changes</translation>
+    </message>
+    <message>
+        <source>This session has changes that are in no project. Save them as a project?</source>
+        <translation>This session has changes that are in no project. Save them as a project?</translation>
+    </message>
+    <message>
+        <source>Save the changes to %1?</source>
+        <translation>Save the changes to %1?</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>
@@ -820,10 +880,6 @@ Default: %2</translation>
         <translation>Anchor UUID</translation>
     </message>
     <message>
-        <source>Up axis</source>
-        <translation>Up axis</translation>
-    </message>
-    <message>
         <source>Export transform...</source>
         <translation>Export transform...</translation>
     </message>
@@ -985,6 +1041,10 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
     <message>
         <source>Scans</source>
         <translation>Scans</translation>
+    </message>
+    <message>
+        <source>Remove from the scene</source>
+        <translation>Remove from the scene</translation>
     </message>
 </context>
 </TS>

@@ -575,6 +575,66 @@ Compare 3D reconstructions with the room they came from.</source>
         <source>Some files of this project now read into the world frame differently (units or up axis); their placements and registrations were converted to match.</source>
         <translation>此项目中的部分文件现在以不同方式读入世界坐标系（单位或向上轴）；其放置和配准已相应转换。</translation>
     </message>
+    <message>
+        <source>Main toolbar</source>
+        <translation>主工具栏</translation>
+    </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>面板(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Register</source>
+        <translation>配准</translation>
+    </message>
+    <message>
+        <source>Register the chosen source to the chosen target (Registration panel)</source>
+        <translation>将所选源配准到所选目标（配准面板）</translation>
+    </message>
+    <message>
+        <source>Report</source>
+        <translation>报告</translation>
+    </message>
+    <message>
+        <source>Write a PDF report of the selected (or last) registration</source>
+        <translation>为所选（或最后一次）配准生成 PDF 报告</translation>
+    </message>
+    <message>
+        <source>Report written to %1</source>
+        <translation>报告已写入 %1</translation>
+    </message>
+    <message>
+        <source>No PDF viewer could be started; the report is at %1</source>
+        <translation>无法启动 PDF 查看器；报告位于 %1</translation>
+    </message>
+    <message>
+        <source>Remove %1</source>
+        <translation>移除 %1</translation>
+    </message>
+    <message>
+        <source>Removed %1 from the scene (Edit &gt; Undo brings it back)</source>
+        <translation>已从场景中移除 %1（编辑 &gt; 撤销可恢复）</translation>
+    </message>
+    <message>
+        <source>Put %1 back into the scene</source>
+        <translation>已将 %1 放回场景</translation>
+    </message>
+    <message>
+        <source>Register first: the report is of a registration</source>
+        <translation>请先配准：报告针对一次配准</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>未保存的更改</translation>
+    </message>
+    <message>
+        <source>This session has changes that are in no project. Save them as a project?</source>
+        <translation>此会话有尚未保存到任何项目的更改。是否另存为项目？</translation>
+    </message>
+    <message>
+        <source>Save the changes to %1?</source>
+        <translation>保存对 %1 的更改？</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>
@@ -820,10 +880,6 @@ Default: %2</source>
         <translation>锚点 UUID</translation>
     </message>
     <message>
-        <source>Up axis</source>
-        <translation>向上轴</translation>
-    </message>
-    <message>
         <source>Export transform...</source>
         <translation>导出变换...</translation>
     </message>
@@ -985,6 +1041,10 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
     <message>
         <source>Scans</source>
         <translation>扫描</translation>
+    </message>
+    <message>
+        <source>Remove from the scene</source>
+        <translation>从场景中移除</translation>
     </message>
 </context>
 </TS>

@@ -22,6 +22,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
+#include <QToolBar>
 #include <QSplitter>
 #include <QScrollArea>
 #include <QKeySequence>
@@ -143,6 +144,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     properties_dock_->setWidget(asset_panel_);
     addDockWidget(Qt::LeftDockWidgetArea, properties_dock_);
     connect(scene_tree_, &SceneTree::assetSelected, this, &MainWindow::selectAsset);
+    connect(scene_tree_, &SceneTree::removeRequested, this, &MainWindow::removeAsset);
     connect(scene_tree_, &SceneTree::visibilityChanged, this, [this](int index, bool visible) {
         StudioAsset& asset = assets_.at(static_cast<std::size_t>(index));
         for (vtkProp* prop : {asset.prop.Get(), asset.second_prop.Get()})
@@ -220,8 +222,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         viewport_->update();
     });
     createMenus();
+    createToolBar();
     retranslate();
-    resize(1100, 720);
+    restoreLayout();
 }
 
 void MainWindow::createMenus() {
@@ -264,7 +267,8 @@ void MainWindow::createMenus() {
         if (!path.isEmpty()) importTransform(index, path);
     });
     file_menu_->addSeparator();
-    quit_action_ = file_menu_->addAction(QString(), qApp, &QApplication::quit);
+    // Every window closes (each asking to save); the application ends with the last.
+    quit_action_ = file_menu_->addAction(QString(), qApp, &QApplication::closeAllWindows);
     quit_action_->setShortcut(QKeySequence::Quit);
     edit_menu_ = menuBar()->addMenu(QString());
     undo_action_ = undo_stack_->createUndoAction(this);
@@ -314,6 +318,12 @@ void MainWindow::retranslate() {
     iso_view_action_->setText(tr("&Isometric"));
     top_view_action_->setText(tr("&Top"));
     front_view_action_->setText(tr("&Front"));
+    main_toolbar_->setWindowTitle(tr("Main toolbar"));
+    panels_menu_->setTitle(tr("&Panels"));
+    register_action_->setText(tr("Register"));
+    register_action_->setToolTip(tr("Register the chosen source to the chosen target (Registration panel)"));
+    report_action_->setText(tr("Report"));
+    report_action_->setToolTip(tr("Write a PDF report of the selected (or last) registration"));
     filter_dock_->setWindowTitle(tr("Filters"));
     registration_dock_->setWindowTitle(tr("Registration"));
     statusBar()->showMessage(tr("Ready"));

@@ -14,6 +14,8 @@ class QPlainTextEdit;
 class QDockWidget;
 class QMenu;
 class QAction;
+class QCloseEvent;
+class QToolBar;
 class QDragEnterEvent;
 class QDropEvent;
 class QProgressBar;
@@ -95,14 +97,31 @@ public:
     void markRecovered(const QString& autosave);
     // Moves an asset (e.g. by a registration result) and redraws.
     void setAssetPlacement(int index, const Transform& placement);
+    // Takes the asset out of the scene as one undoable step; the registrations that used it go
+    // with it and come back on undo.
+    void removeAsset(int index);
+
+    // Whether closing with unsaved changes asks to save (off for --screenshot and --quit-after runs).
+    void setConfirmClose(bool on) { confirm_close_ = on; }
+    // With unsaved changes: asks Save / Discard / Cancel (the autosave is written first and kept
+    // until the answer); true when the window may close.
+    bool maybeSave();
+    QToolBar* mainToolBar() const { return main_toolbar_; }
+    QMenu* panelsMenu() const { return panels_menu_; }
+    // The window's size, place and dock layout as the last session left them (QSettings); the
+    // first time a size that leaves the 3D view most of the window.
+    void restoreLayout();
+    void saveLayout() const;
 
 protected:
     void changeEvent(QEvent* event) override;
+    void closeEvent(QCloseEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
 private:
     void createMenus();
+    void createToolBar();  // after createMenus: it reuses the menus' actions
     void retranslate();
     void showOpenDialog();
     void showAbout();
@@ -120,6 +139,16 @@ private:
     void markModified();
     void reportError(const QString& message);  // in the log and, for a while, the status bar
     void updateTitle();
+    // What removeAsset took out, to put back on undo.
+    struct RemovedAsset {
+        int index = -1;
+        StudioAsset asset;
+        bool visible = true;
+        std::vector<std::pair<int, std::shared_ptr<RegistrationRun>>> runs;  // at their places in the list
+    };
+    RemovedAsset takeAsset(int index);
+    void restoreAsset(const RemovedAsset& removed);
+    void rebuildSceneTree(int select);
 
     VtkViewport* viewport_ = nullptr;
     VtkViewport* second_viewport_ = nullptr;
@@ -171,6 +200,11 @@ private:
     QPushButton* cancel_ = nullptr;
     bool first_view_pending_ = true;  // frame the view on the first asset
     QAction* quit_action_ = nullptr;
+    QToolBar* main_toolbar_ = nullptr;
+    QMenu* panels_menu_ = nullptr;
+    QAction* register_action_ = nullptr;
+    QAction* report_action_ = nullptr;
+    bool confirm_close_ = true;
     QAction* about_action_ = nullptr;
 };
 

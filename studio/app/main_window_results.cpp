@@ -92,6 +92,7 @@ bool MainWindow::writeReport(int index, const QString& html_path, const QString&
         }
     }
     log_->appendPlainText(tr("Report written: %1%2").arg(html_path, pdf_path.isEmpty() ? QString() : ", " + pdf_path));
+    statusBar()->showMessage(tr("Report written to %1").arg(pdf_path.isEmpty() ? html_path : pdf_path), 10000);
     updateViewports();
     return true;
 }
@@ -102,7 +103,11 @@ void MainWindow::showReportDialog(int index) {
     const QString pdf = QFileDialog::getSaveFileName(this, tr("Write the report"), suggested, tr("PDF (*.pdf)"));
     if (pdf.isEmpty()) return;
     const QString html = QFileInfo(pdf).absolutePath() + "/" + QFileInfo(pdf).completeBaseName() + ".html";
-    if (writeReport(index, html, pdf)) QDesktopServices::openUrl(QUrl::fromLocalFile(pdf));  // the user's PDF viewer
+    if (writeReport(index, html, pdf) && !QDesktopServices::openUrl(QUrl::fromLocalFile(pdf))) {  // the user's PDF viewer
+        const QString message = tr("No PDF viewer could be started; the report is at %1").arg(pdf);
+        log_->appendPlainText(message);
+        statusBar()->showMessage(message, 15000);
+    }
 }
 
 void MainWindow::showExportDialog(int index) {

@@ -188,10 +188,6 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
     anchor_uuid_ = new QLineEdit(this);
     anchor_uuid_->setPlaceholderText("xxxxxxxx-xxxx-xxxx-xxxx-xxxxxxxxxxxx");
     anchor_form->addRow(anchor_uuid_label_, anchor_uuid_);
-    up_axis_label_ = new QLabel(this);
-    up_axis_ = new QComboBox(this);
-    up_axis_->addItems({"+y", "+z", "-y"});
-    anchor_form->addRow(up_axis_label_, up_axis_);
     auto* export_row = new QHBoxLayout;
     export_ = new QPushButton(this);
     report_ = new QPushButton(this);
@@ -322,7 +318,6 @@ void RegistrationPanel::retranslate() {
     anchor_kind_->setItemText(1, tr("Spatial anchor"));
     anchor_name_label_->setText(tr("Anchor name"));
     anchor_uuid_label_->setText(tr("Anchor UUID"));
-    up_axis_label_->setText(tr("Up axis"));
     export_->setText(tr("Export transform..."));
     report_->setText(tr("Report..."));
     point_pairs_->setText(tr("Align by point pairs..."));
@@ -480,6 +475,18 @@ void RegistrationPanel::addRun(std::shared_ptr<RegistrationRun> r) {
     }
 }
 
+void RegistrationPanel::setRuns(const std::vector<std::shared_ptr<RegistrationRun>>& runs) {
+    {
+        const QSignalBlocker block(results_);
+        results_->clearSelection();
+        results_->setRowCount(0);
+    }
+    runs_.clear();
+    for (const auto& run : runs) addRun(run);
+    refreshPickers();
+    showRun(-1);
+}
+
 int RegistrationPanel::selectedRun() const {
     const auto rows = results_->selectionModel() ? results_->selectionModel()->selectedRows() : QModelIndexList{};
     return rows.isEmpty() ? -1 : rows.first().row();
@@ -615,14 +622,15 @@ void RegistrationPanel::ensureResiduals(RegistrationRun& run) {
 }
 
 RegistrationPanel::Anchor RegistrationPanel::anchor() const {
-    return {anchor_kind_->currentData().toString(), anchor_name_->text().trimmed(), anchor_uuid_->text().trimmed(), up_axis_->currentText()};
+    // The transform lands in the world frame, +y up whatever the scan's file says (each asset's
+    // up axis is its import option): the anchor's frame is +y up.
+    return {anchor_kind_->currentData().toString(), anchor_name_->text().trimmed(), anchor_uuid_->text().trimmed(), "+y"};
 }
 
 void RegistrationPanel::setAnchor(const Anchor& a) {
     anchor_kind_->setCurrentIndex(std::max(0, anchor_kind_->findData(a.kind)));
     anchor_name_->setText(a.name);
     anchor_uuid_->setText(a.uuid);
-    up_axis_->setCurrentText(a.up_axis);
 }
 
 }  // namespace mrc::studio

@@ -74,6 +74,7 @@ public:
 
     const std::vector<std::shared_ptr<RegistrationRun>>& runs() const { return runs_; }
     void addRun(std::shared_ptr<RegistrationRun> run);  // e.g. read back from a project
+    void setRuns(const std::vector<std::shared_ptr<RegistrationRun>>& runs);  // replaces the list (none selected)
     int selectedRun() const;    // index into runs(), -1 when none
     void selectRun(int index);
     const ResultDisplay& display() const { return display_; }
@@ -159,14 +160,12 @@ private:
     QComboBox* anchor_kind_ = nullptr;
     QLineEdit* anchor_name_ = nullptr;
     QLineEdit* anchor_uuid_ = nullptr;
-    QComboBox* up_axis_ = nullptr;
     QPushButton* export_ = nullptr;
     QPushButton* report_ = nullptr;
     QPushButton* point_pairs_ = nullptr;
     QLabel* anchor_kind_label_ = nullptr;
     QLabel* anchor_name_label_ = nullptr;
     QLabel* anchor_uuid_label_ = nullptr;
-    QLabel* up_axis_label_ = nullptr;
     QLabel* pose_label_ = nullptr;
 };
 

@@ -1,7 +1,10 @@
 #include "scene/scene_tree.h"
 
+#include <QAction>
 #include <QFileInfo>
 #include <QHeaderView>
+#include <QKeyEvent>
+#include <QMenu>
 
 namespace mrc::studio {
 namespace {
@@ -23,6 +26,19 @@ SceneTree::SceneTree(QWidget* parent) : QTreeWidget(parent) {
         if (column == 0 && index.isValid()) emit visibilityChanged(index.toInt(), item->checkState(0) == Qt::Checked);
     });
     connect(this, &QTreeWidget::itemSelectionChanged, this, [this] { emit assetSelected(selectedAsset()); });
+    // Two files of one name ("pcl-office1_keypoints.pcd", "pcl-office2_keypoints.pcd") differ at
+    // their ends: elide in the middle; the tooltip has the whole path.
+    setTextElideMode(Qt::ElideMiddle);
+    remove_action_ = new QAction(this);
+    setContextMenuPolicy(Qt::CustomContextMenu);
+    connect(this, &QWidget::customContextMenuRequested, this, [this](const QPoint& at) {
+        QTreeWidgetItem* item = itemAt(at);
+        if (!item || !item->data(0, kIndexRole).isValid()) return;
+        const int index = item->data(0, kIndexRole).toInt();
+        QMenu menu(this);
+        menu.addAction(remove_action_);
+        if (menu.exec(viewport()->mapToGlobal(at)) == remove_action_) emit removeRequested(index);
+    });
     retranslate();
 }
 
@@ -30,6 +46,25 @@ void SceneTree::retranslate() {
     setHeaderLabels({tr("Asset"), tr("Elements")});
     reconstructions_->setText(0, tr("Reconstructions"));
     scans_->setText(0, tr("Scans"));
+    remove_action_->setText(tr("Remove from the scene"));
+}
+
+void SceneTree::keyPressEvent(QKeyEvent* event) {
+    if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) && selectedAsset() >= 0) {
+        emit removeRequested(selectedAsset());
+        return;
+    }
+    QTreeWidget::keyPressEvent(event);
+}
+
+void SceneTree::clearAssets() {
+    const QSignalBlocker block(this);
+    for (QTreeWidgetItem* group : {reconstructions_, scans_}) qDeleteAll(group->takeChildren());
+}
+
+void SceneTree::selectAsset(int index) {
+    if (QTreeWidgetItem* item = itemOf(index)) setCurrentItem(item);
+    else clearSelection();
 }
 
 std::size_t SceneTree::elementsOf(const StudioAsset& asset) {

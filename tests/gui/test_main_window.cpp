@@ -29,7 +29,12 @@
 #include <vtkSphereWidget2.h>
 #include <QDir>
 #include <QFileInfo>
+#include <QDockWidget>
 #include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QToolBar>
+#include <QUndoStack>
 #include <QtTest>
 
 class MainWindowTest : public QObject {
@@ -417,6 +422,101 @@ private slots:
         QVERIFY(window.assets()[0].import_options.has("axes"));
         QVERIFY(window.assets()[0].appearance.single_colour);  // the look stays
         qInfo("first splat y: %g as loaded, %g as RDF", double(before[1]), double(after.means[1]));
+    }
+
+    // Removing an asset (Delete in the scene tree) is one undo step; undo puts it back in its place.
+    void removeAssetAndUndo() {
+        const QString first = QString(MRC_TEST_TMP_DIR) + "/remove-a.ply", second = QString(MRC_TEST_TMP_DIR) + "/remove-b.ply";
+        for (const QString& path : {first, second}) {
+            mrc::PointCloud cloud;
+            for (int i = 0; i < 20; ++i) cloud.addPoint({float(i) * 0.1f, path == first ? 0.0f : 1.0f, 0.0f});
+            mrc::io::writePlyPointCloud(path.toStdString(), cloud);
+        }
+        mrc::studio::MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.openFiles({first, second}), 2);
+        auto* tree = window.sceneTree();
+        tree->selectAsset(0);
+        QCOMPARE(tree->selectedAsset(), 0);
+        tree->setFocus();
+        QTest::keyClick(tree, Qt::Key_Delete);
+        QCOMPARE(window.assets().size(), std::size_t(1));
+        QCOMPARE(window.assets()[0].path, second);
+        QCOMPARE(tree->topLevelItem(1)->childCount(), 1);  // Scans: the one left
+        QVERIFY(window.logText().contains("Removed"));
+        window.undoStack()->undo();
+        QCOMPARE(window.assets().size(), std::size_t(2));
+        QCOMPARE(window.assets()[0].path, first);
+        QCOMPARE(window.assets()[1].path, second);
+        QCOMPARE(tree->topLevelItem(1)->childCount(), 2);
+        window.undoStack()->redo();
+        QCOMPARE(window.assets().size(), std::size_t(1));
+    }
+
+    // Closing with unsaved changes asks; Cancel keeps the window (and the autosave), Discard closes.
+    void closeAsksToSave() {
+        const QString autosave_dir = QString(MRC_TEST_TMP_DIR) + "/close-autosave";
+        QDir(autosave_dir).removeRecursively();
+        mrc::PointCloud cloud;
+        for (int i = 0; i < 20; ++i) cloud.addPoint({float(i), 0, 0});
+        const QString path = QString(MRC_TEST_TMP_DIR) + "/close-me.ply";
+        mrc::io::writePlyPointCloud(path.toStdString(), cloud);
+        mrc::studio::MainWindow window;
+        window.setAutosave(3600000, autosave_dir);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.openFiles({path}), 1);
+        QVERIFY(window.isModified());
+        const auto answer = [&](QMessageBox::StandardButton button, bool* asked) {
+            QTimer::singleShot(50, [button, asked, &autosave_dir] {
+                auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+                *asked = box && box->objectName() == "save_question";
+                // While the question is open, the session is on disk.
+                *asked = *asked && !QDir(autosave_dir).entryList({"autosave-*.mrcproj"}, QDir::Files).isEmpty();
+                if (box) box->button(button)->click();
+            });
+        };
+        bool asked = false;
+        answer(QMessageBox::Cancel, &asked);
+        QVERIFY(!window.close());
+        QVERIFY(asked);
+        QVERIFY(window.isVisible());
+        answer(QMessageBox::Discard, &asked);
+        QVERIFY(window.close());
+        QVERIFY(asked);
+    }
+
+    // View > Panels brings back a closed dock; the toolbar holds the everyday actions; the first
+    // start leaves the 3D view most of the window.
+    void panelsToolbarAndFirstLayout() {
+        QSettings().remove("window");
+        mrc::studio::MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QTRY_VERIFY(window.viewport()->width() > window.width() / 2);
+        QVERIFY2(window.width() >= 1600 || window.isMaximized(), qPrintable(QString("window %1 px wide").arg(window.width())));
+        QStringList toolbar;
+        for (QAction* a : window.mainToolBar()->actions())
+            if (!a->isSeparator()) toolbar << a->text();
+        for (const char* name : {"&Open...", "&Save project", "Register", "Report"})
+            QVERIFY2(toolbar.contains(name), qPrintable(toolbar.join(", ")));
+        QDockWidget* filters = window.findChild<QDockWidget*>("filters");
+        QVERIFY(filters);
+        filters->close();
+        QVERIFY(!filters->isVisible());
+        QAction* toggle = nullptr;
+        for (QAction* a : window.panelsMenu()->actions())
+            if (a == filters->toggleViewAction()) toggle = a;
+        QVERIFY(toggle);
+        toggle->trigger();
+        QVERIFY(filters->isVisible());
+        // The layout outlives the window: a new one opens where this one was.
+        window.resize(1300, 900);
+        window.saveLayout();
+        mrc::studio::MainWindow again;
+        QCOMPARE(again.size(), QSize(1300, 900));
+        QSettings().remove("window");
     }
 
     void germanMenus() {

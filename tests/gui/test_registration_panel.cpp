@@ -17,6 +17,7 @@
 #include <vtkSphereWidget2.h>
 #include "widgets/parameter_editor.h"
 
+#include "mrc/io/ply_formats.h"
 #include "mrc/registration/result_export.h"
 #include "mrc/sample/sample_scene.h"
 #include "mrc/util/error.h"
@@ -418,6 +419,42 @@ private slots:
 
     // Projects: save and open again (assets, looks, placements, runs, anchor); a killed session's
     // autosave is found and recovered; a broken project file is refused with its name.
+    // Removing an asset takes the runs that used it along and renumbers the others; undo restores both.
+    void removingAnAssetKeepsTheRunsRight() {
+        QStringList paths;
+        for (const char* name : {"a", "b", "c"}) {
+            mrc::PointCloud cloud;
+            for (int i = 0; i < 30; ++i) cloud.addPoint({float(i) * 0.05f, float(name[0] - 'a'), 0.0f});
+            paths << QString(MRC_TEST_TMP_DIR) + "/runs-" + name + ".ply";
+            mrc::io::writePlyPointCloud(paths.back().toStdString(), cloud);
+        }
+        mrc::studio::MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.openFiles(paths), 3);
+        auto* panel = window.registrationPanel();
+        auto run = std::make_shared<mrc::studio::RegistrationRun>();
+        run->id = 1;
+        run->source_index = 1;
+        run->target_index = 2;
+        run->source_path = paths[1];
+        run->target_path = paths[2];
+        panel->addRun(run);
+        window.removeAsset(0);  // not in the run: the run's indices close the gap
+        QCOMPARE(panel->runs().size(), std::size_t(1));
+        QCOMPARE(panel->runs()[0]->source_index, 0);
+        QCOMPARE(panel->runs()[0]->target_index, 1);
+        window.removeAsset(0);  // the run's source: the run goes too
+        QVERIFY(panel->runs().empty());
+        window.undoStack()->undo();
+        QCOMPARE(panel->runs().size(), std::size_t(1));
+        QCOMPARE(window.assets()[static_cast<std::size_t>(panel->runs()[0]->source_index)].path, paths[1]);
+        window.undoStack()->undo();
+        QCOMPARE(panel->runs()[0]->source_index, 1);
+        QCOMPARE(panel->runs()[0]->target_index, 2);
+        QCOMPARE(window.assets()[2].path, paths[2]);
+    }
+
     void projectSaveOpenKillAndRecover() {
         if (!QFile::exists(kSource)) QSKIP("shared data not found");
         const QString project = QString(MRC_TEST_TMP_DIR) + "/pair.mrcproj";

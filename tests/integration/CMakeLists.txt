@@ -46,6 +46,10 @@ mrc_cli_test(NAME cli.demo COMMAND ${MRC} demo --out ${CMAKE_CURRENT_BINARY_DIR}
 mrc_cli_test(NAME cli.plugins_listed COMMAND ${MRC} plugins MATCH "pts.*mrc_format_pts")
 
 mrc_cli_test(NAME xr.probe COMMAND $<TARGET_FILE:mrcompare-xr> MATCH "OpenXR loader API 1\\.0\\.")
+mrc_cli_test(NAME xr.unknown_argument COMMAND $<TARGET_FILE:mrcompare-xr> --no-such-flag EXIT 2 MATCH "mrcompare-xr: error: .*no-such-flag")
+# The studio's --help needs no display (it aborted with exit 134 without one).
+mrc_cli_test(NAME studio.help_without_display COMMAND env -u DISPLAY -u WAYLAND_DISPLAY $<TARGET_FILE:mrcompare-studio> --help
+             MATCH "Usage: .*mrcompare-studio.*--screenshot")
 
 # No binary or library we build may load Qt 5 (the trap of PCL's CMake package config).
 add_test(NAME build.no_qt5_linked

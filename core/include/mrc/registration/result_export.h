@@ -18,7 +18,9 @@ struct AnchorFrame {
     std::string kind = "scan_frame";  // "scan_frame" or "spatial_anchor"
     std::string name = "scan";
     std::string uuid;                 // optional; 8-4-4-4-12 hex when given
-    std::string up_axis = "+y";       // of the target frame: "+y" (OpenXR, Quest), "+z", "-y" (RDF captures)
+    // Of the frame the transform maps into: the world frame is +y up (docs/conventions.md); the
+    // target file's own up axis is in the document's target.import.
+    std::string up_axis = "+y";
 };
 
 // How a file came into the world frame (io::loadIntoWorld): units, up axis and why, and the

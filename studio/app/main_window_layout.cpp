@@ -1,0 +1,108 @@
+// MainWindow's frame: the main toolbar, View > Panels, the window's size and dock layout kept
+// between sessions, and closing that asks to save.
+#include "app/main_window.h"
+
+#include "registration/registration_panel.h"
+
+#include <QAction>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QGuiApplication>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QScreen>
+#include <QSettings>
+#include <QStatusBar>
+#include <QStyle>
+#include <QToolBar>
+
+namespace mrc::studio {
+namespace {
+constexpr int kLayoutVersion = 1;  // bump when the docks change, so an old saved state is not restored onto new ones
+}
+
+void MainWindow::createToolBar() {
+    main_toolbar_ = addToolBar(QString());
+    main_toolbar_->setObjectName("main_toolbar");
+    main_toolbar_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+    open_action_->setIcon(style()->standardIcon(QStyle::SP_DialogOpenButton));
+    save_project_action_->setIcon(style()->standardIcon(QStyle::SP_DialogSaveButton));
+    main_toolbar_->addAction(open_action_);
+    main_toolbar_->addAction(save_project_action_);
+    main_toolbar_->addSeparator();
+    register_action_ = main_toolbar_->addAction(style()->standardIcon(QStyle::SP_MediaPlay), QString(), this, [this] {
+        showRegistrationPanel();
+        registration_panel_->run();  // says in the panel what is missing (a source, a target)
+    });
+    report_action_ = main_toolbar_->addAction(style()->standardIcon(QStyle::SP_FileDialogDetailedView), QString(), this, [this] {
+        const int run = registration_panel_->selectedRun() >= 0 ? registration_panel_->selectedRun()
+                                                                : static_cast<int>(registration_panel_->runs().size()) - 1;
+        if (run < 0) {
+            statusBar()->showMessage(tr("Register first: the report is of a registration"), 5000);
+            return;
+        }
+        showReportDialog(run);
+    });
+    main_toolbar_->addSeparator();
+    main_toolbar_->addAction(undo_action_);
+    main_toolbar_->addAction(redo_action_);
+
+    // View > Panels: every dock, so a closed one comes back (the dock area's context menu, which
+    // QMainWindow builds from the same toggle actions, lists them too).
+    panels_menu_ = view_menu_->addMenu(QString());
+    for (QDockWidget* dock : {scene_dock_, properties_dock_, filter_dock_, registration_dock_, alignment_dock_, log_dock_})
+        panels_menu_->addAction(dock->toggleViewAction());
+    panels_menu_->addAction(main_toolbar_->toggleViewAction());
+}
+
+void MainWindow::restoreLayout() {
+    const QSettings settings;
+    if (settings.value("window/layout_version").toInt() == kLayoutVersion && restoreGeometry(settings.value("window/geometry").toByteArray())) {
+        restoreState(settings.value("window/state").toByteArray(), kLayoutVersion);
+        return;
+    }
+    // First start: the docks at widths that leave the 3D view most of the window.
+    const QScreen* screen = QGuiApplication::primaryScreen();
+    const QSize available = screen ? screen->availableGeometry().size() : QSize(1920, 1080);
+    resize(std::min(1680, available.width()), std::min(1050, available.height()));
+    resizeDocks({scene_dock_, filter_dock_}, {260, 360}, Qt::Horizontal);
+    resizeDocks({log_dock_}, {110}, Qt::Vertical);
+    if (available.width() < 1920) setWindowState(windowState() | Qt::WindowMaximized);  // a laptop: every pixel
+}
+
+void MainWindow::saveLayout() const {
+    QSettings settings;
+    settings.setValue("window/layout_version", kLayoutVersion);
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState(kLayoutVersion));
+}
+
+bool MainWindow::maybeSave() {
+    if (!modified_ || assets_.empty() || !confirm_close_) return true;
+    autosaveNow();  // kept until the user has answered: a crash in the dialog loses nothing
+    QMessageBox box(QMessageBox::Warning, tr("Unsaved changes"),
+                    project_path_.isEmpty() ? tr("This session has changes that are in no project. Save them as a project?")
+                                            : tr("Save the changes to %1?").arg(project_path_),
+                    QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, this);
+    box.setObjectName("save_question");
+    box.setDefaultButton(QMessageBox::Save);
+    switch (box.exec()) {
+        case QMessageBox::Save:
+            save_project_action_->trigger();  // asks for a name when there is none yet
+            return !modified_;                // cancelled or failed: stay open
+        case QMessageBox::Discard: return true;
+        default: return false;
+    }
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    saveLayout();
+    event->accept();
+}
+
+}  // namespace mrc::studio
