@@ -32,6 +32,7 @@ add_library(mrc_core SHARED
   src/io/image.cpp
   src/io/load.cpp
   src/io/world_import.cpp
+  src/io/mesh_writers.cpp
   src/io/builtin_formats.cpp
   src/plugin/parameters.cpp
   src/plugin/registry.cpp

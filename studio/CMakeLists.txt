@@ -15,6 +15,7 @@ add_library(mrc_studio_app STATIC
   scene/asset_panel.cpp scene/asset_panel.h
   widgets/parameter_editor.cpp widgets/parameter_editor.h
   widgets/function_command.h
+  widgets/wheel_guard.cpp widgets/wheel_guard.h
   viewport/vtk_viewport.cpp viewport/vtk_viewport.h
   viewport/splat_prop.cpp viewport/splat_prop.h
   viewport/asset_props.cpp viewport/asset_props.h

@@ -277,6 +277,15 @@ PHRASES = {
         ("Diese Sitzung hat Änderungen, die in keinem Projekt stehen. Als Projekt speichern?", "此会话有尚未保存到任何项目的更改。是否另存为项目？"),
     "Save the changes to %1?": ("Änderungen an %1 speichern?", "保存对 %1 的更改？"),
     "Remove from the scene": ("Aus der Szene entfernen", "从场景中移除"),
+    "Source filters (the reconstruction)": ("Quellfilter (die Rekonstruktion)", "源过滤器（重建）"),
+    "Target filters (the scan)": ("Zielfilter (der Scan)", "目标过滤器（扫描）"),
+    "Features and matching": ("Merkmale und Zuordnung", "特征与匹配"),
+    "Fine stage": ("Feinregistrierung", "精配准"),
+    "Sampling and verdict": ("Abtastung und Urteil", "采样与判定"),
+    "Use these filters": ("Diese Filter anwenden", "使用这些过滤器"),
+    "auto": ("automatisch", "自动"),
+    "The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)":
+        ("Der Zuschnitt mit %L1 m Radius ließ %L2 der %L3 Quellpunkte weg (%4 %)", "%L1 米半径裁剪舍去了源的 %L3 个点中的 %L2 个（%4 %）"),
 }
 
 LANGUAGES = {"de": 0, "zh_CN": 1}

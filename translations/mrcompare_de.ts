@@ -644,6 +644,34 @@ Default: %2</source>
         <translation>%1
 Standard: %2</translation>
     </message>
+    <message>
+        <source>Source filters (the reconstruction)</source>
+        <translation>Quellfilter (die Rekonstruktion)</translation>
+    </message>
+    <message>
+        <source>Target filters (the scan)</source>
+        <translation>Zielfilter (der Scan)</translation>
+    </message>
+    <message>
+        <source>Features and matching</source>
+        <translation>Merkmale und Zuordnung</translation>
+    </message>
+    <message>
+        <source>Fine stage</source>
+        <translation>Feinregistrierung</translation>
+    </message>
+    <message>
+        <source>Sampling and verdict</source>
+        <translation>Abtastung und Urteil</translation>
+    </message>
+    <message>
+        <source>Use these filters</source>
+        <translation>Diese Filter anwenden</translation>
+    </message>
+    <message>
+        <source>auto</source>
+        <translation>automatisch</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::RegistrationPanel</name>
@@ -1000,6 +1028,10 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
     <message>
         <source>⚠ Doubtful: the pose may be wrong</source>
         <translation>⚠ Zweifelhaft: die Lage kann falsch sein</translation>
+    </message>
+    <message>
+        <source>The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)</source>
+        <translation>Der Zuschnitt mit %L1 m Radius ließ %L2 der %L3 Quellpunkte weg (%4 %)</translation>
     </message>
 </context>
 <context>

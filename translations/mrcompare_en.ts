@@ -644,6 +644,34 @@ Default: %2</source>
         <translation>%1
 Default: %2</translation>
     </message>
+    <message>
+        <source>Source filters (the reconstruction)</source>
+        <translation>Source filters (the reconstruction)</translation>
+    </message>
+    <message>
+        <source>Target filters (the scan)</source>
+        <translation>Target filters (the scan)</translation>
+    </message>
+    <message>
+        <source>Features and matching</source>
+        <translation>Features and matching</translation>
+    </message>
+    <message>
+        <source>Fine stage</source>
+        <translation>Fine stage</translation>
+    </message>
+    <message>
+        <source>Sampling and verdict</source>
+        <translation>Sampling and verdict</translation>
+    </message>
+    <message>
+        <source>Use these filters</source>
+        <translation>Use these filters</translation>
+    </message>
+    <message>
+        <source>auto</source>
+        <translation>auto</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::RegistrationPanel</name>
@@ -1000,6 +1028,10 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
     <message>
         <source>⚠ Doubtful: the pose may be wrong</source>
         <translation>⚠ Doubtful: the pose may be wrong</translation>
+    </message>
+    <message>
+        <source>The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)</source>
+        <translation>The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)</translation>
     </message>
 </context>
 <context>

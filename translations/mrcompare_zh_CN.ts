@@ -644,6 +644,34 @@ Default: %2</source>
         <translation>%1
 默认值：%2</translation>
     </message>
+    <message>
+        <source>Source filters (the reconstruction)</source>
+        <translation>源过滤器（重建）</translation>
+    </message>
+    <message>
+        <source>Target filters (the scan)</source>
+        <translation>目标过滤器（扫描）</translation>
+    </message>
+    <message>
+        <source>Features and matching</source>
+        <translation>特征与匹配</translation>
+    </message>
+    <message>
+        <source>Fine stage</source>
+        <translation>精配准</translation>
+    </message>
+    <message>
+        <source>Sampling and verdict</source>
+        <translation>采样与判定</translation>
+    </message>
+    <message>
+        <source>Use these filters</source>
+        <translation>使用这些过滤器</translation>
+    </message>
+    <message>
+        <source>auto</source>
+        <translation>自动</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::RegistrationPanel</name>
@@ -1000,6 +1028,10 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
     <message>
         <source>⚠ Doubtful: the pose may be wrong</source>
         <translation>⚠ 存疑：位姿可能有误</translation>
+    </message>
+    <message>
+        <source>The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)</source>
+        <translation>%L1 米半径裁剪舍去了源的 %L3 个点中的 %L2 个（%4 %）</translation>
     </message>
 </context>
 <context>

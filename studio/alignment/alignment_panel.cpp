@@ -49,6 +49,7 @@ AlignmentPanel::AlignmentPanel(MainWindow* window, QWidget* parent) : QWidget(pa
     help_->setWordWrap(true);
     layout->addWidget(help_);
     assets_label_ = new QLabel(this);
+    assets_label_->setWordWrap(true);
     layout->addWidget(assets_label_);
     table_ = new QTableWidget(0, 4, this);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -61,7 +62,7 @@ AlignmentPanel::AlignmentPanel(MainWindow* window, QWidget* parent) : QWidget(pa
     solve_ = new QPushButton(this);
     remove_last_ = new QPushButton(this);
     clear_ = new QPushButton(this);
-    row->addWidget(with_scale_);
+    layout->addWidget(with_scale_);  // a line of its own: the dock stays narrow enough for the 3D view
     row->addStretch(1);
     row->addWidget(remove_last_);
     row->addWidget(clear_);

@@ -93,7 +93,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     alignment_panel_ = new AlignmentPanel(this, this);
     alignment_dock_ = new QDockWidget(this);
     alignment_dock_->setObjectName("alignment");
-    alignment_dock_->setWidget(alignment_panel_);
+    // In a scroll area, as the registration panel: its nudge grid must not widen the dock at the 3D view's cost.
+    auto* alignment_scroll = new QScrollArea(this);
+    alignment_scroll->setWidget(alignment_panel_);
+    alignment_scroll->setWidgetResizable(true);
+    alignment_dock_->setWidget(alignment_scroll);
     addDockWidget(Qt::RightDockWidgetArea, alignment_dock_);
     tabifyDockWidget(registration_dock_, alignment_dock_);
     filter_dock_->raise();

@@ -15,6 +15,7 @@
 #include <QSettings>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTimer>
 #include <QToolBar>
 
 namespace mrc::studio {
@@ -66,8 +67,11 @@ void MainWindow::restoreLayout() {
     const QScreen* screen = QGuiApplication::primaryScreen();
     const QSize available = screen ? screen->availableGeometry().size() : QSize(1920, 1080);
     resize(std::min(1680, available.width()), std::min(1050, available.height()));
-    resizeDocks({scene_dock_, filter_dock_}, {260, 360}, Qt::Horizontal);
-    resizeDocks({log_dock_}, {110}, Qt::Vertical);
+    // Dock sizes take once the window is laid out: after the first show.
+    QTimer::singleShot(0, this, [this] {
+        resizeDocks({scene_dock_, filter_dock_}, {300, 380}, Qt::Horizontal);
+        resizeDocks({log_dock_}, {110}, Qt::Vertical);
+    });
     if (available.width() < 1920) setWindowState(windowState() | Qt::WindowMaximized);  // a laptop: every pixel
 }
 

@@ -1,6 +1,7 @@
 #include "filters/filter_panel.h"
 
 #include "filters/rho_histogram.h"
+#include "widgets/wheel_guard.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -42,6 +43,7 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent) {
     registration_note_->setStyleSheet("color: palette(mid);");
     layout->addWidget(registration_note_);
     auto* form = new QFormLayout;
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);  // a narrow dock puts a long label above its field
     crop_ = new QCheckBox(this);
     crop_radius_ = new QDoubleSpinBox(this);
     crop_radius_->setRange(0.1, 1000.0);
@@ -52,7 +54,7 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent) {
     auto* centre_row = new QHBoxLayout;
     for (QDoubleSpinBox*& spin : centre_) {
         spin = new QDoubleSpinBox(this);
-        spin->setRange(-1e5, 1e5);
+        spin->setRange(-1e4, 1e4);  // 10 km: any room or site
         spin->setDecimals(2);
         spin->setSingleStep(0.1);
         centre_row->addWidget(spin);
@@ -135,6 +137,7 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent) {
     connect(removed_effect_, &QComboBox::activated, this, [this] { setPreview(true); });
     retranslate();
     setEnabled(false);
+    guardWheel(this);
 }
 
 void FilterPanel::changeEvent(QEvent* event) {

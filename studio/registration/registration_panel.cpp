@@ -1,6 +1,7 @@
 #include "registration/registration_panel.h"
 
 #include "registration/registration_runner.h"
+#include "widgets/wheel_guard.h"
 #include "registration/result_charts.h"
 #include "widgets/parameter_editor.h"
 
@@ -15,6 +16,7 @@
 #include <QGroupBox>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
@@ -263,6 +265,7 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
     loadPreset();
     retranslate();
     showRun(-1);
+    guardWheel(this);  // the panel scrolls: a control passing under the pointer keeps its value
 }
 
 RegistrationPanel::~RegistrationPanel() = default;
@@ -567,6 +570,13 @@ void RegistrationPanel::showRun(int index) {
         metrics_->setText(metrics_->text() + "\n" +
                           (res.tls.clique_exact ? tr("max clique %L1 (exact)").arg(res.tls.max_clique)
                                                 : tr("max clique %L1 (the exact search hit its time budget: the best found)").arg(res.tls.max_clique)));
+    if (res.source_outside_crop > 0)
+        metrics_->setText(metrics_->text() + "\n" +
+                          tr("The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)")
+                              .arg(r.params.source.crop_radius_m, 0, 'f', 1)
+                              .arg(res.source_outside_crop)
+                              .arg(res.source_points)
+                              .arg(QLocale().toString(100.0 * static_cast<double>(res.source_outside_crop) / static_cast<double>(std::max<std::size_t>(1, res.source_points)), 'f', 1)));
     convergence_->setHistory(res.fine_history);
     histogram_->setDistances(r.residuals.distance_m, residual_range_->value() / 100.0);
 }

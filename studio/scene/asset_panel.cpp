@@ -1,6 +1,7 @@
 #include "scene/asset_panel.h"
 
 #include "widgets/parameter_editor.h"
+#include "widgets/wheel_guard.h"
 
 #include "mrc/io/world_import.h"
 #include "mrc/plugin/registry.h"
@@ -83,6 +84,7 @@ AssetPanel::AssetPanel(QWidget* parent) : QWidget(parent) {
     connect(reload_, &QPushButton::clicked, this, [this] { emit reloadRequested(import_editor_->changedValues()); });
     retranslate();
     setAsset(nullptr);
+    guardWheel(this);
 }
 
 void AssetPanel::changeEvent(QEvent* event) {

@@ -4,9 +4,13 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
+#include <QLabel>
 #include <QLineEdit>
 #include <QSpinBox>
 
+#include "widgets/wheel_guard.h"
+
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -30,6 +34,27 @@ int decimalsFor(const plugin::ParameterSpec& spec) {
     return std::clamp(static_cast<int>(std::ceil(-std::log10(smallest))) + 2, 4, 9);  // at least 4: τ and shares
 }
 
+// The heading of a group of dotted names ("source.tau" is in "source").
+QString groupTitle(const std::string& group) {
+    if (group == "source") return ParameterEditor::tr("Source filters (the reconstruction)");
+    if (group == "target") return ParameterEditor::tr("Target filters (the scan)");
+    if (group == "features") return ParameterEditor::tr("Features and matching");
+    if (group == "tls") return QStringLiteral("TLS-clique");
+    if (group == "turbo") return QStringLiteral("TurboClique");
+    if (group == "ransac") return QStringLiteral("RANSAC");
+    if (group == "fgr") return QStringLiteral("FGR");
+    if (group == "fine") return ParameterEditor::tr("Fine stage");
+    if (group.empty()) return ParameterEditor::tr("Sampling and verdict");
+    QString title = QString::fromStdString(group);
+    title[0] = title[0].toUpper();
+    return title;
+}
+
+std::string groupOf(const std::string& name) {
+    const auto dot = name.find('.');
+    return dot == std::string::npos ? std::string() : name.substr(0, dot);
+}
+
 }  // namespace
 
 QString parameterLabel(const plugin::ParameterSpec& spec) {
@@ -42,6 +67,7 @@ QString parameterLabel(const plugin::ParameterSpec& spec) {
             break;
         }
     }
+    if (name == "enabled") return ParameterEditor::tr("Use these filters");  // under its group's heading
     QString label = QString::fromStdString(name).replace('_', ' ');
     if (!label.isEmpty()) label[0] = label[0].toUpper();
     return label;
@@ -56,7 +82,16 @@ void ParameterEditor::setParameters(const std::vector<plugin::ParameterSpec>& sp
     while (form_->rowCount() > 0) form_->removeRow(0);
     specs_ = specs;
     editors_.clear();
+    // Headings where the dotted names change group, once any name has a group.
+    const bool grouped = std::any_of(specs_.begin(), specs_.end(), [](const auto& s) { return !groupOf(s.name).empty(); });
+    std::string group = "\x01";  // none yet
     for (const plugin::ParameterSpec& spec : specs_) {
+        if (grouped && groupOf(spec.name) != group) {
+            group = groupOf(spec.name);
+            auto* heading = new QLabel("<b>" + groupTitle(group).toHtmlEscaped() + "</b>", this);
+            heading->setContentsMargins(0, form_->rowCount() ? 8 : 0, 0, 0);
+            form_->addRow(heading);
+        }
         const plugin::ParameterValue value = values.has(spec.name) ? values.all().at(spec.name) : spec.default_value;
         QWidget* editor = nullptr;
         const QString unit = spec.unit.empty() ? QString() : " " + QString::fromStdString(spec.unit);
@@ -86,6 +121,9 @@ void ParameterEditor::setParameters(const std::vector<plugin::ParameterSpec>& sp
             spin->setSingleStep(v != 0 ? std::pow(10.0, std::floor(std::log10(std::abs(v)))) / 2 : 0.1);
             spin->setValue(v);
             spin->setSuffix(unit);
+            // A -1 default that means "decide for me" (τ = the median): say so instead of showing -1.
+            if (spec.minimum && *spec.minimum == -1.0 && std::get<double>(spec.default_value) == -1.0)
+                spin->setSpecialValueText(tr("auto"));
             connect(spin, &QDoubleSpinBox::valueChanged, this, &ParameterEditor::changed);
             editor = spin;
             break;
@@ -111,6 +149,7 @@ void ParameterEditor::setParameters(const std::vector<plugin::ParameterSpec>& sp
         form_->addRow(parameterLabel(spec), editor);
         editors_.push_back(editor);
     }
+    guardWheel(this);
 }
 
 plugin::ParameterValue ParameterEditor::valueOf(std::size_t i) const {

@@ -2,6 +2,7 @@
 #include "app/language.h"
 #include "app/main_window.h"
 #include "filters/filter_panel.h"
+#include "registration/registration_panel.h"
 #include "scene/asset_panel.h"
 #include "scene/scene_tree.h"
 #include "viewport/region_widgets.h"
@@ -13,6 +14,9 @@
 
 #include <QElapsedTimer>
 #include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QWheelEvent>
 #include <QPushButton>
 #include <QSlider>
 #include <QTimer>
@@ -495,6 +499,7 @@ private slots:
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         QTRY_VERIFY(window.viewport()->width() > window.width() / 2);
+        qInfo("first start: window %d px wide, 3D view %d px", window.width(), window.viewport()->width());
         QVERIFY2(window.width() >= 1600 || window.isMaximized(), qPrintable(QString("window %1 px wide").arg(window.width())));
         QStringList toolbar;
         for (QAction* a : window.mainToolBar()->actions())
@@ -517,6 +522,43 @@ private slots:
         mrc::studio::MainWindow again;
         QCOMPARE(again.size(), QSize(1300, 900));
         QSettings().remove("window");
+    }
+
+    // The registration parameters under headings, τ's -1 shown as "auto", and the wheel scrolling
+    // the panel instead of changing the control under the pointer.
+    void parametersReadAsTheyMean() {
+        mrc::studio::MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        auto* editor = window.registrationPanel()->parameters();
+        QStringList headings;
+        for (QLabel* label : editor->findChildren<QLabel*>())
+            if (label->text().startsWith("<b>")) headings << label->text();
+        QVERIFY2(headings.size() >= 5, qPrintable(headings.join(" | ")));
+        QVERIFY(headings.join(" ").contains("Source filters (the reconstruction)"));
+        QVERIFY(headings.join(" ").contains("Target filters (the scan)"));
+        auto* tau = qobject_cast<QDoubleSpinBox*>(editor->editorFor("source.tau"));
+        QVERIFY(tau);
+        QCOMPARE(tau->text(), QString("auto"));
+        // A slider of the panel, enabled and away from its ends so that a wheel step would move it.
+        window.showRegistrationPanel();
+        window.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        QSlider* slider = window.registrationPanel()->findChild<QSlider*>();
+        QVERIFY(slider);
+        slider->setEnabled(true);
+        slider->parentWidget()->setEnabled(true);
+        slider->setValue((slider->minimum() + slider->maximum()) / 2);
+        QVERIFY(slider->isEnabled());
+        const int before = slider->value();
+        QWheelEvent wheel(QPointF(5, 5), slider->mapToGlobal(QPointF(5, 5)), QPoint(), QPoint(0, 120), Qt::NoButton, Qt::NoModifier,
+                          Qt::NoScrollPhase, false);
+        QApplication::sendEvent(slider, &wheel);
+        QCOMPARE(slider->value(), before);
+        slider->setFocus();
+        QTRY_VERIFY(slider->hasFocus());
+        QApplication::sendEvent(slider, &wheel);  // once the user is in it, the wheel is its own
+        QVERIFY(slider->value() != before);
     }
 
     void germanMenus() {

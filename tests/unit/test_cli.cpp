@@ -121,6 +121,15 @@ TEST(Cli, ConvertBetweenFormatsWithOptions) {
     r = runCli({"convert", files.scan, dir + "/s.pcd", "--write-option", "level=9"});
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("has no option 'level'"), std::string::npos) << r.err;
+    // Splats to a point-only format: their centres. An unknown exporter lists the ones there are.
+    r = runCli({"convert", dir + "/r.spz", dir + "/centres.pcd"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("300 point_cloud elements (the splats' centres"), std::string::npos) << r.out;
+    r = runCli({"convert", dir + "/r.spz", dir + "/x.ply", "--to", "nope"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("(exporters: ply-point-cloud, ply-mesh, obj, inria-ply"), std::string::npos) << r.err;
+    r = runCli({"convert", files.scan, dir + "/s.spz"});
+    EXPECT_NE(r.err.find("a point_cloud can be written as .ply (ply-point-cloud)"), std::string::npos) << r.err;
 }
 
 TEST(Cli, RegisterWritesResultAndAlignedSource) {

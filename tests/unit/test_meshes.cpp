@@ -1,4 +1,5 @@
 #include "mrc/io/load.h"
+#include "mrc/io/mesh_writers.h"
 #include "mrc/util/error.h"
 #include "test_helpers.h"
 
@@ -136,4 +137,40 @@ TEST(Meshes, PlyMeshUnitsAreGuessedAndOverridable) {
                                         "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
                                         "0 0 0\n5 0 0\n0 5 0\n3 0 1 2\n");
     EXPECT_EQ(io::load(dir + "/small.ply").units, LengthUnit::Metres);
+}
+
+TEST(MeshWriters, PlyAndObjReadBackTheSameMesh) {
+    MRC_REQUIRE_SHARED_DATA("meshes/habitat-simple_room.glb");
+    const io::LoadResult loaded = io::load(test::sharedData("meshes/habitat-simple_room.glb"));
+    const auto& mesh = std::get<TriangleMesh>(loaded.data);
+    const std::string dir = test::tempDir("mesh_writers");
+    for (const char* name : {"room.ply", "room.obj"}) {
+        io::save(dir + "/" + name, loaded.data);  // by extension: ply-mesh, obj
+        const io::LoadResult back = io::load(dir + "/" + name);
+        const auto* again = std::get_if<TriangleMesh>(&back.data);
+        ASSERT_NE(again, nullptr) << name;
+        ASSERT_EQ(again->faceCount(), mesh.faceCount()) << name;
+        // Readers may weld or split vertices: compare the triangles' corners.
+        double worst = 0.0;
+        for (std::size_t f = 0; f < mesh.faceCount(); ++f)
+            for (int k = 0; k < 3; ++k)
+                worst = std::max(worst, static_cast<double>((again->vertex(again->faces[3 * f + k]) - mesh.vertex(mesh.faces[3 * f + k])).norm()));
+        EXPECT_LT(worst, 1e-5) << name;
+    }
+}
+
+TEST(MeshWriters, SplatCentresKeepColourAndOpacity) {
+    GaussianCloud g;
+    g.resize(2, 0);
+    g.setSplat(0, {1, 2, 3}, Eigen::Quaterniond::Identity(), {0.1, 0.1, 0.01}, 0.25, {1.0, 0.0, 0.5});
+    g.setSplat(1, {-1, 0, 0}, Eigen::Quaterniond::Identity(), {0.1, 0.1, 0.1}, 0.9, {0.0, 1.0, 0.0});
+    const PointCloud p = io::splatCentres(g);
+    ASSERT_EQ(p.size(), 2u);
+    EXPECT_FLOAT_EQ(p.positions[2], 3.0f);
+    EXPECT_EQ(p.colors[0], 255);
+    EXPECT_EQ(p.colors[1], 0);
+    EXPECT_EQ(p.colors[4], 255);
+    ASSERT_EQ(p.scalar_fields.size(), 2u);
+    EXPECT_NEAR(p.scalar_fields[0].values[0], 0.25, 1e-5);
+    EXPECT_NEAR(p.scalar_fields[1].values[0], 0.1, 1e-4);  // ρ = 0.01 / 0.1
 }

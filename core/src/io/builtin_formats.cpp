@@ -3,6 +3,7 @@
 #include "mrc/io/ply_formats.h"
 #include "mrc/io/splat_formats.h"
 #include "mrc/io/mesh_formats.h"
+#include "mrc/io/mesh_writers.h"
 #include "mrc/io/point_formats.h"
 #include "mrc/util/error.h"
 #include "mrc/util/mapped_file.h"
@@ -116,6 +117,28 @@ public:
         if (units != "auto") result.units = lengthUnitFromString(units);
         result.up_axis = upAxisOfPlyComments(header.comments);
         return result;
+    }
+};
+
+class PlyMeshExporter final : public plugin::Exporter {
+public:
+    std::string name() const override { return "ply-mesh"; }
+    std::string description() const override { return "Binary PLY mesh: vertices, normals, vertex colours, triangles"; }
+    std::vector<std::string> extensions() const override { return {"ply"}; }
+    bool accepts(AssetKind kind) const override { return kind == AssetKind::Mesh; }
+    void write(const std::string& path, const AssetData& data, const plugin::ParameterValues&) const override {
+        writePlyMesh(path, std::get<TriangleMesh>(data));
+    }
+};
+
+class ObjMeshExporter final : public plugin::Exporter {
+public:
+    std::string name() const override { return "obj"; }
+    std::string description() const override { return "Wavefront OBJ mesh: vertices (with colours), normals, triangles; no materials"; }
+    std::vector<std::string> extensions() const override { return {"obj"}; }
+    bool accepts(AssetKind kind) const override { return kind == AssetKind::Mesh; }
+    void write(const std::string& path, const AssetData& data, const plugin::ParameterValues&) const override {
+        writeObjMesh(path, std::get<TriangleMesh>(data));
     }
 };
 
@@ -381,6 +404,8 @@ public:
 void registerBuiltinFormats(plugin::Registry& registry) {
     registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<PlyImporter>()));
     registry.add(std::shared_ptr<const plugin::Exporter>(std::make_shared<PlyPointCloudExporter>()));
+    registry.add(std::shared_ptr<const plugin::Exporter>(std::make_shared<PlyMeshExporter>()));
+    registry.add(std::shared_ptr<const plugin::Exporter>(std::make_shared<ObjMeshExporter>()));
     registry.add(std::shared_ptr<const plugin::Exporter>(std::make_shared<InriaPlyExporter>()));
     registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<SpzImporter>()));
     registry.add(std::shared_ptr<const plugin::Importer>(std::make_shared<SplatImporter>()));

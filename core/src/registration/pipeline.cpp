@@ -117,11 +117,13 @@ RegistrationResult cancelled(RegistrationResult result) {
 
 }  // namespace
 
-PointCloud sourcePointsAfterFilters(const GaussianCloud& splats, const PipelineParams::SourceFilters& sf, float* tau_used) {
+PointCloud sourcePointsAfterFilters(const GaussianCloud& splats, const PipelineParams::SourceFilters& sf, float* tau_used,
+                                     std::size_t* outside_crop) {
     filters::Indices keep = filters::allIndices(splats.size());
     // The filters read an empty index list as "all", so the chain stops once nothing is left.
     if (sf.enabled) {
         keep = filters::sphereCrop(splats.means, keep, sf.crop_centre_m.cast<float>(), static_cast<float>(sf.crop_radius_m));
+        if (outside_crop) *outside_crop = splats.size() - keep.size();
         if (!keep.empty() && sf.box_m) keep = filters::boxCrop(splats.means, keep, sf.box_m->cast<float>());
         if (!keep.empty())
             keep = filters::voxelDensity(splats.means, keep, static_cast<float>(sf.density_cell_m), sf.density_min_points);
@@ -182,7 +184,7 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
     const auto& sf = params.source;
     if (const auto* const* splat_source = std::get_if<const GaussianCloud*>(&source_data)) {
         result.source_points = (*splat_source)->size();
-        source = sourcePointsAfterFilters(**splat_source, sf, &result.tau_used);
+        source = sourcePointsAfterFilters(**splat_source, sf, &result.tau_used, &result.source_outside_crop);
     } else {
         if (const auto* const* mesh = std::get_if<const TriangleMesh*>(&source_data))
             source = sf.mesh_surface_samples ? filters::sampleMeshSurface(**mesh, sf.mesh_surface_samples) : filters::meshVertices(**mesh);
@@ -191,6 +193,7 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
         result.source_points = source.size();
         if (sf.enabled) {
             filters::Indices keep = filters::sphereCrop(source.positions, {}, sf.crop_centre_m.cast<float>(), static_cast<float>(sf.crop_radius_m));
+            result.source_outside_crop = source.size() - keep.size();
             if (!keep.empty() && sf.box_m) keep = filters::boxCrop(source.positions, keep, sf.box_m->cast<float>());
             if (!keep.empty())
                 keep = filters::voxelDensity(source.positions, keep, static_cast<float>(sf.density_cell_m), sf.density_min_points);
@@ -413,6 +416,7 @@ nlohmann::json toJson(const RegistrationResult& r, const PipelineParams& params)
             {"counts",
              {{"source_points", r.source_points},
               {"source_after_filters", r.source_after_filters},
+              {"source_outside_crop", r.source_outside_crop},
               {"target_points", r.target_points},
               {"target_after_filters", r.target_after_filters},
               {"source_keypoints", r.source_keypoints},

@@ -195,6 +195,7 @@ RegistrationResult resultFromDocument(const nlohmann::json& doc) {
             const auto& c = doc.at("counts");
             r.source_points = c.value("source_points", std::size_t(0));
             r.source_after_filters = c.value("source_after_filters", std::size_t(0));
+            r.source_outside_crop = c.value("source_outside_crop", std::size_t(0));
             r.target_points = c.value("target_points", std::size_t(0));
             r.target_after_filters = c.value("target_after_filters", std::size_t(0));
             r.source_keypoints = c.value("source_keypoints", std::size_t(0));

@@ -82,6 +82,7 @@ struct RegistrationResult {
     double fitness = 0.0;        // share of fine-stage source points within fitness_distance_m of the target
     double inlier_rmse_m = 0.0;  // RMS distance of those points
     std::size_t source_points = 0, source_after_filters = 0, target_points = 0, target_after_filters = 0;
+    std::size_t source_outside_crop = 0;  // source points the radius crop left out (said in summaries: a crop can cut a room)
     std::size_t source_keypoints = 0, target_keypoints = 0, correspondences = 0, coarse_inliers = 0;
     TlsCliqueReport tls;
     MatchStats matching;
@@ -117,9 +118,10 @@ RegistrationResult registerAssets(const TriangleMesh& source, const PointCloud& 
 
 // The points the pipeline registers after its filters, as a step of their own (benchmarks give
 // baselines the same input): the splats' centres that survive the source filters (`tau_used`
-// receives the anisotropy threshold applied), and the scan after the target's density filter.
+// receives the anisotropy threshold applied, `outside_crop` how many the radius crop left out), and
+// the scan after the target's density filter.
 PointCloud sourcePointsAfterFilters(const GaussianCloud& splats, const PipelineParams::SourceFilters& filters,
-                                    float* tau_used = nullptr);
+                                    float* tau_used = nullptr, std::size_t* outside_crop = nullptr);
 PointCloud targetPointsAfterFilters(const PointCloud& scan, const PipelineParams::TargetFilters& filters);
 
 nlohmann::json toJson(const PipelineParams& params);

@@ -1,6 +1,7 @@
 // mrcompare convert IN OUT: between every format core reads and writes.
 #include "../command.h"
 #include "mrc/inspect/asset_info.h"
+#include "mrc/io/mesh_writers.h"
 #include "mrc/util/error.h"
 
 #include <nlohmann/json.hpp>
@@ -33,28 +34,64 @@ void addConvertCommand(CLI::App& app, Context& context) {
             const io::LoadResult loaded = io::load(args->input, load);
             for (const auto& warning : loaded.report.warnings) context.err << "mrcompare: warning: " << warning << "\n";
 
-            std::vector<plugin::ParameterSpec> out_specs;
+            // The exporter: the one named, or the first that writes this kind with the output's
+            // extension. Splats and meshes go to point-only formats (PCD, XYZ) as their centres or vertices.
+            AssetData data = loaded.data;
             std::string exporter_name = args->out_format;
-            if (!exporter_name.empty()) {
-                const auto exporter = registry.exporter(exporter_name);
-                if (!exporter) throw ParameterError("no exporter named '" + exporter_name + "'");
-                out_specs = exporter->parameters();
-            } else {
-                for (const auto& exporter : registry.exporters()) {
-                    const auto extensions = exporter->extensions();
-                    if (exporter->accepts(kindOf(loaded.data)) &&
-                        std::find(extensions.begin(), extensions.end(), io::extensionOf(args->output)) != extensions.end()) {
-                        exporter_name = exporter->name();
-                        out_specs = exporter->parameters();
+            std::shared_ptr<const plugin::Exporter> exporter;
+            const auto writes = [&](const plugin::Exporter& e, AssetKind kind) {
+                const auto extensions = e.extensions();
+                return e.accepts(kind) && (!args->out_format.empty() ||
+                                           std::find(extensions.begin(), extensions.end(), io::extensionOf(args->output)) != extensions.end());
+            };
+            const auto candidates = [&]() -> std::vector<std::shared_ptr<const plugin::Exporter>> {
+                if (exporter_name.empty()) return registry.exporters();
+                const auto named = registry.exporter(exporter_name);
+                if (!named) {
+                    std::string names;
+                    for (const auto& e : registry.exporters()) names += (names.empty() ? "" : ", ") + e->name();
+                    throw ParameterError("no exporter named '" + exporter_name + "' (exporters: " + names + ")");
+                }
+                return {named};
+            }();
+            const AssetKind kind = kindOf(data);
+            for (const auto& e : candidates)
+                if (writes(*e, kind)) {
+                    exporter = e;
+                    break;
+                }
+            std::string as_points;
+            if (!exporter && kind != AssetKind::PointCloud)
+                for (const auto& e : candidates)
+                    if (writes(*e, AssetKind::PointCloud)) {
+                        exporter = e;
+                        if (const auto* splats = std::get_if<GaussianCloud>(&data)) {
+                            data = io::splatCentres(*splats);
+                            as_points = " (the splats' centres, with colour, opacity and anisotropy)";
+                        } else {
+                            const auto& mesh = std::get<TriangleMesh>(data);
+                            PointCloud vertices;
+                            vertices.positions = mesh.vertices;
+                            vertices.normals = mesh.normals;
+                            vertices.colors = mesh.colors;
+                            data = std::move(vertices);
+                            as_points = " (the mesh's vertices)";
+                        }
                         break;
                     }
-                }
-                if (exporter_name.empty())
-                    throw ParameterError(args->output + ": no exporter writes a " + toString(kindOf(loaded.data)) + " as '." +
-                                         io::extensionOf(args->output) + "'");
+            if (!exporter) {
+                std::string ways;
+                for (const auto& e : registry.exporters())
+                    if (e->accepts(kind))
+                        for (const auto& x : e->extensions()) ways += (ways.empty() ? "." : ", .") + x + " (" + e->name() + ")";
+                throw ParameterError(args->output + ": no exporter writes a " + toString(kind) +
+                                     (args->out_format.empty() ? " as '." + io::extensionOf(args->output) + "'" : " with '" + exporter_name + "'") +
+                                     "; a " + toString(kind) + " can be written as " + ways);
             }
+            exporter_name = exporter->name();
+            const auto out_specs = exporter->parameters();
             const auto out_options = plugin::parseParameterPairs(args->out_options, out_specs, "exporter '" + exporter_name + "'");
-            io::save(args->output, loaded.data, exporter_name, out_options);
+            io::save(args->output, data, exporter_name, out_options);
             const inspect::AssetInfo info = inspect::describe(args->output, io::load(args->output));
             if (context.json) {
                 context.out << nlohmann::json{{"input", args->input}, {"reader", loaded.format}, {"writer", exporter_name},
@@ -63,7 +100,7 @@ void addConvertCommand(CLI::App& app, Context& context) {
                             << "\n";
             } else {
                 context.out << args->input << " (" << loaded.format << ") -> " << args->output << " (" << exporter_name
-                            << "): " << info.count << " " << toString(info.kind) << " elements, " << info.file_bytes
+                            << "): " << info.count << " " << toString(info.kind) << " elements" << as_points << ", " << info.file_bytes
                             << " bytes\n";
             }
             return 0;

@@ -30,15 +30,24 @@ void addRegisterCommand(CLI::App& app, Context& context) {
         bool no_mutual = false;
     };
     auto a = std::make_shared<Arguments>();
+    // The defaults --help shows are the default preset's (the paper's real-world settings).
+    const registration::PipelineParams paper = registration::preset("paper-realworld");
+    const auto metres = [](double m) {
+        std::ostringstream text;
+        text << m << " m";
+        return text.str();
+    };
     command->add_option("source", a->source, "Reconstruction: 3DGS, mesh or point cloud")->required();
     command->add_option("target", a->target, "Scan of the room (point cloud)")->required();
     command->add_option("--preset", a->preset, "paper-realworld, paper-replica, fast or robust")->capture_default_str();
     command->add_option("--coarse", a->coarse, "Coarse estimator: tls, turbo, ransac, fgr or none (default: tls)");
     command->add_option("--fine", a->fine, "Fine estimator: vgicp, gicp, icp, icp-plane or none");
-    command->add_option("--tau", a->tau, "Anisotropy threshold: auto (median ρ) or a value in [1e-7, 1]");
-    command->add_option("--radius", a->radius, "Source crop radius about the model origin, m");
-    command->add_option("--density", a->density, "Density filter S,N (cell m, min points) or off");
-    command->add_option("--voxel", a->voxel, "Feature voxel size, m");
+    command->add_option("--tau", a->tau, "Anisotropy threshold: auto (median ρ) or a value in [1e-7, 1] (default: auto)");
+    command->add_option("--radius", a->radius, "Source crop radius about the model origin, m (default " + metres(paper.source.crop_radius_m) + ")");
+    command->add_option("--density", a->density,
+                        "Density filter S,N (cell m, min points) or off (default " + std::to_string(paper.source.density_cell_m).substr(0, 3) + "," +
+                            std::to_string(paper.source.density_min_points) + ")");
+    command->add_option("--voxel", a->voxel, "Feature voxel size, m (default " + metres(paper.features.voxel_m) + ")");
     command->add_option("--noise-bound", a->noise_bound, "TLS-clique noise bound β, m");
     command->add_option("--normal-radius", a->normal_radius, "Normal estimation radius, m");
     command->add_option("--fpfh-radius", a->fpfh_radius, "FPFH radius, m");
@@ -168,7 +177,13 @@ void addRegisterCommand(CLI::App& app, Context& context) {
                 // τ filters splats only: a mesh or point cloud source has none to apply.
                 if (std::holds_alternative<GaussianCloud>(source.data)) context.out << ", τ " << std::setprecision(6) << result.tau_used;
                 else context.out << ", τ n/a (not splats)";
-                context.out << std::setprecision(3) << "\n  time";
+                context.out << std::setprecision(3) << "\n";
+                if (result.source_outside_crop > 0)
+                    context.out << "  crop: " << result.source_outside_crop << " of " << result.source_points << " source points ("
+                                << std::setprecision(1) << 100.0 * static_cast<double>(result.source_outside_crop) / static_cast<double>(std::max<std::size_t>(1, result.source_points))
+                                << " %) lie beyond " << params.source.crop_radius_m << " m of the crop centre and were left out (--radius widens it)\n"
+                                << std::setprecision(3);
+                context.out << "  time";
                 for (const auto& s : result.timings) context.out << " " << s.stage << " " << s.seconds << " s,";
                 context.out << " total " << result.total_seconds << " s\n";
                 for (const auto& reason : result.validity.reasons) context.out << "  note: " << reason << "\n";
