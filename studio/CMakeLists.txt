@@ -35,6 +35,7 @@ add_library(mrc_studio_app STATIC
   alignment/alignment_panel.cpp alignment/alignment_panel.h
   project/project_file.cpp project/project_file.h)
 target_include_directories(mrc_studio_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(mrc_studio_app PRIVATE MRC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 target_link_libraries(mrc_studio_app
   PUBLIC mrc_core mrc_render mrc_report mrc_html_to_pdf Qt6::Widgets Qt6::OpenGLWidgets VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2
          VTK::InteractionStyle VTK::InteractionWidgets VTK::RenderingAnnotation

@@ -286,6 +286,51 @@ PHRASES = {
     "auto": ("automatisch", "自动"),
     "The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)":
         ("Der Zuschnitt mit %L1 m Radius ließ %L2 der %L3 Quellpunkte weg (%4 %)", "%L1 米半径裁剪舍去了源的 %L3 个点中的 %L2 个（%4 %）"),
+    "cost %L1 → %L2": ("Kosten %L1 → %L2", "代价 %L1 → %L2"),
+    "As placed (moved since)": ("Wie platziert (seitdem bewegt)", "当前放置（此后已移动）"),
+    "Fitness: %L1 % of the fine stage's sample within %L2 cm of the scan, RMSE %L3 cm":
+        ("Fitness: %L1 % der Stichprobe der Feinregistrierung innerhalb %L2 cm vom Scan, RMSE %L3 cm",
+         "适配度：精配准样本中 %L1 % 的点距扫描不超过 %L2 厘米，RMSE %L3 厘米"),
+    "No result: no point of the fine stage's sample lies within %L1 cm of the scan":
+        ("Kein Ergebnis: kein Punkt der Stichprobe liegt innerhalb %L1 cm vom Scan", "无结果：精配准样本中没有点距扫描在 %L1 厘米以内"),
+    "Every source point: %L1 % within 1 cm, %L2 % within 2 cm, %L3 % within 5 cm (median %L4 cm)":
+        ("Alle Quellpunkte: %L1 % innerhalb 1 cm, %L2 % innerhalb 2 cm, %L3 % innerhalb 5 cm (Median %L4 cm)",
+         "全部源点：%L1 % 在 1 厘米内，%L2 % 在 2 厘米内，%L3 % 在 5 厘米内（中位数 %L4 厘米）"),
+    "The median distance is beyond the fitness distance: the scan may be sparser than the source (LiDAR lines), or the pose off where the sample did not look":
+        ("Der Median liegt über dem Fitness-Abstand: der Scan ist vielleicht dünner als die Quelle (LiDAR-Zeilen) "
+         "oder die Lage dort falsch, wo die Stichprobe nicht hinsah",
+         "中位距离超过了适配距离：扫描可能比源更稀疏（激光雷达扫描线），或在样本未覆盖处位姿有误"),
+    "%L1 cm": ("%L1 cm", "%L1 厘米"),
+    "≥ %L1 cm": ("≥ %L1 cm", "≥ %L1 厘米"),
+    "No documentation viewer could be started; the documentation is in %1":
+        ("Kein Betrachter für die Dokumentation ließ sich starten; sie liegt in %1", "无法启动文档查看器；文档位于 %1"),
+    "the source tree's docs/ folder": ("dem Ordner docs/ des Quellbaums", "源代码树的 docs/ 文件夹"),
+    "&Documentation": ("&Dokumentation", "文档(&D)"),
+    "&Language": ("&Sprache", "语言(&L)"),
+    "The studio: panels, registration, export": ("Das Studio: Bereiche, Registrierung, Export", "工作室：面板、配准、导出"),
+    "World frame, units and up axes of every format": ("Weltkoordinaten, Einheiten und Hochachsen jedes Formats", "世界坐标系、各格式的单位与向上轴"),
+    "The registration result document": ("Das Dokument des Registrierungsergebnisses", "配准结果文档"),
+    "The registration report": ("Der Registrierungsbericht", "配准报告"),
+    "Benchmarks and their figures": ("Benchmarks und ihre Zahlen", "基准测试及其数据"),
+    "<b>MR-Compare Studio %1</b><br>Compare 3D reconstructions (3D Gaussian splats, meshes) with a scan of the room they came from: register them, inspect the result, export the transform for the headset.":
+        ("<b>MR-Compare Studio %1</b><br>3D-Rekonstruktionen (3D-Gaussian-Splats, Netze) mit einem Scan des Raums vergleichen, aus dem sie stammen: "
+         "registrieren, das Ergebnis prüfen, die Transformation für das Headset exportieren.",
+         "<b>MR-Compare Studio %1</b><br>将三维重建（三维高斯点、网格）与其来源房间的扫描进行比较：配准、检查结果、为头显导出变换。"),
+    "The documentation was not found beside the program.": ("Die Dokumentation wurde neben dem Programm nicht gefunden.", "未在程序旁找到文档。"),
+    "Command line: <tt>mrcompare --help</tt>. Built with Qt %1, VTK, PCL, OpenCV and assimp.":
+        ("Kommandozeile: <tt>mrcompare --help</tt>. Gebaut mit Qt %1, VTK, PCL, OpenCV und assimp.",
+         "命令行：<tt>mrcompare --help</tt>。基于 Qt %1、VTK、PCL、OpenCV 和 assimp 构建。"),
+    "Source, own frame (m)": ("Quelle, eigenes System (m)", "源，自身坐标系（米）"),
+    "Target, own frame (m)": ("Ziel, eigenes System (m)", "目标，自身坐标系（米）"),
+    "Nudge the source (world axes: x right, y up, z towards the Front view; turns about the source's centre)":
+        ("Quelle verschieben (Weltachsen: x rechts, y oben, z zur Vorderansicht; Drehung um die Mitte der Quelle)",
+         "微调源（世界坐标轴：x 向右，y 向上，z 朝向前视图；绕源的中心旋转）"),
+    "Choose a source and a target in the Registration panel first":
+        ("Zuerst Quelle und Ziel im Registrierungsbereich wählen", "请先在配准面板中选择源和目标"),
+    "Next: double-click a point on the source (%1)": ("Als Nächstes: einen Punkt der Quelle doppelklicken (%1)", "下一步：双击源上的一个点（%1）"),
+    "Next: double-click the same point on the target (%1)":
+        ("Als Nächstes: denselben Punkt im Ziel doppelklicken (%1)", "下一步：双击目标上的同一点（%1）"),
+    "Point (%L1, %L2, %L3) m in the world frame": ("Punkt (%L1; %L2; %L3) m im Weltsystem", "世界坐标系中的点 (%L1, %L2, %L3) 米"),
 }
 
 LANGUAGES = {"de": 0, "zh_CN": 1}

@@ -11,14 +11,6 @@
         <translation>Nr.</translation>
     </message>
     <message>
-        <source>Source (m)</source>
-        <translation>Quelle (m)</translation>
-    </message>
-    <message>
-        <source>Target (m)</source>
-        <translation>Ziel (m)</translation>
-    </message>
-    <message>
         <source>Residual (cm)</source>
         <translation>Restfehler (cm)</translation>
     </message>
@@ -41,10 +33,6 @@
     <message>
         <source>Clear</source>
         <translation>Leeren</translation>
-    </message>
-    <message>
-        <source>Nudge the source</source>
-        <translation>Quelle verschieben</translation>
     </message>
     <message>
         <source>Step</source>
@@ -94,6 +82,30 @@
     <message>
         <source>Move with handles</source>
         <translation>Mit Griffen verschieben</translation>
+    </message>
+    <message>
+        <source>Source, own frame (m)</source>
+        <translation>Quelle, eigenes System (m)</translation>
+    </message>
+    <message>
+        <source>Target, own frame (m)</source>
+        <translation>Ziel, eigenes System (m)</translation>
+    </message>
+    <message>
+        <source>Nudge the source (world axes: x right, y up, z towards the Front view; turns about the source's centre)</source>
+        <translation>Quelle verschieben (Weltachsen: x rechts, y oben, z zur Vorderansicht; Drehung um die Mitte der Quelle)</translation>
+    </message>
+    <message>
+        <source>Choose a source and a target in the Registration panel first</source>
+        <translation>Zuerst Quelle und Ziel im Registrierungsbereich wählen</translation>
+    </message>
+    <message>
+        <source>Next: double-click a point on the source (%1)</source>
+        <translation>Als Nächstes: einen Punkt der Quelle doppelklicken (%1)</translation>
+    </message>
+    <message>
+        <source>Next: double-click the same point on the target (%1)</source>
+        <translation>Als Nächstes: denselben Punkt im Ziel doppelklicken (%1)</translation>
     </message>
 </context>
 <context>
@@ -167,10 +179,6 @@ Format: %2
         <translation>Keine Feinregistrierung</translation>
     </message>
     <message>
-        <source>cost %1 → %2</source>
-        <translation>Kosten %1 → %2</translation>
-    </message>
-    <message>
         <source>inliers (max %L1)</source>
         <translation>Inlier (max. %L1)</translation>
     </message>
@@ -178,6 +186,10 @@ Format: %2
         <source>%n iteration(s)</source>
         <translation>
             <numerusform>%n Iteration(en)</numerusform></translation>
+    </message>
+    <message>
+        <source>cost %L1 → %L2</source>
+        <translation>Kosten %L1 → %L2</translation>
     </message>
 </context>
 <context>
@@ -327,12 +339,6 @@ Format: %2
         <translation>Über MR-Compare Studio</translation>
     </message>
     <message>
-        <source>MR-Compare Studio %1
-Compare 3D reconstructions with the room they came from.</source>
-        <translation>MR-Compare Studio %1
-Vergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.</translation>
-    </message>
-    <message>
         <source>Log</source>
         <translation>Protokoll</translation>
     </message>
@@ -400,10 +406,6 @@ Vergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.</translat
     <message>
         <source>&amp;Side by side (reconstructions | scans)</source>
         <translation>&amp;Nebeneinander (Rekonstruktionen | Scans)</translation>
-    </message>
-    <message>
-        <source>Point (%1, %2, %3) m</source>
-        <translation>Punkt (%1, %2, %3) m</translation>
     </message>
     <message>
         <source>Picked: %1</source>
@@ -634,6 +636,58 @@ Vergleichen Sie 3D-Rekonstruktionen mit dem Raum, aus dem sie stammen.</translat
     <message>
         <source>Save the changes to %1?</source>
         <translation>Änderungen an %1 speichern?</translation>
+    </message>
+    <message>
+        <source>No documentation viewer could be started; the documentation is in %1</source>
+        <translation>Kein Betrachter für die Dokumentation ließ sich starten; sie liegt in %1</translation>
+    </message>
+    <message>
+        <source>the source tree's docs/ folder</source>
+        <translation>dem Ordner docs/ des Quellbaums</translation>
+    </message>
+    <message>
+        <source>&amp;Documentation</source>
+        <translation>&amp;Dokumentation</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Sprache</translation>
+    </message>
+    <message>
+        <source>The studio: panels, registration, export</source>
+        <translation>Das Studio: Bereiche, Registrierung, Export</translation>
+    </message>
+    <message>
+        <source>World frame, units and up axes of every format</source>
+        <translation>Weltkoordinaten, Einheiten und Hochachsen jedes Formats</translation>
+    </message>
+    <message>
+        <source>The registration result document</source>
+        <translation>Das Dokument des Registrierungsergebnisses</translation>
+    </message>
+    <message>
+        <source>The registration report</source>
+        <translation>Der Registrierungsbericht</translation>
+    </message>
+    <message>
+        <source>Benchmarks and their figures</source>
+        <translation>Benchmarks und ihre Zahlen</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;MR-Compare Studio %1&lt;/b&gt;&lt;br&gt;Compare 3D reconstructions (3D Gaussian splats, meshes) with a scan of the room they came from: register them, inspect the result, export the transform for the headset.</source>
+        <translation>&lt;b&gt;MR-Compare Studio %1&lt;/b&gt;&lt;br&gt;3D-Rekonstruktionen (3D-Gaussian-Splats, Netze) mit einem Scan des Raums vergleichen, aus dem sie stammen: registrieren, das Ergebnis prüfen, die Transformation für das Headset exportieren.</translation>
+    </message>
+    <message>
+        <source>The documentation was not found beside the program.</source>
+        <translation>Die Dokumentation wurde neben dem Programm nicht gefunden.</translation>
+    </message>
+    <message>
+        <source>Command line: &lt;tt&gt;mrcompare --help&lt;/tt&gt;. Built with Qt %1, VTK, PCL, OpenCV and assimp.</source>
+        <translation>Kommandozeile: &lt;tt&gt;mrcompare --help&lt;/tt&gt;. Gebaut mit Qt %1, VTK, PCL, OpenCV und assimp.</translation>
+    </message>
+    <message>
+        <source>Point (%L1, %L2, %L3) m in the world frame</source>
+        <translation>Punkt (%L1; %L2; %L3) m im Weltsystem</translation>
     </message>
 </context>
 <context>
@@ -968,14 +1022,6 @@ Standard: %2</translation>
         <translation>✔ Registriert</translation>
     </message>
     <message>
-        <source>%1 % of the source within %2 cm of the scan, RMSE %3 cm</source>
-        <translation>%1 % der Quelle innerhalb %2 cm vom Scan, RMSE %3 cm</translation>
-    </message>
-    <message>
-        <source>Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm (median %4 cm)</source>
-        <translation>Restfehler: %1 % innerhalb 1 cm, %2 % innerhalb 2 cm, %3 % innerhalb 5 cm (Median %4 cm)</translation>
-    </message>
-    <message>
         <source>%1 in %2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
 rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <translation>%1 in %2 s · %L3 → %L4 Quellpunkte, %L5 → %L6 Scanpunkte · %L7 Korrespondenzen, %L8 grobe Inlier
@@ -1033,6 +1079,26 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
         <source>The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)</source>
         <translation>Der Zuschnitt mit %L1 m Radius ließ %L2 der %L3 Quellpunkte weg (%4 %)</translation>
     </message>
+    <message>
+        <source>As placed (moved since)</source>
+        <translation>Wie platziert (seitdem bewegt)</translation>
+    </message>
+    <message>
+        <source>Fitness: %L1 % of the fine stage's sample within %L2 cm of the scan, RMSE %L3 cm</source>
+        <translation>Fitness: %L1 % der Stichprobe der Feinregistrierung innerhalb %L2 cm vom Scan, RMSE %L3 cm</translation>
+    </message>
+    <message>
+        <source>No result: no point of the fine stage's sample lies within %L1 cm of the scan</source>
+        <translation>Kein Ergebnis: kein Punkt der Stichprobe liegt innerhalb %L1 cm vom Scan</translation>
+    </message>
+    <message>
+        <source>Every source point: %L1 % within 1 cm, %L2 % within 2 cm, %L3 % within 5 cm (median %L4 cm)</source>
+        <translation>Alle Quellpunkte: %L1 % innerhalb 1 cm, %L2 % innerhalb 2 cm, %L3 % innerhalb 5 cm (Median %L4 cm)</translation>
+    </message>
+    <message>
+        <source>The median distance is beyond the fitness distance: the scan may be sparser than the source (LiDAR lines), or the pose off where the sample did not look</source>
+        <translation>Der Median liegt über dem Fitness-Abstand: der Scan ist vielleicht dünner als die Quelle (LiDAR-Zeilen) oder die Lage dort falsch, wo die Stichprobe nicht hinsah</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ResidualHistogram</name>
@@ -1041,12 +1107,12 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
         <translation>Keine Restfehler</translation>
     </message>
     <message>
-        <source>%1 cm</source>
-        <translation>%1 cm</translation>
+        <source>%L1 cm</source>
+        <translation>%L1 cm</translation>
     </message>
     <message>
-        <source>≥ %1 cm</source>
-        <translation>≥ %1 cm</translation>
+        <source>≥ %L1 cm</source>
+        <translation>≥ %L1 cm</translation>
     </message>
 </context>
 <context>

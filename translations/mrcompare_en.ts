@@ -11,14 +11,6 @@
         <translation>#</translation>
     </message>
     <message>
-        <source>Source (m)</source>
-        <translation>Source (m)</translation>
-    </message>
-    <message>
-        <source>Target (m)</source>
-        <translation>Target (m)</translation>
-    </message>
-    <message>
         <source>Residual (cm)</source>
         <translation>Residual (cm)</translation>
     </message>
@@ -41,10 +33,6 @@
     <message>
         <source>Clear</source>
         <translation>Clear</translation>
-    </message>
-    <message>
-        <source>Nudge the source</source>
-        <translation>Nudge the source</translation>
     </message>
     <message>
         <source>Step</source>
@@ -94,6 +82,30 @@
     <message>
         <source>Move with handles</source>
         <translation>Move with handles</translation>
+    </message>
+    <message>
+        <source>Source, own frame (m)</source>
+        <translation>Source, own frame (m)</translation>
+    </message>
+    <message>
+        <source>Target, own frame (m)</source>
+        <translation>Target, own frame (m)</translation>
+    </message>
+    <message>
+        <source>Nudge the source (world axes: x right, y up, z towards the Front view; turns about the source's centre)</source>
+        <translation>Nudge the source (world axes: x right, y up, z towards the Front view; turns about the source's centre)</translation>
+    </message>
+    <message>
+        <source>Choose a source and a target in the Registration panel first</source>
+        <translation>Choose a source and a target in the Registration panel first</translation>
+    </message>
+    <message>
+        <source>Next: double-click a point on the source (%1)</source>
+        <translation>Next: double-click a point on the source (%1)</translation>
+    </message>
+    <message>
+        <source>Next: double-click the same point on the target (%1)</source>
+        <translation>Next: double-click the same point on the target (%1)</translation>
     </message>
 </context>
 <context>
@@ -167,10 +179,6 @@ Format: %2
         <translation>No fine stage</translation>
     </message>
     <message>
-        <source>cost %1 → %2</source>
-        <translation>cost %1 → %2</translation>
-    </message>
-    <message>
         <source>inliers (max %L1)</source>
         <translation>inliers (max %L1)</translation>
     </message>
@@ -178,6 +186,10 @@ Format: %2
         <source>%n iteration(s)</source>
         <translation>
             <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
+    </message>
+    <message>
+        <source>cost %L1 → %L2</source>
+        <translation>cost %L1 → %L2</translation>
     </message>
 </context>
 <context>
@@ -327,12 +339,6 @@ Format: %2
         <translation>About MR-Compare Studio</translation>
     </message>
     <message>
-        <source>MR-Compare Studio %1
-Compare 3D reconstructions with the room they came from.</source>
-        <translation>MR-Compare Studio %1
-Compare 3D reconstructions with the room they came from.</translation>
-    </message>
-    <message>
         <source>Log</source>
         <translation>Log</translation>
     </message>
@@ -400,10 +406,6 @@ Compare 3D reconstructions with the room they came from.</translation>
     <message>
         <source>&amp;Side by side (reconstructions | scans)</source>
         <translation>&amp;Side by side (reconstructions | scans)</translation>
-    </message>
-    <message>
-        <source>Point (%1, %2, %3) m</source>
-        <translation>Point (%1, %2, %3) m</translation>
     </message>
     <message>
         <source>Picked: %1</source>
@@ -634,6 +636,58 @@ Compare 3D reconstructions with the room they came from.</translation>
     <message>
         <source>Save the changes to %1?</source>
         <translation>Save the changes to %1?</translation>
+    </message>
+    <message>
+        <source>No documentation viewer could be started; the documentation is in %1</source>
+        <translation>No documentation viewer could be started; the documentation is in %1</translation>
+    </message>
+    <message>
+        <source>the source tree's docs/ folder</source>
+        <translation>the source tree's docs/ folder</translation>
+    </message>
+    <message>
+        <source>&amp;Documentation</source>
+        <translation>&amp;Documentation</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Language</translation>
+    </message>
+    <message>
+        <source>The studio: panels, registration, export</source>
+        <translation>The studio: panels, registration, export</translation>
+    </message>
+    <message>
+        <source>World frame, units and up axes of every format</source>
+        <translation>World frame, units and up axes of every format</translation>
+    </message>
+    <message>
+        <source>The registration result document</source>
+        <translation>The registration result document</translation>
+    </message>
+    <message>
+        <source>The registration report</source>
+        <translation>The registration report</translation>
+    </message>
+    <message>
+        <source>Benchmarks and their figures</source>
+        <translation>Benchmarks and their figures</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;MR-Compare Studio %1&lt;/b&gt;&lt;br&gt;Compare 3D reconstructions (3D Gaussian splats, meshes) with a scan of the room they came from: register them, inspect the result, export the transform for the headset.</source>
+        <translation>&lt;b&gt;MR-Compare Studio %1&lt;/b&gt;&lt;br&gt;Compare 3D reconstructions (3D Gaussian splats, meshes) with a scan of the room they came from: register them, inspect the result, export the transform for the headset.</translation>
+    </message>
+    <message>
+        <source>The documentation was not found beside the program.</source>
+        <translation>The documentation was not found beside the program.</translation>
+    </message>
+    <message>
+        <source>Command line: &lt;tt&gt;mrcompare --help&lt;/tt&gt;. Built with Qt %1, VTK, PCL, OpenCV and assimp.</source>
+        <translation>Command line: &lt;tt&gt;mrcompare --help&lt;/tt&gt;. Built with Qt %1, VTK, PCL, OpenCV and assimp.</translation>
+    </message>
+    <message>
+        <source>Point (%L1, %L2, %L3) m in the world frame</source>
+        <translation>Point (%L1, %L2, %L3) m in the world frame</translation>
     </message>
 </context>
 <context>
@@ -968,14 +1022,6 @@ Default: %2</translation>
         <translation>✔ Registered</translation>
     </message>
     <message>
-        <source>%1 % of the source within %2 cm of the scan, RMSE %3 cm</source>
-        <translation>%1 % of the source within %2 cm of the scan, RMSE %3 cm</translation>
-    </message>
-    <message>
-        <source>Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm (median %4 cm)</source>
-        <translation>Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm (median %4 cm)</translation>
-    </message>
-    <message>
         <source>%1 in %2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
 rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <translation>%1 in %2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
@@ -1033,6 +1079,26 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
         <source>The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)</source>
         <translation>The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)</translation>
     </message>
+    <message>
+        <source>As placed (moved since)</source>
+        <translation>As placed (moved since)</translation>
+    </message>
+    <message>
+        <source>Fitness: %L1 % of the fine stage's sample within %L2 cm of the scan, RMSE %L3 cm</source>
+        <translation>Fitness: %L1 % of the fine stage's sample within %L2 cm of the scan, RMSE %L3 cm</translation>
+    </message>
+    <message>
+        <source>No result: no point of the fine stage's sample lies within %L1 cm of the scan</source>
+        <translation>No result: no point of the fine stage's sample lies within %L1 cm of the scan</translation>
+    </message>
+    <message>
+        <source>Every source point: %L1 % within 1 cm, %L2 % within 2 cm, %L3 % within 5 cm (median %L4 cm)</source>
+        <translation>Every source point: %L1 % within 1 cm, %L2 % within 2 cm, %L3 % within 5 cm (median %L4 cm)</translation>
+    </message>
+    <message>
+        <source>The median distance is beyond the fitness distance: the scan may be sparser than the source (LiDAR lines), or the pose off where the sample did not look</source>
+        <translation>The median distance is beyond the fitness distance: the scan may be sparser than the source (LiDAR lines), or the pose off where the sample did not look</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ResidualHistogram</name>
@@ -1041,12 +1107,12 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
         <translation>No residuals</translation>
     </message>
     <message>
-        <source>%1 cm</source>
-        <translation>%1 cm</translation>
+        <source>%L1 cm</source>
+        <translation>%L1 cm</translation>
     </message>
     <message>
-        <source>≥ %1 cm</source>
-        <translation>≥ %1 cm</translation>
+        <source>≥ %L1 cm</source>
+        <translation>≥ %L1 cm</translation>
     </message>
 </context>
 <context>

@@ -11,14 +11,6 @@
         <translation>序号</translation>
     </message>
     <message>
-        <source>Source (m)</source>
-        <translation>源 (米)</translation>
-    </message>
-    <message>
-        <source>Target (m)</source>
-        <translation>目标 (米)</translation>
-    </message>
-    <message>
         <source>Residual (cm)</source>
         <translation>残差 (厘米)</translation>
     </message>
@@ -41,10 +33,6 @@
     <message>
         <source>Clear</source>
         <translation>清空</translation>
-    </message>
-    <message>
-        <source>Nudge the source</source>
-        <translation>微调源</translation>
     </message>
     <message>
         <source>Step</source>
@@ -94,6 +82,30 @@
     <message>
         <source>Move with handles</source>
         <translation>用手柄移动</translation>
+    </message>
+    <message>
+        <source>Source, own frame (m)</source>
+        <translation>源，自身坐标系（米）</translation>
+    </message>
+    <message>
+        <source>Target, own frame (m)</source>
+        <translation>目标，自身坐标系（米）</translation>
+    </message>
+    <message>
+        <source>Nudge the source (world axes: x right, y up, z towards the Front view; turns about the source's centre)</source>
+        <translation>微调源（世界坐标轴：x 向右，y 向上，z 朝向前视图；绕源的中心旋转）</translation>
+    </message>
+    <message>
+        <source>Choose a source and a target in the Registration panel first</source>
+        <translation>请先在配准面板中选择源和目标</translation>
+    </message>
+    <message>
+        <source>Next: double-click a point on the source (%1)</source>
+        <translation>下一步：双击源上的一个点（%1）</translation>
+    </message>
+    <message>
+        <source>Next: double-click the same point on the target (%1)</source>
+        <translation>下一步：双击目标上的同一点（%1）</translation>
     </message>
 </context>
 <context>
@@ -167,10 +179,6 @@ Format: %2
         <translation>无精配准阶段</translation>
     </message>
     <message>
-        <source>cost %1 → %2</source>
-        <translation>代价 %1 → %2</translation>
-    </message>
-    <message>
         <source>inliers (max %L1)</source>
         <translation>内点（最多 %L1）</translation>
     </message>
@@ -178,6 +186,10 @@ Format: %2
         <source>%n iteration(s)</source>
         <translation>
             <numerusform>%n 次迭代</numerusform></translation>
+    </message>
+    <message>
+        <source>cost %L1 → %L2</source>
+        <translation>代价 %L1 → %L2</translation>
     </message>
 </context>
 <context>
@@ -327,12 +339,6 @@ Format: %2
         <translation>关于 MR-Compare Studio</translation>
     </message>
     <message>
-        <source>MR-Compare Studio %1
-Compare 3D reconstructions with the room they came from.</source>
-        <translation>MR-Compare Studio %1
-将三维重建与其来源的真实房间进行比较。</translation>
-    </message>
-    <message>
         <source>Log</source>
         <translation>日志</translation>
     </message>
@@ -400,10 +406,6 @@ Compare 3D reconstructions with the room they came from.</source>
     <message>
         <source>&amp;Side by side (reconstructions | scans)</source>
         <translation>并排显示（重建 | 扫描）(&amp;S)</translation>
-    </message>
-    <message>
-        <source>Point (%1, %2, %3) m</source>
-        <translation>点 (%1, %2, %3) 米</translation>
     </message>
     <message>
         <source>Picked: %1</source>
@@ -634,6 +636,58 @@ Compare 3D reconstructions with the room they came from.</source>
     <message>
         <source>Save the changes to %1?</source>
         <translation>保存对 %1 的更改？</translation>
+    </message>
+    <message>
+        <source>No documentation viewer could be started; the documentation is in %1</source>
+        <translation>无法启动文档查看器；文档位于 %1</translation>
+    </message>
+    <message>
+        <source>the source tree's docs/ folder</source>
+        <translation>源代码树的 docs/ 文件夹</translation>
+    </message>
+    <message>
+        <source>&amp;Documentation</source>
+        <translation>文档(&amp;D)</translation>
+    </message>
+    <message>
+        <source>&amp;Language</source>
+        <translation>语言(&amp;L)</translation>
+    </message>
+    <message>
+        <source>The studio: panels, registration, export</source>
+        <translation>工作室：面板、配准、导出</translation>
+    </message>
+    <message>
+        <source>World frame, units and up axes of every format</source>
+        <translation>世界坐标系、各格式的单位与向上轴</translation>
+    </message>
+    <message>
+        <source>The registration result document</source>
+        <translation>配准结果文档</translation>
+    </message>
+    <message>
+        <source>The registration report</source>
+        <translation>配准报告</translation>
+    </message>
+    <message>
+        <source>Benchmarks and their figures</source>
+        <translation>基准测试及其数据</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;MR-Compare Studio %1&lt;/b&gt;&lt;br&gt;Compare 3D reconstructions (3D Gaussian splats, meshes) with a scan of the room they came from: register them, inspect the result, export the transform for the headset.</source>
+        <translation>&lt;b&gt;MR-Compare Studio %1&lt;/b&gt;&lt;br&gt;将三维重建（三维高斯点、网格）与其来源房间的扫描进行比较：配准、检查结果、为头显导出变换。</translation>
+    </message>
+    <message>
+        <source>The documentation was not found beside the program.</source>
+        <translation>未在程序旁找到文档。</translation>
+    </message>
+    <message>
+        <source>Command line: &lt;tt&gt;mrcompare --help&lt;/tt&gt;. Built with Qt %1, VTK, PCL, OpenCV and assimp.</source>
+        <translation>命令行：&lt;tt&gt;mrcompare --help&lt;/tt&gt;。基于 Qt %1、VTK、PCL、OpenCV 和 assimp 构建。</translation>
+    </message>
+    <message>
+        <source>Point (%L1, %L2, %L3) m in the world frame</source>
+        <translation>世界坐标系中的点 (%L1, %L2, %L3) 米</translation>
     </message>
 </context>
 <context>
@@ -968,14 +1022,6 @@ Default: %2</source>
         <translation>✔ 已配准</translation>
     </message>
     <message>
-        <source>%1 % of the source within %2 cm of the scan, RMSE %3 cm</source>
-        <translation>%1 % 的源点距扫描不超过 %2 厘米，RMSE %3 厘米</translation>
-    </message>
-    <message>
-        <source>Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm (median %4 cm)</source>
-        <translation>残差：%1 % 在 1 厘米内，%2 % 在 2 厘米内，%3 % 在 5 厘米内（中位数 %4 厘米）</translation>
-    </message>
-    <message>
         <source>%1 in %2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
 rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <translation>%1，用时 %2 秒 · 源点 %L3 → %L4，扫描点 %L5 → %L6 · %L7 个对应关系，%L8 个粗配准内点
@@ -1033,6 +1079,26 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <source>The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)</source>
         <translation>%L1 米半径裁剪舍去了源的 %L3 个点中的 %L2 个（%4 %）</translation>
     </message>
+    <message>
+        <source>As placed (moved since)</source>
+        <translation>当前放置（此后已移动）</translation>
+    </message>
+    <message>
+        <source>Fitness: %L1 % of the fine stage's sample within %L2 cm of the scan, RMSE %L3 cm</source>
+        <translation>适配度：精配准样本中 %L1 % 的点距扫描不超过 %L2 厘米，RMSE %L3 厘米</translation>
+    </message>
+    <message>
+        <source>No result: no point of the fine stage's sample lies within %L1 cm of the scan</source>
+        <translation>无结果：精配准样本中没有点距扫描在 %L1 厘米以内</translation>
+    </message>
+    <message>
+        <source>Every source point: %L1 % within 1 cm, %L2 % within 2 cm, %L3 % within 5 cm (median %L4 cm)</source>
+        <translation>全部源点：%L1 % 在 1 厘米内，%L2 % 在 2 厘米内，%L3 % 在 5 厘米内（中位数 %L4 厘米）</translation>
+    </message>
+    <message>
+        <source>The median distance is beyond the fitness distance: the scan may be sparser than the source (LiDAR lines), or the pose off where the sample did not look</source>
+        <translation>中位距离超过了适配距离：扫描可能比源更稀疏（激光雷达扫描线），或在样本未覆盖处位姿有误</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ResidualHistogram</name>
@@ -1041,12 +1107,12 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <translation>无残差</translation>
     </message>
     <message>
-        <source>%1 cm</source>
-        <translation>%1 厘米</translation>
+        <source>%L1 cm</source>
+        <translation>%L1 厘米</translation>
     </message>
     <message>
-        <source>≥ %1 cm</source>
-        <translation>≥ %1 厘米</translation>
+        <source>≥ %L1 cm</source>
+        <translation>≥ %L1 厘米</translation>
     </message>
 </context>
 <context>

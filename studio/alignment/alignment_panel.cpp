@@ -20,7 +20,15 @@
 
 #include "viewport/vtk_viewport.h"
 
+#include <vtkActor.h>
 #include <vtkBoxRepresentation.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkBoxWidget2.h>
 #include <vtkCommand.h>
 #include <vtkGenericRenderWindowInteractor.h>
@@ -50,12 +58,15 @@ AlignmentPanel::AlignmentPanel(MainWindow* window, QWidget* parent) : QWidget(pa
     layout->addWidget(help_);
     assets_label_ = new QLabel(this);
     assets_label_->setWordWrap(true);
+    next_ = new QLabel(this);
+    next_->setWordWrap(true);
     layout->addWidget(assets_label_);
     table_ = new QTableWidget(0, 4, this);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->verticalHeader()->hide();
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setStretchLastSection(true);
+    layout->addWidget(next_);
     layout->addWidget(table_);
     auto* row = new QHBoxLayout;
     with_scale_ = new QCheckBox(this);
@@ -125,13 +136,15 @@ void AlignmentPanel::changeEvent(QEvent* event) {
 void AlignmentPanel::retranslate() {
     help_->setText(tr("Double-click a point on the source, then the same point on the target; three or more pairs, spread "
                       "out, fix the pose. View > Side by side shows the two apart."));
-    table_->setHorizontalHeaderLabels({tr("#"), tr("Source (m)"), tr("Target (m)"), tr("Residual (cm)")});
+    // The table holds each point in its asset's own frame (a pair stays right when the source moves);
+    // the log and the status bar say where it was picked in the world.
+    table_->setHorizontalHeaderLabels({tr("#"), tr("Source, own frame (m)"), tr("Target, own frame (m)"), tr("Residual (cm)")});
     with_scale_->setText(tr("With scale"));
     with_scale_->setToolTip(tr("Solve a similarity (for reconstructions of unknown scale) instead of a rigid transform"));
     solve_->setText(tr("Solve and apply"));
     remove_last_->setText(tr("Remove last"));
     clear_->setText(tr("Clear"));
-    nudge_box_->setTitle(tr("Nudge the source"));
+    nudge_box_->setTitle(tr("Nudge the source (world axes: x right, y up, z towards the Front view; turns about the source's centre)"));
     step_label_->setText(tr("Step"));
     show_handles_->setText(tr("Move and turn with handles in the viewport"));
     setAssets(source_, target_);
@@ -145,6 +158,54 @@ void AlignmentPanel::setAssets(int source, int target) {
     const auto& assets = window_->assets();
     auto name = [&](int i) { return i >= 0 && i < static_cast<int>(assets.size()) ? QFileInfo(assets[static_cast<std::size_t>(i)].path).fileName() : tr("(none)"); };
     assets_label_->setText(tr("Moves %1 onto %2 (as chosen in the Registration panel)").arg(name(source_), name(target_)));
+    next_->setText("<b>" + nextPickText().toHtmlEscaped() + "</b>");
+    updateMarkers();
+}
+
+QString AlignmentPanel::nextPickText() const {
+    const auto& assets = window_->assets();
+    if (source_ < 0 || target_ < 0 || source_ >= static_cast<int>(assets.size()) || target_ >= static_cast<int>(assets.size()))
+        return tr("Choose a source and a target in the Registration panel first");
+    const bool for_source = pairs_.empty() || pairs_.back().target;
+    const QString name = QFileInfo(assets[static_cast<std::size_t>(for_source ? source_ : target_)].path).fileName();
+    return for_source ? tr("Next: double-click a point on the source (%1)").arg(name) : tr("Next: double-click the same point on the target (%1)").arg(name);
+}
+
+void AlignmentPanel::updateMarkers() {
+    vtkRenderer* renderer = window_->viewport()->renderer();
+    if (!markers_) {
+        markers_ = vtkSmartPointer<vtkActor>::New();
+        auto mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
+        markers_->SetMapper(mapper);
+        markers_->GetProperty()->SetPointSize(11);
+        markers_->GetProperty()->SetRenderPointsAsSpheres(true);
+        markers_->PickableOff();  // a marker is no point of the data
+    }
+    const auto& assets = window_->assets();
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+    colours->SetNumberOfComponents(3);
+    const auto add = [&](const std::optional<Eigen::Vector3d>& local, int asset, const unsigned char* rgb) {
+        if (!local || asset < 0 || asset >= static_cast<int>(assets.size())) return;
+        const Eigen::Vector3d world = (assets[static_cast<std::size_t>(asset)].placement.matrix() * local->homogeneous()).head<3>();
+        points->InsertNextPoint(world.data());
+        colours->InsertNextTypedTuple(rgb);
+    };
+    const unsigned char orange[3] = {245, 140, 40}, blue[3] = {50, 140, 245};
+    for (const Pair& p : pairs_) {
+        add(p.source, source_, orange);
+        add(p.target, target_, blue);
+    }
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
+    poly->SetPoints(points);
+    auto vertices = vtkSmartPointer<vtkCellArray>::New();
+    for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) vertices->InsertNextCell(1, &i);
+    poly->SetVerts(vertices);
+    poly->GetCellData()->SetScalars(colours);
+    vtkPolyDataMapper::SafeDownCast(markers_->GetMapper())->SetInputData(poly);
+    if (points->GetNumberOfPoints() > 0 && !renderer->HasViewProp(markers_)) renderer->AddViewProp(markers_);
+    if (points->GetNumberOfPoints() == 0 && renderer->HasViewProp(markers_)) renderer->RemoveViewProp(markers_);
+    window_->viewport()->update();
 }
 
 std::size_t AlignmentPanel::pairCount() const { return pairs_.size(); }
@@ -160,6 +221,8 @@ void AlignmentPanel::addPickedPoint(const Eigen::Vector3d& world) {
     else pairs_.back().target = local;
     residuals_m_.clear();
     refreshTable();
+    next_->setText("<b>" + nextPickText().toHtmlEscaped() + "</b>");
+    emit message(nextPickText());
 }
 
 void AlignmentPanel::addPair(const Eigen::Vector3d& source_m, const Eigen::Vector3d& target_m) {
@@ -304,6 +367,8 @@ void AlignmentPanel::refreshTable() {
         const QStringList cells = {QString::number(i + 1), pointText(p.source), pointText(p.target), residual};
         for (int c = 0; c < cells.size(); ++c) table_->setItem(static_cast<int>(i), c, new QTableWidgetItem(cells[c]));
     }
+    if (next_) next_->setText("<b>" + nextPickText().toHtmlEscaped() + "</b>");
+    updateMarkers();
 }
 
 }  // namespace mrc::studio

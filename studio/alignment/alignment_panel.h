@@ -21,6 +21,7 @@ class QLabel;
 class QPushButton;
 class QTableWidget;
 class QGroupBox;
+class vtkActor;
 class vtkBoxWidget2;
 class vtkObject;
 
@@ -59,6 +60,11 @@ public:
     bool handlesShown() const;
     vtkBoxWidget2* handles() const;
 
+    // "Next: a point on the source (NAME)" or the target's: what the next double-click picks.
+    QString nextPickText() const;
+    // Markers follow the assets (call after a placement changed).
+    void refreshMarkers() { updateMarkers(); }
+
 signals:
     void message(const QString& text);
 
@@ -67,6 +73,7 @@ protected:
 
 private:
     void placeHandles();
+    void updateMarkers();  // a dot at each picked point (orange: source, blue: target), where it is now
     void onHandlesDragged(vtkObject*, unsigned long, void*);
 
     struct Pair {
@@ -94,6 +101,8 @@ private:
     std::vector<QPushButton*> nudge_buttons_;
     QCheckBox* show_handles_ = nullptr;
     vtkSmartPointer<vtkBoxWidget2> handles_;
+    vtkSmartPointer<vtkActor> markers_;
+    QLabel* next_ = nullptr;  // which cloud the next double-click picks on
     Transform placement_at_handles_;  // the source's placement when the handles were placed
 };
 

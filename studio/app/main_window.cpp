@@ -1,5 +1,7 @@
 #include "app/main_window.h"
 
+#include "app/language.h"
+
 #include "app/asset_loader.h"
 
 #include "alignment/alignment_panel.h"
@@ -21,6 +23,10 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QActionGroup>
+#include <QDesktopServices>
+#include <QUrl>
+#include <QDir>
 #include <QDockWidget>
 #include <QToolBar>
 #include <QSplitter>
@@ -98,6 +104,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     alignment_scroll->setWidget(alignment_panel_);
     alignment_scroll->setWidgetResizable(true);
     alignment_dock_->setWidget(alignment_scroll);
+    // While point pairs are picked the camera holds still: a double-click picks, it does not fly.
+    connect(alignment_dock_, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        viewport_->setFlyToPicked(!visible);
+        second_viewport_->setFlyToPicked(!visible);
+    });
     addDockWidget(Qt::RightDockWidgetArea, alignment_dock_);
     tabifyDockWidget(registration_dock_, alignment_dock_);
     filter_dock_->raise();
@@ -215,15 +226,33 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(region_widgets_, &RegionWidgets::boxMoved, filter_panel_, &FilterPanel::setBox);
     for (VtkViewport* view : {viewport_, second_viewport_})
         connect(view, &VtkViewport::pointPicked, this, [this](const Eigen::Vector3d& p) {
-            if (alignment_dock_->isVisible()) alignment_panel_->addPickedPoint(p);  // picking point pairs
-            const QString text = tr("Point (%1, %2, %3) m").arg(p.x(), 0, 'f', 3).arg(p.y(), 0, 'f', 3).arg(p.z(), 0, 'f', 3);
-            statusBar()->showMessage(text, 10000);
+            const QString text = tr("Point (%L1, %L2, %L3) m in the world frame").arg(p.x(), 0, 'f', 3).arg(p.y(), 0, 'f', 3).arg(p.z(), 0, 'f', 3);
             log_->appendPlainText(tr("Picked: %1").arg(text));
+            statusBar()->showMessage(text, 10000);
+            if (alignment_dock_->isVisible()) {  // picking point pairs: say which cloud is next
+                alignment_panel_->addPickedPoint(p);
+                statusBar()->showMessage(text + " · " + alignment_panel_->nextPickText(), 15000);
+            }
         });
     connect(filter_panel_, &FilterPanel::styleChanged, this, [this](const render::SplatStyle& style) {
         if (!filtered_prop_) return;
         filtered_prop_->setStyle(style);  // the mask changes, the splats stay uploaded
         viewport_->update();
+    });
+    // After an undo or redo the result panel names the pose the source is at now.
+    connect(undo_stack_, &QUndoStack::indexChanged, this, [this] {
+        const int index = registration_panel_->selectedRun();
+        if (index < 0) return;
+        const RegistrationRun& run = *registration_panel_->runs().at(static_cast<std::size_t>(index));
+        if (run.source_index >= static_cast<int>(assets_.size()) || run.target_index >= static_cast<int>(assets_.size())) return;
+        const Eigen::Matrix4d placed = assets_[static_cast<std::size_t>(run.source_index)].placement.matrix();
+        const Eigen::Matrix4d target = assets_[static_cast<std::size_t>(run.target_index)].placement.matrix();
+        const auto at = [&](const Eigen::Matrix4d& m) { return (placed - m).cwiseAbs().maxCoeff() < 1e-9; };
+        ResultDisplay::Pose pose = ResultDisplay::Pose::AsPlaced;
+        if (at(target * run.result.transform.matrix())) pose = ResultDisplay::Pose::Final;
+        else if (at(target * run.result.coarse_transform.matrix())) pose = ResultDisplay::Pose::Coarse;
+        else if (at(run.placement_before.matrix())) pose = ResultDisplay::Pose::Before;
+        registration_panel_->showPoseAs(pose);
     });
     createMenus();
     createToolBar();
@@ -238,8 +267,9 @@ void MainWindow::createMenus() {
     recent_menu_ = file_menu_->addMenu(QString());
     file_menu_->addSeparator();
     open_project_action_ = file_menu_->addAction(QString(), this, [this] {
-        const QString path = QFileDialog::getOpenFileName(this, tr("Open a project"), QString(), tr("MR-Compare projects (*.mrcproj)"));
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open a project"), lastFolder(), tr("MR-Compare projects (*.mrcproj)"));
         if (path.isEmpty()) return;
+        rememberFolder(path);
         if (!assets_.empty()) {  // a project opens in a window of its own
             auto* other = new MainWindow;
             other->setAttribute(Qt::WA_DeleteOnClose);
@@ -255,8 +285,11 @@ void MainWindow::createMenus() {
     });
     save_project_action_->setShortcut(QKeySequence::Save);
     save_project_as_action_ = file_menu_->addAction(QString(), this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Save the project"), project_path_, tr("MR-Compare projects (*.mrcproj)"));
-        if (!path.isEmpty()) saveProject(path.endsWith(".mrcproj") ? path : path + ".mrcproj");
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save the project"), project_path_.isEmpty() ? lastFolder() : project_path_,
+                                                          tr("MR-Compare projects (*.mrcproj)"));
+        if (path.isEmpty()) return;
+        rememberFolder(path);
+        saveProject(path.endsWith(".mrcproj") ? path : path + ".mrcproj");
     });
     save_project_as_action_->setShortcut(QKeySequence::SaveAs);
     file_menu_->addSeparator();
@@ -266,9 +299,11 @@ void MainWindow::createMenus() {
             statusBar()->showMessage(tr("Select the asset to place first"), 5000);
             return;
         }
-        const QString path = QFileDialog::getOpenFileName(this, tr("Import a transform"), QString(),
+        const QString path = QFileDialog::getOpenFileName(this, tr("Import a transform"), lastFolder(),
                                                           tr("Transforms (*.json *.txt);;All files (*)"));
-        if (!path.isEmpty()) importTransform(index, path);
+        if (path.isEmpty()) return;
+        rememberFolder(path);
+        importTransform(index, path);
     });
     file_menu_->addSeparator();
     // Every window closes (each asking to save); the application ends with the last.
@@ -291,7 +326,27 @@ void MainWindow::createMenus() {
     iso_view_action_ = view_menu_->addAction(QString(), this, [this] { viewport_->setStandardView(StandardView::Iso); });
     top_view_action_ = view_menu_->addAction(QString(), this, [this] { viewport_->setStandardView(StandardView::Top); });
     front_view_action_ = view_menu_->addAction(QString(), this, [this] { viewport_->setStandardView(StandardView::Front); });
+    // View > Language: each language in its own words; the choice applies at once and is kept.
+    language_menu_ = view_menu_->addMenu(QString());
+    auto* languages = new QActionGroup(this);
+    const QString current = preferredLanguage();
+    for (const auto& [code, name] : {std::pair<QString, QString>{"en", "English"}, {"de", "Deutsch"}, {"zh_CN", QString::fromUtf8("中文（简体）")}}) {
+        QAction* action = language_menu_->addAction(name, this, [code = code] {
+            savePreferredLanguage(code);
+            applyLanguage(*qApp, code);
+        });
+        action->setCheckable(true);
+        action->setChecked(code == current);
+        action->setData(code);
+        languages->addAction(action);
+    }
     help_menu_ = menuBar()->addMenu(QString());
+    documentation_action_ = help_menu_->addAction(QString(), this, [this] {
+        const QString docs = documentationFolder();
+        if (docs.isEmpty() || !QDesktopServices::openUrl(QUrl::fromLocalFile(docs + "/studio.md")))
+            statusBar()->showMessage(tr("No documentation viewer could be started; the documentation is in %1").arg(docs.isEmpty() ? tr("the source tree's docs/ folder") : docs), 10000);
+    });
+    documentation_action_->setShortcut(QKeySequence::HelpContents);
     about_action_ = help_menu_->addAction(QString(), this, &MainWindow::showAbout);
 }
 
@@ -309,12 +364,14 @@ void MainWindow::retranslate() {
     quit_action_->setText(tr("&Quit"));
     help_menu_->setTitle(tr("&Help"));
     about_action_->setText(tr("&About MR-Compare Studio"));
+    documentation_action_->setText(tr("&Documentation"));
     log_->setPlaceholderText(tr("Open a reconstruction or a scan (File > Open) to see what it holds."));
     log_dock_->setWindowTitle(tr("Log"));
     scene_dock_->setWindowTitle(tr("Scene"));
     properties_dock_->setWindowTitle(tr("Properties"));
     scene_tree_->retranslate();
     view_menu_->setTitle(tr("&View"));
+    language_menu_->setTitle(tr("&Language"));
     edit_menu_->setTitle(tr("&Edit"));
     alignment_dock_->setWindowTitle(tr("Manual alignment"));
     reset_view_action_->setText(tr("&Reset view"));
@@ -429,6 +486,7 @@ void MainWindow::setAssetPlacement(int index, const Transform& placement) {
     asset.placement = placement;
     for (vtkProp* prop : {asset.prop.Get(), asset.second_prop.Get()})
         if (prop) setPropTransform(prop, placement.matrix());
+    alignment_panel_->refreshMarkers();
     updateViewports();
 }
 
@@ -519,6 +577,9 @@ void MainWindow::setSideBySide(bool on) {
 
 QStringList MainWindow::recentFiles() const { return QSettings().value("recentFiles").toStringList(); }
 
+QString MainWindow::lastFolder() { return QSettings().value("dialogs/last_folder", QDir::homePath()).toString(); }
+void MainWindow::rememberFolder(const QString& path) { QSettings().setValue("dialogs/last_folder", QFileInfo(path).absolutePath()); }
+
 void MainWindow::rememberRecent(const QString& path) {
     QStringList recent = recentFiles();
     const QString absolute = QFileInfo(path).absoluteFilePath();
@@ -532,8 +593,22 @@ void MainWindow::rememberRecent(const QString& path) {
 void MainWindow::rebuildRecentMenu() {
     if (!recent_menu_) return;
     recent_menu_->clear();
-    for (const QString& path : recentFiles())
-        recent_menu_->addAction(QFileInfo(path).fileName(), this, [this, path] { openInBackground({path}); })->setToolTip(path);
+    // "name — folder": two files of one name in different folders stay apart; projects open as projects.
+    for (const QString& path : recentFiles()) {
+        const QFileInfo info(path);
+        const QString text = QStringLiteral("%1 — %2").arg(info.fileName(), info.absoluteDir().dirName());
+        QAction* action = recent_menu_->addAction(text, this, [this, path] {
+            if (!path.endsWith(".mrcproj")) return openInBackground({path});
+            if (assets_.empty()) return void(openProject(path));
+            auto* other = new MainWindow;  // a project opens in a window of its own
+            other->setAttribute(Qt::WA_DeleteOnClose);
+            other->show();
+            other->openProject(path);
+        });
+        action->setToolTip(path);
+        action->setStatusTip(path);
+    }
+    recent_menu_->setToolTipsVisible(true);
     recent_menu_->setEnabled(!recent_menu_->isEmpty());
 }
 
@@ -553,8 +628,9 @@ QString MainWindow::logText() const { return log_->toPlainText(); }
 
 void MainWindow::showOpenDialog() {
     const QStringList paths = QFileDialog::getOpenFileNames(
-        this, tr("Open reconstructions and scans"), QString(),
+        this, tr("Open reconstructions and scans"), lastFolder(),
         tr("3D files (*.ply *.spz *.splat *.ksplat *.sog *.pcd *.xyz *.csv *.obj *.glb *.gltf *.fbx *.stl *.pts);;All files (*)"));
+    if (!paths.isEmpty()) rememberFolder(paths.first());
     openInBackground(paths);
 }
 
@@ -576,10 +652,32 @@ void MainWindow::updateTitle() {
     setWindowTitle(tr("%1%2 — MR-Compare Studio").arg(name, modified_ ? QStringLiteral(" *") : QString()));
 }
 
+QString MainWindow::documentationFolder() {
+    // Beside the installed program first, then the source tree it was built from.
+    for (const QString& folder : {QCoreApplication::applicationDirPath() + "/../share/doc/mrcompare", QStringLiteral(MRC_DOCS_DIR)})
+        if (QFileInfo::exists(folder + "/studio.md")) return QFileInfo(folder).absoluteFilePath();
+    return {};
+}
+
 void MainWindow::showAbout() {
-    QMessageBox::about(this, tr("About MR-Compare Studio"),
-                       tr("MR-Compare Studio %1\nCompare 3D reconstructions with the room they came from.")
-                           .arg(QString::fromUtf8(kVersion)));
+    const QString docs = documentationFolder();
+    QString links;
+    for (const auto& [file, title] : {std::pair<const char*, QString>{"studio.md", tr("The studio: panels, registration, export")},
+                                      {"conventions.md", tr("World frame, units and up axes of every format")},
+                                      {"registration-result.md", tr("The registration result document")},
+                                      {"report.md", tr("The registration report")},
+                                      {"benchmarks.md", tr("Benchmarks and their figures")}})
+        if (!docs.isEmpty()) links += QStringLiteral("<li><a href=\"%1\">%2</a></li>").arg(QUrl::fromLocalFile(docs + "/" + file).toString(), title.toHtmlEscaped());
+    QMessageBox box(this);
+    box.setWindowTitle(tr("About MR-Compare Studio"));
+    box.setTextFormat(Qt::RichText);
+    box.setText(tr("<b>MR-Compare Studio %1</b><br>Compare 3D reconstructions (3D Gaussian splats, meshes) with a scan of the room "
+                   "they came from: register them, inspect the result, export the transform for the headset.")
+                    .arg(QString::fromUtf8(kVersion)) +
+                (links.isEmpty() ? "<p>" + tr("The documentation was not found beside the program.") + "</p>" : "<ul>" + links + "</ul>") +
+                "<p>" + tr("Command line: <tt>mrcompare --help</tt>. Built with Qt %1, VTK, PCL, OpenCV and assimp.").arg(QString::fromLatin1(qVersion())) + "</p>");
+    box.setTextInteractionFlags(Qt::TextBrowserInteraction);
+    box.exec();
 }
 
 }  // namespace mrc::studio

@@ -127,7 +127,11 @@ private:
     void showAbout();
     // Into the scene and the viewport; `description` as inspect::toText gives it.
     bool addLoaded(const QString& path, io::LoadResult& result, const QString& description);
+    // Recent files and projects (File > Open Recent), and the folder the file dialogs open in.
     void rememberRecent(const QString& path);
+    static QString lastFolder();
+    static void rememberFolder(const QString& path);
+    static QString documentationFolder();  // "" when not found
     void rebuildRecentMenu();
     void selectAsset(int index);
     void placeProps(StudioAsset& asset);  // in which viewport(s) its props belong now
@@ -202,10 +206,12 @@ private:
     QAction* quit_action_ = nullptr;
     QToolBar* main_toolbar_ = nullptr;
     QMenu* panels_menu_ = nullptr;
+    QMenu* language_menu_ = nullptr;
     QAction* register_action_ = nullptr;
     QAction* report_action_ = nullptr;
     bool confirm_close_ = true;
     QAction* about_action_ = nullptr;
+    QAction* documentation_action_ = nullptr;
 };
 
 }  // namespace mrc::studio

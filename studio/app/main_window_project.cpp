@@ -55,6 +55,7 @@ bool MainWindow::saveProject(const QString& path) {
     project_path_ = path;
     modified_ = false;
     updateTitle();
+    rememberRecent(path);
     log_->appendPlainText(tr("Saved the project %1").arg(path));
     statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 5000);
     return true;
@@ -138,6 +139,7 @@ bool MainWindow::openProject(const QString& path) {
     for (std::size_t i = 0; missing == 0 && i < state.assets.size(); ++i) setAssetPlacement(static_cast<int>(i), state.assets[i].placement);
     undo_stack_->clear();
     project_path_ = path;
+    if (!QFileInfo(path).fileName().startsWith("autosave-")) rememberRecent(path);
     modified_ = false;
     autosave_pending_ = false;
     updateTitle();
@@ -199,6 +201,8 @@ void MainWindow::markRecovered(const QString& autosave) {
 }
 
 MainWindow::~MainWindow() {
+    // The undo stack is a child, cleared after the members are gone: it must not call back into them.
+    disconnect(undo_stack_, nullptr, this, nullptr);
     if (!autosave_directory_.isEmpty()) QFile::remove(autosavePath());  // a clean end: nothing to recover
 }
 

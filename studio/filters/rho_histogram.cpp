@@ -51,8 +51,14 @@ void RhoHistogram::paintEvent(QPaintEvent*) {
     QFont small = font();
     small.setPointSizeF(small.pointSizeF() * 0.8);
     p.setFont(small);
-    for (int decade = -7; decade <= 0; decade += 1)
-        p.drawText(QRectF(x_of(decade) - 16, area.bottom() + 1, 32, 14), Qt::AlignCenter, decade == 0 ? "1" : QString("1e%1").arg(decade));
+    // The end labels sit inside the chart ("1e-7" lost its "1" to the left edge when centred on it).
+    for (int decade = -7; decade <= 0; decade += 1) {
+        const double x = x_of(decade);
+        const QString label = decade == 0 ? QStringLiteral("1") : QStringLiteral("1e%1").arg(decade);
+        if (decade == -7) p.drawText(QRectF(x, area.bottom() + 1, 40, 14), Qt::AlignLeft, label);
+        else if (decade == 0) p.drawText(QRectF(x - 40, area.bottom() + 1, 40, 14), Qt::AlignRight, label);
+        else p.drawText(QRectF(x - 20, area.bottom() + 1, 40, 14), Qt::AlignCenter, label);
+    }
 }
 
 }  // namespace mrc::studio

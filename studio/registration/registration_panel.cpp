@@ -139,7 +139,7 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
     pose_label_ = new QLabel(this);
     auto* pose_row = new QHBoxLayout;
     pose_ = new QComboBox(this);
-    pose_->addItems({QString(), QString(), QString()});
+    pose_->addItems({QString(), QString(), QString(), QString()});
     pose_->setCurrentIndex(2);
     animate_ = new QCheckBox(this);
     pose_row->addWidget(pose_, 1);
@@ -303,6 +303,7 @@ void RegistrationPanel::retranslate() {
     pose_->setItemText(0, tr("Before"));
     pose_->setItemText(1, tr("Coarse"));
     pose_->setItemText(2, tr("Final"));
+    pose_->setItemText(3, tr("As placed (moved since)"));
     animate_->setText(tr("Animate coarse ↔ final"));
     overlay_->setText(tr("Contrasting colours (source orange, target blue)"));
     residual_map_->setText(tr("Residual map up to"));
@@ -490,6 +491,12 @@ void RegistrationPanel::setRuns(const std::vector<std::shared_ptr<RegistrationRu
     showRun(-1);
 }
 
+void RegistrationPanel::showPoseAs(ResultDisplay::Pose pose) {
+    const QSignalBlocker block(pose_);
+    pose_->setCurrentIndex(static_cast<int>(pose));
+    display_.pose = pose;
+}
+
 int RegistrationPanel::selectedRun() const {
     const auto rows = results_->selectionModel() ? results_->selectionModel()->selectedRows() : QModelIndexList{};
     return rows.isEmpty() ? -1 : rows.first().row();
@@ -534,16 +541,26 @@ void RegistrationPanel::showRun(int index) {
         colour = "#c8e6c9";
     }
     QString text = QStringLiteral("<b style='font-size:large'>%1</b><br>").arg(headline);
-    text += tr("%1 % of the source within %2 cm of the scan, RMSE %3 cm")
-                .arg(res.fitness * 100, 0, 'f', 1)
-                .arg(r.params.fitness_distance_m * 100, 0, 'g', 3)
-                .arg(res.inlier_rmse_m * 100, 0, 'f', 2);
-    if (!r.residuals.distance_m.empty())
-        text += "<br>" + tr("Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm (median %4 cm)")
+    // Two measures, two names: the verdict's fitness is over the fine stage's even sample; the
+    // residuals are every source element's distance at the final pose.
+    if (res.fitness > 0)
+        text += tr("Fitness: %L1 % of the fine stage's sample within %L2 cm of the scan, RMSE %L3 cm")
+                    .arg(res.fitness * 100, 0, 'f', 1)
+                    .arg(r.params.fitness_distance_m * 100, 0, 'g', 3)
+                    .arg(res.inlier_rmse_m * 100, 0, 'f', 2);
+    else
+        text += tr("No result: no point of the fine stage's sample lies within %L1 cm of the scan").arg(r.params.fitness_distance_m * 100, 0, 'g', 3);
+    // At a failed pose, distances say nothing about the reconstruction: left out.
+    if (!r.residuals.distance_m.empty() && res.validity.valid) {
+        text += "<br>" + tr("Every source point: %L1 % within 1 cm, %L2 % within 2 cm, %L3 % within 5 cm (median %L4 cm)")
                              .arg(r.residuals.within_1cm * 100, 0, 'f', 1)
                              .arg(r.residuals.within_2cm * 100, 0, 'f', 1)
                              .arg(r.residuals.within_5cm * 100, 0, 'f', 1)
                              .arg(r.residuals.median_m * 100, 0, 'f', 2);
+        if (r.residuals.median_m > r.params.fitness_distance_m)
+            text += "<br>• " + tr("The median distance is beyond the fitness distance: the scan may be sparser than the source (LiDAR lines), "
+                                  "or the pose off where the sample did not look");
+    }
     for (const auto& reason : res.validity.reasons) text += "<br>• " + QString::fromStdString(reason).toHtmlEscaped();
     verdict_->setText(text);
     verdict_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: black; border-radius: 4px; }").arg(colour));

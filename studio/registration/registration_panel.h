@@ -34,7 +34,7 @@ class ResidualHistogram;
 
 // How the selected run is shown in the viewport.
 struct ResultDisplay {
-    enum class Pose { Before, Coarse, Final } pose = Pose::Final;
+    enum class Pose { Before, Coarse, Final, AsPlaced } pose = Pose::Final;  // AsPlaced: moved since (undo, nudges)
     bool animate = false;          // move between the coarse and the final pose, back and forth
     bool overlay_colours = true;   // source orange, target blue
     bool residual_map = false;     // source coloured by its distance to the target
@@ -79,6 +79,9 @@ public:
     void selectRun(int index);
     const ResultDisplay& display() const { return display_; }
     void setDisplay(const ResultDisplay& display);  // as the user would set the controls
+    // The pose the source is shown at now, after it moved outside the panel (an undo): the combo
+    // follows without moving anything.
+    void showPoseAs(ResultDisplay::Pose pose);
     QString verdictText() const;
     QTableWidget* resultsTable() const { return results_; }
     const ResidualHistogram* residualHistogram() const { return histogram_; }

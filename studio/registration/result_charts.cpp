@@ -47,6 +47,14 @@ void ConvergencePlot::paintEvent(QPaintEvent*) {
         min_cost = std::min(min_cost, h.cost);
         max_inliers = std::max(max_inliers, h.inliers);
     }
+    // A near-constant cost (369.1 -> 368.9) draws near flat: the scale spans at least 1 % of the
+    // cost, not the full height for a change of a few thousandths.
+    const double least = 0.01 * std::max(std::abs(max_cost), std::abs(min_cost));
+    if (max_cost - min_cost < least) {
+        const double centre = 0.5 * (max_cost + min_cost);
+        min_cost = centre - 0.5 * least;
+        max_cost = centre + 0.5 * least;
+    }
     const double n = std::max<double>(1, static_cast<double>(history_.size() - 1));
     QPainterPath cost, inliers;
     for (std::size_t i = 0; i < history_.size(); ++i) {
@@ -61,7 +69,7 @@ void ConvergencePlot::paintEvent(QPaintEvent*) {
     p.setPen(QPen(QColor(60, 140, 220), 1.6));
     p.drawPath(inliers);
     p.setPen(QColor(230, 120, 40));
-    p.drawText(QRectF(area.left(), 1, area.width() / 2, 14), Qt::AlignLeft, tr("cost %1 → %2").arg(history_.front().cost, 0, 'g', 3).arg(history_.back().cost, 0, 'g', 3));
+    p.drawText(QRectF(area.left(), 1, area.width() / 2, 14), Qt::AlignLeft, tr("cost %L1 → %L2").arg(history_.front().cost, 0, 'g', 5).arg(history_.back().cost, 0, 'g', 5));
     p.setPen(QColor(60, 140, 220));
     p.drawText(QRectF(area.center().x(), 1, area.width() / 2, 14), Qt::AlignRight, tr("inliers (max %L1)").arg(max_inliers));
     p.setPen(palette().text().color());
@@ -71,6 +79,19 @@ void ConvergencePlot::paintEvent(QPaintEvent*) {
 ResidualHistogram::ResidualHistogram(QWidget* parent) : QWidget(parent) { setMinimumHeight(90); }
 
 void ResidualHistogram::setDistances(const std::vector<float>& distance_m, double range_m) {
+    // The range follows the data: at least `range_m`, and wide enough for 95 % of the residuals
+    // (a sparse LiDAR scan's 5 cm median would otherwise pile everything into the last bar).
+    if (!distance_m.empty()) {
+        std::vector<float> sorted = distance_m;
+        const auto at = sorted.begin() + static_cast<std::ptrdiff_t>(0.95 * static_cast<double>(sorted.size() - 1));
+        std::nth_element(sorted.begin(), at, sorted.end());
+        const double p95 = *at;
+        for (const double nice : {0.05, 0.1, 0.2, 0.5, 1.0})
+            if (p95 > range_m && (nice >= p95 || nice == 1.0)) {
+                range_m = std::max(range_m, nice);
+                break;
+            }
+    }
     range_m_ = range_m;
     bins_ = distance_m.empty() ? std::vector<std::uint32_t>{} : registration::residualHistogram(distance_m, range_m, kResidualBins);
     update();
@@ -94,13 +115,13 @@ void ResidualHistogram::paintEvent(QPaintEvent*) {
         p.fillRect(QRectF(area.left() + static_cast<double>(b) * w, area.bottom() - h, w - 0.5, h), QColor::fromRgbF(c.x(), c.y(), c.z()));
     }
     p.setPen(QPen(palette().text().color(), 1, Qt::DashLine));
-    for (const double mark : {0.01, 0.02, 0.05}) {
+    for (const double mark : {0.01, 0.02, 0.05, 0.1, 0.2, 0.5}) {
         if (mark >= range_m_) continue;
         const double x = area.left() + area.width() * mark / range_m_;
         p.drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
-        p.drawText(QRectF(x - 20, area.bottom() + 1, 40, 14), Qt::AlignCenter, tr("%1 cm").arg(mark * 100, 0, 'f', 0));
+        p.drawText(QRectF(x - 20, area.bottom() + 1, 40, 14), Qt::AlignCenter, tr("%L1 cm").arg(mark * 100, 0, 'f', 0));
     }
-    p.drawText(QRectF(area.right() - 60, area.bottom() + 1, 60, 14), Qt::AlignRight, tr("≥ %1 cm").arg(range_m_ * 100, 0, 'g', 3));
+    p.drawText(QRectF(area.right() - 60, area.bottom() + 1, 60, 14), Qt::AlignRight, tr("≥ %L1 cm").arg(range_m_ * 100, 0, 'g', 3));
 }
 
 }  // namespace mrc::studio

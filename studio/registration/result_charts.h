@@ -33,6 +33,7 @@ public:
     void setDistances(const std::vector<float>& distance_m, double range_m);
     QSize sizeHint() const override { return {260, 110}; }
     const std::vector<std::uint32_t>& bins() const { return bins_; }
+    double rangeM() const { return range_m_; }  // the range drawn: at least the one asked, wide enough for 95 % of the data
 
 protected:
     void paintEvent(QPaintEvent* event) override;

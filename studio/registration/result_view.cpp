@@ -89,8 +89,10 @@ void ResultView::showSlider(bool on) {
         sphere->HandleVisibilityOn();
         sphere->HandleTextOff();
         sphere->RadialLineOff();
-        sphere->GetSphereProperty()->SetColor(0.95, 0.95, 0.95);
-        sphere->GetSphereProperty()->SetOpacity(0.35);
+        // Yellow and opaque enough to find against a white wall and a dark background alike.
+        sphere->GetSphereProperty()->SetColor(1.0, 0.85, 0.1);
+        sphere->GetSphereProperty()->SetOpacity(0.85);
+        sphere->GetSphereProperty()->SetLineWidth(2.0);
         slider_widget_->SetRepresentation(sphere);
         sphere->Delete();
         slider_widget_->SetInteractor(window_->viewport()->interactor());
@@ -186,9 +188,11 @@ void ResultView::show(std::shared_ptr<const RegistrationRun> run, const ResultDi
         source_look.colour = asArray(render::kOverlaySourceColour);
         target_look.colour = asArray(render::kOverlayTargetColour);
     }
-    if (residuals) {  // the ramp's blue is not to be mistaken for the target: grey under a residual map
+    if (residuals) {  // the ramp's blue is not to be mistaken for the target: faint grey under a residual map
         target_look.single_colour = true;
         target_look.colour = {0.75f, 0.75f, 0.75f};
+        target_look.opacity = std::min(target_look.opacity, 0.25f);  // the residuals show through the scan's points
+        target_look.point_size_px = 1.0f;
     }
     for (vtkProp* prop : {source.prop.Get(), source.second_prop.Get()})
         if (prop) {
@@ -222,6 +226,7 @@ void ResultView::show(std::shared_ptr<const RegistrationRun> run, const ResultDi
             break;
         case ResultDisplay::Pose::Coarse: placeSource(run_->result.coarse_transform); break;
         case ResultDisplay::Pose::Final: placeSource(run_->result.transform); break;
+        case ResultDisplay::Pose::AsPlaced: updateCorrespondences(); break;  // moved since (undo, a nudge): left where it is
     }
     if (display.animate) {
         animation_->setDirection(QAbstractAnimation::Forward);
@@ -254,8 +259,9 @@ void ResultView::updateCorrespondences() {
         const Eigen::Vector3d t = (target_world * pairs.target.col(static_cast<Eigen::Index>(i)).homogeneous()).head<3>();
         const vtkIdType ids[2] = {points->InsertNextPoint(s.data()), points->InsertNextPoint(t.data())};
         cells->InsertNextCell(2, ids);
-        const unsigned char green[3] = {40, 200, 70}, red[3] = {220, 50, 40};
-        colours->InsertNextTypedTuple(inlier[i] ? green : red);
+        // Outliers in magenta: red would vanish on the orange source.
+        const unsigned char green[3] = {40, 200, 70}, magenta[3] = {220, 40, 200};
+        colours->InsertNextTypedTuple(inlier[i] ? green : magenta);
         ++correspondences_drawn_;
     }
     auto poly = vtkSmartPointer<vtkPolyData>::New();

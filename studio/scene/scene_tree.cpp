@@ -37,7 +37,8 @@ SceneTree::SceneTree(QWidget* parent) : QTreeWidget(parent) {
         const int index = item->data(0, kIndexRole).toInt();
         QMenu menu(this);
         menu.addAction(remove_action_);
-        if (menu.exec(viewport()->mapToGlobal(at)) == remove_action_) emit removeRequested(index);
+        if (menu.exec(viewport()->mapToGlobal(at)) == remove_action_)
+            QMetaObject::invokeMethod(this, [this, index] { emit removeRequested(index); }, Qt::QueuedConnection);
     });
     retranslate();
 }
@@ -51,7 +52,9 @@ void SceneTree::retranslate() {
 
 void SceneTree::keyPressEvent(QKeyEvent* event) {
     if ((event->key() == Qt::Key_Delete || event->key() == Qt::Key_Backspace) && selectedAsset() >= 0) {
-        emit removeRequested(selectedAsset());
+        // After the key event: the removal rebuilds the tree, which must not happen inside its own handler.
+        QMetaObject::invokeMethod(this, [this, index = selectedAsset()] { emit removeRequested(index); }, Qt::QueuedConnection);
+        event->accept();
         return;
     }
     QTreeWidget::keyPressEvent(event);

@@ -240,8 +240,10 @@ void VtkViewport::mouseMoveEvent(QMouseEvent* event) { forwardMouse(event, vtkCo
 void VtkViewport::mouseDoubleClickEvent(QMouseEvent* event) {
     // Fly to the picked point: it becomes the centre of rotation.
     if (const auto picked = pickPoint(event->position())) {
-        renderer_->GetActiveCamera()->SetFocalPoint(picked->data());
-        renderer_->ResetCameraClippingRange();
+        if (fly_to_picked_) {
+            renderer_->GetActiveCamera()->SetFocalPoint(picked->data());
+            renderer_->ResetCameraClippingRange();
+        }
         emit pointPicked(*picked);
     }
     update();

@@ -39,7 +39,10 @@ public:
     std::optional<Eigen::Vector3d> pickPoint(const QPointF& position);
 
     void resetView();                         // frames everything visible
-    void setStandardView(StandardView view);  // and frames it
+    void setStandardView(StandardView view);
+    // Whether a double-click also makes the picked point the centre of rotation (off while picking
+    // point pairs: the view must hold still between the two clicks of a pair).
+    void setFlyToPicked(bool on) { fly_to_picked_ = on; }  // and frames it
     // Which world axis is up for the standard views: +y, or -y for RDF captures (INRIA PLY, COLMAP).
     // Shares `other`'s camera (juxtaposed viewports move together).
     void shareCamera(VtkViewport* other);
@@ -69,6 +72,7 @@ private:
     vtkSmartPointer<vtkOrientationMarkerWidget> axes_;
     bool in_paint_ = false;
     std::vector<VtkViewport*> framed_with_;  // viewports sharing the camera
+    bool fly_to_picked_ = true;
 };
 
 }  // namespace mrc::studio

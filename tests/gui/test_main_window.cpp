@@ -27,6 +27,7 @@
 
 #include <vtkBoxRepresentation.h>
 #include <vtkBoxWidget2.h>
+#include <vtkCamera.h>
 #include <vtkCommand.h>
 #include <vtkRenderer.h>
 #include <vtkSphereRepresentation.h>
@@ -368,10 +369,21 @@ private slots:
         QVERIFY2(std::abs(picked->z()) < 1e-3 && picked->head<2>().norm() < 0.03,
                  qPrintable(QString("picked %1 %2 %3").arg(picked->x()).arg(picked->y()).arg(picked->z())));
         QVERIFY(!window.viewport()->pickPoint(QPointF(2, 2)).has_value());  // empty space in the corner
-        // A double-click there flies to it and reports it.
+        // A double-click there flies to it and reports it; while point pairs are picked it only reports.
         QSignalSpy spy(window.viewport(), &mrc::studio::VtkViewport::pointPicked);
+        window.viewport()->setFlyToPicked(false);
+        double focal_before[3];
+        window.viewport()->renderer()->GetActiveCamera()->GetFocalPoint(focal_before);
         QTest::mouseDClick(window.viewport(), Qt::LeftButton, {}, centre.toPoint());
         QCOMPARE(spy.count(), 1);
+        double focal_after[3];
+        window.viewport()->renderer()->GetActiveCamera()->GetFocalPoint(focal_after);
+        QVERIFY(focal_after[0] == focal_before[0] && focal_after[1] == focal_before[1] && focal_after[2] == focal_before[2]);
+        window.viewport()->setFlyToPicked(true);
+        QTest::mouseDClick(window.viewport(), Qt::LeftButton, {}, centre.toPoint());
+        QCOMPARE(spy.count(), 2);
+        window.viewport()->renderer()->GetActiveCamera()->GetFocalPoint(focal_after);
+        QVERIFY(std::abs(focal_after[2]) < 1e-3);  // flew to the picked splat (the points are hidden by now)
         QVERIFY(window.logText().contains("Picked: "));
     }
 
@@ -445,7 +457,7 @@ private slots:
         QCOMPARE(tree->selectedAsset(), 0);
         tree->setFocus();
         QTest::keyClick(tree, Qt::Key_Delete);
-        QCOMPARE(window.assets().size(), std::size_t(1));
+        QTRY_COMPARE(window.assets().size(), std::size_t(1));
         QCOMPARE(window.assets()[0].path, second);
         QCOMPARE(tree->topLevelItem(1)->childCount(), 1);  // Scans: the one left
         QVERIFY(window.logText().contains("Removed"));
@@ -568,6 +580,19 @@ private slots:
         const auto menus = window.menuBar()->actions();
         QVERIFY(!menus.isEmpty());
         QCOMPARE(menus.first()->text(), QString("&Datei"));
+        // Numbers in German form, and Qt's own buttons in German too (Debian's Qt translations).
+        QCOMPARE(QLocale().toString(20000), QString("20.000"));
+        QCOMPARE(QCoreApplication::translate("QPlatformTheme", "Cancel"), QString("Abbrechen"));
+        // The language is a menu choice, not only --language.
+        QMenu* view = nullptr;
+        for (QAction* a : menus)
+            if (a->menu() && a->text() == "&Ansicht") view = a->menu();
+        QVERIFY(view);
+        QStringList languages;
+        for (QAction* a : view->actions())
+            if (a->menu())
+                for (QAction* l : a->menu()->actions()) languages << l->text();
+        QVERIFY2(languages.contains("Deutsch") && languages.contains("English"), qPrintable(languages.join(", ")));
         QVERIFY(mrc::studio::applyLanguage(*qApp, "zh_CN"));
         QCoreApplication::processEvents();
         QCOMPARE(window.menuBar()->actions().first()->text(), QString::fromUtf8("文件(&F)"));

@@ -89,11 +89,21 @@ private slots:
         QVERIFY2(panel->verdictText().contains(QString("%1 % within 1 cm").arg(run.residuals.within_1cm * 100, 0, 'f', 1)),
                  qPrintable(panel->verdictText()));
         QVERIFY(run.residuals.within_1cm > 0.0 && run.residuals.within_1cm < 1.0);
+        // The verdict's fitness and the residuals are two measures with two names; the LiDAR pair's
+        // residuals (median beyond 5 cm) get a histogram range that holds 95 % of them.
+        QVERIFY2(panel->verdictText().contains("Fitness: ") && panel->verdictText().contains("Every source point: "), qPrintable(panel->verdictText()));
+        QVERIFY2(panel->residualHistogram()->rangeM() > 0.05, qPrintable(QString::number(panel->residualHistogram()->rangeM())));
         QCOMPARE(panel->resultsTable()->rowCount(), 1);
         QVERIFY(panel->convergencePlot()->iterations() > 0);
         QVERIFY(!panel->residualHistogram()->bins().empty());
         // The source now sits where the result puts it.
         QVERIFY(matrixDifference(window.assets()[0].placement, run.result.transform) < 1e-9);
+        // Undo puts the source back, and the panel's pose says so (it said "Final" before).
+        QCOMPARE(panel->display().pose, mrc::studio::ResultDisplay::Pose::Final);
+        window.undoStack()->undo();
+        QCOMPARE(panel->display().pose, mrc::studio::ResultDisplay::Pose::Before);
+        window.undoStack()->redo();
+        QCOMPARE(panel->display().pose, mrc::studio::ResultDisplay::Pose::Final);
 
         const QString cli_json = QString(MRC_TEST_TMP_DIR) + "/cli-smallgicp.json";
         QProcess cli;
@@ -367,7 +377,9 @@ private slots:
         align->addPair(picks[1], truth.apply(picks[1]));
         QVERIFY(!align->solve());  // two are not enough
         // The third as picked in the viewport (world points; the target sits at identity).
+        QVERIFY2(align->nextPickText().contains("on the source"), qPrintable(align->nextPickText()));
         align->addPickedPoint(picks[2]);
+        QVERIFY2(align->nextPickText().contains("on the target"), qPrintable(align->nextPickText()));
         align->addPickedPoint(truth.apply(picks[2]));
         QCOMPARE(align->pairCount(), std::size_t(3));
         const auto solved = align->solve();

@@ -120,7 +120,7 @@ mrc_cli_test(NAME cli.render_scene COMMAND ${MRC} render ${CMAKE_CURRENT_BINARY_
 mrc_cli_test(NAME cli.report
              COMMAND ${MRC} report ${MRC_DEMO_OUT}/registration.json --html ${CMAKE_CURRENT_BINARY_DIR}/report/demo-report.html
                      --pdf ${CMAKE_CURRENT_BINARY_DIR}/report/demo-report.pdf --size 800x600
-             MATCH "report: .*demo-report.html \\(4 pictures\\), .*demo-report.pdf"
+             MATCH "report: .*demo-report.html \\(5 pictures\\), .*demo-report.pdf"
              PROPERTIES FIXTURES_REQUIRED demo_output FIXTURES_SETUP demo_report)
 add_test(NAME cli.report_pdf_pages
   COMMAND ${CMAKE_COMMAND} -DPDF=${CMAKE_CURRENT_BINARY_DIR}/report/demo-report.pdf -DPAGES=3 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_pdf.cmake)

@@ -195,6 +195,16 @@ TEST(Cli, RegisterWritesResultAndAlignedSource) {
     r = runCli({"report", "--json", dir + "/result.json", "--html", dir + "/report.html"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(nlohmann::json::parse(r.out)["html"], dir + "/report.html");
+    {
+        // The parameters page lists the stages that ran, τ's -1 as auto; the residual map has its scale.
+        std::ifstream report_in(dir + "/report.html");
+        const std::string report((std::istreambuf_iterator<char>(report_in)), {});
+        EXPECT_NE(report.find("auto (the median ρ: "), std::string::npos);
+        EXPECT_NE(report.find("tls.noise_bound_m"), std::string::npos);
+        EXPECT_EQ(report.find("ransac.iterations"), std::string::npos);  // RANSAC did not run
+        EXPECT_EQ(report.find("-1.0"), std::string::npos);
+        EXPECT_NE(report.find("dashed: 1, 2 cm"), std::string::npos);    // 5 cm is the range's end, not a drawn mark
+    }
     r = runCli({"register", files.reconstruction, files.scan, "--fitness-distance", "0"});
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("--fitness-distance must be positive"), std::string::npos) << r.err;

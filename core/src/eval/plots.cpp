@@ -23,6 +23,15 @@ void text(cv::Mat& image, const std::string& s, cv::Point at, double scale = 0.4
     cv::putText(image, s, at, kFont, scale, colour, 1, cv::LINE_AA);
 }
 
+// Tick labels with as many decimals as their step needs: 368.95, 369.00, 369.05 (not 369, 369, 369).
+std::string formatTick(double v, double step) {
+    int decimals = 0;
+    if (step > 0 && std::isfinite(step)) decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step))) + (step < 1 ? 1 : 0), 0, 6);
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, "%.*f", decimals, v);
+    return buffer;
+}
+
 std::string format(double v) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, std::fabs(v) >= 100 ? "%.0f" : std::fabs(v) >= 10 ? "%.1f" : "%.2f", v);
@@ -101,7 +110,14 @@ cv::Mat drawLineChart(const LineChart& chart) {
             hi = std::max(hi, s.mean[i] + d);
         }
     if (!std::isfinite(lo)) lo = 0, hi = 1;
-    if (hi - lo < 1e-9) hi = lo + 1;
+    // A near-constant series (a cost of 369.0 -> 368.9) is drawn near flat: the axis spans at least
+    // 1 % of the values' size, not the full height for a change of a few thousandths.
+    const double least = std::max(1e-9, 0.01 * std::max(std::fabs(lo), std::fabs(hi)));
+    if (hi - lo < least) {
+        const double centre = 0.5 * (hi + lo);
+        lo = centre - 0.5 * least;
+        hi = centre + 0.5 * least;
+    }
     const bool non_negative = lo >= 0;
     lo -= 0.05 * (hi - lo);
     if (non_negative) lo = std::max(lo, 0.0);  // no negative percentages or seconds on the axis
@@ -113,7 +129,7 @@ cv::Mat drawLineChart(const LineChart& chart) {
     for (int k = 0; k <= 4; ++k) {
         const double v = lo + (hi - lo) * k / 4.0;
         cv::line(image, {left, py(v)}, {width - right, py(v)}, kLightGrey);
-        text(image, format(v), {6, py(v) + 4}, 0.38);
+        text(image, formatTick(v, (hi - lo) / 4.0), {6, py(v) + 4}, 0.38);
     }
     for (int i = 0; i < n; ++i) text(image, chart.x_labels[i], {px(i), height - bottom + 18}, 0.36, true);
     text(image, chart.x_label, {width / 2, height - 15}, 0.42, true);
@@ -165,6 +181,22 @@ void writePanels(const std::string& path, const std::vector<Panel>& panels, Draw
 void writeHeatmaps(const std::string& path, const std::vector<Heatmap>& panels) { writePanels(path, panels, drawHeatmap); }
 void writeLineCharts(const std::string& path, const std::vector<LineChart>& panels) { writePanels(path, panels, drawLineChart); }
 
+void writeColourBar(const std::string& path, const std::string& label, double max_value) {
+    constexpr int width = 560, height = 62, left = 20, right = 20, top = 8, bar = 18;
+    cv::Mat image(height, width, CV_8UC3, kWhite);
+    for (int x = left; x < width - right; ++x)
+        cv::line(image, {x, top}, {x, top + bar}, ramp(static_cast<double>(x - left) / (width - left - right - 1)));
+    cv::rectangle(image, {left, top}, {width - right, top + bar}, kBlack);
+    for (int k = 0; k <= 5; ++k) {
+        const int x = left + k * (width - left - right) / 5;
+        cv::line(image, {x, top + bar}, {x, top + bar + 4}, kBlack);
+        const double v = max_value * k / 5.0;
+        text(image, formatTick(v, max_value / 5.0) + (k == 5 ? "+" : ""), {x, top + bar + 18}, 0.38, true);
+    }
+    text(image, label, {width / 2, height - 4}, 0.4, true);
+    write(path, image);
+}
+
 void writeHistogram(const std::string& path, const Histogram& h) {
     constexpr int width = 640, height = 300, left = 70, right = 20, top = 45, bottom = 55;
     cv::Mat image(height, width, CV_8UC3, kWhite);
@@ -182,7 +214,8 @@ void writeHistogram(const std::string& path, const Histogram& h) {
     for (const double mark : h.marks) {
         if (mark <= h.x_min || mark >= h.x_max) continue;
         const int x = left + static_cast<int>(std::lround((mark - h.x_min) / span * (width - left - right)));
-        for (int y = top; y < height - bottom; y += 8) cv::line(image, {x, y}, {x, std::min(y + 4, height - bottom)}, kBlack);
+        for (int y = top; y < height - bottom; y += 8) cv::line(image, {x, y}, {x, std::min(y + 4, height - bottom)}, kBlack, 2);
+        text(image, format(mark), {x + 3, top + 14}, 0.36);
     }
     for (int k = 0; k <= 4; ++k) {
         const double v = h.x_min + span * k / 4.0;

@@ -38,6 +38,10 @@ struct Histogram {
 
 void writeHistogram(const std::string& path, const Histogram& histogram);
 
+// The renderer's colour ramp from 0 to `max_value` (the last tick reads "max+"), with `label` under
+// it: the legend of a residual map.
+void writeColourBar(const std::string& path, const std::string& label, double max_value);
+
 // A figure: panels side by side (one per profile), written as PNG; throws FileError on failure.
 void writeHeatmaps(const std::string& path, const std::vector<Heatmap>& panels);
 void writeLineCharts(const std::string& path, const std::vector<LineChart>& panels);

@@ -56,6 +56,22 @@ Eigen::Vector3d upAxis(const nlohmann::json& doc) {
     return Eigen::Vector3d::UnitY();
 }
 
+// Whether a parameter belongs to a stage that ran: the coarse method's own group, the fine stage's
+// when one ran, and everything shared (filters, features, fitness).
+bool parameterUsed(const nlohmann::json& doc, const std::string& name) {
+    const auto dot = name.find('.');
+    if (dot == std::string::npos || !doc.contains("methods")) return true;
+    const std::string group = name.substr(0, dot);
+    const std::string coarse = doc["methods"].value("coarse", std::string()), fine = doc["methods"].value("fine", std::string());
+    if (group == "tls") return coarse == "tls";
+    if (group == "turbo") return coarse == "turbo";
+    if (group == "ransac") return coarse == "ransac";
+    if (group == "fgr") return coarse == "fgr";
+    if (group == "features") return coarse != "none";
+    if (group == "fine") return fine != "none";
+    return true;
+}
+
 // Draws the source (placed) and the target; the source coloured by `residuals` when given, in
 // orange otherwise; the target in blue (overlay) or light grey (under a residual map).
 render::RenderImage renderPicture(render::Renderer& renderer, const AssetData& source, const AssetData& target, const Transform& transform,
@@ -76,7 +92,7 @@ render::RenderImage renderPicture(render::Renderer& renderer, const AssetData& s
             } else {
                 style.mode = render::ColourMode::Tint;
                 style.tint = colour;
-                style.opacity = is_source ? 0.6f : 1.0f;  // the scan shows through the overlaid source
+                style.opacity = is_source ? 0.35f : 1.0f;  // the scan's blue shows through the overlaid source
             }
             renderer.setStyle(id, style);
         } else {
@@ -90,7 +106,8 @@ render::RenderImage renderPicture(render::Renderer& renderer, const AssetData& s
                 style.mode = render::GeometryColour::Uniform;
                 style.colour = colour;
             }
-            style.point_size = is_source ? 2.5f : 1.5f;
+            // Under an overlay the scan's points are the larger: both colours stay in sight where they meet.
+            style.point_size = is_source ? (residuals ? 2.5f : 1.5f) : (residuals ? 1.5f : 3.0f);
             renderer.setStyle(id, style);
         }
         renderer.setModelTransform(id, placement);
@@ -150,6 +167,9 @@ ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInp
         for (const auto count : registration::residualHistogram(residuals, options.residual_range_m, 50)) h.counts.push_back(count);
         eval::plots::writeHistogram((folder / "residual_histogram.png").string(), h);
         outcome.pictures.push_back((folder / "residual_histogram.png").string());
+        eval::plots::writeColourBar((folder / "residual_colour_bar.png").string(), "distance to the nearest scan point, cm",
+                                    options.residual_range_m * 100);
+        outcome.pictures.push_back((folder / "residual_colour_bar.png").string());
     } else {
         outcome.warnings.push_back("the source or target file is not available: no pictures and no residual map");
     }
@@ -268,21 +288,43 @@ ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInp
         for (const auto& [stage, seconds] : doc.at("timings_s").items()) page << " " << escape(stage) << " " << fixed(seconds.get<double>(), 3) << " s;";
         page << "</p>\n";
     }
-    if (have_renders) page << picture(folder_name, "overlay.png", "Overlay: the registered source in orange over the scan in blue", 560);
+    if (have_renders)
+        page << picture(folder_name, "overlay.png",
+                        "Overlay: the registered source in orange, see-through, over the scan in blue; where they coincide the two mix", 560);
 
     page << "<h2 style=\"page-break-before: always;\">Residuals and convergence</h2>\n";
-    if (have_renders)
+    if (have_renders) {
         page << picture(folder_name, "residual_map.png",
-                        "Residual map: each source point by its distance to the nearest scan point, dark blue 0 to yellow " +
+                        "Residual map: each source point by its distance to the nearest scan point (the scan in grey), on the scale below", 560);
+        page << picture(folder_name, "residual_colour_bar.png", "", 560);
+    }
+    if (have_residuals) {
+        // The caption names the marks the chart draws: those inside its range.
+        std::string marks;
+        for (const double mark : {1.0, 2.0, 5.0})
+            if (mark < options.residual_range_m * 100) marks += (marks.empty() ? "" : ", ") + fixed(mark, 0);
+        page << picture(folder_name, "residual_histogram.png",
+                        "Residual histogram" + (marks.empty() ? std::string() : " (dashed: " + marks + " cm)") + "; the last bar holds " +
                             fixed(options.residual_range_m * 100, 1) + " cm and beyond",
-                        560);
-    if (have_residuals) page << picture(folder_name, "residual_histogram.png", "Residual histogram (dashed: 1, 2 and 5 cm)", 520);
+                        520);
+    }
     if (!history.empty()) page << picture(folder_name, "convergence.png", "Fine stage: cost and inliers per iteration", 600);
     else page << "<p>No fine stage ran.</p>\n";
 
-    page << "<h2 style=\"page-break-before: always;\">Parameters</h2>\n<table cellpadding=\"1\">\n";
+    page << "<h2 style=\"page-break-before: always;\">Parameters</h2>\n<p>The settings of the stages that ran (" +
+                escape(doc.contains("methods") ? doc["methods"].value("coarse", std::string("?")) + " + " + doc["methods"].value("fine", std::string("?"))
+                                               : std::string("methods not recorded")) +
+                "); the others' are in the result document.</p>\n<table cellpadding=\"1\">\n";
     if (doc.contains("parameter_values"))
-        for (const auto& [name, value] : doc.at("parameter_values").items()) page << row(name, escape(value.dump()));
+        for (const auto& [name, value] : doc.at("parameter_values").items()) {
+            if (!parameterUsed(doc, name)) continue;
+            std::string shown = value.dump();
+            if (name == "source.tau" && value.is_number() && value.get<double>() < 0)
+                shown = "auto (the median ρ" +
+                        (doc.contains("metrics") && doc["metrics"].contains("tau_used") ? ": " + fixed(doc["metrics"]["tau_used"].get<double>(), 4) + " used" : std::string()) +
+                        ")";
+            page << row(name, escape(shown));
+        }
     else if (doc.contains("parameters"))
         for (const auto& [group, values] : doc.at("parameters").items()) page << row(group, escape(values.dump()));
     page << "</table>\n</body></html>\n";

@@ -151,10 +151,10 @@ void addRegisterCommand(CLI::App& app, Context& context) {
             }
             const registration::RegistrationResult result =
                 registration::registerAssets(source.data, *target_cloud, params, initial);
-            nlohmann::json document = registration::toJson(result, params);
-            document["source"] = registration::fileFacts(a->source, source);
-            document["target"] = registration::fileFacts(a->target, target);
-            registration::addFileFrameTransform(document);
+            // The same document the studio exports: anchored to the scan's frame, with Unity's form,
+            // every parameter by name and the files' import frames.
+            nlohmann::json document = registration::anchoredDocument(result, params, {}, registration::fileFacts(a->source, source),
+                                                                     registration::fileFacts(a->target, target));
             if (!a->out.empty())
                 writeFileAtomically(a->out, [&](std::ostream& out) { out << document.dump(2) << "\n"; });
             if (!a->aligned.empty()) {
