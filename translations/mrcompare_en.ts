@@ -689,6 +689,10 @@ Format: %2
         <source>Point (%L1, %L2, %L3) m in the world frame</source>
         <translation>Point (%L1, %L2, %L3) m in the world frame</translation>
     </message>
+    <message>
+        <source>Filter change</source>
+        <translation>Filter change</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>

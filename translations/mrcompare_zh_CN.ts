@@ -689,6 +689,10 @@ Format: %2
         <source>Point (%L1, %L2, %L3) m in the world frame</source>
         <translation>世界坐标系中的点 (%L1, %L2, %L3) 米</translation>
     </message>
+    <message>
+        <source>Filter change</source>
+        <translation>过滤器更改</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>

@@ -124,6 +124,7 @@ AlignmentPanel::AlignmentPanel(MainWindow* window, QWidget* parent) : QWidget(pa
         pairs_.pop_back();
         residuals_m_.clear();
         refreshTable();
+        emit pairsChanged();
     });
     retranslate();
 }
@@ -223,11 +224,27 @@ void AlignmentPanel::addPickedPoint(const Eigen::Vector3d& world) {
     refreshTable();
     next_->setText("<b>" + nextPickText().toHtmlEscaped() + "</b>");
     emit message(nextPickText());
+    emit pairsChanged();
 }
 
 void AlignmentPanel::addPair(const Eigen::Vector3d& source_m, const Eigen::Vector3d& target_m) {
     if (!pairs_.empty() && !pairs_.back().target) pairs_.pop_back();  // an open pair gives way
     pairs_.push_back({source_m, target_m});
+    residuals_m_.clear();
+    refreshTable();
+    emit pairsChanged();
+}
+
+std::vector<AlignmentPanel::PointPair> AlignmentPanel::pairs() const {
+    std::vector<PointPair> out;
+    for (const Pair& p : pairs_) out.emplace_back(p.source, p.target);
+    return out;
+}
+
+void AlignmentPanel::setPairs(const std::vector<PointPair>& pairs) {
+    pairs_.clear();
+    for (const auto& [s, t] : pairs)
+        if (s) pairs_.push_back({s, t});  // a pair starts at its source point
     residuals_m_.clear();
     refreshTable();
 }
@@ -237,6 +254,7 @@ void AlignmentPanel::clearPairs() {
     residuals_m_.clear();
     if (solution_) solution_->clear();
     if (table_) refreshTable();
+    emit pairsChanged();
 }
 
 std::optional<Transform> AlignmentPanel::solve() {

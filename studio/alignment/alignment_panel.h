@@ -44,6 +44,10 @@ public:
     void addPair(const Eigen::Vector3d& source_m, const Eigen::Vector3d& target_m);
     void clearPairs();
     std::size_t pairCount() const;
+    // All pairs, the open one too (for the project), and back.
+    using PointPair = std::pair<std::optional<Eigen::Vector3d>, std::optional<Eigen::Vector3d>>;
+    std::vector<PointPair> pairs() const;
+    void setPairs(const std::vector<PointPair>& pairs);
 
     // Umeyama on the complete pairs: source-to-target (own frames); nullopt with a message when
     // there are fewer than 3 or they are collinear.
@@ -67,6 +71,7 @@ public:
 
 signals:
     void message(const QString& text);
+    void pairsChanged();  // picked, added, removed or cleared: work the project keeps
 
 protected:
     void changeEvent(QEvent* event) override;

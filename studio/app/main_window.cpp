@@ -1,6 +1,7 @@
 #include "app/main_window.h"
 
 #include "app/language.h"
+#include "widgets/function_command.h"
 
 #include "app/asset_loader.h"
 
@@ -104,6 +105,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     alignment_scroll->setWidget(alignment_panel_);
     alignment_scroll->setWidgetResizable(true);
     alignment_dock_->setWidget(alignment_scroll);
+    connect(alignment_panel_, &AlignmentPanel::pairsChanged, this, &MainWindow::markModified);
     // While point pairs are picked the camera holds still: a double-click picks, it does not fly.
     connect(alignment_dock_, &QDockWidget::visibilityChanged, this, [this](bool visible) {
         viewport_->setFlyToPicked(!visible);
@@ -219,8 +221,34 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         if (filtered_asset_ < 0) return;
         auto& filters = assets_.at(static_cast<std::size_t>(filtered_asset_)).filters;
         if (filters && sameSettings(*filters, settings)) return;  // showing is not changing
-        if (filters) markModified();
+        if (!filters || applying_filter_undo_) {  // first shown, or an undo putting settings back
+            filters = settings;
+            return;
+        }
+        markModified();
+        // A filter change is an undo step (consecutive changes of one asset's filters fold into one).
+        const FilterSettings before = *filters;
         filters = settings;
+        const int asset = filtered_asset_;
+        const auto put = [this, asset](const FilterSettings& s) {
+            if (asset >= static_cast<int>(assets_.size())) return;
+            applying_filter_undo_ = true;
+            assets_[static_cast<std::size_t>(asset)].filters = s;
+            if (filtered_asset_ == asset) {
+                const StudioAsset& a = assets_[static_cast<std::size_t>(asset)];
+                filter_panel_->setCloud(std::shared_ptr<const GaussianCloud>(a.data, &std::get<GaussianCloud>(*a.data)), s);
+            }
+            applying_filter_undo_ = false;
+        };
+        // The change is made already: the push's own redo does nothing, later redos put it back.
+        auto pushed = std::make_shared<bool>(false);
+        undo_stack_->push(new FunctionCommand(
+            tr("Filter change"),
+            [put, settings, pushed] {
+                if (*pushed) put(settings);
+                *pushed = true;
+            },
+            [put, before] { put(before); }, kFilterMergeId + asset));
     });
     connect(region_widgets_, &RegionWidgets::sphereMoved, filter_panel_, &FilterPanel::setCropSphere);
     connect(region_widgets_, &RegionWidgets::boxMoved, filter_panel_, &FilterPanel::setBox);

@@ -210,6 +210,8 @@ private:
     QAction* register_action_ = nullptr;
     QAction* report_action_ = nullptr;
     bool confirm_close_ = true;
+    bool applying_filter_undo_ = false;  // an undo or redo is putting filter settings back
+    static constexpr int kFilterMergeId = 0x46000;  // + asset index
     QAction* about_action_ = nullptr;
     QAction* documentation_action_ = nullptr;
 };

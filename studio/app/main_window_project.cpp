@@ -1,6 +1,8 @@
 // MainWindow's projects: the state written to and read from .mrcproj, autosave and recovery.
 #include "app/main_window.h"
 
+#include "alignment/alignment_panel.h"
+
 #include "app/asset_loader.h"
 #include "registration/registration_panel.h"
 #include "scene/scene_tree.h"
@@ -42,6 +44,7 @@ ProjectState MainWindow::projectState() const {
     state.side_by_side = side_by_side_;
     state.anchor = registration_panel_->anchor();
     state.selected_run = registration_panel_->selectedRun();
+    state.point_pairs = alignment_panel_->pairs();
     return state;
 }
 
@@ -124,6 +127,7 @@ bool MainWindow::openProject(const QString& path) {
         log_->appendPlainText(tr("%n asset(s) of the project could not be opened; its registrations are left out.", nullptr, missing));
     }
     registration_panel_->setAnchor(state.anchor);
+    if (missing == 0) alignment_panel_->setPairs(state.point_pairs);
     if (state.side_by_side) setSideBySide(true);
     if (state.camera) {
         vtkCamera* camera = viewport_->renderer()->GetActiveCamera();

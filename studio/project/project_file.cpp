@@ -144,6 +144,14 @@ void writeProject(const QString& path, const ProjectState& state) {
                           {"runs", runs},
                           {"side_by_side", state.side_by_side},
                           {"selected_run", state.selected_run},
+                          {"point_pairs", [&] {
+                               nlohmann::json pairs = nlohmann::json::array();
+                               const auto point = [](const std::optional<Eigen::Vector3d>& p) {
+                                   return p ? nlohmann::json{p->x(), p->y(), p->z()} : nlohmann::json(nullptr);
+                               };
+                               for (const auto& [s, t] : state.point_pairs) pairs.push_back({{"source_m", point(s)}, {"target_m", point(t)}});
+                               return pairs;
+                           }()},
                           {"anchor",
                            {{"kind", state.anchor.kind.toStdString()},
                             {"name", state.anchor.name.toStdString()},
@@ -189,6 +197,14 @@ ProjectState readProject(const QString& path) {
         for (const auto& r : doc.at("runs")) state.runs.push_back(runFromJson(r, state.assets));
         state.side_by_side = doc.value("side_by_side", false);
         state.selected_run = doc.value("selected_run", -1);
+        for (const auto& pair : doc.value("point_pairs", nlohmann::json::array())) {
+            const auto point = [](const nlohmann::json& j) -> std::optional<Eigen::Vector3d> {
+                if (j.is_null()) return std::nullopt;
+                const auto v = j.get<std::array<double, 3>>();
+                return Eigen::Vector3d(v[0], v[1], v[2]);
+            };
+            state.point_pairs.emplace_back(point(pair.at("source_m")), point(pair.at("target_m")));
+        }
         if (doc.contains("anchor")) {
             const auto& a = doc.at("anchor");
             state.anchor = {QString::fromStdString(a.value("kind", std::string("scan_frame"))), QString::fromStdString(a.value("name", std::string("scan"))),

@@ -39,6 +39,8 @@ struct ProjectState {
     bool side_by_side = false;
     RegistrationPanel::Anchor anchor;
     int selected_run = -1;
+    // Manual alignment's point pairs, each point in its asset's own frame (nullopt: not picked yet).
+    std::vector<std::pair<std::optional<Eigen::Vector3d>, std::optional<Eigen::Vector3d>>> point_pairs;
 };
 
 // Throws mrc::Error (FileError naming the file) when it cannot be written or read, or is no project.

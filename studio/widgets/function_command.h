@@ -5,6 +5,7 @@
 
 #include <QUndoCommand>
 
+#include <chrono>
 #include <functional>
 #include <utility>
 
@@ -12,13 +13,25 @@ namespace mrc::studio {
 
 class FunctionCommand : public QUndoCommand {
 public:
-    FunctionCommand(const QString& text, std::function<void()> redo, std::function<void()> undo)
-        : QUndoCommand(text), redo_(std::move(redo)), undo_(std::move(undo)) {}
+    // `merge_id` != 0: a following command with the same id, within 1.5 s of the last, folds into
+    // this one (a slider drag is one step: this one's undo, the newest redo).
+    FunctionCommand(const QString& text, std::function<void()> redo, std::function<void()> undo, int merge_id = 0)
+        : QUndoCommand(text), redo_(std::move(redo)), undo_(std::move(undo)), merge_id_(merge_id) {}
     void redo() override { redo_(); }
     void undo() override { undo_(); }
+    int id() const override { return merge_id_ ? merge_id_ : -1; }
+    bool mergeWith(const QUndoCommand* other) override {
+        const auto* next = dynamic_cast<const FunctionCommand*>(other);
+        if (!next || next->merge_id_ != merge_id_ || next->made_ - made_ > std::chrono::milliseconds(1500)) return false;
+        redo_ = next->redo_;
+        made_ = next->made_;
+        return true;
+    }
 
 private:
     std::function<void()> redo_, undo_;
+    int merge_id_ = 0;
+    std::chrono::steady_clock::time_point made_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace mrc::studio

@@ -132,6 +132,14 @@ private slots:
         QVERIFY(window.viewport()->grabFramebuffer() == before);
         emit panel->tauSlider()->sliderMoved(400);
         QVERIFY(panel->preview());
+        // Filter changes are undoable: the slider's moves are one step, back to auto (the median).
+        QVERIFY(panel->settings().tau.has_value());
+        QVERIFY(window.undoStack()->canUndo());
+        while (window.undoStack()->canUndo()) window.undoStack()->undo();
+        QVERIFY(!panel->settings().tau.has_value());
+        QCOMPARE(panel->lastResult().kept, mrc::filters::anisotropyAtMost(cloud, {}, median).size());
+        window.undoStack()->redo();
+        QVERIFY(panel->settings().tau.has_value());
         qInfo("slowest τ refilter on %zu splats: %.2f ms", cloud.size(), slowest_ms);
     }
 

@@ -484,6 +484,8 @@ private slots:
             mrc::studio::RegistrationPanel::Anchor anchor;
             anchor.name = "office";
             panel->setAnchor(anchor);
+            window.alignmentPanel()->addPair({0.1, 0.2, 0.3}, {1.0, 2.0, 3.0});  // point pairs are work too
+            window.alignmentPanel()->addPickedPoint({0.5, 0.5, 0.5});             // and the open one
             QVERIFY(window.saveProject(project));
             QVERIFY(!window.isModified());
             QVERIFY(window.windowTitle().startsWith("pair.mrcproj"));
@@ -498,6 +500,10 @@ private slots:
             QVERIFY(matrixDifference(panel->runs().front()->result.transform, registered) < 1e-9);
             QCOMPARE(panel->runs().front()->params.features.voxel_m, mrc::registration::preset("fast").features.voxel_m);
             QCOMPARE(panel->anchor().name, QString("office"));
+            const auto pairs = window.alignmentPanel()->pairs();
+            QCOMPARE(pairs.size(), std::size_t(2));
+            QVERIFY(pairs[0].first && pairs[0].second && (*pairs[0].second - Eigen::Vector3d(1, 2, 3)).norm() < 1e-12);
+            QVERIFY(pairs[1].first && !pairs[1].second);
             QVERIFY(!window.isModified());
         }
         // A killed studio leaves its autosave; a new session finds it and recovers the assets.
