@@ -56,6 +56,44 @@ bool openSample(mrc::studio::MainWindow& window, const QString& folder, const mr
     return true;
 }
 
+// The model's silhouette on a 32 × 32 grid: the pixels that differ from the background (an image
+// of the empty view, or one colour), cropped to their box, the lower-left corner (the studio's
+// orientation axes) left out. Scale and framing drop out; which way up the model is does not.
+std::vector<bool> silhouette(const QImage& image, const QImage* empty, QColor background) {
+    int x0 = image.width(), y0 = image.height(), x1 = -1, y1 = -1;
+    std::vector<bool> fore(static_cast<std::size_t>(image.width() * image.height()));
+    for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+            if (x < 90 && y > image.height() - 90) continue;
+            const QColor a = image.pixelColor(x, y), b = empty ? empty->pixelColor(x, y) : background;
+            const bool f = std::abs(a.red() - b.red()) + std::abs(a.green() - b.green()) + std::abs(a.blue() - b.blue()) > 30;
+            fore[static_cast<std::size_t>(y * image.width() + x)] = f;
+            if (f) x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+        }
+    std::vector<int> hits(32 * 32, 0), total(32 * 32, 0);
+    if (x1 < 0) return std::vector<bool>(32 * 32, false);
+    for (int y = y0; y <= y1; ++y)
+        for (int x = x0; x <= x1; ++x) {
+            const int gx = std::min(31, (x - x0) * 32 / std::max(1, x1 - x0 + 1)), gy = std::min(31, (y - y0) * 32 / std::max(1, y1 - y0 + 1));
+            hits[gy * 32 + gx] += fore[static_cast<std::size_t>(y * image.width() + x)];
+            ++total[gy * 32 + gx];
+        }
+    std::vector<bool> grid(32 * 32);
+    for (int i = 0; i < 32 * 32; ++i) grid[i] = total[i] && hits[i] * 4 >= total[i];  // a quarter covered
+    return grid;
+}
+
+double overlap(const std::vector<bool>& a, const std::vector<bool>& b, bool flip_b = false) {
+    int both = 0, either = 0;
+    for (int y = 0; y < 32; ++y)
+        for (int x = 0; x < 32; ++x) {
+            const bool pa = a[y * 32 + x], pb = b[(flip_b ? 31 - y : y) * 32 + x];
+            both += pa && pb;
+            either += pa || pb;
+        }
+    return either ? static_cast<double>(both) / either : 0.0;
+}
+
 }  // namespace
 
 class RegistrationPanelTest : public QObject {
@@ -465,6 +503,46 @@ private slots:
         QCOMPARE(panel->runs()[0]->source_index, 1);
         QCOMPARE(panel->runs()[0]->target_index, 2);
         QCOMPARE(window.assets()[2].path, paths[2]);
+    }
+
+    // Each shared file drawn by the studio and by `mrcompare render` from the default view: the
+    // same silhouette, the same way up (upside down it matches worse for the shapes that have an up).
+    void studioAndCliAgreeOnEachSharedFile() {
+        struct Case {
+            const char* file;
+            bool has_an_up;  // asymmetric top to bottom
+        };
+        const Case cases[] = {{"gaussians/biker.spz", true}, {"gaussians/guitar.compressed.ply", true},
+                              {"meshes/habitat-simple_room.glb", false}, {"meshes/tinyobjloader-cornell_box.obj", false},
+                              {"scans/open3d-redwood-livingroom-fragment.pcd", false}};
+        int checked = 0;
+        for (const Case& c : cases) {
+            const QString path = QString(MRC_SHARED_DATA_DIR) + "/" + c.file;
+            if (!QFile::exists(path)) continue;
+            mrc::studio::MainWindow window;
+            window.viewport()->setFixedSize(320, 240);
+            window.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&window));
+            const QImage empty = window.viewport()->grabFramebuffer();
+            QCOMPARE(window.openFiles({path}), 1);
+            window.viewport()->setStandardView(mrc::studio::StandardView::Iso);
+            const QImage studio = window.viewport()->grabFramebuffer();
+            const QString png = QString(MRC_TEST_TMP_DIR) + "/cli-" + QFileInfo(path).fileName() + ".png";
+            QProcess render;
+            render.start(MRC_CLI_PATH, {"render", path, "--size", "320x240", "--out", png});
+            QVERIFY(render.waitForFinished(120000));
+            QVERIFY2(render.exitCode() == 0, qPrintable(QString::fromUtf8(render.readAllStandardError())));
+            const QImage cli(png);
+            QVERIFY(!cli.isNull());
+            studio.save(QString(MRC_TEST_TMP_DIR) + "/studio-" + QFileInfo(path).fileName() + ".png");
+            const auto a = silhouette(studio, &empty, {}), b = silhouette(cli, nullptr, QColor(102, 102, 102));
+            const double same = overlap(a, b), flipped = overlap(a, b, true);
+            qInfo("%s: silhouettes overlap %.2f (%.2f with the CLI's upside down)", c.file, same, flipped);
+            QVERIFY2(same > 0.6, qPrintable(QString("%1: the studio and the CLI draw it differently (%2)").arg(c.file).arg(same)));
+            if (c.has_an_up) QVERIFY2(same > flipped + 0.1, qPrintable(QString("%1: up is not told apart (%2 vs %3)").arg(c.file).arg(same).arg(flipped)));
+            ++checked;
+        }
+        if (checked == 0) QSKIP("shared data not found");
     }
 
     void projectSaveOpenKillAndRecover() {
