@@ -16,6 +16,7 @@ add_library(mrc_studio_app STATIC
   widgets/parameter_editor.cpp widgets/parameter_editor.h
   widgets/function_command.h
   widgets/wheel_guard.cpp widgets/wheel_guard.h
+  widgets/units.cpp widgets/units.h
   viewport/vtk_viewport.cpp viewport/vtk_viewport.h
   viewport/splat_prop.cpp viewport/splat_prop.h
   viewport/asset_props.cpp viewport/asset_props.h

@@ -332,6 +332,11 @@ PHRASES = {
         ("Als Nächstes: denselben Punkt im Ziel doppelklicken (%1)", "下一步：双击目标上的同一点（%1）"),
     "Point (%L1, %L2, %L3) m in the world frame": ("Punkt (%L1; %L2; %L3) m im Weltsystem", "世界坐标系中的点 (%L1, %L2, %L3) 米"),
     "Filter change": ("Filteränderung", "过滤器更改"),
+    "m": ("m", "米"),
+    "mm": ("mm", "毫米"),
+    "px": ("px", "像素"),
+    "s": ("s", "秒"),
+    "deg": ("°", "°"),
 }
 
 LANGUAGES = {"de": 0, "zh_CN": 1}

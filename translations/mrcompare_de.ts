@@ -1149,4 +1149,31 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
         <translation>Aus der Szene entfernen</translation>
     </message>
 </context>
+<context>
+    <name>mrc::studio::Units</name>
+    <message>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <source>cm</source>
+        <translation>cm</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <source>px</source>
+        <translation>px</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <source>deg</source>
+        <translation>°</translation>
+    </message>
+</context>
 </TS>

@@ -1149,4 +1149,31 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
         <translation>Remove from the scene</translation>
     </message>
 </context>
+<context>
+    <name>mrc::studio::Units</name>
+    <message>
+        <source>m</source>
+        <translation>m</translation>
+    </message>
+    <message>
+        <source>cm</source>
+        <translation>cm</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>mm</translation>
+    </message>
+    <message>
+        <source>px</source>
+        <translation>px</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>s</translation>
+    </message>
+    <message>
+        <source>deg</source>
+        <translation>deg</translation>
+    </message>
+</context>
 </TS>

@@ -1149,4 +1149,31 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <translation>从场景中移除</translation>
     </message>
 </context>
+<context>
+    <name>mrc::studio::Units</name>
+    <message>
+        <source>m</source>
+        <translation>米</translation>
+    </message>
+    <message>
+        <source>cm</source>
+        <translation>厘米</translation>
+    </message>
+    <message>
+        <source>mm</source>
+        <translation>毫米</translation>
+    </message>
+    <message>
+        <source>px</source>
+        <translation>像素</translation>
+    </message>
+    <message>
+        <source>s</source>
+        <translation>秒</translation>
+    </message>
+    <message>
+        <source>deg</source>
+        <translation>°</translation>
+    </message>
+</context>
 </TS>

@@ -1,6 +1,7 @@
 #include "alignment/alignment_panel.h"
 
 #include "app/main_window.h"
+#include "widgets/units.h"
 
 #include "mrc/registration/umeyama.h"
 #include "mrc/util/error.h"
@@ -90,11 +91,9 @@ AlignmentPanel::AlignmentPanel(MainWindow* window, QWidget* parent) : QWidget(pa
     step_m_->setRange(0.0001, 10.0);
     step_m_->setDecimals(4);
     step_m_->setValue(0.01);
-    step_m_->setSuffix(" m");
     step_deg_ = new QDoubleSpinBox(this);
     step_deg_->setRange(0.01, 90.0);
     step_deg_->setValue(0.5);
-    step_deg_->setSuffix(" °");
     grid->addWidget(step_label_, 0, 0);
     grid->addWidget(step_m_, 0, 1, 1, 3);
     grid->addWidget(step_deg_, 0, 4, 1, 3);
@@ -145,6 +144,8 @@ void AlignmentPanel::retranslate() {
     solve_->setText(tr("Solve and apply"));
     remove_last_->setText(tr("Remove last"));
     clear_->setText(tr("Clear"));
+    step_m_->setSuffix(unitSuffix("m"));
+    step_deg_->setSuffix(unitSuffix("deg"));
     nudge_box_->setTitle(tr("Nudge the source (world axes: x right, y up, z towards the Front view; turns about the source's centre)"));
     step_label_->setText(tr("Step"));
     show_handles_->setText(tr("Move and turn with handles in the viewport"));

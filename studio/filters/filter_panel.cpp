@@ -1,6 +1,7 @@
 #include "filters/filter_panel.h"
 
 #include "filters/rho_histogram.h"
+#include "widgets/units.h"
 #include "widgets/wheel_guard.h"
 
 #include <QCheckBox>
@@ -48,7 +49,6 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent) {
     crop_radius_ = new QDoubleSpinBox(this);
     crop_radius_->setRange(0.1, 1000.0);
     crop_radius_->setValue(BaseFilterSettings{}.crop_radius_m);
-    crop_radius_->setSuffix(" m");
     form->addRow(crop_, crop_radius_);
     centre_label_ = new QLabel(this);
     auto* centre_row = new QHBoxLayout;
@@ -73,7 +73,6 @@ FilterPanel::FilterPanel(QWidget* parent) : QWidget(parent) {
     density_cell_->setRange(0.01, 10.0);
     density_cell_->setSingleStep(0.05);
     density_cell_->setValue(BaseFilterSettings{}.density_cell_m);
-    density_cell_->setSuffix(" m");
     density_min_ = new QSpinBox(this);
     density_min_->setRange(1, 1000);
     density_min_->setValue(BaseFilterSettings{}.density_min_points);
@@ -152,6 +151,8 @@ void FilterPanel::retranslate() {
     registration_note_->setText(tr("Registration filters its source with the preset's defaults (the paper's: τ = median ρ, "
                                    "10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these."));
     crop_->setText(tr("Radius crop"));
+    crop_radius_->setSuffix(unitSuffix("m"));
+    density_cell_->setSuffix(unitSuffix("m"));
     centre_label_->setText(tr("Crop centre (m)"));
     box_->setText(tr("Box region"));
     fit_box_->setText(tr("Fit to splats"));

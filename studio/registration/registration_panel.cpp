@@ -1,6 +1,7 @@
 #include "registration/registration_panel.h"
 
 #include "registration/registration_runner.h"
+#include "widgets/units.h"
 #include "widgets/wheel_guard.h"
 #include "registration/result_charts.h"
 #include "widgets/parameter_editor.h"
@@ -153,7 +154,6 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
     residual_range_ = new QDoubleSpinBox(this);
     residual_range_->setRange(0.1, 100.0);
     residual_range_->setValue(display_.residual_range_m * 100);
-    residual_range_->setSuffix(" cm");
     residual_mode_ = new QComboBox(this);
     residual_mode_->addItems({QString(), QString()});
     residual_row->addWidget(residual_map_, 1);
@@ -300,6 +300,7 @@ void RegistrationPanel::retranslate() {
     results_->setHorizontalHeaderLabels({tr("#"), tr("Method"), tr("Time (s)"), tr("Fitness"), tr("RMSE (cm)"), tr("Verdict")});
     display_box_->setTitle(tr("Display"));
     pose_label_->setText(tr("Pose"));
+    residual_range_->setSuffix(unitSuffix("cm"));
     pose_->setItemText(0, tr("Before"));
     pose_->setItemText(1, tr("Coarse"));
     pose_->setItemText(2, tr("Final"));

@@ -1,6 +1,7 @@
 #include "scene/asset_panel.h"
 
 #include "widgets/parameter_editor.h"
+#include "widgets/units.h"
 #include "widgets/wheel_guard.h"
 
 #include "mrc/io/world_import.h"
@@ -39,7 +40,6 @@ AssetPanel::AssetPanel(QWidget* parent) : QWidget(parent) {
     point_size_label_ = new QLabel(this);
     point_size_ = new QDoubleSpinBox(this);
     point_size_->setRange(1.0, 20.0);
-    point_size_->setSuffix(" px");
     form->addRow(point_size_label_, point_size_);
     opacity_label_ = new QLabel(this);
     opacity_ = new QSlider(Qt::Horizontal, this);
@@ -99,6 +99,7 @@ void AssetPanel::retranslate() {
     colours_->setItemText(1, tr("Single colour"));
     colour_button_->setToolTip(tr("Choose the single colour"));
     point_size_label_->setText(tr("Point size"));
+    point_size_->setSuffix(unitSuffix("px"));
     opacity_label_->setText(tr("Opacity"));
     import_box_->setTitle(tr("Import options"));
     reload_->setText(tr("Reload with these options"));

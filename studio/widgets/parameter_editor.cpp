@@ -8,6 +8,7 @@
 #include <QLineEdit>
 #include <QSpinBox>
 
+#include "widgets/units.h"
 #include "widgets/wheel_guard.h"
 
 #include <algorithm>
@@ -94,7 +95,7 @@ void ParameterEditor::setParameters(const std::vector<plugin::ParameterSpec>& sp
         }
         const plugin::ParameterValue value = values.has(spec.name) ? values.all().at(spec.name) : spec.default_value;
         QWidget* editor = nullptr;
-        const QString unit = spec.unit.empty() ? QString() : " " + QString::fromStdString(spec.unit);
+        const QString unit = spec.unit.empty() ? QString() : unitSuffix(spec.unit.c_str());
         switch (spec.type) {
         case plugin::ParameterType::Bool: {
             auto* box = new QCheckBox(this);

@@ -604,6 +604,8 @@ private slots:
         QVERIFY(mrc::studio::applyLanguage(*qApp, "zh_CN"));
         QCoreApplication::processEvents();
         QCOMPARE(window.menuBar()->actions().first()->text(), QString::fromUtf8("文件(&F)"));
+        // Units in the same words as the sentences around them (it mixed 米 and m).
+        QCOMPARE(window.filterPanel()->findChildren<QDoubleSpinBox*>().first()->suffix(), QString::fromUtf8(" 米"));
         QVERIFY(mrc::studio::applyLanguage(*qApp, "en"));
         QCoreApplication::processEvents();
         QCOMPARE(window.menuBar()->actions().first()->text(), QString("&File"));
