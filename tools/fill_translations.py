@@ -337,6 +337,9 @@ PHRASES = {
     "px": ("px", "像素"),
     "s": ("s", "秒"),
     "deg": ("°", "°"),
+    "Fit at this pose: %L1 % of the source within 5 cm of the target, %L2 % within 2 cm, median %L3 cm (%L4 points)":
+        ("Passung in dieser Lage: %L1 % der Quelle innerhalb 5 cm vom Ziel, %L2 % innerhalb 2 cm, Median %L3 cm (%L4 Punkte)",
+         "此位姿下的贴合度：源的 %L1 % 距目标不超过 5 厘米，%L2 % 不超过 2 厘米，中位数 %L3 厘米（%L4 个点）"),
 }
 
 LANGUAGES = {"de": 0, "zh_CN": 1}

@@ -107,6 +107,10 @@
         <source>Next: double-click the same point on the target (%1)</source>
         <translation>Als Nächstes: denselben Punkt im Ziel doppelklicken (%1)</translation>
     </message>
+    <message>
+        <source>Fit at this pose: %L1 % of the source within 5 cm of the target, %L2 % within 2 cm, median %L3 cm (%L4 points)</source>
+        <translation>Passung in dieser Lage: %L1 % der Quelle innerhalb 5 cm vom Ziel, %L2 % innerhalb 2 cm, Median %L3 cm (%L4 Punkte)</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::AssetLoader</name>

@@ -107,6 +107,10 @@
         <source>Next: double-click the same point on the target (%1)</source>
         <translation>Next: double-click the same point on the target (%1)</translation>
     </message>
+    <message>
+        <source>Fit at this pose: %L1 % of the source within 5 cm of the target, %L2 % within 2 cm, median %L3 cm (%L4 points)</source>
+        <translation>Fit at this pose: %L1 % of the source within 5 cm of the target, %L2 % within 2 cm, median %L3 cm (%L4 points)</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::AssetLoader</name>

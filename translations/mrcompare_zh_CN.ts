@@ -107,6 +107,10 @@
         <source>Next: double-click the same point on the target (%1)</source>
         <translation>下一步：双击目标上的同一点（%1）</translation>
     </message>
+    <message>
+        <source>Fit at this pose: %L1 % of the source within 5 cm of the target, %L2 % within 2 cm, median %L3 cm (%L4 points)</source>
+        <translation>此位姿下的贴合度：源的 %L1 % 距目标不超过 5 厘米，%L2 % 不超过 2 厘米，中位数 %L3 厘米（%L4 个点）</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::AssetLoader</name>

@@ -3,6 +3,7 @@
 #include "app/main_window.h"
 #include "widgets/units.h"
 
+#include "mrc/registration/residuals.h"
 #include "mrc/registration/umeyama.h"
 #include "mrc/util/error.h"
 
@@ -111,6 +112,9 @@ AlignmentPanel::AlignmentPanel(MainWindow* window, QWidget* parent) : QWidget(pa
     grid->addWidget(show_handles_, 3, 0, 1, 6);
     connect(show_handles_, &QCheckBox::toggled, this, &AlignmentPanel::setHandlesShown);
     layout->addWidget(nudge_box_);
+    fit_ = new QLabel(this);
+    fit_->setWordWrap(true);
+    layout->addWidget(fit_);
     layout->addStretch(1);
 
     connect(solve_, &QPushButton::clicked, this, &AlignmentPanel::apply);
@@ -162,6 +166,35 @@ void AlignmentPanel::setAssets(int source, int target) {
     assets_label_->setText(tr("Moves %1 onto %2 (as chosen in the Registration panel)").arg(name(source_), name(target_)));
     next_->setText("<b>" + nextPickText().toHtmlEscaped() + "</b>");
     updateMarkers();
+    updateFit();
+}
+
+QString AlignmentPanel::fitText() const { return fit_ ? fit_->text() : QString(); }
+
+void AlignmentPanel::updateFit() {
+    const auto& assets = window_->assets();
+    if (!fit_ || source_ < 0 || target_ < 0 || source_ >= static_cast<int>(assets.size()) || target_ >= static_cast<int>(assets.size()) ||
+        source_ == target_) {
+        if (fit_) fit_->clear();
+        return;
+    }
+    if (!isVisible()) return;  // measured when it can be seen (an animation moves the source many times a second)
+    const StudioAsset& source = assets[static_cast<std::size_t>(source_)];
+    const StudioAsset& target = assets[static_cast<std::size_t>(target_)];
+    // An even sample of the source: a nudge answers in milliseconds on a million splats.
+    const FloatArray& all = positionsOf(*source.data);
+    const std::size_t n = all.size() / 3, stride = std::max<std::size_t>(1, n / 2000);
+    FloatArray sample;
+    for (std::size_t i = 0; i < n; i += stride) sample.insert(sample.end(), all.begin() + 3 * i, all.begin() + 3 * i + 3);
+    registration::ResidualParams params;
+    params.max_distance_m = 0.5f;
+    const Transform source_to_target = Transform::fromMatrix(target.placement.matrix().inverse() * source.placement.matrix(), 1e-6);
+    const auto r = registration::computeResiduals(sample, source_to_target, asPointCloud(*target.data), params);
+    fit_->setText(tr("Fit at this pose: %L1 % of the source within 5 cm of the target, %L2 % within 2 cm, median %L3 cm (%L4 points)")
+                      .arg(r.within_5cm * 100, 0, 'f', 1)
+                      .arg(r.within_2cm * 100, 0, 'f', 1)
+                      .arg(r.median_m * 100, 0, 'f', 2)
+                      .arg(sample.size() / 3));
 }
 
 QString AlignmentPanel::nextPickText() const {

@@ -66,8 +66,14 @@ public:
 
     // "Next: a point on the source (NAME)" or the target's: what the next double-click picks.
     QString nextPickText() const;
-    // Markers follow the assets (call after a placement changed).
-    void refreshMarkers() { updateMarkers(); }
+    // After a placement changed: the markers follow, and the fit at the pose now is measured.
+    void refreshMarkers() {
+        updateMarkers();
+        updateFit();
+    }
+    // The live fit of the source to the target at their placements now (2 000 source points):
+    // "42.0 % within 5 cm, median 3.1 cm"; "" when there is nothing to measure.
+    QString fitText() const;
 
 signals:
     void message(const QString& text);
@@ -79,6 +85,7 @@ protected:
 private:
     void placeHandles();
     void updateMarkers();  // a dot at each picked point (orange: source, blue: target), where it is now
+    void updateFit();      // while the panel is shown: the fit label
     void onHandlesDragged(vtkObject*, unsigned long, void*);
 
     struct Pair {
@@ -108,6 +115,7 @@ private:
     vtkSmartPointer<vtkBoxWidget2> handles_;
     vtkSmartPointer<vtkActor> markers_;
     QLabel* next_ = nullptr;  // which cloud the next double-click picks on
+    QLabel* fit_ = nullptr;
     Transform placement_at_handles_;  // the source's placement when the handles were placed
 };
 

@@ -110,6 +110,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     connect(alignment_dock_, &QDockWidget::visibilityChanged, this, [this](bool visible) {
         viewport_->setFlyToPicked(!visible);
         second_viewport_->setFlyToPicked(!visible);
+        if (visible) alignment_panel_->refreshMarkers();  // and the fit at the pose now
     });
     addDockWidget(Qt::RightDockWidgetArea, alignment_dock_);
     tabifyDockWidget(registration_dock_, alignment_dock_);

@@ -24,6 +24,8 @@
 
 #include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QProcess>
 #include <QStandardPaths>
@@ -142,6 +144,24 @@ private slots:
         QCOMPARE(panel->display().pose, mrc::studio::ResultDisplay::Pose::Before);
         window.undoStack()->redo();
         QCOMPARE(panel->display().pose, mrc::studio::ResultDisplay::Pose::Final);
+        // Manual alignment measures the fit at the pose now, live: registered it is good; nudged
+        // half a metre off it drops.
+        window.findChild<QDockWidget*>("alignment")->show();
+        window.findChild<QDockWidget*>("alignment")->raise();
+        QTRY_VERIFY(window.alignmentPanel()->isVisible());
+        window.alignmentPanel()->refreshMarkers();
+        const auto share = [&] {
+            const QRegularExpressionMatch m = QRegularExpression("([0-9.]+) % of the source within 5 cm").match(window.alignmentPanel()->fitText());
+            return m.hasMatch() ? m.captured(1).toDouble() : -1.0;
+        };
+        const double registered_share = share();
+        QVERIFY2(registered_share > 30, qPrintable(window.alignmentPanel()->fitText()));
+        window.alignmentPanel()->stepSize()->setValue(0.5);
+        window.alignmentPanel()->nudge(0, 1.0, false);
+        QVERIFY2(share() < registered_share / 2, qPrintable(window.alignmentPanel()->fitText()));
+        window.undoStack()->undo();  // the nudge
+        QCOMPARE(share(), registered_share);
+        window.findChild<QDockWidget*>("alignment")->hide();
 
         const QString cli_json = QString(MRC_TEST_TMP_DIR) + "/cli-smallgicp.json";
         QProcess cli;
