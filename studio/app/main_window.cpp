@@ -175,6 +175,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         StudioAsset& asset = assets_[static_cast<std::size_t>(index)];
         asset.appearance = appearance;
         markModified();
+        // The user's own look for an asset the result view shows in contrasting colours: the
+        // look wins and the check box says so (it stayed ticked over the asset's own colours).
+        if (const int run = registration_panel_->selectedRun(); run >= 0 && registration_panel_->display().overlay_colours) {
+            const RegistrationRun& r = *registration_panel_->runs().at(static_cast<std::size_t>(run));
+            if (r.source_index == index || r.target_index == index) {
+                ResultDisplay display = registration_panel_->display();
+                display.overlay_colours = false;
+                registration_panel_->setDisplay(display);  // re-shows the run with the assets' own looks
+                return;
+            }
+        }
         for (vtkProp* prop : {asset.prop.Get(), asset.second_prop.Get()})
             if (prop) applyAppearance(prop, *asset.data, appearance);
         updateViewports();

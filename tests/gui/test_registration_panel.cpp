@@ -2,6 +2,8 @@
 #include "alignment/alignment_panel.h"
 #include "app/main_window.h"
 #include "registration/registration_panel.h"
+#include "scene/scene_tree.h"
+#include "scene/asset_panel.h"
 #include "registration/result_charts.h"
 #include "registration/result_view.h"
 #include "viewport/slider_preview_prop.h"
@@ -413,6 +415,17 @@ private slots:
         QVERIFY(!view->sliderShown());
         QVERIFY(window.assets()[0].prop->GetVisibility() && window.assets()[1].prop->GetVisibility());
         Q_UNUSED(plain);
+        // The user's own look for the source in Properties: "Contrasting colours" lets go of it.
+        display.overlay_colours = true;
+        panel->setDisplay(display);
+        QVERIFY(panel->display().overlay_colours);
+        window.sceneTree()->selectAsset(0);
+        mrc::studio::AssetAppearance own = window.assets()[0].appearance;
+        own.single_colour = true;
+        own.colour = {0.1f, 0.9f, 0.1f};
+        window.assetPanel()->setAppearance(own);
+        QVERIFY(!panel->display().overlay_colours);
+        QVERIFY(window.assets()[0].appearance.single_colour && window.assets()[0].appearance.colour[1] > 0.8f);
     }
 
     // Manual alignment: three point pairs, solved with Umeyama (rigid, then with scale), each pair's
