@@ -74,42 +74,38 @@ int main(int argc, char** argv) {
     QCommandLineParser parser;
     options.addTo(parser);
     parser.process(app);
-    const QCommandLineOption &language_option = options.language, &quit_option = options.quit, &screenshot_option = options.screenshot,
-                             &size_option = options.size, &view_option = options.view, &transform_option = options.transform,
-                             &project_option = options.project, &autosave_option = options.autosave,
-                             &autosave_dir_option = options.autosave_dir, &no_recovery_option = options.no_recovery;
 
-    const QString language = parser.isSet(language_option) ? parser.value(language_option) : mrc::studio::preferredLanguage();
+    const QString language = parser.isSet(options.language) ? parser.value(options.language) : mrc::studio::preferredLanguage();
     if (language != "en" && !mrc::studio::applyLanguage(app, language))
         qWarning("No translation for language '%s'; using English.", qPrintable(language));
     for (const auto& problem : mrc::plugin::loadDefaultPlugins().errors) qWarning("%s", problem.c_str());
 
     // --transform places the first file given: without one it would be dropped unseen.
-    if (parser.isSet(transform_option) && parser.positionalArguments().isEmpty()) {
+    if (parser.isSet(options.transform) && parser.positionalArguments().isEmpty()) {
         std::fprintf(stderr, "mrcompare-studio: error: --transform %s places the first file given, and no file was given\n",
-                     qPrintable(parser.value(transform_option)));
+                     qPrintable(parser.value(options.transform)));
         return 2;
     }
     mrc::studio::MainWindow window;
-    if (parser.isSet(transform_option)) {
+    if (parser.isSet(options.transform)) {
         // As File > Import transform reads it: a result document, a Unity transform (mirrored back) or a 4x4 matrix.
         try {
             window.setPlacement(parser.positionalArguments().first(),
-                                mrc::registration::readTransformFile(parser.value(transform_option).toStdString()));
+                                mrc::registration::readTransformFile(parser.value(options.transform).toStdString()));
         } catch (const std::exception& e) {
             std::fprintf(stderr, "mrcompare-studio: error: %s\n", e.what());
             return 2;
         }
     }
     // Automated runs never stop at a question.
-    if (parser.isSet(screenshot_option) || parser.isSet(quit_option)) window.setConfirmClose(false);
-    if (parser.isSet(screenshot_option)) {
+    if (parser.isSet(options.screenshot) || parser.isSet(options.quit)) window.setConfirmClose(false);
+    if (parser.isSet(options.screenshot)) {
         // For automation and bug reports: one frame of the viewport, then exit.
-        const QStringList size = parser.value(size_option).split('x');
+        const QStringList size = parser.value(options.size).split('x');
         const int width = size.size() == 2 ? size[0].toInt() : 0, height = size.size() == 2 ? size[1].toInt() : 0;
-        const QString view = parser.value(view_option);
+        const QString view = parser.value(options.view);
         if (width <= 0 || height <= 0 || width > 8192 || height > 8192) {
-            std::fprintf(stderr, "mrcompare-studio: error: --size must be WIDTHxHEIGHT (got '%s')\n", qPrintable(parser.value(size_option)));
+            std::fprintf(stderr, "mrcompare-studio: error: --size must be WIDTHxHEIGHT (got '%s')\n", qPrintable(parser.value(options.size)));
             return 2;
         }
         if (view != "iso" && view != "top" && view != "front") {
@@ -124,20 +120,20 @@ int main(int argc, char** argv) {
                                                              : mrc::studio::StandardView::Iso);
         QApplication::processEvents();
         const QImage image = window.viewport()->grabFramebuffer();
-        if (image.isNull() || !image.save(parser.value(screenshot_option))) {
-            std::fprintf(stderr, "mrcompare-studio: error: %s: cannot write the screenshot\n", qPrintable(parser.value(screenshot_option)));
+        if (image.isNull() || !image.save(parser.value(options.screenshot))) {
+            std::fprintf(stderr, "mrcompare-studio: error: %s: cannot write the screenshot\n", qPrintable(parser.value(options.screenshot)));
             return 1;
         }
         std::printf("%d file(s) loaded; %dx%d screenshot written to %s\n", loaded, image.width(), image.height(),
-                    qPrintable(parser.value(screenshot_option)));
+                    qPrintable(parser.value(options.screenshot)));
         return loaded == parser.positionalArguments().size() ? 0 : 1;
     }
     window.show();
-    const QString autosave_dir = parser.isSet(autosave_dir_option) ? parser.value(autosave_dir_option)
+    const QString autosave_dir = parser.isSet(options.autosave_dir) ? parser.value(options.autosave_dir)
                                                                    : mrc::studio::MainWindow::defaultAutosaveDirectory();
-    if (const int interval = parser.value(autosave_option).toInt(); interval > 0) window.setAutosave(interval, autosave_dir);
-    if (parser.isSet(project_option)) window.openProject(parser.value(project_option));
-    if (!parser.isSet(no_recovery_option) && !parser.isSet(quit_option) && !parser.isSet(project_option) &&
+    if (const int interval = parser.value(options.autosave).toInt(); interval > 0) window.setAutosave(interval, autosave_dir);
+    if (parser.isSet(options.project)) window.openProject(parser.value(options.project));
+    if (!parser.isSet(options.no_recovery) && !parser.isSet(options.quit) && !parser.isSet(options.project) &&
         parser.positionalArguments().isEmpty()) {
         // A session that ended without closing (a crash, a kill) left its autosave: offer it.
         const QStringList lost = mrc::studio::MainWindow::recoverableSessions(autosave_dir);
@@ -150,6 +146,6 @@ int main(int argc, char** argv) {
         for (const QString& file : lost) QFile::remove(file);  // recovered into this session, or declined
     }
     window.openInBackground(parser.positionalArguments());
-    if (parser.isSet(quit_option)) QTimer::singleShot(parser.value(quit_option).toInt(), &app, &QApplication::quit);
+    if (parser.isSet(options.quit)) QTimer::singleShot(parser.value(options.quit).toInt(), &app, &QApplication::quit);
     return app.exec();
 }

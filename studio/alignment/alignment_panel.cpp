@@ -189,7 +189,10 @@ void AlignmentPanel::updateFit() {
     registration::ResidualParams params;
     params.max_distance_m = 0.5f;
     const Transform source_to_target = Transform::fromMatrix(target.placement.matrix().inverse() * source.placement.matrix(), 1e-6);
-    const auto r = registration::computeResiduals(sample, source_to_target, asPointCloud(*target.data), params);
+    // A scan is measured against as it is; a mesh or splats as their points (asPointCloud copies).
+    const auto* scan = std::get_if<PointCloud>(target.data.get());
+    const PointCloud converted = scan ? PointCloud{} : asPointCloud(*target.data);
+    const auto r = registration::computeResiduals(sample, source_to_target, scan ? *scan : converted, params);
     fit_->setText(tr("Fit at this pose: %L1 % of the source within 5 cm of the target, %L2 % within 2 cm, median %L3 cm (%L4 points)")
                       .arg(r.within_5cm * 100, 0, 'f', 1)
                       .arg(r.within_2cm * 100, 0, 'f', 1)

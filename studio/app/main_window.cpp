@@ -252,15 +252,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
             }
             applying_filter_undo_ = false;
         };
-        // The change is made already: the push's own redo does nothing, later redos put it back.
-        auto pushed = std::make_shared<bool>(false);
-        undo_stack_->push(new FunctionCommand(
-            tr("Filter change"),
-            [put, settings, pushed] {
-                if (*pushed) put(settings);
-                *pushed = true;
-            },
-            [put, before] { put(before); }, kFilterMergeId + asset));
+        undo_stack_->push(new FunctionCommand(tr("Filter change"), [put, settings] { put(settings); }, [put, before] { put(before); },
+                                              kFilterMergeId + asset, /*already_done=*/true));
     });
     connect(region_widgets_, &RegionWidgets::sphereMoved, filter_panel_, &FilterPanel::setCropSphere);
     connect(region_widgets_, &RegionWidgets::boxMoved, filter_panel_, &FilterPanel::setBox);
@@ -310,14 +303,7 @@ void MainWindow::createMenus() {
         const QString path = QFileDialog::getOpenFileName(this, tr("Open a project"), lastFolder(), tr("MR-Compare projects (*.mrcproj)"));
         if (path.isEmpty()) return;
         rememberFolder(path);
-        if (!assets_.empty()) {  // a project opens in a window of its own
-            auto* other = new MainWindow;
-            other->setAttribute(Qt::WA_DeleteOnClose);
-            other->show();
-            other->openProject(path);
-        } else {
-            openProject(path);
-        }
+        openProjectInAWindow(path);
     });
     save_project_action_ = file_menu_->addAction(QString(), this, [this] {
         if (project_path_.isEmpty()) save_project_as_action_->trigger();
@@ -617,6 +603,17 @@ void MainWindow::setSideBySide(bool on) {
 
 QStringList MainWindow::recentFiles() const { return QSettings().value("recentFiles").toStringList(); }
 
+void MainWindow::openProjectInAWindow(const QString& path) {
+    if (assets_.empty()) {
+        openProject(path);
+        return;
+    }
+    auto* other = new MainWindow;  // a project opens in a window of its own
+    other->setAttribute(Qt::WA_DeleteOnClose);
+    other->show();
+    other->openProject(path);
+}
+
 QString MainWindow::lastFolder() { return QSettings().value("dialogs/last_folder", QDir::homePath()).toString(); }
 void MainWindow::rememberFolder(const QString& path) { QSettings().setValue("dialogs/last_folder", QFileInfo(path).absolutePath()); }
 
@@ -638,12 +635,8 @@ void MainWindow::rebuildRecentMenu() {
         const QFileInfo info(path);
         const QString text = QStringLiteral("%1 — %2").arg(info.fileName(), info.absoluteDir().dirName());
         QAction* action = recent_menu_->addAction(text, this, [this, path] {
-            if (!path.endsWith(".mrcproj")) return openInBackground({path});
-            if (assets_.empty()) return void(openProject(path));
-            auto* other = new MainWindow;  // a project opens in a window of its own
-            other->setAttribute(Qt::WA_DeleteOnClose);
-            other->show();
-            other->openProject(path);
+            if (path.endsWith(".mrcproj")) openProjectInAWindow(path);
+            else openInBackground({path});
         });
         action->setToolTip(path);
         action->setStatusTip(path);

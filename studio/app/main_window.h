@@ -84,6 +84,7 @@ public:
     ProjectState projectState() const;
     bool saveProject(const QString& path);
     bool openProject(const QString& path);  // into an empty window
+    void openProjectInAWindow(const QString& path);  // this one when empty, else a new one
     QString projectPath() const { return project_path_; }
     bool isModified() const { return modified_; }
     // Autosave: every `interval_ms` while modified, to DIR/autosave-<pid>.mrcproj (removed on a

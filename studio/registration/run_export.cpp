@@ -4,7 +4,6 @@
 #include "mrc/model/apply_transform.h"
 #include "mrc/registration/result_export.h"
 #include "mrc/util/atomic_file.h"
-#include "mrc/util/hash.h"
 
 #include <QFileInfo>
 
@@ -14,9 +13,7 @@ namespace mrc::studio {
 namespace {
 
 nlohmann::json facts(const StudioAsset& asset) {
-    const std::string path = asset.path.toStdString();
-    return {{"path", path}, {"content_hash", contentHashOfFile(path)}, {"format", asset.format.toStdString()},
-            {"kind", toString(kindOf(*asset.data))}, {"import", registration::importFacts(asset.import_frame)}};
+    return registration::fileFacts(asset.path.toStdString(), asset.format.toStdString(), kindOf(*asset.data), asset.import_frame);
 }
 
 registration::AnchorFrame toCore(const RegistrationPanel::Anchor& a) {

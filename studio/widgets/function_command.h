@@ -15,9 +15,14 @@ class FunctionCommand : public QUndoCommand {
 public:
     // `merge_id` != 0: a following command with the same id, within 1.5 s of the last, folds into
     // this one (a slider drag is one step: this one's undo, the newest redo).
-    FunctionCommand(const QString& text, std::function<void()> redo, std::function<void()> undo, int merge_id = 0)
-        : QUndoCommand(text), redo_(std::move(redo)), undo_(std::move(undo)), merge_id_(merge_id) {}
-    void redo() override { redo_(); }
+    // `already_done`: the change happened before the push (a panel's own edit), so the redo that
+    // QUndoStack::push makes does nothing; later redos do it again.
+    FunctionCommand(const QString& text, std::function<void()> redo, std::function<void()> undo, int merge_id = 0, bool already_done = false)
+        : QUndoCommand(text), redo_(std::move(redo)), undo_(std::move(undo)), merge_id_(merge_id), skip_redo_(already_done) {}
+    void redo() override {
+        if (skip_redo_) skip_redo_ = false;
+        else redo_();
+    }
     void undo() override { undo_(); }
     int id() const override { return merge_id_ ? merge_id_ : -1; }
     bool mergeWith(const QUndoCommand* other) override {
@@ -31,6 +36,7 @@ public:
 private:
     std::function<void()> redo_, undo_;
     int merge_id_ = 0;
+    bool skip_redo_ = false;
     std::chrono::steady_clock::time_point made_ = std::chrono::steady_clock::now();
 };
 

@@ -37,9 +37,12 @@ nlohmann::json importFacts(const io::ImportFrame& frame) {
     return {{"units", toString(frame.units)}, {"up_axis", frame.up}, {"up_reason", frame.up_reason}, {"transform", toJson(frame.transform)}};
 }
 
+nlohmann::json fileFacts(const std::string& path, const std::string& format, AssetKind kind, const io::ImportFrame& frame) {
+    return {{"path", path}, {"content_hash", contentHashOfFile(path)}, {"format", format}, {"kind", toString(kind)}, {"import", importFacts(frame)}};
+}
+
 nlohmann::json fileFacts(const std::string& path, const io::LoadResult& loaded) {
-    return {{"path", path}, {"content_hash", contentHashOfFile(path)}, {"format", loaded.format},
-            {"kind", toString(kindOf(loaded.data))}, {"import", importFacts(io::importFrameOf(loaded))}};
+    return fileFacts(path, loaded.format, kindOf(loaded.data), io::importFrameOf(loaded));
 }
 
 io::LoadOptions loadOptionsFromFacts(const std::string& path, const nlohmann::json& facts) {

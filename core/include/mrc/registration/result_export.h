@@ -28,8 +28,9 @@ struct AnchorFrame {
 nlohmann::json importFacts(const io::ImportFrame& frame);
 
 // Path, content hash, importer, kind and `import` (importFacts) of an input file, as the document
-// records them.
+// records them: of a file just loaded, or of one an application holds (the studio's assets).
 nlohmann::json fileFacts(const std::string& path, const io::LoadResult& loaded);
+nlohmann::json fileFacts(const std::string& path, const std::string& format, AssetKind kind, const io::ImportFrame& frame);
 
 // How to read a document's input file again as it was read for the registration: its recorded
 // up axis, and its units where the file's importer takes a units option.

@@ -1,5 +1,6 @@
 // mrcompare convert IN OUT: between every format core reads and writes.
 #include "../command.h"
+#include "mrc/filters/filters.h"
 #include "mrc/inspect/asset_info.h"
 #include "mrc/io/mesh_writers.h"
 #include "mrc/util/error.h"
@@ -31,12 +32,12 @@ void addConvertCommand(CLI::App& app, Context& context) {
             if (!importer) throw ParameterError("no importer named '" + load.format + "'");
             load.format = importer->name();
             load.options = plugin::parseParameterPairs(args->in_options, importer->parameters(), "importer '" + importer->name() + "'");
-            const io::LoadResult loaded = io::load(args->input, load);
+            io::LoadResult loaded = io::load(args->input, load);
             for (const auto& warning : loaded.report.warnings) context.err << "mrcompare: warning: " << warning << "\n";
 
             // The exporter: the one named, or the first that writes this kind with the output's
             // extension. Splats and meshes go to point-only formats (PCD, XYZ) as their centres or vertices.
-            AssetData data = loaded.data;
+            AssetData data = std::move(loaded.data);  // a million splats are not copied to be written
             std::string exporter_name = args->out_format;
             std::shared_ptr<const plugin::Exporter> exporter;
             const auto writes = [&](const plugin::Exporter& e, AssetKind kind) {
@@ -69,12 +70,7 @@ void addConvertCommand(CLI::App& app, Context& context) {
                             data = io::splatCentres(*splats);
                             as_points = " (the splats' centres, with colour, opacity and anisotropy)";
                         } else {
-                            const auto& mesh = std::get<TriangleMesh>(data);
-                            PointCloud vertices;
-                            vertices.positions = mesh.vertices;
-                            vertices.normals = mesh.normals;
-                            vertices.colors = mesh.colors;
-                            data = std::move(vertices);
+                            data = filters::meshVertices(std::get<TriangleMesh>(data));
                             as_points = " (the mesh's vertices)";
                         }
                         break;
