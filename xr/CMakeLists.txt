@@ -8,3 +8,5 @@ add_executable(mrcompare-xr src/main.cpp)
 target_link_libraries(mrcompare-xr PRIVATE mrc_xr mrc_core CLI11::CLI11 mrc_project_options)
 set_target_properties(mrcompare-xr PROPERTIES BUILD_RPATH "$ORIGIN/../lib")
 install(TARGETS mrcompare-xr)
+
+add_subdirectory(simulator)

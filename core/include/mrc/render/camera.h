@@ -25,7 +25,7 @@ struct View {
 
 // A symmetric perspective projection; fov_y_deg is the vertical field of view.
 Eigen::Matrix4d perspective(double fov_y_deg, double aspect, double near_m, double far_m);
-// From the four half-angle tangents of an OpenXR XrFovf (left and down negative), radians.
+// From the four half-angles of an OpenXR XrFovf (left and down negative), radians.
 Eigen::Matrix4d perspectiveFromFov(double angle_left, double angle_right, double angle_down, double angle_up, double near_m,
                                    double far_m);
 Eigen::Matrix4d lookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target, const Eigen::Vector3d& up);

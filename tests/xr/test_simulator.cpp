@@ -1,0 +1,417 @@
+// The headset simulator through the system's OpenXR loader, as an application sees it: the
+// loader finds it from its manifest, the session state machine runs in the specification's order,
+// the compositor matches the specification's blending formulas pixel by pixel (EGL headless and
+// GLX on the X display), profiles offer what the runtimes they mimic offer, and misuse returns
+// the specification's errors.
+#include "xr_client.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <fstream>
+
+using namespace mrc::xrtest;
+
+namespace {
+
+const std::filesystem::path kTmp = MRC_TEST_TMP_DIR;
+
+std::string name(Graphics g) { return g == Graphics::Egl ? "egl" : "glx"; }
+
+bool haveDisplay() { return std::getenv("DISPLAY") && *std::getenv("DISPLAY"); }
+
+// Skips GLX cases where no X server is reachable (the EGL run unsets DISPLAY on purpose).
+#define MRC_REQUIRE_GRAPHICS(g)                                                                 \
+    if ((g) == Graphics::Glx && !haveDisplay()) GTEST_SKIP() << "no X display: GLX needs one"
+
+SimulatorEnvironment environment(const std::string& test, const std::string& profile = "quest-link", const std::string& script = {}) {
+    SimulatorEnvironment env;
+    env.profile = profile;
+    env.script_json = script;
+    env.dir = kTmp / "xr" / test;
+    env.apply();
+    return env;
+}
+
+// Runs the client to FOCUSED: create, begin, one empty frame.
+void runToFocused(Client& c) {
+    ASSERT_EQ(c.createSession(), XR_SUCCESS);
+    c.pollStates();
+    ASSERT_EQ(c.beginSession(), XR_SUCCESS);
+    ASSERT_EQ(c.frame(nullptr), XR_SUCCESS);
+    const auto states = c.pollStates();
+    ASSERT_FALSE(states.empty());
+    ASSERT_EQ(states.back(), XR_SESSION_STATE_FOCUSED);
+}
+
+cv::Vec3b pixel(const cv::Mat& image, int x, int y) {  // RGB, y from the top
+    const cv::Vec3b bgr = image.at<cv::Vec3b>(y, x);
+    return {bgr[2], bgr[1], bgr[0]};
+}
+
+cv::Mat readCapture(const SimulatorEnvironment& env, std::uint64_t frame, int eye) {
+    const auto path = env.capture(frame, eye);
+    cv::Mat m = cv::imread(path.string(), cv::IMREAD_COLOR);
+    EXPECT_FALSE(m.empty()) << "no capture " << path;
+    return m;
+}
+
+void expectColour(const cv::Vec3b& got, std::array<int, 3> want, int tolerance, const std::string& where) {
+    for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(got[c], want[c], tolerance) << where << " channel " << c << " got (" << int(got[0]) << ", " << int(got[1]) << ", "
+                                                << int(got[2]) << ")";
+}
+
+XrCompositionLayerProjectionView projectionView(const XrView& view, XrSwapchain swapchain, int x, int width, int height) {
+    XrCompositionLayerProjectionView v{XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW};
+    v.pose = view.pose;
+    v.fov = view.fov;
+    v.subImage.swapchain = swapchain;
+    v.subImage.imageRect = {{x, 0}, {width, height}};
+    return v;
+}
+
+class SimulatorGraphics : public ::testing::TestWithParam<Graphics> {};
+
+}  // namespace
+
+TEST(Simulator, LoaderFindsItAndProfilesOfferWhatTheirRuntimesOffer) {
+    for (const std::string profile : {"quest-link", "wivrn", "vr-only"}) {
+        environment("profiles-" + profile, profile);
+        uint32_t count = 0;
+        ASSERT_EQ(xrEnumerateInstanceExtensionProperties(nullptr, 0, &count, nullptr), XR_SUCCESS);
+        std::vector<XrExtensionProperties> extensions(count, {XR_TYPE_EXTENSION_PROPERTIES});
+        ASSERT_EQ(xrEnumerateInstanceExtensionProperties(nullptr, count, &count, extensions.data()), XR_SUCCESS);
+        auto has = [&](const char* n) {
+            return std::any_of(extensions.begin(), extensions.end(), [&](const auto& e) { return std::string(e.extensionName) == n; });
+        };
+        EXPECT_TRUE(has("XR_KHR_opengl_enable"));
+        EXPECT_TRUE(has("XR_MNDX_egl_enable"));
+        EXPECT_EQ(has("XR_FB_passthrough"), profile == "quest-link") << profile;
+
+        Client c(Graphics::Egl, {});
+        XrInstanceProperties properties{XR_TYPE_INSTANCE_PROPERTIES};
+        ASSERT_EQ(xrGetInstanceProperties(c.instance, &properties), XR_SUCCESS);
+        EXPECT_EQ(std::string(properties.runtimeName), "MR-Compare headset simulator (" + profile + ")");
+        std::vector<XrEnvironmentBlendMode> modes(4);
+        ASSERT_EQ(xrEnumerateEnvironmentBlendModes(c.instance, c.system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 4, &count, modes.data()),
+                  XR_SUCCESS);
+        modes.resize(count);
+        if (profile == "wivrn")
+            EXPECT_EQ(modes, (std::vector<XrEnvironmentBlendMode>{XR_ENVIRONMENT_BLEND_MODE_ALPHA_BLEND, XR_ENVIRONMENT_BLEND_MODE_OPAQUE}));
+        else
+            EXPECT_EQ(modes, std::vector<XrEnvironmentBlendMode>{XR_ENVIRONMENT_BLEND_MODE_OPAQUE});
+        EXPECT_EQ(c.eye_width, 64u);
+        EXPECT_EQ(c.eye_height, 64u);
+    }
+}
+
+TEST(Simulator, QuestThreeFiguresByDefault) {
+    auto env = environment("defaults");
+    unsetenv("MRC_XR_SIM_EYE_SIZE");
+    Client c(Graphics::Egl, {});
+    EXPECT_EQ(c.eye_width, 2064u);
+    EXPECT_EQ(c.eye_height, 2208u);
+    ASSERT_EQ(c.createSession(), XR_SUCCESS);
+    const auto views = c.locateViews(1, c.view);
+    EXPECT_NEAR(views[1].pose.position.x - views[0].pose.position.x, 0.063, 1e-6);  // IPD
+    EXPECT_LT(views[0].fov.angleLeft, -views[0].fov.angleRight);  // wider towards the temple
+    EXPECT_NEAR(views[0].fov.angleLeft, -views[1].fov.angleRight, 1e-6);
+}
+
+TEST(Simulator, SessionStatesInTheSpecificationsOrderFromStartToExit) {
+    auto env = environment("states");
+    Client c(Graphics::Egl, {});
+    ASSERT_EQ(c.createSession(), XR_SUCCESS);
+    EXPECT_EQ(c.pollStates(), (std::vector<XrSessionState>{XR_SESSION_STATE_IDLE, XR_SESSION_STATE_READY}));
+    EXPECT_EQ(xrEndSession(c.session), XR_ERROR_SESSION_NOT_RUNNING);
+    ASSERT_EQ(c.beginSession(), XR_SUCCESS);
+    EXPECT_EQ(c.beginSession(), XR_ERROR_SESSION_RUNNING);
+    XrFrameState state{XR_TYPE_FRAME_STATE};
+    ASSERT_EQ(xrWaitFrame(c.session, nullptr, &state), XR_SUCCESS);
+    EXPECT_FALSE(state.shouldRender);  // SYNCHRONIZED, not yet visible
+    ASSERT_EQ(xrBeginFrame(c.session, nullptr), XR_SUCCESS);
+    XrFrameEndInfo end{XR_TYPE_FRAME_END_INFO};
+    end.displayTime = state.predictedDisplayTime;
+    end.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
+    ASSERT_EQ(xrEndFrame(c.session, &end), XR_SUCCESS);
+    EXPECT_EQ(c.pollStates(),
+              (std::vector<XrSessionState>{XR_SESSION_STATE_SYNCHRONIZED, XR_SESSION_STATE_VISIBLE, XR_SESSION_STATE_FOCUSED}));
+    XrTime last = state.predictedDisplayTime;
+    for (int i = 0; i < 5; ++i) {
+        ASSERT_EQ(c.frame(nullptr), XR_SUCCESS);
+    }
+    ASSERT_EQ(xrWaitFrame(c.session, nullptr, &state), XR_SUCCESS);
+    EXPECT_TRUE(state.shouldRender);
+    EXPECT_GT(state.predictedDisplayTime, last);
+    EXPECT_EQ(state.predictedDisplayPeriod, 13888889);  // 72 Hz
+    ASSERT_EQ(xrBeginFrame(c.session, nullptr), XR_SUCCESS);
+    end.displayTime = state.predictedDisplayTime;
+    ASSERT_EQ(xrEndFrame(c.session, &end), XR_SUCCESS);
+    EXPECT_EQ(xrEndSession(c.session), XR_ERROR_SESSION_NOT_STOPPING);
+    ASSERT_EQ(xrRequestExitSession(c.session), XR_SUCCESS);
+    EXPECT_EQ(c.pollStates(),
+              (std::vector<XrSessionState>{XR_SESSION_STATE_VISIBLE, XR_SESSION_STATE_SYNCHRONIZED, XR_SESSION_STATE_STOPPING}));
+    ASSERT_EQ(xrEndSession(c.session), XR_SUCCESS);
+    EXPECT_EQ(c.pollStates(), (std::vector<XrSessionState>{XR_SESSION_STATE_IDLE, XR_SESSION_STATE_EXITING}));
+    EXPECT_EQ(xrWaitFrame(c.session, nullptr, &state), XR_ERROR_SESSION_NOT_RUNNING);
+    EXPECT_EQ(xrDestroySession(c.session), XR_SUCCESS);
+    EXPECT_EQ(xrDestroySession(c.session), XR_ERROR_HANDLE_INVALID);
+    c.session = XR_NULL_HANDLE;
+}
+
+TEST(Simulator, AForcedLossEndsTheSessionAndANewOneStarts) {
+    auto env = environment("loss", "quest-link", R"({"events": [{"frame": 4, "type": "lose_session"}]})");
+    Client c(Graphics::Egl, {});
+    runToFocused(c);
+    XrResult r = XR_SUCCESS;
+    int frames = 1;
+    while (r == XR_SUCCESS && frames < 10) {
+        r = c.frame(nullptr);
+        ++frames;
+    }
+    EXPECT_EQ(frames, 5);  // frame 4's wait reports the loss
+    EXPECT_EQ(r, XR_SESSION_LOSS_PENDING == r ? r : XR_ERROR_SESSION_LOST);
+    EXPECT_EQ(c.pollStates(), std::vector<XrSessionState>{XR_SESSION_STATE_LOSS_PENDING});
+    XrFrameState state{XR_TYPE_FRAME_STATE};
+    EXPECT_EQ(xrWaitFrame(c.session, nullptr, &state), XR_ERROR_SESSION_LOST);
+    EXPECT_EQ(xrBeginFrame(c.session, nullptr), XR_ERROR_SESSION_LOST);
+    ASSERT_EQ(xrDestroySession(c.session), XR_SUCCESS);
+    c.session = XR_NULL_HANDLE;
+    // The headset comes back: a new session runs (the script's frame numbers start again).
+    ASSERT_EQ(c.createSession(), XR_SUCCESS);
+    EXPECT_EQ(c.pollStates(), (std::vector<XrSessionState>{XR_SESSION_STATE_IDLE, XR_SESSION_STATE_READY}));
+}
+
+TEST_P(SimulatorGraphics, ProjectionLayersBlendAsTheSpecificationSays) {
+    const Graphics g = GetParam();
+    MRC_REQUIRE_GRAPHICS(g);
+    // Frames 1..4 are captured: see below for what each submits.
+    auto env = environment("blend-" + name(g), "vr-only", R"({"capture": [1, 2, 3, 4]})");
+    Client c(g, {});
+    runToFocused(c);
+    const int w = static_cast<int>(c.eye_width), h = static_cast<int>(c.eye_height);
+    // One swapchain holds both eyes side by side (imageRect picks each eye's half).
+    auto base = c.makeSwapchain(GL_RGBA8, 2 * w, h);
+    auto top = c.makeSwapchain(GL_RGBA8, 2 * w, h);
+    const std::array<std::uint8_t, 4> B = {30, 60, 200, 255};
+    // Premultiplied: colour (0.4, 0.2, 0.1) at alpha 0.6; as straight colour it is the same bytes.
+    const std::array<std::uint8_t, 4> T = {102, 51, 26, 153};
+    c.paint(base, [&] { fillRect(0, 0, 2 * w, h, B); });
+    c.paint(top, [&] {
+        fillRect(0, 0, 2 * w, h, {0, 0, 0, 0});
+        fillRect(0, h / 2, 2 * w, h - h / 2, T);  // the top half of each eye; the bottom half fully transparent
+    });
+    auto frameWith = [&](XrCompositionLayerFlags flags, bool top_first) {
+        return c.frame([&](const Client::Frame& f) {
+            static std::array<XrCompositionLayerProjectionView, 2> bv, tv;
+            static XrCompositionLayerProjection bl{XR_TYPE_COMPOSITION_LAYER_PROJECTION}, tl{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
+            const auto views = c.locateViews(f.state.predictedDisplayTime, c.local);
+            for (int eye : {0, 1}) {
+                bv[eye] = projectionView(views[eye], base.handle, eye * w, w, h);
+                tv[eye] = projectionView(views[eye], top.handle, eye * w, w, h);
+            }
+            bl = {XR_TYPE_COMPOSITION_LAYER_PROJECTION};
+            bl.space = c.local;
+            bl.viewCount = 2;
+            bl.views = bv.data();
+            tl = bl;
+            tl.views = tv.data();
+            tl.layerFlags = flags;
+            if (top_first) return std::vector<const XrCompositionLayerBaseHeader*>{reinterpret_cast<XrCompositionLayerBaseHeader*>(&tl),
+                                                                                   reinterpret_cast<XrCompositionLayerBaseHeader*>(&bl)};
+            return std::vector<const XrCompositionLayerBaseHeader*>{reinterpret_cast<XrCompositionLayerBaseHeader*>(&bl),
+                                                                    reinterpret_cast<XrCompositionLayerBaseHeader*>(&tl)};
+        });
+    };
+    ASSERT_EQ(frameWith(0, false), XR_SUCCESS);                                                     // 1: alpha ignored
+    ASSERT_EQ(frameWith(XR_COMPOSITION_LAYER_BLEND_TEXTURE_SOURCE_ALPHA_BIT, false), XR_SUCCESS);  // 2: premultiplied over
+    ASSERT_EQ(frameWith(XR_COMPOSITION_LAYER_BLEND_TEXTURE_SOURCE_ALPHA_BIT | XR_COMPOSITION_LAYER_UNPREMULTIPLIED_ALPHA_BIT, false),
+              XR_SUCCESS);                                                                          // 3: straight alpha
+    ASSERT_EQ(frameWith(XR_COMPOSITION_LAYER_BLEND_TEXTURE_SOURCE_ALPHA_BIT, true), XR_SUCCESS);   // 4: order swapped
+
+    const double b[3] = {B[0] / 255.0, B[1] / 255.0, B[2] / 255.0}, t[3] = {T[0] / 255.0, T[1] / 255.0, T[2] / 255.0};
+    const double a = T[3] / 255.0;
+    auto expected = [&](auto formula) {
+        std::array<int, 3> e{};
+        for (int k = 0; k < 3; ++k) e[k] = srgbByte(formula(k));
+        return e;
+    };
+    for (int eye : {0, 1}) {
+        const std::string where = name(g) + (eye == 0 ? " left" : " right");
+        const cv::Mat f1 = readCapture(env, 1, eye), f2 = readCapture(env, 2, eye), f3 = readCapture(env, 3, eye), f4 = readCapture(env, 4, eye);
+        ASSERT_EQ(f1.cols, w);
+        const int x = w / 2, upper = h / 4, lower = 3 * h / 4;  // capture rows run top to bottom
+        // 1: without SOURCE_ALPHA the top layer is opaque everywhere, its transparent half black.
+        expectColour(pixel(f1, x, upper), expected([&](int k) { return t[k]; }), 2, where + " frame 1 upper");
+        expectColour(pixel(f1, x, lower), {0, 0, 0}, 1, where + " frame 1 lower");
+        // 2: premultiplied: c + (1 - a) * below.
+        expectColour(pixel(f2, x, upper), expected([&](int k) { return t[k] + (1 - a) * b[k]; }), 2, where + " frame 2 upper");
+        expectColour(pixel(f2, x, lower), expected([&](int k) { return b[k]; }), 2, where + " frame 2 lower");
+        // 3: unpremultiplied: a * c + (1 - a) * below.
+        expectColour(pixel(f3, x, upper), expected([&](int k) { return a * t[k] + (1 - a) * b[k]; }), 2, where + " frame 3 upper");
+        // 4: layer 0 is drawn first, so the opaque base on top hides the other.
+        expectColour(pixel(f4, x, upper), expected([&](int k) { return b[k]; }), 2, where + " frame 4 upper");
+    }
+}
+
+TEST_P(SimulatorGraphics, QuadLayersArePlacedInTheirSpace) {
+    const Graphics g = GetParam();
+    MRC_REQUIRE_GRAPHICS(g);
+    auto env = environment("quad-" + name(g), "vr-only", R"({"capture": [1]})");
+    Client c(g, {});
+    runToFocused(c);
+    auto image = c.makeSwapchain(GL_RGBA8, 32, 32);
+    c.paint(image, [&] { fillRect(0, 0, 32, 32, {250, 200, 20, 255}); });
+    XrCompositionLayerQuad quad{XR_TYPE_COMPOSITION_LAYER_QUAD};
+    quad.space = c.local;
+    quad.eyeVisibility = XR_EYE_VISIBILITY_BOTH;
+    quad.subImage.swapchain = image.handle;
+    quad.subImage.imageRect = {{0, 0}, {32, 32}};
+    quad.pose = {{0, 0, 0, 1}, {0.f, 0.f, -2.f}};  // 2 m ahead of LOCAL's origin (the head at the start)
+    quad.size = {0.5f, 0.5f};
+    ASSERT_EQ(c.frame([&](const Client::Frame&) { return std::vector<const XrCompositionLayerBaseHeader*>{
+                          reinterpret_cast<XrCompositionLayerBaseHeader*>(&quad)}; }),
+              XR_SUCCESS);
+    const auto views = c.locateViews(1, c.local);
+    const int w = static_cast<int>(c.eye_width), h = static_cast<int>(c.eye_height);
+    for (int eye : {0, 1}) {
+        const cv::Mat f = readCapture(env, 1, eye);
+        const XrFovf& fov = views[eye].fov;
+        const double ex = views[eye].pose.position.x;
+        // Where the quad's edges project: x = ±0.25 m, 2 m away, seen from the eye.
+        auto column = [&](double x_m) {
+            const double tangent = (x_m - ex) / 2.0;
+            return (tangent - std::tan(fov.angleLeft)) / (std::tan(fov.angleRight) - std::tan(fov.angleLeft)) * w;
+        };
+        auto row = [&](double y_m) {  // from the top
+            const double tangent = y_m / 2.0;
+            return (std::tan(fov.angleUp) - tangent) / (std::tan(fov.angleUp) - std::tan(fov.angleDown)) * h;
+        };
+        const int left = static_cast<int>(std::ceil(column(-0.25))), right = static_cast<int>(std::floor(column(0.25)));
+        const int top = static_cast<int>(std::ceil(row(0.25))), bottom = static_cast<int>(std::floor(row(-0.25)));
+        const int mid_y = (top + bottom) / 2, mid_x = (left + right) / 2;
+        const std::array<int, 3> yellow = {srgbByte(250 / 255.0), srgbByte(200 / 255.0), srgbByte(20 / 255.0)};
+        const std::string where = name(g) + (eye == 0 ? " left" : " right");
+        expectColour(pixel(f, mid_x, mid_y), yellow, 2, where + " centre");
+        expectColour(pixel(f, left + 1, mid_y), yellow, 2, where + " inside the left edge");
+        expectColour(pixel(f, right - 1, mid_y), yellow, 2, where + " inside the right edge");
+        expectColour(pixel(f, left - 2, mid_y), {0, 0, 0}, 1, where + " outside the left edge");
+        expectColour(pixel(f, right + 2, mid_y), {0, 0, 0}, 1, where + " outside the right edge");
+        expectColour(pixel(f, mid_x, top - 2), {0, 0, 0}, 1, where + " above");
+        expectColour(pixel(f, mid_x, bottom + 2), {0, 0, 0}, 1, where + " below");
+    }
+}
+
+TEST_P(SimulatorGraphics, PassthroughShowsTheRealWorldUnderTheProjectionLayer) {
+    const Graphics g = GetParam();
+    MRC_REQUIRE_GRAPHICS(g);
+    auto env = environment("passthrough-" + name(g), "quest-link", R"({"capture": [1, 2, 3]})");
+    Client c(g, {XR_FB_PASSTHROUGH_EXTENSION_NAME});
+    runToFocused(c);
+    auto create = c.function<PFN_xrCreatePassthroughFB>("xrCreatePassthroughFB");
+    auto create_layer = c.function<PFN_xrCreatePassthroughLayerFB>("xrCreatePassthroughLayerFB");
+    ASSERT_TRUE(create && create_layer);
+    XrPassthroughCreateInfoFB pinfo{XR_TYPE_PASSTHROUGH_CREATE_INFO_FB};
+    pinfo.flags = XR_PASSTHROUGH_IS_RUNNING_AT_CREATION_BIT_FB;
+    XrPassthroughFB passthrough = XR_NULL_HANDLE;
+    ASSERT_EQ(create(c.session, &pinfo, &passthrough), XR_SUCCESS);
+    XrPassthroughFB second = XR_NULL_HANDLE;
+    EXPECT_EQ(create(c.session, &pinfo, &second), XR_ERROR_FEATURE_ALREADY_CREATED_PASSTHROUGH_FB);
+    XrPassthroughLayerCreateInfoFB linfo{XR_TYPE_PASSTHROUGH_LAYER_CREATE_INFO_FB};
+    linfo.passthrough = passthrough;
+    linfo.flags = XR_PASSTHROUGH_IS_RUNNING_AT_CREATION_BIT_FB;
+    linfo.purpose = XR_PASSTHROUGH_LAYER_PURPOSE_RECONSTRUCTION_FB;
+    XrPassthroughLayerFB layer = XR_NULL_HANDLE;
+    ASSERT_EQ(create_layer(c.session, &linfo, &layer), XR_SUCCESS);
+
+    const int w = static_cast<int>(c.eye_width), h = static_cast<int>(c.eye_height);
+    auto overlay = c.makeSwapchain(GL_SRGB8_ALPHA8, 2 * w, h);
+    c.paint(overlay, [&] {
+        fillRect(0, 0, 2 * w, h, {0, 0, 0, 0});               // premultiplied transparent: passthrough shows
+        fillRect(0, 0, 2 * w, h / 2, {200, 30, 30, 255});      // the bottom half of each eye: the "reconstruction"
+    });
+    XrCompositionLayerPassthroughFB pt{XR_TYPE_COMPOSITION_LAYER_PASSTHROUGH_FB};
+    pt.layerHandle = layer;
+    pt.flags = XR_COMPOSITION_LAYER_BLEND_TEXTURE_SOURCE_ALPHA_BIT;
+    auto submit = [&](bool with_projection) {
+        return c.frame([&](const Client::Frame& f) {
+            static std::array<XrCompositionLayerProjectionView, 2> v;
+            static XrCompositionLayerProjection p{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
+            const auto views = c.locateViews(f.state.predictedDisplayTime, c.local);
+            for (int eye : {0, 1}) v[eye] = projectionView(views[eye], overlay.handle, eye * w, w, h);
+            p = {XR_TYPE_COMPOSITION_LAYER_PROJECTION};
+            p.space = c.local;
+            p.viewCount = 2;
+            p.views = v.data();
+            p.layerFlags = XR_COMPOSITION_LAYER_BLEND_TEXTURE_SOURCE_ALPHA_BIT;
+            std::vector<const XrCompositionLayerBaseHeader*> layers = {reinterpret_cast<XrCompositionLayerBaseHeader*>(&pt)};
+            if (with_projection) layers.push_back(reinterpret_cast<XrCompositionLayerBaseHeader*>(&p));
+            return layers;
+        });
+    };
+    ASSERT_EQ(submit(false), XR_SUCCESS);  // 1: passthrough alone
+    ASSERT_EQ(submit(true), XR_SUCCESS);   // 2: the reconstruction over it
+    auto pause = c.function<PFN_xrPassthroughLayerPauseFB>("xrPassthroughLayerPauseFB");
+    ASSERT_EQ(pause(layer), XR_SUCCESS);
+    ASSERT_EQ(submit(true), XR_SUCCESS);   // 3: paused: black where the reconstruction is transparent
+    for (int eye : {0, 1}) {
+        const cv::Mat alone = readCapture(env, 1, eye), under = readCapture(env, 2, eye), paused = readCapture(env, 3, eye);
+        cv::Scalar mean, deviation;
+        cv::meanStdDev(alone, mean, deviation);
+        EXPECT_GT(deviation[0] + deviation[1] + deviation[2], 10.0) << "the real world is not a flat colour";
+        int same = 0, total = 0;
+        for (int y = 0; y < h / 2 - 1; ++y)
+            for (int x = 0; x < w; ++x, ++total) same += cv::norm(pixel(alone, x, y), pixel(under, x, y), cv::NORM_INF) <= 1;
+        EXPECT_EQ(same, total) << "where the reconstruction is transparent, passthrough shows as it is";
+        expectColour(pixel(under, w / 2, 3 * h / 4), {200, 30, 30}, 1, "the reconstruction covers passthrough");
+        expectColour(pixel(paused, w / 2, h / 4), {0, 0, 0}, 1, "paused passthrough");
+    }
+}
+
+TEST_P(SimulatorGraphics, AlphaBlendModeShowsTheRealWorldBehindOnWiVRn) {
+    const Graphics g = GetParam();
+    MRC_REQUIRE_GRAPHICS(g);
+    auto env = environment("alpha-blend-" + name(g), "wivrn", R"({"capture": [1, 2]})");
+    Client c(g, {});
+    runToFocused(c);
+    const int w = static_cast<int>(c.eye_width), h = static_cast<int>(c.eye_height);
+    auto overlay = c.makeSwapchain(GL_RGBA8, 2 * w, h);
+    c.paint(overlay, [&] {
+        fillRect(0, 0, 2 * w, h, {0, 0, 0, 0});
+        fillRect(0, 0, 2 * w, h / 2, {20, 200, 30, 255});
+    });
+    auto submit = [&](XrEnvironmentBlendMode mode) {
+        return c.frame(
+            [&](const Client::Frame& f) {
+                static std::array<XrCompositionLayerProjectionView, 2> v;
+                static XrCompositionLayerProjection p{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
+                const auto views = c.locateViews(f.state.predictedDisplayTime, c.local);
+                for (int eye : {0, 1}) v[eye] = projectionView(views[eye], overlay.handle, eye * w, w, h);
+                p = {XR_TYPE_COMPOSITION_LAYER_PROJECTION};
+                p.space = c.local;
+                p.viewCount = 2;
+                p.views = v.data();
+                p.layerFlags = XR_COMPOSITION_LAYER_BLEND_TEXTURE_SOURCE_ALPHA_BIT;
+                return std::vector<const XrCompositionLayerBaseHeader*>{reinterpret_cast<XrCompositionLayerBaseHeader*>(&p)};
+            },
+            mode);
+    };
+    ASSERT_EQ(submit(XR_ENVIRONMENT_BLEND_MODE_ALPHA_BLEND), XR_SUCCESS);
+    ASSERT_EQ(submit(XR_ENVIRONMENT_BLEND_MODE_OPAQUE), XR_SUCCESS);
+    for (int eye : {0, 1}) {
+        const cv::Mat blended = readCapture(env, 1, eye), opaque = readCapture(env, 2, eye);
+        cv::Scalar mean, deviation;
+        cv::meanStdDev(blended.rowRange(0, h / 2), mean, deviation);
+        EXPECT_GT(mean[0] + mean[1] + mean[2], 30.0) << "the real world behind the transparent half";
+        cv::meanStdDev(opaque.rowRange(0, h / 2), mean, deviation);
+        EXPECT_LT(mean[0] + mean[1] + mean[2], 1.0) << "OPAQUE shows black behind it";
+        const std::array<int, 3> green = {srgbByte(20 / 255.0), srgbByte(200 / 255.0), srgbByte(30 / 255.0)};
+        expectColour(pixel(blended, w / 2, 3 * h / 4), green, 2, "opaque pixels cover the world");
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Graphics, SimulatorGraphics, ::testing::Values(Graphics::Egl, Graphics::Glx),
+                         [](const auto& info) { return name(info.param); });
