@@ -10,6 +10,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
 
 using namespace mrc::xrtest;
@@ -415,3 +416,205 @@ TEST_P(SimulatorGraphics, AlphaBlendModeShowsTheRealWorldBehindOnWiVRn) {
 
 INSTANTIATE_TEST_SUITE_P(Graphics, SimulatorGraphics, ::testing::Values(Graphics::Egl, Graphics::Glx),
                          [](const auto& info) { return name(info.param); });
+
+TEST(Simulator, ScriptedControllersDriveActionsAndPoses) {
+    auto env = environment("actions", "quest-link", R"({
+      "keyframes": [
+        {"frame": 0, "right": {"grip": {"position": [0.2, 1.2, -0.4]}, "trigger": 0.0}},
+        {"frame": 4, "right": {"grip": {"position": [0.3, 1.1, -0.5], "yaw_deg": 90}, "trigger": 0.8, "thumbstick": [0.5, -1.0], "buttons": ["a"]},
+                     "left": {"tracked": false}}
+      ]})");
+    Client c(Graphics::Egl, {});
+    XrActionSet set = XR_NULL_HANDLE;
+    XrActionSetCreateInfo set_info{XR_TYPE_ACTION_SET_CREATE_INFO};
+    std::strcpy(set_info.actionSetName, "study");
+    std::strcpy(set_info.localizedActionSetName, "Study");
+    ASSERT_EQ(xrCreateActionSet(c.instance, &set_info, &set), XR_SUCCESS);
+    XrPath left = 0, right = 0;
+    xrStringToPath(c.instance, "/user/hand/left", &left);
+    xrStringToPath(c.instance, "/user/hand/right", &right);
+    const XrPath hands[] = {left, right};
+    auto action = [&](const char* n, XrActionType type) {
+        XrActionCreateInfo info{XR_TYPE_ACTION_CREATE_INFO};
+        std::strcpy(info.actionName, n);
+        std::strcpy(info.localizedActionName, n);
+        info.actionType = type;
+        info.countSubactionPaths = 2;
+        info.subactionPaths = hands;
+        XrAction a = XR_NULL_HANDLE;
+        EXPECT_EQ(xrCreateAction(set, &info, &a), XR_SUCCESS) << n;
+        return a;
+    };
+    const XrAction trigger = action("trigger", XR_ACTION_TYPE_FLOAT_INPUT), select = action("select", XR_ACTION_TYPE_BOOLEAN_INPUT),
+                   stick = action("stick", XR_ACTION_TYPE_VECTOR2F_INPUT), grip = action("grip", XR_ACTION_TYPE_POSE_INPUT),
+                   buzz = action("buzz", XR_ACTION_TYPE_VIBRATION_OUTPUT);
+    auto path = [&](const char* s) {
+        XrPath p = 0;
+        EXPECT_EQ(xrStringToPath(c.instance, s, &p), XR_SUCCESS) << s;
+        return p;
+    };
+    auto suggest = [&](const char* profile, std::vector<std::pair<XrAction, const char*>> bindings) {
+        std::vector<XrActionSuggestedBinding> list;
+        for (auto [a, b] : bindings) list.push_back({a, path(b)});
+        XrInteractionProfileSuggestedBinding s{XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING};
+        s.interactionProfile = path(profile);
+        s.countSuggestedBindings = static_cast<uint32_t>(list.size());
+        s.suggestedBindings = list.data();
+        return xrSuggestInteractionProfileBindings(c.instance, &s);
+    };
+    // Applications suggest for several profiles; all the specification's are accepted.
+    EXPECT_EQ(suggest("/interaction_profiles/khr/simple_controller",
+                      {{select, "/user/hand/right/input/select/click"}, {grip, "/user/hand/right/input/grip/pose"}}),
+              XR_SUCCESS);
+    EXPECT_EQ(suggest("/interaction_profiles/valve/index_controller", {{trigger, "/user/hand/right/input/trigger/value"}}), XR_SUCCESS);
+    EXPECT_EQ(suggest("/interaction_profiles/htc/vive_controller", {{trigger, "/user/hand/right/input/trigger/value"}}), XR_SUCCESS);
+    EXPECT_EQ(suggest("/interaction_profiles/oculus/touch_controller",
+                      {{trigger, "/user/hand/right/input/trigger/value"}, {select, "/user/hand/right/input/a/click"},
+                       {stick, "/user/hand/right/input/thumbstick"}, {grip, "/user/hand/right/input/grip/pose"},
+                       {grip, "/user/hand/left/input/grip/pose"}, {buzz, "/user/hand/right/output/haptic"}}),
+              XR_SUCCESS);
+    // Wrong ones are refused: a profile that does not exist, a component Touch has not.
+    EXPECT_EQ(suggest("/interaction_profiles/oculus/touch_controler", {{trigger, "/user/hand/right/input/trigger/value"}}),
+              XR_ERROR_PATH_UNSUPPORTED);
+    EXPECT_EQ(suggest("/interaction_profiles/oculus/touch_controller", {{select, "/user/hand/right/input/x/click"}}),
+              XR_ERROR_PATH_UNSUPPORTED);
+    runToFocused(c);
+    XrSessionActionSetsAttachInfo attach{XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO};
+    attach.countActionSets = 1;
+    attach.actionSets = &set;
+    ASSERT_EQ(xrAttachSessionActionSets(c.session, &attach), XR_SUCCESS);
+    EXPECT_EQ(xrAttachSessionActionSets(c.session, &attach), XR_ERROR_ACTIONSETS_ALREADY_ATTACHED);
+    XrInteractionProfileState profile{XR_TYPE_INTERACTION_PROFILE_STATE};
+    ASSERT_EQ(xrGetCurrentInteractionProfile(c.session, right, &profile), XR_SUCCESS);
+    char text[128];
+    uint32_t n = 0;
+    ASSERT_EQ(xrPathToString(c.instance, profile.interactionProfile, sizeof text, &n, text), XR_SUCCESS);
+    EXPECT_STREQ(text, "/interaction_profiles/oculus/touch_controller");
+
+    XrActionSpaceCreateInfo space_info{XR_TYPE_ACTION_SPACE_CREATE_INFO};
+    space_info.action = grip;
+    space_info.subactionPath = right;
+    space_info.poseInActionSpace.orientation.w = 1;
+    XrSpace right_grip = XR_NULL_HANDLE, left_grip = XR_NULL_HANDLE;
+    ASSERT_EQ(xrCreateActionSpace(c.session, &space_info, &right_grip), XR_SUCCESS);
+    space_info.subactionPath = left;
+    ASSERT_EQ(xrCreateActionSpace(c.session, &space_info, &left_grip), XR_SUCCESS);
+    while (c.frames_done < 5) ASSERT_EQ(c.frame(nullptr), XR_SUCCESS);  // frame 4 is the keyframe
+    XrActiveActionSet active{set, XR_NULL_PATH};
+    XrActionsSyncInfo sync{XR_TYPE_ACTIONS_SYNC_INFO};
+    sync.countActiveActionSets = 1;
+    sync.activeActionSets = &active;
+    ASSERT_EQ(xrSyncActions(c.session, &sync), XR_SUCCESS);
+    XrActionStateGetInfo get{XR_TYPE_ACTION_STATE_GET_INFO};
+    get.action = trigger;
+    XrActionStateFloat f{XR_TYPE_ACTION_STATE_FLOAT};
+    ASSERT_EQ(xrGetActionStateFloat(c.session, &get, &f), XR_SUCCESS);
+    EXPECT_TRUE(f.isActive);
+    EXPECT_FLOAT_EQ(f.currentState, 0.8f);
+    get.action = select;
+    XrActionStateBoolean b{XR_TYPE_ACTION_STATE_BOOLEAN};
+    ASSERT_EQ(xrGetActionStateBoolean(c.session, &get, &b), XR_SUCCESS);
+    EXPECT_TRUE(b.currentState);
+    EXPECT_EQ(xrGetActionStateFloat(c.session, &get, &f), XR_ERROR_ACTION_TYPE_MISMATCH);
+    get.action = stick;
+    XrActionStateVector2f v{XR_TYPE_ACTION_STATE_VECTOR2F};
+    ASSERT_EQ(xrGetActionStateVector2f(c.session, &get, &v), XR_SUCCESS);
+    EXPECT_FLOAT_EQ(v.currentState.x, 0.5f);
+    EXPECT_FLOAT_EQ(v.currentState.y, -1.0f);
+    XrSpaceLocation location{XR_TYPE_SPACE_LOCATION};
+    ASSERT_EQ(xrLocateSpace(right_grip, c.stage, 1, &location), XR_SUCCESS);
+    EXPECT_TRUE(location.locationFlags & XR_SPACE_LOCATION_POSITION_TRACKED_BIT);
+    EXPECT_NEAR(location.pose.position.x, 0.3f, 1e-5);
+    EXPECT_NEAR(location.pose.position.y, 1.1f, 1e-5);
+    EXPECT_NEAR(location.pose.position.z, -0.5f, 1e-5);
+    EXPECT_NEAR(std::abs(location.pose.orientation.y), std::sqrt(0.5f), 1e-5);  // 90° about +y
+    ASSERT_EQ(xrLocateSpace(left_grip, c.stage, 1, &location), XR_SUCCESS);
+    EXPECT_EQ(location.locationFlags, 0u) << "the script took the left controller out of tracking";
+    XrHapticActionInfo haptic{XR_TYPE_HAPTIC_ACTION_INFO};
+    haptic.action = buzz;
+    XrHapticVibration vibration{XR_TYPE_HAPTIC_VIBRATION};
+    vibration.amplitude = 0.5f;
+    vibration.duration = XR_MIN_HAPTIC_DURATION;
+    EXPECT_EQ(xrApplyHapticFeedback(c.session, &haptic, reinterpret_cast<XrHapticBaseHeader*>(&vibration)), XR_SUCCESS);
+    EXPECT_EQ(xrStopHapticFeedback(c.session, &haptic), XR_SUCCESS);
+}
+
+TEST(Simulator, AFullSessionRaisesNoErrorInTheKhronosValidationLayer) {
+    if (!std::filesystem::exists("/usr/share/openxr/1/api_layers/explicit.d/XrApiLayer_core_validation.x86_64-linux-gnu.json"))
+        GTEST_SKIP() << "the Khronos core validation layer is not installed (Debian package openxr-layer-corevalidation)";
+    // GLX: Debian's 1.0.20 layer is built without XR_USE_PLATFORM_EGL and calls an EGL binding an
+    // invalid next chain.
+    MRC_REQUIRE_GRAPHICS(Graphics::Glx);
+    auto env = environment("validation", "quest-link", R"({"capture": [2], "events": [{"frame": 6, "type": "request_exit"}]})");
+    env.validation_layer = true;
+    env.apply();
+    {
+        Client c(Graphics::Glx, {XR_FB_PASSTHROUGH_EXTENSION_NAME});
+        runToFocused(c);
+        auto create = c.function<PFN_xrCreatePassthroughFB>("xrCreatePassthroughFB");
+        auto create_layer = c.function<PFN_xrCreatePassthroughLayerFB>("xrCreatePassthroughLayerFB");
+        ASSERT_TRUE(create && create_layer);
+        XrPassthroughCreateInfoFB pinfo{XR_TYPE_PASSTHROUGH_CREATE_INFO_FB};
+        pinfo.flags = XR_PASSTHROUGH_IS_RUNNING_AT_CREATION_BIT_FB;
+        XrPassthroughFB passthrough = XR_NULL_HANDLE;
+        ASSERT_EQ(create(c.session, &pinfo, &passthrough), XR_SUCCESS);
+        XrPassthroughLayerCreateInfoFB linfo{XR_TYPE_PASSTHROUGH_LAYER_CREATE_INFO_FB};
+        linfo.passthrough = passthrough;
+        linfo.flags = XR_PASSTHROUGH_IS_RUNNING_AT_CREATION_BIT_FB;
+        linfo.purpose = XR_PASSTHROUGH_LAYER_PURPOSE_RECONSTRUCTION_FB;
+        XrPassthroughLayerFB layer = XR_NULL_HANDLE;
+        ASSERT_EQ(create_layer(c.session, &linfo, &layer), XR_SUCCESS);
+        const int w = static_cast<int>(c.eye_width), h = static_cast<int>(c.eye_height);
+        auto colour = c.makeSwapchain(GL_SRGB8_ALPHA8, 2 * w, h);
+        auto quad_image = c.makeSwapchain(GL_RGBA8, 16, 16);
+        bool exiting = false;
+        for (int i = 0; i < 20 && !exiting; ++i) {
+            c.paint(colour, [&] { fillRect(0, 0, w, h, {90, 10, 10, 200}); });
+            c.paint(quad_image, [&] { fillRect(0, 0, 16, 16, {10, 90, 10, 255}); });
+            const XrResult r = c.frame([&](const Client::Frame& f) {
+                static std::array<XrCompositionLayerProjectionView, 2> v;
+                static XrCompositionLayerProjection p;
+                static XrCompositionLayerQuad q;
+                const auto views = c.locateViews(f.state.predictedDisplayTime, c.stage);
+                for (int eye : {0, 1}) v[eye] = projectionView(views[eye], colour.handle, eye * w, w, h);
+                p = {XR_TYPE_COMPOSITION_LAYER_PROJECTION};
+                p.space = c.stage;
+                p.viewCount = 2;
+                p.views = v.data();
+                p.layerFlags = XR_COMPOSITION_LAYER_BLEND_TEXTURE_SOURCE_ALPHA_BIT | XR_COMPOSITION_LAYER_UNPREMULTIPLIED_ALPHA_BIT;
+                q = {XR_TYPE_COMPOSITION_LAYER_QUAD};
+                q.space = c.view;
+                q.eyeVisibility = XR_EYE_VISIBILITY_BOTH;
+                q.subImage.swapchain = quad_image.handle;
+                q.subImage.imageRect = {{0, 0}, {16, 16}};
+                q.pose = {{0, 0, 0, 1}, {0, -0.2f, -1.f}};
+                q.size = {0.3f, 0.2f};
+                if (!f.state.shouldRender) return std::vector<const XrCompositionLayerBaseHeader*>{};
+                // Not the passthrough layer: the 1.0.20 layer's checks of xrEndFrame predate
+                // XrCompositionLayerPassthroughFB and refuse its type (the other tests submit it).
+                return std::vector<const XrCompositionLayerBaseHeader*>{reinterpret_cast<XrCompositionLayerBaseHeader*>(&p),
+                                                                        reinterpret_cast<XrCompositionLayerBaseHeader*>(&q)};
+            });
+            ASSERT_EQ(r, XR_SUCCESS);
+            for (XrSessionState s : c.pollStates())
+                if (s == XR_SESSION_STATE_STOPPING) exiting = true;
+        }
+        ASSERT_TRUE(exiting) << "the script's request_exit at frame 6";
+        ASSERT_EQ(xrEndSession(c.session), XR_SUCCESS);
+        EXPECT_EQ(c.pollStates(), (std::vector<XrSessionState>{XR_SESSION_STATE_IDLE, XR_SESSION_STATE_EXITING}));
+        auto destroy_layer = c.function<PFN_xrDestroyPassthroughLayerFB>("xrDestroyPassthroughLayerFB");
+        auto destroy = c.function<PFN_xrDestroyPassthroughFB>("xrDestroyPassthroughFB");
+        EXPECT_EQ(destroy_layer(layer), XR_SUCCESS);
+        EXPECT_EQ(destroy(passthrough), XR_SUCCESS);
+        // One deliberate mistake, so the log proves the layer was there and watching.
+        EXPECT_NE(xrGetSystemProperties(c.instance, c.system, nullptr), XR_SUCCESS);
+    }
+    std::ifstream in(env.validationLog());
+    ASSERT_TRUE(in) << "the validation layer wrote no log: was it loaded? " << env.validationLog();
+    const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::size_t errors = 0;
+    for (std::size_t at = log.find("VALID_ERROR"); at != std::string::npos; at = log.find("VALID_ERROR", at + 1)) ++errors;
+    EXPECT_EQ(errors, 1u) << log.substr(0, 4000);
+    EXPECT_NE(log.find("VUID-xrGetSystemProperties-properties-parameter"), std::string::npos) << log.substr(0, 4000);
+    EXPECT_TRUE(std::filesystem::exists(env.capture(2, 0)));
+}
