@@ -9,6 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <X11/keysym.h>
+
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -617,4 +620,103 @@ TEST(Simulator, AFullSessionRaisesNoErrorInTheKhronosValidationLayer) {
     EXPECT_EQ(errors, 1u) << log.substr(0, 4000);
     EXPECT_NE(log.find("VUID-xrGetSystemProperties-properties-parameter"), std::string::npos) << log.substr(0, 4000);
     EXPECT_TRUE(std::filesystem::exists(env.capture(2, 0)));
+}
+
+TEST(Simulator, TheDesktopWindowShowsBothEyesAndTakesTheKeyboard) {
+    MRC_REQUIRE_GRAPHICS(Graphics::Glx);
+    auto env = environment("window", "quest-link");
+    setenv("MRC_XR_SIM_WINDOW", "both", 1);
+    setenv("MRC_XR_SIM_EYE_SIZE", "320x352", 1);
+    Client c(Graphics::Glx, {XR_FB_PASSTHROUGH_EXTENSION_NAME});
+    runToFocused(c);
+    auto create = c.function<PFN_xrCreatePassthroughFB>("xrCreatePassthroughFB");
+    auto create_layer = c.function<PFN_xrCreatePassthroughLayerFB>("xrCreatePassthroughLayerFB");
+    XrPassthroughCreateInfoFB pinfo{XR_TYPE_PASSTHROUGH_CREATE_INFO_FB};
+    pinfo.flags = XR_PASSTHROUGH_IS_RUNNING_AT_CREATION_BIT_FB;
+    XrPassthroughFB passthrough = XR_NULL_HANDLE;
+    ASSERT_EQ(create(c.session, &pinfo, &passthrough), XR_SUCCESS);
+    XrPassthroughLayerCreateInfoFB linfo{XR_TYPE_PASSTHROUGH_LAYER_CREATE_INFO_FB};
+    linfo.passthrough = passthrough;
+    linfo.flags = XR_PASSTHROUGH_IS_RUNNING_AT_CREATION_BIT_FB;
+    XrPassthroughLayerFB layer = XR_NULL_HANDLE;
+    ASSERT_EQ(create_layer(c.session, &linfo, &layer), XR_SUCCESS);
+    XrCompositionLayerPassthroughFB pt{XR_TYPE_COMPOSITION_LAYER_PASSTHROUGH_FB};
+    pt.layerHandle = layer;
+    auto submit = [&] {
+        return c.frame([&](const Client::Frame&) {
+            return std::vector<const XrCompositionLayerBaseHeader*>{reinterpret_cast<XrCompositionLayerBaseHeader*>(&pt)};
+        });
+    };
+    ASSERT_EQ(submit(), XR_SUCCESS);
+    // The window is the simulator's: find it on the display by its title.
+    Display* display = XOpenDisplay(nullptr);
+    ASSERT_NE(display, nullptr);
+    ::Window root_return, parent, *children = nullptr, window = 0;
+    unsigned count = 0;
+    XQueryTree(display, DefaultRootWindow(display), &root_return, &parent, &children, &count);
+    for (unsigned i = 0; i < count; ++i) {
+        char* title = nullptr;
+        if (XFetchName(display, children[i], &title) && title) {
+            if (std::string(title).find("MR-Compare headset simulator (quest-link)") == 0) window = children[i];
+            XFree(title);
+        }
+    }
+    if (children) XFree(children);
+    ASSERT_NE(window, 0u) << "no simulator window on the display";
+    XrSpaceLocation before{XR_TYPE_SPACE_LOCATION}, after{XR_TYPE_SPACE_LOCATION};
+    ASSERT_EQ(xrLocateSpace(c.view, c.stage, 1, &before), XR_SUCCESS);
+    // Hold W for a while: the head walks forward (-z).
+    XEvent key{};
+    key.xkey.type = KeyPress;
+    key.xkey.display = display;
+    key.xkey.window = window;
+    key.xkey.root = DefaultRootWindow(display);
+    key.xkey.keycode = XKeysymToKeycode(display, XK_w);
+    key.xkey.same_screen = True;
+    XSendEvent(display, window, True, KeyPressMask, &key);
+    XFlush(display);
+    const auto start = std::chrono::steady_clock::now();
+    while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(400)) ASSERT_EQ(submit(), XR_SUCCESS);
+    key.xkey.type = KeyRelease;
+    key.xkey.time = 1;
+    XSendEvent(display, window, True, KeyReleaseMask, &key);
+    XFlush(display);
+    ASSERT_EQ(submit(), XR_SUCCESS);
+    ASSERT_EQ(submit(), XR_SUCCESS);
+    ASSERT_EQ(xrLocateSpace(c.view, c.stage, 1, &after), XR_SUCCESS);
+    EXPECT_LT(after.pose.position.z, before.pose.position.z - 0.2f) << "W walks forward at 1 m/s";
+    EXPECT_NEAR(after.pose.position.x, before.pose.position.x, 1e-4);
+
+    // What a user sees: the screen grabbed from the X server (both eyes, the legend below).
+    XWindowAttributes a{};
+    XGetWindowAttributes(display, window, &a);
+    XImage* image = XGetImage(display, window, 0, 0, static_cast<unsigned>(a.width), static_cast<unsigned>(a.height), AllPlanes, ZPixmap);
+    ASSERT_NE(image, nullptr);
+    cv::Mat shot(a.height, a.width, CV_8UC3);
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            const unsigned long p = XGetPixel(image, x, y);
+            shot.at<cv::Vec3b>(y, x) = {static_cast<uchar>(p & 0xff), static_cast<uchar>((p >> 8) & 0xff), static_cast<uchar>((p >> 16) & 0xff)};
+        }
+    XDestroyImage(image);
+    cv::imwrite((env.dir / "window.png").string(), shot);
+    cv::Scalar mean, deviation;
+    cv::meanStdDev(shot.rowRange(0, a.height / 2).colRange(0, a.width / 2), mean, deviation);
+    EXPECT_GT(deviation[0] + deviation[1] + deviation[2], 10.0) << "the left eye shows the room";
+    cv::meanStdDev(shot.rowRange(0, a.height / 2).colRange(a.width / 2, a.width), mean, deviation);
+    EXPECT_GT(deviation[0] + deviation[1] + deviation[2], 10.0) << "the right eye shows the room";
+    // Esc leaves: the session goes to STOPPING as when the user quits from the headset.
+    key.xkey.type = KeyPress;
+    key.xkey.keycode = XKeysymToKeycode(display, XK_Escape);
+    XSendEvent(display, window, True, KeyPressMask, &key);
+    XFlush(display);
+    c.pollStates();
+    std::vector<XrSessionState> states;
+    for (int i = 0; i < 100 && states.empty(); ++i) {  // the X server delivers the key when it does
+        ASSERT_EQ(submit(), XR_SUCCESS);
+        states = c.pollStates();
+    }
+    ASSERT_FALSE(states.empty());
+    EXPECT_EQ(states.back(), XR_SESSION_STATE_STOPPING);
+    XCloseDisplay(display);
 }

@@ -7,6 +7,7 @@ add_library(mrcompare_openxr_simulator SHARED
   src/actions.cpp
   src/capture.cpp
   src/compositor.cpp
+  src/desktop_window.cpp
   src/dispatch.cpp
   src/gl_binding.cpp
   src/input_script.cpp

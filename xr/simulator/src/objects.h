@@ -24,6 +24,7 @@ namespace mrc::xrsim {
 
 class GlBinding;
 class Compositor;
+class DesktopWindow;
 class FrameLog;
 struct PassthroughWorld;
 
@@ -74,6 +75,8 @@ struct Session : Object {
     std::unique_ptr<GlBinding> gl;
     std::unique_ptr<Compositor> compositor;
     std::unique_ptr<FrameLog> frame_log;
+    std::unique_ptr<DesktopWindow> window;  // GLX applications on a desktop; destroyed before the binding
+    std::chrono::steady_clock::time_point last_input;
 
     // The frame loop.
     std::chrono::steady_clock::time_point clock_start;

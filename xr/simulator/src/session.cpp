@@ -4,6 +4,7 @@
 // xrLocateViews.
 #include "api_common.h"
 #include "capture.h"
+#include "desktop_window.h"
 #include "entry_points.h"
 #include "gl_binding.h"
 #include "profile.h"
@@ -200,6 +201,7 @@ Session::Session() : Object(Kind::Session) {}
 
 Session::~Session() {
     // GL objects die in the runtime's context; the binding goes last.
+    window.reset();
     if (gl && (compositor || world)) {
         try {
             auto scope = gl->useRuntimeContext();
@@ -253,7 +255,22 @@ XrResult xrCreateSession(XrInstance instance, const XrSessionCreateInfo* info, X
             return XR_ERROR_RUNTIME_FAILURE;
         }
     }
+    const WindowMode mode = inst->settings.window;
+    if (object->gl->xDisplay() && (mode == WindowMode::Left || mode == WindowMode::Right || mode == WindowMode::Both ||
+                                   (mode == WindowMode::Auto && !inst->script))) {
+        try {
+            const auto eyes = mode == WindowMode::Left ? DesktopWindow::Eyes::Left
+                              : mode == WindowMode::Right ? DesktopWindow::Eyes::Right
+                                                          : DesktopWindow::Eyes::Both;
+            object->window = std::make_unique<DesktopWindow>(*object->gl, inst->settings.eye_width, inst->settings.eye_height, eyes,
+                                                             "MR-Compare headset simulator (" + profileName(inst->settings.profile) +
+                                                                 "): " + inst->application_name);
+        } catch (const std::exception& e) {
+            logError(std::string("no desktop window: ") + e.what());  // the session runs on without one
+        }
+    }
     object->devices = inst->script ? inst->script->at(0) : DeviceState::standing(inst->settings.head_height_m);
+    object->last_input = std::chrono::steady_clock::now();
     // LOCAL starts where the head is, turned to its heading, at eye height (specification 7.1).
     Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
     local.translation() = object->devices.head.position;
@@ -370,6 +387,17 @@ XrResult xrWaitFrame(XrSession session, const XrFrameWaitInfo* info, XrFrameStat
             }
         }
     }
+    if (s->window) {
+        const auto now = std::chrono::steady_clock::now();
+        const double dt = std::min(0.1, std::chrono::duration<double>(now - s->last_input).count());
+        s->last_input = now;
+        DeviceState ignored = s->devices;
+        const bool stay = s->window->pollInput(s->instance->script ? ignored : s->devices, dt);
+        if (!stay && !s->exit_requested) {  // the user left from the window, as from a headset's menu
+            s->exit_requested = true;
+            beginStopping(*s);
+        }
+    }
     if (s->state == XR_SESSION_STATE_READY) setSessionState(*s, XR_SESSION_STATE_SYNCHRONIZED);
     state->predictedDisplayTime = predicted;
     state->predictedDisplayPeriod = period;
@@ -427,6 +455,7 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
             world = s->world->render(eyes);
         }
         s->compositor->composite(visible ? layers : std::vector<CompositeLayer>{}, eyes, info->environmentBlendMode, world);
+        if (s->window) s->window->present(*s->compositor);
         if (capture) {
             for (int eye : {0, 1})
                 captured.push_back(writeEyeCapture(s->instance->settings.capture_dir, frame, eye, s->compositor->readEye(eye),
