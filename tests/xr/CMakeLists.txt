@@ -17,3 +17,36 @@ add_test(NAME xr.simulator_headless_egl
   COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
           $<TARGET_FILE:mrc_xr_simulator_tests> --gtest_filter=*egl*:Simulator.*:SimulatorMisuse.*)
 set_tests_properties(xr.simulator_headless_egl PROPERTIES LABELS xr)
+
+# mrcompare-xr --simulator as a user starts it: the window (on the X server ctest runs in), the
+# passthrough preview, ended by the script's request_exit; once per profile.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/preview_script.json
+  "{\"keyframes\": [{\"frame\": 0, \"head\": {\"position\": [0, 1.6, 0]}}, {\"frame\": 20, \"head\": {\"position\": [0.5, 1.6, -0.5], \"yaw_deg\": 30}}],\n"
+  " \"events\": [{\"frame\": 24, \"type\": \"request_exit\"}], \"capture\": [20]}\n")
+foreach(profile quest-link wivrn vr-only)
+  if(profile STREQUAL "quest-link")
+    set(expected "Passthrough by XR_FB_passthrough, 25 frames")
+  elseif(profile STREQUAL "wivrn")
+    set(expected "Passthrough by ALPHA_BLEND, 25 frames")
+  else()
+    set(expected "Passthrough by none, 25 frames")
+  endif()
+  add_test(NAME xr.mrcompare_xr_simulator_${profile}
+    COMMAND ${CMAKE_COMMAND} -E env MRC_XR_SIM_SCRIPT=${CMAKE_CURRENT_BINARY_DIR}/preview_script.json MRC_XR_SIM_WINDOW=both
+            MRC_XR_SIM_EYE_SIZE=320x352 MRC_XR_SIM_REFRESH_HZ=unpaced
+            MRC_XR_SIM_CAPTURE_DIR=${CMAKE_CURRENT_BINARY_DIR}/tmp/preview-${profile}
+            $<TARGET_FILE:mrcompare-xr> --simulator --profile ${profile})
+  set_tests_properties(xr.mrcompare_xr_simulator_${profile} PROPERTIES LABELS xr PASS_REGULAR_EXPRESSION "${expected}"
+    FAIL_REGULAR_EXPRESSION "ended early|error")
+endforeach()
+add_test(NAME xr.mrcompare_xr_simulator_bad_world COMMAND $<TARGET_FILE:mrcompare-xr> --simulator --world /nonexistent/room.ply)
+set_tests_properties(xr.mrcompare_xr_simulator_bad_world PROPERTIES LABELS xr WILL_FAIL TRUE)
+
+if(MRC_BUILD_BENCHMARKS)
+  add_executable(mrc_bench_xr_simulator bench_simulator.cpp xr_client.cpp xr_client.h)
+  target_link_libraries(mrc_bench_xr_simulator PRIVATE OpenXR::openxr_loader PkgConfig::EPOXY X11::X11 nlohmann_json::nlohmann_json
+    mrc_project_options)
+  target_compile_definitions(mrc_bench_xr_simulator PRIVATE
+    MRC_XR_SIMULATOR_MANIFEST="${MRC_XR_SIMULATOR_MANIFEST}" MRC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+  add_dependencies(mrc_bench_xr_simulator mrcompare_openxr_simulator)
+endif()

@@ -1,7 +1,7 @@
 #include "xr_client.h"
 
-#include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>

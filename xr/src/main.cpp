@@ -1,21 +1,57 @@
-// mrcompare-xr: the headset mode. This version reports what the OpenXR loader and runtime offer;
-// the comparison session arrives with the headset issue.
+// mrcompare-xr: the headset mode. This version reports what the OpenXR loader and runtime offer
+// and, with --simulator or --preview, runs a passthrough preview session; the comparison session
+// arrives with the headset-mode issue.
+#include "passthrough_preview.h"
 #include "runtime_probe.h"
 
 #include "mrc/version.h"
 
 #include <CLI/CLI.hpp>
 
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
+
+namespace {
+
+// The simulator's manifest for a profile, beside this program: ../lib[/<multiarch>]/ in the build
+// and install trees.
+std::filesystem::path simulatorManifest(const std::string& profile) {
+    const std::string name =
+        profile == "quest-link" ? "mrcompare_openxr_simulator.json" : "mrcompare_openxr_simulator-" + profile + ".json";
+    std::error_code ec;
+    const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    if (ec) return {};
+    for (const char* lib : {"lib", "lib/x86_64-linux-gnu", "lib64"}) {
+        const auto candidate = exe.parent_path().parent_path() / lib / name;
+        if (std::filesystem::exists(candidate)) return candidate;
+    }
+    return {};
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"MR-Compare headset mode (OpenXR)", "mrcompare-xr"};
     app.set_version_flag("--version", std::string("mrcompare-xr ") + mrc::kVersion);
-    bool json = false, require_headset = false;
+    bool json = false, require_headset = false, simulator = false, preview = false;
+    std::string profile = "quest-link", world;
     app.add_flag("--json", json, "Report as JSON");
     app.add_flag("--require-headset", require_headset, "Exit with status 1 unless a runtime and a headset are available");
+    app.add_flag("--simulator", simulator,
+                 "Run in MR-Compare's headset simulator (a desktop window; keys and mouse are the head and controllers) "
+                 "instead of the active OpenXR runtime; implies --preview");
+    app.add_option("--profile", profile, "The runtime the simulator behaves like")
+        ->check(CLI::IsMember({"quest-link", "wivrn", "vr-only"}))
+        ->default_str("quest-link");
+    app.add_option("--world", world, "The room the simulator's passthrough shows: a mesh, point cloud or 3DGS file "
+                                     "(default: a built-in room)")
+        ->check(CLI::ExistingFile);
+    app.add_flag("--preview", preview, "Start a session that shows the room through passthrough, until the runtime ends it");
     try {
         app.parse(argc, argv);
+        if ((app.count("--profile") || app.count("--world")) && !simulator)
+            throw CLI::ValidationError("--profile and --world", "need --simulator");
     } catch (const CLI::CallForHelp&) {
         std::cout << app.help();
         return 0;
@@ -27,8 +63,36 @@ int main(int argc, char** argv) {
         return 2;
     }
 
+    if (simulator) {
+        const auto manifest = simulatorManifest(profile);
+        if (manifest.empty()) {
+            std::cerr << "mrcompare-xr: the headset simulator is not installed beside this program (no "
+                         "lib/mrcompare_openxr_simulator*.json next to its folder)\n";
+            return 1;
+        }
+        setenv("XR_RUNTIME_JSON", manifest.c_str(), 1);
+        setenv("MRC_XR_SIM_PROFILE", profile.c_str(), 1);
+        if (!world.empty()) setenv("MRC_XR_SIM_WORLD", std::filesystem::absolute(world).c_str(), 1);
+        preview = true;
+    }
+
     const mrc::xr::RuntimeProbe probe = mrc::xr::probeRuntime();
     if (json) std::cout << mrc::xr::toJson(probe).dump(2) << "\n";
     else std::cout << mrc::xr::toText(probe);
-    return require_headset && !(probe.runtime_available && probe.hmd_available) ? 1 : 0;
+    if (require_headset && !(probe.runtime_available && probe.hmd_available)) return 1;
+    if (!preview) return 0;
+    if (!probe.runtime_available) {
+        std::cerr << "mrcompare-xr: no OpenXR runtime is active. Runtimes that work: Meta Quest Link (Windows, with its "
+                     "developer passthrough settings on), WiVRn or Monado (Linux), SteamVR (no passthrough); or try "
+                     "mrcompare-xr --simulator\n";
+        return 1;
+    }
+    std::cout << "Passthrough preview: leave from the headset's menu (in the simulator: Esc or close its window).\n" << std::flush;
+    const mrc::xr::PreviewResult result = mrc::xr::runPassthroughPreview();
+    std::cout << "Passthrough by " << (result.passthrough.empty() ? "?" : result.passthrough) << ", " << result.frames << " frames\n";
+    if (!result.ran) {
+        std::cerr << "mrcompare-xr: the session ended early: " << result.error << "\n";
+        return 1;
+    }
+    return 0;
 }

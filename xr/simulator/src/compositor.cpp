@@ -16,8 +16,7 @@ void main() {
 }
 )";
 
-// mode 0: projection view; 1: quad; 2: passthrough (the world image, opaque); 3: the environment
-// blend of the accumulated layers over the background (black, or the world image).
+// mode 0: projection view; 1: quad; 2: the world image (passthrough, or ALPHA_BLEND's background).
 constexpr const char* kFragment = R"(#version 430 core
 in vec2 uv;
 out vec4 colour;
@@ -33,10 +32,8 @@ uniform float array_layer;
 uniform int source_alpha;
 uniform int unpremultiplied;
 uniform float opacity;
-uniform int world_background;
 layout(binding = 0) uniform sampler2D image;
 layout(binding = 1) uniform sampler2DArray image_array;
-layout(binding = 2) uniform sampler2D accumulated;
 layout(binding = 3) uniform sampler2D world;
 
 vec4 fetch(vec2 st) {
@@ -45,12 +42,6 @@ vec4 fetch(vec2 st) {
 }
 
 void main() {
-    if (mode == 3) {
-        vec4 layers = texture(accumulated, uv);
-        vec3 below = world_background == 1 ? texture(world, uv).rgb : vec3(0.0);
-        colour = vec4(layers.rgb + (1.0 - layers.a) * below, 1.0);
-        return;
-    }
     if (mode == 2) {
         colour = vec4(texture(world, uv).rgb, 1.0) * opacity;
         return;
@@ -126,7 +117,6 @@ Compositor::Compositor(std::uint32_t eye_width, std::uint32_t eye_height) : widt
     if (!ok) throw std::runtime_error("compositor: the program does not link");
     glGenVertexArrays(1, &vao_);
     for (int eye : {0, 1}) {
-        makeTarget(GL_RGBA16F, width_, height_, accum_[eye], accum_fbo_[eye]);
         makeTarget(GL_SRGB8_ALPHA8, width_, height_, output_[eye], output_fbo_[eye]);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -135,9 +125,7 @@ Compositor::Compositor(std::uint32_t eye_width, std::uint32_t eye_height) : widt
 Compositor::~Compositor() {
     glDeleteProgram(program_);
     glDeleteVertexArrays(1, &vao_);
-    glDeleteFramebuffers(2, accum_fbo_.data());
     glDeleteFramebuffers(2, output_fbo_.data());
-    glDeleteTextures(2, accum_.data());
     glDeleteTextures(2, output_.data());
 }
 
@@ -192,31 +180,36 @@ void Compositor::composite(const std::vector<CompositeLayer>& layers, const std:
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_SCISSOR_TEST);
     glDisable(GL_CULL_FACE);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glViewport(0, 0, static_cast<GLsizei>(width_), static_cast<GLsizei>(height_));
     for (int eye : {0, 1}) {
         const XrFovf& f = eyes[eye].fov;
         glUniform4f(glGetUniformLocation(program_, "display_fov"), std::tan(f.angleLeft), std::tan(f.angleRight),
                     std::tan(f.angleDown), std::tan(f.angleUp));
-        glBindFramebuffer(GL_FRAMEBUFFER, accum_fbo_[eye]);
-        glDisable(GL_FRAMEBUFFER_SRGB);
-        glClearColor(0.f, 0.f, 0.f, 0.f);
+        glBindFramebuffer(GL_FRAMEBUFFER, output_fbo_[eye]);
+        // Blending into an sRGB target with GL_FRAMEBUFFER_SRGB decodes, blends in linear light and
+        // encodes (GL 4.5, 17.3.6.1), so the painter's algorithm runs on linear values without an
+        // intermediate float target and a resolve pass: one pass per layer.
+        glEnable(GL_FRAMEBUFFER_SRGB);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glClearColor(0.f, 0.f, 0.f, 1.f);
         glClear(GL_COLOR_BUFFER_BIT);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);  // what the displays show is opaque
+        glDisable(GL_BLEND);
+        if (blend_mode == XR_ENVIRONMENT_BLEND_MODE_ALPHA_BLEND && world[eye]) {
+            // ALPHA_BLEND: the layers over the real world, colour + (1 - alpha) * world.
+            glUniform1i(glGetUniformLocation(program_, "mode"), 2);
+            glUniform1f(glGetUniformLocation(program_, "opacity"), 1.f);
+            glBindTextureUnit(3, world[eye]);
+            glDrawArrays(GL_TRIANGLES, 0, 3);
+        }
         glEnable(GL_BLEND);
         glBlendEquation(GL_FUNC_ADD);
-        glBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+        glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied "over"
         for (const CompositeLayer& layer : layers) drawLayer(layer, eye, eyes[eye], world);
         glDisable(GL_BLEND);
-        glBindFramebuffer(GL_FRAMEBUFFER, output_fbo_[eye]);
-        glEnable(GL_FRAMEBUFFER_SRGB);  // linear in, sRGB-encoded out
-        glUniform1i(glGetUniformLocation(program_, "mode"), 3);
-        glUniform1i(glGetUniformLocation(program_, "world_background"),
-                    blend_mode == XR_ENVIRONMENT_BLEND_MODE_ALPHA_BLEND && world[eye] ? 1 : 0);
-        glBindTextureUnit(2, accum_[eye]);
-        glBindTextureUnit(3, world[eye]);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
         glDisable(GL_FRAMEBUFFER_SRGB);
     }
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glBindVertexArray(0);
     glUseProgram(0);

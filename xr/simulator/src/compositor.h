@@ -1,5 +1,5 @@
 // The simulator's compositor: the specification's painter's algorithm (layer 0 first) in linear
-// light, premultiplied "over" blending (colour + (1 - alpha) * below), projection layers
+// light (blending into sRGB targets), premultiplied "over" blending (colour + (1 - alpha) * below), projection layers
 // reprojected by rotation to the display pose (as real runtimes' timewarp), quad layers placed in
 // their space, and the passthrough layer from the simulated cameras. Then the environment blend:
 // OPAQUE composites over black, ALPHA_BLEND over the real world. Output per eye is sRGB-encoded,
@@ -66,8 +66,8 @@ private:
     void drawLayer(const CompositeLayer& layer, int eye, const EyeView& view, const std::array<GLuint, 2>& world);
     std::uint32_t width_, height_;
     GLuint program_ = 0, vao_ = 0;
-    std::array<GLuint, 2> accum_{}, output_{};     // RGBA16F linear premultiplied; SRGB8_ALPHA8 displayed
-    std::array<GLuint, 2> accum_fbo_{}, output_fbo_{};
+    std::array<GLuint, 2> output_{};  // SRGB8_ALPHA8, what the displays show
+    std::array<GLuint, 2> output_fbo_{};
 };
 
 }  // namespace mrc::xrsim

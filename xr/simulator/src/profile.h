@@ -12,7 +12,7 @@ namespace mrc::xrsim {
 
 constexpr XrSystemId kSystemId = 1;
 constexpr std::uint32_t kMaxLayerCount = 16;  // the specification's minimum
-constexpr std::uint32_t kMaxImageSize = 4096;
+constexpr std::uint32_t kMaxImageSize = 8192;  // room for both Quest 3 eyes side by side (2 x 2064)
 
 std::vector<XrExtensionProperties> extensionsOf(Profile profile);
 bool offersExtension(Profile profile, const std::string& name);

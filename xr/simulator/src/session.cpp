@@ -441,6 +441,8 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
     const bool visible = s->state == XR_SESSION_STATE_VISIBLE || s->state == XR_SESSION_STATE_FOCUSED;
     const bool capture = s->instance->script && s->instance->script->captures(frame) && !s->instance->settings.capture_dir.empty();
     nlohmann::json captured = nlohmann::json::array();
+    double compose_ms = 0.0;
+    const auto compose_start = std::chrono::steady_clock::now();
     try {
         auto scope = s->gl->useRuntimeContext();
         const auto eyes = eyeViews(*s);
@@ -455,6 +457,8 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
             world = s->world->render(eyes);
         }
         s->compositor->composite(visible ? layers : std::vector<CompositeLayer>{}, eyes, info->environmentBlendMode, world);
+        if (s->instance->settings.synchronous_frames) glFinish();
+        compose_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - compose_start).count();
         if (s->window) s->window->present(*s->compositor);
         if (capture) {
             for (int eye : {0, 1})
@@ -474,6 +478,9 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
                                {"blend_mode", info->environmentBlendMode == XR_ENVIRONMENT_BLEND_MODE_ALPHA_BLEND ? "ALPHA_BLEND" : "OPAQUE"},
                                {"state", stateName(s->state)},
                                {"layers", layer_log}};
+        // Wall time of the composition (and of the passthrough cameras); with MRC_XR_SIM_SYNC=1 it
+        // includes the GPU's work, otherwise only its submission.
+        line["compose_ms"] = compose_ms;
         if (!captured.empty()) line["captures"] = captured;
         s->frame_log->write(line);
     }

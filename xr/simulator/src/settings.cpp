@@ -106,6 +106,11 @@ Settings readSettings() {
         else if (*v == "1" || *v == "both" || *v == "on") s.window = WindowMode::Both;
         else bad("MRC_XR_SIM_WINDOW", *v, "auto, off, left, right or both");
     }
+    if (auto v = source.text("sync", "MRC_XR_SIM_SYNC")) {
+        if (*v == "1" || *v == "on") s.synchronous_frames = true;
+        else if (*v == "0" || *v == "off") s.synchronous_frames = false;
+        else bad("MRC_XR_SIM_SYNC", *v, "0 or 1");
+    }
     return s;
 }
 

@@ -39,6 +39,9 @@ struct Settings {
     std::filesystem::path world;        // the "real world" passthrough shows: a mesh, cloud or 3DGS
     std::vector<std::string> world_options;  // read options for it ("up=+z")
     WindowMode window = WindowMode::Auto;
+    // Finish the GPU's work in each xrEndFrame, so the frame log's compose_ms is the whole cost
+    // (benchmarks); off by default, as a real compositor runs beside the application.
+    bool synchronous_frames = false;
 };
 
 // Throws std::runtime_error naming the setting and the value when one is malformed.

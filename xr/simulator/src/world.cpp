@@ -54,7 +54,7 @@ PassthroughWorld::PassthroughWorld(const std::filesystem::path& scene, const std
         try {
             loaded = io::loadIntoWorld(scene.string(), io::loadOptionsFromText(scene.string(), read_options));
         } catch (const std::exception& e) {
-            throw std::runtime_error("the real-world scene " + scene.string() + ": " + e.what());
+            throw std::runtime_error(std::string("the real-world scene (MRC_XR_SIM_WORLD): ") + e.what());  // e names the file
         }
         std::visit([&](const auto& data) { renderer->upload(data); }, loaded.data);
         description = scene.filename().string() + " (" + loaded.format + ")";
