@@ -3,7 +3,7 @@ find_package(OpenXR REQUIRED)
 find_package(X11 REQUIRED)
 add_library(mrc_xr STATIC src/runtime_probe.cpp src/runtime_probe.h src/platform_glx.cpp src/platform_glx.h
   src/passthrough_preview.cpp src/passthrough_preview.h)
-target_include_directories(mrc_xr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_include_directories(mrc_xr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mrc_xr PUBLIC OpenXR::openxr_loader nlohmann_json::nlohmann_json PRIVATE PkgConfig::EPOXY X11::X11 mrc_project_options)
 
 add_executable(mrcompare-xr src/main.cpp)

@@ -4,7 +4,7 @@ find_package(OpenXR REQUIRED)
 add_executable(mrc_xr_simulator_tests test_simulator.cpp test_simulator_misuse.cpp xr_client.cpp xr_client.h)
 target_link_libraries(mrc_xr_simulator_tests PRIVATE OpenXR::openxr_loader PkgConfig::EPOXY X11::X11 GTest::gtest_main
   nlohmann_json::nlohmann_json opencv_imgcodecs opencv_core mrc_project_options)
-target_include_directories(mrc_xr_simulator_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_include_directories(mrc_xr_simulator_tests PRIVATE ${OpenCV_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/xr/include)
 target_compile_definitions(mrc_xr_simulator_tests PRIVATE
   MRC_XR_SIMULATOR_MANIFEST="${MRC_XR_SIMULATOR_MANIFEST}"
   MRC_SHARED_DATA_DIR="${MRC_SHARED_DATA_DIR}"
@@ -44,6 +44,7 @@ set_tests_properties(xr.mrcompare_xr_simulator_bad_world PROPERTIES LABELS xr WI
 
 if(MRC_BUILD_BENCHMARKS)
   add_executable(mrc_bench_xr_simulator bench_simulator.cpp xr_client.cpp xr_client.h)
+  target_include_directories(mrc_bench_xr_simulator PRIVATE ${PROJECT_SOURCE_DIR}/xr/include)
   target_link_libraries(mrc_bench_xr_simulator PRIVATE OpenXR::openxr_loader PkgConfig::EPOXY X11::X11 nlohmann_json::nlohmann_json
     mrc_project_options)
   target_compile_definitions(mrc_bench_xr_simulator PRIVATE

@@ -94,6 +94,9 @@ TEST(Simulator, LoaderFindsItAndProfilesOfferWhatTheirRuntimesOffer) {
         EXPECT_TRUE(has("XR_KHR_opengl_enable"));
         EXPECT_TRUE(has("XR_MNDX_egl_enable"));
         EXPECT_EQ(has("XR_FB_passthrough"), profile == "quest-link") << profile;
+        EXPECT_EQ(has("XR_FB_spatial_entity"), profile == "quest-link") << profile;
+        EXPECT_EQ(has("XR_FB_spatial_entity_storage"), profile == "quest-link") << profile;
+        EXPECT_EQ(has("XR_FB_spatial_entity_query"), profile == "quest-link") << profile;
 
         Client c(Graphics::Egl, {});
         XrInstanceProperties properties{XR_TYPE_INSTANCE_PROPERTIES};
@@ -719,4 +722,125 @@ TEST(Simulator, TheDesktopWindowShowsBothEyesAndTakesTheKeyboard) {
     ASSERT_FALSE(states.empty());
     EXPECT_EQ(states.back(), XR_SESSION_STATE_STOPPING);
     XCloseDisplay(display);
+}
+
+namespace {
+
+// Polls until an event of `type` arrives (the simulator completes requests at the next poll or frame).
+XrEventDataBuffer waitForEvent(Client& c, XrStructureType type) {
+    for (int i = 0; i < 20; ++i) {
+        XrEventDataBuffer e{XR_TYPE_EVENT_DATA_BUFFER};
+        while (xrPollEvent(c.instance, &e) == XR_SUCCESS) {
+            if (e.type == type) return e;
+            e = {XR_TYPE_EVENT_DATA_BUFFER};
+        }
+        c.frame(nullptr);
+    }
+    ADD_FAILURE() << "no event of type " << type;
+    return {};
+}
+
+XrSpaceLocation locate(XrSpace space, XrSpace base) {
+    XrSpaceLocation l{XR_TYPE_SPACE_LOCATION};
+    EXPECT_EQ(xrLocateSpace(space, base, 1, &l), XR_SUCCESS);
+    return l;
+}
+
+std::vector<std::string> anchorExtensions() {
+    return {XR_FB_SPATIAL_ENTITY_EXTENSION_NAME, XR_FB_SPATIAL_ENTITY_STORAGE_EXTENSION_NAME, XR_FB_SPATIAL_ENTITY_QUERY_EXTENSION_NAME};
+}
+
+}  // namespace
+
+TEST(Simulator, AnchorsSurviveASecondSessionAndMoveWhereTheScriptPutsThem) {
+    auto env = environment("anchors");
+    const auto store = env.dir / "anchors.json";
+    XrUuidEXT uuid{};
+    {  // Session 1: an anchor half a metre right and a metre ahead of where the head started; saved.
+        Client c(Graphics::Egl, anchorExtensions());
+        runToFocused(c);
+        auto create = c.function<PFN_xrCreateSpatialAnchorFB>("xrCreateSpatialAnchorFB");
+        auto save = c.function<PFN_xrSaveSpaceFB>("xrSaveSpaceFB");
+        ASSERT_TRUE(create && save);
+        XrSpatialAnchorCreateInfoFB info{XR_TYPE_SPATIAL_ANCHOR_CREATE_INFO_FB};
+        info.space = c.local;
+        info.poseInSpace = {{0, 0, 0, 1}, {0.5f, 0.f, -1.f}};
+        info.time = 1;
+        XrAsyncRequestIdFB request = 0;
+        ASSERT_EQ(create(c.session, &info, &request), XR_SUCCESS);
+        const auto created = waitForEvent(c, XR_TYPE_EVENT_DATA_SPATIAL_ANCHOR_CREATE_COMPLETE_FB);
+        const auto& done = *reinterpret_cast<const XrEventDataSpatialAnchorCreateCompleteFB*>(&created);
+        EXPECT_EQ(done.requestId, request);
+        ASSERT_EQ(done.result, XR_SUCCESS);
+        uuid = done.uuid;
+        const auto where = locate(done.space, c.stage);
+        EXPECT_NEAR(where.pose.position.x, 0.5f, 1e-5);
+        EXPECT_NEAR(where.pose.position.y, 1.6f, 1e-5);
+        EXPECT_NEAR(where.pose.position.z, -1.f, 1e-5);
+        // Saving needs an anchor: a reference space is not storable.
+        XrSpaceSaveInfoFB save_info{XR_TYPE_SPACE_SAVE_INFO_FB};
+        save_info.space = c.stage;
+        save_info.location = XR_SPACE_STORAGE_LOCATION_LOCAL_FB;
+        save_info.persistenceMode = XR_SPACE_PERSISTENCE_MODE_INDEFINITE_FB;
+        EXPECT_EQ(save(c.session, &save_info, &request), XR_ERROR_SPACE_COMPONENT_NOT_SUPPORTED_FB);
+        save_info.space = done.space;
+        ASSERT_EQ(save(c.session, &save_info, &request), XR_SUCCESS);
+        const auto saved = waitForEvent(c, XR_TYPE_EVENT_DATA_SPACE_SAVE_COMPLETE_FB);
+        EXPECT_EQ(reinterpret_cast<const XrEventDataSpaceSaveCompleteFB*>(&saved)->result, XR_SUCCESS);
+    }
+    ASSERT_TRUE(std::filesystem::exists(store));
+    EXPECT_EQ(std::filesystem::status(store).permissions() & std::filesystem::perms::all,
+              std::filesystem::perms::owner_read | std::filesystem::perms::owner_write);
+    {  // Session 2: re-localisation puts the room 2 cm further along x; the query finds the anchor there.
+        char uuid_text[37];
+        std::snprintf(uuid_text, sizeof uuid_text, "%02x%02x%02x%02x-%02x%02x-%02x%02x-%02x%02x-%02x%02x%02x%02x%02x%02x", uuid.data[0],
+                      uuid.data[1], uuid.data[2], uuid.data[3], uuid.data[4], uuid.data[5], uuid.data[6], uuid.data[7], uuid.data[8],
+                      uuid.data[9], uuid.data[10], uuid.data[11], uuid.data[12], uuid.data[13], uuid.data[14], uuid.data[15]);
+        const auto script = env.dir / "second.json";
+        std::ofstream(script) << R"({"events": [{"frame": 0, "type": "move_anchor", "anchor": ")" << uuid_text
+                              << R"(", "translation_m": [0.02, 0, 0]}]})";
+        setenv("MRC_XR_SIM_SCRIPT", script.c_str(), 1);
+        Client c(Graphics::Egl, anchorExtensions());
+        runToFocused(c);
+        auto query = c.function<PFN_xrQuerySpacesFB>("xrQuerySpacesFB");
+        auto retrieve = c.function<PFN_xrRetrieveSpaceQueryResultsFB>("xrRetrieveSpaceQueryResultsFB");
+        auto erase = c.function<PFN_xrEraseSpaceFB>("xrEraseSpaceFB");
+        auto get_uuid = c.function<PFN_xrGetSpaceUuidFB>("xrGetSpaceUuidFB");
+        XrSpaceUuidFilterInfoFB filter{XR_TYPE_SPACE_UUID_FILTER_INFO_FB};
+        filter.uuidCount = 1;
+        filter.uuids = &uuid;
+        XrSpaceQueryInfoFB q{XR_TYPE_SPACE_QUERY_INFO_FB};
+        q.queryAction = XR_SPACE_QUERY_ACTION_LOAD_FB;
+        q.maxResultCount = 10;
+        q.filter = reinterpret_cast<const XrSpaceFilterInfoBaseHeaderFB*>(&filter);
+        XrAsyncRequestIdFB request = 0;
+        ASSERT_EQ(query(c.session, reinterpret_cast<const XrSpaceQueryInfoBaseHeaderFB*>(&q), &request), XR_SUCCESS);
+        waitForEvent(c, XR_TYPE_EVENT_DATA_SPACE_QUERY_RESULTS_AVAILABLE_FB);
+        XrSpaceQueryResultsFB results{XR_TYPE_SPACE_QUERY_RESULTS_FB};
+        ASSERT_EQ(retrieve(c.session, request, &results), XR_SUCCESS);
+        ASSERT_EQ(results.resultCountOutput, 1u);
+        std::vector<XrSpaceQueryResultFB> list(results.resultCountOutput);
+        results.resultCapacityInput = static_cast<uint32_t>(list.size());
+        results.results = list.data();
+        ASSERT_EQ(retrieve(c.session, request, &results), XR_SUCCESS);
+        EXPECT_EQ(std::memcmp(list[0].uuid.data, uuid.data, 16), 0);
+        XrUuidEXT again{};
+        ASSERT_EQ(get_uuid(list[0].space, &again), XR_SUCCESS);
+        EXPECT_EQ(std::memcmp(again.data, uuid.data, 16), 0);
+        const auto where = locate(list[0].space, c.stage);
+        EXPECT_NEAR(where.pose.position.x, 0.52f, 1e-5) << "moved 2 cm by the script";
+        EXPECT_NEAR(where.pose.position.z, -1.f, 1e-5);
+        // Erased, it is gone for the next query.
+        XrSpaceEraseInfoFB e{XR_TYPE_SPACE_ERASE_INFO_FB};
+        e.space = list[0].space;
+        e.location = XR_SPACE_STORAGE_LOCATION_LOCAL_FB;
+        ASSERT_EQ(erase(c.session, &e, &request), XR_SUCCESS);
+        const auto erased = waitForEvent(c, XR_TYPE_EVENT_DATA_SPACE_ERASE_COMPLETE_FB);
+        EXPECT_EQ(reinterpret_cast<const XrEventDataSpaceEraseCompleteFB*>(&erased)->result, XR_SUCCESS);
+        ASSERT_EQ(query(c.session, reinterpret_cast<const XrSpaceQueryInfoBaseHeaderFB*>(&q), &request), XR_SUCCESS);
+        const auto complete = waitForEvent(c, XR_TYPE_EVENT_DATA_SPACE_QUERY_COMPLETE_FB);
+        EXPECT_EQ(reinterpret_cast<const XrEventDataSpaceQueryCompleteFB*>(&complete)->result, XR_SUCCESS);
+        results = {XR_TYPE_SPACE_QUERY_RESULTS_FB};
+        EXPECT_NE(retrieve(c.session, request, &results), XR_SUCCESS) << "nothing was found";
+    }
 }

@@ -41,6 +41,7 @@ void SimulatorEnvironment::apply() const {
     setenv("MRC_XR_SIM_CAPTURE_DIR", (dir / "captures").c_str(), 1);
     setenv("MRC_XR_SIM_FRAME_LOG", frameLog().c_str(), 1);
     setOrUnset("MRC_XR_SIM_WORLD", world);
+    setenv("MRC_XR_SIM_ANCHORS", (anchor_store.empty() ? dir / "anchors.json" : anchor_store).c_str(), 1);
     if (!script_json.empty()) {
         const auto path = dir / "script.json";
         std::ofstream(path) << script_json;

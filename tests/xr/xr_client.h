@@ -14,6 +14,7 @@
 #include <epoxy/glx.h>
 #include <openxr/openxr.h>
 #include <openxr/openxr_platform.h>
+#include "openxr_extensions.h"
 #undef None
 #undef Bool
 #undef Status
@@ -40,6 +41,7 @@ struct SimulatorEnvironment {
     std::filesystem::path dir;      // captures and the frame log go here
     std::string world;              // the real-world scene file
     bool validation_layer = false;  // run under XR_APILAYER_LUNARG_core_validation
+    std::filesystem::path anchor_store;  // saved anchors; default DIR/anchors.json (never the user's own)
     void apply() const;
     std::filesystem::path validationLog() const { return dir / "validation.txt"; }
     std::filesystem::path frameLog() const { return dir / "frames.jsonl"; }

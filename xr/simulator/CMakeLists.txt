@@ -5,6 +5,7 @@ find_package(X11 REQUIRED)
 
 add_library(mrcompare_openxr_simulator SHARED
   src/actions.cpp
+  src/anchors.cpp
   src/capture.cpp
   src/compositor.cpp
   src/desktop_window.cpp
@@ -20,7 +21,7 @@ add_library(mrcompare_openxr_simulator SHARED
   src/spaces.cpp
   src/swapchain.cpp
   src/world.cpp)
-target_include_directories(mrcompare_openxr_simulator PRIVATE src)
+target_include_directories(mrcompare_openxr_simulator PRIVATE src ${CMAKE_CURRENT_SOURCE_DIR}/../include)
 target_link_libraries(mrcompare_openxr_simulator PRIVATE mrc_core mrc_render PkgConfig::EPOXY X11::X11 Eigen3::Eigen
   nlohmann_json::nlohmann_json mrc_project_options)
 # Only xrNegotiateLoaderRuntimeInterface is exported: everything else the loader gets through it.

@@ -3,6 +3,7 @@
 // drift apart. Extension functions carry the extension that must be enabled to get them.
 #pragma once
 
+#include "openxr_extensions.h"
 #include "openxr_includes.h"
 
 #include <type_traits>
@@ -41,7 +42,16 @@
     _(xrPassthroughLayerSetStyleFB, XR_FB_PASSTHROUGH_EXTENSION_NAME)                   \
     _(xrCreateGeometryInstanceFB, XR_FB_PASSTHROUGH_EXTENSION_NAME)                     \
     _(xrDestroyGeometryInstanceFB, XR_FB_PASSTHROUGH_EXTENSION_NAME)                    \
-    _(xrGeometryInstanceSetTransformFB, XR_FB_PASSTHROUGH_EXTENSION_NAME)
+    _(xrGeometryInstanceSetTransformFB, XR_FB_PASSTHROUGH_EXTENSION_NAME)                \
+    _(xrCreateSpatialAnchorFB, XR_FB_SPATIAL_ENTITY_EXTENSION_NAME)                     \
+    _(xrGetSpaceUuidFB, XR_FB_SPATIAL_ENTITY_EXTENSION_NAME)                            \
+    _(xrEnumerateSpaceSupportedComponentsFB, XR_FB_SPATIAL_ENTITY_EXTENSION_NAME)       \
+    _(xrSetSpaceComponentStatusFB, XR_FB_SPATIAL_ENTITY_EXTENSION_NAME)                 \
+    _(xrGetSpaceComponentStatusFB, XR_FB_SPATIAL_ENTITY_EXTENSION_NAME)                 \
+    _(xrSaveSpaceFB, XR_FB_SPATIAL_ENTITY_STORAGE_EXTENSION_NAME)                       \
+    _(xrEraseSpaceFB, XR_FB_SPATIAL_ENTITY_STORAGE_EXTENSION_NAME)                      \
+    _(xrQuerySpacesFB, XR_FB_SPATIAL_ENTITY_QUERY_EXTENSION_NAME)                       \
+    _(xrRetrieveSpaceQueryResultsFB, XR_FB_SPATIAL_ENTITY_QUERY_EXTENSION_NAME)
 
 namespace mrc::xrsim::api {
 #define MRC_XR_DECLARE(name, ...) std::remove_pointer_t<PFN_##name> name;

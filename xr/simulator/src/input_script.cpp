@@ -161,16 +161,23 @@ InputScript InputScript::parse(const nlohmann::json& json, const std::string& wh
             const auto& e = list[i];
             if (!e.is_object() || !e.contains("frame") || !e.contains("type"))
                 fail(where, field, "expected an object with frame and type");
-            checkKeys(e, {"frame", "type"}, where, field);
+            checkKeys(e, {"frame", "type", "anchor", "translation_m", "yaw_deg"}, where, field);
             ScriptEvent event;
             event.frame = frameOf(e["frame"], field + ".frame");
             const std::string type = e["type"].is_string() ? e["type"].get<std::string>() : e["type"].dump();
             if (type == "lose_session") event.type = ScriptEvent::Type::LoseSession;
             else if (type == "request_exit") event.type = ScriptEvent::Type::RequestExit;
             else if (type == "reset_reference_space") event.type = ScriptEvent::Type::ResetReferenceSpace;
-            else
+            else if (type == "move_anchor") {
+                event.type = ScriptEvent::Type::MoveAnchor;
+                if (!e.contains("anchor") || !e["anchor"].is_string())
+                    fail(where, field + ".anchor", "move_anchor needs the anchor's UUID (or \"*\" for all)");
+                event.anchor = e["anchor"].get<std::string>();
+                if (e.contains("translation_m")) event.translation_m = vector3(e["translation_m"], where, field + ".translation_m");
+                if (e.contains("yaw_deg")) event.yaw_deg = finiteNumber(e["yaw_deg"], where, field + ".yaw_deg");
+            } else
                 fail(where, field + ".type",
-                     "unknown event \"" + type + "\" (lose_session, request_exit, reset_reference_space)");
+                     "unknown event \"" + type + "\" (lose_session, request_exit, reset_reference_space, move_anchor)");
             script.events_.push_back(event);
         }
     }

@@ -18,9 +18,12 @@
 namespace mrc::xrsim {
 
 struct ScriptEvent {
-    enum class Type { LoseSession, RequestExit, ResetReferenceSpace };
+    enum class Type { LoseSession, RequestExit, ResetReferenceSpace, MoveAnchor };
     std::uint64_t frame = 0;
     Type type = Type::RequestExit;
+    std::string anchor;                                       // MoveAnchor: a UUID, or "*" for every saved anchor
+    Eigen::Vector3d translation_m = Eigen::Vector3d::Zero();  // MoveAnchor: added to its position in STAGE
+    double yaw_deg = 0.0;                                     // MoveAnchor: turned about +y, in place
 };
 
 class InputScript {

@@ -1,4 +1,5 @@
 // Instances, systems, view configurations, paths, events and the string functions.
+#include "anchors.h"
 #include "api_common.h"
 #include "entry_points.h"
 #include "profile.h"
@@ -146,6 +147,7 @@ XrResult xrPollEvent(XrInstance instance, XrEventDataBuffer* event) {
     MRC_XR_LOCK;
     MRC_XR_GET(Instance, inst, instance, Kind::Instance);
     MRC_XR_CHECK_TYPE(event, XR_TYPE_EVENT_DATA_BUFFER);
+    runPendingRequests(*inst);
     if (inst->events.empty()) return XR_EVENT_UNAVAILABLE;
     *event = inst->events.front();
     inst->events.pop_front();
@@ -227,6 +229,8 @@ XrResult xrGetSystemProperties(XrInstance instance, XrSystemId system, XrSystemP
     properties->trackingProperties.positionTracking = XR_TRUE;
     if (auto* pt = findInChainOut<XrSystemPassthroughPropertiesFB>(properties->next, XR_TYPE_SYSTEM_PASSTHROUGH_PROPERTIES_FB))
         pt->supportsPassthrough = inst->enabled(XR_FB_PASSTHROUGH_EXTENSION_NAME) ? XR_TRUE : XR_FALSE;
+    if (auto* se = findInChainOut<XrSystemSpatialEntityPropertiesFB>(properties->next, XR_TYPE_SYSTEM_SPATIAL_ENTITY_PROPERTIES_FB))
+        se->supportsSpatialEntity = inst->enabled(XR_FB_SPATIAL_ENTITY_EXTENSION_NAME) ? XR_TRUE : XR_FALSE;
     return XR_SUCCESS;
 }
 

@@ -8,9 +8,12 @@
 #include "openxr_includes.h"
 #include "settings.h"
 
+#include "openxr_extensions.h"
+
 #include <chrono>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -55,6 +58,11 @@ struct Instance : Object {
     PathTable paths;
     std::deque<XrEventDataBuffer> events;
     bool system_queried = false;
+    // Asynchronous requests (anchors): run at the next xrPollEvent or xrWaitFrame, never in the call
+    // that made them, as on a headset where they complete later.
+    std::vector<std::function<void()>> pending;
+    XrAsyncRequestIdFB next_request = 1;
+    std::map<XrAsyncRequestIdFB, std::vector<XrSpaceQueryResultFB>> query_results;
     bool graphics_requirements_queried = false;
     std::uint64_t session = 0;  // the one session an instance may have at a time
     bool enabled(const char* extension) const { return extensions.count(extension) != 0; }
@@ -102,11 +110,15 @@ struct Session : Object {
 struct Space : Object {
     Space() : Object(Kind::Space) {}
     Session* session = nullptr;
-    enum class Type { Reference, Action } type = Type::Reference;
+    enum class Type { Reference, Action, Anchor } type = Type::Reference;
     XrReferenceSpaceType reference = XR_REFERENCE_SPACE_TYPE_LOCAL;
     std::uint64_t action = 0;   // Action spaces
     XrPath subaction = XR_NULL_PATH;
     XrPosef pose_in_space{{0, 0, 0, 1}, {0, 0, 0}};
+    // Anchors (XR_FB_spatial_entity): where the anchor is in STAGE, its UUID and components.
+    std::string uuid;
+    bool locatable = true, storable = true;
+    bool status_pending = false;
 };
 
 struct Swapchain : Object {

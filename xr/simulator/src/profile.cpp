@@ -1,5 +1,7 @@
 #include "profile.h"
 
+#include "openxr_extensions.h"
+
 #include <cmath>
 #include <cstring>
 
@@ -24,7 +26,12 @@ std::vector<XrExtensionProperties> extensionsOf(Profile profile) {
         extension(XR_MNDX_EGL_ENABLE_EXTENSION_NAME, XR_MNDX_egl_enable_SPEC_VERSION),
         extension(XR_KHR_CONVERT_TIMESPEC_TIME_EXTENSION_NAME, XR_KHR_convert_timespec_time_SPEC_VERSION),
     };
-    if (profile == Profile::QuestLink) list.push_back(extension(XR_FB_PASSTHROUGH_EXTENSION_NAME, XR_FB_passthrough_SPEC_VERSION));
+    if (profile == Profile::QuestLink) {
+        list.push_back(extension(XR_FB_PASSTHROUGH_EXTENSION_NAME, XR_FB_passthrough_SPEC_VERSION));
+        list.push_back(extension(XR_FB_SPATIAL_ENTITY_EXTENSION_NAME, XR_FB_spatial_entity_SPEC_VERSION));
+        list.push_back(extension(XR_FB_SPATIAL_ENTITY_STORAGE_EXTENSION_NAME, XR_FB_spatial_entity_storage_SPEC_VERSION));
+        list.push_back(extension(XR_FB_SPATIAL_ENTITY_QUERY_EXTENSION_NAME, XR_FB_spatial_entity_query_SPEC_VERSION));
+    }
     return list;
 }
 

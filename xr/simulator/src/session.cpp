@@ -2,6 +2,7 @@
 // VISIBLE -> FOCUSED, and back through STOPPING -> IDLE -> EXITING, or LOSS_PENDING), the frame
 // loop (xrWaitFrame pacing, xrBeginFrame, xrEndFrame with layer validation and composition) and
 // xrLocateViews.
+#include "anchors.h"
 #include "api_common.h"
 #include "capture.h"
 #include "desktop_window.h"
@@ -61,6 +62,7 @@ void referenceSpaceChanged(Session& s, XrReferenceSpaceType type, const Eigen::I
 nlohmann::json spaceName(std::uint64_t handle) {
     const Space* sp = runtime().registry.get<Space>(handle, Kind::Space);
     if (!sp) return nullptr;
+    if (sp->type == Space::Type::Anchor) return "anchor:" + sp->uuid;
     if (sp->type == Space::Type::Action) {
         const Action* a = runtime().registry.get<Action>(sp->action, Kind::Action);
         return "action:" + (a ? a->name : std::string("?"));
@@ -367,6 +369,7 @@ XrResult xrWaitFrame(XrSession session, const XrFrameWaitInfo* info, XrFrameStat
     s->last_predicted_ns = predicted;
     s->frames_waited = frame + 1;
     s->frame_waited = true;
+    runPendingRequests(*s->instance);
     // Where the devices are at this frame, and what the script makes happen.
     if (s->instance->script) {
         s->devices = s->instance->script->at(frame);
@@ -377,6 +380,8 @@ XrResult xrWaitFrame(XrSession session, const XrFrameWaitInfo* info, XrFrameStat
             } else if (e.type == ScriptEvent::Type::RequestExit) {
                 s->exit_requested = true;
                 beginStopping(*s);
+            } else if (e.type == ScriptEvent::Type::MoveAnchor) {
+                moveAnchors(*s, e.anchor, e.translation_m, e.yaw_deg);
             } else if (e.type == ScriptEvent::Type::ResetReferenceSpace) {
                 Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
                 local.translation() = s->devices.head.position;

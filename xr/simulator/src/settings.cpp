@@ -63,6 +63,14 @@ nlohmann::json manifestSettings() {
     return manifest.value("mrcompare_simulator", nlohmann::json());
 }
 
+std::filesystem::path defaultAnchorStore() {
+    if (const char* data = std::getenv("XDG_DATA_HOME"); data && *data)
+        return std::filesystem::path(data) / "mrcompare" / "simulator-anchors.json";
+    if (const char* home = std::getenv("HOME"); home && *home)
+        return std::filesystem::path(home) / ".local/share/mrcompare/simulator-anchors.json";
+    return "mrcompare-simulator-anchors.json";
+}
+
 }  // namespace
 
 Settings readSettings() {
@@ -98,6 +106,7 @@ Settings readSettings() {
             start = comma + 1;
         }
     }
+    s.anchor_store = source.text("anchor_store", "MRC_XR_SIM_ANCHORS").value_or(defaultAnchorStore().string());
     if (auto v = source.text("window", "MRC_XR_SIM_WINDOW")) {
         if (*v == "auto") s.window = WindowMode::Auto;
         else if (*v == "0" || *v == "off") s.window = WindowMode::Off;

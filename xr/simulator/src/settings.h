@@ -38,6 +38,7 @@ struct Settings {
     std::filesystem::path frame_log;    // JSON log of the frames; empty = none
     std::filesystem::path world;        // the "real world" passthrough shows: a mesh, cloud or 3DGS
     std::vector<std::string> world_options;  // read options for it ("up=+z")
+    std::filesystem::path anchor_store;      // the saved spatial anchors, kept between sessions (JSON)
     WindowMode window = WindowMode::Auto;
     // Finish the GPU's work in each xrEndFrame, so the frame log's compose_ms is the whole cost
     // (benchmarks); off by default, as a real compositor runs beside the application.

@@ -60,6 +60,8 @@ bool spaceInStage(const Space& space, Eigen::Isometry3d& pose) {
         case XR_REFERENCE_SPACE_TYPE_LOCAL: origin = s.local_in_stage; break;
         default: break;  // STAGE is the frame poses are kept in
         }
+    } else if (space.type == Space::Type::Anchor) {
+        return (pose = toIsometry(space.pose_in_space), space.locatable);  // an anchor's pose is kept in STAGE
     } else {
         const Action* action = runtime().registry.get<Action>(space.action, Kind::Action);
         tracked = action && actionPose(s, *action, space.subaction, origin);
