@@ -2,7 +2,7 @@
 find_package(X11 REQUIRED)
 find_package(OpenXR REQUIRED)
 add_executable(mrc_xr_simulator_tests test_simulator.cpp test_simulator_misuse.cpp xr_client.cpp xr_client.h)
-target_link_libraries(mrc_xr_simulator_tests PRIVATE OpenXR::openxr_loader PkgConfig::EPOXY X11::X11 GTest::gtest_main
+target_link_libraries(mrc_xr_simulator_tests PRIVATE Eigen3::Eigen OpenXR::openxr_loader PkgConfig::EPOXY X11::X11 GTest::gtest_main
   nlohmann_json::nlohmann_json opencv_imgcodecs opencv_core mrc_project_options)
 target_include_directories(mrc_xr_simulator_tests PRIVATE ${OpenCV_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/xr/include)
 target_compile_definitions(mrc_xr_simulator_tests PRIVATE

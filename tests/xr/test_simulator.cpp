@@ -6,6 +6,7 @@
 #include "xr_client.h"
 
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -843,4 +844,96 @@ TEST(Simulator, AnchorsSurviveASecondSessionAndMoveWhereTheScriptPutsThem) {
         results = {XR_TYPE_SPACE_QUERY_RESULTS_FB};
         EXPECT_NE(retrieve(c.session, request, &results), XR_SUCCESS) << "nothing was found";
     }
+}
+
+TEST(Simulator, EnvironmentDepthReprojectsOntoTheRealWorldWithinTheNoiseModel) {
+    auto env = environment("depth");
+    Client c(Graphics::Egl, {XR_META_ENVIRONMENT_DEPTH_EXTENSION_NAME});
+    XrSystemEnvironmentDepthPropertiesMETA depth_props{XR_TYPE_SYSTEM_ENVIRONMENT_DEPTH_PROPERTIES_META};
+    XrSystemProperties props{XR_TYPE_SYSTEM_PROPERTIES};
+    props.next = &depth_props;
+    ASSERT_EQ(xrGetSystemProperties(c.instance, c.system, &props), XR_SUCCESS);
+    EXPECT_TRUE(depth_props.supportsEnvironmentDepth);
+    runToFocused(c);
+    auto create = c.function<PFN_xrCreateEnvironmentDepthProviderMETA>("xrCreateEnvironmentDepthProviderMETA");
+    auto start = c.function<PFN_xrStartEnvironmentDepthProviderMETA>("xrStartEnvironmentDepthProviderMETA");
+    auto create_swapchain = c.function<PFN_xrCreateEnvironmentDepthSwapchainMETA>("xrCreateEnvironmentDepthSwapchainMETA");
+    auto enumerate = c.function<PFN_xrEnumerateEnvironmentDepthSwapchainImagesMETA>("xrEnumerateEnvironmentDepthSwapchainImagesMETA");
+    auto state_of = c.function<PFN_xrGetEnvironmentDepthSwapchainStateMETA>("xrGetEnvironmentDepthSwapchainStateMETA");
+    auto acquire = c.function<PFN_xrAcquireEnvironmentDepthImageMETA>("xrAcquireEnvironmentDepthImageMETA");
+    ASSERT_TRUE(create && start && create_swapchain && enumerate && state_of && acquire);
+    XrEnvironmentDepthProviderCreateInfoMETA pinfo{XR_TYPE_ENVIRONMENT_DEPTH_PROVIDER_CREATE_INFO_META};
+    XrEnvironmentDepthProviderMETA provider = XR_NULL_HANDLE;
+    ASSERT_EQ(create(c.session, &pinfo, &provider), XR_SUCCESS);
+    XrEnvironmentDepthSwapchainCreateInfoMETA sinfo{XR_TYPE_ENVIRONMENT_DEPTH_SWAPCHAIN_CREATE_INFO_META};
+    XrEnvironmentDepthSwapchainMETA swapchain = XR_NULL_HANDLE;
+    ASSERT_EQ(create_swapchain(provider, &sinfo, &swapchain), XR_SUCCESS);
+    XrEnvironmentDepthSwapchainStateMETA state{XR_TYPE_ENVIRONMENT_DEPTH_SWAPCHAIN_STATE_META};
+    ASSERT_EQ(state_of(swapchain, &state), XR_SUCCESS);
+    EXPECT_EQ(state.width, 320u);
+    uint32_t count = 0;
+    ASSERT_EQ(enumerate(swapchain, 0, &count, nullptr), XR_SUCCESS);
+    std::vector<XrSwapchainImageOpenGLKHR> images(count, {XR_TYPE_SWAPCHAIN_IMAGE_OPENGL_KHR});
+    ASSERT_EQ(enumerate(swapchain, count, &count, reinterpret_cast<XrSwapchainImageBaseHeader*>(images.data())), XR_SUCCESS);
+    XrEnvironmentDepthImageAcquireInfoMETA ainfo{XR_TYPE_ENVIRONMENT_DEPTH_IMAGE_ACQUIRE_INFO_META};
+    ainfo.space = c.stage;
+    ainfo.displayTime = 1;
+    XrEnvironmentDepthImageMETA image{XR_TYPE_ENVIRONMENT_DEPTH_IMAGE_META};
+    EXPECT_EQ(acquire(provider, &ainfo, &image), XR_ENVIRONMENT_DEPTH_NOT_AVAILABLE_META) << "not started yet";
+    ASSERT_EQ(start(provider), XR_SUCCESS);
+    XrFrameState frame{XR_TYPE_FRAME_STATE};
+    ASSERT_EQ(xrWaitFrame(c.session, nullptr, &frame), XR_SUCCESS);
+    ainfo.displayTime = frame.predictedDisplayTime;
+    ASSERT_EQ(acquire(provider, &ainfo, &image), XR_SUCCESS);
+    const uint32_t first = image.swapchainIndex;
+    ASSERT_EQ(acquire(provider, &ainfo, &image), XR_SUCCESS);
+    EXPECT_EQ(image.swapchainIndex, first) << "the sensor runs at 30 Hz: the same image within a frame";
+    ainfo.displayTime = frame.predictedDisplayTime + 40'000'000;  // 40 ms later
+    XrEnvironmentDepthImageMETA later{XR_TYPE_ENVIRONMENT_DEPTH_IMAGE_META};
+    ASSERT_EQ(acquire(provider, &ainfo, &later), XR_SUCCESS);
+    EXPECT_NE(later.swapchainIndex, first);
+    EXPECT_FLOAT_EQ(image.nearZ, 0.1f);
+    EXPECT_TRUE(std::isinf(image.farZ));
+    const auto eyes = c.locateViews(frame.predictedDisplayTime, c.stage);
+    std::size_t valid = 0, total = 0, inside = 0;
+    std::vector<double> residuals;
+    for (int eye : {0, 1}) {
+        EXPECT_NEAR(image.views[eye].pose.position.x, eyes[eye].pose.position.x, 1e-5);
+        std::vector<float> depth(320 * 320);
+        glGetTextureSubImage(images[first].image, 0, 0, 0, eye, 320, 320, 1, GL_DEPTH_COMPONENT, GL_FLOAT,
+                             static_cast<GLsizei>(depth.size() * sizeof(float)), depth.data());
+        const XrFovf& f = image.views[eye].fov;
+        const XrPosef& pose = image.views[eye].pose;
+        const Eigen::Quaternionf q(pose.orientation.w, pose.orientation.x, pose.orientation.y, pose.orientation.z);
+        const Eigen::Vector3f origin(pose.position.x, pose.position.y, pose.position.z);
+        for (int y = 0; y < 320; ++y)
+            for (int x = 0; x < 320; ++x, ++total) {
+                const float d = depth[y * 320 + x];
+                if (d >= 1.f) continue;
+                ++valid;
+                const float z = image.nearZ / (1.f - d);
+                const Eigen::Vector3f ray(std::tan(f.angleLeft) + (x + 0.5f) / 320 * (std::tan(f.angleRight) - std::tan(f.angleLeft)),
+                                          std::tan(f.angleDown) + (y + 0.5f) / 320 * (std::tan(f.angleUp) - std::tan(f.angleDown)), -1.f);
+                const Eigen::Vector3f p = origin + q * (ray * z);
+                // The built-in room: walls at x = ±2, z = -3 and 2, floor 0, ceiling 2.6.
+                const double residual = std::min({std::abs(p.x() + 2.0), std::abs(p.x() - 2.0), std::abs(p.z() + 3.0),
+                                                  std::abs(p.z() - 2.0), std::abs(double(p.y())), std::abs(p.y() - 2.6)});
+                residuals.push_back(residual);
+                const double range = (ray * z).norm();
+                // The model's worst axial sigma at that range (grazing), five of them, plus 16-bit steps.
+                const double sigma = 0.002 * range * range + 0.0015 * (1 + 0.08 * range * range) * 1.8;
+                const double step = z * z / image.nearZ / 65535.0;
+                inside += residual <= 5 * sigma + step;
+            }
+    }
+    const double valid_share = static_cast<double>(valid) / total;
+    EXPECT_GT(valid_share, 0.98) << "dropout is 0.5 %; the room fills the view";
+    EXPECT_LT(valid_share, 1.0) << "some returns drop out";
+    EXPECT_GT(static_cast<double>(inside) / valid, 0.99);
+    std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
+    const double median = residuals[residuals.size() / 2];
+    std::printf("environment depth: %.2f %% valid, %.2f %% within 5 sigma, median residual %.2f mm\n", 100.0 * valid_share,
+                100.0 * inside / valid, 1000 * median);
+    EXPECT_LT(median, 0.02);
+    EXPECT_GT(median, 0.0005) << "the depth is noisy, as a sensor's";
 }

@@ -10,6 +10,7 @@ add_library(mrcompare_openxr_simulator SHARED
   src/compositor.cpp
   src/desktop_window.cpp
   src/dispatch.cpp
+  src/environment_depth.cpp
   src/gl_binding.cpp
   src/input_script.cpp
   src/instance.cpp

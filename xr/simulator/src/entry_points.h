@@ -51,7 +51,17 @@
     _(xrSaveSpaceFB, XR_FB_SPATIAL_ENTITY_STORAGE_EXTENSION_NAME)                       \
     _(xrEraseSpaceFB, XR_FB_SPATIAL_ENTITY_STORAGE_EXTENSION_NAME)                      \
     _(xrQuerySpacesFB, XR_FB_SPATIAL_ENTITY_QUERY_EXTENSION_NAME)                       \
-    _(xrRetrieveSpaceQueryResultsFB, XR_FB_SPATIAL_ENTITY_QUERY_EXTENSION_NAME)
+    _(xrRetrieveSpaceQueryResultsFB, XR_FB_SPATIAL_ENTITY_QUERY_EXTENSION_NAME)              \
+    _(xrCreateEnvironmentDepthProviderMETA, XR_META_ENVIRONMENT_DEPTH_EXTENSION_NAME)         \
+    _(xrDestroyEnvironmentDepthProviderMETA, XR_META_ENVIRONMENT_DEPTH_EXTENSION_NAME)        \
+    _(xrStartEnvironmentDepthProviderMETA, XR_META_ENVIRONMENT_DEPTH_EXTENSION_NAME)          \
+    _(xrStopEnvironmentDepthProviderMETA, XR_META_ENVIRONMENT_DEPTH_EXTENSION_NAME)           \
+    _(xrCreateEnvironmentDepthSwapchainMETA, XR_META_ENVIRONMENT_DEPTH_EXTENSION_NAME)        \
+    _(xrDestroyEnvironmentDepthSwapchainMETA, XR_META_ENVIRONMENT_DEPTH_EXTENSION_NAME)       \
+    _(xrEnumerateEnvironmentDepthSwapchainImagesMETA, XR_META_ENVIRONMENT_DEPTH_EXTENSION_NAME) \
+    _(xrGetEnvironmentDepthSwapchainStateMETA, XR_META_ENVIRONMENT_DEPTH_EXTENSION_NAME)      \
+    _(xrAcquireEnvironmentDepthImageMETA, XR_META_ENVIRONMENT_DEPTH_EXTENSION_NAME)           \
+    _(xrSetEnvironmentDepthHandRemovalMETA, XR_META_ENVIRONMENT_DEPTH_EXTENSION_NAME)
 
 namespace mrc::xrsim::api {
 #define MRC_XR_DECLARE(name, ...) std::remove_pointer_t<PFN_##name> name;

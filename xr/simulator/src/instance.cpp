@@ -231,6 +231,10 @@ XrResult xrGetSystemProperties(XrInstance instance, XrSystemId system, XrSystemP
         pt->supportsPassthrough = inst->enabled(XR_FB_PASSTHROUGH_EXTENSION_NAME) ? XR_TRUE : XR_FALSE;
     if (auto* se = findInChainOut<XrSystemSpatialEntityPropertiesFB>(properties->next, XR_TYPE_SYSTEM_SPATIAL_ENTITY_PROPERTIES_FB))
         se->supportsSpatialEntity = inst->enabled(XR_FB_SPATIAL_ENTITY_EXTENSION_NAME) ? XR_TRUE : XR_FALSE;
+    if (auto* d = findInChainOut<XrSystemEnvironmentDepthPropertiesMETA>(properties->next, XR_TYPE_SYSTEM_ENVIRONMENT_DEPTH_PROPERTIES_META)) {
+        d->supportsEnvironmentDepth = inst->enabled(XR_META_ENVIRONMENT_DEPTH_EXTENSION_NAME) ? XR_TRUE : XR_FALSE;
+        d->supportsHandRemoval = d->supportsEnvironmentDepth;
+    }
     return XR_SUCCESS;
 }
 

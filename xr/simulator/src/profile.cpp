@@ -31,6 +31,7 @@ std::vector<XrExtensionProperties> extensionsOf(Profile profile) {
         list.push_back(extension(XR_FB_SPATIAL_ENTITY_EXTENSION_NAME, XR_FB_spatial_entity_SPEC_VERSION));
         list.push_back(extension(XR_FB_SPATIAL_ENTITY_STORAGE_EXTENSION_NAME, XR_FB_spatial_entity_storage_SPEC_VERSION));
         list.push_back(extension(XR_FB_SPATIAL_ENTITY_QUERY_EXTENSION_NAME, XR_FB_spatial_entity_query_SPEC_VERSION));
+        list.push_back(extension(XR_META_ENVIRONMENT_DEPTH_EXTENSION_NAME, XR_META_environment_depth_SPEC_VERSION));
     }
     return list;
 }

@@ -4,6 +4,7 @@
 #include "mrc/render/camera.h"
 #include "mrc/render/renderer.h"
 
+#include <limits>
 #include <span>
 #include <stdexcept>
 #include <variant>
@@ -80,6 +81,11 @@ PassthroughWorld::PassthroughWorld(const std::filesystem::path& scene, const std
 
 PassthroughWorld::~PassthroughWorld() {
     renderer.reset();
+    if (depth_fbo) {
+        glDeleteFramebuffers(1, &depth_fbo);
+        glDeleteTextures(1, &depth_colour);
+        glDeleteTextures(1, &depth_target);
+    }
     glDeleteFramebuffers(2, fbo.data());
     glDeleteTextures(2, colour.data());
     glDeleteTextures(2, depth.data());
@@ -103,6 +109,52 @@ std::array<GLuint, 2> PassthroughWorld::render(const std::array<EyeView, 2>& eye
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     return colour;
+}
+
+std::vector<float> PassthroughWorld::eyeDepth(const EyeView& eye, std::uint32_t w, std::uint32_t h) {
+    constexpr double kNear = 0.05, kFar = 100.0;
+    if (depth_width != w || depth_height != h) {
+        if (depth_fbo) {
+            glDeleteFramebuffers(1, &depth_fbo);
+            glDeleteTextures(1, &depth_colour);
+            glDeleteTextures(1, &depth_target);
+        }
+        glGenTextures(1, &depth_colour);
+        glBindTexture(GL_TEXTURE_2D, depth_colour);
+        glTexStorage2D(GL_TEXTURE_2D, 1, GL_RGBA8, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
+        glGenTextures(1, &depth_target);
+        glBindTexture(GL_TEXTURE_2D, depth_target);
+        glTexStorage2D(GL_TEXTURE_2D, 1, GL_DEPTH_COMPONENT32F, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
+        glGenFramebuffers(1, &depth_fbo);
+        glBindFramebuffer(GL_FRAMEBUFFER, depth_fbo);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, depth_colour, 0);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth_target, 0);
+        depth_width = w;
+        depth_height = h;
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, depth_fbo);
+    glViewport(0, 0, static_cast<GLsizei>(w), static_cast<GLsizei>(h));
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    render::View view;
+    view.view = eye.eye_in_stage.inverse().matrix();
+    const XrFovf& f = eye.fov;
+    view.projection = render::perspectiveFromFov(f.angleLeft, f.angleRight, f.angleDown, f.angleUp, kNear, kFar);
+    view.viewport = {0, 0, static_cast<int>(w), static_cast<int>(h)};
+    renderer->render(std::span<const render::View>(&view, 1));
+    std::vector<float> window(static_cast<std::size_t>(w) * h);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, static_cast<GLsizei>(w), static_cast<GLsizei>(h), GL_DEPTH_COMPONENT, GL_FLOAT, window.data());
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    for (float& d : window) {  // window depth -> eye-space distance along -z
+        if (d >= 1.f) {
+            d = std::numeric_limits<float>::infinity();
+            continue;
+        }
+        const double ndc = 2.0 * d - 1.0;
+        d = static_cast<float>(2.0 * kNear * kFar / ((kFar + kNear) - ndc * (kFar - kNear)));
+    }
+    return window;
 }
 
 }  // namespace mrc::xrsim

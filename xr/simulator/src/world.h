@@ -26,12 +26,17 @@ struct PassthroughWorld {
     ~PassthroughWorld();
     // Renders both eyes (sRGB colour and a depth texture with eye distance); returns the colour textures.
     std::array<GLuint, 2> render(const std::array<EyeView, 2>& eyes);
+    // The distance along -z (eye-space z, m) the scene is at per pixel of a width x height view,
+    // rows bottom to top; +infinity where nothing is (or only splats, which write no depth).
+    std::vector<float> eyeDepth(const EyeView& view, std::uint32_t width, std::uint32_t height);
     std::string description;  // "habitat-simple_room.glb (mesh, 3 200 triangles)" or "the built-in room"
     std::uint32_t width, height;
     std::array<GLuint, 2> colour{}, depth{};
     std::array<GLuint, 2> fbo{};
     std::unique_ptr<render::Renderer> renderer;
     std::uint64_t rendered_frame = ~0ull;  // the frame the textures show
+    GLuint depth_fbo = 0, depth_colour = 0, depth_target = 0;  // the depth sensor's view
+    std::uint32_t depth_width = 0, depth_height = 0;
 };
 
 }  // namespace mrc::xrsim
