@@ -116,6 +116,44 @@ TEST(Simulator, LoaderFindsItAndProfilesOfferWhatTheirRuntimesOffer) {
     }
 }
 
+TEST(Simulator, TheManifestChoosesTheProfileWhenTheEnvironmentDoesNot) {
+    auto env = environment("manifest-profile");
+    unsetenv("MRC_XR_SIM_PROFILE");
+    const std::string wivrn = std::string(MRC_XR_SIMULATOR_MANIFEST).replace(std::string(MRC_XR_SIMULATOR_MANIFEST).rfind(".json"), 5,
+                                                                              "-wivrn.json");
+    setenv("XR_RUNTIME_JSON", wivrn.c_str(), 1);
+    Client c(Graphics::Egl, {});
+    XrInstanceProperties properties{XR_TYPE_INSTANCE_PROPERTIES};
+    ASSERT_EQ(xrGetInstanceProperties(c.instance, &properties), XR_SUCCESS);
+    EXPECT_STREQ(properties.runtimeName, "MR-Compare headset simulator (wivrn)");
+}
+
+TEST(Simulator, APacedLoopKeepsTheDisplaysRate) {
+    auto env = environment("paced");
+    setenv("MRC_XR_SIM_REFRESH_HZ", "120", 1);
+    Client c(Graphics::Egl, {});
+    runToFocused(c);
+    std::vector<XrTime> predicted;
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < 24; ++i) {
+        XrFrameState state{XR_TYPE_FRAME_STATE};
+        ASSERT_EQ(xrWaitFrame(c.session, nullptr, &state), XR_SUCCESS);
+        EXPECT_EQ(state.predictedDisplayPeriod, 8333333);
+        predicted.push_back(state.predictedDisplayTime);
+        ASSERT_EQ(xrBeginFrame(c.session, nullptr), XR_SUCCESS);
+        XrFrameEndInfo end{XR_TYPE_FRAME_END_INFO};
+        end.displayTime = state.predictedDisplayTime;
+        end.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
+        ASSERT_EQ(xrEndFrame(c.session, &end), XR_SUCCESS);
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_GT(seconds, 23 * 0.00833 * 0.9) << "xrWaitFrame waits for the display";
+    for (std::size_t i = 1; i < predicted.size(); ++i) {
+        EXPECT_GT(predicted[i], predicted[i - 1]);
+        EXPECT_EQ((predicted[i] - predicted[i - 1]) % 8333333, 0) << "display times fall on the refresh grid";
+    }
+}
+
 TEST(Simulator, QuestThreeFiguresByDefault) {
     auto env = environment("defaults");
     unsetenv("MRC_XR_SIM_EYE_SIZE");
@@ -193,11 +231,14 @@ TEST(Simulator, AForcedLossEndsTheSessionAndANewOneStarts) {
     EXPECT_EQ(c.pollStates(), (std::vector<XrSessionState>{XR_SESSION_STATE_IDLE, XR_SESSION_STATE_READY}));
 }
 
-TEST_P(SimulatorGraphics, ProjectionLayersBlendAsTheSpecificationSays) {
-    const Graphics g = GetParam();
+class SimulatorGraphicsProfiles : public ::testing::TestWithParam<std::tuple<Graphics, std::string>> {};
+
+TEST_P(SimulatorGraphicsProfiles, ProjectionLayersBlendAsTheSpecificationSays) {
+    const Graphics g = std::get<0>(GetParam());
+    const std::string profile = std::get<1>(GetParam());
     MRC_REQUIRE_GRAPHICS(g);
     // Frames 1..4 are captured: see below for what each submits.
-    auto env = environment("blend-" + name(g), "vr-only", R"({"capture": [1, 2, 3, 4]})");
+    auto env = environment("blend-" + name(g) + "-" + profile, profile, R"({"capture": [1, 2, 3, 4]})");
     Client c(g, {});
     runToFocused(c);
     const int w = static_cast<int>(c.eye_width), h = static_cast<int>(c.eye_height);
@@ -423,6 +464,14 @@ TEST_P(SimulatorGraphics, AlphaBlendModeShowsTheRealWorldBehindOnWiVRn) {
 
 INSTANTIATE_TEST_SUITE_P(Graphics, SimulatorGraphics, ::testing::Values(Graphics::Egl, Graphics::Glx),
                          [](const auto& info) { return name(info.param); });
+INSTANTIATE_TEST_SUITE_P(GraphicsAndProfiles, SimulatorGraphicsProfiles,
+                         ::testing::Combine(::testing::Values(Graphics::Egl, Graphics::Glx),
+                                            ::testing::Values(std::string("quest-link"), std::string("wivrn"), std::string("vr-only"))),
+                         [](const auto& info) {
+                             std::string n = name(std::get<0>(info.param)) + "_" + std::get<1>(info.param);
+                             std::replace(n.begin(), n.end(), '-', '_');
+                             return n;
+                         });
 
 TEST(Simulator, ScriptedControllersDriveActionsAndPoses) {
     auto env = environment("actions", "quest-link", R"({

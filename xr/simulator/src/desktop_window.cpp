@@ -23,8 +23,8 @@ constexpr int kLegendLine = 15;
 const std::vector<std::string>& legend() {
     static const std::vector<std::string> lines = {
         "Head: W A S D move, Q E down / up, drag with the left mouse button to look, Home resets",
-        "Right controller: Space trigger, V squeeze, N = A, M = B, arrow keys thumbstick, Right Ctrl stick click; right-drag moves it",
-        "Left controller: F trigger, C squeeze, Z = X, X = Y, Tab menu, I J K L thumbstick",
+        "Right controller: Space trigger, V squeeze, N = A, M = B, arrow keys thumbstick, Right Ctrl stick click; right-drag / wheel move it",
+        "Left controller: F trigger, C squeeze, Z = X, X = Y, Tab menu, I J K L thumbstick; Shift + right-drag / wheel move it",
         "1 left eye, 2 right eye, 3 both; Esc or closing the window leaves the session",
     };
     return lines;
@@ -129,8 +129,10 @@ bool DesktopWindow::pollInput(DeviceState& devices, double dt_s) {
         case ButtonPress:
             if (e.xbutton.button == Button1) dragging_look_ = true;
             if (e.xbutton.button == Button3) dragging_hand_ = true;
-            if (e.xbutton.button == Button4) right_hand_offset_.z() -= 0.05;
-            if (e.xbutton.button == Button5) right_hand_offset_.z() = std::min(-0.1, right_hand_offset_.z() + 0.05);
+            if (e.xbutton.button == Button4 || e.xbutton.button == Button5) {  // the wheel: nearer or further
+                Eigen::Vector3d& offset = (e.xbutton.state & ShiftMask) ? left_hand_offset_ : right_hand_offset_;
+                offset.z() = std::min(-0.1, offset.z() + (e.xbutton.button == Button4 ? -0.05 : 0.05));
+            }
             last_x_ = e.xbutton.x;
             last_y_ = e.xbutton.y;
             break;
@@ -145,9 +147,10 @@ bool DesktopWindow::pollInput(DeviceState& devices, double dt_s) {
             if (dragging_look_) {
                 yaw_ -= dx * 0.005;
                 pitch_ = std::clamp(pitch_ - dy * 0.005, -1.5, 1.5);
-            } else if (dragging_hand_) {
-                right_hand_offset_.x() += dx * 0.002;
-                right_hand_offset_.y() -= dy * 0.002;
+            } else if (dragging_hand_) {  // right-drag moves the right controller, with Shift the left one
+                Eigen::Vector3d& offset = (e.xmotion.state & ShiftMask) ? left_hand_offset_ : right_hand_offset_;
+                offset.x() += dx * 0.002;
+                offset.y() -= dy * 0.002;
             }
             break;
         }
