@@ -1,6 +1,8 @@
 // mrcompare-xr: the headset mode. This version reports what the OpenXR loader and runtime offer
 // and, with --simulator or --preview, runs a passthrough preview session; the comparison session
 // arrives with the headset-mode issue.
+#include "content.h"
+#include "headset_program.h"
 #include "passthrough_preview.h"
 #include "runtime_probe.h"
 
@@ -35,7 +37,8 @@ int main(int argc, char** argv) {
     CLI::App app{"MR-Compare headset mode (OpenXR)", "mrcompare-xr"};
     app.set_version_flag("--version", std::string("mrcompare-xr ") + mrc::kVersion);
     bool json = false, require_headset = false, simulator = false, preview = false;
-    std::string profile = "quest-link", world;
+    std::string profile = "quest-link", world, transform, scan, log;
+    std::vector<std::string> reconstructions;
     app.add_flag("--json", json, "Report as JSON");
     app.add_flag("--require-headset", require_headset, "Exit with status 1 unless a runtime and a headset are available");
     app.add_flag("--simulator", simulator,
@@ -48,10 +51,20 @@ int main(int argc, char** argv) {
                                      "(default: a built-in room)")
         ->check(CLI::ExistingFile);
     app.add_flag("--preview", preview, "Start a session that shows the room through passthrough, until the runtime ends it");
+    app.add_option("--reconstruction", reconstructions, "Reconstructions to compare with the room (3DGS, mesh or point cloud); "
+                                                         "A and B on the right controller step through them")
+        ->check(CLI::ExistingFile);
+    app.add_option("--transform", transform, "Where the reconstructions go in the scan's frame: a registration result, "
+                                             "the studio's anchored export, its Unity JSON or a 4x4 text matrix")
+        ->check(CLI::ExistingFile);
+    app.add_option("--scan", scan, "The scan of the room (shown in its place where the runtime has no passthrough)")->check(CLI::ExistingFile);
+    app.add_option("--log", log, "Write the session log (JSON Lines: poses at 10 Hz, switches, problems) here");
     try {
         app.parse(argc, argv);
         if ((app.count("--profile") || app.count("--world")) && !simulator)
             throw CLI::ValidationError("--profile and --world", "need --simulator");
+        if ((!transform.empty() || !scan.empty()) && reconstructions.empty())
+            throw CLI::ValidationError("--transform and --scan", "need --reconstruction");
     } catch (const CLI::CallForHelp&) {
         std::cout << app.help();
         return 0;
@@ -73,19 +86,27 @@ int main(int argc, char** argv) {
         setenv("XR_RUNTIME_JSON", manifest.c_str(), 1);
         setenv("MRC_XR_SIM_PROFILE", profile.c_str(), 1);
         if (!world.empty()) setenv("MRC_XR_SIM_WORLD", std::filesystem::absolute(world).c_str(), 1);
-        preview = true;
+        preview = reconstructions.empty();
     }
 
     const mrc::xr::RuntimeProbe probe = mrc::xr::probeRuntime();
     if (json) std::cout << mrc::xr::toJson(probe).dump(2) << "\n";
     else std::cout << mrc::xr::toText(probe);
     if (require_headset && !(probe.runtime_available && probe.hmd_available)) return 1;
-    if (!preview) return 0;
+    if (!preview && reconstructions.empty()) return 0;
     if (!probe.runtime_available) {
         std::cerr << "mrcompare-xr: no OpenXR runtime is active. Runtimes that work: Meta Quest Link (Windows, with its "
                      "developer passthrough settings on), WiVRn or Monado (Linux), SteamVR (no passthrough); or try "
                      "mrcompare-xr --simulator\n";
         return 1;
+    }
+    if (!reconstructions.empty()) {
+        mrc::xr::HeadsetOptions options;
+        options.content = mrc::xr::loadContent(reconstructions, transform, scan);
+        options.log = log;
+        const mrc::xr::HeadsetResult result = mrc::xr::runHeadsetSession(std::move(options));
+        std::cout << "Session ended: " << result.ended << " (" << result.frames << " frames, " << result.composition << ")\n";
+        return result.ok ? 0 : 1;
     }
     std::cout << "Passthrough preview: leave from the headset's menu (in the simulator: Esc or close its window).\n" << std::flush;
     const mrc::xr::PreviewResult result = mrc::xr::runPassthroughPreview();

@@ -1,0 +1,277 @@
+// The headset mode against the simulator, headless (GLX on the X server ctest runs in, small
+// eyes): a scripted session on the demo sample with the slider at a known pose. The captured eyes
+// must show the simulator's real world (the scan) inside the hemisphere and the reconstruction
+// outside, as core/render draws the same views offscreen (PSNR >= 35 dB per region); inverted,
+// the other way round. Once per profile: FB passthrough, ALPHA_BLEND, and the scan stand-in.
+#include "xr_client.h"
+
+#include "content.h"
+#include "headset_program.h"
+#include "slider.h"
+
+#include "mrc/io/world_import.h"
+#include "mrc/registration/result_export.h"
+#include "mrc/render/camera.h"
+#include "mrc/render/gl_context.h"
+#include "mrc/render/renderer.h"
+#include "mrc/sample/sample_scene.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <variant>
+
+using namespace mrc;
+using namespace mrc::xrtest;
+
+namespace {
+
+const std::filesystem::path kTmp = std::filesystem::path(MRC_TEST_TMP_DIR) / "headset";
+
+struct Sample {
+    std::string scan, reconstruction, transform;
+};
+
+const Sample& demoSample() {
+    static const Sample s = [] {
+        const auto dir = kTmp / "sample";
+        std::filesystem::create_directories(dir);
+        const sample::SampleScene scene = sample::generateSampleScene();
+        const auto files = sample::writeSampleScene(scene, dir.string());
+        const auto transform = dir / "ground_truth.txt";
+        std::ofstream(transform) << registration::matrixText(scene.reconstruction_to_scan, "reconstruction -> scan");
+        return Sample{files.scan, files.reconstruction, transform.string()};
+    }();
+    return s;
+}
+
+// Standing at the back of the sample room looking at its far wall; the left hand ahead, lower left.
+const char* kScript = R"({
+  "keyframes": [{"frame": 0, "head": {"position": [2.0, 1.6, 2.8]}, "left": {"grip": {"position": [1.8, 1.4, 1.9]}}},
+                {"frame": 6, "left": {"buttons": ["x"]}}, {"frame": 7, "left": {"buttons": []}}],
+  "events": [{"frame": 12, "type": "request_exit"}],
+  "capture": [5, 10]})";
+
+double psnr(const std::vector<std::array<double, 3>>& a, const std::vector<std::array<double, 3>>& b) {
+    double se = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        for (int c = 0; c < 3; ++c) se += (a[i][c] - b[i][c]) * (a[i][c] - b[i][c]);
+    const double mse = se / (3.0 * std::max<std::size_t>(1, a.size()));
+    return mse <= 0 ? 99.0 : 10 * std::log10(255.0 * 255.0 / mse);
+}
+
+double decode(double e) { return e <= 0.04045 ? e / 12.92 : std::pow((e + 0.055) / 1.055, 2.4); }
+double encode(double c) {
+    c = std::clamp(c, 0.0, 1.0);
+    return 255.0 * (c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055);
+}
+
+class HeadsetProfiles : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+TEST_P(HeadsetProfiles, TheSliderShowsTheRoomInsideAndTheReconstructionOutside) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
+    const std::string profile = GetParam();
+    const Sample& s = demoSample();
+    SimulatorEnvironment env;
+    env.profile = profile;
+    env.eye_size = "160x176";
+    env.script_json = kScript;
+    env.world = s.scan;
+    env.dir = kTmp / profile;
+    env.apply();
+    xr::HeadsetOptions options;
+    options.content = xr::loadContent({s.reconstruction}, s.transform, s.scan);
+    options.log = env.dir / "session.jsonl";
+    ASSERT_TRUE(options.content.problems.empty());
+    const xr::HeadsetResult result = xr::runHeadsetSession(std::move(options));
+    ASSERT_TRUE(result.ok) << result.ended;
+    EXPECT_EQ(result.composition, profile == "quest-link" ? "XR_FB_passthrough" : profile == "wivrn" ? "ALPHA_BLEND" : "scan stand-in");
+    EXPECT_EQ(result.frames, 13u);
+
+    // The views the session drew, from its log; the slider where the script put the hand.
+    std::ifstream log(env.dir / "session.jsonl");
+    nlohmann::json pose_line;
+    std::vector<std::string> kinds;
+    for (std::string line; std::getline(log, line);) {
+        const auto j = nlohmann::json::parse(line);
+        kinds.push_back(j["kind"]);
+        if (j["kind"] == "pose" && pose_line.is_null()) pose_line = j;
+    }
+    ASSERT_FALSE(pose_line.is_null());
+    EXPECT_NE(std::find(kinds.begin(), kinds.end(), "session"), kinds.end());
+    EXPECT_EQ(kinds.back(), "end");
+    EXPECT_NE(std::find(kinds.begin(), kinds.end(), "slider"), kinds.end()) << "the inversion is logged";
+
+    render::HeadlessGlContext gl;
+    const int w = 160, h = 176;
+    for (const bool inverted : {false, true}) {
+        // The reconstruction through the slider's mask; for the stand-in the app also draws the scan
+        // on the revealed layer, so its reference does too.
+        render::Renderer renderer, stand_in;
+        const auto recon = io::loadIntoWorld(s.reconstruction);
+        const auto scan = io::loadIntoWorld(s.scan);
+        const Eigen::Matrix4d placement = registration::readTransformFile(s.transform).matrix();
+        for (render::Renderer* target : {&renderer, &stand_in}) {
+            const render::ObjectId r = std::visit([&](const auto& d) { return target->upload(d); }, recon.data);
+            target->setModelTransform(r, placement);
+            if (inverted) target->setLayer(r, render::Layer::Revealed);
+        }
+        const render::ObjectId scan_object = std::visit([&](const auto& d) { return stand_in.upload(d); }, scan.data);
+        stand_in.setLayer(scan_object, render::Layer::Revealed);
+        xr::Slider slider;
+        xr::SliderInput input;
+        input.hand_tracked = true;
+        input.hand_in_stage.translation() = Eigen::Vector3d(1.8, 1.4, 1.9);
+        input.head_in_stage = Eigen::Vector3d(2.0, 1.6, 2.8);
+        input.invert_pressed = inverted;
+        slider.update(input);
+        renderer.setMaskLayer(*slider.mask());
+        stand_in.setMaskLayer(*slider.mask());
+        // The simulator's real world, drawn as it draws it (over its grey).
+        render::Renderer world_renderer;
+        std::visit([&](const auto& d) { world_renderer.upload(d); }, scan.data);
+        for (int eye : {0, 1}) {
+            render::View view;
+            const auto& e = pose_line["eyes"][eye];
+            Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+            pose.linear() = Eigen::Quaterniond(e["orientation"][3], e["orientation"][0], e["orientation"][1], e["orientation"][2]).toRotationMatrix();
+            pose.translation() = Eigen::Vector3d(e["position"][0], e["position"][1], e["position"][2]);
+            const auto& f = pose_line["fov"][eye];
+            view.view = pose.inverse().matrix();
+            view.projection = render::perspectiveFromFov(f[0], f[1], f[2], f[3], 0.05, 100.0);
+            view.viewport = {0, 0, w, h};
+            const render::RenderImage ref = renderer.renderToImage(view);  // premultiplied over nothing
+            const render::RenderImage stand_in_ref = stand_in.renderToImage(view);
+            const render::RenderImage world = world_renderer.renderToImage(view, Eigen::Vector3f(0.18f, 0.18f, 0.2f));
+            const cv::Mat capture = cv::imread(env.capture(inverted ? 10 : 5, eye).string(), cv::IMREAD_COLOR);
+            ASSERT_EQ(capture.cols, w);
+            // The reference composition: OPAQUE over black for the stand-in, otherwise over the room in linear light.
+            std::vector<std::array<double, 3>> room_got, room_want, recon_got, recon_want, all_got, all_want;
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) {
+                    const std::uint8_t* p = profile == "vr-only" ? stand_in_ref.pixel(x, y) : ref.pixel(x, y);
+                    const std::uint8_t* q = world.pixel(x, y);
+                    const cv::Vec3b c = capture.at<cv::Vec3b>(y, x);
+                    const std::array<double, 3> got = {double(c[2]), double(c[1]), double(c[0])};
+                    std::array<double, 3> want{};
+                    const double a = p[3] / 255.0;
+                    for (int k = 0; k < 3; ++k)
+                        want[k] = profile == "vr-only" ? p[k] : encode(decode(p[k] / 255.0) + (1 - a) * decode(q[k] / 255.0));
+                    all_got.push_back(got);
+                    all_want.push_back(want);
+                    if (a < 0.02 && profile != "vr-only") {
+                        room_got.push_back(got);
+                        room_want.push_back(want);
+                    } else if (a > 0.98) {
+                        recon_got.push_back(got);
+                        recon_want.push_back(want);
+                    }
+                }
+            const std::string where = profile + (inverted ? " inverted" : "") + (eye ? " right" : " left");
+            ASSERT_GT(recon_got.size(), 1000u) << where;
+            EXPECT_GE(psnr(recon_got, recon_want), 35.0) << where << ": the reconstruction";
+            if (profile != "vr-only") {
+                ASSERT_GT(room_got.size(), 1000u) << where;
+                EXPECT_GE(psnr(room_got, room_want), 35.0) << where << ": the room";
+            } else {
+                EXPECT_GE(psnr(all_got, all_want), 35.0) << where << ": the stand-in view";
+            }
+            std::printf("%s: reconstruction %.1f dB (%zu px), room %.1f dB (%zu px)\n", where.c_str(), psnr(recon_got, recon_want),
+                        recon_got.size(), psnr(room_got, room_want), room_got.size());
+            // Where the hand is: the room (normal) or the reconstruction (inverted).
+            const Eigen::Vector4d hand = view.projection * view.view * Eigen::Vector4d(1.8, 1.4, 1.9, 1.0);
+            const int hx = static_cast<int>((hand.x() / hand.w() * 0.5 + 0.5) * w), hy = static_cast<int>((0.5 - hand.y() / hand.w() * 0.5) * h);
+            ASSERT_TRUE(hx >= 4 && hx < w - 4 && hy >= 4 && hy < h - 4) << where;
+            double hand_alpha = 0;  // the reconstruction's coverage around the hand (9 x 9 pixels)
+            for (int dy = -4; dy <= 4; ++dy)
+                for (int dx = -4; dx <= 4; ++dx) hand_alpha += ref.pixel(hx + dx, hy + dy)[3] / 255.0 / 81.0;
+            if (inverted) EXPECT_GT(hand_alpha, 0.8) << where << ": the reconstruction inside the inverted hemisphere";
+            else EXPECT_LT(hand_alpha, 0.1) << where << ": the room inside the hemisphere";
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Profiles, HeadsetProfiles, ::testing::Values("quest-link", "wivrn", "vr-only"), [](const auto& info) {
+    std::string n = info.param;
+    std::replace(n.begin(), n.end(), '-', '_');
+    return n;
+});
+
+TEST(Headset, AMissingReconstructionIsReportedAndTheOthersShown) {
+    const Sample& s = demoSample();
+    const auto content = xr::loadContent({"/nonexistent/room.spz", s.reconstruction}, s.transform, "");
+    ASSERT_EQ(content.reconstructions.size(), 1u);
+    ASSERT_EQ(content.problems.size(), 1u);
+    EXPECT_NE(content.problems[0].find("/nonexistent/room.spz"), std::string::npos) << content.problems[0];
+    const auto none = xr::loadContent({"/nonexistent/a.ply"}, "", "");
+    xr::HeadsetOptions options;
+    options.content = none;
+    options.log = kTmp / "missing" / "session.jsonl";
+    std::filesystem::remove(options.log);
+    const auto result = xr::runHeadsetSession(options);
+    EXPECT_FALSE(result.ok);
+    EXPECT_EQ(result.ended, "no reconstruction could be read");
+    std::ifstream log(kTmp / "missing" / "session.jsonl");
+    std::string first, last, line;
+    std::getline(log, first);
+    while (std::getline(log, line)) last = line;
+    EXPECT_NE(first.find("\"kind\":\"problem\""), std::string::npos);
+    EXPECT_NE(last.find("\"kind\":\"end\""), std::string::npos) << "the log is complete";
+}
+
+TEST(Headset, ALostSessionEndsCleanlyWithACompleteLog) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
+    const Sample& s = demoSample();
+    SimulatorEnvironment env;
+    env.eye_size = "64x64";
+    env.script_json = R"({"events": [{"frame": 8, "type": "lose_session"}]})";
+    env.world = s.scan;
+    env.dir = kTmp / "lost";
+    env.apply();
+    xr::HeadsetOptions options;
+    options.content = xr::loadContent({s.reconstruction}, s.transform, s.scan);
+    options.log = env.dir / "session.jsonl";
+    const auto result = xr::runHeadsetSession(std::move(options));
+    EXPECT_FALSE(result.ok);
+    EXPECT_NE(result.ended.find("lost the session"), std::string::npos) << result.ended;
+    EXPECT_EQ(result.frames, 8u);
+    std::ifstream log(env.dir / "session.jsonl");
+    std::string last, line;
+    while (std::getline(log, line)) last = line;
+    EXPECT_NE(last.find("lost the session"), std::string::npos) << last;
+}
+
+TEST(Headset, ASessionRaisesNoErrorInTheKhronosValidationLayer) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
+    if (!std::filesystem::exists("/usr/share/openxr/1/api_layers/explicit.d/XrApiLayer_core_validation.x86_64-linux-gnu.json"))
+        GTEST_SKIP() << "the Khronos core validation layer is not installed (Debian package openxr-layer-corevalidation)";
+    const Sample& s = demoSample();
+    // wivrn: Debian's 1.0.20 layer refuses XrCompositionLayerPassthroughFB in xrEndFrame (its checks
+    // predate the type; docs/headset-simulator.md), so the FB path is left out here.
+    SimulatorEnvironment env;
+    env.profile = "wivrn";
+    env.eye_size = "64x64";
+    env.script_json = kScript;
+    env.world = s.scan;
+    env.dir = kTmp / "validation";
+    env.validation_layer = true;
+    env.apply();
+    xr::HeadsetOptions options;
+    options.content = xr::loadContent({s.reconstruction}, s.transform, s.scan);
+    testing::internal::CaptureStdout();
+    const auto result = xr::runHeadsetSession(std::move(options));
+    const std::string out = testing::internal::GetCapturedStdout();
+    EXPECT_TRUE(result.ok) << result.ended;
+    // The layer announces itself when the loader puts it in: proof that it watched.
+    EXPECT_NE(out.find("Core Validation output type: text"), std::string::npos) << out;
+    if (std::filesystem::exists(env.validationLog())) {  // the layer writes a file only when it has something to say
+        std::ifstream in(env.validationLog());
+        const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        EXPECT_EQ(log.find("VALID_ERROR"), std::string::npos) << log.substr(0, 4000);
+    }
+}

@@ -1,0 +1,32 @@
+// What the headset shows: the reconstructions (each at its registered pose in the scan's frame,
+// which the headset takes as STAGE) and the scan (the stand-in for the room on runtimes without
+// passthrough). Loaded before the frame loop starts; a file that cannot be read is reported and
+// left out, the others still shown.
+#pragma once
+
+#include "mrc/model/scene.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace mrc::xr {
+
+struct ContentItem {
+    std::string name, path;
+    AssetData data;
+    Eigen::Matrix4d model_to_stage = Eigen::Matrix4d::Identity();
+};
+
+struct Content {
+    std::vector<ContentItem> reconstructions;
+    std::vector<ContentItem> scan;     // zero or one
+    std::vector<std::string> problems; // one line each, naming the file
+};
+
+// transform_path: a registration result, anchored export, Unity JSON or 4x4 text (every file the
+// studio's export writes), applied to every reconstruction; empty = they are in the scan's frame.
+Content loadContent(const std::vector<std::string>& reconstructions, const std::string& transform_path, const std::string& scan);
+
+}  // namespace mrc::xr

@@ -1,0 +1,484 @@
+#include "headset_program.h"
+
+#include "platform_glx.h"
+#include "session_log.h"
+#include "slider.h"
+
+#include "mrc/render/camera.h"
+#include "mrc/render/renderer.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <variant>
+#include <vector>
+
+namespace mrc::xr {
+
+namespace {
+
+struct XrFailure : std::runtime_error {
+    XrFailure(const std::string& what, XrResult r) : std::runtime_error(what), result(r) {}
+    XrResult result;
+};
+
+std::string resultName(XrInstance instance, XrResult r) {
+    char name[XR_MAX_RESULT_STRING_SIZE] = "";
+    if (!instance || XR_FAILED(xrResultToString(instance, r, name))) std::snprintf(name, sizeof name, "XrResult %d", r);
+    return name;
+}
+
+void check(XrInstance instance, XrResult r, const char* what) {
+    if (XR_FAILED(r)) throw XrFailure(std::string(what) + ": " + resultName(instance, r), r);
+}
+
+template <class F>
+F function(XrInstance instance, const char* name) {
+    PFN_xrVoidFunction f = nullptr;
+    check(instance, xrGetInstanceProcAddr(instance, name, &f), name);
+    return reinterpret_cast<F>(f);
+}
+
+bool offered(const char* extension) {
+    uint32_t count = 0;
+    if (XR_FAILED(xrEnumerateInstanceExtensionProperties(nullptr, 0, &count, nullptr))) return false;
+    std::vector<XrExtensionProperties> list(count, {XR_TYPE_EXTENSION_PROPERTIES});
+    xrEnumerateInstanceExtensionProperties(nullptr, count, &count, list.data());
+    return std::any_of(list.begin(), list.end(), [&](const auto& e) { return std::strcmp(e.extensionName, extension) == 0; });
+}
+
+Eigen::Isometry3d isometry(const XrPosef& p) {
+    Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+    m.linear() = Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z).normalized().toRotationMatrix();
+    m.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+    return m;
+}
+
+nlohmann::json poseJson(const Eigen::Isometry3d& m) {
+    const Eigen::Quaterniond q(m.rotation());
+    return {{"position", {m.translation().x(), m.translation().y(), m.translation().z()}}, {"orientation", {q.x(), q.y(), q.z(), q.w()}}};
+}
+
+// The input the comparison needs, on Touch controllers and on the simple controller.
+struct Actions {
+    XrActionSet set = XR_NULL_HANDLE;
+    XrAction slider_pose = XR_NULL_HANDLE, stick = XR_NULL_HANDLE, invert = XR_NULL_HANDLE, mode = XR_NULL_HANDLE,
+             next = XR_NULL_HANDLE, previous = XR_NULL_HANDLE;
+    XrSpace slider_space = XR_NULL_HANDLE;
+    bool invert_was = false, mode_was = false, next_was = false, previous_was = false;
+};
+
+XrAction makeAction(XrInstance instance, XrActionSet set, const char* name, const char* localized, XrActionType type) {
+    XrActionCreateInfo info{XR_TYPE_ACTION_CREATE_INFO};
+    std::strncpy(info.actionName, name, XR_MAX_ACTION_NAME_SIZE - 1);
+    std::strncpy(info.localizedActionName, localized, XR_MAX_LOCALIZED_ACTION_NAME_SIZE - 1);
+    info.actionType = type;
+    XrAction action = XR_NULL_HANDLE;
+    check(instance, xrCreateAction(set, &info, &action), "xrCreateAction");
+    return action;
+}
+
+XrPath path(XrInstance instance, const char* s) {
+    XrPath p = XR_NULL_PATH;
+    check(instance, xrStringToPath(instance, s, &p), "xrStringToPath");
+    return p;
+}
+
+Actions makeActions(XrInstance instance) {
+    Actions a;
+    XrActionSetCreateInfo info{XR_TYPE_ACTION_SET_CREATE_INFO};
+    std::strcpy(info.actionSetName, "comparison");
+    std::strcpy(info.localizedActionSetName, "Comparison");
+    check(instance, xrCreateActionSet(instance, &info, &a.set), "xrCreateActionSet");
+    a.slider_pose = makeAction(instance, a.set, "slider_pose", "Slider (left hand)", XR_ACTION_TYPE_POSE_INPUT);
+    a.stick = makeAction(instance, a.set, "slider_size", "Slider size or opacity", XR_ACTION_TYPE_VECTOR2F_INPUT);
+    a.invert = makeAction(instance, a.set, "invert", "Invert or switch", XR_ACTION_TYPE_BOOLEAN_INPUT);
+    a.mode = makeAction(instance, a.set, "slider_mode", "Next slider mode", XR_ACTION_TYPE_BOOLEAN_INPUT);
+    a.next = makeAction(instance, a.set, "next_reconstruction", "Next reconstruction", XR_ACTION_TYPE_BOOLEAN_INPUT);
+    a.previous = makeAction(instance, a.set, "previous_reconstruction", "Previous reconstruction", XR_ACTION_TYPE_BOOLEAN_INPUT);
+    auto suggest = [&](const char* profile, std::vector<std::pair<XrAction, const char*>> bindings) {
+        std::vector<XrActionSuggestedBinding> list;
+        for (auto [action, binding] : bindings) list.push_back({action, path(instance, binding)});
+        XrInteractionProfileSuggestedBinding s{XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING};
+        s.interactionProfile = path(instance, profile);
+        s.countSuggestedBindings = static_cast<uint32_t>(list.size());
+        s.suggestedBindings = list.data();
+        check(instance, xrSuggestInteractionProfileBindings(instance, &s), profile);
+    };
+    suggest("/interaction_profiles/oculus/touch_controller",
+            {{a.slider_pose, "/user/hand/left/input/grip/pose"}, {a.stick, "/user/hand/left/input/thumbstick"},
+             {a.invert, "/user/hand/left/input/x/click"}, {a.mode, "/user/hand/left/input/y/click"},
+             {a.next, "/user/hand/right/input/a/click"}, {a.previous, "/user/hand/right/input/b/click"}});
+    suggest("/interaction_profiles/khr/simple_controller",
+            {{a.slider_pose, "/user/hand/left/input/grip/pose"}, {a.invert, "/user/hand/left/input/select/click"},
+             {a.mode, "/user/hand/left/input/menu/click"}, {a.next, "/user/hand/right/input/select/click"}});
+    return a;
+}
+
+bool pressed(XrSession session, XrAction action, bool& was) {
+    XrActionStateGetInfo get{XR_TYPE_ACTION_STATE_GET_INFO};
+    get.action = action;
+    XrActionStateBoolean state{XR_TYPE_ACTION_STATE_BOOLEAN};
+    if (XR_FAILED(xrGetActionStateBoolean(session, &get, &state)) || !state.isActive) {
+        was = false;
+        return false;
+    }
+    const bool down = state.currentState && !was;
+    was = state.currentState;
+    return down;
+}
+
+// The eyes' image: one swapchain with both eyes side by side, and a depth buffer of our own.
+struct EyeTarget {
+    XrSwapchain swapchain = XR_NULL_HANDLE;
+    std::vector<XrSwapchainImageOpenGLKHR> images;
+    GLuint fbo = 0, depth = 0;
+    int eye_width = 0, height = 0;
+};
+
+EyeTarget makeEyeTarget(XrInstance instance, XrSession session, int eye_width, int height) {
+    uint32_t count = 0;
+    check(instance, xrEnumerateSwapchainFormats(session, 0, &count, nullptr), "xrEnumerateSwapchainFormats");
+    std::vector<int64_t> formats(count);
+    check(instance, xrEnumerateSwapchainFormats(session, count, &count, formats.data()), "xrEnumerateSwapchainFormats");
+    // 8-bit alpha or better, never RGB10_A2: the slider's edge lives in alpha. sRGB first, so the
+    // renderer's sRGB-encoded values are stored as they are and shown right.
+    int64_t format = 0;
+    for (int64_t wanted : {GL_SRGB8_ALPHA8, GL_RGBA8, GL_RGBA16F})
+        if (!format && std::find(formats.begin(), formats.end(), wanted) != formats.end()) format = wanted;
+    if (!format) throw XrFailure("the runtime offers no swapchain format with 8-bit alpha (SRGB8_ALPHA8, RGBA8, RGBA16F)", XR_ERROR_SWAPCHAIN_FORMAT_UNSUPPORTED);
+    EyeTarget t;
+    t.eye_width = eye_width;
+    t.height = height;
+    XrSwapchainCreateInfo info{XR_TYPE_SWAPCHAIN_CREATE_INFO};
+    info.usageFlags = XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT;
+    info.format = format;
+    info.sampleCount = info.faceCount = info.arraySize = info.mipCount = 1;
+    info.width = static_cast<uint32_t>(2 * eye_width);
+    info.height = static_cast<uint32_t>(height);
+    check(instance, xrCreateSwapchain(session, &info, &t.swapchain), "xrCreateSwapchain");
+    check(instance, xrEnumerateSwapchainImages(t.swapchain, 0, &count, nullptr), "xrEnumerateSwapchainImages");
+    t.images.assign(count, {XR_TYPE_SWAPCHAIN_IMAGE_OPENGL_KHR});
+    check(instance, xrEnumerateSwapchainImages(t.swapchain, count, &count, reinterpret_cast<XrSwapchainImageBaseHeader*>(t.images.data())),
+          "xrEnumerateSwapchainImages");
+    glGenFramebuffers(1, &t.fbo);
+    glGenTextures(1, &t.depth);
+    glBindTexture(GL_TEXTURE_2D, t.depth);
+    glTexStorage2D(GL_TEXTURE_2D, 1, GL_DEPTH_COMPONENT32F, 2 * eye_width, height);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    return t;
+}
+
+}  // namespace
+
+HeadsetResult runHeadsetSession(HeadsetOptions options) {
+    HeadsetResult result;
+    SessionLog log(options.log);
+    for (const std::string& problem : options.content.problems) {
+        std::cerr << "mrcompare-xr: " << problem << "\n";
+        log.write({{"kind", "problem"}, {"message", problem}});
+    }
+    if (options.content.reconstructions.empty()) {
+        result.ended = "no reconstruction could be read";
+        log.write({{"kind", "end"}, {"reason", result.ended}});
+        return result;
+    }
+    XrInstance instance = XR_NULL_HANDLE;
+    std::unique_ptr<GlxPlatform> platform;
+    std::unique_ptr<render::Renderer> renderer;
+    EyeTarget target;
+    try {
+        platform = std::make_unique<GlxPlatform>();
+        const bool fb_passthrough = offered(XR_FB_PASSTHROUGH_EXTENSION_NAME);
+        std::vector<const char*> extensions = {XR_KHR_OPENGL_ENABLE_EXTENSION_NAME};
+        if (fb_passthrough) extensions.push_back(XR_FB_PASSTHROUGH_EXTENSION_NAME);
+        XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
+        std::strcpy(info.applicationInfo.applicationName, "mrcompare-xr");
+        std::strcpy(info.applicationInfo.engineName, "MR-Compare");
+        info.applicationInfo.apiVersion = XR_MAKE_VERSION(1, 0, 0);  // the 1.0.20 loader refuses 1.1
+        info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+        info.enabledExtensionNames = extensions.data();
+        check(instance, xrCreateInstance(&info, &instance), "xrCreateInstance (is an OpenXR runtime active?)");
+        XrSystemGetInfo system_info{XR_TYPE_SYSTEM_GET_INFO};
+        system_info.formFactor = XR_FORM_FACTOR_HEAD_MOUNTED_DISPLAY;
+        XrSystemId system = XR_NULL_SYSTEM_ID;
+        check(instance, xrGetSystem(instance, &system_info, &system), "xrGetSystem (is the headset connected?)");
+        uint32_t count = 0;
+        std::vector<XrEnvironmentBlendMode> modes(8);
+        check(instance, xrEnumerateEnvironmentBlendModes(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 8, &count, modes.data()),
+              "xrEnumerateEnvironmentBlendModes");
+        modes.resize(count);
+        const bool alpha_blend = std::find(modes.begin(), modes.end(), XR_ENVIRONMENT_BLEND_MODE_ALPHA_BLEND) != modes.end();
+        const XrEnvironmentBlendMode blend =
+            !fb_passthrough && alpha_blend ? XR_ENVIRONMENT_BLEND_MODE_ALPHA_BLEND : XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
+        const bool stand_in = !fb_passthrough && !alpha_blend;
+        result.composition = fb_passthrough ? "XR_FB_passthrough" : alpha_blend ? "ALPHA_BLEND" : "scan stand-in";
+        if (stand_in) {
+            const std::string line = options.content.scan.empty()
+                                         ? "this runtime has no passthrough and no scan was given: the room is not shown"
+                                         : "this runtime has no passthrough: the scan stands in for the room";
+            std::cout << "mrcompare-xr: " << line << "\n";
+            log.write({{"kind", "problem"}, {"message", line}});
+        }
+        std::array<XrViewConfigurationView, 2> config{{{XR_TYPE_VIEW_CONFIGURATION_VIEW}, {XR_TYPE_VIEW_CONFIGURATION_VIEW}}};
+        check(instance, xrEnumerateViewConfigurationViews(instance, system, XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO, 2, &count, config.data()),
+              "xrEnumerateViewConfigurationViews");
+        XrGraphicsRequirementsOpenGLKHR requirements{XR_TYPE_GRAPHICS_REQUIREMENTS_OPENGL_KHR};
+        check(instance, function<PFN_xrGetOpenGLGraphicsRequirementsKHR>(instance, "xrGetOpenGLGraphicsRequirementsKHR")(instance, system, &requirements),
+              "xrGetOpenGLGraphicsRequirementsKHR");
+        if (XR_MAKE_VERSION(4, 5, 0) < requirements.minApiVersionSupported)
+            throw XrFailure("the runtime needs a newer OpenGL than 4.5", XR_ERROR_GRAPHICS_DEVICE_INVALID);
+        const XrGraphicsBindingOpenGLXlibKHR binding = platform->binding();
+        XrSessionCreateInfo session_info{XR_TYPE_SESSION_CREATE_INFO};
+        session_info.next = &binding;
+        session_info.systemId = system;
+        XrSession session = XR_NULL_HANDLE;
+        check(instance, xrCreateSession(instance, &session_info, &session), "xrCreateSession");
+        // STAGE is the scan's frame (a Quest scan is taken in it); LOCAL where a runtime has no stage.
+        XrReferenceSpaceCreateInfo space_info{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
+        space_info.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_STAGE;
+        space_info.poseInReferenceSpace.orientation.w = 1.f;
+        XrSpace world = XR_NULL_HANDLE;
+        if (XR_FAILED(xrCreateReferenceSpace(session, &space_info, &world))) {
+            space_info.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_LOCAL;
+            check(instance, xrCreateReferenceSpace(session, &space_info, &world), "xrCreateReferenceSpace");
+        }
+        Actions actions = makeActions(instance);
+        XrSessionActionSetsAttachInfo attach{XR_TYPE_SESSION_ACTION_SETS_ATTACH_INFO};
+        attach.countActionSets = 1;
+        attach.actionSets = &actions.set;
+        check(instance, xrAttachSessionActionSets(session, &attach), "xrAttachSessionActionSets");
+        XrActionSpaceCreateInfo action_space{XR_TYPE_ACTION_SPACE_CREATE_INFO};
+        action_space.action = actions.slider_pose;
+        action_space.poseInActionSpace.orientation.w = 1.f;
+        check(instance, xrCreateActionSpace(session, &action_space, &actions.slider_space), "xrCreateActionSpace");
+
+        XrPassthroughLayerFB passthrough_layer = XR_NULL_HANDLE;
+        if (fb_passthrough) {
+            XrPassthroughCreateInfoFB p{XR_TYPE_PASSTHROUGH_CREATE_INFO_FB};
+            p.flags = XR_PASSTHROUGH_IS_RUNNING_AT_CREATION_BIT_FB;
+            XrPassthroughFB passthrough = XR_NULL_HANDLE;
+            check(instance, function<PFN_xrCreatePassthroughFB>(instance, "xrCreatePassthroughFB")(session, &p, &passthrough), "xrCreatePassthroughFB");
+            XrPassthroughLayerCreateInfoFB l{XR_TYPE_PASSTHROUGH_LAYER_CREATE_INFO_FB};
+            l.passthrough = passthrough;
+            l.flags = XR_PASSTHROUGH_IS_RUNNING_AT_CREATION_BIT_FB;
+            l.purpose = XR_PASSTHROUGH_LAYER_PURPOSE_RECONSTRUCTION_FB;
+            check(instance, function<PFN_xrCreatePassthroughLayerFB>(instance, "xrCreatePassthroughLayerFB")(session, &l, &passthrough_layer),
+                  "xrCreatePassthroughLayerFB");
+        }
+
+        // Content, uploaded once; switching shows another object.
+        renderer = std::make_unique<render::Renderer>();
+        std::vector<render::ObjectId> objects;
+        for (const ContentItem& item : options.content.reconstructions) {
+            const render::ObjectId id = std::visit([&](const auto& data) { return renderer->upload(data); }, item.data);
+            renderer->setModelTransform(id, item.model_to_stage);
+            renderer->setVisible(id, objects.empty());
+            objects.push_back(id);
+        }
+        std::optional<render::ObjectId> scan_object;
+        if (stand_in && !options.content.scan.empty()) {
+            scan_object = std::visit([&](const auto& data) { return renderer->upload(data); }, options.content.scan[0].data);
+            renderer->setLayer(*scan_object, render::Layer::Revealed);
+        }
+        std::size_t current = 0;
+        Slider slider;
+        const int eye_width = static_cast<int>(config[0].recommendedImageRectWidth);
+        const int eye_height = static_cast<int>(config[0].recommendedImageRectHeight);
+        target = makeEyeTarget(instance, session, eye_width, eye_height);
+        log.write({{"kind", "session"}, {"composition", result.composition}, {"eye_size", {eye_width, eye_height}},
+                   {"reconstructions", [&] {
+                        nlohmann::json list = nlohmann::json::array();
+                        for (const auto& r : options.content.reconstructions) list.push_back(r.path);
+                        return list;
+                    }()}});
+        std::cout << "Showing " << options.content.reconstructions[0].name << " (" << result.composition
+                  << "); the left controller moves the slider, X inverts, Y changes the mode, A / B switch reconstructions.\n"
+                  << std::flush;
+
+        bool running = false, done = false;
+        auto last_frame = std::chrono::steady_clock::now();
+        auto last_pose_log = last_frame - std::chrono::seconds(1);
+        while (!done) {
+            XrEventDataBuffer event{XR_TYPE_EVENT_DATA_BUFFER};
+            while (xrPollEvent(instance, &event) == XR_SUCCESS) {
+                if (event.type == XR_TYPE_EVENT_DATA_SESSION_STATE_CHANGED) {
+                    const auto state = reinterpret_cast<XrEventDataSessionStateChanged*>(&event)->state;
+                    log.write({{"kind", "state"}, {"state", static_cast<int>(state)}});
+                    if (state == XR_SESSION_STATE_READY) {
+                        XrSessionBeginInfo begin{XR_TYPE_SESSION_BEGIN_INFO};
+                        begin.primaryViewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
+                        check(instance, xrBeginSession(session, &begin), "xrBeginSession");
+                        running = true;
+                    } else if (state == XR_SESSION_STATE_STOPPING) {
+                        check(instance, xrEndSession(session), "xrEndSession");
+                        running = false;
+                    } else if (state == XR_SESSION_STATE_EXITING) {
+                        done = true;
+                        result.ended = "the user left";
+                    } else if (state == XR_SESSION_STATE_LOSS_PENDING) {
+                        done = true;
+                        result.ended = "the runtime lost the session (headset disconnected?)";
+                    }
+                } else if (event.type == XR_TYPE_EVENT_DATA_INSTANCE_LOSS_PENDING) {
+                    done = true;
+                    result.ended = "the OpenXR runtime is going away";
+                }
+                event = {XR_TYPE_EVENT_DATA_BUFFER};
+            }
+            if (!running || done) continue;
+            XrFrameState frame{XR_TYPE_FRAME_STATE};
+            const XrResult waited = xrWaitFrame(session, nullptr, &frame);
+            if (waited == XR_ERROR_SESSION_LOST || waited == XR_SESSION_LOSS_PENDING) continue;  // the event says so next
+            check(instance, waited, "xrWaitFrame");
+            check(instance, xrBeginFrame(session, nullptr), "xrBeginFrame");
+            const auto now = std::chrono::steady_clock::now();
+            const double dt = std::min(0.1, std::chrono::duration<double>(now - last_frame).count());
+            last_frame = now;
+
+            // Input: the slider hand, its stick and buttons; A / B step through the reconstructions.
+            XrActiveActionSet active{actions.set, XR_NULL_PATH};
+            XrActionsSyncInfo sync{XR_TYPE_ACTIONS_SYNC_INFO};
+            sync.countActiveActionSets = 1;
+            sync.activeActionSets = &active;
+            const bool focused = xrSyncActions(session, &sync) == XR_SUCCESS;
+            XrViewLocateInfo locate{XR_TYPE_VIEW_LOCATE_INFO};
+            locate.viewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
+            locate.displayTime = frame.predictedDisplayTime;
+            locate.space = world;
+            XrViewState view_state{XR_TYPE_VIEW_STATE};
+            std::array<XrView, 2> views{{{XR_TYPE_VIEW}, {XR_TYPE_VIEW}}};
+            check(instance, xrLocateViews(session, &locate, &view_state, 2, &count, views.data()), "xrLocateViews");
+            SliderInput input;
+            input.dt_s = dt;
+            input.head_in_stage = 0.5 * (isometry(views[0].pose).translation() + isometry(views[1].pose).translation());
+            XrSpaceLocation hand{XR_TYPE_SPACE_LOCATION};
+            if (XR_SUCCEEDED(xrLocateSpace(actions.slider_space, world, frame.predictedDisplayTime, &hand)) &&
+                (hand.locationFlags & XR_SPACE_LOCATION_POSITION_VALID_BIT)) {
+                input.hand_tracked = true;
+                input.hand_in_stage = isometry(hand.pose);
+            }
+            if (focused) {
+                XrActionStateGetInfo get{XR_TYPE_ACTION_STATE_GET_INFO};
+                get.action = actions.stick;
+                XrActionStateVector2f stick{XR_TYPE_ACTION_STATE_VECTOR2F};
+                if (XR_SUCCEEDED(xrGetActionStateVector2f(session, &get, &stick)) && stick.isActive) input.stick_y = stick.currentState.y;
+                input.invert_pressed = pressed(session, actions.invert, actions.invert_was);
+                input.mode_pressed = pressed(session, actions.mode, actions.mode_was);
+                const bool next = pressed(session, actions.next, actions.next_was);
+                const bool previous = pressed(session, actions.previous, actions.previous_was);
+                if (next || previous) {
+                    const std::size_t n = objects.size();
+                    current = next ? (current + 1) % n : (current + n - 1) % n;
+                    for (std::size_t i = 0; i < n; ++i) renderer->setVisible(objects[i], i == current);
+                    log.write({{"kind", "switch"}, {"reconstruction", options.content.reconstructions[current].path}, {"index", current}});
+                }
+            }
+            const SliderMode mode_before = slider.mode;
+            const bool inverted_before = slider.inverted;
+            slider.update(input);
+            if (slider.mode != mode_before || slider.inverted != inverted_before)
+                log.write({{"kind", "slider"}, {"mode", sliderModeName(slider.mode)}, {"inverted", slider.inverted}});
+            if (slider.shape_changed) {
+                if (auto mask = slider.mask()) renderer->setMaskLayer(*mask);
+                else renderer->clearMaskLayer();
+                slider.shape_changed = false;
+                const render::Layer layer = slider.reconstructionOnRevealedLayer() ? render::Layer::Revealed : render::Layer::Reconstruction;
+                for (std::size_t i = 0; i < objects.size(); ++i) {
+                    renderer->setLayer(objects[i], layer);
+                    renderer->setVisible(objects[i], i == current && slider.reconstructionVisible());
+                }
+            } else if (slider.hasMask()) {
+                renderer->setMaskPose(slider.pose.matrix());
+            }
+
+            std::vector<const XrCompositionLayerBaseHeader*> layers;
+            XrCompositionLayerPassthroughFB pt{XR_TYPE_COMPOSITION_LAYER_PASSTHROUGH_FB};
+            XrCompositionLayerProjection projection{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
+            std::array<XrCompositionLayerProjectionView, 2> projection_views{};
+            const auto render_start = std::chrono::steady_clock::now();
+            if (frame.shouldRender) {
+                uint32_t index = 0;
+                check(instance, xrAcquireSwapchainImage(target.swapchain, nullptr, &index), "xrAcquireSwapchainImage");
+                XrSwapchainImageWaitInfo wait{XR_TYPE_SWAPCHAIN_IMAGE_WAIT_INFO};
+                wait.timeout = XR_INFINITE_DURATION;
+                check(instance, xrWaitSwapchainImage(target.swapchain, &wait), "xrWaitSwapchainImage");
+                glBindFramebuffer(GL_FRAMEBUFFER, target.fbo);
+                glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, target.images[index].image, 0);
+                glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, target.depth, 0);
+                glDisable(GL_FRAMEBUFFER_SRGB);  // the renderer's values are sRGB-encoded already: store them as they are
+                glViewport(0, 0, 2 * eye_width, eye_height);
+                glClearColor(0.f, 0.f, 0.f, stand_in ? 1.f : 0.f);  // transparent where the room shows through
+                glClearDepth(1.0);
+                glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+                std::array<render::View, 2> render_views;
+                for (int eye : {0, 1}) {
+                    const XrFovf& f = views[eye].fov;
+                    render_views[eye].view = isometry(views[eye].pose).inverse().matrix();
+                    render_views[eye].projection = render::perspectiveFromFov(f.angleLeft, f.angleRight, f.angleDown, f.angleUp, 0.05, 100.0);
+                    render_views[eye].viewport = {eye * eye_width, 0, eye_width, eye_height};
+                    projection_views[eye] = {XR_TYPE_COMPOSITION_LAYER_PROJECTION_VIEW};
+                    projection_views[eye].pose = views[eye].pose;
+                    projection_views[eye].fov = views[eye].fov;
+                    projection_views[eye].subImage.swapchain = target.swapchain;
+                    projection_views[eye].subImage.imageRect = {{eye * eye_width, 0}, {eye_width, eye_height}};
+                }
+                renderer->render(render_views);
+                glBindFramebuffer(GL_FRAMEBUFFER, 0);
+                check(instance, xrReleaseSwapchainImage(target.swapchain, nullptr), "xrReleaseSwapchainImage");
+                projection.space = world;
+                projection.viewCount = 2;
+                projection.views = projection_views.data();
+                projection.layerFlags = XR_COMPOSITION_LAYER_BLEND_TEXTURE_SOURCE_ALPHA_BIT;  // the renderer writes premultiplied alpha
+                if (passthrough_layer) {
+                    pt.layerHandle = passthrough_layer;
+                    layers.push_back(reinterpret_cast<XrCompositionLayerBaseHeader*>(&pt));
+                }
+                layers.push_back(reinterpret_cast<XrCompositionLayerBaseHeader*>(&projection));
+            }
+            const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - render_start).count();
+            XrFrameEndInfo end{XR_TYPE_FRAME_END_INFO};
+            end.displayTime = frame.predictedDisplayTime;
+            end.environmentBlendMode = blend;
+            end.layerCount = static_cast<uint32_t>(layers.size());
+            end.layers = layers.data();
+            const XrResult ended = xrEndFrame(session, &end);
+            if (ended == XR_ERROR_SESSION_LOST) continue;
+            check(instance, ended, "xrEndFrame");
+            ++result.frames;
+            if (now - last_pose_log >= std::chrono::milliseconds(100)) {
+                last_pose_log = now;
+                log.write({{"kind", "pose"},
+                           {"frame", result.frames - 1},
+                           {"display_time_ns", frame.predictedDisplayTime},
+                           {"eyes", {poseJson(isometry(views[0].pose)), poseJson(isometry(views[1].pose))}},
+                           {"fov", {{views[0].fov.angleLeft, views[0].fov.angleRight, views[0].fov.angleDown, views[0].fov.angleUp},
+                                    {views[1].fov.angleLeft, views[1].fov.angleRight, views[1].fov.angleDown, views[1].fov.angleUp}}},
+                           {"left_hand", input.hand_tracked ? poseJson(input.hand_in_stage) : nlohmann::json(nullptr)},
+                           {"slider", {{"mode", sliderModeName(slider.mode)}, {"inverted", slider.inverted}, {"radius_m", slider.radius_m},
+                                       {"opacity", slider.opacity}, {"pose", poseJson(slider.pose)}}},
+                           {"reconstruction", current},
+                           {"render_ms", render_ms},
+                           {"frame_interval_ms", dt * 1000.0}});
+            }
+        }
+        result.ok = result.ended == "the user left";
+    } catch (const std::exception& e) {
+        result.ended = e.what();
+    }
+    if (target.fbo) {
+        glDeleteFramebuffers(1, &target.fbo);
+        glDeleteTextures(1, &target.depth);
+    }
+    renderer.reset();
+    if (instance) xrDestroyInstance(instance);  // and the session, spaces and swapchains with it
+    platform.reset();
+    log.write({{"kind", "end"}, {"reason", result.ended}, {"frames", result.frames}});
+    return result;
+}
+
+}  // namespace mrc::xr

@@ -1,0 +1,31 @@
+// The headset mode's program (hello_xr's "program" part): instance -> system -> session ->
+// swapchains -> frame loop, showing the registered reconstructions over the room with the 3D
+// Slider. The runtime decides the composition:
+//  (a) XR_FB_passthrough under a projection layer with BLEND_TEXTURE_SOURCE_ALPHA (Meta Link),
+//  (b) the ALPHA_BLEND environment blend (WiVRn, Monado),
+//  (c) neither (SteamVR): OPAQUE, with the scan drawn as a stand-in for the room (said on stdout
+//      and in the log).
+#pragma once
+
+#include "content.h"
+
+#include <filesystem>
+#include <string>
+
+namespace mrc::xr {
+
+struct HeadsetOptions {
+    Content content;
+    std::filesystem::path log;  // the session log (JSON Lines); empty = none
+};
+
+struct HeadsetResult {
+    bool ok = false;
+    std::string composition;  // "XR_FB_passthrough", "ALPHA_BLEND" or "scan stand-in"
+    unsigned long long frames = 0;
+    std::string ended;        // why the session ended ("the user left", "the runtime lost the session", ...)
+};
+
+HeadsetResult runHeadsetSession(HeadsetOptions options);
+
+}  // namespace mrc::xr
