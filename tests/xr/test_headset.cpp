@@ -264,8 +264,9 @@ TEST(Headset, ASessionRaisesNoErrorInTheKhronosValidationLayer) {
     xr::HeadsetOptions options;
     options.content = xr::loadContent({s.reconstruction}, s.transform, s.scan);
     testing::internal::CaptureStdout();
+    testing::internal::CaptureStderr();
     const auto result = xr::runHeadsetSession(std::move(options));
-    const std::string out = testing::internal::GetCapturedStdout();
+    const std::string out = testing::internal::GetCapturedStdout() + testing::internal::GetCapturedStderr();
     EXPECT_TRUE(result.ok) << result.ended;
     // The layer announces itself when the loader puts it in: proof that it watched.
     EXPECT_NE(out.find("Core Validation output type: text"), std::string::npos) << out;
