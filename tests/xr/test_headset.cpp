@@ -276,3 +276,150 @@ TEST(Headset, ASessionRaisesNoErrorInTheKhronosValidationLayer) {
         EXPECT_EQ(log.find("VALID_ERROR"), std::string::npos) << log.substr(0, 4000);
     }
 }
+
+namespace {
+
+// The same state the session's slider reaches, for the references: presses replayed in order.
+struct Press {
+    bool mode = false, invert = false;
+};
+
+// Renders what the session should show for a slider state and a reconstruction, composed over
+// the simulator's real world as its compositor does (linear light).
+cv::Mat expectedView(const std::vector<const AssetData*>& reconstructions, std::size_t current, const Eigen::Matrix4d& placement,
+                     const AssetData& world, const xr::Slider& slider, const render::View& view, int w, int h) {
+    render::Renderer renderer;
+    const render::ObjectId r = std::visit([&](const auto& d) { return renderer.upload(d); }, *reconstructions[current]);
+    renderer.setModelTransform(r, placement);
+    if (slider.reconstructionOnRevealedLayer()) renderer.setLayer(r, render::Layer::Revealed);
+    renderer.setVisible(r, slider.reconstructionVisible());
+    if (auto mask = slider.mask()) renderer.setMaskLayer(*mask);
+    const render::RenderImage ref = renderer.renderToImage(view);
+    render::Renderer world_renderer;
+    std::visit([&](const auto& d) { world_renderer.upload(d); }, world);
+    const render::RenderImage room = world_renderer.renderToImage(view, Eigen::Vector3f(0.18f, 0.18f, 0.2f));
+    cv::Mat out(h, w, CV_8UC3);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const std::uint8_t* p = ref.pixel(x, y);
+            const std::uint8_t* q = room.pixel(x, y);
+            const double a = p[3] / 255.0;
+            cv::Vec3b& o = out.at<cv::Vec3b>(y, x);
+            for (int k = 0; k < 3; ++k)
+                o[2 - k] = static_cast<uchar>(std::lround(encode(decode(p[k] / 255.0) + (1 - a) * decode(q[k] / 255.0))));
+        }
+    return out;
+}
+
+double psnr(const cv::Mat& a, const cv::Mat& b) {
+    double se = 0;
+    for (int y = 0; y < a.rows; ++y)
+        for (int x = 0; x < a.cols; ++x)
+            for (int c = 0; c < 3; ++c) {
+                const double d = double(a.at<cv::Vec3b>(y, x)[c]) - double(b.at<cv::Vec3b>(y, x)[c]);
+                se += d * d;
+            }
+    const double mse = se / (3.0 * a.rows * a.cols);
+    return mse <= 0 ? 99.0 : 10 * std::log10(255.0 * 255.0 / mse);
+}
+
+}  // namespace
+
+TEST(Headset, EveryModeAndEveryReconstructionLooksAsTheRendererDrawsIt) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
+    const Sample& s = demoSample();
+    // A second reconstruction of the same room (another seed), and the scan's points as a third.
+    sample::SampleSceneParams other;
+    other.seed = 11;
+    const auto second = sample::writeSampleScene(sample::generateSampleScene(other), (kTmp / "sample-11").string()).reconstruction;
+    SimulatorEnvironment env;
+    env.profile = "quest-link";
+    env.eye_size = "160x176";
+    env.world = s.scan;
+    env.dir = kTmp / "modes";
+    // Y (left) steps the mode, X (left) inverts or switches, A (right) the next reconstruction.
+    env.script_json = R"({
+      "keyframes": [{"frame": 0, "head": {"position": [2.0, 1.6, 2.8]}, "left": {"grip": {"position": [1.8, 1.4, 1.9]}}},
+        {"frame": 3, "left": {"buttons": ["y"]}}, {"frame": 4, "left": {"buttons": []}},
+        {"frame": 7, "left": {"buttons": ["y"]}}, {"frame": 8, "left": {"buttons": []}},
+        {"frame": 11, "left": {"buttons": ["x"]}}, {"frame": 12, "left": {"buttons": []}},
+        {"frame": 15, "left": {"buttons": ["y"]}}, {"frame": 16, "left": {"buttons": []}},
+        {"frame": 19, "right": {"buttons": ["a"]}}, {"frame": 20, "right": {"buttons": []}},
+        {"frame": 23, "right": {"buttons": ["a"]}}, {"frame": 24, "right": {"buttons": []}}],
+      "events": [{"frame": 28, "type": "request_exit"}],
+      "capture": [2, 6, 10, 14, 18, 22, 26]})";
+    env.apply();
+    xr::HeadsetOptions options;
+    options.content = xr::loadContent({s.reconstruction, second, s.scan}, s.transform, s.scan);
+    options.log = env.dir / "session.jsonl";
+    ASSERT_EQ(options.content.reconstructions.size(), 3u);
+    const auto result = xr::runHeadsetSession(std::move(options));
+    ASSERT_TRUE(result.ok) << result.ended;
+
+    std::ifstream log(env.dir / "session.jsonl");
+    nlohmann::json pose_line;
+    std::vector<std::string> switches, modes;
+    for (std::string line; std::getline(log, line);) {
+        const auto j = nlohmann::json::parse(line);
+        if (j["kind"] == "pose" && pose_line.is_null()) pose_line = j;
+        if (j["kind"] == "switch") switches.push_back(j["reconstruction"]);
+        if (j["kind"] == "slider") modes.push_back(j["mode"].get<std::string>() + (j["inverted"].get<bool>() ? "+inverted" : ""));
+    }
+    EXPECT_EQ(switches, (std::vector<std::string>{second, s.scan}));
+    EXPECT_EQ(modes, (std::vector<std::string>{"mini-window", "interchange", "interchange+inverted", "opacity+inverted"}));
+
+    render::HeadlessGlContext gl;
+    const auto a = io::loadIntoWorld(s.reconstruction), b = io::loadIntoWorld(second), c = io::loadIntoWorld(s.scan);
+    const std::vector<const AssetData*> recons = {&a.data, &b.data, &c.data};
+    const Eigen::Matrix4d placement = registration::readTransformFile(s.transform).matrix();
+    // The slider's state at each capture, replayed: (frame, presses before it, reconstruction).
+    struct Step {
+        int frame;
+        Press press;
+        std::size_t reconstruction;
+        const char* what;
+    };
+    const std::vector<Step> steps = {{2, {}, 0, "hemisphere"},          {6, {true, false}, 0, "mini-window"},
+                                     {10, {true, false}, 0, "interchange: the reconstruction"},
+                                     {14, {false, true}, 0, "interchange: the room"}, {18, {true, false}, 0, "opacity 0.5"},
+                                     {22, {}, 1, "opacity, the second reconstruction"}, {26, {}, 2, "opacity, the scan as a third"}};
+    xr::Slider slider;
+    xr::SliderInput input;
+    input.hand_tracked = true;
+    input.hand_in_stage.translation() = Eigen::Vector3d(1.8, 1.4, 1.9);
+    input.head_in_stage = Eigen::Vector3d(2.0, 1.6, 2.8);
+    std::vector<cv::Mat> captured, wanted;
+    for (const Step& step : steps) {
+        input.mode_pressed = step.press.mode;
+        input.invert_pressed = step.press.invert;
+        slider.update(input);
+        for (int eye : {0, 1}) {
+            render::View view;
+            const auto& e = pose_line["eyes"][eye];
+            Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+            pose.linear() = Eigen::Quaterniond(e["orientation"][3], e["orientation"][0], e["orientation"][1], e["orientation"][2]).toRotationMatrix();
+            pose.translation() = Eigen::Vector3d(e["position"][0], e["position"][1], e["position"][2]);
+            const auto& f = pose_line["fov"][eye];
+            view.view = pose.inverse().matrix();
+            view.projection = render::perspectiveFromFov(f[0], f[1], f[2], f[3], 0.05, 100.0);
+            view.viewport = {0, 0, 160, 176};
+            const cv::Mat want = expectedView(recons, step.reconstruction, placement, c.data, slider, view, 160, 176);
+            const cv::Mat got = cv::imread(env.capture(step.frame, eye).string(), cv::IMREAD_COLOR);
+            ASSERT_FALSE(got.empty()) << step.what;
+            const double p = psnr(got, want);
+            std::printf("%-40s %s eye: %.1f dB\n", step.what, eye ? "right" : "left", p);
+            EXPECT_GE(p, 35.0) << step.what << (eye ? ", right eye" : ", left eye");
+            if (eye == 0) {
+                captured.push_back(got);
+                wanted.push_back(want);
+            }
+        }
+    }
+    // Each step shows something else: its capture matches its own reference clearly better than
+    // the step before's (so a mode or switch that did nothing would fail).
+    for (std::size_t i = 1; i < captured.size(); ++i) {
+        const double own = psnr(captured[i], wanted[i]), before = psnr(captured[i], wanted[i - 1]);
+        EXPECT_GT(own - before, 3.0) << steps[i].what << ": " << own << " dB against its reference, " << before << " against "
+                                     << steps[i - 1].what << "'s";
+    }
+}

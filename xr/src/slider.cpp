@@ -54,7 +54,7 @@ std::optional<render::MaskLayer> Slider::mask() const {
     switch (mode) {
     case SliderMode::Interchange: return std::nullopt;
     case SliderMode::Hemisphere: layer.mesh = render::hemisphereMesh(radius_m); break;
-    case SliderMode::MiniWindow: layer.mesh = render::planeMesh(radius_m * 0.5); break;
+    case SliderMode::MiniWindow: layer.mesh = render::planeMesh(radius_m * 0.75); break;
     case SliderMode::Opacity:
         // α = 1 − λ inside: out = reconstruction · λ + room · (1 − λ).
         layer.mesh = render::boxMesh(Eigen::Vector3d::Constant(50.0));
