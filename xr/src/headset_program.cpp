@@ -462,7 +462,9 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                            {"slider", {{"mode", sliderModeName(slider.mode)}, {"inverted", slider.inverted}, {"radius_m", slider.radius_m},
                                        {"opacity", slider.opacity}, {"pose", poseJson(slider.pose)}}},
                            {"reconstruction", current},
-                           {"render_ms", render_ms},
+                           {"render_ms", render_ms},  // CPU time to draw both eyes (GL submission; finished at release)
+                           {"sort_ms", renderer->lastFrame().sort_ms},
+                           {"splats_drawn", renderer->lastFrame().splats_drawn},
                            {"frame_interval_ms", dt * 1000.0}});
             }
         }
