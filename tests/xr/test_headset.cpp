@@ -10,6 +10,7 @@
 #include "slider.h"
 
 #include "mrc/io/world_import.h"
+#include "mrc/model/scene.h"
 #include "mrc/registration/result_export.h"
 #include "mrc/render/camera.h"
 #include "mrc/render/gl_context.h"
@@ -421,5 +422,37 @@ TEST(Headset, EveryModeAndEveryReconstructionLooksAsTheRendererDrawsIt) {
         const double own = psnr(captured[i], wanted[i]), before = psnr(captured[i], wanted[i - 1]);
         EXPECT_GT(own - before, 3.0) << steps[i].what << ": " << own << " dB against its reference, " << before << " against "
                                      << steps[i - 1].what << "'s";
+    }
+}
+
+TEST(Headset, AStudioProjectBringsItsReconstructionsPlacedRelativeToTheScan) {
+    const Sample& s = demoSample();
+    const Transform truth = registration::readTransformFile(s.transform);
+    // As the studio saves it after registering: the scan moved a little in the studio's world (its
+    // placement), the reconstruction registered onto it (placement = scan placement · truth).
+    const Transform scan_placement = Transform::fromQuaternionTranslation(Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY())),
+                                                                          Eigen::Vector3d(1, 0, -2));
+    const Transform recon_placement = Transform::fromMatrix(scan_placement.matrix() * truth.matrix());
+    nlohmann::json project = {{"schema", "mrcompare.project/1"},
+                              {"assets",
+                               {{{"path", "/moved/away/reconstruction.ply"}, {"relative_path", "sample/reconstruction.ply"},
+                                 {"placement", mrc::toJson(recon_placement)}, {"import_options", nlohmann::json::object()}},
+                                {{"path", s.scan}, {"placement", mrc::toJson(scan_placement)}}}},
+                              {"runs", {{{"id", 1}, {"source", 0}, {"target", 1}}}},
+                              {"selected_run", 0}};
+    const auto path = kTmp / "room.mrcproj";
+    std::ofstream(path) << project.dump(2);
+    const xr::Content content = xr::loadProjectContent(path.string());
+    ASSERT_TRUE(content.problems.empty()) << content.problems[0];
+    ASSERT_EQ(content.reconstructions.size(), 1u);
+    ASSERT_EQ(content.scan.size(), 1u);
+    EXPECT_TRUE(content.reconstructions[0].model_to_stage.isApprox(truth.matrix(), 1e-9)) << "STAGE is the scan's frame";
+    EXPECT_TRUE(content.scan[0].model_to_stage.isApprox(Eigen::Matrix4d::Identity(), 1e-9));
+    std::ofstream(kTmp / "broken.mrcproj") << R"({"schema": "mrcompare.project/1", "assets": [)";
+    try {
+        xr::loadProjectContent((kTmp / "broken.mrcproj").string());
+        ADD_FAILURE() << "a truncated project was read";
+    } catch (const std::exception& e) {
+        EXPECT_NE(std::string(e.what()).find("broken.mrcproj"), std::string::npos) << e.what();
     }
 }

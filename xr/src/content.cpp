@@ -1,9 +1,15 @@
 #include "content.h"
 
+#include "mrc/io/load.h"
 #include "mrc/io/world_import.h"
+#include "mrc/model/apply_transform.h"
 #include "mrc/registration/result_export.h"
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
+#include <fstream>
+#include <stdexcept>
 
 namespace mrc::xr {
 
@@ -32,6 +38,59 @@ Content loadContent(const std::vector<std::string>& reconstructions, const std::
         } catch (const std::exception& e) {
             content.problems.push_back(std::string("the scan is left out: ") + e.what());
         }
+    }
+    return content;
+}
+
+Content loadProjectContent(const std::string& project_path) {
+    std::ifstream in(project_path);
+    if (!in) throw std::runtime_error(project_path + ": cannot open the project");
+    const nlohmann::json project = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    if (project.is_discarded() || !project.is_object() || project.value("schema", "") != "mrcompare.project/1")
+        throw std::runtime_error(project_path + ": not an MR-Compare project (schema mrcompare.project/1)");
+    const auto& assets = project.value("assets", nlohmann::json::array());
+    const auto& runs = project.value("runs", nlohmann::json::array());
+    // The scan: the selected run's target, else the last run's.
+    int scan_index = -1;
+    if (runs.is_array() && !runs.empty()) {
+        const auto selected = project.value("selected_run", nlohmann::json());
+        nlohmann::json run = runs.back();
+        if (selected.is_number_integer() && selected.get<int>() >= 0 && selected.get<std::size_t>() < runs.size()) run = runs[selected.get<std::size_t>()];
+        scan_index = run.value("target", -1);
+    }
+    const std::filesystem::path folder = std::filesystem::absolute(project_path).parent_path();
+    Content content;
+    Eigen::Matrix4d stage_from_world = Eigen::Matrix4d::Identity();
+    std::vector<std::pair<int, ContentItem>> loaded;
+    for (std::size_t i = 0; i < assets.size(); ++i) {
+        const auto& a = assets[i];
+        std::string path = a.value("path", "");
+        try {
+            if (a.contains("relative_path") && a["relative_path"].is_string()) {
+                const auto relative = folder / a["relative_path"].get<std::string>();
+                if (std::filesystem::exists(relative)) path = relative.string();
+            }
+            io::LoadOptions options;
+            for (const auto& [name, v] : a.value("import_options", nlohmann::json::object()).items()) {
+                if (v.is_boolean()) options.options.set(name, v.get<bool>());
+                else if (v.is_number_integer()) options.options.set(name, v.get<std::int64_t>());
+                else if (v.is_number()) options.options.set(name, v.get<double>());
+                else if (v.is_string()) options.options.set(name, v.get<std::string>());
+            }
+            // As the studio read it: the file's own numbers, then its import transform, then its placement.
+            io::LoadResult result = io::load(path, options);
+            if (a.contains("import_transform")) applyTransform(result.data, transformFromJson(a["import_transform"]));
+            const Transform placement = a.contains("placement") ? transformFromJson(a["placement"]) : Transform();
+            ContentItem item{std::filesystem::path(path).filename().string(), path, std::move(result.data), placement.matrix()};
+            if (static_cast<int>(i) == scan_index) stage_from_world = placement.inverse().matrix();
+            loaded.emplace_back(static_cast<int>(i), std::move(item));
+        } catch (const std::exception& e) {
+            content.problems.push_back(std::string("left out: ") + e.what());
+        }
+    }
+    for (auto& [index, item] : loaded) {
+        item.model_to_stage = stage_from_world * item.model_to_stage;  // STAGE is the scan's frame
+        (index == scan_index ? content.scan : content.reconstructions).push_back(std::move(item));
     }
     return content;
 }

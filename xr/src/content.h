@@ -29,4 +29,10 @@ struct Content {
 // studio's export writes), applied to every reconstruction; empty = they are in the scan's frame.
 Content loadContent(const std::vector<std::string>& reconstructions, const std::string& transform_path, const std::string& scan);
 
+// A studio project (docs/project-file.md): the scan is the target of the selected registration run
+// (else of the last run); every other asset is a reconstruction, placed where the studio shows it,
+// relative to the scan. Each asset is read as the studio read it (its import options and import
+// transform). Throws std::runtime_error naming the file when it is no project.
+Content loadProjectContent(const std::string& project_path);
+
 }  // namespace mrc::xr

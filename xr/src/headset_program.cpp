@@ -9,17 +9,21 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cstring>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
+#include <thread>
 #include <variant>
 #include <vector>
 
 namespace mrc::xr {
 
 namespace {
+
+std::atomic<bool> g_stop_requested{false};
 
 struct XrFailure : std::runtime_error {
     XrFailure(const std::string& what, XrResult r) : std::runtime_error(what), result(r) {}
@@ -175,8 +179,11 @@ EyeTarget makeEyeTarget(XrInstance instance, XrSession session, int eye_width, i
 
 }  // namespace
 
+void requestHeadsetStop() { g_stop_requested.store(true); }
+
 HeadsetResult runHeadsetSession(HeadsetOptions options) {
     HeadsetResult result;
+    g_stop_requested.store(false);
     SessionLog log(options.log);
     for (const std::string& problem : options.content.problems) {
         std::cerr << "mrcompare-xr: " << problem << "\n";
@@ -330,7 +337,18 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 }
                 event = {XR_TYPE_EVENT_DATA_BUFFER};
             }
-            if (!running || done) continue;
+            if (g_stop_requested.exchange(false)) {
+                log.write({{"kind", "stop"}, {"reason", "asked to stop (signal)"}});
+                if (running) check(instance, xrRequestExitSession(session), "xrRequestExitSession");
+                else {
+                    done = true;
+                    result.ended = "the user left";
+                }
+            }
+            if (!running || done) {
+                if (!done) std::this_thread::sleep_for(std::chrono::milliseconds(10));  // IDLE: the headset is not worn
+                continue;
+            }
             XrFrameState frame{XR_TYPE_FRAME_STATE};
             const XrResult waited = xrWaitFrame(session, nullptr, &frame);
             if (waited == XR_ERROR_SESSION_LOST || waited == XR_SESSION_LOSS_PENDING) continue;  // the event says so next

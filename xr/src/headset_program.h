@@ -28,4 +28,8 @@ struct HeadsetResult {
 
 HeadsetResult runHeadsetSession(HeadsetOptions options);
 
+// Asks a running session to end as the user leaving would (xrRequestExitSession); safe to call
+// from a signal handler (SIGTERM, SIGINT: the studio's Stop, Ctrl+C).
+void requestHeadsetStop();
+
 }  // namespace mrc::xr

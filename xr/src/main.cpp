@@ -10,6 +10,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
     bool json = false, require_headset = false, simulator = false, preview = false;
     std::string profile = "quest-link", world, transform, scan, log;
     std::vector<std::string> reconstructions;
+    std::string project;
     app.add_flag("--json", json, "Report as JSON");
     app.add_flag("--require-headset", require_headset, "Exit with status 1 unless a runtime and a headset are available");
     app.add_flag("--simulator", simulator,
@@ -51,6 +53,9 @@ int main(int argc, char** argv) {
                                      "(default: a built-in room)")
         ->check(CLI::ExistingFile);
     app.add_flag("--preview", preview, "Start a session that shows the room through passthrough, until the runtime ends it");
+    app.add_option("project", project, "A studio project (.mrcproj): its registered reconstructions over the room, "
+                                       "the target of its registration as the scan")
+        ->check(CLI::ExistingFile);
     app.add_option("--reconstruction", reconstructions, "Reconstructions to compare with the room (3DGS, mesh or point cloud); "
                                                          "A and B on the right controller step through them")
         ->check(CLI::ExistingFile);
@@ -65,6 +70,8 @@ int main(int argc, char** argv) {
             throw CLI::ValidationError("--profile and --world", "need --simulator");
         if ((!transform.empty() || !scan.empty()) && reconstructions.empty())
             throw CLI::ValidationError("--transform and --scan", "need --reconstruction");
+        if (!project.empty() && !reconstructions.empty())
+            throw CLI::ValidationError("a project", "brings its reconstructions: give it or --reconstruction, not both");
     } catch (const CLI::CallForHelp&) {
         std::cout << app.help();
         return 0;
@@ -86,23 +93,32 @@ int main(int argc, char** argv) {
         setenv("XR_RUNTIME_JSON", manifest.c_str(), 1);
         setenv("MRC_XR_SIM_PROFILE", profile.c_str(), 1);
         if (!world.empty()) setenv("MRC_XR_SIM_WORLD", std::filesystem::absolute(world).c_str(), 1);
-        preview = reconstructions.empty();
+        preview = reconstructions.empty() && project.empty();
     }
 
     const mrc::xr::RuntimeProbe probe = mrc::xr::probeRuntime();
     if (json) std::cout << mrc::xr::toJson(probe).dump(2) << "\n";
     else std::cout << mrc::xr::toText(probe);
     if (require_headset && !(probe.runtime_available && probe.hmd_available)) return 1;
-    if (!preview && reconstructions.empty()) return 0;
+    const bool comparison = !reconstructions.empty() || !project.empty();
+    if (!preview && !comparison) return 0;
     if (!probe.runtime_available) {
         std::cerr << "mrcompare-xr: no OpenXR runtime is active. Runtimes that work: Meta Quest Link (Windows, with its "
                      "developer passthrough settings on), WiVRn or Monado (Linux), SteamVR (no passthrough); or try "
                      "mrcompare-xr --simulator\n";
         return 1;
     }
-    if (!reconstructions.empty()) {
+    if (comparison) {
+        // The studio's Stop and Ctrl+C end the session as leaving it in the headset would.
+        std::signal(SIGTERM, [](int) { mrc::xr::requestHeadsetStop(); });
+        std::signal(SIGINT, [](int) { mrc::xr::requestHeadsetStop(); });
         mrc::xr::HeadsetOptions options;
-        options.content = mrc::xr::loadContent(reconstructions, transform, scan);
+        try {
+            options.content = project.empty() ? mrc::xr::loadContent(reconstructions, transform, scan) : mrc::xr::loadProjectContent(project);
+        } catch (const std::exception& e) {
+            std::cerr << "mrcompare-xr: " << e.what() << "\n";
+            return 1;
+        }
         options.log = log;
         const mrc::xr::HeadsetResult result = mrc::xr::runHeadsetSession(std::move(options));
         std::cout << "Session ended: " << result.ended << " (" << result.frames << " frames, " << result.composition << ")\n";
