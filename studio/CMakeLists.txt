@@ -10,6 +10,7 @@ add_library(mrc_studio_app STATIC
   app/main_window_project.cpp app/main_window_results.cpp app/main_window_assets.cpp app/main_window_layout.cpp
   app/language.cpp app/language.h
   app/asset_loader.cpp app/asset_loader.h
+  app/headset_launcher.cpp app/headset_launcher.h app/main_window_headset.cpp
   scene/studio_asset.h
   scene/scene_tree.cpp scene/scene_tree.h
   scene/asset_panel.cpp scene/asset_panel.h

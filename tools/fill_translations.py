@@ -340,6 +340,27 @@ PHRASES = {
     "Fit at this pose: %L1 % of the source within 5 cm of the target, %L2 % within 2 cm, median %L3 cm (%L4 points)":
         ("Passung in dieser Lage: %L1 % der Quelle innerhalb 5 cm vom Ziel, %L2 % innerhalb 2 cm, Median %L3 cm (%L4 Punkte)",
          "此位姿下的贴合度：源的 %L1 % 距目标不超过 5 厘米，%L2 % 不超过 2 厘米，中位数 %L3 厘米（%L4 个点）"),
+    "Headset: mrcompare-xr did not start (%1)": ("Headset: mrcompare-xr ist nicht gestartet (%1)", "头显：mrcompare-xr 未能启动（%1）"),
+    "the headset process crashed; the studio goes on": ("der Headset-Prozess ist abgestürzt; das Studio läuft weiter", "头显进程已崩溃；工作室继续运行"),
+    "the session ended": ("die Sitzung ist beendet", "会话已结束"),
+    "mrcompare-xr exited with status %1": ("mrcompare-xr endete mit Status %1", "mrcompare-xr 以状态 %1 退出"),
+    "Headset: ended: %1": ("Headset: beendet: %1", "头显：已结束：%1"),
+    "Headset: mrcompare-xr is not installed beside the studio": ("Headset: mrcompare-xr ist nicht neben dem Studio installiert", "头显：工作室旁未安装 mrcompare-xr"),
+    "Headset: looking for the runtime and the headset...": ("Headset: suche Laufzeitumgebung und Headset...", "头显：正在查找运行时和头显..."),
+    "Headset: running (%1)": ("Headset: läuft (%1)", "头显：运行中（%1）"),
+    "Stop headset": ("Headset beenden", "停止头显"),
+    "Open in headset": ("Im Headset öffnen", "在头显中打开"),
+    "End the headset session": ("Die Headset-Sitzung beenden", "结束头显会话"),
+    "Show the registered reconstructions over the room in the headset, with the 3D Slider":
+        ("Die registrierten Rekonstruktionen im Headset über dem Raum zeigen, mit dem 3D-Slider", "在头显中将已配准的重建叠加在房间上显示，并带有 3D 滑块"),
+    "Headset: ending the session...": ("Headset: beende die Sitzung...", "头显：正在结束会话..."),
+    "Open a reconstruction and its scan, and register them, before opening the headset":
+        ("Vor dem Headset eine Rekonstruktion und ihren Scan öffnen und registrieren", "打开头显前，请先打开重建及其扫描并进行配准"),
+    "mrcompare-xr is not installed beside the studio (%1).": ("mrcompare-xr ist nicht neben dem Studio installiert (%1).", "工作室旁未安装 mrcompare-xr（%1）。"),
+    "No OpenXR runtime is active. Runtimes that work: Meta Quest Link on Windows (with its developer runtime features and passthrough over Link on), WiVRn or Monado on Linux, SteamVR (without passthrough).\n\nOpen the session in MR-Compare's headset simulator instead?":
+        ("Keine OpenXR-Laufzeitumgebung ist aktiv. Es funktionieren: Meta Quest Link unter Windows (mit eingeschalteten Entwickler-Laufzeitfunktionen und Passthrough über Link), WiVRn oder Monado unter Linux, SteamVR (ohne Passthrough).\n\nDie Sitzung stattdessen im Headset-Simulator von MR-Compare öffnen?",
+         "没有活动的 OpenXR 运行时。可用的运行时：Windows 上的 Meta Quest Link（需开启开发者运行时功能和通过 Link 的透视），Linux 上的 WiVRn 或 Monado，SteamVR（无透视）。\n\n改为在 MR-Compare 的头显模拟器中打开会话？"),
+    "Headset: no OpenXR runtime is active": ("Headset: keine OpenXR-Laufzeitumgebung ist aktiv", "头显：没有活动的 OpenXR 运行时"),
 }
 
 LANGUAGES = {"de": 0, "zh_CN": 1}

@@ -296,6 +296,41 @@ Format: %2
     </message>
 </context>
 <context>
+    <name>mrc::studio::HeadsetLauncher</name>
+    <message>
+        <source>Headset: mrcompare-xr did not start (%1)</source>
+        <translation>Headset: mrcompare-xr ist nicht gestartet (%1)</translation>
+    </message>
+    <message>
+        <source>the headset process crashed; the studio goes on</source>
+        <translation>der Headset-Prozess ist abgestürzt; das Studio läuft weiter</translation>
+    </message>
+    <message>
+        <source>the session ended</source>
+        <translation>die Sitzung ist beendet</translation>
+    </message>
+    <message>
+        <source>mrcompare-xr exited with status %1</source>
+        <translation>mrcompare-xr endete mit Status %1</translation>
+    </message>
+    <message>
+        <source>Headset: ended: %1</source>
+        <translation>Headset: beendet: %1</translation>
+    </message>
+    <message>
+        <source>Headset: mrcompare-xr is not installed beside the studio</source>
+        <translation>Headset: mrcompare-xr ist nicht neben dem Studio installiert</translation>
+    </message>
+    <message>
+        <source>Headset: looking for the runtime and the headset...</source>
+        <translation>Headset: suche Laufzeitumgebung und Headset...</translation>
+    </message>
+    <message>
+        <source>Headset: running (%1)</source>
+        <translation>Headset: läuft (%1)</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::MainWindow</name>
     <message>
         <source>&amp;File</source>
@@ -696,6 +731,46 @@ Format: %2
     <message>
         <source>Filter change</source>
         <translation>Filteränderung</translation>
+    </message>
+    <message>
+        <source>Stop headset</source>
+        <translation>Headset beenden</translation>
+    </message>
+    <message>
+        <source>Open in headset</source>
+        <translation>Im Headset öffnen</translation>
+    </message>
+    <message>
+        <source>End the headset session</source>
+        <translation>Die Headset-Sitzung beenden</translation>
+    </message>
+    <message>
+        <source>Show the registered reconstructions over the room in the headset, with the 3D Slider</source>
+        <translation>Die registrierten Rekonstruktionen im Headset über dem Raum zeigen, mit dem 3D-Slider</translation>
+    </message>
+    <message>
+        <source>Headset: ending the session...</source>
+        <translation>Headset: beende die Sitzung...</translation>
+    </message>
+    <message>
+        <source>Open a reconstruction and its scan, and register them, before opening the headset</source>
+        <translation>Vor dem Headset eine Rekonstruktion und ihren Scan öffnen und registrieren</translation>
+    </message>
+    <message>
+        <source>mrcompare-xr is not installed beside the studio (%1).</source>
+        <translation>mrcompare-xr ist nicht neben dem Studio installiert (%1).</translation>
+    </message>
+    <message>
+        <source>No OpenXR runtime is active. Runtimes that work: Meta Quest Link on Windows (with its developer runtime features and passthrough over Link on), WiVRn or Monado on Linux, SteamVR (without passthrough).
+
+Open the session in MR-Compare's headset simulator instead?</source>
+        <translation>Keine OpenXR-Laufzeitumgebung ist aktiv. Es funktionieren: Meta Quest Link unter Windows (mit eingeschalteten Entwickler-Laufzeitfunktionen und Passthrough über Link), WiVRn oder Monado unter Linux, SteamVR (ohne Passthrough).
+
+Die Sitzung stattdessen im Headset-Simulator von MR-Compare öffnen?</translation>
+    </message>
+    <message>
+        <source>Headset: no OpenXR runtime is active</source>
+        <translation>Headset: keine OpenXR-Laufzeitumgebung ist aktiv</translation>
     </message>
 </context>
 <context>

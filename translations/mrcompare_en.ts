@@ -296,6 +296,41 @@ Format: %2
     </message>
 </context>
 <context>
+    <name>mrc::studio::HeadsetLauncher</name>
+    <message>
+        <source>Headset: mrcompare-xr did not start (%1)</source>
+        <translation>Headset: mrcompare-xr did not start (%1)</translation>
+    </message>
+    <message>
+        <source>the headset process crashed; the studio goes on</source>
+        <translation>the headset process crashed; the studio goes on</translation>
+    </message>
+    <message>
+        <source>the session ended</source>
+        <translation>the session ended</translation>
+    </message>
+    <message>
+        <source>mrcompare-xr exited with status %1</source>
+        <translation>mrcompare-xr exited with status %1</translation>
+    </message>
+    <message>
+        <source>Headset: ended: %1</source>
+        <translation>Headset: ended: %1</translation>
+    </message>
+    <message>
+        <source>Headset: mrcompare-xr is not installed beside the studio</source>
+        <translation>Headset: mrcompare-xr is not installed beside the studio</translation>
+    </message>
+    <message>
+        <source>Headset: looking for the runtime and the headset...</source>
+        <translation>Headset: looking for the runtime and the headset...</translation>
+    </message>
+    <message>
+        <source>Headset: running (%1)</source>
+        <translation>Headset: running (%1)</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::MainWindow</name>
     <message>
         <source>&amp;File</source>
@@ -696,6 +731,46 @@ Format: %2
     <message>
         <source>Filter change</source>
         <translation>Filter change</translation>
+    </message>
+    <message>
+        <source>Stop headset</source>
+        <translation>Stop headset</translation>
+    </message>
+    <message>
+        <source>Open in headset</source>
+        <translation>Open in headset</translation>
+    </message>
+    <message>
+        <source>End the headset session</source>
+        <translation>End the headset session</translation>
+    </message>
+    <message>
+        <source>Show the registered reconstructions over the room in the headset, with the 3D Slider</source>
+        <translation>Show the registered reconstructions over the room in the headset, with the 3D Slider</translation>
+    </message>
+    <message>
+        <source>Headset: ending the session...</source>
+        <translation>Headset: ending the session...</translation>
+    </message>
+    <message>
+        <source>Open a reconstruction and its scan, and register them, before opening the headset</source>
+        <translation>Open a reconstruction and its scan, and register them, before opening the headset</translation>
+    </message>
+    <message>
+        <source>mrcompare-xr is not installed beside the studio (%1).</source>
+        <translation>mrcompare-xr is not installed beside the studio (%1).</translation>
+    </message>
+    <message>
+        <source>No OpenXR runtime is active. Runtimes that work: Meta Quest Link on Windows (with its developer runtime features and passthrough over Link on), WiVRn or Monado on Linux, SteamVR (without passthrough).
+
+Open the session in MR-Compare's headset simulator instead?</source>
+        <translation>No OpenXR runtime is active. Runtimes that work: Meta Quest Link on Windows (with its developer runtime features and passthrough over Link on), WiVRn or Monado on Linux, SteamVR (without passthrough).
+
+Open the session in MR-Compare's headset simulator instead?</translation>
+    </message>
+    <message>
+        <source>Headset: no OpenXR runtime is active</source>
+        <translation>Headset: no OpenXR runtime is active</translation>
     </message>
 </context>
 <context>

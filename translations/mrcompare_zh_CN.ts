@@ -296,6 +296,41 @@ Format: %2
     </message>
 </context>
 <context>
+    <name>mrc::studio::HeadsetLauncher</name>
+    <message>
+        <source>Headset: mrcompare-xr did not start (%1)</source>
+        <translation>头显：mrcompare-xr 未能启动（%1）</translation>
+    </message>
+    <message>
+        <source>the headset process crashed; the studio goes on</source>
+        <translation>头显进程已崩溃；工作室继续运行</translation>
+    </message>
+    <message>
+        <source>the session ended</source>
+        <translation>会话已结束</translation>
+    </message>
+    <message>
+        <source>mrcompare-xr exited with status %1</source>
+        <translation>mrcompare-xr 以状态 %1 退出</translation>
+    </message>
+    <message>
+        <source>Headset: ended: %1</source>
+        <translation>头显：已结束：%1</translation>
+    </message>
+    <message>
+        <source>Headset: mrcompare-xr is not installed beside the studio</source>
+        <translation>头显：工作室旁未安装 mrcompare-xr</translation>
+    </message>
+    <message>
+        <source>Headset: looking for the runtime and the headset...</source>
+        <translation>头显：正在查找运行时和头显...</translation>
+    </message>
+    <message>
+        <source>Headset: running (%1)</source>
+        <translation>头显：运行中（%1）</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::MainWindow</name>
     <message>
         <source>&amp;File</source>
@@ -696,6 +731,46 @@ Format: %2
     <message>
         <source>Filter change</source>
         <translation>过滤器更改</translation>
+    </message>
+    <message>
+        <source>Stop headset</source>
+        <translation>停止头显</translation>
+    </message>
+    <message>
+        <source>Open in headset</source>
+        <translation>在头显中打开</translation>
+    </message>
+    <message>
+        <source>End the headset session</source>
+        <translation>结束头显会话</translation>
+    </message>
+    <message>
+        <source>Show the registered reconstructions over the room in the headset, with the 3D Slider</source>
+        <translation>在头显中将已配准的重建叠加在房间上显示，并带有 3D 滑块</translation>
+    </message>
+    <message>
+        <source>Headset: ending the session...</source>
+        <translation>头显：正在结束会话...</translation>
+    </message>
+    <message>
+        <source>Open a reconstruction and its scan, and register them, before opening the headset</source>
+        <translation>打开头显前，请先打开重建及其扫描并进行配准</translation>
+    </message>
+    <message>
+        <source>mrcompare-xr is not installed beside the studio (%1).</source>
+        <translation>工作室旁未安装 mrcompare-xr（%1）。</translation>
+    </message>
+    <message>
+        <source>No OpenXR runtime is active. Runtimes that work: Meta Quest Link on Windows (with its developer runtime features and passthrough over Link on), WiVRn or Monado on Linux, SteamVR (without passthrough).
+
+Open the session in MR-Compare's headset simulator instead?</source>
+        <translation>没有活动的 OpenXR 运行时。可用的运行时：Windows 上的 Meta Quest Link（需开启开发者运行时功能和通过 Link 的透视），Linux 上的 WiVRn 或 Monado，SteamVR（无透视）。
+
+改为在 MR-Compare 的头显模拟器中打开会话？</translation>
+    </message>
+    <message>
+        <source>Headset: no OpenXR runtime is active</source>
+        <translation>头显：没有活动的 OpenXR 运行时</translation>
     </message>
 </context>
 <context>

@@ -1,5 +1,7 @@
 #include "app/main_window.h"
 
+#include "app/headset_launcher.h"
+
 #include "app/language.h"
 #include "widgets/function_command.h"
 
@@ -411,9 +413,13 @@ void MainWindow::retranslate() {
     register_action_->setToolTip(tr("Register the chosen source to the chosen target (Registration panel)"));
     report_action_->setText(tr("Report"));
     report_action_->setToolTip(tr("Write a PDF report of the selected (or last) registration"));
+    const bool headset_running = headset_launcher_ && headset_launcher_->isActive();
+    headset_action_->setText(headset_running ? tr("Stop headset") : tr("Open in headset"));
+    headset_action_->setToolTip(headset_running ? tr("End the headset session")
+                                                : tr("Show the registered reconstructions over the room in the headset, with the 3D Slider"));
     filter_dock_->setWindowTitle(tr("Filters"));
     registration_dock_->setWindowTitle(tr("Registration"));
-    statusBar()->showMessage(tr("Ready"));
+    if (!headset_running) statusBar()->showMessage(tr("Ready"));
 }
 
 void MainWindow::changeEvent(QEvent* event) {

@@ -6,6 +6,8 @@
 #include "project/project_file.h"
 #include "scene/studio_asset.h"
 
+#include <optional>
+
 #include <QMainWindow>
 
 #include <map>
@@ -33,6 +35,7 @@ class SplatProp;
 class AssetPanel;
 class RegionWidgets;
 class RegistrationPanel;
+class HeadsetLauncher;
 class ResultView;
 class AlignmentPanel;
 
@@ -104,6 +107,13 @@ public:
 
     // Whether closing with unsaved changes asks to save (off for --screenshot and --quit-after runs).
     void setConfirmClose(bool on) { confirm_close_ = on; }
+    // Open in headset (main_window_headset.cpp): saves the state (a temporary project when none is
+    // saved), starts mrcompare-xr on it, or stops the running one. Without an active OpenXR
+    // runtime it offers the headset simulator; tests answer that question here instead.
+    void openInHeadset();
+    HeadsetLauncher* headsetLauncher() const { return headset_launcher_; }
+    QAction* headsetAction() const { return headset_action_; }
+    void setHeadsetSimulatorAnswer(std::optional<bool> answer) { headset_simulator_answer_ = answer; }
     // With unsaved changes: asks Save / Discard / Cancel (the autosave is written first and kept
     // until the answer); true when the window may close.
     bool maybeSave();
@@ -211,6 +221,9 @@ private:
     QAction* register_action_ = nullptr;
     QAction* report_action_ = nullptr;
     bool confirm_close_ = true;
+    HeadsetLauncher* headset_launcher_ = nullptr;
+    QAction* headset_action_ = nullptr;
+    std::optional<bool> headset_simulator_answer_;
     bool applying_filter_undo_ = false;  // an undo or redo is putting filter settings back
     static constexpr int kFilterMergeId = 0x46000;  // + asset index
     QAction* about_action_ = nullptr;

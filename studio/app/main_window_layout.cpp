@@ -2,6 +2,8 @@
 // between sessions, and closing that asks to save.
 #include "app/main_window.h"
 
+#include "app/headset_launcher.h"
+
 #include "registration/registration_panel.h"
 
 #include <QAction>
@@ -10,6 +12,8 @@
 #include <QGuiApplication>
 #include <QMenu>
 #include <QMenuBar>
+#include <QPlainTextEdit>
+#include <QStatusBar>
 #include <QMessageBox>
 #include <QScreen>
 #include <QSettings>
@@ -45,6 +49,15 @@ void MainWindow::createToolBar() {
         }
         showReportDialog(run);
     });
+    headset_action_ = main_toolbar_->addAction(style()->standardIcon(QStyle::SP_DesktopIcon), QString(), this, &MainWindow::openInHeadset);
+    headset_launcher_ = new HeadsetLauncher(this);
+    connect(headset_launcher_, &HeadsetLauncher::stateChanged, this, [this] {
+        statusBar()->showMessage(headset_launcher_->message());  // stays until the next state
+        log_->appendPlainText(headset_launcher_->message());
+        retranslate();  // the button reads Stop while a session runs
+    });
+    file_menu_->insertAction(quit_action_, headset_action_);
+    file_menu_->insertSeparator(quit_action_);
     main_toolbar_->addSeparator();
     main_toolbar_->addAction(undo_action_);
     main_toolbar_->addAction(redo_action_);

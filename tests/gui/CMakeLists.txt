@@ -34,3 +34,14 @@ add_test(NAME gui.studio_transform_needs_a_file
   COMMAND ${CMAKE_COMMAND} "-DENV=QT_QPA_PLATFORM=offscreen" -DEXPECT_EXIT=2 "-DMATCH=--transform .* no file was given"
           -P ${PROJECT_SOURCE_DIR}/tests/integration/run_cli.cmake -- $<TARGET_FILE:mrcompare-studio> --transform result.json)
 set_tests_properties(gui.studio_transform_needs_a_file PROPERTIES LABELS gui)
+
+# Open in headset: the studio starts and stops mrcompare-xr in the headset simulator.
+if(MRC_BUILD_XR)
+  add_executable(mrc_gui_headset_tests test_headset_launch.cpp)
+  target_link_libraries(mrc_gui_headset_tests PRIVATE mrc_studio_app Qt6::Test mrc_project_options)
+  target_compile_definitions(mrc_gui_headset_tests PRIVATE MRC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+                             MRC_XR_SIMULATOR_MANIFEST="${MRC_XR_SIMULATOR_MANIFEST}")
+  add_dependencies(mrc_gui_headset_tests mrcompare-xr mrcompare_openxr_simulator)
+  add_test(NAME gui.open_in_headset COMMAND mrc_gui_headset_tests)
+  set_tests_properties(gui.open_in_headset PROPERTIES LABELS "gui;xr" ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endif()

@@ -1,0 +1,102 @@
+#include "headset_launcher.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+namespace mrc::studio {
+
+HeadsetLauncher::HeadsetLauncher(QObject* parent) : QObject(parent) {
+    process_.setProcessChannelMode(QProcess::SeparateChannels);
+    connect(&process_, &QProcess::readyReadStandardOutput, this, &HeadsetLauncher::readOutput);
+    connect(&process_, &QProcess::readyReadStandardError, this, [this] {
+        // The last line mrcompare-xr wrote to stderr says why when it fails.
+        const QStringList lines = QString::fromUtf8(process_.readAllStandardError()).split('\n', Qt::SkipEmptyParts);
+        if (!lines.isEmpty()) last_error_ = lines.last().trimmed();
+    });
+    connect(&process_, &QProcess::errorOccurred, this, [this](QProcess::ProcessError error) {
+        if (error == QProcess::FailedToStart) setState(State::Ended, tr("Headset: mrcompare-xr did not start (%1)").arg(process_.errorString()));
+    });
+    connect(&process_, &QProcess::finished, this, [this](int code, QProcess::ExitStatus status) {
+        readOutput();
+        QString reason;
+        if (status == QProcess::CrashExit && !stop_requested_) reason = tr("the headset process crashed; the studio goes on");
+        else if (!ended_reason_.isEmpty()) reason = ended_reason_;
+        else if (!last_error_.isEmpty()) reason = last_error_;
+        else reason = code == 0 ? tr("the session ended") : tr("mrcompare-xr exited with status %1").arg(code);
+        setState(State::Ended, tr("Headset: ended: %1").arg(reason));
+    });
+}
+
+HeadsetLauncher::~HeadsetLauncher() {
+    if (process_.state() != QProcess::NotRunning) {
+        stop();
+        if (!process_.waitForFinished(3000)) process_.kill();
+        process_.waitForFinished(1000);
+    }
+}
+
+QString HeadsetLauncher::program() {
+    const QString path = QDir(QCoreApplication::applicationDirPath()).filePath("mrcompare-xr");
+    return QFileInfo(path).isExecutable() ? path : QString();
+}
+
+bool HeadsetLauncher::runtimeActive(QString* runtime_name) {
+    const QString xr = program();
+    if (xr.isEmpty()) return false;
+    QProcess probe;
+    probe.start(xr, {"--json"});
+    if (!probe.waitForFinished(10000)) {
+        probe.kill();
+        return false;
+    }
+    const QJsonObject j = QJsonDocument::fromJson(probe.readAllStandardOutput()).object();
+    if (runtime_name) *runtime_name = j.value("runtime_name").toString();
+    return j.value("runtime_available").toBool();
+}
+
+bool HeadsetLauncher::start(const QString& project_path, bool simulator, const QString& world) {
+    if (isActive()) return false;
+    const QString xr = program();
+    if (xr.isEmpty()) {
+        setState(State::Ended, tr("Headset: mrcompare-xr is not installed beside the studio"));
+        return false;
+    }
+    QStringList arguments = {project_path};
+    if (simulator) {
+        arguments << "--simulator";
+        if (!world.isEmpty()) arguments << "--world" << world;
+    }
+    ended_reason_.clear();
+    last_error_.clear();
+    stop_requested_ = false;
+    setState(State::Starting, tr("Headset: looking for the runtime and the headset..."));
+    process_.start(xr, arguments);
+    return true;
+}
+
+void HeadsetLauncher::stop() {
+    if (process_.state() == QProcess::NotRunning) return;
+    stop_requested_ = true;
+    process_.terminate();  // SIGTERM: mrcompare-xr asks the runtime to end the session
+}
+
+void HeadsetLauncher::setState(State state, const QString& message) {
+    state_ = state;
+    message_ = message;
+    emit stateChanged();
+}
+
+void HeadsetLauncher::readOutput() {
+    while (process_.canReadLine()) {
+        const QString line = QString::fromUtf8(process_.readLine()).trimmed();
+        // What mrcompare-xr prints at each step (xr/src/main.cpp, headset_program.cpp).
+        if (line.startsWith("Showing ")) setState(State::Running, tr("Headset: running (%1)").arg(line.mid(8).section(';', 0, 0)));
+        else if (line.startsWith("Session ended: ")) ended_reason_ = line.mid(15);
+        else if (line.startsWith("mrcompare-xr: ")) last_error_ = line.mid(14);
+    }
+}
+
+}  // namespace mrc::studio

@@ -1,0 +1,47 @@
+// "Open in headset": the studio's side of the headset mode. It starts `mrcompare-xr` beside the
+// studio's own binary as a child process with a project file, follows what it prints into a state
+// the status bar shows (looking for a runtime / running / ended, with the reason), and stops it
+// on request (SIGTERM: the session ends as leaving it in the headset would). Either process
+// crashing leaves the other running and the launcher says so.
+#pragma once
+
+#include <QObject>
+#include <QProcess>
+#include <QString>
+#include <QStringList>
+
+namespace mrc::studio {
+
+class HeadsetLauncher : public QObject {
+    Q_OBJECT
+public:
+    explicit HeadsetLauncher(QObject* parent = nullptr);
+    ~HeadsetLauncher() override;  // stops a running session and waits for it briefly
+
+    enum class State { Idle, Starting, Running, Ended };
+    State state() const { return state_; }
+    bool isActive() const { return state_ == State::Starting || state_ == State::Running; }
+    QString message() const { return message_; }  // what the status bar shows
+    qint64 processId() const { return process_.processId(); }  // 0 when none runs
+
+    static QString program();  // mrcompare-xr next to this executable ("" when it is not there)
+    // Asks `mrcompare-xr --json` whether an OpenXR runtime is active (blocks up to 10 s).
+    static bool runtimeActive(QString* runtime_name = nullptr);
+
+    // simulator: run in MR-Compare's headset simulator, its real world being `world` (the scan).
+    bool start(const QString& project_path, bool simulator, const QString& world);
+    void stop();
+
+signals:
+    void stateChanged();
+
+private:
+    void setState(State state, const QString& message);
+    void readOutput();
+    QProcess process_;
+    State state_ = State::Idle;
+    QString message_, ended_reason_, last_error_;
+    bool stop_requested_ = false;
+};
+
+}  // namespace mrc::studio

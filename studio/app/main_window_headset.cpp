@@ -1,0 +1,84 @@
+// MainWindow's "Open in headset": the state goes to mrcompare-xr as a project file (the saved one
+// when nothing changed since, otherwise a temporary copy), then HeadsetLauncher runs it.
+#include "app/main_window.h"
+
+#include "app/headset_launcher.h"
+#include "project/project_file.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QMessageBox>
+#include <QStandardPaths>
+#include <QStatusBar>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+namespace mrc::studio {
+
+namespace {
+
+// The scan (the target of the selected or last run) of a saved project: the simulator's real world.
+QString scanOfProject(const QString& path) {
+    std::ifstream in(path.toStdString());
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    if (j.is_discarded() || !j.contains("runs") || !j["runs"].is_array() || j["runs"].empty()) return {};
+    const auto& runs = j["runs"];
+    const int selected = j.value("selected_run", -1);
+    const auto& run = selected >= 0 && selected < static_cast<int>(runs.size()) ? runs[static_cast<std::size_t>(selected)] : runs.back();
+    const int target = run.value("target", -1);
+    if (target < 0 || target >= static_cast<int>(j["assets"].size())) return {};
+    return QString::fromStdString(j["assets"][static_cast<std::size_t>(target)].value("path", ""));
+}
+
+}  // namespace
+
+void MainWindow::openInHeadset() {
+    if (headset_launcher_->isActive()) {
+        statusBar()->showMessage(tr("Headset: ending the session..."));
+        headset_launcher_->stop();
+        return;
+    }
+    if (assets_.empty()) {
+        statusBar()->showMessage(tr("Open a reconstruction and its scan, and register them, before opening the headset"), 8000);
+        return;
+    }
+    if (HeadsetLauncher::program().isEmpty()) {
+        QMessageBox::warning(this, tr("Open in headset"), tr("mrcompare-xr is not installed beside the studio (%1).")
+                                                             .arg(QCoreApplication::applicationDirPath()));
+        return;
+    }
+    // The saved project as it is, or the current state in a temporary one only this user can read.
+    QString path = project_path_;
+    if (path.isEmpty() || modified_) {
+        const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+        QDir().mkpath(folder);
+        path = QDir(folder).filePath(QStringLiteral("headset-%1.mrcproj").arg(QCoreApplication::applicationPid()));
+        try {
+            writeProject(path, projectState());
+            QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+        } catch (const std::exception& e) {
+            QMessageBox::warning(this, tr("Open in headset"), QString::fromStdString(e.what()));
+            return;
+        }
+    }
+    bool simulator = false;
+    if (!HeadsetLauncher::runtimeActive()) {
+        const QString question =
+            tr("No OpenXR runtime is active. Runtimes that work: Meta Quest Link on Windows (with its developer runtime "
+               "features and passthrough over Link on), WiVRn or Monado on Linux, SteamVR (without passthrough).\n\n"
+               "Open the session in MR-Compare's headset simulator instead?");
+        const bool yes = headset_simulator_answer_ ? *headset_simulator_answer_
+                                                   : QMessageBox::question(this, tr("Open in headset"), question) == QMessageBox::Yes;
+        if (!yes) {
+            statusBar()->showMessage(tr("Headset: no OpenXR runtime is active"), 8000);
+            return;
+        }
+        simulator = true;
+    }
+    headset_launcher_->start(path, simulator, scanOfProject(path));
+}
+
+}  // namespace mrc::studio

@@ -1,0 +1,102 @@
+// "Open in headset" in the studio: it starts mrcompare-xr on the current state (a temporary
+// project), shows the session's state in the status bar, and a second click ends the session.
+// The headset is our simulator: as the active runtime, or offered when no runtime is active.
+#include "app/headset_launcher.h"
+#include "app/main_window.h"
+
+#include "mrc/registration/result_export.h"
+#include "mrc/sample/sample_scene.h"
+
+#include <QAction>
+#include <QDir>
+#include <QStatusBar>
+#include <QtTest>
+
+#include <csignal>
+#include <fstream>
+
+using mrc::studio::HeadsetLauncher;
+
+class HeadsetLaunchTest : public QObject {
+    Q_OBJECT
+    QString reconstruction_, scan_;
+
+private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("MR-Compare-tests");
+        const QString dir = QString(MRC_TEST_TMP_DIR) + "/headset";
+        QDir().mkpath(dir);
+        const auto files = mrc::sample::writeSampleScene(mrc::sample::generateSampleScene(), dir.toStdString());
+        reconstruction_ = QString::fromStdString(files.reconstruction);
+        scan_ = QString::fromStdString(files.scan);
+        // Small eyes, no window, 72 Hz: the session runs until it is stopped.
+        qputenv("MRC_XR_SIM_EYE_SIZE", "64x64");
+        qputenv("MRC_XR_SIM_WINDOW", "off");
+        qputenv("MRC_XR_SIM_ANCHORS", (dir + "/anchors.json").toUtf8());
+        qunsetenv("MRC_XR_SIM_SCRIPT");
+        QVERIFY2(!HeadsetLauncher::program().isEmpty(), "mrcompare-xr is built beside the test");
+    }
+
+    void startsAndStopsASessionOnTheActiveRuntime() {
+        qputenv("XR_RUNTIME_JSON", MRC_XR_SIMULATOR_MANIFEST);
+        QString runtime;
+        QVERIFY(HeadsetLauncher::runtimeActive(&runtime));
+        QVERIFY2(runtime.startsWith("MR-Compare headset simulator"), qPrintable(runtime));
+        mrc::studio::MainWindow window;
+        window.setConfirmClose(false);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.openFiles({reconstruction_, scan_}), 2);
+        QCOMPARE(window.headsetAction()->text(), QString("Open in headset"));
+        window.headsetAction()->trigger();
+        HeadsetLauncher* launcher = window.headsetLauncher();
+        QVERIFY(launcher->isActive());
+        QTRY_COMPARE_WITH_TIMEOUT(launcher->state(), HeadsetLauncher::State::Running, 30000);
+        QVERIFY2(window.statusBar()->currentMessage().startsWith("Headset: running"), qPrintable(window.statusBar()->currentMessage()));
+        QCOMPARE(window.headsetAction()->text(), QString("Stop headset"));
+        QTest::qWait(300);  // a few frames
+        window.headsetAction()->trigger();  // the second click ends it, as leaving in the headset would
+        QTRY_COMPARE_WITH_TIMEOUT(launcher->state(), HeadsetLauncher::State::Ended, 20000);
+        QVERIFY2(launcher->message().contains("the user left"), qPrintable(launcher->message()));
+        QCOMPARE(window.headsetAction()->text(), QString("Open in headset"));
+    }
+
+    void offersTheSimulatorWhenNoRuntimeIsActive() {
+        qputenv("XR_RUNTIME_JSON", QByteArray(MRC_TEST_TMP_DIR) + "/no-such-runtime.json");
+        QVERIFY(!HeadsetLauncher::runtimeActive());
+        mrc::studio::MainWindow window;
+        window.setConfirmClose(false);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QCOMPARE(window.openFiles({reconstruction_}), 1);
+        window.setHeadsetSimulatorAnswer(false);  // the user says no: nothing starts
+        window.headsetAction()->trigger();
+        QVERIFY(!window.headsetLauncher()->isActive());
+        QVERIFY2(window.statusBar()->currentMessage().contains("no OpenXR runtime"), qPrintable(window.statusBar()->currentMessage()));
+        window.setHeadsetSimulatorAnswer(true);  // yes: the simulator
+        window.headsetAction()->trigger();
+        QTRY_COMPARE_WITH_TIMEOUT(window.headsetLauncher()->state(), HeadsetLauncher::State::Running, 30000);
+        window.headsetLauncher()->stop();
+        QTRY_COMPARE_WITH_TIMEOUT(window.headsetLauncher()->state(), HeadsetLauncher::State::Ended, 20000);
+    }
+
+    void aCrashOfTheHeadsetProcessLeavesTheStudioRunning() {
+        qputenv("XR_RUNTIME_JSON", MRC_XR_SIMULATOR_MANIFEST);
+        mrc::studio::MainWindow window;
+        window.setConfirmClose(false);
+        window.show();
+        QCOMPARE(window.openFiles({reconstruction_}), 1);
+        window.headsetAction()->trigger();
+        QTRY_COMPARE_WITH_TIMEOUT(window.headsetLauncher()->state(), HeadsetLauncher::State::Running, 30000);
+        // Kill it as a crash would: the studio says so and goes on.
+        QVERIFY(window.headsetLauncher()->processId() > 0);
+        ::kill(static_cast<pid_t>(window.headsetLauncher()->processId()), SIGKILL);
+        QTRY_COMPARE_WITH_TIMEOUT(window.headsetLauncher()->state(), HeadsetLauncher::State::Ended, 20000);
+        QVERIFY2(window.headsetLauncher()->message().contains("crashed"), qPrintable(window.headsetLauncher()->message()));
+        QVERIFY(window.isVisible());
+        QCOMPARE(window.openFiles({scan_}), 1);  // still working
+    }
+};
+
+QTEST_MAIN(HeadsetLaunchTest)
+#include "test_headset_launch.moc"
