@@ -456,3 +456,94 @@ TEST(Headset, AStudioProjectBringsItsReconstructionsPlacedRelativeToTheScan) {
         EXPECT_NE(std::string(e.what()).find("broken.mrcproj"), std::string::npos) << e.what();
     }
 }
+
+TEST(Headset, AnAnchoredTransformFollowsItsAnchorIntoTheNextSession) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
+    const Sample& s = demoSample();
+    const Transform truth = registration::readTransformFile(s.transform);
+    const auto store = kTmp / "anchor-store.json";
+    std::filesystem::remove(store);
+    auto lastContentFrame = [](const std::filesystem::path& log_path) {
+        std::ifstream log(log_path);
+        Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
+        bool seen = false;
+        for (std::string line; std::getline(log, line);) {
+            const auto j = nlohmann::json::parse(line);
+            if (j["kind"] != "pose") continue;
+            const auto& p = j["content_frame"];
+            frame.linear() = Eigen::Quaterniond(p["orientation"][3], p["orientation"][0], p["orientation"][1], p["orientation"][2]).toRotationMatrix();
+            frame.translation() = Eigen::Vector3d(p["position"][0], p["position"][1], p["position"][2]);
+            seen = true;
+        }
+        EXPECT_TRUE(seen) << "no pose line in " << log_path;
+        return frame;
+    };
+    std::string uuid;
+    {  // First session: an anchor made and saved at the scan's origin; the content lands on the truth.
+        SimulatorEnvironment env;
+        env.eye_size = "64x64";
+        env.script_json = R"({"events": [{"frame": 10, "type": "request_exit"}]})";
+        env.world = s.scan;
+        env.dir = kTmp / "anchor-1";
+        env.anchor_store = store;
+        env.apply();
+        xr::HeadsetOptions options;
+        options.content = xr::loadContent({s.reconstruction}, s.transform, s.scan);
+        options.log = env.dir / "session.jsonl";
+        options.create_anchor = true;
+        const auto result = xr::runHeadsetSession(std::move(options));
+        ASSERT_TRUE(result.ok) << result.ended;
+        ASSERT_EQ(result.created_anchor.size(), 36u) << "a UUID was saved";
+        uuid = result.created_anchor;
+        const Eigen::Matrix4d placed = lastContentFrame(env.dir / "session.jsonl").matrix() * truth.matrix();
+        EXPECT_LT((placed.block<3, 1>(0, 3) - truth.matrix().block<3, 1>(0, 3)).norm(), 0.001);
+    }
+    // The export anchored to it: the same transform, the anchor's UUID.
+    const auto anchored = kTmp / "anchored.registration.json";
+    std::ofstream(anchored) << nlohmann::json{{"transform", mrc::toJson(truth)},
+                                              {"anchor", {{"kind", "spatial_anchor"}, {"name", "room"}, {"uuid", uuid}, {"up_axis", "+y"}}}}
+                                   .dump(2);
+    {  // Second session: re-localisation moved the anchor 2 cm and 1°; the reconstruction goes with it.
+        SimulatorEnvironment env;
+        env.eye_size = "64x64";
+        env.script_json = std::string(R"({"events": [{"frame": 0, "type": "move_anchor", "anchor": ")") + uuid +
+                          R"(", "translation_m": [0.02, 0, 0], "yaw_deg": 1}, {"frame": 12, "type": "request_exit"}]})";
+        env.world = s.scan;
+        env.dir = kTmp / "anchor-2";
+        env.anchor_store = store;
+        env.apply();
+        xr::HeadsetOptions options;
+        options.content = xr::loadContent({s.reconstruction}, anchored.string(), s.scan);
+        EXPECT_EQ(options.content.anchor_uuid, uuid);
+        options.log = env.dir / "session.jsonl";
+        const auto result = xr::runHeadsetSession(std::move(options));
+        ASSERT_TRUE(result.ok) << result.ended;
+        EXPECT_TRUE(result.anchored);
+        Eigen::Isometry3d moved = Eigen::Isometry3d::Identity();
+        moved.linear() = Eigen::AngleAxisd(M_PI / 180.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+        moved.translation() = Eigen::Vector3d(0.02, 0, 0);
+        const Eigen::Matrix4d want = moved.matrix() * truth.matrix();
+        const Eigen::Matrix4d placed = lastContentFrame(env.dir / "session.jsonl").matrix() * truth.matrix();
+        // Every point of the room within 1 mm: compare the corners of the sample room.
+        for (const Eigen::Vector4d corner : {Eigen::Vector4d(0, 0, 0, 1), Eigen::Vector4d(4, 2.6, 3, 1), Eigen::Vector4d(4, 0, 0, 1)})
+            EXPECT_LT(((placed - want) * corner).norm(), 0.001);
+        EXPECT_GT(((placed - truth.matrix()) * Eigen::Vector4d(0, 0, 0, 1)).norm(), 0.015) << "it moved with the anchor";
+    }
+    {  // An anchor this headset does not have: one line, and the content in STAGE.
+        SimulatorEnvironment env;
+        env.eye_size = "64x64";
+        env.script_json = R"({"events": [{"frame": 8, "type": "request_exit"}]})";
+        env.dir = kTmp / "anchor-3";
+        env.anchor_store = kTmp / "anchor-3-store.json";
+        env.apply();
+        xr::HeadsetOptions options;
+        options.content = xr::loadContent({s.reconstruction}, anchored.string(), "");
+        options.log = env.dir / "session.jsonl";
+        testing::internal::CaptureStdout();
+        const auto result = xr::runHeadsetSession(std::move(options));
+        const std::string out = testing::internal::GetCapturedStdout();
+        EXPECT_TRUE(result.ok) << result.ended;
+        EXPECT_FALSE(result.anchored);
+        EXPECT_NE(out.find("was not found in this headset"), std::string::npos) << out;
+    }
+}

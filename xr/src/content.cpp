@@ -19,6 +19,12 @@ Content loadContent(const std::vector<std::string>& reconstructions, const std::
     if (!transform_path.empty()) {
         try {
             placement = registration::readTransformFile(transform_path).matrix();
+            std::ifstream in(transform_path);
+            const nlohmann::json document = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+            if (document.is_object()) {
+                const auto anchor = registration::anchorFromDocument(document);
+                if (anchor.kind == "spatial_anchor") content.anchor_uuid = anchor.uuid;
+            }
         } catch (const std::exception& e) {
             content.problems.push_back(std::string("the transform: ") + e.what() + "; the reconstructions are shown unregistered");
         }
@@ -88,6 +94,8 @@ Content loadProjectContent(const std::string& project_path) {
             content.problems.push_back(std::string("left out: ") + e.what());
         }
     }
+    if (project.contains("anchor") && project["anchor"].is_object() && project["anchor"].value("kind", "") == "spatial_anchor")
+        content.anchor_uuid = project["anchor"].value("uuid", "");
     for (auto& [index, item] : loaded) {
         item.model_to_stage = stage_from_world * item.model_to_stage;  // STAGE is the scan's frame
         (index == scan_index ? content.scan : content.reconstructions).push_back(std::move(item));

@@ -23,6 +23,9 @@ struct Content {
     std::vector<ContentItem> reconstructions;
     std::vector<ContentItem> scan;     // zero or one
     std::vector<std::string> problems; // one line each, naming the file
+    // The spatial anchor the transform is anchored to (the export's anchor of kind
+    // "spatial_anchor"), 8-4-4-4-12 hex; empty: the scan's frame is STAGE.
+    std::string anchor_uuid;
 };
 
 // transform_path: a registration result, anchored export, Unity JSON or 4x4 text (every file the

@@ -1,5 +1,6 @@
 #include "headset_program.h"
 
+#include "openxr_extensions.h"
 #include "platform_glx.h"
 #include "session_log.h"
 #include "slider.h"
@@ -123,6 +124,29 @@ Actions makeActions(XrInstance instance) {
     return a;
 }
 
+std::string uuidText(const XrUuidEXT& u) {
+    char s[37];
+    std::snprintf(s, sizeof s, "%02x%02x%02x%02x-%02x%02x-%02x%02x-%02x%02x-%02x%02x%02x%02x%02x%02x", u.data[0], u.data[1], u.data[2],
+                  u.data[3], u.data[4], u.data[5], u.data[6], u.data[7], u.data[8], u.data[9], u.data[10], u.data[11], u.data[12],
+                  u.data[13], u.data[14], u.data[15]);
+    return s;
+}
+
+bool uuidFromText(const std::string& text, XrUuidEXT& u) {
+    std::string hex;
+    for (char c : text)
+        if (c != '-') hex += c;
+    if (hex.size() != 32) return false;
+    for (int i = 0; i < 16; ++i) {
+        try {
+            u.data[i] = static_cast<uint8_t>(std::stoi(hex.substr(2 * i, 2), nullptr, 16));
+        } catch (const std::exception&) {
+            return false;
+        }
+    }
+    return true;
+}
+
 bool pressed(XrSession session, XrAction action, bool& was) {
     XrActionStateGetInfo get{XR_TYPE_ACTION_STATE_GET_INFO};
     get.action = action;
@@ -201,8 +225,13 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
     try {
         platform = std::make_unique<GlxPlatform>();
         const bool fb_passthrough = offered(XR_FB_PASSTHROUGH_EXTENSION_NAME);
+        const bool anchors = offered(XR_FB_SPATIAL_ENTITY_EXTENSION_NAME) && offered(XR_FB_SPATIAL_ENTITY_STORAGE_EXTENSION_NAME) &&
+                             offered(XR_FB_SPATIAL_ENTITY_QUERY_EXTENSION_NAME);
         std::vector<const char*> extensions = {XR_KHR_OPENGL_ENABLE_EXTENSION_NAME};
         if (fb_passthrough) extensions.push_back(XR_FB_PASSTHROUGH_EXTENSION_NAME);
+        if (anchors)
+            for (const char* e : {XR_FB_SPATIAL_ENTITY_EXTENSION_NAME, XR_FB_SPATIAL_ENTITY_STORAGE_EXTENSION_NAME, XR_FB_SPATIAL_ENTITY_QUERY_EXTENSION_NAME})
+                extensions.push_back(e);
         XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
         std::strcpy(info.applicationInfo.applicationName, "mrcompare-xr");
         std::strcpy(info.applicationInfo.engineName, "MR-Compare");
@@ -278,6 +307,42 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                   "xrCreatePassthroughLayerFB");
         }
 
+        // The frame the content hangs in: STAGE, or the spatial anchor the transform is anchored to,
+        // found again by its UUID and located every frame.
+        XrSpace anchor_space = XR_NULL_HANDLE;
+        XrAsyncRequestIdFB query_request = 0, create_request = 0, save_request = 0;
+        bool create_asked = false;
+        Eigen::Isometry3d content_frame = Eigen::Isometry3d::Identity();
+        auto problem = [&](const std::string& line) {
+            std::cout << "mrcompare-xr: " << line << "\n" << std::flush;
+            log.write({{"kind", "problem"}, {"message", line}});
+        };
+        const std::string& anchor_uuid = options.content.anchor_uuid;
+        if (!anchor_uuid.empty()) {
+            XrUuidEXT uuid{};
+            if (!uuidFromText(anchor_uuid, uuid)) {
+                problem("the transform's anchor UUID '" + anchor_uuid + "' is malformed: the reconstructions are shown in STAGE");
+            } else if (!anchors) {
+                problem("this runtime has no spatial anchors: the transform's anchor " + anchor_uuid +
+                        " cannot be found; the reconstructions are shown in STAGE");
+            } else {
+                static XrUuidEXT wanted;  // the filter points at it until the query completes
+                wanted = uuid;
+                XrSpaceUuidFilterInfoFB filter{XR_TYPE_SPACE_UUID_FILTER_INFO_FB};
+                filter.uuidCount = 1;
+                filter.uuids = &wanted;
+                XrSpaceQueryInfoFB query{XR_TYPE_SPACE_QUERY_INFO_FB};
+                query.queryAction = XR_SPACE_QUERY_ACTION_LOAD_FB;
+                query.maxResultCount = 1;
+                query.filter = reinterpret_cast<const XrSpaceFilterInfoBaseHeaderFB*>(&filter);
+                check(instance, function<PFN_xrQuerySpacesFB>(instance, "xrQuerySpacesFB")(
+                                    session, reinterpret_cast<const XrSpaceQueryInfoBaseHeaderFB*>(&query), &query_request),
+                      "xrQuerySpacesFB");
+                log.write({{"kind", "anchor"}, {"state", "looking"}, {"uuid", anchor_uuid}});
+            }
+        }
+        if (options.create_anchor && !anchors) problem("this runtime has no spatial anchors: none was created");
+
         // Content, uploaded once; switching shows another object.
         renderer = std::make_unique<render::Renderer>();
         std::vector<render::ObjectId> objects;
@@ -334,6 +399,47 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 } else if (event.type == XR_TYPE_EVENT_DATA_INSTANCE_LOSS_PENDING) {
                     done = true;
                     result.ended = "the OpenXR runtime is going away";
+                } else if (event.type == XR_TYPE_EVENT_DATA_SPACE_QUERY_RESULTS_AVAILABLE_FB &&
+                           reinterpret_cast<XrEventDataSpaceQueryResultsAvailableFB*>(&event)->requestId == query_request) {
+                    auto retrieve = function<PFN_xrRetrieveSpaceQueryResultsFB>(instance, "xrRetrieveSpaceQueryResultsFB");
+                    XrSpaceQueryResultFB found{};
+                    XrSpaceQueryResultsFB results{XR_TYPE_SPACE_QUERY_RESULTS_FB};
+                    results.resultCapacityInput = 1;
+                    results.results = &found;
+                    if (XR_SUCCEEDED(retrieve(session, query_request, &results)) && results.resultCountOutput > 0) {
+                        anchor_space = found.space;
+                        log.write({{"kind", "anchor"}, {"state", "found"}, {"uuid", anchor_uuid}});
+                    }
+                } else if (event.type == XR_TYPE_EVENT_DATA_SPACE_QUERY_COMPLETE_FB &&
+                           reinterpret_cast<XrEventDataSpaceQueryCompleteFB*>(&event)->requestId == query_request) {
+                    if (!anchor_space)
+                        problem("the spatial anchor " + anchor_uuid + " was not found in this headset: the reconstructions are shown in STAGE");
+                } else if (event.type == XR_TYPE_EVENT_DATA_SPATIAL_ANCHOR_CREATE_COMPLETE_FB) {
+                    const auto* e = reinterpret_cast<XrEventDataSpatialAnchorCreateCompleteFB*>(&event);
+                    if (e->requestId == create_request) {
+                        if (XR_FAILED(e->result)) {
+                            problem("the spatial anchor could not be made: " + resultName(instance, e->result));
+                        } else {
+                            XrSpaceSaveInfoFB save{XR_TYPE_SPACE_SAVE_INFO_FB};
+                            save.space = e->space;
+                            save.location = XR_SPACE_STORAGE_LOCATION_LOCAL_FB;
+                            save.persistenceMode = XR_SPACE_PERSISTENCE_MODE_INDEFINITE_FB;
+                            check(instance, function<PFN_xrSaveSpaceFB>(instance, "xrSaveSpaceFB")(session, &save, &save_request), "xrSaveSpaceFB");
+                        }
+                    }
+                } else if (event.type == XR_TYPE_EVENT_DATA_SPACE_SAVE_COMPLETE_FB) {
+                    const auto* e = reinterpret_cast<XrEventDataSpaceSaveCompleteFB*>(&event);
+                    if (e->requestId == save_request) {
+                        if (XR_FAILED(e->result)) {
+                            problem("the spatial anchor could not be saved: " + resultName(instance, e->result));
+                        } else {
+                            result.created_anchor = uuidText(e->uuid);
+                            std::cout << "Saved spatial anchor " << result.created_anchor
+                                      << " at the scan's origin: export the registration anchored to it to find the room again.\n"
+                                      << std::flush;
+                            log.write({{"kind", "anchor"}, {"state", "saved"}, {"uuid", result.created_anchor}});
+                        }
+                    }
                 }
                 event = {XR_TYPE_EVENT_DATA_BUFFER};
             }
@@ -354,6 +460,29 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
             if (waited == XR_ERROR_SESSION_LOST || waited == XR_SESSION_LOSS_PENDING) continue;  // the event says so next
             check(instance, waited, "xrWaitFrame");
             check(instance, xrBeginFrame(session, nullptr), "xrBeginFrame");
+            if (options.create_anchor && anchors && !create_asked) {
+                create_asked = true;
+                XrSpatialAnchorCreateInfoFB create{XR_TYPE_SPATIAL_ANCHOR_CREATE_INFO_FB};
+                create.space = world;  // the scan's origin
+                create.poseInSpace.orientation.w = 1.f;
+                create.time = frame.predictedDisplayTime;
+                check(instance, function<PFN_xrCreateSpatialAnchorFB>(instance, "xrCreateSpatialAnchorFB")(session, &create, &create_request),
+                      "xrCreateSpatialAnchorFB");
+            }
+            if (anchor_space) {
+                XrSpaceLocation where{XR_TYPE_SPACE_LOCATION};
+                if (XR_SUCCEEDED(xrLocateSpace(anchor_space, world, frame.predictedDisplayTime, &where)) &&
+                    (where.locationFlags & XR_SPACE_LOCATION_POSITION_VALID_BIT) && (where.locationFlags & XR_SPACE_LOCATION_ORIENTATION_VALID_BIT)) {
+                    const Eigen::Isometry3d located = isometry(where.pose);
+                    if (!located.isApprox(content_frame) || !result.anchored) {
+                        content_frame = located;
+                        for (std::size_t i = 0; i < objects.size(); ++i)
+                            renderer->setModelTransform(objects[i], content_frame.matrix() * options.content.reconstructions[i].model_to_stage);
+                        if (scan_object) renderer->setModelTransform(*scan_object, content_frame.matrix() * options.content.scan[0].model_to_stage);
+                    }
+                    result.anchored = true;
+                }
+            }
             const auto now = std::chrono::steady_clock::now();
             const double dt = std::min(0.1, std::chrono::duration<double>(now - last_frame).count());
             last_frame = now;
@@ -480,6 +609,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                            {"slider", {{"mode", sliderModeName(slider.mode)}, {"inverted", slider.inverted}, {"radius_m", slider.radius_m},
                                        {"opacity", slider.opacity}, {"pose", poseJson(slider.pose)}}},
                            {"reconstruction", current},
+                           {"content_frame", poseJson(content_frame)},  // STAGE, or the anchor's pose in STAGE
                            {"render_ms", render_ms},  // CPU time to draw both eyes (GL submission; finished at release)
                            {"sort_ms", renderer->lastFrame().sort_ms},
                            {"splats_drawn", renderer->lastFrame().splats_drawn},

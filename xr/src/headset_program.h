@@ -17,6 +17,9 @@ namespace mrc::xr {
 struct HeadsetOptions {
     Content content;
     std::filesystem::path log;  // the session log (JSON Lines); empty = none
+    // Make a spatial anchor at the scan's origin (STAGE's) and save it, so an export anchored to
+    // its UUID finds the room again in later sessions (XR_FB_spatial_entity runtimes).
+    bool create_anchor = false;
 };
 
 struct HeadsetResult {
@@ -24,6 +27,8 @@ struct HeadsetResult {
     std::string composition;  // "XR_FB_passthrough", "ALPHA_BLEND" or "scan stand-in"
     unsigned long long frames = 0;
     std::string ended;        // why the session ended ("the user left", "the runtime lost the session", ...)
+    std::string created_anchor;  // the UUID of the anchor create_anchor saved
+    bool anchored = false;       // the content followed content.anchor_uuid's anchor
 };
 
 HeadsetResult runHeadsetSession(HeadsetOptions options);

@@ -64,6 +64,9 @@ int main(int argc, char** argv) {
         ->check(CLI::ExistingFile);
     app.add_option("--scan", scan, "The scan of the room (shown in its place where the runtime has no passthrough)")->check(CLI::ExistingFile);
     app.add_option("--log", log, "Write the session log (JSON Lines: poses at 10 Hz, switches, problems) here");
+    bool create_anchor = false;
+    app.add_flag("--create-anchor", create_anchor, "Make and save a spatial anchor at the scan's origin and print its UUID "
+                                                   "(anchor the studio's export to it to find the room in later sessions)");
     try {
         app.parse(argc, argv);
         if ((app.count("--profile") || app.count("--world")) && !simulator)
@@ -120,6 +123,7 @@ int main(int argc, char** argv) {
             return 1;
         }
         options.log = log;
+        options.create_anchor = create_anchor;
         const mrc::xr::HeadsetResult result = mrc::xr::runHeadsetSession(std::move(options));
         std::cout << "Session ended: " << result.ended << " (" << result.frames << " frames, " << result.composition << ")\n";
         return result.ok ? 0 : 1;
