@@ -3,10 +3,10 @@ find_package(OpenXR REQUIRED)
 find_package(X11 REQUIRED)
 add_library(mrc_xr STATIC src/runtime_probe.cpp src/runtime_probe.h src/platform_glx.cpp src/platform_glx.h
   src/passthrough_preview.cpp src/passthrough_preview.h src/content.cpp src/content.h src/slider.cpp src/slider.h
-  src/session_log.cpp src/session_log.h src/headset_program.cpp src/headset_program.h)
-target_include_directories(mrc_xr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  src/session_log.cpp src/session_log.h src/headset_program.cpp src/headset_program.h src/hud.cpp src/hud.h)
+target_include_directories(mrc_xr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(mrc_xr PUBLIC OpenXR::openxr_loader nlohmann_json::nlohmann_json mrc_core mrc_render
-  PRIVATE PkgConfig::EPOXY X11::X11 Threads::Threads mrc_project_options)
+  PRIVATE PkgConfig::EPOXY X11::X11 Threads::Threads opencv_imgproc opencv_core mrc_project_options)
 
 add_executable(mrcompare-xr src/main.cpp)
 add_dependencies(mrcompare-xr mrcompare_openxr_simulator)  # --simulator finds it beside the program

@@ -54,7 +54,7 @@ endif()
 
 # The headset mode (mrc_xr) against the simulator, in process.
 add_executable(mrc_xr_headset_tests test_headset.cpp xr_client.cpp xr_client.h)
-target_link_libraries(mrc_xr_headset_tests PRIVATE mrc_xr mrc_core mrc_render Eigen3::Eigen OpenXR::openxr_loader PkgConfig::EPOXY
+target_link_libraries(mrc_xr_headset_tests PRIVATE mrc_xr mrc_core mrc_render Eigen3::Eigen OpenXR::openxr_loader PkgConfig::EPOXY opencv_imgproc
   X11::X11 GTest::gtest_main nlohmann_json::nlohmann_json opencv_imgcodecs opencv_core mrc_project_options)
 target_include_directories(mrc_xr_headset_tests PRIVATE ${OpenCV_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/xr/include ${PROJECT_SOURCE_DIR}/xr/src)
 target_compile_definitions(mrc_xr_headset_tests PRIVATE

@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <fstream>
@@ -88,6 +89,7 @@ TEST_P(HeadsetProfiles, TheSliderShowsTheRoomInsideAndTheReconstructionOutside) 
     xr::HeadsetOptions options;
     options.content = xr::loadContent({s.reconstruction}, s.transform, s.scan);
     options.log = env.dir / "session.jsonl";
+    options.hud = false;  // compared pixel by pixel with the renderer: no panel in front
     ASSERT_TRUE(options.content.problems.empty());
     const xr::HeadsetResult result = xr::runHeadsetSession(std::move(options));
     ASSERT_TRUE(result.ok) << result.ended;
@@ -353,6 +355,7 @@ TEST(Headset, EveryModeAndEveryReconstructionLooksAsTheRendererDrawsIt) {
     xr::HeadsetOptions options;
     options.content = xr::loadContent({s.reconstruction, second, s.scan}, s.transform, s.scan);
     options.log = env.dir / "session.jsonl";
+    options.hud = false;
     ASSERT_EQ(options.content.reconstructions.size(), 3u);
     const auto result = xr::runHeadsetSession(std::move(options));
     ASSERT_TRUE(result.ok) << result.ended;
@@ -546,4 +549,50 @@ TEST(Headset, AnAnchoredTransformFollowsItsAnchorIntoTheNextSession) {
         EXPECT_FALSE(result.anchored);
         EXPECT_NE(out.find("was not found in this headset"), std::string::npos) << out;
     }
+}
+
+TEST(Headset, TheHudNamesTheReconstructionAndTheMode) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
+    const Sample& s = demoSample();
+    SimulatorEnvironment env;
+    env.eye_size = "320x352";
+    env.world = s.scan;
+    env.dir = kTmp / "hud";
+    env.script_json = R"({
+      "keyframes": [{"frame": 0, "head": {"position": [2.0, 1.6, 2.8]}, "left": {"grip": {"position": [1.8, 1.4, 1.9]}}},
+        {"frame": 3, "right": {"buttons": ["a"]}}, {"frame": 4, "right": {"buttons": []}},
+        {"frame": 6, "left": {"buttons": ["y"]}}, {"frame": 7, "left": {"buttons": []}}],
+      "events": [{"frame": 10, "type": "request_exit"}], "capture": [2, 5, 9]})";
+    env.apply();
+    xr::HeadsetOptions options;
+    options.content = xr::loadContent({s.reconstruction, s.scan}, s.transform, s.scan);
+    const auto result = xr::runHeadsetSession(std::move(options));
+    ASSERT_TRUE(result.ok) << result.ended;
+    // The panel sits 0.8 m ahead, 0.25 m down, 0.5 x 0.104 m: its rows and columns in the left eye.
+    const cv::Mat a = cv::imread(env.capture(2, 0).string()), b = cv::imread(env.capture(5, 0).string()),
+                  c = cv::imread(env.capture(9, 0).string());
+    ASSERT_FALSE(a.empty() || b.empty() || c.empty());
+    const double tl = std::tan(54 * M_PI / 180), tr = std::tan(40 * M_PI / 180), tu = std::tan(47 * M_PI / 180), td = std::tan(52.5 * M_PI / 180);
+    const double eye_x = -0.0315;  // the left eye sees the panel a little to the right
+    auto column = [&](double x) { return static_cast<int>((((x - eye_x) / 0.8) + tl) / (tl + tr) * 320); };
+    auto row = [&](double y) { return static_cast<int>((tu - y / 0.8) / (tu + td) * 352); };
+    const cv::Rect panel(cv::Point(column(-0.23), row(-0.205)), cv::Point(column(0.23), row(-0.295)));
+    cv::imwrite((env.dir / "panel.png").string(), a(panel));
+    // A dark panel with light text: dark on the whole, with bright strokes.
+    cv::Mat grey;
+    cv::cvtColor(a(panel), grey, cv::COLOR_BGR2GRAY);
+    cv::Scalar mean, deviation;
+    cv::meanStdDev(grey, mean, deviation);
+    EXPECT_LT(mean[0], 110.0) << "the panel's dark background";
+    double brightest = 0;
+    cv::minMaxLoc(grey, nullptr, &brightest);
+    EXPECT_GT(brightest, 150.0) << "light text on it";
+    auto differing = [&](const cv::Mat& x, const cv::Mat& y) {
+        int n = 0;
+        for (int r = panel.y; r < panel.y + panel.height; ++r)
+            for (int q = panel.x; q < panel.x + panel.width; ++q) n += cv::norm(x.at<cv::Vec3b>(r, q), y.at<cv::Vec3b>(r, q), cv::NORM_INF) > 60;
+        return n;
+    };
+    EXPECT_GT(differing(a, b), 20) << "the next reconstruction's name";
+    EXPECT_GT(differing(b, c), 20) << "the next mode";
 }

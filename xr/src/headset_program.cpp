@@ -1,5 +1,6 @@
 #include "headset_program.h"
 
+#include "hud.h"
 #include "openxr_extensions.h"
 #include "platform_glx.h"
 #include "session_log.h"
@@ -313,9 +314,11 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
         XrAsyncRequestIdFB query_request = 0, create_request = 0, save_request = 0;
         bool create_asked = false;
         Eigen::Isometry3d content_frame = Eigen::Isometry3d::Identity();
+        std::vector<std::string> headset_problems;  // the latest shows on the HUD
         auto problem = [&](const std::string& line) {
             std::cout << "mrcompare-xr: " << line << "\n" << std::flush;
             log.write({{"kind", "problem"}, {"message", line}});
+            headset_problems.push_back(line);
         };
         const std::string& anchor_uuid = options.content.anchor_uuid;
         if (!anchor_uuid.empty()) {
@@ -362,6 +365,15 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
         const int eye_width = static_cast<int>(config[0].recommendedImageRectWidth);
         const int eye_height = static_cast<int>(config[0].recommendedImageRectHeight);
         target = makeEyeTarget(instance, session, eye_width, eye_height);
+        std::unique_ptr<Hud> hud;
+        XrSpace view_space = XR_NULL_HANDLE;
+        if (options.hud) {
+            XrReferenceSpaceCreateInfo view_info{XR_TYPE_REFERENCE_SPACE_CREATE_INFO};
+            view_info.referenceSpaceType = XR_REFERENCE_SPACE_TYPE_VIEW;
+            view_info.poseInReferenceSpace.orientation.w = 1.f;
+            check(instance, xrCreateReferenceSpace(session, &view_info, &view_space), "xrCreateReferenceSpace (VIEW)");
+            hud = std::make_unique<Hud>(instance, session, view_space);
+        }
         log.write({{"kind", "session"}, {"composition", result.composition}, {"eye_size", {eye_width, eye_height}},
                    {"reconstructions", [&] {
                         nlohmann::json list = nlohmann::json::array();
@@ -586,6 +598,25 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     layers.push_back(reinterpret_cast<XrCompositionLayerBaseHeader*>(&pt));
                 }
                 layers.push_back(reinterpret_cast<XrCompositionLayerBaseHeader*>(&projection));
+                if (hud) {
+                    std::string mode = sliderModeName(slider.mode);
+                    if (slider.mode == SliderMode::Hemisphere || slider.mode == SliderMode::MiniWindow) {
+                        char radius[32];
+                        std::snprintf(radius, sizeof radius, ", %.2f m", slider.radius_m);
+                        mode += radius;
+                    } else if (slider.mode == SliderMode::Opacity) {
+                        mode += ", " + std::to_string(static_cast<int>(std::lround(slider.opacity * 100))) + " %";
+                    }
+                    if (slider.inverted && slider.mode != SliderMode::Opacity) mode += slider.mode == SliderMode::Interchange ? ": the room" : ", inverted";
+                    std::vector<std::string> lines = {
+                        std::string(1, static_cast<char>('A' + current % 26)) + "  " + options.content.reconstructions[current].name + "  (" +
+                            std::to_string(current + 1) + "/" + std::to_string(objects.size()) + ")",
+                        mode};
+                    if (stand_in) lines.push_back("no passthrough here: the scan stands in for the room");
+                    else if (!headset_problems.empty()) lines.push_back(headset_problems.back());
+                    hud->setLines(lines);
+                    if (const auto* l = hud->layer()) layers.push_back(l);
+                }
             }
             const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - render_start).count();
             XrFrameEndInfo end{XR_TYPE_FRAME_END_INFO};

@@ -20,6 +20,7 @@ struct HeadsetOptions {
     // Make a spatial anchor at the scan's origin (STAGE's) and save it, so an export anchored to
     // its UUID finds the room again in later sessions (XR_FB_spatial_entity runtimes).
     bool create_anchor = false;
+    bool hud = true;  // the panel naming the reconstruction and the mode (tests comparing pixels turn it off)
 };
 
 struct HeadsetResult {
