@@ -1,4 +1,4 @@
-find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGLWidgets)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Gui Widgets OpenGLWidgets Network)
 # Only the VTK modules the viewport needs: never GUISupportQt, which is Qt 5 on Debian.
 find_package(VTK REQUIRED COMPONENTS CommonCore RenderingCore RenderingOpenGL2 InteractionStyle InteractionWidgets
              RenderingAnnotation)
@@ -39,7 +39,7 @@ add_library(mrc_studio_app STATIC
 target_include_directories(mrc_studio_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mrc_studio_app PRIVATE MRC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 target_link_libraries(mrc_studio_app
-  PUBLIC mrc_core mrc_render mrc_report mrc_html_to_pdf Qt6::Widgets Qt6::OpenGLWidgets VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2
+  PUBLIC mrc_core mrc_render mrc_report mrc_html_to_pdf Qt6::Widgets Qt6::OpenGLWidgets Qt6::Network VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2
          VTK::InteractionStyle VTK::InteractionWidgets VTK::RenderingAnnotation
   PRIVATE mrc_project_options PkgConfig::EPOXY)
 vtk_module_autoinit(TARGETS mrc_studio_app MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)

@@ -361,6 +361,8 @@ PHRASES = {
         ("Keine OpenXR-Laufzeitumgebung ist aktiv. Es funktionieren: Meta Quest Link unter Windows (mit eingeschalteten Entwickler-Laufzeitfunktionen und Passthrough über Link), WiVRn oder Monado unter Linux, SteamVR (ohne Passthrough).\n\nDie Sitzung stattdessen im Headset-Simulator von MR-Compare öffnen?",
          "没有活动的 OpenXR 运行时。可用的运行时：Windows 上的 Meta Quest Link（需开启开发者运行时功能和通过 Link 的透视），Linux 上的 WiVRn 或 Monado，SteamVR（无透视）。\n\n改为在 MR-Compare 的头显模拟器中打开会话？"),
     "Headset: no OpenXR runtime is active": ("Headset: keine OpenXR-Laufzeitumgebung ist aktiv", "头显：没有活动的 OpenXR 运行时"),
+    "no line to the headset session (%1): it runs without one":
+        ("keine Verbindung zur Headset-Sitzung (%1): sie läuft ohne", "无法连接头显会话（%1）：会话将在无连接的情况下运行"),
 }
 
 LANGUAGES = {"de": 0, "zh_CN": 1}

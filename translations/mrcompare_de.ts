@@ -329,6 +329,10 @@ Format: %2
         <source>Headset: running (%1)</source>
         <translation>Headset: läuft (%1)</translation>
     </message>
+    <message>
+        <source>no line to the headset session (%1): it runs without one</source>
+        <translation>keine Verbindung zur Headset-Sitzung (%1): sie läuft ohne</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::MainWindow</name>

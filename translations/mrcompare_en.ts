@@ -329,6 +329,10 @@ Format: %2
         <source>Headset: running (%1)</source>
         <translation>Headset: running (%1)</translation>
     </message>
+    <message>
+        <source>no line to the headset session (%1): it runs without one</source>
+        <translation>no line to the headset session (%1): it runs without one</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::MainWindow</name>

@@ -329,6 +329,10 @@ Format: %2
         <source>Headset: running (%1)</source>
         <translation>头显：运行中（%1）</translation>
     </message>
+    <message>
+        <source>no line to the headset session (%1): it runs without one</source>
+        <translation>无法连接头显会话（%1）：会话将在无连接的情况下运行</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::MainWindow</name>

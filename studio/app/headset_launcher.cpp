@@ -4,11 +4,21 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonDocument>
-#include <QJsonObject>
 
 namespace mrc::studio {
 
 HeadsetLauncher::HeadsetLauncher(QObject* parent) : QObject(parent) {
+    // The session's socket: only this user may connect to it, and only the process we start does.
+    server_.setSocketOptions(QLocalServer::UserAccessOption);
+    server_.setMaxPendingConnections(1);
+    connect(&server_, &QLocalServer::newConnection, this, [this] {
+        QLocalSocket* socket = server_.nextPendingConnection();
+        if (!socket) return;
+        if (socket_) socket_->deleteLater();
+        socket_ = socket;
+        connect(socket, &QLocalSocket::readyRead, this, &HeadsetLauncher::readSocket);
+        connect(socket, &QLocalSocket::disconnected, socket, &QObject::deleteLater);
+    });
     process_.setProcessChannelMode(QProcess::SeparateChannels);
     connect(&process_, &QProcess::readyReadStandardOutput, this, &HeadsetLauncher::readOutput);
     connect(&process_, &QProcess::readyReadStandardError, this, [this] {
@@ -71,7 +81,14 @@ bool HeadsetLauncher::start(const QString& project_path, bool simulator, const Q
     }
     ended_reason_.clear();
     last_error_.clear();
+    last_pose_ = {};
     stop_requested_ = false;
+    if (!server_.isListening()) {
+        const QString name = QStringLiteral("mrcompare-headset-%1-%2").arg(QCoreApplication::applicationPid()).arg(reinterpret_cast<quintptr>(this));
+        QLocalServer::removeServer(name);
+        if (!server_.listen(name)) last_error_ = tr("no line to the headset session (%1): it runs without one").arg(server_.errorString());
+    }
+    if (server_.isListening()) arguments << "--studio-socket" << server_.fullServerName();
     setState(State::Starting, tr("Headset: looking for the runtime and the headset..."));
     process_.start(xr, arguments);
     return true;
@@ -81,6 +98,23 @@ void HeadsetLauncher::stop() {
     if (process_.state() == QProcess::NotRunning) return;
     stop_requested_ = true;
     process_.terminate();  // SIGTERM: mrcompare-xr asks the runtime to end the session
+}
+
+void HeadsetLauncher::sendCommand(const QJsonObject& command) {
+    if (!linked()) return;
+    socket_->write(QJsonDocument(command).toJson(QJsonDocument::Compact) + '\n');
+    socket_->flush();
+}
+
+void HeadsetLauncher::readSocket() {
+    while (socket_ && socket_->canReadLine()) {
+        const QJsonObject event = QJsonDocument::fromJson(socket_->readLine()).object();
+        if (event.isEmpty()) continue;
+        const QString kind = event.value("kind").toString();
+        if (kind == "pose") last_pose_ = event;
+        else if (kind == "end") ended_reason_ = event.value("reason").toString();
+        emit sessionEvent(event);
+    }
 }
 
 void HeadsetLauncher::setState(State state, const QString& message) {

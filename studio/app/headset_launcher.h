@@ -5,7 +5,11 @@
 // crashing leaves the other running and the launcher says so.
 #pragma once
 
+#include <QJsonObject>
+#include <QLocalServer>
+#include <QLocalSocket>
 #include <QObject>
+#include <QPointer>
 #include <QProcess>
 #include <QString>
 #include <QStringList>
@@ -32,13 +36,23 @@ public:
     bool start(const QString& project_path, bool simulator, const QString& world);
     void stop();
 
+    // The session's own line to the studio (xr/src/studio_link.h): what it reports and commands to it.
+    bool linked() const { return socket_ && socket_->state() == QLocalSocket::ConnectedState; }
+    QJsonObject lastPose() const { return last_pose_; }  // the latest 10 Hz pose report (eyes, hand, slider)
+    void sendCommand(const QJsonObject& command);       // {"command": "show", "index": 1}, "next", "mode", "invert", "stop"
+
 signals:
     void stateChanged();
+    void sessionEvent(const QJsonObject& event);  // every line the session reports (the study records them)
 
 private:
     void setState(State state, const QString& message);
     void readOutput();
+    void readSocket();
     QProcess process_;
+    QLocalServer server_;
+    QPointer<QLocalSocket> socket_;
+    QJsonObject last_pose_;
     State state_ = State::Idle;
     QString message_, ended_reason_, last_error_;
     bool stop_requested_ = false;

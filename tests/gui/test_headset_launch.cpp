@@ -8,6 +8,7 @@
 #include "mrc/sample/sample_scene.h"
 
 #include <QAction>
+#include <QJsonObject>
 #include <QDir>
 #include <QStatusBar>
 #include <QtTest>
@@ -54,7 +55,20 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(launcher->state(), HeadsetLauncher::State::Running, 30000);
         QVERIFY2(window.statusBar()->currentMessage().startsWith("Headset: running"), qPrintable(window.statusBar()->currentMessage()));
         QCOMPARE(window.headsetAction()->text(), QString("Stop headset"));
-        QTest::qWait(300);  // a few frames
+        // The session's line to the studio: poses come in (a mirror view's data), a command goes out.
+        QTRY_VERIFY_WITH_TIMEOUT(launcher->linked(), 10000);
+        QTRY_VERIFY_WITH_TIMEOUT(launcher->lastPose().contains("eyes"), 10000);
+        int switched_to = -1;
+        QString switched_by;
+        connect(launcher, &HeadsetLauncher::sessionEvent, this, [&](const QJsonObject& e) {
+            if (e.value("kind").toString() == "switch") {
+                switched_to = e.value("index").toInt();
+                switched_by = e.value("by").toString();
+            }
+        });
+        launcher->sendCommand({{"command", "show"}, {"index", 1}});
+        QTRY_COMPARE_WITH_TIMEOUT(switched_to, 1, 10000);
+        QCOMPARE(switched_by, QString("studio"));
         window.headsetAction()->trigger();  // the second click ends it, as leaving in the headset would
         QTRY_COMPARE_WITH_TIMEOUT(launcher->state(), HeadsetLauncher::State::Ended, 20000);
         QVERIFY2(launcher->message().contains("the user left"), qPrintable(launcher->message()));

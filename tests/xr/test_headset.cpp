@@ -596,3 +596,23 @@ TEST(Headset, TheHudNamesTheReconstructionAndTheMode) {
     EXPECT_GT(differing(a, b), 20) << "the next reconstruction's name";
     EXPECT_GT(differing(b, c), 20) << "the next mode";
 }
+
+TEST(Headset, WithoutItsStudioTheSessionGoesOn) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
+    const Sample& s = demoSample();
+    SimulatorEnvironment env;
+    env.eye_size = "64x64";
+    env.script_json = R"({"events": [{"frame": 10, "type": "request_exit"}]})";
+    env.dir = kTmp / "no-studio";
+    env.apply();
+    xr::HeadsetOptions options;
+    options.content = xr::loadContent({s.reconstruction}, s.transform, "");
+    options.log = env.dir / "session.jsonl";
+    options.studio_socket = (env.dir / "no-such-studio.socket").string();
+    const auto result = xr::runHeadsetSession(std::move(options));
+    EXPECT_TRUE(result.ok) << result.ended;
+    EXPECT_EQ(result.frames, 11u);
+    std::ifstream log(env.dir / "session.jsonl");
+    const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("cannot reach the studio"), std::string::npos) << text.substr(0, 2000);
+}

@@ -5,6 +5,7 @@
 #include "platform_glx.h"
 #include "session_log.h"
 #include "slider.h"
+#include "studio_link.h"
 
 #include "mrc/render/camera.h"
 #include "mrc/render/renderer.h"
@@ -209,7 +210,10 @@ void requestHeadsetStop() { g_stop_requested.store(true); }
 HeadsetResult runHeadsetSession(HeadsetOptions options) {
     HeadsetResult result;
     g_stop_requested.store(false);
+    std::unique_ptr<StudioLink> studio;
+    if (!options.studio_socket.empty()) studio = std::make_unique<StudioLink>(options.studio_socket);
     SessionLog log(options.log);
+    if (studio) log.setTee([&studio](const std::string& line) { studio->send(line); });
     for (const std::string& problem : options.content.problems) {
         std::cerr << "mrcompare-xr: " << problem << "\n";
         log.write({{"kind", "problem"}, {"message", problem}});
@@ -533,8 +537,39 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 if (next || previous) {
                     const std::size_t n = objects.size();
                     current = next ? (current + 1) % n : (current + n - 1) % n;
-                    for (std::size_t i = 0; i < n; ++i) renderer->setVisible(objects[i], i == current);
+                    for (std::size_t i = 0; i < n; ++i) renderer->setVisible(objects[i], i == current && slider.reconstructionVisible());
                     log.write({{"kind", "switch"}, {"reconstruction", options.content.reconstructions[current].path}, {"index", current}});
+                }
+            }
+            if (studio) {
+                if (const std::string notice = studio->takeNotice(); !notice.empty()) {
+                    std::cout << "mrcompare-xr: " << notice << "\n" << std::flush;
+                    log.write({{"kind", "problem"}, {"message", notice}});
+                }
+                for (const nlohmann::json& c : studio->takeCommands()) {
+                    const std::string command = c.value("command", "");
+                    const std::size_t n = objects.size();
+                    std::optional<std::size_t> show;
+                    if (command == "show" && c.contains("index") && c["index"].is_number_unsigned() && c["index"].get<std::size_t>() < n)
+                        show = c["index"].get<std::size_t>();
+                    else if (command == "next") show = (current + 1) % n;
+                    else if (command == "previous") show = (current + n - 1) % n;
+                    else if (command == "invert") input.invert_pressed = true;
+                    else if (command == "mode") {
+                        const std::string wanted = c.value("mode", "");
+                        for (SliderMode m : {SliderMode::Hemisphere, SliderMode::MiniWindow, SliderMode::Interchange, SliderMode::Opacity})
+                            if (sliderModeName(m) == wanted && m != slider.mode) {
+                                slider.mode = m;
+                                slider.shape_changed = true;
+                            }
+                    } else if (command == "stop") requestHeadsetStop();
+                    else log.write({{"kind", "problem"}, {"message", "the studio sent an unknown command: " + c.dump()}});
+                    if (show && *show != current) {
+                        current = *show;
+                        for (std::size_t i = 0; i < n; ++i) renderer->setVisible(objects[i], i == current && slider.reconstructionVisible());
+                        log.write({{"kind", "switch"}, {"reconstruction", options.content.reconstructions[current].path}, {"index", current},
+                                   {"by", "studio"}});
+                    }
                 }
             }
             const SliderMode mode_before = slider.mode;
@@ -659,6 +694,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
     if (instance) xrDestroyInstance(instance);  // and the session, spaces and swapchains with it
     platform.reset();
     log.write({{"kind", "end"}, {"reason", result.ended}, {"frames", result.frames}});
+    studio.reset();  // after the end line went out
     return result;
 }
 

@@ -21,6 +21,7 @@ struct HeadsetOptions {
     // its UUID finds the room again in later sessions (XR_FB_spatial_entity runtimes).
     bool create_anchor = false;
     bool hud = true;  // the panel naming the reconstruction and the mode (tests comparing pixels turn it off)
+    std::string studio_socket;  // the studio's local socket (studio_link.h); empty = none
 };
 
 struct HeadsetResult {

@@ -65,6 +65,8 @@ int main(int argc, char** argv) {
     app.add_option("--scan", scan, "The scan of the room (shown in its place where the runtime has no passthrough)")->check(CLI::ExistingFile);
     app.add_option("--log", log, "Write the session log (JSON Lines: poses at 10 Hz, switches, problems) here");
     bool create_anchor = false;
+    std::string studio_socket;
+    app.add_option("--studio-socket", studio_socket, "The studio's local socket (set by the studio's Open in headset)");
     app.add_flag("--create-anchor", create_anchor, "Make and save a spatial anchor at the scan's origin and print its UUID "
                                                    "(anchor the studio's export to it to find the room in later sessions)");
     try {
@@ -124,6 +126,7 @@ int main(int argc, char** argv) {
         }
         options.log = log;
         options.create_anchor = create_anchor;
+        options.studio_socket = studio_socket;
         const mrc::xr::HeadsetResult result = mrc::xr::runHeadsetSession(std::move(options));
         std::cout << "Session ended: " << result.ended << " (" << result.frames << " frames, " << result.composition << ")\n";
         return result.ok ? 0 : 1;

@@ -24,9 +24,11 @@ SessionLog::~SessionLog() {
 }
 
 void SessionLog::write(nlohmann::json line) {
-    if (!enabled_) return;
+    if (!enabled_ && !tee_) return;
     line["t_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     std::string text = line.dump();
+    if (tee_) tee_(text);
+    if (!enabled_) return;
     {
         std::lock_guard<std::mutex> lock(mutex_);
         queue_.push_back(std::move(text));

@@ -11,6 +11,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <mutex>
 #include <thread>
 
@@ -23,10 +24,13 @@ public:
     SessionLog(const SessionLog&) = delete;
     SessionLog& operator=(const SessionLog&) = delete;
     void write(nlohmann::json line);  // adds "t_s", seconds since the log opened
+    // Also hands every line to `tee` (the studio link), in the caller's thread.
+    void setTee(std::function<void(const std::string&)> tee) { tee_ = std::move(tee); }
 
 private:
     void run();
     std::ofstream out_;
+    std::function<void(const std::string&)> tee_;
     bool enabled_ = false;
     std::chrono::steady_clock::time_point start_;
     std::mutex mutex_;
