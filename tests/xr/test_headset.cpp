@@ -616,3 +616,33 @@ TEST(Headset, WithoutItsStudioTheSessionGoesOn) {
     const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
     EXPECT_NE(text.find("cannot reach the studio"), std::string::npos) << text.substr(0, 2000);
 }
+
+TEST(Headset, ReCentreHereMovesTheScansOriginToTheFeet) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
+    const Sample& s = demoSample();
+    SimulatorEnvironment env;
+    env.eye_size = "64x64";
+    env.script_json = R"({
+      "keyframes": [{"frame": 0, "head": {"position": [1.0, 1.6, 1.0], "yaw_deg": 90}},
+                    {"frame": 5, "right": {"buttons": ["thumbstick"]}}, {"frame": 6, "right": {"buttons": []}}],
+      "events": [{"frame": 9, "type": "request_exit"}]})";
+    env.dir = kTmp / "recenter";
+    env.apply();
+    xr::HeadsetOptions options;
+    options.content = xr::loadContent({s.reconstruction}, s.transform, "");
+    options.log = env.dir / "session.jsonl";
+    const auto result = xr::runHeadsetSession(std::move(options));
+    ASSERT_TRUE(result.ok) << result.ended;
+    std::ifstream log(env.dir / "session.jsonl");
+    nlohmann::json recenter;
+    for (std::string line; std::getline(log, line);) {
+        const auto j = nlohmann::json::parse(line);
+        if (j["kind"] == "recenter") recenter = j;
+    }
+    ASSERT_FALSE(recenter.is_null()) << "the right thumbstick click re-centres";
+    const auto& p = recenter["content_frame"];
+    EXPECT_NEAR(p["position"][0].get<double>(), 1.0, 1e-4);
+    EXPECT_NEAR(p["position"][1].get<double>(), 0.0, 1e-9) << "on the floor";
+    EXPECT_NEAR(p["position"][2].get<double>(), 1.0, 1e-4);
+    EXPECT_NEAR(std::abs(p["orientation"][1].get<double>()), std::sin(M_PI / 4), 1e-4) << "turned to the heading (90 deg)";
+}

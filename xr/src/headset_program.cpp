@@ -74,9 +74,9 @@ nlohmann::json poseJson(const Eigen::Isometry3d& m) {
 struct Actions {
     XrActionSet set = XR_NULL_HANDLE;
     XrAction slider_pose = XR_NULL_HANDLE, stick = XR_NULL_HANDLE, invert = XR_NULL_HANDLE, mode = XR_NULL_HANDLE,
-             next = XR_NULL_HANDLE, previous = XR_NULL_HANDLE;
+             next = XR_NULL_HANDLE, previous = XR_NULL_HANDLE, recenter = XR_NULL_HANDLE;
     XrSpace slider_space = XR_NULL_HANDLE;
-    bool invert_was = false, mode_was = false, next_was = false, previous_was = false;
+    bool invert_was = false, mode_was = false, next_was = false, previous_was = false, recenter_was = false;
 };
 
 XrAction makeAction(XrInstance instance, XrActionSet set, const char* name, const char* localized, XrActionType type) {
@@ -107,6 +107,7 @@ Actions makeActions(XrInstance instance) {
     a.mode = makeAction(instance, a.set, "slider_mode", "Next slider mode", XR_ACTION_TYPE_BOOLEAN_INPUT);
     a.next = makeAction(instance, a.set, "next_reconstruction", "Next reconstruction", XR_ACTION_TYPE_BOOLEAN_INPUT);
     a.previous = makeAction(instance, a.set, "previous_reconstruction", "Previous reconstruction", XR_ACTION_TYPE_BOOLEAN_INPUT);
+    a.recenter = makeAction(instance, a.set, "recenter", "Re-centre here", XR_ACTION_TYPE_BOOLEAN_INPUT);
     auto suggest = [&](const char* profile, std::vector<std::pair<XrAction, const char*>> bindings) {
         std::vector<XrActionSuggestedBinding> list;
         for (auto [action, binding] : bindings) list.push_back({action, path(instance, binding)});
@@ -119,7 +120,8 @@ Actions makeActions(XrInstance instance) {
     suggest("/interaction_profiles/oculus/touch_controller",
             {{a.slider_pose, "/user/hand/left/input/grip/pose"}, {a.stick, "/user/hand/left/input/thumbstick"},
              {a.invert, "/user/hand/left/input/x/click"}, {a.mode, "/user/hand/left/input/y/click"},
-             {a.next, "/user/hand/right/input/a/click"}, {a.previous, "/user/hand/right/input/b/click"}});
+             {a.next, "/user/hand/right/input/a/click"}, {a.previous, "/user/hand/right/input/b/click"},
+             {a.recenter, "/user/hand/right/input/thumbstick/click"}});
     suggest("/interaction_profiles/khr/simple_controller",
             {{a.slider_pose, "/user/hand/left/input/grip/pose"}, {a.invert, "/user/hand/left/input/select/click"},
              {a.mode, "/user/hand/left/input/menu/click"}, {a.next, "/user/hand/right/input/select/click"}});
@@ -532,6 +534,19 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 if (XR_SUCCEEDED(xrGetActionStateVector2f(session, &get, &stick)) && stick.isActive) input.stick_y = stick.currentState.y;
                 input.invert_pressed = pressed(session, actions.invert, actions.invert_was);
                 input.mode_pressed = pressed(session, actions.mode, actions.mode_was);
+                // Re-centre here (no anchor to hang from): the scan's origin goes to the feet, turned to the heading.
+                if (pressed(session, actions.recenter, actions.recenter_was) && !anchor_space) {
+                    Eigen::Vector3d forward = isometry(views[0].pose).rotation() * Eigen::Vector3d(0, 0, -1);
+                    forward.y() = 0;
+                    const double yaw = forward.squaredNorm() > 1e-8 ? std::atan2(-forward.x(), -forward.z()) : 0.0;
+                    content_frame = Eigen::Isometry3d::Identity();
+                    content_frame.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()).toRotationMatrix();
+                    content_frame.translation() = Eigen::Vector3d(input.head_in_stage.x(), 0.0, input.head_in_stage.z());
+                    for (std::size_t i = 0; i < objects.size(); ++i)
+                        renderer->setModelTransform(objects[i], content_frame.matrix() * options.content.reconstructions[i].model_to_stage);
+                    if (scan_object) renderer->setModelTransform(*scan_object, content_frame.matrix() * options.content.scan[0].model_to_stage);
+                    log.write({{"kind", "recenter"}, {"content_frame", poseJson(content_frame)}});
+                }
                 const bool next = pressed(session, actions.next, actions.next_was);
                 const bool previous = pressed(session, actions.previous, actions.previous_was);
                 if (next || previous) {
