@@ -728,8 +728,15 @@ TEST(Simulator, TheDesktopWindowShowsBothEyesAndTakesTheKeyboard) {
     key.xkey.same_screen = True;
     XSendEvent(display, window, True, KeyPressMask, &key);
     XFlush(display);
+    // Frames until the head has walked 0.2 m (the X server delivers the key when it does; a loaded
+    // machine takes longer), 15 s at most.
     const auto start = std::chrono::steady_clock::now();
-    while (std::chrono::steady_clock::now() - start < std::chrono::milliseconds(400)) ASSERT_EQ(submit(), XR_SUCCESS);
+    for (;;) {
+        ASSERT_EQ(submit(), XR_SUCCESS);
+        ASSERT_EQ(xrLocateSpace(c.view, c.stage, 1, &after), XR_SUCCESS);
+        if (after.pose.position.z < before.pose.position.z - 0.2f) break;
+        if (std::chrono::steady_clock::now() - start > std::chrono::seconds(15)) break;
+    }
     key.xkey.type = KeyRelease;
     key.xkey.time = 1;
     XSendEvent(display, window, True, KeyReleaseMask, &key);
@@ -765,7 +772,8 @@ TEST(Simulator, TheDesktopWindowShowsBothEyesAndTakesTheKeyboard) {
     XFlush(display);
     c.pollStates();
     std::vector<XrSessionState> states;
-    for (int i = 0; i < 100 && states.empty(); ++i) {  // the X server delivers the key when it does
+    const auto esc = std::chrono::steady_clock::now();
+    while (states.empty() && std::chrono::steady_clock::now() - esc < std::chrono::seconds(15)) {  // delivered when it is
         ASSERT_EQ(submit(), XR_SUCCESS);
         states = c.pollStates();
     }

@@ -1,6 +1,9 @@
 #include "headset_program.h"
 
+#include "comparison_input.h"
+#include "eye_target.h"
 #include "hud.h"
+#include "openxr_util.h"
 #include "openxr_extensions.h"
 #include "platform_glx.h"
 #include "session_log.h"
@@ -27,183 +30,6 @@ namespace mrc::xr {
 namespace {
 
 std::atomic<bool> g_stop_requested{false};
-
-struct XrFailure : std::runtime_error {
-    XrFailure(const std::string& what, XrResult r) : std::runtime_error(what), result(r) {}
-    XrResult result;
-};
-
-std::string resultName(XrInstance instance, XrResult r) {
-    char name[XR_MAX_RESULT_STRING_SIZE] = "";
-    if (!instance || XR_FAILED(xrResultToString(instance, r, name))) std::snprintf(name, sizeof name, "XrResult %d", r);
-    return name;
-}
-
-void check(XrInstance instance, XrResult r, const char* what) {
-    if (XR_FAILED(r)) throw XrFailure(std::string(what) + ": " + resultName(instance, r), r);
-}
-
-template <class F>
-F function(XrInstance instance, const char* name) {
-    PFN_xrVoidFunction f = nullptr;
-    check(instance, xrGetInstanceProcAddr(instance, name, &f), name);
-    return reinterpret_cast<F>(f);
-}
-
-bool offered(const char* extension) {
-    uint32_t count = 0;
-    if (XR_FAILED(xrEnumerateInstanceExtensionProperties(nullptr, 0, &count, nullptr))) return false;
-    std::vector<XrExtensionProperties> list(count, {XR_TYPE_EXTENSION_PROPERTIES});
-    xrEnumerateInstanceExtensionProperties(nullptr, count, &count, list.data());
-    return std::any_of(list.begin(), list.end(), [&](const auto& e) { return std::strcmp(e.extensionName, extension) == 0; });
-}
-
-Eigen::Isometry3d isometry(const XrPosef& p) {
-    Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
-    m.linear() = Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z).normalized().toRotationMatrix();
-    m.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-    return m;
-}
-
-nlohmann::json poseJson(const Eigen::Isometry3d& m) {
-    const Eigen::Quaterniond q(m.rotation());
-    return {{"position", {m.translation().x(), m.translation().y(), m.translation().z()}}, {"orientation", {q.x(), q.y(), q.z(), q.w()}}};
-}
-
-// The input the comparison needs, on Touch controllers and on the simple controller.
-struct Actions {
-    XrActionSet set = XR_NULL_HANDLE;
-    XrAction slider_pose = XR_NULL_HANDLE, stick = XR_NULL_HANDLE, invert = XR_NULL_HANDLE, mode = XR_NULL_HANDLE,
-             next = XR_NULL_HANDLE, previous = XR_NULL_HANDLE, recenter = XR_NULL_HANDLE;
-    XrSpace slider_space = XR_NULL_HANDLE;
-    bool invert_was = false, mode_was = false, next_was = false, previous_was = false, recenter_was = false;
-};
-
-XrAction makeAction(XrInstance instance, XrActionSet set, const char* name, const char* localized, XrActionType type) {
-    XrActionCreateInfo info{XR_TYPE_ACTION_CREATE_INFO};
-    std::strncpy(info.actionName, name, XR_MAX_ACTION_NAME_SIZE - 1);
-    std::strncpy(info.localizedActionName, localized, XR_MAX_LOCALIZED_ACTION_NAME_SIZE - 1);
-    info.actionType = type;
-    XrAction action = XR_NULL_HANDLE;
-    check(instance, xrCreateAction(set, &info, &action), "xrCreateAction");
-    return action;
-}
-
-XrPath path(XrInstance instance, const char* s) {
-    XrPath p = XR_NULL_PATH;
-    check(instance, xrStringToPath(instance, s, &p), "xrStringToPath");
-    return p;
-}
-
-Actions makeActions(XrInstance instance) {
-    Actions a;
-    XrActionSetCreateInfo info{XR_TYPE_ACTION_SET_CREATE_INFO};
-    std::strcpy(info.actionSetName, "comparison");
-    std::strcpy(info.localizedActionSetName, "Comparison");
-    check(instance, xrCreateActionSet(instance, &info, &a.set), "xrCreateActionSet");
-    a.slider_pose = makeAction(instance, a.set, "slider_pose", "Slider (left hand)", XR_ACTION_TYPE_POSE_INPUT);
-    a.stick = makeAction(instance, a.set, "slider_size", "Slider size or opacity", XR_ACTION_TYPE_VECTOR2F_INPUT);
-    a.invert = makeAction(instance, a.set, "invert", "Invert or switch", XR_ACTION_TYPE_BOOLEAN_INPUT);
-    a.mode = makeAction(instance, a.set, "slider_mode", "Next slider mode", XR_ACTION_TYPE_BOOLEAN_INPUT);
-    a.next = makeAction(instance, a.set, "next_reconstruction", "Next reconstruction", XR_ACTION_TYPE_BOOLEAN_INPUT);
-    a.previous = makeAction(instance, a.set, "previous_reconstruction", "Previous reconstruction", XR_ACTION_TYPE_BOOLEAN_INPUT);
-    a.recenter = makeAction(instance, a.set, "recenter", "Re-centre here", XR_ACTION_TYPE_BOOLEAN_INPUT);
-    auto suggest = [&](const char* profile, std::vector<std::pair<XrAction, const char*>> bindings) {
-        std::vector<XrActionSuggestedBinding> list;
-        for (auto [action, binding] : bindings) list.push_back({action, path(instance, binding)});
-        XrInteractionProfileSuggestedBinding s{XR_TYPE_INTERACTION_PROFILE_SUGGESTED_BINDING};
-        s.interactionProfile = path(instance, profile);
-        s.countSuggestedBindings = static_cast<uint32_t>(list.size());
-        s.suggestedBindings = list.data();
-        check(instance, xrSuggestInteractionProfileBindings(instance, &s), profile);
-    };
-    suggest("/interaction_profiles/oculus/touch_controller",
-            {{a.slider_pose, "/user/hand/left/input/grip/pose"}, {a.stick, "/user/hand/left/input/thumbstick"},
-             {a.invert, "/user/hand/left/input/x/click"}, {a.mode, "/user/hand/left/input/y/click"},
-             {a.next, "/user/hand/right/input/a/click"}, {a.previous, "/user/hand/right/input/b/click"},
-             {a.recenter, "/user/hand/right/input/thumbstick/click"}});
-    suggest("/interaction_profiles/khr/simple_controller",
-            {{a.slider_pose, "/user/hand/left/input/grip/pose"}, {a.invert, "/user/hand/left/input/select/click"},
-             {a.mode, "/user/hand/left/input/menu/click"}, {a.next, "/user/hand/right/input/select/click"}});
-    return a;
-}
-
-std::string uuidText(const XrUuidEXT& u) {
-    char s[37];
-    std::snprintf(s, sizeof s, "%02x%02x%02x%02x-%02x%02x-%02x%02x-%02x%02x-%02x%02x%02x%02x%02x%02x", u.data[0], u.data[1], u.data[2],
-                  u.data[3], u.data[4], u.data[5], u.data[6], u.data[7], u.data[8], u.data[9], u.data[10], u.data[11], u.data[12],
-                  u.data[13], u.data[14], u.data[15]);
-    return s;
-}
-
-bool uuidFromText(const std::string& text, XrUuidEXT& u) {
-    std::string hex;
-    for (char c : text)
-        if (c != '-') hex += c;
-    if (hex.size() != 32) return false;
-    for (int i = 0; i < 16; ++i) {
-        try {
-            u.data[i] = static_cast<uint8_t>(std::stoi(hex.substr(2 * i, 2), nullptr, 16));
-        } catch (const std::exception&) {
-            return false;
-        }
-    }
-    return true;
-}
-
-bool pressed(XrSession session, XrAction action, bool& was) {
-    XrActionStateGetInfo get{XR_TYPE_ACTION_STATE_GET_INFO};
-    get.action = action;
-    XrActionStateBoolean state{XR_TYPE_ACTION_STATE_BOOLEAN};
-    if (XR_FAILED(xrGetActionStateBoolean(session, &get, &state)) || !state.isActive) {
-        was = false;
-        return false;
-    }
-    const bool down = state.currentState && !was;
-    was = state.currentState;
-    return down;
-}
-
-// The eyes' image: one swapchain with both eyes side by side, and a depth buffer of our own.
-struct EyeTarget {
-    XrSwapchain swapchain = XR_NULL_HANDLE;
-    std::vector<XrSwapchainImageOpenGLKHR> images;
-    GLuint fbo = 0, depth = 0;
-    int eye_width = 0, height = 0;
-};
-
-EyeTarget makeEyeTarget(XrInstance instance, XrSession session, int eye_width, int height) {
-    uint32_t count = 0;
-    check(instance, xrEnumerateSwapchainFormats(session, 0, &count, nullptr), "xrEnumerateSwapchainFormats");
-    std::vector<int64_t> formats(count);
-    check(instance, xrEnumerateSwapchainFormats(session, count, &count, formats.data()), "xrEnumerateSwapchainFormats");
-    // 8-bit alpha or better, never RGB10_A2: the slider's edge lives in alpha. sRGB first, so the
-    // renderer's sRGB-encoded values are stored as they are and shown right.
-    int64_t format = 0;
-    for (int64_t wanted : {GL_SRGB8_ALPHA8, GL_RGBA8, GL_RGBA16F})
-        if (!format && std::find(formats.begin(), formats.end(), wanted) != formats.end()) format = wanted;
-    if (!format) throw XrFailure("the runtime offers no swapchain format with 8-bit alpha (SRGB8_ALPHA8, RGBA8, RGBA16F)", XR_ERROR_SWAPCHAIN_FORMAT_UNSUPPORTED);
-    EyeTarget t;
-    t.eye_width = eye_width;
-    t.height = height;
-    XrSwapchainCreateInfo info{XR_TYPE_SWAPCHAIN_CREATE_INFO};
-    info.usageFlags = XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_SAMPLED_BIT;
-    info.format = format;
-    info.sampleCount = info.faceCount = info.arraySize = info.mipCount = 1;
-    info.width = static_cast<uint32_t>(2 * eye_width);
-    info.height = static_cast<uint32_t>(height);
-    check(instance, xrCreateSwapchain(session, &info, &t.swapchain), "xrCreateSwapchain");
-    check(instance, xrEnumerateSwapchainImages(t.swapchain, 0, &count, nullptr), "xrEnumerateSwapchainImages");
-    t.images.assign(count, {XR_TYPE_SWAPCHAIN_IMAGE_OPENGL_KHR});
-    check(instance, xrEnumerateSwapchainImages(t.swapchain, count, &count, reinterpret_cast<XrSwapchainImageBaseHeader*>(t.images.data())),
-          "xrEnumerateSwapchainImages");
-    glGenFramebuffers(1, &t.fbo);
-    glGenTextures(1, &t.depth);
-    glBindTexture(GL_TEXTURE_2D, t.depth);
-    glTexStorage2D(GL_TEXTURE_2D, 1, GL_DEPTH_COMPONENT32F, 2 * eye_width, height);
-    glBindTexture(GL_TEXTURE_2D, 0);
-    return t;
-}
 
 }  // namespace
 
@@ -701,10 +527,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
     } catch (const std::exception& e) {
         result.ended = e.what();
     }
-    if (target.fbo) {
-        glDeleteFramebuffers(1, &target.fbo);
-        glDeleteTextures(1, &target.depth);
-    }
+    destroyEyeTarget(target);
     renderer.reset();
     if (instance) xrDestroyInstance(instance);  // and the session, spaces and swapchains with it
     platform.reset();

@@ -1,5 +1,6 @@
 #include "passthrough_preview.h"
 
+#include "openxr_util.h"
 #include "platform_glx.h"
 
 #include <algorithm>
@@ -11,35 +12,6 @@
 
 namespace mrc::xr {
 
-namespace {
-
-struct XrFailure : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
-void check(XrInstance instance, XrResult r, const char* what) {
-    if (XR_SUCCEEDED(r)) return;
-    char name[XR_MAX_RESULT_STRING_SIZE] = "?";
-    if (instance) xrResultToString(instance, r, name);
-    throw XrFailure(std::string(what) + ": " + name);
-}
-
-template <class F>
-F function(XrInstance instance, const char* name) {
-    PFN_xrVoidFunction f = nullptr;
-    check(instance, xrGetInstanceProcAddr(instance, name, &f), name);
-    return reinterpret_cast<F>(f);
-}
-
-bool offered(const char* extension) {
-    uint32_t count = 0;
-    if (XR_FAILED(xrEnumerateInstanceExtensionProperties(nullptr, 0, &count, nullptr))) return false;
-    std::vector<XrExtensionProperties> list(count, {XR_TYPE_EXTENSION_PROPERTIES});
-    xrEnumerateInstanceExtensionProperties(nullptr, count, &count, list.data());
-    return std::any_of(list.begin(), list.end(), [&](const auto& e) { return std::strcmp(e.extensionName, extension) == 0; });
-}
-
-}  // namespace
 
 PreviewResult runPassthroughPreview() {
     PreviewResult result;

@@ -1,0 +1,22 @@
+// The comparison's input (one action set): the slider's hand pose, the left thumbstick (radius or
+// opacity), invert, mode, next / previous reconstruction and re-centre, suggested for Touch
+// controllers and for the simple controller every runtime emulates.
+#pragma once
+
+#include <openxr/openxr.h>
+
+namespace mrc::xr {
+
+struct Actions {
+    XrActionSet set = XR_NULL_HANDLE;
+    XrAction slider_pose = XR_NULL_HANDLE, stick = XR_NULL_HANDLE, invert = XR_NULL_HANDLE, mode = XR_NULL_HANDLE,
+             next = XR_NULL_HANDLE, previous = XR_NULL_HANDLE, recenter = XR_NULL_HANDLE;
+    XrSpace slider_space = XR_NULL_HANDLE;
+    bool invert_was = false, mode_was = false, next_was = false, previous_was = false, recenter_was = false;
+};
+
+Actions makeActions(XrInstance instance);  // throws XrFailure
+// True on the frame the button went down (was: its state at the last call).
+bool pressed(XrSession session, XrAction action, bool& was);
+
+}  // namespace mrc::xr
