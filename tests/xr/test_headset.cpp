@@ -22,7 +22,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <atomic>
 #include <cmath>
+#include <thread>
 #include <fstream>
 #include <variant>
 
@@ -645,4 +647,65 @@ TEST(Headset, ReCentreHereMovesTheScansOriginToTheFeet) {
     EXPECT_NEAR(p["position"][1].get<double>(), 0.0, 1e-9) << "on the floor";
     EXPECT_NEAR(p["position"][2].get<double>(), 1.0, 1e-4);
     EXPECT_NEAR(std::abs(p["orientation"][1].get<double>()), std::sin(M_PI / 4), 1e-4) << "turned to the heading (90 deg)";
+}
+
+TEST(Headset, AnOnTheFlyScanRegistersTheReconstruction) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
+    const Sample& s = demoSample();
+    const Transform truth = registration::readTransformFile(s.transform);
+    SimulatorEnvironment env;
+    env.eye_size = "64x64";
+    env.world = s.scan;  // the simulated depth sensor sees the sample's room
+    env.dir = kTmp / "scan";
+    // A walk through the sample room with the right trigger held from frame 2 to 80: look left to
+    // right, turn round, step forward.
+    env.script_json = R"({
+      "keyframes": [{"frame": 0, "head": {"position": [2.0, 1.5, 2.6], "yaw_deg": -50}},
+                    {"frame": 2, "right": {"trigger": 1.0}},
+                    {"frame": 40, "head": {"position": [2.0, 1.5, 2.6], "yaw_deg": 50}},
+                    {"frame": 60, "head": {"position": [2.0, 1.5, 2.6], "yaw_deg": 170, "pitch_deg": -20}},
+                    {"frame": 80, "head": {"position": [2.0, 1.5, 1.0], "yaw_deg": 260, "pitch_deg": -10}, "right": {"trigger": 1.0}},
+                    {"frame": 81, "right": {"trigger": 0.0}}],
+      "events": [{"frame": 20000, "type": "request_exit"}]})";
+    env.apply();
+    xr::HeadsetOptions options;
+    options.content = xr::loadContent({s.reconstruction}, "", "");  // not registered yet: the scan will do it
+    options.log = env.dir / "session.jsonl";
+    options.scan_folder = env.dir / "scans";
+    options.hud = false;
+    // Ends the session once the scan's registration is reported (the loop never waits for it).
+    std::atomic<bool> watching{true};
+    std::thread watcher([&] {
+        while (watching) {
+            std::ifstream log(env.dir / "session.jsonl");
+            const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+            if (text.find("\"state\":\"done\"") != std::string::npos) {
+                xr::requestHeadsetStop();
+                return;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+        }
+    });
+    const auto result = xr::runHeadsetSession(std::move(options));
+    watching = false;
+    watcher.join();
+    ASSERT_TRUE(result.ok) << result.ended;
+    std::ifstream log(env.dir / "session.jsonl");
+    nlohmann::json done;
+    for (std::string line; std::getline(log, line);) {
+        const auto j = nlohmann::json::parse(line);
+        if (j["kind"] == "scan" && j["state"] == "done") done = j;
+    }
+    ASSERT_FALSE(done.is_null()) << "the scan was registered";
+    ASSERT_EQ(done.value("verdict", ""), "valid") << done.dump();
+    EXPECT_GT(done["points"].get<int>(), 10000);
+    EXPECT_TRUE(std::filesystem::exists(done["file"].get<std::string>()));
+    const Transform got = transformFromJson(done["transform"]);
+    const Eigen::Matrix3d dr = got.rotation().toRotationMatrix() * truth.rotation().toRotationMatrix().transpose();
+    const double angle_deg = Eigen::AngleAxisd(dr).angle() * 180.0 / M_PI;
+    const double offset_m = (got.apply(Eigen::Vector3d(2, 1.3, 1.5)) - truth.apply(Eigen::Vector3d(2, 1.3, 1.5))).norm();
+    std::printf("on-the-fly scan: %d points, %.2f cm and %.3f deg from the truth at the room's centre\n", done["points"].get<int>(),
+                100 * offset_m, angle_deg);
+    EXPECT_LT(offset_m, 0.02);
+    EXPECT_LT(angle_deg, 1.0);
 }

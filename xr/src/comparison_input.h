@@ -10,7 +10,7 @@ namespace mrc::xr {
 struct Actions {
     XrActionSet set = XR_NULL_HANDLE;
     XrAction slider_pose = XR_NULL_HANDLE, stick = XR_NULL_HANDLE, invert = XR_NULL_HANDLE, mode = XR_NULL_HANDLE,
-             next = XR_NULL_HANDLE, previous = XR_NULL_HANDLE, recenter = XR_NULL_HANDLE;
+             next = XR_NULL_HANDLE, previous = XR_NULL_HANDLE, recenter = XR_NULL_HANDLE, scan = XR_NULL_HANDLE;
     XrSpace slider_space = XR_NULL_HANDLE;
     bool invert_was = false, mode_was = false, next_was = false, previous_was = false, recenter_was = false;
 };

@@ -32,7 +32,7 @@ Content loadContent(const std::vector<std::string>& reconstructions, const std::
     for (const std::string& path : reconstructions) {
         try {
             io::LoadResult loaded = io::loadIntoWorld(path);
-            content.reconstructions.push_back({std::filesystem::path(path).filename().string(), path, std::move(loaded.data), placement});
+            content.reconstructions.push_back({std::filesystem::path(path).filename().string(), path, std::make_shared<const AssetData>(std::move(loaded.data)), placement});
         } catch (const std::exception& e) {
             content.problems.push_back(std::string("left out: ") + e.what());
         }
@@ -40,7 +40,8 @@ Content loadContent(const std::vector<std::string>& reconstructions, const std::
     if (!scan.empty()) {
         try {
             io::LoadResult loaded = io::loadIntoWorld(scan);
-            content.scan.push_back({std::filesystem::path(scan).filename().string(), scan, std::move(loaded.data), Eigen::Matrix4d::Identity()});
+            content.scan.push_back({std::filesystem::path(scan).filename().string(), scan, std::make_shared<const AssetData>(std::move(loaded.data)),
+                                    Eigen::Matrix4d::Identity()});
         } catch (const std::exception& e) {
             content.problems.push_back(std::string("the scan is left out: ") + e.what());
         }
@@ -87,7 +88,8 @@ Content loadProjectContent(const std::string& project_path) {
             io::LoadResult result = io::load(path, options);
             if (a.contains("import_transform")) applyTransform(result.data, transformFromJson(a["import_transform"]));
             const Transform placement = a.contains("placement") ? transformFromJson(a["placement"]) : Transform();
-            ContentItem item{std::filesystem::path(path).filename().string(), path, std::move(result.data), placement.matrix()};
+            ContentItem item{std::filesystem::path(path).filename().string(), path, std::make_shared<const AssetData>(std::move(result.data)),
+                             placement.matrix()};
             if (static_cast<int>(i) == scan_index) stage_from_world = placement.inverse().matrix();
             loaded.emplace_back(static_cast<int>(i), std::move(item));
         } catch (const std::exception& e) {

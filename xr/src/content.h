@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -15,7 +16,7 @@ namespace mrc::xr {
 
 struct ContentItem {
     std::string name, path;
-    AssetData data;
+    std::shared_ptr<const AssetData> data;  // shared: a worker registers it while the renderer shows it
     Eigen::Matrix4d model_to_stage = Eigen::Matrix4d::Identity();
 };
 

@@ -1,6 +1,7 @@
 #include "headset_program.h"
 
 #include "comparison_input.h"
+#include "depth_capture.h"
 #include "eye_target.h"
 #include "hud.h"
 #include "openxr_util.h"
@@ -65,6 +66,8 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
         if (anchors)
             for (const char* e : {XR_FB_SPATIAL_ENTITY_EXTENSION_NAME, XR_FB_SPATIAL_ENTITY_STORAGE_EXTENSION_NAME, XR_FB_SPATIAL_ENTITY_QUERY_EXTENSION_NAME})
                 extensions.push_back(e);
+        const bool depth = offered(XR_META_ENVIRONMENT_DEPTH_EXTENSION_NAME);
+        if (depth) extensions.push_back(XR_META_ENVIRONMENT_DEPTH_EXTENSION_NAME);
         XrInstanceCreateInfo info{XR_TYPE_INSTANCE_CREATE_INFO};
         std::strcpy(info.applicationInfo.applicationName, "mrcompare-xr");
         std::strcpy(info.applicationInfo.engineName, "MR-Compare");
@@ -178,18 +181,28 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
         }
         if (options.create_anchor && !anchors) problem("this runtime has no spatial anchors: none was created");
 
+        std::unique_ptr<DepthCapture> capture;
+        bool scan_was = false;
+        if (depth) {
+            try {
+                capture = std::make_unique<DepthCapture>(instance, session);
+            } catch (const std::exception& e) {
+                problem(std::string("no on-the-fly scanning: ") + e.what());
+            }
+        }
+
         // Content, uploaded once; switching shows another object.
         renderer = std::make_unique<render::Renderer>();
         std::vector<render::ObjectId> objects;
         for (const ContentItem& item : options.content.reconstructions) {
-            const render::ObjectId id = std::visit([&](const auto& data) { return renderer->upload(data); }, item.data);
+            const render::ObjectId id = std::visit([&](const auto& data) { return renderer->upload(data); }, *item.data);
             renderer->setModelTransform(id, item.model_to_stage);
             renderer->setVisible(id, objects.empty());
             objects.push_back(id);
         }
         std::optional<render::ObjectId> scan_object;
         if (stand_in && !options.content.scan.empty()) {
-            scan_object = std::visit([&](const auto& data) { return renderer->upload(data); }, options.content.scan[0].data);
+            scan_object = std::visit([&](const auto& data) { return renderer->upload(data); }, *options.content.scan[0].data);
             renderer->setLayer(*scan_object, render::Layer::Revealed);
         }
         std::size_t current = 0;
@@ -373,6 +386,20 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     if (scan_object) renderer->setModelTransform(*scan_object, content_frame.matrix() * options.content.scan[0].model_to_stage);
                     log.write({{"kind", "recenter"}, {"content_frame", poseJson(content_frame)}});
                 }
+                // Hold the right trigger to scan; on release the scan registers the shown reconstruction.
+                XrActionStateGetInfo scan_get{XR_TYPE_ACTION_STATE_GET_INFO};
+                scan_get.action = actions.scan;
+                XrActionStateBoolean scan_state{XR_TYPE_ACTION_STATE_BOOLEAN};
+                const bool scan_held = XR_SUCCEEDED(xrGetActionStateBoolean(session, &scan_get, &scan_state)) && scan_state.isActive &&
+                                       scan_state.currentState;
+                if (capture && scan_held && !scan_was && !capture->registering()) {
+                    capture->begin();
+                    log.write({{"kind", "scan"}, {"state", "started"}});
+                } else if (capture && !scan_held && scan_was && capture->scanning()) {
+                    capture->finish(options.scan_folder, options.content.reconstructions[current].data);
+                    log.write({{"kind", "scan"}, {"state", "registering"}, {"reconstruction", options.content.reconstructions[current].path}});
+                }
+                scan_was = scan_held;
                 const bool next = pressed(session, actions.next, actions.next_was);
                 const bool previous = pressed(session, actions.previous, actions.previous_was);
                 if (next || previous) {
@@ -431,6 +458,36 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 renderer->setMaskPose(slider.pose.matrix());
             }
 
+            std::size_t scan_points = 0;
+            if (capture) {
+                scan_points = capture->update(world, frame.predictedDisplayTime);
+                if (auto outcome = capture->takeOutcome()) {
+                    const auto& r = outcome->result;
+                    nlohmann::json line = {{"kind", "scan"}, {"state", "done"}, {"file", outcome->file.string()}, {"points", outcome->points}};
+                    if (!outcome->error.empty()) {
+                        line["error"] = outcome->error;
+                        problem("the new scan could not be used: " + outcome->error);
+                    } else {
+                        line["verdict"] = mrc::verdictStatus(r.validity);
+                        line["fitness"] = r.fitness;
+                        line["inlier_rmse_m"] = r.inlier_rmse_m;
+                        line["transform"] = mrc::toJson(r.transform);
+                        if (r.validity.valid) {
+                            // The scan was taken in STAGE: the reconstruction goes where it registered.
+                            options.content.reconstructions[current].model_to_stage = r.transform.matrix();
+                            renderer->setModelTransform(objects[current], content_frame.matrix() * r.transform.matrix());
+                            char text[128];
+                            std::snprintf(text, sizeof text, "registered to the new scan: %.0f %% within 5 cm, %.1f cm RMS", 100.0 * r.fitness,
+                                          100.0 * r.inlier_rmse_m);
+                            headset_problems.push_back(text);
+                        } else {
+                            problem(std::string("the new scan did not register (") + mrc::verdictStatus(r.validity) +
+                                    (r.validity.reasons.empty() ? std::string() : ": " + r.validity.reasons.front()) + "); the pose stays");
+                        }
+                    }
+                    log.write(line);
+                }
+            }
             std::vector<const XrCompositionLayerBaseHeader*> layers;
             XrCompositionLayerPassthroughFB pt{XR_TYPE_COMPOSITION_LAYER_PASSTHROUGH_FB};
             XrCompositionLayerProjection projection{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
@@ -488,7 +545,9 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                         std::string(1, static_cast<char>('A' + current % 26)) + "  " + options.content.reconstructions[current].name + "  (" +
                             std::to_string(current + 1) + "/" + std::to_string(objects.size()) + ")",
                         mode};
-                    if (stand_in) lines.push_back("no passthrough here: the scan stands in for the room");
+                    if (capture && capture->scanning()) lines.push_back("scanning: " + std::to_string(scan_points) + " points (release to register)");
+                    else if (capture && capture->registering()) lines.push_back("registering to the new scan...");
+                    else if (stand_in) lines.push_back("no passthrough here: the scan stands in for the room");
                     else if (!headset_problems.empty()) lines.push_back(headset_problems.back());
                     hud->setLines(lines);
                     if (const auto* l = hud->layer()) layers.push_back(l);

@@ -22,6 +22,7 @@ struct HeadsetOptions {
     bool create_anchor = false;
     bool hud = true;  // the panel naming the reconstruction and the mode (tests comparing pixels turn it off)
     std::string studio_socket;  // the studio's local socket (studio_link.h); empty = none
+    std::filesystem::path scan_folder = ".";  // where on-the-fly scans are written
 };
 
 struct HeadsetResult {
