@@ -363,6 +363,7 @@ PHRASES = {
     "Headset: no OpenXR runtime is active": ("Headset: keine OpenXR-Laufzeitumgebung ist aktiv", "头显：没有活动的 OpenXR 运行时"),
     "no line to the headset session (%1): it runs without one":
         ("keine Verbindung zur Headset-Sitzung (%1): sie läuft ohne", "无法连接头显会话（%1）：会话将在无连接的情况下运行"),
+    "Headset: waiting for the headset (put it on)": ("Headset: warte auf das Headset (bitte aufsetzen)", "头显：正在等待头显（请戴上）"),
 }
 
 LANGUAGES = {"de": 0, "zh_CN": 1}

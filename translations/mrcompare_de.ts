@@ -333,6 +333,10 @@ Format: %2
         <source>no line to the headset session (%1): it runs without one</source>
         <translation>keine Verbindung zur Headset-Sitzung (%1): sie läuft ohne</translation>
     </message>
+    <message>
+        <source>Headset: waiting for the headset (put it on)</source>
+        <translation>Headset: warte auf das Headset (bitte aufsetzen)</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::MainWindow</name>

@@ -333,6 +333,10 @@ Format: %2
         <source>no line to the headset session (%1): it runs without one</source>
         <translation>no line to the headset session (%1): it runs without one</translation>
     </message>
+    <message>
+        <source>Headset: waiting for the headset (put it on)</source>
+        <translation>Headset: waiting for the headset (put it on)</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::MainWindow</name>

@@ -333,6 +333,10 @@ Format: %2
         <source>no line to the headset session (%1): it runs without one</source>
         <translation>无法连接头显会话（%1）：会话将在无连接的情况下运行</translation>
     </message>
+    <message>
+        <source>Headset: waiting for the headset (put it on)</source>
+        <translation>头显：正在等待头显（请戴上）</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::MainWindow</name>

@@ -127,7 +127,8 @@ void HeadsetLauncher::readOutput() {
     while (process_.canReadLine()) {
         const QString line = QString::fromUtf8(process_.readLine()).trimmed();
         // What mrcompare-xr prints at each step (xr/src/main.cpp, headset_program.cpp).
-        if (line.startsWith("Showing ")) setState(State::Running, tr("Headset: running (%1)").arg(line.mid(8).section(';', 0, 0)));
+        if (line.startsWith("Waiting for the headset")) setState(State::Starting, tr("Headset: waiting for the headset (put it on)"));
+        else if (line.startsWith("Showing ")) setState(State::Running, tr("Headset: running (%1)").arg(line.mid(8).section(';', 0, 0)));
         else if (line.startsWith("Session ended: ")) ended_reason_ = line.mid(15);
         else if (line.startsWith("mrcompare-xr: ")) last_error_ = line.mid(14);
     }

@@ -225,9 +225,10 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                         for (const auto& r : options.content.reconstructions) list.push_back(r.path);
                         return list;
                     }()}});
-        std::cout << "Showing " << options.content.reconstructions[0].name << " (" << result.composition
-                  << "); the left controller moves the slider, X inverts, Y changes the mode, A / B switch reconstructions.\n"
-                  << std::flush;
+        // The studio reads these lines (HeadsetLauncher): waiting until the runtime says READY (the
+        // headset is worn), then showing.
+        std::cout << "Waiting for the headset (put it on)...\n" << std::flush;
+        bool announced = false;
 
         bool running = false, done = false;
         auto last_frame = std::chrono::steady_clock::now();
@@ -239,6 +240,13 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     const auto state = reinterpret_cast<XrEventDataSessionStateChanged*>(&event)->state;
                     log.write({{"kind", "state"}, {"state", static_cast<int>(state)}});
                     if (state == XR_SESSION_STATE_READY) {
+                        if (!announced) {
+                            std::cout << "Showing " << options.content.reconstructions[current].name << " (" << result.composition
+                                      << "); the left controller moves the slider, X inverts, Y changes the mode, A / B switch "
+                                         "reconstructions.\n"
+                                      << std::flush;
+                            announced = true;
+                        }
                         XrSessionBeginInfo begin{XR_TYPE_SESSION_BEGIN_INFO};
                         begin.primaryViewConfigurationType = XR_VIEW_CONFIGURATION_TYPE_PRIMARY_STEREO;
                         check(instance, xrBeginSession(session, &begin), "xrBeginSession");
