@@ -11,6 +11,7 @@ add_library(mrc_studio_app STATIC
   app/language.cpp app/language.h
   app/asset_loader.cpp app/asset_loader.h
   app/headset_launcher.cpp app/headset_launcher.h app/main_window_headset.cpp
+  viewport/headset_mirror.cpp viewport/headset_mirror.h
   scene/studio_asset.h
   scene/scene_tree.cpp scene/scene_tree.h
   scene/asset_panel.cpp scene/asset_panel.h

@@ -1,6 +1,7 @@
 #include "app/main_window.h"
 
 #include "app/headset_launcher.h"
+#include "viewport/headset_mirror.h"
 
 #include "app/language.h"
 #include "widgets/function_command.h"

@@ -6,6 +6,7 @@
 #include "project/project_file.h"
 #include "scene/studio_asset.h"
 
+#include <memory>
 #include <optional>
 
 #include <QMainWindow>
@@ -16,6 +17,7 @@ class QPlainTextEdit;
 class QDockWidget;
 class QMenu;
 class QAction;
+class QJsonObject;
 class QCloseEvent;
 class QToolBar;
 class QDragEnterEvent;
@@ -36,6 +38,7 @@ class AssetPanel;
 class RegionWidgets;
 class RegistrationPanel;
 class HeadsetLauncher;
+class HeadsetMirror;
 class ResultView;
 class AlignmentPanel;
 
@@ -114,6 +117,7 @@ public:
     HeadsetLauncher* headsetLauncher() const { return headset_launcher_; }
     QAction* headsetAction() const { return headset_action_; }
     void setHeadsetSimulatorAnswer(std::optional<bool> answer) { headset_simulator_answer_ = answer; }
+    HeadsetMirror* headsetMirror() const { return headset_mirror_.get(); }  // the session in the 3D view
     // With unsaved changes: asks Save / Discard / Cancel (the autosave is written first and kept
     // until the answer); true when the window may close.
     bool maybeSave();
@@ -224,6 +228,8 @@ private:
     HeadsetLauncher* headset_launcher_ = nullptr;
     QAction* headset_action_ = nullptr;
     std::optional<bool> headset_simulator_answer_;
+    std::unique_ptr<HeadsetMirror> headset_mirror_;
+    void mirrorHeadset(const QJsonObject& event);
     bool applying_filter_undo_ = false;  // an undo or redo is putting filter settings back
     static constexpr int kFilterMergeId = 0x46000;  // + asset index
     QAction* about_action_ = nullptr;

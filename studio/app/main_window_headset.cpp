@@ -4,10 +4,13 @@
 
 #include "app/headset_launcher.h"
 #include "project/project_file.h"
+#include "viewport/headset_mirror.h"
+#include "viewport/vtk_viewport.h"
 
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
+#include <QJsonObject>
 #include <QMessageBox>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -34,6 +37,20 @@ QString scanOfProject(const QString& path) {
 }
 
 }  // namespace
+
+void MainWindow::mirrorHeadset(const QJsonObject& event) {
+    if (event.value("kind").toString() != "pose") return;
+    if (!headset_mirror_) headset_mirror_ = std::make_unique<HeadsetMirror>(viewport_->renderer());
+    // STAGE is the scan's frame: where the scan (the selected run's target) is in the studio.
+    Eigen::Matrix4d stage_to_world = Eigen::Matrix4d::Identity();
+    const ProjectState state = projectState();
+    const int selected = state.selected_run >= 0 ? state.selected_run : static_cast<int>(state.runs.size()) - 1;
+    if (selected >= 0 && selected < static_cast<int>(state.runs.size())) {
+        const int target = state.runs[static_cast<std::size_t>(selected)]->target_index;
+        if (target >= 0 && target < static_cast<int>(assets_.size())) stage_to_world = assets_[static_cast<std::size_t>(target)].placement.matrix();
+    }
+    if (headset_mirror_->update(event, stage_to_world)) viewport_->update();
+}
 
 void MainWindow::openInHeadset() {
     if (headset_launcher_->isActive()) {

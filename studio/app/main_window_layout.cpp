@@ -3,6 +3,8 @@
 #include "app/main_window.h"
 
 #include "app/headset_launcher.h"
+#include "viewport/headset_mirror.h"
+#include "viewport/vtk_viewport.h"
 
 #include "registration/registration_panel.h"
 
@@ -55,7 +57,12 @@ void MainWindow::createToolBar() {
         statusBar()->showMessage(headset_launcher_->message());  // stays until the next state
         log_->appendPlainText(headset_launcher_->message());
         retranslate();  // the button reads Stop while a session runs
+        if (!headset_launcher_->isActive() && headset_mirror_) {
+            headset_mirror_->hide();
+            viewport_->update();
+        }
     });
+    connect(headset_launcher_, &HeadsetLauncher::sessionEvent, this, &MainWindow::mirrorHeadset);
     file_menu_->insertAction(quit_action_, headset_action_);
     file_menu_->insertSeparator(quit_action_);
     main_toolbar_->addSeparator();

@@ -7,6 +7,7 @@
 #include "registration/registration_panel.h"
 #include "scene/scene_tree.h"
 #include "viewport/asset_props.h"
+#include "viewport/headset_mirror.h"
 #include "viewport/vtk_viewport.h"
 
 #include "mrc/inspect/asset_info.h"

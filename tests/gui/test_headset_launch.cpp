@@ -3,6 +3,11 @@
 // The headset is our simulator: as the active runtime, or offered when no runtime is active.
 #include "app/headset_launcher.h"
 #include "app/main_window.h"
+#include "viewport/headset_mirror.h"
+#include "viewport/vtk_viewport.h"
+
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
 
 #include "mrc/registration/result_export.h"
 #include "mrc/sample/sample_scene.h"
@@ -69,9 +74,25 @@ private slots:
         launcher->sendCommand({{"command", "show"}, {"index", 1}});
         QTRY_COMPARE_WITH_TIMEOUT(switched_to, 1, 10000);
         QCOMPARE(switched_by, QString("studio"));
+        // The mirror: the head where the session reports it, in the studio's world (no run: STAGE is the world).
+        QTRY_VERIFY_WITH_TIMEOUT(window.headsetMirror() && window.headsetMirror()->visible(), 10000);
+        const Eigen::Vector3d head = window.headsetMirror()->headPosition();
+        QVERIFY2(std::abs(head.y() - 1.6) < 1e-3, qPrintable(QString::number(head.y())));  // standing at the stage origin
+        QVERIFY(head.head<2>().norm() < 1e-3 || std::abs(head.x()) < 1e-3);
+        vtkCamera* camera = window.viewport()->renderer()->GetActiveCamera();  // look at the mirrored head
+        camera->SetFocalPoint(head.x(), head.y(), head.z());
+        camera->SetPosition(head.x() + 0.8, head.y() + 0.5, head.z() + 1.2);
+        camera->SetViewUp(0, 1, 0);
+        window.viewport()->renderer()->ResetCameraClippingRange();
+        window.viewport()->update();
+        QTest::qWait(200);
+        const QImage shot = window.viewport()->grabFramebuffer();  // for a person to look at
+        QVERIFY(shot.width() > 0);
+        shot.save(QString(MRC_TEST_TMP_DIR) + "/headset-mirror.png");
         window.headsetAction()->trigger();  // the second click ends it, as leaving in the headset would
         QTRY_COMPARE_WITH_TIMEOUT(launcher->state(), HeadsetLauncher::State::Ended, 20000);
         QVERIFY2(launcher->message().contains("the user left"), qPrintable(launcher->message()));
+        QVERIFY2(!window.headsetMirror()->visible(), "the mirror goes when the session ends");
         QCOMPARE(window.headsetAction()->text(), QString("Open in headset"));
     }
 
