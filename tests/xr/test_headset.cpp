@@ -9,6 +9,7 @@
 #include "headset_program.h"
 #include "slider.h"
 
+#include "mrc/io/load.h"
 #include "mrc/io/world_import.h"
 #include "mrc/model/scene.h"
 #include "mrc/registration/result_export.h"
@@ -700,6 +701,10 @@ TEST(Headset, AnOnTheFlyScanRegistersTheReconstruction) {
     ASSERT_EQ(done.value("verdict", ""), "valid") << done.dump();
     EXPECT_GT(done["points"].get<int>(), 10000);
     EXPECT_TRUE(std::filesystem::exists(done["file"].get<std::string>()));
+    // The Quest scan format too, reading back to the same points.
+    const auto quest = io::load(done["quest_file"].get<std::string>());
+    ASSERT_TRUE(std::holds_alternative<PointCloud>(quest.data));
+    EXPECT_EQ(std::get<PointCloud>(quest.data).size(), done["points"].get<std::size_t>());
     const Transform got = transformFromJson(done["transform"]);
     const Eigen::Matrix3d dr = got.rotation().toRotationMatrix() * truth.rotation().toRotationMatrix().transpose();
     const double angle_deg = Eigen::AngleAxisd(dr).angle() * 180.0 / M_PI;

@@ -97,6 +97,8 @@ void DepthCapture::finish(const std::filesystem::path& folder, std::shared_ptr<c
         try {
             std::filesystem::create_directories(file.parent_path());
             io::save(file.string(), AssetData(cloud));
+            outcome.quest_file = std::filesystem::path(file).replace_extension(".bin");
+            io::save(outcome.quest_file.string(), AssetData(cloud), "quest-scan");
             outcome.result = registration::registerAssets(*source, cloud);
         } catch (const std::exception& e) {
             outcome.error = e.what();

@@ -21,7 +21,8 @@
 namespace mrc::xr {
 
 struct ScanOutcome {
-    std::filesystem::path file;  // the scan written
+    std::filesystem::path file;        // the scan written (PLY)
+    std::filesystem::path quest_file;  // and in the Quest scan format (.bin, Unity axes), as a headset app would write it
     std::size_t points = 0;
     registration::RegistrationResult result;
     std::string error;  // writing or registering failed

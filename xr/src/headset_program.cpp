@@ -471,7 +471,8 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 scan_points = capture->update(world, frame.predictedDisplayTime);
                 if (auto outcome = capture->takeOutcome()) {
                     const auto& r = outcome->result;
-                    nlohmann::json line = {{"kind", "scan"}, {"state", "done"}, {"file", outcome->file.string()}, {"points", outcome->points}};
+                    nlohmann::json line = {{"kind", "scan"}, {"state", "done"}, {"file", outcome->file.string()},
+                                           {"quest_file", outcome->quest_file.string()}, {"points", outcome->points}};
                     if (!outcome->error.empty()) {
                         line["error"] = outcome->error;
                         problem("the new scan could not be used: " + outcome->error);
