@@ -5,6 +5,7 @@
 #include "eye_target.h"
 #include "hud.h"
 #include "openxr_util.h"
+#include "spatial_anchor.h"
 #include "openxr_extensions.h"
 #include "platform_glx.h"
 #include "session_log.h"
@@ -143,11 +144,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                   "xrCreatePassthroughLayerFB");
         }
 
-        // The frame the content hangs in: STAGE, or the spatial anchor the transform is anchored to,
-        // found again by its UUID and located every frame.
-        XrSpace anchor_space = XR_NULL_HANDLE;
-        XrAsyncRequestIdFB query_request = 0, create_request = 0, save_request = 0;
-        bool create_asked = false;
+        // The frame the content hangs in: STAGE, or the spatial anchor the transform is anchored to.
         Eigen::Isometry3d content_frame = Eigen::Isometry3d::Identity();
         std::vector<std::string> headset_problems;  // the latest shows on the HUD
         auto problem = [&](const std::string& line) {
@@ -155,31 +152,8 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
             log.write({{"kind", "problem"}, {"message", line}});
             headset_problems.push_back(line);
         };
-        const std::string& anchor_uuid = options.content.anchor_uuid;
-        if (!anchor_uuid.empty()) {
-            XrUuidEXT uuid{};
-            if (!uuidFromText(anchor_uuid, uuid)) {
-                problem("the transform's anchor UUID '" + anchor_uuid + "' is malformed: the reconstructions are shown in STAGE");
-            } else if (!anchors) {
-                problem("this runtime has no spatial anchors: the transform's anchor " + anchor_uuid +
-                        " cannot be found; the reconstructions are shown in STAGE");
-            } else {
-                static XrUuidEXT wanted;  // the filter points at it until the query completes
-                wanted = uuid;
-                XrSpaceUuidFilterInfoFB filter{XR_TYPE_SPACE_UUID_FILTER_INFO_FB};
-                filter.uuidCount = 1;
-                filter.uuids = &wanted;
-                XrSpaceQueryInfoFB query{XR_TYPE_SPACE_QUERY_INFO_FB};
-                query.queryAction = XR_SPACE_QUERY_ACTION_LOAD_FB;
-                query.maxResultCount = 1;
-                query.filter = reinterpret_cast<const XrSpaceFilterInfoBaseHeaderFB*>(&filter);
-                check(instance, function<PFN_xrQuerySpacesFB>(instance, "xrQuerySpacesFB")(
-                                    session, reinterpret_cast<const XrSpaceQueryInfoBaseHeaderFB*>(&query), &query_request),
-                      "xrQuerySpacesFB");
-                log.write({{"kind", "anchor"}, {"state", "looking"}, {"uuid", anchor_uuid}});
-            }
-        }
-        if (options.create_anchor && !anchors) problem("this runtime has no spatial anchors: none was created");
+        SpatialAnchor anchor(instance, session, world, anchors, log, problem);
+        if (!options.content.anchor_uuid.empty()) anchor.find(options.content.anchor_uuid);
 
         std::unique_ptr<DepthCapture> capture;
         bool scan_was = false;
@@ -264,47 +238,8 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 } else if (event.type == XR_TYPE_EVENT_DATA_INSTANCE_LOSS_PENDING) {
                     done = true;
                     result.ended = "the OpenXR runtime is going away";
-                } else if (event.type == XR_TYPE_EVENT_DATA_SPACE_QUERY_RESULTS_AVAILABLE_FB &&
-                           reinterpret_cast<XrEventDataSpaceQueryResultsAvailableFB*>(&event)->requestId == query_request) {
-                    auto retrieve = function<PFN_xrRetrieveSpaceQueryResultsFB>(instance, "xrRetrieveSpaceQueryResultsFB");
-                    XrSpaceQueryResultFB found{};
-                    XrSpaceQueryResultsFB results{XR_TYPE_SPACE_QUERY_RESULTS_FB};
-                    results.resultCapacityInput = 1;
-                    results.results = &found;
-                    if (XR_SUCCEEDED(retrieve(session, query_request, &results)) && results.resultCountOutput > 0) {
-                        anchor_space = found.space;
-                        log.write({{"kind", "anchor"}, {"state", "found"}, {"uuid", anchor_uuid}});
-                    }
-                } else if (event.type == XR_TYPE_EVENT_DATA_SPACE_QUERY_COMPLETE_FB &&
-                           reinterpret_cast<XrEventDataSpaceQueryCompleteFB*>(&event)->requestId == query_request) {
-                    if (!anchor_space)
-                        problem("the spatial anchor " + anchor_uuid + " was not found in this headset: the reconstructions are shown in STAGE");
-                } else if (event.type == XR_TYPE_EVENT_DATA_SPATIAL_ANCHOR_CREATE_COMPLETE_FB) {
-                    const auto* e = reinterpret_cast<XrEventDataSpatialAnchorCreateCompleteFB*>(&event);
-                    if (e->requestId == create_request) {
-                        if (XR_FAILED(e->result)) {
-                            problem("the spatial anchor could not be made: " + resultName(instance, e->result));
-                        } else {
-                            XrSpaceSaveInfoFB save{XR_TYPE_SPACE_SAVE_INFO_FB};
-                            save.space = e->space;
-                            save.location = XR_SPACE_STORAGE_LOCATION_LOCAL_FB;
-                            save.persistenceMode = XR_SPACE_PERSISTENCE_MODE_INDEFINITE_FB;
-                            check(instance, function<PFN_xrSaveSpaceFB>(instance, "xrSaveSpaceFB")(session, &save, &save_request), "xrSaveSpaceFB");
-                        }
-                    }
-                } else if (event.type == XR_TYPE_EVENT_DATA_SPACE_SAVE_COMPLETE_FB) {
-                    const auto* e = reinterpret_cast<XrEventDataSpaceSaveCompleteFB*>(&event);
-                    if (e->requestId == save_request) {
-                        if (XR_FAILED(e->result)) {
-                            problem("the spatial anchor could not be saved: " + resultName(instance, e->result));
-                        } else {
-                            result.created_anchor = uuidText(e->uuid);
-                            std::cout << "Saved spatial anchor " << result.created_anchor
-                                      << " at the scan's origin: export the registration anchored to it to find the room again.\n"
-                                      << std::flush;
-                            log.write({{"kind", "anchor"}, {"state", "saved"}, {"uuid", result.created_anchor}});
-                        }
-                    }
+                } else {
+                    anchor.handleEvent(event);
                 }
                 event = {XR_TYPE_EVENT_DATA_BUFFER};
             }
@@ -325,28 +260,15 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
             if (waited == XR_ERROR_SESSION_LOST || waited == XR_SESSION_LOSS_PENDING) continue;  // the event says so next
             check(instance, waited, "xrWaitFrame");
             check(instance, xrBeginFrame(session, nullptr), "xrBeginFrame");
-            if (options.create_anchor && anchors && !create_asked) {
-                create_asked = true;
-                XrSpatialAnchorCreateInfoFB create{XR_TYPE_SPATIAL_ANCHOR_CREATE_INFO_FB};
-                create.space = world;  // the scan's origin
-                create.poseInSpace.orientation.w = 1.f;
-                create.time = frame.predictedDisplayTime;
-                check(instance, function<PFN_xrCreateSpatialAnchorFB>(instance, "xrCreateSpatialAnchorFB")(session, &create, &create_request),
-                      "xrCreateSpatialAnchorFB");
-            }
-            if (anchor_space) {
-                XrSpaceLocation where{XR_TYPE_SPACE_LOCATION};
-                if (XR_SUCCEEDED(xrLocateSpace(anchor_space, world, frame.predictedDisplayTime, &where)) &&
-                    (where.locationFlags & XR_SPACE_LOCATION_POSITION_VALID_BIT) && (where.locationFlags & XR_SPACE_LOCATION_ORIENTATION_VALID_BIT)) {
-                    const Eigen::Isometry3d located = isometry(where.pose);
-                    if (!located.isApprox(content_frame) || !result.anchored) {
-                        content_frame = located;
-                        for (std::size_t i = 0; i < objects.size(); ++i)
-                            renderer->setModelTransform(objects[i], content_frame.matrix() * options.content.reconstructions[i].model_to_stage);
-                        if (scan_object) renderer->setModelTransform(*scan_object, content_frame.matrix() * options.content.scan[0].model_to_stage);
-                    }
-                    result.anchored = true;
+            if (options.create_anchor) anchor.createAtOrigin(frame.predictedDisplayTime);
+            if (const auto located = anchor.locate(frame.predictedDisplayTime)) {
+                if (!located->isApprox(content_frame) || !result.anchored) {
+                    content_frame = *located;
+                    for (std::size_t i = 0; i < objects.size(); ++i)
+                        renderer->setModelTransform(objects[i], content_frame.matrix() * options.content.reconstructions[i].model_to_stage);
+                    if (scan_object) renderer->setModelTransform(*scan_object, content_frame.matrix() * options.content.scan[0].model_to_stage);
                 }
+                result.anchored = true;
             }
             const auto now = std::chrono::steady_clock::now();
             const double dt = std::min(0.1, std::chrono::duration<double>(now - last_frame).count());
@@ -382,7 +304,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 input.invert_pressed = pressed(session, actions.invert, actions.invert_was);
                 input.mode_pressed = pressed(session, actions.mode, actions.mode_was);
                 // Re-centre here (no anchor to hang from): the scan's origin goes to the feet, turned to the heading.
-                if (pressed(session, actions.recenter, actions.recenter_was) && !anchor_space) {
+                if (pressed(session, actions.recenter, actions.recenter_was) && !anchor.found()) {
                     Eigen::Vector3d forward = isometry(views[0].pose).rotation() * Eigen::Vector3d(0, 0, -1);
                     forward.y() = 0;
                     const double yaw = forward.squaredNorm() > 1e-8 ? std::atan2(-forward.x(), -forward.z()) : 0.0;
@@ -591,6 +513,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                            {"frame_interval_ms", dt * 1000.0}});
             }
         }
+        result.created_anchor = anchor.created();
         result.ok = result.ended == "the user left";
     } catch (const std::exception& e) {
         result.ended = e.what();
