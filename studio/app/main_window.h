@@ -229,6 +229,7 @@ private:
     QAction* headset_action_ = nullptr;
     std::optional<bool> headset_simulator_answer_;
     std::unique_ptr<HeadsetMirror> headset_mirror_;
+    QString headset_temp_project_;  // the temporary project a session runs on; removed when it ends
     void mirrorHeadset(const QJsonObject& event);
     bool applying_filter_undo_ = false;  // an undo or redo is putting filter settings back
     static constexpr int kFilterMergeId = 0x46000;  // + asset index

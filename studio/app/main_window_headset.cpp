@@ -76,6 +76,7 @@ void MainWindow::openInHeadset() {
         try {
             writeProject(path, projectState());
             QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+            headset_temp_project_ = path;
         } catch (const std::exception& e) {
             QMessageBox::warning(this, tr("Open in headset"), QString::fromStdString(e.what()));
             return;
@@ -91,6 +92,8 @@ void MainWindow::openInHeadset() {
                                                    : QMessageBox::question(this, tr("Open in headset"), question) == QMessageBox::Yes;
         if (!yes) {
             statusBar()->showMessage(tr("Headset: no OpenXR runtime is active"), 8000);
+            if (!headset_temp_project_.isEmpty()) QFile::remove(headset_temp_project_);
+            headset_temp_project_.clear();
             return;
         }
         simulator = true;

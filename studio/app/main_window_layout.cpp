@@ -11,6 +11,7 @@
 #include <QAction>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QFile>
 #include <QGuiApplication>
 #include <QMenu>
 #include <QMenuBar>
@@ -60,6 +61,10 @@ void MainWindow::createToolBar() {
         if (!headset_launcher_->isActive() && headset_mirror_) {
             headset_mirror_->hide();
             viewport_->update();
+        }
+        if (!headset_launcher_->isActive() && !headset_temp_project_.isEmpty()) {
+            QFile::remove(headset_temp_project_);
+            headset_temp_project_.clear();
         }
     });
     connect(headset_launcher_, &HeadsetLauncher::sessionEvent, this, &MainWindow::mirrorHeadset);

@@ -15,6 +15,7 @@
 #include <QAction>
 #include <QJsonObject>
 #include <QDir>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QtTest>
 
@@ -93,6 +94,9 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(launcher->state(), HeadsetLauncher::State::Ended, 20000);
         QVERIFY2(launcher->message().contains("the user left"), qPrintable(launcher->message()));
         QVERIFY2(!window.headsetMirror()->visible(), "the mirror goes when the session ends");
+        const QString temporary = QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation))
+                                      .filePath(QStringLiteral("headset-%1.mrcproj").arg(QCoreApplication::applicationPid()));
+        QVERIFY2(!QFile::exists(temporary), "the temporary project goes with the session");
         QCOMPARE(window.headsetAction()->text(), QString("Open in headset"));
     }
 
