@@ -2,7 +2,7 @@ find_package(OpenXR REQUIRED)
 
 find_package(X11 REQUIRED)
 add_library(mrc_xr STATIC src/runtime_probe.cpp src/runtime_probe.h src/platform_glx.cpp src/platform_glx.h
-  src/passthrough_preview.cpp src/passthrough_preview.h src/content.cpp src/content.h src/slider.cpp src/slider.h
+  src/content.cpp src/content.h src/slider.cpp src/slider.h
   src/session_log.cpp src/session_log.h src/headset_program.cpp src/headset_program.h src/hud.cpp src/hud.h
   src/studio_link.cpp src/studio_link.h src/openxr_util.cpp src/openxr_util.h src/comparison_input.cpp src/comparison_input.h
   src/eye_target.cpp src/eye_target.h src/depth_capture.cpp src/depth_capture.h src/spatial_anchor.cpp src/spatial_anchor.h)

@@ -99,7 +99,10 @@ void DepthCapture::finish(const std::filesystem::path& folder, std::shared_ptr<c
             io::save(file.string(), AssetData(cloud));
             outcome.quest_file = std::filesystem::path(file).replace_extension(".bin");
             io::save(outcome.quest_file.string(), AssetData(cloud), "quest-scan");
-            outcome.result = registration::registerAssets(*source, cloud);
+            if (source) {
+                outcome.result = registration::registerAssets(*source, cloud);
+                outcome.registered = true;
+            }
         } catch (const std::exception& e) {
             outcome.error = e.what();
         }

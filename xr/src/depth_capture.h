@@ -24,6 +24,7 @@ struct ScanOutcome {
     std::filesystem::path file;        // the scan written (PLY)
     std::filesystem::path quest_file;  // and in the Quest scan format (.bin, Unity axes), as a headset app would write it
     std::size_t points = 0;
+    bool registered = false;  // false when there was nothing to register (a preview)
     registration::RegistrationResult result;
     std::string error;  // writing or registering failed
 };
@@ -41,7 +42,7 @@ public:
     void begin();  // starts the provider and a new scan
     // One frame while scanning: takes the newest depth image if it is new. Returns the points so far.
     std::size_t update(XrSpace stage, XrTime display_time);
-    // Ends the scan: writes it into `folder` and registers `source` to it, on a worker thread.
+    // Ends the scan: writes it into `folder` and registers `source` (when given) to it, on a worker thread.
     void finish(const std::filesystem::path& folder, std::shared_ptr<const AssetData> source);
     bool scanning() const { return scanning_; }
     bool registering() const { return worker_.valid(); }

@@ -48,7 +48,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
         std::cerr << "mrcompare-xr: " << problem << "\n";
         log.write({{"kind", "problem"}, {"message", problem}});
     }
-    if (options.content.reconstructions.empty()) {
+    if (options.content.reconstructions.empty() && !options.preview) {
         result.ended = "no reconstruction could be read";
         log.write({{"kind", "end"}, {"reason", result.ended}});
         return result;
@@ -89,7 +89,10 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
         const XrEnvironmentBlendMode blend =
             !fb_passthrough && alpha_blend ? XR_ENVIRONMENT_BLEND_MODE_ALPHA_BLEND : XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
         const bool stand_in = !fb_passthrough && !alpha_blend;
-        result.composition = fb_passthrough ? "XR_FB_passthrough" : alpha_blend ? "ALPHA_BLEND" : "scan stand-in";
+        result.composition = fb_passthrough         ? "XR_FB_passthrough"
+                             : alpha_blend          ? "ALPHA_BLEND"
+                             : options.content.scan.empty() ? "none"
+                                                            : "scan stand-in";
         if (stand_in) {
             const std::string line = options.content.scan.empty()
                                          ? "this runtime has no passthrough and no scan was given: the room is not shown"
@@ -215,7 +218,8 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     log.write({{"kind", "state"}, {"state", static_cast<int>(state)}});
                     if (state == XR_SESSION_STATE_READY) {
                         if (!announced) {
-                            std::cout << "Showing " << options.content.reconstructions[current].name << " (" << result.composition
+                            std::cout << "Showing " << (objects.empty() ? std::string("the room") : options.content.reconstructions[current].name)
+                                      << " (" << result.composition
                                       << "); the left controller moves the slider, X inverts, Y changes the mode, A / B switch "
                                          "reconstructions.\n"
                                       << std::flush;
@@ -325,6 +329,9 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 if (capture && scan_held && !scan_was && !capture->registering()) {
                     capture->begin();
                     log.write({{"kind", "scan"}, {"state", "started"}});
+                } else if (capture && !scan_held && scan_was && capture->scanning() && objects.empty()) {
+                    capture->finish(options.scan_folder, nullptr);  // written; nothing to register
+                    log.write({{"kind", "scan"}, {"state", "written"}});
                 } else if (capture && !scan_held && scan_was && capture->scanning()) {
                     capture->finish(options.scan_folder, options.content.reconstructions[current].data);
                     log.write({{"kind", "scan"}, {"state", "registering"}, {"reconstruction", options.content.reconstructions[current].path}});
@@ -332,7 +339,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 scan_was = scan_held;
                 const bool next = pressed(session, actions.next, actions.next_was);
                 const bool previous = pressed(session, actions.previous, actions.previous_was);
-                if (next || previous) {
+                if ((next || previous) && !objects.empty()) {
                     const std::size_t n = objects.size();
                     current = next ? (current + 1) % n : (current + n - 1) % n;
                     for (std::size_t i = 0; i < n; ++i) renderer->setVisible(objects[i], i == current && slider.reconstructionVisible());
@@ -346,7 +353,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 }
                 for (const nlohmann::json& c : studio->takeCommands()) {
                     const std::string command = c.value("command", "");
-                    const std::size_t n = objects.size();
+                    const std::size_t n = std::max<std::size_t>(1, objects.size());
                     std::optional<std::size_t> show;
                     if (command == "show" && c.contains("index") && c["index"].is_number_unsigned() && c["index"].get<std::size_t>() < n)
                         show = c["index"].get<std::size_t>();
@@ -362,7 +369,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                             }
                     } else if (command == "stop") requestHeadsetStop();
                     else log.write({{"kind", "problem"}, {"message", "the studio sent an unknown command: " + c.dump()}});
-                    if (show && *show != current) {
+                    if (show && *show != current && *show < objects.size()) {
                         current = *show;
                         for (std::size_t i = 0; i < n; ++i) renderer->setVisible(objects[i], i == current && slider.reconstructionVisible());
                         log.write({{"kind", "switch"}, {"reconstruction", options.content.reconstructions[current].path}, {"index", current},
@@ -398,6 +405,8 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     if (!outcome->error.empty()) {
                         line["error"] = outcome->error;
                         problem("the new scan could not be used: " + outcome->error);
+                    } else if (!outcome->registered) {
+                        headset_problems.push_back("scan written: " + outcome->file.filename().string());
                     } else {
                         line["verdict"] = mrc::verdictStatus(r.validity);
                         line["fitness"] = r.fitness;
@@ -473,8 +482,9 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     }
                     if (slider.inverted && slider.mode != SliderMode::Opacity) mode += slider.mode == SliderMode::Interchange ? ": the room" : ", inverted";
                     std::vector<std::string> lines = {
-                        std::string(1, static_cast<char>('A' + current % 26)) + "  " + options.content.reconstructions[current].name + "  (" +
-                            std::to_string(current + 1) + "/" + std::to_string(objects.size()) + ")",
+                        objects.empty() ? std::string("passthrough preview: no reconstruction")
+                                        : std::string(1, static_cast<char>('A' + current % 26)) + "  " + options.content.reconstructions[current].name +
+                                              "  (" + std::to_string(current + 1) + "/" + std::to_string(objects.size()) + ")",
                         mode};
                     if (capture && capture->scanning()) lines.push_back("scanning: " + std::to_string(scan_points) + " points (release to register)");
                     else if (capture && capture->registering()) lines.push_back("registering to the new scan...");

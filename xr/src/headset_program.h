@@ -23,6 +23,8 @@ struct HeadsetOptions {
     bool hud = true;  // the panel naming the reconstruction and the mode (tests comparing pixels turn it off)
     std::string studio_socket;  // the studio's local socket (studio_link.h); empty = none
     std::filesystem::path scan_folder = ".";  // where on-the-fly scans are written
+    // No reconstruction: the room through passthrough alone (mrcompare-xr --simulator without files).
+    bool preview = false;
 };
 
 struct HeadsetResult {

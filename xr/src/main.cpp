@@ -3,7 +3,6 @@
 // arrives with the headset-mode issue.
 #include "content.h"
 #include "headset_program.h"
-#include "passthrough_preview.h"
 #include "runtime_probe.h"
 
 #include "mrc/version.h"
@@ -132,10 +131,15 @@ int main(int argc, char** argv) {
         return result.ok ? 0 : 1;
     }
     std::cout << "Passthrough preview: leave from the headset's menu (in the simulator: Esc or close its window).\n" << std::flush;
-    const mrc::xr::PreviewResult result = mrc::xr::runPassthroughPreview();
-    std::cout << "Passthrough by " << (result.passthrough.empty() ? "?" : result.passthrough) << ", " << result.frames << " frames\n";
-    if (!result.ran) {
-        std::cerr << "mrcompare-xr: the session ended early: " << result.error << "\n";
+    std::signal(SIGTERM, [](int) { mrc::xr::requestHeadsetStop(); });
+    std::signal(SIGINT, [](int) { mrc::xr::requestHeadsetStop(); });
+    mrc::xr::HeadsetOptions options;
+    options.preview = true;
+    options.log = log;
+    const mrc::xr::HeadsetResult result = mrc::xr::runHeadsetSession(std::move(options));
+    std::cout << "Passthrough by " << (result.composition.empty() ? "?" : result.composition) << ", " << result.frames << " frames\n";
+    if (!result.ok) {
+        std::cerr << "mrcompare-xr: the session ended early: " << result.ended << "\n";
         return 1;
     }
     return 0;
