@@ -275,25 +275,28 @@ XrResult xrSetSpaceComponentStatusFB(XrSpace space, const XrSpaceComponentStatus
     return XR_SUCCESS;
 }
 
-XrResult xrSaveSpaceFB(XrSession session, const XrSpaceSaveInfoFB* info, XrAsyncRequestIdFB* request) {
-    MRC_XR_LOCK;
+}  // namespace api
+
+namespace {
+
+// Save and erase share everything but the store's call and the event's type: the checks, the
+// request, the completion at the next poll, CLOUD refused.
+template <class Event>
+XrResult storageRequest(XrSession session, XrSpace space, XrSpaceStorageLocationFB location, XrAsyncRequestIdFB* request,
+                        XrStructureType event_type, const char* what, void (*apply)(AnchorStore&, const Space&)) {
     MRC_XR_GET(Session, s, session, Kind::Session);
-    MRC_XR_CHECK_TYPE(info, XR_TYPE_SPACE_SAVE_INFO_FB);
-    Space* sp = runtime().registry.get<Space>(id(info->space), Kind::Space);
+    Space* sp = runtime().registry.get<Space>(id(space), Kind::Space);
     if (!sp || sp->session != s) return XR_ERROR_HANDLE_INVALID;
     if (sp->type != Space::Type::Anchor) return XR_ERROR_SPACE_COMPONENT_NOT_SUPPORTED_FB;
     if (!sp->storable) return XR_ERROR_SPACE_COMPONENT_NOT_ENABLED_FB;
-    if (info->location != XR_SPACE_STORAGE_LOCATION_LOCAL_FB && info->location != XR_SPACE_STORAGE_LOCATION_CLOUD_FB)
-        return XR_ERROR_VALIDATION_FAILURE;
-    if (info->persistenceMode != XR_SPACE_PERSISTENCE_MODE_INDEFINITE_FB) return XR_ERROR_VALIDATION_FAILURE;
+    if (location != XR_SPACE_STORAGE_LOCATION_LOCAL_FB && location != XR_SPACE_STORAGE_LOCATION_CLOUD_FB) return XR_ERROR_VALIDATION_FAILURE;
     if (XrResult r = newRequest(*s->instance, request); XR_FAILED(r)) return r;
     const XrAsyncRequestIdFB rid = *request;
     const std::uint64_t handle = sp->handle;
-    const auto location = info->location;
-    s->instance->pending.push_back([rid, handle, location] {
+    s->instance->pending.push_back([rid, handle, location, event_type, what, apply] {
         Space* sp = runtime().registry.get<Space>(handle, Kind::Space);
         if (!sp) return;
-        XrEventDataSpaceSaveCompleteFB e{XR_TYPE_EVENT_DATA_SPACE_SAVE_COMPLETE_FB};
+        Event e{event_type};
         e.requestId = rid;
         e.space = handleOf<XrSpace>(handle);
         e.uuid = uuidFromText(sp->uuid);
@@ -303,9 +306,10 @@ XrResult xrSaveSpaceFB(XrSession session, const XrSpaceSaveInfoFB* info, XrAsync
             e.result = XR_ERROR_FEATURE_UNSUPPORTED;  // a simulator has no cloud
         } else {
             try {
-                AnchorStore(sp->session->instance->settings.anchor_store).put(sp->uuid, toIsometry(sp->pose_in_space));
+                AnchorStore store(sp->session->instance->settings.anchor_store);
+                apply(store, *sp);
             } catch (const std::exception& error) {
-                logError(std::string("saving an anchor: ") + error.what());
+                logError(std::string(what) + ": " + error.what());
                 e.result = XR_ERROR_RUNTIME_FAILURE;
             }
         }
@@ -314,42 +318,25 @@ XrResult xrSaveSpaceFB(XrSession session, const XrSpaceSaveInfoFB* info, XrAsync
     return XR_SUCCESS;
 }
 
+}  // namespace
+
+namespace api {
+
+XrResult xrSaveSpaceFB(XrSession session, const XrSpaceSaveInfoFB* info, XrAsyncRequestIdFB* request) {
+    MRC_XR_LOCK;
+    MRC_XR_CHECK_TYPE(info, XR_TYPE_SPACE_SAVE_INFO_FB);
+    if (info->persistenceMode != XR_SPACE_PERSISTENCE_MODE_INDEFINITE_FB) return XR_ERROR_VALIDATION_FAILURE;
+    return storageRequest<XrEventDataSpaceSaveCompleteFB>(session, info->space, info->location, request,
+                                                          XR_TYPE_EVENT_DATA_SPACE_SAVE_COMPLETE_FB, "saving an anchor",
+                                                          [](AnchorStore& store, const Space& sp) { store.put(sp.uuid, toIsometry(sp.pose_in_space)); });
+}
+
 XrResult xrEraseSpaceFB(XrSession session, const XrSpaceEraseInfoFB* info, XrAsyncRequestIdFB* request) {
     MRC_XR_LOCK;
-    MRC_XR_GET(Session, s, session, Kind::Session);
     MRC_XR_CHECK_TYPE(info, XR_TYPE_SPACE_ERASE_INFO_FB);
-    Space* sp = runtime().registry.get<Space>(id(info->space), Kind::Space);
-    if (!sp || sp->session != s) return XR_ERROR_HANDLE_INVALID;
-    if (sp->type != Space::Type::Anchor) return XR_ERROR_SPACE_COMPONENT_NOT_SUPPORTED_FB;
-    if (!sp->storable) return XR_ERROR_SPACE_COMPONENT_NOT_ENABLED_FB;
-    if (info->location != XR_SPACE_STORAGE_LOCATION_LOCAL_FB && info->location != XR_SPACE_STORAGE_LOCATION_CLOUD_FB)
-        return XR_ERROR_VALIDATION_FAILURE;
-    if (XrResult r = newRequest(*s->instance, request); XR_FAILED(r)) return r;
-    const XrAsyncRequestIdFB rid = *request;
-    const std::uint64_t handle = sp->handle;
-    const auto location = info->location;
-    s->instance->pending.push_back([rid, handle, location] {
-        Space* sp = runtime().registry.get<Space>(handle, Kind::Space);
-        if (!sp) return;
-        XrEventDataSpaceEraseCompleteFB e{XR_TYPE_EVENT_DATA_SPACE_ERASE_COMPLETE_FB};
-        e.requestId = rid;
-        e.space = handleOf<XrSpace>(handle);
-        e.uuid = uuidFromText(sp->uuid);
-        e.location = location;
-        e.result = XR_SUCCESS;
-        if (location == XR_SPACE_STORAGE_LOCATION_CLOUD_FB) {
-            e.result = XR_ERROR_FEATURE_UNSUPPORTED;
-        } else {
-            try {
-                AnchorStore(sp->session->instance->settings.anchor_store).erase(sp->uuid);
-            } catch (const std::exception& error) {
-                logError(std::string("erasing an anchor: ") + error.what());
-                e.result = XR_ERROR_RUNTIME_FAILURE;
-            }
-        }
-        push(*sp->session->instance, e);
-    });
-    return XR_SUCCESS;
+    return storageRequest<XrEventDataSpaceEraseCompleteFB>(session, info->space, info->location, request,
+                                                           XR_TYPE_EVENT_DATA_SPACE_ERASE_COMPLETE_FB, "erasing an anchor",
+                                                           [](AnchorStore& store, const Space& sp) { store.erase(sp.uuid); });
 }
 
 XrResult xrQuerySpacesFB(XrSession session, const XrSpaceQueryInfoBaseHeaderFB* base, XrAsyncRequestIdFB* request) {
