@@ -231,6 +231,7 @@ private:
     std::unique_ptr<HeadsetMirror> headset_mirror_;
     QString headset_temp_project_;  // the temporary project a session runs on; removed when it ends
     void mirrorHeadset(const QJsonObject& event);
+    int headsetScanAsset() const;  // index into assets_ of the session's scan, -1 when there is none
     bool applying_filter_undo_ = false;  // an undo or redo is putting filter settings back
     static constexpr int kFilterMergeId = 0x46000;  // + asset index
     QAction* about_action_ = nullptr;

@@ -4,6 +4,7 @@
 
 #include "app/headset_launcher.h"
 #include "project/project_file.h"
+#include "registration/registration_panel.h"
 #include "viewport/headset_mirror.h"
 #include "viewport/vtk_viewport.h"
 
@@ -15,40 +16,23 @@
 #include <QStandardPaths>
 #include <QStatusBar>
 
-#include <nlohmann/json.hpp>
-
-#include <fstream>
-
 namespace mrc::studio {
 
-namespace {
-
-// The scan (the target of the selected or last run) of a saved project: the simulator's real world.
-QString scanOfProject(const QString& path) {
-    std::ifstream in(path.toStdString());
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-    if (j.is_discarded() || !j.contains("runs") || !j["runs"].is_array() || j["runs"].empty()) return {};
-    const auto& runs = j["runs"];
-    const int selected = j.value("selected_run", -1);
-    const auto& run = selected >= 0 && selected < static_cast<int>(runs.size()) ? runs[static_cast<std::size_t>(selected)] : runs.back();
-    const int target = run.value("target", -1);
-    if (target < 0 || target >= static_cast<int>(j["assets"].size())) return {};
-    return QString::fromStdString(j["assets"][static_cast<std::size_t>(target)].value("path", ""));
+int MainWindow::headsetScanAsset() const {
+    // The target of the selected run, else of the last: the scan mrcompare-xr takes as STAGE.
+    const auto& runs = registration_panel_->runs();
+    const int selected = registration_panel_->selectedRun() >= 0 ? registration_panel_->selectedRun() : static_cast<int>(runs.size()) - 1;
+    if (selected < 0 || selected >= static_cast<int>(runs.size())) return -1;
+    const int target = runs[static_cast<std::size_t>(selected)]->target_index;
+    return target >= 0 && target < static_cast<int>(assets_.size()) ? target : -1;
 }
-
-}  // namespace
 
 void MainWindow::mirrorHeadset(const QJsonObject& event) {
     if (event.value("kind").toString() != "pose") return;
     if (!headset_mirror_) headset_mirror_ = std::make_unique<HeadsetMirror>(viewport_->renderer());
-    // STAGE is the scan's frame: where the scan (the selected run's target) is in the studio.
-    Eigen::Matrix4d stage_to_world = Eigen::Matrix4d::Identity();
-    const ProjectState state = projectState();
-    const int selected = state.selected_run >= 0 ? state.selected_run : static_cast<int>(state.runs.size()) - 1;
-    if (selected >= 0 && selected < static_cast<int>(state.runs.size())) {
-        const int target = state.runs[static_cast<std::size_t>(selected)]->target_index;
-        if (target >= 0 && target < static_cast<int>(assets_.size())) stage_to_world = assets_[static_cast<std::size_t>(target)].placement.matrix();
-    }
+    // STAGE is the scan's frame: where the scan is in the studio.
+    const int scan = headsetScanAsset();
+    const Eigen::Matrix4d stage_to_world = scan >= 0 ? assets_[static_cast<std::size_t>(scan)].placement.matrix() : Eigen::Matrix4d::Identity();
     if (headset_mirror_->update(event, stage_to_world)) viewport_->update();
 }
 
@@ -98,7 +82,8 @@ void MainWindow::openInHeadset() {
         }
         simulator = true;
     }
-    headset_launcher_->start(path, simulator, scanOfProject(path));
+    const int scan = headsetScanAsset();
+    headset_launcher_->start(path, simulator, scan >= 0 ? assets_[static_cast<std::size_t>(scan)].path : QString());
 }
 
 }  // namespace mrc::studio

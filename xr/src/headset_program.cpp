@@ -184,6 +184,16 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
         }
         std::size_t current = 0;
         Slider slider;
+        // Everything hangs in the content frame: STAGE, the anchor, or where "re-centre here" put it.
+        auto placeContent = [&] {
+            for (std::size_t i = 0; i < objects.size(); ++i)
+                renderer->setModelTransform(objects[i], content_frame.matrix() * options.content.reconstructions[i].model_to_stage);
+            if (scan_object) renderer->setModelTransform(*scan_object, content_frame.matrix() * options.content.scan[0].model_to_stage);
+        };
+        // Only the current reconstruction is drawn (none while interchange shows the room).
+        auto showCurrent = [&] {
+            for (std::size_t i = 0; i < objects.size(); ++i) renderer->setVisible(objects[i], i == current && slider.reconstructionVisible());
+        };
         const int eye_width = static_cast<int>(config[0].recommendedImageRectWidth);
         const int eye_height = static_cast<int>(config[0].recommendedImageRectHeight);
         target = makeEyeTarget(instance, session, eye_width, eye_height);
@@ -268,9 +278,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
             if (const auto located = anchor.locate(frame.predictedDisplayTime)) {
                 if (!located->isApprox(content_frame) || !result.anchored) {
                     content_frame = *located;
-                    for (std::size_t i = 0; i < objects.size(); ++i)
-                        renderer->setModelTransform(objects[i], content_frame.matrix() * options.content.reconstructions[i].model_to_stage);
-                    if (scan_object) renderer->setModelTransform(*scan_object, content_frame.matrix() * options.content.scan[0].model_to_stage);
+                    placeContent();
                 }
                 result.anchored = true;
             }
@@ -315,9 +323,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     content_frame = Eigen::Isometry3d::Identity();
                     content_frame.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitY()).toRotationMatrix();
                     content_frame.translation() = Eigen::Vector3d(input.head_in_stage.x(), 0.0, input.head_in_stage.z());
-                    for (std::size_t i = 0; i < objects.size(); ++i)
-                        renderer->setModelTransform(objects[i], content_frame.matrix() * options.content.reconstructions[i].model_to_stage);
-                    if (scan_object) renderer->setModelTransform(*scan_object, content_frame.matrix() * options.content.scan[0].model_to_stage);
+                    placeContent();
                     log.write({{"kind", "recenter"}, {"content_frame", poseJson(content_frame)}});
                 }
                 // Hold the right trigger to scan; on release the scan registers the shown reconstruction.
@@ -342,7 +348,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 if ((next || previous) && !objects.empty()) {
                     const std::size_t n = objects.size();
                     current = next ? (current + 1) % n : (current + n - 1) % n;
-                    for (std::size_t i = 0; i < n; ++i) renderer->setVisible(objects[i], i == current && slider.reconstructionVisible());
+                    showCurrent();
                     log.write({{"kind", "switch"}, {"reconstruction", options.content.reconstructions[current].path}, {"index", current}});
                 }
             }
@@ -371,7 +377,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     else log.write({{"kind", "problem"}, {"message", "the studio sent an unknown command: " + c.dump()}});
                     if (show && *show != current && *show < objects.size()) {
                         current = *show;
-                        for (std::size_t i = 0; i < n; ++i) renderer->setVisible(objects[i], i == current && slider.reconstructionVisible());
+                        showCurrent();
                         log.write({{"kind", "switch"}, {"reconstruction", options.content.reconstructions[current].path}, {"index", current},
                                    {"by", "studio"}});
                     }
@@ -387,10 +393,8 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 else renderer->clearMaskLayer();
                 slider.shape_changed = false;
                 const render::Layer layer = slider.reconstructionOnRevealedLayer() ? render::Layer::Revealed : render::Layer::Reconstruction;
-                for (std::size_t i = 0; i < objects.size(); ++i) {
-                    renderer->setLayer(objects[i], layer);
-                    renderer->setVisible(objects[i], i == current && slider.reconstructionVisible());
-                }
+                for (render::ObjectId id : objects) renderer->setLayer(id, layer);
+                showCurrent();
             } else if (slider.hasMask()) {
                 renderer->setMaskPose(slider.pose.matrix());
             }
@@ -415,7 +419,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                         if (r.validity.valid) {
                             // The scan was taken in STAGE: the reconstruction goes where it registered.
                             options.content.reconstructions[current].model_to_stage = r.transform.matrix();
-                            renderer->setModelTransform(objects[current], content_frame.matrix() * r.transform.matrix());
+                            placeContent();
                             char text[128];
                             std::snprintf(text, sizeof text, "registered to the new scan: %.0f %% within 5 cm, %.1f cm RMS", 100.0 * r.fitness,
                                           100.0 * r.inlier_rmse_m);

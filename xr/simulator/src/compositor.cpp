@@ -115,6 +115,15 @@ Compositor::Compositor(std::uint32_t eye_width, std::uint32_t eye_height) : widt
     GLint ok = 0;
     glGetProgramiv(program_, GL_LINK_STATUS, &ok);
     if (!ok) throw std::runtime_error("compositor: the program does not link");
+    // Looked up once: the per-layer draws set them every frame.
+    for (auto [location, name] : {
+          std::pair{&u_.mode, "mode"}, std::pair{&u_.opacity, "opacity"},
+          std::pair{&u_.display_to_layer, "display_to_layer"}, std::pair{&u_.layer_fov, "layer_fov"},
+          std::pair{&u_.eye_in_quad, "eye_in_quad"}, std::pair{&u_.quad_size, "quad_size"}, std::pair{&u_.rect, "rect"},
+          std::pair{&u_.use_array, "use_array"}, std::pair{&u_.array_layer, "array_layer"},
+          std::pair{&u_.source_alpha, "source_alpha"}, std::pair{&u_.unpremultiplied, "unpremultiplied"},
+          std::pair{&u_.display_fov, "display_fov"}})
+        *location = glGetUniformLocation(program_, name);
     glGenVertexArrays(1, &vao_);
     for (int eye : {0, 1}) {
         makeTarget(GL_SRGB8_ALPHA8, width_, height_, output_[eye], output_fbo_[eye]);
@@ -130,11 +139,10 @@ Compositor::~Compositor() {
 }
 
 void Compositor::drawLayer(const CompositeLayer& layer, int eye, const EyeView& view, const std::array<GLuint, 2>& world) {
-    const auto uniform = [this](const char* name) { return glGetUniformLocation(program_, name); };
     if (layer.type == CompositeLayer::Type::Passthrough) {
         if (!world[eye]) return;
-        glUniform1i(uniform("mode"), 2);
-        glUniform1f(uniform("opacity"), layer.opacity);
+        glUniform1i(u_.mode, 2);
+        glUniform1f(u_.opacity, layer.opacity);
         glBindTextureUnit(3, world[eye]);
         glDrawArrays(GL_TRIANGLES, 0, 3);
         return;
@@ -147,29 +155,29 @@ void Compositor::drawLayer(const CompositeLayer& layer, int eye, const EyeView& 
     const Eigen::Matrix3d eye_rotation = view.eye_in_stage.rotation();
     if (layer.type == CompositeLayer::Type::Projection) {
         const Eigen::Matrix3d to_layer = layer.view_orientation[eye].toRotationMatrix().transpose() * eye_rotation;
-        glUniform1i(uniform("mode"), 0);
+        glUniform1i(u_.mode, 0);
         const Eigen::Matrix3f m = toFloat(to_layer);
-        glUniformMatrix3fv(uniform("display_to_layer"), 1, GL_FALSE, m.data());
+        glUniformMatrix3fv(u_.display_to_layer, 1, GL_FALSE, m.data());
         const XrFovf& f = layer.view_fov[eye];
-        glUniform4f(uniform("layer_fov"), std::tan(f.angleLeft), std::tan(f.angleRight), std::tan(f.angleDown), std::tan(f.angleUp));
+        glUniform4f(u_.layer_fov, std::tan(f.angleLeft), std::tan(f.angleRight), std::tan(f.angleDown), std::tan(f.angleUp));
     } else {
         const Eigen::Isometry3d quad_inverse = layer.quad_in_stage.inverse();
         const Eigen::Matrix3f m = toFloat(quad_inverse.rotation() * eye_rotation);
         const Eigen::Vector3f o = (quad_inverse * view.eye_in_stage.translation()).cast<float>();
-        glUniform1i(uniform("mode"), 1);
-        glUniformMatrix3fv(uniform("display_to_layer"), 1, GL_FALSE, m.data());
-        glUniform3f(uniform("eye_in_quad"), o.x(), o.y(), o.z());
-        glUniform2f(uniform("quad_size"), layer.quad_size.width, layer.quad_size.height);
+        glUniform1i(u_.mode, 1);
+        glUniformMatrix3fv(u_.display_to_layer, 1, GL_FALSE, m.data());
+        glUniform3f(u_.eye_in_quad, o.x(), o.y(), o.z());
+        glUniform2f(u_.quad_size, layer.quad_size.width, layer.quad_size.height);
     }
     const float w = static_cast<float>(source.width), h = static_cast<float>(source.height);
-    glUniform4f(uniform("rect"), source.rect.offset.x / w, source.rect.offset.y / h, source.rect.extent.width / w,
+    glUniform4f(u_.rect, source.rect.offset.x / w, source.rect.offset.y / h, source.rect.extent.width / w,
                 source.rect.extent.height / h);
     const bool array = source.target == GL_TEXTURE_2D_ARRAY;
-    glUniform1i(uniform("use_array"), array ? 1 : 0);
-    glUniform1f(uniform("array_layer"), static_cast<float>(source.array_index));
+    glUniform1i(u_.use_array, array ? 1 : 0);
+    glUniform1f(u_.array_layer, static_cast<float>(source.array_index));
     glBindTextureUnit(array ? 1 : 0, source.texture);
-    glUniform1i(uniform("source_alpha"), (layer.flags & XR_COMPOSITION_LAYER_BLEND_TEXTURE_SOURCE_ALPHA_BIT) ? 1 : 0);
-    glUniform1i(uniform("unpremultiplied"), (layer.flags & XR_COMPOSITION_LAYER_UNPREMULTIPLIED_ALPHA_BIT) ? 1 : 0);
+    glUniform1i(u_.source_alpha, (layer.flags & XR_COMPOSITION_LAYER_BLEND_TEXTURE_SOURCE_ALPHA_BIT) ? 1 : 0);
+    glUniform1i(u_.unpremultiplied, (layer.flags & XR_COMPOSITION_LAYER_UNPREMULTIPLIED_ALPHA_BIT) ? 1 : 0);
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
@@ -183,7 +191,7 @@ void Compositor::composite(const std::vector<CompositeLayer>& layers, const std:
     glViewport(0, 0, static_cast<GLsizei>(width_), static_cast<GLsizei>(height_));
     for (int eye : {0, 1}) {
         const XrFovf& f = eyes[eye].fov;
-        glUniform4f(glGetUniformLocation(program_, "display_fov"), std::tan(f.angleLeft), std::tan(f.angleRight),
+        glUniform4f(u_.display_fov, std::tan(f.angleLeft), std::tan(f.angleRight),
                     std::tan(f.angleDown), std::tan(f.angleUp));
         glBindFramebuffer(GL_FRAMEBUFFER, output_fbo_[eye]);
         // Blending into an sRGB target with GL_FRAMEBUFFER_SRGB decodes, blends in linear light and
@@ -197,8 +205,8 @@ void Compositor::composite(const std::vector<CompositeLayer>& layers, const std:
         glDisable(GL_BLEND);
         if (blend_mode == XR_ENVIRONMENT_BLEND_MODE_ALPHA_BLEND && world[eye]) {
             // ALPHA_BLEND: the layers over the real world, colour + (1 - alpha) * world.
-            glUniform1i(glGetUniformLocation(program_, "mode"), 2);
-            glUniform1f(glGetUniformLocation(program_, "opacity"), 1.f);
+            glUniform1i(u_.mode, 2);
+            glUniform1f(u_.opacity, 1.f);
             glBindTextureUnit(3, world[eye]);
             glDrawArrays(GL_TRIANGLES, 0, 3);
         }

@@ -66,6 +66,10 @@ private:
     void drawLayer(const CompositeLayer& layer, int eye, const EyeView& view, const std::array<GLuint, 2>& world);
     std::uint32_t width_, height_;
     GLuint program_ = 0, vao_ = 0;
+    struct Uniforms {
+        GLint mode = -1, opacity = -1, display_to_layer = -1, layer_fov = -1, eye_in_quad = -1, quad_size = -1, rect = -1;
+        GLint use_array = -1, array_layer = -1, source_alpha = -1, unpremultiplied = -1, display_fov = -1;
+    } u_;
     std::array<GLuint, 2> output_{};  // SRGB8_ALPHA8, what the displays show
     std::array<GLuint, 2> output_fbo_{};
 };
