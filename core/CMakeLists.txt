@@ -112,6 +112,38 @@ add_library(mrc_report STATIC src/report/registration_report.cpp)
 target_include_directories(mrc_report PUBLIC include PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(mrc_report PUBLIC mrc_core mrc_render PRIVATE mrc_project_options nlohmann_json::nlohmann_json)
 
+# The user study (plans, questionnaires, the SQLite study database, CSV export): Qt-free, shared by
+# the CLI, the studio's console and the headset. The questionnaires are built in from resources/.
+set(MRC_QUESTIONNAIRE_DIR ${PROJECT_SOURCE_DIR}/resources/questionnaires)
+set(MRC_QUESTIONNAIRE_ENTRIES "")
+foreach(name visual_consistency alignment nasa_tlx nasa_tlx_weights ssq umux_lite)
+  file(READ ${MRC_QUESTIONNAIRE_DIR}/${name}.json text)
+  string(APPEND MRC_QUESTIONNAIRE_ENTRIES "    {\"${name}\", R\"mrcq(${text})mrcq\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${MRC_QUESTIONNAIRE_DIR}/${name}.json)
+endforeach()
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/generated/mrc/study/questionnaire_resources.h CONTENT
+"// Generated from resources/questionnaires/*.json by core/CMakeLists.txt.
+#pragma once
+namespace mrc::study {
+struct QuestionnaireResource { const char* id; const char* json; };
+inline constexpr QuestionnaireResource kQuestionnaireResources[] = {
+@MRC_QUESTIONNAIRE_ENTRIES@};
+}  // namespace mrc::study
+" @ONLY)
+add_library(mrc_study STATIC
+  src/study/design.cpp
+  src/study/questionnaire.cpp
+  src/study/scoring.cpp
+  src/study/plan.cpp
+  src/study/database.cpp
+  src/study/progress.cpp
+  src/study/export.cpp)
+set_target_properties(mrc_study PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(mrc_study PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
+target_link_libraries(mrc_study PUBLIC mrc_core nlohmann_json::nlohmann_json PRIVATE mrc_project_options PkgConfig::SQLITE3)
+
 # The command line: a library (tests call it in-process) and the `mrcompare` executable.
 add_library(mrc_cli STATIC
   src/cli/cli.cpp
@@ -123,8 +155,9 @@ add_library(mrc_cli STATIC
   src/cli/commands/scan_sim.cpp
   src/cli/commands/bench.cpp
   src/cli/commands/render.cpp
-  src/cli/commands/report.cpp)
-target_link_libraries(mrc_cli PUBLIC mrc_core mrc_render mrc_report PRIVATE mrc_project_options CLI11::CLI11)
+  src/cli/commands/report.cpp
+  src/cli/commands/study.cpp)
+target_link_libraries(mrc_cli PUBLIC mrc_core mrc_render mrc_report mrc_study PRIVATE mrc_project_options CLI11::CLI11)
 
 add_executable(mrcompare src/cli/main.cpp)
 target_link_libraries(mrcompare PRIVATE mrc_cli mrc_project_options)

@@ -30,13 +30,16 @@ add_executable(mrc_unit_tests
   unit/test_trajectory.cpp
   unit/test_depth_scanner.cpp
   unit/test_controlled_bench.cpp
-  unit/test_render.cpp)
+  unit/test_render.cpp
+  unit/test_study.cpp
+  unit/test_study_crash.cpp)
 target_link_libraries(mrc_unit_tests PRIVATE mrc_cli mrc_core mrc_render GTest::gtest_main mrc_project_options PkgConfig::WEBP PkgConfig::LIBZIP nlohmann_json::nlohmann_json MRC::PCL)
 target_compile_definitions(mrc_unit_tests PRIVATE
   MRC_SHARED_DATA_DIR="${MRC_SHARED_DATA_DIR}"
   MRC_PLUGIN_DIR="${MRC_PLUGIN_OUTPUT_DIRECTORY}"
-  MRC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-add_dependencies(mrc_unit_tests mrc_format_pts)
+  MRC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+  MRC_MRCOMPARE="$<TARGET_FILE:mrcompare>")
+add_dependencies(mrc_unit_tests mrc_format_pts mrcompare)
 gtest_discover_tests(mrc_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_subdirectory(integration)

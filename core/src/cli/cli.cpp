@@ -36,6 +36,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addBenchCommand(app, context);
     addRenderCommand(app, context);
     addReportCommand(app, context);
+    addStudyCommand(app, context);
     addPluginsCommand(app, context);
 
     // An unknown first word is a mistyped command, said as such rather than as an "extra argument".

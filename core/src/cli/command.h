@@ -32,6 +32,7 @@ void addScanSimCommand(CLI::App& app, Context& context);
 void addBenchCommand(CLI::App& app, Context& context);
 void addRenderCommand(CLI::App& app, Context& context);
 void addReportCommand(CLI::App& app, Context& context);
+void addStudyCommand(CLI::App& app, Context& context);
 
 // The whole of a small text file given on the command line (a transform, a camera, a run's JSON);
 // throws FileError when it cannot be opened.
