@@ -1,13 +1,17 @@
 find_package(OpenXR REQUIRED)
 
 find_package(X11 REQUIRED)
+# The study's questionnaire panel is drawn with QPainter (Qt 6 Gui, offscreen platform: no window).
+find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
 add_library(mrc_xr STATIC src/runtime_probe.cpp src/runtime_probe.h src/platform_glx.cpp src/platform_glx.h
   src/content.cpp src/content.h src/slider.cpp src/slider.h
   src/session_log.cpp src/session_log.h src/headset_program.cpp src/headset_program.h src/hud.cpp src/hud.h
   src/studio_link.cpp src/studio_link.h src/openxr_util.cpp src/openxr_util.h src/comparison_input.cpp src/comparison_input.h
-  src/eye_target.cpp src/eye_target.h src/depth_capture.cpp src/depth_capture.h src/spatial_anchor.cpp src/spatial_anchor.h)
+  src/eye_target.cpp src/eye_target.h src/depth_capture.cpp src/depth_capture.h src/spatial_anchor.cpp src/spatial_anchor.h
+  src/questionnaire_panel.cpp src/questionnaire_panel.h src/panel_layer.cpp src/panel_layer.h
+  src/study_session.cpp src/study_session.h src/study_panel.cpp src/study_panel.h)
 target_include_directories(mrc_xr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(mrc_xr PUBLIC OpenXR::openxr_loader nlohmann_json::nlohmann_json mrc_core mrc_render
+target_link_libraries(mrc_xr PUBLIC OpenXR::openxr_loader nlohmann_json::nlohmann_json mrc_core mrc_render mrc_study Qt6::Gui
   PRIVATE PkgConfig::EPOXY X11::X11 Threads::Threads opencv_imgproc opencv_core mrc_project_options)
 
 add_executable(mrcompare-xr src/main.cpp)

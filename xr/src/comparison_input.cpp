@@ -41,7 +41,9 @@ Actions makeActions(XrInstance instance) {
     a.next = makeAction(instance, a.set, "next_reconstruction", "Next reconstruction", XR_ACTION_TYPE_BOOLEAN_INPUT);
     a.previous = makeAction(instance, a.set, "previous_reconstruction", "Previous reconstruction", XR_ACTION_TYPE_BOOLEAN_INPUT);
     a.recenter = makeAction(instance, a.set, "recenter", "Re-centre here", XR_ACTION_TYPE_BOOLEAN_INPUT);
-    a.scan = makeAction(instance, a.set, "scan", "Scan (hold)", XR_ACTION_TYPE_BOOLEAN_INPUT);
+    a.scan = makeAction(instance, a.set, "scan", "Scan (hold) or select on the panel", XR_ACTION_TYPE_BOOLEAN_INPUT);
+    a.pointer_pose = makeAction(instance, a.set, "pointer_pose", "Panel pointer (right hand)", XR_ACTION_TYPE_POSE_INPUT);
+    a.questionnaire = makeAction(instance, a.set, "questionnaire", "Questionnaire panel", XR_ACTION_TYPE_BOOLEAN_INPUT);
     auto suggest = [&](const char* profile, std::vector<std::pair<XrAction, const char*>> bindings) {
         std::vector<XrActionSuggestedBinding> list;
         for (auto [action, binding] : bindings) list.push_back({action, path(instance, binding)});
@@ -55,10 +57,12 @@ Actions makeActions(XrInstance instance) {
             {{a.slider_pose, "/user/hand/left/input/grip/pose"}, {a.stick, "/user/hand/left/input/thumbstick"},
              {a.invert, "/user/hand/left/input/x/click"}, {a.mode, "/user/hand/left/input/y/click"},
              {a.next, "/user/hand/right/input/a/click"}, {a.previous, "/user/hand/right/input/b/click"},
-             {a.recenter, "/user/hand/right/input/thumbstick/click"}, {a.scan, "/user/hand/right/input/trigger/value"}});
+             {a.recenter, "/user/hand/right/input/thumbstick/click"}, {a.scan, "/user/hand/right/input/trigger/value"},
+             {a.pointer_pose, "/user/hand/right/input/aim/pose"}, {a.questionnaire, "/user/hand/left/input/menu/click"}});
     suggest("/interaction_profiles/khr/simple_controller",
             {{a.slider_pose, "/user/hand/left/input/grip/pose"}, {a.invert, "/user/hand/left/input/select/click"},
-             {a.mode, "/user/hand/left/input/menu/click"}, {a.next, "/user/hand/right/input/select/click"}});
+             {a.mode, "/user/hand/left/input/menu/click"}, {a.next, "/user/hand/right/input/select/click"},
+             {a.pointer_pose, "/user/hand/right/input/aim/pose"}});
     return a;
 }
 

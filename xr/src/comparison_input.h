@@ -1,5 +1,6 @@
 // The comparison's input (one action set): the slider's hand pose, the left thumbstick (radius or
-// opacity), invert, mode, next / previous reconstruction and re-centre, suggested for Touch
+// opacity), invert, mode, next / previous reconstruction, re-centre, scan and the study panel's
+// pointer, suggested for Touch
 // controllers and for the simple controller every runtime emulates.
 #pragma once
 
@@ -11,8 +12,11 @@ struct Actions {
     XrActionSet set = XR_NULL_HANDLE;
     XrAction slider_pose = XR_NULL_HANDLE, stick = XR_NULL_HANDLE, invert = XR_NULL_HANDLE, mode = XR_NULL_HANDLE,
              next = XR_NULL_HANDLE, previous = XR_NULL_HANDLE, recenter = XR_NULL_HANDLE, scan = XR_NULL_HANDLE;
-    XrSpace slider_space = XR_NULL_HANDLE;
-    bool invert_was = false, mode_was = false, next_was = false, previous_was = false, recenter_was = false;
+    // The study's questionnaire panel: the right aim ray points, the right trigger (scan's) selects,
+    // the left menu button opens and closes it.
+    XrAction pointer_pose = XR_NULL_HANDLE, questionnaire = XR_NULL_HANDLE;
+    XrSpace slider_space = XR_NULL_HANDLE, pointer_space = XR_NULL_HANDLE;
+    bool invert_was = false, mode_was = false, next_was = false, previous_was = false, recenter_was = false, questionnaire_was = false;
 };
 
 Actions makeActions(XrInstance instance);  // throws XrFailure

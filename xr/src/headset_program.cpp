@@ -1,5 +1,9 @@
 #include "headset_program.h"
 
+// Qt (the study panel) before the X11 headers of the platform: theirs are macros Qt uses as names.
+#include "study_panel.h"
+#include "study_session.h"
+
 #include "comparison_input.h"
 #include "depth_capture.h"
 #include "eye_target.h"
@@ -47,6 +51,13 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
     for (const std::string& problem : options.content.problems) {
         std::cerr << "mrcompare-xr: " << problem << "\n";
         log.write({{"kind", "problem"}, {"message", problem}});
+    }
+    if (options.study) {
+        try {
+            options.study->begin(options.log.string());
+        } catch (const std::exception& e) {
+            log.write({{"kind", "problem"}, {"message", std::string("the session is not recorded in the study: ") + e.what()}});
+        }
     }
     if (options.content.reconstructions.empty() && !options.preview) {
         result.ended = "no reconstruction could be read";
@@ -132,6 +143,8 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
         action_space.action = actions.slider_pose;
         action_space.poseInActionSpace.orientation.w = 1.f;
         check(instance, xrCreateActionSpace(session, &action_space, &actions.slider_space), "xrCreateActionSpace");
+        action_space.action = actions.pointer_pose;
+        check(instance, xrCreateActionSpace(session, &action_space, &actions.pointer_space), "xrCreateActionSpace");
 
         XrPassthroughLayerFB passthrough_layer = XR_NULL_HANDLE;
         if (fb_passthrough) {
@@ -206,12 +219,21 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
             check(instance, xrCreateReferenceSpace(session, &view_info, &view_space), "xrCreateReferenceSpace (VIEW)");
             hud = std::make_unique<Hud>(instance, session, view_space);
         }
-        log.write({{"kind", "session"}, {"composition", result.composition}, {"eye_size", {eye_width, eye_height}},
-                   {"reconstructions", [&] {
-                        nlohmann::json list = nlohmann::json::array();
-                        for (const auto& r : options.content.reconstructions) list.push_back(r.path);
-                        return list;
-                    }()}});
+        std::unique_ptr<StudyPanel> panel;
+        if (options.study) panel = std::make_unique<StudyPanel>(*options.study, session, world, options.language, log, problem);
+        Eigen::Isometry3d head_pose = Eigen::Isometry3d::Identity();
+        nlohmann::json session_line = {{"kind", "session"}, {"composition", result.composition}, {"eye_size", {eye_width, eye_height}},
+                                       {"reconstructions", [&] {
+                                            nlohmann::json list = nlohmann::json::array();
+                                            for (const auto& r : options.content.reconstructions) list.push_back(r.path);
+                                            return list;
+                                        }()}};
+        if (options.study) {
+            session_line["participant"] = options.study->participant();
+            session_line["room"] = options.study->room();
+            session_line["conditions"] = options.study->conditions();  // index i shows conditions[i]
+        }
+        log.write(session_line);
         // The studio reads these lines (HeadsetLauncher): waiting until the runtime says READY (the
         // headset is worn), then showing.
         std::cout << "Waiting for the headset (put it on)...\n" << std::flush;
@@ -302,6 +324,8 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
             SliderInput input;
             input.dt_s = dt;
             input.head_in_stage = 0.5 * (isometry(views[0].pose).translation() + isometry(views[1].pose).translation());
+            head_pose = isometry(views[0].pose);
+            head_pose.translation() = input.head_in_stage;
             XrSpaceLocation hand{XR_TYPE_SPACE_LOCATION};
             if (XR_SUCCEEDED(xrLocateSpace(actions.slider_space, world, frame.predictedDisplayTime, &hand)) &&
                 (hand.locationFlags & XR_SPACE_LOCATION_POSITION_VALID_BIT)) {
@@ -330,8 +354,25 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 XrActionStateGetInfo scan_get{XR_TYPE_ACTION_STATE_GET_INFO};
                 scan_get.action = actions.scan;
                 XrActionStateBoolean scan_state{XR_TYPE_ACTION_STATE_BOOLEAN};
-                const bool scan_held = XR_SUCCEEDED(xrGetActionStateBoolean(session, &scan_get, &scan_state)) && scan_state.isActive &&
-                                       scan_state.currentState;
+                const bool trigger_held = XR_SUCCEEDED(xrGetActionStateBoolean(session, &scan_get, &scan_state)) && scan_state.isActive &&
+                                          scan_state.currentState;
+                // While the questionnaire panel is open the trigger selects on it instead of scanning.
+                if (panel && pressed(session, actions.questionnaire, actions.questionnaire_was))
+                    panel->setOpen(!panel->isOpen(), head_pose, "participant");
+                if (panel && panel->isOpen()) {
+                    std::optional<Eigen::Isometry3d> pointer;
+                    XrSpaceLocation aim{XR_TYPE_SPACE_LOCATION};
+                    if (XR_SUCCEEDED(xrLocateSpace(actions.pointer_space, world, frame.predictedDisplayTime, &aim)) &&
+                        (aim.locationFlags & XR_SPACE_LOCATION_POSITION_VALID_BIT) && (aim.locationFlags & XR_SPACE_LOCATION_ORIENTATION_VALID_BIT))
+                        pointer = isometry(aim.pose);
+                    if (const auto pick = panel->update(pointer, trigger_held && !scan_was, current); pick && *pick != current && *pick < objects.size()) {
+                        current = *pick;
+                        showCurrent();
+                        log.write({{"kind", "switch"}, {"reconstruction", options.content.reconstructions[current].path}, {"index", current},
+                                   {"by", "panel"}});
+                    }
+                }
+                const bool scan_held = trigger_held && !(panel && panel->isOpen());
                 if (capture && scan_held && !scan_was && !capture->registering()) {
                     capture->begin();
                     log.write({{"kind", "scan"}, {"state", "started"}});
@@ -342,7 +383,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     capture->finish(options.scan_folder, options.content.reconstructions[current].data);
                     log.write({{"kind", "scan"}, {"state", "registering"}, {"reconstruction", options.content.reconstructions[current].path}});
                 }
-                scan_was = scan_held;
+                scan_was = trigger_held;
                 const bool next = pressed(session, actions.next, actions.next_was);
                 const bool previous = pressed(session, actions.previous, actions.previous_was);
                 if ((next || previous) && !objects.empty()) {
@@ -373,6 +414,8 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                                 slider.mode = m;
                                 slider.shape_changed = true;
                             }
+                    } else if (command == "questionnaire" && panel) {
+                        panel->setOpen(c.value("open", !panel->isOpen()), head_pose, "studio");
                     } else if (command == "stop") requestHeadsetStop();
                     else log.write({{"kind", "problem"}, {"message", "the studio sent an unknown command: " + c.dump()}});
                     if (show && *show != current && *show < objects.size()) {
@@ -475,7 +518,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     layers.push_back(reinterpret_cast<XrCompositionLayerBaseHeader*>(&pt));
                 }
                 layers.push_back(reinterpret_cast<XrCompositionLayerBaseHeader*>(&projection));
-                if (hud) {
+                if (hud && !(panel && panel->isOpen())) {  // the panel says which reconstruction is shown
                     std::string mode = sliderModeName(slider.mode);
                     if (slider.mode == SliderMode::Hemisphere || slider.mode == SliderMode::MiniWindow) {
                         char radius[32];
@@ -487,7 +530,8 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     if (slider.inverted && slider.mode != SliderMode::Opacity) mode += slider.mode == SliderMode::Interchange ? ": the room" : ", inverted";
                     std::vector<std::string> lines = {
                         objects.empty() ? std::string("passthrough preview: no reconstruction")
-                                        : std::string(1, static_cast<char>('A' + current % 26)) + "  " + options.content.reconstructions[current].name +
+                                        : std::string(1, static_cast<char>('A' + current % 26)) +
+                                              (options.study ? std::string() : "  " + options.content.reconstructions[current].name) +  // blind in a study
                                               "  (" + std::to_string(current + 1) + "/" + std::to_string(objects.size()) + ")",
                         mode};
                     if (capture && capture->scanning()) lines.push_back("scanning: " + std::to_string(scan_points) + " points (release to register)");
@@ -497,6 +541,8 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     hud->setLines(lines);
                     if (const auto* l = hud->layer()) layers.push_back(l);
                 }
+                if (panel)
+                    if (const auto* l = panel->layer()) layers.push_back(l);
             }
             const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - render_start).count();
             XrFrameEndInfo end{XR_TYPE_FRAME_END_INFO};
@@ -537,6 +583,13 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
     if (instance) xrDestroyInstance(instance);  // and the session, spaces and swapchains with it
     platform.reset();
     log.write({{"kind", "end"}, {"reason", result.ended}, {"frames", result.frames}});
+    if (options.study) {
+        try {
+            options.study->end(result.ended);
+        } catch (const std::exception&) {
+            // the answers are stored already; only the session's end time is missing
+        }
+    }
     studio.reset();  // after the end line went out
     return result;
 }

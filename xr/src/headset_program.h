@@ -10,9 +10,12 @@
 #include "content.h"
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace mrc::xr {
+
+class StudySession;  // study_session.h (Qt: kept out of this header)
 
 struct HeadsetOptions {
     Content content;
@@ -25,6 +28,10 @@ struct HeadsetOptions {
     std::filesystem::path scan_folder = ".";  // where on-the-fly scans are written
     // No reconstruction: the room through passthrough alone (mrcompare-xr --simulator without files).
     bool preview = false;
+    // A study session (mrcompare-xr --study): blind letters on the HUD, the questionnaire panel
+    // (left menu button, or the console), the session recorded in the study.
+    std::shared_ptr<StudySession> study;
+    std::string language = "en";  // the panel's questionnaire texts
 };
 
 struct HeadsetResult {

@@ -1,13 +1,16 @@
-// mrcompare-xr: the headset mode. This version reports what the OpenXR loader and runtime offer
-// and, with --simulator or --preview, runs a passthrough preview session; the comparison session
-// arrives with the headset-mode issue.
+// mrcompare-xr: the headset mode. Reports what the OpenXR loader and runtime offer; shows a
+// project's (or files') registered reconstructions over the room with the 3D Slider; runs a
+// participant's study session in a room (--study); with --simulator, in our headset simulator.
 #include "content.h"
 #include "headset_program.h"
 #include "runtime_probe.h"
+#include "study_session.h"
 
 #include "mrc/version.h"
 
 #include <CLI/CLI.hpp>
+#include <QGuiApplication>
+#include <QLocale>
 
 #include <csignal>
 #include <cstdlib>
@@ -66,6 +69,13 @@ int main(int argc, char** argv) {
     bool create_anchor = false;
     std::string studio_socket;
     app.add_option("--studio-socket", studio_socket, "The studio's local socket (set by the studio's Open in headset)");
+    std::string study, participant, room, language;
+    app.add_option("--study", study, "A study (.mrcstudy): show ROOM's reconstructions in PARTICIPANT's order, as letters, "
+                                     "with the questionnaire panel (left menu button); answers go into the study")
+        ->check(CLI::ExistingFile);
+    app.add_option("--participant", participant, "With --study: the participant's id");
+    app.add_option("--room", room, "With --study: the room");
+    app.add_option("--language", language, "The questionnaire panel's language: en, de or zh_CN (default: the system's)");
     app.add_flag("--create-anchor", create_anchor, "Make and save a spatial anchor at the scan's origin and print its UUID "
                                                    "(anchor the studio's export to it to find the room in later sessions)");
     try {
@@ -76,6 +86,10 @@ int main(int argc, char** argv) {
             throw CLI::ValidationError("--transform and --scan", "need --reconstruction");
         if (!project.empty() && !reconstructions.empty())
             throw CLI::ValidationError("a project", "brings its reconstructions: give it or --reconstruction, not both");
+        if (!study.empty() && (participant.empty() || room.empty())) throw CLI::ValidationError("--study", "needs --participant and --room");
+        if (study.empty() && (!participant.empty() || !room.empty())) throw CLI::ValidationError("--participant and --room", "need --study");
+        if (!study.empty() && (!project.empty() || !reconstructions.empty()))
+            throw CLI::ValidationError("--study", "brings the room's project: give no project or --reconstruction with it");
     } catch (const CLI::CallForHelp&) {
         std::cout << app.help();
         return 0;
@@ -97,14 +111,14 @@ int main(int argc, char** argv) {
         setenv("XR_RUNTIME_JSON", manifest.c_str(), 1);
         setenv("MRC_XR_SIM_PROFILE", profile.c_str(), 1);
         if (!world.empty()) setenv("MRC_XR_SIM_WORLD", std::filesystem::absolute(world).c_str(), 1);
-        preview = reconstructions.empty() && project.empty();
+        preview = reconstructions.empty() && project.empty() && study.empty();
     }
 
     const mrc::xr::RuntimeProbe probe = mrc::xr::probeRuntime();
     if (json) std::cout << mrc::xr::toJson(probe).dump(2) << "\n";
     else std::cout << mrc::xr::toText(probe);
     if (require_headset && !(probe.runtime_available && probe.hmd_available)) return 1;
-    const bool comparison = !reconstructions.empty() || !project.empty();
+    const bool comparison = !reconstructions.empty() || !project.empty() || !study.empty();
     if (!preview && !comparison) return 0;
     if (!probe.runtime_available) {
         std::cerr << "mrcompare-xr: no OpenXR runtime is active. Runtimes that work: Meta Quest Link (Windows, with its "
@@ -117,8 +131,25 @@ int main(int argc, char** argv) {
         std::signal(SIGTERM, [](int) { mrc::xr::requestHeadsetStop(); });
         std::signal(SIGINT, [](int) { mrc::xr::requestHeadsetStop(); });
         mrc::xr::HeadsetOptions options;
+        // The questionnaire panel's QPainter needs a QGuiApplication: on the offscreen platform, so
+        // Qt opens no window and touches no display (the GL context is GLX's, below).
+        std::unique_ptr<QGuiApplication> gui;
         try {
-            options.content = project.empty() ? mrc::xr::loadContent(reconstructions, transform, scan) : mrc::xr::loadProjectContent(project);
+            if (!study.empty()) {
+                qputenv("QT_QPA_PLATFORM", "offscreen");
+                static int qt_argc = 1;
+                static char* qt_argv[] = {argv[0], nullptr};
+                gui = std::make_unique<QGuiApplication>(qt_argc, qt_argv);
+                options.study = std::make_shared<mrc::xr::StudySession>(study, participant, room);
+                options.content = options.study->loadContent();
+                options.language = language.empty() ? QLocale::system().name().toStdString() : language;
+                if (log.empty()) {
+                    log = options.study->defaultLogPath();
+                    std::filesystem::create_directories(std::filesystem::path(log).parent_path());
+                }
+            } else {
+                options.content = project.empty() ? mrc::xr::loadContent(reconstructions, transform, scan) : mrc::xr::loadProjectContent(project);
+            }
         } catch (const std::exception& e) {
             std::cerr << "mrcompare-xr: " << e.what() << "\n";
             return 1;

@@ -1,0 +1,324 @@
+// The study in the headset (mrcompare-xr --study) against the simulator: the questionnaire
+// panel's pages and layout, and a whole scripted study (two rooms, three participants) in which
+// the participant answers on the panel with a scripted controller ray, switches between
+// reconstructions and changes an earlier answer, the experimenter enters the rest at the console
+// (the same database calls the studio's console makes), and the export equals what was entered.
+#include "headset_program.h"
+#include "questionnaire_panel.h"
+#include "study_session.h"
+
+#include "mrc/model/transform.h"
+#include "mrc/registration/result_export.h"
+#include "mrc/sample/sample_scene.h"
+#include "mrc/study/database.h"
+#include "mrc/study/export.h"
+#include "mrc/util/error.h"
+
+#include <QGuiApplication>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "xr_client.h"  // last: its X11 headers define macros Qt's headers use as names
+
+using namespace mrc;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kTmp = fs::path(MRC_TEST_TMP_DIR) / "study";
+
+// Two rooms, each a project with three reconstructions (copies of the demo sample's, registered)
+// and the scan; three participants, Williams orders; the headset may rate per reconstruction.
+struct StudyFixture {
+    std::string study, scan;
+    study::StudyPlan plan;
+};
+
+// Each test its own folder: ctest runs them in parallel processes.
+StudyFixture makeFixture(const std::string& name) {
+    {
+        StudyFixture f;
+        const fs::path data = kTmp / name;
+        fs::remove_all(data);
+        fs::create_directories(data);
+        const sample::SampleScene scene = sample::generateSampleScene();
+        const auto files = sample::writeSampleScene(scene, data.string());
+        f.scan = files.scan;
+        study::PlanRequest request;
+        request.conditions = {"splatfacto", "mcmc", "postshot"};
+        for (const std::string room : {"lab", "office"}) {
+            nlohmann::json assets = nlohmann::json::array();
+            for (const auto& c : request.conditions) {
+                const fs::path copy = data / (room + "_" + c + ".ply");
+                fs::copy_file(files.reconstruction, copy, fs::copy_options::overwrite_existing);
+                assets.push_back({{"path", copy.string()}, {"placement", mrc::toJson(Transform::fromMatrix(scene.reconstruction_to_scan.matrix()))}});
+            }
+            assets.push_back({{"path", files.scan}});
+            const fs::path project = data / (room + ".mrcproj");
+            std::ofstream(project) << nlohmann::json({{"schema", "mrcompare.project/1"}, {"assets", assets},
+                                                      {"runs", {{{"id", 1}, {"source", 0}, {"target", 3}}}}, {"selected_run", 0}})
+                                          .dump(2);
+            request.rooms.push_back({room, project.string(), {}});
+        }
+        request.participants = 3;
+        request.design = "williams";
+        request.headset_rates_reconstructions = true;
+        f.plan = study::makePlan(request);
+        f.study = (data / "study.mrcstudy").string();
+        study::StudyDatabase::create(f.study, f.plan);
+        return f;
+    }
+}
+
+// Writes the simulator script of a participant operating the panel: the head stands still looking
+// along -z, so the panel opens 1 m ahead; each click aims the right controller's ray (its aim pose
+// is the grip pitched 40 degrees down) at a panel pixel and pulls the trigger for one frame.
+class PanelScript {
+public:
+    PanelScript() {
+        panel_ = Eigen::Isometry3d(Eigen::Translation3d(kHead + Eigen::Vector3d(0, 0, -1.0)));
+        keyframes_.push_back(
+            {{"frame", 0}, {"head", {{"position", {kHead.x(), kHead.y(), kHead.z()}}}}, {"right", {{"grip", gripAt(QPointF(0, 0))}, {"trigger", 0.0}}}});
+    }
+    // At the back of the demo sample's room, looking at its far wall.
+    static inline const Eigen::Vector3d kHead{2.0, 1.6, 2.8};
+    void button(const char* hand, const char* name) {
+        keyframes_.push_back({{"frame", frame_}, {hand, {{"buttons", {name}}}}});
+        keyframes_.push_back({{"frame", frame_ + 1}, {hand, {{"buttons", nlohmann::json::array()}}}});
+        frame_ += 3;
+    }
+    void click(const QRectF& target) {
+        const nlohmann::json grip = gripAt(target.center());
+        keyframes_.push_back({{"frame", frame_}, {"right", {{"grip", grip}, {"trigger", 0.0}}}});
+        keyframes_.push_back({{"frame", frame_ + 1}, {"right", {{"grip", grip}, {"trigger", 1.0}}}});
+        keyframes_.push_back({{"frame", frame_ + 2}, {"right", {{"grip", grip}, {"trigger", 0.0}}}});
+        frame_ += 4;
+    }
+    std::string json(int capture_frame = -1) const {
+        nlohmann::json script = {{"keyframes", keyframes_}, {"events", {{{"frame", frame_ + 2}, {"type", "request_exit"}}}}};
+        if (capture_frame >= 0) script["capture"] = {capture_frame};
+        return script.dump();
+    }
+    int frame() const { return frame_; }
+
+private:
+    nlohmann::json gripAt(const QPointF& pixel) const {
+        const Eigen::Vector3d hand = kHead + Eigen::Vector3d(0.2, -0.35, -0.35);
+        const Eigen::Vector3d target = xr::QuestionnairePanel::pixelInStage(panel_, pixel.x(), pixel.y());
+        const Eigen::Vector3d aim_in_grip = Eigen::AngleAxisd(-0.6981, Eigen::Vector3d::UnitX()) * Eigen::Vector3d(0, 0, -1);
+        const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(aim_in_grip, (target - hand).normalized());
+        return {{"position", {hand.x(), hand.y(), hand.z()}}, {"orientation", {q.x(), q.y(), q.z(), q.w()}}};
+    }
+    Eigen::Isometry3d panel_;
+    nlohmann::json keyframes_ = nlohmann::json::array();
+    int frame_ = 4;
+};
+
+TEST(StudyPanel, PagesFollowTheComparativeProcedure) {
+    const auto vc = study::builtinQuestionnaire("visual_consistency");
+    const auto tlx = study::builtinQuestionnaire("nasa_tlx");
+    std::vector<xr::PanelPage> pages = {{&vc, &vc.items[0]}, {&tlx, &tlx.items[0]}, {&tlx, &tlx.items[1]}};
+    xr::QuestionnairePanel panel(pages, {"x", "y"}, "en");
+    panel.open(Eigen::Isometry3d(Eigen::Translation3d(0, 1.6, 0)));
+    EXPECT_TRUE(panel.pose().translation().isApprox(Eigen::Vector3d(0, 1.6, -1.0)));
+    auto aim = [&](const QRectF& r) {
+        const Eigen::Vector3d target = xr::QuestionnairePanel::pixelInStage(panel.pose(), r.center().x(), r.center().y());
+        const Eigen::Vector3d from(0.3, 1.2, -0.2);
+        return panel.point(from, (target - from).normalized());
+    };
+    ASSERT_TRUE(aim(xr::QuestionnairePanel::valueButton(6, 7)));
+    auto a = panel.click();
+    EXPECT_EQ(a.kind, xr::QuestionnairePanel::Action::Answer);
+    EXPECT_EQ(a.condition, "x");
+    EXPECT_EQ(a.value, 7);
+    panel.answered(a);
+    EXPECT_EQ(panel.page(), 0u) << "a per-reconstruction page waits until every reconstruction is rated";
+    aim(xr::QuestionnairePanel::letterButton(1, 2));
+    a = panel.click();
+    EXPECT_EQ(a.kind, xr::QuestionnairePanel::Action::Show);
+    EXPECT_EQ(a.show, 1u);
+    panel.setShown(1);
+    aim(xr::QuestionnairePanel::valueButton(0, 7));
+    a = panel.click();
+    EXPECT_EQ(a.condition, "y");
+    EXPECT_EQ(a.value, 1);
+    panel.answered(a);
+    aim(xr::QuestionnairePanel::nextButton());
+    panel.click();
+    EXPECT_EQ(panel.page(), 1u);
+    aim(xr::QuestionnairePanel::valueButton(10, 11));
+    a = panel.click();
+    EXPECT_EQ(a.condition, "") << "TLX is rated once per room";
+    EXPECT_EQ(a.value, 10);
+    panel.answered(a);
+    EXPECT_EQ(panel.page(), 2u) << "a per-room answer moves on";
+    aim(xr::QuestionnairePanel::backButton());
+    panel.click();
+    EXPECT_EQ(panel.page(), 1u);
+    EXPECT_FALSE(panel.point({0, 1.6, 0}, {0, 0, 1})) << "pointing away misses";
+    EXPECT_EQ(panel.click().kind, xr::QuestionnairePanel::Action::None);
+    // Reopened, the panel starts at the first page with an unanswered item.
+    panel.setAnswers({{{"x", "visual_consistency", "visual_clarity"}, 7}, {{"y", "visual_consistency", "visual_clarity"}, 1}});
+    panel.open(Eigen::Isometry3d(Eigen::Translation3d(0, 1.6, 0)));
+    EXPECT_EQ(panel.page(), 1u);
+}
+
+TEST(StudyPanel, PagesRenderInEveryLanguage) {
+    // Screenshots to look at: tmp/study/panel-<language>-<page>.png.
+    fs::create_directories(kTmp);
+    const auto vc = study::builtinQuestionnaire("visual_consistency");
+    const auto tlx = study::builtinQuestionnaire("nasa_tlx", "standard");
+    const auto weights = study::builtinQuestionnaire("nasa_tlx_weights");
+    std::vector<xr::PanelPage> pages = {{&vc, &vc.items[3]}, {&tlx, &tlx.items[3]}, {&weights, &weights.items[0]}};
+    for (const std::string language : {"en", "de", "zh_CN"}) {
+        xr::QuestionnairePanel panel(pages, {"a", "b", "c", "d", "e"}, language);
+        panel.setAnswers({{{"a", "visual_consistency", "artefacts"}, 2}, {{"c", "visual_consistency", "artefacts"}, 6}});
+        panel.open(Eigen::Isometry3d(Eigen::Translation3d(0, 1.6, 0)));
+        panel.setShown(2);
+        for (std::size_t page = 0; page < pages.size(); ++page) {
+            const QImage image = panel.render();
+            ASSERT_EQ(image.width(), xr::QuestionnairePanel::kWidthPx);
+            image.save(QString::fromStdString((kTmp / ("panel-" + language + "-" + std::to_string(page) + ".png")).string()));
+            // Text is drawn: the item's area has light pixels on the dark panel.
+            int light = 0;
+            for (int y = 130; y < 310; ++y)
+                for (int x = 32; x < 992; ++x) light += qGray(image.pixel(x, y)) > 180;
+            EXPECT_GT(light, 300) << language << " page " << page;
+            const Eigen::Vector3d target = xr::QuestionnairePanel::pixelInStage(panel.pose(), xr::QuestionnairePanel::nextButton().center().x(),
+                                                                                xr::QuestionnairePanel::nextButton().center().y());
+            panel.point({0, 1.6, 0}, (target - Eigen::Vector3d(0, 1.6, 0)).normalized());
+            panel.click();
+        }
+    }
+}
+
+struct Entered {
+    std::string participant, room, condition, questionnaire, item, device;
+    double value;
+    bool operator<(const Entered& o) const {
+        return std::tie(participant, room, condition, questionnaire, item) < std::tie(o.participant, o.room, o.condition, o.questionnaire, o.item);
+    }
+};
+
+TEST(StudyHeadset, AWholeScriptedStudyIsExportedAsEntered) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
+    const StudyFixture f = makeFixture("whole-study");
+    std::map<std::tuple<std::string, std::string, std::string, std::string, std::string>, std::pair<double, std::string>> expected;
+    auto expect = [&](const std::string& p, const std::string& r, const std::string& c, const std::string& q, const std::string& i, double v,
+                      const std::string& device) { expected[{p, r, c, q, i}] = {v, device}; };
+    int sessions = 0;
+    for (const study::Participant& participant : f.plan.participants)
+        for (const study::RoomVisit& visit : participant.visits) {
+            const auto& order = visit.conditions;  // A, B, C in the headset
+            // The participant, on the panel: visual clarity of A (5), then B after the A button (3),
+            // then C picked on the panel (7), on to depth (C: 2), back to visual clarity and C
+            // changed to 6; the panel closed with the menu button.
+            PanelScript script;
+            script.button("left", "menu");
+            script.click(xr::QuestionnairePanel::valueButton(4, 7));
+            script.button("right", "a");
+            script.click(xr::QuestionnairePanel::valueButton(2, 7));
+            script.click(xr::QuestionnairePanel::letterButton(2, 3));
+            script.click(xr::QuestionnairePanel::valueButton(6, 7));
+            script.click(xr::QuestionnairePanel::nextButton());
+            script.click(xr::QuestionnairePanel::valueButton(1, 7));
+            script.click(xr::QuestionnairePanel::backButton());
+            const int capture = script.frame() + 1;
+            script.click(xr::QuestionnairePanel::valueButton(5, 7));
+            script.button("left", "menu");
+            xrtest::SimulatorEnvironment env;
+            env.eye_size = sessions == 0 ? "320x352" : "64x64";
+            env.world = f.scan;
+            env.dir = kTmp / ("session-" + participant.id + "-" + visit.room);
+            env.script_json = script.json(sessions == 0 ? capture : -1);
+            env.apply();
+            xr::HeadsetOptions options;
+            options.study = std::make_shared<xr::StudySession>(f.study, participant.id, visit.room);
+            options.content = options.study->loadContent();
+            options.log = env.dir / "session.jsonl";
+            options.hud = sessions == 0;
+            const auto result = xr::runHeadsetSession(std::move(options));
+            ASSERT_TRUE(result.ok) << result.ended;
+            expect(participant.id, visit.room, order[0], "visual_consistency", "visual_clarity", 5, "headset");
+            expect(participant.id, visit.room, order[1], "visual_consistency", "visual_clarity", 3, "headset");
+            expect(participant.id, visit.room, order[2], "visual_consistency", "visual_clarity", 6, "headset");
+            expect(participant.id, visit.room, order[2], "visual_consistency", "depth", 2, "headset");
+            if (sessions == 0) std::cout << "panel screenshot: " << env.capture(capture, 0) << "\n";
+            ++sessions;
+
+            // The experimenter, at the console: depth of A and B as said aloud, alignment of each,
+            // the TLX; and a correction of the participant's B clarity.
+            study::StudyDatabase console(f.study);
+            auto enter = [&](const std::string& c, const std::string& q, const std::string& i, double v) {
+                console.record({participant.id, visit.room, c, q, i}, v, "console");
+                expect(participant.id, visit.room, c, q, i, v, "console");
+            };
+            enter(order[0], "visual_consistency", "depth", 4);
+            enter(order[1], "visual_consistency", "depth", 6);
+            for (const auto& c : order) enter(c, "alignment", "registration_satisfaction", 1 + static_cast<int>(c.size()) % 5);
+            for (const auto& item : console.questionnaire("nasa_tlx")->items) enter("", "nasa_tlx", item.id, 3);
+            enter(order[1], "visual_consistency", "visual_clarity", 4);
+        }
+
+    study::StudyDatabase db(f.study);
+    ASSERT_EQ(db.integrityCheck(), "ok");
+    const auto files = study::exportCsv(db, (kTmp / "export").string());
+    std::ifstream answers(kTmp / "export" / "answers.csv");
+    std::string line;
+    std::getline(answers, line);
+    std::size_t rows = 0;
+    for (; std::getline(answers, line); ++rows) {
+        std::vector<std::string> v;
+        std::stringstream s(line);
+        for (std::string field; std::getline(s, field, ',');) v.push_back(field);
+        ASSERT_GE(v.size(), 12u) << line;
+        const auto it = expected.find({v[0], v[1], v[3], v[5], v[7]});
+        ASSERT_NE(it, expected.end()) << "exported but never entered: " << line;
+        EXPECT_EQ(std::stod(v[8]), it->second.first) << line;
+        EXPECT_EQ(v[11], it->second.second) << line;
+    }
+    EXPECT_EQ(rows, expected.size()) << "every entered answer is exported once";
+    // The history keeps the participant's changed answer and the experimenter's correction.
+    int replaced = 0;
+    for (const study::Answer& a : db.allAnswers()) replaced += a.replaces ? 1 : 0;
+    EXPECT_EQ(replaced, 2 * sessions);
+    // The sessions' logs are joined: switches by the controller and by the panel, viewing times.
+    const auto sessions_recorded = db.sessions();
+    ASSERT_EQ(sessions_recorded.size(), static_cast<std::size_t>(sessions));
+    for (const auto& s : sessions_recorded) EXPECT_EQ(s.ended_reason, "the user left");
+    std::ifstream events(kTmp / "export" / "session_events.csv");
+    const std::string text((std::istreambuf_iterator<char>(events)), std::istreambuf_iterator<char>());
+    std::size_t panel_switches = 0, answer_events = 0;
+    for (std::size_t at = text.find("by\"\":\"\"panel"); at != std::string::npos; at = text.find("by\"\":\"\"panel", at + 1)) ++panel_switches;
+    for (std::size_t at = text.find(",answer,"); at != std::string::npos; at = text.find(",answer,", at + 1)) ++answer_events;
+    EXPECT_EQ(panel_switches, static_cast<std::size_t>(sessions)) << text.substr(0, 3000);
+    EXPECT_EQ(answer_events, static_cast<std::size_t>(5 * sessions));
+    std::ifstream viewing(kTmp / "export" / "viewing_time.csv");
+    std::size_t viewing_rows = 0;
+    for (std::getline(viewing, line); std::getline(viewing, line);) ++viewing_rows;
+    EXPECT_EQ(viewing_rows, static_cast<std::size_t>(3 * sessions)) << "each session showed all three reconstructions";
+}
+
+TEST(StudyHeadset, AWrongParticipantOrRoomIsNamedAndNothingRuns) {
+    const StudyFixture f = makeFixture("wrong-participant");
+    EXPECT_THROW(xr::StudySession(f.study, "P99", "lab"), mrc::Error);
+    EXPECT_THROW(xr::StudySession(f.study, "P01", "kitchen"), mrc::Error);
+    try {
+        xr::StudySession(f.study, "P99", "lab");
+    } catch (const mrc::Error& e) {
+        EXPECT_NE(std::string(e.what()).find("P99"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QGuiApplication app(argc, argv);  // QPainter's fonts
+    ::testing::InitGoogleTest(&argc, argv);
+    return RUN_ALL_TESTS();
+}
