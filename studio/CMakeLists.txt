@@ -36,11 +36,16 @@ add_library(mrc_studio_app STATIC
   registration/run_export.cpp registration/run_export.h
   alignment/placement_command.cpp alignment/placement_command.h
   alignment/alignment_panel.cpp alignment/alignment_panel.h
-  project/project_file.cpp project/project_file.h)
+  project/project_file.cpp project/project_file.h
+  app/main_window_study.cpp
+  study/answer_grid.cpp study/answer_grid.h
+  study/experimenter_console.cpp study/experimenter_console.h
+  study/plan_editor.cpp study/plan_editor.h
+  study/study_window.cpp study/study_window.h)
 target_include_directories(mrc_studio_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mrc_studio_app PRIVATE MRC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 target_link_libraries(mrc_studio_app
-  PUBLIC mrc_core mrc_render mrc_report mrc_html_to_pdf Qt6::Widgets Qt6::OpenGLWidgets Qt6::Network VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2
+  PUBLIC mrc_core mrc_render mrc_report mrc_study mrc_html_to_pdf Qt6::Widgets Qt6::OpenGLWidgets Qt6::Network VTK::CommonCore VTK::RenderingCore VTK::RenderingOpenGL2
          VTK::InteractionStyle VTK::InteractionWidgets VTK::RenderingAnnotation
   PRIVATE mrc_project_options PkgConfig::EPOXY)
 vtk_module_autoinit(TARGETS mrc_studio_app MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)

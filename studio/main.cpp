@@ -36,12 +36,13 @@ struct Options {
     QCommandLineOption autosave{"autosave-interval", "Autosave the session this often while it has changes (0: never).", "ms", "60000"};
     QCommandLineOption autosave_dir{"autosave-dir", "Where autosaves go (default: the application data folder).", "folder"};
     QCommandLineOption no_recovery{"no-recovery", "Do not offer to recover sessions that ended without closing."};
+    QCommandLineOption study{"study", "Open this study (.mrcstudy) in the study window (plan and experimenter console).", "file"};
 
     void addTo(QCommandLineParser& parser) const {
         parser.setApplicationDescription("MR-Compare Studio: compare 3D reconstructions with the room they came from.");
         parser.addHelpOption();
         parser.addVersionOption();
-        for (const QCommandLineOption* o : {&language, &quit, &screenshot, &size, &view, &transform, &project, &autosave, &autosave_dir, &no_recovery})
+        for (const QCommandLineOption* o : {&language, &quit, &screenshot, &size, &view, &transform, &project, &autosave, &autosave_dir, &no_recovery, &study})
             parser.addOption(*o);
         parser.addPositionalArgument("files", "Reconstructions and scans to open.", "[files...]");
     }
@@ -133,6 +134,7 @@ int main(int argc, char** argv) {
                                                                    : mrc::studio::MainWindow::defaultAutosaveDirectory();
     if (const int interval = parser.value(options.autosave).toInt(); interval > 0) window.setAutosave(interval, autosave_dir);
     if (parser.isSet(options.project)) window.openProject(parser.value(options.project));
+    if (parser.isSet(options.study)) window.showStudyWindow(parser.value(options.study));
     if (!parser.isSet(options.no_recovery) && !parser.isSet(options.quit) && !parser.isSet(options.project) &&
         parser.positionalArguments().isEmpty()) {
         // A session that ended without closing (a crash, a kill) left its autosave: offer it.

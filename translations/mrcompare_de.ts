@@ -113,6 +113,33 @@
     </message>
 </context>
 <context>
+    <name>mrc::studio::AnswerGrid</name>
+    <message>
+        <source>Answer</source>
+        <translation>Antwort</translation>
+    </message>
+    <message>
+        <source>Not answered yet</source>
+        <translation>Noch nicht beantwortet</translation>
+    </message>
+    <message>
+        <source>%1, %2 (%3)</source>
+        <translation>%1, %2 (%3)</translation>
+    </message>
+    <message>
+        <source>replaced %1, %2 (%3)</source>
+        <translation>ersetzte %1, %2 (%3)</translation>
+    </message>
+    <message>
+        <source>%1 is not on this scale (%2 to %3)</source>
+        <translation>%1 liegt nicht auf dieser Skala (%2 bis %3)</translation>
+    </message>
+    <message>
+        <source>Answers are never deleted: type the right value to change it (the earlier one is kept as history)</source>
+        <translation>Antworten werden nie gelöscht: Geben Sie den richtigen Wert ein, um sie zu ändern (der frühere bleibt im Verlauf)</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::AssetLoader</name>
     <message>
         <source>%1: out of memory</source>
@@ -194,6 +221,97 @@ Format: %2
     <message>
         <source>cost %L1 → %L2</source>
         <translation>Kosten %L1 → %L2</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::ExperimenterConsole</name>
+    <message>
+        <source>Everything in this room is answered</source>
+        <translation>In diesem Raum ist alles beantwortet</translation>
+    </message>
+    <message>
+        <source>Saved: %1 %2 = %3</source>
+        <translation>Gespeichert: %1 %2 = %3</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Nicht gespeichert: %1</translation>
+    </message>
+    <message>
+        <source>Typed: %1 (Enter stores it)</source>
+        <translation>Eingegeben: %1 (Eingabetaste speichert)</translation>
+    </message>
+    <message>
+        <source>Participant</source>
+        <translation>Teilnehmer/in</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Raum</translation>
+    </message>
+    <message>
+        <source>Questionnaire</source>
+        <translation>Fragebogen</translation>
+    </message>
+    <message>
+        <source>Next unanswered</source>
+        <translation>Nächste offene Frage</translation>
+    </message>
+    <message>
+        <source>in the simulator</source>
+        <translation>im Simulator</translation>
+    </message>
+    <message>
+        <source>Questionnaire in the headset</source>
+        <translation>Fragebogen im Headset</translation>
+    </message>
+    <message>
+        <source>Open or close the questionnaire panel in the headset</source>
+        <translation>Das Fragebogenfeld im Headset öffnen oder schließen</translation>
+    </message>
+    <message>
+        <source>%1 (room %2 of %3)</source>
+        <translation>%1 (Raum %2 von %3)</translation>
+    </message>
+    <message>
+        <source>Show %1</source>
+        <translation>%1 zeigen</translation>
+    </message>
+    <message>
+        <source>Order: %1</source>
+        <translation>Reihenfolge: %1</translation>
+    </message>
+    <message>
+        <source>End headset session</source>
+        <translation>Headset-Sitzung beenden</translation>
+    </message>
+    <message>
+        <source>Start headset session</source>
+        <translation>Headset-Sitzung starten</translation>
+    </message>
+    <message>
+        <source>No headset</source>
+        <translation>Kein Headset</translation>
+    </message>
+    <message>
+        <source>The headset shows nothing of this study now</source>
+        <translation>Das Headset zeigt gerade nichts aus dieser Studie</translation>
+    </message>
+    <message>
+        <source>The headset shows %1 (%2 in %3)</source>
+        <translation>Das Headset zeigt %1 (%2 in %3)</translation>
+    </message>
+    <message>
+        <source>The study cannot be read: %1</source>
+        <translation>Die Studie kann nicht gelesen werden: %1</translation>
+    </message>
+    <message>
+        <source>Scale %1 to %2: %3</source>
+        <translation>Skala %1 bis %2: %3</translation>
+    </message>
+    <message>
+        <source>%1 of %2 answered in this room</source>
+        <translation>%1 von %2 in diesem Raum beantwortet</translation>
     </message>
 </context>
 <context>
@@ -780,6 +898,14 @@ Die Sitzung stattdessen im Headset-Simulator von MR-Compare öffnen?</translatio
         <source>Headset: no OpenXR runtime is active</source>
         <translation>Headset: keine OpenXR-Laufzeitumgebung ist aktiv</translation>
     </message>
+    <message>
+        <source>S&amp;tudy</source>
+        <translation>S&amp;tudie</translation>
+    </message>
+    <message>
+        <source>Study and &amp;experimenter console...</source>
+        <translation>Studie und &amp;Versuchsleiterkonsole...</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>
@@ -816,6 +942,153 @@ Standard: %2</translation>
     <message>
         <source>auto</source>
         <translation>automatisch</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::PlanEditor</name>
+    <message>
+        <source>A room's project</source>
+        <translation>Das Projekt eines Raums</translation>
+    </message>
+    <message>
+        <source>MR-Compare projects (*.mrcproj)</source>
+        <translation>MR-Compare-Projekte (*.mrcproj)</translation>
+    </message>
+    <message>
+        <source>Order file</source>
+        <translation>Reihenfolgedatei</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv *.txt)</source>
+        <translation>CSV (*.csv *.txt)</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Conditions</source>
+        <translation>Bedingungen</translation>
+    </message>
+    <message>
+        <source>Rooms</source>
+        <translation>Räume</translation>
+    </message>
+    <message>
+        <source>Participants</source>
+        <translation>Teilnehmende</translation>
+    </message>
+    <message>
+        <source>Order</source>
+        <translation>Reihenfolge</translation>
+    </message>
+    <message>
+        <source>Questionnaires</source>
+        <translation>Fragebögen</translation>
+    </message>
+    <message>
+        <source>the methods compared, comma-separated: splatfacto, mcmc, postshot</source>
+        <translation>die verglichenen Verfahren, durch Kommas getrennt: splatfacto, mcmc, postshot</translation>
+    </message>
+    <message>
+        <source>From the open project</source>
+        <translation>Aus dem offenen Projekt</translation>
+    </message>
+    <message>
+        <source>One condition per reconstruction of the open project, named after its file</source>
+        <translation>Eine Bedingung je Rekonstruktion des offenen Projekts, nach ihrer Datei benannt</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Raum</translation>
+    </message>
+    <message>
+        <source>Project (its assets are the conditions' reconstructions)</source>
+        <translation>Projekt (seine Objekte sind die Rekonstruktionen der Bedingungen)</translation>
+    </message>
+    <message>
+        <source>Add the open project</source>
+        <translation>Offenes Projekt hinzufügen</translation>
+    </message>
+    <message>
+        <source>Add a project...</source>
+        <translation>Projekt hinzufügen...</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Entfernen</translation>
+    </message>
+    <message>
+        <source>Latin square (the paper's)</source>
+        <translation>Lateinisches Quadrat (wie in der Arbeit)</translation>
+    </message>
+    <message>
+        <source>Williams design (balanced for carry-over)</source>
+        <translation>Williams-Design (ausbalanciert für Übertragungseffekte)</translation>
+    </message>
+    <message>
+        <source>From an order file</source>
+        <translation>Aus einer Reihenfolgedatei</translation>
+    </message>
+    <message>
+        <source>CSV: participant,room,conditions (names, or letters such as ABECD)</source>
+        <translation>CSV: Teilnehmer,Raum,Bedingungen (Namen oder Buchstaben wie ABECD)</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Durchsuchen...</translation>
+    </message>
+    <message>
+        <source>Visual consistency (8 items, 7 points, per reconstruction)</source>
+        <translation>Visuelle Übereinstimmung (8 Fragen, 7 Stufen, je Rekonstruktion)</translation>
+    </message>
+    <message>
+        <source>Perceived alignment (4 items, 5 points, per reconstruction)</source>
+        <translation>Wahrgenommene Ausrichtung (4 Fragen, 5 Stufen, je Rekonstruktion)</translation>
+    </message>
+    <message>
+        <source>NASA-TLX after each room</source>
+        <translation>NASA-TLX nach jedem Raum</translation>
+    </message>
+    <message>
+        <source>with the 15 pairwise weights</source>
+        <translation>mit den 15 Paarvergleichen</translation>
+    </message>
+    <message>
+        <source>SSQ after each room (16 items, 0-3)</source>
+        <translation>SSQ nach jedem Raum (16 Fragen, 0-3)</translation>
+    </message>
+    <message>
+        <source>UMUX-LITE after each room</source>
+        <translation>UMUX-LITE nach jedem Raum</translation>
+    </message>
+    <message>
+        <source>The participant also rates the reconstructions in the headset (else the experimenter enters them)</source>
+        <translation>Die Teilnehmenden bewerten die Rekonstruktionen auch im Headset (sonst gibt die Versuchsleitung sie ein)</translation>
+    </message>
+    <message>
+        <source>Preview orders</source>
+        <translation>Reihenfolgen anzeigen</translation>
+    </message>
+    <message>
+        <source>Save as new study...</source>
+        <translation>Als neue Studie speichern...</translation>
+    </message>
+    <message>
+        <source>Apply to the open study</source>
+        <translation>Auf die offene Studie anwenden</translation>
+    </message>
+    <message>
+        <source>Participants already in the study keep their orders; new ones get the design's next orders</source>
+        <translation>Teilnehmende in der Studie behalten ihre Reihenfolgen; neue erhalten die nächsten des Designs</translation>
+    </message>
+    <message>
+        <source>Choose the order file</source>
+        <translation>Wählen Sie die Reihenfolgedatei</translation>
+    </message>
+    <message>
+        <source>Room %1</source>
+        <translation>Raum %1</translation>
     </message>
 </context>
 <context>
@@ -1234,6 +1507,85 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
     <message>
         <source>Remove from the scene</source>
         <translation>Aus der Szene entfernen</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::StudyWindow</name>
+    <message>
+        <source>Open study</source>
+        <translation>Studie öffnen</translation>
+    </message>
+    <message>
+        <source>MR-Compare studies (*.mrcstudy)</source>
+        <translation>MR-Compare-Studien (*.mrcstudy)</translation>
+    </message>
+    <message>
+        <source>Export the study as CSV into</source>
+        <translation>Die Studie als CSV exportieren nach</translation>
+    </message>
+    <message>
+        <source>New study</source>
+        <translation>Neue Studie</translation>
+    </message>
+    <message>
+        <source>Study %1 - MR-Compare Studio</source>
+        <translation>Studie %1 - MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>Study - MR-Compare Studio</source>
+        <translation>Studie - MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>Study file: %1</source>
+        <translation>Studiendatei: %1</translation>
+    </message>
+    <message>
+        <source>No study open: plan one (and save it as a new study), or open one</source>
+        <translation>Keine Studie offen: Planen Sie eine (und speichern Sie sie als neue Studie) oder öffnen Sie eine</translation>
+    </message>
+    <message>
+        <source>Open study...</source>
+        <translation>Studie öffnen...</translation>
+    </message>
+    <message>
+        <source>Export CSV...</source>
+        <translation>CSV exportieren...</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Experimenter console</source>
+        <translation>Versuchsleiterkonsole</translation>
+    </message>
+    <message>
+        <source>The study was not opened: %1</source>
+        <translation>Die Studie wurde nicht geöffnet: %1</translation>
+    </message>
+    <message>
+        <source>Opened %1: %2 participants, %3 answers so far</source>
+        <translation>%1 geöffnet: %2 Teilnehmende, bisher %3 Antworten</translation>
+    </message>
+    <message>
+        <source>The study was not made: %1</source>
+        <translation>Die Studie wurde nicht angelegt: %1</translation>
+    </message>
+    <message>
+        <source>The plan was not changed: %1</source>
+        <translation>Der Plan wurde nicht geändert: %1</translation>
+    </message>
+    <message>
+        <source>The plan is changed: %1 participants</source>
+        <translation>Der Plan ist geändert: %1 Teilnehmende</translation>
+    </message>
+    <message>
+        <source>Exported %1 CSV files to %2</source>
+        <translation>%1 CSV-Dateien nach %2 exportiert</translation>
+    </message>
+    <message>
+        <source>Nothing was exported: %1</source>
+        <translation>Nichts wurde exportiert: %1</translation>
     </message>
 </context>
 <context>

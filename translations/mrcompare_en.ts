@@ -113,6 +113,33 @@
     </message>
 </context>
 <context>
+    <name>mrc::studio::AnswerGrid</name>
+    <message>
+        <source>Answer</source>
+        <translation>Answer</translation>
+    </message>
+    <message>
+        <source>Not answered yet</source>
+        <translation>Not answered yet</translation>
+    </message>
+    <message>
+        <source>%1, %2 (%3)</source>
+        <translation>%1, %2 (%3)</translation>
+    </message>
+    <message>
+        <source>replaced %1, %2 (%3)</source>
+        <translation>replaced %1, %2 (%3)</translation>
+    </message>
+    <message>
+        <source>%1 is not on this scale (%2 to %3)</source>
+        <translation>%1 is not on this scale (%2 to %3)</translation>
+    </message>
+    <message>
+        <source>Answers are never deleted: type the right value to change it (the earlier one is kept as history)</source>
+        <translation>Answers are never deleted: type the right value to change it (the earlier one is kept as history)</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::AssetLoader</name>
     <message>
         <source>%1: out of memory</source>
@@ -194,6 +221,97 @@ Format: %2
     <message>
         <source>cost %L1 → %L2</source>
         <translation>cost %L1 → %L2</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::ExperimenterConsole</name>
+    <message>
+        <source>Everything in this room is answered</source>
+        <translation>Everything in this room is answered</translation>
+    </message>
+    <message>
+        <source>Saved: %1 %2 = %3</source>
+        <translation>Saved: %1 %2 = %3</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>Not saved: %1</translation>
+    </message>
+    <message>
+        <source>Typed: %1 (Enter stores it)</source>
+        <translation>Typed: %1 (Enter stores it)</translation>
+    </message>
+    <message>
+        <source>Participant</source>
+        <translation>Participant</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Room</translation>
+    </message>
+    <message>
+        <source>Questionnaire</source>
+        <translation>Questionnaire</translation>
+    </message>
+    <message>
+        <source>Next unanswered</source>
+        <translation>Next unanswered</translation>
+    </message>
+    <message>
+        <source>in the simulator</source>
+        <translation>in the simulator</translation>
+    </message>
+    <message>
+        <source>Questionnaire in the headset</source>
+        <translation>Questionnaire in the headset</translation>
+    </message>
+    <message>
+        <source>Open or close the questionnaire panel in the headset</source>
+        <translation>Open or close the questionnaire panel in the headset</translation>
+    </message>
+    <message>
+        <source>%1 (room %2 of %3)</source>
+        <translation>%1 (room %2 of %3)</translation>
+    </message>
+    <message>
+        <source>Show %1</source>
+        <translation>Show %1</translation>
+    </message>
+    <message>
+        <source>Order: %1</source>
+        <translation>Order: %1</translation>
+    </message>
+    <message>
+        <source>End headset session</source>
+        <translation>End headset session</translation>
+    </message>
+    <message>
+        <source>Start headset session</source>
+        <translation>Start headset session</translation>
+    </message>
+    <message>
+        <source>No headset</source>
+        <translation>No headset</translation>
+    </message>
+    <message>
+        <source>The headset shows nothing of this study now</source>
+        <translation>The headset shows nothing of this study now</translation>
+    </message>
+    <message>
+        <source>The headset shows %1 (%2 in %3)</source>
+        <translation>The headset shows %1 (%2 in %3)</translation>
+    </message>
+    <message>
+        <source>The study cannot be read: %1</source>
+        <translation>The study cannot be read: %1</translation>
+    </message>
+    <message>
+        <source>Scale %1 to %2: %3</source>
+        <translation>Scale %1 to %2: %3</translation>
+    </message>
+    <message>
+        <source>%1 of %2 answered in this room</source>
+        <translation>%1 of %2 answered in this room</translation>
     </message>
 </context>
 <context>
@@ -780,6 +898,14 @@ Open the session in MR-Compare's headset simulator instead?</translation>
         <source>Headset: no OpenXR runtime is active</source>
         <translation>Headset: no OpenXR runtime is active</translation>
     </message>
+    <message>
+        <source>S&amp;tudy</source>
+        <translation>S&amp;tudy</translation>
+    </message>
+    <message>
+        <source>Study and &amp;experimenter console...</source>
+        <translation>Study and &amp;experimenter console...</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>
@@ -816,6 +942,153 @@ Default: %2</translation>
     <message>
         <source>auto</source>
         <translation>auto</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::PlanEditor</name>
+    <message>
+        <source>A room's project</source>
+        <translation>A room's project</translation>
+    </message>
+    <message>
+        <source>MR-Compare projects (*.mrcproj)</source>
+        <translation>MR-Compare projects (*.mrcproj)</translation>
+    </message>
+    <message>
+        <source>Order file</source>
+        <translation>Order file</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv *.txt)</source>
+        <translation>CSV (*.csv *.txt)</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>Name</translation>
+    </message>
+    <message>
+        <source>Conditions</source>
+        <translation>Conditions</translation>
+    </message>
+    <message>
+        <source>Rooms</source>
+        <translation>Rooms</translation>
+    </message>
+    <message>
+        <source>Participants</source>
+        <translation>Participants</translation>
+    </message>
+    <message>
+        <source>Order</source>
+        <translation>Order</translation>
+    </message>
+    <message>
+        <source>Questionnaires</source>
+        <translation>Questionnaires</translation>
+    </message>
+    <message>
+        <source>the methods compared, comma-separated: splatfacto, mcmc, postshot</source>
+        <translation>the methods compared, comma-separated: splatfacto, mcmc, postshot</translation>
+    </message>
+    <message>
+        <source>From the open project</source>
+        <translation>From the open project</translation>
+    </message>
+    <message>
+        <source>One condition per reconstruction of the open project, named after its file</source>
+        <translation>One condition per reconstruction of the open project, named after its file</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>Room</translation>
+    </message>
+    <message>
+        <source>Project (its assets are the conditions' reconstructions)</source>
+        <translation>Project (its assets are the conditions' reconstructions)</translation>
+    </message>
+    <message>
+        <source>Add the open project</source>
+        <translation>Add the open project</translation>
+    </message>
+    <message>
+        <source>Add a project...</source>
+        <translation>Add a project...</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Remove</translation>
+    </message>
+    <message>
+        <source>Latin square (the paper's)</source>
+        <translation>Latin square (the paper's)</translation>
+    </message>
+    <message>
+        <source>Williams design (balanced for carry-over)</source>
+        <translation>Williams design (balanced for carry-over)</translation>
+    </message>
+    <message>
+        <source>From an order file</source>
+        <translation>From an order file</translation>
+    </message>
+    <message>
+        <source>CSV: participant,room,conditions (names, or letters such as ABECD)</source>
+        <translation>CSV: participant,room,conditions (names, or letters such as ABECD)</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>Browse...</translation>
+    </message>
+    <message>
+        <source>Visual consistency (8 items, 7 points, per reconstruction)</source>
+        <translation>Visual consistency (8 items, 7 points, per reconstruction)</translation>
+    </message>
+    <message>
+        <source>Perceived alignment (4 items, 5 points, per reconstruction)</source>
+        <translation>Perceived alignment (4 items, 5 points, per reconstruction)</translation>
+    </message>
+    <message>
+        <source>NASA-TLX after each room</source>
+        <translation>NASA-TLX after each room</translation>
+    </message>
+    <message>
+        <source>with the 15 pairwise weights</source>
+        <translation>with the 15 pairwise weights</translation>
+    </message>
+    <message>
+        <source>SSQ after each room (16 items, 0-3)</source>
+        <translation>SSQ after each room (16 items, 0-3)</translation>
+    </message>
+    <message>
+        <source>UMUX-LITE after each room</source>
+        <translation>UMUX-LITE after each room</translation>
+    </message>
+    <message>
+        <source>The participant also rates the reconstructions in the headset (else the experimenter enters them)</source>
+        <translation>The participant also rates the reconstructions in the headset (else the experimenter enters them)</translation>
+    </message>
+    <message>
+        <source>Preview orders</source>
+        <translation>Preview orders</translation>
+    </message>
+    <message>
+        <source>Save as new study...</source>
+        <translation>Save as new study...</translation>
+    </message>
+    <message>
+        <source>Apply to the open study</source>
+        <translation>Apply to the open study</translation>
+    </message>
+    <message>
+        <source>Participants already in the study keep their orders; new ones get the design's next orders</source>
+        <translation>Participants already in the study keep their orders; new ones get the design's next orders</translation>
+    </message>
+    <message>
+        <source>Choose the order file</source>
+        <translation>Choose the order file</translation>
+    </message>
+    <message>
+        <source>Room %1</source>
+        <translation>Room %1</translation>
     </message>
 </context>
 <context>
@@ -1234,6 +1507,85 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
     <message>
         <source>Remove from the scene</source>
         <translation>Remove from the scene</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::StudyWindow</name>
+    <message>
+        <source>Open study</source>
+        <translation>Open study</translation>
+    </message>
+    <message>
+        <source>MR-Compare studies (*.mrcstudy)</source>
+        <translation>MR-Compare studies (*.mrcstudy)</translation>
+    </message>
+    <message>
+        <source>Export the study as CSV into</source>
+        <translation>Export the study as CSV into</translation>
+    </message>
+    <message>
+        <source>New study</source>
+        <translation>New study</translation>
+    </message>
+    <message>
+        <source>Study %1 - MR-Compare Studio</source>
+        <translation>Study %1 - MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>Study - MR-Compare Studio</source>
+        <translation>Study - MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>Study file: %1</source>
+        <translation>Study file: %1</translation>
+    </message>
+    <message>
+        <source>No study open: plan one (and save it as a new study), or open one</source>
+        <translation>No study open: plan one (and save it as a new study), or open one</translation>
+    </message>
+    <message>
+        <source>Open study...</source>
+        <translation>Open study...</translation>
+    </message>
+    <message>
+        <source>Export CSV...</source>
+        <translation>Export CSV...</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>Plan</translation>
+    </message>
+    <message>
+        <source>Experimenter console</source>
+        <translation>Experimenter console</translation>
+    </message>
+    <message>
+        <source>The study was not opened: %1</source>
+        <translation>The study was not opened: %1</translation>
+    </message>
+    <message>
+        <source>Opened %1: %2 participants, %3 answers so far</source>
+        <translation>Opened %1: %2 participants, %3 answers so far</translation>
+    </message>
+    <message>
+        <source>The study was not made: %1</source>
+        <translation>The study was not made: %1</translation>
+    </message>
+    <message>
+        <source>The plan was not changed: %1</source>
+        <translation>The plan was not changed: %1</translation>
+    </message>
+    <message>
+        <source>The plan is changed: %1 participants</source>
+        <translation>The plan is changed: %1 participants</translation>
+    </message>
+    <message>
+        <source>Exported %1 CSV files to %2</source>
+        <translation>Exported %1 CSV files to %2</translation>
+    </message>
+    <message>
+        <source>Nothing was exported: %1</source>
+        <translation>Nothing was exported: %1</translation>
     </message>
 </context>
 <context>

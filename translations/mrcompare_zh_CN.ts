@@ -113,6 +113,33 @@
     </message>
 </context>
 <context>
+    <name>mrc::studio::AnswerGrid</name>
+    <message>
+        <source>Answer</source>
+        <translation>回答</translation>
+    </message>
+    <message>
+        <source>Not answered yet</source>
+        <translation>尚未回答</translation>
+    </message>
+    <message>
+        <source>%1, %2 (%3)</source>
+        <translation>%1，%2（%3）</translation>
+    </message>
+    <message>
+        <source>replaced %1, %2 (%3)</source>
+        <translation>替换了 %1，%2（%3）</translation>
+    </message>
+    <message>
+        <source>%1 is not on this scale (%2 to %3)</source>
+        <translation>%1 不在此量表上（%2 至 %3）</translation>
+    </message>
+    <message>
+        <source>Answers are never deleted: type the right value to change it (the earlier one is kept as history)</source>
+        <translation>回答永不删除：输入正确的值即可更改（之前的值保留为历史记录）</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::AssetLoader</name>
     <message>
         <source>%1: out of memory</source>
@@ -194,6 +221,97 @@ Format: %2
     <message>
         <source>cost %L1 → %L2</source>
         <translation>代价 %L1 → %L2</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::ExperimenterConsole</name>
+    <message>
+        <source>Everything in this room is answered</source>
+        <translation>此房间的所有问题均已回答</translation>
+    </message>
+    <message>
+        <source>Saved: %1 %2 = %3</source>
+        <translation>已保存：%1 %2 = %3</translation>
+    </message>
+    <message>
+        <source>Not saved: %1</source>
+        <translation>未保存：%1</translation>
+    </message>
+    <message>
+        <source>Typed: %1 (Enter stores it)</source>
+        <translation>已输入：%1（按回车保存）</translation>
+    </message>
+    <message>
+        <source>Participant</source>
+        <translation>参与者</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>房间</translation>
+    </message>
+    <message>
+        <source>Questionnaire</source>
+        <translation>问卷</translation>
+    </message>
+    <message>
+        <source>Next unanswered</source>
+        <translation>下一个未回答</translation>
+    </message>
+    <message>
+        <source>in the simulator</source>
+        <translation>在模拟器中</translation>
+    </message>
+    <message>
+        <source>Questionnaire in the headset</source>
+        <translation>头显中的问卷</translation>
+    </message>
+    <message>
+        <source>Open or close the questionnaire panel in the headset</source>
+        <translation>在头显中打开或关闭问卷面板</translation>
+    </message>
+    <message>
+        <source>%1 (room %2 of %3)</source>
+        <translation>%1（第 %2 个房间，共 %3 个）</translation>
+    </message>
+    <message>
+        <source>Show %1</source>
+        <translation>显示 %1</translation>
+    </message>
+    <message>
+        <source>Order: %1</source>
+        <translation>顺序：%1</translation>
+    </message>
+    <message>
+        <source>End headset session</source>
+        <translation>结束头显会话</translation>
+    </message>
+    <message>
+        <source>Start headset session</source>
+        <translation>开始头显会话</translation>
+    </message>
+    <message>
+        <source>No headset</source>
+        <translation>无头显</translation>
+    </message>
+    <message>
+        <source>The headset shows nothing of this study now</source>
+        <translation>头显当前未显示本研究的内容</translation>
+    </message>
+    <message>
+        <source>The headset shows %1 (%2 in %3)</source>
+        <translation>头显正在显示 %1（%2，在 %3）</translation>
+    </message>
+    <message>
+        <source>The study cannot be read: %1</source>
+        <translation>无法读取研究：%1</translation>
+    </message>
+    <message>
+        <source>Scale %1 to %2: %3</source>
+        <translation>量表 %1 至 %2：%3</translation>
+    </message>
+    <message>
+        <source>%1 of %2 answered in this room</source>
+        <translation>此房间已回答 %1 / %2</translation>
     </message>
 </context>
 <context>
@@ -780,6 +898,14 @@ Open the session in MR-Compare's headset simulator instead?</source>
         <source>Headset: no OpenXR runtime is active</source>
         <translation>头显：没有活动的 OpenXR 运行时</translation>
     </message>
+    <message>
+        <source>S&amp;tudy</source>
+        <translation>研究(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Study and &amp;experimenter console...</source>
+        <translation>研究与实验员控制台(&amp;E)...</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>
@@ -816,6 +942,153 @@ Default: %2</source>
     <message>
         <source>auto</source>
         <translation>自动</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::PlanEditor</name>
+    <message>
+        <source>A room's project</source>
+        <translation>房间的项目</translation>
+    </message>
+    <message>
+        <source>MR-Compare projects (*.mrcproj)</source>
+        <translation>MR-Compare 项目 (*.mrcproj)</translation>
+    </message>
+    <message>
+        <source>Order file</source>
+        <translation>顺序文件</translation>
+    </message>
+    <message>
+        <source>CSV (*.csv *.txt)</source>
+        <translation>CSV (*.csv *.txt)</translation>
+    </message>
+    <message>
+        <source>Name</source>
+        <translation>名称</translation>
+    </message>
+    <message>
+        <source>Conditions</source>
+        <translation>条件</translation>
+    </message>
+    <message>
+        <source>Rooms</source>
+        <translation>房间</translation>
+    </message>
+    <message>
+        <source>Participants</source>
+        <translation>参与者</translation>
+    </message>
+    <message>
+        <source>Order</source>
+        <translation>顺序</translation>
+    </message>
+    <message>
+        <source>Questionnaires</source>
+        <translation>问卷</translation>
+    </message>
+    <message>
+        <source>the methods compared, comma-separated: splatfacto, mcmc, postshot</source>
+        <translation>所比较的方法，以逗号分隔：splatfacto, mcmc, postshot</translation>
+    </message>
+    <message>
+        <source>From the open project</source>
+        <translation>来自打开的项目</translation>
+    </message>
+    <message>
+        <source>One condition per reconstruction of the open project, named after its file</source>
+        <translation>打开的项目中每个重建对应一个条件，以其文件命名</translation>
+    </message>
+    <message>
+        <source>Room</source>
+        <translation>房间</translation>
+    </message>
+    <message>
+        <source>Project (its assets are the conditions' reconstructions)</source>
+        <translation>项目（其资源即各条件的重建）</translation>
+    </message>
+    <message>
+        <source>Add the open project</source>
+        <translation>添加打开的项目</translation>
+    </message>
+    <message>
+        <source>Add a project...</source>
+        <translation>添加项目...</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>移除</translation>
+    </message>
+    <message>
+        <source>Latin square (the paper's)</source>
+        <translation>拉丁方（论文所用）</translation>
+    </message>
+    <message>
+        <source>Williams design (balanced for carry-over)</source>
+        <translation>Williams 设计（平衡遗留效应）</translation>
+    </message>
+    <message>
+        <source>From an order file</source>
+        <translation>来自顺序文件</translation>
+    </message>
+    <message>
+        <source>CSV: participant,room,conditions (names, or letters such as ABECD)</source>
+        <translation>CSV：参与者,房间,条件（名称，或 ABECD 这样的字母）</translation>
+    </message>
+    <message>
+        <source>Browse...</source>
+        <translation>浏览...</translation>
+    </message>
+    <message>
+        <source>Visual consistency (8 items, 7 points, per reconstruction)</source>
+        <translation>视觉一致性（8 题，7 级，每个重建）</translation>
+    </message>
+    <message>
+        <source>Perceived alignment (4 items, 5 points, per reconstruction)</source>
+        <translation>感知对齐（4 题，5 级，每个重建）</translation>
+    </message>
+    <message>
+        <source>NASA-TLX after each room</source>
+        <translation>每个房间后的 NASA-TLX</translation>
+    </message>
+    <message>
+        <source>with the 15 pairwise weights</source>
+        <translation>含 15 项两两比较权重</translation>
+    </message>
+    <message>
+        <source>SSQ after each room (16 items, 0-3)</source>
+        <translation>每个房间后的 SSQ（16 题，0-3）</translation>
+    </message>
+    <message>
+        <source>UMUX-LITE after each room</source>
+        <translation>每个房间后的 UMUX-LITE</translation>
+    </message>
+    <message>
+        <source>The participant also rates the reconstructions in the headset (else the experimenter enters them)</source>
+        <translation>参与者也在头显中为重建评分（否则由实验员录入）</translation>
+    </message>
+    <message>
+        <source>Preview orders</source>
+        <translation>预览顺序</translation>
+    </message>
+    <message>
+        <source>Save as new study...</source>
+        <translation>另存为新研究...</translation>
+    </message>
+    <message>
+        <source>Apply to the open study</source>
+        <translation>应用到打开的研究</translation>
+    </message>
+    <message>
+        <source>Participants already in the study keep their orders; new ones get the design's next orders</source>
+        <translation>研究中已有的参与者保留其顺序；新参与者获得设计中的后续顺序</translation>
+    </message>
+    <message>
+        <source>Choose the order file</source>
+        <translation>请选择顺序文件</translation>
+    </message>
+    <message>
+        <source>Room %1</source>
+        <translation>房间 %1</translation>
     </message>
 </context>
 <context>
@@ -1234,6 +1507,85 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
     <message>
         <source>Remove from the scene</source>
         <translation>从场景中移除</translation>
+    </message>
+</context>
+<context>
+    <name>mrc::studio::StudyWindow</name>
+    <message>
+        <source>Open study</source>
+        <translation>打开研究</translation>
+    </message>
+    <message>
+        <source>MR-Compare studies (*.mrcstudy)</source>
+        <translation>MR-Compare 研究 (*.mrcstudy)</translation>
+    </message>
+    <message>
+        <source>Export the study as CSV into</source>
+        <translation>将研究导出为 CSV 到</translation>
+    </message>
+    <message>
+        <source>New study</source>
+        <translation>新研究</translation>
+    </message>
+    <message>
+        <source>Study %1 - MR-Compare Studio</source>
+        <translation>研究 %1 - MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>Study - MR-Compare Studio</source>
+        <translation>研究 - MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>Study file: %1</source>
+        <translation>研究文件：%1</translation>
+    </message>
+    <message>
+        <source>No study open: plan one (and save it as a new study), or open one</source>
+        <translation>未打开研究：请规划一个（并另存为新研究），或打开一个</translation>
+    </message>
+    <message>
+        <source>Open study...</source>
+        <translation>打开研究...</translation>
+    </message>
+    <message>
+        <source>Export CSV...</source>
+        <translation>导出 CSV...</translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation>计划</translation>
+    </message>
+    <message>
+        <source>Experimenter console</source>
+        <translation>实验员控制台</translation>
+    </message>
+    <message>
+        <source>The study was not opened: %1</source>
+        <translation>未打开研究：%1</translation>
+    </message>
+    <message>
+        <source>Opened %1: %2 participants, %3 answers so far</source>
+        <translation>已打开 %1：%2 名参与者，目前 %3 个回答</translation>
+    </message>
+    <message>
+        <source>The study was not made: %1</source>
+        <translation>未创建研究：%1</translation>
+    </message>
+    <message>
+        <source>The plan was not changed: %1</source>
+        <translation>计划未更改：%1</translation>
+    </message>
+    <message>
+        <source>The plan is changed: %1 participants</source>
+        <translation>计划已更改：%1 名参与者</translation>
+    </message>
+    <message>
+        <source>Exported %1 CSV files to %2</source>
+        <translation>已将 %1 个 CSV 文件导出到 %2</translation>
+    </message>
+    <message>
+        <source>Nothing was exported: %1</source>
+        <translation>未导出任何内容：%1</translation>
     </message>
 </context>
 <context>

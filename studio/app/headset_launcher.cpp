@@ -68,13 +68,21 @@ bool HeadsetLauncher::runtimeActive(QString* runtime_name) {
 }
 
 bool HeadsetLauncher::start(const QString& project_path, bool simulator, const QString& world) {
+    return startWith({project_path}, simulator, world);
+}
+
+bool HeadsetLauncher::startStudy(const QString& study_path, const QString& participant, const QString& room, const QString& language,
+                                 bool simulator, const QString& world) {
+    return startWith({"--study", study_path, "--participant", participant, "--room", room, "--language", language}, simulator, world);
+}
+
+bool HeadsetLauncher::startWith(QStringList arguments, bool simulator, const QString& world) {
     if (isActive()) return false;
     const QString xr = program();
     if (xr.isEmpty()) {
         setState(State::Ended, tr("Headset: mrcompare-xr is not installed beside the studio"));
         return false;
     }
-    QStringList arguments = {project_path};
     if (simulator) {
         arguments << "--simulator";
         if (!world.isEmpty()) arguments << "--world" << world;

@@ -34,6 +34,9 @@ public:
 
     // simulator: run in MR-Compare's headset simulator, its real world being `world` (the scan).
     bool start(const QString& project_path, bool simulator, const QString& world);
+    // A participant's study session in a room (mrcompare-xr --study); language: the panel's.
+    bool startStudy(const QString& study_path, const QString& participant, const QString& room, const QString& language, bool simulator,
+                    const QString& world);
     void stop();
 
     // The session's own line to the studio (xr/src/studio_link.h): what it reports and commands to it.
@@ -46,6 +49,7 @@ signals:
     void sessionEvent(const QJsonObject& event);  // every line the session reports (the study records them)
 
 private:
+    bool startWith(QStringList arguments, bool simulator, const QString& world);
     void setState(State state, const QString& message);
     void readOutput();
     void readSocket();

@@ -369,6 +369,8 @@ void MainWindow::createMenus() {
         action->setData(code);
         languages->addAction(action);
     }
+    study_menu_ = menuBar()->addMenu(QString());
+    study_action_ = study_menu_->addAction(QString(), this, [this] { showStudyWindow(); });
     help_menu_ = menuBar()->addMenu(QString());
     documentation_action_ = help_menu_->addAction(QString(), this, [this] {
         const QString docs = documentationFolder();
@@ -391,6 +393,8 @@ void MainWindow::retranslate() {
     cancel_->setText(tr("Cancel"));
     rebuildRecentMenu();
     quit_action_->setText(tr("&Quit"));
+    study_menu_->setTitle(tr("S&tudy"));
+    study_action_->setText(tr("Study and &experimenter console..."));
     help_menu_->setTitle(tr("&Help"));
     about_action_->setText(tr("&About MR-Compare Studio"));
     documentation_action_->setText(tr("&Documentation"));

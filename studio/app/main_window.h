@@ -114,6 +114,8 @@ public:
     // saved), starts mrcompare-xr on it, or stops the running one. Without an active OpenXR
     // runtime it offers the headset simulator; tests answer that question here instead.
     void openInHeadset();
+    // Study > Study and experimenter console; with a file, that study open in it.
+    class StudyWindow* showStudyWindow(const QString& study_path = {});
     HeadsetLauncher* headsetLauncher() const { return headset_launcher_; }
     QAction* headsetAction() const { return headset_action_; }
     void setHeadsetSimulatorAnswer(std::optional<bool> answer) { headset_simulator_answer_ = answer; }
@@ -229,6 +231,9 @@ private:
     QAction* headset_action_ = nullptr;
     std::optional<bool> headset_simulator_answer_;
     std::unique_ptr<HeadsetMirror> headset_mirror_;
+    class StudyWindow* study_window_ = nullptr;
+    QMenu* study_menu_ = nullptr;
+    QAction* study_action_ = nullptr;
     QString headset_temp_project_;  // the temporary project a session runs on; removed when it ends
     void mirrorHeadset(const QJsonObject& event);
     int headsetScanAsset() const;  // index into assets_ of the session's scan, -1 when there is none

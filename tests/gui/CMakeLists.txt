@@ -45,3 +45,13 @@ if(MRC_BUILD_XR)
   add_test(NAME gui.open_in_headset COMMAND mrc_gui_headset_tests)
   set_tests_properties(gui.open_in_headset PROPERTIES LABELS "gui;xr" ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endif()
+
+# The study window: plan editor, experimenter console, and (with the headset) a session it runs.
+add_executable(mrc_gui_study_tests test_study_console.cpp)
+target_link_libraries(mrc_gui_study_tests PRIVATE mrc_studio_app Qt6::Test mrc_project_options)
+target_compile_definitions(mrc_gui_study_tests PRIVATE MRC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+if(MRC_BUILD_XR)
+  add_dependencies(mrc_gui_study_tests mrcompare-xr mrcompare_openxr_simulator)
+endif()
+add_test(NAME gui.study_console COMMAND mrc_gui_study_tests)
+set_tests_properties(gui.study_console PROPERTIES LABELS gui ENVIRONMENT "QT_QPA_PLATFORM=xcb")

@@ -49,34 +49,59 @@ Content loadContent(const std::vector<std::string>& reconstructions, const std::
     return content;
 }
 
-Content loadProjectContent(const std::string& project_path) {
+namespace {
+
+nlohmann::json readProject(const std::string& project_path) {
     std::ifstream in(project_path);
     if (!in) throw std::runtime_error(project_path + ": cannot open the project");
     const nlohmann::json project = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
     if (project.is_discarded() || !project.is_object() || project.value("schema", "") != "mrcompare.project/1")
         throw std::runtime_error(project_path + ": not an MR-Compare project (schema mrcompare.project/1)");
-    const auto& assets = project.value("assets", nlohmann::json::array());
+    return project;
+}
+
+// The scan: the selected run's target, else the last run's; -1 without runs.
+int scanIndex(const nlohmann::json& project) {
     const auto& runs = project.value("runs", nlohmann::json::array());
-    // The scan: the selected run's target, else the last run's.
-    int scan_index = -1;
-    if (runs.is_array() && !runs.empty()) {
-        const auto selected = project.value("selected_run", nlohmann::json());
-        nlohmann::json run = runs.back();
-        if (selected.is_number_integer() && selected.get<int>() >= 0 && selected.get<std::size_t>() < runs.size()) run = runs[selected.get<std::size_t>()];
-        scan_index = run.value("target", -1);
+    if (!runs.is_array() || runs.empty()) return -1;
+    const auto selected = project.value("selected_run", nlohmann::json());
+    nlohmann::json run = runs.back();
+    if (selected.is_number_integer() && selected.get<int>() >= 0 && selected.get<std::size_t>() < runs.size()) run = runs[selected.get<std::size_t>()];
+    return run.value("target", -1);
+}
+
+// An asset's file: its relative_path below the project's folder when that file is there (a moved
+// project with its data), else its path.
+std::string assetFile(const nlohmann::json& asset, const std::filesystem::path& folder) {
+    if (asset.contains("relative_path") && asset["relative_path"].is_string()) {
+        const auto relative = folder / asset["relative_path"].get<std::string>();
+        if (std::filesystem::exists(relative)) return relative.string();
     }
+    return asset.value("path", "");
+}
+
+}  // namespace
+
+std::string projectScanFile(const std::string& project_path) {
+    const nlohmann::json project = readProject(project_path);
+    const auto& assets = project.value("assets", nlohmann::json::array());
+    const int index = scanIndex(project);
+    if (index < 0 || !assets.is_array() || index >= static_cast<int>(assets.size())) return {};
+    return assetFile(assets[static_cast<std::size_t>(index)], std::filesystem::absolute(project_path).parent_path());
+}
+
+Content loadProjectContent(const std::string& project_path) {
+    const nlohmann::json project = readProject(project_path);
+    const auto& assets = project.value("assets", nlohmann::json::array());
+    const int scan_index = scanIndex(project);
     const std::filesystem::path folder = std::filesystem::absolute(project_path).parent_path();
     Content content;
     Eigen::Matrix4d stage_from_world = Eigen::Matrix4d::Identity();
     std::vector<std::pair<int, ContentItem>> loaded;
     for (std::size_t i = 0; i < assets.size(); ++i) {
         const auto& a = assets[i];
-        std::string path = a.value("path", "");
+        const std::string path = assetFile(a, folder);
         try {
-            if (a.contains("relative_path") && a["relative_path"].is_string()) {
-                const auto relative = folder / a["relative_path"].get<std::string>();
-                if (std::filesystem::exists(relative)) path = relative.string();
-            }
             io::LoadOptions options;
             for (const auto& [name, v] : a.value("import_options", nlohmann::json::object()).items()) {
                 if (v.is_boolean()) options.options.set(name, v.get<bool>());

@@ -38,5 +38,7 @@ Content loadContent(const std::vector<std::string>& reconstructions, const std::
 // relative to the scan. Each asset is read as the studio read it (its import options and import
 // transform). Throws std::runtime_error naming the file when it is no project.
 Content loadProjectContent(const std::string& project_path);
+// The file of a project's scan (as loadProjectContent picks it); empty when it has no registration.
+std::string projectScanFile(const std::string& project_path);
 
 }  // namespace mrc::xr

@@ -110,6 +110,14 @@ int main(int argc, char** argv) {
         }
         setenv("XR_RUNTIME_JSON", manifest.c_str(), 1);
         setenv("MRC_XR_SIM_PROFILE", profile.c_str(), 1);
+        // A study room's real world is its scan, unless --world says otherwise.
+        if (world.empty() && !study.empty()) {
+            try {
+                world = mrc::xr::StudySession(study, participant, room).scanFile();
+            } catch (const std::exception&) {
+                // said below, where the session is made
+            }
+        }
         if (!world.empty()) setenv("MRC_XR_SIM_WORLD", std::filesystem::absolute(world).c_str(), 1);
         preview = reconstructions.empty() && project.empty() && study.empty();
     }

@@ -45,6 +45,8 @@ Content StudySession::loadContent() const {
     return ordered;
 }
 
+std::string StudySession::scanFile() const { return projectScanFile(db_->plan().room(room_)->project); }
+
 std::string StudySession::defaultLogPath() const {
     const fs::path study = fs::absolute(path_);
     std::string stamp = study::utcNow();

@@ -23,6 +23,7 @@ public:
     // The room's project, its reconstructions ordered as the participant sees them; throws when a
     // condition's asset is not among what the project shows.
     Content loadContent() const;
+    std::string scanFile() const;  // the room's scan (the simulator's real world)
     const std::vector<std::string>& conditions() const { return conditions_; }  // presentation order
     const std::string& participant() const { return participant_; }
     const std::string& room() const { return room_; }

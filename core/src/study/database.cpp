@@ -226,7 +226,11 @@ StudyDatabase::StudyDatabase(const std::string& path) : path_(path) {
     if (!fs::exists(path)) throw FileError(path, "no such study (mrcompare study plan --out makes one)");
     db_ = openDatabase(path, SQLITE_OPEN_READWRITE);
     try {
-        exec(db_, "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL;", path);
+        try {
+            exec(db_, "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL;", path);
+        } catch (const FileError& e) {
+            throw FileError(path, "not a study database (mrcompare.study/1): " + e.problem());
+        }
         bool study = false;
         try {
             Statement s(db_, "SELECT value FROM meta WHERE key = 'schema'", path);

@@ -1,0 +1,211 @@
+// The study window: a plan made in the plan editor becomes a study file; the experimenter's
+// console takes answers from the keyboard (with the unanswered cells marked and the progress
+// counted), shows answers the headset stored, keeps changed answers as history, refuses values
+// off the scale; with the simulator, it starts the participant's headset session, follows which
+// reconstruction the headset shows and shows another from the console. Screenshots of both tabs.
+#include "app/headset_launcher.h"
+#include "app/main_window.h"
+#include "study/answer_grid.h"
+#include "study/experimenter_console.h"
+#include "study/plan_editor.h"
+#include "study/study_window.h"
+
+#include "mrc/registration/result_export.h"
+#include "mrc/sample/sample_scene.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDir>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTabWidget>
+#include <QTableWidget>
+#include <QtTest>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+using namespace mrc::studio;
+
+class StudyConsoleTest : public QObject {
+    Q_OBJECT
+    QString dir_, lab_, office_;
+
+    // A room: the demo sample's reconstruction as three conditions, registered, and its scan.
+    QString writeRoom(const QString& name, const mrc::sample::SampleSceneFiles& files, const mrc::sample::SampleScene& scene) {
+        nlohmann::json assets = nlohmann::json::array();
+        for (const char* c : {"splatfacto", "mcmc", "postshot"}) {
+            const QString copy = dir_ + "/" + name + "_" + c + ".ply";
+            QFile::remove(copy);
+            QFile::copy(QString::fromStdString(files.reconstruction), copy);
+            assets.push_back({{"path", copy.toStdString()}, {"placement", mrc::toJson(mrc::Transform::fromMatrix(scene.reconstruction_to_scan.matrix()))}});
+        }
+        assets.push_back({{"path", files.scan}});
+        const QString project = dir_ + "/" + name + ".mrcproj";
+        std::ofstream(project.toStdString()) << nlohmann::json({{"schema", "mrcompare.project/1"}, {"assets", assets},
+                                                                {"runs", {{{"id", 1}, {"source", 0}, {"target", 3}}}}, {"selected_run", 0}})
+                                                    .dump(2);
+        return project;
+    }
+
+    void fillPlan(PlanEditor* editor) {
+        editor->conditionsEdit()->setText("splatfacto, mcmc, postshot");
+        QTableWidget* rooms = editor->roomsTable();
+        rooms->setRowCount(2);
+        rooms->setItem(0, 0, new QTableWidgetItem("lab"));
+        rooms->setItem(0, 1, new QTableWidgetItem(lab_));
+        rooms->setItem(1, 0, new QTableWidgetItem("office"));
+        rooms->setItem(1, 1, new QTableWidgetItem(office_));
+        editor->participantsSpin()->setValue(3);
+        editor->designCombo()->setCurrentIndex(editor->designCombo()->findData("williams"));
+    }
+
+    void type(QWidget* w, const QString& keys) {
+        for (QChar c : keys) QTest::keyClick(w, c.toLatin1());
+    }
+
+private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("MR-Compare-tests");
+        dir_ = QString(MRC_TEST_TMP_DIR) + "/study";
+        QDir(dir_).removeRecursively();
+        QDir().mkpath(dir_);
+        const auto scene = mrc::sample::generateSampleScene();
+        const auto files = mrc::sample::writeSampleScene(scene, dir_.toStdString());
+        lab_ = writeRoom("lab", files, scene);
+        office_ = writeRoom("office", files, scene);
+    }
+
+    void thePlanEditorMakesAStudyAndTheConsoleTakesAnswers() {
+        StudyWindow window(nullptr);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        fillPlan(window.planEditor());
+        QString problems;
+        const auto plan = window.planEditor()->makePlan(&problems);
+        QVERIFY2(plan, qPrintable(problems));
+        window.planEditor()->showOrders(*plan);
+        QCOMPARE(window.planEditor()->ordersTable()->rowCount(), 3);
+        QVERIFY2(window.planEditor()->ordersTable()->item(1, 0)->text().startsWith(QString::fromUtf8("office: splatfacto \u2192 postshot \u2192 mcmc")), qPrintable(window.planEditor()->ordersTable()->item(1, 0)->text()));
+        window.grab().save(dir_ + "/study-plan.png");
+        const QString file = dir_ + "/console.mrcstudy";
+        QFile::remove(file);
+        QVERIFY2(window.createStudy(file), qPrintable(window.lastMessage()));
+        QCOMPARE(window.tabs()->currentWidget(), window.console());
+
+        ExperimenterConsole* console = window.console();
+        console->selectParticipant("P01", "lab");
+        console->selectQuestionnaire("visual_consistency");
+        AnswerGrid* grid = console->grid();
+        QCOMPARE(grid->rowCount(), 8);
+        QCOMPARE(grid->columnCount(), 3);
+        QCOMPARE(grid->item(0, 0)->text(), QString::fromUtf8("\u2014"));  // unanswered, marked
+        QCOMPARE(console->answered(), 0);
+        grid->setFocus();
+        grid->setCurrentCell(0, 0);
+        type(grid, "+2");
+        QTest::keyClick(grid, Qt::Key_Return);
+        // +2 on the -3..+3 display is 6 on the stored 1..7 scale.
+        mrc::study::StudyDatabase db(file.toStdString());
+        auto answers = db.currentAnswers("P01", "lab");
+        QCOMPARE(answers.size(), std::size_t(1));
+        QCOMPARE(answers[0].value, 6.0);
+        QCOMPARE(answers[0].key.condition, std::string("splatfacto"));
+        QCOMPARE(answers[0].device, std::string("console"));
+        QCOMPARE(grid->item(0, 0)->text(), QString("+2"));
+        QCOMPARE(grid->currentColumn(), 1);  // on to the next reconstruction
+        type(grid, "9");
+        QTest::keyClick(grid, Qt::Key_Return);
+        QVERIFY2(window.lastMessage().contains("not on this scale"), qPrintable(window.lastMessage()));
+        QCOMPARE(db.answerCount(), 1);  // nothing written
+        // A single keystroke on a 0-3 scale; then a changed answer keeps the first as history.
+        console->selectQuestionnaire("ssq");
+        QCOMPARE(grid->columnCount(), 1);
+        grid->setCurrentCell(0, 0);
+        type(grid, "3");
+        grid->setCurrentCell(0, 0);
+        type(grid, "1");
+        answers = db.currentAnswers("P01", "lab");
+        QCOMPARE(answers.size(), std::size_t(2));
+        QCOMPARE(answers[1].value, 1.0);
+        QVERIFY(answers[1].replaces != 0);
+        QVERIFY2(grid->item(0, 0)->toolTip().contains("replaced 3"), qPrintable(grid->item(0, 0)->toolTip()));
+        QTest::keyClick(grid, Qt::Key_Delete);
+        QVERIFY2(window.lastMessage().contains("never deleted"), qPrintable(window.lastMessage()));
+        // The headset panel's answers (another process, same file) show up.
+        db.record({"P01", "lab", "", "ssq", "fatigue"}, 2, "headset");
+        console->refresh();
+        QCOMPARE(grid->item(1, 0)->text(), QString("2"));
+        QVERIFY(grid->item(1, 0)->toolTip().contains("headset"));
+        QCOMPARE(console->answered(), 3);
+        QCOMPARE(console->expected(), (8 + 4) * 3 + 6 + 16 + 2);
+        window.grab().save(dir_ + "/study-console.png");
+        // The export holds them.
+        QVERIFY(window.exportCsv(dir_ + "/csv"));
+        QVERIFY(QFile::exists(dir_ + "/csv/answers.csv"));
+        // Applying a grown plan keeps the participants' orders.
+        window.planEditor()->participantsSpin()->setValue(5);
+        QVERIFY2(window.applyPlan(), qPrintable(window.lastMessage()));
+        QCOMPARE(window.study()->plan().participants.size(), std::size_t(5));
+        QCOMPARE(window.study()->plan().participants[0].visits[0].conditions, plan->participants[0].visits[0].conditions);
+        // A study that does not open says why.
+        QVERIFY(!window.openStudy(dir_ + "/lab.mrcproj"));
+        QVERIFY2(window.lastMessage().contains("not a study"), qPrintable(window.lastMessage()));
+    }
+
+    void theConsoleRunsAndFollowsTheHeadsetSession() {
+        qputenv("MRC_XR_SIM_EYE_SIZE", "64x64");
+        qputenv("MRC_XR_SIM_WINDOW", "off");
+        qputenv("MRC_XR_SIM_ANCHORS", (dir_ + "/anchors.json").toUtf8());
+        // The participant presses A (next reconstruction) after a moment; the session then runs
+        // until the console ends it.
+        const QString script = dir_ + "/script.json";
+        std::ofstream(script.toStdString()) << R"({"keyframes": [{"frame": 0, "head": {"position": [2, 1.6, 2.8]}},
+            {"frame": 40, "right": {"buttons": ["a"]}}, {"frame": 41, "right": {"buttons": []}}]})";
+        qputenv("MRC_XR_SIM_SCRIPT", script.toUtf8());
+        HeadsetLauncher launcher;
+        StudyWindow window(&launcher);
+        window.show();
+        fillPlan(window.planEditor());
+        const QString file = dir_ + "/headset.mrcstudy";
+        QFile::remove(file);
+        QVERIFY2(window.createStudy(file), qPrintable(window.lastMessage()));
+        ExperimenterConsole* console = window.console();
+        console->selectParticipant("P02", "office");
+        console->findChild<QCheckBox*>("console_simulator")->setChecked(true);
+        console->findChild<QPushButton*>("console_start")->click();
+        QTRY_COMPARE_WITH_TIMEOUT(launcher.state(), HeadsetLauncher::State::Running, 30000);
+        QTRY_VERIFY_WITH_TIMEOUT(launcher.linked(), 10000);
+        const auto order = window.study()->plan().participant("P02")->visit("office")->conditions;
+        // The grid's columns are this participant's order in this room.
+        QCOMPARE(console->grid()->horizontalHeaderItem(1)->text(), QString("B  %1").arg(QString::fromStdString(order[1])));
+        QTRY_COMPARE_WITH_TIMEOUT(console->headsetShows(), QString("B (%1)").arg(QString::fromStdString(order[1])), 15000);
+        auto* show_c = console->findChild<QPushButton*>("console_show_C");
+        QVERIFY(show_c && show_c->isEnabled());
+        show_c->click();
+        QTRY_COMPARE_WITH_TIMEOUT(console->headsetShows(), QString("C (%1)").arg(QString::fromStdString(order[2])), 10000);
+        console->findChild<QPushButton*>("console_panel")->click();  // the panel opens in the headset
+        QTest::qWait(300);
+        window.grab().save(dir_ + "/study-console-headset.png");
+        console->findChild<QPushButton*>("console_start")->click();  // End headset session
+        QTRY_COMPARE_WITH_TIMEOUT(launcher.state(), HeadsetLauncher::State::Ended, 20000);
+        QVERIFY2(launcher.message().contains("the user left"), qPrintable(launcher.message()));
+        // The session is recorded in the study, its log joined on export.
+        mrc::study::StudyDatabase db(file.toStdString());
+        const auto sessions = db.sessions();
+        QCOMPARE(sessions.size(), std::size_t(1));
+        QCOMPARE(sessions[0].participant, std::string("P02"));
+        QVERIFY(QFile::exists(QString::fromStdString(sessions[0].log_path)));
+        QFile log(QString::fromStdString(sessions[0].log_path));
+        QVERIFY(log.open(QIODevice::ReadOnly));
+        const QByteArray text = log.readAll();
+        QVERIFY2(text.contains("\"kind\":\"panel\""), "the console opened the panel");
+        qunsetenv("MRC_XR_SIM_SCRIPT");
+    }
+};
+
+QTEST_MAIN(StudyConsoleTest)
+#include "test_study_console.moc"
