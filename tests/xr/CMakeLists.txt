@@ -69,6 +69,7 @@ target_link_libraries(mrc_xr_study_tests PRIVATE mrc_xr mrc_study mrc_core mrc_r
   X11::X11 GTest::gtest nlohmann_json::nlohmann_json opencv_imgcodecs opencv_core Qt6::Gui mrc_project_options)
 target_include_directories(mrc_xr_study_tests PRIVATE ${OpenCV_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/xr/include ${PROJECT_SOURCE_DIR}/xr/src)
 target_compile_definitions(mrc_xr_study_tests PRIVATE
-  MRC_XR_SIMULATOR_MANIFEST="${MRC_XR_SIMULATOR_MANIFEST}" MRC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
-add_dependencies(mrc_xr_study_tests mrcompare_openxr_simulator)
+  MRC_XR_SIMULATOR_MANIFEST="${MRC_XR_SIMULATOR_MANIFEST}" MRC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
+  MRC_XR_PROGRAM="$<TARGET_FILE:mrcompare-xr>")
+add_dependencies(mrc_xr_study_tests mrcompare_openxr_simulator mrcompare-xr)
 gtest_discover_tests(mrc_xr_study_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS xr)

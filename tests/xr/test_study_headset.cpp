@@ -20,7 +20,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <csignal>
+#include <random>
 #include <set>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
 
 #include "xr_client.h"  // last: its X11 headers define macros Qt's headers use as names
 
@@ -39,7 +44,9 @@ struct StudyFixture {
 };
 
 // Each test its own folder: ctest runs them in parallel processes.
-StudyFixture makeFixture(const std::string& name) {
+// tiny: the reconstructions are small point clouds (a frame in microseconds, not the sample's
+// tenth of a second on a software GL), for tests that need many frames.
+StudyFixture makeFixture(const std::string& name, bool tiny = false) {
     {
         StudyFixture f;
         const fs::path data = kTmp / name;
@@ -54,7 +61,13 @@ StudyFixture makeFixture(const std::string& name) {
             nlohmann::json assets = nlohmann::json::array();
             for (const auto& c : request.conditions) {
                 const fs::path copy = data / (room + "_" + c + ".ply");
-                fs::copy_file(files.reconstruction, copy, fs::copy_options::overwrite_existing);
+                if (tiny) {
+                    std::ofstream ply(copy);
+                    ply << "ply\nformat ascii 1.0\nelement vertex 400\nproperty float x\nproperty float y\nproperty float z\nend_header\n";
+                    for (int p = 0; p < 400; ++p) ply << (p % 20) * 0.2 << " " << (p / 20) * 0.1 << " -1.5\n";
+                } else {
+                    fs::copy_file(files.reconstruction, copy, fs::copy_options::overwrite_existing);
+                }
                 assets.push_back({{"path", copy.string()}, {"placement", mrc::toJson(Transform::fromMatrix(scene.reconstruction_to_scan.matrix()))}});
             }
             assets.push_back({{"path", files.scan}});
@@ -301,6 +314,59 @@ TEST(StudyHeadset, AWholeScriptedStudyIsExportedAsEntered) {
     std::size_t viewing_rows = 0;
     for (std::getline(viewing, line); std::getline(viewing, line);) ++viewing_rows;
     EXPECT_EQ(viewing_rows, static_cast<std::size_t>(3 * sessions)) << "each session showed all three reconstructions";
+}
+
+// The headset process killed (SIGKILL) at random moments while the participant answers on the
+// panel: every answer its log reports as saved (the panel shows it chosen only then) is in the study.
+TEST(StudyHeadset, KillingTheHeadsetProcessLosesNoSavedAnswer) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
+    const StudyFixture f = makeFixture("kill-headset", /*tiny=*/true);
+    // Page after page of per-reconstruction and per-room answers, as fast as the script goes.
+    PanelScript script;
+    script.button("left", "menu");
+    for (int k = 0; k < 60; ++k) {
+        script.click(xr::QuestionnairePanel::valueButton(k % 5, 7));
+        if (k % 3 == 2) script.click(xr::QuestionnairePanel::nextButton());
+        if (k % 7 == 6) script.click(xr::QuestionnairePanel::letterButton(k % 3, 3));
+    }
+    xrtest::SimulatorEnvironment env;
+    env.dir = kTmp / "kill-headset-sim";
+    env.script_json = script.json();
+    env.apply();  // the simulator's built-in room: cheap to draw
+    std::mt19937 random(1812);
+    std::size_t logged_answers = 0;
+    int killed = 0;
+    for (int round = 0; round < 6; ++round) {
+        const fs::path log = env.dir / ("session-" + std::to_string(round) + ".jsonl");
+        const pid_t pid = fork();
+        if (pid == 0) {
+            execl(MRC_XR_PROGRAM, MRC_XR_PROGRAM, "--study", f.study.c_str(), "--participant", "P01", "--room", "lab", "--log", log.c_str(),
+                  static_cast<char*>(nullptr));
+            _exit(127);
+        }
+        ASSERT_GT(pid, 0);
+        std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(1500, 4000)(random)));
+        if (kill(pid, SIGKILL) == 0) ++killed;
+        int status = 0;
+        waitpid(pid, &status, 0);
+        study::StudyDatabase db(f.study);
+        ASSERT_EQ(db.integrityCheck(), "ok") << "round " << round;
+        std::map<std::int64_t, study::Answer> stored;
+        for (const study::Answer& a : db.allAnswers()) stored[a.id] = a;
+        std::ifstream in(log);
+        for (std::string line; std::getline(in, line);) {
+            const auto j = nlohmann::json::parse(line, nullptr, false);
+            if (j.is_discarded() || j.value("kind", "") != "answer") continue;  // the line being written at the kill
+            const auto id = j["answer_id"].get<std::int64_t>();
+            ASSERT_TRUE(stored.count(id)) << "round " << round << ": answer " << id << " was shown as saved and is lost";
+            EXPECT_EQ(stored[id].value, j["value"].get<double>());
+            EXPECT_EQ(stored[id].key.item, j["item"].get<std::string>());
+            ++logged_answers;
+        }
+    }
+    EXPECT_GE(killed, 4) << "the sessions were meant to be killed, not to end";
+    EXPECT_GT(logged_answers, 20u) << "too few answers were given for the test to mean much";
+    std::cout << "killed the headset " << killed << " times; " << logged_answers << " saved answers all kept\n";
 }
 
 TEST(StudyHeadset, AWrongParticipantOrRoomIsNamedAndNothingRuns) {

@@ -174,7 +174,8 @@ void StudyDatabase::create(const std::string& path, const StudyPlan& plan) {
             throw FileError(path, "exists and is not a study; not replaced");
         }
         if (answers > 0)
-            throw FileError(path, "is a study with " + std::to_string(answers) + " answers; it is never replaced (edit its plan in the studio, or plan into a new file)");
+            throw FileError(path, "is a study with " + std::to_string(answers) + (answers == 1 ? " answer" : " answers") +
+                                      "; it is never replaced (edit its plan in the studio, or plan into a new file)");
     }
     const fs::path target = fs::absolute(path);
     std::string temporary_name = ".";  // appended piecewise: GCC 12 warns falsely on "." + string

@@ -237,13 +237,13 @@ std::vector<std::string> planProblems(const StudyPlan& plan, bool check_files) {
         for (const auto& [condition, file] : r.assets)
             if (!all.count(condition)) problems.push_back("room " + r.id + ": asset for unknown condition '" + condition + "'");
         if (r.project.empty()) continue;
-        for (const auto& c : plan.conditions)
-            if (!r.assets.count(c)) problems.push_back("room " + r.id + ": no asset for condition '" + c + "'");
-        if (!check_files) continue;
-        if (!fs::exists(r.project)) {
+        if (check_files && !fs::exists(r.project)) {  // one line, not one per condition as well
             problems.push_back("room " + r.id + ": project " + r.project + " is missing");
             continue;
         }
+        for (const auto& c : plan.conditions)
+            if (!r.assets.count(c)) problems.push_back("room " + r.id + ": no asset for condition '" + c + "'");
+        if (!check_files) continue;
         try {
             const auto files = projectAssets(r.project);
             for (const auto& [condition, file] : r.assets) {
