@@ -11,10 +11,6 @@ namespace mrc::xr {
 
 namespace {
 
-void check(XrResult r, const char* what) {
-    if (XR_FAILED(r)) throw std::runtime_error(std::string(what) + " failed for the HUD (" + std::to_string(r) + ")");
-}
-
 std::string ascii(const std::string& s) {
     std::string out;
     for (unsigned char c : s) out += (c >= 32 && c < 127) ? static_cast<char>(c) : (c >= 0xC0 || c < 0x80 ? '?' : '\0');
@@ -24,31 +20,14 @@ std::string ascii(const std::string& s) {
 
 }  // namespace
 
-Hud::Hud(XrInstance, XrSession session, XrSpace view_space) {
-    XrSwapchainCreateInfo info{XR_TYPE_SWAPCHAIN_CREATE_INFO};
-    info.usageFlags = XR_SWAPCHAIN_USAGE_COLOR_ATTACHMENT_BIT | XR_SWAPCHAIN_USAGE_TRANSFER_DST_BIT;
-    info.format = GL_RGBA8;  // text needs no sRGB: white stays white
-    info.sampleCount = info.faceCount = info.arraySize = info.mipCount = 1;
-    info.width = kWidthPx;
-    info.height = kHeightPx;
-    check(xrCreateSwapchain(session, &info, &swapchain_), "xrCreateSwapchain");
-    uint32_t count = 0;
-    check(xrEnumerateSwapchainImages(swapchain_, 0, &count, nullptr), "xrEnumerateSwapchainImages");
-    std::vector<XrSwapchainImageOpenGLKHR> images(count, {XR_TYPE_SWAPCHAIN_IMAGE_OPENGL_KHR});
-    check(xrEnumerateSwapchainImages(swapchain_, count, &count, reinterpret_cast<XrSwapchainImageBaseHeader*>(images.data())),
-          "xrEnumerateSwapchainImages");
-    for (const auto& i : images) images_.push_back(i.image);
+Hud::Hud(XrInstance, XrSession session, XrSpace view_space)
+    : swapchain_(session, GL_RGBA8 /* text needs no sRGB: white stays white */, kWidthPx, kHeightPx, "HUD") {
     quad_.layerFlags = XR_COMPOSITION_LAYER_BLEND_TEXTURE_SOURCE_ALPHA_BIT;
     quad_.space = view_space;
     quad_.eyeVisibility = XR_EYE_VISIBILITY_BOTH;
-    quad_.subImage.swapchain = swapchain_;
-    quad_.subImage.imageRect = {{0, 0}, {kWidthPx, kHeightPx}};
+    quad_.subImage = swapchain_.subImage();
     quad_.pose = {{0, 0, 0, 1}, {0.f, -0.25f, -0.8f}};  // low in the view, out of the way of the slider
     quad_.size = {kWidthM, kHeightM};
-}
-
-Hud::~Hud() {
-    if (swapchain_) xrDestroySwapchain(swapchain_);
 }
 
 void Hud::setLines(const std::vector<std::string>& lines) {
@@ -61,13 +40,7 @@ void Hud::setLines(const std::vector<std::string>& lines) {
         cv::putText(image, ascii(lines[i]), {18, y}, cv::FONT_HERSHEY_SIMPLEX, i == 0 ? 1.1 : 0.9, cv::Scalar(255, 255, 255, 255), 2,
                     cv::LINE_AA);
     cv::flip(image, image, 0);  // GL images start at the bottom row
-    uint32_t index = 0;
-    check(xrAcquireSwapchainImage(swapchain_, nullptr, &index), "xrAcquireSwapchainImage");
-    XrSwapchainImageWaitInfo wait{XR_TYPE_SWAPCHAIN_IMAGE_WAIT_INFO};
-    wait.timeout = XR_INFINITE_DURATION;
-    check(xrWaitSwapchainImage(swapchain_, &wait), "xrWaitSwapchainImage");
-    glTextureSubImage2D(images_[index], 0, 0, 0, kWidthPx, kHeightPx, GL_RGBA, GL_UNSIGNED_BYTE, image.data);
-    check(xrReleaseSwapchainImage(swapchain_, nullptr), "xrReleaseSwapchainImage");
+    swapchain_.upload(image.data, kWidthPx);
     drawn_ = true;
 }
 

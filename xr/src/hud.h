@@ -4,6 +4,8 @@
 // text changes (OpenCV's Hershey font: ASCII; other characters show as '?').
 #pragma once
 
+#include "quad_swapchain.h"
+
 #include <openxr/openxr.h>
 
 #include <string>
@@ -17,15 +19,12 @@ public:
     static constexpr float kWidthM = 0.5f, kHeightM = 0.104f;  // 0.8 m ahead: about 35° wide
     // In the application's current GL context; throws std::runtime_error on an OpenXR failure.
     Hud(XrInstance instance, XrSession session, XrSpace view_space);
-    ~Hud();
     void setLines(const std::vector<std::string>& lines);  // redraws when they changed
     const XrCompositionLayerBaseHeader* layer();            // nullptr until the first drawing
     const std::vector<std::string>& lines() const { return lines_; }
 
 private:
-    XrSwapchain swapchain_ = XR_NULL_HANDLE;
-    std::vector<unsigned> images_;
-    unsigned fbo_ = 0;
+    QuadSwapchain swapchain_;
     XrCompositionLayerQuad quad_{XR_TYPE_COMPOSITION_LAYER_QUAD};
     std::vector<std::string> lines_;
     bool drawn_ = false;

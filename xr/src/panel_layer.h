@@ -4,9 +4,9 @@
 
 #include <Eigen/Geometry>
 #include <QImage>
-#include <openxr/openxr.h>
+#include "quad_swapchain.h"
 
-#include <vector>
+#include <openxr/openxr.h>
 
 namespace mrc::xr {
 
@@ -14,16 +14,12 @@ class PanelLayer {
 public:
     // In the application's current GL context; throws std::runtime_error on an OpenXR failure.
     PanelLayer(XrSession session, XrSpace world, int width_px, int height_px, float width_m, float height_m);
-    ~PanelLayer();
-    PanelLayer(const PanelLayer&) = delete;
-    PanelLayer& operator=(const PanelLayer&) = delete;
     void upload(const QImage& image);  // RGBA8888 premultiplied, width_px x height_px
     void setPose(const Eigen::Isometry3d& pose_in_world);
     const XrCompositionLayerBaseHeader* layer() const;  // nullptr before the first upload
 
 private:
-    XrSwapchain swapchain_ = XR_NULL_HANDLE;
-    std::vector<unsigned> images_;
+    QuadSwapchain swapchain_;
     XrCompositionLayerQuad quad_{XR_TYPE_COMPOSITION_LAYER_QUAD};
     int width_, height_;
     bool uploaded_ = false;
