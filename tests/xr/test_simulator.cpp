@@ -730,12 +730,20 @@ TEST(Simulator, TheDesktopWindowShowsBothEyesAndTakesTheKeyboard) {
     XFlush(display);
     // Frames until the head has walked 0.2 m (the X server delivers the key when it does; a loaded
     // machine takes longer), 15 s at most.
+    // The press is sent again every half second, as a keyboard's auto-repeat does: a press that
+    // arrives before the window has asked for key events (a loaded machine) is lost otherwise.
     const auto start = std::chrono::steady_clock::now();
+    auto last_press = start;
     for (;;) {
         ASSERT_EQ(submit(), XR_SUCCESS);
         ASSERT_EQ(xrLocateSpace(c.view, c.stage, 1, &after), XR_SUCCESS);
         if (after.pose.position.z < before.pose.position.z - 0.2f) break;
         if (std::chrono::steady_clock::now() - start > std::chrono::seconds(15)) break;
+        if (std::chrono::steady_clock::now() - last_press > std::chrono::milliseconds(500)) {
+            XSendEvent(display, window, True, KeyPressMask, &key);
+            XFlush(display);
+            last_press = std::chrono::steady_clock::now();
+        }
     }
     key.xkey.type = KeyRelease;
     key.xkey.time = 1;
