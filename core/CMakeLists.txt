@@ -53,8 +53,9 @@ add_library(mrc_core SHARED
   src/registration/pipeline_parameters.cpp
   src/registration/residuals.cpp
   src/registration/pose_constraint.cpp
-  src/registration/result_export.cpp
   src/registration/builtin_estimators.cpp
+  src/document/registration_document.cpp
+  src/document/export_files.cpp
   src/eval/trajectory.cpp
   src/eval/controlled.cpp
   src/eval/controlled_bench.cpp
@@ -156,7 +157,8 @@ add_library(mrc_cli STATIC
   src/cli/commands/bench.cpp
   src/cli/commands/render.cpp
   src/cli/commands/report.cpp
-  src/cli/commands/study.cpp)
+  src/cli/commands/study.cpp
+  src/cli/commands/export.cpp)
 target_link_libraries(mrc_cli PUBLIC mrc_core mrc_render mrc_report mrc_study PRIVATE mrc_project_options CLI11::CLI11)
 
 add_executable(mrcompare src/cli/main.cpp)

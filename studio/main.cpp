@@ -4,7 +4,7 @@
 
 #include "mrc/model/scene.h"
 #include "mrc/plugin/loader.h"
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 #include "mrc/util/error.h"
 #include "mrc/version.h"
 
@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
         // As File > Import transform reads it: a result document, a Unity transform (mirrored back) or a 4x4 matrix.
         try {
             window.setPlacement(parser.positionalArguments().first(),
-                                mrc::registration::readTransformFile(parser.value(options.transform).toStdString()));
+                                mrc::document::readTransformFile(parser.value(options.transform).toStdString()));
         } catch (const std::exception& e) {
             std::fprintf(stderr, "mrcompare-studio: error: %s\n", e.what());
             return 2;

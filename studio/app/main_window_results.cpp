@@ -6,7 +6,7 @@
 #include "report/html_to_pdf.h"
 #include "viewport/vtk_viewport.h"
 
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 #include "mrc/report/registration_report.h"
 #include "mrc/util/error.h"
 
@@ -36,7 +36,7 @@ QStringList MainWindow::exportRunTo(int index, const QString& json_path, bool wr
 
 bool MainWindow::importTransform(int index, const QString& path) {
     try {
-        const Transform t = registration::readTransformFile(path.toStdString());
+        const Transform t = document::readTransformFile(path.toStdString());
         moveAsset(index, t, tr("Import transform"));
         log_->appendPlainText(tr("Placed %1 by %2").arg(QFileInfo(assets_.at(static_cast<std::size_t>(index)).path).fileName(), path));
         return true;

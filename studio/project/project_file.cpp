@@ -1,6 +1,6 @@
 #include "project/project_file.h"
 
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 #include "mrc/util/atomic_file.h"
 #include "mrc/util/error.h"
 #include "mrc/util/text_file.h"
@@ -76,8 +76,8 @@ FilterSettings filtersFromJson(const nlohmann::json& j) {
 }
 
 nlohmann::json runJson(const RegistrationRun& run) {
-    registration::AnchorFrame none;
-    nlohmann::json doc = registration::anchoredDocument(run.result, run.params, none, nullptr, nullptr);
+    document::AnchorFrame none;
+    nlohmann::json doc = document::anchoredDocument(run.result, run.params, none, nullptr, nullptr);
     return {{"id", run.id},
             {"source", run.source_index},
             {"target", run.target_index},
@@ -104,8 +104,8 @@ std::shared_ptr<RegistrationRun> runFromJson(const nlohmann::json& j, const std:
     run->target_path = assets[static_cast<std::size_t>(run->target_index)].path;
     run->initial = transformFromJson(j.at("initial"));
     run->placement_before = transformFromJson(j.at("placement_before"));
-    run->result = registration::resultFromDocument(j.at("document"));
-    run->params = registration::paramsFromDocument(j.at("document"));
+    run->result = document::resultFromDocument(j.at("document"));
+    run->params = document::paramsFromDocument(j.at("document"));
     const auto& r = j.at("residuals");
     run->residuals.within_1cm = r.value("within_1cm", 0.0);
     run->residuals.within_2cm = r.value("within_2cm", 0.0);

@@ -1,5 +1,6 @@
 #include "registration/registration_runner.h"
 
+#include "mrc/document/export_files.h"
 #include "mrc/util/error.h"
 
 #include <QCoreApplication>
@@ -29,9 +30,8 @@ QString RegistrationRun::methodText() const {
 }
 
 void computeRunResiduals(RegistrationRun& run, const AssetData& source, const PointCloud& target, registration::ResidualMode mode) {
-    registration::ResidualParams params;
+    registration::ResidualParams params = document::exportResidualParams();  // what an export summarises
     params.mode = mode;
-    params.max_distance_m = 0.5f;
     run.residuals = registration::computeResiduals(positionsOf(source), run.result.transform, target, params);
     run.residual_mode = mode;
 }

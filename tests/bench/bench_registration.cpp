@@ -8,7 +8,7 @@
 #include "mrc/filters/filters.h"
 #include "mrc/io/load.h"
 #include "mrc/registration/residuals.h"
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 #include "mrc/registration/max_clique.h"
 #include "mrc/registration/pipeline.h"
 #include "mrc/registration/preprocess.h"
@@ -151,7 +151,7 @@ void compareOnSharedPair(const SharedPair& pair) {
     }
     const auto source = std::get<mrc::PointCloud>(mrc::io::load(dir + pair.source).data);
     const auto target = std::get<mrc::PointCloud>(mrc::io::load(dir + pair.target).data);
-    const mrc::Transform reference = mrc::registration::readTransformFile(dir + pair.reference);
+    const mrc::Transform reference = mrc::document::readTransformFile(dir + pair.reference);
     const auto o0 = Clock::now();
     const auto ours = mrc::registration::registerAssets(source, target, pair.ours);
     const double ours_s = since(o0);

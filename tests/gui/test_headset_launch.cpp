@@ -9,7 +9,7 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 #include "mrc/sample/sample_scene.h"
 
 #include <QAction>

@@ -20,7 +20,7 @@
 #include "widgets/parameter_editor.h"
 
 #include "mrc/io/ply_formats.h"
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 #include "mrc/sample/sample_scene.h"
 #include "mrc/util/error.h"
 
@@ -40,6 +40,7 @@
 #include <nlohmann/json.hpp>
 
 #include <fstream>
+#include <functional>
 
 namespace {
 
@@ -170,7 +171,7 @@ private slots:
         cli.start(MRC_CLI_PATH, {"register", kSource, kTarget, "--preset", "paper-realworld", "--out", cli_json});
         QVERIFY(cli.waitForFinished(120000));
         QCOMPARE(cli.exitCode(), 0);
-        const mrc::Transform from_cli = mrc::registration::readTransformFile(cli_json.toStdString());
+        const mrc::Transform from_cli = mrc::document::readTransformFile(cli_json.toStdString());
         QVERIFY2(matrixDifference(from_cli, run.result.transform) < 1e-9,
                  qPrintable(QString("panel and CLI differ by %1").arg(matrixDifference(from_cli, run.result.transform))));
         window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-registered.png");
@@ -191,6 +192,45 @@ private slots:
         QCOMPARE(QString::fromStdString(doc["anchor"]["uuid"]), anchor.uuid);
         QVERIFY(doc["source"]["content_hash"].get<std::string>().rfind("xxh3-128:", 0) == 0);
         QVERIFY(doc.contains("residuals"));
+        // The CLI's anchored export of the same registration is the same document (timings aside)
+        // and the same side files.
+        {
+            const QString cli_anchored = QString(MRC_TEST_TMP_DIR) + "/cli-smallgicp.registration.json";
+            QProcess anchored;
+            anchored.start(MRC_CLI_PATH, {"register", kSource, kTarget, "--anchor", "lab:" + anchor.uuid, "--unity", "--matrix", "--out", cli_anchored});
+            QVERIFY(anchored.waitForFinished(120000));
+            QVERIFY2(anchored.exitCode() == 0, qPrintable(QString::fromUtf8(anchored.readAllStandardError())));
+            nlohmann::json from_cli;
+            std::ifstream(cli_anchored.toStdString()) >> from_cli;
+            std::function<void(nlohmann::json&)> untimed = [&](nlohmann::json& j) {
+                if (!j.is_object() && !j.is_array()) return;
+                if (j.is_object())
+                    for (auto it = j.begin(); it != j.end();)
+                        if (it.key().find("seconds") != std::string::npos || it.key().find("timings") != std::string::npos) it = j.erase(it);
+                        else ++it;
+                for (auto& child : j) untimed(child);
+            };
+            nlohmann::json a = doc, b = from_cli;
+            untimed(a);
+            untimed(b);
+            const nlohmann::json difference = nlohmann::json::diff(a, b);
+            QVERIFY2(difference.empty(), qPrintable(QString::fromStdString(difference.dump().substr(0, 1500))));
+            for (const char* side : {"/cli-smallgicp.unity.json", "/cli-smallgicp.matrix.txt"}) {
+                QFile cli_file(QString(MRC_TEST_TMP_DIR) + side), studio_file(QString(MRC_TEST_TMP_DIR) + QString(side).replace("/cli-", "/"));
+                QVERIFY(cli_file.open(QIODevice::ReadOnly) && studio_file.open(QIODevice::ReadOnly));
+                QCOMPARE(cli_file.readAll(), studio_file.readAll());
+            }
+            // mrcompare export re-anchors an existing result: the same document with the new anchor.
+            const QString reanchored = QString(MRC_TEST_TMP_DIR) + "/reanchored.registration.json";
+            QProcess reexport;
+            reexport.start(MRC_CLI_PATH, {"export", cli_json, "--anchor", "lab:" + anchor.uuid, "--out", reanchored});
+            QVERIFY(reexport.waitForFinished(60000));
+            QVERIFY2(reexport.exitCode() == 0, qPrintable(QString::fromUtf8(reexport.readAllStandardError())));
+            nlohmann::json again;
+            std::ifstream(reanchored.toStdString()) >> again;
+            QCOMPARE(QString::fromStdString(again["anchor"].dump()), QString::fromStdString(doc["anchor"].dump()));
+            QVERIFY(matrixDifference(mrc::document::readTransformFile(reanchored.toStdString()), run.result.transform) < 1e-9);
+        }
         window.setAssetPlacement(0, mrc::Transform{});
         QVERIFY(window.importTransform(0, exported));
         QVERIFY(matrixDifference(window.assets()[0].placement, run.result.transform) < 1e-9);

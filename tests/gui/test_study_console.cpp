@@ -10,7 +10,7 @@
 #include "study/plan_editor.h"
 #include "study/study_window.h"
 
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 #include "mrc/sample/sample_scene.h"
 
 #include <QCheckBox>

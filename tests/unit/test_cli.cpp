@@ -1,4 +1,5 @@
 #include "mrc/cli/cli.h"
+#include "mrc/document/registration_document.h"
 #include "mrc/io/ply_formats.h"
 #include "mrc/model/scene.h"
 #include "mrc/sample/sample_scene.h"
@@ -156,6 +157,41 @@ TEST(Cli, RegisterWritesResultAndAlignedSource) {
     EXPECT_EQ(json["source"]["import"]["up_reason"], "the file states +y");
     EXPECT_LT(mrc::transformFromJson(json["file_frame_transform"]).rotationErrorDegrees(found), 1e-9);
     EXPECT_TRUE(std::filesystem::exists(dir + "/aligned.ply"));
+    EXPECT_TRUE(json.contains("residuals")) << "the residual summary the studio exports";
+    EXPECT_EQ(json["anchor"]["kind"], "scan_frame");
+
+    // The anchored export on the command line: a spatial anchor, its up axis, the side files.
+    r = runCli({"register", files.reconstruction, files.scan, "--anchor", "lab:0f8fad5b-d9cb-469f-a165-70867728950e", "--up", "+z", "--unity",
+                "--matrix", "--out", dir + "/lab.registration.json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto anchored = nlohmann::json::parse(std::ifstream(dir + "/lab.registration.json"));
+    EXPECT_EQ(anchored["anchor"], nlohmann::json({{"kind", "spatial_anchor"}, {"name", "lab"}, {"uuid", "0f8fad5b-d9cb-469f-a165-70867728950e"},
+                                                  {"up_axis", "+z"}}));
+    for (const char* side : {"/lab.unity.json", "/lab.matrix.txt"}) {
+        ASSERT_TRUE(std::filesystem::exists(dir + side)) << side;
+        EXPECT_LT(mrc::document::readTransformFile(dir + side).rotationErrorDegrees(found), 1e-6) << side << " reads back to the result";
+    }
+    // An existing result re-anchored: the same transform, the new anchor.
+    r = runCli({"export", dir + "/result.json", "--anchor", "hall", "--out", dir + "/hall.registration.json", "--matrix"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto hall = nlohmann::json::parse(std::ifstream(dir + "/hall.registration.json"));
+    EXPECT_EQ(hall["anchor"]["name"], "hall");
+    EXPECT_EQ(hall["transform"], json["transform"]);
+    EXPECT_TRUE(std::filesystem::exists(dir + "/hall.matrix.txt"));
+    EXPECT_FALSE(std::filesystem::exists(dir + "/hall.unity.json")) << "only the side files asked for";
+    // Bad anchors and misplaced flags: a message, nothing written.
+    r = runCli({"export", dir + "/result.json", "--anchor", "lab:not-a-uuid", "--out", dir + "/bad.registration.json"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("not-a-uuid"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/bad.registration.json"));
+    r = runCli({"export", dir + "/aligned.ply", "--anchor", "lab", "--out", dir + "/bad.registration.json"});
+    EXPECT_EQ(r.status, 1);
+    EXPECT_NE(r.err.find("aligned.ply"), std::string::npos) << r.err;
+    r = runCli({"register", files.reconstruction, files.scan, "--unity"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("give --out"), std::string::npos) << r.err;
+    r = runCli({"export", dir + "/result.json", "--anchor", "lab", "--up", "up", "--out", dir + "/bad.registration.json"});
+    EXPECT_EQ(r.status, 2);
     // Fine-only from a start 5 cm and 1° off the truth: it must use that start and land on the
     // truth (from identity the same run slides 0.45 m, see test_pose_constraint.cpp).
     const mrc::Transform start =

@@ -3,7 +3,7 @@
 #include "mrc/registration/pipeline.h"
 #include "mrc/registration/pipeline_parameters.h"
 #include "mrc/registration/residuals.h"
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 #include "mrc/sample/sample_scene.h"
 #include "mrc/util/error.h"
 #include "mrc/util/random.h"
@@ -16,6 +16,7 @@
 
 using namespace mrc;
 using namespace mrc::registration;
+using namespace mrc::document;
 
 TEST(Pipeline, SampleRoomWithDefaults) {
     sample::SampleSceneParams params;

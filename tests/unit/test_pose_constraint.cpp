@@ -3,7 +3,7 @@
 #include "mrc/io/load.h"
 #include "mrc/registration/pipeline.h"
 #include "mrc/registration/pose_constraint.h"
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 #include "mrc/registration/preprocess.h"
 #include "mrc/sample/sample_scene.h"
 #include "mrc/util/error.h"
@@ -16,6 +16,7 @@
 
 using namespace mrc;
 using namespace mrc::registration;
+using namespace mrc::document;
 
 namespace {
 

@@ -7,7 +7,7 @@
 #include "mrc/io/world_import.h"
 #include "mrc/model/apply_transform.h"
 #include "mrc/model/sh_basis.h"
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 #include "mrc/render/splat_math.h"
 #include "mrc/util/error.h"
 
@@ -167,26 +167,26 @@ TEST(WorldImport, EveryExportedTransformFileReadsBackToThePlacement) {
     const std::string dir = test::tempDir("world_import_transforms");
     const Transform t = Transform::fromQuaternionTranslation(
         Eigen::Quaterniond(Eigen::AngleAxisd(0.9, Eigen::Vector3d(0.2, 1.0, 0.3).normalized())), Eigen::Vector3d(1.5, -0.25, 3.0));
-    test::writeText(dir + "/x.unity.json", registration::unityTransformJson(t).dump(2));
-    test::writeText(dir + "/x.matrix.txt", registration::matrixText(t, "test"));
+    test::writeText(dir + "/x.unity.json", document::unityTransformJson(t).dump(2));
+    test::writeText(dir + "/x.matrix.txt", document::matrixText(t, "test"));
     test::writeText(dir + "/x.json", nlohmann::json{{"transform", toJson(t)}}.dump());
     for (const char* name : {"x.unity.json", "x.matrix.txt", "x.json"}) {
-        const Transform back = registration::readTransformFile(dir + "/" + name);
+        const Transform back = document::readTransformFile(dir + "/" + name);
         EXPECT_LT((back.matrix() - t.matrix()).cwiseAbs().maxCoeff(), 1e-9) << name;
     }
     // Unity's own numbers are the mirrored ones (what a C# script puts in a Transform).
-    const auto unity = registration::unityTransformJson(t);
+    const auto unity = document::unityTransformJson(t);
     EXPECT_DOUBLE_EQ(unity["position_m"][2].get<double>(), -3.0);
     // A file written before `handedness` was (only the convention sentence) is mirrored too.
     nlohmann::json old = unity;
     old.erase("handedness");
     test::writeText(dir + "/old.unity.json", old.dump());
-    EXPECT_LT((registration::readTransformFile(dir + "/old.unity.json").matrix() - t.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+    EXPECT_LT((document::readTransformFile(dir + "/old.unity.json").matrix() - t.matrix()).cwiseAbs().maxCoeff(), 1e-9);
     nlohmann::json odd = unity;
     odd["handedness"] = "sideways";
     test::writeText(dir + "/odd.json", odd.dump());
     try {
-        registration::readTransformFile(dir + "/odd.json");
+        document::readTransformFile(dir + "/odd.json");
         FAIL() << "an unknown handedness was read";
     } catch (const FileError& e) {
         EXPECT_NE(std::string(e.what()).find("odd.json"), std::string::npos) << e.what();

@@ -12,7 +12,7 @@
 #include "mrc/io/load.h"
 #include "mrc/io/world_import.h"
 #include "mrc/model/scene.h"
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 #include "mrc/render/camera.h"
 #include "mrc/render/gl_context.h"
 #include "mrc/render/renderer.h"
@@ -47,7 +47,7 @@ const Sample& demoSample() {
         const sample::SampleScene scene = sample::generateSampleScene();
         const auto files = sample::writeSampleScene(scene, dir.string());
         const auto transform = dir / "ground_truth.txt";
-        std::ofstream(transform) << registration::matrixText(scene.reconstruction_to_scan, "reconstruction -> scan");
+        std::ofstream(transform) << document::matrixText(scene.reconstruction_to_scan, "reconstruction -> scan");
         return Sample{files.scan, files.reconstruction, transform.string()};
     }();
     return s;
@@ -121,7 +121,7 @@ TEST_P(HeadsetProfiles, TheSliderShowsTheRoomInsideAndTheReconstructionOutside) 
         render::Renderer renderer, stand_in;
         const auto recon = io::loadIntoWorld(s.reconstruction);
         const auto scan = io::loadIntoWorld(s.scan);
-        const Eigen::Matrix4d placement = registration::readTransformFile(s.transform).matrix();
+        const Eigen::Matrix4d placement = document::readTransformFile(s.transform).matrix();
         for (render::Renderer* target : {&renderer, &stand_in}) {
             const render::ObjectId r = std::visit([&](const auto& d) { return target->upload(d); }, recon.data);
             target->setModelTransform(r, placement);
@@ -378,7 +378,7 @@ TEST(Headset, EveryModeAndEveryReconstructionLooksAsTheRendererDrawsIt) {
     render::HeadlessGlContext gl;
     const auto a = io::loadIntoWorld(s.reconstruction), b = io::loadIntoWorld(second), c = io::loadIntoWorld(s.scan);
     const std::vector<const AssetData*> recons = {&a.data, &b.data, &c.data};
-    const Eigen::Matrix4d placement = registration::readTransformFile(s.transform).matrix();
+    const Eigen::Matrix4d placement = document::readTransformFile(s.transform).matrix();
     // The slider's state at each capture, replayed: (frame, presses before it, reconstruction).
     struct Step {
         int frame;
@@ -433,7 +433,7 @@ TEST(Headset, EveryModeAndEveryReconstructionLooksAsTheRendererDrawsIt) {
 
 TEST(Headset, AStudioProjectBringsItsReconstructionsPlacedRelativeToTheScan) {
     const Sample& s = demoSample();
-    const Transform truth = registration::readTransformFile(s.transform);
+    const Transform truth = document::readTransformFile(s.transform);
     // As the studio saves it after registering: the scan moved a little in the studio's world (its
     // placement), the reconstruction registered onto it (placement = scan placement · truth).
     const Transform scan_placement = Transform::fromQuaternionTranslation(Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitY())),
@@ -466,7 +466,7 @@ TEST(Headset, AStudioProjectBringsItsReconstructionsPlacedRelativeToTheScan) {
 TEST(Headset, AnAnchoredTransformFollowsItsAnchorIntoTheNextSession) {
     if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
     const Sample& s = demoSample();
-    const Transform truth = registration::readTransformFile(s.transform);
+    const Transform truth = document::readTransformFile(s.transform);
     const auto store = kTmp / "anchor-store.json";
     std::filesystem::remove(store);
     auto lastContentFrame = [](const std::filesystem::path& log_path) {
@@ -653,7 +653,7 @@ TEST(Headset, ReCentreHereMovesTheScansOriginToTheFeet) {
 TEST(Headset, AnOnTheFlyScanRegistersTheReconstruction) {
     if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
     const Sample& s = demoSample();
-    const Transform truth = registration::readTransformFile(s.transform);
+    const Transform truth = document::readTransformFile(s.transform);
     SimulatorEnvironment env;
     env.eye_size = "64x64";
     env.world = s.scan;  // the simulated depth sensor sees the sample's room

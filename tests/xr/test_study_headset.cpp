@@ -8,7 +8,7 @@
 #include "study_session.h"
 
 #include "mrc/model/transform.h"
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 #include "mrc/sample/sample_scene.h"
 #include "mrc/study/database.h"
 #include "mrc/study/export.h"

@@ -3,7 +3,7 @@
 #include "mrc/io/load.h"
 #include "mrc/io/world_import.h"
 #include "mrc/model/apply_transform.h"
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 
 #include <nlohmann/json.hpp>
 
@@ -18,11 +18,11 @@ Content loadContent(const std::vector<std::string>& reconstructions, const std::
     Eigen::Matrix4d placement = Eigen::Matrix4d::Identity();
     if (!transform_path.empty()) {
         try {
-            placement = registration::readTransformFile(transform_path).matrix();
+            placement = document::readTransformFile(transform_path).matrix();
             std::ifstream in(transform_path);
             const nlohmann::json document = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
             if (document.is_object()) {
-                const auto anchor = registration::anchorFromDocument(document);
+                const auto anchor = document::anchorFromDocument(document);
                 if (anchor.kind == "spatial_anchor") content.anchor_uuid = anchor.uuid;
             }
         } catch (const std::exception& e) {

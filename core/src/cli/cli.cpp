@@ -36,6 +36,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addBenchCommand(app, context);
     addRenderCommand(app, context);
     addReportCommand(app, context);
+    addExportCommand(app, context);
     addStudyCommand(app, context);
     addPluginsCommand(app, context);
 

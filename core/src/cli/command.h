@@ -4,7 +4,7 @@
 
 #include "mrc/model/transform.h"
 #include "mrc/registration/estimates.h"
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 #include "mrc/util/text_file.h"
 
 #include <CLI/CLI.hpp>
@@ -33,13 +33,14 @@ void addBenchCommand(CLI::App& app, Context& context);
 void addRenderCommand(CLI::App& app, Context& context);
 void addReportCommand(CLI::App& app, Context& context);
 void addStudyCommand(CLI::App& app, Context& context);
+void addExportCommand(CLI::App& app, Context& context);
 
 // The whole of a small text file given on the command line (a transform, a camera, a run's JSON);
 // throws FileError when it cannot be opened.
 using mrc::readTextFile;  // mrc/util/text_file.h
 
-// Transforms from files: registration::readTransformFile (mrc/registration/result_export.h).
-using mrc::registration::readTransformFile;
+// Transforms from files: document::readTransformFile (mrc/document/registration_document.h).
+using mrc::document::readTransformFile;
 
 // The verdict as the summary line's first word: VALID, DOUBTFUL or INVALID.
 inline std::string verdictWord(const Validity& validity) {

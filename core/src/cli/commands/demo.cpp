@@ -4,7 +4,7 @@
 #include "mrc/eval/controlled_bench.h"
 #include "mrc/inspect/asset_info.h"
 #include "mrc/registration/pipeline.h"
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 #include "mrc/sample/sample_scene.h"
 
 #include <nlohmann/json.hpp>
@@ -44,11 +44,11 @@ void addDemoCommand(CLI::App& app, Context& context) {
             const registration::RegistrationResult result =
                 registration::registerAssets(source.data, std::get<PointCloud>(target.data), pipeline);
             // The full document, as the studio exports it; paths relative to the document's folder.
-            nlohmann::json source_facts = registration::fileFacts(files.reconstruction, source);
-            nlohmann::json target_facts = registration::fileFacts(files.scan, target);
+            nlohmann::json source_facts = document::fileFacts(files.reconstruction, source);
+            nlohmann::json target_facts = document::fileFacts(files.scan, target);
             source_facts["path"] = std::filesystem::path(files.reconstruction).filename().string();
             target_facts["path"] = std::filesystem::path(files.scan).filename().string();
-            nlohmann::json document = registration::anchoredDocument(result, pipeline, {}, source_facts, target_facts);
+            nlohmann::json document = document::anchoredDocument(result, pipeline, {}, source_facts, target_facts);
             const double rotation_error_deg = result.transform.rotationErrorDegrees(truth);
             const double translation_error_m = result.transform.translationErrorMetres(truth);
             document["error_against_ground_truth"] = {{"rotation_deg", rotation_error_deg}, {"translation_m", translation_error_m}};

@@ -1,5 +1,6 @@
 // mrcompare register SOURCE TARGET: the registration pipeline from the command line.
 #include "../command.h"
+#include "mrc/document/export_files.h"
 #include "mrc/io/world_import.h"
 #include "mrc/model/apply_transform.h"
 #include "mrc/registration/pipeline.h"
@@ -23,7 +24,8 @@ namespace {
 void addRegisterCommand(CLI::App& app, Context& context) {
     auto* command = app.add_subcommand("register", "Register a reconstruction (source) to a scan (target)");
     struct Arguments {
-        std::string source, target, preset = "paper-realworld", coarse, fine, tau, density, initial, out, aligned;
+        std::string source, target, preset = "paper-realworld", coarse, fine, tau, density, initial, out, aligned, anchor, up = "+y";
+        bool unity = false, matrix = false;
         std::vector<std::string> source_options, target_options;
         double radius = -1, voxel = -1, noise_bound = -1, normal_radius = -1, fpfh_radius = -1, ratio = -1, fine_voxel = -1,
                max_correspondence = -1, fitness_distance = -1;
@@ -63,6 +65,12 @@ void addRegisterCommand(CLI::App& app, Context& context) {
     command->add_option("--target-option", a->target_options, "Read option for the target, name=value: up=+z, units=mm (repeatable)");
     command->add_option("--out", a->out, "Write the result JSON here (schema mrcompare.registration/1)");
     command->add_option("--aligned", a->aligned, "Write the source moved into the target frame here");
+    command->add_option("--anchor", a->anchor,
+                        "Anchor the result (as the studio's Export does): NAME for the scan's frame, NAME:UUID for a spatial anchor "
+                        "(e.g. a Quest spatial anchor the scan was taken in)");
+    command->add_option("--up", a->up, "The anchor frame's up axis: +y, +z, -y, ...")->capture_default_str();
+    command->add_flag("--unity", a->unity, "With --out: also NAME.unity.json (the transform in Unity's left-handed convention)");
+    command->add_flag("--matrix", a->matrix, "With --out: also NAME.matrix.txt (the 4x4 matrix)");
     command->callback([&context, a] {
         context.action = [&context, a] {
             registration::PipelineParams params = registration::preset(a->preset);
@@ -127,6 +135,8 @@ void addRegisterCommand(CLI::App& app, Context& context) {
                 if (!(a->noise_bound > 0)) throw ParameterError("--noise-bound must be positive");
                 params.tls.noise_bound_m = a->noise_bound;
             }
+            if ((a->unity || a->matrix) && a->out.empty()) throw ParameterError("--unity and --matrix write beside --out: give --out");
+            if (a->anchor.empty() && a->up != "+y") throw ParameterError("--up is the anchor's: give --anchor");
             Transform initial;
             if (!a->initial.empty()) {
                 initial = readTransformFile(a->initial);
@@ -153,10 +163,13 @@ void addRegisterCommand(CLI::App& app, Context& context) {
                 registration::registerAssets(source.data, *target_cloud, params, initial);
             // The same document the studio exports: anchored to the scan's frame, with Unity's form,
             // every parameter by name and the files' import frames.
-            nlohmann::json document = registration::anchoredDocument(result, params, {}, registration::fileFacts(a->source, source),
-                                                                     registration::fileFacts(a->target, target));
-            if (!a->out.empty())
-                writeFileAtomically(a->out, [&](std::ostream& out) { out << document.dump(2) << "\n"; });
+            const document::AnchorFrame anchor = a->anchor.empty() ? document::AnchorFrame{} : document::anchorFromText(a->anchor, a->up);
+            nlohmann::json document = document::anchoredDocument(result, params, anchor, document::fileFacts(a->source, source),
+                                                                 document::fileFacts(a->target, target));
+            // The residual summary the studio shows and exports: every source element at the result's pose.
+            document["residuals"] = document::residualSummary(
+                registration::computeResiduals(positionsOf(source.data), result.transform, *target_cloud, document::exportResidualParams()));
+            if (!a->out.empty()) document::writeExport(document, a->out, {a->unity, a->matrix, nullptr});
             if (!a->aligned.empty()) {
                 AssetData moved = source.data;
                 applyTransform(moved, result.transform);

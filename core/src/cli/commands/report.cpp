@@ -100,7 +100,7 @@ void addReportCommand(CLI::App& app, Context& context) {
                 try {
                     // A document from before the world frame (no `import`) relates the files' own coordinates.
                     loaded.push_back(doc[which].contains("import")
-                                         ? io::loadIntoWorld(path.string(), registration::loadOptionsFromFacts(path.string(), doc[which]))
+                                         ? io::loadIntoWorld(path.string(), document::loadOptionsFromFacts(path.string(), doc[which]))
                                          : io::load(path.string()));
                     if (doc[which].contains("content_hash") && contentHashOfFile(path.string()) != doc[which]["content_hash"].get<std::string>())
                         inputs.notes.push_back(std::string("the ") + which + " file " + path.string() + " changed since the registration");

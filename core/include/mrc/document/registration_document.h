@@ -1,6 +1,7 @@
 // What leaves the product after a registration: the result document anchored to a frame the
 // headset knows (schema mrcompare.registration/1, docs/registration-result.md), the same transform
-// in Unity's left-handed convention, a plain 4x4 text file, and reading any of them back.
+// in Unity's left-handed convention, a plain 4x4 text file, and reading any of them back. A layer
+// above the algorithms: registration/ takes data and returns data; files are read and hashed here.
 #pragma once
 
 #include "mrc/io/world_import.h"
@@ -10,7 +11,10 @@
 
 #include <string>
 
-namespace mrc::registration {
+namespace mrc::document {
+
+using registration::PipelineParams;
+using registration::RegistrationResult;
 
 // The frame the transform is anchored to: the scan's own frame, or a named spatial anchor (a Quest
 // spatial anchor's UUID, for example) in which the scan was taken.
@@ -48,6 +52,13 @@ void addFileFrameTransform(nlohmann::json& document);
 nlohmann::json anchoredDocument(const RegistrationResult& result, const PipelineParams& params, const AnchorFrame& anchor,
                                 const nlohmann::json& source_facts, const nlohmann::json& target_facts);
 
+// Sets (or replaces) a document's `anchor`; throws ParameterError on a malformed UUID, an unknown
+// kind or an up axis other than ±x, ±y, ±z.
+void setAnchor(nlohmann::json& document, const AnchorFrame& anchor);
+// NAME or NAME:UUID as the command line gives it: the scan's frame named NAME, or the spatial
+// anchor NAME with that UUID.
+AnchorFrame anchorFromText(const std::string& text, const std::string& up_axis = "+y");
+
 // Unity is left-handed with +y up and +z forward: the right-handed transform conjugated by the z
 // mirror S = diag(1, 1, -1): M' = S M S. Gives schema, handedness "left", matrix_row_major,
 // quaternion_xyzw (Unity's order), position_m and scale; readTransformFile mirrors it back.
@@ -71,4 +82,4 @@ PipelineParams paramsFromDocument(const nlohmann::json& document);
 // The anchor of a result document (defaults where the document has none).
 AnchorFrame anchorFromDocument(const nlohmann::json& document);
 
-}  // namespace mrc::registration
+}  // namespace mrc::document

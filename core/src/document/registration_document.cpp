@@ -1,4 +1,4 @@
-#include "mrc/registration/result_export.h"
+#include "mrc/document/registration_document.h"
 
 #include "mrc/registration/pipeline_parameters.h"
 #include "mrc/util/error.h"
@@ -14,7 +14,10 @@
 #include <iomanip>
 #include <sstream>
 
-namespace mrc::registration {
+namespace mrc::document {
+
+using namespace registration;  // the result and parameters a document describes
+
 namespace {
 
 bool isUuid(const std::string& text) {
@@ -72,16 +75,23 @@ void addFileFrameTransform(nlohmann::json& doc) {
     }
 }
 
-nlohmann::json anchoredDocument(const RegistrationResult& result, const PipelineParams& params, const AnchorFrame& anchor,
-                                const nlohmann::json& source_facts, const nlohmann::json& target_facts) {
+void setAnchor(nlohmann::json& doc, const AnchorFrame& anchor) {
     if (!anchor.uuid.empty() && !isUuid(anchor.uuid))
         throw ParameterError("anchor UUID '" + anchor.uuid + "' is not of the form 8-4-4-4-12 hexadecimal digits");
     if (anchor.kind != "scan_frame" && anchor.kind != "spatial_anchor")
         throw ParameterError("anchor kind must be scan_frame or spatial_anchor, not '" + anchor.kind + "'");
-    nlohmann::json doc = toJson(result, params);
+    static const char* axes[] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+    if (std::find(std::begin(axes), std::end(axes), anchor.up_axis) == std::end(axes))
+        throw ParameterError("anchor up axis must be one of +x, -x, +y, -y, +z, -z, not '" + anchor.up_axis + "'");
     nlohmann::json frame = {{"kind", anchor.kind}, {"name", anchor.name}, {"up_axis", anchor.up_axis}};
     if (!anchor.uuid.empty()) frame["uuid"] = anchor.uuid;
     doc["anchor"] = frame;
+}
+
+nlohmann::json anchoredDocument(const RegistrationResult& result, const PipelineParams& params, const AnchorFrame& anchor,
+                                const nlohmann::json& source_facts, const nlohmann::json& target_facts) {
+    nlohmann::json doc = toJson(result, params);
+    setAnchor(doc, anchor);
     doc["handedness"] = "right";
     doc["unity"] = unityTransformJson(result.transform);
     doc["methods"] = {{"coarse", toString(params.coarse)}, {"fine", params.fine_enabled ? toString(params.fine.method) : "none"}};
@@ -261,6 +271,19 @@ PipelineParams paramsFromDocument(const nlohmann::json& doc) {
     return p;
 }
 
+AnchorFrame anchorFromText(const std::string& text, const std::string& up_axis) {
+    AnchorFrame anchor;
+    const auto colon = text.find(':');
+    anchor.name = text.substr(0, colon);
+    if (anchor.name.empty()) throw ParameterError("--anchor needs a name (NAME or NAME:UUID)");
+    if (colon != std::string::npos) {
+        anchor.kind = "spatial_anchor";
+        anchor.uuid = text.substr(colon + 1);
+    }
+    anchor.up_axis = up_axis;
+    return anchor;
+}
+
 AnchorFrame anchorFromDocument(const nlohmann::json& document) {
     AnchorFrame anchor;
     if (!document.contains("anchor")) return anchor;
@@ -272,4 +295,4 @@ AnchorFrame anchorFromDocument(const nlohmann::json& document) {
     return anchor;
 }
 
-}  // namespace mrc::registration
+}  // namespace mrc::document
