@@ -73,10 +73,17 @@ TEST(StudyCrash, KillNineAtRandomMomentsLosesNoAcknowledgedAnswer) {
         signal(SIGPIPE, SIG_IGN);
         // Write a stream of answers (some replacing earlier ones) and read the acknowledgements,
         // until a random moment; then SIGKILL, mid-transaction or between answers.
-        const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(std::uniform_int_distribution<int>(5, 250)(random));
+        // The countdown starts at the round's first acknowledgement: a loaded machine takes a while
+        // to start the recorder, and a kill before it stores anything would test nothing.
+        const auto delay = std::chrono::milliseconds(std::uniform_int_distribution<int>(5, 250)(random));
+        const auto started = std::chrono::steady_clock::now();
+        auto deadline = started + std::chrono::seconds(20);
+        const std::size_t before_round = acknowledged.size();
         std::string pending;
         bool writing = true;
         while (std::chrono::steady_clock::now() < deadline) {
+            if (acknowledged.size() > before_round && deadline - std::chrono::steady_clock::now() > delay)
+                deadline = std::chrono::steady_clock::now() + delay;
             if (writing) {
                 json answer = {{"participant", "P0" + std::to_string(1 + random() % 3)}, {"room", random() % 2 ? "r1" : "r2"}};
                 if (random() % 2) {

@@ -345,7 +345,17 @@ TEST(StudyHeadset, KillingTheHeadsetProcessLosesNoSavedAnswer) {
             _exit(127);
         }
         ASSERT_GT(pid, 0);
-        std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(1500, 4000)(random)));
+        // The countdown starts once the participant's first answer of the round is logged (a loaded
+        // machine takes a while to start the session; a kill before any answer tests nothing).
+        const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+        for (;;) {
+            std::ifstream partial(log);
+            const std::string text((std::istreambuf_iterator<char>(partial)), std::istreambuf_iterator<char>());
+            if (text.find("\"kind\":\"answer\"") != std::string::npos || std::chrono::steady_clock::now() > give_up) break;
+            if (waitpid(pid, nullptr, WNOHANG) == pid) break;  // ended by itself: said below
+            std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(std::uniform_int_distribution<int>(0, 1500)(random)));
         if (kill(pid, SIGKILL) == 0) ++killed;
         int status = 0;
         waitpid(pid, &status, 0);

@@ -65,7 +65,7 @@ const std::vector<Binding>& bindings() {
         number("source.tau", "Anisotropy threshold: keep splats with min σ / max σ at most this; -1 = the median (paper's default)",
                "", MRC_FIELD(source.tau), -1, 1),
         number("source.min_opacity", "Keep splats at least this opaque (0 = off)", "", MRC_FIELD(source.min_opacity), 0, 1),
-        number("source.mesh_surface_samples", "Meshes: register this many area-weighted surface samples instead of the vertices (0 = vertices)",
+        number("source.mesh_surface_samples", "Meshes: register this many area-weighted samples of the surface (0 = the mesh's vertices)",
                "", MRC_FIELD(source.mesh_surface_samples), 0, 1e9),
         number("target.density", "Apply the density filter to the scan (removes transient returns)", "", MRC_FIELD(target.density), 0, 1),
         number("target.density_cell_m", "Cell size of the scan's density filter (paper: 0.2 m)", "m", MRC_FIELD(target.density_cell_m), 1e-3, 100),

@@ -35,7 +35,12 @@ struct PipelineParams {
         int density_min_points = 3;                       // ... and 3 points)
         double tau = -1.0;                                // anisotropy threshold; negative = auto (median ρ)
         double min_opacity = 0.0;                         // optional opacity threshold (0 = off)
-        std::size_t mesh_surface_samples = 0;             // meshes: area-weighted samples instead of vertices (0 = vertices)
+        // Meshes: this many area-weighted samples of the surface (0 = the vertices). Not the paper's
+        // (its sources were splats): a room mesh from RealityScan or Polycam has large flat
+        // triangles whose few vertices carry no surface (the habitat room: 170 vertices). 200 000
+        // samples over a room's ~100 m² are ~2 cm apart, well below the 0.1 m feature voxel; a
+        // small model gets denser, which the voxel grid evens out.
+        std::size_t mesh_surface_samples = 200000;
     } source;
     struct TargetFilters {
         bool density = true;                              // transient returns of headset scans

@@ -26,6 +26,7 @@ void addRegisterCommand(CLI::App& app, Context& context) {
     struct Arguments {
         std::string source, target, preset = "paper-realworld", coarse, fine, tau, density, initial, out, aligned, anchor, up = "+y";
         bool unity = false, matrix = false;
+        long long mesh_samples = -1;
         std::vector<std::string> source_options, target_options;
         double radius = -1, voxel = -1, noise_bound = -1, normal_radius = -1, fpfh_radius = -1, ratio = -1, fine_voxel = -1,
                max_correspondence = -1, fitness_distance = -1;
@@ -65,6 +66,9 @@ void addRegisterCommand(CLI::App& app, Context& context) {
     command->add_option("--target-option", a->target_options, "Read option for the target, name=value: up=+z, units=mm (repeatable)");
     command->add_option("--out", a->out, "Write the result JSON here (schema mrcompare.registration/1)");
     command->add_option("--aligned", a->aligned, "Write the source moved into the target frame here");
+    command->add_option("--mesh-samples", a->mesh_samples,
+                        "A mesh source is registered as this many area-weighted samples of its surface; 0: its vertices (default " +
+                            std::to_string(paper.source.mesh_surface_samples) + ")");
     command->add_option("--anchor", a->anchor,
                         "Anchor the result (as the studio's Export does): NAME for the scan's frame, NAME:UUID for a spatial anchor "
                         "(e.g. a Quest spatial anchor the scan was taken in)");
@@ -135,6 +139,8 @@ void addRegisterCommand(CLI::App& app, Context& context) {
                 if (!(a->noise_bound > 0)) throw ParameterError("--noise-bound must be positive");
                 params.tls.noise_bound_m = a->noise_bound;
             }
+            if (a->mesh_samples >= 0) params.source.mesh_surface_samples = static_cast<std::size_t>(a->mesh_samples);
+            else if (a->mesh_samples != -1) throw ParameterError("--mesh-samples must be 0 or more");
             if ((a->unity || a->matrix) && a->out.empty()) throw ParameterError("--unity and --matrix write beside --out: give --out");
             if (a->anchor.empty() && a->up != "+y") throw ParameterError("--up is the anchor's: give --anchor");
             Transform initial;
