@@ -1,3 +1,4 @@
+#include "mrc/filters/filters.h"
 #include "mrc/io/load.h"
 #include "mrc/model/apply_transform.h"
 #include "mrc/registration/pipeline.h"
@@ -37,6 +38,24 @@ TEST(Pipeline, SampleRoomWithDefaults) {
               json["timings_s"]["fine"].get<double>());
     const auto rows = json["transform"]["matrix_row_major"];
     EXPECT_EQ(rows.size(), 4u);
+}
+
+// A room mesh of a few large triangles: registered as samples of its surface by default, not as
+// its handful of vertices (which carry no surface to match).
+TEST(Pipeline, AMeshSourceIsSampledOnItsSurface) {
+    TriangleMesh room;
+    room.vertices = {0, 0, 0, 5, 0, 0, 5, 0, 4, 0, 0, 4,  // floor
+                     0, 2.5f, 0, 5, 2.5f, 0, 0, 2.5f, 4};  // two walls
+    room.faces = {0, 1, 2, 0, 2, 3, 0, 4, 5, 0, 5, 1, 0, 3, 6, 0, 6, 4};
+    const PointCloud scan = filters::sampleMeshSurface(room, 20000, 7);
+    PipelineParams params = preset("paper-realworld");
+    const RegistrationResult sampled = registerAssets(room, scan, params);
+    EXPECT_EQ(sampled.source_points, params.source.mesh_surface_samples);
+    EXPECT_EQ(params.source.mesh_surface_samples, 200000u);
+    params.source.mesh_surface_samples = 0;  // the vertices, as before
+    const RegistrationResult vertices = registerAssets(room, scan, params);
+    EXPECT_EQ(vertices.source_points, room.vertexCount());
+    EXPECT_FALSE(vertices.validity.valid) << "seven vertices cannot be registered";
 }
 
 TEST(Pipeline, UnrelatedCloudsAreInvalid) {
