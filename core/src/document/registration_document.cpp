@@ -271,6 +271,18 @@ PipelineParams paramsFromDocument(const nlohmann::json& doc) {
     return p;
 }
 
+nlohmann::json readResultDocument(const std::string& path) {
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(readTextFile(path));
+    } catch (const nlohmann::json::parse_error& e) {
+        throw FileError(path, std::string("not valid JSON: ") + e.what(), FileLocation::atByte(e.byte));
+    }
+    if (!doc.is_object() || doc.value("schema", std::string()) != "mrcompare.registration/1" || !doc.contains("transform"))
+        throw FileError(path, "not a registration result document (schema mrcompare.registration/1; mrcompare register --out writes one)");
+    return doc;
+}
+
 AnchorFrame anchorFromText(const std::string& text, const std::string& up_axis) {
     AnchorFrame anchor;
     const auto colon = text.find(':');

@@ -73,6 +73,10 @@ std::string matrixText(const Transform& transform, const std::string& comment = 
 // naming the file and line.
 Transform readTransformFile(const std::string& path);
 
+// A result document file, parsed; throws FileError naming the file when it is not JSON, or is JSON
+// of another kind (a ground truth, an export's Unity sidecar) without a `transform`.
+nlohmann::json readResultDocument(const std::string& path);
+
 // A result document read back (what toJson / anchoredDocument wrote): the result without the
 // per-correspondence data, and the parameters from `methods` and `parameter_values` (the preset's
 // defaults where a document has none). Throws ParameterError naming the field that is wrong.

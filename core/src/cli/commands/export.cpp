@@ -23,14 +23,7 @@ void addExportCommand(CLI::App& app, Context& context) {
     command->add_flag("--matrix", a->matrix, "Also NAME.matrix.txt (the 4x4 matrix)");
     command->callback([&context, a] {
         context.action = [&context, a] {
-            nlohmann::json doc;
-            try {
-                doc = nlohmann::json::parse(readTextFile(a->result));
-            } catch (const nlohmann::json::parse_error& e) {
-                throw FileError(a->result, std::string("not valid JSON: ") + e.what(), FileLocation::atByte(e.byte));
-            }
-            if (!doc.is_object() || doc.value("schema", std::string()) != "mrcompare.registration/1" || !doc.contains("transform"))
-                throw FileError(a->result, "not a registration result document (schema mrcompare.registration/1; mrcompare register --out writes one)");
+            nlohmann::json doc = document::readResultDocument(a->result);
             // A document written before anchoring was on the CLI lacks the Unity form: made from its transform.
             if (!doc.contains("unity")) doc["unity"] = document::unityTransformJson(transformFromJson(doc["transform"]));
             doc["handedness"] = "right";

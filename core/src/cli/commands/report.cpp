@@ -65,16 +65,7 @@ void addReportCommand(CLI::App& app, Context& context) {
     command->add_option("--range-cm", a->range_cm, "Residual map: the colour ramp ends at this distance, cm")->capture_default_str();
     command->callback([&context, a] {
         context.action = [&context, a] {
-            nlohmann::json doc;
-            try {
-                doc = nlohmann::json::parse(readTextFile(a->result));
-            } catch (const nlohmann::json::parse_error& e) {
-                throw FileError(a->result, std::string("not valid JSON: ") + e.what(), FileLocation::atByte(e.byte));
-            }
-            // A readable JSON of another kind (a ground truth, an anchored export's sidecar): name the file.
-            if (!doc.is_object() || doc.value("schema", std::string()) != "mrcompare.registration/1")
-                throw FileError(a->result, "not a registration result document (schema mrcompare.registration/1; "
-                                           "mrcompare register --out writes one)");
+            const nlohmann::json doc = document::readResultDocument(a->result);
             report::ReportOptions options;
             const auto x = a->size.find('x');
             try {
