@@ -68,11 +68,15 @@ bool HeadsetLauncher::runtimeActive(QString* runtime_name) {
 }
 
 bool HeadsetLauncher::start(const QString& project_path, bool simulator, const QString& world) {
+    if (isActive()) return false;
+    study_session_ = false;
     return startWith({project_path}, simulator, world);
 }
 
 bool HeadsetLauncher::startStudy(const QString& study_path, const QString& participant, const QString& room, const QString& language,
                                  bool simulator, const QString& world) {
+    if (isActive()) return false;
+    study_session_ = true;
     return startWith({"--study", study_path, "--participant", participant, "--room", room, "--language", language}, simulator, world);
 }
 
@@ -105,7 +109,11 @@ bool HeadsetLauncher::startWith(QStringList arguments, bool simulator, const QSt
 void HeadsetLauncher::stop() {
     if (process_.state() == QProcess::NotRunning) return;
     stop_requested_ = true;
-    process_.terminate();  // SIGTERM: mrcompare-xr asks the runtime to end the session
+    // Over the session's own line first: it works wherever the socket does (on Windows a
+    // terminate() only reaches processes with a window). SIGTERM as well, for a session without
+    // the line; mrcompare-xr ends the session the same way for either (xrRequestExitSession).
+    if (linked()) sendCommand({{"command", "stop"}});
+    process_.terminate();
 }
 
 void HeadsetLauncher::sendCommand(const QJsonObject& command) {

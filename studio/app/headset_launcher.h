@@ -38,6 +38,8 @@ public:
     bool startStudy(const QString& study_path, const QString& participant, const QString& room, const QString& language, bool simulator,
                     const QString& world);
     void stop();
+    // What the running session shows: a project (Open in headset) or a participant's study session.
+    bool isStudySession() const { return study_session_; }
 
     // The session's own line to the studio (xr/src/studio_link.h): what it reports and commands to it.
     bool linked() const { return socket_ && socket_->state() == QLocalSocket::ConnectedState; }
@@ -60,6 +62,7 @@ private:
     State state_ = State::Idle;
     QString message_, ended_reason_, last_error_;
     bool stop_requested_ = false;
+    bool study_session_ = false;
 };
 
 }  // namespace mrc::studio

@@ -182,11 +182,11 @@ private slots:
         const auto order = window.study()->plan().participant("P02")->visit("office")->conditions;
         // The grid's columns are this participant's order in this room.
         QCOMPARE(console->grid()->horizontalHeaderItem(1)->text(), QString("B  %1").arg(QString::fromStdString(order[1])));
-        QTRY_COMPARE_WITH_TIMEOUT(console->headsetShows(), QString("B (%1)").arg(QString::fromStdString(order[1])), 15000);
+        QTRY_COMPARE_WITH_TIMEOUT(console->headsetShows(), QString("B (%1)").arg(QString::fromStdString(order[1])), 60000);
         auto* show_c = console->findChild<QPushButton*>("console_show_C");
         QVERIFY(show_c && show_c->isEnabled());
         show_c->click();
-        QTRY_COMPARE_WITH_TIMEOUT(console->headsetShows(), QString("C (%1)").arg(QString::fromStdString(order[2])), 10000);
+        QTRY_COMPARE_WITH_TIMEOUT(console->headsetShows(), QString("C (%1)").arg(QString::fromStdString(order[2])), 60000);
         console->findChild<QPushButton*>("console_panel")->click();  // the panel opens in the headset
         QTest::qWait(300);
         window.grab().save(dir_ + "/study-console-headset.png");

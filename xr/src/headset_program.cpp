@@ -280,7 +280,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 event = {XR_TYPE_EVENT_DATA_BUFFER};
             }
             if (g_stop_requested.exchange(false)) {
-                log.write({{"kind", "stop"}, {"reason", "asked to stop (signal)"}});
+                log.write({{"kind", "stop"}, {"reason", "asked to stop (the studio's Stop, SIGTERM or Ctrl+C)"}});
                 if (running) check(instance, xrRequestExitSession(session), "xrRequestExitSession");
                 else {
                     done = true;
