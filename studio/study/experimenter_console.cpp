@@ -266,11 +266,10 @@ void ExperimenterConsole::refresh() {
         return;
     }
     const std::string participant = participant_->currentText().toStdString(), room = room_->currentData().toString().toStdString();
-    std::vector<study::Answer> current, all;
+    std::vector<study::Answer> current;
     try {
         study_->refreshPlan();
         current = study_->currentAnswers(participant, room);
-        all = study_->allAnswers();
     } catch (const std::exception& e) {
         emit message(tr("The study cannot be read: %1").arg(QString::fromUtf8(e.what())));
         return;
@@ -279,8 +278,15 @@ void ExperimenterConsole::refresh() {
                          !std::equal(current.begin(), current.end(), last_answers_.begin(), [](const auto& a, const auto& b) { return a.id == b.id; });
     const auto* questionnaire = study_->questionnaire(questionnaire_->currentData().toString().toStdString());
     const QString shown_for = QString::fromStdString(participant + "/" + room);
-    if (changed || questionnaire != shown_questionnaire_ || shown_for != shown_for_ || grid_->rowCount() == 0)
-        grid_->display(questionnaire, conditions(), current, all);
+    // The timer's tick does nothing more while nothing changed: the history (for the tooltips)
+    // is read only for a grid that is redrawn.
+    if (!changed && questionnaire == shown_questionnaire_ && shown_for == shown_for_ && grid_->rowCount() > 0) return;
+    try {
+        grid_->display(questionnaire, conditions(), current, study_->allAnswers());
+    } catch (const std::exception& e) {
+        emit message(tr("The study cannot be read: %1").arg(QString::fromUtf8(e.what())));
+        return;
+    }
     shown_questionnaire_ = questionnaire;
     shown_for_ = shown_for;
     if (questionnaire) {
@@ -309,16 +315,9 @@ void ExperimenterConsole::refresh() {
     for (int k = 0; k < questionnaire_->count(); ++k) {
         const auto* q = study_->questionnaire(questionnaire_->itemData(k).toString().toStdString());
         if (!q) continue;
-        int have = 0, want = 0;
-        for (const auto& key : study::expectedAnswers(study_->plan(), {*q}, participant, room)) {
-            ++want;
-            for (const auto& a : current)
-                if (study::sameKey(a.key, key)) {
-                    ++have;
-                    break;
-                }
-        }
-        questionnaire_->setItemText(k, QStringLiteral("%1  (%2/%3)").arg(QString::fromStdString(q->title.in(QLocale().name().toStdString()))).arg(have).arg(want));
+        const auto own = study::progressOf(study_->plan(), {*q}, current, participant, room);
+        questionnaire_->setItemText(
+            k, QStringLiteral("%1  (%2/%3)").arg(QString::fromStdString(q->title.in(QLocale().name().toStdString()))).arg(own.answered).arg(own.expected));
     }
 }
 

@@ -14,8 +14,10 @@
 
 #include <csignal>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 
 namespace {
 
@@ -101,6 +103,16 @@ int main(int argc, char** argv) {
         return 2;
     }
 
+    // The study is opened once: the simulator takes its room's scan as the world, the session its content.
+    std::shared_ptr<mrc::xr::StudySession> study_session;
+    std::exception_ptr study_problem;  // said where the session is made, after the runtime report
+    if (!study.empty()) {
+        try {
+            study_session = std::make_shared<mrc::xr::StudySession>(study, participant, room);
+        } catch (...) {
+            study_problem = std::current_exception();
+        }
+    }
     if (simulator) {
         const auto manifest = simulatorManifest(profile);
         if (manifest.empty()) {
@@ -111,11 +123,11 @@ int main(int argc, char** argv) {
         setenv("XR_RUNTIME_JSON", manifest.c_str(), 1);
         setenv("MRC_XR_SIM_PROFILE", profile.c_str(), 1);
         // A study room's real world is its scan, unless --world says otherwise.
-        if (world.empty() && !study.empty()) {
+        if (world.empty() && study_session) {
             try {
-                world = mrc::xr::StudySession(study, participant, room).scanFile();
+                world = study_session->scanFile();
             } catch (const std::exception&) {
-                // said below, where the session is made
+                // a project that cannot be read is said below, where its content is loaded
             }
         }
         if (!world.empty()) setenv("MRC_XR_SIM_WORLD", std::filesystem::absolute(world).c_str(), 1);
@@ -148,7 +160,8 @@ int main(int argc, char** argv) {
                 static int qt_argc = 1;
                 static char* qt_argv[] = {argv[0], nullptr};
                 gui = std::make_unique<QGuiApplication>(qt_argc, qt_argv);
-                options.study = std::make_shared<mrc::xr::StudySession>(study, participant, room);
+                if (study_problem) std::rethrow_exception(study_problem);
+                options.study = study_session;
                 options.content = options.study->loadContent();
                 options.language = language.empty() ? QLocale::system().name().toStdString() : language;
                 if (log.empty()) {

@@ -29,13 +29,9 @@ Content StudySession::loadContent() const {
     ordered.scan = all.scan;
     ordered.problems = all.problems;
     ordered.anchor_uuid = all.anchor_uuid;
-    auto same = [](const std::string& a, const std::string& b) {
-        std::error_code e;
-        return fs::exists(a, e) && fs::exists(b, e) ? fs::equivalent(a, b, e) : fs::path(a).lexically_normal() == fs::path(b).lexically_normal();
-    };
     for (std::size_t k = 0; k < conditions_.size(); ++k) {
         const std::string& asset = room.assets.at(conditions_[k]);
-        auto it = std::find_if(all.reconstructions.begin(), all.reconstructions.end(), [&](const ContentItem& i) { return same(i.path, asset); });
+        auto it = std::find_if(all.reconstructions.begin(), all.reconstructions.end(), [&](const ContentItem& i) { return study::sameAssetFile(i.path, asset); });
         if (it == all.reconstructions.end())
             throw FileError(room.project, "condition " + conditions_[k] + "'s reconstruction " + asset + " is not shown by this project (or could not be read)");
         ContentItem item = *it;

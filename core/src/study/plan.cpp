@@ -162,24 +162,33 @@ std::vector<std::pair<std::string, std::string>> projectAssets(const std::string
     return files;
 }
 
-bool sameFile(const std::string& a, const std::string& b) {
+// The asset of `files` (a project's, projectAssets) matching `condition`; see matchAsset.
+std::string matchAssetIn(const std::vector<std::pair<std::string, std::string>>& files, const std::string& project,
+                         const std::string& condition) {
+    std::vector<std::string> matches;
+    const std::string wanted = normalisedName(condition);
+    for (const auto& [named, found] : files)
+        if (normalisedName(fs::path(named).stem().string()).find(wanted) != std::string::npos) matches.push_back(named);
+    if (matches.size() == 1) return matches.front();
+    std::string message = matches.empty() ? "no asset of " + project + " has '" + condition + "' in its file name"
+                                          : "several assets of " + project + " match '" + condition + "':";
+    for (const auto& m : matches) {
+        message += ' ';
+        message += fs::path(m).filename().string();
+    }
+    throw ParameterError(message + " (name the file: --asset ROOM:" + condition + "=FILE)");
+}
+
+}  // namespace
+
+bool sameAssetFile(const std::string& a, const std::string& b) {
     std::error_code error;
     if (fs::exists(a, error) && fs::exists(b, error)) return fs::equivalent(a, b, error);
     return fs::path(a).lexically_normal() == fs::path(b).lexically_normal();
 }
 
-}  // namespace
-
 std::string matchAsset(const std::string& project, const std::string& condition) {
-    std::vector<std::string> matches;
-    const std::string wanted = normalisedName(condition);
-    for (const auto& [named, found] : projectAssets(project))
-        if (normalisedName(fs::path(named).stem().string()).find(wanted) != std::string::npos) matches.push_back(named);
-    if (matches.size() == 1) return matches.front();
-    std::string message = matches.empty() ? "no asset of " + project + " has '" + condition + "' in its file name"
-                                          : "several assets of " + project + " match '" + condition + "':";
-    for (const auto& m : matches) message += " " + fs::path(m).filename().string();
-    throw ParameterError(message + " (name the file: --asset ROOM:" + condition + "=FILE)");
+    return matchAssetIn(projectAssets(project), project, condition);
 }
 
 std::vector<std::string> planProblems(const StudyPlan& plan, bool check_files) {
@@ -247,7 +256,7 @@ std::vector<std::string> planProblems(const StudyPlan& plan, bool check_files) {
         try {
             const auto files = projectAssets(r.project);
             for (const auto& [condition, file] : r.assets) {
-                auto in_project = std::find_if(files.begin(), files.end(), [&](const auto& f) { return sameFile(f.first, file) || sameFile(f.second, file); });
+                auto in_project = std::find_if(files.begin(), files.end(), [&](const auto& f) { return sameAssetFile(f.first, file) || sameAssetFile(f.second, file); });
                 if (in_project == files.end())
                     problems.push_back("room " + r.id + ": " + file + " (condition " + condition + ") is not an asset of " + r.project);
                 else if (!fs::exists(in_project->second))
@@ -333,10 +342,18 @@ StudyPlan makePlan(const PlanRequest& request) {
         Room room{r.id, r.project.empty() ? std::string() : fs::absolute(r.project).lexically_normal().string(), {}};
         for (const auto& [condition, file] : r.assets) room.assets[condition] = fs::absolute(file).lexically_normal().string();
         if (!room.project.empty() && fs::exists(room.project)) {
+            std::vector<std::pair<std::string, std::string>> files;  // read once for all the room's conditions
+            bool readable = true;
+            try {
+                files = projectAssets(room.project);
+            } catch (const std::exception& e) {
+                problems.push_back("room " + r.id + ": " + e.what());
+                readable = false;
+            }
             for (const auto& c : request.conditions) {
-                if (room.assets.count(c)) continue;
+                if (room.assets.count(c) || !readable) continue;
                 try {
-                    room.assets[c] = matchAsset(room.project, c);
+                    room.assets[c] = matchAssetIn(files, room.project, c);
                 } catch (const std::exception& e) {
                     problems.push_back("room " + r.id + ": " + e.what());
                 }

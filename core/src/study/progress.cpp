@@ -5,10 +5,6 @@
 
 namespace mrc::study {
 
-bool sameKey(const AnswerKey& a, const AnswerKey& b) {
-    return std::tie(a.participant, a.room, a.condition, a.questionnaire, a.item) == std::tie(b.participant, b.room, b.condition, b.questionnaire, b.item);
-}
-
 std::vector<AnswerKey> expectedAnswers(const StudyPlan& plan, const std::vector<Questionnaire>& questionnaires, const std::string& participant,
                                        const std::string& room) {
     std::vector<AnswerKey> keys;

@@ -94,4 +94,7 @@ bool validParticipantId(const std::string& id);
 // condition's name, case and '-', '_', ' ' ignored); throws ParameterError when none or several do.
 std::string matchAsset(const std::string& project, const std::string& condition);
 
+// Two names of one asset file: the same file on disk, or (absent) the same normalised path.
+bool sameAssetFile(const std::string& a, const std::string& b);
+
 }  // namespace mrc::study

@@ -18,6 +18,5 @@ struct Progress {
 Progress progressOf(const StudyPlan& plan, const std::vector<Questionnaire>& questionnaires, const std::vector<Answer>& current,
                     const std::string& participant, const std::string& room);
 
-bool sameKey(const AnswerKey& a, const AnswerKey& b);
 
 }  // namespace mrc::study
