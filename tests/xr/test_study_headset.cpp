@@ -380,6 +380,45 @@ TEST(StudyHeadset, KillingTheHeadsetProcessLosesNoSavedAnswer) {
     std::cout << "killed the headset " << killed << " times; " << logged_answers << " saved answers all kept\n";
 }
 
+// The study session's own layers (the questionnaire panel's world-fixed sRGB quad, its swapchain
+// uploads) and actions (the pointer pose, the menu button) under the Khronos core validation layer.
+TEST(StudyHeadset, AStudySessionRaisesNoErrorInTheKhronosValidationLayer) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
+    if (!fs::exists("/usr/share/openxr/1/api_layers/explicit.d/XrApiLayer_core_validation.x86_64-linux-gnu.json"))
+        GTEST_SKIP() << "the Khronos core validation layer is not installed (Debian package openxr-layer-corevalidation)";
+    const StudyFixture f = makeFixture("validation", /*tiny=*/true);
+    PanelScript script;
+    script.button("left", "menu");
+    script.click(xr::QuestionnairePanel::valueButton(3, 7));
+    script.button("right", "a");
+    script.click(xr::QuestionnairePanel::valueButton(5, 7));
+    script.click(xr::QuestionnairePanel::nextButton());
+    script.button("left", "menu");
+    // wivrn: Debian's 1.0.20 layer refuses XrCompositionLayerPassthroughFB (test_headset.cpp says why).
+    xrtest::SimulatorEnvironment env;
+    env.profile = "wivrn";
+    env.dir = kTmp / "validation-sim";
+    env.script_json = script.json();
+    env.validation_layer = true;
+    env.apply();
+    xr::HeadsetOptions options;
+    options.study = std::make_shared<xr::StudySession>(f.study, "P01", "lab");
+    options.content = options.study->loadContent();
+    options.log = env.dir / "session.jsonl";
+    testing::internal::CaptureStdout();
+    testing::internal::CaptureStderr();
+    const auto result = xr::runHeadsetSession(std::move(options));
+    const std::string out = testing::internal::GetCapturedStdout() + testing::internal::GetCapturedStderr();
+    EXPECT_TRUE(result.ok) << result.ended;
+    EXPECT_NE(out.find("Core Validation output type: text"), std::string::npos) << "the layer watched: " << out;
+    if (fs::exists(env.validationLog())) {  // written only when the layer has something to say
+        std::ifstream in(env.validationLog());
+        const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        EXPECT_EQ(log.find("VALID_ERROR"), std::string::npos) << log.substr(0, 4000);
+    }
+    EXPECT_EQ(study::StudyDatabase(f.study).answerCount(), 2) << "the panel was used, not only shown";
+}
+
 TEST(StudyHeadset, AWrongParticipantOrRoomIsNamedAndNothingRuns) {
     const StudyFixture f = makeFixture("wrong-participant");
     EXPECT_THROW(xr::StudySession(f.study, "P99", "lab"), mrc::Error);
