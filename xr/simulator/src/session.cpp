@@ -365,7 +365,9 @@ XrResult xrWaitFrame(XrSession session, const XrFrameWaitInfo* info, XrFrameStat
             if (!s) return XR_ERROR_HANDLE_INVALID;
         }
     }
-    predicted = std::max(predicted, s->last_predicted_ns + 1);
+    // Monotonic and on the refresh grid: after a late frame skipped slots, the next display is the
+    // slot after the last one given (last + 1 would leave the grid).
+    if (s->last_predicted_ns > 0 && predicted <= s->last_predicted_ns) predicted = s->last_predicted_ns + period;
     s->last_predicted_ns = predicted;
     s->frames_waited = frame + 1;
     s->frame_waited = true;
