@@ -49,6 +49,7 @@ add_library(mrc_core SHARED
   src/registration/tls_clique.cpp
   src/registration/coarse.cpp
   src/registration/fine.cpp
+  src/registration/auto_scale.cpp
   src/registration/pipeline.cpp
   src/registration/pipeline_parameters.cpp
   src/registration/residuals.cpp
@@ -62,6 +63,7 @@ add_library(mrc_core SHARED
   src/eval/plots.cpp
   src/sim/depth_scanner.cpp
   src/sim/procedural_scene.cpp
+  src/sim/scan_pairs.cpp
   src/sim/synthetic_reconstruction.cpp
   src/inspect/asset_info.cpp
   src/sample/sample_scene.cpp

@@ -25,6 +25,7 @@ add_executable(mrc_unit_tests
   unit/test_sog.cpp
   unit/test_registration.cpp
   unit/test_pipeline.cpp
+  unit/test_auto_scale.cpp
   unit/test_pose_constraint.cpp
   unit/test_features.cpp
   unit/test_trajectory.cpp

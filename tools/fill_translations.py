@@ -462,6 +462,21 @@ PHRASES = {
     "The plan is changed: %1 participants": ("Der Plan ist geändert: %1 Teilnehmende", "计划已更改：%1 名参与者"),
     "Exported %1 CSV files to %2": ("%1 CSV-Dateien nach %2 exportiert", "已将 %1 个 CSV 文件导出到 %2"),
     "Nothing was exported: %1": ("Nichts wurde exportiert: %1", "未导出任何内容：%1"),
+    "Measuring the clouds' scale": ("Maßstab der Punktwolken wird gemessen", "正在测量点云尺度"),
+    "auto: the paper's settings scaled to the data (a room keeps them); paper-realworld: the paper's settings for headset scans, never scaled; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets": (
+        "auto: die Einstellungen des Papers, an die Daten angepasst (ein Raum behält sie); paper-realworld: die Einstellungen des Papers für Headset-Scans, nie skaliert; paper-replica: simulierte Scans; fast: gröbere Voxel; robust: größere Rauschgrenze und Budgets",
+        "auto：按数据缩放的论文设置（房间保持原值）；paper-realworld：论文针对头显扫描的设置，从不缩放；paper-replica：模拟扫描；fast：更粗的体素；robust：更大的噪声界限和预算"),
+    "Keep these lengths": ("Diese Längen behalten", "保留这些长度"),
+    "Put the selected run's lengths into the parameters, where they stay as set: later runs no longer scale them": (
+        "Die Längen des gewählten Laufs in die Parameter übernehmen, wo sie fest bleiben: spätere Läufe skalieren sie nicht mehr",
+        "将所选运行的长度写入参数并固定：之后的运行不再缩放它们"),
+    "Attempt %1 (%2): %3, fitness %L4 %%5": ("Versuch %1 (%2): %3, Fitness %L4 %%5", "尝试 %1（%2）：%3，拟合度 %L4 %%5"),
+    " — the result": (" — das Ergebnis", " — 即结果"),
+    "Scale: %1\nLengths used: voxel %L2 m, normals %L3 m, FPFH %L4 m, noise bound %L5 m, fine voxel %L6 m, fitness within %L7 m": (
+        "Maßstab: %1\nVerwendete Längen: Voxel %L2 m, Normalen %L3 m, FPFH %L4 m, Rauschgrenze %L5 m, Feinvoxel %L6 m, Fitness innerhalb %L7 m",
+        "尺度：%1\n使用的长度：体素 %L2 m，法线 %L3 m，FPFH %L4 m，噪声界限 %L5 m，精配准体素 %L6 m，拟合距离 %L7 m"),
+    "as set": ("wie eingestellt", "按设置"),
+    "The lengths of run %1 are kept: %2": ("Die Längen von Lauf %1 werden behalten: %2", "已保留运行 %1 的长度：%2"),
 }
 
 LANGUAGES = {"de": 0, "zh_CN": 1}

@@ -1162,10 +1162,6 @@ Standard: %2</translation>
         <translation>Voreinstellung</translation>
     </message>
     <message>
-        <source>paper-realworld: the paper's settings for headset scans; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</source>
-        <translation>paper-realworld: die Einstellungen des Artikels für Headset-Scans; paper-replica: simulierte Scans; fast: gröbere Voxel; robust: größere Rauschgrenze und Budgets</translation>
-    </message>
-    <message>
         <source>Coarse</source>
         <translation>Grob</translation>
     </message>
@@ -1462,6 +1458,44 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
     <message>
         <source>The median distance is beyond the fitness distance: the scan may be sparser than the source (LiDAR lines), or the pose off where the sample did not look</source>
         <translation>Der Median liegt über dem Fitness-Abstand: der Scan ist vielleicht dünner als die Quelle (LiDAR-Zeilen) oder die Lage dort falsch, wo die Stichprobe nicht hinsah</translation>
+    </message>
+    <message>
+        <source>Measuring the clouds' scale</source>
+        <translation>Maßstab der Punktwolken wird gemessen</translation>
+    </message>
+    <message>
+        <source>auto: the paper's settings scaled to the data (a room keeps them); paper-realworld: the paper's settings for headset scans, never scaled; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</source>
+        <translation>auto: die Einstellungen des Papers, an die Daten angepasst (ein Raum behält sie); paper-realworld: die Einstellungen des Papers für Headset-Scans, nie skaliert; paper-replica: simulierte Scans; fast: gröbere Voxel; robust: größere Rauschgrenze und Budgets</translation>
+    </message>
+    <message>
+        <source>Keep these lengths</source>
+        <translation>Diese Längen behalten</translation>
+    </message>
+    <message>
+        <source>Put the selected run's lengths into the parameters, where they stay as set: later runs no longer scale them</source>
+        <translation>Die Längen des gewählten Laufs in die Parameter übernehmen, wo sie fest bleiben: spätere Läufe skalieren sie nicht mehr</translation>
+    </message>
+    <message>
+        <source>Attempt %1 (%2): %3, fitness %L4 %%5</source>
+        <translation>Versuch %1 (%2): %3, Fitness %L4 %%5</translation>
+    </message>
+    <message>
+        <source> — the result</source>
+        <translation> — das Ergebnis</translation>
+    </message>
+    <message>
+        <source>Scale: %1
+Lengths used: voxel %L2 m, normals %L3 m, FPFH %L4 m, noise bound %L5 m, fine voxel %L6 m, fitness within %L7 m</source>
+        <translation>Maßstab: %1
+Verwendete Längen: Voxel %L2 m, Normalen %L3 m, FPFH %L4 m, Rauschgrenze %L5 m, Feinvoxel %L6 m, Fitness innerhalb %L7 m</translation>
+    </message>
+    <message>
+        <source>as set</source>
+        <translation>wie eingestellt</translation>
+    </message>
+    <message>
+        <source>The lengths of run %1 are kept: %2</source>
+        <translation>Die Längen von Lauf %1 werden behalten: %2</translation>
     </message>
 </context>
 <context>

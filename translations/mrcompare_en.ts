@@ -1162,10 +1162,6 @@ Default: %2</translation>
         <translation>Preset</translation>
     </message>
     <message>
-        <source>paper-realworld: the paper's settings for headset scans; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</source>
-        <translation>paper-realworld: the paper's settings for headset scans; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</translation>
-    </message>
-    <message>
         <source>Coarse</source>
         <translation>Coarse</translation>
     </message>
@@ -1462,6 +1458,44 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
     <message>
         <source>The median distance is beyond the fitness distance: the scan may be sparser than the source (LiDAR lines), or the pose off where the sample did not look</source>
         <translation>The median distance is beyond the fitness distance: the scan may be sparser than the source (LiDAR lines), or the pose off where the sample did not look</translation>
+    </message>
+    <message>
+        <source>Measuring the clouds' scale</source>
+        <translation>Measuring the clouds' scale</translation>
+    </message>
+    <message>
+        <source>auto: the paper's settings scaled to the data (a room keeps them); paper-realworld: the paper's settings for headset scans, never scaled; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</source>
+        <translation>auto: the paper's settings scaled to the data (a room keeps them); paper-realworld: the paper's settings for headset scans, never scaled; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</translation>
+    </message>
+    <message>
+        <source>Keep these lengths</source>
+        <translation>Keep these lengths</translation>
+    </message>
+    <message>
+        <source>Put the selected run's lengths into the parameters, where they stay as set: later runs no longer scale them</source>
+        <translation>Put the selected run's lengths into the parameters, where they stay as set: later runs no longer scale them</translation>
+    </message>
+    <message>
+        <source>Attempt %1 (%2): %3, fitness %L4 %%5</source>
+        <translation>Attempt %1 (%2): %3, fitness %L4 %%5</translation>
+    </message>
+    <message>
+        <source> — the result</source>
+        <translation> — the result</translation>
+    </message>
+    <message>
+        <source>Scale: %1
+Lengths used: voxel %L2 m, normals %L3 m, FPFH %L4 m, noise bound %L5 m, fine voxel %L6 m, fitness within %L7 m</source>
+        <translation>Scale: %1
+Lengths used: voxel %L2 m, normals %L3 m, FPFH %L4 m, noise bound %L5 m, fine voxel %L6 m, fitness within %L7 m</translation>
+    </message>
+    <message>
+        <source>as set</source>
+        <translation>as set</translation>
+    </message>
+    <message>
+        <source>The lengths of run %1 are kept: %2</source>
+        <translation>The lengths of run %1 are kept: %2</translation>
     </message>
 </context>
 <context>

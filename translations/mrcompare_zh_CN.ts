@@ -1162,10 +1162,6 @@ Default: %2</source>
         <translation>预设</translation>
     </message>
     <message>
-        <source>paper-realworld: the paper's settings for headset scans; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</source>
-        <translation>paper-realworld：论文中用于头显扫描的设置；paper-replica：模拟扫描；fast：更粗的体素；robust：更大的噪声界与预算</translation>
-    </message>
-    <message>
         <source>Coarse</source>
         <translation>粗配准</translation>
     </message>
@@ -1462,6 +1458,44 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
     <message>
         <source>The median distance is beyond the fitness distance: the scan may be sparser than the source (LiDAR lines), or the pose off where the sample did not look</source>
         <translation>中位距离超过了适配距离：扫描可能比源更稀疏（激光雷达扫描线），或在样本未覆盖处位姿有误</translation>
+    </message>
+    <message>
+        <source>Measuring the clouds' scale</source>
+        <translation>正在测量点云尺度</translation>
+    </message>
+    <message>
+        <source>auto: the paper's settings scaled to the data (a room keeps them); paper-realworld: the paper's settings for headset scans, never scaled; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</source>
+        <translation>auto：按数据缩放的论文设置（房间保持原值）；paper-realworld：论文针对头显扫描的设置，从不缩放；paper-replica：模拟扫描；fast：更粗的体素；robust：更大的噪声界限和预算</translation>
+    </message>
+    <message>
+        <source>Keep these lengths</source>
+        <translation>保留这些长度</translation>
+    </message>
+    <message>
+        <source>Put the selected run's lengths into the parameters, where they stay as set: later runs no longer scale them</source>
+        <translation>将所选运行的长度写入参数并固定：之后的运行不再缩放它们</translation>
+    </message>
+    <message>
+        <source>Attempt %1 (%2): %3, fitness %L4 %%5</source>
+        <translation>尝试 %1（%2）：%3，拟合度 %L4 %%5</translation>
+    </message>
+    <message>
+        <source> — the result</source>
+        <translation> — 即结果</translation>
+    </message>
+    <message>
+        <source>Scale: %1
+Lengths used: voxel %L2 m, normals %L3 m, FPFH %L4 m, noise bound %L5 m, fine voxel %L6 m, fitness within %L7 m</source>
+        <translation>尺度：%1
+使用的长度：体素 %L2 m，法线 %L3 m，FPFH %L4 m，噪声界限 %L5 m，精配准体素 %L6 m，拟合距离 %L7 m</translation>
+    </message>
+    <message>
+        <source>as set</source>
+        <translation>按设置</translation>
+    </message>
+    <message>
+        <source>The lengths of run %1 are kept: %2</source>
+        <translation>已保留运行 %1 的长度：%2</translation>
     </message>
 </context>
 <context>

@@ -6,6 +6,7 @@
 #include "registration/result_charts.h"
 #include "widgets/parameter_editor.h"
 
+#include "mrc/registration/auto_scale.h"
 #include "mrc/registration/pipeline_parameters.h"
 
 #include <QCheckBox>
@@ -39,6 +40,7 @@ bool sameValue(const plugin::ParameterValue& a, const plugin::ParameterValue& b)
 }
 
 QString stageName(const QString& stage) {
+    if (stage == "scale") return RegistrationPanel::tr("Measuring the clouds' scale");
     if (stage == "filter") return RegistrationPanel::tr("Filtering");
     if (stage == "downsample") return RegistrationPanel::tr("Downsampling");
     if (stage == "features") return RegistrationPanel::tr("Computing features");
@@ -51,7 +53,7 @@ QString stageName(const QString& stage) {
 }
 
 int stageNumber(const QString& stage) {
-    const QStringList order = {"filter", "downsample", "features", "match", "coarse", "fine", "verdict", "residuals"};
+    const QStringList order = {"scale", "filter", "downsample", "features", "match", "coarse", "fine", "verdict", "residuals"};
     return std::max(0, static_cast<int>(order.indexOf(stage)));
 }
 
@@ -106,7 +108,7 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
     buttons->addWidget(cancel_);
     layout->addLayout(buttons);
     progress_ = new QProgressBar(this);
-    progress_->setRange(0, 7);
+    progress_->setRange(0, 8);
     progress_->setValue(0);
     stage_ = new QLabel(this);
     layout->addWidget(progress_);
@@ -130,6 +132,14 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
     metrics_->setWordWrap(true);
     metrics_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     layout->addWidget(metrics_);
+    // Auto's lengths for the selected run, and a way to keep them for the next runs.
+    scale_ = new QLabel(this);
+    scale_->setWordWrap(true);
+    scale_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    layout->addWidget(scale_);
+    pin_scale_ = new QPushButton(this);
+    pin_scale_->setEnabled(false);
+    layout->addWidget(pin_scale_);
     convergence_ = new ConvergencePlot(this);
     histogram_ = new ResidualHistogram(this);
     layout->addWidget(convergence_);
@@ -259,6 +269,7 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
         showRun(selectedRun());
         emitDisplay();
     });
+    connect(pin_scale_, &QPushButton::clicked, this, [this] { pinRunLengths(selectedRun()); });
     connect(export_, &QPushButton::clicked, this, [this] { if (selectedRun() >= 0) emit exportRequested(selectedRun()); });
     connect(report_, &QPushButton::clicked, this, [this] { if (selectedRun() >= 0) emit reportRequested(selectedRun()); });
     connect(point_pairs_, &QPushButton::clicked, this, &RegistrationPanel::pointPairsRequested);
@@ -281,8 +292,9 @@ void RegistrationPanel::retranslate() {
     target_label_->setText(tr("Target"));
     target_->setToolTip(tr("The scan of the room it is registered to"));
     preset_label_->setText(tr("Preset"));
-    preset_->setToolTip(tr("paper-realworld: the paper's settings for headset scans; paper-replica: simulated scans; "
-                           "fast: coarser voxels; robust: larger noise bound and budgets"));
+    preset_->setToolTip(tr("auto: the paper's settings scaled to the data (a room keeps them); paper-realworld: the paper's settings "
+                           "for headset scans, never scaled; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise "
+                           "bound and budgets"));
     coarse_label_->setText(tr("Coarse"));
     const QStringList coarse_names = {tr("TLS-clique (TEASER++-style)"), tr("TurboClique"), tr("RANSAC"), tr("FGR"), tr("None (start from the current pose)")};
     for (int i = 0; i < coarse_names.size(); ++i) coarse_->setItemText(i, coarse_names[i]);
@@ -324,6 +336,8 @@ void RegistrationPanel::retranslate() {
     anchor_name_label_->setText(tr("Anchor name"));
     anchor_uuid_label_->setText(tr("Anchor UUID"));
     export_->setText(tr("Export transform..."));
+    pin_scale_->setText(tr("Keep these lengths"));
+    pin_scale_->setToolTip(tr("Put the selected run's lengths into the parameters, where they stay as set: later runs no longer scale them"));
     report_->setText(tr("Report..."));
     point_pairs_->setText(tr("Align by point pairs..."));
     showRun(selectedRun());
@@ -370,6 +384,7 @@ void RegistrationPanel::setTarget(int asset_index) { target_->setCurrentIndex(ta
 void RegistrationPanel::setPreset(const QString& name) { preset_->setCurrentText(name); }
 
 void RegistrationPanel::loadPreset() {
+    kept_lengths_.clear();
     const registration::PipelineParams p = registration::preset(preset_->currentText().toStdString());
     parameters_->setParameters(registration::pipelineParameterSpecs(), registration::pipelineParameterValues(p));
     coarse_->setCurrentIndex(coarse_->findData(QString::fromLatin1(registration::toString(p.coarse))));
@@ -382,8 +397,13 @@ registration::PipelineParams RegistrationPanel::currentParams() const {
     plugin::ParameterValues edits;
     const plugin::ParameterValues shown = parameters_->values();  // a named copy: all() refers into it
     for (const auto& [name, value] : shown.all())
-        if (!sameValue(value, preset_values.all().at(name))) edits.set(name, value);
+        if (!sameValue(value, preset_values.all().at(name))) {
+            edits.set(name, value);
+            p.scale.pinned.push_back(name);  // a length the user set is theirs: auto scales the others
+        }
     registration::applyPipelineParameters(p, edits);
+    p.scale.pinned.insert(p.scale.pinned.end(), kept_lengths_.begin(), kept_lengths_.end());
+    p.retry.enabled = true;  // an invalid first try is retried at neighbouring scales (the CLI's --retry)
     p.coarse = registration::coarseMethodFromString(coarse_->currentData().toString().toStdString());
     const QString fine = fine_->currentData().toString();
     p.fine_enabled = fine != "none";
@@ -400,6 +420,7 @@ registration::PipelineParams RegistrationPanel::currentParams() const {
         p.source.density_min_points = f.base.density ? f.base.density_min_points : 1;
         p.source.min_opacity = f.base.min_opacity;
         p.source.tau = f.tau ? *f.tau : -1.0;
+        p.scale.pinned.insert(p.scale.pinned.end(), {"source.crop_radius_m", "source.density_cell_m"});
     }
     return p;
 }
@@ -519,12 +540,15 @@ void RegistrationPanel::showRun(int index) {
         verdict_->setText(tr("No registration selected. Pick a source and a target and press Run."));
         verdict_->setStyleSheet({});
         metrics_->clear();
+        scale_->clear();
+        pin_scale_->setEnabled(false);
         convergence_->setHistory({});
         histogram_->setDistances({}, display_.residual_range_m);
         return;
     }
     const RegistrationRun& r = *runs_[static_cast<std::size_t>(index)];
     const auto& res = r.result;
+    const registration::PipelineParams& used = registration::parametersUsed(res, r.params);
     QString headline;
     QString colour;
     if (res.validity.doubtful) {
@@ -547,10 +571,10 @@ void RegistrationPanel::showRun(int index) {
     if (res.fitness > 0)
         text += tr("Fitness: %L1 % of the fine stage's sample within %L2 cm of the scan, RMSE %L3 cm")
                     .arg(res.fitness * 100, 0, 'f', 1)
-                    .arg(r.params.fitness_distance_m * 100, 0, 'g', 3)
+                    .arg(used.fitness_distance_m * 100, 0, 'g', 3)
                     .arg(res.inlier_rmse_m * 100, 0, 'f', 2);
     else
-        text += tr("No result: no point of the fine stage's sample lies within %L1 cm of the scan").arg(r.params.fitness_distance_m * 100, 0, 'g', 3);
+        text += tr("No result: no point of the fine stage's sample lies within %L1 cm of the scan").arg(used.fitness_distance_m * 100, 0, 'g', 3);
     // At a failed pose, distances say nothing about the reconstruction: left out.
     if (!r.residuals.distance_m.empty() && res.validity.valid) {
         text += "<br>" + tr("Every source point: %L1 % within 1 cm, %L2 % within 2 cm, %L3 % within 5 cm (median %L4 cm)")
@@ -558,11 +582,20 @@ void RegistrationPanel::showRun(int index) {
                              .arg(r.residuals.within_2cm * 100, 0, 'f', 1)
                              .arg(r.residuals.within_5cm * 100, 0, 'f', 1)
                              .arg(r.residuals.median_m * 100, 0, 'f', 2);
-        if (r.residuals.median_m > r.params.fitness_distance_m)
+        if (r.residuals.median_m > used.fitness_distance_m)
             text += "<br>• " + tr("The median distance is beyond the fitness distance: the scan may be sparser than the source (LiDAR lines), "
                                   "or the pose off where the sample did not look");
     }
     for (const auto& reason : res.validity.reasons) text += "<br>• " + QString::fromStdString(reason).toHtmlEscaped();
+    for (std::size_t i = 0; i < res.attempts.size(); ++i) {
+        const auto& a = res.attempts[i];
+        text += "<br>" + tr("Attempt %1 (%2): %3, fitness %L4 %%5")
+                             .arg(i + 1)
+                             .arg(QString::fromStdString(a.change).toHtmlEscaped())
+                             .arg(QString::fromStdString(a.status))
+                             .arg(a.fitness * 100, 0, 'f', 1)
+                             .arg(static_cast<int>(i) == res.chosen_attempt ? tr(" — the result") : QString());
+    }
     verdict_->setText(text);
     verdict_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: black; border-radius: 4px; }").arg(colour));
     const auto q = res.transform.quaternionWxyz();
@@ -591,12 +624,33 @@ void RegistrationPanel::showRun(int index) {
     if (res.source_outside_crop > 0)
         metrics_->setText(metrics_->text() + "\n" +
                           tr("The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)")
-                              .arg(r.params.source.crop_radius_m, 0, 'f', 1)
+                              .arg(used.source.crop_radius_m, 0, 'f', 1)
                               .arg(res.source_outside_crop)
                               .arg(res.source_points)
                               .arg(QLocale().toString(100.0 * static_cast<double>(res.source_outside_crop) / static_cast<double>(std::max<std::size_t>(1, res.source_points)), 'f', 1)));
+    scale_->setText(tr("Scale: %1\nLengths used: voxel %L2 m, normals %L3 m, FPFH %L4 m, noise bound %L5 m, fine voxel %L6 m, "
+                       "fitness within %L7 m")
+                        .arg(res.scale.explanation.empty() ? tr("as set") : QString::fromStdString(res.scale.explanation))
+                        .arg(used.features.voxel_m, 0, 'g', 4)
+                        .arg(used.features.normal_radius_m, 0, 'g', 4)
+                        .arg(used.features.fpfh_radius_m, 0, 'g', 4)
+                        .arg(used.tls.noise_bound_m, 0, 'g', 4)
+                        .arg(used.fine_voxel_m, 0, 'g', 4)
+                        .arg(used.fitness_distance_m, 0, 'g', 4));
+    pin_scale_->setEnabled(res.parameters_used.has_value());
     convergence_->setHistory(res.fine_history);
     histogram_->setDistances(r.residuals.distance_m, residual_range_->value() / 100.0);
+}
+
+void RegistrationPanel::pinRunLengths(int index) {
+    if (index < 0 || index >= static_cast<int>(runs_.size()) || !runs_[static_cast<std::size_t>(index)]->result.parameters_used) return;
+    const registration::PipelineParams& used = *runs_[static_cast<std::size_t>(index)]->result.parameters_used;
+    parameters_->setParameters(registration::pipelineParameterSpecs(), registration::pipelineParameterValues(used));
+    // Every scaled length is pinned, also those equal to the preset's (factor 1), until the preset is chosen again.
+    kept_lengths_ = registration::scaledLengthNames();
+    kept_lengths_.insert(kept_lengths_.end(), registration::downsamplingVoxelNames().begin(), registration::downsamplingVoxelNames().end());
+    parameters_toggle_->setChecked(true);
+    emit message(tr("The lengths of run %1 are kept: %2").arg(index + 1).arg(QString::fromStdString(runs_[static_cast<std::size_t>(index)]->result.scale.explanation)));
 }
 
 void RegistrationPanel::emitDisplay() {

@@ -114,6 +114,7 @@ private:
     std::optional<RegistrationRun> prepareRun();  // the chosen assets and parameters; nullopt with a message
     void start(RegistrationRun run);
     void showRun(int index);
+    void pinRunLengths(int index);  // the run's lengths into the parameter editor, pinned
     void emitDisplay();
     // The selected run's per-point residuals in the display's mode (after a mode change, or for a
     // run read from a project, which keeps only their summary).
@@ -164,6 +165,9 @@ private:
     QLineEdit* anchor_name_ = nullptr;
     QLineEdit* anchor_uuid_ = nullptr;
     QPushButton* export_ = nullptr;
+    QLabel* scale_ = nullptr;
+    QPushButton* pin_scale_ = nullptr;
+    std::vector<std::string> kept_lengths_;  // parameter names "Keep these lengths" pinned
     QPushButton* report_ = nullptr;
     QPushButton* point_pairs_ = nullptr;
     QLabel* anchor_kind_label_ = nullptr;

@@ -316,6 +316,22 @@ int main() {
                 result.validity.valid ? "valid" : "INVALID", result.source_points, result.source_after_filters,
                 static_cast<double>(result.tau_used), result.correspondences, result.tls.max_clique);
     std::printf("  peak heap during registration: %.2f x the input clouds (goal <= 2)\n", peak_ratio);
+    {
+        // The auto preset (the default) against the fixed paper preset, same room, same run: on a
+        // room auto chooses the paper's values, so the difference is its measurement (goal: <= 5 %).
+        double fixed_s = 0, auto_s = 0, measure_s = 0;
+        constexpr int kRuns = 3;
+        for (int i = 0; i < kRuns; ++i) {
+            fixed_s += mrc::registration::registerAssets(scene.reconstruction, scene.scan, pipeline).total_seconds / kRuns;
+            const auto automatic = mrc::registration::registerAssets(scene.reconstruction, scene.scan, mrc::registration::preset("auto"));
+            auto_s += automatic.total_seconds / kRuns;
+            for (const auto& stage : automatic.timings)
+                if (stage.stage == "scale") measure_s += stage.seconds / kRuns;
+            if (i == 0) std::printf("  auto: %s\n", automatic.scale.explanation.c_str());
+        }
+        std::printf("  auto against the fixed preset, mean of %d: %.3f s against %.3f s; the measurement %.3f s = %.1f %% of auto's "
+                    "total (goal <= 5 %%)\n", kRuns, auto_s, fixed_s, measure_s, 100.0 * measure_s / auto_s);
+    }
 
     if (std::getenv("MRC_BENCH_OURS_ONLY")) return 0;  // quick turns while tuning: no baselines
 

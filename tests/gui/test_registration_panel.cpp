@@ -168,7 +168,10 @@ private slots:
 
         const QString cli_json = QString(MRC_TEST_TMP_DIR) + "/cli-smallgicp.json";
         QProcess cli;
-        cli.start(MRC_CLI_PATH, {"register", kSource, kTarget, "--preset", "paper-realworld", "--out", cli_json});
+        // The studio retries an invalid run; the paper's fixed preset keeps the clique search well inside
+        // its time budget (auto takes this pair uncropped: 2 000 correspondences, 0.15 of its 0.2 s,
+        // where a loaded machine can stop it at another clique).
+        cli.start(MRC_CLI_PATH, {"register", kSource, kTarget, "--preset", "paper-realworld", "--retry", "--out", cli_json});
         QVERIFY(cli.waitForFinished(120000));
         QCOMPARE(cli.exitCode(), 0);
         const mrc::Transform from_cli = mrc::document::readTransformFile(cli_json.toStdString());
@@ -197,7 +200,7 @@ private slots:
         {
             const QString cli_anchored = QString(MRC_TEST_TMP_DIR) + "/cli-smallgicp.registration.json";
             QProcess anchored;
-            anchored.start(MRC_CLI_PATH, {"register", kSource, kTarget, "--anchor", "lab:" + anchor.uuid, "--unity", "--matrix", "--out", cli_anchored});
+            anchored.start(MRC_CLI_PATH, {"register", kSource, kTarget, "--preset", "paper-realworld", "--retry", "--anchor", "lab:" + anchor.uuid, "--unity", "--matrix", "--out", cli_anchored});
             QVERIFY(anchored.waitForFinished(120000));
             QVERIFY2(anchored.exitCode() == 0, qPrintable(QString::fromUtf8(anchored.readAllStandardError())));
             nlohmann::json from_cli;

@@ -275,6 +275,8 @@ TEST(ResultExport, AnchoredDocumentUnityConventionAndReadingBack) {
     EXPECT_DOUBLE_EQ(back.fine_iteration_seconds, 0.125);
     EXPECT_EQ(back.validity.reasons, full.validity.reasons);
     const PipelineParams params_back = paramsFromDocument(written);
+    EXPECT_FALSE(params_back.scale.automatic) << "a document's values are the ones run, not scaled again";
+    made.scale.automatic = false;
     EXPECT_EQ(toJson(params_back).dump(), toJson(made).dump());
     nlohmann::json broken = written;
     broken["transform"].erase("matrix_row_major");
@@ -333,7 +335,7 @@ TEST(Pipeline, ProgressReportsStagesAndCancels) {
         if (stages.empty() || stages.back() != stage) stages.push_back(stage);
         return true;
     });
-    EXPECT_EQ(stages, (std::vector<std::string>{"filter", "downsample", "features", "match", "coarse", "fine", "verdict"}));
+    EXPECT_EQ(stages, (std::vector<std::string>{"scale", "filter", "downsample", "features", "match", "coarse", "fine", "verdict"}));
     EXPECT_TRUE(full.validity.valid);
     const RegistrationResult cancelled = registerAssets(scene.reconstruction, scene.scan, {}, {},
                                                         [](const std::string& stage, double) { return stage != "match"; });

@@ -88,8 +88,9 @@ void setAnchor(nlohmann::json& doc, const AnchorFrame& anchor) {
     doc["anchor"] = frame;
 }
 
-nlohmann::json anchoredDocument(const RegistrationResult& result, const PipelineParams& params, const AnchorFrame& anchor,
+nlohmann::json anchoredDocument(const RegistrationResult& result, const PipelineParams& asked, const AnchorFrame& anchor,
                                 const nlohmann::json& source_facts, const nlohmann::json& target_facts) {
+    const PipelineParams& params = parametersUsed(result, asked);
     nlohmann::json doc = toJson(result, params);
     setAnchor(doc, anchor);
     doc["handedness"] = "right";
@@ -226,6 +227,36 @@ RegistrationResult resultFromDocument(const nlohmann::json& doc) {
         if (doc.contains("fine_history"))
             for (const auto& h : doc.at("fine_history"))
                 r.fine_history.push_back({h.at("cost").get<double>(), h.at("inliers").get<std::size_t>(), h.at("step").get<double>()});
+        if (doc.contains("scale")) {
+            const auto& s = doc.at("scale");
+            r.scale.mode = s.at("mode").get<std::string>();
+            r.scale.factor = s.at("factor").get<double>();
+            r.scale.voxel_factor = s.value("voxel_factor", r.scale.factor);
+            r.scale.voxel_m = s.at("voxel_m").get<double>();
+            r.scale.explanation = s.value("explanation", std::string());
+            r.scale.measured = s.contains("source");
+            if (r.scale.measured) {
+                r.scale.bound_by = s.value("bound_by", std::string());
+                r.scale.noise_fitness_distance_m = s.value("noise_fitness_distance_m", 0.0);
+                const auto cloud = [](const nlohmann::json& c) {
+                    CloudScale out;
+                    out.points = c.at("points").get<std::size_t>();
+                    out.spacing_m = c.at("spacing_m").get<double>();
+                    out.noise_m = c.value("noise_m", 0.0);
+                    out.extents_m = Eigen::Vector3d(c.at("extents_m").get<std::array<double, 3>>().data());
+                    return out;
+                };
+                r.scale.source = cloud(s.at("source"));
+                r.scale.target = cloud(s.at("target"));
+            }
+        }
+        if (doc.contains("attempts"))
+            for (const auto& a : doc.at("attempts")) {
+                r.attempts.push_back({a.at("change").get<std::string>(), a.at("status").get<std::string>(), a.at("fitness").get<double>(),
+                                      a.at("voxel_m").get<double>(), a.at("seconds").get<double>(), a.value("reason", std::string())});
+                if (a.value("chosen", false)) r.chosen_attempt = static_cast<int>(r.attempts.size()) - 1;
+            }
+        if (doc.contains("parameter_values")) r.parameters_used = paramsFromDocument(doc);
         return r;
     } catch (const nlohmann::json::exception& e) {
         throw ParameterError(std::string("registration result document: ") + e.what());
@@ -234,6 +265,9 @@ RegistrationResult resultFromDocument(const nlohmann::json& doc) {
 
 PipelineParams paramsFromDocument(const nlohmann::json& doc) {
     PipelineParams p;
+    // The document holds the values the run used, auto's scaling already in them: read back, they
+    // run as they are (scaling them again would scale twice).
+    p.scale.automatic = false;
     try {
         if (doc.contains("methods")) {
             p.coarse = coarseMethodFromString(doc.at("methods").at("coarse").get<std::string>());

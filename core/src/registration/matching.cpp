@@ -90,7 +90,7 @@ Correspondences matchFeatures(const PointCloud& source, const std::vector<Fpfh>&
         std::uint32_t source, target;
         float distance;
     };
-    std::vector<Pair> pairs;
+    std::vector<Pair> pairs, one_way;
     s.candidates = source.size();
     const float ratio2 = params.ratio * params.ratio;
     for (std::size_t i = 0; i < forward.size(); ++i) {
@@ -98,9 +98,17 @@ Correspondences matchFeatures(const PointCloud& source, const std::vector<Fpfh>&
         if (n.index < 0) continue;
         if (params.ratio < 1.0f && !(n.first < ratio2 * n.second)) continue;
         ++s.after_ratio;
-        if (params.mutual && backward[static_cast<std::size_t>(n.index)].index != static_cast<int>(i)) continue;
+        const Pair pair{static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(n.index), n.first};
+        if (params.mutual && backward[static_cast<std::size_t>(n.index)].index != static_cast<int>(i)) {
+            one_way.push_back(pair);
+            continue;
+        }
         ++s.after_mutual;
-        pairs.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(n.index), n.first});
+        pairs.push_back(pair);
+    }
+    if (params.mutual && pairs.size() < params.min_mutual_matches && !one_way.empty()) {
+        s.mutual_fallback = true;
+        pairs.insert(pairs.end(), one_way.begin(), one_way.end());
     }
     if (params.tuple_test && pairs.size() >= 3) {
         // Keep the pairs that appear in random triples whose edge lengths agree within tuple_scale.

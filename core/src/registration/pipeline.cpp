@@ -33,13 +33,18 @@ CoarseMethod coarseMethodFromString(const std::string& name) {
     throw ParameterError("unknown coarse method '" + name + "' (tls, turbo, ransac, fgr, none)");
 }
 
-std::vector<std::string> presetNames() { return {"paper-realworld", "paper-replica", "fast", "robust"}; }
+std::vector<std::string> presetNames() { return {"auto", "paper-realworld", "paper-replica", "fast", "robust"}; }
 
 PipelineParams preset(const std::string& name) {
     PipelineParams p;
-    if (name == "paper-realworld") return p;
+    if (name == "auto") return p;
+    if (name == "paper-realworld") {
+        p.scale.automatic = false;
+        return p;
+    }
     if (name == "paper-replica") {
         // Simulated scans carry no transient returns; their noise is a few millimetres.
+        p.scale.automatic = false;
         p.target.density = false;
         p.tls.noise_bound_m = 0.05;
         return p;
@@ -51,6 +56,7 @@ PipelineParams preset(const std::string& name) {
         p.features.match.max_correspondences = 3000;
         p.fine_voxel_m = 0.08;
         p.fine.max_iterations = 30;
+        p.scale.preset_voxel_m = p.features.voxel_m;
         return p;
     }
     if (name == "robust") {
@@ -150,46 +156,159 @@ using SourceRef = std::variant<const PointCloud*, const GaussianCloud*, const Tr
 RegistrationResult registerSource(SourceRef source_data, const PointCloud& target_cloud, const PipelineParams& params,
                                   const Transform& initial, const PipelineProgress& progress);
 
+RegistrationResult registerWithRetries(SourceRef source, const PointCloud& target, const PipelineParams& params,
+                                       const Transform& initial, const PipelineProgress& progress);
+
 }  // namespace
 
 RegistrationResult registerAssets(const AssetData& source, const PointCloud& target, const PipelineParams& params,
                                   const Transform& initial, const PipelineProgress& progress) {
     const SourceRef ref = std::visit([](const auto& data) { return SourceRef(&data); }, source);
-    return registerSource(ref, target, params, initial, progress);
+    return registerWithRetries(ref, target, params, initial, progress);
 }
 RegistrationResult registerAssets(const GaussianCloud& source, const PointCloud& target, const PipelineParams& params,
                                   const Transform& initial, const PipelineProgress& progress) {
-    return registerSource(&source, target, params, initial, progress);
+    return registerWithRetries(&source, target, params, initial, progress);
 }
 RegistrationResult registerAssets(const PointCloud& source, const PointCloud& target, const PipelineParams& params,
                                   const Transform& initial, const PipelineProgress& progress) {
-    return registerSource(&source, target, params, initial, progress);
+    return registerWithRetries(&source, target, params, initial, progress);
 }
 RegistrationResult registerAssets(const TriangleMesh& source, const PointCloud& target, const PipelineParams& params,
                                   const Transform& initial, const PipelineProgress& progress) {
-    return registerSource(&source, target, params, initial, progress);
+    return registerWithRetries(&source, target, params, initial, progress);
 }
 
 namespace {
 
-RegistrationResult registerSource(SourceRef source_data, const PointCloud& target_cloud, const PipelineParams& params,
+bool wasCancelled(const RegistrationResult& r) { return !r.validity.reasons.empty() && r.validity.reasons.back() == "cancelled"; }
+
+std::string metresText(double m) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g m", m);
+    return text;
+}
+
+// What to try next, from where the run failed, in flags a user can type.
+std::string suggestion(const RegistrationResult& r, const PipelineParams& used) {
+    const double voxel = used.features.voxel_m;
+    if (r.source_after_filters < 3 || r.target_after_filters < 3) {
+        if (r.target_after_filters * 10 < r.target_points || r.source_after_filters * 10 < r.source_points)
+            return "try: the density filter (cells of " + metresText(used.target.density_cell_m) +
+                   ", 3 points) removed most points, as it does on sparse scans: --density off";
+        return "try: a larger --radius, or check that the files hold the clouds you meant";
+    }
+    if (used.coarse == CoarseMethod::None)
+        return "try: the fine stage alone needs a start near the truth: run with a coarse stage (--coarse tls), or place the source nearer first";
+    if (r.correspondences < 30)
+        return "try: few feature matches; a larger voxel (--voxel " + metresText(2 * voxel).substr(0, metresText(2 * voxel).size() - 2) +
+               "), or --retry";
+    if (r.coarse_inliers < 10 || r.fitness < used.min_fitness)
+        return "try: --voxel " + metresText(2 * voxel).substr(0, metresText(2 * voxel).size() - 2) + " or --voxel " +
+               metresText(0.5 * voxel).substr(0, metresText(0.5 * voxel).size() - 2) +
+               ", --coarse ransac, or --retry (which tries these); if the clouds overlap only in part, fitness counts the whole source";
+    return {};
+}
+
+RegistrationResult registerWithRetries(SourceRef source, const PointCloud& target, const PipelineParams& params,
+                                       const Transform& initial, const PipelineProgress& progress) {
+    const auto attempt = [](const RegistrationResult& r, std::string change) {
+        RegistrationResult::Attempt a;
+        a.change = std::move(change);
+        a.status = verdictStatus(r.validity);
+        a.fitness = r.fitness;
+        a.voxel_m = r.parameters_used ? r.parameters_used->features.voxel_m : 0.0;
+        a.seconds = r.total_seconds;
+        if (!r.validity.valid && !r.validity.reasons.empty()) a.reason = r.validity.reasons.front();
+        return a;
+    };
+    RegistrationResult best = registerSource(source, target, params, initial, progress);
+    const bool retry = params.retry.enabled && params.coarse != CoarseMethod::None && !best.validity.valid && !wasCancelled(best);
+    if (!retry) {
+        if (!best.validity.valid && !best.validity.doubtful && !wasCancelled(best)) {
+            const std::string next = suggestion(best, parametersUsed(best, params));
+            if (!next.empty()) best.validity.reasons.push_back(next);
+        }
+        return best;
+    }
+    // The first attempt's lengths at twice and half their scale (the user's pinned ones kept),
+    // then another coarse estimator at the first scale. Each runs its values as they are.
+    PipelineParams first = parametersUsed(best, params);
+    const auto asRun = [](PipelineParams p) {
+        p.scale.automatic = false;
+        p.scale.pinned.clear();
+        p.retry.enabled = false;
+        return p;
+    };
+    std::vector<std::pair<std::string, PipelineParams>> plans;
+    for (const double by : {2.0, 0.5}) {
+        PipelineParams p = asRun(scaleLengths(first, by, by));
+        // Every attempt is judged by the first one's yardstick: at twice the scale, fitness within
+        // twice the distance would call PCL's office keypoints, 0.3 m apart, valid 0.8 m off.
+        p.fitness_distance_m = first.fitness_distance_m;
+        p.constraint.shift_search_m = first.constraint.shift_search_m;
+        plans.emplace_back((by > 1 ? "twice the scale (voxel " : "half the scale (voxel ") + metresText(p.features.voxel_m) + ")", p);
+    }
+    {
+        PipelineParams p = asRun(first);
+        p.coarse = params.coarse == CoarseMethod::Ransac ? CoarseMethod::TlsClique : CoarseMethod::Ransac;
+        p.ransac.iterations = std::max(p.ransac.iterations, 100000);
+        plans.emplace_back(std::string("coarse stage ") + toString(p.coarse), p);
+    }
+    std::vector<RegistrationResult::Attempt> attempts = {attempt(best, "as asked")};
+    int chosen = 0;
+    for (auto& [change, p] : plans) {
+        if (static_cast<int>(attempts.size()) >= params.retry.max_attempts) break;
+        RegistrationResult next = registerSource(source, target, p, initial, progress);
+        if (wasCancelled(next)) return next;
+        attempts.push_back(attempt(next, change));
+        if (next.validity.valid && (!best.validity.valid || next.fitness > best.fitness)) {
+            best = std::move(next);
+            chosen = static_cast<int>(attempts.size()) - 1;
+        }
+    }
+    if (!best.validity.valid) {
+        const std::string next = suggestion(best, parametersUsed(best, params));
+        best.validity.reasons.push_back(std::to_string(attempts.size()) + " attempts, none valid" +
+                                        (next.empty() ? std::string() : "; " + next.substr(next.find(':') + 2)));
+    }
+    best.attempts = std::move(attempts);
+    best.chosen_attempt = chosen;
+    return best;
+}
+
+}  // namespace
+
+namespace {
+
+RegistrationResult registerSource(SourceRef source_data, const PointCloud& target_cloud, const PipelineParams& asked,
                                   const Transform& initial, const PipelineProgress& progress) {
     const auto start = Clock::now();
     RegistrationResult result;
     Stages stages(result, progress);
+    if (!stages.begin("scale")) return cancelled(result);
+
+    // The source's points as given (a mesh's surface samples: their count is not a length), then
+    // the lengths scaled to both clouds.
+    const GaussianCloud* const* splat_source = std::get_if<const GaussianCloud*>(&source_data);
+    PointCloud source;
+    if (const auto* const* mesh = std::get_if<const TriangleMesh*>(&source_data))
+        source = asked.source.mesh_surface_samples ? filters::sampleMeshSurface(**mesh, asked.source.mesh_surface_samples)
+                                                   : filters::meshVertices(**mesh);
+    else if (!splat_source)
+        source = *std::get<const PointCloud*>(source_data);
+    const PipelineParams params =
+        resolveScale(asked, splat_source ? (*splat_source)->means : source.positions, target_cloud.positions, result.scale,
+                     splat_source != nullptr);
+    result.parameters_used = params;
     if (!stages.begin("filter")) return cancelled(result);
 
-    // Source points and filters.
-    PointCloud source;
+    // Source filters.
     const auto& sf = params.source;
-    if (const auto* const* splat_source = std::get_if<const GaussianCloud*>(&source_data)) {
+    if (splat_source) {
         result.source_points = (*splat_source)->size();
         source = sourcePointsAfterFilters(**splat_source, sf, &result.tau_used, &result.source_outside_crop);
     } else {
-        if (const auto* const* mesh = std::get_if<const TriangleMesh*>(&source_data))
-            source = sf.mesh_surface_samples ? filters::sampleMeshSurface(**mesh, sf.mesh_surface_samples) : filters::meshVertices(**mesh);
-        else
-            source = *std::get<const PointCloud*>(source_data);
         result.source_points = source.size();
         if (sf.enabled) {
             filters::Indices keep = filters::sphereCrop(source.positions, {}, sf.crop_centre_m.cast<float>(), static_cast<float>(sf.crop_radius_m));
@@ -328,7 +447,13 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
 }  // namespace
 
 nlohmann::json toJson(const PipelineParams& p) {
-    return {{"source_filters",
+    return {{"scale",
+             {{"automatic", p.scale.automatic},
+              {"pinned", p.scale.pinned},
+              {"preset_voxel_m", p.scale.preset_voxel_m},
+              {"reference_thickness_m", p.scale.reference_thickness_m},
+              {"min_voxel_spacings", p.scale.min_voxel_spacings}}},
+            {"source_filters",
              {{"enabled", p.source.enabled},
               {"crop_radius_m", p.source.crop_radius_m},
               {"crop_centre_m", {p.source.crop_centre_m.x(), p.source.crop_centre_m.y(), p.source.crop_centre_m.z()}},
@@ -349,6 +474,7 @@ nlohmann::json toJson(const PipelineParams& p) {
               {"normal_radius_m", p.features.normal_radius_m},
               {"fpfh_radius_m", p.features.fpfh_radius_m},
               {"mutual", p.features.match.mutual},
+              {"min_mutual_matches", p.features.match.min_mutual_matches},
               {"ratio", p.features.match.ratio},
               {"tuple_test", p.features.match.tuple_test},
               {"max_correspondences", p.features.match.max_correspondences}}},
@@ -377,13 +503,50 @@ nlohmann::json toJson(const PipelineParams& p) {
               {"downsample_voxel_m", p.fine_voxel_m}}},
             {"fitness_distance_m", p.fitness_distance_m},
             {"min_fitness", p.min_fitness},
+            {"retry", {{"enabled", p.retry.enabled}, {"max_attempts", p.retry.max_attempts}}},
             {"constraint",
              {{"normal_neighbours", p.constraint.normal_neighbours},
               {"min_held_share", p.constraint.min_held_share},
               {"min_kept_ratio", p.constraint.min_kept_ratio}}}};
 }
 
-nlohmann::json toJson(const RegistrationResult& r, const PipelineParams& params) {
+const PipelineParams& parametersUsed(const RegistrationResult& result, const PipelineParams& asked) {
+    return result.parameters_used ? *result.parameters_used : asked;
+}
+
+nlohmann::json toJson(const ScaleChoice& choice) {
+    const auto cloud = [](const CloudScale& c) {
+        return nlohmann::json{{"points", c.points}, {"spacing_m", c.spacing_m}, {"noise_m", c.noise_m},
+                              {"extents_m", {c.extents_m.x(), c.extents_m.y(), c.extents_m.z()}}};
+    };
+    nlohmann::json j = {{"mode", choice.mode}, {"voxel_factor", choice.voxel_factor}, {"factor", choice.factor}, {"voxel_m", choice.voxel_m},
+                        {"explanation", choice.explanation}};
+    if (choice.measured) {
+        j["source"] = cloud(choice.source);
+        j["target"] = cloud(choice.target);
+        j["bound_by"] = choice.bound_by;
+        j["noise_fitness_distance_m"] = choice.noise_fitness_distance_m;
+    }
+    return j;
+}
+
+namespace {
+
+// Retries' attempts (empty without retries); "chosen" marks the one the result is.
+nlohmann::json attemptsJson(const RegistrationResult& r) {
+    nlohmann::json out = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.attempts.size(); ++i) {
+        const auto& a = r.attempts[i];
+        out.push_back({{"change", a.change}, {"status", a.status}, {"fitness", a.fitness}, {"voxel_m", a.voxel_m},
+                       {"seconds", a.seconds}, {"reason", a.reason}, {"chosen", static_cast<int>(i) == r.chosen_attempt}});
+    }
+    return out;
+}
+
+}  // namespace
+
+nlohmann::json toJson(const RegistrationResult& r, const PipelineParams& asked) {
+    const PipelineParams& params = parametersUsed(r, asked);
     nlohmann::json timings = nlohmann::json::object();
     for (const auto& t : r.timings) timings[t.stage] = t.seconds;
     timings["total"] = r.total_seconds;
@@ -424,6 +587,8 @@ nlohmann::json toJson(const RegistrationResult& r, const PipelineParams& params)
             {"timings_s", timings},
             {"fine_timings_s", {{"preparation", r.fine_preparation_seconds}, {"iterations", r.fine_iteration_seconds}}},
             {"parameters", toJson(params)},
+            {"scale", toJson(r.scale)},
+            {"attempts", attemptsJson(r)},
             {"fine_history", history}};
 }
 

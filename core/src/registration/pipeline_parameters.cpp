@@ -76,6 +76,8 @@ const std::vector<Binding>& bindings() {
         number("features.normal_radius_m", "Radius of the normal estimation (paper: 0.4 m)", "m", MRC_FIELD(features.normal_radius_m), 1e-3, 100),
         number("features.fpfh_radius_m", "Radius of the FPFH descriptors (paper: 0.8 m)", "m", MRC_FIELD(features.fpfh_radius_m), 1e-3, 100),
         number("features.mutual", "Keep only matches that are each other's nearest in feature space", "", MRC_FIELD(features.match.mutual), 0, 1),
+        number("features.min_mutual_matches", "When mutual matching keeps fewer than this, every forward match is kept (sparse clouds)", "",
+               MRC_FIELD(features.match.min_mutual_matches), 0, 1e7),
         number("features.ratio", "Lowe's ratio test threshold (1 = off; off by default: rooms are repetitive)", "",
                MRC_FIELD(features.match.ratio), 1e-3, 1),
         number("features.max_correspondences", "Keep at most this many correspondences, the best by descriptor distance", "",
@@ -106,6 +108,8 @@ const std::vector<Binding>& bindings() {
         number("fine_voxel_m", "Both clouds are downsampled to this for the fine stage", "m", MRC_FIELD(fine_voxel_m), 1e-3, 100),
         number("fitness_distance_m", "A source point within this of the scan counts as an inlier of the result", "m",
                MRC_FIELD(fitness_distance_m), 1e-4, 100),
+        number("constraint.shift_search_m", "Verdict: how far the check for a better place shifts the result, each way", "m",
+               MRC_FIELD(constraint.shift_search_m), 1e-4, 1e4),
         number("min_fitness", "Below this share of inliers the result is invalid", "", MRC_FIELD(min_fitness), 0, 1),
     };
     return all;

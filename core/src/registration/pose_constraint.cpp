@@ -157,6 +157,7 @@ PoseConstraint checkPoseConstraint(const PointCloud& source, const PointCloud& t
     const ann::KdTree3 target_tree(target.positions);
     const Eigen::Matrix3d rotation = source_to_target.rotation().toRotationMatrix();
     const float limit2 = static_cast<float>(inlier_distance_m * inlier_distance_m);
+    const float reach2 = static_cast<float>(limit2 * params.plane_reach * params.plane_reach);
     const int k = params.normal_neighbours;
     const Sums sums = tbb::parallel_deterministic_reduce(
         tbb::blocked_range<std::size_t>(0, (n + stride - 1) / stride, 256), Sums{},
@@ -173,7 +174,13 @@ PoseConstraint checkPoseConstraint(const PointCloud& source, const PointCloud& t
                 ++s.with_normal;
                 const Eigen::Vector3f q = source_to_target.apply(source.position(i).cast<double>()).cast<float>();
                 target_tree.knn(q.data(), 1, nn, d2);
-                if (!nn.empty() && d2[0] <= limit2) {
+                // On the target: its nearest point within the inlier distance, or, within a few of
+                // them, the point's own plane through it (a sparse scan, such as a LiDAR's rings
+                // metres apart on a far floor, has surface between its points).
+                const bool on = !nn.empty() && (d2[0] <= limit2 ||
+                                                (d2[0] <= reach2 && std::abs(normal.dot(q.cast<double>() - target.position(std::size_t(nn[0])).cast<double>())) <=
+                                                                        inlier_distance_m));
+                if (on) {
                     s.in += outer;
                     ++s.inliers;
                 }

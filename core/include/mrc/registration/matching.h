@@ -8,6 +8,11 @@ namespace mrc::registration {
 
 struct MatchParams {
     bool mutual = true;                  // keep i <-> j only when each is the other's nearest
+    // ... unless that leaves fewer than this: then every forward match is kept. Sparse clouds
+    // (PCL's office keypoints, 0.3 m apart, no point with a twin) rarely match both ways: mutual
+    // matching left 45 of their 1 239 matches and a wrong pose, all of them the right one. Dense
+    // scans keep hundreds (the synthetic room: 493), where the fallback never applies.
+    std::size_t min_mutual_matches = 100;
     // Lowe's test: nearest / second-nearest descriptor distance below this (1 = off). Off by
     // default, against the suggested 0.8: rooms are repetitive (walls, floor, ceiling),
     // and on the 1.5 M / 1.0 M synthetic room 0.8 left 15 correspondences and an invalid result,
@@ -25,6 +30,7 @@ struct MatchParams {
 
 struct MatchStats {
     std::size_t candidates = 0, after_ratio = 0, after_mutual = 0, after_tuple = 0, kept = 0;
+    bool mutual_fallback = false;  // mutual matching left too few, and the forward matches were kept
 };
 
 Correspondences matchFeatures(const PointCloud& source, const std::vector<Fpfh>& source_features,

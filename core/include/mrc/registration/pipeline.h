@@ -4,6 +4,7 @@
 #pragma once
 
 #include "mrc/model/scene.h"
+#include "mrc/registration/auto_scale.h"
 #include "mrc/registration/coarse.h"
 #include "mrc/registration/fine.h"
 #include "mrc/registration/matching.h"
@@ -26,6 +27,9 @@ const char* toString(CoarseMethod method);
 CoarseMethod coarseMethodFromString(const std::string& name);  // "tls", "turbo", "ransac", "fgr", "none"
 
 struct PipelineParams {
+    // Whether the lengths below are scaled to the data (see auto_scale.h). They are the paper's,
+    // for a room; auto multiplies them all by one power of two.
+    ScaleParams scale;
     struct SourceFilters {
         bool enabled = true;
         double crop_radius_m = 10.0;                      // about the crop centre (paper: 10 m about the model's origin)
@@ -67,11 +71,19 @@ struct PipelineParams {
     double min_fitness = 0.3;                             // below this share the result is invalid
     // Whether the inliers hold the pose in every direction (a slide along walls reads doubtful).
     PoseConstraintParams constraint;
+    // When a run is invalid (not cancelled), try again: at twice and at half the scale, then with
+    // RANSAC as the coarse stage, keeping the best valid attempt. Every attempt is recorded.
+    // Off by default on the CLI (`--retry`), on in the studio.
+    struct Retry {
+        bool enabled = false;
+        int max_attempts = 4;  // the first run included
+    } retry;
 };
 
-// Named presets: "paper-realworld" (the defaults), "paper-replica" (simulated scans: no target
-// density filter, tighter noise bound), "fast" (coarser voxels, fewer correspondences), "robust"
-// (larger noise bound and correspondence budget).
+// Named presets: "auto" (the default: the paper's real-world values, scaled to the data),
+// "paper-realworld" (the same values, never scaled), "paper-replica" (simulated scans: no target
+// density filter, tighter noise bound; not scaled), "fast" (coarser voxels, fewer correspondences),
+// "robust" (larger noise bound and correspondence budget); fast and robust scale as auto does.
 PipelineParams preset(const std::string& name);
 std::vector<std::string> presetNames();
 
@@ -101,9 +113,24 @@ struct RegistrationResult {
     std::vector<StageTiming> timings;
     double total_seconds = 0.0;
     float tau_used = 0.0f;
+    // The scale chosen and the parameters the run used (the given ones with auto's lengths); set
+    // by registerAssets. Documents write these, not the ones asked for.
+    ScaleChoice scale;
+    std::optional<PipelineParams> parameters_used;
+    // With retries: every attempt in order (the first run first), and which one is the result.
+    struct Attempt {
+        std::string change;       // "as asked", "twice the scale (voxel 0.2 m)", "RANSAC", ...
+        std::string status;       // verdictStatus
+        double fitness = 0.0;
+        double voxel_m = 0.0;
+        double seconds = 0.0;
+        std::string reason;       // the first reason, for an attempt that failed
+    };
+    std::vector<Attempt> attempts;
+    int chosen_attempt = 0;
 };
 
-// Stage names reported to progress: "filter", "downsample", "features", "match", "coarse", "fine",
+// Stage names reported to progress: "scale", "filter", "downsample", "features", "match", "coarse", "fine",
 // "verdict".
 // Return false to cancel: the result is returned invalid with the reason "cancelled".
 using PipelineProgress = std::function<bool(const std::string& stage, double fraction)>;
@@ -129,8 +156,13 @@ PointCloud sourcePointsAfterFilters(const GaussianCloud& splats, const PipelineP
                                     float* tau_used = nullptr, std::size_t* outside_crop = nullptr);
 PointCloud targetPointsAfterFilters(const PointCloud& scan, const PipelineParams::TargetFilters& filters);
 
+// The parameters a run used: its parameters_used, or `asked` for a result made some other way.
+const PipelineParams& parametersUsed(const RegistrationResult& result, const PipelineParams& asked);
+
 nlohmann::json toJson(const PipelineParams& params);
-// The result document (schema "mrcompare.registration/1", see docs/registration-result.md).
-nlohmann::json toJson(const RegistrationResult& result, const PipelineParams& params);
+nlohmann::json toJson(const ScaleChoice& choice);
+// The result document (schema "mrcompare.registration/1", see docs/registration-result.md), with
+// the parameters the run used (parametersUsed).
+nlohmann::json toJson(const RegistrationResult& result, const PipelineParams& asked);
 
 }  // namespace mrc::registration

@@ -51,7 +51,11 @@ struct PoseConstraintParams {
     double min_kept_ratio = 0.2;
     // The shift search: how far along each direction (m), on how many source points, and how much
     // larger a share of the source on the target a shift must give to make the result doubtful.
-    double shift_search_m = 1.0;
+    double shift_search_m = 1.0;  // the paper's scale; auto scales it with the other lengths
+    // A source point whose nearest target point is farther than the inlier distance, but within
+    // this many of them, is on the target when its own plane passes within the inlier distance of
+    // that point (sparse scans; see checkPoseConstraint).
+    double plane_reach = 4.0;
     std::size_t shift_samples = 2000;
     double min_shift_gain = 0.1;
 };

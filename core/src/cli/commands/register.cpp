@@ -24,16 +24,16 @@ namespace {
 void addRegisterCommand(CLI::App& app, Context& context) {
     auto* command = app.add_subcommand("register", "Register a reconstruction (source) to a scan (target)");
     struct Arguments {
-        std::string source, target, preset = "paper-realworld", coarse, fine, tau, density, initial, out, aligned, anchor, up = "+y";
+        std::string source, target, preset = "auto", coarse, fine, tau, density, initial, out, aligned, anchor, up = "+y";
         bool unity = false, matrix = false;
         long long mesh_samples = -1;
         std::vector<std::string> source_options, target_options;
         double radius = -1, voxel = -1, noise_bound = -1, normal_radius = -1, fpfh_radius = -1, ratio = -1, fine_voxel = -1,
                max_correspondence = -1, fitness_distance = -1;
-        bool no_mutual = false;
+        bool no_mutual = false, retry = false;
     };
     auto a = std::make_shared<Arguments>();
-    // The defaults --help shows are the default preset's (the paper's real-world settings).
+    // The defaults --help shows are the paper's real-world settings, which auto scales to the data.
     const registration::PipelineParams paper = registration::preset("paper-realworld");
     const auto metres = [](double m) {
         std::ostringstream text;
@@ -42,15 +42,16 @@ void addRegisterCommand(CLI::App& app, Context& context) {
     };
     command->add_option("source", a->source, "Reconstruction: 3DGS, mesh or point cloud")->required();
     command->add_option("target", a->target, "Scan of the room (point cloud)")->required();
-    command->add_option("--preset", a->preset, "paper-realworld, paper-replica, fast or robust")->capture_default_str();
+    command->add_option("--preset", a->preset, "auto (the paper's values scaled to the data), paper-realworld (the paper's as they are), paper-replica, fast or robust")->capture_default_str();
     command->add_option("--coarse", a->coarse, "Coarse estimator: tls, turbo, ransac, fgr or none (default: tls)");
     command->add_option("--fine", a->fine, "Fine estimator: vgicp, gicp, icp, icp-plane or none");
     command->add_option("--tau", a->tau, "Anisotropy threshold: auto (median ρ) or a value in [1e-7, 1] (default: auto)");
-    command->add_option("--radius", a->radius, "Source crop radius about the model origin, m (default " + metres(paper.source.crop_radius_m) + ")");
+    command->add_option("--radius", a->radius, "Source crop radius about the model origin, m (default " + metres(paper.source.crop_radius_m) + ", more for large scenes)");
     command->add_option("--density", a->density,
                         "Density filter S,N (cell m, min points) or off (default " + std::to_string(paper.source.density_cell_m).substr(0, 3) + "," +
                             std::to_string(paper.source.density_min_points) + ")");
-    command->add_option("--voxel", a->voxel, "Feature voxel size, m (default " + metres(paper.features.voxel_m) + ")");
+    command->add_option("--voxel", a->voxel, "Feature voxel size, m (default: auto, from the clouds' spacing and size; the paper's " + metres(paper.features.voxel_m) +
+                            " for a room). Alone, it scales every other length with it");
     command->add_option("--noise-bound", a->noise_bound, "TLS-clique noise bound β, m");
     command->add_option("--normal-radius", a->normal_radius, "Normal estimation radius, m");
     command->add_option("--fpfh-radius", a->fpfh_radius, "FPFH radius, m");
@@ -61,6 +62,9 @@ void addRegisterCommand(CLI::App& app, Context& context) {
                         "A source point within this of the target counts for fitness and the verdict, m (default 0.05)");
     command->add_option("--ratio", a->ratio, "Feature ratio test threshold in (0, 1]; 1 turns it off");
     command->add_flag("--no-mutual", a->no_mutual, "Keep matches that are not mutual nearest neighbours");
+    command->add_flag("--retry", a->retry,
+                      "When the result is invalid, try again at twice and half the scale and with RANSAC, keeping the best valid "
+                      "attempt (all are recorded in the result)");
     command->add_option("--initial", a->initial, "Initial source-to-target transform (JSON or 4x4 text), for --coarse none");
     command->add_option("--source-option", a->source_options, "Read option for the source, name=value: up=+z, units=mm (repeatable)");
     command->add_option("--target-option", a->target_options, "Read option for the target, name=value: up=+z, units=mm (repeatable)");
@@ -96,9 +100,12 @@ void addRegisterCommand(CLI::App& app, Context& context) {
                         throw ParameterError("--tau must be in [1e-7, 1]");
                 }
             }
+            // A length the user gives is theirs: auto scales the others around it.
+            const auto pin = [&params](const char* name) { params.scale.pinned.emplace_back(name); };
             if (a->radius >= 0) {
                 if (!(a->radius > 0)) throw ParameterError("--radius must be positive");
                 params.source.crop_radius_m = a->radius;
+                pin("source.crop_radius_m");
             }
             if (!a->density.empty()) {
                 if (a->density == "off") {
@@ -115,29 +122,36 @@ void addRegisterCommand(CLI::App& app, Context& context) {
                     }
                     if (!(params.source.density_cell_m > 0) || params.source.density_min_points < 1)
                         throw ParameterError("--density needs a positive cell size and at least 1 point");
+                    pin("source.density_cell_m");
+                    pin("target.density_cell_m");
                 }
             }
             if (a->voxel >= 0) {
                 if (!(a->voxel > 0)) throw ParameterError("--voxel must be positive");
                 params.features.voxel_m = a->voxel;
+                pin("features.voxel_m");
             }
-            for (auto [value, target, name] : {std::tuple{a->normal_radius, &params.features.normal_radius_m, "--normal-radius"},
-                                               std::tuple{a->fpfh_radius, &params.features.fpfh_radius_m, "--fpfh-radius"},
-                                               std::tuple{a->fine_voxel, &params.fine_voxel_m, "--fine-voxel"},
-                                               std::tuple{a->max_correspondence, &params.fine.max_correspondence_m, "--max-correspondence"},
-                                               std::tuple{a->fitness_distance, &params.fitness_distance_m, "--fitness-distance"}}) {
+            for (auto [value, target, flag, name] :
+                 {std::tuple{a->normal_radius, &params.features.normal_radius_m, "--normal-radius", "features.normal_radius_m"},
+                  std::tuple{a->fpfh_radius, &params.features.fpfh_radius_m, "--fpfh-radius", "features.fpfh_radius_m"},
+                  std::tuple{a->fine_voxel, &params.fine_voxel_m, "--fine-voxel", "fine_voxel_m"},
+                  std::tuple{a->max_correspondence, &params.fine.max_correspondence_m, "--max-correspondence", "fine.max_correspondence_m"},
+                  std::tuple{a->fitness_distance, &params.fitness_distance_m, "--fitness-distance", "fitness_distance_m"}}) {
                 if (value < 0) continue;
-                if (!(value > 0)) throw ParameterError(std::string(name) + " must be positive");
+                if (!(value > 0)) throw ParameterError(std::string(flag) + " must be positive");
                 *target = value;
+                pin(name);
             }
             if (a->ratio >= 0) {
                 if (!(a->ratio > 0 && a->ratio <= 1)) throw ParameterError("--ratio must be in (0, 1]");
                 params.features.match.ratio = static_cast<float>(a->ratio);
             }
             if (a->no_mutual) params.features.match.mutual = false;
+            params.retry.enabled = a->retry;
             if (a->noise_bound >= 0) {
                 if (!(a->noise_bound > 0)) throw ParameterError("--noise-bound must be positive");
                 params.tls.noise_bound_m = a->noise_bound;
+                pin("tls.noise_bound_m");
             }
             if (a->mesh_samples >= 0) params.source.mesh_surface_samples = static_cast<std::size_t>(a->mesh_samples);
             else if (a->mesh_samples != -1) throw ParameterError("--mesh-samples must be 0 or more");
@@ -184,11 +198,12 @@ void addRegisterCommand(CLI::App& app, Context& context) {
             if (context.json) {
                 context.out << document.dump(2) << "\n";
             } else {
+                const registration::PipelineParams& used = registration::parametersUsed(result, params);
                 const auto q = result.transform.quaternionWxyz();
                 const Eigen::Vector3d& t = result.transform.translation();
                 context.out << std::fixed << std::setprecision(4) << verdictWord(result.validity)
                             << " registration of " << a->source << " to " << a->target << "\n"
-                            << "  fitness " << result.fitness * 100 << " % within " << params.fitness_distance_m * 1000
+                            << "  fitness " << result.fitness * 100 << " % within " << used.fitness_distance_m * 1000
                             << " mm, inlier RMSE " << result.inlier_rmse_m * 1000 << " mm\n"
                             << "  rotation (w x y z) " << q[0] << " " << q[1] << " " << q[2] << " " << q[3]
                             << ", translation " << t.x() << " " << t.y() << " " << t.z() << " m\n"
@@ -197,14 +212,28 @@ void addRegisterCommand(CLI::App& app, Context& context) {
                 if (std::holds_alternative<GaussianCloud>(source.data)) context.out << ", τ " << std::setprecision(6) << result.tau_used;
                 else context.out << ", τ n/a (not splats)";
                 context.out << std::setprecision(3) << "\n";
+                context.out << "  scale: " << result.scale.explanation << "\n"
+                            << std::defaultfloat << "  lengths: normals " << used.features.normal_radius_m << " m, FPFH "
+                            << used.features.fpfh_radius_m << " m, noise bound " << used.tls.noise_bound_m << " m, fine voxel "
+                            << used.fine_voxel_m << " m, VGICP voxel " << used.fine.voxel_resolution_m << " m, fine pairs within "
+                            << used.fine.max_correspondence_m << " m, density cells " << used.source.density_cell_m << " / "
+                            << used.target.density_cell_m << " m, fitness within " << used.fitness_distance_m << " m\n"
+                            << std::fixed;
                 if (result.source_outside_crop > 0)
                     context.out << "  crop: " << result.source_outside_crop << " of " << result.source_points << " source points ("
                                 << std::setprecision(1) << 100.0 * static_cast<double>(result.source_outside_crop) / static_cast<double>(std::max<std::size_t>(1, result.source_points))
-                                << " %) lie beyond " << params.source.crop_radius_m << " m of the crop centre and were left out (--radius widens it)\n"
+                                << " %) lie beyond " << used.source.crop_radius_m << " m of the crop centre and were left out (--radius widens it)\n"
                                 << std::setprecision(3);
                 context.out << "  time";
                 for (const auto& s : result.timings) context.out << " " << s.stage << " " << s.seconds << " s,";
                 context.out << " total " << result.total_seconds << " s\n";
+                for (std::size_t i = 0; i < result.attempts.size(); ++i) {
+                    const auto& attempt = result.attempts[i];
+                    context.out << "  attempt " << i + 1 << " (" << attempt.change << "): " << attempt.status << ", fitness "
+                                << std::setprecision(1) << attempt.fitness * 100 << " %"
+                                << (static_cast<int>(i) == result.chosen_attempt ? " ← the result" : "")
+                                << (attempt.reason.empty() ? "" : "; " + attempt.reason) << "\n" << std::setprecision(3);
+                }
                 for (const auto& reason : result.validity.reasons) context.out << "  note: " << reason << "\n";
             }
             return result.validity.valid ? 0 : 1;
