@@ -407,7 +407,11 @@ registration::PipelineParams RegistrationPanel::currentParams() const {
     p.coarse = registration::coarseMethodFromString(coarse_->currentData().toString().toStdString());
     const QString fine = fine_->currentData().toString();
     p.fine_enabled = fine != "none";
-    if (p.fine_enabled) p.fine.method = registration::fineMethodFromString(fine.toStdString());
+    if (p.fine_enabled) {
+        const registration::FineMethod chosen = registration::fineMethodFromString(fine.toStdString());
+        if (chosen != p.fine.method) p.scale.pinned.emplace_back("fine.method");  // changed from the preset's: the user's
+        p.fine.method = chosen;
+    }
     const int source = source_->currentData().isValid() ? source_->currentData().toInt() : -1;
     if (use_filters_->isChecked() && assets_ && source >= 0 && (*assets_)[static_cast<std::size_t>(source)].filters) {
         // Exactly what the Filters panel shows: a filter it has off is off here too.

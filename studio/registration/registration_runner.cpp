@@ -11,6 +11,8 @@
 namespace mrc::studio {
 
 QString RegistrationRun::methodText() const {
+    // What ran (a retry may change the coarse stage, auto the fine one for sparse points), once it has.
+    const registration::PipelineParams& params = registration::parametersUsed(result, this->params);
     const char* coarse = "none";
     switch (params.coarse) {
         case registration::CoarseMethod::TlsClique: coarse = "TLS-clique"; break;

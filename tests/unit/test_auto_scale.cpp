@@ -213,11 +213,9 @@ TEST(AutoScale, RetriesRecordEveryAttemptAndKeepTheBestValid) {
     EXPECT_NE(unrelated.validity.reasons.back().find("4 attempts, none valid"), std::string::npos) << unrelated.validity.reasons.back();
 }
 
-// The shared real pairs with no flags. small_gicp's indoor pair meets the 5 cm / 2°. PCL's
-// office keypoints (0.3 m apart, no point with a twin) read valid but land 3.2° / 12 cm off: the
-// fine stage, VGICP on keypoints, does not refine them (the tuned settings of
-// tests/common/shared_pair_settings.h, point-to-point ICP, reach 1° / 7 cm); the bound below is
-// what auto reaches today, not the goal.
+// The shared real pairs with no flags, within the 5 cm / 2°: small_gicp's indoor pair, and
+// PCL's office keypoints (0.3 m apart, no point with a twin), for which auto grows the radii and
+// runs GICP (VGICP ended 3.6° / 12 cm off).
 TEST(AutoScale, SharedRealPairsRegisterWithoutFlags) {
     MRC_REQUIRE_SHARED_DATA("registration/pcl-office1_keypoints.pcd");
     struct Pair {
@@ -225,7 +223,7 @@ TEST(AutoScale, SharedRealPairsRegisterWithoutFlags) {
         double max_rotation_deg, max_translation_m;
     };
     for (const Pair& pair : {Pair{"registration/pcl-office1_keypoints.pcd", "registration/pcl-office2_keypoints.pcd",
-                                  "registration/pcl-office1_to_office2.txt", 5.0, 0.2},
+                                  "registration/pcl-office1_to_office2.txt", 2.0, 0.05},
                              Pair{"registration/smallgicp-source.ply", "registration/smallgicp-target.ply",
                                   "registration/smallgicp-T_target_source.txt", 2.0, 0.05}}) {
         const auto source = io::load(test::sharedData(pair.source));
@@ -237,4 +235,25 @@ TEST(AutoScale, SharedRealPairsRegisterWithoutFlags) {
         EXPECT_LT(r.transform.rotationErrorDegrees(truth), pair.max_rotation_deg);
         EXPECT_LT(r.transform.translationErrorMetres(truth), pair.max_translation_m);
     }
+}
+
+// The sample room with the default preset, and an unrelated pair under auto (which scales to the
+// LiDAR-like outdoor scan's size): right, and still invalid.
+TEST(AutoScale, TheSampleRoomRegistersAndUnrelatedCloudsStayInvalid) {
+    const auto scene = sample::generateSampleScene({});
+    const RegistrationResult room = registerAssets(scene.reconstruction, scene.scan, PipelineParams{});
+    EXPECT_TRUE(room.validity.valid) << describe(room, scene.reconstruction_to_scan);
+    EXPECT_LT(room.transform.rotationErrorDegrees(scene.reconstruction_to_scan), 0.2);
+    EXPECT_LT(room.transform.translationErrorMetres(scene.reconstruction_to_scan), 0.005);
+    EXPECT_EQ(room.scale.mode, "auto");
+    MRC_REQUIRE_SHARED_DATA("registration/smallgicp-target.ply");
+    const auto other = io::load(test::sharedData("registration/smallgicp-target.ply"));
+    PipelineParams retrying;
+    retrying.retry.enabled = true;
+    for (const PipelineParams& params : {PipelineParams{}, retrying}) {
+        const RegistrationResult unrelated = registerAssets(scene.reconstruction, std::get<PointCloud>(other.data), params);
+        EXPECT_FALSE(unrelated.validity.valid) << unrelated.scale.explanation;
+    }
+    const sim::ScanPair lidar = sim::lidarPair(sim::proceduralScene("hall", 2), 4.0, 5);
+    EXPECT_FALSE(registerAssets(scene.reconstruction, lidar.target, retrying).validity.valid);
 }

@@ -137,3 +137,41 @@ TEST(ControlledBench, EachSceneAndSeedDrawsItsOwnSfmFrame) {
     EXPECT_LT(closet.true_transform.rotationErrorDegrees(closet_again.true_transform), 1e-9);
     EXPECT_DOUBLE_EQ(closet.true_scale, closet_again.true_scale);
 }
+
+// A real room mesh of the user's (the habitat test room, z up in its file) run with the same
+// protocol: scanned along a walk, reconstructed, registered, judged; the cell names its file and
+// re-runs alone from its JSON.
+TEST(ControlledBench, ARoomMeshOfTheUsersIsABenchmarkScene) {
+    MRC_REQUIRE_SHARED_DATA("meshes/habitat-simple_room.glb");
+    auto p = smallBench();
+    p.scenes.clear();
+    p.scene_files = {test::sharedData("meshes/habitat-simple_room.glb")};
+    p.methods = {"tls+vgicp"};
+    p.filters = {true};
+    p.tau_sweep = false;
+    const eval::ControlledBenchReport report = eval::runControlledBench(p);
+    ASSERT_EQ(report.table_runs.size(), 1u);
+    const eval::ControlledResult& r = report.table_runs[0];
+    EXPECT_EQ(r.input.scene, "habitat-simple_room");
+    EXPECT_GT(r.scan_points, 10000u) << "the walk scanned the room";
+    // This room's reconstruction barely holds the pose along one axis (1.5-1.8 % of its splats face
+    // it), so the pipeline calls it doubtful, and the camera-pose errors of the 8 draws measured
+    // were 1.7-16 cm: the protocol ran and judged; a success is up to the room.
+    EXPECT_LT(r.translation_error_m, 0.25);
+    EXPECT_LT(r.rotation_error_deg, 5.0);
+    const nlohmann::json cell = eval::toJson(r);
+    const std::string absolute = std::filesystem::absolute(p.scene_files[0]).lexically_normal().string();
+    EXPECT_EQ(cell["scene_file"], absolute);
+    const eval::ControlledCase again = eval::controlledCaseFromJson(cell);
+    EXPECT_EQ(again.scene_file, absolute);
+    // Not a mesh, or not there: said, with the file's name.
+    p.scene_files = {test::sharedData("registration/pcl-bun0.pcd")};
+    try {
+        eval::runControlledBench(p);
+        ADD_FAILURE() << "a point cloud is no scene";
+    } catch (const ParameterError& e) {
+        EXPECT_NE(std::string(e.what()).find("pcl-bun0.pcd"), std::string::npos) << e.what();
+    }
+    p.scene_files = {"no-such-room.glb"};
+    EXPECT_THROW(eval::runControlledBench(p), ParameterError);
+}

@@ -1,6 +1,7 @@
 #include "mrc/eval/controlled.h"
 
 #include "mrc/eval/trajectory.h"
+#include "mrc/io/world_import.h"
 #include "mrc/model/apply_transform.h"
 #include "mrc/registration/pipeline.h"
 #include "mrc/sim/depth_scanner.h"
@@ -29,16 +30,33 @@ std::uint64_t runSeed(const std::string& scene, std::uint64_t seed) {
     return h;
 }
 
+TriangleMesh sceneFromFile(const std::string& path) {
+    io::LoadResult loaded = io::loadIntoWorld(path);
+    TriangleMesh* mesh = std::get_if<TriangleMesh>(&loaded.data);
+    if (!mesh)
+        throw ParameterError(path + ": a benchmark scene must be a mesh (its surface is scanned), not " +
+                             (std::holds_alternative<PointCloud>(loaded.data) ? "a point cloud" : "splats"));
+    if (mesh->faces.empty()) throw ParameterError(path + ": the mesh has no triangles to scan");
+    return std::move(*mesh);
+}
+
 }  // namespace
 
 PreparedControlledScene prepareControlledScene(const ControlledSceneParams& params) {
     const auto start = std::chrono::steady_clock::now();
     PreparedControlledScene prepared;
     prepared.params = params;
-    const TriangleMesh scene = sim::proceduralScene(params.scene, params.seed);
+    const TriangleMesh scene = params.scene_file.empty() ? sim::proceduralScene(params.scene, params.seed) : sceneFromFile(params.scene_file);
     Eigen::AlignedBox3d bounds;
     for (std::size_t i = 0; i < scene.vertexCount(); ++i) bounds.extend(scene.vertex(i).cast<double>());
-    prepared.true_poses = sim::roomWalk(bounds, 1.6, params.walk_seconds, sim::DepthScannerParams{}.scan_interval_s);
+    // A user's room can be much larger than the procedural ones (the habitat room: 10.5 x 10.8 m,
+    // of which a 6 s walk saw too little to reconstruct): their walk goes once round its ellipse.
+    double walk_seconds = params.walk_seconds;
+    if (!params.scene_file.empty()) {
+        const double a = 0.3 * bounds.sizes().x(), b = 0.3 * bounds.sizes().z();  // roomWalk's ellipse, at 0.5 m/s
+        walk_seconds = std::max(walk_seconds, M_PI * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b))) / 0.5);
+    }
+    prepared.true_poses = sim::roomWalk(bounds, 1.6, walk_seconds, sim::DepthScannerParams{}.scan_interval_s);
     sim::DepthScannerParams scanner_params;
     scanner_params.seed = runSeed(params.scene, params.seed);
     prepared.scan = sim::DepthScanner(scene).scan(prepared.true_poses, scanner_params);
@@ -119,6 +137,7 @@ ControlledResult runControlledCase(const ControlledCase& c) { return runControll
 
 nlohmann::json toJson(const ControlledResult& r) {
     return {{"scene", r.input.scene},
+            {"scene_file", r.input.scene_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.input.scene_file)},
             {"seed", r.input.seed},
             {"profile", sim::toString(r.input.profile)},
             {"splats", r.input.splats},
@@ -143,6 +162,7 @@ ControlledCase controlledCaseFromJson(const nlohmann::json& j) {
     try {
         ControlledCase c;
         c.scene = j.at("scene").get<std::string>();
+        if (j.contains("scene_file") && !j.at("scene_file").is_null()) c.scene_file = j.at("scene_file").get<std::string>();
         c.seed = j.at("seed").get<std::uint64_t>();
         c.profile = sim::splatProfileFromString(j.at("profile").get<std::string>());
         c.splats = j.at("splats").get<std::size_t>();

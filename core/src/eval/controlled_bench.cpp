@@ -87,7 +87,7 @@ ControlledBenchReport runControlledBench(const ControlledBenchParams& params, co
     const auto start = std::chrono::steady_clock::now();
     ControlledBenchReport report;
     report.params = params;
-    if (report.params.scenes.empty()) report.params.scenes = sim::sceneNames();
+    if (report.params.scenes.empty() && report.params.scene_files.empty()) report.params.scenes = sim::sceneNames();
     if (report.params.methods.empty()) report.params.methods = controlledMethods();
     const std::vector<std::string> known_scenes = sim::sceneNames();
     for (const std::string& s : report.params.scenes)
@@ -111,11 +111,20 @@ ControlledBenchReport runControlledBench(const ControlledBenchParams& params, co
         return progress(line);
     };
 
-    for (const std::string& scene : p.scenes)
+    // (label, file) per scene: the procedural rooms, then the user's meshes named by their stems.
+    std::vector<std::pair<std::string, std::string>> scenes;
+    for (const std::string& name : p.scenes) scenes.emplace_back(name, std::string());
+    for (const std::string& file : p.scene_files) {
+        if (!std::filesystem::is_regular_file(file)) throw ParameterError("scene file '" + file + "' does not exist");
+        // Absolute, so that a cell's JSON re-runs (--rerun) from any folder.
+        scenes.emplace_back(std::filesystem::path(file).stem().string(), std::filesystem::absolute(file).lexically_normal().string());
+    }
+    for (const auto& [scene, scene_file] : scenes)
         for (std::uint64_t seed : p.seeds)
             for (sim::SplatProfile profile : p.profiles) {
                 ControlledSceneParams scene_params;
                 scene_params.scene = scene;
+                scene_params.scene_file = scene_file;
                 scene_params.seed = seed;
                 scene_params.profile = profile;
                 scene_params.splats = p.splats;
@@ -301,7 +310,7 @@ nlohmann::json writeControlledBenchReport(const ControlledBenchReport& report, c
     }
 
     nlohmann::json summary = {{"seconds", report.seconds}, {"splats", p.splats}, {"walk_seconds", p.walk_seconds},
-                              {"scenes", p.scenes},        {"seeds", p.seeds},   {"methods", p.methods}};
+                              {"scenes", p.scenes},        {"scene_files", p.scene_files},        {"seeds", p.seeds},   {"methods", p.methods}};
     nlohmann::json totals = nlohmann::json::object();
     for (const ControlledResult& r : report.table_runs) {
         auto& t = totals[std::string(r.input.filters ? "filters" : "no_filters")][r.input.method];

@@ -51,6 +51,30 @@ struct Local {
     double spacing_m = 0, noise_m = 0;
 };
 
+double planeResidual(const FloatArray& xyz, const std::vector<int>& nn);
+
+// Nearest-neighbour distances and plane residuals gathered over queries, then their medians.
+class LocalSamples {
+public:
+    // The query's nearest other point (points at exactly its place, duplicates in a file, are
+    // skipped) and the RMS of its k nearest from their plane.
+    void add(const ann::KdTree3& tree, const FloatArray& xyz, const float* query, int k) {
+        tree.knn(query, k, nn_, d2_);
+        for (float d : d2_)
+            if (d > 0.0f) {
+                distances_.push_back(std::sqrt(static_cast<double>(d)));
+                break;
+            }
+        if (nn_.size() >= 4) residuals_.push_back(planeResidual(xyz, nn_));
+    }
+    Local medians() { return {median(std::move(distances_)), median(std::move(residuals_))}; }
+
+private:
+    std::vector<double> distances_, residuals_;
+    std::vector<int> nn_;
+    std::vector<float> d2_;
+};
+
 // RMS distance of the points `nn` from their best plane.
 double planeResidual(const FloatArray& xyz, const std::vector<int>& nn) {
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
@@ -72,25 +96,12 @@ double planeResidual(const FloatArray& xyz, const std::vector<int>& nn) {
 // mostly flat neighbourhoods keeps small).
 Local medianLocalWithin(const FloatArray& xyz, const std::vector<std::uint32_t>& subset, std::size_t queries, Random& random,
                         int plane_neighbours) {
-    Local out;
-    if (subset.size() < 2) return out;
+    if (subset.size() < 2) return {};
     const ann::KdTree3 tree(xyz, subset);
-    std::vector<double> distances, residuals;
-    std::vector<int> nn;
-    std::vector<float> d2;
-    for (const std::uint32_t pick : stratifiedSample(subset.size(), queries, random)) {
-        const float* q = &xyz[3 * static_cast<std::size_t>(subset[pick])];
-        tree.knn(q, plane_neighbours, nn, d2);
-        for (float d : d2)
-            if (d > 0.0f) {
-                distances.push_back(std::sqrt(static_cast<double>(d)));
-                break;
-            }
-        if (nn.size() >= 4) residuals.push_back(planeResidual(xyz, nn));
-    }
-    out.spacing_m = median(std::move(distances));
-    out.noise_m = median(std::move(residuals));
-    return out;
+    LocalSamples samples;
+    for (const std::uint32_t pick : stratifiedSample(subset.size(), queries, random))
+        samples.add(tree, xyz, &xyz[3 * static_cast<std::size_t>(subset[pick])], plane_neighbours);
+    return samples.medians();
 }
 
 // Exact spacing and noise of a big cloud at full density, in a few patches: blocks of 3 × 3 × 3
@@ -98,9 +109,8 @@ Local medianLocalWithin(const FloatArray& xyz, const std::vector<std::uint32_t>&
 // pass over the cloud. The points of each block's middle cube are looked up among all of the
 // block's points: their nearest neighbours lie within it unless the guess was 8 times too small.
 Local patchLocal(const FloatArray& xyz, double guess_m, const CloudScaleParams& params, Random& random) {
-    Local out;
     const std::size_t n = xyz.size() / 3;
-    if (!(guess_m > 0) || !std::isfinite(guess_m)) return out;
+    if (!(guess_m > 0) || !std::isfinite(guess_m)) return {};
     const float cell = static_cast<float>(params.patch_spacings * guess_m), inverse = 1.0f / cell;
     const auto cubeOf = [&](const Eigen::Vector3f& p) { return voxelOf(p, inverse); };
     // Middle cubes at least 3 apart, so that no two blocks share a cube.
@@ -144,9 +154,7 @@ Local patchLocal(const FloatArray& xyz, double guess_m, const CloudScaleParams& 
     local.combine_each([&](const Lists& lists) {
         for (std::size_t b = 0; b < lists.size(); ++b) blocks[b].insert(blocks[b].end(), lists[b].begin(), lists[b].end());
     });
-    std::vector<double> distances, residuals;
-    std::vector<int> nn;
-    std::vector<float> d2;
+    LocalSamples samples;
     const std::size_t per_block = std::max<std::size_t>(8, params.spacing_queries / std::max<std::size_t>(1, middles.size()));
     for (std::size_t b = 0; b < blocks.size(); ++b) {
         const auto& block = blocks[b];
@@ -158,18 +166,10 @@ Local patchLocal(const FloatArray& xyz, double guess_m, const CloudScaleParams& 
             const Eigen::Vector3f p(&xyz[3 * std::size_t(block[pick])]);
             if (cubeOf(p) != middles[b]) continue;  // its neighbours may lie outside the block
             ++asked;
-            tree.knn(p.data(), params.plane_neighbours, nn, d2);
-            for (float d : d2)
-                if (d > 0.0f) {
-                    distances.push_back(std::sqrt(static_cast<double>(d)));
-                    break;
-                }
-            if (nn.size() >= 4) residuals.push_back(planeResidual(xyz, nn));
+            samples.add(tree, xyz, p.data(), params.plane_neighbours);
         }
     }
-    out.spacing_m = median(std::move(distances));
-    out.noise_m = median(std::move(residuals));
-    return out;
+    return samples.medians();
 }
 
 std::string millimetresOrMetres(double m) {
@@ -332,6 +332,11 @@ PipelineParams resolveScale(const PipelineParams& params, const FloatArray& sour
     choice.noise_fitness_distance_m = params.scale.fitness_noise_multiple * noise;
     if (!isPinned(params, "fitness_distance_m") && choice.noise_fitness_distance_m > out.fitness_distance_m)
         out.fitness_distance_m = choice.noise_fitness_distance_m;
+    // Sparse points (the factor set by the spacing): VGICP's voxels would need to be as large as
+    // the radii to hold a point's neighbours and blur the pose; GICP keeps each point's own
+    // covariance. On PCL's office keypoints: VGICP 3.6° / 12 cm from the truth, GICP 1.2° / 4.7 cm.
+    const bool sparse = choice.factor > choice.voxel_factor;
+    if (sparse && out.fine.method == FineMethod::Vgicp && !isPinned(params, "fine.method")) out.fine.method = FineMethod::Gicp;
     // A fragment moved 11 m from its frame's origin lost 63 % of itself to a 20 m crop about it.
     if (!source_is_splats && !isPinned(params, "source.crop_radius_m")) out.source.crop_radius_m = kUncroppedRadiusMetres;
     const auto times = [](double f) {
@@ -349,6 +354,7 @@ PipelineParams resolveScale(const PipelineParams& params, const FloatArray& sour
                          " (source / scan) → voxel " +
                          metres(choice.voxel_m) + " (" + times(choice.voxel_factor) + "), radii and distances " +
                          times(choice.factor) + " (set by the " + choice.bound_by + ")";
+    if (out.fine.method != params.fine.method) choice.explanation += ", fine stage GICP (sparse points)";
     if (out.fitness_distance_m == choice.noise_fitness_distance_m)
         choice.explanation += ", fitness within " + metres(out.fitness_distance_m) + " (set by the noise)";
     return out;

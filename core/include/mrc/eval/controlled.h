@@ -19,7 +19,10 @@ namespace mrc::eval {
 
 // What is fixed for a (scene, seed, profile): the room, its scan and the reconstruction.
 struct ControlledSceneParams {
-    std::string scene = "office";
+    std::string scene = "office";       // a procedural room (sim::sceneNames()), or the label of scene_file
+    // A room mesh of the user's own (glTF, OBJ, PLY, ...: a Replica or ScanNet room), read into
+    // the world frame (metres, +y up, as the studio reads it); empty: the procedural `scene`.
+    std::string scene_file;
     std::uint64_t seed = 1;
     sim::SplatProfile profile = sim::SplatProfile::Mcmc;
     std::size_t splats = 60000;

@@ -14,7 +14,8 @@
 namespace mrc::eval {
 
 struct ControlledBenchParams {
-    std::vector<std::string> scenes;    // empty = all eight procedural rooms
+    std::vector<std::string> scenes;    // empty = all eight procedural rooms (none when scene_files are given)
+    std::vector<std::string> scene_files;  // room meshes of the user's own, each a scene named by its file's stem
     // Several draws per room (scan noise, the unknown SfM frame), as the paper repeats its runs;
     // a table of one seed is one rotation draw per room.
     std::vector<std::uint64_t> seeds = {1, 2, 3};

@@ -63,7 +63,8 @@ CloudScale measureCloudScale(const FloatArray& xyz, const CloudScaleParams& para
 // "paper-realworld" and "paper-replica" keep the paper's values as written.
 struct ScaleParams {
     bool automatic = true;  // measure the clouds and scale every length (see file comment)
-    // Parameter names (as in pipeline_parameters.h, e.g. "features.fpfh_radius_m") the user set:
+    // Parameter names (as in pipeline_parameters.h, e.g. "features.fpfh_radius_m", and
+    // "fine.method" for the fine estimator, which auto may change for sparse points) the user set:
     // they keep their value whatever the factor. Pinning "features.voxel_m" fixes the factor to
     // voxel / the preset's voxel (what `--voxel V` does) without measuring anything, in any preset.
     std::vector<std::string> pinned;

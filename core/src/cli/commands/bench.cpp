@@ -23,7 +23,7 @@ void addControlledCommand(CLI::App& bench, Context& context) {
     auto* command = bench.add_subcommand("controlled", "The controlled benchmark: simulated scans of procedural rooms, synthetic "
                                                        "3DGS reconstructions, success table and anisotropy (tau) sweep");
     struct Arguments {
-        std::vector<std::string> scenes, methods, filters, profiles;
+        std::vector<std::string> scenes, scene_files, methods, filters, profiles;
         std::vector<std::uint64_t> seeds;
         std::vector<double> taus;
         std::string out, rerun;
@@ -32,7 +32,10 @@ void addControlledCommand(CLI::App& bench, Context& context) {
         double walk_seconds = 0.0;
     };
     auto a = std::make_shared<Arguments>();
-    command->add_option("--scenes", a->scenes, "Rooms (default: all eight)")->delimiter(',');
+    command->add_option("--scenes", a->scenes, "Rooms (default: all eight, or none with --scene-file)")->delimiter(',');
+    command->add_option("--scene-file", a->scene_files,
+                        "A room mesh of your own (glTF, OBJ, PLY...; e.g. a Replica or ScanNet room) run with the same protocol; "
+                        "repeatable, each named by its file's stem");
     command->add_option("--seeds", a->seeds, "Seeds of rooms, scans and reconstructions (default: 1,2,3; quick 1)")->delimiter(',');
     command->add_option("--methods", a->methods, "Methods of the table (default: icp,gicp,vgicp,tls+vgicp,turbo+vgicp,"
                                                  "ransac+vgicp,fgr+vgicp)")->delimiter(',');
@@ -58,6 +61,10 @@ void addControlledCommand(CLI::App& bench, Context& context) {
             if (a->sweep_only && a->no_sweep) throw ParameterError("--tau-sweep and --no-tau-sweep exclude each other");
             eval::ControlledBenchParams p = a->quick ? eval::ControlledBenchParams::quick() : eval::ControlledBenchParams{};
             if (!a->scenes.empty()) p.scenes = a->scenes;
+            if (!a->scene_files.empty()) {
+                p.scene_files = a->scene_files;
+                if (a->scenes.empty()) p.scenes.clear();  // only the user's rooms, unless rooms are named too
+            }
             if (!a->seeds.empty()) p.seeds = a->seeds;
             if (!a->methods.empty()) p.methods = a->methods;
             if (!a->taus.empty()) p.tau_values = a->taus;

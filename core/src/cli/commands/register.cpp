@@ -86,6 +86,7 @@ void addRegisterCommand(CLI::App& app, Context& context) {
             if (!a->fine.empty()) {
                 params.fine_enabled = a->fine != "none";
                 if (params.fine_enabled) params.fine.method = registration::fineMethodFromString(a->fine);
+                params.scale.pinned.emplace_back("fine.method");  // the user's choice: auto keeps it
             }
             if (!a->tau.empty()) {
                 if (a->tau == "auto") {
