@@ -1,5 +1,4 @@
-<?xml version="1.0" encoding="utf-8"?>
-<!DOCTYPE TS>
+<?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="de_DE">
 <context>
     <name>mrc::studio::AlignmentPanel</name>
@@ -66,9 +65,7 @@
     <message numerus="yes">
         <source>Align by %n point pair(s)</source>
         <translation>
-            <numerusform>Ausrichten an %n Punktpaar(en)</numerusform>
-            <numerusform></numerusform>
-        </translation>
+            <numerusform>Ausrichten an %n Punktpaar(en)</numerusform></translation>
     </message>
     <message>
         <source>Aligned by point pairs: %1</source>
@@ -95,7 +92,7 @@
         <translation>Ziel, eigenes System (m)</translation>
     </message>
     <message>
-        <source>Nudge the source (world axes: x right, y up, z towards the Front view; turns about the source&apos;s centre)</source>
+        <source>Nudge the source (world axes: x right, y up, z towards the Front view; turns about the source's centre)</source>
         <translation>Quelle verschieben (Weltachsen: x rechts, y oben, z zur Vorderansicht; Drehung um die Mitte der Quelle)</translation>
     </message>
     <message>
@@ -219,9 +216,7 @@ Format: %2
     <message numerus="yes">
         <source>%n iteration(s)</source>
         <translation>
-            <numerusform>%n Iteration(en)</numerusform>
-            <numerusform></numerusform>
-        </translation>
+            <numerusform>%n Iteration(en)</numerusform></translation>
     </message>
     <message>
         <source>cost %L1 → %L2</source>
@@ -414,7 +409,7 @@ Format: %2
         <translation>Aus: die Rekonstruktion wie aufgenommen. An: was die Filter unten entfernen, wird ausgeblendet, abgedunkelt oder rot gezeigt.</translation>
     </message>
     <message>
-        <source>Registration filters its source with the preset&apos;s defaults (the paper&apos;s: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</source>
+        <source>Registration filters its source with the preset's defaults (the paper's: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</source>
         <translation>Die Registrierung filtert ihre Quelle mit den Vorgaben des Presets (die des Artikels: τ = Median ρ, 10-m-Zuschnitt, Dichte 0,2 m × 3), sofern die Registrierungsleiste nicht diese hier verwenden soll.</translation>
     </message>
 </context>
@@ -498,9 +493,7 @@ Format: %2
     <message numerus="yes">
         <source>Opened %n file(s)</source>
         <translation>
-            <numerusform>%n Datei geöffnet</numerusform>
-            <numerusform>%n Dateien geöffnet</numerusform>
-        </translation>
+            <numerusform>%n Datei geöffnet</numerusform><numerusform>%n Dateien geöffnet</numerusform></translation>
     </message>
     <message>
         <source>Open reconstructions and scans</source>
@@ -545,9 +538,7 @@ Format: %2
     <message numerus="yes">
         <source>Loading %n file(s)...</source>
         <translation>
-            <numerusform>Lade %n Datei...</numerusform>
-            <numerusform>Lade %n Dateien...</numerusform>
-        </translation>
+            <numerusform>Lade %n Datei...</numerusform><numerusform>Lade %n Dateien...</numerusform></translation>
     </message>
     <message>
         <source>Scene</source>
@@ -694,7 +685,7 @@ Format: %2
         <translation>Registrierungsergebnis (*.json)</translation>
     </message>
     <message>
-        <source>Also write the source moved into the scan&apos;s frame (PLY)?</source>
+        <source>Also write the source moved into the scan's frame (PLY)?</source>
         <translation>Auch die in den Rahmen des Scans bewegte Quelle schreiben (PLY)?</translation>
     </message>
     <message>
@@ -704,9 +695,7 @@ Format: %2
     <message numerus="yes">
         <source>Exported %n file(s)</source>
         <translation>
-            <numerusform>%n Datei(en) exportiert</numerusform>
-            <numerusform></numerusform>
-        </translation>
+            <numerusform>%n Datei(en) exportiert</numerusform></translation>
     </message>
     <message>
         <source>Untitled</source>
@@ -731,9 +720,7 @@ Format: %2
     <message numerus="yes">
         <source>%n asset(s) of the project could not be opened; its registrations are left out.</source>
         <translation>
-            <numerusform>%n Objekt(e) des Projekts konnten nicht geöffnet werden; seine Registrierungen fehlen.</numerusform>
-            <numerusform></numerusform>
-        </translation>
+            <numerusform>%n Objekt(e) des Projekts konnten nicht geöffnet werden; seine Registrierungen fehlen.</numerusform></translation>
     </message>
     <message>
         <source>Opened the project %1</source>
@@ -820,7 +807,7 @@ Format: %2
         <translation>Kein Betrachter für die Dokumentation ließ sich starten; sie liegt in %1</translation>
     </message>
     <message>
-        <source>the source tree&apos;s docs/ folder</source>
+        <source>the source tree's docs/ folder</source>
         <translation>dem Ordner docs/ des Quellbaums</translation>
     </message>
     <message>
@@ -902,7 +889,7 @@ Format: %2
     <message>
         <source>No OpenXR runtime is active. Runtimes that work: Meta Quest Link on Windows (with its developer runtime features and passthrough over Link on), WiVRn or Monado on Linux, SteamVR (without passthrough).
 
-Open the session in MR-Compare&apos;s headset simulator instead?</source>
+Open the session in MR-Compare's headset simulator instead?</source>
         <translation>Keine OpenXR-Laufzeitumgebung ist aktiv. Es funktionieren: Meta Quest Link unter Windows (mit eingeschalteten Entwickler-Laufzeitfunktionen und Passthrough über Link), WiVRn oder Monado unter Linux, SteamVR (ohne Passthrough).
 
 Die Sitzung stattdessen im Headset-Simulator von MR-Compare öffnen?</translation>
@@ -960,7 +947,7 @@ Standard: %2</translation>
 <context>
     <name>mrc::studio::PlanEditor</name>
     <message>
-        <source>A room&apos;s project</source>
+        <source>A room's project</source>
         <translation>Das Projekt eines Raums</translation>
     </message>
     <message>
@@ -1016,7 +1003,7 @@ Standard: %2</translation>
         <translation>Raum</translation>
     </message>
     <message>
-        <source>Project (its assets are the conditions&apos; reconstructions)</source>
+        <source>Project (its assets are the conditions' reconstructions)</source>
         <translation>Projekt (seine Objekte sind die Rekonstruktionen der Bedingungen)</translation>
     </message>
     <message>
@@ -1032,7 +1019,7 @@ Standard: %2</translation>
         <translation>Entfernen</translation>
     </message>
     <message>
-        <source>Latin square (the paper&apos;s)</source>
+        <source>Latin square (the paper's)</source>
         <translation>Lateinisches Quadrat (wie in der Arbeit)</translation>
     </message>
     <message>
@@ -1092,7 +1079,7 @@ Standard: %2</translation>
         <translation>Auf die offene Studie anwenden</translation>
     </message>
     <message>
-        <source>Participants already in the study keep their orders; new ones get the design&apos;s next orders</source>
+        <source>Participants already in the study keep their orders; new ones get the design's next orders</source>
         <translation>Teilnehmende in der Studie behalten ihre Reihenfolgen; neue erhalten die nächsten des Designs</translation>
     </message>
     <message>
@@ -1227,7 +1214,7 @@ Standard: %2</translation>
         <translation>Die Quelle so filtern, wie der Filterbereich zeigt</translation>
     </message>
     <message>
-        <source>On: crop, box, density, opacity and τ as set in the Filters panel. Off: the preset&apos;s source filters (the paper&apos;s: 10 m crop, 0.2 m / 3 density, τ at the median)</source>
+        <source>On: crop, box, density, opacity and τ as set in the Filters panel. Off: the preset's source filters (the paper's: 10 m crop, 0.2 m / 3 density, τ at the median)</source>
         <translation>An: Zuschnitt, Quader, Dichte, Deckkraft und τ wie im Filterbereich. Aus: die Quellfilter der Voreinstellung (die des Artikels: 10 m Zuschnitt, Dichte 0,2 m / 3, τ beim Median)</translation>
     </message>
     <message>
@@ -1243,7 +1230,7 @@ Standard: %2</translation>
         <translation>Von hier verfeinern</translation>
     </message>
     <message>
-        <source>Only the fine stage, starting from the source&apos;s current placement</source>
+        <source>Only the fine stage, starting from the source's current placement</source>
         <translation>Nur die Feinregistrierung, ab der aktuellen Platzierung der Quelle</translation>
     </message>
     <message>
@@ -1405,7 +1392,7 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
         <translation>3D-Slider-Vorschau</translation>
     </message>
     <message>
-        <source>The target seen through a hemisphere in the source, as in the headset; drag the sphere&apos;s handles to move and size it</source>
+        <source>The target seen through a hemisphere in the source, as in the headset; drag the sphere's handles to move and size it</source>
         <translation>Das Ziel durch eine Halbkugel in der Quelle gesehen, wie im Headset; ziehen Sie an den Griffen der Kugel, um sie zu verschieben und zu skalieren</translation>
     </message>
     <message>
@@ -1417,11 +1404,11 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
         <translation>zum nächsten Scanpunkt</translation>
     </message>
     <message>
-        <source>to the scan&apos;s local plane</source>
+        <source>to the scan's local plane</source>
         <translation>zur lokalen Ebene des Scans</translation>
     </message>
     <message>
-        <source>Nearest point: cloud-to-cloud distance (includes the scan&apos;s point spacing). Local plane: distance to the plane through the 8 nearest scan points</source>
+        <source>Nearest point: cloud-to-cloud distance (includes the scan's point spacing). Local plane: distance to the plane through the 8 nearest scan points</source>
         <translation>Nächster Punkt: Abstand Wolke zu Wolke (enthält den Punktabstand des Scans). Lokale Ebene: Abstand zur Ebene durch die 8 nächsten Scanpunkte</translation>
     </message>
     <message>
@@ -1449,7 +1436,7 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
         <translation>⚠ Zweifelhaft: die Lage kann falsch sein</translation>
     </message>
     <message>
-        <source>The %L1 m radius crop left out %L2 of the source&apos;s %L3 points (%4 %)</source>
+        <source>The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)</source>
         <translation>Der Zuschnitt mit %L1 m Radius ließ %L2 der %L3 Quellpunkte weg (%4 %)</translation>
     </message>
     <message>
@@ -1457,11 +1444,11 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
         <translation>Wie platziert (seitdem bewegt)</translation>
     </message>
     <message>
-        <source>Fitness: %L1 % of the fine stage&apos;s sample within %L2 cm of the scan, RMSE %L3 cm</source>
+        <source>Fitness: %L1 % of the fine stage's sample within %L2 cm of the scan, RMSE %L3 cm</source>
         <translation>Fitness: %L1 % der Stichprobe der Feinregistrierung innerhalb %L2 cm vom Scan, RMSE %L3 cm</translation>
     </message>
     <message>
-        <source>No result: no point of the fine stage&apos;s sample lies within %L1 cm of the scan</source>
+        <source>No result: no point of the fine stage's sample lies within %L1 cm of the scan</source>
         <translation>Kein Ergebnis: kein Punkt der Stichprobe liegt innerhalb %L1 cm vom Scan</translation>
     </message>
     <message>
@@ -1473,11 +1460,11 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
         <translation>Der Median liegt über dem Fitness-Abstand: der Scan ist vielleicht dünner als die Quelle (LiDAR-Zeilen) oder die Lage dort falsch, wo die Stichprobe nicht hinsah</translation>
     </message>
     <message>
-        <source>Measuring the clouds&apos; scale</source>
+        <source>Measuring the clouds' scale</source>
         <translation>Maßstab der Punktwolken wird gemessen</translation>
     </message>
     <message>
-        <source>auto: the paper&apos;s settings scaled to the data (a room keeps them); paper-realworld: the paper&apos;s settings for headset scans, never scaled; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</source>
+        <source>auto: the paper's settings scaled to the data (a room keeps them); paper-realworld: the paper's settings for headset scans, never scaled; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</source>
         <translation>auto: die Einstellungen des Papers, an die Daten angepasst (ein Raum behält sie); paper-realworld: die Einstellungen des Papers für Headset-Scans, nie skaliert; paper-replica: simulierte Scans; fast: gröbere Voxel; robust: größere Rauschgrenze und Budgets</translation>
     </message>
     <message>
@@ -1485,7 +1472,7 @@ Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
         <translation>Diese Längen behalten</translation>
     </message>
     <message>
-        <source>Put the selected run&apos;s lengths into the parameters, where they stay as set: later runs no longer scale them</source>
+        <source>Put the selected run's lengths into the parameters, where they stay as set: later runs no longer scale them</source>
         <translation>Die Längen des gewählten Laufs in die Parameter übernehmen, wo sie fest bleiben: spätere Läufe skalieren sie nicht mehr</translation>
     </message>
     <message>

@@ -1,5 +1,4 @@
-<?xml version="1.0" encoding="utf-8"?>
-<!DOCTYPE TS>
+<?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="en_US">
 <context>
     <name>mrc::studio::AlignmentPanel</name>
@@ -66,9 +65,7 @@
     <message numerus="yes">
         <source>Align by %n point pair(s)</source>
         <translation>
-            <numerusform>%n file</numerusform>
-            <numerusform>%n files</numerusform>
-        </translation>
+            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
     </message>
     <message>
         <source>Aligned by point pairs: %1</source>
@@ -95,8 +92,8 @@
         <translation>Target, own frame (m)</translation>
     </message>
     <message>
-        <source>Nudge the source (world axes: x right, y up, z towards the Front view; turns about the source&apos;s centre)</source>
-        <translation>Nudge the source (world axes: x right, y up, z towards the Front view; turns about the source&apos;s centre)</translation>
+        <source>Nudge the source (world axes: x right, y up, z towards the Front view; turns about the source's centre)</source>
+        <translation>Nudge the source (world axes: x right, y up, z towards the Front view; turns about the source's centre)</translation>
     </message>
     <message>
         <source>Choose a source and a target in the Registration panel first</source>
@@ -219,9 +216,7 @@ Format: %2
     <message numerus="yes">
         <source>%n iteration(s)</source>
         <translation>
-            <numerusform>%n file</numerusform>
-            <numerusform>%n files</numerusform>
-        </translation>
+            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
     </message>
     <message>
         <source>cost %L1 → %L2</source>
@@ -414,8 +409,8 @@ Format: %2
         <translation>Off: the reconstruction as captured. On: what the filters below remove is hidden, dimmed or shown in red.</translation>
     </message>
     <message>
-        <source>Registration filters its source with the preset&apos;s defaults (the paper&apos;s: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</source>
-        <translation>Registration filters its source with the preset&apos;s defaults (the paper&apos;s: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</translation>
+        <source>Registration filters its source with the preset's defaults (the paper's: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</source>
+        <translation>Registration filters its source with the preset's defaults (the paper's: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</translation>
     </message>
 </context>
 <context>
@@ -498,9 +493,7 @@ Format: %2
     <message numerus="yes">
         <source>Opened %n file(s)</source>
         <translation>
-            <numerusform>%n file</numerusform>
-            <numerusform>%n files</numerusform>
-        </translation>
+            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
     </message>
     <message>
         <source>Open reconstructions and scans</source>
@@ -545,9 +538,7 @@ Format: %2
     <message numerus="yes">
         <source>Loading %n file(s)...</source>
         <translation>
-            <numerusform>%n file</numerusform>
-            <numerusform>%n files</numerusform>
-        </translation>
+            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
     </message>
     <message>
         <source>Scene</source>
@@ -694,8 +685,8 @@ Format: %2
         <translation>Registration result (*.json)</translation>
     </message>
     <message>
-        <source>Also write the source moved into the scan&apos;s frame (PLY)?</source>
-        <translation>Also write the source moved into the scan&apos;s frame (PLY)?</translation>
+        <source>Also write the source moved into the scan's frame (PLY)?</source>
+        <translation>Also write the source moved into the scan's frame (PLY)?</translation>
     </message>
     <message>
         <source>Exported: %1</source>
@@ -704,9 +695,7 @@ Format: %2
     <message numerus="yes">
         <source>Exported %n file(s)</source>
         <translation>
-            <numerusform>%n file</numerusform>
-            <numerusform>%n files</numerusform>
-        </translation>
+            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
     </message>
     <message>
         <source>Untitled</source>
@@ -731,9 +720,7 @@ Format: %2
     <message numerus="yes">
         <source>%n asset(s) of the project could not be opened; its registrations are left out.</source>
         <translation>
-            <numerusform>%n file</numerusform>
-            <numerusform>%n files</numerusform>
-        </translation>
+            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
     </message>
     <message>
         <source>Opened the project %1</source>
@@ -820,8 +807,8 @@ Format: %2
         <translation>No documentation viewer could be started; the documentation is in %1</translation>
     </message>
     <message>
-        <source>the source tree&apos;s docs/ folder</source>
-        <translation>the source tree&apos;s docs/ folder</translation>
+        <source>the source tree's docs/ folder</source>
+        <translation>the source tree's docs/ folder</translation>
     </message>
     <message>
         <source>&amp;Documentation</source>
@@ -902,10 +889,10 @@ Format: %2
     <message>
         <source>No OpenXR runtime is active. Runtimes that work: Meta Quest Link on Windows (with its developer runtime features and passthrough over Link on), WiVRn or Monado on Linux, SteamVR (without passthrough).
 
-Open the session in MR-Compare&apos;s headset simulator instead?</source>
+Open the session in MR-Compare's headset simulator instead?</source>
         <translation>No OpenXR runtime is active. Runtimes that work: Meta Quest Link on Windows (with its developer runtime features and passthrough over Link on), WiVRn or Monado on Linux, SteamVR (without passthrough).
 
-Open the session in MR-Compare&apos;s headset simulator instead?</translation>
+Open the session in MR-Compare's headset simulator instead?</translation>
     </message>
     <message>
         <source>Headset: no OpenXR runtime is active</source>
@@ -960,8 +947,8 @@ Default: %2</translation>
 <context>
     <name>mrc::studio::PlanEditor</name>
     <message>
-        <source>A room&apos;s project</source>
-        <translation>A room&apos;s project</translation>
+        <source>A room's project</source>
+        <translation>A room's project</translation>
     </message>
     <message>
         <source>MR-Compare projects (*.mrcproj)</source>
@@ -1016,8 +1003,8 @@ Default: %2</translation>
         <translation>Room</translation>
     </message>
     <message>
-        <source>Project (its assets are the conditions&apos; reconstructions)</source>
-        <translation>Project (its assets are the conditions&apos; reconstructions)</translation>
+        <source>Project (its assets are the conditions' reconstructions)</source>
+        <translation>Project (its assets are the conditions' reconstructions)</translation>
     </message>
     <message>
         <source>Add the open project</source>
@@ -1032,8 +1019,8 @@ Default: %2</translation>
         <translation>Remove</translation>
     </message>
     <message>
-        <source>Latin square (the paper&apos;s)</source>
-        <translation>Latin square (the paper&apos;s)</translation>
+        <source>Latin square (the paper's)</source>
+        <translation>Latin square (the paper's)</translation>
     </message>
     <message>
         <source>Williams design (balanced for carry-over)</source>
@@ -1092,8 +1079,8 @@ Default: %2</translation>
         <translation>Apply to the open study</translation>
     </message>
     <message>
-        <source>Participants already in the study keep their orders; new ones get the design&apos;s next orders</source>
-        <translation>Participants already in the study keep their orders; new ones get the design&apos;s next orders</translation>
+        <source>Participants already in the study keep their orders; new ones get the design's next orders</source>
+        <translation>Participants already in the study keep their orders; new ones get the design's next orders</translation>
     </message>
     <message>
         <source>Choose the order file</source>
@@ -1227,8 +1214,8 @@ Default: %2</translation>
         <translation>Filter the source as the Filters panel shows</translation>
     </message>
     <message>
-        <source>On: crop, box, density, opacity and τ as set in the Filters panel. Off: the preset&apos;s source filters (the paper&apos;s: 10 m crop, 0.2 m / 3 density, τ at the median)</source>
-        <translation>On: crop, box, density, opacity and τ as set in the Filters panel. Off: the preset&apos;s source filters (the paper&apos;s: 10 m crop, 0.2 m / 3 density, τ at the median)</translation>
+        <source>On: crop, box, density, opacity and τ as set in the Filters panel. Off: the preset's source filters (the paper's: 10 m crop, 0.2 m / 3 density, τ at the median)</source>
+        <translation>On: crop, box, density, opacity and τ as set in the Filters panel. Off: the preset's source filters (the paper's: 10 m crop, 0.2 m / 3 density, τ at the median)</translation>
     </message>
     <message>
         <source>Parameters</source>
@@ -1243,8 +1230,8 @@ Default: %2</translation>
         <translation>Refine from here</translation>
     </message>
     <message>
-        <source>Only the fine stage, starting from the source&apos;s current placement</source>
-        <translation>Only the fine stage, starting from the source&apos;s current placement</translation>
+        <source>Only the fine stage, starting from the source's current placement</source>
+        <translation>Only the fine stage, starting from the source's current placement</translation>
     </message>
     <message>
         <source>Cancel</source>
@@ -1405,8 +1392,8 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
         <translation>3D Slider preview</translation>
     </message>
     <message>
-        <source>The target seen through a hemisphere in the source, as in the headset; drag the sphere&apos;s handles to move and size it</source>
-        <translation>The target seen through a hemisphere in the source, as in the headset; drag the sphere&apos;s handles to move and size it</translation>
+        <source>The target seen through a hemisphere in the source, as in the headset; drag the sphere's handles to move and size it</source>
+        <translation>The target seen through a hemisphere in the source, as in the headset; drag the sphere's handles to move and size it</translation>
     </message>
     <message>
         <source>Inverted</source>
@@ -1417,12 +1404,12 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
         <translation>to the nearest scan point</translation>
     </message>
     <message>
-        <source>to the scan&apos;s local plane</source>
-        <translation>to the scan&apos;s local plane</translation>
+        <source>to the scan's local plane</source>
+        <translation>to the scan's local plane</translation>
     </message>
     <message>
-        <source>Nearest point: cloud-to-cloud distance (includes the scan&apos;s point spacing). Local plane: distance to the plane through the 8 nearest scan points</source>
-        <translation>Nearest point: cloud-to-cloud distance (includes the scan&apos;s point spacing). Local plane: distance to the plane through the 8 nearest scan points</translation>
+        <source>Nearest point: cloud-to-cloud distance (includes the scan's point spacing). Local plane: distance to the plane through the 8 nearest scan points</source>
+        <translation>Nearest point: cloud-to-cloud distance (includes the scan's point spacing). Local plane: distance to the plane through the 8 nearest scan points</translation>
     </message>
     <message>
         <source>Residuals: %1</source>
@@ -1449,20 +1436,20 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
         <translation>⚠ Doubtful: the pose may be wrong</translation>
     </message>
     <message>
-        <source>The %L1 m radius crop left out %L2 of the source&apos;s %L3 points (%4 %)</source>
-        <translation>The %L1 m radius crop left out %L2 of the source&apos;s %L3 points (%4 %)</translation>
+        <source>The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)</source>
+        <translation>The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)</translation>
     </message>
     <message>
         <source>As placed (moved since)</source>
         <translation>As placed (moved since)</translation>
     </message>
     <message>
-        <source>Fitness: %L1 % of the fine stage&apos;s sample within %L2 cm of the scan, RMSE %L3 cm</source>
-        <translation>Fitness: %L1 % of the fine stage&apos;s sample within %L2 cm of the scan, RMSE %L3 cm</translation>
+        <source>Fitness: %L1 % of the fine stage's sample within %L2 cm of the scan, RMSE %L3 cm</source>
+        <translation>Fitness: %L1 % of the fine stage's sample within %L2 cm of the scan, RMSE %L3 cm</translation>
     </message>
     <message>
-        <source>No result: no point of the fine stage&apos;s sample lies within %L1 cm of the scan</source>
-        <translation>No result: no point of the fine stage&apos;s sample lies within %L1 cm of the scan</translation>
+        <source>No result: no point of the fine stage's sample lies within %L1 cm of the scan</source>
+        <translation>No result: no point of the fine stage's sample lies within %L1 cm of the scan</translation>
     </message>
     <message>
         <source>Every source point: %L1 % within 1 cm, %L2 % within 2 cm, %L3 % within 5 cm (median %L4 cm)</source>
@@ -1473,20 +1460,20 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
         <translation>The median distance is beyond the fitness distance: the scan may be sparser than the source (LiDAR lines), or the pose off where the sample did not look</translation>
     </message>
     <message>
-        <source>Measuring the clouds&apos; scale</source>
-        <translation>Measuring the clouds&apos; scale</translation>
+        <source>Measuring the clouds' scale</source>
+        <translation>Measuring the clouds' scale</translation>
     </message>
     <message>
-        <source>auto: the paper&apos;s settings scaled to the data (a room keeps them); paper-realworld: the paper&apos;s settings for headset scans, never scaled; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</source>
-        <translation>auto: the paper&apos;s settings scaled to the data (a room keeps them); paper-realworld: the paper&apos;s settings for headset scans, never scaled; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</translation>
+        <source>auto: the paper's settings scaled to the data (a room keeps them); paper-realworld: the paper's settings for headset scans, never scaled; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</source>
+        <translation>auto: the paper's settings scaled to the data (a room keeps them); paper-realworld: the paper's settings for headset scans, never scaled; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</translation>
     </message>
     <message>
         <source>Keep these lengths</source>
         <translation>Keep these lengths</translation>
     </message>
     <message>
-        <source>Put the selected run&apos;s lengths into the parameters, where they stay as set: later runs no longer scale them</source>
-        <translation>Put the selected run&apos;s lengths into the parameters, where they stay as set: later runs no longer scale them</translation>
+        <source>Put the selected run's lengths into the parameters, where they stay as set: later runs no longer scale them</source>
+        <translation>Put the selected run's lengths into the parameters, where they stay as set: later runs no longer scale them</translation>
     </message>
     <message>
         <source>Attempt %1 (%2): %3, fitness %L4 %%5</source>

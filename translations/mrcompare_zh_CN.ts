@@ -1,5 +1,4 @@
-<?xml version="1.0" encoding="utf-8"?>
-<!DOCTYPE TS>
+<?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="zh_CN">
 <context>
     <name>mrc::studio::AlignmentPanel</name>
@@ -66,8 +65,7 @@
     <message numerus="yes">
         <source>Align by %n point pair(s)</source>
         <translation>
-            <numerusform>按 %n 个点对对齐</numerusform>
-        </translation>
+            <numerusform>按 %n 个点对对齐</numerusform></translation>
     </message>
     <message>
         <source>Aligned by point pairs: %1</source>
@@ -94,7 +92,7 @@
         <translation>目标，自身坐标系（米）</translation>
     </message>
     <message>
-        <source>Nudge the source (world axes: x right, y up, z towards the Front view; turns about the source&apos;s centre)</source>
+        <source>Nudge the source (world axes: x right, y up, z towards the Front view; turns about the source's centre)</source>
         <translation>微调源（世界坐标轴：x 向右，y 向上，z 朝向前视图；绕源的中心旋转）</translation>
     </message>
     <message>
@@ -218,8 +216,7 @@ Format: %2
     <message numerus="yes">
         <source>%n iteration(s)</source>
         <translation>
-            <numerusform>%n 次迭代</numerusform>
-        </translation>
+            <numerusform>%n 次迭代</numerusform></translation>
     </message>
     <message>
         <source>cost %L1 → %L2</source>
@@ -412,7 +409,7 @@ Format: %2
         <translation>关闭：按拍摄原样显示重建。开启：下方过滤器去除的部分将被隐藏、变暗或以红色显示。</translation>
     </message>
     <message>
-        <source>Registration filters its source with the preset&apos;s defaults (the paper&apos;s: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</source>
+        <source>Registration filters its source with the preset's defaults (the paper's: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</source>
         <translation>除非在配准面板中设置使用这些设置，配准会用预设的默认值过滤源（论文的默认值：τ = ρ 中位数、10 米裁剪、密度 0.2 米 × 3）。</translation>
     </message>
 </context>
@@ -496,8 +493,7 @@ Format: %2
     <message numerus="yes">
         <source>Opened %n file(s)</source>
         <translation>
-            <numerusform>已打开 %n 个文件</numerusform>
-        </translation>
+            <numerusform>已打开 %n 个文件</numerusform></translation>
     </message>
     <message>
         <source>Open reconstructions and scans</source>
@@ -542,8 +538,7 @@ Format: %2
     <message numerus="yes">
         <source>Loading %n file(s)...</source>
         <translation>
-            <numerusform>正在加载 %n 个文件...</numerusform>
-        </translation>
+            <numerusform>正在加载 %n 个文件...</numerusform></translation>
     </message>
     <message>
         <source>Scene</source>
@@ -690,7 +685,7 @@ Format: %2
         <translation>配准结果 (*.json)</translation>
     </message>
     <message>
-        <source>Also write the source moved into the scan&apos;s frame (PLY)?</source>
+        <source>Also write the source moved into the scan's frame (PLY)?</source>
         <translation>同时写出已移入扫描坐标系的源（PLY）？</translation>
     </message>
     <message>
@@ -700,8 +695,7 @@ Format: %2
     <message numerus="yes">
         <source>Exported %n file(s)</source>
         <translation>
-            <numerusform>已导出 %n 个文件</numerusform>
-        </translation>
+            <numerusform>已导出 %n 个文件</numerusform></translation>
     </message>
     <message>
         <source>Untitled</source>
@@ -726,8 +720,7 @@ Format: %2
     <message numerus="yes">
         <source>%n asset(s) of the project could not be opened; its registrations are left out.</source>
         <translation>
-            <numerusform>项目中有 %n 个资源无法打开；其配准结果已略去。</numerusform>
-        </translation>
+            <numerusform>项目中有 %n 个资源无法打开；其配准结果已略去。</numerusform></translation>
     </message>
     <message>
         <source>Opened the project %1</source>
@@ -814,7 +807,7 @@ Format: %2
         <translation>无法启动文档查看器；文档位于 %1</translation>
     </message>
     <message>
-        <source>the source tree&apos;s docs/ folder</source>
+        <source>the source tree's docs/ folder</source>
         <translation>源代码树的 docs/ 文件夹</translation>
     </message>
     <message>
@@ -896,7 +889,7 @@ Format: %2
     <message>
         <source>No OpenXR runtime is active. Runtimes that work: Meta Quest Link on Windows (with its developer runtime features and passthrough over Link on), WiVRn or Monado on Linux, SteamVR (without passthrough).
 
-Open the session in MR-Compare&apos;s headset simulator instead?</source>
+Open the session in MR-Compare's headset simulator instead?</source>
         <translation>没有活动的 OpenXR 运行时。可用的运行时：Windows 上的 Meta Quest Link（需开启开发者运行时功能和通过 Link 的透视），Linux 上的 WiVRn 或 Monado，SteamVR（无透视）。
 
 改为在 MR-Compare 的头显模拟器中打开会话？</translation>
@@ -954,7 +947,7 @@ Default: %2</source>
 <context>
     <name>mrc::studio::PlanEditor</name>
     <message>
-        <source>A room&apos;s project</source>
+        <source>A room's project</source>
         <translation>房间的项目</translation>
     </message>
     <message>
@@ -1010,7 +1003,7 @@ Default: %2</source>
         <translation>房间</translation>
     </message>
     <message>
-        <source>Project (its assets are the conditions&apos; reconstructions)</source>
+        <source>Project (its assets are the conditions' reconstructions)</source>
         <translation>项目（其资源即各条件的重建）</translation>
     </message>
     <message>
@@ -1026,7 +1019,7 @@ Default: %2</source>
         <translation>移除</translation>
     </message>
     <message>
-        <source>Latin square (the paper&apos;s)</source>
+        <source>Latin square (the paper's)</source>
         <translation>拉丁方（论文所用）</translation>
     </message>
     <message>
@@ -1086,7 +1079,7 @@ Default: %2</source>
         <translation>应用到打开的研究</translation>
     </message>
     <message>
-        <source>Participants already in the study keep their orders; new ones get the design&apos;s next orders</source>
+        <source>Participants already in the study keep their orders; new ones get the design's next orders</source>
         <translation>研究中已有的参与者保留其顺序；新参与者获得设计中的后续顺序</translation>
     </message>
     <message>
@@ -1221,7 +1214,7 @@ Default: %2</source>
         <translation>按过滤面板的设置过滤源</translation>
     </message>
     <message>
-        <source>On: crop, box, density, opacity and τ as set in the Filters panel. Off: the preset&apos;s source filters (the paper&apos;s: 10 m crop, 0.2 m / 3 density, τ at the median)</source>
+        <source>On: crop, box, density, opacity and τ as set in the Filters panel. Off: the preset's source filters (the paper's: 10 m crop, 0.2 m / 3 density, τ at the median)</source>
         <translation>开：裁剪、长方体、密度、不透明度和 τ 均按过滤面板设置。关：使用预设的源过滤（论文的：10 米裁剪、0.2 米 / 3 密度、τ 取中位数）</translation>
     </message>
     <message>
@@ -1237,7 +1230,7 @@ Default: %2</source>
         <translation>从此处精化</translation>
     </message>
     <message>
-        <source>Only the fine stage, starting from the source&apos;s current placement</source>
+        <source>Only the fine stage, starting from the source's current placement</source>
         <translation>仅运行精配准阶段，从源的当前位置开始</translation>
     </message>
     <message>
@@ -1399,7 +1392,7 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <translation>3D 滑块预览</translation>
     </message>
     <message>
-        <source>The target seen through a hemisphere in the source, as in the headset; drag the sphere&apos;s handles to move and size it</source>
+        <source>The target seen through a hemisphere in the source, as in the headset; drag the sphere's handles to move and size it</source>
         <translation>如同在头显中一样，通过源中的半球观察目标；拖动球体的手柄可移动并调整大小</translation>
     </message>
     <message>
@@ -1411,11 +1404,11 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <translation>到最近的扫描点</translation>
     </message>
     <message>
-        <source>to the scan&apos;s local plane</source>
+        <source>to the scan's local plane</source>
         <translation>到扫描的局部平面</translation>
     </message>
     <message>
-        <source>Nearest point: cloud-to-cloud distance (includes the scan&apos;s point spacing). Local plane: distance to the plane through the 8 nearest scan points</source>
+        <source>Nearest point: cloud-to-cloud distance (includes the scan's point spacing). Local plane: distance to the plane through the 8 nearest scan points</source>
         <translation>最近点：点云到点云的距离（包含扫描的点间距）。局部平面：到经过最近 8 个扫描点的平面的距离</translation>
     </message>
     <message>
@@ -1443,7 +1436,7 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <translation>⚠ 存疑：位姿可能有误</translation>
     </message>
     <message>
-        <source>The %L1 m radius crop left out %L2 of the source&apos;s %L3 points (%4 %)</source>
+        <source>The %L1 m radius crop left out %L2 of the source's %L3 points (%4 %)</source>
         <translation>%L1 米半径裁剪舍去了源的 %L3 个点中的 %L2 个（%4 %）</translation>
     </message>
     <message>
@@ -1451,11 +1444,11 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <translation>当前放置（此后已移动）</translation>
     </message>
     <message>
-        <source>Fitness: %L1 % of the fine stage&apos;s sample within %L2 cm of the scan, RMSE %L3 cm</source>
+        <source>Fitness: %L1 % of the fine stage's sample within %L2 cm of the scan, RMSE %L3 cm</source>
         <translation>适配度：精配准样本中 %L1 % 的点距扫描不超过 %L2 厘米，RMSE %L3 厘米</translation>
     </message>
     <message>
-        <source>No result: no point of the fine stage&apos;s sample lies within %L1 cm of the scan</source>
+        <source>No result: no point of the fine stage's sample lies within %L1 cm of the scan</source>
         <translation>无结果：精配准样本中没有点距扫描在 %L1 厘米以内</translation>
     </message>
     <message>
@@ -1467,11 +1460,11 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <translation>中位距离超过了适配距离：扫描可能比源更稀疏（激光雷达扫描线），或在样本未覆盖处位姿有误</translation>
     </message>
     <message>
-        <source>Measuring the clouds&apos; scale</source>
+        <source>Measuring the clouds' scale</source>
         <translation>正在测量点云尺度</translation>
     </message>
     <message>
-        <source>auto: the paper&apos;s settings scaled to the data (a room keeps them); paper-realworld: the paper&apos;s settings for headset scans, never scaled; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</source>
+        <source>auto: the paper's settings scaled to the data (a room keeps them); paper-realworld: the paper's settings for headset scans, never scaled; paper-replica: simulated scans; fast: coarser voxels; robust: larger noise bound and budgets</source>
         <translation>auto：按数据缩放的论文设置（房间保持原值）；paper-realworld：论文针对头显扫描的设置，从不缩放；paper-replica：模拟扫描；fast：更粗的体素；robust：更大的噪声界限和预算</translation>
     </message>
     <message>
@@ -1479,7 +1472,7 @@ rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
         <translation>保留这些长度</translation>
     </message>
     <message>
-        <source>Put the selected run&apos;s lengths into the parameters, where they stay as set: later runs no longer scale them</source>
+        <source>Put the selected run's lengths into the parameters, where they stay as set: later runs no longer scale them</source>
         <translation>将所选运行的长度写入参数并固定：之后的运行不再缩放它们</translation>
     </message>
     <message>
