@@ -13,6 +13,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
+#include <QResizeEvent>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
@@ -644,6 +645,17 @@ void RegistrationPanel::showRun(int index) {
     pin_scale_->setEnabled(res.parameters_used.has_value());
     convergence_->setHistory(res.fine_history);
     histogram_->setDistances(r.residuals.distance_m, residual_range_->value() / 100.0);
+    fitHeight();
+}
+
+void RegistrationPanel::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    fitHeight();
+}
+
+void RegistrationPanel::fitHeight() {
+    const int wanted = heightForWidth(width());
+    if (wanted > 0 && wanted != minimumHeight()) setMinimumHeight(wanted);
 }
 
 void RegistrationPanel::pinRunLengths(int index) {

@@ -106,6 +106,7 @@ signals:
 
 protected:
     void changeEvent(QEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
 
 private:
     void retranslate();
@@ -114,7 +115,10 @@ private:
     std::optional<RegistrationRun> prepareRun();  // the chosen assets and parameters; nullopt with a message
     void start(RegistrationRun run);
     void showRun(int index);
-    void pinRunLengths(int index);  // the run's lengths into the parameter editor, pinned
+    void pinRunLengths(int index);
+    // The scroll area sizes the panel by its size hint, which for word-wrapped labels is one line
+    // each: the verdict showed its headline alone. Its height for its width is made its minimum.
+    void fitHeight();  // the run's lengths into the parameter editor, pinned
     void emitDisplay();
     // The selected run's per-point residuals in the display's mode (after a mode change, or for a
     // run read from a project, which keeps only their summary).

@@ -178,6 +178,7 @@ private slots:
         QVERIFY2(matrixDifference(from_cli, run.result.transform) < 1e-9,
                  qPrintable(QString("panel and CLI differ by %1").arg(matrixDifference(from_cli, run.result.transform))));
         window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-registered.png");
+        panel->grab().save(QString(MRC_TEST_TMP_DIR) + "/registration-panel.png");  // its verdict, scale and lengths, to look at
 
         // Export with an anchor, read back, and apply it to a moved source.
         mrc::studio::RegistrationPanel::Anchor anchor;
