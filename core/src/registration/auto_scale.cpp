@@ -9,6 +9,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <Eigen/Eigenvalues>
 
@@ -321,8 +322,9 @@ PipelineParams resolveScale(const PipelineParams& params, const FloatArray& sour
     }
     choice.mode = "auto";
     choice.measured = true;
-    choice.source = measureCloudScale(source_xyz);
-    choice.target = measureCloudScale(target_xyz);
+    // Side by side: each measurement has serial parts (its subsets' trees, the extents' sort).
+    tbb::parallel_invoke([&] { choice.source = measureCloudScale(source_xyz); },
+                         [&] { choice.target = measureCloudScale(target_xyz); });
     chooseFactors(choice.source, choice.target, params, choice);
     PipelineParams out = scaleLengths(params, choice.voxel_factor, choice.factor);
     choice.voxel_m = out.features.voxel_m;

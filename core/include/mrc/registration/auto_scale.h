@@ -45,12 +45,12 @@ struct CloudScale {
 };
 
 struct CloudScaleParams {
-    // Sizes keep the measurement near 10 ms for two million-point clouds (the auto step must cost
-    // under 5 % of a registration); the factors it feeds are powers of two, so a few per cent of
+    // Sizes keep the measurement near 10 ms for a 1.5 M-point scan and a million splats (the auto
+    // step must cost under 5 % of a registration, 0.35 s on that room); the factors it feeds are powers of two, so a few per cent of
     // error in the spacing cannot change them but at a boundary.
     std::size_t exact_limit = 16384;     // up to this many points the spacing is measured exactly
-    std::size_t spacing_queries = 1024;  // points whose nearest neighbour is looked up
-    std::size_t extent_samples = 8192;   // points the principal axes and percentiles come from
+    std::size_t spacing_queries = 512;   // points whose nearest neighbour is looked up
+    std::size_t extent_samples = 4096;   // points the principal axes and percentiles come from
     std::size_t guess_subset = 4096;     // big clouds: a first guess of the spacing from this many ...
     std::size_t patches = 24;            // ... sizes patches measured at full density ...
     double patch_spacings = 8.0;         // ... blocks of 3 x 3 x 3 cubes this many guessed spacings wide
