@@ -3,6 +3,7 @@
 #include "mrc/eval/trajectory.h"
 #include "mrc/io/world_import.h"
 #include "mrc/model/apply_transform.h"
+#include "mrc/model/scene.h"
 #include "mrc/registration/pipeline.h"
 #include "mrc/sim/depth_scanner.h"
 #include "mrc/sim/procedural_scene.h"
@@ -47,15 +48,11 @@ PreparedControlledScene prepareControlledScene(const ControlledSceneParams& para
     PreparedControlledScene prepared;
     prepared.params = params;
     const TriangleMesh scene = params.scene_file.empty() ? sim::proceduralScene(params.scene, params.seed) : sceneFromFile(params.scene_file);
-    Eigen::AlignedBox3d bounds;
-    for (std::size_t i = 0; i < scene.vertexCount(); ++i) bounds.extend(scene.vertex(i).cast<double>());
+    const Eigen::AlignedBox3d bounds = placedBounds(scene.vertices);
     // A user's room can be much larger than the procedural ones (the habitat room: 10.5 x 10.8 m,
     // of which a 6 s walk saw too little to reconstruct): their walk goes once round its ellipse.
-    double walk_seconds = params.walk_seconds;
-    if (!params.scene_file.empty()) {
-        const double a = 0.3 * bounds.sizes().x(), b = 0.3 * bounds.sizes().z();  // roomWalk's ellipse, at 0.5 m/s
-        walk_seconds = std::max(walk_seconds, M_PI * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b))) / 0.5);
-    }
+    const double walk_seconds =
+        params.scene_file.empty() ? params.walk_seconds : std::max(params.walk_seconds, sim::roomWalkLoopSeconds(bounds));
     prepared.true_poses = sim::roomWalk(bounds, 1.6, walk_seconds, sim::DepthScannerParams{}.scan_interval_s);
     sim::DepthScannerParams scanner_params;
     scanner_params.seed = runSeed(params.scene, params.seed);

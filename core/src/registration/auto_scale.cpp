@@ -52,7 +52,25 @@ struct Local {
     double spacing_m = 0, noise_m = 0;
 };
 
-double planeResidual(const FloatArray& xyz, const std::vector<int>& nn);
+// Mean and covariance (normalised by the count) of the points `indices` of xyz.
+template <typename Indices>
+std::pair<Eigen::Vector3d, Eigen::Matrix3d> momentsOf(const FloatArray& xyz, const Indices& indices) {
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto i : indices) mean += Eigen::Vector3f(&xyz[3 * std::size_t(i)]).cast<double>();
+    mean /= double(indices.size());
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    for (const auto i : indices) {
+        const Eigen::Vector3d d = Eigen::Vector3f(&xyz[3 * std::size_t(i)]).cast<double>() - mean;
+        covariance += d * d.transpose();
+    }
+    return {mean, covariance / double(indices.size())};
+}
+
+// RMS distance of the points `nn` from their best plane.
+double planeResidual(const FloatArray& xyz, const std::vector<int>& nn) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(momentsOf(xyz, nn).second, Eigen::EigenvaluesOnly);
+    return std::sqrt(std::max(0.0, solver.eigenvalues()[0]));
+}
 
 // Nearest-neighbour distances and plane residuals gathered over queries, then their medians.
 class LocalSamples {
@@ -75,20 +93,6 @@ private:
     std::vector<int> nn_;
     std::vector<float> d2_;
 };
-
-// RMS distance of the points `nn` from their best plane.
-double planeResidual(const FloatArray& xyz, const std::vector<int>& nn) {
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (int i : nn) mean += Eigen::Vector3f(&xyz[3 * std::size_t(i)]).cast<double>();
-    mean /= double(nn.size());
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for (int i : nn) {
-        const Eigen::Vector3d d = Eigen::Vector3f(&xyz[3 * std::size_t(i)]).cast<double>() - mean;
-        covariance += d * d.transpose();
-    }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance / double(nn.size()), Eigen::EigenvaluesOnly);
-    return std::sqrt(std::max(0.0, solver.eigenvalues()[0]));
-}
 
 // Within the points `subset` of xyz, for `queries` of them: the median distance to the nearest
 // other point (points at exactly the same place, duplicates in a file, are skipped), and the
@@ -192,6 +196,14 @@ bool isPinned(const PipelineParams& params, const std::string& name) {
     return std::find(params.scale.pinned.begin(), params.scale.pinned.end(), name) != params.scale.pinned.end();
 }
 
+// Under auto, a point-cloud or mesh source is taken whole unless the user set a crop: a fragment
+// moved 11 m from its frame's origin lost 63 % of itself to a 20 m crop about it.
+PipelineParams uncropUnlessSplats(PipelineParams out, const PipelineParams& asked, bool source_is_splats) {
+    if (asked.scale.automatic && !source_is_splats && !isPinned(asked, "source.crop_radius_m"))
+        out.source.crop_radius_m = kUncroppedRadiusMetres;
+    return out;
+}
+
 }  // namespace
 
 CloudScale measureCloudScale(const FloatArray& xyz, const CloudScaleParams& params) {
@@ -200,9 +212,7 @@ CloudScale measureCloudScale(const FloatArray& xyz, const CloudScaleParams& para
     if (scale.points < 2) return scale;
     Random random(params.seed);
 
-    // Spacing. A big cloud is measured on two random subsets, m1 and m2 = m1 / 4 points: points on
-    // a surface of dimension d are (n / m)^(1/d) times closer than in an m-point subset, and d
-    // itself is log(m1 / m2) / log(s2 / s1).
+    // Spacing and noise: exact on a small cloud, in full-density patches on a big one.
     if (scale.points <= params.exact_limit) {
         const Local local = medianLocalWithin(xyz, stratifiedSample(scale.points, scale.points, random), params.spacing_queries, random,
                                               params.plane_neighbours);
@@ -222,15 +232,7 @@ CloudScale measureCloudScale(const FloatArray& xyz, const CloudScaleParams& para
 
     // Extents along the principal axes of a sample, between the 2nd and 98th percentiles.
     const std::vector<std::uint32_t> sample = stratifiedSample(scale.points, params.extent_samples, random);
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const std::uint32_t i : sample) mean += Eigen::Vector3f(&xyz[3 * std::size_t(i)]).cast<double>();
-    mean /= static_cast<double>(sample.size());
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    for (const std::uint32_t i : sample) {
-        const Eigen::Vector3d d = Eigen::Vector3f(&xyz[3 * std::size_t(i)]).cast<double>() - mean;
-        covariance += d * d.transpose();
-    }
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);  // eigenvalues ascending
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(momentsOf(xyz, sample).second);  // eigenvalues ascending
     for (int axis = 0; axis < 3; ++axis) {
         const Eigen::Vector3d direction = solver.eigenvectors().col(2 - axis);  // largest spread first
         std::vector<double> along;
@@ -309,10 +311,7 @@ PipelineParams resolveScale(const PipelineParams& params, const FloatArray& sour
         char text[160];
         std::snprintf(text, sizeof text, "voxel %s set: the other lengths × %.3g", metres(choice.voxel_m).c_str(), choice.factor);
         choice.explanation = text;
-        PipelineParams out = scaleLengths(params, choice.factor, choice.factor);
-        if (params.scale.automatic && !source_is_splats && !isPinned(params, "source.crop_radius_m"))
-            out.source.crop_radius_m = kUncroppedRadiusMetres;
-        return out;
+        return uncropUnlessSplats(scaleLengths(params, choice.factor, choice.factor), params, source_is_splats);
     }
     if (!params.scale.automatic) {
         choice.mode = "fixed";
@@ -339,8 +338,6 @@ PipelineParams resolveScale(const PipelineParams& params, const FloatArray& sour
     // covariance. On PCL's office keypoints: VGICP 3.6° / 12 cm from the truth, GICP 1.2° / 4.7 cm.
     const bool sparse = choice.factor > choice.voxel_factor;
     if (sparse && out.fine.method == FineMethod::Vgicp && !isPinned(params, "fine.method")) out.fine.method = FineMethod::Gicp;
-    // A fragment moved 11 m from its frame's origin lost 63 % of itself to a 20 m crop about it.
-    if (!source_is_splats && !isPinned(params, "source.crop_radius_m")) out.source.crop_radius_m = kUncroppedRadiusMetres;
     const auto times = [](double f) {
         char text[48];
         if (f == 1.0) std::snprintf(text, sizeof text, "as the paper's");
@@ -359,7 +356,7 @@ PipelineParams resolveScale(const PipelineParams& params, const FloatArray& sour
     if (out.fine.method != params.fine.method) choice.explanation += ", fine stage GICP (sparse points)";
     if (out.fitness_distance_m == choice.noise_fitness_distance_m)
         choice.explanation += ", fitness within " + metres(out.fitness_distance_m) + " (set by the noise)";
-    return out;
+    return uncropUnlessSplats(std::move(out), params, source_is_splats);
 }
 
 }  // namespace mrc::registration

@@ -183,11 +183,13 @@ namespace {
 
 bool wasCancelled(const RegistrationResult& r) { return !r.validity.reasons.empty() && r.validity.reasons.back() == "cancelled"; }
 
-std::string metresText(double m) {
+// A length as a flag takes it: "0.2".
+std::string numberText(double value) {
     char text[32];
-    std::snprintf(text, sizeof text, "%.4g m", m);
+    std::snprintf(text, sizeof text, "%.4g", value);
     return text;
 }
+std::string metresText(double m) { return numberText(m) + " m"; }
 
 // What to try next, from where the run failed, in flags a user can type.
 std::string suggestion(const RegistrationResult& r, const PipelineParams& used) {
@@ -201,11 +203,9 @@ std::string suggestion(const RegistrationResult& r, const PipelineParams& used) 
     if (used.coarse == CoarseMethod::None)
         return "try: the fine stage alone needs a start near the truth: run with a coarse stage (--coarse tls), or place the source nearer first";
     if (r.correspondences < 30)
-        return "try: few feature matches; a larger voxel (--voxel " + metresText(2 * voxel).substr(0, metresText(2 * voxel).size() - 2) +
-               "), or --retry";
+        return "try: few feature matches; a larger voxel (--voxel " + numberText(2 * voxel) + "), or --retry";
     if (r.coarse_inliers < 10 || r.fitness < used.min_fitness)
-        return "try: --voxel " + metresText(2 * voxel).substr(0, metresText(2 * voxel).size() - 2) + " or --voxel " +
-               metresText(0.5 * voxel).substr(0, metresText(0.5 * voxel).size() - 2) +
+        return "try: --voxel " + numberText(2 * voxel) + " or --voxel " + numberText(0.5 * voxel) +
                ", --coarse ransac, or --retry (which tries these); if the clouds overlap only in part, fitness counts the whole source";
     return {};
 }
@@ -276,10 +276,6 @@ RegistrationResult registerWithRetries(SourceRef source, const PointCloud& targe
     best.chosen_attempt = chosen;
     return best;
 }
-
-}  // namespace
-
-namespace {
 
 RegistrationResult registerSource(SourceRef source_data, const PointCloud& target_cloud, const PipelineParams& asked,
                                   const Transform& initial, const PipelineProgress& progress) {

@@ -177,10 +177,9 @@ PoseConstraint checkPoseConstraint(const PointCloud& source, const PointCloud& t
                 // On the target: its nearest point within the inlier distance, or, within a few of
                 // them, the point's own plane through it (a sparse scan, such as a LiDAR's rings
                 // metres apart on a far floor, has surface between its points).
-                const bool on = !nn.empty() && (d2[0] <= limit2 ||
-                                                (d2[0] <= reach2 && std::abs(normal.dot(q.cast<double>() - target.position(std::size_t(nn[0])).cast<double>())) <=
-                                                                        inlier_distance_m));
-                if (on) {
+                if (nn.empty()) continue;
+                const double off_plane = std::abs(normal.dot(q.cast<double>() - target.position(std::size_t(nn[0])).cast<double>()));
+                if (d2[0] <= limit2 || (d2[0] <= reach2 && off_plane <= inlier_distance_m)) {
                     s.in += outer;
                     ++s.inliers;
                 }

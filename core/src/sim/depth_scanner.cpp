@@ -268,13 +268,27 @@ PointCloud DepthScanner::scan(const std::vector<Pose>& poses, const DepthScanner
     return cloud;
 }
 
+namespace {
+
+// The walk's ellipse, well inside the walls: its half axes and (Ramanujan's) perimeter.
+struct WalkEllipse {
+    double a, b, perimeter;
+};
+WalkEllipse walkEllipse(const Eigen::AlignedBox3d& bounds) {
+    const double a = 0.3 * bounds.sizes().x(), b = 0.3 * bounds.sizes().z();
+    return {a, b, M_PI * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b)))};
+}
+
+}  // namespace
+
+double roomWalkLoopSeconds(const Eigen::AlignedBox3d& bounds, double speed_mps) { return walkEllipse(bounds).perimeter / speed_mps; }
+
 std::vector<Pose> roomWalk(const Eigen::AlignedBox3d& bounds, double eye_height_m, double duration_s, double interval_s,
                            double speed_mps) {
     if (bounds.isEmpty() || !(duration_s > 0) || !(interval_s > 0) || !(speed_mps > 0))
         throw ParameterError("room walk: a non-empty room and positive duration, interval and speed are needed");
-    const Eigen::Vector3d centre = bounds.center(), size = bounds.sizes();
-    const double a = 0.3 * size.x(), b = 0.3 * size.z();  // an ellipse well inside the walls
-    const double perimeter = M_PI * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b)));
+    const Eigen::Vector3d centre = bounds.center();
+    const auto [a, b, perimeter] = walkEllipse(bounds);
     std::vector<Pose> poses;
     for (double t = 0; t < duration_s; t += interval_s) {
         const double phase = 2 * M_PI * speed_mps * t / std::max(perimeter, 1e-6);

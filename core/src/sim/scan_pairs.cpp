@@ -1,6 +1,7 @@
 #include "mrc/sim/scan_pairs.h"
 
 #include "mrc/model/apply_transform.h"
+#include "mrc/model/scene.h"
 #include "mrc/sim/depth_scanner.h"
 #include "mrc/util/error.h"
 #include "mrc/util/random.h"
@@ -18,11 +19,18 @@ namespace {
 
 constexpr double kDegrees = M_PI / 180.0;
 
-Eigen::AlignedBox3d boundsOf(const TriangleMesh& mesh) {
-    Eigen::AlignedBox3d box;
-    for (std::size_t i = 0; i < mesh.vertexCount(); ++i)
-        box.extend(Eigen::Vector3d(mesh.vertices[3 * i], mesh.vertices[3 * i + 1], mesh.vertices[3 * i + 2]));
-    return box;
+// Where the two captures are taken: a spot near the scene's middle at `height` of its height,
+// wandering up to `wander` of its width, and the second `baseline` from it in a random heading.
+struct CapturePlaces {
+    Eigen::Vector3d first, second;
+};
+CapturePlaces capturePlaces(const Eigen::AlignedBox3d& box, double height, double wander, double baseline, Random& random) {
+    Eigen::Vector3d spot = box.center();
+    spot.y() = box.min().y() + height * box.sizes().y();
+    spot.x() += random.uniform(-wander, wander) * box.sizes().x();
+    spot.z() += random.uniform(-wander, wander) * box.sizes().z();
+    const double heading = random.uniform(0.0, 2.0 * M_PI);
+    return {spot, spot + baseline * Eigen::Vector3d(std::cos(heading), 0.0, std::sin(heading))};
 }
 
 void check(const TriangleMesh& scene, double scale) {
@@ -88,17 +96,12 @@ ScanPair fragmentPair(const TriangleMesh& scene, double scale, std::uint64_t see
         throw ParameterError("fragment pair: the camera needs at least 2 x 2 rays, one view and a field of view in (0, 170) degrees");
     const TriangleMesh mesh = scaledMesh(scene, scale);
     const DepthScanner scanner(mesh);
-    const Eigen::AlignedBox3d box = boundsOf(mesh);
+    const Eigen::AlignedBox3d box = placedBounds(mesh.vertices);
     Random random(seed);
     const double tan_x = std::tan(0.5 * p.field_of_view_deg * kDegrees);
     const double tan_y = tan_x * p.height_px / p.width_px;
     const double yaw0 = random.uniform(0.0, 2.0 * M_PI);
-    Eigen::Vector3d spot = box.center();
-    spot.y() = box.min().y() + 0.55 * box.sizes().y();
-    spot.x() += random.uniform(-0.15, 0.15) * box.sizes().x();
-    spot.z() += random.uniform(-0.15, 0.15) * box.sizes().z();
-    const double heading = random.uniform(0.0, 2.0 * M_PI);
-    const Eigen::Vector3d offset = p.baseline * scale * Eigen::Vector3d(std::cos(heading), 0.0, std::sin(heading));
+    const CapturePlaces places = capturePlaces(box, 0.55, 0.15, p.baseline * scale, random);
 
     const auto fragment = [&](const Eigen::Vector3d& origin, double yaw_centre, std::uint64_t stream) {
         PointCloud cloud;
@@ -121,8 +124,8 @@ ScanPair fragmentPair(const TriangleMesh& scene, double scale, std::uint64_t see
         }
         return cloud;
     };
-    PointCloud first = fragment(spot, yaw0, seed * 2 + 1);
-    PointCloud second = fragment(spot + offset, yaw0 + p.turn_deg * kDegrees, seed * 2 + 2);
+    PointCloud first = fragment(places.first, yaw0, seed * 2 + 1);
+    PointCloud second = fragment(places.second, yaw0 + p.turn_deg * kDegrees, seed * 2 + 2);
     return pairFrom(std::move(first), std::move(second), random, box.sizes().maxCoeff());
 }
 
@@ -132,14 +135,9 @@ ScanPair lidarPair(const TriangleMesh& scene, double scale, std::uint64_t seed, 
         throw ParameterError("LiDAR pair: at least 2 beams, 8 azimuth steps and a positive elevation range are needed");
     const TriangleMesh mesh = scaledMesh(scene, scale);
     const DepthScanner scanner(mesh);
-    const Eigen::AlignedBox3d box = boundsOf(mesh);
+    const Eigen::AlignedBox3d box = placedBounds(mesh.vertices);
     Random random(seed);
-    Eigen::Vector3d sensor = box.center();
-    sensor.y() = box.min().y() + 0.45 * box.sizes().y();
-    sensor.x() += random.uniform(-0.1, 0.1) * box.sizes().x();
-    sensor.z() += random.uniform(-0.1, 0.1) * box.sizes().z();
-    const double heading = random.uniform(0.0, 2.0 * M_PI);
-    const Eigen::Vector3d offset = p.baseline * scale * Eigen::Vector3d(std::cos(heading), 0.0, std::sin(heading));
+    const CapturePlaces sensors = capturePlaces(box, 0.45, 0.1, p.baseline * scale, random);
     const std::size_t steps = std::size_t(p.azimuth_steps);
     const auto sweep = [&](const Eigen::Vector3d& origin, double spin, std::uint64_t stream) {
         const auto direction = [&](std::size_t i) {
@@ -151,8 +149,8 @@ ScanPair lidarPair(const TriangleMesh& scene, double scale, std::uint64_t seed, 
         const auto sigma = [&](double, const Eigen::Vector3d&) { return p.noise * scale; };
         return castRays(scanner, origin, std::size_t(p.beams) * steps, direction, p.max_range * scale, sigma, stream);
     };
-    PointCloud first = sweep(sensor, 0.0, seed * 2 + 1);
-    PointCloud second = sweep(sensor + offset, random.uniform(0.0, 2.0 * M_PI / double(steps)), seed * 2 + 2);
+    PointCloud first = sweep(sensors.first, 0.0, seed * 2 + 1);
+    PointCloud second = sweep(sensors.second, random.uniform(0.0, 2.0 * M_PI / double(steps)), seed * 2 + 2);
     return pairFrom(std::move(first), std::move(second), random, box.sizes().maxCoeff());
 }
 

@@ -78,5 +78,7 @@ private:
 // outwards at the walls with a gentle pitch sweep, sampled every scan interval at `speed_mps`.
 std::vector<Pose> roomWalk(const Eigen::AlignedBox3d& bounds, double eye_height_m, double duration_s, double interval_s,
                            double speed_mps = 0.5);
+// How long roomWalk takes to go once round its ellipse in `bounds`.
+double roomWalkLoopSeconds(const Eigen::AlignedBox3d& bounds, double speed_mps = 0.5);
 
 }  // namespace mrc::sim
