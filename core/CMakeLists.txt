@@ -54,6 +54,7 @@ add_library(mrc_core SHARED
   src/registration/pipeline_parameters.cpp
   src/registration/residuals.cpp
   src/registration/pose_constraint.cpp
+  src/registration/turn_search.cpp
   src/registration/builtin_estimators.cpp
   src/document/registration_document.cpp
   src/document/export_files.cpp

@@ -175,3 +175,29 @@ TEST(ControlledBench, ARoomMeshOfTheUsersIsABenchmarkScene) {
     p.scene_files = {"no-such-room.glb"};
     EXPECT_THROW(eval::runControlledBench(p), ParameterError);
 }
+
+// Two cases the default run got wrong, each for its own reason, that must now register:
+//   - the office, seed 3, standard 3DGS: its scan's cross-section is nearly square (2.72 x 2.65 m),
+//     and the clique elected the room turned 180° about the diagonal between up and a wall's
+//     normal, floor on the wall, with 39 % fitness and a valid verdict. The turn search puts it
+//     back (turn_search.h).
+//   - the hall, seed 1: VGICP paired each point with every voxel of seven, and started at the
+//     truth drifted 1.4° (6.4 cm of camera error). Paired with the nearest voxel it stays.
+TEST(ControlledBench, ARoomTurnedOntoItsWallAndTheHallRegister) {
+    for (const auto& [scene, seed] : {std::pair<std::string, std::uint64_t>{"office", 3}, {"hall", 1}}) {
+        eval::ControlledCase c;
+        c.scene = scene;
+        c.seed = seed;
+        c.profile = sim::SplatProfile::Standard;
+        c.splats = 60000;
+        c.walk_seconds = 6.0;
+        c.method = "tls+vgicp";
+        c.filters = true;
+        c.tau = 1.0;
+        const eval::ControlledResult r = eval::runControlledCase(c);
+        std::printf("%s seed %llu: %.2f cm %.2f deg valid %d\n", scene.c_str(), static_cast<unsigned long long>(seed),
+                    100 * r.translation_error_m, r.rotation_error_deg, r.valid ? 1 : 0);
+        EXPECT_TRUE(r.success) << scene << ": " << 100 * r.translation_error_m << " cm " << r.rotation_error_deg << " deg";
+        EXPECT_TRUE(r.valid) << scene;
+    }
+}

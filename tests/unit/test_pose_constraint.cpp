@@ -1,8 +1,10 @@
 // The verdict's slide check: a registration whose inliers do not hold the pose in some direction
-// reads doubtful, a correct one on a closed room does not.
+// reads doubtful, a correct one on a closed room does not. And its turn search: a room placed
+// turned by one of its near-symmetries is turned back, a correct placement is left as it is.
 #include "mrc/io/load.h"
 #include "mrc/registration/pipeline.h"
 #include "mrc/registration/pose_constraint.h"
+#include "mrc/registration/turn_search.h"
 #include "mrc/document/registration_document.h"
 #include "mrc/registration/preprocess.h"
 #include "mrc/sample/sample_scene.h"
@@ -163,4 +165,83 @@ TEST(PoseConstraint, SharedRealPairsAtTheirReferencePosesAreHeld) {
     print("small_gicp LiDAR at reference", c);
     EXPECT_TRUE(c.judged);
     EXPECT_FALSE(c.doubtful) << c.reason;
+}
+
+namespace {
+
+// A room whose height and depth are alike, so that a half turn about their diagonal lays its floor
+// on its back wall and its ceiling on its front one, and still puts most of it on the scan: the
+// ambiguity that turned the bench's office upside down.
+struct AlmostCubicRoom {
+    std::vector<Rectangle> planes = boxRoom(4.2, 2.75, 2.7);
+    PointCloud source = voxelDownsample(samplePlanes(planes, 0.03, 0.005, 3), 0.08f);
+    PointCloud target = voxelDownsample(samplePlanes(planes, 0.025, 0.01, 4), 0.08f);
+    // The half turn about (0, 1, 1)/√2 through the room's middle.
+    Transform turned() const {
+        const Eigen::Vector3d centre(2.1, 1.35, 1.375);
+        const Eigen::Matrix3d r = Eigen::AngleAxisd(M_PI, Eigen::Vector3d(0, 1, 1).normalized()).toRotationMatrix();
+        return Transform::fromQuaternionTranslation(Eigen::Quaterniond(r), centre - r * centre);
+    }
+};
+
+}  // namespace
+
+TEST(TurnSearch, ARoomPlacedOnItsWallIsTurnedBackAndOnePlacedRightIsLeft) {
+    const AlmostCubicRoom room;
+    const TurnSearch right = searchTurns(room.source, room.target, Transform{}, 0.05);
+    std::printf("right: share %.3f, best turn %.3f, %zu candidates\n", right.result_share, right.best_share, right.candidates.size());
+    ASSERT_TRUE(right.searched);
+    EXPECT_GT(right.result_share, 0.9);
+    EXPECT_TRUE(right.candidates.empty()) << "a turn beat the true placement: " << right.candidates.front().share;
+
+    const TurnSearch wrong = searchTurns(room.source, room.target, room.turned(), 0.05);
+    std::printf("turned: share %.3f, best turn %.3f, %zu candidates\n", wrong.result_share, wrong.best_share, wrong.candidates.size());
+    ASSERT_TRUE(wrong.searched);
+    EXPECT_GT(wrong.result_share, 0.3) << "the premise: the turned room still lies largely on the scan";
+    ASSERT_FALSE(wrong.candidates.empty());
+    const TurnCandidate& best = wrong.candidates.front();
+    EXPECT_NEAR(best.angle_deg, 180.0, 1e-6);
+    EXPECT_LT(best.transform.rotationErrorDegrees(Transform{}), 1.0);
+    EXPECT_LT(best.transform.translation().norm(), 0.05);
+    EXPECT_GT(best.share, wrong.result_share + TurnSearchParams{}.min_share_gain);
+}
+
+TEST(TurnSearch, ThePipelineTakesTheTurnedPlacementAndSaysSo) {
+    const AlmostCubicRoom room;
+    PipelineParams params = preset("paper-replica");
+    params.coarse = CoarseMethod::None;  // start from the turned placement, as a wrong clique would
+    const RegistrationResult result = registerAssets(room.source, room.target, params, room.turned());
+    std::printf("fitness %.3f (before the turn %.3f), error %.3f m %.2f deg\n", result.fitness, result.turns.fitness_before,
+                result.transform.translation().norm(), result.transform.rotationErrorDegrees(Transform{}));
+    ASSERT_GE(result.turns.taken, 0);
+    EXPECT_TRUE(result.validity.valid);
+    EXPECT_LT(result.transform.translation().norm(), 0.02);
+    EXPECT_LT(result.transform.rotationErrorDegrees(Transform{}), 0.5);
+    EXPECT_GT(result.fitness, result.turns.fitness_before + params.turns.min_fitness_gain);
+    bool said = false;
+    for (const std::string& reason : result.validity.reasons) said |= reason.rfind("turned:", 0) == 0;
+    EXPECT_TRUE(said);
+    const auto document = toJson(result, params);
+    EXPECT_EQ(document["metrics"]["turns"]["taken"], result.turns.taken);
+    EXPECT_TRUE(document["metrics"]["turns"]["transform_before"].is_object());
+
+    // Switched off, the turned placement stays, and fits worse.
+    params.turns.enabled = false;
+    const RegistrationResult kept = registerAssets(room.source, room.target, params, room.turned());
+    EXPECT_EQ(kept.turns.taken, -1);
+    EXPECT_GT(kept.transform.rotationErrorDegrees(Transform{}), 170.0);
+    EXPECT_LT(kept.fitness, result.fitness);
+    EXPECT_TRUE(toJson(kept, params)["metrics"]["turns"].is_null());
+}
+
+TEST(TurnSearch, TooFewPointsAreNotSearchedAndBadParametersAreRefused) {
+    PointCloud few;
+    for (int i = 0; i < 5; ++i) few.addPoint(Eigen::Vector3f(float(i), 0, 0));
+    EXPECT_FALSE(searchTurns(few, few, Transform{}, 0.05).searched);
+    EXPECT_THROW(searchTurns(few, few, Transform{}, -1.0), ParameterError);
+    // A plane alone has no second axis; it is searched all the same, and nothing beats the truth.
+    const PointCloud floor = samplePlanes({{{0, 0, 0}, {3, 0, 0}, {0, 0, 3}}}, 0.05, 0.002, 5);
+    const TurnSearch flat = searchTurns(floor, floor, Transform{}, 0.05);
+    EXPECT_TRUE(flat.searched);
+    EXPECT_TRUE(flat.candidates.empty());
 }

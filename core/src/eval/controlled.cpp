@@ -99,6 +99,7 @@ ControlledResult runControlled(const PreparedControlledScene& scene, const Contr
         params.source.density_min_points = 1;
     }
     params.source.tau = run.tau;
+    params.retry.enabled = run.retry;
     const auto plus = run.method.find('+');
     if (plus == std::string::npos) {
         params.coarse = registration::CoarseMethod::None;
@@ -142,6 +143,7 @@ nlohmann::json toJson(const ControlledResult& r) {
             {"method", r.input.method},
             {"filters", r.input.filters},
             {"tau", r.input.tau < 0 ? nlohmann::json("auto") : nlohmann::json(r.input.tau)},
+            {"retry", r.input.retry},
             {"tau_used", r.tau_used},
             {"success", r.success},
             {"valid", r.valid},
@@ -167,6 +169,7 @@ ControlledCase controlledCaseFromJson(const nlohmann::json& j) {
         c.method = j.at("method").get<std::string>();
         c.filters = j.at("filters").get<bool>();
         c.tau = j.at("tau").is_string() ? -1.0 : j.at("tau").get<double>();
+        c.retry = j.value("retry", false);  // cells written before retries were offered ran without
         return c;
     } catch (const nlohmann::json::exception& e) {
         throw ParameterError(std::string("controlled-benchmark run description: ") + e.what());

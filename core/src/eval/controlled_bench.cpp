@@ -134,7 +134,7 @@ ControlledBenchReport runControlledBench(const ControlledBenchParams& params, co
                 if (p.success_table)
                     for (bool filters : p.filters)
                         for (const std::string& method : p.methods) {
-                            report.table_runs.push_back(runControlled(prepared, {method, filters, kTableTau}));
+                            report.table_runs.push_back(runControlled(prepared, {method, filters, kTableTau, p.retry}));
                             if (filters && method == p.tau_sweep_method) shared = report.table_runs.size() - 1;
                             if (!say(report.table_runs.back(), "table")) return report;
                         }
@@ -143,7 +143,7 @@ ControlledBenchReport runControlledBench(const ControlledBenchParams& params, co
                         // Registration is deterministic, so that cell is not run a second time.
                         report.sweep_runs.push_back(shared && tau == kTableTau
                                                         ? report.table_runs[*shared]
-                                                        : runControlled(prepared, {p.tau_sweep_method, true, tau}));
+                                                        : runControlled(prepared, {p.tau_sweep_method, true, tau, p.retry}));
                         if (!say(report.sweep_runs.back(), "sweep")) return report;
                     }
             }
@@ -156,7 +156,8 @@ std::string successTableMarkdown(const ControlledBenchReport& report) {
     const bool several_seeds = p.seeds.size() > 1;
     std::ostringstream out;
     for (bool filters : p.filters) {
-        out << "### " << (filters ? "With radius crop + density filters" : "Without filters") << "\n\n| Scene | Source |";
+        out << "### " << (filters ? "With radius crop + density filters" : "Without filters") << (p.retry ? ", with retries" : "")
+            << "\n\n| Scene | Source |";
         for (const std::string& m : p.methods) out << " " << m << " |";
         out << "\n|---|---|";
         for (std::size_t i = 0; i < p.methods.size(); ++i) out << "---|";
@@ -309,7 +310,7 @@ nlohmann::json writeControlledBenchReport(const ControlledBenchReport& report, c
         writeText("success_table.md", successTableMarkdown(report));
     }
 
-    nlohmann::json summary = {{"seconds", report.seconds}, {"splats", p.splats}, {"walk_seconds", p.walk_seconds},
+    nlohmann::json summary = {{"seconds", report.seconds}, {"splats", p.splats}, {"walk_seconds", p.walk_seconds}, {"retry", p.retry},
                               {"scenes", p.scenes},        {"scene_files", p.scene_files},        {"seeds", p.seeds},   {"methods", p.methods}};
     nlohmann::json totals = nlohmann::json::object();
     for (const ControlledResult& r : report.table_runs) {

@@ -320,17 +320,32 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
                         ++acc.inliers;
                     };
                     if (params.method == FineMethod::Vgicp) {
-                        // The point's voxel and its six face neighbours (VGICP's DIRECT7 search):
-                        // a point near a voxel border sees the distributions on both sides.
+                        // The nearest voxel mean among the point's voxel and its six face
+                        // neighbours (a point near a voxel border can pair across it), within the
+                        // correspondence distance: one pair per point, as small_gicp's Gaussian
+                        // voxel map pairs them. Pairing with every voxel of the seven (fast_gicp's
+                        // DIRECT7) pulled points along their surfaces towards the voxel means, and
+                        // where the means do not surround a point evenly (a scan's edges, a large
+                        // room seen in part) the pulls did not cancel: the bench's hall, started
+                        // at the truth, drifted 1.4° (seeds 1 and 2: 1.44°, 1.17°); paired with
+                        // the nearest, 0.26° and 0.39°, and the office and closet stay at 0.06°.
                         const Eigen::Vector3i cell = voxelOf(q.cast<float>(), inverse_resolution);
                         const std::int64_t own = table.find(voxelKey(cell));
+                        std::int64_t nearest = -1;
+                        double nearest2 = max_distance2;
                         for (int k = 0; k < 7; ++k) {
                             const std::int64_t slot = own >= 0 ? neighbourhoods[static_cast<std::size_t>(own)][static_cast<std::size_t>(k)]
                                                      : k == 0 ? -1
                                                               : table.find(voxelKey(cell + kDirect7[k]));
                             if (slot < 0) continue;
-                            const Voxel& v = voxels[static_cast<std::size_t>(slot)];
-                            if ((v.mean - q).squaredNorm() > max_distance2) continue;
+                            const double distance2 = (voxels[static_cast<std::size_t>(slot)].mean - q).squaredNorm();
+                            if (distance2 <= nearest2) {
+                                nearest2 = distance2;
+                                nearest = slot;
+                            }
+                        }
+                        if (nearest >= 0) {
+                            const Voxel& v = voxels[static_cast<std::size_t>(nearest)];
                             accumulate(v.mean, (v.covariance + rotated).inverse());
                         }
                         continue;

@@ -181,6 +181,38 @@ RegistrationResult registerAssets(const TriangleMesh& source, const PointCloud& 
 
 namespace {
 
+// The share of `source` within `distance_m` of the target once placed, and their RMS distance.
+struct Fit {
+    double fitness = 0.0, inlier_rmse_m = 0.0;
+};
+Fit fitAt(const PointCloud& source, const ann::KdTree3& target_tree, const Transform& placement, double distance_m) {
+    const double limit2 = distance_m * distance_m;
+    struct Sum {
+        std::size_t inliers = 0;
+        double squared = 0;
+    };
+    const Sum sum = tbb::parallel_deterministic_reduce(
+        tbb::blocked_range<std::size_t>(0, source.size(), 4096), Sum{},
+        [&](const auto& range, Sum s) {
+            std::vector<int> nn;
+            std::vector<float> d2;
+            for (std::size_t i = range.begin(); i < range.end(); ++i) {
+                const Eigen::Vector3f q = placement.apply(source.position(i).cast<double>()).cast<float>();
+                target_tree.knn(q.data(), 1, nn, d2);
+                if (!nn.empty() && d2[0] <= limit2) {
+                    ++s.inliers;
+                    s.squared += d2[0];
+                }
+            }
+            return s;
+        },
+        [](Sum a, Sum b) { return Sum{a.inliers + b.inliers, a.squared + b.squared}; });
+    Fit fit;
+    if (!source.empty()) fit.fitness = static_cast<double>(sum.inliers) / static_cast<double>(source.size());
+    if (sum.inliers) fit.inlier_rmse_m = std::sqrt(sum.squared / static_cast<double>(sum.inliers));
+    return fit;
+}
+
 bool wasCancelled(const RegistrationResult& r) { return !r.validity.reasons.empty() && r.validity.reasons.back() == "cancelled"; }
 
 // A length as a flag takes it: "0.2".
@@ -394,29 +426,47 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
 
     // Metrics: nearest target point for each fine-stage source point.
     const ann::KdTree3 tree(target_fine.positions);
-    const double limit2 = params.fitness_distance_m * params.fitness_distance_m;
-    struct Sum {
-        std::size_t inliers = 0;
-        double squared = 0;
-    };
-    const Sum sum = tbb::parallel_deterministic_reduce(
-        tbb::blocked_range<std::size_t>(0, source_fine.size(), 4096), Sum{},
-        [&](const auto& range, Sum s) {
-            std::vector<int> nn;
-            std::vector<float> d2;
-            for (std::size_t i = range.begin(); i < range.end(); ++i) {
-                const Eigen::Vector3f q = result.transform.apply(source_fine.position(i).cast<double>()).cast<float>();
-                tree.knn(q.data(), 1, nn, d2);
-                if (!nn.empty() && d2[0] <= limit2) {
-                    ++s.inliers;
-                    s.squared += d2[0];
-                }
+    const Fit fit = fitAt(source_fine, tree, result.transform, params.fitness_distance_m);
+    result.fitness = fit.fitness;
+    result.inlier_rmse_m = fit.inlier_rmse_m;
+
+    // A turned placement that fits clearly better is taken (turn_search.h): a room's symmetries
+    // can win the coarse stage's vote.
+    if (!stages.begin("verdict")) return cancelled(result);
+    if (params.turns.enabled && !source_fine.empty()) {
+        RegistrationResult::TurnCheck& check = result.turns;
+        check.search = searchTurns(source_fine, target_fine, result.transform, params.fitness_distance_m, params.turns);
+        check.fitness_before = result.fitness;
+        check.transform_before = result.transform;
+        for (const TurnCandidate& candidate : check.search.candidates) {
+            Transform placed = candidate.transform;
+            bool valid = true;
+            if (params.fine_enabled) {
+                const FineEstimate fine = refine(source_fine, target_fine, candidate.transform, params.fine,
+                                                 [&](int, const FineIteration&) { return !progress || progress("verdict", 0.5); });
+                placed = fine.transform;
+                valid = fine.validity.valid;
             }
-            return s;
-        },
-        [](Sum a, Sum b) { return Sum{a.inliers + b.inliers, a.squared + b.squared}; });
-    result.fitness = source_fine.empty() ? 0.0 : static_cast<double>(sum.inliers) / static_cast<double>(source_fine.size());
-    result.inlier_rmse_m = sum.inliers ? std::sqrt(sum.squared / static_cast<double>(sum.inliers)) : 0.0;
+            const Fit turned = fitAt(source_fine, tree, placed, params.fitness_distance_m);
+            check.refined_fitness.push_back(turned.fitness);
+            if (valid && turned.fitness >= result.fitness + params.turns.min_fitness_gain) {
+                check.taken = static_cast<int>(check.refined_fitness.size()) - 1;
+                result.transform = placed;
+                result.fitness = turned.fitness;
+                result.inlier_rmse_m = turned.inlier_rmse_m;
+                fine_valid = true;
+            }
+        }
+        if (check.taken >= 0) {
+            const TurnCandidate& c = check.search.candidates[static_cast<std::size_t>(check.taken)];
+            char text[240];
+            std::snprintf(text, sizeof text,
+                          "turned: the registration's placement fitted %.0f%%; turned %.0f° about the target's "
+                          "(%.2f, %.2f, %.2f) axis it fits %.0f%%, and that placement is the result",
+                          100.0 * check.fitness_before, c.angle_deg, c.axis.x(), c.axis.y(), c.axis.z(), 100.0 * result.fitness);
+            result.validity.reasons.push_back(text);
+        }
+    }
     result.validity.valid = fine_valid && result.fitness >= params.min_fitness;
     if (result.fitness < params.min_fitness) {
         char text[160];
@@ -426,16 +476,15 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
     }
     // A fitness share cannot see a slide along planes: ask whether the inliers hold every direction.
     if (result.validity.valid) {
-        if (!stages.begin("verdict")) return cancelled(result);
         result.constraint = checkPoseConstraint(source_fine, target_fine, result.transform, params.fitness_distance_m,
                                                 params.constraint);
-        stages.finish();
         if (result.constraint.doubtful) {
             result.validity.valid = false;
             result.validity.doubtful = true;
             result.validity.reasons.push_back(result.constraint.reason);
         }
     }
+    stages.finish();
     result.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return result;
 }
@@ -503,7 +552,12 @@ nlohmann::json toJson(const PipelineParams& p) {
             {"constraint",
              {{"normal_neighbours", p.constraint.normal_neighbours},
               {"min_held_share", p.constraint.min_held_share},
-              {"min_kept_ratio", p.constraint.min_kept_ratio}}}};
+              {"min_kept_ratio", p.constraint.min_kept_ratio}}},
+            {"turns",
+             {{"enabled", p.turns.enabled},
+              {"min_share_gain", p.turns.min_share_gain},
+              {"min_fitness_gain", p.turns.min_fitness_gain},
+              {"max_candidates", p.turns.max_candidates}}}};
 }
 
 const PipelineParams& parametersUsed(const RegistrationResult& result, const PipelineParams& asked) {
@@ -541,6 +595,32 @@ nlohmann::json attemptsJson(const RegistrationResult& r) {
 
 }  // namespace
 
+namespace {
+
+nlohmann::json turnsJson(const RegistrationResult::TurnCheck& t) {
+    if (!t.search.searched) return nullptr;
+    nlohmann::json candidates = nlohmann::json::array();
+    for (std::size_t i = 0; i < t.search.candidates.size(); ++i) {
+        const TurnCandidate& c = t.search.candidates[i];
+        candidates.push_back({{"angle_deg", c.angle_deg},
+                              {"axis", {c.axis.x(), c.axis.y(), c.axis.z()}},
+                              {"share", c.share},
+                              {"refined_fitness", i < t.refined_fitness.size() ? nlohmann::json(t.refined_fitness[i]) : nlohmann::json(nullptr)}});
+    }
+    nlohmann::json j = {{"centre_m", {t.search.centre_m.x(), t.search.centre_m.y(), t.search.centre_m.z()}},
+                        {"result_share", t.search.result_share},
+                        {"best_share", t.search.best_share},
+                        {"candidates", candidates},
+                        {"taken", t.taken >= 0 ? nlohmann::json(t.taken) : nlohmann::json(nullptr)}};
+    if (t.taken >= 0) {
+        j["fitness_before"] = t.fitness_before;
+        j["transform_before"] = toJson(t.transform_before);
+    }
+    return j;
+}
+
+}  // namespace
+
 nlohmann::json toJson(const RegistrationResult& r, const PipelineParams& asked) {
     const PipelineParams& params = parametersUsed(r, asked);
     nlohmann::json timings = nlohmann::json::object();
@@ -571,7 +651,8 @@ nlohmann::json toJson(const RegistrationResult& r, const PipelineParams& asked) 
                                     {"kept_ratio", r.constraint.kept_ratio},
                                     {"kept_direction", {r.constraint.kept_direction.x(), r.constraint.kept_direction.y(),
                                                         r.constraint.kept_direction.z()}}}
-                   : nlohmann::json(nullptr)}}},
+                   : nlohmann::json(nullptr)},
+              {"turns", turnsJson(r.turns)}}},
             {"counts",
              {{"source_points", r.source_points},
               {"source_after_filters", r.source_after_filters},

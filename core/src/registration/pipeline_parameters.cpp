@@ -110,6 +110,8 @@ const std::vector<Binding>& bindings() {
                MRC_FIELD(fitness_distance_m), 1e-4, 100),
         number("constraint.shift_search_m", "Verdict: how far the check for a better place shifts the result, each way", "m",
                MRC_FIELD(constraint.shift_search_m), 1e-4, 1e4),
+        number("try_turns", "Verdict: also try the placement turned by each symmetry of a box-like room, and take one that fits clearly better (1 = on)",
+               "", MRC_FIELD(turns.enabled), 0, 1),
         number("min_fitness", "Below this share of inliers the result is invalid", "", MRC_FIELD(min_fitness), 0, 1),
     };
     return all;

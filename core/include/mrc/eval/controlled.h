@@ -34,6 +34,7 @@ struct ControlledRunParams {
     std::string method = "tls+vgicp";   // "<coarse>+<fine>" or a fine method alone ("vgicp")
     bool filters = true;                // radius crop + density (the anisotropy filter follows tau)
     double tau = -1.0;                  // anisotropy threshold; negative = auto (median); 1 = off
+    bool retry = false;                 // the pipeline's retries when a run is invalid (as the studio runs)
 };
 
 struct ControlledCase : ControlledSceneParams, ControlledRunParams {};

@@ -28,6 +28,7 @@ struct ControlledBenchParams {
     std::string tau_sweep_method = "tls+vgicp";  // run with crop + density on, as in the paper
     std::size_t splats = 60000;
     double walk_seconds = 6.0;
+    bool retry = false;                 // every registration with the pipeline's retries (the studio's way)
 
     // 2 scenes, 1 seed, 3 tau values, smaller reconstructions: about 10 s on the 2-core CI machine.
     static ControlledBenchParams quick();

@@ -9,6 +9,7 @@
 #include "mrc/registration/fine.h"
 #include "mrc/registration/matching.h"
 #include "mrc/registration/pose_constraint.h"
+#include "mrc/registration/turn_search.h"
 #include "mrc/registration/tls_clique.h"
 
 #include <nlohmann/json_fwd.hpp>
@@ -71,6 +72,8 @@ struct PipelineParams {
     double min_fitness = 0.3;                             // below this share the result is invalid
     // Whether the inliers hold the pose in every direction (a slide along walls reads doubtful).
     PoseConstraintParams constraint;
+    // Whether a turned placement fits clearly better (a room's symmetries; see turn_search.h).
+    TurnSearchParams turns;
     // When a run is invalid (not cancelled), try again: at twice and at half the scale, then with
     // RANSAC as the coarse stage, keeping the best valid attempt. Every attempt is recorded.
     // Off by default on the CLI (`--retry`), on in the studio.
@@ -110,6 +113,15 @@ struct RegistrationResult {
     Correspondences coarse_correspondences;
     std::vector<std::uint32_t> coarse_inlier_indices;
     PoseConstraint constraint;   // how firmly the inliers hold the final pose (see pose_constraint.h)
+    // The turned placements tried (turn_search.h): each candidate's fitness once refined, and
+    // which was taken (-1: none; the result then is the registration's own placement).
+    struct TurnCheck {
+        TurnSearch search;
+        std::vector<double> refined_fitness;  // one per search.candidates
+        int taken = -1;
+        double fitness_before = 0.0;
+        Transform transform_before;
+    } turns;
     std::vector<StageTiming> timings;
     double total_seconds = 0.0;
     float tau_used = 0.0f;

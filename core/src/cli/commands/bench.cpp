@@ -27,7 +27,7 @@ void addControlledCommand(CLI::App& bench, Context& context) {
         std::vector<std::uint64_t> seeds;
         std::vector<double> taus;
         std::string out, rerun;
-        bool quick = false, sweep_only = false, no_sweep = false;
+        bool quick = false, sweep_only = false, no_sweep = false, retry = false;
         std::size_t splats = 0;
         double walk_seconds = 0.0;
     };
@@ -48,6 +48,7 @@ void addControlledCommand(CLI::App& bench, Context& context) {
     command->add_flag("--quick", a->quick, "2 scenes, 3 tau values, smaller reconstructions (about a minute)");
     command->add_option("--splats", a->splats, "Splats per reconstruction (default 60000; quick 30000)");
     command->add_option("--walk", a->walk_seconds, "Length of each scan walk, s (default 6; quick 4.5)");
+    command->add_flag("--retry", a->retry, "Register with the pipeline's retries when a run is invalid, as the studio does");
     command->add_option("--out", a->out, "Report folder (tables, CSV, PNG charts, runs/*.json)");
     command->add_option("--rerun", a->rerun, "Re-run one cell from its runs/*.json and print the result");
     command->callback([&context, a] {
@@ -86,6 +87,7 @@ void addControlledCommand(CLI::App& bench, Context& context) {
                 if (plus != std::string::npos) registration::coarseMethodFromString(m.substr(0, plus));
                 registration::fineMethodFromString(plus == std::string::npos ? m : m.substr(plus + 1));
             }
+            p.retry = a->retry;
             p.success_table = !a->sweep_only;
             p.tau_sweep = !a->no_sweep;
             const eval::ControlledBenchReport report =
