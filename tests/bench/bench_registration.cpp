@@ -194,6 +194,39 @@ void compareOnSharedPairs() {
     compareOnSharedPair(office);
 }
 
+// The same room, furnished alike, at 6 x 5 and 10 x 8 m (the paper's 10 m crop holds both), 2.8 m
+// high, with no flags (the auto preset): end to end against the 0.5 s goal, with the keypoint
+// budget and without it (features.max_keypoints = 0), same run.
+void largerRooms(mrc::sample::SampleSceneParams params) {
+    std::printf("\nLarger furnished rooms, no flags (1.5 M scan points, 1.0 M splats, 2.8 m high), mean of 3:\n");
+    for (const auto& [width, depth] : {std::pair{6.0, 5.0}, std::pair{10.0, 8.0}}) {
+        params.room_width_m = width;
+        params.room_depth_m = depth;
+        params.room_height_m = 2.8;
+        const auto scene = mrc::sample::generateSampleScene(params);
+        for (const std::size_t budget : {mrc::registration::preset("auto").features.max_keypoints, std::size_t(0)}) {
+            mrc::registration::PipelineParams p = mrc::registration::preset("auto");
+            p.features.max_keypoints = budget;
+            double seconds = 0;
+            mrc::registration::RegistrationResult r;
+            constexpr int kRuns = 3;
+            for (int i = 0; i < kRuns; ++i) {
+                r = mrc::registration::registerAssets(scene.reconstruction, scene.scan, p);
+                seconds += r.total_seconds / kRuns;
+            }
+            double features_s = 0;
+            for (const auto& t : r.timings)
+                if (t.stage == "features" || t.stage == "match") features_s += t.seconds;
+            const Errors e = errors(r.transform, scene.reconstruction_to_scan);
+            std::printf("  %4.0f x %.0f m, %s: %.3f s (goal <= 0.5 s; features + matching %.3f s), %zu / %zu keypoints, "
+                        "%zu / %zu described, clique %zu, %s, %.3f deg / %.2f mm\n",
+                        width, depth, budget ? "keypoint budget" : "all keypoints  ", seconds, features_s, r.source_keypoints,
+                        r.target_keypoints, r.described_keypoints.first, r.described_keypoints.second, r.tls.max_clique,
+                        r.validity.valid ? "valid" : "INVALID", e.rotation_deg, e.translation_mm);
+        }
+    }
+}
+
 }  // namespace
 
 int main() {
@@ -333,6 +366,7 @@ int main() {
                     "total (goal <= 5 %%)\n", kRuns, auto_s, fixed_s, measure_s, 100.0 * measure_s / auto_s);
     }
 
+    largerRooms(params);
     if (std::getenv("MRC_BENCH_OURS_ONLY")) return 0;  // quick turns while tuning: no baselines
 
     // The baselines start from the points our filters leave (their filtering is not timed; ours is).

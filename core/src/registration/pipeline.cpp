@@ -1,6 +1,7 @@
 #include "mrc/registration/pipeline.h"
 
 #include "mrc/ann/kdtree.h"
+#include "mrc/ann/radius_grid.h"
 #include "mrc/filters/filters.h"
 #include "mrc/registration/preprocess.h"
 #include "mrc/util/error.h"
@@ -12,6 +13,7 @@
 #include <tbb/parallel_reduce.h>
 
 #include <chrono>
+#include <limits>
 
 namespace mrc::registration {
 
@@ -115,6 +117,22 @@ Eigen::Vector3f centroid(const PointCloud& cloud) {
     return cloud.size() ? Eigen::Vector3f((sum / static_cast<double>(cloud.size())).cast<float>()) : Eigen::Vector3f::Zero();
 }
 
+// Every k-th point, k chosen so that at most `budget` remain (0: all). voxelDownsample leaves its
+// points in Morton order, so every k-th is spread evenly over the cloud.
+PointCloud evenShare(PointCloud cloud, std::size_t budget) {
+    if (!budget || cloud.size() <= budget) return cloud;
+    const std::size_t stride = (cloud.size() + budget - 1) / budget;
+    PointCloud out;
+    const std::size_t kept = (cloud.size() + stride - 1) / stride;
+    out.positions.resize(3 * kept);
+    out.normals.resize(3 * kept);
+    for (std::size_t k = 0; k < kept; ++k) {
+        std::memcpy(&out.positions[3 * k], &cloud.positions[3 * k * stride], 12);
+        std::memcpy(&out.normals[3 * k], &cloud.normals[3 * k * stride], 12);
+    }
+    return out;
+}
+
 RegistrationResult cancelled(RegistrationResult result) {
     result.validity.valid = false;
     result.validity.reasons.push_back("cancelled");
@@ -185,7 +203,9 @@ namespace {
 struct Fit {
     double fitness = 0.0, inlier_rmse_m = 0.0;
 };
-Fit fitAt(const PointCloud& source, const ann::KdTree3& target_tree, const Transform& placement, double distance_m) {
+// (A grid of the distance's cells answers "the nearest within it" from 27 cells, and builds in
+// O(N): the 10 x 8 m room's registration 0.484 -> 0.444 s against a k-d tree.)
+Fit fitAt(const PointCloud& source, const ann::RadiusGrid& target_grid, const Transform& placement, double distance_m) {
     const double limit2 = distance_m * distance_m;
     struct Sum {
         std::size_t inliers = 0;
@@ -194,14 +214,13 @@ Fit fitAt(const PointCloud& source, const ann::KdTree3& target_tree, const Trans
     const Sum sum = tbb::parallel_deterministic_reduce(
         tbb::blocked_range<std::size_t>(0, source.size(), 4096), Sum{},
         [&](const auto& range, Sum s) {
-            std::vector<int> nn;
-            std::vector<float> d2;
             for (std::size_t i = range.begin(); i < range.end(); ++i) {
                 const Eigen::Vector3f q = placement.apply(source.position(i).cast<double>()).cast<float>();
-                target_tree.knn(q.data(), 1, nn, d2);
-                if (!nn.empty() && d2[0] <= limit2) {
+                float nearest2 = std::numeric_limits<float>::infinity();
+                target_grid.forEachNeighbour(q.data(), [&](std::uint32_t, float d2) { nearest2 = std::min(nearest2, d2); });
+                if (nearest2 <= limit2) {
                     ++s.inliers;
-                    s.squared += d2[0];
+                    s.squared += nearest2;
                 }
             }
             return s;
@@ -372,6 +391,12 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
         // its floor, which leaves the floor's normals with random signs.
         estimateNormals(source_keys, static_cast<float>(params.features.normal_radius_m), centroid(source_keys));
         estimateNormals(target_keys, static_cast<float>(params.features.normal_radius_m), centroid(target_keys));
+        // Over the budget, an even share of each cloud's keypoints goes on to the descriptors.
+        // Their positions stay the voxel's (the noise bound holds for them as for all), and their
+        // normals come from every keypoint.
+        source_keys = evenShare(std::move(source_keys), params.features.max_keypoints);
+        target_keys = evenShare(std::move(target_keys), params.features.max_keypoints);
+        result.described_keypoints = {source_keys.size(), target_keys.size()};
         const auto source_features = computeFpfh(source_keys, static_cast<float>(params.features.fpfh_radius_m));
         const auto target_features = computeFpfh(target_keys, static_cast<float>(params.features.fpfh_radius_m));
         if (!stages.begin("match")) return cancelled(result);
@@ -425,14 +450,14 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
     stages.finish();
 
     // Metrics: nearest target point for each fine-stage source point.
-    const ann::KdTree3 tree(target_fine.positions);
-    const Fit fit = fitAt(source_fine, tree, result.transform, params.fitness_distance_m);
+    if (!stages.begin("verdict")) return cancelled(result);
+    const ann::RadiusGrid grid(target_fine.positions, static_cast<float>(params.fitness_distance_m));
+    const Fit fit = fitAt(source_fine, grid, result.transform, params.fitness_distance_m);
     result.fitness = fit.fitness;
     result.inlier_rmse_m = fit.inlier_rmse_m;
 
     // A turned placement that fits clearly better is taken (turn_search.h): a room's symmetries
     // can win the coarse stage's vote.
-    if (!stages.begin("verdict")) return cancelled(result);
     if (params.turns.enabled && !source_fine.empty()) {
         RegistrationResult::TurnCheck& check = result.turns;
         check.search = searchTurns(source_fine, target_fine, result.transform, params.fitness_distance_m, params.turns);
@@ -447,7 +472,7 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
                 placed = fine.transform;
                 valid = fine.validity.valid;
             }
-            const Fit turned = fitAt(source_fine, tree, placed, params.fitness_distance_m);
+            const Fit turned = fitAt(source_fine, grid, placed, params.fitness_distance_m);
             check.refined_fitness.push_back(turned.fitness);
             if (valid && turned.fitness >= result.fitness + params.turns.min_fitness_gain) {
                 check.taken = static_cast<int>(check.refined_fitness.size()) - 1;
@@ -522,7 +547,8 @@ nlohmann::json toJson(const PipelineParams& p) {
               {"min_mutual_matches", p.features.match.min_mutual_matches},
               {"ratio", p.features.match.ratio},
               {"tuple_test", p.features.match.tuple_test},
-              {"max_correspondences", p.features.match.max_correspondences}}},
+              {"max_correspondences", p.features.match.max_correspondences},
+              {"max_keypoints", p.features.max_keypoints}}},
             {"coarse",
              {{"method", toString(p.coarse)},
               {"noise_bound_m", p.tls.noise_bound_m},
@@ -660,7 +686,9 @@ nlohmann::json toJson(const RegistrationResult& r, const PipelineParams& asked) 
               {"target_points", r.target_points},
               {"target_after_filters", r.target_after_filters},
               {"source_keypoints", r.source_keypoints},
-              {"target_keypoints", r.target_keypoints}}},
+              {"target_keypoints", r.target_keypoints},
+              {"source_described_keypoints", r.described_keypoints.first},
+              {"target_described_keypoints", r.described_keypoints.second}}},
             {"timings_s", timings},
             {"fine_timings_s", {{"preparation", r.fine_preparation_seconds}, {"iterations", r.fine_iteration_seconds}}},
             {"parameters", toJson(params)},

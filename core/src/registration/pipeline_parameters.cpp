@@ -80,6 +80,8 @@ const std::vector<Binding>& bindings() {
                MRC_FIELD(features.match.min_mutual_matches), 0, 1e7),
         number("features.ratio", "Lowe's ratio test threshold (1 = off; off by default: rooms are repetitive)", "",
                MRC_FIELD(features.match.ratio), 1e-3, 1),
+        number("features.max_keypoints", "Keypoints per cloud at most: a larger room is downsampled more coarsely for features (0 = no limit)", "",
+               MRC_FIELD(features.max_keypoints), 0, 1e9),
         number("features.max_correspondences", "Keep at most this many correspondences, the best by descriptor distance", "",
                MRC_FIELD(features.match.max_correspondences), 3, 1e7),
         number("tls.noise_bound_m", "TLS-clique noise bound β: the largest error of an inlier correspondence (paper: 0.1 m)", "m",

@@ -56,6 +56,12 @@ struct PipelineParams {
         double voxel_m = 0.1;                             // paper: 0.1 m
         double normal_radius_m = 0.4;                     // paper: 0.4 m
         double fpfh_radius_m = 0.8;                       // paper: 0.8 m
+        // Descriptors for at most this many keypoints per cloud, an even share of them (0 = all).
+        // The coarse stage needs a few hundred right matches, not one every 10 cm of a large room:
+        // on a 10 × 8 m room (52 k scan keypoints at 0.1 m) features and matching took 0.52 s of
+        // 0.85 s. A coarser voxel instead moved the keypoints by more than the noise bound
+        // (clique 313 -> 34); an even share keeps their positions.
+        std::size_t max_keypoints = 20000;
         MatchParams match;
     } features;
     CoarseMethod coarse = CoarseMethod::TlsClique;
@@ -104,6 +110,9 @@ struct RegistrationResult {
     std::size_t source_points = 0, source_after_filters = 0, target_points = 0, target_after_filters = 0;
     std::size_t source_outside_crop = 0;  // source points the radius crop left out (said in summaries: a crop can cut a room)
     std::size_t source_keypoints = 0, target_keypoints = 0, correspondences = 0, coarse_inliers = 0;
+    // The keypoints that got descriptors (source, target): all of them, or an even share of at
+    // most features.max_keypoints each.
+    std::pair<std::size_t, std::size_t> described_keypoints{0, 0};
     TlsCliqueReport tls;
     MatchStats matching;
     std::vector<FineIteration> fine_history;
