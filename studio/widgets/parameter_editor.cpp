@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <limits>
 
 namespace mrc::studio {
@@ -186,15 +187,35 @@ plugin::ParameterValues ParameterEditor::changedValues() const {
 }
 
 void ParameterEditor::setValue(const std::string& name, const plugin::ParameterValue& value) {
+    // By the parameter's own type, the value converted to it: a value of another alternative (an
+    // integer for a switch, say) must not be cast to the wrong widget. A text for a number is
+    // ignored.
+    const auto number = [&]() -> std::optional<double> {
+        if (const auto* b = std::get_if<bool>(&value)) return *b ? 1.0 : 0.0;
+        if (const auto* n = std::get_if<std::int64_t>(&value)) return static_cast<double>(*n);
+        if (const auto* d = std::get_if<double>(&value)) return *d;
+        return std::nullopt;
+    };
+    const auto text = [&] {
+        if (const auto* t = std::get_if<std::string>(&value)) return QString::fromStdString(*t);
+        return QString::fromStdString(plugin::formatParameterValue(value));
+    };
     for (std::size_t i = 0; i < specs_.size(); ++i) {
         if (specs_[i].name != name) continue;
         QWidget* editor = editors_[i];
-        if (const auto* b = std::get_if<bool>(&value)) static_cast<QCheckBox*>(editor)->setChecked(*b);
-        else if (const auto* n = std::get_if<std::int64_t>(&value)) static_cast<QSpinBox*>(editor)->setValue(static_cast<int>(*n));
-        else if (const auto* d = std::get_if<double>(&value)) static_cast<QDoubleSpinBox*>(editor)->setValue(*d);
-        else if (specs_[i].type == plugin::ParameterType::Choice)
-            static_cast<QComboBox*>(editor)->setCurrentText(QString::fromStdString(std::get<std::string>(value)));
-        else static_cast<QLineEdit*>(editor)->setText(QString::fromStdString(std::get<std::string>(value)));
+        switch (specs_[i].type) {
+            case plugin::ParameterType::Bool:
+                if (const auto v = number()) static_cast<QCheckBox*>(editor)->setChecked(*v != 0.0);
+                break;
+            case plugin::ParameterType::Int:
+                if (const auto v = number()) static_cast<QSpinBox*>(editor)->setValue(static_cast<int>(std::lround(*v)));
+                break;
+            case plugin::ParameterType::Double:
+                if (const auto v = number()) static_cast<QDoubleSpinBox*>(editor)->setValue(*v);
+                break;
+            case plugin::ParameterType::Choice: static_cast<QComboBox*>(editor)->setCurrentText(text()); break;
+            case plugin::ParameterType::String: static_cast<QLineEdit*>(editor)->setText(text()); break;
+        }
     }
 }
 

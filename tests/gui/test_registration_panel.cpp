@@ -327,7 +327,8 @@ private slots:
     }
 
     // "Refine from current pose" on a model that was never placed: the fine stage alone slides the
-    // sample room along its walls. The panel must not call that registered.
+    // sample room along its walls. The panel must not call that registered. (With the verdict's
+    // turn search on, the default, the room is found again from there: checked at the end.)
     void refineFromAnUnplacedModelIsNotCalledRegistered() {
         const mrc::sample::SampleScene scene = mrc::sample::generateSampleScene({});
         mrc::studio::MainWindow window;
@@ -338,7 +339,9 @@ private slots:
         panel->fineChooser()->setCurrentIndex(panel->fineChooser()->findData("gicp"));
         panel->parameters()->setValue("fine.max_correspondence_m", 0.3);
         panel->parameters()->setValue("fitness_distance_m", 0.1);
+        panel->parameters()->setValue("try_turns", 0);
         QCOMPARE(panel->currentParams().fitness_distance_m, 0.1);
+        QVERIFY(!panel->currentParams().turns.enabled);
         panel->refineFromCurrentPose();
         QTRY_VERIFY_WITH_TIMEOUT(!panel->running(), 120000);
         QCOMPARE(panel->runs().size(), std::size_t(1));
@@ -353,6 +356,17 @@ private slots:
         QVERIFY2(run.result.validity.doubtful, qPrintable(verdict));
         QVERIFY2(verdict.contains("Doubtful") && !verdict.contains("✔"), qPrintable(verdict));
         QCOMPARE(panel->resultsTable()->item(0, 5)->text(), QString("doubtful"));
+
+        // The turn search on: from where the fine stage leaves it, a turn of the room moved onto
+        // the scan's middle is the truth, and the verdict says it turned.
+        panel->parameters()->setValue("try_turns", 1);
+        panel->refineFromCurrentPose();
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->running(), 120000);
+        QCOMPARE(panel->runs().size(), std::size_t(2));
+        const auto& found = *panel->runs().back();
+        QVERIFY2(found.result.transform.translationErrorMetres(scene.reconstruction_to_scan) < 0.02, qPrintable(panel->verdictText()));
+        QVERIFY2(found.result.validity.valid, qPrintable(panel->verdictText()));
+        QVERIFY2(panel->verdictText().contains("turned:"), qPrintable(panel->verdictText()));
     }
 
     // Cancel stops a run: no result is added and the panel says so.

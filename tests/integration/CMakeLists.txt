@@ -66,9 +66,11 @@ mrc_cli_test(NAME cli.scan_sim COMMAND ${MRC} scan-sim ${MRC_SHARED}/meshes/tiny
              --duration 3 --out ${CMAKE_CURRENT_BINARY_DIR}/cornell-scan.ply
              NEEDS ${MRC_SHARED}/meshes/tinyobjloader-cornell_box.obj MATCH "scans, [0-9]+ rays, [1-9][0-9]+ points")
 
-# The controlled benchmark's quick run (about 10 s here), then its report checked.
+# The controlled benchmark's quick run (about 10 s here), then its report checked. With the
+# pipeline's retries, as the studio registers: the standard-3DGS model's needles cost the office's
+# first attempt its clique (12, invalid), and the retry registers it (1.1 cm).
 mrc_cli_test(NAME cli.bench_controlled_quick
-             COMMAND ${MRC} bench controlled --quick --out ${CMAKE_CURRENT_BINARY_DIR}/controlled-quick
+             COMMAND ${MRC} bench controlled --quick --retry --out ${CMAKE_CURRENT_BINARY_DIR}/controlled-quick
              MATCH "With radius crop \\+ density filters.*Total.*Without filters.*Tau sweep.*Report written"
              PROPERTIES FIXTURES_SETUP controlled_quick TIMEOUT 120)
 add_test(NAME cli.bench_controlled_quick_report

@@ -1,6 +1,7 @@
 # Checks the report of `mrcompare bench controlled --quick`: the success table has the paper's
 # shape (2 scenes x {standard, mcmc} x 7 methods x {filters, none}), TLS-clique + VGICP succeeds on
-# every quick scene with the filters on, and the tau sweep's files exist.
+# every quick scene with the filters on (the run has the pipeline's retries: summary.json says so),
+# and the tau sweep's files exist.
 # Usage: cmake -DREPORT=dir -P check_controlled_quick.cmake
 foreach(name success_table.md success_table.csv tau_sweep.csv tau_sweep_summary.txt summary.json
              tau_sweep_translation.png tau_sweep_rotation.png tau_sweep_retention.png tau_sweep_runtime.png)
@@ -24,6 +25,11 @@ foreach(row IN LISTS rows)
 endforeach()
 if(NOT tls_with_filters EQUAL 4)
   message(FATAL_ERROR "expected 4 TLS-clique + VGICP cells with filters, found ${tls_with_filters}")
+endif()
+file(READ ${REPORT}/summary.json summary)
+string(JSON retry GET "${summary}" retry)
+if(NOT retry)
+  message(FATAL_ERROR "the quick run is checked with retries (--retry); summary.json says it ran without")
 endif()
 file(STRINGS ${REPORT}/tau_sweep.csv sweep)
 list(LENGTH sweep sweep_count)

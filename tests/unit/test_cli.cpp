@@ -211,9 +211,10 @@ TEST(Cli, RegisterWritesResultAndAlignedSource) {
     EXPECT_LT(refined.rotationErrorDegrees(scene.reconstruction_to_scan), 0.2);
     EXPECT_GT(start.translationErrorMetres(scene.reconstruction_to_scan), 0.04);
     EXPECT_EQ(fine["verdict"]["status"], "valid");
-    // Without the start, the fine stage alone slides along the walls: never VALID.
+    // Without the start, the fine stage alone slides along the walls: never VALID. (The verdict's
+    // turn search finds the room again from there; --no-turns leaves the slide to the slide check.)
     r = runCli({"register", files.reconstruction, files.scan, "--coarse", "none", "--fine", "gicp", "--max-correspondence",
-                "0.3", "--fitness-distance", "0.1", "--out", dir + "/slid.json"});
+                "0.3", "--fitness-distance", "0.1", "--no-turns", "--out", dir + "/slid.json"});
     EXPECT_EQ(r.status, 1) << r.out << r.err;
     EXPECT_EQ(r.out.find("VALID registration"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.rfind("DOUBTFUL registration of ", 0), 0u) << r.out;

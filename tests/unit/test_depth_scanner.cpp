@@ -163,8 +163,8 @@ TEST(SyntheticReconstruction, ProfilesSimilarityAndDeterminism) {
         std::nth_element(rho.begin(), rho.begin() + static_cast<std::ptrdiff_t>(rho.size() / 2), rho.end());
         return rho[rho.size() / 2];
     };
-    EXPECT_NEAR(std::log10(median(mcmc.splats)), std::log10(5e-4), 0.3);
-    EXPECT_NEAR(std::log10(median(standard.splats)), std::log10(5e-2), 0.5);
+    EXPECT_NEAR(std::log10(median(mcmc.splats)), std::log10(0.12), 0.2);
+    EXPECT_NEAR(std::log10(median(standard.splats)), std::log10(0.04), 0.2);
     // Standard reconstructions have far-field splats: beyond 10 m of the room, in world units.
     const Transform sfm_to_world = standard.world_to_sfm.inverse();
     std::size_t far = 0;
@@ -195,4 +195,55 @@ TEST(ControlledBenchmark, ProtocolRecoversTheScaleAndScoresPoses) {
     const auto json = eval::toJson(r);
     EXPECT_EQ(json["method"], "tls+vgicp");
     EXPECT_EQ(eval::controlledMethods().size(), 7u);
+}
+
+namespace {
+
+// The shape statistics synthetic_reconstruction.cpp's model is measured against.
+struct ShapeStats {
+    double rho_median = 0, needle_share = 0, round_share = 0, size_median_of_diagonal = 0;
+};
+
+ShapeStats shapeStats(const GaussianCloud& g) {
+    std::vector<double> rho, size, x, y, z;
+    std::size_t needles = 0, round = 0;
+    for (std::size_t i = 0; i < g.size(); ++i) {
+        Eigen::Vector3f s = g.sigma(i);
+        std::sort(s.data(), s.data() + 3);
+        rho.push_back(s[0] / s[2]);
+        size.push_back(s[2]);
+        round += rho.back() > 0.3;
+        needles += rho.back() <= 0.3 && s[1] / s[2] < 0.3;
+        x.push_back(g.mean(i).x()), y.push_back(g.mean(i).y()), z.push_back(g.mean(i).z());
+    }
+    auto quantile = [](std::vector<double> v, double q) {
+        std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(v.size())), v.end());
+        return v[static_cast<std::size_t>(q * static_cast<double>(v.size()))];
+    };
+    const double diagonal = std::sqrt(std::pow(quantile(x, 0.98) - quantile(x, 0.02), 2) + std::pow(quantile(y, 0.98) - quantile(y, 0.02), 2) +
+                                      std::pow(quantile(z, 0.98) - quantile(z, 0.02), 2));
+    const double n = static_cast<double>(g.size());
+    return {quantile(rho, 0.5), static_cast<double>(needles) / n, static_cast<double>(round) / n, quantile(size, 0.5) / diagonal};
+}
+
+}  // namespace
+
+// The standard profile's splats look like a real standard 3DGS file's: ρ, the share of needles
+// and of round splats, and the splats' size against the scene's.
+TEST(SyntheticReconstruction, StandardSplatsAreShapedLikeTheRealFile) {
+    MRC_REQUIRE_SHARED_DATA("gaussians/biker.spz");
+    const ShapeStats real = shapeStats(std::get<GaussianCloud>(io::load(test::sharedData("gaussians/biker.spz")).data));
+    const TriangleMesh room = sim::proceduralScene("office", 1);
+    Eigen::AlignedBox3d bounds;
+    for (std::size_t i = 0; i < room.vertexCount(); ++i) bounds.extend(room.vertex(i).cast<double>());
+    sim::SyntheticReconstructionParams params;
+    params.splats = 30000;
+    const ShapeStats model = shapeStats(sim::synthesizeSplats(room, sim::roomWalk(bounds, 1.6, 6.0, 0.15), sim::SplatProfile::Standard, params).splats);
+    std::printf("rho median %.3f / %.3f, needles %.2f / %.2f, round %.3f / %.3f, size %.4f / %.4f of the diagonal (model / biker)\n",
+                model.rho_median, real.rho_median, model.needle_share, real.needle_share, model.round_share, real.round_share,
+                model.size_median_of_diagonal, real.size_median_of_diagonal);
+    EXPECT_NEAR(std::log10(model.rho_median), std::log10(real.rho_median), 0.3);
+    EXPECT_NEAR(model.needle_share, real.needle_share, 0.1);
+    EXPECT_LT(model.round_share, 0.12);  // biker 4 %; the model's floaters and sky are roundish too
+    EXPECT_NEAR(std::log10(model.size_median_of_diagonal), std::log10(real.size_median_of_diagonal), 0.3);
 }

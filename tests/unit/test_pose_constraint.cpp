@@ -129,6 +129,7 @@ TEST(PoseConstraint, TheSampleRoomSlidByAFineStageFromIdentityIsNotValid) {
     params.fine.method = FineMethod::Gicp;
     params.fine.max_correspondence_m = 0.3;
     params.fitness_distance_m = 0.1;
+    params.turns.enabled = false;  // the turn search finds the room again (see below); this is the slide check's test
     const RegistrationResult result = registerAssets(scene.reconstruction, scene.scan, params);
     const double error_m = result.transform.translationErrorMetres(scene.reconstruction_to_scan);
     print("sample slid by fine-only", result.constraint);
@@ -143,6 +144,13 @@ TEST(PoseConstraint, TheSampleRoomSlidByAFineStageFromIdentityIsNotValid) {
     const auto document = toJson(result, params);
     EXPECT_EQ(document["verdict"]["status"], "doubtful");
     EXPECT_TRUE(document["metrics"]["constraint"].is_object());
+
+    // With the turn search on (the default), the slid room is found again: a turn of the room
+    // moved so that its middle meets the scan's is the truth.
+    params.turns.enabled = true;
+    const RegistrationResult found = registerAssets(scene.reconstruction, scene.scan, params);
+    EXPECT_LT(found.transform.translationErrorMetres(scene.reconstruction_to_scan), 0.02);
+    EXPECT_TRUE(found.validity.valid);
 
     // The same room registered properly holds every direction.
     const RegistrationResult proper = registerAssets(scene.reconstruction, scene.scan, preset("paper-realworld"));

@@ -102,7 +102,11 @@ ControlledResult runControlled(const PreparedControlledScene& scene, const Contr
     params.retry.enabled = run.retry;
     const auto plus = run.method.find('+');
     if (plus == std::string::npos) {
+        // A fine method alone, as the paper's table has it: without the verdict's turn search,
+        // which on box rooms finds the room from wherever the fine stage left it (GICP alone
+        // with it: 47 of 48 filtered runs; see docs/controlled-benchmark.md).
         params.coarse = registration::CoarseMethod::None;
+        params.turns.enabled = false;
         params.fine.method = registration::fineMethodFromString(run.method);
     } else {
         params.coarse = registration::coarseMethodFromString(run.method.substr(0, plus));

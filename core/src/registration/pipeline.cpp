@@ -460,35 +460,50 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
     // can win the coarse stage's vote.
     if (params.turns.enabled && !source_fine.empty()) {
         RegistrationResult::TurnCheck& check = result.turns;
-        check.search = searchTurns(source_fine, target_fine, result.transform, params.fitness_distance_m, params.turns);
         check.fitness_before = result.fitness;
         check.transform_before = result.transform;
-        for (const TurnCandidate& candidate : check.search.candidates) {
-            Transform placed = candidate.transform;
-            bool valid = true;
-            if (params.fine_enabled) {
-                const FineEstimate fine = refine(source_fine, target_fine, candidate.transform, params.fine,
-                                                 [&](int, const FineIteration&) { return !progress || progress("verdict", 0.5); });
-                placed = fine.transform;
-                valid = fine.validity.valid;
+        // A taken turn can land on another of the room's near-symmetries (the lab, seed 2: 29 % →
+        // 47 % by a quarter turn, the truth 64 % a half turn further), so the search runs again
+        // from it.
+        for (int round = 0; round < params.turns.max_rounds; ++round) {
+            const TurnSearch search = searchTurns(source_fine, target_fine, result.transform, params.fitness_distance_m, params.turns);
+            if (round == 0) {
+                check.search = search;
+                check.search.candidates.clear();
             }
-            const Fit turned = fitAt(source_fine, grid, placed, params.fitness_distance_m);
-            check.refined_fitness.push_back(turned.fitness);
-            if (valid && turned.fitness >= result.fitness + params.turns.min_fitness_gain) {
-                check.taken = static_cast<int>(check.refined_fitness.size()) - 1;
-                result.transform = placed;
-                result.fitness = turned.fitness;
-                result.inlier_rmse_m = turned.inlier_rmse_m;
-                fine_valid = true;
+            bool took = false;
+            for (const TurnCandidate& candidate : search.candidates) {
+                Transform placed = candidate.transform;
+                bool valid = true;
+                if (params.fine_enabled) {
+                    const FineEstimate fine = refine(source_fine, target_fine, candidate.transform, params.fine,
+                                                     [&](int, const FineIteration&) { return !progress || progress("verdict", 0.5); });
+                    placed = fine.transform;
+                    valid = fine.validity.valid;
+                }
+                const Fit turned = fitAt(source_fine, grid, placed, params.fitness_distance_m);
+                check.search.candidates.push_back(candidate);
+                check.refined_fitness.push_back(turned.fitness);
+                if (valid && turned.fitness >= result.fitness + params.turns.min_fitness_gain) {
+                    check.taken = static_cast<int>(check.refined_fitness.size()) - 1;
+                    ++check.turns_taken;
+                    took = true;
+                    result.transform = placed;
+                    result.fitness = turned.fitness;
+                    result.inlier_rmse_m = turned.inlier_rmse_m;
+                    fine_valid = true;
+                }
             }
+            if (!took) break;
         }
         if (check.taken >= 0) {
             const TurnCandidate& c = check.search.candidates[static_cast<std::size_t>(check.taken)];
-            char text[240];
+            char text[280];
             std::snprintf(text, sizeof text,
                           "turned: the registration's placement fitted %.0f%%; turned %.0f° about the target's "
-                          "(%.2f, %.2f, %.2f) axis it fits %.0f%%, and that placement is the result",
-                          100.0 * check.fitness_before, c.angle_deg, c.axis.x(), c.axis.y(), c.axis.z(), 100.0 * result.fitness);
+                          "(%.2f, %.2f, %.2f) axis%s it fits %.0f%%, and that placement is the result",
+                          100.0 * check.fitness_before, c.angle_deg, c.axis.x(), c.axis.y(), c.axis.z(),
+                          check.turns_taken > 1 ? " (the last of its turns)" : "", 100.0 * result.fitness);
             result.validity.reasons.push_back(text);
         }
     }
@@ -637,7 +652,8 @@ nlohmann::json turnsJson(const RegistrationResult::TurnCheck& t) {
                         {"result_share", t.search.result_share},
                         {"best_share", t.search.best_share},
                         {"candidates", candidates},
-                        {"taken", t.taken >= 0 ? nlohmann::json(t.taken) : nlohmann::json(nullptr)}};
+                        {"taken", t.taken >= 0 ? nlohmann::json(t.taken) : nlohmann::json(nullptr)},
+                        {"turns_taken", t.turns_taken}};
     if (t.taken >= 0) {
         j["fitness_before"] = t.fitness_before;
         j["transform_before"] = toJson(t.transform_before);

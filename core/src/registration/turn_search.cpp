@@ -69,13 +69,14 @@ bool targetAxes(const PointCloud& target, const TurnSearchParams& params, Eigen:
     return true;
 }
 
-// The middle of the target's 2-98 % extent along each axis: the centre a room's symmetries turn
-// about, whatever its furniture or the scan's density does to its centroid.
-Eigen::Vector3d extentMiddle(const PointCloud& target, const Eigen::Matrix3d& axes) {
+// The middle of the 2-98 % extent of `points` along each axis: the centre a room's symmetries
+// turn about, whatever its furniture or the scan's density does to its centroid.
+template <typename Position>
+Eigen::Vector3d extentMiddle(std::size_t count, Position&& position, const Eigen::Matrix3d& axes) {
     Eigen::Vector3d middle;
-    std::vector<double> along(target.size());
+    std::vector<double> along(count);
     for (int k = 0; k < 3; ++k) {
-        for (std::size_t i = 0; i < target.size(); ++i) along[i] = axes.col(k).dot(target.position(i).cast<double>());
+        for (std::size_t i = 0; i < count; ++i) along[i] = axes.col(k).dot(position(i));
         const auto lo = along.begin() + static_cast<std::ptrdiff_t>(along.size() * 2 / 100);
         const auto hi = along.begin() + static_cast<std::ptrdiff_t>(along.size() * 98 / 100);
         std::nth_element(along.begin(), lo, along.end());
@@ -109,7 +110,7 @@ TurnSearch searchTurns(const PointCloud& source, const PointCloud& target, const
         return out;
     if (!targetAxes(target, params, out.axes)) return out;
     out.searched = true;
-    out.centre_m = extentMiddle(target, out.axes);
+    out.centre_m = extentMiddle(target.size(), [&](std::size_t i) { return target.position(i).cast<double>(); }, out.axes);
 
     std::vector<Eigen::Vector3f> placed;
     const std::size_t stride = std::max<std::size_t>(1, source.size() / std::max<std::size_t>(1, params.samples));
@@ -119,16 +120,26 @@ TurnSearch searchTurns(const PointCloud& source, const PointCloud& target, const
     const Occupancy occupancy(target, inlier_distance_m);
     out.result_share = occupancy.share(placed, Eigen::Vector3f::Zero());
 
+    // Each turn twice: about the target's middle (a room's own symmetry), and then moved so that
+    // the turned source's middle meets the target's (a wrong placement that is turned and shifted
+    // at once: the bench's lounge, seed 3, came back turned 120° about a body diagonal through a
+    // point 5 m from the room's middle).
     const std::vector<Eigen::Matrix3d> turns = cubeTurns();
-    std::vector<TurnCandidate> scored(turns.size());
-    tbb::parallel_for(std::size_t(0), turns.size(), [&](std::size_t t) {
-        const Eigen::Matrix3d rotation = out.axes * turns[t] * out.axes.transpose();
-        const Eigen::Vector3d offset = out.centre_m - rotation * out.centre_m;
+    std::vector<TurnCandidate> scored(2 * turns.size());
+    tbb::parallel_for(std::size_t(0), scored.size(), [&](std::size_t job) {
+        const Eigen::Matrix3d rotation = out.axes * turns[job / 2] * out.axes.transpose();
+        Eigen::Vector3d offset = out.centre_m - rotation * out.centre_m;
         std::vector<Eigen::Vector3f> turned(placed.size());
-        for (std::size_t i = 0; i < placed.size(); ++i)
-            turned[i] = (rotation * placed[i].cast<double>() + offset).cast<float>();
+        const auto turn = [&] {
+            for (std::size_t i = 0; i < placed.size(); ++i) turned[i] = (rotation * placed[i].cast<double>() + offset).cast<float>();
+        };
+        turn();
+        if (job % 2) {
+            offset += out.centre_m - extentMiddle(turned.size(), [&](std::size_t i) { return turned[i].cast<double>(); }, out.axes);
+            turn();
+        }
         const Eigen::AngleAxisd angle_axis(rotation);
-        TurnCandidate& c = scored[t];
+        TurnCandidate& c = scored[job];
         c.transform = Transform::fromQuaternionTranslation(Eigen::Quaterniond(rotation), offset) * source_to_target;
         c.angle_deg = angle_axis.angle() * 180.0 / M_PI;
         c.axis = angle_axis.axis();

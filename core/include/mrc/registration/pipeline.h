@@ -127,7 +127,8 @@ struct RegistrationResult {
     struct TurnCheck {
         TurnSearch search;
         std::vector<double> refined_fitness;  // one per search.candidates
-        int taken = -1;
+        int taken = -1;                       // the last taken, when several were
+        int turns_taken = 0;
         double fitness_before = 0.0;
         Transform transform_before;
     } turns;

@@ -7,7 +7,7 @@
 //
 // The turns are the 23 rotations of a cube, about the target's own axes (its two most common
 // surface directions: walls and floor for a room) through the middle of its extent, applied to
-// the result's placement. Each is scored cheaply, by the share of source samples near the target
+// the result's placement; each also moved so that the turned source's middle meets the target's. Each is scored cheaply, by the share of source samples near the target
 // (an occupancy lookup); those that beat the result clearly are handed back for the caller to
 // refine and judge by its own fitness.
 #pragma once
@@ -35,6 +35,7 @@ struct TurnSearchParams {
     // 0.43, the turn that undoes its error 0.84, the other 22 turns 0.00-0.61.
     double min_share_gain = 0.02;
     int max_candidates = 2;              // the best-scoring ones, refined by the caller
+    int max_rounds = 3;                  // after a turn is taken the caller searches again from it
     // The caller takes a refined turn when its fitness beats the result's by this much (a share):
     // alike placements of a symmetric object stay as they were.
     double min_fitness_gain = 0.1;

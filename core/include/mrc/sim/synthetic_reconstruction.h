@@ -14,8 +14,11 @@
 
 namespace mrc::sim {
 
-// `mcmc`: clean, strongly anisotropic (median ρ near 5e-4). `standard`: median ρ near 5e-2, more
-// near-spherical splats, floaters in the room and far-field "sky" splats beyond 10 m.
+// `standard`: shapes measured on the shared real 3DGS files (median ρ near 0.04, six in ten
+// splats needles), stretched along the viewing ray and off the surface where weakly observed,
+// floaters in front of the cameras and far-field "sky" splats beyond 10 m. `mcmc`: more
+// isotropic (median ρ near 0.12), on the surface, no floaters. The measurements and the model's
+// assumptions: synthetic_reconstruction.cpp and docs/controlled-benchmark.md.
 enum class SplatProfile { Mcmc, Standard };
 const char* toString(SplatProfile profile);
 SplatProfile splatProfileFromString(const std::string& name);  // "mcmc", "standard"

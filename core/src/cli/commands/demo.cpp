@@ -90,6 +90,7 @@ void addDemoCommand(CLI::App& app, Context& context) {
             eval::ControlledBenchParams bench = eval::ControlledBenchParams::quick();
             bench.methods = {"vgicp", "tls+vgicp", "turbo+vgicp"};
             bench.tau_sweep = false;
+            bench.retry = true;  // as the studio registers
             const eval::ControlledBenchReport controlled = eval::runControlledBench(bench);
             const std::string controlled_dir = (std::filesystem::path(*folder) / "controlled").string();
             eval::writeControlledBenchReport(controlled, controlled_dir);

@@ -30,7 +30,7 @@ void addRegisterCommand(CLI::App& app, Context& context) {
         std::vector<std::string> source_options, target_options;
         double radius = -1, voxel = -1, noise_bound = -1, normal_radius = -1, fpfh_radius = -1, ratio = -1, fine_voxel = -1,
                max_correspondence = -1, fitness_distance = -1;
-        bool no_mutual = false, retry = false;
+        bool no_mutual = false, retry = false, no_turns = false;
     };
     auto a = std::make_shared<Arguments>();
     // The defaults --help shows are the paper's real-world settings, which auto scales to the data.
@@ -62,6 +62,7 @@ void addRegisterCommand(CLI::App& app, Context& context) {
                         "A source point within this of the target counts for fitness and the verdict, m (default 0.05)");
     command->add_option("--ratio", a->ratio, "Feature ratio test threshold in (0, 1]; 1 turns it off");
     command->add_flag("--no-mutual", a->no_mutual, "Keep matches that are not mutual nearest neighbours");
+    command->add_flag("--no-turns", a->no_turns, "Do not try the room's turned placements before the verdict (see docs/registration-result.md)");
     command->add_flag("--retry", a->retry,
                       "When the result is invalid, try again at twice and half the scale and with RANSAC, keeping the best valid "
                       "attempt (all are recorded in the result)");
@@ -148,6 +149,7 @@ void addRegisterCommand(CLI::App& app, Context& context) {
                 params.features.match.ratio = static_cast<float>(a->ratio);
             }
             if (a->no_mutual) params.features.match.mutual = false;
+            if (a->no_turns) params.turns.enabled = false;
             params.retry.enabled = a->retry;
             if (a->noise_bound >= 0) {
                 if (!(a->noise_bound > 0)) throw ParameterError("--noise-bound must be positive");
