@@ -1,0 +1,132 @@
+// The cumulative link models against R's ordinal on its own `wine` data (reference values in
+// ../shared/data/study/reference.json, computed by R 4.2.2 with ordinal 2022.11-16).
+#include "mrc/stats/clmm.h"
+#include "mrc/util/error.h"
+#include "test_helpers.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+using namespace mrc;
+
+namespace {
+
+// rating ~ temp + contact (+ (1|judge)), reference levels cold and no, as R's factors.
+stats::OrdinalData wine() {
+    std::ifstream in(test::sharedData("study/wine.csv"));
+    std::string line;
+    std::getline(in, line);  // response,rating,temp,contact,bottle,judge
+    std::vector<std::array<std::string, 6>> rows;
+    while (std::getline(in, line)) {
+        std::array<std::string, 6> row;
+        std::stringstream cells(line);
+        for (auto& cell : row) std::getline(cells, cell, ',');
+        rows.push_back(row);
+    }
+    stats::OrdinalData d;
+    d.levels = {"1", "2", "3", "4", "5"};
+    d.coefficients = {"tempwarm", "contactyes"};
+    for (int j = 1; j <= 9; ++j) d.groups.push_back(std::to_string(j));
+    d.design.resize(static_cast<Eigen::Index>(rows.size()), 2);
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        d.response.push_back(std::stoi(rows[i][1]) - 1);
+        d.design(static_cast<Eigen::Index>(i), 0) = rows[i][2] == "warm";
+        d.design(static_cast<Eigen::Index>(i), 1) = rows[i][3] == "yes";
+        d.group.push_back(std::stoi(rows[i][5]) - 1);
+    }
+    return d;
+}
+
+nlohmann::json reference() {
+    std::ifstream in(test::sharedData("study/reference.json"));
+    return nlohmann::json::parse(in);
+}
+
+void expectFit(const stats::ClmmFit& fit, const nlohmann::json& r, double tolerance, double se_tolerance, bool random) {
+    ASSERT_TRUE(fit.converged) << fit.message;
+    for (int k = 0; k < 4; ++k) {
+        EXPECT_NEAR(fit.thresholds[k], r["thresholds"][k].get<double>(), tolerance) << "threshold " << k;
+        EXPECT_NEAR(fit.threshold_se[k], r["threshold_se"][k].get<double>(), se_tolerance) << "threshold SE " << k;
+    }
+    EXPECT_NEAR(fit.beta[0], r["beta_tempwarm"].get<double>(), tolerance);
+    EXPECT_NEAR(fit.beta[1], r["beta_contactyes"].get<double>(), tolerance);
+    EXPECT_NEAR(fit.beta_se[0], r["se_tempwarm"].get<double>(), se_tolerance);
+    EXPECT_NEAR(fit.beta_se[1], r["se_contactyes"].get<double>(), se_tolerance);
+    if (random) {
+        EXPECT_NEAR(fit.sigma, r["sigma_judge"].get<double>(), tolerance);
+    }
+    EXPECT_NEAR(fit.log_likelihood, r["logLik"].get<double>(), tolerance);
+    EXPECT_NEAR(fit.aic, r["AIC"].get<double>(), 2 * tolerance);
+}
+
+}  // namespace
+
+TEST(Clmm, TheFixedEffectsFitMatchesRsClm) {
+    MRC_REQUIRE_SHARED_DATA("study/wine.csv");
+    const stats::ClmmFit fit = stats::fitClm(wine());
+    std::printf("clm: beta %.9f %.9f logLik %.9f, %d iterations, gradient %.1e\n", fit.beta[0], fit.beta[1], fit.log_likelihood,
+                fit.iterations, fit.gradient_norm);
+    expectFit(fit, reference()["clm"], 1e-5, 1e-4, false);
+}
+
+TEST(Clmm, TheLaplaceFitMatchesRsClmm) {
+    MRC_REQUIRE_SHARED_DATA("study/wine.csv");
+    const stats::ClmmFit fit = stats::fitClmm(wine());
+    std::printf("clmm Laplace: beta %.9f %.9f sigma %.9f logLik %.9f, %d iterations, gradient %.1e, condition %.0f\n", fit.beta[0],
+                fit.beta[1], fit.sigma, fit.log_likelihood, fit.iterations, fit.gradient_norm, fit.hessian_condition);
+    // To ordinal's printed fit within 1e-4 (its inner loop stops at a gradient of 1e-4), and to the
+    // tightly converged reference closer still.
+    expectFit(fit, reference()["clmm_laplace"], 1e-4, 1e-3, true);
+    expectFit(fit, reference()["clmm_laplace_converged"], 2e-5, 1e-4, true);
+}
+
+TEST(Clmm, TheQuadratureFitMatchesRsClmmWithTenNodes) {
+    MRC_REQUIRE_SHARED_DATA("study/wine.csv");
+    stats::ClmmParams params;
+    params.quadrature_nodes = 10;
+    const stats::ClmmFit fit = stats::fitClmm(wine(), params);
+    std::printf("clmm AGQ10: beta %.9f %.9f sigma %.9f logLik %.9f\n", fit.beta[0], fit.beta[1], fit.sigma, fit.log_likelihood);
+    expectFit(fit, reference()["clmm_agq10"], 1e-4, 1e-3, true);
+    expectFit(fit, reference()["clmm_agq10_converged"], 2e-5, 1e-4, true);
+}
+
+TEST(Clmm, GaussHermiteIntegratesPolynomialsExactly) {
+    std::vector<double> x, w;
+    stats::gaussHermite(10, x, w);
+    double zeroth = 0, second = 0, eighteenth = 0;
+    for (std::size_t k = 0; k < x.size(); ++k) {
+        zeroth += w[k];
+        second += w[k] * x[k] * x[k];
+        eighteenth += w[k] * std::pow(x[k], 18);
+    }
+    EXPECT_NEAR(zeroth, std::sqrt(M_PI), 1e-12);
+    EXPECT_NEAR(second, std::sqrt(M_PI) / 2, 1e-12);
+    // ∫ x^18 e^{−x²} = Γ(9.5): exact for 10 nodes (degree ≤ 19).
+    EXPECT_NEAR(eighteenth / std::tgamma(9.5), 1.0, 1e-9);
+    EXPECT_THROW(stats::gaussHermite(0, x, w), ParameterError);
+}
+
+TEST(Clmm, BadDataIsRefusedWithAClearMessage) {
+    stats::OrdinalData d;
+    EXPECT_THROW(stats::fitClm(d), ParameterError);  // no levels
+    d.levels = {"low", "high"};
+    d.response = {0, 1, 2};
+    d.design = Eigen::MatrixXd::Zero(3, 0);
+    EXPECT_THROW(stats::fitClm(d), ParameterError);  // a response outside its levels
+    d.response = {0, 1, 1};
+    EXPECT_THROW(stats::fitClmm(d), ParameterError);  // no groups
+    d.design = Eigen::MatrixXd::Constant(3, 1, std::nan(""));
+    EXPECT_THROW(stats::fitClm(d), ParameterError);  // NaN in the design
+    // A coefficient the data cannot identify (it separates the levels perfectly): said, not printed.
+    d.design = Eigen::MatrixXd(4, 1);
+    d.design << 0, 0, 1, 1;
+    d.response = {0, 0, 1, 1};
+    d.coefficients = {"x"};
+    const stats::ClmmFit separated = stats::fitClm(d);
+    std::printf("separated: beta %.3g, condition %.3g, gradient %.2g: %s\n", separated.beta[0], separated.hessian_condition,
+                separated.gradient_norm, separated.message.c_str());
+    EXPECT_FALSE(separated.converged);
+    EXPECT_FALSE(separated.message.empty());
+}
