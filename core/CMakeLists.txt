@@ -142,7 +142,8 @@ add_library(mrc_study STATIC
   src/study/database.cpp
   src/study/progress.cpp
   src/study/export.cpp
-  src/stats/clmm.cpp)
+  src/stats/clmm.cpp
+  src/stats/inference.cpp)
 set_target_properties(mrc_study PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(mrc_study PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

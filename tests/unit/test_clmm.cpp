@@ -1,6 +1,7 @@
 // The cumulative link models against R's ordinal on its own `wine` data (reference values in
 // ../shared/data/study/reference.json, computed by R 4.2.2 with ordinal 2022.11-16).
 #include "mrc/stats/clmm.h"
+#include "mrc/stats/inference.h"
 #include "mrc/util/error.h"
 #include "test_helpers.h"
 
@@ -129,4 +130,69 @@ TEST(Clmm, BadDataIsRefusedWithAClearMessage) {
                 separated.gradient_norm, separated.message.c_str());
     EXPECT_FALSE(separated.converged);
     EXPECT_FALSE(separated.message.empty());
+}
+
+// The tests around the fit, against R: car-style Wald χ² (z² for one-df terms), emmeans' latent
+// pairwise contrasts, p.adjust(method = "BH"), multcompView's letters, cor.test's exact Spearman.
+TEST(StudyInference, WaldTestsAndContrastsOnTheWineFit) {
+    MRC_REQUIRE_SHARED_DATA("study/wine.csv");
+    const stats::ClmmFit fit = stats::fitClmm(wine());
+    const auto wald = stats::waldTests(fit, {{"temp", {0}}, {"contact", {1}}});
+    ASSERT_EQ(wald.size(), 2u);
+    EXPECT_NEAR(wald[0].chi_square, 26.467, 0.01);  // (3.0630 / 0.59539)²
+    EXPECT_NEAR(wald[1].chi_square, 12.817, 0.01);
+    EXPECT_EQ(wald[0].df, 1);
+    EXPECT_NEAR(wald[0].p, stats::twoSidedNormalP(std::sqrt(wald[0].chi_square)), 1e-12);  // one df: χ² = z²
+    const auto contrasts = stats::pairwiseContrasts(fit, {"cold", "warm"}, {0});
+    ASSERT_EQ(contrasts.size(), 1u);
+    EXPECT_EQ(contrasts[0].first, "cold");
+    EXPECT_NEAR(contrasts[0].estimate, -fit.beta[0], 1e-12);
+    EXPECT_NEAR(contrasts[0].se, fit.beta_se[0], 1e-9);
+    EXPECT_NEAR(contrasts[0].odds_ratio, std::exp(-fit.beta[0]), 1e-12);
+    EXPECT_NEAR(contrasts[0].ci_high - contrasts[0].ci_low, 2 * 1.959964 * fit.beta_se[0], 1e-5);
+    EXPECT_THROW(stats::pairwiseContrasts(fit, {"cold", "warm", "hot"}, {0}), ParameterError);
+}
+
+TEST(StudyInference, DistributionTailsBhLettersAndSpearman) {
+    EXPECT_NEAR(stats::chiSquareUpperTail(3.841459, 1), 0.05, 1e-6);
+    EXPECT_NEAR(stats::chiSquareUpperTail(5.991465, 2), 0.05, 1e-6);
+    EXPECT_NEAR(stats::chiSquareUpperTail(18.307038, 10), 0.05, 1e-6);
+    EXPECT_NEAR(stats::twoSidedStudentP(2.228139, 10), 0.05, 1e-6);
+    EXPECT_NEAR(stats::twoSidedNormalP(1.959964), 0.05, 1e-6);
+    // p.adjust(c(0.01, 0.04, 0.03, 0.005), "BH") = 0.02 0.04 0.04 0.02
+    const auto bh = stats::benjaminiHochberg({0.01, 0.04, 0.03, 0.005});
+    EXPECT_NEAR(bh[0], 0.02, 1e-12);
+    EXPECT_NEAR(bh[1], 0.04, 1e-12);
+    EXPECT_NEAR(bh[2], 0.04, 1e-12);
+    EXPECT_NEAR(bh[3], 0.02, 1e-12);
+    // Three levels, only the outer two differ: a, ab, b. None differ: a, a, a.
+    std::vector<std::vector<double>> p(3, std::vector<double>(3, 1.0));
+    p[0][2] = 0.01;
+    EXPECT_EQ(stats::compactLetters(3, p), (std::vector<std::string>{"a", "ab", "b"}));
+    EXPECT_EQ(stats::compactLetters(3, std::vector<std::vector<double>>(3, std::vector<double>(3, 1.0))),
+              (std::vector<std::string>{"a", "a", "a"}));
+    // Four levels, 1 and 2 apart from 3 and 4: a, a, b, b.
+    std::vector<std::vector<double>> q(4, std::vector<double>(4, 1.0));
+    q[0][2] = q[0][3] = q[1][2] = q[1][3] = 0.001;
+    EXPECT_EQ(stats::compactLetters(4, q), (std::vector<std::string>{"a", "a", "b", "b"}));
+    // cor.test(1:7, c(2, 1, 4, 3, 7, 5, 6), method = "spearman"): rho 0.8214286, S 10, p 0.03412698
+    const auto s = stats::spearman({1, 2, 3, 4, 5, 6, 7}, {2, 1, 4, 3, 7, 5, 6});
+    EXPECT_NEAR(s.rho, 0.8214285714, 1e-9);
+    EXPECT_NEAR(s.s, 10, 1e-12);
+    EXPECT_TRUE(s.exact);
+    EXPECT_NEAR(s.p, 0.03412698413, 1e-10);
+    // Exact at n = 12 too (beyond R's AS 89): a reversed order is the one permutation with the
+    // largest S, so p = 2 / 12!.
+    std::vector<double> up(12), down(12);
+    for (int i = 0; i < 12; ++i) up[i] = i, down[i] = 11 - i;
+    const auto reversed = stats::spearman(up, down);
+    EXPECT_TRUE(reversed.exact);
+    EXPECT_NEAR(reversed.rho, -1.0, 1e-12);
+    EXPECT_NEAR(reversed.p / (2.0 / 479001600.0), 1.0, 1e-9);
+    // Ties: ranks averaged, the t approximation, and said so.
+    const auto tied = stats::spearman({1, 2, 2, 3, 4}, {1, 3, 2, 4, 5});
+    EXPECT_FALSE(tied.exact);
+    EXPECT_GT(tied.rho, 0.8);
+    EXPECT_THROW(stats::spearman({1, 2}, {1, 2}), ParameterError);
+    EXPECT_THROW(stats::spearman({1, 1, 1}, {1, 2, 3}), ParameterError);
 }
