@@ -143,7 +143,8 @@ add_library(mrc_study STATIC
   src/study/progress.cpp
   src/study/export.cpp
   src/stats/clmm.cpp
-  src/stats/inference.cpp)
+  src/stats/inference.cpp
+  src/stats/ordinal_table.cpp)
 set_target_properties(mrc_study PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(mrc_study PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -163,6 +164,7 @@ add_library(mrc_cli STATIC
   src/cli/commands/render.cpp
   src/cli/commands/report.cpp
   src/cli/commands/study.cpp
+  src/cli/commands/study_fit.cpp
   src/cli/commands/export.cpp)
 target_link_libraries(mrc_cli PUBLIC mrc_core mrc_render mrc_report mrc_study PRIVATE mrc_project_options CLI11::CLI11)
 

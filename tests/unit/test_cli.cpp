@@ -252,3 +252,42 @@ TEST(Cli, RegisterWritesResultAndAlignedSource) {
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("unknown coarse method"), std::string::npos) << r.err;
 }
+
+// `study fit` on R ordinal's wine data: R's summary(clmm) numbers, JSON with every estimate, and
+// bad tables refused by name.
+TEST(Cli, StudyFitPrintsTheWineModelAsRDoes) {
+    MRC_REQUIRE_SHARED_DATA("study/wine.csv");
+    const std::string wine = mrc::test::sharedData("study/wine.csv");
+    auto r = runCli({"study", "fit", wine, "--response", "rating", "--fixed", "temp,contact", "--random", "judge", "--pairwise", "temp"});
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("fitted with the Laplace approximation"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("tempwarm             3.0630     0.5954"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("cold - warm"), std::string::npos) << r.out;
+    r = runCli({"--json", "study", "fit", wine, "--response", "rating", "--fixed", "temp,contact", "--random", "judge", "--nagq", "10"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_NEAR(j["log_likelihood"].get<double>(), -81.53246071, 1e-6);
+    EXPECT_NEAR(j["coefficients"][0]["estimate"].get<double>(), 3.061897379, 1e-5);
+    EXPECT_EQ(j["response_levels"].size(), 5u);
+    EXPECT_NEAR(j["wald_type2"][1]["chi_square"].get<double>(), std::pow(1.833431 / 0.512172, 2), 0.01);
+    // Without --random: the clm.
+    r = runCli({"--json", "study", "fit", wine, "--response", "rating", "--fixed", "temp,contact"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NEAR(nlohmann::json::parse(r.out)["log_likelihood"].get<double>(), -86.49192337, 1e-6);
+    // Bad input: a column the table lacks (named, with the ones it has), a constant term, quadrature without a group.
+    r = runCli({"study", "fit", wine, "--response", "score", "--fixed", "temp"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("no column 'score'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("rating"), std::string::npos) << r.err;
+    r = runCli({"study", "fit", wine, "--response", "rating", "--fixed", "temp", "--nagq", "5"});
+    EXPECT_EQ(r.status, 2);
+    const std::string dir = mrc::test::tempDir("cli_study_fit");
+    mrc::test::writeText(dir + "/one.csv", "rating,room\n1,a\n2,a\n\"3\",a\n");
+    r = runCli({"study", "fit", dir + "/one.csv", "--response", "rating", "--fixed", "room"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("takes one value only"), std::string::npos) << r.err;
+    mrc::test::writeText(dir + "/ragged.csv", "rating,room\n1,a\n2\n");
+    r = runCli({"study", "fit", dir + "/ragged.csv", "--response", "rating", "--fixed", "room"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("line 3"), std::string::npos) << r.err;
+}

@@ -33,6 +33,7 @@ void addBenchCommand(CLI::App& app, Context& context);
 void addRenderCommand(CLI::App& app, Context& context);
 void addReportCommand(CLI::App& app, Context& context);
 void addStudyCommand(CLI::App& app, Context& context);
+void addStudyFitCommand(CLI::App& study, Context& context);  // study_fit.cpp
 void addExportCommand(CLI::App& app, Context& context);
 
 // The whole of a small text file given on the command line (a transform, a camera, a run's JSON);

@@ -243,13 +243,14 @@ void addExport(CLI::App& parent, Context& context) {
 }  // namespace
 
 void addStudyCommand(CLI::App& app, Context& context) {
-    auto* command = app.add_subcommand("study", "The user study: plan, answers and their export (docs/study.md)");
+    auto* command = app.add_subcommand("study", "The user study: plan, answers, their export and the ordinal model (docs/study.md)");
     command->require_subcommand(1);
     addPlan(*command, context);
     addShow(*command, context);
     addAnswer(*command, context);
     addRecord(*command, context);
     addExport(*command, context);
+    addStudyFitCommand(*command, context);
 }
 
 }  // namespace mrc::cli
