@@ -144,7 +144,8 @@ add_library(mrc_study STATIC
   src/study/export.cpp
   src/stats/clmm.cpp
   src/stats/inference.cpp
-  src/stats/ordinal_table.cpp)
+  src/stats/ordinal_table.cpp
+  src/stats/simulate.cpp)
 set_target_properties(mrc_study PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(mrc_study PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

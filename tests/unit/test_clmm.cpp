@@ -2,12 +2,16 @@
 // ../shared/data/study/reference.json, computed by R 4.2.2 with ordinal 2022.11-16).
 #include "mrc/stats/clmm.h"
 #include "mrc/stats/inference.h"
+#include "mrc/stats/simulate.h"
 #include "mrc/util/error.h"
 #include "test_helpers.h"
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
+#include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 using namespace mrc;
@@ -80,7 +84,7 @@ TEST(Clmm, TheLaplaceFitMatchesRsClmm) {
     // To ordinal's printed fit within 1e-4 (its inner loop stops at a gradient of 1e-4), and to the
     // tightly converged reference closer still.
     expectFit(fit, reference()["clmm_laplace"], 1e-4, 1e-3, true);
-    expectFit(fit, reference()["clmm_laplace_converged"], 2e-5, 1e-4, true);
+    expectFit(fit, reference()["clmm_laplace_converged"], 1e-6, 1e-5, true);
 }
 
 TEST(Clmm, TheQuadratureFitMatchesRsClmmWithTenNodes) {
@@ -90,7 +94,7 @@ TEST(Clmm, TheQuadratureFitMatchesRsClmmWithTenNodes) {
     const stats::ClmmFit fit = stats::fitClmm(wine(), params);
     std::printf("clmm AGQ10: beta %.9f %.9f sigma %.9f logLik %.9f\n", fit.beta[0], fit.beta[1], fit.sigma, fit.log_likelihood);
     expectFit(fit, reference()["clmm_agq10"], 1e-4, 1e-3, true);
-    expectFit(fit, reference()["clmm_agq10_converged"], 2e-5, 1e-4, true);
+    expectFit(fit, reference()["clmm_agq10_converged"], 1e-6, 1e-5, true);
 }
 
 TEST(Clmm, GaussHermiteIntegratesPolynomialsExactly) {
@@ -195,4 +199,114 @@ TEST(StudyInference, DistributionTailsBhLettersAndSpearman) {
     EXPECT_GT(tied.rho, 0.8);
     EXPECT_THROW(stats::spearman({1, 2}, {1, 2}), ParameterError);
     EXPECT_THROW(stats::spearman({1, 1, 1}, {1, 2, 3}), ParameterError);
+}
+
+namespace {
+
+void writeCsv(const stats::Table& t, const std::string& path) {
+    std::ofstream out(path);
+    for (std::size_t c = 0; c < t.columns.size(); ++c) out << (c ? "," : "") << t.columns[c];
+    out << "\n";
+    for (const auto& row : t.rows) {
+        for (std::size_t c = 0; c < row.size(); ++c) out << (c ? "," : "") << row[c];
+        out << "\n";
+    }
+}
+
+// R's clmm on the same CSV: every coefficient with its SE, σ, logLik, the condition term's Wald
+// χ², and the BH-adjusted p of every pair of conditions, one "name value..." line each.
+std::map<std::string, std::vector<double>> fitInR(const std::string& csv, const std::string& dir) {
+    const std::string script = dir + "/fit.R", output = dir + "/fit.txt";
+    std::ofstream(script) << "suppressMessages(library(ordinal))\n"
+                             "d <- read.csv('" << csv << "', colClasses = 'character')\n"
+                             "d$rating <- factor(as.integer(d$rating), ordered = TRUE)\n"
+                             "d$condition <- factor(d$condition)\n"
+                             "d$participant <- factor(d$participant)\n"
+                             "m <- clmm(rating ~ condition + (1|participant), data = d)\n"
+                             "V <- vcov(m); cf <- coef(m); se <- sqrt(diag(V))\n"
+                             "for (n in names(cf)) cat('coef', n, format(cf[[n]], digits = 15), format(se[[n]], digits = 15), '\\n')\n"
+                             "cat('sigma', format(as.numeric(attr(VarCorr(m)$participant, 'stddev')), digits = 15), '\\n')\n"
+                             "cat('loglik', format(as.numeric(logLik(m)), digits = 15), '\\n')\n"
+                             "b <- grep('^condition', names(cf))\n"
+                             "cat('wald', format(as.numeric(t(cf[b]) %*% solve(V[b, b]) %*% cf[b]), digits = 15), '\\n')\n"
+                             "lv <- levels(d$condition); beta <- c(0, cf[b]); Vb <- matrix(0, length(lv), length(lv)); Vb[-1, -1] <- V[b, b]\n"
+                             "p <- c(); for (i in 1:(length(lv) - 1)) for (j in (i + 1):length(lv)) {\n"
+                             "  L <- rep(0, length(lv)); L[i] <- 1; L[j] <- -1\n"
+                             "  p <- c(p, 2 * pnorm(-abs(sum(L * beta) / sqrt(drop(t(L) %*% Vb %*% L))))) }\n"
+                             "cat('bh', format(p.adjust(p, 'BH'), digits = 15), '\\n')\n";
+    const std::string command = "Rscript " + script + " > " + output + " 2> " + dir + "/fit.err";
+    EXPECT_EQ(std::system(command.c_str()), 0) << "Rscript failed: see " << dir << "/fit.err";
+    std::map<std::string, std::vector<double>> values;
+    std::ifstream in(output);
+    for (std::string line; std::getline(in, line);) {
+        std::stringstream words(line);
+        std::string kind, name;
+        words >> kind;
+        if (kind == "coef") words >> name;
+        else name = kind;
+        for (double v; words >> v;) values[name].push_back(v);
+    }
+    return values;
+}
+
+}  // namespace
+
+// Studies neither side made (our simulator: 5 conditions, 20-30 participants, a 7-point item),
+// fitted by us and by R's clmm (Laplace): every estimate, SE, σ, logLik, the Wald χ² and the BH p.
+TEST(StudyStatistics, FitsOfSimulatedStudiesMatchRsClmm) {
+    if (std::system("Rscript -e 'suppressMessages(library(ordinal))' > /dev/null 2>&1") != 0)
+        GTEST_SKIP() << "Rscript with the ordinal package not found (r-base-core and r-cran-ordinal are in tools/debian-packages.txt)";
+    for (const std::uint64_t seed : {1, 2, 3}) {
+        stats::SimulatedStudyParams p;
+        p.seed = seed;
+        p.participants = 15 + 5 * static_cast<int>(seed);  // 20, 25, 30
+        const stats::Table table = stats::simulateRatingStudy(p);
+        std::string name = "clmm_vs_r_";
+        name += std::to_string(seed);
+        const std::string dir = test::tempDir(name);
+        writeCsv(table, dir + "/study.csv");
+        const auto r = fitInR(dir + "/study.csv", dir);
+        const stats::OrdinalModel model = stats::buildOrdinalModel(table, "rating", {"condition"}, "participant");
+        const auto t0 = std::chrono::steady_clock::now();
+        const stats::ClmmFit fit = stats::fitClmm(model.data);
+        std::printf("  our fit: %d iterations, %.2f s\n", fit.iterations, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        ASSERT_TRUE(fit.converged) << fit.message << " (" << fit.iterations << " iterations, gradient " << fit.gradient_norm << ")";
+        // ordinal stops its inner loop at a gradient of 1e-4 and its outer one near 1e-6: its last
+        // digits carry that, so estimates agree to 1e-3 and SEs to 1e-3 relative.
+        for (Eigen::Index k = 0; k < fit.thresholds.size(); ++k) {
+            const std::string name = model.data.levels[static_cast<std::size_t>(k)] + "|" + model.data.levels[static_cast<std::size_t>(k) + 1];
+            ASSERT_EQ(r.count(name), 1u) << name;
+            EXPECT_NEAR(fit.thresholds[k], r.at(name)[0], 1e-3) << "seed " << seed << " " << name;
+            EXPECT_NEAR(fit.threshold_se[k] / r.at(name)[1], 1.0, 1e-3) << "seed " << seed << " " << name;
+        }
+        for (Eigen::Index j = 0; j < fit.beta.size(); ++j) {
+            const std::string& name = model.data.coefficients[static_cast<std::size_t>(j)];
+            ASSERT_EQ(r.count(name), 1u) << name;
+            EXPECT_NEAR(fit.beta[j], r.at(name)[0], 1e-3) << "seed " << seed << " " << name;
+            EXPECT_NEAR(fit.beta_se[j] / r.at(name)[1], 1.0, 1e-3) << "seed " << seed << " " << name;
+        }
+        // R evaluates its logLik with the modes solved to a gradient of 1e-4: at R's own estimates
+        // our likelihood is up to 1.3e-3 above the logLik R prints (seed 1), and σ, in the flat
+        // direction, moves by 0.1 % for 1e-5 of likelihood. So: the same optimum (our likelihood
+        // at R's estimates within 1e-4 of ours), never below R's, σ to 0.2 %.
+        EXPECT_NEAR(fit.sigma / r.at("sigma")[0], 1.0, 2e-3) << "seed " << seed;
+        EXPECT_GE(fit.log_likelihood, r.at("loglik")[0] - 1e-6) << "seed " << seed;
+        EXPECT_NEAR(fit.log_likelihood, r.at("loglik")[0], 2e-3) << "seed " << seed;
+        const auto wald = stats::waldTests(fit, model.terms());
+        EXPECT_NEAR(wald[0].chi_square / r.at("wald")[0], 1.0, 2e-3) << "seed " << seed;
+        const auto contrasts = stats::pairwiseContrasts(fit, model.factors[0].levels, model.factors[0].columns);
+        ASSERT_EQ(contrasts.size(), r.at("bh").size());
+        for (std::size_t c = 0; c < contrasts.size(); ++c)
+            EXPECT_NEAR(contrasts[c].p_adjusted / r.at("bh")[c], 1.0, 5e-3) << "seed " << seed << " pair " << c;
+        {
+            Eigen::VectorXd theta(fit.thresholds.size()), beta(fit.beta.size());
+            for (Eigen::Index k = 0; k < theta.size(); ++k)
+                theta[k] = r.at(model.data.levels[static_cast<std::size_t>(k)] + "|" + model.data.levels[static_cast<std::size_t>(k) + 1])[0];
+            for (Eigen::Index j = 0; j < beta.size(); ++j) beta[j] = r.at(model.data.coefficients[static_cast<std::size_t>(j)])[0];
+            EXPECT_NEAR(stats::negativeLogLikelihood(model.data, theta, beta, r.at("sigma")[0]), -fit.log_likelihood, 1e-4) << "seed " << seed;
+        }
+        std::printf("seed %llu: %zu ratings, beta c5 %.6f (R %.6f), sigma %.6f (R %.6f), logLik %.6f (R %.6f), Wald %.4f (R %.4f)\n",
+                    static_cast<unsigned long long>(seed), model.data.response.size(), fit.beta[3], r.at("conditionc5")[0], fit.sigma,
+                    r.at("sigma")[0], fit.log_likelihood, r.at("loglik")[0], wald[0].chi_square, r.at("wald")[0]);
+    }
 }

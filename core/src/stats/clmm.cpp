@@ -96,12 +96,18 @@ Mode groupMode(const std::vector<const Bounds*>& obs, double sigma, double toler
         }
         m.curvature = curvature;
         if (std::abs(gradient) < tolerance) break;
-        // Newton, halved until h falls (h is convex in b for the logistic link, so this is a guard).
         double step = gradient / std::max(curvature, 1e-12);
-        const double before = groupH(obs, sigma, m.b);
-        for (int halving = 0; halving < 30; ++halving, step *= 0.5)
-            if (groupH(obs, sigma, m.b - step) <= before) break;
+        // Newton; a long step is halved until h falls (a guard far from the mode: h is convex in
+        // b for the logistic link). A short one is taken as it is: near the mode h's change is
+        // below its rounding, and halving there stalled the iterate 1e-8 short of the mode,
+        // which showed as jumps of 1e-10 in the likelihood and 1e-5 in its gradient.
+        if (std::abs(step) > 1e-4) {
+            const double before = groupH(obs, sigma, m.b);
+            for (int halving = 0; halving < 30; ++halving, step *= 0.5)
+                if (groupH(obs, sigma, m.b - step) <= before) break;
+        }
         m.b -= step;
+        if (std::abs(step) < 1e-15 * (1.0 + std::abs(m.b))) break;
     }
     m.h = groupH(obs, sigma, m.b);
     double curvature = 1.0;
@@ -186,7 +192,7 @@ Minimum minimise(F&& f, Eigen::VectorXd x, const ClmmParams& p) {
     if (!std::isfinite(fx)) throw ParameterError("the ordinal model's starting values give an impossible likelihood");
     double lambda = 1e-3;
     for (m.iterations = 0; m.iterations < p.max_iterations; ++m.iterations) {
-        const Eigen::VectorXd g = gradientOf(f, x, 1e-6);
+        const Eigen::VectorXd g = gradientOf(f, x, 1e-5);
         m.gradient_norm = g.cwiseAbs().maxCoeff();
         if (m.gradient_norm < p.gradient_tolerance) {
             m.converged = true;
@@ -214,7 +220,7 @@ Minimum minimise(F&& f, Eigen::VectorXd x, const ClmmParams& p) {
     }
     m.x = x;
     m.value = fx;
-    if (!m.converged) m.gradient_norm = gradientOf(f, x, 1e-6).cwiseAbs().maxCoeff();
+    if (!m.converged) m.gradient_norm = gradientOf(f, x, 1e-5).cwiseAbs().maxCoeff();
     m.converged = m.converged || m.gradient_norm < 100 * p.gradient_tolerance;
     return m;
 }
@@ -271,10 +277,7 @@ ClmmFit fit(const OrdinalData& data, const ClmmParams& params, bool random) {
     z.head(layout.thresholds) = out.thresholds;
     z.segment(layout.thresholds, layout.coefficients) = out.beta;
     if (random) z[k - 1] = std::log(out.sigma);
-    // Central differences at h and h/2, combined (Richardson) to cancel their O(h²) error: at h =
-    // 1e-4 alone the inner mode solves' last digits showed (the wine fit's SEs 0.05 % off).
-    const Eigen::MatrixXd H =
-        (4.0 * hessianOf(natural, z, 0.5 * params.hessian_step) - hessianOf(natural, z, params.hessian_step)) / 3.0;
+    const Eigen::MatrixXd H = hessianOf(natural, z, params.hessian_step);
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(H);
     const double smallest = eigen.eigenvalues().minCoeff(), largest = eigen.eigenvalues().maxCoeff();
     out.hessian_condition = smallest > 0 ? largest / smallest : kInfinity;

@@ -38,16 +38,14 @@ struct ClmmParams {
     // with n nodes (ordinal's nAGQ = n). Ignored without groups.
     int quadrature_nodes = 1;
     // The outer optimisation stops when the gradient's largest component (in the optimiser's
-    // parameters) is below this.
+    // parameters) is below this; its central differences (step 1e-5) are good to about 1e-9.
+    // ordinal's own bound is 1e-4.
     double gradient_tolerance = 1e-7;
     int max_iterations = 200;
     // Each group's mode b̂ is solved by Newton to this gradient (ordinal stops at 1e-4, which
     // shows in its last digits; see ../shared/data/study/README.md).
     double mode_tolerance = 1e-12;
-    // The standard errors' Hessian: central differences at this step and half of it, combined by
-    // one Richardson step (ordinal takes plain central differences at 1e-4; at that step our
-    // likelihood's last digits showed, 0.05 % in the wine fit's SEs).
-    double hessian_step = 1e-3;
+    double hessian_step = 1e-4;  // central differences for the standard errors, as ordinal takes them
 };
 
 struct ClmmFit {
