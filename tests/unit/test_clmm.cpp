@@ -2,6 +2,7 @@
 // ../shared/data/study/reference.json, computed by R 4.2.2 with ordinal 2022.11-16).
 #include "mrc/stats/clmm.h"
 #include "mrc/stats/inference.h"
+#include "mrc/stats/ordinal_table.h"
 #include "mrc/stats/simulate.h"
 #include "mrc/util/error.h"
 #include "test_helpers.h"
@@ -309,4 +310,33 @@ TEST(StudyStatistics, FitsOfSimulatedStudiesMatchRsClmm) {
                     static_cast<unsigned long long>(seed), model.data.response.size(), fit.beta[3], r.at("conditionc5")[0], fit.sigma,
                     r.at("sigma")[0], fit.log_likelihood, r.at("loglik")[0], wald[0].chi_square, r.at("wald")[0]);
     }
+}
+
+// Predicted probabilities and expected ratings per level (emmeans' "prob" and "mean.class"): at
+// b = 0, the other term averaged over its levels; checked against the model's formula by hand.
+TEST(StudyInference, PredictedRatingsPerLevel) {
+    MRC_REQUIRE_SHARED_DATA("study/wine.csv");
+    const stats::OrdinalModel model = stats::buildOrdinalModel(stats::readCsvTable(test::sharedData("study/wine.csv")), "rating",
+                                                               {"temp", "contact"}, "judge");
+    const stats::ClmmFit fit = stats::fitClmm(model.data);
+    const auto predictions = stats::predictLevels(model, fit, "temp");
+    ASSERT_EQ(predictions.size(), 2u);
+    for (const auto& q : predictions) {
+        ASSERT_EQ(q.probabilities.size(), 5u);
+        double sum = 0, expected = 0;
+        for (std::size_t k = 0; k < 5; ++k) {
+            sum += q.probabilities[k];
+            expected += (k + 1) * q.probabilities[k];
+        }
+        EXPECT_NEAR(sum, 1.0, 1e-12);
+        EXPECT_NEAR(q.expected, expected, 1e-12);
+        EXPECT_GT(q.expected_se, 0.0);
+        EXPECT_LT(q.ci_low, q.expected);
+        EXPECT_GT(q.ci_high, q.expected);
+    }
+    // warm at half a contact: P(Y <= 1) = F(θ_1 − β_warm − β_contact / 2).
+    const double eta = fit.beta[0] + 0.5 * fit.beta[1];
+    EXPECT_NEAR(predictions[1].probabilities[0], 1.0 / (1.0 + std::exp(-(fit.thresholds[0] - eta))), 1e-12);
+    EXPECT_GT(predictions[1].expected, predictions[0].expected + 1.0);  // warm wine is rated more bitter
+    EXPECT_THROW(stats::predictLevels(model, fit, "bottle"), ParameterError);
 }

@@ -184,4 +184,56 @@ OrdinalModel buildOrdinalModel(const Table& table, const std::string& response, 
     return m;
 }
 
+std::vector<LevelPrediction> predictLevels(const OrdinalModel& model, const ClmmFit& fit, const std::string& term) {
+    const auto factor = std::find_if(model.factors.begin(), model.factors.end(), [&](const Factor& f) { return f.name == term; });
+    if (factor == model.factors.end()) throw ParameterError("no fixed term '" + term + "' to predict for");
+    if (!fit.converged) throw ParameterError("the fit did not converge: no predictions (" + fit.message + ")");
+    // The response levels' values.
+    std::vector<double> values;
+    double v = 0;
+    for (std::size_t k = 0; k < model.data.levels.size(); ++k)
+        values.push_back(asNumber(model.data.levels[k], v) ? v : static_cast<double>(k + 1));
+    // The design row of each level: its own dummy, the other terms' dummies at 1 / their levels.
+    const Eigen::Index p = fit.beta.size(), K = fit.thresholds.size();
+    Eigen::VectorXd base = Eigen::VectorXd::Zero(p);
+    for (const Factor& f : model.factors)
+        if (f.name != term)
+            for (const int c : f.columns) base[c] = 1.0 / static_cast<double>(f.levels.size());
+    const auto predict = [&](const Eigen::VectorXd& theta, const Eigen::VectorXd& beta, const Eigen::VectorXd& x, std::vector<double>* probabilities) {
+        const double eta = x.dot(beta);
+        double expected = 0, below = 0;
+        for (Eigen::Index k = 0; k <= K; ++k) {
+            const double upto = k == K ? 1.0 : 1.0 / (1.0 + std::exp(-(theta[k] - eta)));
+            const double pk = upto - below;
+            below = upto;
+            expected += pk * values[static_cast<std::size_t>(k)];
+            if (probabilities) probabilities->push_back(pk);
+        }
+        return expected;
+    };
+    std::vector<LevelPrediction> out;
+    for (std::size_t l = 0; l < factor->levels.size(); ++l) {
+        Eigen::VectorXd x = base;
+        if (l > 0) x[factor->columns[l - 1]] = 1.0;
+        LevelPrediction prediction;
+        prediction.level = factor->levels[l];
+        prediction.expected = predict(fit.thresholds, fit.beta, x, &prediction.probabilities);
+        // Delta method: the expected rating's gradient in (θ, β) by central differences.
+        Eigen::VectorXd gradient(K + p);
+        const double h = 1e-6;
+        for (Eigen::Index i = 0; i < K + p; ++i) {
+            Eigen::VectorXd t1 = fit.thresholds, t2 = fit.thresholds, b1 = fit.beta, b2 = fit.beta;
+            if (i < K) t1[i] += h, t2[i] -= h;
+            else b1[i - K] += h, b2[i - K] -= h;
+            gradient[i] = (predict(t1, b1, x, nullptr) - predict(t2, b2, x, nullptr)) / (2 * h);
+        }
+        const Eigen::MatrixXd V = fit.covariance.topLeftCorner(K + p, K + p);
+        prediction.expected_se = std::sqrt(gradient.dot(V * gradient));
+        prediction.ci_low = prediction.expected - 1.959963984540054 * prediction.expected_se;
+        prediction.ci_high = prediction.expected + 1.959963984540054 * prediction.expected_se;
+        out.push_back(prediction);
+    }
+    return out;
+}
+
 }  // namespace mrc::stats

@@ -31,7 +31,9 @@ Table simulateRatingStudy(const SimulatedStudyParams& p) {
                 const double latent = p.condition_effects[c] + b + std::log(u / (1 - u));  // logistic noise
                 int rating = 1;
                 while (rating < p.levels && latent > thresholds[static_cast<std::size_t>(rating - 1)]) ++rating;
-                t.rows.push_back({participant, "c" + std::to_string(c + 1), std::to_string(rating)});
+                std::string condition = "c";  // appended, not "c" + ...: GCC 12 warns falsely (-Wrestrict) on that
+                condition += std::to_string(c + 1);
+                t.rows.push_back({participant, condition, std::to_string(rating)});
             }
     }
     return t;

@@ -41,4 +41,15 @@ struct OrdinalModel {
 OrdinalModel buildOrdinalModel(const Table& table, const std::string& response, const std::vector<std::string>& fixed,
                                const std::string& random);
 
+// Per level of one fixed term: the predicted probability of each response level, and the expected
+// rating (the levels' values when they are numbers, else 1..K) with its delta-method SE and 95 %
+// CI, by the definitions of emmeans' modes "prob" and "mean.class": at the random effect's mean (b = 0),
+// the other fixed terms averaged over their levels with equal weights.
+struct LevelPrediction {
+    std::string level;
+    std::vector<double> probabilities;  // per response level
+    double expected = 0, expected_se = 0, ci_low = 0, ci_high = 0;
+};
+std::vector<LevelPrediction> predictLevels(const OrdinalModel& model, const ClmmFit& fit, const std::string& term);
+
 }  // namespace mrc::stats

@@ -33,6 +33,7 @@ struct Pairwise {
     const stats::Factor* factor = nullptr;
     std::vector<stats::Contrast> contrasts;
     std::vector<std::string> letters;  // per level, in the factor's order
+    std::vector<stats::LevelPrediction> predictions;
 };
 
 Pairwise pairwise(const stats::ClmmFit& fit, const stats::Factor& factor) {
@@ -85,9 +86,15 @@ json fitJson(const stats::OrdinalModel& model, const stats::ClmmFit& fit, int no
                             {"p_adjusted_bh", c.p_adjusted},
                             {"odds_ratio", c.odds_ratio},
                             {"ci_95", {c.ci_low, c.ci_high}}});
-        json letters = json::object();
+        json letters = json::object(), predictions = json::array();
         for (std::size_t k = 0; k < p.factor->levels.size(); ++k) letters[p.factor->levels[k]] = p.letters[k];
-        contrasts[p.factor->name] = {{"contrasts", list}, {"letters", letters}};
+        for (const auto& q : p.predictions)
+            predictions.push_back({{"level", q.level},
+                                   {"probabilities", q.probabilities},
+                                   {"expected_rating", q.expected},
+                                   {"se", q.expected_se},
+                                   {"ci_95", {q.ci_low, q.ci_high}}});
+        contrasts[p.factor->name] = {{"contrasts", list}, {"letters", letters}, {"predictions", predictions}};
     }
     return {{"formula", model.formula},
             {"method", model.random.empty() ? "clm" : nodes > 1 ? "adaptive Gauss-Hermite quadrature" : "Laplace"},
@@ -171,7 +178,24 @@ void printFit(std::ostream& out, const stats::OrdinalModel& model, const stats::
         }
         out << "Letters (levels sharing a letter do not differ at 0.05):";
         for (std::size_t k = 0; k < p.factor->levels.size(); ++k) out << "  " << p.factor->levels[k] << " " << p.letters[k];
-        out << "\n";
+        out << "\nPredicted response probabilities (at the average participant) and expected rating:\n";
+        std::snprintf(line, sizeof line, "%-16s", "");
+        out << line;
+        for (const std::string& level : model.data.levels) {
+            std::snprintf(line, sizeof line, " %7s", level.c_str());
+            out << line;
+        }
+        out << "   expected [95 % CI]\n";
+        for (const auto& q : p.predictions) {
+            std::snprintf(line, sizeof line, "%-16s", q.level.c_str());
+            out << line;
+            for (const double pk : q.probabilities) {
+                std::snprintf(line, sizeof line, " %7.3f", pk);
+                out << line;
+            }
+            std::snprintf(line, sizeof line, "   %.3f [%.3f, %.3f]\n", q.expected, q.ci_low, q.ci_high);
+            out << line;
+        }
     }
     out << "---\nSignif. codes:  0 '***' 0.001 '**' 0.01 '*' 0.05 '.' 0.1 ' ' 1\n";
 }
@@ -211,7 +235,10 @@ void addStudyFitCommand(CLI::App& study, Context& context) {
                 wald = stats::waldTests(fit, model.terms());
                 for (const std::string& term : a->pairwise)
                     for (const stats::Factor& f : model.factors)
-                        if (f.name == term) pairs.push_back(pairwise(fit, f));
+                        if (f.name == term) {
+                            pairs.push_back(pairwise(fit, f));
+                            pairs.back().predictions = stats::predictLevels(model, fit, term);
+                        }
             }
             if (context.json) context.out << fitJson(model, fit, a->nagq, wald, pairs).dump(2) << "\n";
             else printFit(context.out, model, fit, a->nagq, wald, pairs);
