@@ -340,3 +340,14 @@ TEST(StudyInference, PredictedRatingsPerLevel) {
     EXPECT_GT(predictions[1].expected, predictions[0].expected + 1.0);  // warm wine is rated more bitter
     EXPECT_THROW(stats::predictLevels(model, fit, "bottle"), ParameterError);
 }
+
+// ΔRank: subjective rank minus objective rank, 1 the best on each side, ties as R's rank().
+TEST(StudyInference, RankDifferences) {
+    // Ratings (higher better) 4.1, 3.2, 5.0, 3.2; errors (lower better) 1.0, 3.0, 2.0, 0.5 cm.
+    EXPECT_EQ(stats::bestFirstRanks({4.1, 3.2, 5.0, 3.2}, true), (std::vector<double>{2, 3.5, 1, 3.5}));
+    EXPECT_EQ(stats::bestFirstRanks({1.0, 3.0, 2.0, 0.5}, false), (std::vector<double>{2, 4, 3, 1}));
+    EXPECT_EQ(stats::rankDifferences({4.1, 3.2, 5.0, 3.2}, true, {1.0, 3.0, 2.0, 0.5}, false),
+              (std::vector<double>{0, -0.5, -2, 2.5}));
+    EXPECT_THROW(stats::rankDifferences({1, 2}, true, {1}, false), ParameterError);
+    EXPECT_THROW(stats::bestFirstRanks({1, std::nan("")}, true), ParameterError);
+}

@@ -249,6 +249,27 @@ std::vector<std::string> compactLetters(std::size_t levels, const std::vector<st
     return out;
 }
 
+std::vector<double> bestFirstRanks(const std::vector<double>& values, bool higher_is_better) {
+    for (const double v : values)
+        if (!std::isfinite(v)) throw ParameterError("ranks: a value is not a number");
+    std::vector<double> keyed = values;
+    if (higher_is_better)
+        for (double& v : keyed) v = -v;
+    bool ties = false;
+    return ranks(keyed, ties);
+}
+
+std::vector<double> rankDifferences(const std::vector<double>& subjective, bool subjective_higher_is_better,
+                                    const std::vector<double>& objective, bool objective_higher_is_better) {
+    if (subjective.size() != objective.size())
+        throw ParameterError("ΔRank needs a subjective and an objective value for every reconstruction");
+    const std::vector<double> s = bestFirstRanks(subjective, subjective_higher_is_better);
+    const std::vector<double> o = bestFirstRanks(objective, objective_higher_is_better);
+    std::vector<double> out(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) out[i] = s[i] - o[i];
+    return out;
+}
+
 Spearman spearman(const std::vector<double>& x, const std::vector<double>& y) {
     if (x.size() != y.size()) throw ParameterError("Spearman's rho needs as many y values as x values");
     if (x.size() < 3) throw ParameterError("Spearman's rho needs at least three pairs");

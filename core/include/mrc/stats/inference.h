@@ -55,6 +55,15 @@ struct Spearman {
 };
 Spearman spearman(const std::vector<double>& x, const std::vector<double>& y);
 
+// Ranks with 1 the best: by value, highest first when `higher_is_better` (a rating of realism),
+// lowest first otherwise (a registration error); ties share their mean rank, as R's rank().
+std::vector<double> bestFirstRanks(const std::vector<double>& values, bool higher_is_better);
+
+// ΔRank per reconstruction: its subjective rank minus its objective rank (both best-first):
+// negative where participants rank it better than the metric does.
+std::vector<double> rankDifferences(const std::vector<double>& subjective, bool subjective_higher_is_better,
+                                    const std::vector<double>& objective, bool objective_higher_is_better);
+
 // Distribution tails: P(χ²_df > x) and P(|Z| > |z|).
 double chiSquareUpperTail(double x, int df);
 double twoSidedNormalP(double z);
