@@ -21,28 +21,7 @@ namespace {
 
 // rating ~ temp + contact (+ (1|judge)), reference levels cold and no, as R's factors.
 stats::OrdinalData wine() {
-    std::ifstream in(test::sharedData("study/wine.csv"));
-    std::string line;
-    std::getline(in, line);  // response,rating,temp,contact,bottle,judge
-    std::vector<std::array<std::string, 6>> rows;
-    while (std::getline(in, line)) {
-        std::array<std::string, 6> row;
-        std::stringstream cells(line);
-        for (auto& cell : row) std::getline(cells, cell, ',');
-        rows.push_back(row);
-    }
-    stats::OrdinalData d;
-    d.levels = {"1", "2", "3", "4", "5"};
-    d.coefficients = {"tempwarm", "contactyes"};
-    for (int j = 1; j <= 9; ++j) d.groups.push_back(std::to_string(j));
-    d.design.resize(static_cast<Eigen::Index>(rows.size()), 2);
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        d.response.push_back(std::stoi(rows[i][1]) - 1);
-        d.design(static_cast<Eigen::Index>(i), 0) = rows[i][2] == "warm";
-        d.design(static_cast<Eigen::Index>(i), 1) = rows[i][3] == "yes";
-        d.group.push_back(std::stoi(rows[i][5]) - 1);
-    }
-    return d;
+    return stats::buildOrdinalModel(stats::readCsvTable(test::sharedData("study/wine.csv")), "rating", {"temp", "contact"}, "judge").data;
 }
 
 nlohmann::json reference() {

@@ -63,8 +63,16 @@ struct SplatShapes {
     double camera_floaters, sky;           // shares of all splats
 };
 // σ sizes: log-sd from the files' q10 / q90 (biker 0.63, guitar 0.67-1.05); ρ's from biker's.
-constexpr SplatShapes kStandardShapes{0.62, 0.04, -3.35, 1.05, 0.0048, 0.7, 0.15, 3.0, 0.35, 0.03, 0.03};
-constexpr SplatShapes kMcmcShapes{0.25, 0.04, -2.1, 0.8, 0.0035, 0.5, 0.0, 1e9, -1.0, 0.0, 0.0};
+constexpr SplatShapes kStandardShapes{.needle_share = 0.62, .round_share = 0.04,
+                                      .log_rho_median = -3.35, .log_rho_sd = 1.05,  // ρ median 0.035
+                                      .median_size_of_diagonal = 0.0048, .log_size_sd = 0.7,
+                                      .weak_share = 0.15, .weak_beyond_m = 3.0, .weak_below_cosine = 0.35,
+                                      .camera_floaters = 0.03, .sky = 0.03};
+constexpr SplatShapes kMcmcShapes{.needle_share = 0.25, .round_share = 0.04,
+                                  .log_rho_median = -2.1, .log_rho_sd = 0.8,  // ρ median 0.12
+                                  .median_size_of_diagonal = 0.0035, .log_size_sd = 0.5,
+                                  .weak_share = 0.0, .weak_beyond_m = 1e9, .weak_below_cosine = -1.0,  // never weakly observed
+                                  .camera_floaters = 0.0, .sky = 0.0};
 
 struct SplatShape {
     enum Kind { Needle, Disc, Blob } kind;

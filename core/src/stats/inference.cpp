@@ -174,6 +174,7 @@ std::vector<Contrast> pairwiseContrasts(const ClmmFit& fit, const std::vector<st
     const Eigen::Index offset = fit.thresholds.size();
     // Level k's effect: 0 for the reference, else β of its column.
     const auto column = [&](std::size_t k) { return k == 0 ? -1 : columns[k - 1]; };
+    const Eigen::MatrixXd V = fit.covariance.block(offset, offset, fit.beta.size(), fit.beta.size());
     std::vector<Contrast> out;
     for (std::size_t a = 0; a < levels.size(); ++a)
         for (std::size_t b = a + 1; b < levels.size(); ++b) {
@@ -183,7 +184,6 @@ std::vector<Contrast> pairwiseContrasts(const ClmmFit& fit, const std::vector<st
             // "a − b" for a listed before b, as emmeans' pairs() lists them.
             if (column(a) >= 0) L[column(a)] += 1;
             if (column(b) >= 0) L[column(b)] -= 1;
-            const Eigen::MatrixXd V = fit.covariance.block(offset, offset, fit.beta.size(), fit.beta.size());
             Contrast c;
             c.first = levels[a];
             c.second = levels[b];
