@@ -81,6 +81,13 @@ case "$command" in
       "$BUILD_DIR/bin/mrcompare" report "$demo_dir/registration.json" --html "$demo_dir/report.html" \
         --pdf "$demo_dir/report.pdf" || status=$?
     fi
+    # The study's analysis on a simulated study (its report says on page 1 that the data are simulated).
+    if [ "$status" -eq 0 ]; then
+      "$BUILD_DIR/bin/mrcompare" study simulate --out "$demo_dir/simulated.mrcstudy" && \
+        "$BUILD_DIR/bin/mrcompare" study report "$demo_dir/simulated.mrcstudy" --html "$demo_dir/study-report.html" \
+          --pdf "$demo_dir/study-report.pdf" 2>/dev/null || status=$?
+      [ "$status" -eq 0 ] && echo "  study report (simulated participants): $demo_dir/study-report.pdf"
+    fi
     # Then the studio with the sample reconstruction and scan as a user's files arrive (not yet
     # registered), where there is a display; MRC_NO_STUDIO=1 skips it.
     if [ -n "${DISPLAY:-}${WAYLAND_DISPLAY:-}" ] && [ -z "${MRC_NO_STUDIO:-}" ] && [ -f "$demo_dir/registration.json" ]; then

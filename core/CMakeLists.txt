@@ -112,9 +112,9 @@ set_target_properties(mrc_render PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION
 
 # Reports: HTML with offscreen-rendered pictures and charts (the PDF is Qt's printing of it, in
 # mrcompare-pdf), so it needs the renderer as well as the engine.
-add_library(mrc_report STATIC src/report/registration_report.cpp)
+add_library(mrc_report STATIC src/report/registration_report.cpp src/report/study_report.cpp src/report/study_figures.cpp)
 target_include_directories(mrc_report PUBLIC include PRIVATE ${OpenCV_INCLUDE_DIRS})
-target_link_libraries(mrc_report PUBLIC mrc_core mrc_render PRIVATE mrc_project_options nlohmann_json::nlohmann_json)
+target_link_libraries(mrc_report PUBLIC mrc_core mrc_render mrc_study PRIVATE mrc_project_options nlohmann_json::nlohmann_json opencv_imgproc opencv_core)
 
 # The user study (plans, questionnaires, the SQLite study database, CSV export): Qt-free, shared by
 # the CLI, the studio's console and the headset. The questionnaires are built in from resources/.
@@ -142,6 +142,8 @@ add_library(mrc_study STATIC
   src/study/database.cpp
   src/study/progress.cpp
   src/study/export.cpp
+  src/study/analysis.cpp
+  src/study/simulated_study.cpp
   src/stats/clmm.cpp
   src/stats/inference.cpp
   src/stats/ordinal_table.cpp
@@ -166,6 +168,8 @@ add_library(mrc_cli STATIC
   src/cli/commands/report.cpp
   src/cli/commands/study.cpp
   src/cli/commands/study_fit.cpp
+  src/cli/commands/study_report.cpp
+  src/cli/print_pdf.cpp
   src/cli/commands/export.cpp)
 target_link_libraries(mrc_cli PUBLIC mrc_core mrc_render mrc_report mrc_study PRIVATE mrc_project_options CLI11::CLI11)
 

@@ -34,7 +34,8 @@ add_executable(mrc_unit_tests
   unit/test_render.cpp
   unit/test_study.cpp
   unit/test_study_crash.cpp
-  unit/test_clmm.cpp)
+  unit/test_clmm.cpp
+  unit/test_study_analysis.cpp)
 target_link_libraries(mrc_unit_tests PRIVATE mrc_cli mrc_core mrc_render GTest::gtest_main mrc_project_options PkgConfig::WEBP PkgConfig::LIBZIP nlohmann_json::nlohmann_json MRC::PCL)
 target_compile_definitions(mrc_unit_tests PRIVATE
   MRC_SHARED_DATA_DIR="${MRC_SHARED_DATA_DIR}"

@@ -1621,6 +1621,34 @@ Verwendete Längen: Voxel %L2 m, Normalen %L3 m, FPFH %L4 m, Rauschgrenze %L5 m,
         <source>Nothing was exported: %1</source>
         <translation>Nichts wurde exportiert: %1</translation>
     </message>
+    <message>
+        <source>Study report</source>
+        <translation>Studienbericht</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Report...</source>
+        <translation>Bericht...</translation>
+    </message>
+    <message>
+        <source>No report was written: %1</source>
+        <translation>Es wurde kein Bericht geschrieben: %1</translation>
+    </message>
+    <message>
+        <source>Report written: %1 (%2 of %3 models fitted%4; the page and its figures: %5)</source>
+        <translation>Bericht geschrieben: %1 (%2 von %3 Modellen angepasst%4; die Seite und ihre Abbildungen: %5)</translation>
+    </message>
+    <message>
+        <source>, simulated data</source>
+        <translation>, simulierte Daten</translation>
+    </message>
+    <message>
+        <source>Writing the study report...</source>
+        <translation>Der Studienbericht wird geschrieben...</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::Units</name>

@@ -1621,6 +1621,34 @@ Lengths used: voxel %L2 m, normals %L3 m, FPFH %L4 m, noise bound %L5 m, fine vo
         <source>Nothing was exported: %1</source>
         <translation>Nothing was exported: %1</translation>
     </message>
+    <message>
+        <source>Study report</source>
+        <translation>Study report</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Report...</source>
+        <translation>Report...</translation>
+    </message>
+    <message>
+        <source>No report was written: %1</source>
+        <translation>No report was written: %1</translation>
+    </message>
+    <message>
+        <source>Report written: %1 (%2 of %3 models fitted%4; the page and its figures: %5)</source>
+        <translation>Report written: %1 (%2 of %3 models fitted%4; the page and its figures: %5)</translation>
+    </message>
+    <message>
+        <source>, simulated data</source>
+        <translation>, simulated data</translation>
+    </message>
+    <message>
+        <source>Writing the study report...</source>
+        <translation>Writing the study report...</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::Units</name>

@@ -674,7 +674,7 @@ Format: %2
     </message>
     <message>
         <source>PDF (*.pdf)</source>
-        <translation>PDF 文件 (*.pdf)</translation>
+        <translation>PDF (*.pdf)</translation>
     </message>
     <message>
         <source>Export the transform</source>
@@ -1620,6 +1620,34 @@ Lengths used: voxel %L2 m, normals %L3 m, FPFH %L4 m, noise bound %L5 m, fine vo
     <message>
         <source>Nothing was exported: %1</source>
         <translation>未导出任何内容：%1</translation>
+    </message>
+    <message>
+        <source>Study report</source>
+        <translation>研究报告</translation>
+    </message>
+    <message>
+        <source>PDF (*.pdf)</source>
+        <translation>PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Report...</source>
+        <translation>报告...</translation>
+    </message>
+    <message>
+        <source>No report was written: %1</source>
+        <translation>未写入报告：%1</translation>
+    </message>
+    <message>
+        <source>Report written: %1 (%2 of %3 models fitted%4; the page and its figures: %5)</source>
+        <translation>报告已写入：%1（%3 个模型中拟合了 %2 个%4；页面及其图：%5）</translation>
+    </message>
+    <message>
+        <source>, simulated data</source>
+        <translation>，模拟数据</translation>
+    </message>
+    <message>
+        <source>Writing the study report...</source>
+        <translation>正在写入研究报告...</translation>
     </message>
 </context>
 <context>

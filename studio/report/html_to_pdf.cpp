@@ -36,7 +36,8 @@ QString htmlToPdf(const QString& html_path, const QString& pdf_path) {
         writer.setPageSize(QPageSize(QPageSize::A4));
         writer.setPageMargins(QMarginsF(15, 15, 15, 15), QPageLayout::Millimeter);
         writer.setResolution(150);
-        writer.setTitle(QStringLiteral("Registration report"));
+        const QString title = document.metaInformation(QTextDocument::DocumentTitle);  // the page's <title>
+        writer.setTitle(title.isEmpty() ? QStringLiteral("Report") : title);
         writer.setCreator(QStringLiteral("MR-Compare Studio"));
         document.setPageSize(QSizeF(writer.width(), writer.height()));
         document.print(&writer);

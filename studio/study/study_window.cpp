@@ -3,6 +3,10 @@
 #include "study/experimenter_console.h"
 #include "study/plan_editor.h"
 
+#include "report/html_to_pdf.h"
+
+#include "mrc/report/study_report.h"
+#include "mrc/study/analysis.h"
 #include "mrc/study/export.h"
 
 #include <QEvent>
@@ -11,6 +15,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QTabWidget>
+#include <QThread>
 #include <QVBoxLayout>
 
 namespace mrc::studio {
@@ -27,6 +32,9 @@ StudyWindow::StudyWindow(HeadsetLauncher* headset, QWidget* parent) : QWidget(pa
     top->addWidget(file_, 1);
     top->addWidget(open_);
     top->addWidget(export_);
+    report_ = new QPushButton;
+    report_->setObjectName("study_report");
+    top->addWidget(report_);
     layout->addLayout(top);
     tabs_ = new QTabWidget;
     plan_ = new PlanEditor;
@@ -47,6 +55,12 @@ StudyWindow::StudyWindow(HeadsetLauncher* headset, QWidget* parent) : QWidget(pa
         const QString folder = QFileDialog::getExistingDirectory(this, tr("Export the study as CSV into"));
         if (!folder.isEmpty()) exportCsv(folder);
     });
+    connect(report_, &QPushButton::clicked, this, [this] {
+        QString file = QFileDialog::getSaveFileName(this, tr("Study report"), QStringLiteral("study-report.pdf"), tr("PDF (*.pdf)"));
+        if (file.isEmpty()) return;
+        if (!file.endsWith(".pdf")) file += ".pdf";
+        startReport(file);
+    });
     connect(plan_, &PlanEditor::createRequested, this, [this] {
         QString file = QFileDialog::getSaveFileName(this, tr("New study"), QStringLiteral("study.mrcstudy"), tr("MR-Compare studies (*.mrcstudy)"));
         if (file.isEmpty()) return;
@@ -58,7 +72,10 @@ StudyWindow::StudyWindow(HeadsetLauncher* headset, QWidget* parent) : QWidget(pa
     retranslate();
 }
 
-StudyWindow::~StudyWindow() { console_->setStudy(nullptr); }
+StudyWindow::~StudyWindow() {
+    if (report_thread_) report_thread_->wait();  // it holds its own connection: let it finish the page
+    console_->setStudy(nullptr);
+}
 
 void StudyWindow::say(const QString& text) {
     last_message_ = text;
@@ -72,6 +89,8 @@ void StudyWindow::retranslate() {
     open_->setText(tr("Open study..."));
     export_->setText(tr("Export CSV..."));
     export_->setEnabled(study_ != nullptr);
+    report_->setText(tr("Report..."));
+    report_->setEnabled(study_ != nullptr && !report_thread_);
     tabs_->setTabText(0, tr("Plan"));
     tabs_->setTabText(1, tr("Experimenter console"));
     plan_->retranslate();
@@ -146,6 +165,55 @@ bool StudyWindow::exportCsv(const QString& folder) {
         say(tr("Nothing was exported: %1").arg(QString::fromUtf8(e.what())));
         return false;
     }
+}
+
+bool StudyWindow::startReport(const QString& pdf_path) {
+    if (!study_ || report_thread_) return false;
+    QString html_path = pdf_path;
+    if (html_path.endsWith(".pdf")) html_path.chop(4);
+    html_path += ".html";
+    struct Outcome {
+        QString error;
+        int models = 0, fitted = 0;
+        bool simulated = false;
+    };
+    auto outcome = std::make_shared<Outcome>();
+    const std::string study_path = study_->path(), page = html_path.toStdString();
+    // A few seconds of model fits: off the window's thread, with a connection of its own.
+    report_thread_ = QThread::create([outcome, study_path, page] {
+        try {
+            study::StudyDatabase db(study_path);
+            const study::StudyAnalysis analysis = study::analyseStudy(db);
+            report::writeStudyReport(analysis, page);
+            outcome->models = static_cast<int>(analysis.items.size());
+            for (const auto& item : analysis.items) outcome->fitted += item.ok() ? 1 : 0;
+            outcome->simulated = analysis.simulated;
+        } catch (const std::exception& e) {
+            outcome->error = QString::fromUtf8(e.what());
+        }
+    });
+    connect(report_thread_, &QThread::finished, this, [this, outcome, html_path, pdf_path] {
+        report_thread_->deleteLater();
+        report_thread_ = nullptr;
+        retranslate();
+        if (outcome->error.isEmpty()) outcome->error = htmlToPdf(html_path, pdf_path);
+        if (!outcome->error.isEmpty()) {
+            say(tr("No report was written: %1").arg(outcome->error));
+            emit reportFinished(false);
+            return;
+        }
+        say(tr("Report written: %1 (%2 of %3 models fitted%4; the page and its figures: %5)")
+                .arg(pdf_path)
+                .arg(outcome->fitted)
+                .arg(outcome->models)
+                .arg(outcome->simulated ? tr(", simulated data") : QString())
+                .arg(html_path));
+        emit reportFinished(true);
+    });
+    say(tr("Writing the study report..."));
+    report_thread_->start();
+    retranslate();
+    return true;
 }
 
 void StudyWindow::setCurrentProject(const QString& project_path, const QStringList& reconstruction_files) {

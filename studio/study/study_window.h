@@ -12,6 +12,7 @@
 class QLabel;
 class QPushButton;
 class QTabWidget;
+class QThread;
 
 namespace mrc::studio {
 
@@ -29,6 +30,12 @@ public:
     bool createStudy(const QString& path);  // from the plan editor's fields
     bool applyPlan();                       // the plan editor's fields onto the open study
     bool exportCsv(const QString& folder);
+    // The study report (mrcompare study report): the analysis and the HTML page run on a worker
+    // with its own connection to the study, then the PDF is printed here; `pdf_path`'s page and
+    // figures go beside it (NAME.html, NAME_files/). False when no study is open or one is being
+    // written; reportFinished says how it ended.
+    bool startReport(const QString& pdf_path);
+    bool writingReport() const { return report_thread_ != nullptr; }
     void setCurrentProject(const QString& project_path, const QStringList& reconstruction_files);
 
     study::StudyDatabase* study() const { return study_.get(); }
@@ -36,6 +43,9 @@ public:
     ExperimenterConsole* console() const { return console_; }
     QTabWidget* tabs() const { return tabs_; }
     QString lastMessage() const { return last_message_; }
+
+signals:
+    void reportFinished(bool written);
 
 protected:
     void changeEvent(QEvent* event) override;
@@ -49,7 +59,8 @@ private:
     PlanEditor* plan_ = nullptr;
     ExperimenterConsole* console_ = nullptr;
     QLabel *file_ = nullptr, *message_ = nullptr;
-    QPushButton *open_ = nullptr, *export_ = nullptr;
+    QPushButton *open_ = nullptr, *export_ = nullptr, *report_ = nullptr;
+    QThread* report_thread_ = nullptr;
     QString last_message_;
 };
 

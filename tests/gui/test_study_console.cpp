@@ -12,13 +12,16 @@
 
 #include "mrc/document/registration_document.h"
 #include "mrc/sample/sample_scene.h"
+#include "mrc/study/simulated_study.h"
 
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QLabel>
 #include <QLineEdit>
+#include <QProcess>
 #include <QPushButton>
+#include <QSignalSpy>
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QTableWidget>
@@ -204,6 +207,41 @@ private slots:
         const QByteArray text = log.readAll();
         QVERIFY2(text.contains("\"kind\":\"panel\""), "the console opened the panel");
         qunsetenv("MRC_XR_SIM_SCRIPT");
+    }
+
+    // Report... on a simulated study: the analysis runs off the window's thread (the window stays
+    // responsive), then the PDF is printed; its first page says the data are simulated.
+    void theReportButtonWritesTheStudyReport() {
+        const QString file = dir_ + "/simulated.mrcstudy";
+        QFile::remove(file);
+        mrc::study::SimulatedStudyRequest request;
+        request.participants = 10;
+        request.rooms = {"office"};
+        mrc::study::writeSimulatedStudy(file.toStdString(), request);
+        HeadsetLauncher launcher;
+        StudyWindow window(&launcher);
+        window.show();
+        QVERIFY(!window.findChild<QPushButton*>("study_report")->isEnabled());  // no study yet
+        QVERIFY2(window.openStudy(file), qPrintable(window.lastMessage()));
+        QVERIFY(window.findChild<QPushButton*>("study_report")->isEnabled());
+        QSignalSpy finished(&window, &StudyWindow::reportFinished);
+        const QString pdf = dir_ + "/study-report.pdf";
+        QFile::remove(pdf);
+        QVERIFY(window.startReport(pdf));
+        QVERIFY(!window.startReport(pdf));  // one at a time
+        QVERIFY(!window.findChild<QPushButton*>("study_report")->isEnabled());
+        QVERIFY(finished.wait(120000));
+        QCOMPARE(finished.takeFirst().at(0).toBool(), true);
+        QVERIFY2(window.lastMessage().contains("Report written") && window.lastMessage().contains("simulated data"), qPrintable(window.lastMessage()));
+        QFile written(pdf);
+        QVERIFY(written.open(QIODevice::ReadOnly));
+        QCOMPARE(written.read(4), QByteArray("%PDF"));
+        QVERIFY(QFile::exists(dir_ + "/study-report.html"));
+        QVERIFY(window.findChild<QPushButton*>("study_report")->isEnabled());
+        // The first page as a picture, to look at.
+        QProcess page;
+        page.start("pdftoppm", {"-r", "70", "-f", "1", "-l", "3", "-png", pdf, dir_ + "/study-report-page"});
+        page.waitForFinished(30000);
     }
 };
 

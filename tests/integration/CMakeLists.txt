@@ -130,6 +130,21 @@ set_tests_properties(cli.report_pdf_pages PROPERTIES FIXTURES_REQUIRED demo_repo
 mrc_cli_test(NAME cli.report_not_a_result COMMAND ${MRC} report ${MRC_DEMO_OUT}/ground_truth.json --html ${CMAKE_CURRENT_BINARY_DIR}/report/x.html
              EXIT 1 MATCH "ground_truth.json: not a registration result document" PROPERTIES FIXTURES_REQUIRED demo_output)
 
+# The study report on a simulated study, from the command line: simulate (again: a simulated study
+# may be made again over itself), report with the PDF, whose pages render; and a study with
+# answers that the simulator did not make is never replaced.
+set(MRC_STUDY_DIR ${CMAKE_CURRENT_BINARY_DIR}/study)
+file(MAKE_DIRECTORY ${MRC_STUDY_DIR})
+mrc_cli_test(NAME cli.study_simulate COMMAND ${MRC} study simulate --out ${MRC_STUDY_DIR}/simulated.mrcstudy --participants 12 --rooms office,lab
+             MATCH "12 simulated participants, 5 reconstructions, 2 rooms, [0-9]+ answers \\(seed 1\\)" PROPERTIES FIXTURES_SETUP simulated_study)
+mrc_cli_test(NAME cli.study_report_pdf
+             COMMAND ${MRC} study report ${MRC_STUDY_DIR}/simulated.mrcstudy --html ${MRC_STUDY_DIR}/report.html --pdf ${MRC_STUDY_DIR}/report.pdf
+             MATCH "report: .*report.html \\(36 of 36 models fitted, 12 figures\\), .*report.pdf"
+             PROPERTIES FIXTURES_REQUIRED simulated_study FIXTURES_SETUP study_report)
+add_test(NAME cli.study_report_pdf_pages
+  COMMAND ${CMAKE_COMMAND} -DPDF=${MRC_STUDY_DIR}/report.pdf -DMIN_PAGES=8 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_pdf.cmake)
+set_tests_properties(cli.study_report_pdf_pages PROPERTIES FIXTURES_REQUIRED study_report LABELS integration)
+
 # Every tr() string in the code is in the .ts files (a new string left out would reach users in English).
 # Without lupdate (qt6-l10n-tools, which ./mrc installs) it is registered all the same and skips.
 find_package(Qt6 6.4 COMPONENTS LinguistTools)

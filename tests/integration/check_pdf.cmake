@@ -1,4 +1,4 @@
-# A PDF has the expected number of pages (pdfinfo), and its first page renders (pdftoppm) to a
+# A PDF has the expected number of pages, or at least MIN_PAGES (pdfinfo), and its first page renders (pdftoppm) to a
 # PNG beside it for a person to look at.
 find_program(PDFINFO pdfinfo REQUIRED)
 find_program(PDFTOPPM pdftoppm REQUIRED)
@@ -10,7 +10,12 @@ if(NOT status EQUAL 0)
   message(FATAL_ERROR "${PDF}: pdfinfo cannot read it")
 endif()
 string(REGEX MATCH "Pages: +([0-9]+)" _ "${info}")
-if(NOT CMAKE_MATCH_1 EQUAL PAGES)
+if(DEFINED MIN_PAGES)  # a page count that depends on the data: at least this many
+  if(CMAKE_MATCH_1 LESS MIN_PAGES)
+    message(FATAL_ERROR "${PDF}: ${CMAKE_MATCH_1} pages, expected at least ${MIN_PAGES}")
+  endif()
+  set(PAGES ${CMAKE_MATCH_1})
+elseif(NOT CMAKE_MATCH_1 EQUAL PAGES)
   message(FATAL_ERROR "${PDF}: ${CMAKE_MATCH_1} pages, expected ${PAGES}")
 endif()
 get_filename_component(stem "${PDF}" NAME_WE)

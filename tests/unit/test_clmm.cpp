@@ -291,6 +291,63 @@ TEST(StudyStatistics, FitsOfSimulatedStudiesMatchRsClmm) {
     }
 }
 
+// Participants who are no more alike than strangers: σ's optimum is its boundary 0, where log σ
+// has no finite optimum. The fit is then the fixed-effects one, said so; R's clmm lands on the
+// same likelihood (with σ near 1e-5 and, often, NaN SEs).
+TEST(Clmm, ABoundaryFitAtSigmaZeroIsTheFixedEffectsFit) {
+    const bool have_r = std::system("Rscript -e 'suppressMessages(library(ordinal))' > /dev/null 2>&1") == 0;
+    int boundaries = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+        stats::SimulatedStudyParams p;
+        p.seed = seed;
+        p.participants = 12;
+        p.participant_sigma = 0.0;
+        const stats::Table table = stats::simulateRatingStudy(p);
+        const stats::OrdinalModel model = stats::buildOrdinalModel(table, "rating", {"condition"}, "participant");
+        const stats::ClmmFit mixed = stats::fitClmm(model.data);
+        ASSERT_TRUE(mixed.converged) << "seed " << seed << ": " << mixed.message;
+        if (!mixed.sigma_at_zero) continue;
+        ++boundaries;
+        const stats::ClmmFit fixed = stats::fitClm(model.data);
+        EXPECT_EQ(mixed.sigma, 0.0);
+        EXPECT_NEAR(mixed.log_likelihood, fixed.log_likelihood, 1e-12);
+        EXPECT_NEAR(mixed.aic, fixed.aic + 2, 1e-9);
+        EXPECT_NE(mixed.message.find("boundary"), std::string::npos);
+        for (Eigen::Index j = 0; j < mixed.beta.size(); ++j) EXPECT_NEAR(mixed.beta[j], fixed.beta[j], 1e-12);
+        // The random intercept adds nothing: the likelihood at a small σ is no higher.
+        EXPECT_GE(-stats::negativeLogLikelihood(model.data, fixed.thresholds, fixed.beta, 0.0),
+                  -stats::negativeLogLikelihood(model.data, fixed.thresholds, fixed.beta, 0.1) - 1e-9);
+        if (have_r && boundaries == 1) {
+            std::string name = "clmm_boundary_";
+            name += std::to_string(seed);
+            const std::string dir = test::tempDir(name);
+            writeCsv(table, dir + "/study.csv");
+            // R cannot give the covariance here (its Hessian is not positive definite): estimates only.
+            std::ofstream(dir + "/fit.R") << "suppressMessages(library(ordinal))\n"
+                                             "d <- read.csv('" << dir << "/study.csv', colClasses = 'character')\n"
+                                             "d$rating <- factor(as.integer(d$rating), ordered = TRUE)\n"
+                                             "d$condition <- factor(d$condition); d$participant <- factor(d$participant)\n"
+                                             "m <- suppressWarnings(clmm(rating ~ condition + (1|participant), data = d))\n"
+                                             "cat(format(as.numeric(attr(VarCorr(m)$participant, 'stddev')), digits = 15),\n"
+                                             "    format(as.numeric(logLik(m)), digits = 15), format(coef(m)[grep('^condition', names(coef(m)))], digits = 15), '\\n')\n";
+            const std::string command = "Rscript " + dir + "/fit.R > " + dir + "/fit.txt 2> " + dir + "/fit.err";
+            ASSERT_EQ(std::system(command.c_str()), 0) << "Rscript failed: see " << dir << "/fit.err";
+            std::ifstream in(dir + "/fit.txt");
+            double sigma = 1, loglik = 0;
+            in >> sigma >> loglik;
+            EXPECT_LT(sigma, 0.01) << "seed " << seed;
+            EXPECT_NEAR(loglik, mixed.log_likelihood, 1e-3) << "seed " << seed;
+            for (Eigen::Index j = 0; j < mixed.beta.size(); ++j) {
+                double beta = 0;
+                in >> beta;
+                EXPECT_NEAR(beta, mixed.beta[j], 1e-2) << "seed " << seed << " " << model.data.coefficients[static_cast<std::size_t>(j)];
+            }
+            std::printf("boundary fit, seed %llu: logLik %.6f (R %.6f, its sigma %.1e)\n", static_cast<unsigned long long>(seed), mixed.log_likelihood, loglik, sigma);
+        }
+    }
+    EXPECT_GE(boundaries, 1) << "no seed put σ at its boundary: the check did not run";
+}
+
 // Predicted probabilities and expected ratings per level (emmeans' "prob" and "mean.class"): at
 // b = 0, the other term averaged over its levels; checked against the model's formula by hand.
 TEST(StudyInference, PredictedRatingsPerLevel) {

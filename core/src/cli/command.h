@@ -34,6 +34,7 @@ void addRenderCommand(CLI::App& app, Context& context);
 void addReportCommand(CLI::App& app, Context& context);
 void addStudyCommand(CLI::App& app, Context& context);
 void addStudyFitCommand(CLI::App& study, Context& context);  // study_fit.cpp
+void addStudyReportCommands(CLI::App& study, Context& context);  // study_report.cpp: simulate, analyse, report
 void addExportCommand(CLI::App& app, Context& context);
 
 // The whole of a small text file given on the command line (a transform, a camera, a run's JSON);

@@ -1,4 +1,5 @@
 #include "plots.h"
+#include "plot_drawing.h"
 
 #include "mrc/util/error.h"
 
@@ -10,13 +11,10 @@
 #include <cstdio>
 
 namespace mrc::eval::plots {
-namespace {
 
-const cv::Scalar kBlack(0, 0, 0), kGrey(150, 150, 150), kLightGrey(225, 225, 225), kWhite(255, 255, 255);
-constexpr int kFont = cv::FONT_HERSHEY_SIMPLEX;
+namespace draw {
 
-void text(cv::Mat& image, const std::string& s, cv::Point at, double scale = 0.45, bool centred = false,
-          const cv::Scalar& colour = kBlack) {
+void text(cv::Mat& image, const std::string& s, cv::Point at, double scale, bool centred, const cv::Scalar& colour) {
     int baseline = 0;
     const cv::Size size = cv::getTextSize(s, kFont, scale, 1, &baseline);
     if (centred) at.x -= size.width / 2;
@@ -57,6 +55,12 @@ cv::Scalar ramp(double t) {
     const cv::Vec3d c = stops[i] * (1.0 - (t - i)) + stops[i + 1] * (t - i);
     return cv::Scalar(c[0], c[1], c[2]);
 }
+
+}  // namespace draw
+
+namespace {
+
+using namespace draw;
 
 constexpr int kCell = 54, kRowLabelWidth = 120, kTop = 50, kColourBarWidth = 70;
 

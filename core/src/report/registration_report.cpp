@@ -1,6 +1,7 @@
 #include "mrc/report/registration_report.h"
 
 #include "../eval/plots.h"
+#include "html.h"
 #include "mrc/registration/residuals.h"
 #include "mrc/render/gl_context.h"
 #include "mrc/render/image.h"
@@ -22,25 +23,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string escape(const std::string& text) {
-    std::string out;
-    for (const char c : text) {
-        switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            default: out += c;
-        }
-    }
-    return out;
-}
-
-std::string fixed(double v, int digits) {
-    std::ostringstream s;
-    s << std::fixed << std::setprecision(digits) << v;
-    return s.str();
-}
+using html::escape;
+using html::fixed;
+using html::picture;
 
 std::string row(const std::string& name, const std::string& value) {
     return "<tr><td style=\"padding-right:12px; color:#444444;\">" + escape(name) + "</td><td>" + value + "</td></tr>\n";
@@ -118,11 +103,6 @@ render::RenderImage renderPicture(render::Renderer& renderer, const AssetData& s
     render::RenderImage image = renderer.renderToImage(view, Eigen::Vector3f(1.0f, 1.0f, 1.0f));
     for (const auto id : ids) renderer.remove(id);
     return image;
-}
-
-std::string picture(const std::string& folder_name, const std::string& file, const std::string& caption, int width_px) {
-    return "<p align=\"center\"><img src=\"" + escape(folder_name + "/" + file) + "\" width=\"" + std::to_string(width_px) +
-           "\"><br><i>" + escape(caption) + "</i></p>\n";
 }
 
 }  // namespace

@@ -18,6 +18,8 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // that a coefficient separates perfectly drive it towards infinity, where the likelihood is flat
 // (the test's separated pair stops at β 36), while the wine fit's curvatures are of order 1.
 constexpr double kMinCurvature = 1e-6;
+// Below this σ a mixed fit that cannot find its optimum is taken to sit on the boundary σ = 0.
+constexpr double kBoundarySigma = 0.05;
 const double kLog2Pi = std::log(2.0 * M_PI);
 
 double logistic(double u) { return u >= 0 ? 1.0 / (1.0 + std::exp(-u)) : std::exp(u) / (1.0 + std::exp(u)); }
@@ -351,7 +353,18 @@ ClmmFit fitClm(const OrdinalData& data, const ClmmParams& params) { return fit(d
 
 ClmmFit fitClmm(const OrdinalData& data, const ClmmParams& params) {
     if (data.group.empty()) throw ParameterError("a mixed model needs a group (a participant) for every observation");
-    return fit(data, params, true);
+    ClmmFit mixed = fit(data, params, true);
+    if (mixed.converged || !(mixed.sigma < kBoundarySigma)) return mixed;
+    // σ ran to its boundary at 0 (participants no more alike than strangers): log σ has no finite
+    // optimum, so the Hessian is flat in it. The model there is the fixed-effects one; when that
+    // fits as well, it is the answer (R's clmm returns the same estimates with NaN SEs).
+    ClmmFit fixed = fit(data, params, false);
+    if (!fixed.converged || fixed.log_likelihood < mixed.log_likelihood - 1e-4) return mixed;
+    fixed.sigma_at_zero = true;
+    fixed.aic += 2;  // σ is still a parameter of the model, as R counts it
+    fixed.log_sigma_se = std::nan("");
+    fixed.message = "the participants' variance is estimated at zero (a boundary fit): the estimates are those of the fixed-effects model (R's clm)";
+    return fixed;
 }
 
 }  // namespace mrc::stats

@@ -114,7 +114,7 @@ std::vector<Term> OrdinalModel::terms() const {
 }
 
 OrdinalModel buildOrdinalModel(const Table& table, const std::string& response, const std::vector<std::string>& fixed,
-                               const std::string& random) {
+                               const std::string& random, const std::map<std::string, std::vector<std::string>>& level_order) {
     OrdinalModel m;
     m.response = response;
     m.random = random;
@@ -138,7 +138,14 @@ OrdinalModel buildOrdinalModel(const Table& table, const std::string& response, 
     const auto levelsOf = [&](int column) {
         std::set<std::string> values;
         for (const auto* row : rows) values.insert((*row)[static_cast<std::size_t>(column)]);
-        return sortedLevels(values);
+        // A given order first (the levels present, in that order), then any others as R sorts them.
+        const auto given = level_order.find(table.columns[static_cast<std::size_t>(column)]);
+        if (given == level_order.end()) return sortedLevels(values);
+        std::vector<std::string> ordered;
+        for (const std::string& level : given->second)
+            if (values.erase(level)) ordered.push_back(level);
+        for (const std::string& level : sortedLevels(values)) ordered.push_back(level);
+        return ordered;
     };
     m.data.levels = levelsOf(response_column);
     if (m.data.levels.size() < 2)

@@ -81,6 +81,10 @@ public:
         sqlite3_bind_null(stmt_, index);
         return *this;
     }
+    void reset() {  // to run again with new bindings
+        sqlite3_reset(stmt_);
+        sqlite3_clear_bindings(stmt_);
+    }
     bool step() {  // true: a row
         const int rc = sqlite3_step(stmt_);
         if (rc == SQLITE_ROW) return true;
@@ -308,28 +312,38 @@ std::string StudyDatabase::answerProblem(const AnswerKey& key, double value) con
 }
 
 Answer StudyDatabase::record(const AnswerKey& key, double value, const std::string& device) {
+    return recordAll({{key, value}}, device).front();
+}
+
+std::vector<Answer> StudyDatabase::recordAll(const std::vector<std::pair<AnswerKey, double>>& answers, const std::string& device) {
     if (device.empty()) throw ParameterError("an answer needs the device that entered it");
     Transaction t(db_, path_);
     refreshPlan();  // the other process may have added a participant
-    if (const std::string problem = answerProblem(key, value); !problem.empty()) throw ParameterError(problem);
-    Answer answer{0, key, value, utcNow(), device, 0};
-    {
-        Statement s(db_, "SELECT id FROM current_answers WHERE participant = ? AND room = ? AND condition = ? AND questionnaire = ? AND item = ?", path_);
-        s.bind(1, key.participant).bind(2, key.room).bind(3, key.condition).bind(4, key.questionnaire).bind(5, key.item);
-        if (s.step()) answer.replaces = s.integer(0);
-    }
+    for (const auto& [key, value] : answers)
+        if (const std::string problem = answerProblem(key, value); !problem.empty()) throw ParameterError(problem);
+    std::vector<Answer> stored;
+    stored.reserve(answers.size());
+    Statement current(db_, "SELECT id FROM current_answers WHERE participant = ? AND room = ? AND condition = ? AND questionnaire = ? AND item = ?", path_);
     Statement insert(db_,
                      "INSERT INTO answers(participant, room, condition, questionnaire, item, value, entered_at, device, replaces) "
                      "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?)",
                      path_);
-    insert.bind(1, key.participant).bind(2, key.room).bind(3, key.condition).bind(4, key.questionnaire).bind(5, key.item);
-    insert.bind(6, value).bind(7, answer.entered_at).bind(8, device);
-    if (answer.replaces) insert.bind(9, answer.replaces);
-    else insert.bindNull(9);
-    insert.step();
-    answer.id = sqlite3_last_insert_rowid(db_);
+    for (const auto& [key, value] : answers) {
+        Answer answer{0, key, value, utcNow(), device, 0};
+        current.reset();
+        current.bind(1, key.participant).bind(2, key.room).bind(3, key.condition).bind(4, key.questionnaire).bind(5, key.item);
+        if (current.step()) answer.replaces = current.integer(0);
+        insert.reset();
+        insert.bind(1, key.participant).bind(2, key.room).bind(3, key.condition).bind(4, key.questionnaire).bind(5, key.item);
+        insert.bind(6, value).bind(7, answer.entered_at).bind(8, device);
+        if (answer.replaces) insert.bind(9, answer.replaces);
+        else insert.bindNull(9);
+        insert.step();
+        answer.id = sqlite3_last_insert_rowid(db_);
+        stored.push_back(answer);
+    }
     t.commit();  // synchronous FULL: on disk when this returns
-    return answer;
+    return stored;
 }
 
 namespace {
@@ -364,6 +378,20 @@ std::vector<Answer> StudyDatabase::allAnswers() {
     const std::string sql = std::string("SELECT ") + kColumns + " FROM answers ORDER BY id";
     Statement s(db_, sql.c_str(), path_);
     return readAnswers(s);
+}
+
+std::string StudyDatabase::note(const std::string& key) {
+    Statement s(db_, "SELECT value FROM meta WHERE key = ?", path_);
+    s.bind(1, "note." + key);
+    return s.step() ? s.text(0) : std::string();
+}
+
+void StudyDatabase::setNote(const std::string& key, const std::string& value) {
+    // Kept as "note.KEY" in the meta table, apart from the database's own keys.
+    if (key.empty()) throw ParameterError("'" + key + "' is not a name for a study note");
+    Transaction t(db_, path_);
+    setMeta(db_, "note." + key, value, path_);
+    t.commit();
 }
 
 std::int64_t StudyDatabase::answerCount() {

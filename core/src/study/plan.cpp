@@ -143,14 +143,7 @@ std::string normalisedName(const std::string& text) {
 
 // The files a project names: each asset's path, and its relative_path resolved against the project.
 std::vector<std::pair<std::string, std::string>> projectAssets(const std::string& project) {
-    json doc;
-    try {
-        doc = json::parse(readTextFile(project));
-    } catch (const json::parse_error& e) {
-        throw FileError(project, std::string("not valid JSON: ") + e.what(), FileLocation::atByte(e.byte));
-    }
-    if (!doc.is_object() || doc.value("schema", std::string()) != "mrcompare.project/1" || !doc.contains("assets") || !doc["assets"].is_array())
-        throw FileError(project, "not a studio project (schema mrcompare.project/1)");
+    const json doc = readProjectDocument(project);
     std::vector<std::pair<std::string, std::string>> files;  // (as named, as found)
     for (const json& a : doc["assets"]) {
         const std::string path = a.value("path", std::string());
@@ -180,6 +173,18 @@ std::string matchAssetIn(const std::vector<std::pair<std::string, std::string>>&
 }
 
 }  // namespace
+
+json readProjectDocument(const std::string& project) {
+    json doc;
+    try {
+        doc = json::parse(readTextFile(project));
+    } catch (const json::parse_error& e) {
+        throw FileError(project, std::string("not valid JSON: ") + e.what(), FileLocation::atByte(e.byte));
+    }
+    if (!doc.is_object() || doc.value("schema", std::string()) != "mrcompare.project/1" || !doc.contains("assets") || !doc["assets"].is_array())
+        throw FileError(project, "not a studio project (schema mrcompare.project/1)");
+    return doc;
+}
 
 bool sameAssetFile(const std::string& a, const std::string& b) {
     std::error_code error;

@@ -139,6 +139,10 @@ Questionnaire parseQuestionnaire(const std::string& json_text, const std::string
         item.anchors = readAnchors(j.value("anchors", json()), q.scale, source, where + ".anchors");
         for (const auto& s : j.value("subscales", json::array())) item.subscales.push_back(s.get<std::string>());
         for (const auto& s : j.value("pair", json::array())) item.pair.push_back(s.get<std::string>());
+        if (j.contains("higher_is_better")) {
+            if (!j["higher_is_better"].is_boolean()) throw FileError(source, where + ".higher_is_better: expected true or false");
+            item.higher_is_better = j["higher_is_better"].get<bool>();
+        }
         q.items.push_back(std::move(item));
     }
     return q;

@@ -60,7 +60,10 @@ struct ClmmFit {
     int iterations = 0;
     double gradient_norm = 0.0;                 // the largest gradient component at the end
     double hessian_condition = 0.0;             // its largest over smallest eigenvalue
-    std::string message;                        // why it did not converge, in a user's words
+    // A mixed fit whose σ went to its boundary 0: the fixed-effects fit (σ = 0, converged) is given,
+    // with `message` saying so; covariance then spans (θ, β) only.
+    bool sigma_at_zero = false;
+    std::string message;                        // why it did not converge (or the boundary), in a user's words
 };
 
 // The fixed-effects model (ordinal's clm); `data.group` is ignored.

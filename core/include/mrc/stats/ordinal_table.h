@@ -8,6 +8,7 @@
 #include "mrc/stats/clmm.h"
 #include "mrc/stats/inference.h"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -38,8 +39,11 @@ struct OrdinalModel {
     std::vector<Term> terms() const;
 };
 
+// `level_order`: column -> its levels in the order wanted (the first the reference), for a
+// factor whose order means something (a study's conditions as its plan lists them); levels it
+// does not name follow, sorted as R sorts them.
 OrdinalModel buildOrdinalModel(const Table& table, const std::string& response, const std::vector<std::string>& fixed,
-                               const std::string& random);
+                               const std::string& random, const std::map<std::string, std::vector<std::string>>& level_order = {});
 
 // Per level of one fixed term: the predicted probability of each response level, and the expected
 // rating (the levels' values when they are numbers, else 1..K) with its delta-method SE and 95 %

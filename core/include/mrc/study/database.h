@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -64,10 +65,18 @@ public:
     // Stores one answer in its own transaction; returns it once it is on disk. Throws
     // ParameterError (answerProblem) or FileError; nothing is written then.
     Answer record(const AnswerKey& key, double value, const std::string& device);
+    // Many answers in one transaction (an import, a simulated study): all are stored or none.
+    std::vector<Answer> recordAll(const std::vector<std::pair<AnswerKey, double>>& answers, const std::string& device);
 
     std::vector<Answer> currentAnswers(const std::string& participant = {}, const std::string& room = {});
     std::vector<Answer> allAnswers();  // every row, history included, in the order entered
     std::int64_t answerCount();        // rows, history included
+
+    // Facts kept with the study beside its plan, by name (docs/study.md): "simulated" (the
+    // simulator made the answers), "objective_measures" (JSON, measures not read from projects).
+    // note() is empty for one never set; setNote() writes in its own transaction.
+    std::string note(const std::string& key);
+    void setNote(const std::string& key, const std::string& value);
     // SQLite's integrity check plus ours (every replaced answer exists, has the same key and is
     // replaced once); "ok" or the problems found.
     std::string integrityCheck();

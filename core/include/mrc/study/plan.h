@@ -94,6 +94,10 @@ bool validParticipantId(const std::string& id);
 // condition's name, case and '-', '_', ' ' ignored); throws ParameterError when none or several do.
 std::string matchAsset(const std::string& project, const std::string& condition);
 
+// A studio project file parsed (docs/project-file.md); throws FileError naming it when it is not
+// JSON or not a project (schema mrcompare.project/1 with assets).
+nlohmann::json readProjectDocument(const std::string& project);
+
 // Two names of one asset file: the same file on disk, or (absent) the same normalised path.
 bool sameAssetFile(const std::string& a, const std::string& b);
 

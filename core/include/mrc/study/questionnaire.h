@@ -34,6 +34,9 @@ struct Item {
     std::map<double, Text> anchors;       // replaces the questionnaire's anchors where not empty
     std::vector<std::string> subscales;   // SSQ: nausea, oculomotor, disorientation
     std::vector<std::string> pair;        // TLX weights: the two subscales compared (value 1 or 2)
+    // Whether a higher rating means a better reconstruction (false: "how much is it shifted");
+    // the report ranks reconstructions by it.
+    bool higher_is_better = true;
 };
 
 struct Questionnaire {

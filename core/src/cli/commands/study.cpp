@@ -1,4 +1,5 @@
-// mrcompare study plan|show|answer|record|export: the user study without a window (docs/study.md).
+// mrcompare study plan|show|answer|record|export: the user study without a window (docs/study.md);
+// fit is in study_fit.cpp, simulate|analyse|report in study_report.cpp.
 //   plan    builds the orders (Latin square, Williams design or an order file) into a new study
 //   show    the plan and each participant's progress
 //   answer  stores one answer; record stores a stream of them (JSON Lines on stdin), saying
@@ -251,6 +252,7 @@ void addStudyCommand(CLI::App& app, Context& context) {
     addRecord(*command, context);
     addExport(*command, context);
     addStudyFitCommand(*command, context);
+    addStudyReportCommands(*command, context);
 }
 
 }  // namespace mrc::cli

@@ -106,7 +106,9 @@ json fitJson(const stats::OrdinalModel& model, const stats::ClmmFit& fit, int no
             {"coefficients", coefficients},
             {"random", model.random.empty() ? json(nullptr)
                                             : json{{"group", model.random}, {"groups", model.data.groups.size()}, {"sigma", fit.sigma},
-                                                   {"variance", fit.sigma * fit.sigma}, {"log_sigma_se", fit.log_sigma_se}}},
+                                                   {"variance", fit.sigma * fit.sigma},
+                                                   {"log_sigma_se", std::isfinite(fit.log_sigma_se) ? json(fit.log_sigma_se) : json(nullptr)},
+                                                   {"sigma_at_zero", fit.sigma_at_zero}}},
             {"log_likelihood", fit.log_likelihood},
             {"aic", fit.aic},
             {"converged", fit.converged},
@@ -137,6 +139,7 @@ void printFit(std::ostream& out, const stats::OrdinalModel& model, const stats::
         std::snprintf(line, sizeof line, "\nRandom effects:\n Groups %-8s Name        Variance Std.Dev.\n %-15s (Intercept) %-8.4f %.4f\nNumber of groups:  %s %zu\n",
                       "", model.random.c_str(), fit.sigma * fit.sigma, fit.sigma, model.random.c_str(), model.data.groups.size());
         out << line;
+        if (fit.sigma_at_zero) out << "Note: " << fit.message << ".\n";
     }
     out << "\nCoefficients:\n";
     std::snprintf(line, sizeof line, "%-16s %10s %10s %8s %10s\n", "", "Estimate", "Std. Error", "z value", "Pr(>|z|)");
