@@ -196,8 +196,11 @@ TEST(AutoScale, RetriesRecordEveryAttemptAndKeepTheBestValid) {
     ASSERT_TRUE(retried.validity.valid);
     const auto& chosen = retried.attempts[std::size_t(retried.chosen_attempt)];
     EXPECT_EQ(chosen.status, "valid");
-    for (const auto& a : retried.attempts)
-        if (a.status == "valid") EXPECT_LE(a.fitness, chosen.fitness);
+    for (const auto& a : retried.attempts) {
+        if (a.status == "valid") {
+            EXPECT_LE(a.fitness, chosen.fitness);
+        }
+    }
     EXPECT_LT(retried.transform.rotationErrorDegrees(truth), 5.0);
     EXPECT_LT(retried.transform.translationErrorMetres(truth), 0.2);
     // Recorded in the document and read back.

@@ -196,9 +196,8 @@ void writeCsv(const stats::Table& t, const std::string& path) {
 // R's clmm on the same CSV: every coefficient with its SE, σ, logLik, the condition term's Wald
 // χ², and the BH-adjusted p of every pair of conditions, one "name value..." line each.
 std::map<std::string, std::vector<double>> fitInR(const std::string& csv, const std::string& dir) {
-    const std::string script = dir + "/fit.R", output = dir + "/fit.txt";
-    std::ofstream(script) << "suppressMessages(library(ordinal))\n"
-                             "d <- read.csv('" << csv << "', colClasses = 'character')\n"
+    const std::string printed = test::runRscript(dir, "suppressMessages(library(ordinal))\n"
+                             "d <- read.csv('" + csv + "', colClasses = 'character')\n"
                              "d$rating <- factor(as.integer(d$rating), ordered = TRUE)\n"
                              "d$condition <- factor(d$condition)\n"
                              "d$participant <- factor(d$participant)\n"
@@ -213,11 +212,9 @@ std::map<std::string, std::vector<double>> fitInR(const std::string& csv, const 
                              "p <- c(); for (i in 1:(length(lv) - 1)) for (j in (i + 1):length(lv)) {\n"
                              "  L <- rep(0, length(lv)); L[i] <- 1; L[j] <- -1\n"
                              "  p <- c(p, 2 * pnorm(-abs(sum(L * beta) / sqrt(drop(t(L) %*% Vb %*% L))))) }\n"
-                             "cat('bh', format(p.adjust(p, 'BH'), digits = 15), '\\n')\n";
-    const std::string command = "Rscript " + script + " > " + output + " 2> " + dir + "/fit.err";
-    EXPECT_EQ(std::system(command.c_str()), 0) << "Rscript failed: see " << dir << "/fit.err";
+                             "cat('bh', format(p.adjust(p, 'BH'), digits = 15), '\\n')\n");
     std::map<std::string, std::vector<double>> values;
-    std::ifstream in(output);
+    std::istringstream in(printed);
     for (std::string line; std::getline(in, line);) {
         std::stringstream words(line);
         std::string kind, name;
@@ -234,8 +231,7 @@ std::map<std::string, std::vector<double>> fitInR(const std::string& csv, const 
 // Studies neither side made (our simulator: 5 conditions, 20-30 participants, a 7-point item),
 // fitted by us and by R's clmm (Laplace): every estimate, SE, σ, logLik, the Wald χ² and the BH p.
 TEST(StudyStatistics, FitsOfSimulatedStudiesMatchRsClmm) {
-    if (std::system("Rscript -e 'suppressMessages(library(ordinal))' > /dev/null 2>&1") != 0)
-        GTEST_SKIP() << "Rscript with the ordinal package not found (r-base-core and r-cran-ordinal are in tools/debian-packages.txt)";
+    MRC_REQUIRE_R_ORDINAL();
     for (const std::uint64_t seed : {1, 2, 3}) {
         stats::SimulatedStudyParams p;
         p.seed = seed;
@@ -295,7 +291,7 @@ TEST(StudyStatistics, FitsOfSimulatedStudiesMatchRsClmm) {
 // has no finite optimum. The fit is then the fixed-effects one, said so; R's clmm lands on the
 // same likelihood (with σ near 1e-5 and, often, NaN SEs).
 TEST(Clmm, ABoundaryFitAtSigmaZeroIsTheFixedEffectsFit) {
-    const bool have_r = std::system("Rscript -e 'suppressMessages(library(ordinal))' > /dev/null 2>&1") == 0;
+    const bool have_r = test::haveROrdinal();
     int boundaries = 0;
     for (std::uint64_t seed = 1; seed <= 8; ++seed) {
         stats::SimulatedStudyParams p;
@@ -323,16 +319,13 @@ TEST(Clmm, ABoundaryFitAtSigmaZeroIsTheFixedEffectsFit) {
             const std::string dir = test::tempDir(name);
             writeCsv(table, dir + "/study.csv");
             // R cannot give the covariance here (its Hessian is not positive definite): estimates only.
-            std::ofstream(dir + "/fit.R") << "suppressMessages(library(ordinal))\n"
-                                             "d <- read.csv('" << dir << "/study.csv', colClasses = 'character')\n"
+            std::istringstream in(test::runRscript(dir, "suppressMessages(library(ordinal))\n"
+                                             "d <- read.csv('" + dir + "/study.csv', colClasses = 'character')\n"
                                              "d$rating <- factor(as.integer(d$rating), ordered = TRUE)\n"
                                              "d$condition <- factor(d$condition); d$participant <- factor(d$participant)\n"
                                              "m <- suppressWarnings(clmm(rating ~ condition + (1|participant), data = d))\n"
                                              "cat(format(as.numeric(attr(VarCorr(m)$participant, 'stddev')), digits = 15),\n"
-                                             "    format(as.numeric(logLik(m)), digits = 15), format(coef(m)[grep('^condition', names(coef(m)))], digits = 15), '\\n')\n";
-            const std::string command = "Rscript " + dir + "/fit.R > " + dir + "/fit.txt 2> " + dir + "/fit.err";
-            ASSERT_EQ(std::system(command.c_str()), 0) << "Rscript failed: see " << dir << "/fit.err";
-            std::ifstream in(dir + "/fit.txt");
+                                             "    format(as.numeric(logLik(m)), digits = 15), format(coef(m)[grep('^condition', names(coef(m)))], digits = 15), '\\n')\n"));
             double sigma = 1, loglik = 0;
             in >> sigma >> loglik;
             EXPECT_LT(sigma, 0.01) << "seed " << seed;

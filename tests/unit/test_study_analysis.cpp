@@ -118,8 +118,7 @@ TEST(StudyAnalysis, RecoversTheSimulatedOrderOfReconstructions) {
 // The numbers in the report are R's: one room's item, exported as the tidy CSV a researcher
 // would take to R, fitted by R's clmm, gives the same Wald χ², σ, logLik and BH-adjusted p.
 TEST(StudyAnalysis, OneItemMatchesRsClmmOnTheExportedCsv) {
-    if (std::system("Rscript -e 'suppressMessages(library(ordinal))' > /dev/null 2>&1") != 0)
-        GTEST_SKIP() << "Rscript with the ordinal package not found (r-base-core and r-cran-ordinal are in tools/debian-packages.txt)";
+    MRC_REQUIRE_R_ORDINAL();
     const std::string dir = test::tempDir("study_analysis_vs_r");
     SimulatedStudyRequest request;
     request.seed = 7;
@@ -131,8 +130,8 @@ TEST(StudyAnalysis, OneItemMatchesRsClmmOnTheExportedCsv) {
     const StudyAnalysis a = analyseStudy(db);
     const ItemAnalysis& item = itemOf(a, "office", "depth");
     ASSERT_TRUE(item.ok()) << item.problem;
-    std::ofstream(dir + "/fit.R") << "suppressMessages(library(ordinal))\n"
-                                     "d <- read.csv('" << dir << "/csv/answers.csv')\n"
+    std::istringstream in(test::runRscript(dir, "suppressMessages(library(ordinal))\n"
+                                     "d <- read.csv('" + dir + "/csv/answers.csv')\n"
                                      "d <- d[d$room == 'office' & d$item == 'depth', ]\n"
                                      "d$rating <- factor(d$value, ordered = TRUE)\n"
                                      "d$condition <- factor(d$condition, levels = c('splatfacto', 'splatfacto-mcmc', 'scaniverse', 'postshot', 'polycam'))\n"
@@ -145,10 +144,7 @@ TEST(StudyAnalysis, OneItemMatchesRsClmmOnTheExportedCsv) {
                                      "beta <- c(0, cf[b]); Vb <- matrix(0, 5, 5); Vb[-1, -1] <- V[b, b]; p <- c()\n"
                                      "for (i in 1:4) for (j in (i + 1):5) { L <- rep(0, 5); L[i] <- 1; L[j] <- -1\n"
                                      "  p <- c(p, 2 * pnorm(-abs(sum(L * beta) / sqrt(drop(t(L) %*% Vb %*% L))))) }\n"
-                                     "cat(format(p.adjust(p, 'BH'), digits = 15), '\\n')\n";
-    const std::string command = "Rscript " + dir + "/fit.R > " + dir + "/fit.txt 2> " + dir + "/fit.err";
-    ASSERT_EQ(std::system(command.c_str()), 0) << "Rscript failed: see " << dir << "/fit.err";
-    std::ifstream in(dir + "/fit.txt");
+                                     "cat(format(p.adjust(p, 'BH'), digits = 15), '\\n')\n"));
     double wald = 0, sigma = 0, loglik = 0, rows = 0;
     in >> wald >> sigma >> loglik >> rows;
     EXPECT_EQ(rows, item.ratings);
