@@ -145,6 +145,12 @@ add_test(NAME cli.study_report_pdf_pages
   COMMAND ${CMAKE_COMMAND} -DPDF=${MRC_STUDY_DIR}/report.pdf -DMIN_PAGES=8 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_pdf.cmake)
 set_tests_properties(cli.study_report_pdf_pages PROPERTIES FIXTURES_REQUIRED study_report LABELS integration)
 
+# A singular design (wine's bottles are nested in temp) is refused, naming the file and the column.
+mrc_cli_test(NAME cli.study_fit_singular_design
+             COMMAND ${MRC} study fit ${MRC_SHARED}/study/wine.csv --response rating --fixed temp,bottle --random judge
+             EXIT 2 MATCH "wine.csv: rating ~ temp \\+ bottle \\+ \\(1\\|judge\\): the design is singular: the coefficient bottle8"
+             NEEDS ${MRC_SHARED}/study/wine.csv)
+
 # Every tr() string in the code is in the .ts files (a new string left out would reach users in English).
 # Without lupdate (qt6-l10n-tools, which ./mrc installs) it is registered all the same and skips.
 find_package(Qt6 6.4 COMPONENTS LinguistTools)

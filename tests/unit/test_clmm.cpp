@@ -114,6 +114,27 @@ TEST(Clmm, BadDataIsRefusedWithAClearMessage) {
                 separated.gradient_norm, separated.message.c_str());
     EXPECT_FALSE(separated.converged);
     EXPECT_FALSE(separated.message.empty());
+    // A singular design: confounded columns (b repeats a; c is 1 everywhere, which the thresholds
+    // carry) have no unique estimate, and the first such column is named.
+    d.design = Eigen::MatrixXd(4, 2);
+    d.design << 0, 0, 1, 1, 0, 0, 1, 1;
+    d.design.col(1) = d.design.col(0);
+    d.response = {0, 1, 0, 1};
+    d.coefficients = {"a", "b"};
+    try {
+        stats::fitClm(d);
+        ADD_FAILURE() << "a singular design was fitted";
+    } catch (const ParameterError& e) {
+        EXPECT_NE(std::string(e.what()).find("the design is singular: the coefficient b is a combination"), std::string::npos) << e.what();
+    }
+    d.design.col(0).setOnes();
+    d.coefficients = {"c", "b"};
+    try {
+        stats::fitClm(d);
+        ADD_FAILURE() << "a design confounded with the thresholds was fitted";
+    } catch (const ParameterError& e) {
+        EXPECT_NE(std::string(e.what()).find("the coefficient c is"), std::string::npos) << e.what();
+    }
 }
 
 // The tests around the fit, against R: car-style Wald χ² (z² for one-df terms), emmeans' latent

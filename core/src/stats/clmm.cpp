@@ -4,6 +4,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 
 #include <algorithm>
 #include <cmath>
@@ -41,6 +42,29 @@ void check(const OrdinalData& d, bool needs_groups) {
         if (d.group.size() != n) throw ParameterError("a mixed model needs a group for every observation");
         for (const int g : d.group)
             if (g < 0 || g >= static_cast<int>(d.groups.size())) throw ParameterError("an observation names no known group");
+    }
+    // A singular design (confounded terms: a coefficient that is a combination of the intercept, which
+    // the thresholds carry, and the columns before it) has no unique estimate; a fit would print
+    // numbers with huge SEs. R's clm leaves such a column undefined ("not defined because of
+    // singularities"); we name it.
+    const auto rank = [](const Eigen::MatrixXd& m) {
+        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(m);
+        qr.setThreshold(1e-9);
+        return qr.rank();
+    };
+    Eigen::MatrixXd columns(d.design.rows(), d.design.cols() + 1);
+    columns << Eigen::VectorXd::Ones(d.design.rows()), d.design;
+    if (rank(columns) == columns.cols()) return;
+    columns.conservativeResize(Eigen::NoChange, 1);  // which column: added one at a time
+    for (Eigen::Index j = 0; j < d.design.cols(); ++j) {
+        columns.conservativeResize(Eigen::NoChange, j + 2);
+        columns.col(j + 1) = d.design.col(j);
+        if (rank(columns) < j + 2) {
+            const std::string name = static_cast<std::size_t>(j) < d.coefficients.size() ? d.coefficients[static_cast<std::size_t>(j)] : "column " + std::to_string(j + 1);
+            throw ParameterError("the design is singular: the coefficient " + name +
+                                 " is a combination of the thresholds and the coefficients before it (confounded terms, or a level "
+                                 "that occurs only with one level of another term); leave one of the confounded terms out");
+        }
     }
 }
 

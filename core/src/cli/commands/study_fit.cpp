@@ -231,7 +231,12 @@ void addStudyFitCommand(CLI::App& study, Context& context) {
             const stats::OrdinalModel model = stats::buildOrdinalModel(table, a->response, a->fixed, a->random);
             stats::ClmmParams params;
             params.quadrature_nodes = a->nagq;
-            const stats::ClmmFit fit = model.random.empty() ? stats::fitClm(model.data, params) : stats::fitClmm(model.data, params);
+            stats::ClmmFit fit;
+            try {
+                fit = model.random.empty() ? stats::fitClm(model.data, params) : stats::fitClmm(model.data, params);
+            } catch (const ParameterError& e) {
+                throw ParameterError(a->file + ": " + model.formula + ": " + e.what());
+            }
             std::vector<stats::WaldTest> wald;
             std::vector<Pairwise> pairs;
             if (fit.converged) {
