@@ -9,6 +9,7 @@ add_library(mrc_core SHARED
   src/util/large_block_pool.cpp
   src/util/hash.cpp
   src/util/atomic_file.cpp
+  src/util/allocator_tuning.cpp
   src/model/point_cloud.cpp
   src/model/gaussian_cloud.cpp
   src/model/triangle_mesh.cpp
@@ -39,6 +40,9 @@ add_library(mrc_core SHARED
   src/plugin/loader.cpp
   src/plugin/builtins.cpp
   src/metrics/image_metrics.cpp
+  src/metrics/image_planes.cpp
+  src/metrics/ssim.cpp
+  src/metrics/flip.cpp
   src/ann/kdtree.cpp
   src/ann/radius_grid.cpp
   src/filters/filters.cpp
@@ -62,6 +66,7 @@ add_library(mrc_core SHARED
   src/eval/controlled.cpp
   src/eval/controlled_bench.cpp
   src/eval/plots.cpp
+  src/eval/visual_consistency.cpp
   src/sim/depth_scanner.cpp
   src/sim/procedural_scene.cpp
   src/sim/scan_pairs.cpp
@@ -170,7 +175,8 @@ add_library(mrc_cli STATIC
   src/cli/commands/study_fit.cpp
   src/cli/commands/study_report.cpp
   src/cli/print_pdf.cpp
-  src/cli/commands/export.cpp)
+  src/cli/commands/export.cpp
+  src/cli/commands/eval.cpp)
 target_link_libraries(mrc_cli PUBLIC mrc_core mrc_render mrc_report mrc_study PRIVATE mrc_project_options CLI11::CLI11)
 
 add_executable(mrcompare src/cli/main.cpp)

@@ -15,3 +15,8 @@ target_compile_definitions(mrc_bench_registration PRIVATE MRC_SHARED_DATA_DIR="$
 
 add_executable(mrc_bench_render bench_render.cpp)
 target_link_libraries(mrc_bench_render PRIVATE mrc_render mrc_core TBB::tbb benchmark::benchmark PkgConfig::EPOXY mrc_project_options)
+
+add_executable(mrc_bench_image_metrics bench_image_metrics.cpp)
+target_link_libraries(mrc_bench_image_metrics PRIVATE mrc_core TBB::tbb mrc_project_options opencv_imgcodecs opencv_imgproc opencv_core)
+target_include_directories(mrc_bench_image_metrics PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(mrc_bench_image_metrics PRIVATE MRC_SHARED_DATA_DIR="${MRC_SHARED_DATA_DIR}")

@@ -145,6 +145,22 @@ add_test(NAME cli.study_report_pdf_pages
   COMMAND ${CMAKE_COMMAND} -DPDF=${MRC_STUDY_DIR}/report.pdf -DMIN_PAGES=8 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_pdf.cmake)
 set_tests_properties(cli.study_report_pdf_pages PROPERTIES FIXTURES_REQUIRED study_report LABELS integration)
 
+# eval visual on the shared reference photos: FLIP's own value for the pair, the table, and a
+# render without its image named.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/eval/images ${CMAKE_CURRENT_BINARY_DIR}/eval/renders)
+if(EXISTS ${MRC_SHARED}/images/metrics/camera.png)  # else the test below skips, saying so
+  file(COPY_FILE ${MRC_SHARED}/images/metrics/camera.png ${CMAKE_CURRENT_BINARY_DIR}/eval/images/view1.png ONLY_IF_DIFFERENT)
+  file(COPY_FILE ${MRC_SHARED}/images/metrics/camera_A.png ${CMAKE_CURRENT_BINARY_DIR}/eval/renders/view1.png ONLY_IF_DIFFERENT)
+  file(COPY_FILE ${MRC_SHARED}/images/metrics/camera_B.png ${CMAKE_CURRENT_BINARY_DIR}/eval/renders/view2.png ONLY_IF_DIFFERENT)
+endif()
+mrc_cli_test(NAME cli.eval_visual
+             COMMAND ${MRC} eval visual --renders sample=${CMAKE_CURRENT_BINARY_DIR}/eval/renders --images ${CMAKE_CURRENT_BINARY_DIR}/eval/images
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/eval/out
+             MATCH "\\| sample \\| 1 \\| 24.48 ± 0.00 \\| 0.9159 ± 0.0000 \\| 0.9807 ± 0.0000 \\| 0.1769 ± 0.0000 \\|.*1 view compared, 1 problem .*view2.png: no image named view2"
+             NEEDS ${MRC_SHARED}/images/metrics/camera.png)
+mrc_cli_test(NAME cli.eval_visual_no_images COMMAND ${MRC} eval visual --renders ${CMAKE_CURRENT_BINARY_DIR}/eval/renders
+             --images ${CMAKE_CURRENT_BINARY_DIR}/eval/missing --out ${CMAKE_CURRENT_BINARY_DIR}/eval/out2 EXIT 1 MATCH "eval/missing: not a folder of images")
+
 # A singular design (wine's bottles are nested in temp) is refused, naming the file and the column.
 mrc_cli_test(NAME cli.study_fit_singular_design
              COMMAND ${MRC} study fit ${MRC_SHARED}/study/wine.csv --response rating --fixed temp,bottle --random judge

@@ -38,6 +38,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addReportCommand(app, context);
     addExportCommand(app, context);
     addStudyCommand(app, context);
+    addEvalCommand(app, context);
     addPluginsCommand(app, context);
 
     // An unknown first word is a mistyped command, said as such rather than as an "extra argument".

@@ -103,14 +103,19 @@ std::string metricName(const std::string& metric) {
     static const std::map<std::string, std::string> names = {{"residual_median_cm", "residual median, cm"},
                                                              {"within_2cm", "share within 2 cm"},
                                                              {"inlier_rmse_cm", "inlier RMSE, cm"},
-                                                             {"fitness", "fitness"}};
+                                                             {"fitness", "fitness"},
+                                                             {"psnr_db", "PSNR, dB"},
+                                                             {"ssim", "SSIM"},
+                                                             {"ms_ssim", "MS-SSIM"},
+                                                             {"flip", "FLIP"}};
     auto it = names.find(metric);
     return it == names.end() ? metric : it->second;
 }
 
 std::string asciiMetric(const std::string& metric) {
     static const std::map<std::string, std::string> names = {
-        {"residual_median_cm", "median cm"}, {"within_2cm", "within 2cm"}, {"inlier_rmse_cm", "RMSE cm"}, {"fitness", "fitness"}};
+        {"residual_median_cm", "median cm"}, {"within_2cm", "within 2cm"}, {"inlier_rmse_cm", "RMSE cm"}, {"fitness", "fitness"},
+        {"psnr_db", "PSNR"}, {"ssim", "SSIM"}, {"ms_ssim", "MS-SSIM"}, {"flip", "FLIP"}};
     auto it = names.find(metric);
     return it == names.end() ? metric : it->second;
 }
@@ -282,7 +287,7 @@ StudyReportOutcome writeStudyReport(const StudyAnalysis& a, const std::string& h
     }
 
     // Subjective against objective.
-    page << "<h2 style=\"page-break-before: always;\">Subjective ratings and registration measures</h2>\n";
+    page << "<h2 style=\"page-break-before: always;\">Subjective ratings and objective measures</h2>\n";
     if (a.objective.empty()) {
         page << "<p>No objective measures: the rooms' projects hold no registration of the reconstructions (register each "
                 "reconstruction to the room's scan in the studio and save the project), so there is no Spearman table or ΔRank.</p>\n";
@@ -308,7 +313,7 @@ StudyReportOutcome writeStudyReport(const StudyAnalysis& a, const std::string& h
                 for (const auto& metric : metrics) {
                     auto it = std::find_if(a.objective.begin(), a.objective.end(),
                                            [&](const study::ObjectiveMeasure& m) { return m.room == room && m.condition == c && m.metric == metric; });
-                    page << cell(it == a.objective.end() ? "&ndash;" : fixed(it->value, metric == "within_2cm" || metric == "fitness" ? 3 : 2), true);
+                    page << cell(it == a.objective.end() ? "&ndash;" : fixed(it->value, metric == "residual_median_cm" || metric == "inlier_rmse_cm" || metric == "psnr_db" ? 2 : 3), true);
                 }
                 page << "</tr>\n";
             }
@@ -326,7 +331,7 @@ StudyReportOutcome writeStudyReport(const StudyAnalysis& a, const std::string& h
                 if (std::find(item_rows.begin(), item_rows.end(), g->questionnaire + "/" + g->item) == item_rows.end())
                     item_rows.push_back(g->questionnaire + "/" + g->item);
             figures::SignedHeatmap rho;
-            rho.title = "Spearman rho, " + room + ": item ratings against registration measures";
+            rho.title = "Spearman rho, " + room + ": item ratings against objective measures";
             rho.caption = "rho > 0: rated higher where the measure is better; * exact p < .05";
             rho.limit = 1.0;
             rho.column_labels.clear();

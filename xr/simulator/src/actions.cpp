@@ -130,11 +130,6 @@ Reading read(const DeviceState& d, const std::string& binding) {
     return r;
 }
 
-Session* sessionOfAction(const Action& a) {
-    Object* o = runtime().registry.find(a.set->instance->session);
-    return o && o->kind == Kind::Session ? static_cast<Session*>(o) : nullptr;
-}
-
 std::vector<std::string> boundPaths(const Session& s, const Action& a, const std::string& subaction) {
     std::vector<std::string> out;
     for (const auto& [user, profile] : s.current_profile) {

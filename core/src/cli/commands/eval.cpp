@@ -1,0 +1,152 @@
+// mrcompare eval visual: the objective visual consistency of registered reconstructions with the
+// room as seen (docs/evaluation.md): PSNR, SSIM, MS-SSIM and FLIP of each reconstruction's renders
+// against the images of the same views, the paper's table, and optionally into a study's
+// objective measures for the report's subjective-objective comparison.
+#include "../command.h"
+#include "mrc/eval/visual_consistency.h"
+#include "mrc/study/database.h"
+#include "mrc/util/error.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+namespace mrc::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The study's objective_measures note with this room's entries for these reconstructions and
+// metrics replaced by the new means.
+void recordInStudy(const std::string& file, const std::string& room, const eval::VisualReport& report,
+                   const std::string& source, std::ostream& err) {
+    study::StudyDatabase db(file);
+    if (!db.plan().room(room))
+        throw ParameterError("--room " + room + ": the study " + file + " has no such room");
+    for (const auto& s : report.summary)
+        if (!db.plan().hasCondition(s.reconstruction))
+            throw ParameterError("--renders " + s.reconstruction + "=...: not a condition of the study " +
+                                 file + " (name the renders as its plan does)");
+    nlohmann::json measures = nlohmann::json::array();
+    if (const std::string text = db.note("objective_measures"); !text.empty()) {
+        try {
+            measures = nlohmann::json::parse(text);
+        } catch (const nlohmann::json::exception&) {
+            throw FileError(file, "its objective_measures note is not JSON; not changed");
+        }
+    }
+    nlohmann::json kept = nlohmann::json::array();
+    for (const auto& m : measures) {
+        const bool replaced =
+            std::any_of(report.summary.begin(), report.summary.end(), [&](const eval::MetricSummary& s) {
+                return m.value("room", "") == room && m.value("condition", "") == s.reconstruction &&
+                       m.value("metric", "") == s.metric;
+            });
+        if (!replaced) kept.push_back(m);
+    }
+    for (const auto& s : report.summary) {
+        if (s.metric.rfind("shifted_", 0) == 0) continue;  // the correction is reported, not compared
+        if (!std::isfinite(s.mean)) {
+            err << "mrcompare: note: " << s.reconstruction << "'s " << s.metric << " is "
+                << (s.mean > 0 ? "infinite (renders identical to the images)" : "not a number")
+                << "; not put into the study\n";
+            continue;
+        }
+        kept.push_back({{"room", room},
+                        {"condition", s.reconstruction},
+                        {"metric", s.metric},
+                        {"value", s.mean},
+                        {"higher_is_better", s.higher_is_better},
+                        {"source", source}});
+    }
+    db.setNote("objective_measures", kept.dump());
+}
+
+}  // namespace
+
+void addEvalCommand(CLI::App& app, Context& context) {
+    auto* eval_command = app.add_subcommand(
+        "eval", "Objective evaluation of registered reconstructions against the room as seen");
+    eval_command->require_subcommand(1);
+    auto* command = eval_command->add_subcommand(
+        "visual", "PSNR, SSIM, MS-SSIM and FLIP of renders against the images of the same views");
+    struct Arguments {
+        std::vector<std::string> renders;
+        std::string images, masks, out, study, room;
+        double ppd = eval::VisualParams{}.flip.pixels_per_degree;
+        int shift_px = 0;
+        bool no_maps = false;
+    };
+    auto a = std::make_shared<Arguments>();
+    command
+        ->add_option(
+            "--renders", a->renders,
+            "A reconstruction's renders: NAME=FOLDER (repeat for each; FOLDER alone is named by its folder)")
+        ->required();
+    command
+        ->add_option("--images", a->images,
+                     "The images of the same views (see-through screenshots or photos), paired by file name")
+        ->required();
+    command->add_option(
+        "--masks", a->masks,
+        "Coverage masks by file name (non-zero = covered); else a render's alpha, where it has one");
+    command
+        ->add_option(
+            "--out", a->out,
+            "Folder for per_view.csv, summary.csv, summary.md, summary.json, views.png and the FLIP maps")
+        ->required();
+    command->add_option("--ppd", a->ppd, "FLIP's pixels per degree of visual angle")->capture_default_str();
+    command
+        ->add_option("--shift-px", a->shift_px,
+                     "Also the metrics after the best image shift within this many pixels (0: none)")
+        ->capture_default_str();
+    command->add_flag("--no-maps", a->no_maps, "Do not write the FLIP error maps");
+    command->add_option("--study", a->study,
+                        "Put the means into this study's objective measures (with --room)");
+    command->add_option("--room", a->room, "The study's room these views are of");
+    command->callback([&context, a] {
+        context.action = [&context, a] {
+            if (a->study.empty() != a->room.empty()) throw ParameterError("--study and --room go together");
+            std::vector<eval::ReconstructionRenders> renders;
+            for (const std::string& r : a->renders) {
+                const auto eq = r.find('=');
+                std::string name = eq == std::string::npos
+                                       ? fs::path(r).lexically_normal().filename().string()
+                                       : r.substr(0, eq);
+                const std::string folder = eq == std::string::npos ? r : r.substr(eq + 1);
+                if (name.empty() || folder.empty())
+                    throw ParameterError("--renders " + r + ": expected NAME=FOLDER");
+                for (const auto& known : renders)
+                    if (known.name == name)
+                        throw ParameterError("--renders: the name " + name + " comes twice");
+                renders.push_back({name, folder});
+            }
+            eval::VisualParams params;
+            params.flip.pixels_per_degree = a->ppd;
+            params.shift_px = a->shift_px;
+            params.write_maps = !a->no_maps;
+            const eval::VisualReport report =
+                eval::evaluateVisualConsistency(renders, a->images, a->masks, a->out, params);
+            for (const auto& p : report.problems) context.err << "mrcompare: warning: " << p << "\n";
+            if (!a->study.empty())
+                recordInStudy(a->study, a->room, report, "eval visual " + a->out, context.err);
+            if (context.json) {
+                context.out << readTextFile((fs::path(a->out) / "summary.json").string()) << "\n";
+                return 0;
+            }
+            context.out << readTextFile((fs::path(a->out) / "summary.md").string());
+            context.out << report.views.size() << (report.views.size() == 1 ? " view" : " views") << " compared";
+            if (!report.problems.empty())
+                context.out << ", " << report.problems.size() << (report.problems.size() == 1 ? " problem" : " problems") << " (on stderr)";
+            context.out << "; tables and pictures in " << a->out << "\n";
+            if (!a->study.empty())
+                context.out << "the means are in " << a->study << "'s objective measures for room " << a->room
+                            << "\n";
+            return 0;
+        };
+    });
+}
+
+}  // namespace mrc::cli
