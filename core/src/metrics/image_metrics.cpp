@@ -36,49 +36,37 @@ double psnr(const Image& a, const Image& b, const std::vector<std::uint8_t>* mas
 
 namespace {
 
-class PsnrMetric final : public plugin::ImageMetric {
+// A built-in metric: a function of the two images with its name, description and direction.
+class BuiltinMetric final : public plugin::ImageMetric {
 public:
-    std::string name() const override { return "psnr"; }
-    std::string description() const override { return "Peak signal-to-noise ratio over all 8-bit channels"; }
-    bool higherIsBetter() const override { return true; }
-    std::string unit() const override { return "dB"; }
-    double compute(const Image& a, const Image& b, const plugin::ParameterValues&) const override { return psnr(a, b); }
-};
+    using Function = double (*)(const Image&, const Image&);
+    BuiltinMetric(std::string name, std::string description, bool higher_is_better, std::string unit, Function function)
+        : name_(std::move(name)), description_(std::move(description)), unit_(std::move(unit)), higher_is_better_(higher_is_better), function_(function) {}
+    std::string name() const override { return name_; }
+    std::string description() const override { return description_; }
+    bool higherIsBetter() const override { return higher_is_better_; }
+    std::string unit() const override { return unit_; }
+    double compute(const Image& a, const Image& b, const plugin::ParameterValues&) const override { return function_(a, b); }
 
-class SsimMetric final : public plugin::ImageMetric {
-public:
-    std::string name() const override { return "ssim"; }
-    std::string description() const override { return "SSIM (Wang et al. 2004) on BT.601 luma, 11x11 Gaussian window, the valid region's mean"; }
-    bool higherIsBetter() const override { return true; }
-    std::string unit() const override { return ""; }
-    double compute(const Image& a, const Image& b, const plugin::ParameterValues&) const override { return ssim(a, b); }
-};
-
-class MsSsimMetric final : public plugin::ImageMetric {
-public:
-    std::string name() const override { return "ms_ssim"; }
-    std::string description() const override { return "MS-SSIM (Wang et al. 2003), five scales with Wang's weights, on BT.601 luma"; }
-    bool higherIsBetter() const override { return true; }
-    std::string unit() const override { return ""; }
-    double compute(const Image& a, const Image& b, const plugin::ParameterValues&) const override { return msSsim(a, b); }
-};
-
-class FlipMetric final : public plugin::ImageMetric {
-public:
-    std::string name() const override { return "flip"; }
-    std::string description() const override { return "LDR-FLIP (Andersson et al. 2020) mean at 67 pixels per degree; 0 = no perceived difference"; }
-    bool higherIsBetter() const override { return false; }
-    std::string unit() const override { return ""; }
-    double compute(const Image& a, const Image& b, const plugin::ParameterValues&) const override { return flip(a, b).mean; }
+private:
+    std::string name_, description_, unit_;
+    bool higher_is_better_;
+    Function function_;
 };
 
 }  // namespace
 
 void registerBuiltinMetrics(plugin::Registry& registry) {
-    registry.add(std::shared_ptr<const plugin::ImageMetric>(std::make_shared<PsnrMetric>()));
-    registry.add(std::shared_ptr<const plugin::ImageMetric>(std::make_shared<SsimMetric>()));
-    registry.add(std::shared_ptr<const plugin::ImageMetric>(std::make_shared<MsSsimMetric>()));
-    registry.add(std::shared_ptr<const plugin::ImageMetric>(std::make_shared<FlipMetric>()));
+    const auto add = [&](const char* name, const char* description, bool higher_is_better, const char* unit, BuiltinMetric::Function f) {
+        registry.add(std::shared_ptr<const plugin::ImageMetric>(std::make_shared<BuiltinMetric>(name, description, higher_is_better, unit, f)));
+    };
+    add("psnr", "Peak signal-to-noise ratio over all 8-bit channels", true, "dB", [](const Image& a, const Image& b) { return psnr(a, b); });
+    add("ssim", "SSIM (Wang et al. 2004) on BT.601 luma, 11x11 Gaussian window, the valid region's mean", true, "",
+        [](const Image& a, const Image& b) { return ssim(a, b); });
+    add("ms_ssim", "MS-SSIM (Wang et al. 2003), five scales with Wang's weights, on BT.601 luma", true, "",
+        [](const Image& a, const Image& b) { return msSsim(a, b); });
+    add("flip", "LDR-FLIP (Andersson et al. 2020) mean at 67 pixels per degree; 0 = no perceived difference", false, "",
+        [](const Image& a, const Image& b) { return flip(a, b).mean; });
 }
 
 }  // namespace mrc::metrics
