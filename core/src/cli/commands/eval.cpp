@@ -1,8 +1,10 @@
+// mrcompare eval markers: the ArUco markers each image shows, for checking a setup.
 // mrcompare eval visual: the objective visual consistency of registered reconstructions with the
 // room as seen (docs/evaluation.md): PSNR, SSIM, MS-SSIM and FLIP of each reconstruction's renders
 // against the images of the same views, the paper's table, and optionally into a study's
 // objective measures for the report's subjective-objective comparison.
 #include "../command.h"
+#include "mrc/eval/markers.h"
 #include "mrc/eval/visual_consistency.h"
 #include "mrc/study/database.h"
 #include "mrc/util/error.h"
@@ -64,12 +66,82 @@ void recordInStudy(const std::string& file, const std::string& room, const eval:
     db.setNote("objective_measures", kept.dump());
 }
 
+void addMarkers(CLI::App& parent, Context& context) {
+    auto* command = parent.add_subcommand(
+        "markers", "The ArUco markers each image shows: ids and corners (for checking a setup)");
+    struct Arguments {
+        std::vector<std::string> images;
+        std::string dictionary = eval::MarkerDetectionParams{}.dictionary, refine = "subpix";
+    };
+    auto a = std::make_shared<Arguments>();
+    command->add_option("images", a->images, "Photos or see-through screenshots")->required();
+    command
+        ->add_option("--dictionary", a->dictionary,
+                     "A predefined dictionary (DICT_4X4_50, DICT_6X6_250, ...) or a dictionary file (.yml)")
+        ->capture_default_str();
+    command
+        ->add_option("--refine", a->refine,
+                     "Corner refinement: subpix (default), none (OpenCV's default), contour, apriltag")
+        ->capture_default_str();
+    command->callback([&context, a] {
+        context.action = [&context, a] {
+            eval::MarkerDetectionParams params;
+            params.dictionary = a->dictionary;
+            params.refinement = eval::cornerRefinementFromName(a->refine);
+            nlohmann::json doc = {{"dictionary", a->dictionary},
+                                  {"refinement", a->refine},
+                                  {"images", nlohmann::json::array()}};
+            int unreadable = 0;
+            for (const std::string& image : a->images) {
+                eval::MarkerDetections found;
+                try {
+                    found = eval::detectMarkers(image, params);
+                } catch (const FileError& e) {
+                    ++unreadable;
+                    context.err << "mrcompare: error: " << e.what() << "\n";
+                    doc["images"].push_back({{"image", image}, {"error", e.what()}});
+                    continue;
+                }
+                nlohmann::json markers = nlohmann::json::array();
+                for (const auto& m : found.markers) {
+                    nlohmann::json corners = nlohmann::json::array();
+                    for (const auto& c : m.corners) corners.push_back({c.x(), c.y()});
+                    markers.push_back({{"id", m.id}, {"corners", corners}});
+                }
+                doc["images"].push_back({{"image", image},
+                                         {"width", found.width},
+                                         {"height", found.height},
+                                         {"markers", markers},
+                                         {"rejected", found.rejected}});
+                if (context.json) continue;
+                context.out << image << ": " << found.markers.size()
+                            << (found.markers.size() == 1 ? " marker" : " markers");
+                if (found.markers.empty())
+                    context.out << " (" << found.rejected << " candidate squares decoded to none of "
+                                << a->dictionary << ")";
+                context.out << "\n";
+                for (const auto& m : found.markers) {
+                    char line[200];
+                    std::snprintf(line, sizeof line,
+                                  "  id %4d  (%.2f, %.2f) (%.2f, %.2f) (%.2f, %.2f) (%.2f, %.2f)\n", m.id,
+                                  m.corners[0].x(), m.corners[0].y(), m.corners[1].x(), m.corners[1].y(),
+                                  m.corners[2].x(), m.corners[2].y(), m.corners[3].x(), m.corners[3].y());
+                    context.out << line;
+                }
+            }
+            if (context.json) context.out << doc.dump(2) << "\n";
+            return unreadable ? 1 : 0;
+        };
+    });
+}
+
 }  // namespace
 
 void addEvalCommand(CLI::App& app, Context& context) {
     auto* eval_command = app.add_subcommand(
         "eval", "Objective evaluation of registered reconstructions against the room as seen");
     eval_command->require_subcommand(1);
+    addMarkers(*eval_command, context);
     auto* command = eval_command->add_subcommand(
         "visual", "PSNR, SSIM, MS-SSIM and FLIP of renders against the images of the same views");
     struct Arguments {
@@ -137,9 +209,11 @@ void addEvalCommand(CLI::App& app, Context& context) {
                 return 0;
             }
             context.out << readTextFile((fs::path(a->out) / "summary.md").string());
-            context.out << report.views.size() << (report.views.size() == 1 ? " view" : " views") << " compared";
+            context.out << report.views.size() << (report.views.size() == 1 ? " view" : " views")
+                        << " compared";
             if (!report.problems.empty())
-                context.out << ", " << report.problems.size() << (report.problems.size() == 1 ? " problem" : " problems") << " (on stderr)";
+                context.out << ", " << report.problems.size()
+                            << (report.problems.size() == 1 ? " problem" : " problems") << " (on stderr)";
             context.out << "; tables and pictures in " << a->out << "\n";
             if (!a->study.empty())
                 context.out << "the means are in " << a->study << "'s objective measures for room " << a->room
