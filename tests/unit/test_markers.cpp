@@ -113,3 +113,141 @@ TEST(Markers, TheCommandListsWhatItFinds) {
 
 }  // namespace
 }  // namespace mrc::eval
+
+// The registration error at markers, on synthetic views: markers printed on planes at known poses
+// in front of a camera, drawn by their exact homography; the "render" shows the same markers moved
+// by a known 2 cm and 1° (the reconstruction's registration error). eval aruco recovers each
+// marker's displacement within 3 mm, and the rotation within 0.2° over the room (0.6° a sample).
+#include "mrc/eval/marker_error.h"
+
+#include <Eigen/Geometry>
+#include <opencv2/aruco.hpp>
+#include <opencv2/core/eigen.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace mrc::eval {
+namespace {
+
+struct PlacedMarker {
+    int id;
+    Eigen::Isometry3d pose;  // marker to camera: x right, y up on the marker, z out of it towards the camera
+};
+
+// The view of markers of side s (metres) through camera K, 1280 x 960, grey background.
+cv::Mat drawView(const std::vector<PlacedMarker>& markers, double s, const Eigen::Matrix3d& K) {
+    cv::Mat view(960, 1280, CV_8UC3, cv::Scalar(140, 140, 140));
+    const auto dictionary = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+    for (const PlacedMarker& m : markers) {
+        constexpr int side = 240, margin = 60;  // the marker's pixels and its white quiet zone
+        cv::Mat marker, canvas(side + 2 * margin, side + 2 * margin, CV_8UC1, cv::Scalar(255));
+        cv::aruco::drawMarker(dictionary, m.id, side, marker, 1);
+        marker.copyTo(canvas(cv::Rect(margin, margin, side, side)));
+        cv::cvtColor(canvas, canvas, cv::COLOR_GRAY2BGR);
+        // Canvas pixel (u, v) to the marker's plane: X = ((u - margin) / side - 0.5) s, Y = (0.5 - (v - margin) / side) s.
+        Eigen::Matrix3d A;
+        A << s / side, 0, -s / 2 - margin * s / side, 0, -s / side, s / 2 + margin * s / side, 0, 0, 1;
+        // OpenCV's camera looks along +z with y down; the marker's frame has y up and z towards the camera.
+        Eigen::Matrix3d Rt;
+        const Eigen::Matrix3d R = m.pose.linear();
+        Rt.col(0) = R.col(0);
+        Rt.col(1) = R.col(1);
+        Rt.col(2) = m.pose.translation();
+        const Eigen::Matrix3d H = K * Rt * A;
+        cv::Mat h, warped, mask;
+        cv::eigen2cv(H, h);
+        cv::warpPerspective(canvas, warped, h, view.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0));
+        cv::warpPerspective(cv::Mat(canvas.size(), CV_8UC1, cv::Scalar(255)), mask, h, view.size(), cv::INTER_NEAREST);
+        warped.copyTo(view, mask);
+    }
+    return view;
+}
+
+// A marker facing the camera (its z towards it: the camera frame's −z), turned a little.
+Eigen::Isometry3d facing(const Eigen::Vector3d& at, double yaw_deg, double pitch_deg) {
+    Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
+    p.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix() *  // y up, z to the camera in OpenCV's frame
+                 Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+                 Eigen::AngleAxisd(pitch_deg * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    p.translation() = at;
+    return p;
+}
+
+TEST(MarkerError, RecoversAKnownRegistrationErrorAtEachMarker) {
+    const std::string dir = test::tempDir("marker_error");
+    std::filesystem::create_directories(dir + "/images");
+    std::filesystem::create_directories(dir + "/renders");
+    Eigen::Matrix3d K;
+    K << 1000, 0, 640, 0, 1000, 480, 0, 0, 1;
+    const double s = 0.2;
+    // The reconstruction's error: 2 cm and 1° about a tilted axis, in the camera's frame.
+    Eigen::Isometry3d error = Eigen::Isometry3d::Identity();
+    error.linear() = Eigen::AngleAxisd(1.0 * M_PI / 180, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix();
+    error.translation() = Eigen::Vector3d(0.016, -0.008, 0.009);  // 1.99 cm
+    std::map<int, double> expected_cm;
+    for (int view = 0; view < 3; ++view) {
+        std::vector<PlacedMarker> room = {{3, facing({-0.35 + 0.05 * view, -0.1, 1.0}, 15, -5)},
+                                          {7, facing({0.05, 0.15, 1.2 - 0.05 * view}, -10 + 5 * view, 10)},
+                                          {11, facing({0.4, -0.05, 1.1}, -20, 0)}};
+        std::vector<PlacedMarker> moved = room;
+        for (auto& m : moved) m.pose = error * m.pose;
+        for (const auto& m : room) expected_cm[m.id * 10 + view] = ((error * m.pose).translation() - m.pose.translation()).norm() * 100;
+        const std::string name = "view" + std::to_string(view) + ".png";
+        cv::imwrite(dir + "/images/" + name, drawView(room, s, K));
+        cv::imwrite(dir + "/renders/" + name, drawView(moved, s, K));
+    }
+    CameraIntrinsics camera;
+    camera.matrix = K;
+    MarkerErrorParams params;
+    params.marker_size_m = s;
+    const MarkerErrorReport report = evaluateMarkerError(dir + "/images", dir + "/renders", camera, dir + "/out", params);
+    EXPECT_TRUE(report.problems.empty()) << report.problems.front();
+    ASSERT_EQ(report.samples.size(), 9u);
+    for (const MarkerSample& sample : report.samples) {
+        const int view = sample.view.back() - '0';
+        EXPECT_NEAR(sample.translation_cm, expected_cm.at(sample.marker * 10 + view), 0.3) << sample.view << " marker " << sample.marker;
+        // One marker's orientation from its four corners is the least certain part: a tenth of a
+        // pixel at a corner turns a 20 cm marker at 1 m by some tenths of a degree (IPPE on a
+        // nearly frontal square); the room's mean is what the table reports.
+        EXPECT_NEAR(sample.rotation_deg, 1.0, 0.6) << sample.view << " marker " << sample.marker;
+    }
+    ASSERT_EQ(report.markers.size(), 3u);
+    EXPECT_EQ(report.markers[0].marker, 3);
+    EXPECT_EQ(report.markers[0].samples, 3);
+    EXPECT_NEAR(report.room.rotation_mean_deg, 1.0, 0.2);
+    std::printf("room: |dp| %.3f +- %.3f cm, |dtheta| %.3f +- %.3f deg over %d samples\n", report.room.translation_mean_cm, report.room.translation_sd_cm,
+                report.room.rotation_mean_deg, report.room.rotation_sd_deg, report.room.samples);
+    for (const char* f : {"samples.csv", "markers.csv", "summary.md", "summary.json"}) EXPECT_TRUE(std::filesystem::exists(dir + "/out/" + f)) << f;
+
+    // A marker missing from one render is listed, not dropped silently; a render without its image too.
+    std::vector<PlacedMarker> partial = {{3, facing({-0.35, -0.1, 1.0}, 15, -5)}};
+    cv::imwrite(dir + "/renders/view0.png", drawView(partial, s, K));
+    cv::imwrite(dir + "/renders/extra.png", drawView(partial, s, K));
+    const MarkerErrorReport again = evaluateMarkerError(dir + "/images", dir + "/renders", camera, "", params);
+    std::string all;
+    for (const auto& p : again.problems) all += p + "\n";
+    EXPECT_NE(all.find("view view0: marker 7 is in the image, not in the render"), std::string::npos) << all;
+    EXPECT_NE(all.find("extra.png: no image named extra"), std::string::npos) << all;
+    EXPECT_EQ(again.samples.size(), 7u);
+}
+
+TEST(MarkerError, ReadsOpenCvsCameraFilesAndNamesBadOnes) {
+    MRC_REQUIRE_SHARED_DATA("images/aruco/tutorial_camera_params.yml");
+    const CameraIntrinsics camera = readOpenCvCamera(test::sharedData("images/aruco/tutorial_camera_params.yml"));
+    EXPECT_DOUBLE_EQ(camera.matrix(0, 0), 628.158);
+    EXPECT_DOUBLE_EQ(camera.matrix(1, 2), 260.908);
+    ASSERT_EQ(camera.distortion.size(), 5u);
+    EXPECT_DOUBLE_EQ(camera.distortion[0], 0.0995485);
+    const std::string dir = test::tempDir("marker_camera");
+    test::writeText(dir + "/bad.yml", "%YAML:1.0\nsomething: 3\n");
+    try {
+        readOpenCvCamera(dir + "/bad.yml");
+        ADD_FAILURE() << "a file without a camera matrix was read";
+    } catch (const FileError& e) {
+        EXPECT_NE(std::string(e.what()).find("camera_matrix: expected a 3x3 matrix"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(readOpenCvCamera(dir + "/none.yml"), FileError);
+}
+
+}  // namespace
+}  // namespace mrc::eval

@@ -209,7 +209,7 @@ TEST(VisualConsistency, TheCommandPutsTheMeansIntoAStudy) {
     argv.clear();
     for (const auto& s : args) argv.push_back(s.c_str());
     EXPECT_NE(cli::run(static_cast<int>(argv.size()), argv.data(), out2, err2), 0);
-    EXPECT_NE(err2.str().find("nonsense=...: not a condition of the study"), std::string::npos) << err2.str();
+    EXPECT_NE(err2.str().find("nonsense: not a condition of the study"), std::string::npos) << err2.str();
 }
 
 }  // namespace

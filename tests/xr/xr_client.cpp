@@ -1,13 +1,14 @@
 #include "xr_client.h"
 
-
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
+#include <thread>
 
 namespace mrc::xrtest {
 
@@ -122,7 +123,12 @@ void Client::makeContext() {
         eglMakeCurrent(egl_display_, EGL_NO_SURFACE, EGL_NO_SURFACE, egl_context_);
         return;
     }
-    x_display_ = XOpenDisplay(nullptr);
+    // Xvfb shared by parallel tests has refused a connection now and then (seen once in 330
+    // tests at -j2): a few tries a tenth of a second apart before calling it missing.
+    for (int attempt = 0; attempt < 20 && !x_display_; ++attempt) {
+        x_display_ = XOpenDisplay(nullptr);
+        if (!x_display_) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
     if (!x_display_) throw std::runtime_error("no X display (run under xvfb-run)");
     const int attributes[] = {GLX_DRAWABLE_TYPE, GLX_PBUFFER_BIT | GLX_WINDOW_BIT, GLX_RENDER_TYPE, GLX_RGBA_BIT, GLX_RED_SIZE, 8,
                               GLX_GREEN_SIZE, 8, GLX_BLUE_SIZE, 8, GLX_ALPHA_SIZE, 8, GLX_DOUBLEBUFFER, True, 0};

@@ -107,7 +107,9 @@ std::string metricName(const std::string& metric) {
                                                              {"psnr_db", "PSNR, dB"},
                                                              {"ssim", "SSIM"},
                                                              {"ms_ssim", "MS-SSIM"},
-                                                             {"flip", "FLIP"}};
+                                                             {"flip", "FLIP"},
+                                                             {"aruco_translation_cm", "ArUco ‖Δp‖, cm"},
+                                                             {"aruco_rotation_deg", "ArUco |Δθ|, °"}};
     auto it = names.find(metric);
     return it == names.end() ? metric : it->second;
 }
@@ -115,7 +117,8 @@ std::string metricName(const std::string& metric) {
 std::string asciiMetric(const std::string& metric) {
     static const std::map<std::string, std::string> names = {
         {"residual_median_cm", "median cm"}, {"within_2cm", "within 2cm"}, {"inlier_rmse_cm", "RMSE cm"}, {"fitness", "fitness"},
-        {"psnr_db", "PSNR"}, {"ssim", "SSIM"}, {"ms_ssim", "MS-SSIM"}, {"flip", "FLIP"}};
+        {"psnr_db", "PSNR"}, {"ssim", "SSIM"}, {"ms_ssim", "MS-SSIM"}, {"flip", "FLIP"}, {"aruco_translation_cm", "ArUco cm"},
+        {"aruco_rotation_deg", "ArUco deg"}};
     auto it = names.find(metric);
     return it == names.end() ? metric : it->second;
 }
@@ -313,7 +316,7 @@ StudyReportOutcome writeStudyReport(const StudyAnalysis& a, const std::string& h
                 for (const auto& metric : metrics) {
                     auto it = std::find_if(a.objective.begin(), a.objective.end(),
                                            [&](const study::ObjectiveMeasure& m) { return m.room == room && m.condition == c && m.metric == metric; });
-                    page << cell(it == a.objective.end() ? "&ndash;" : fixed(it->value, metric == "residual_median_cm" || metric == "inlier_rmse_cm" || metric == "psnr_db" ? 2 : 3), true);
+                    page << cell(it == a.objective.end() ? "&ndash;" : fixed(it->value, metric == "residual_median_cm" || metric == "inlier_rmse_cm" || metric == "psnr_db" || metric.rfind("aruco_", 0) == 0 ? 2 : 3), true);
                 }
                 page << "</tr>\n";
             }

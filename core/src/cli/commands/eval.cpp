@@ -1,9 +1,11 @@
 // mrcompare eval markers: the ArUco markers each image shows, for checking a setup.
+// mrcompare eval aruco: the registration error at the markers (their poses in images and renders).
 // mrcompare eval visual: the objective visual consistency of registered reconstructions with the
 // room as seen (docs/evaluation.md): PSNR, SSIM, MS-SSIM and FLIP of each reconstruction's renders
 // against the images of the same views, the paper's table, and optionally into a study's
 // objective measures for the report's subjective-objective comparison.
 #include "../command.h"
+#include "mrc/eval/marker_error.h"
 #include "mrc/eval/markers.h"
 #include "mrc/eval/visual_consistency.h"
 #include "mrc/study/database.h"
@@ -20,17 +22,24 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A measure of one reconstruction, for a study's objective measures.
+struct Measure {
+    std::string condition, metric;
+    double value = 0;
+    bool higher_is_better = false;
+};
+
 // The study's objective_measures note with this room's entries for these reconstructions and
-// metrics replaced by the new means.
-void recordInStudy(const std::string& file, const std::string& room, const eval::VisualReport& report,
+// metrics replaced by the new values; a value that is not finite is left out and said.
+void recordInStudy(const std::string& file, const std::string& room, const std::vector<Measure>& entries,
                    const std::string& source, std::ostream& err) {
     study::StudyDatabase db(file);
     if (!db.plan().room(room))
         throw ParameterError("--room " + room + ": the study " + file + " has no such room");
-    for (const auto& s : report.summary)
-        if (!db.plan().hasCondition(s.reconstruction))
-            throw ParameterError("--renders " + s.reconstruction + "=...: not a condition of the study " +
-                                 file + " (name the renders as its plan does)");
+    for (const auto& e : entries)
+        if (!db.plan().hasCondition(e.condition))
+            throw ParameterError(e.condition + ": not a condition of the study " + file +
+                                 " (name the reconstruction as its plan does)");
     nlohmann::json measures = nlohmann::json::array();
     if (const std::string text = db.note("objective_measures"); !text.empty()) {
         try {
@@ -41,26 +50,24 @@ void recordInStudy(const std::string& file, const std::string& room, const eval:
     }
     nlohmann::json kept = nlohmann::json::array();
     for (const auto& m : measures) {
-        const bool replaced =
-            std::any_of(report.summary.begin(), report.summary.end(), [&](const eval::MetricSummary& s) {
-                return m.value("room", "") == room && m.value("condition", "") == s.reconstruction &&
-                       m.value("metric", "") == s.metric;
-            });
+        const bool replaced = std::any_of(entries.begin(), entries.end(), [&](const Measure& e) {
+            return m.value("room", "") == room && m.value("condition", "") == e.condition &&
+                   m.value("metric", "") == e.metric;
+        });
         if (!replaced) kept.push_back(m);
     }
-    for (const auto& s : report.summary) {
-        if (s.metric.rfind("shifted_", 0) == 0) continue;  // the correction is reported, not compared
-        if (!std::isfinite(s.mean)) {
-            err << "mrcompare: note: " << s.reconstruction << "'s " << s.metric << " is "
-                << (s.mean > 0 ? "infinite (renders identical to the images)" : "not a number")
+    for (const auto& e : entries) {
+        if (!std::isfinite(e.value)) {
+            err << "mrcompare: note: " << e.condition << "'s " << e.metric << " is "
+                << (e.value > 0 ? "infinite (renders identical to the images)" : "not a number")
                 << "; not put into the study\n";
             continue;
         }
         kept.push_back({{"room", room},
-                        {"condition", s.reconstruction},
-                        {"metric", s.metric},
-                        {"value", s.mean},
-                        {"higher_is_better", s.higher_is_better},
+                        {"condition", e.condition},
+                        {"metric", e.metric},
+                        {"value", e.value},
+                        {"higher_is_better", e.higher_is_better},
                         {"source", source}});
     }
     db.setNote("objective_measures", kept.dump());
@@ -135,6 +142,94 @@ void addMarkers(CLI::App& parent, Context& context) {
     });
 }
 
+void addAruco(CLI::App& parent, Context& context) {
+    auto* command = parent.add_subcommand(
+        "aruco", "Registration error at ArUco markers: each marker's pose in the images against the renders");
+    struct Arguments {
+        std::string images, renders, camera, out, dictionary = eval::MarkerDetectionParams{}.dictionary,
+                                                  refine = "subpix", study, room, reconstruction;
+        double marker_size_m = eval::MarkerErrorParams{}.marker_size_m;
+        bool renders_distorted = false;
+    };
+    auto a = std::make_shared<Arguments>();
+    command
+        ->add_option("--images", a->images,
+                     "The room as seen (see-through screenshots or photos) with the markers")
+        ->required();
+    command
+        ->add_option("--renders", a->renders,
+                     "The registered reconstruction rendered from the same cameras, paired by file name")
+        ->required();
+    command
+        ->add_option(
+            "--camera", a->camera,
+            "The images' camera: an OpenCV FileStorage file (camera_matrix, distortion_coefficients)")
+        ->required();
+    command->add_option("--marker-size", a->marker_size_m, "The printed markers' side, metres")
+        ->capture_default_str();
+    command->add_option("--dictionary", a->dictionary, "A predefined dictionary or a dictionary file (.yml)")
+        ->capture_default_str();
+    command->add_option("--refine", a->refine, "Corner refinement: subpix (default), none, contour, apriltag")
+        ->capture_default_str();
+    command->add_flag("--renders-distorted", a->renders_distorted,
+                      "The renders carry the camera's distortion too (default: distortion-free)");
+    command->add_option("--out", a->out, "Folder for samples.csv, markers.csv, summary.md and summary.json");
+    command->add_option(
+        "--study", a->study,
+        "Put the room's mean error into this study's objective measures (with --room, --reconstruction)");
+    command->add_option("--room", a->room, "The study's room");
+    command->add_option("--reconstruction", a->reconstruction, "The study's condition these renders are of");
+    command->callback([&context, a] {
+        context.action = [&context, a] {
+            if (!a->study.empty() && (a->room.empty() || a->reconstruction.empty()))
+                throw ParameterError("--study needs --room and --reconstruction");
+            eval::MarkerErrorParams params;
+            params.detection.dictionary = a->dictionary;
+            params.detection.refinement = eval::cornerRefinementFromName(a->refine);
+            params.marker_size_m = a->marker_size_m;
+            params.renders_distorted = a->renders_distorted;
+            const eval::MarkerErrorReport report = eval::evaluateMarkerError(
+                a->images, a->renders, eval::readOpenCvCamera(a->camera), a->out, params);
+            for (const auto& p : report.problems) context.err << "mrcompare: warning: " << p << "\n";
+            if (!a->study.empty())
+                recordInStudy(
+                    a->study, a->room,
+                    {{a->reconstruction, "aruco_translation_cm", report.room.translation_mean_cm, false},
+                     {a->reconstruction, "aruco_rotation_deg", report.room.rotation_mean_deg, false}},
+                    "eval aruco " + a->images, context.err);
+            if (context.json) {
+                nlohmann::json doc = {{"samples", report.room.samples},
+                                      {"translation_mean_cm", report.room.translation_mean_cm},
+                                      {"rotation_mean_deg", report.room.rotation_mean_deg},
+                                      {"problems", report.problems}};
+                for (const auto& m : report.markers)
+                    doc["markers"].push_back({{"marker", m.marker},
+                                              {"samples", m.samples},
+                                              {"translation_mean_cm", m.translation_mean_cm},
+                                              {"rotation_mean_deg", m.rotation_mean_deg}});
+                context.out << doc.dump(2) << "\n";
+                return 0;
+            }
+            char line[160];
+            context.out << "marker  samples  |dp| cm (mean +- SD)  |dtheta| deg (mean +- SD)\n";
+            const auto print = [&](const eval::MarkerSummary& m, const std::string& name) {
+                std::snprintf(line, sizeof line, "%-7s %7d  %8.2f +- %-8.2f  %8.2f +- %-8.2f\n", name.c_str(),
+                              m.samples, m.translation_mean_cm,
+                              std::isfinite(m.translation_sd_cm) ? m.translation_sd_cm : 0.0,
+                              m.rotation_mean_deg,
+                              std::isfinite(m.rotation_sd_deg) ? m.rotation_sd_deg : 0.0);
+                context.out << line;
+            };
+            for (const auto& m : report.markers) print(m, std::to_string(m.marker));
+            print(report.room, "all");
+            if (!report.problems.empty())
+                context.out << report.problems.size()
+                            << (report.problems.size() == 1 ? " problem" : " problems") << " (on stderr)\n";
+            return 0;
+        };
+    });
+}
+
 }  // namespace
 
 void addEvalCommand(CLI::App& app, Context& context) {
@@ -142,6 +237,7 @@ void addEvalCommand(CLI::App& app, Context& context) {
         "eval", "Objective evaluation of registered reconstructions against the room as seen");
     eval_command->require_subcommand(1);
     addMarkers(*eval_command, context);
+    addAruco(*eval_command, context);
     auto* command = eval_command->add_subcommand(
         "visual", "PSNR, SSIM, MS-SSIM and FLIP of renders against the images of the same views");
     struct Arguments {
@@ -202,8 +298,13 @@ void addEvalCommand(CLI::App& app, Context& context) {
             const eval::VisualReport report =
                 eval::evaluateVisualConsistency(renders, a->images, a->masks, a->out, params);
             for (const auto& p : report.problems) context.err << "mrcompare: warning: " << p << "\n";
-            if (!a->study.empty())
-                recordInStudy(a->study, a->room, report, "eval visual " + a->out, context.err);
+            if (!a->study.empty()) {
+                std::vector<Measure> entries;  // the shift correction is reported, not compared
+                for (const auto& m : report.summary)
+                    if (m.metric.rfind("shifted_", 0) != 0)
+                        entries.push_back({m.reconstruction, m.metric, m.mean, m.higher_is_better});
+                recordInStudy(a->study, a->room, entries, "eval visual " + a->out, context.err);
+            }
             if (context.json) {
                 context.out << readTextFile((fs::path(a->out) / "summary.json").string()) << "\n";
                 return 0;
