@@ -110,7 +110,8 @@ add_library(mrc_render SHARED
   src/render/gl_geometry.cpp
   src/render/gl_target.cpp
   src/render/mask_layer.cpp
-  src/render/renderer.cpp)
+  src/render/renderer.cpp
+  src/eval/viewpoints.cpp)  # viewpoints become the renderer's views
 target_include_directories(mrc_render PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(mrc_render
   PUBLIC mrc_core
@@ -178,8 +179,10 @@ add_library(mrc_cli STATIC
   src/cli/commands/study_report.cpp
   src/cli/print_pdf.cpp
   src/cli/commands/export.cpp
-  src/cli/commands/eval.cpp)
-target_link_libraries(mrc_cli PUBLIC mrc_core mrc_render mrc_report mrc_study PRIVATE mrc_project_options CLI11::CLI11)
+  src/cli/commands/eval.cpp
+  src/cli/commands/eval_render.cpp)
+target_link_libraries(mrc_cli PUBLIC mrc_core mrc_render mrc_report mrc_study PRIVATE mrc_project_options CLI11::CLI11 opencv_imgcodecs opencv_core)
+target_include_directories(mrc_cli PRIVATE ${OpenCV_INCLUDE_DIRS})
 
 add_executable(mrcompare src/cli/main.cpp)
 target_link_libraries(mrcompare PRIVATE mrc_cli mrc_project_options)

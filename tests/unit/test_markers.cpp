@@ -144,7 +144,8 @@ cv::Mat drawView(const std::vector<PlacedMarker>& markers, double s, const Eigen
         cv::aruco::drawMarker(dictionary, m.id, side, marker, 1);
         marker.copyTo(canvas(cv::Rect(margin, margin, side, side)));
         cv::cvtColor(canvas, canvas, cv::COLOR_GRAY2BGR);
-        // Canvas pixel (u, v) to the marker's plane: X = ((u - margin) / side - 0.5) s, Y = (0.5 - (v - margin) / side) s.
+        // Canvas pixel (u, v) to the marker's plane: X = ((u - margin) / side - 0.5) s, Y = (0.5 - (v -
+        // margin) / side) s.
         Eigen::Matrix3d A;
         A << s / side, 0, -s / 2 - margin * s / side, 0, -s / side, s / 2 + margin * s / side, 0, 0, 1;
         // OpenCV's camera looks along +z with y down; the marker's frame has y up and z towards the camera.
@@ -156,8 +157,10 @@ cv::Mat drawView(const std::vector<PlacedMarker>& markers, double s, const Eigen
         const Eigen::Matrix3d H = K * Rt * A;
         cv::Mat h, warped, mask;
         cv::eigen2cv(H, h);
-        cv::warpPerspective(canvas, warped, h, view.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0, 0, 0));
-        cv::warpPerspective(cv::Mat(canvas.size(), CV_8UC1, cv::Scalar(255)), mask, h, view.size(), cv::INTER_NEAREST);
+        cv::warpPerspective(canvas, warped, h, view.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+                            cv::Scalar(0, 0, 0));
+        cv::warpPerspective(cv::Mat(canvas.size(), CV_8UC1, cv::Scalar(255)), mask, h, view.size(),
+                            cv::INTER_NEAREST);
         warped.copyTo(view, mask);
     }
     return view;
@@ -166,7 +169,8 @@ cv::Mat drawView(const std::vector<PlacedMarker>& markers, double s, const Eigen
 // A marker facing the camera (its z towards it: the camera frame's −z), turned a little.
 Eigen::Isometry3d facing(const Eigen::Vector3d& at, double yaw_deg, double pitch_deg) {
     Eigen::Isometry3d p = Eigen::Isometry3d::Identity();
-    p.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix() *  // y up, z to the camera in OpenCV's frame
+    p.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX())
+                     .toRotationMatrix() *  // y up, z to the camera in OpenCV's frame
                  Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix() *
                  Eigen::AngleAxisd(pitch_deg * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
     p.translation() = at;
@@ -182,7 +186,8 @@ TEST(MarkerError, RecoversAKnownRegistrationErrorAtEachMarker) {
     const double s = 0.2;
     // The reconstruction's error: 2 cm and 1° about a tilted axis, in the camera's frame.
     Eigen::Isometry3d error = Eigen::Isometry3d::Identity();
-    error.linear() = Eigen::AngleAxisd(1.0 * M_PI / 180, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix();
+    error.linear() =
+        Eigen::AngleAxisd(1.0 * M_PI / 180, Eigen::Vector3d(0.3, 1, 0.2).normalized()).toRotationMatrix();
     error.translation() = Eigen::Vector3d(0.016, -0.008, 0.009);  // 1.99 cm
     std::map<int, double> expected_cm;
     for (int view = 0; view < 3; ++view) {
@@ -191,7 +196,9 @@ TEST(MarkerError, RecoversAKnownRegistrationErrorAtEachMarker) {
                                           {11, facing({0.4, -0.05, 1.1}, -20, 0)}};
         std::vector<PlacedMarker> moved = room;
         for (auto& m : moved) m.pose = error * m.pose;
-        for (const auto& m : room) expected_cm[m.id * 10 + view] = ((error * m.pose).translation() - m.pose.translation()).norm() * 100;
+        for (const auto& m : room)
+            expected_cm[m.id * 10 + view] =
+                ((error * m.pose).translation() - m.pose.translation()).norm() * 100;
         const std::string name = "view" + std::to_string(view) + ".png";
         cv::imwrite(dir + "/images/" + name, drawView(room, s, K));
         cv::imwrite(dir + "/renders/" + name, drawView(moved, s, K));
@@ -200,12 +207,14 @@ TEST(MarkerError, RecoversAKnownRegistrationErrorAtEachMarker) {
     camera.matrix = K;
     MarkerErrorParams params;
     params.marker_size_m = s;
-    const MarkerErrorReport report = evaluateMarkerError(dir + "/images", dir + "/renders", camera, dir + "/out", params);
+    const MarkerErrorReport report =
+        evaluateMarkerError(dir + "/images", dir + "/renders", camera, dir + "/out", params);
     EXPECT_TRUE(report.problems.empty()) << report.problems.front();
     ASSERT_EQ(report.samples.size(), 9u);
     for (const MarkerSample& sample : report.samples) {
         const int view = sample.view.back() - '0';
-        EXPECT_NEAR(sample.translation_cm, expected_cm.at(sample.marker * 10 + view), 0.3) << sample.view << " marker " << sample.marker;
+        EXPECT_NEAR(sample.translation_cm, expected_cm.at(sample.marker * 10 + view), 0.3)
+            << sample.view << " marker " << sample.marker;
         // One marker's orientation from its four corners is the least certain part: a tenth of a
         // pixel at a corner turns a 20 cm marker at 1 m by some tenths of a degree (IPPE on a
         // nearly frontal square); the room's mean is what the table reports.
@@ -215,15 +224,18 @@ TEST(MarkerError, RecoversAKnownRegistrationErrorAtEachMarker) {
     EXPECT_EQ(report.markers[0].marker, 3);
     EXPECT_EQ(report.markers[0].samples, 3);
     EXPECT_NEAR(report.room.rotation_mean_deg, 1.0, 0.2);
-    std::printf("room: |dp| %.3f +- %.3f cm, |dtheta| %.3f +- %.3f deg over %d samples\n", report.room.translation_mean_cm, report.room.translation_sd_cm,
-                report.room.rotation_mean_deg, report.room.rotation_sd_deg, report.room.samples);
-    for (const char* f : {"samples.csv", "markers.csv", "summary.md", "summary.json"}) EXPECT_TRUE(std::filesystem::exists(dir + "/out/" + f)) << f;
+    std::printf("room: |dp| %.3f +- %.3f cm, |dtheta| %.3f +- %.3f deg over %d samples\n",
+                report.room.translation_mean_cm, report.room.translation_sd_cm, report.room.rotation_mean_deg,
+                report.room.rotation_sd_deg, report.room.samples);
+    for (const char* f : {"samples.csv", "markers.csv", "summary.md", "summary.json"})
+        EXPECT_TRUE(std::filesystem::exists(dir + "/out/" + f)) << f;
 
     // A marker missing from one render is listed, not dropped silently; a render without its image too.
     std::vector<PlacedMarker> partial = {{3, facing({-0.35, -0.1, 1.0}, 15, -5)}};
     cv::imwrite(dir + "/renders/view0.png", drawView(partial, s, K));
     cv::imwrite(dir + "/renders/extra.png", drawView(partial, s, K));
-    const MarkerErrorReport again = evaluateMarkerError(dir + "/images", dir + "/renders", camera, "", params);
+    const MarkerErrorReport again =
+        evaluateMarkerError(dir + "/images", dir + "/renders", camera, "", params);
     std::string all;
     for (const auto& p : again.problems) all += p + "\n";
     EXPECT_NE(all.find("view view0: marker 7 is in the image, not in the render"), std::string::npos) << all;
@@ -233,7 +245,8 @@ TEST(MarkerError, RecoversAKnownRegistrationErrorAtEachMarker) {
 
 TEST(MarkerError, ReadsOpenCvsCameraFilesAndNamesBadOnes) {
     MRC_REQUIRE_SHARED_DATA("images/aruco/tutorial_camera_params.yml");
-    const CameraIntrinsics camera = readOpenCvCamera(test::sharedData("images/aruco/tutorial_camera_params.yml"));
+    const CameraIntrinsics camera =
+        readOpenCvCamera(test::sharedData("images/aruco/tutorial_camera_params.yml"));
     EXPECT_DOUBLE_EQ(camera.matrix(0, 0), 628.158);
     EXPECT_DOUBLE_EQ(camera.matrix(1, 2), 260.908);
     ASSERT_EQ(camera.distortion.size(), 5u);
@@ -244,9 +257,108 @@ TEST(MarkerError, ReadsOpenCvsCameraFilesAndNamesBadOnes) {
         readOpenCvCamera(dir + "/bad.yml");
         ADD_FAILURE() << "a file without a camera matrix was read";
     } catch (const FileError& e) {
-        EXPECT_NE(std::string(e.what()).find("camera_matrix: expected a 3x3 matrix"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("camera_matrix: expected a 3x3 matrix"), std::string::npos)
+            << e.what();
     }
     EXPECT_THROW(readOpenCvCamera(dir + "/none.yml"), FileError);
+}
+
+}  // namespace
+}  // namespace mrc::eval
+
+// eval render: a textured quad with an ArUco marker in the room, seen from two COLMAP viewpoints;
+// the marker found in each render sits where the pinhole model puts its corners (0.5 px), so the
+// renders share the images' pixel grid, and eval aruco against the same renders reads 0 error.
+#include "mrc/eval/viewpoints.h"
+#include "mrc/render/gl_context.h"
+
+namespace mrc::eval {
+namespace {
+
+TEST(EvalRender, RendersLandOnThePinholeModelsPixels) {
+    try {
+        render::HeadlessGlContext probe;
+    } catch (const Error& e) {
+        GTEST_SKIP() << "no headless OpenGL here: " << e.what();
+    }
+    const std::string dir = test::tempDir("eval_render");
+    // The marker's texture: the black square in [60, 300) of a 360-pixel white canvas.
+    cv::Mat marker, canvas(360, 360, CV_8UC1, cv::Scalar(255));
+    cv::aruco::drawMarker(cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50), 5, 240, marker, 1);
+    marker.copyTo(canvas(cv::Rect(60, 60, 240, 240)));
+    cv::imwrite(dir + "/marker.png", canvas);
+    // A 0.3 m quad 1.5 m in front of the origin, facing +z, +y up: the marker's square spans ±0.1 m.
+    test::writeText(dir + "/quad.mtl", "newmtl m\nKd 1 1 1\nmap_Kd marker.png\n");
+    test::writeText(
+        dir + "/quad.obj",
+        "mtllib quad.mtl\nv -0.15 -0.15 -1.5\nv 0.15 -0.15 -1.5\nv 0.15 0.15 -1.5\nv -0.15 0.15 -1.5\n"
+        "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl m\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n");
+    test::writeText(dir + "/cameras.txt",
+                    "# CAMERA_ID MODEL WIDTH HEIGHT PARAMS\n1 PINHOLE 640 480 600 610 322.5 236.25\n");
+    // View a: at the origin looking along −z (OpenCV's camera turned 180° about x); view b: moved
+    // and turned 12° about the vertical.
+    Eigen::Isometry3d a = Eigen::Isometry3d::Identity(), b = Eigen::Isometry3d::Identity();
+    a.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    b.linear() = Eigen::AngleAxisd(12 * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix() * a.linear();
+    b.translation() = Eigen::Vector3d(0.05, -0.03, 0.1);
+    std::ostringstream images;
+    int k = 1;
+    for (const auto* pose : {&a, &b}) {
+        const Eigen::Quaterniond q(pose->linear());
+        images << k << " " << q.w() << " " << q.x() << " " << q.y() << " " << q.z() << " "
+               << pose->translation().x() << " " << pose->translation().y() << " " << pose->translation().z()
+               << " 1 " << (k == 1 ? "a.jpg" : "b.jpg") << "\n\n";
+        ++k;
+    }
+    test::writeText(dir + "/images.txt", images.str());
+    std::ostringstream out, err;
+    const std::string obj = dir + "/quad.obj", cameras = dir + "/cameras.txt", poses = dir + "/images.txt",
+                      renders = dir + "/renders";
+    const char* argv[] = {"mrcompare",     "eval",          "render",   "--reconstruction", obj.c_str(),
+                          "--cameras",     cameras.c_str(), "--images", poses.c_str(),      "--out",
+                          renders.c_str(), "--read-option", "units=m",  "--read-option",    "up=+y"};
+    ASSERT_EQ(cli::run(15, argv, out, err), 0) << err.str();
+    EXPECT_NE(out.str().find("2 views rendered"), std::string::npos) << out.str();
+    const Eigen::Vector3d corners_world[4] = {
+        {-0.1, 0.1, -1.5}, {0.1, 0.1, -1.5}, {0.1, -0.1, -1.5}, {-0.1, -0.1, -1.5}};
+    MarkerDetectionParams params;
+    for (const auto& [name, pose] : {std::pair<const char*, const Eigen::Isometry3d*>{"a", &a}, {"b", &b}}) {
+        const MarkerDetections found = detectMarkers(renders + "/" + name + ".png", params);
+        ASSERT_EQ(found.markers.size(), 1u) << name;
+        EXPECT_EQ(found.markers[0].id, 5);
+        double worst = 0;
+        for (int c = 0; c < 4; ++c) {
+            const Eigen::Vector3d p = *pose * corners_world[c];
+            const Eigen::Vector2d uv(600 * p.x() / p.z() + 322.5, 610 * p.y() / p.z() + 236.25);
+            worst = std::max(worst, (found.markers[0].corners[static_cast<std::size_t>(c)] - uv).norm());
+        }
+        EXPECT_LT(worst, 0.5) << name;
+        std::printf("view %s: the rendered marker's corners within %.3f px of the pinhole model\n", name,
+                    worst);
+        // Outside the quad nothing is drawn: alpha 0 there.
+        const cv::Mat rgba = cv::imread(renders + "/" + name + ".png", cv::IMREAD_UNCHANGED);
+        ASSERT_EQ(rgba.channels(), 4);
+        EXPECT_EQ(rgba.at<cv::Vec4b>(5, 5)[3], 0);
+        const Eigen::Vector3d centre = *pose * Eigen::Vector3d(0, 0, -1.5);  // the quad's middle
+        EXPECT_EQ(rgba.at<cv::Vec4b>(static_cast<int>(610 * centre.y() / centre.z() + 236.25),
+                                     static_cast<int>(600 * centre.x() / centre.z() + 322.5))[3],
+                  255);
+    }
+    // The renders against themselves as images: no error at the marker.
+    CameraIntrinsics camera;
+    camera.matrix << 600, 0, 322.5, 0, 610, 236.25, 0, 0, 1;
+    MarkerErrorParams marker_params;
+    const MarkerErrorReport same = evaluateMarkerError(renders, renders, camera, "", marker_params);
+    EXPECT_EQ(same.room.samples, 2);
+    EXPECT_LT(same.room.translation_mean_cm, 1e-6);
+    // A viewpoint file that names a camera it lacks, one clear line.
+    test::writeText(dir + "/bad_images.txt", "1 1 0 0 0 0 0 0 7 x.jpg\n\n");
+    try {
+        readColmapViewpoints(cameras, dir + "/bad_images.txt");
+        ADD_FAILURE() << "a missing camera was accepted";
+    } catch (const FileError& e) {
+        EXPECT_NE(std::string(e.what()).find("image x.jpg names camera 7"), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

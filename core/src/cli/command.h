@@ -36,7 +36,8 @@ void addStudyCommand(CLI::App& app, Context& context);
 void addStudyFitCommand(CLI::App& study, Context& context);  // study_fit.cpp
 void addStudyReportCommands(CLI::App& study, Context& context);  // study_report.cpp: simulate, analyse, report
 void addExportCommand(CLI::App& app, Context& context);
-void addEvalCommand(CLI::App& app, Context& context);  // eval.cpp: eval visual
+void addEvalCommand(CLI::App& app, Context& context);        // eval.cpp: eval markers, aruco, visual
+void addEvalRenderCommand(CLI::App& eval, Context& context);  // eval_render.cpp
 
 // The whole of a small text file given on the command line (a transform, a camera, a run's JSON);
 // throws FileError when it cannot be opened.

@@ -238,6 +238,7 @@ void addEvalCommand(CLI::App& app, Context& context) {
     eval_command->require_subcommand(1);
     addMarkers(*eval_command, context);
     addAruco(*eval_command, context);
+    addEvalRenderCommand(*eval_command, context);
     auto* command = eval_command->add_subcommand(
         "visual", "PSNR, SSIM, MS-SSIM and FLIP of renders against the images of the same views");
     struct Arguments {

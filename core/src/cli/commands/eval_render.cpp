@@ -1,0 +1,108 @@
+// mrcompare eval render: the registered reconstruction rendered from each evaluation viewpoint (a
+// COLMAP text model in the room's world frame), at each image's size with its distortion-free
+// pinhole intrinsics, as RGBA PNGs whose alpha is the reconstruction's opacity (0: not covered); what
+// eval visual and eval aruco compare with the real images (docs/evaluation.md).
+#include "../command.h"
+#include "mrc/eval/viewpoints.h"
+#include "mrc/io/world_import.h"
+#include "mrc/render/gl_context.h"
+#include "mrc/render/renderer.h"
+#include "mrc/util/error.h"
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+namespace mrc::cli {
+
+void addEvalRenderCommand(CLI::App& eval, Context& context) {
+    auto* command = eval.add_subcommand(
+        "render", "The registered reconstruction from each evaluation viewpoint (RGBA: alpha = coverage)");
+    struct Arguments {
+        std::string reconstruction, transform, cameras, images, out;
+        std::vector<std::string> read_options;
+        std::vector<float> background{0, 0, 0};
+    };
+    auto a = std::make_shared<Arguments>();
+    command
+        ->add_option("--reconstruction", a->reconstruction, "The reconstruction (3DGS, mesh or point cloud)")
+        ->required();
+    command->add_option("--transform", a->transform,
+                        "Its registration to the room (a result document or transform); none: as read");
+    command->add_option("--cameras", a->cameras, "COLMAP cameras.txt of the evaluation viewpoints")
+        ->required();
+    command
+        ->add_option("--images", a->images, "COLMAP images.txt (poses, world to camera, in the room's frame)")
+        ->required();
+    command->add_option("--out", a->out, "Folder for one PNG per viewpoint, named as its image")->required();
+    command->add_option("--read-option", a->read_options,
+                        "Importer option name=value, e.g. up=+z (repeatable)");
+    command
+        ->add_option("--background", a->background,
+                     "Colour where nothing is drawn, r,g,b in 0..1 (its alpha is 0)")
+        ->delimiter(',')
+        ->expected(3);
+    command->callback([&context, a] {
+        context.action = [&context, a] {
+            const auto viewpoints = eval::readColmapViewpoints(a->cameras, a->images);
+            io::LoadResult loaded = io::loadIntoWorld(
+                a->reconstruction, io::loadOptionsFromText(a->reconstruction, a->read_options));
+            for (const auto& w : loaded.report.warnings) context.err << "mrcompare: warning: " << w << "\n";
+            const Transform placement = a->transform.empty() ? Transform{} : readTransformFile(a->transform);
+            std::error_code error;
+            std::filesystem::create_directories(a->out, error);
+            if (!std::filesystem::is_directory(a->out))
+                throw FileError(a->out, "cannot make the output folder");
+            render::HeadlessGlContext gl;  // throws saying what is missing
+            render::Renderer renderer;
+            render::ObjectId id = 0;
+            if (auto* cloud = std::get_if<GaussianCloud>(&loaded.data))
+                id = renderer.upload(std::make_shared<const GaussianCloud>(std::move(*cloud)));
+            else if (const auto* mesh = std::get_if<TriangleMesh>(&loaded.data))
+                id = renderer.upload(*mesh);
+            else
+                id = renderer.upload(std::get<PointCloud>(loaded.data));
+            renderer.setModelTransform(id, placement.matrix());
+            const Eigen::Vector3f background(a->background[0], a->background[1], a->background[2]);
+            int distorted = 0;
+            nlohmann::json written = nlohmann::json::array();
+            for (const auto& v : viewpoints) {
+                const render::RenderImage image = renderer.renderToImage(eval::viewOf(v), background);
+                cv::Mat bgra(image.height, image.width, CV_8UC4);
+                std::size_t covered = 0;
+                for (int y = 0; y < image.height; ++y)
+                    for (int x = 0; x < image.width; ++x) {
+                        // The alpha is the reconstruction's accumulated opacity: 0 where nothing was drawn.
+                        const std::uint8_t* p = image.pixel(x, y);
+                        covered += p[3] > 0 ? 1 : 0;
+                        bgra.at<cv::Vec4b>(y, x) = cv::Vec4b(p[2], p[1], p[0], p[3]);
+                    }
+                const std::string path = (std::filesystem::path(a->out) / (v.name + ".png")).string();
+                if (!cv::imwrite(path, bgra)) throw FileError(path, "cannot write the render");
+                distorted += v.had_distortion ? 1 : 0;
+                written.push_back({{"view", v.name},
+                                   {"path", path},
+                                   {"width", v.width},
+                                   {"height", v.height},
+                                   {"coverage", static_cast<double>(covered) /
+                                                    (static_cast<double>(image.width) * image.height)}});
+            }
+            if (distorted)
+                context.err << "mrcompare: note: " << distorted << " viewpoint"
+                            << (distorted == 1 ? " has" : "s have")
+                            << " lens distortion; the renders are distortion-free: compare them with "
+                               "undistorted images\n";
+            if (context.json)
+                context.out << nlohmann::json({{"renders", written}, {"device", gl.renderer()}}).dump(2)
+                            << "\n";
+            else
+                context.out << viewpoints.size() << (viewpoints.size() == 1 ? " view" : " views")
+                            << " rendered on " << gl.renderer() << " into " << a->out << "\n";
+            return 0;
+        };
+    });
+}
+
+}  // namespace mrc::cli
