@@ -344,6 +344,51 @@ TEST(EvalRender, RendersLandOnThePinholeModelsPixels) {
                                      static_cast<int>(600 * centre.x() / centre.z() + 322.5))[3],
                   255);
     }
+    // The same viewpoints as a TUM trajectory (camera to world) with the intrinsics: the same renders.
+    {
+        std::ostringstream tum;
+        tum.precision(17);
+        int stamp = 1;
+        for (const auto* pose : {&a, &b}) {
+            const Eigen::Isometry3d camera_to_world = pose->inverse();
+            const Eigen::Quaterniond q(camera_to_world.linear());
+            tum << stamp++ << " " << camera_to_world.translation().x() << " "
+                << camera_to_world.translation().y() << " " << camera_to_world.translation().z() << " "
+                << q.x() << " " << q.y() << " " << q.z() << " " << q.w() << "\n";
+        }
+        test::writeText(dir + "/poses.tum", tum.str());
+        const std::string trajectory = dir + "/poses.tum", tum_renders = dir + "/tum_renders";
+        const char* tum_argv[] = {"mrcompare",
+                                  "eval",
+                                  "render",
+                                  "--reconstruction",
+                                  obj.c_str(),
+                                  "--trajectory",
+                                  trajectory.c_str(),
+                                  "--intrinsics",
+                                  "600,610,322.5,236.25",
+                                  "--size",
+                                  "640x480",
+                                  "--out",
+                                  tum_renders.c_str(),
+                                  "--read-option",
+                                  "units=m",
+                                  "--read-option",
+                                  "up=+y"};
+        std::ostringstream tum_out, tum_err;
+        ASSERT_EQ(cli::run(17, tum_argv, tum_out, tum_err), 0) << tum_err.str();
+        for (const auto& [colmap, tum_name] :
+             {std::pair<const char*, const char*>{"a", "1.000000"}, {"b", "2.000000"}}) {
+            const cv::Mat x = cv::imread(renders + "/" + colmap + ".png", cv::IMREAD_UNCHANGED),
+                          y = cv::imread(tum_renders + "/" + tum_name + ".png", cv::IMREAD_UNCHANGED);
+            ASSERT_FALSE(y.empty()) << tum_name;
+            cv::Mat difference;
+            cv::absdiff(x, y, difference);
+            double largest = 0;
+            cv::minMaxLoc(difference.reshape(1), nullptr, &largest);
+            EXPECT_LE(largest, 1.0) << colmap << " against " << tum_name;
+        }
+    }
     // The renders against themselves as images: no error at the marker.
     CameraIntrinsics camera;
     camera.matrix << 600, 0, 322.5, 0, 610, 236.25, 0, 0, 1;

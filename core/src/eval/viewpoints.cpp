@@ -1,9 +1,11 @@
 #include "mrc/eval/viewpoints.h"
 
+#include "mrc/eval/trajectory.h"
 #include "mrc/util/error.h"
 #include "mrc/util/text_file.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <sstream>
@@ -119,6 +121,29 @@ std::vector<Viewpoint> readColmapViewpoints(const std::string& cameras_txt, cons
     }
     if (views.empty())
         throw FileError(images_txt, "no images (IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME)");
+    return views;
+}
+
+std::vector<Viewpoint> readTumViewpoints(const std::string& trajectory, int width, int height, double fx,
+                                         double fy, double cx, double cy) {
+    if (width <= 0 || height <= 0 || !(fx > 0) || !(fy > 0))
+        throw ParameterError("the intrinsics need a positive size and focal lengths");
+    std::vector<Viewpoint> views;
+    for (const StampedPose& pose : readTumTrajectory(trajectory)) {
+        Viewpoint v;
+        char name[48];
+        std::snprintf(name, sizeof name, "%.6f", pose.time_s);
+        v.name = name;
+        v.width = width;
+        v.height = height;
+        v.fx = fx;
+        v.fy = fy;
+        v.cx = cx;
+        v.cy = cy;
+        v.world_to_camera = Eigen::Isometry3d(pose.pose.inverse().matrix());
+        views.push_back(v);
+    }
+    if (views.empty()) throw FileError(trajectory, "no poses (timestamp tx ty tz qx qy qz qw)");
     return views;
 }
 

@@ -1,7 +1,7 @@
 // mrcompare eval render: the registered reconstruction rendered from each evaluation viewpoint (a
-// COLMAP text model in the room's world frame), at each image's size with its distortion-free
-// pinhole intrinsics, as RGBA PNGs whose alpha is the reconstruction's opacity (0: not covered); what
-// eval visual and eval aruco compare with the real images (docs/evaluation.md).
+// COLMAP text model or a TUM trajectory, in the room's world frame), at each image's size with its
+// distortion-free pinhole intrinsics, as RGBA PNGs whose alpha is the reconstruction's opacity (0: not
+// covered); what eval visual and eval aruco compare with the real images (docs/evaluation.md).
 #include "../command.h"
 #include "mrc/eval/viewpoints.h"
 #include "mrc/io/world_import.h"
@@ -13,6 +13,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 namespace mrc::cli {
@@ -21,7 +22,8 @@ void addEvalRenderCommand(CLI::App& eval, Context& context) {
     auto* command = eval.add_subcommand(
         "render", "The registered reconstruction from each evaluation viewpoint (RGBA: alpha = coverage)");
     struct Arguments {
-        std::string reconstruction, transform, cameras, images, out;
+        std::string reconstruction, transform, cameras, images, out, trajectory, size;
+        std::vector<double> intrinsics;
         std::vector<std::string> read_options;
         std::vector<float> background{0, 0, 0};
     };
@@ -31,11 +33,16 @@ void addEvalRenderCommand(CLI::App& eval, Context& context) {
         ->required();
     command->add_option("--transform", a->transform,
                         "Its registration to the room (a result document or transform); none: as read");
-    command->add_option("--cameras", a->cameras, "COLMAP cameras.txt of the evaluation viewpoints")
-        ->required();
-    command
-        ->add_option("--images", a->images, "COLMAP images.txt (poses, world to camera, in the room's frame)")
-        ->required();
+    command->add_option("--cameras", a->cameras,
+                        "COLMAP cameras.txt of the evaluation viewpoints (with --images)");
+    command->add_option("--images", a->images,
+                        "COLMAP images.txt (poses, world to camera, in the room's frame)");
+    command->add_option("--trajectory", a->trajectory,
+                        "Or a TUM trajectory (camera to world) with --intrinsics and --size");
+    command->add_option("--intrinsics", a->intrinsics, "The trajectory's camera: fx,fy,cx,cy in pixels")
+        ->delimiter(',')
+        ->expected(4);
+    command->add_option("--size", a->size, "The trajectory's images: WIDTHxHEIGHT");
     command->add_option("--out", a->out, "Folder for one PNG per viewpoint, named as its image")->required();
     command->add_option("--read-option", a->read_options,
                         "Importer option name=value, e.g. up=+z (repeatable)");
@@ -46,7 +53,24 @@ void addEvalRenderCommand(CLI::App& eval, Context& context) {
         ->expected(3);
     command->callback([&context, a] {
         context.action = [&context, a] {
-            const auto viewpoints = eval::readColmapViewpoints(a->cameras, a->images);
+            std::vector<eval::Viewpoint> viewpoints;
+            if (!a->trajectory.empty()) {
+                if (!a->cameras.empty() || !a->images.empty())
+                    throw ParameterError(
+                        "--trajectory replaces --cameras and --images: give one or the other");
+                if (a->intrinsics.size() != 4 || a->size.empty())
+                    throw ParameterError(
+                        "--trajectory needs --intrinsics fx,fy,cx,cy and --size WIDTHxHEIGHT");
+                int width = 0, height = 0;
+                if (std::sscanf(a->size.c_str(), "%dx%d", &width, &height) != 2 || width <= 0 || height <= 0)
+                    throw ParameterError("--size must be WIDTHxHEIGHT (got '" + a->size + "')");
+                viewpoints = eval::readTumViewpoints(a->trajectory, width, height, a->intrinsics[0],
+                                                     a->intrinsics[1], a->intrinsics[2], a->intrinsics[3]);
+            } else {
+                if (a->cameras.empty() || a->images.empty())
+                    throw ParameterError("the viewpoints: --cameras and --images (COLMAP), or --trajectory");
+                viewpoints = eval::readColmapViewpoints(a->cameras, a->images);
+            }
             io::LoadResult loaded = io::loadIntoWorld(
                 a->reconstruction, io::loadOptionsFromText(a->reconstruction, a->read_options));
             for (const auto& w : loaded.report.warnings) context.err << "mrcompare: warning: " << w << "\n";
