@@ -41,7 +41,8 @@ add_library(mrc_studio_app STATIC
   study/answer_grid.cpp study/answer_grid.h
   study/experimenter_console.cpp study/experimenter_console.h
   study/plan_editor.cpp study/plan_editor.h
-  study/study_window.cpp study/study_window.h)
+  study/study_window.cpp study/study_window.h
+  evaluation/evaluation_dialog.cpp evaluation/evaluation_dialog.h)
 target_include_directories(mrc_studio_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(mrc_studio_app PRIVATE MRC_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
 target_link_libraries(mrc_studio_app

@@ -224,6 +224,121 @@ Format: %2
     </message>
 </context>
 <context>
+    <name>mrc::studio::EvaluationDialog</name>
+    <message>
+        <source>Browse...</source>
+        <translation>Durchsuchen...</translation>
+    </message>
+    <message>
+        <source>exit status %1</source>
+        <translation>Exit-Status %1</translation>
+    </message>
+    <message>
+        <source>%1 failed: %2</source>
+        <translation>%1 fehlgeschlagen: %2</translation>
+    </message>
+    <message>
+        <source>mrcompare did not start (%1); it belongs in the studio's folder</source>
+        <translation>mrcompare ist nicht gestartet (%1); es gehört in den Ordner des Studios</translation>
+    </message>
+    <message>
+        <source>a reconstruction (open one in the studio)</source>
+        <translation>eine Rekonstruktion (im Studio öffnen)</translation>
+    </message>
+    <message>
+        <source>the viewpoints (COLMAP cameras.txt and images.txt)</source>
+        <translation>die Blickpunkte (COLMAP cameras.txt und images.txt)</translation>
+    </message>
+    <message>
+        <source>the folder of images of the same views</source>
+        <translation>den Ordner mit Bildern derselben Ansichten</translation>
+    </message>
+    <message>
+        <source>an output folder</source>
+        <translation>einen Ausgabeordner</translation>
+    </message>
+    <message>
+        <source>Nothing was evaluated: give %1</source>
+        <translation>Nichts wurde ausgewertet: %1 angeben</translation>
+    </message>
+    <message>
+        <source>Nothing was evaluated: %1 cannot be written</source>
+        <translation>Nichts wurde ausgewertet: %1 kann nicht geschrieben werden</translation>
+    </message>
+    <message>
+        <source>Rendering the viewpoints</source>
+        <translation>Blickpunkte werden gerendert</translation>
+    </message>
+    <message>
+        <source>Comparing with the images</source>
+        <translation>Vergleich mit den Bildern</translation>
+    </message>
+    <message>
+        <source>Measuring at the markers</source>
+        <translation>Messung an den Markern</translation>
+    </message>
+    <message>
+        <source>Visual consistency</source>
+        <translation>Visuelle Übereinstimmung</translation>
+    </message>
+    <message>
+        <source>Registration error at the markers</source>
+        <translation>Registrierungsfehler an den Markern</translation>
+    </message>
+    <message>
+        <source>Left out</source>
+        <translation>Ausgelassen</translation>
+    </message>
+    <message>
+        <source>Evaluated: the tables and pictures are in %1</source>
+        <translation>Ausgewertet: die Tabellen und Bilder liegen in %1</translation>
+    </message>
+    <message>
+        <source>Evaluate - MR-Compare Studio</source>
+        <translation>Auswerten - MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>Reconstruction</source>
+        <translation>Rekonstruktion</translation>
+    </message>
+    <message>
+        <source>Viewpoints: cameras.txt</source>
+        <translation>Blickpunkte: cameras.txt</translation>
+    </message>
+    <message>
+        <source>Viewpoints: images.txt</source>
+        <translation>Blickpunkte: images.txt</translation>
+    </message>
+    <message>
+        <source>Images of the views</source>
+        <translation>Bilder der Ansichten</translation>
+    </message>
+    <message>
+        <source>Output folder</source>
+        <translation>Ausgabeordner</translation>
+    </message>
+    <message>
+        <source>Marker camera (optional)</source>
+        <translation>Markerkamera (optional)</translation>
+    </message>
+    <message>
+        <source>Marker size</source>
+        <translation>Markergröße</translation>
+    </message>
+    <message>
+        <source>Marker dictionary</source>
+        <translation>Markerwörterbuch</translation>
+    </message>
+    <message>
+        <source>Evaluate</source>
+        <translation>Auswerten</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::ExperimenterConsole</name>
     <message>
         <source>Everything in this room is answered</source>
@@ -905,6 +1020,10 @@ Die Sitzung stattdessen im Headset-Simulator von MR-Compare öffnen?</translatio
     <message>
         <source>Study and &amp;experimenter console...</source>
         <translation>Studie und &amp;Versuchsleiterkonsole...</translation>
+    </message>
+    <message>
+        <source>&amp;Evaluate against images of the room...</source>
+        <translation>Mit Bildern des Raums &amp;auswerten...</translation>
     </message>
 </context>
 <context>

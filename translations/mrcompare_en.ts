@@ -224,6 +224,121 @@ Format: %2
     </message>
 </context>
 <context>
+    <name>mrc::studio::EvaluationDialog</name>
+    <message>
+        <source>Browse...</source>
+        <translation>Browse...</translation>
+    </message>
+    <message>
+        <source>exit status %1</source>
+        <translation>exit status %1</translation>
+    </message>
+    <message>
+        <source>%1 failed: %2</source>
+        <translation>%1 failed: %2</translation>
+    </message>
+    <message>
+        <source>mrcompare did not start (%1); it belongs in the studio's folder</source>
+        <translation>mrcompare did not start (%1); it belongs in the studio's folder</translation>
+    </message>
+    <message>
+        <source>a reconstruction (open one in the studio)</source>
+        <translation>a reconstruction (open one in the studio)</translation>
+    </message>
+    <message>
+        <source>the viewpoints (COLMAP cameras.txt and images.txt)</source>
+        <translation>the viewpoints (COLMAP cameras.txt and images.txt)</translation>
+    </message>
+    <message>
+        <source>the folder of images of the same views</source>
+        <translation>the folder of images of the same views</translation>
+    </message>
+    <message>
+        <source>an output folder</source>
+        <translation>an output folder</translation>
+    </message>
+    <message>
+        <source>Nothing was evaluated: give %1</source>
+        <translation>Nothing was evaluated: give %1</translation>
+    </message>
+    <message>
+        <source>Nothing was evaluated: %1 cannot be written</source>
+        <translation>Nothing was evaluated: %1 cannot be written</translation>
+    </message>
+    <message>
+        <source>Rendering the viewpoints</source>
+        <translation>Rendering the viewpoints</translation>
+    </message>
+    <message>
+        <source>Comparing with the images</source>
+        <translation>Comparing with the images</translation>
+    </message>
+    <message>
+        <source>Measuring at the markers</source>
+        <translation>Measuring at the markers</translation>
+    </message>
+    <message>
+        <source>Visual consistency</source>
+        <translation>Visual consistency</translation>
+    </message>
+    <message>
+        <source>Registration error at the markers</source>
+        <translation>Registration error at the markers</translation>
+    </message>
+    <message>
+        <source>Left out</source>
+        <translation>Left out</translation>
+    </message>
+    <message>
+        <source>Evaluated: the tables and pictures are in %1</source>
+        <translation>Evaluated: the tables and pictures are in %1</translation>
+    </message>
+    <message>
+        <source>Evaluate - MR-Compare Studio</source>
+        <translation>Evaluate - MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>Reconstruction</source>
+        <translation>Reconstruction</translation>
+    </message>
+    <message>
+        <source>Viewpoints: cameras.txt</source>
+        <translation>Viewpoints: cameras.txt</translation>
+    </message>
+    <message>
+        <source>Viewpoints: images.txt</source>
+        <translation>Viewpoints: images.txt</translation>
+    </message>
+    <message>
+        <source>Images of the views</source>
+        <translation>Images of the views</translation>
+    </message>
+    <message>
+        <source>Output folder</source>
+        <translation>Output folder</translation>
+    </message>
+    <message>
+        <source>Marker camera (optional)</source>
+        <translation>Marker camera (optional)</translation>
+    </message>
+    <message>
+        <source>Marker size</source>
+        <translation>Marker size</translation>
+    </message>
+    <message>
+        <source>Marker dictionary</source>
+        <translation>Marker dictionary</translation>
+    </message>
+    <message>
+        <source>Evaluate</source>
+        <translation>Evaluate</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Close</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::ExperimenterConsole</name>
     <message>
         <source>Everything in this room is answered</source>
@@ -905,6 +1020,10 @@ Open the session in MR-Compare's headset simulator instead?</translation>
     <message>
         <source>Study and &amp;experimenter console...</source>
         <translation>Study and &amp;experimenter console...</translation>
+    </message>
+    <message>
+        <source>&amp;Evaluate against images of the room...</source>
+        <translation>&amp;Evaluate against images of the room...</translation>
     </message>
 </context>
 <context>

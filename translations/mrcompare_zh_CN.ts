@@ -224,6 +224,121 @@ Format: %2
     </message>
 </context>
 <context>
+    <name>mrc::studio::EvaluationDialog</name>
+    <message>
+        <source>Browse...</source>
+        <translation>浏览...</translation>
+    </message>
+    <message>
+        <source>exit status %1</source>
+        <translation>退出状态 %1</translation>
+    </message>
+    <message>
+        <source>%1 failed: %2</source>
+        <translation>%1 失败：%2</translation>
+    </message>
+    <message>
+        <source>mrcompare did not start (%1); it belongs in the studio's folder</source>
+        <translation>mrcompare 未启动（%1）；它应位于工作室程序所在的文件夹</translation>
+    </message>
+    <message>
+        <source>a reconstruction (open one in the studio)</source>
+        <translation>一个重建（在工作室中打开）</translation>
+    </message>
+    <message>
+        <source>the viewpoints (COLMAP cameras.txt and images.txt)</source>
+        <translation>视点（COLMAP cameras.txt 和 images.txt）</translation>
+    </message>
+    <message>
+        <source>the folder of images of the same views</source>
+        <translation>相同视图的图像文件夹</translation>
+    </message>
+    <message>
+        <source>an output folder</source>
+        <translation>一个输出文件夹</translation>
+    </message>
+    <message>
+        <source>Nothing was evaluated: give %1</source>
+        <translation>未进行评估：请提供%1</translation>
+    </message>
+    <message>
+        <source>Nothing was evaluated: %1 cannot be written</source>
+        <translation>未进行评估：无法写入 %1</translation>
+    </message>
+    <message>
+        <source>Rendering the viewpoints</source>
+        <translation>正在渲染视点</translation>
+    </message>
+    <message>
+        <source>Comparing with the images</source>
+        <translation>正在与图像比较</translation>
+    </message>
+    <message>
+        <source>Measuring at the markers</source>
+        <translation>正在标记处测量</translation>
+    </message>
+    <message>
+        <source>Visual consistency</source>
+        <translation>视觉一致性</translation>
+    </message>
+    <message>
+        <source>Registration error at the markers</source>
+        <translation>标记处的配准误差</translation>
+    </message>
+    <message>
+        <source>Left out</source>
+        <translation>已略去</translation>
+    </message>
+    <message>
+        <source>Evaluated: the tables and pictures are in %1</source>
+        <translation>已评估：表格和图片位于 %1</translation>
+    </message>
+    <message>
+        <source>Evaluate - MR-Compare Studio</source>
+        <translation>评估 - MR-Compare Studio</translation>
+    </message>
+    <message>
+        <source>Reconstruction</source>
+        <translation>重建</translation>
+    </message>
+    <message>
+        <source>Viewpoints: cameras.txt</source>
+        <translation>视点：cameras.txt</translation>
+    </message>
+    <message>
+        <source>Viewpoints: images.txt</source>
+        <translation>视点：images.txt</translation>
+    </message>
+    <message>
+        <source>Images of the views</source>
+        <translation>视图的图像</translation>
+    </message>
+    <message>
+        <source>Output folder</source>
+        <translation>输出文件夹</translation>
+    </message>
+    <message>
+        <source>Marker camera (optional)</source>
+        <translation>标记相机（可选）</translation>
+    </message>
+    <message>
+        <source>Marker size</source>
+        <translation>标记尺寸</translation>
+    </message>
+    <message>
+        <source>Marker dictionary</source>
+        <translation>标记字典</translation>
+    </message>
+    <message>
+        <source>Evaluate</source>
+        <translation>评估</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>关闭</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::ExperimenterConsole</name>
     <message>
         <source>Everything in this room is answered</source>
@@ -905,6 +1020,10 @@ Open the session in MR-Compare's headset simulator instead?</source>
     <message>
         <source>Study and &amp;experimenter console...</source>
         <translation>研究与实验员控制台(&amp;E)...</translation>
+    </message>
+    <message>
+        <source>&amp;Evaluate against images of the room...</source>
+        <translation>与房间图像对比评估(&amp;E)...</translation>
     </message>
 </context>
 <context>

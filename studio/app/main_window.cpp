@@ -371,6 +371,7 @@ void MainWindow::createMenus() {
     }
     study_menu_ = menuBar()->addMenu(QString());
     study_action_ = study_menu_->addAction(QString(), this, [this] { showStudyWindow(); });
+    evaluate_action_ = study_menu_->addAction(QString(), this, [this] { showEvaluationDialog(); });
     help_menu_ = menuBar()->addMenu(QString());
     documentation_action_ = help_menu_->addAction(QString(), this, [this] {
         const QString docs = documentationFolder();
@@ -395,6 +396,7 @@ void MainWindow::retranslate() {
     quit_action_->setText(tr("&Quit"));
     study_menu_->setTitle(tr("S&tudy"));
     study_action_->setText(tr("Study and &experimenter console..."));
+    evaluate_action_->setText(tr("&Evaluate against images of the room..."));
     help_menu_->setTitle(tr("&Help"));
     about_action_->setText(tr("&About MR-Compare Studio"));
     documentation_action_->setText(tr("&Documentation"));

@@ -116,6 +116,8 @@ public:
     void openInHeadset();
     // Study > Study and experimenter console; with a file, that study open in it.
     class StudyWindow* showStudyWindow(const QString& study_path = {});
+    // Study > Evaluate...: the objective evaluation of the project's reconstructions (EvaluationDialog).
+    class EvaluationDialog* showEvaluationDialog();
     HeadsetLauncher* headsetLauncher() const { return headset_launcher_; }
     QAction* headsetAction() const { return headset_action_; }
     void setHeadsetSimulatorAnswer(std::optional<bool> answer) { headset_simulator_answer_ = answer; }
@@ -234,6 +236,8 @@ private:
     class StudyWindow* study_window_ = nullptr;
     QMenu* study_menu_ = nullptr;
     QAction* study_action_ = nullptr;
+    QAction* evaluate_action_ = nullptr;
+    class EvaluationDialog* evaluation_dialog_ = nullptr;
     QString headset_temp_project_;  // the temporary project a session runs on; removed when it ends
     void mirrorHeadset(const QJsonObject& event);
     int headsetScanAsset() const;  // index into assets_ of the session's scan, -1 when there is none

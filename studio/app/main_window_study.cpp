@@ -1,8 +1,13 @@
 // MainWindow's Study menu: the study window, told which project is open (its reconstructions are
-// a study's conditions, the project one of its rooms).
+// a study's conditions, the project one of its rooms), and the objective evaluation.
 #include "app/main_window.h"
 
+#include "evaluation/evaluation_dialog.h"
 #include "study/study_window.h"
+
+#include <QFileInfo>
+
+#include <nlohmann/json.hpp>
 
 namespace mrc::studio {
 
@@ -18,6 +23,37 @@ StudyWindow* MainWindow::showStudyWindow(const QString& study_path) {
     study_window_->raise();
     study_window_->activateWindow();
     return study_window_;
+}
+
+EvaluationDialog* MainWindow::showEvaluationDialog() {
+    if (!evaluation_dialog_) evaluation_dialog_ = new EvaluationDialog(this);
+    // The reconstructions where they are placed now (a registration moved them), read as the studio read them.
+    std::vector<EvaluationDialog::Reconstruction> reconstructions;
+    for (const StudioAsset& asset : assets_) {
+        if (!asset.isReconstruction()) continue;
+        const Eigen::Matrix4d m = asset.placement.matrix();
+        nlohmann::json rows = nlohmann::json::array();
+        for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+        QStringList options;
+        for (const auto& [name, value] : asset.import_options.all()) {
+            const std::string text = std::visit(
+                [](const auto& v) -> std::string {
+                    using V = std::decay_t<decltype(v)>;
+                    if constexpr (std::is_same_v<V, std::string>) return v;
+                    else if constexpr (std::is_same_v<V, bool>) return v ? "true" : "false";
+                    else return nlohmann::json(v).dump();
+                },
+                value);
+            options << QString::fromStdString(name + "=" + text);
+        }
+        reconstructions.push_back({QFileInfo(asset.path).completeBaseName(), asset.path,
+                                   QString::fromStdString(nlohmann::json({{"matrix_row_major", rows}}).dump()), options});
+    }
+    evaluation_dialog_->setReconstructions(reconstructions, 0);
+    evaluation_dialog_->show();
+    evaluation_dialog_->raise();
+    evaluation_dialog_->activateWindow();
+    return evaluation_dialog_;
 }
 
 }  // namespace mrc::studio

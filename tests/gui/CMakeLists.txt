@@ -48,7 +48,9 @@ endif()
 
 # The study window: plan editor, experimenter console, and (with the headset) a session it runs.
 add_executable(mrc_gui_study_tests test_study_console.cpp)
-target_link_libraries(mrc_gui_study_tests PRIVATE mrc_studio_app Qt6::Test mrc_project_options)
+target_link_libraries(mrc_gui_study_tests PRIVATE mrc_studio_app Qt6::Test mrc_project_options opencv_imgcodecs opencv_imgproc opencv_core)
+target_include_directories(mrc_gui_study_tests PRIVATE ${OpenCV_INCLUDE_DIRS})
+add_dependencies(mrc_gui_study_tests mrcompare)  # Evaluate... runs it
 target_compile_definitions(mrc_gui_study_tests PRIVATE MRC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 if(MRC_BUILD_XR)
   add_dependencies(mrc_gui_study_tests mrcompare-xr mrcompare_openxr_simulator)

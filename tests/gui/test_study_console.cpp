@@ -5,6 +5,7 @@
 // reconstruction the headset shows and shows another from the console. Screenshots of both tabs.
 #include "app/headset_launcher.h"
 #include "app/main_window.h"
+#include "evaluation/evaluation_dialog.h"
 #include "study/answer_grid.h"
 #include "study/experimenter_console.h"
 #include "study/plan_editor.h"
@@ -28,6 +29,8 @@
 #include <QtTest>
 
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <fstream>
 
@@ -207,6 +210,61 @@ private slots:
         const QByteArray text = log.readAll();
         QVERIFY2(text.contains("\"kind\":\"panel\""), "the console opened the panel");
         qunsetenv("MRC_XR_SIM_SCRIPT");
+    }
+
+    // Study > Evaluate...: the open reconstruction rendered from a COLMAP viewpoint and compared
+    // with an image of that view, through mrcompare beside the studio; the table and the views shown.
+    void theEvaluateDialogRunsTheObjectiveEvaluation() {
+        const QString room = dir_ + "/evaluate";
+        QDir(room).removeRecursively();
+        QDir().mkpath(room + "/images");
+        // A quad with a marker-like pattern 1.5 m ahead, one camera looking at it.
+        cv::Mat texture(256, 256, CV_8UC3, cv::Scalar(255, 255, 255));
+        cv::rectangle(texture, cv::Rect(40, 40, 176, 176), cv::Scalar(0, 0, 0), cv::FILLED);
+        cv::rectangle(texture, cv::Rect(90, 70, 60, 100), cv::Scalar(255, 255, 255), cv::FILLED);
+        cv::imwrite((room + "/pattern.png").toStdString(), texture);
+        std::ofstream((room + "/quad.mtl").toStdString()) << "newmtl m\nKd 1 1 1\nmap_Kd pattern.png\n";
+        std::ofstream((room + "/quad.obj").toStdString()) << "mtllib quad.mtl\nv -0.3 -0.3 -1.5\nv 0.3 -0.3 -1.5\nv 0.3 0.3 -1.5\nv -0.3 0.3 -1.5\n"
+                                                             "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl m\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n";
+        std::ofstream((room + "/cameras.txt").toStdString()) << "1 PINHOLE 320 240 260 260 159.5 119.5\n";
+        std::ofstream((room + "/images.txt").toStdString()) << "1 0 1 0 0 0 0 0 1 view1.jpg\n\n";
+        // The image of the view: the same quad rendered, a little darker (a real camera never matches exactly).
+        QProcess render;
+        render.start(QCoreApplication::applicationDirPath() + "/mrcompare", {"eval", "render", "--reconstruction", room + "/quad.obj", "--cameras",
+                                                                             room + "/cameras.txt", "--images", room + "/images.txt", "--out", room + "/seen"});
+        QVERIFY(render.waitForFinished(60000));
+        QVERIFY2(render.exitCode() == 0, render.readAllStandardError().constData());
+        cv::Mat seen = cv::imread((room + "/seen/view1.png").toStdString(), cv::IMREAD_COLOR);
+        QVERIFY(!seen.empty());
+        seen.convertTo(seen, -1, 0.9, 0);
+        cv::imwrite((room + "/images/view1.png").toStdString(), seen);
+
+        MainWindow window;
+        window.show();
+        QCOMPARE(window.openFiles({room + "/quad.obj"}), 1);
+        EvaluationDialog* dialog = window.showEvaluationDialog();
+        QVERIFY(dialog);
+        QVERIFY(!dialog->start());  // nothing given yet: says what is missing
+        QVERIFY2(dialog->lastMessage().contains("viewpoints"), qPrintable(dialog->lastMessage()));
+        dialog->camerasEdit()->setText(room + "/cameras.txt");
+        dialog->viewpointsEdit()->setText(room + "/images.txt");
+        dialog->imagesEdit()->setText(room + "/images");
+        dialog->outputEdit()->setText(room + "/out");
+        QSignalSpy finished(dialog, &EvaluationDialog::finished);
+        QVERIFY(dialog->start());
+        QVERIFY(finished.wait(120000));
+        QVERIFY2(finished.takeFirst().at(0).toBool(), qPrintable(dialog->lastMessage()));
+        QVERIFY2(dialog->tables().contains("quad"), qPrintable(dialog->tables()));
+        QVERIFY(QFile::exists(room + "/out/visual/summary.json"));
+        QVERIFY(!dialog->findChild<QLabel*>("evaluation_views")->pixmap().isNull());
+        dialog->grab().save(dir_ + "/evaluate-dialog.png");
+        // A viewpoint file that names a camera it lacks: the step's own error line is shown.
+        std::ofstream((room + "/bad.txt").toStdString()) << "1 0 1 0 0 0 0 0 9 view1.jpg\n\n";
+        dialog->viewpointsEdit()->setText(room + "/bad.txt");
+        QVERIFY(dialog->start());
+        QVERIFY(finished.wait(60000));
+        QCOMPARE(finished.takeFirst().at(0).toBool(), false);
+        QVERIFY2(dialog->lastMessage().contains("names camera 9"), qPrintable(dialog->lastMessage()));
     }
 
     // Report... on a simulated study: the analysis runs off the window's thread (the window stays
