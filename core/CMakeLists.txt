@@ -43,6 +43,7 @@ add_library(mrc_core SHARED
   src/metrics/image_planes.cpp
   src/metrics/ssim.cpp
   src/metrics/flip.cpp
+  src/metrics/learned.cpp
   src/ann/kdtree.cpp
   src/ann/radius_grid.cpp
   src/filters/filters.cpp
@@ -83,7 +84,7 @@ target_include_directories(mrc_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_link_libraries(mrc_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE mrc_project_options TBB::tbb MRC::PCL PkgConfig::XXHASH PkgConfig::ZSTD ZLIB::ZLIB ${MRC_LZF_LIBRARY} assimp::assimp PkgConfig::WEBP PkgConfig::LIBZIP embree opencv_aruco opencv_calib3d opencv_imgcodecs opencv_imgproc opencv_core Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE mrc_project_options TBB::tbb MRC::PCL PkgConfig::XXHASH PkgConfig::ZSTD ZLIB::ZLIB ${MRC_LZF_LIBRARY} assimp::assimp PkgConfig::WEBP PkgConfig::LIBZIP embree opencv_dnn opencv_aruco opencv_calib3d opencv_imgcodecs opencv_imgproc opencv_core Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(mrc_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # The renderer, a library of its own (OpenGL 4.5 through libepoxy, headless contexts through EGL;

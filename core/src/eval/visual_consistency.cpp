@@ -198,6 +198,8 @@ VisualReport evaluateVisualConsistency(const std::vector<ReconstructionRenders>&
     fs::create_directories(out_folder, error);
     if (!fs::is_directory(out_folder)) throw FileError(out_folder, "cannot make the output folder");
 
+    std::vector<metrics::LearnedMetric> learned;  // loaded once; each runs one comparison at a time
+    for (const auto& model : params.learned) learned.emplace_back(model);
     std::vector<ViewScores> scores(jobs.size());
     std::vector<std::string> job_problems(jobs.size());
     std::vector<bool> done(jobs.size(), false);
@@ -273,6 +275,8 @@ VisualReport evaluateVisualConsistency(const std::vector<ReconstructionRenders>&
                                       cv::IMWRITE_PNG_STRATEGY_RLE}))
                         throw FileError(s.flip_map, "cannot write the FLIP map");
                 }
+                for (const auto& metric : learned)
+                    s.learned[metric.model().name] = metric.compare(image, render);
                 if (params.shift_px > 0) {
                     const auto [dx, dy] = bestShift(render, image, mask, params.shift_px);
                     const int x0 = std::max(0, -dx), y0 = std::max(0, -dy), w = render.width - std::abs(dx),
@@ -337,6 +341,23 @@ VisualReport evaluateVisualConsistency(const std::vector<ReconstructionRenders>&
             report.summary.push_back(s);
         }
 
+    for (const ReconstructionRenders& r : reconstructions)
+        for (const auto& model : params.learned) {
+            std::vector<double> values;
+            for (const ViewScores& v : report.views)
+                if (v.reconstruction == r.name && v.learned.count(model.name))
+                    values.push_back(v.learned.at(model.name));
+            if (values.empty()) continue;
+            MetricSummary s{r.name, model.name, static_cast<int>(values.size()), 0, std::nan(""), false};
+            s.mean = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
+            if (values.size() > 1) {
+                double ss = 0;
+                for (double v : values) ss += (v - s.mean) * (v - s.mean);
+                s.sd = std::sqrt(ss / static_cast<double>(values.size() - 1));
+            }
+            report.summary.push_back(s);
+        }
+
     // The tables.
     const fs::path out(out_folder);
     const auto write = [&](const std::string& name, const std::string& text) {
@@ -345,12 +366,15 @@ VisualReport evaluateVisualConsistency(const std::vector<ReconstructionRenders>&
         report.written.push_back(path);
     };
     std::ostringstream csv;
-    csv << "reconstruction,view,pixels,psnr_db,ssim,ms_ssim,flip"
-        << (params.shift_px ? ",shift_x_px,shift_y_px,shifted_psnr_db,shifted_ssim,shifted_flip" : "")
+    csv << "reconstruction,view,pixels,psnr_db,ssim,ms_ssim,flip";
+    for (const auto& model : params.learned) csv << "," << model.name;
+    csv << (params.shift_px ? ",shift_x_px,shift_y_px,shifted_psnr_db,shifted_ssim,shifted_flip" : "")
         << ",render,image\n";
     for (const ViewScores& v : report.views) {
         csv << v.reconstruction << "," << v.view << "," << v.pixels << "," << number(v.psnr_db) << ","
             << number(v.ssim) << "," << number(v.ms_ssim) << "," << number(v.flip);
+        for (const auto& model : params.learned)
+            csv << "," << number(v.learned.count(model.name) ? v.learned.at(model.name) : std::nan(""));
         if (params.shift_px)
             csv << "," << v.shift_x_px << "," << v.shift_y_px << "," << number(v.shifted_psnr_db) << ","
                 << number(v.shifted_ssim) << "," << number(v.shifted_flip);
@@ -398,11 +422,16 @@ VisualReport evaluateVisualConsistency(const std::vector<ReconstructionRenders>&
         md << "| " << r.name << " | " << views << " |" << cells.str() << "\n";
     }
     write("summary.md", md.str());
-    nlohmann::json doc = {{"schema", "mrcompare.visual-consistency/1"},
-                          {"images", images_folder},
-                          {"problems", report.problems},
-                          {"pixels_per_degree", params.flip.pixels_per_degree},
-                          {"shift_px", params.shift_px}};
+    nlohmann::json doc = {
+        {"schema", "mrcompare.visual-consistency/1"},
+        {"images", images_folder},
+        {"problems", report.problems},
+        {"pixels_per_degree", params.flip.pixels_per_degree},
+        {"shift_px", params.shift_px},
+        {"learned_metrics",
+         params.learned.empty()
+             ? nlohmann::json("none configured (LPIPS, DISTS: --lpips / --dists MODEL.onnx)")
+             : nlohmann::json(nullptr)}};
     for (const MetricSummary& s : report.summary)
         doc["summary"].push_back(
             {{"reconstruction", s.reconstruction},
@@ -422,7 +451,8 @@ VisualReport evaluateVisualConsistency(const std::vector<ReconstructionRenders>&
             {"flip", v.flip},
             {"render", v.render},
             {"image", v.image},
-            {"flip_map", v.flip_map}};
+            {"flip_map", v.flip_map},
+            {"learned", v.learned}};
         if (params.shift_px)
             j["shifted"] = {{"dx_px", v.shift_x_px},
                             {"dy_px", v.shift_y_px},

@@ -11,6 +11,9 @@
 #pragma once
 
 #include "mrc/metrics/flip.h"
+#include "mrc/metrics/learned.h"
+
+#include <map>
 
 #include <string>
 #include <vector>
@@ -25,6 +28,9 @@ struct VisualParams {
     // misalignment.
     int shift_px = 0;
     bool write_maps = true;  // FLIP error maps as PNG into OUT/flip/<reconstruction>/
+    // LPIPS, DISTS, ...: ONNX models the user supplies (none ships); over the whole image (a learned
+    // metric has no masked form). Empty: none, and the tables say so.
+    std::vector<metrics::LearnedMetricModel> learned;
 };
 
 struct ReconstructionRenders {
@@ -38,7 +44,8 @@ struct ViewScores {
     double psnr_db = 0, ssim = 0, ms_ssim = 0, flip = 0;  // ms_ssim NaN where the view is too small or masked
     int shift_x_px = 0, shift_y_px = 0;                   // with VisualParams::shift_px
     double shifted_psnr_db = 0, shifted_ssim = 0, shifted_flip = 0;
-    std::string flip_map;  // the PNG written, if any
+    std::string flip_map;                   // the PNG written, if any
+    std::map<std::string, double> learned;  // per learned metric's name
 };
 
 struct MetricSummary {

@@ -247,6 +247,8 @@ void addEvalCommand(CLI::App& app, Context& context) {
         double ppd = eval::VisualParams{}.flip.pixels_per_degree;
         int shift_px = 0;
         bool no_maps = false;
+        std::string lpips, dists;
+        std::vector<std::string> learned_inputs;
     };
     auto a = std::make_shared<Arguments>();
     command
@@ -272,6 +274,15 @@ void addEvalCommand(CLI::App& app, Context& context) {
                      "Also the metrics after the best image shift within this many pixels (0: none)")
         ->capture_default_str();
     command->add_flag("--no-maps", a->no_maps, "Do not write the FLIP error maps");
+    command->add_option("--lpips", a->lpips,
+                        "LPIPS: an ONNX export of the network (inputs in0, in1: RGB in [-1, 1]); none ships");
+    command->add_option("--dists", a->dists,
+                        "DISTS: an ONNX export of the network (inputs in0, in1: RGB in [0, 1]); none ships");
+    command
+        ->add_option("--learned-inputs", a->learned_inputs,
+                     "The learned models' input names, reference first (default in0,in1)")
+        ->delimiter(',')
+        ->expected(2);
     command->add_option("--study", a->study,
                         "Put the means into this study's objective measures (with --room)");
     command->add_option("--room", a->room, "The study's room these views are of");
@@ -296,6 +307,17 @@ void addEvalCommand(CLI::App& app, Context& context) {
             params.flip.pixels_per_degree = a->ppd;
             params.shift_px = a->shift_px;
             params.write_maps = !a->no_maps;
+            for (const auto& [path, model] : {std::pair<std::string, metrics::LearnedMetricModel>{
+                                                  a->lpips, metrics::lpipsModel(a->lpips)},
+                                              {a->dists, metrics::distsModel(a->dists)}}) {
+                if (path.empty()) continue;
+                metrics::LearnedMetricModel m = model;
+                if (a->learned_inputs.size() == 2) {
+                    m.first_input = a->learned_inputs[0];
+                    m.second_input = a->learned_inputs[1];
+                }
+                params.learned.push_back(m);
+            }
             const eval::VisualReport report =
                 eval::evaluateVisualConsistency(renders, a->images, a->masks, a->out, params);
             for (const auto& p : report.problems) context.err << "mrcompare: warning: " << p << "\n";
@@ -311,6 +333,9 @@ void addEvalCommand(CLI::App& app, Context& context) {
                 return 0;
             }
             context.out << readTextFile((fs::path(a->out) / "summary.md").string());
+            if (params.learned.empty())
+                context.out << "LPIPS, DISTS: no model configured (--lpips / --dists MODEL.onnx; the "
+                               "networks do not ship)\n";
             context.out << report.views.size() << (report.views.size() == 1 ? " view" : " views")
                         << " compared";
             if (!report.problems.empty())
