@@ -322,41 +322,37 @@ VisualReport evaluateVisualConsistency(const std::vector<ReconstructionRenders>&
                                                 {"shifted_psnr_db", true, true, &ViewScores::shifted_psnr_db},
                                                 {"shifted_ssim", true, true, &ViewScores::shifted_ssim},
                                                 {"shifted_flip", false, true, &ViewScores::shifted_flip}};
-    for (const ReconstructionRenders& r : reconstructions)
+    // Mean ± SD (n − 1) of one reconstruction's values of one metric, when it has any.
+    const auto summarise = [&](const std::string& reconstruction, const std::string& metric,
+                               bool higher_is_better, const std::vector<double>& values) {
+        if (values.empty()) return;
+        MetricSummary s{reconstruction, metric,          static_cast<int>(values.size()), 0,
+                        std::nan(""),   higher_is_better};
+        s.mean = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
+        if (values.size() > 1) {
+            double ss = 0;
+            for (double v : values) ss += (v - s.mean) * (v - s.mean);
+            s.sd = std::sqrt(ss / static_cast<double>(values.size() - 1));
+        }
+        report.summary.push_back(s);
+    };
+    for (const ReconstructionRenders& r : reconstructions) {
         for (const MetricOf& m : metrics_list) {
             if (m.shifted && params.shift_px == 0) continue;
             std::vector<double> values;
             for (const ViewScores& v : report.views)
                 if (v.reconstruction == r.name && !std::isnan(v.*(m.value)))
                     values.push_back(v.*(m.value));  // PSNR may be +inf: identical
-            if (values.empty()) continue;
-            MetricSummary s{r.name, m.name,       static_cast<int>(values.size()),
-                            0,      std::nan(""), m.higher_is_better};
-            s.mean = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
-            if (values.size() > 1) {
-                double ss = 0;
-                for (double v : values) ss += (v - s.mean) * (v - s.mean);
-                s.sd = std::sqrt(ss / static_cast<double>(values.size() - 1));
-            }
-            report.summary.push_back(s);
+            summarise(r.name, m.name, m.higher_is_better, values);
         }
-
-    for (const ReconstructionRenders& r : reconstructions)
         for (const auto& model : params.learned) {
             std::vector<double> values;
             for (const ViewScores& v : report.views)
                 if (v.reconstruction == r.name && v.learned.count(model.name))
                     values.push_back(v.learned.at(model.name));
-            if (values.empty()) continue;
-            MetricSummary s{r.name, model.name, static_cast<int>(values.size()), 0, std::nan(""), false};
-            s.mean = std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
-            if (values.size() > 1) {
-                double ss = 0;
-                for (double v : values) ss += (v - s.mean) * (v - s.mean);
-                s.sd = std::sqrt(ss / static_cast<double>(values.size() - 1));
-            }
-            report.summary.push_back(s);
+            summarise(r.name, model.name, false, values);
         }
+    }
 
     // The tables.
     const fs::path out(out_folder);
