@@ -455,6 +455,14 @@ PHRASES = {
     "Export CSV...": ("CSV exportieren...", "导出 CSV..."),
     "Report...": ("Bericht...", "报告..."),
     "exit status %1": ("Exit-Status %1", "退出状态 %1"),
+    "the viewpoints (COLMAP cameras.txt and images.txt, or a TUM trajectory)":
+        ("die Blickpunkte (COLMAP cameras.txt und images.txt, oder eine TUM-Trajektorie)", "视点（COLMAP cameras.txt 和 images.txt，或 TUM 轨迹）"),
+    "the trajectory's camera (fx,fy,cx,cy) and image size (WIDTHxHEIGHT)":
+        ("die Kamera der Trajektorie (fx,fy,cx,cy) und die Bildgröße (BREITExHÖHE)", "轨迹的相机（fx,fy,cx,cy）和图像尺寸（宽x高）"),
+    "Or a TUM trajectory": ("Oder eine TUM-Trajektorie", "或 TUM 轨迹"),
+    "Its camera: fx,fy,cx,cy": ("Ihre Kamera: fx,fy,cx,cy", "其相机：fx,fy,cx,cy"),
+    "Its image size": ("Ihre Bildgröße", "其图像尺寸"),
+    "LPIPS model, ONNX (optional)": ("LPIPS-Modell, ONNX (optional)", "LPIPS 模型，ONNX（可选）"),
     "%1 failed: %2": ("%1 fehlgeschlagen: %2", "%1 失败：%2"),
     "mrcompare did not start (%1); it belongs in the studio's folder":
         ("mrcompare ist nicht gestartet (%1); es gehört in den Ordner des Studios", "mrcompare 未启动（%1）；它应位于工作室程序所在的文件夹"),

@@ -246,10 +246,6 @@ Format: %2
         <translation>eine Rekonstruktion (im Studio öffnen)</translation>
     </message>
     <message>
-        <source>the viewpoints (COLMAP cameras.txt and images.txt)</source>
-        <translation>die Blickpunkte (COLMAP cameras.txt und images.txt)</translation>
-    </message>
-    <message>
         <source>the folder of images of the same views</source>
         <translation>den Ordner mit Bildern derselben Ansichten</translation>
     </message>
@@ -336,6 +332,30 @@ Format: %2
     <message>
         <source>Close</source>
         <translation>Schließen</translation>
+    </message>
+    <message>
+        <source>the viewpoints (COLMAP cameras.txt and images.txt, or a TUM trajectory)</source>
+        <translation>die Blickpunkte (COLMAP cameras.txt und images.txt, oder eine TUM-Trajektorie)</translation>
+    </message>
+    <message>
+        <source>the trajectory's camera (fx,fy,cx,cy) and image size (WIDTHxHEIGHT)</source>
+        <translation>die Kamera der Trajektorie (fx,fy,cx,cy) und die Bildgröße (BREITExHÖHE)</translation>
+    </message>
+    <message>
+        <source>Or a TUM trajectory</source>
+        <translation>Oder eine TUM-Trajektorie</translation>
+    </message>
+    <message>
+        <source>Its camera: fx,fy,cx,cy</source>
+        <translation>Ihre Kamera: fx,fy,cx,cy</translation>
+    </message>
+    <message>
+        <source>Its image size</source>
+        <translation>Ihre Bildgröße</translation>
+    </message>
+    <message>
+        <source>LPIPS model, ONNX (optional)</source>
+        <translation>LPIPS-Modell, ONNX (optional)</translation>
     </message>
 </context>
 <context>

@@ -246,10 +246,6 @@ Format: %2
         <translation>a reconstruction (open one in the studio)</translation>
     </message>
     <message>
-        <source>the viewpoints (COLMAP cameras.txt and images.txt)</source>
-        <translation>the viewpoints (COLMAP cameras.txt and images.txt)</translation>
-    </message>
-    <message>
         <source>the folder of images of the same views</source>
         <translation>the folder of images of the same views</translation>
     </message>
@@ -336,6 +332,30 @@ Format: %2
     <message>
         <source>Close</source>
         <translation>Close</translation>
+    </message>
+    <message>
+        <source>the viewpoints (COLMAP cameras.txt and images.txt, or a TUM trajectory)</source>
+        <translation>the viewpoints (COLMAP cameras.txt and images.txt, or a TUM trajectory)</translation>
+    </message>
+    <message>
+        <source>the trajectory's camera (fx,fy,cx,cy) and image size (WIDTHxHEIGHT)</source>
+        <translation>the trajectory's camera (fx,fy,cx,cy) and image size (WIDTHxHEIGHT)</translation>
+    </message>
+    <message>
+        <source>Or a TUM trajectory</source>
+        <translation>Or a TUM trajectory</translation>
+    </message>
+    <message>
+        <source>Its camera: fx,fy,cx,cy</source>
+        <translation>Its camera: fx,fy,cx,cy</translation>
+    </message>
+    <message>
+        <source>Its image size</source>
+        <translation>Its image size</translation>
+    </message>
+    <message>
+        <source>LPIPS model, ONNX (optional)</source>
+        <translation>LPIPS model, ONNX (optional)</translation>
     </message>
 </context>
 <context>

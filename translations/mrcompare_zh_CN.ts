@@ -246,10 +246,6 @@ Format: %2
         <translation>一个重建（在工作室中打开）</translation>
     </message>
     <message>
-        <source>the viewpoints (COLMAP cameras.txt and images.txt)</source>
-        <translation>视点（COLMAP cameras.txt 和 images.txt）</translation>
-    </message>
-    <message>
         <source>the folder of images of the same views</source>
         <translation>相同视图的图像文件夹</translation>
     </message>
@@ -336,6 +332,30 @@ Format: %2
     <message>
         <source>Close</source>
         <translation>关闭</translation>
+    </message>
+    <message>
+        <source>the viewpoints (COLMAP cameras.txt and images.txt, or a TUM trajectory)</source>
+        <translation>视点（COLMAP cameras.txt 和 images.txt，或 TUM 轨迹）</translation>
+    </message>
+    <message>
+        <source>the trajectory's camera (fx,fy,cx,cy) and image size (WIDTHxHEIGHT)</source>
+        <translation>轨迹的相机（fx,fy,cx,cy）和图像尺寸（宽x高）</translation>
+    </message>
+    <message>
+        <source>Or a TUM trajectory</source>
+        <translation>或 TUM 轨迹</translation>
+    </message>
+    <message>
+        <source>Its camera: fx,fy,cx,cy</source>
+        <translation>其相机：fx,fy,cx,cy</translation>
+    </message>
+    <message>
+        <source>Its image size</source>
+        <translation>其图像尺寸</translation>
+    </message>
+    <message>
+        <source>LPIPS model, ONNX (optional)</source>
+        <translation>LPIPS 模型，ONNX（可选）</translation>
     </message>
 </context>
 <context>

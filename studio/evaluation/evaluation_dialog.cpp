@@ -56,6 +56,12 @@ EvaluationDialog::EvaluationDialog(QWidget* parent) : QDialog(parent) {
     output_ = new QLineEdit;
     marker_camera_ = new QLineEdit;
     dictionary_ = new QLineEdit(QStringLiteral("DICT_4X4_50"));
+    trajectory_ = new QLineEdit;
+    intrinsics_ = new QLineEdit;
+    intrinsics_->setPlaceholderText(QStringLiteral("fx,fy,cx,cy"));
+    size_ = new QLineEdit;
+    size_->setPlaceholderText(QStringLiteral("1920x1080"));
+    lpips_ = new QLineEdit;
     marker_size_ = new QDoubleSpinBox;
     marker_size_->setRange(0.01, 2.0);
     marker_size_->setDecimals(3);
@@ -65,8 +71,12 @@ EvaluationDialog::EvaluationDialog(QWidget* parent) : QDialog(parent) {
     QWidget* fields[] = {reconstruction_,
                          withBrowse(cameras_, false, this),
                          withBrowse(viewpoints_, false, this),
+                         withBrowse(trajectory_, false, this),
+                         intrinsics_,
+                         size_,
                          withBrowse(images_, true, this),
                          withBrowse(output_, true, this),
+                         withBrowse(lpips_, false, this),
                          withBrowse(marker_camera_, false, this),
                          marker_size_,
                          dictionary_};
@@ -144,8 +154,11 @@ bool EvaluationDialog::start() {
     QString missing;
     if (r < 0)
         missing = tr("a reconstruction (open one in the studio)");
-    else if (cameras_->text().isEmpty() || viewpoints_->text().isEmpty())
-        missing = tr("the viewpoints (COLMAP cameras.txt and images.txt)");
+    else if (trajectory_->text().isEmpty() && (cameras_->text().isEmpty() || viewpoints_->text().isEmpty()))
+        missing = tr("the viewpoints (COLMAP cameras.txt and images.txt, or a TUM trajectory)");
+    else if (!trajectory_->text().isEmpty() &&
+             (intrinsics_->text().split(',').size() != 4 || !size_->text().contains('x')))
+        missing = tr("the trajectory's camera (fx,fy,cx,cy) and image size (WIDTHxHEIGHT)");
     else if (images_->text().isEmpty())
         missing = tr("the folder of images of the same views");
     else if (output_->text().isEmpty())
@@ -165,13 +178,18 @@ bool EvaluationDialog::start() {
         return false;
     }
     placement.close();
-    QStringList render = {"eval",    "render",    "--reconstruction", rec.path,   "--transform",
-                          transform, "--cameras", cameras_->text(),   "--images", viewpoints_->text(),
-                          "--out",   renders};
+    QStringList render = {"eval",  "render", "--reconstruction", rec.path, "--transform", transform,
+                          "--out", renders};
+    if (trajectory_->text().isEmpty())
+        render << "--cameras" << cameras_->text() << "--images" << viewpoints_->text();
+    else
+        render << "--trajectory" << trajectory_->text() << "--intrinsics" << intrinsics_->text().remove(' ')
+               << "--size" << size_->text().trimmed();
     for (const QString& option : rec.read_options) render << "--read-option" << option;
-    steps_ = {render,
-              {"eval", "visual", "--renders", rec.name + "=" + renders, "--images", images_->text(), "--out",
-               QDir(output_folder_).filePath("visual")}};
+    QStringList visual = {"eval",     "visual",        "--renders", rec.name + "=" + renders,
+                          "--images", images_->text(), "--out",     QDir(output_folder_).filePath("visual")};
+    if (!lpips_->text().isEmpty()) visual << "--lpips" << lpips_->text();
+    steps_ = {render, visual};
     step_names_ = {tr("Rendering the viewpoints"), tr("Comparing with the images")};
     if (!marker_camera_->text().isEmpty()) {
         steps_.push_back({"eval", "aruco", "--images", images_->text(), "--renders", renders, "--camera",
@@ -219,10 +237,18 @@ void EvaluationDialog::showResults() {
 
 void EvaluationDialog::retranslate() {
     setWindowTitle(tr("Evaluate - MR-Compare Studio"));
-    const QString labels[] = {
-        tr("Reconstruction"),      tr("Viewpoints: cameras.txt"), tr("Viewpoints: images.txt"),
-        tr("Images of the views"), tr("Output folder"),           tr("Marker camera (optional)"),
-        tr("Marker size"),         tr("Marker dictionary")};
+    const QString labels[] = {tr("Reconstruction"),
+                              tr("Viewpoints: cameras.txt"),
+                              tr("Viewpoints: images.txt"),
+                              tr("Or a TUM trajectory"),
+                              tr("Its camera: fx,fy,cx,cy"),
+                              tr("Its image size"),
+                              tr("Images of the views"),
+                              tr("Output folder"),
+                              tr("LPIPS model, ONNX (optional)"),
+                              tr("Marker camera (optional)"),
+                              tr("Marker size"),
+                              tr("Marker dictionary")};
     for (std::size_t row = 0; row < labels_.size(); ++row) labels_[row]->setText(labels[row]);
     run_->setText(tr("Evaluate"));
     close_->setText(tr("Close"));

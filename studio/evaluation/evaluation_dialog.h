@@ -1,9 +1,9 @@
 // Evaluate… (the objective evaluation from the studio, docs/evaluation.md): one reconstruction of
 // the project, placed where it is registered, rendered from the evaluation viewpoints (COLMAP
-// cameras.txt / images.txt) and compared with the images of the same views (eval visual); with a
-// camera file, also the registration error at ArUco markers (eval aruco). The steps run as
-// mrcompare child processes beside the studio, so the window stays responsive and the numbers are
-// the command line's; the tables and the worst and best views are shown when they end.
+// cameras.txt / images.txt, or a TUM trajectory with one pinhole camera) and compared with the images of the
+// same views (eval visual); with a camera file, also the registration error at ArUco markers (eval aruco).
+// The steps run as mrcompare child processes beside the studio, so the window stays responsive and the
+// numbers are the command line's; the tables and the worst and best views are shown when they end.
 #pragma once
 
 #include <QDialog>
@@ -40,6 +40,10 @@ class EvaluationDialog : public QDialog {
     QLineEdit* markerCameraEdit() const { return marker_camera_; }
     QDoubleSpinBox* markerSizeSpin() const { return marker_size_; }
     QLineEdit* dictionaryEdit() const { return dictionary_; }
+    QLineEdit* trajectoryEdit() const { return trajectory_; }
+    QLineEdit* intrinsicsEdit() const { return intrinsics_; }
+    QLineEdit* sizeEdit() const { return size_; }
+    QLineEdit* lpipsEdit() const { return lpips_; }
 
     bool start();  // false, with the reason shown, when a field is missing or a run is going on
     bool running() const { return process_.state() != QProcess::NotRunning; }
@@ -61,6 +65,7 @@ class EvaluationDialog : public QDialog {
     QComboBox* reconstruction_ = nullptr;
     QLineEdit *cameras_ = nullptr, *viewpoints_ = nullptr, *images_ = nullptr, *output_ = nullptr,
               *marker_camera_ = nullptr, *dictionary_ = nullptr;
+    QLineEdit *trajectory_ = nullptr, *intrinsics_ = nullptr, *size_ = nullptr, *lpips_ = nullptr;
     QDoubleSpinBox* marker_size_ = nullptr;
     QPushButton *run_ = nullptr, *close_ = nullptr;
     QLabel *message_ = nullptr, *views_ = nullptr;

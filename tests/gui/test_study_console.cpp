@@ -265,6 +265,24 @@ private slots:
         QVERIFY(finished.wait(60000));
         QCOMPARE(finished.takeFirst().at(0).toBool(), false);
         QVERIFY2(dialog->lastMessage().contains("names camera 9"), qPrintable(dialog->lastMessage()));
+        // The same view as a TUM trajectory (camera to world: the same 180° turn about x) with its camera.
+        QDir().mkpath(room + "/images_tum");
+        QFile::copy(room + "/images/view1.png", room + "/images_tum/1.000000.png");
+        std::ofstream((room + "/poses.tum").toStdString()) << "1 0 0 0 1 0 0 0\n";
+        dialog->camerasEdit()->clear();
+        dialog->viewpointsEdit()->clear();
+        dialog->trajectoryEdit()->setText(room + "/poses.tum");
+        dialog->sizeEdit()->setText("320x240");
+        QVERIFY(!dialog->start());  // no camera yet
+        QVERIFY2(dialog->lastMessage().contains("fx,fy,cx,cy"), qPrintable(dialog->lastMessage()));
+        dialog->intrinsicsEdit()->setText("260, 260, 159.5, 119.5");
+        dialog->imagesEdit()->setText(room + "/images_tum");
+        dialog->outputEdit()->setText(room + "/out_tum");
+        QVERIFY(dialog->start());
+        QVERIFY(finished.wait(120000));
+        QVERIFY2(finished.takeFirst().at(0).toBool(), qPrintable(dialog->lastMessage()));
+        QVERIFY2(dialog->tables().contains("quad"), qPrintable(dialog->tables()));
+        QVERIFY(QFile::exists(room + "/out_tum/renders/quad/1.000000.png"));
     }
 
     // Report... on a simulated study: the analysis runs off the window's thread (the window stays
