@@ -68,6 +68,7 @@ add_library(mrc_core SHARED
   src/eval/controlled_bench.cpp
   src/eval/plots.cpp
   src/eval/visual_consistency.cpp
+  src/eval/image_folder.cpp
   src/eval/markers.cpp
   src/eval/marker_error.cpp
   src/sim/depth_scanner.cpp

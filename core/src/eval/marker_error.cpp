@@ -1,5 +1,6 @@
 #include "mrc/eval/marker_error.h"
 
+#include "image_folder.h"
 #include "mrc/util/atomic_file.h"
 #include "mrc/util/error.h"
 
@@ -71,22 +72,6 @@ Pose poseOf(const DetectedMarker& m, double s, const CameraIntrinsics& camera, b
     return p;
 }
 
-std::map<std::string, std::string> imagesByName(const std::string& folder) {
-    std::error_code error;
-    if (!fs::is_directory(folder, error)) throw FileError(folder, "not a folder of images");
-    static const std::set<std::string> extensions = {".png", ".jpg",  ".jpeg", ".bmp",
-                                                     ".tif", ".tiff", ".webp"};
-    std::map<std::string, std::string> files;
-    for (const auto& entry : fs::directory_iterator(folder)) {
-        std::string e = entry.path().extension().string();
-        std::transform(e.begin(), e.end(), e.begin(),
-                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-        if (entry.is_regular_file() && extensions.count(e))
-            files.emplace(entry.path().stem().string(), entry.path().string());
-    }
-    return files;
-}
-
 MarkerSummary summarise(int marker, const std::vector<const MarkerSample*>& samples) {
     MarkerSummary s;
     s.marker = marker;
@@ -119,7 +104,8 @@ MarkerErrorReport evaluateMarkerError(const std::string& images_folder, const st
     if (!(params.marker_size_m > 0) || !std::isfinite(params.marker_size_m))
         throw ParameterError("the marker size must be a positive length in metres");
     MarkerErrorReport report;
-    const auto images = imagesByName(images_folder), renders = imagesByName(renders_folder);
+    const auto images = detail::imagesByName(images_folder, report.problems),
+               renders = detail::imagesByName(renders_folder, report.problems);
     for (const auto& [view, render] : renders)
         if (!images.count(view))
             report.problems.push_back(render + ": no image named " + view + " in " + images_folder);

@@ -1,5 +1,6 @@
 #include "mrc/eval/visual_consistency.h"
 
+#include "image_folder.h"
 #include "mrc/io/image.h"
 #include "mrc/metrics/image_metrics.h"
 #include "mrc/metrics/ssim.h"
@@ -28,36 +29,6 @@ namespace mrc::eval {
 namespace fs = std::filesystem;
 
 namespace {
-
-bool isImageFile(const fs::path& p) {
-    static const std::set<std::string> extensions = {".png", ".jpg",  ".jpeg", ".bmp",
-                                                     ".tif", ".tiff", ".webp"};
-    std::string e = p.extension().string();
-    std::transform(e.begin(), e.end(), e.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    return extensions.count(e) > 0;
-}
-
-// The folder's images by name without extension; two files of one name are a problem.
-std::map<std::string, std::string> imagesIn(const std::string& folder, std::vector<std::string>& problems) {
-    std::error_code error;
-    if (!fs::is_directory(folder, error)) throw FileError(folder, "not a folder of images");
-    std::map<std::string, std::string> files;
-    for (const auto& entry : fs::directory_iterator(folder, error)) {
-        if (!entry.is_regular_file() || !isImageFile(entry.path())) continue;
-        const std::string stem = entry.path().stem().string();
-        if (files.count(stem)) {
-            problems.push_back(folder + ": two images named " + stem + " (" +
-                               fs::path(files[stem]).filename().string() + ", " +
-                               entry.path().filename().string() + "); " +
-                               fs::path(files[stem]).filename().string() + " is used");
-            continue;
-        }
-        files[stem] = entry.path().string();
-    }
-    if (error) throw FileError(folder, "cannot list the folder: " + error.message());
-    return files;
-}
 
 // An image as RGB (alpha dropped, grey repeated), and its alpha as a coverage mask when it has one.
 Image asRgb(const Image& in, std::vector<std::uint8_t>* alpha) {
@@ -172,12 +143,12 @@ VisualReport evaluateVisualConsistency(const std::vector<ReconstructionRenders>&
     if (params.shift_px < 0 || params.shift_px > 64)
         throw ParameterError("the shift search takes 0 to 64 pixels");
     VisualReport report;
-    const auto images = imagesIn(images_folder, report.problems);
-    const auto masks =
-        masks_folder.empty() ? std::map<std::string, std::string>() : imagesIn(masks_folder, report.problems);
+    const auto images = detail::imagesByName(images_folder, report.problems);
+    const auto masks = masks_folder.empty() ? std::map<std::string, std::string>()
+                                            : detail::imagesByName(masks_folder, report.problems);
     std::vector<Job> jobs;
     for (const ReconstructionRenders& r : reconstructions) {
-        const auto renders = imagesIn(r.folder, report.problems);
+        const auto renders = detail::imagesByName(r.folder, report.problems);
         for (const auto& [view, render] : renders) {
             auto image = images.find(view);
             if (image == images.end()) {
@@ -202,7 +173,7 @@ VisualReport evaluateVisualConsistency(const std::vector<ReconstructionRenders>&
     for (const auto& model : params.learned) learned.emplace_back(model);
     std::vector<ViewScores> scores(jobs.size());
     std::vector<std::string> job_problems(jobs.size());
-    std::vector<bool> done(jobs.size(), false);
+    std::vector<char> done(jobs.size(), 0);  // not vector<bool>: the workers write neighbouring elements
     std::mutex folders;
     // A view's image is read and prepared for FLIP once, for all the reconstructions rendered there.
     std::map<std::string, std::vector<std::size_t>> by_view;
@@ -290,7 +261,7 @@ VisualReport evaluateVisualConsistency(const std::vector<ReconstructionRenders>&
                     s.shifted_ssim = metrics::ssim(i, r, {}, mask ? &m : nullptr);
                     s.shifted_flip = metrics::flip(i, r, params.flip, mask ? &m : nullptr).mean;
                 }
-                done[k] = true;
+                done[k] = 1;
             } catch (const Error& e) {
                 job_problems[k] = e.what();
             }

@@ -294,22 +294,11 @@ FlipReference::FlipReference(const Image& reference, const FlipParams& params) {
     if (reference.width <= 0 || reference.height <= 0 || reference.pixels.empty())
         throw ParameterError("FLIP of an empty image");
     checkPpd(params);
-    reference_ = reference;
-    reference_.pixels.clear();  // only its size and channels are kept, for the pairing checks
-    reference_.pixels.shrink_to_fit();
     planes_ = prepare(reference, params.pixels_per_degree);
 }
 
 FlipResult FlipReference::compare(const Image& test, const std::vector<std::uint8_t>* mask) const {
-    if (test.width != reference_.width || test.height != reference_.height ||
-        test.channels != reference_.channels)
-        throw ParameterError("FLIP needs images of the same size and channels (" +
-                             std::to_string(reference_.width) + "x" + std::to_string(reference_.height) +
-                             "x" + std::to_string(reference_.channels) + " against " +
-                             std::to_string(test.width) + "x" + std::to_string(test.height) + "x" +
-                             std::to_string(test.channels) + ")");
-    if (test.pixels.size() != static_cast<std::size_t>(test.width) * test.height * test.channels)
-        throw ParameterError("FLIP: an image's pixels do not match its size");
+    detail::checkShape(planes_->width, planes_->height, planes_->channels, test, "FLIP");
     const cv::Mat keep = detail::maskPlane(mask, test, "FLIP");
     return metrics::compare(*planes_, *prepare(test, planes_->ppd), keep);
 }

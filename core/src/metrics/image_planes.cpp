@@ -4,18 +4,24 @@
 
 namespace mrc::metrics::detail {
 
+void checkShape(int width, int height, int channels, const Image& b, const std::string& metric) {
+    if (b.width != width || b.height != height || b.channels != channels)
+        throw ParameterError(metric + " needs images of the same size and channels (" +
+                             std::to_string(width) + "x" + std::to_string(height) + "x" +
+                             std::to_string(channels) + " against " + std::to_string(b.width) + "x" +
+                             std::to_string(b.height) + "x" + std::to_string(b.channels) + ")");
+    if (b.pixels.empty()) throw ParameterError(metric + " of an empty image");
+    const std::size_t n = static_cast<std::size_t>(b.width) * static_cast<std::size_t>(b.height) *
+                          static_cast<std::size_t>(b.channels);
+    if (b.channels < 1 || b.channels > 4 || b.pixels.size() != n)
+        throw ParameterError(metric + ": an image's pixels do not match its size");
+}
+
 void checkPair(const Image& a, const Image& b, const std::string& metric) {
     if (a.width <= 0 || a.height <= 0 || a.pixels.empty() || b.pixels.empty())
         throw ParameterError(metric + " of an empty image");
-    if (a.width != b.width || a.height != b.height || a.channels != b.channels)
-        throw ParameterError(metric + " needs images of the same size and channels (" +
-                             std::to_string(a.width) + "x" + std::to_string(a.height) + "x" +
-                             std::to_string(a.channels) + " against " + std::to_string(b.width) + "x" +
-                             std::to_string(b.height) + "x" + std::to_string(b.channels) + ")");
-    const std::size_t n = static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height) *
-                          static_cast<std::size_t>(a.channels);
-    if (a.channels < 1 || a.channels > 4 || a.pixels.size() != n || b.pixels.size() != n)
-        throw ParameterError(metric + ": an image's pixels do not match its size");
+    checkShape(a.width, a.height, a.channels, b, metric);  // "a against b"
+    checkShape(a.width, a.height, a.channels, a, metric);  // a's own pixels against its size
 }
 
 cv::Mat luma(const Image& image) {

@@ -16,6 +16,8 @@ namespace mrc::metrics::detail {
 
 // Throws ParameterError naming `metric` when the two images differ in size or channels, or are empty.
 void checkPair(const Image& a, const Image& b, const std::string& metric);
+// The same for `b` against a reference known only by its size and channels.
+void checkShape(int width, int height, int channels, const Image& b, const std::string& metric);
 
 cv::Mat luma(const Image& image);                      // CV_64F, 0..255
 // A mask (width × height bytes, non-zero = kept) as CV_8U; empty without one. Throws

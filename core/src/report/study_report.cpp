@@ -33,6 +33,12 @@ std::string pValue(double p) {
     return p < 0.001 ? "&lt; 0.001" : fixed(p, 3);
 }
 
+std::string scientific(double v) {  // 1.2e-07
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1e", v);
+    return text;
+}
+
 std::string pValuePlain(double p) { return !std::isfinite(p) ? "-" : p < 0.001 ? "p < .001" : "p = " + fixed(p, 3); }
 
 std::string roomTitle(const std::string& room) { return room == study::kAllRooms ? "All rooms" : "Room " + room; }
@@ -414,16 +420,8 @@ StudyReportOutcome writeStudyReport(const StudyAnalysis& a, const std::string& h
         page << "<h4>" << escape(roomTitle(item.room)) << ", " << escape(item.questionnaire + "/" + item.item) << "</h4>\n"
              << "<p><small>" << escape(item.text) << "<br>" << item.ratings << " ratings from " << item.participants << " participants; σ "
              << fixed(item.fit.sigma, 3) << ", logLik " << fixed(item.fit.log_likelihood, 3) << ", AIC " << fixed(item.fit.aic, 2) << "; "
-             << item.fit.iterations << " iterations, gradient " << escape([&] {
-                    char t[32];
-                    std::snprintf(t, sizeof t, "%.1e", item.fit.gradient_norm);
-                    return std::string(t);
-                }())
-             << ", condition " << escape([&] {
-                    char t[32];
-                    std::snprintf(t, sizeof t, "%.1e", item.fit.hessian_condition);
-                    return std::string(t);
-                }())
+             << item.fit.iterations << " iterations, gradient " << scientific(item.fit.gradient_norm) << ", condition "
+             << scientific(item.fit.hessian_condition)
              << "</small></p>\n"
              << kTable << "<tr>" << head("contrast") << head("estimate") << head("SE") << head("z") << head("odds ratio [95 % CI]") << head("p")
              << head("p (BH)") << head("") << "</tr>\n";

@@ -152,27 +152,22 @@ ItemAnalysis analyseItem(const StudyPlan& plan, const Questionnaire& q, const It
 
 void summariseScores(StudyDatabase& study, const std::vector<Answer>& current, StudyAnalysis& out) {
     const StudyPlan& plan = study.plan();
-    std::map<std::tuple<std::string, std::string, std::string>, std::map<std::string, double>> sets;
-    for (const Answer& a : current) sets[{a.key.participant, a.key.room, a.key.questionnaire}][a.key.item] = a.value;
-    const Questionnaire* weights_q = study.questionnaire("nasa_tlx_weights");
     // (questionnaire, score) in first-seen order -> room -> values
     std::vector<std::pair<std::string, std::string>> names;
     std::map<std::pair<std::string, std::string>, std::map<std::string, std::vector<double>>> values;
+    const std::vector<ParticipantScores> all = scoreAnswers(plan, study.questionnaires(), current);
     for (const Questionnaire& q : study.questionnaires()) {
         if (q.rated != Rated::PerRoom || q.id == "nasa_tlx_weights") continue;
-        for (const Room& room : plan.rooms)
-            for (const Participant& p : plan.participants) {
-                auto it = sets.find({p.id, room.id, q.id});
-                if (it == sets.end()) continue;
-                auto w = sets.find({p.id, room.id, "nasa_tlx_weights"});
-                for (const Score& s : scoreQuestionnaire(q, it->second, w == sets.end() ? nullptr : &w->second, weights_q)) {
-                    if (s.name.rfind("weight_", 0) == 0) continue;  // the pairwise weights are inputs, not scores
-                    const std::pair<std::string, std::string> key{q.id, s.name};
-                    if (!values.count(key)) names.push_back(key);
-                    values[key][room.id].push_back(s.value);
-                    values[key][kAllRooms].push_back(s.value);
-                }
+        for (const ParticipantScores& set : all) {
+            if (set.questionnaire != &q) continue;
+            for (const Score& s : set.scores) {
+                if (s.name.rfind("weight_", 0) == 0) continue;  // the pairwise weights are inputs, not scores
+                const std::pair<std::string, std::string> key{q.id, s.name};
+                if (!values.count(key)) names.push_back(key);
+                values[key][set.room].push_back(s.value);
+                values[key][kAllRooms].push_back(s.value);
             }
+        }
     }
     std::vector<std::string> rooms;
     for (const Room& r : plan.rooms) rooms.push_back(r.id);
@@ -259,13 +254,12 @@ void agreeRanks(StudyAnalysis& out) {
     }
     // ΔRank per room and per-reconstruction questionnaire: the reconstructions ranked by the mean of
     // their items' expected ratings (each on 0..1 of its scale, turned where lower is better).
-    for (const std::string& room : out.rooms)
-        for (const std::string& questionnaire : [&] {
-                 std::vector<std::string> ids;
-                 for (const ItemAnalysis& i : out.items)
-                     if (i.room == room && std::find(ids.begin(), ids.end(), i.questionnaire) == ids.end()) ids.push_back(i.questionnaire);
-                 return ids;
-             }()) {
+    for (const std::string& room : out.rooms) {
+        std::vector<std::string> questionnaires;  // those with items in this room, in order
+        for (const ItemAnalysis& i : out.items)
+            if (i.room == room && std::find(questionnaires.begin(), questionnaires.end(), i.questionnaire) == questionnaires.end())
+                questionnaires.push_back(i.questionnaire);
+        for (const std::string& questionnaire : questionnaires) {
             std::map<std::string, std::pair<double, int>> score;  // condition -> (sum, items)
             int items = 0;
             for (const ItemAnalysis& i : out.items) {
@@ -300,6 +294,7 @@ void agreeRanks(StudyAnalysis& out) {
                         {room, questionnaire, metric, conditions[c], subjective_rank[c], objective_rank[c], subjective_rank[c] - objective_rank[c]});
             }
         }
+    }
 }
 
 }  // namespace
@@ -314,17 +309,12 @@ std::vector<ObjectiveMeasure> objectiveMeasuresFromProject(const Room& room, std
         notes.push_back("room " + room.id + ": no registration measures: " + e.what());
         return out;
     }
-    const json& assets = doc["assets"];
+    const auto assets = projectAssetFiles(doc, room.project);
     const json runs = doc.value("runs", json::array());
     for (const auto& [condition, file] : room.assets) {
         int index = -1;
-        for (std::size_t k = 0; k < assets.size(); ++k) {
-            const std::string path = assets[k].value("path", std::string());
-            std::string found = path;
-            const std::string relative = assets[k].value("relative_path", std::string());
-            if (!relative.empty()) found = (fs::path(room.project).parent_path() / relative).string();
-            if (sameAssetFile(path, file) || sameAssetFile(found, file)) index = static_cast<int>(k);
-        }
+        for (std::size_t k = 0; k < assets.size(); ++k)
+            if (sameAssetFile(assets[k].first, file) || sameAssetFile(assets[k].second, file)) index = static_cast<int>(k);
         const json* run = nullptr;
         if (runs.is_array())
             for (const json& r : runs)

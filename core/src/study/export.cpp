@@ -112,19 +112,11 @@ std::vector<std::string> exportCsv(StudyDatabase& study, const std::string& fold
 
     // Scores of the per-room questionnaires, from complete sets of current answers.
     CsvWriter scores({"participant", "room", "room_position", "questionnaire", "variant", "score", "value"});
-    std::map<std::tuple<std::string, std::string, std::string>, std::map<std::string, double>> sets;
-    for (const Answer& a : current) sets[{a.key.participant, a.key.room, a.key.questionnaire}][a.key.item] = a.value;
-    const Questionnaire* weights_q = study.questionnaire("nasa_tlx_weights");
-    for (const Participant& p : plan.participants)
-        for (const RoomVisit& v : p.visits)
-            for (const Questionnaire& q : study.questionnaires()) {
-                auto it = sets.find({p.id, v.room, q.id});
-                if (it == sets.end()) continue;
-                auto w = sets.find({p.id, v.room, "nasa_tlx_weights"});
-                const auto list = scoreQuestionnaire(q, it->second, w == sets.end() ? nullptr : &w->second, weights_q);
-                const Positions pos = positionsOf(plan, {p.id, v.room, "", q.id, ""});
-                for (const Score& s : list) scores.row({p.id, v.room, pos.room, q.id, q.variant, s.name, number(s.value)});
-            }
+    for (const ParticipantScores& set : scoreAnswers(plan, study.questionnaires(), current)) {
+        const Positions pos = positionsOf(plan, {set.participant, set.room, "", set.questionnaire->id, ""});
+        for (const Score& s : set.scores)
+            scores.row({set.participant, set.room, pos.room, set.questionnaire->id, set.questionnaire->variant, s.name, number(s.value)});
+    }
     written.push_back(write(folder, "scores.csv", scores));
 
     // The headset sessions and their logs.

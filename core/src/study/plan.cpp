@@ -143,16 +143,7 @@ std::string normalisedName(const std::string& text) {
 
 // The files a project names: each asset's path, and its relative_path resolved against the project.
 std::vector<std::pair<std::string, std::string>> projectAssets(const std::string& project) {
-    const json doc = readProjectDocument(project);
-    std::vector<std::pair<std::string, std::string>> files;  // (as named, as found)
-    for (const json& a : doc["assets"]) {
-        const std::string path = a.value("path", std::string());
-        std::string found = path;
-        const std::string relative = a.value("relative_path", std::string());
-        if (!relative.empty() && fs::exists(fs::path(project).parent_path() / relative)) found = (fs::path(project).parent_path() / relative).string();
-        files.emplace_back(path, found);
-    }
-    return files;
+    return projectAssetFiles(readProjectDocument(project), project);
 }
 
 // The asset of `files` (a project's, projectAssets) matching `condition`; see matchAsset.
@@ -184,6 +175,18 @@ json readProjectDocument(const std::string& project) {
     if (!doc.is_object() || doc.value("schema", std::string()) != "mrcompare.project/1" || !doc.contains("assets") || !doc["assets"].is_array())
         throw FileError(project, "not a studio project (schema mrcompare.project/1)");
     return doc;
+}
+
+std::vector<std::pair<std::string, std::string>> projectAssetFiles(const json& doc, const std::string& project) {
+    std::vector<std::pair<std::string, std::string>> files;  // (as named, as found)
+    for (const json& a : doc["assets"]) {
+        const std::string path = a.value("path", std::string());
+        std::string found = path;
+        const std::string relative = a.value("relative_path", std::string());
+        if (!relative.empty() && fs::exists(fs::path(project).parent_path() / relative)) found = (fs::path(project).parent_path() / relative).string();
+        files.emplace_back(path, found);
+    }
+    return files;
 }
 
 bool sameAssetFile(const std::string& a, const std::string& b) {

@@ -1,5 +1,7 @@
 #include "mrc/study/scoring.h"
 
+#include <tuple>
+
 namespace mrc::study {
 
 namespace {
@@ -65,6 +67,24 @@ std::vector<Score> scoreQuestionnaire(const Questionnaire& q, const std::map<std
     if (q.id == "ssq") return ssq(q, answers);
     if (q.id == "umux_lite") return umuxLite(q, answers);
     return {};
+}
+
+std::vector<ParticipantScores> scoreAnswers(const StudyPlan& plan, const std::vector<Questionnaire>& questionnaires, const std::vector<Answer>& current) {
+    std::map<std::tuple<std::string, std::string, std::string>, std::map<std::string, double>> sets;  // (participant, room, questionnaire) -> item -> value
+    for (const Answer& a : current) sets[{a.key.participant, a.key.room, a.key.questionnaire}][a.key.item] = a.value;
+    const Questionnaire* weights_q = nullptr;
+    for (const Questionnaire& q : questionnaires)
+        if (q.id == "nasa_tlx_weights") weights_q = &q;
+    std::vector<ParticipantScores> out;
+    for (const Participant& p : plan.participants)
+        for (const RoomVisit& v : p.visits)
+            for (const Questionnaire& q : questionnaires) {
+                auto it = sets.find({p.id, v.room, q.id});
+                if (it == sets.end()) continue;
+                auto w = sets.find({p.id, v.room, "nasa_tlx_weights"});
+                out.push_back({p.id, v.room, &q, scoreQuestionnaire(q, it->second, w == sets.end() ? nullptr : &w->second, weights_q)});
+            }
+    return out;
 }
 
 }  // namespace mrc::study

@@ -44,7 +44,6 @@ class FlipReference {
     FlipResult compare(const Image& test, const std::vector<std::uint8_t>* mask = nullptr) const;
 
   private:
-    Image reference_;  // its size and channels
     std::shared_ptr<const struct FlipPlanes> planes_;
 };
 

@@ -11,6 +11,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mrc::study {
@@ -97,6 +98,10 @@ std::string matchAsset(const std::string& project, const std::string& condition)
 // A studio project file parsed (docs/project-file.md); throws FileError naming it when it is not
 // JSON or not a project (schema mrcompare.project/1 with assets).
 nlohmann::json readProjectDocument(const std::string& project);
+
+// Each asset of a parsed project, in order: its path as the project names it, and where it is found
+// (its relative_path against the project's folder, when that file exists there).
+std::vector<std::pair<std::string, std::string>> projectAssetFiles(const nlohmann::json& doc, const std::string& project);
 
 // Two names of one asset file: the same file on disk, or (absent) the same normalised path.
 bool sameAssetFile(const std::string& a, const std::string& b);

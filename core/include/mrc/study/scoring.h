@@ -12,6 +12,7 @@
 // answers are the data.
 #pragma once
 
+#include "mrc/study/database.h"
 #include "mrc/study/questionnaire.h"
 
 #include <map>
@@ -30,5 +31,17 @@ struct Score {
 std::vector<Score> scoreQuestionnaire(const Questionnaire& questionnaire, const std::map<std::string, double>& answers,
                                       const std::map<std::string, double>* tlx_weights = nullptr,
                                       const Questionnaire* tlx_weights_questionnaire = nullptr);
+
+// One participant's scores of one questionnaire in one room.
+struct ParticipantScores {
+    std::string participant, room;
+    const Questionnaire* questionnaire = nullptr;  // one of `questionnaires`
+    std::vector<Score> scores;
+};
+
+// Every questionnaire each participant answered in each room they visit (in the plan's order of
+// participants and visits, then the questionnaires'), scored from the current answers; with the
+// nasa_tlx_weights answers of that room when the study has them.
+std::vector<ParticipantScores> scoreAnswers(const StudyPlan& plan, const std::vector<Questionnaire>& questionnaires, const std::vector<Answer>& current);
 
 }  // namespace mrc::study
