@@ -71,6 +71,7 @@ add_library(mrc_core SHARED
   src/eval/image_folder.cpp
   src/eval/markers.cpp
   src/eval/marker_error.cpp
+  src/eval/headset_viewpoints.cpp
   src/sim/depth_scanner.cpp
   src/sim/procedural_scene.cpp
   src/sim/scan_pairs.cpp
@@ -182,7 +183,8 @@ add_library(mrc_cli STATIC
   src/cli/print_pdf.cpp
   src/cli/commands/export.cpp
   src/cli/commands/eval.cpp
-  src/cli/commands/eval_render.cpp)
+  src/cli/commands/eval_render.cpp
+  src/cli/commands/eval_viewpoints.cpp)
 target_link_libraries(mrc_cli PUBLIC mrc_core mrc_render mrc_report mrc_study PRIVATE mrc_project_options CLI11::CLI11 opencv_imgcodecs opencv_core)
 target_include_directories(mrc_cli PRIVATE ${OpenCV_INCLUDE_DIRS})
 

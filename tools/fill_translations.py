@@ -486,7 +486,30 @@ PHRASES = {
     "Images of the views": ("Bilder der Ansichten", "视图的图像"),
     "Output folder": ("Ausgabeordner", "输出文件夹"),
     "Marker camera (optional)": ("Markerkamera (optional)", "标记相机（可选）"),
+    "DISTS model, ONNX (optional)": ("DISTS-Modell, ONNX (optional)", "DISTS 模型，ONNX（可选）"),
     "Marker size": ("Markergröße", "标记尺寸"),
+    "the viewpoints (COLMAP cameras.txt and images.txt, a TUM trajectory, or the headset's viewpoints)":
+        ("die Blickpunkte (COLMAP cameras.txt und images.txt, eine TUM-Trajektorie oder die Blickpunkte des Headsets)",
+         "视点（COLMAP cameras.txt 和 images.txt、TUM 轨迹或头显的视点）"),
+    "the markers' camera (the headset's viewpoints bring their own)":
+        ("die Kamera der Marker (die Blickpunkte des Headsets bringen ihre eigene mit)", "标记的相机（头显的视点自带相机）"),
+    "Or the headset's viewpoints": ("Oder die Blickpunkte des Headsets", "或头显的视点"),
+    "Images of the views (the headset's screenshots)": ("Bilder der Ansichten (die Screenshots des Headsets)", "视图的图像（头显的截图）"),
+    "ArUco markers": ("ArUco-Marker", "ArUco 标记"),
+    "Marker camera": ("Markerkamera", "标记相机"),
+    "Measure the registration error at the markers": ("Den Registrierungsfehler an den Markern messen", "在标记处测量配准误差"),
+    "viewpoints.json (mrcompare-xr's viewpoint button)": ("viewpoints.json (Blickpunkt-Taste von mrcompare-xr)", "viewpoints.json（mrcompare-xr 的视点按钮）"),
+    "Capture evaluation &viewpoint": ("Auswertungs&blickpunkt aufnehmen", "采集评估视点(&V)"),
+    "Record the headset's view for the objective evaluation and show the room alone for a moment: take the headset's screenshot then (the right grip does the same)":
+        ("Die Ansicht des Headsets für die objektive Auswertung aufnehmen und kurz nur den Raum zeigen: dann den Screenshot des "
+         "Headsets aufnehmen (der rechte Griff tut dasselbe)",
+         "记录头显的视图用于客观评估，并短暂只显示房间：此时用头显截图（右手握持键效果相同）"),
+    "Headset: %1: the room alone for a moment - take the headset's screenshot now":
+        ("Headset: %1: kurz nur der Raum - jetzt den Screenshot des Headsets aufnehmen", "头显：%1：短暂只显示房间 - 现在用头显截图"),
+    "Headset: %1 recorded in %2": ("Headset: %1 in %2 gespeichert", "头显：%1 已记录到 %2"),
+    "Headset: %1 recorded, but the head moved %2 cm during it: take it again":
+        ("Headset: %1 gespeichert, aber der Kopf bewegte sich dabei um %2 cm: bitte wiederholen", "头显：%1 已记录，但期间头部移动了 %2 厘米：请重新采集"),
+
     "Marker dictionary": ("Markerwörterbuch", "标记字典"),
     "Evaluate": ("Auswerten", "评估"),
     "Close": ("Schließen", "关闭"),

@@ -306,16 +306,8 @@ Format: %2
         <translation>Blickpunkte: images.txt</translation>
     </message>
     <message>
-        <source>Images of the views</source>
-        <translation>Bilder der Ansichten</translation>
-    </message>
-    <message>
         <source>Output folder</source>
         <translation>Ausgabeordner</translation>
-    </message>
-    <message>
-        <source>Marker camera (optional)</source>
-        <translation>Markerkamera (optional)</translation>
     </message>
     <message>
         <source>Marker size</source>
@@ -332,10 +324,6 @@ Format: %2
     <message>
         <source>Close</source>
         <translation>Schließen</translation>
-    </message>
-    <message>
-        <source>the viewpoints (COLMAP cameras.txt and images.txt, or a TUM trajectory)</source>
-        <translation>die Blickpunkte (COLMAP cameras.txt und images.txt, oder eine TUM-Trajektorie)</translation>
     </message>
     <message>
         <source>the trajectory's camera (fx,fy,cx,cy) and image size (WIDTHxHEIGHT)</source>
@@ -356,6 +344,42 @@ Format: %2
     <message>
         <source>LPIPS model, ONNX (optional)</source>
         <translation>LPIPS-Modell, ONNX (optional)</translation>
+    </message>
+    <message>
+        <source>the viewpoints (COLMAP cameras.txt and images.txt, a TUM trajectory, or the headset's viewpoints)</source>
+        <translation>die Blickpunkte (COLMAP cameras.txt und images.txt, eine TUM-Trajektorie oder die Blickpunkte des Headsets)</translation>
+    </message>
+    <message>
+        <source>the markers' camera (the headset's viewpoints bring their own)</source>
+        <translation>die Kamera der Marker (die Blickpunkte des Headsets bringen ihre eigene mit)</translation>
+    </message>
+    <message>
+        <source>Or the headset's viewpoints</source>
+        <translation>Oder die Blickpunkte des Headsets</translation>
+    </message>
+    <message>
+        <source>Images of the views (the headset's screenshots)</source>
+        <translation>Bilder der Ansichten (die Screenshots des Headsets)</translation>
+    </message>
+    <message>
+        <source>ArUco markers</source>
+        <translation>ArUco-Marker</translation>
+    </message>
+    <message>
+        <source>Marker camera</source>
+        <translation>Markerkamera</translation>
+    </message>
+    <message>
+        <source>Measure the registration error at the markers</source>
+        <translation>Den Registrierungsfehler an den Markern messen</translation>
+    </message>
+    <message>
+        <source>viewpoints.json (mrcompare-xr's viewpoint button)</source>
+        <translation>viewpoints.json (Blickpunkt-Taste von mrcompare-xr)</translation>
+    </message>
+    <message>
+        <source>DISTS model, ONNX (optional)</source>
+        <translation>DISTS-Modell, ONNX (optional)</translation>
     </message>
 </context>
 <context>
@@ -1044,6 +1068,26 @@ Die Sitzung stattdessen im Headset-Simulator von MR-Compare öffnen?</translatio
     <message>
         <source>&amp;Evaluate against images of the room...</source>
         <translation>Mit Bildern des Raums &amp;auswerten...</translation>
+    </message>
+    <message>
+        <source>Capture evaluation &amp;viewpoint</source>
+        <translation>Auswertungs&amp;blickpunkt aufnehmen</translation>
+    </message>
+    <message>
+        <source>Record the headset's view for the objective evaluation and show the room alone for a moment: take the headset's screenshot then (the right grip does the same)</source>
+        <translation>Die Ansicht des Headsets für die objektive Auswertung aufnehmen und kurz nur den Raum zeigen: dann den Screenshot des Headsets aufnehmen (der rechte Griff tut dasselbe)</translation>
+    </message>
+    <message>
+        <source>Headset: %1: the room alone for a moment - take the headset's screenshot now</source>
+        <translation>Headset: %1: kurz nur der Raum - jetzt den Screenshot des Headsets aufnehmen</translation>
+    </message>
+    <message>
+        <source>Headset: %1 recorded in %2</source>
+        <translation>Headset: %1 in %2 gespeichert</translation>
+    </message>
+    <message>
+        <source>Headset: %1 recorded, but the head moved %2 cm during it: take it again</source>
+        <translation>Headset: %1 gespeichert, aber der Kopf bewegte sich dabei um %2 cm: bitte wiederholen</translation>
     </message>
 </context>
 <context>

@@ -306,16 +306,8 @@ Format: %2
         <translation>Viewpoints: images.txt</translation>
     </message>
     <message>
-        <source>Images of the views</source>
-        <translation>Images of the views</translation>
-    </message>
-    <message>
         <source>Output folder</source>
         <translation>Output folder</translation>
-    </message>
-    <message>
-        <source>Marker camera (optional)</source>
-        <translation>Marker camera (optional)</translation>
     </message>
     <message>
         <source>Marker size</source>
@@ -332,10 +324,6 @@ Format: %2
     <message>
         <source>Close</source>
         <translation>Close</translation>
-    </message>
-    <message>
-        <source>the viewpoints (COLMAP cameras.txt and images.txt, or a TUM trajectory)</source>
-        <translation>the viewpoints (COLMAP cameras.txt and images.txt, or a TUM trajectory)</translation>
     </message>
     <message>
         <source>the trajectory's camera (fx,fy,cx,cy) and image size (WIDTHxHEIGHT)</source>
@@ -356,6 +344,42 @@ Format: %2
     <message>
         <source>LPIPS model, ONNX (optional)</source>
         <translation>LPIPS model, ONNX (optional)</translation>
+    </message>
+    <message>
+        <source>the viewpoints (COLMAP cameras.txt and images.txt, a TUM trajectory, or the headset's viewpoints)</source>
+        <translation>the viewpoints (COLMAP cameras.txt and images.txt, a TUM trajectory, or the headset's viewpoints)</translation>
+    </message>
+    <message>
+        <source>the markers' camera (the headset's viewpoints bring their own)</source>
+        <translation>the markers' camera (the headset's viewpoints bring their own)</translation>
+    </message>
+    <message>
+        <source>Or the headset's viewpoints</source>
+        <translation>Or the headset's viewpoints</translation>
+    </message>
+    <message>
+        <source>Images of the views (the headset's screenshots)</source>
+        <translation>Images of the views (the headset's screenshots)</translation>
+    </message>
+    <message>
+        <source>ArUco markers</source>
+        <translation>ArUco markers</translation>
+    </message>
+    <message>
+        <source>Marker camera</source>
+        <translation>Marker camera</translation>
+    </message>
+    <message>
+        <source>Measure the registration error at the markers</source>
+        <translation>Measure the registration error at the markers</translation>
+    </message>
+    <message>
+        <source>viewpoints.json (mrcompare-xr's viewpoint button)</source>
+        <translation>viewpoints.json (mrcompare-xr's viewpoint button)</translation>
+    </message>
+    <message>
+        <source>DISTS model, ONNX (optional)</source>
+        <translation>DISTS model, ONNX (optional)</translation>
     </message>
 </context>
 <context>
@@ -1044,6 +1068,26 @@ Open the session in MR-Compare's headset simulator instead?</translation>
     <message>
         <source>&amp;Evaluate against images of the room...</source>
         <translation>&amp;Evaluate against images of the room...</translation>
+    </message>
+    <message>
+        <source>Capture evaluation &amp;viewpoint</source>
+        <translation>Capture evaluation &amp;viewpoint</translation>
+    </message>
+    <message>
+        <source>Record the headset's view for the objective evaluation and show the room alone for a moment: take the headset's screenshot then (the right grip does the same)</source>
+        <translation>Record the headset's view for the objective evaluation and show the room alone for a moment: take the headset's screenshot then (the right grip does the same)</translation>
+    </message>
+    <message>
+        <source>Headset: %1: the room alone for a moment - take the headset's screenshot now</source>
+        <translation>Headset: %1: the room alone for a moment - take the headset's screenshot now</translation>
+    </message>
+    <message>
+        <source>Headset: %1 recorded in %2</source>
+        <translation>Headset: %1 recorded in %2</translation>
+    </message>
+    <message>
+        <source>Headset: %1 recorded, but the head moved %2 cm during it: take it again</source>
+        <translation>Headset: %1 recorded, but the head moved %2 cm during it: take it again</translation>
     </message>
 </context>
 <context>

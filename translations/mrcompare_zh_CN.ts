@@ -306,16 +306,8 @@ Format: %2
         <translation>视点：images.txt</translation>
     </message>
     <message>
-        <source>Images of the views</source>
-        <translation>视图的图像</translation>
-    </message>
-    <message>
         <source>Output folder</source>
         <translation>输出文件夹</translation>
-    </message>
-    <message>
-        <source>Marker camera (optional)</source>
-        <translation>标记相机（可选）</translation>
     </message>
     <message>
         <source>Marker size</source>
@@ -332,10 +324,6 @@ Format: %2
     <message>
         <source>Close</source>
         <translation>关闭</translation>
-    </message>
-    <message>
-        <source>the viewpoints (COLMAP cameras.txt and images.txt, or a TUM trajectory)</source>
-        <translation>视点（COLMAP cameras.txt 和 images.txt，或 TUM 轨迹）</translation>
     </message>
     <message>
         <source>the trajectory's camera (fx,fy,cx,cy) and image size (WIDTHxHEIGHT)</source>
@@ -356,6 +344,42 @@ Format: %2
     <message>
         <source>LPIPS model, ONNX (optional)</source>
         <translation>LPIPS 模型，ONNX（可选）</translation>
+    </message>
+    <message>
+        <source>the viewpoints (COLMAP cameras.txt and images.txt, a TUM trajectory, or the headset's viewpoints)</source>
+        <translation>视点（COLMAP cameras.txt 和 images.txt、TUM 轨迹或头显的视点）</translation>
+    </message>
+    <message>
+        <source>the markers' camera (the headset's viewpoints bring their own)</source>
+        <translation>标记的相机（头显的视点自带相机）</translation>
+    </message>
+    <message>
+        <source>Or the headset's viewpoints</source>
+        <translation>或头显的视点</translation>
+    </message>
+    <message>
+        <source>Images of the views (the headset's screenshots)</source>
+        <translation>视图的图像（头显的截图）</translation>
+    </message>
+    <message>
+        <source>ArUco markers</source>
+        <translation>ArUco 标记</translation>
+    </message>
+    <message>
+        <source>Marker camera</source>
+        <translation>标记相机</translation>
+    </message>
+    <message>
+        <source>Measure the registration error at the markers</source>
+        <translation>在标记处测量配准误差</translation>
+    </message>
+    <message>
+        <source>viewpoints.json (mrcompare-xr's viewpoint button)</source>
+        <translation>viewpoints.json（mrcompare-xr 的视点按钮）</translation>
+    </message>
+    <message>
+        <source>DISTS model, ONNX (optional)</source>
+        <translation>DISTS 模型，ONNX（可选）</translation>
     </message>
 </context>
 <context>
@@ -1044,6 +1068,26 @@ Open the session in MR-Compare's headset simulator instead?</source>
     <message>
         <source>&amp;Evaluate against images of the room...</source>
         <translation>与房间图像对比评估(&amp;E)...</translation>
+    </message>
+    <message>
+        <source>Capture evaluation &amp;viewpoint</source>
+        <translation>采集评估视点(&amp;V)</translation>
+    </message>
+    <message>
+        <source>Record the headset's view for the objective evaluation and show the room alone for a moment: take the headset's screenshot then (the right grip does the same)</source>
+        <translation>记录头显的视图用于客观评估，并短暂只显示房间：此时用头显截图（右手握持键效果相同）</translation>
+    </message>
+    <message>
+        <source>Headset: %1: the room alone for a moment - take the headset's screenshot now</source>
+        <translation>头显：%1：短暂只显示房间 - 现在用头显截图</translation>
+    </message>
+    <message>
+        <source>Headset: %1 recorded in %2</source>
+        <translation>头显：%1 已记录到 %2</translation>
+    </message>
+    <message>
+        <source>Headset: %1 recorded, but the head moved %2 cm during it: take it again</source>
+        <translation>头显：%1 已记录，但期间头部移动了 %2 厘米：请重新采集</translation>
     </message>
 </context>
 <context>

@@ -9,7 +9,7 @@ add_library(mrc_xr STATIC src/runtime_probe.cpp src/runtime_probe.h src/platform
   src/studio_link.cpp src/studio_link.h src/openxr_util.cpp src/openxr_util.h src/comparison_input.cpp src/comparison_input.h
   src/eye_target.cpp src/eye_target.h src/depth_capture.cpp src/depth_capture.h src/spatial_anchor.cpp src/spatial_anchor.h
   src/questionnaire_panel.cpp src/questionnaire_panel.h src/panel_layer.cpp src/panel_layer.h src/quad_swapchain.cpp src/quad_swapchain.h
-  src/study_session.cpp src/study_session.h src/study_panel.cpp src/study_panel.h)
+  src/study_session.cpp src/study_session.h src/study_panel.cpp src/study_panel.h src/viewpoint_capture.cpp src/viewpoint_capture.h)
 target_include_directories(mrc_xr PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(mrc_xr PUBLIC OpenXR::openxr_loader nlohmann_json::nlohmann_json mrc_core mrc_render mrc_study Qt6::Gui
   PRIVATE PkgConfig::EPOXY X11::X11 Threads::Threads opencv_imgproc opencv_core mrc_project_options)

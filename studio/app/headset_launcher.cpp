@@ -67,10 +67,12 @@ bool HeadsetLauncher::runtimeActive(QString* runtime_name) {
     return j.value("runtime_available").toBool();
 }
 
-bool HeadsetLauncher::start(const QString& project_path, bool simulator, const QString& world) {
+bool HeadsetLauncher::start(const QString& project_path, bool simulator, const QString& world, const QString& viewpoints) {
     if (isActive()) return false;
     study_session_ = false;
-    return startWith({project_path}, simulator, world);
+    QStringList arguments = {project_path};
+    if (!viewpoints.isEmpty()) arguments << "--viewpoints" << viewpoints;
+    return startWith(arguments, simulator, world);
 }
 
 bool HeadsetLauncher::startStudy(const QString& study_path, const QString& participant, const QString& room, const QString& language,

@@ -33,7 +33,8 @@ public:
     static bool runtimeActive(QString* runtime_name = nullptr);
 
     // simulator: run in MR-Compare's headset simulator, its real world being `world` (the scan).
-    bool start(const QString& project_path, bool simulator, const QString& world);
+    // viewpoints: the file evaluation viewpoints go into (empty: mrcompare-xr's default).
+    bool start(const QString& project_path, bool simulator, const QString& world, const QString& viewpoints = {});
     // A participant's study session in a room (mrcompare-xr --study); language: the panel's.
     bool startStudy(const QString& study_path, const QString& participant, const QString& room, const QString& language, bool simulator,
                     const QString& world);
@@ -44,7 +45,7 @@ public:
     // The session's own line to the studio (xr/src/studio_link.h): what it reports and commands to it.
     bool linked() const { return socket_ && socket_->state() == QLocalSocket::ConnectedState; }
     QJsonObject lastPose() const { return last_pose_; }  // the latest 10 Hz pose report (eyes, hand, slider)
-    void sendCommand(const QJsonObject& command);       // {"command": "show", "index": 1}, "next", "mode", "invert", "stop"
+    void sendCommand(const QJsonObject& command);  // {"command": "show", "index": 1}, "next", "mode", "invert", "viewpoint", "stop"
 
 signals:
     void stateChanged();

@@ -424,6 +424,10 @@ void MainWindow::retranslate() {
     headset_action_->setText(headset_running ? tr("Stop headset") : tr("Open in headset"));
     headset_action_->setToolTip(headset_running ? tr("End the headset session")
                                                 : tr("Show the registered reconstructions over the room in the headset, with the 3D Slider"));
+    viewpoint_action_->setText(tr("Capture evaluation &viewpoint"));
+    viewpoint_action_->setToolTip(tr("Record the headset's view for the objective evaluation and show the room alone for a "
+                                     "moment: take the headset's screenshot then (the right grip does the same)"));
+    viewpoint_action_->setEnabled(headset_running && !headset_launcher_->isStudySession());
     filter_dock_->setWindowTitle(tr("Filters"));
     registration_dock_->setWindowTitle(tr("Registration"));
     if (!headset_running) statusBar()->showMessage(tr("Ready"));

@@ -120,6 +120,10 @@ public:
     class EvaluationDialog* showEvaluationDialog();
     HeadsetLauncher* headsetLauncher() const { return headset_launcher_; }
     QAction* headsetAction() const { return headset_action_; }
+    // File > Capture evaluation viewpoint: asks the running session for one (viewpoint_capture.h),
+    // into viewpointsFile(): beside the saved project, else in the studio's data folder.
+    QAction* viewpointAction() const { return viewpoint_action_; }
+    QString viewpointsFile() const;
     void setHeadsetSimulatorAnswer(std::optional<bool> answer) { headset_simulator_answer_ = answer; }
     HeadsetMirror* headsetMirror() const { return headset_mirror_.get(); }  // the session in the 3D view
     // With unsaved changes: asks Save / Discard / Cancel (the autosave is written first and kept
@@ -231,6 +235,7 @@ private:
     bool confirm_close_ = true;
     HeadsetLauncher* headset_launcher_ = nullptr;
     QAction* headset_action_ = nullptr;
+    QAction* viewpoint_action_ = nullptr;
     std::optional<bool> headset_simulator_answer_;
     std::unique_ptr<HeadsetMirror> headset_mirror_;
     class StudyWindow* study_window_ = nullptr;
@@ -240,7 +245,8 @@ private:
     class EvaluationDialog* evaluation_dialog_ = nullptr;
     QString headset_temp_project_;  // the temporary project a session runs on; removed when it ends
     void mirrorHeadset(const QJsonObject& event);
-    int headsetScanAsset() const;  // index into assets_ of the session's scan, -1 when there is none
+    int headsetScanAsset() const;
+    void headsetViewpointEvent(const QJsonObject& event);  // the status bar follows a viewpoint's window  // index into assets_ of the session's scan, -1 when there is none
     bool applying_filter_undo_ = false;  // an undo or redo is putting filter settings back
     static constexpr int kFilterMergeId = 0x46000;  // + asset index
     QAction* about_action_ = nullptr;

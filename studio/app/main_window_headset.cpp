@@ -11,8 +11,10 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonObject>
 #include <QMessageBox>
+#include <QPlainTextEdit>
 #include <QStandardPaths>
 #include <QStatusBar>
 
@@ -35,6 +37,33 @@ void MainWindow::mirrorHeadset(const QJsonObject& event) {
     const int scan = headsetScanAsset();
     const Eigen::Matrix4d stage_to_world = scan >= 0 ? assets_[static_cast<std::size_t>(scan)].placement.matrix() : Eigen::Matrix4d::Identity();
     if (headset_mirror_->update(event, stage_to_world)) viewport_->update();
+}
+
+QString MainWindow::viewpointsFile() const {
+    if (!project_path_.isEmpty()) {
+        const QFileInfo project(project_path_);
+        return project.dir().filePath(project.completeBaseName() + "-viewpoints.json");
+    }
+    const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+    QDir().mkpath(folder);
+    return QDir(folder).filePath("viewpoints.json");
+}
+
+void MainWindow::headsetViewpointEvent(const QJsonObject& event) {
+    if (event.value("kind").toString() != "viewpoint") return;
+    const QString name = event.value("name").toString(), state = event.value("state").toString();
+    QString text;
+    if (state == "started")
+        text = tr("Headset: %1: the room alone for a moment - take the headset's screenshot now").arg(name);
+    else if (state == "recorded" && event.value("steady").toBool())
+        text = tr("Headset: %1 recorded in %2").arg(name, event.value("file").toString());
+    else if (state == "recorded")
+        text = tr("Headset: %1 recorded, but the head moved %2 cm during it: take it again")
+                   .arg(name)
+                   .arg(100.0 * event.value("moved_m").toDouble(), 0, 'f', 1);
+    if (text.isEmpty()) return;
+    statusBar()->showMessage(text, 10000);
+    log_->appendPlainText(text);
 }
 
 void MainWindow::openInHeadset() {
@@ -84,7 +113,7 @@ void MainWindow::openInHeadset() {
         simulator = true;
     }
     const int scan = headsetScanAsset();
-    headset_launcher_->start(path, simulator, scan >= 0 ? assets_[static_cast<std::size_t>(scan)].path : QString());
+    headset_launcher_->start(path, simulator, scan >= 0 ? assets_[static_cast<std::size_t>(scan)].path : QString(), viewpointsFile());
 }
 
 }  // namespace mrc::studio

@@ -68,7 +68,13 @@ void MainWindow::createToolBar() {
         }
     });
     connect(headset_launcher_, &HeadsetLauncher::sessionEvent, this, &MainWindow::mirrorHeadset);
+    connect(headset_launcher_, &HeadsetLauncher::sessionEvent, this, &MainWindow::headsetViewpointEvent);
+    viewpoint_action_ = new QAction(this);
+    viewpoint_action_->setObjectName("viewpoint_action");
+    viewpoint_action_->setEnabled(false);
+    connect(viewpoint_action_, &QAction::triggered, this, [this] { headset_launcher_->sendCommand({{"command", "viewpoint"}}); });
     file_menu_->insertAction(quit_action_, headset_action_);
+    file_menu_->insertAction(quit_action_, viewpoint_action_);
     file_menu_->insertSeparator(quit_action_);
     main_toolbar_->addSeparator();
     main_toolbar_->addAction(undo_action_);

@@ -6,6 +6,7 @@
 #include "study/study_window.h"
 
 #include <QFileInfo>
+#include <QLineEdit>
 
 #include <nlohmann/json.hpp>
 
@@ -27,11 +28,15 @@ StudyWindow* MainWindow::showStudyWindow(const QString& study_path) {
 
 EvaluationDialog* MainWindow::showEvaluationDialog() {
     if (!evaluation_dialog_) evaluation_dialog_ = new EvaluationDialog(this);
-    // The reconstructions where they are placed now (a registration moved them), read as the studio read them.
+    // The reconstructions where they are placed now (a registration moved them), relative to the scan
+    // (the viewpoints' frame, as the headset's STAGE), read as the studio read them.
+    const int scan = headsetScanAsset();
+    const Eigen::Matrix4d scan_from_world =
+        scan >= 0 ? assets_[static_cast<std::size_t>(scan)].placement.inverse().matrix() : Eigen::Matrix4d::Identity();
     std::vector<EvaluationDialog::Reconstruction> reconstructions;
     for (const StudioAsset& asset : assets_) {
         if (!asset.isReconstruction()) continue;
-        const Eigen::Matrix4d m = asset.placement.matrix();
+        const Eigen::Matrix4d m = scan_from_world * asset.placement.matrix();
         nlohmann::json rows = nlohmann::json::array();
         for (int r = 0; r < 4; ++r) rows.push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
         QStringList options;
@@ -50,6 +55,9 @@ EvaluationDialog* MainWindow::showEvaluationDialog() {
                                    QString::fromStdString(nlohmann::json({{"matrix_row_major", rows}}).dump()), options});
     }
     evaluation_dialog_->setReconstructions(reconstructions, 0);
+    // The viewpoints this project's headset sessions captured, when there are some.
+    if (evaluation_dialog_->headsetViewpointsEdit()->text().isEmpty() && QFileInfo::exists(viewpointsFile()))
+        evaluation_dialog_->headsetViewpointsEdit()->setText(viewpointsFile());
     evaluation_dialog_->show();
     evaluation_dialog_->raise();
     evaluation_dialog_->activateWindow();

@@ -1,5 +1,6 @@
 #include "evaluation/evaluation_dialog.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDir>
@@ -62,6 +63,10 @@ EvaluationDialog::EvaluationDialog(QWidget* parent) : QDialog(parent) {
     size_ = new QLineEdit;
     size_->setPlaceholderText(QStringLiteral("1920x1080"));
     lpips_ = new QLineEdit;
+    dists_ = new QLineEdit;
+    headset_viewpoints_ = new QLineEdit;
+    markers_ = new QCheckBox;
+    markers_->setObjectName("evaluation_markers");
     marker_size_ = new QDoubleSpinBox;
     marker_size_->setRange(0.01, 2.0);
     marker_size_->setDecimals(3);
@@ -74,9 +79,12 @@ EvaluationDialog::EvaluationDialog(QWidget* parent) : QDialog(parent) {
                          withBrowse(trajectory_, false, this),
                          intrinsics_,
                          size_,
+                         withBrowse(headset_viewpoints_, false, this),
                          withBrowse(images_, true, this),
                          withBrowse(output_, true, this),
                          withBrowse(lpips_, false, this),
+                         withBrowse(dists_, false, this),
+                         markers_,
                          withBrowse(marker_camera_, false, this),
                          marker_size_,
                          dictionary_};
@@ -105,6 +113,10 @@ EvaluationDialog::EvaluationDialog(QWidget* parent) : QDialog(parent) {
     views_->setAlignment(Qt::AlignCenter);
     layout->addWidget(views_, 2);
     connect(run_, &QPushButton::clicked, this, &EvaluationDialog::start);
+    // A marker camera means measuring at the markers.
+    connect(marker_camera_, &QLineEdit::textChanged, this, [this](const QString& text) {
+        if (!text.isEmpty()) markers_->setChecked(true);
+    });
     connect(close_, &QPushButton::clicked, this, &QDialog::close);
     connect(&process_, &QProcess::finished, this, [this](int code, QProcess::ExitStatus status) {
         const QString err = QString::fromUtf8(process_.readAllStandardError()).trimmed();
@@ -154,15 +166,18 @@ bool EvaluationDialog::start() {
     QString missing;
     if (r < 0)
         missing = tr("a reconstruction (open one in the studio)");
-    else if (trajectory_->text().isEmpty() && (cameras_->text().isEmpty() || viewpoints_->text().isEmpty()))
-        missing = tr("the viewpoints (COLMAP cameras.txt and images.txt, or a TUM trajectory)");
-    else if (!trajectory_->text().isEmpty() &&
+    else if (headset_viewpoints_->text().isEmpty() && trajectory_->text().isEmpty() &&
+             (cameras_->text().isEmpty() || viewpoints_->text().isEmpty()))
+        missing = tr("the viewpoints (COLMAP cameras.txt and images.txt, a TUM trajectory, or the headset's viewpoints)");
+    else if (headset_viewpoints_->text().isEmpty() && !trajectory_->text().isEmpty() &&
              (intrinsics_->text().split(',').size() != 4 || !size_->text().contains('x')))
         missing = tr("the trajectory's camera (fx,fy,cx,cy) and image size (WIDTHxHEIGHT)");
     else if (images_->text().isEmpty())
         missing = tr("the folder of images of the same views");
     else if (output_->text().isEmpty())
         missing = tr("an output folder");
+    else if (markers_->isChecked() && marker_camera_->text().isEmpty() && headset_viewpoints_->text().isEmpty())
+        missing = tr("the markers' camera (the headset's viewpoints bring their own)");
     if (!missing.isEmpty()) {
         say(tr("Nothing was evaluated: give %1").arg(missing));
         return false;
@@ -180,7 +195,9 @@ bool EvaluationDialog::start() {
     placement.close();
     QStringList render = {"eval",  "render", "--reconstruction", rec.path, "--transform", transform,
                           "--out", renders};
-    if (trajectory_->text().isEmpty())
+    if (!headset_viewpoints_->text().isEmpty())
+        render << "--viewpoints" << headset_viewpoints_->text() << "--screenshots" << images_->text();
+    else if (trajectory_->text().isEmpty())
         render << "--cameras" << cameras_->text() << "--images" << viewpoints_->text();
     else
         render << "--trajectory" << trajectory_->text() << "--intrinsics" << intrinsics_->text().remove(' ')
@@ -189,13 +206,16 @@ bool EvaluationDialog::start() {
     QStringList visual = {"eval",     "visual",        "--renders", rec.name + "=" + renders,
                           "--images", images_->text(), "--out",     QDir(output_folder_).filePath("visual")};
     if (!lpips_->text().isEmpty()) visual << "--lpips" << lpips_->text();
+    if (!dists_->text().isEmpty()) visual << "--dists" << dists_->text();
     steps_ = {render, visual};
     step_names_ = {tr("Rendering the viewpoints"), tr("Comparing with the images")};
-    if (!marker_camera_->text().isEmpty()) {
-        steps_.push_back({"eval", "aruco", "--images", images_->text(), "--renders", renders, "--camera",
-                          marker_camera_->text(), "--marker-size",
-                          QString::number(marker_size_->value(), 'g', 6), "--dictionary", dictionary_->text(),
-                          "--out", QDir(output_folder_).filePath("aruco")});
+    if (markers_->isChecked()) {
+        QStringList aruco = {"eval", "aruco", "--images", images_->text(), "--renders", renders};
+        if (!marker_camera_->text().isEmpty()) aruco << "--camera" << marker_camera_->text();
+        else aruco << "--viewpoints" << headset_viewpoints_->text();  // the screenshots' own camera
+        aruco << "--marker-size" << QString::number(marker_size_->value(), 'g', 6) << "--dictionary" << dictionary_->text() << "--out"
+              << QDir(output_folder_).filePath("aruco");
+        steps_.push_back(aruco);
         step_names_ << tr("Measuring at the markers");
     }
     error_text_.clear();
@@ -243,13 +263,18 @@ void EvaluationDialog::retranslate() {
                               tr("Or a TUM trajectory"),
                               tr("Its camera: fx,fy,cx,cy"),
                               tr("Its image size"),
-                              tr("Images of the views"),
+                              tr("Or the headset's viewpoints"),
+                              tr("Images of the views (the headset's screenshots)"),
                               tr("Output folder"),
                               tr("LPIPS model, ONNX (optional)"),
-                              tr("Marker camera (optional)"),
+                              tr("DISTS model, ONNX (optional)"),
+                              tr("ArUco markers"),
+                              tr("Marker camera"),
                               tr("Marker size"),
                               tr("Marker dictionary")};
     for (std::size_t row = 0; row < labels_.size(); ++row) labels_[row]->setText(labels[row]);
+    markers_->setText(tr("Measure the registration error at the markers"));
+    headset_viewpoints_->setPlaceholderText(tr("viewpoints.json (mrcompare-xr's viewpoint button)"));
     run_->setText(tr("Evaluate"));
     close_->setText(tr("Close"));
 }

@@ -1,7 +1,8 @@
 // Evaluate… (the objective evaluation from the studio, docs/evaluation.md): one reconstruction of
 // the project, placed where it is registered, rendered from the evaluation viewpoints (COLMAP
-// cameras.txt / images.txt, or a TUM trajectory with one pinhole camera) and compared with the images of the
-// same views (eval visual); with a camera file, also the registration error at ArUco markers (eval aruco).
+// cameras.txt / images.txt, a TUM trajectory with one pinhole camera, or the viewpoints captured in
+// the headset with its screenshots as the images) and compared with the images of the same views
+// (eval visual); optionally also the registration error at ArUco markers (eval aruco).
 // The steps run as mrcompare child processes beside the studio, so the window stays responsive and the
 // numbers are the command line's; the tables and the worst and best views are shown when they end.
 #pragma once
@@ -12,6 +13,7 @@
 
 #include <vector>
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -44,6 +46,9 @@ class EvaluationDialog : public QDialog {
     QLineEdit* intrinsicsEdit() const { return intrinsics_; }
     QLineEdit* sizeEdit() const { return size_; }
     QLineEdit* lpipsEdit() const { return lpips_; }
+    QLineEdit* distsEdit() const { return dists_; }
+    QLineEdit* headsetViewpointsEdit() const { return headset_viewpoints_; }
+    QCheckBox* markersCheck() const { return markers_; }
 
     bool start();  // false, with the reason shown, when a field is missing or a run is going on
     bool running() const { return process_.state() != QProcess::NotRunning; }
@@ -65,7 +70,9 @@ class EvaluationDialog : public QDialog {
     QComboBox* reconstruction_ = nullptr;
     QLineEdit *cameras_ = nullptr, *viewpoints_ = nullptr, *images_ = nullptr, *output_ = nullptr,
               *marker_camera_ = nullptr, *dictionary_ = nullptr;
-    QLineEdit *trajectory_ = nullptr, *intrinsics_ = nullptr, *size_ = nullptr, *lpips_ = nullptr;
+    QLineEdit *trajectory_ = nullptr, *intrinsics_ = nullptr, *size_ = nullptr, *lpips_ = nullptr, *dists_ = nullptr,
+              *headset_viewpoints_ = nullptr;
+    QCheckBox* markers_ = nullptr;
     QDoubleSpinBox* marker_size_ = nullptr;
     QPushButton *run_ = nullptr, *close_ = nullptr;
     QLabel *message_ = nullptr, *views_ = nullptr;

@@ -10,6 +10,7 @@
 #include <vtkRenderer.h>
 
 #include "mrc/document/registration_document.h"
+#include "mrc/eval/headset_viewpoints.h"
 #include "mrc/sample/sample_scene.h"
 
 #include <QAction>
@@ -55,6 +56,8 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         QCOMPARE(window.openFiles({reconstruction_, scan_}), 2);
         QCOMPARE(window.headsetAction()->text(), QString("Open in headset"));
+        QVERIFY2(!window.viewpointAction()->isEnabled(), "no viewpoint without a session");
+        QFile::remove(window.viewpointsFile());
         window.headsetAction()->trigger();
         HeadsetLauncher* launcher = window.headsetLauncher();
         QVERIFY(launcher->isActive());
@@ -90,6 +93,22 @@ private slots:
         const QImage shot = window.viewport()->grabFramebuffer();  // for a person to look at
         QVERIFY(shot.width() > 0);
         shot.save(QString(MRC_TEST_TMP_DIR) + "/headset-mirror.png");
+        // File > Capture evaluation viewpoint: the session records one into the project's viewpoint
+        // file, the status bar following its window of passthrough alone.
+        QVERIFY(window.viewpointAction()->isEnabled());
+        QStringList viewpoint_states;
+        connect(launcher, &HeadsetLauncher::sessionEvent, this, [&](const QJsonObject& e) {
+            if (e.value("kind").toString() == "viewpoint") viewpoint_states << e.value("state").toString();
+        });
+        window.viewpointAction()->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(window.statusBar()->currentMessage().contains("take the headset's screenshot now"), 10000);
+        QTRY_COMPARE_WITH_TIMEOUT(viewpoint_states, (QStringList{"started", "recorded"}), 20000);
+        QVERIFY2(window.statusBar()->currentMessage().contains("viewpoint-001 recorded in " + window.viewpointsFile()),
+                 qPrintable(window.statusBar()->currentMessage()));
+        QTRY_VERIFY_WITH_TIMEOUT(QFile::exists(window.viewpointsFile()), 5000);
+        const auto viewpoints = mrc::eval::readHeadsetViewpoints(window.viewpointsFile().toStdString());
+        QCOMPARE(viewpoints.viewpoints.size(), std::size_t(1));
+        QCOMPARE(viewpoints.viewpoints[0].eyes[0].width, 64);
         window.headsetAction()->trigger();  // the second click ends it, as leaving in the headset would
         QTRY_COMPARE_WITH_TIMEOUT(launcher->state(), HeadsetLauncher::State::Ended, 20000);
         QVERIFY2(launcher->message().contains("the user left"), qPrintable(launcher->message()));

@@ -12,11 +12,13 @@
 #include "study/study_window.h"
 
 #include "mrc/document/registration_document.h"
+#include "mrc/eval/headset_viewpoints.h"
 #include "mrc/sample/sample_scene.h"
 #include "mrc/study/simulated_study.h"
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDateTime>
 #include <QDir>
 #include <QLabel>
 #include <QLineEdit>
@@ -283,6 +285,52 @@ private slots:
         QVERIFY2(finished.takeFirst().at(0).toBool(), qPrintable(dialog->lastMessage()));
         QVERIFY2(dialog->tables().contains("quad"), qPrintable(dialog->tables()));
         QVERIFY(QFile::exists(room + "/out_tum/renders/quad/1.000000.png"));
+        // The same view captured in the headset: an OpenXR eye at the origin looking along -z with
+        // the camera's field of view; its screenshot named by the time in its window.
+        mrc::eval::HeadsetViewpointFile headset;
+        mrc::eval::HeadsetViewpoint v;
+        v.name = "viewpoint-001";
+        for (auto& e : v.eyes) {
+            e.width = 320;
+            e.height = 240;
+            e.fov_left_rad = std::atan(-160.0 / 260);
+            e.fov_right_rad = std::atan(160.0 / 260);
+            e.fov_up_rad = std::atan(120.0 / 260);
+            e.fov_down_rad = -std::atan(120.0 / 260);
+        }
+        v.start_unix_s = 1798030200.5;
+        v.end_unix_s = v.start_unix_s + 3;
+        headset.viewpoints.push_back(v);
+        mrc::eval::writeHeadsetViewpoints((room + "/viewpoints.json").toStdString(), headset);
+        QDir().mkpath(room + "/screenshots");
+        const QString shot = "com.oculus.vrshell-" + QDateTime::fromSecsSinceEpoch(1798030201).toString("yyyyMMdd-HHmmss") + ".png";
+        QFile::copy(room + "/images/view1.png", room + "/screenshots/" + shot);
+        dialog->trajectoryEdit()->clear();
+        dialog->headsetViewpointsEdit()->setText(room + "/viewpoints.json");
+        dialog->imagesEdit()->setText(room + "/screenshots");
+        dialog->outputEdit()->setText(room + "/out_headset");
+        QVERIFY(dialog->start());
+        QVERIFY(finished.wait(120000));
+        QVERIFY2(finished.takeFirst().at(0).toBool(), qPrintable(dialog->lastMessage()));
+        QVERIFY2(dialog->tables().contains("quad"), qPrintable(dialog->tables()));
+        QVERIFY(QFile::exists(room + "/out_headset/renders/quad/" + QFileInfo(shot).completeBaseName() + ".png"));
+        // Markers asked for without a camera and without the headset's viewpoints: said.
+        dialog->headsetViewpointsEdit()->clear();
+        dialog->trajectoryEdit()->setText(room + "/poses.tum");
+        dialog->markersCheck()->setChecked(true);
+        QVERIFY(!dialog->start());
+        QVERIFY2(dialog->lastMessage().contains("markers' camera"), qPrintable(dialog->lastMessage()));
+        dialog->markersCheck()->setChecked(false);
+        // A DISTS model goes to eval visual: a missing one fails that step, naming the file.
+        dialog->trajectoryEdit()->clear();
+        dialog->headsetViewpointsEdit()->setText(room + "/viewpoints.json");
+        dialog->distsEdit()->setText(room + "/no-dists.onnx");
+        QVERIFY(dialog->start());
+        QVERIFY(finished.wait(120000));
+        QCOMPARE(finished.takeFirst().at(0).toBool(), false);
+        QVERIFY2(dialog->lastMessage().contains("Comparing with the images failed") && dialog->lastMessage().contains("no-dists.onnx"),
+                 qPrintable(dialog->lastMessage()));
+        dialog->distsEdit()->clear();
     }
 
     // Report... on a simulated study: the analysis runs off the window's thread (the window stays

@@ -7,6 +7,7 @@
 #include "test_helpers.h"
 
 #include "mrc/cli/cli.h"
+#include "mrc/eval/headset_viewpoints.h"
 #include "mrc/eval/marker_error.h"
 #include "mrc/eval/visual_consistency.h"
 #include "mrc/render/gl_context.h"
@@ -18,6 +19,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -90,6 +92,47 @@ void writeRoom(const std::string& folder, const std::vector<Wall>& walls, double
     }
 }
 
+// Front wall 2 m ahead (−z), side walls 1.5 m to the left and right; +y up.
+std::vector<Wall> roomWalls() {
+    return {
+        {"front", {-1.5, -1, -2}, {3, 0, 0}, {0, 2, 0}, {{1, {0.8, 1.1}}, {2, {2.2, 0.9}}}},
+        {"left", {-1.5, -1, 1}, {0, 0, -3}, {0, 2, 0}, {{3, {0.9, 1.0}}, {4, {2.1, 1.15}}}},
+        {"right", {1.5, -1, -2}, {0, 0, 3}, {0, 2, 0}, {{5, {0.9, 1.05}}, {6, {2.1, 0.95}}}},
+    };
+}
+
+// Eight viewpoints near the middle, turned about the vertical: OpenCV cameras (z forward, y down)
+// to the room.
+std::vector<Eigen::Isometry3d> roomCameras() {
+    std::vector<Eigen::Isometry3d> cameras;
+    const double yaws[] = {0, 25, -25, 55, -55, 80, -80, 10};
+    for (int k = 0; k < 8; ++k) {
+        const double yaw = yaws[k] * M_PI / 180;
+        const Eigen::Vector3d d(-std::sin(yaw), 0, -std::cos(yaw)), up(0, 1, 0),
+            centre(0.1 * (k % 3) - 0.1, 0.05 * (k % 2), 0.2);
+        Eigen::Isometry3d camera_to_world = Eigen::Isometry3d::Identity();
+        camera_to_world.linear() << d.cross(up), -up, d;
+        camera_to_world.translation() = centre;
+        cameras.push_back(camera_to_world);
+    }
+    return cameras;
+}
+
+// The registration error: 1° about a tilted axis and 1.97 cm, in the room's frame.
+Eigen::Isometry3d registrationError() {
+    Eigen::Isometry3d error = Eigen::Isometry3d::Identity();
+    error.linear() = Eigen::AngleAxisd(M_PI / 180, Eigen::Vector3d(0.2, 1, 0.1).normalized()).toRotationMatrix();
+    error.translation() = Eigen::Vector3d(0.012, -0.010, 0.012);
+    return error;
+}
+
+void writeTransform(const std::string& path, const Eigen::Isometry3d& transform) {
+    nlohmann::json rows = nlohmann::json::array();
+    for (int r = 0; r < 4; ++r)
+        rows.push_back({transform.matrix()(r, 0), transform.matrix()(r, 1), transform.matrix()(r, 2), transform.matrix()(r, 3)});
+    test::writeText(path, nlohmann::json({{"matrix_row_major", rows}}).dump());
+}
+
 int runCli(const std::vector<std::string>& args, std::string* output = nullptr) {
     std::vector<const char*> argv;
     for (const auto& a : args) argv.push_back(a.c_str());
@@ -107,42 +150,25 @@ TEST(EvaluationRoom, ArucoAndVisualConsistencyRecoverAKnownRegistrationError) {
         GTEST_SKIP() << "no headless OpenGL here: " << e.what();
     }
     const std::string dir = test::tempDir("evaluation_room");
-    // Front wall 2 m ahead (−z), side walls 1.5 m to the left and right; +y up.
-    const std::vector<Wall> walls = {
-        {"front", {-1.5, -1, -2}, {3, 0, 0}, {0, 2, 0}, {{1, {0.8, 1.1}}, {2, {2.2, 0.9}}}},
-        {"left", {-1.5, -1, 1}, {0, 0, -3}, {0, 2, 0}, {{3, {0.9, 1.0}}, {4, {2.1, 1.15}}}},
-        {"right", {1.5, -1, -2}, {0, 0, 3}, {0, 2, 0}, {{5, {0.9, 1.05}}, {6, {2.1, 0.95}}}},
-    };
+    const std::vector<Wall> walls = roomWalls();
     writeRoom(dir + "/room", walls, 0);
     writeRoom(dir + "/blurred", walls, 2.0);
     // Eight viewpoints near the middle, turned about the vertical.
     const double f = 520, cx = 319.5, cy = 239.5;
     test::writeText(dir + "/cameras.txt", "1 PINHOLE 640 480 520 520 319.5 239.5\n");
     std::ostringstream images;
-    const double yaws[] = {0, 25, -25, 55, -55, 80, -80, 10};
-    for (int k = 0; k < 8; ++k) {
-        const double yaw = yaws[k] * M_PI / 180;
-        const Eigen::Vector3d d(-std::sin(yaw), 0, -std::cos(yaw)), up(0, 1, 0),
-            centre(0.1 * (k % 3) - 0.1, 0.05 * (k % 2), 0.2);
-        Eigen::Matrix3d camera_to_world;
-        camera_to_world << d.cross(up), -up, d;
-        const Eigen::Matrix3d R = camera_to_world.transpose();
-        const Eigen::Vector3d t = -R * centre;
-        const Eigen::Quaterniond q(R);
+    int k = 0;
+    for (const Eigen::Isometry3d& camera_to_world : roomCameras()) {
+        const Eigen::Isometry3d world_to_camera = camera_to_world.inverse();
+        const Eigen::Quaterniond q(world_to_camera.linear());
+        const Eigen::Vector3d& t = world_to_camera.translation();
         images << k + 1 << " " << q.w() << " " << q.x() << " " << q.y() << " " << q.z() << " " << t.x() << " "
                << t.y() << " " << t.z() << " 1 view" << k << ".jpg\n\n";
+        ++k;
     }
     test::writeText(dir + "/images.txt", images.str());
-    // The registration error: 1° about a tilted axis and 1.97 cm, in the room's frame.
-    Eigen::Isometry3d error = Eigen::Isometry3d::Identity();
-    error.linear() =
-        Eigen::AngleAxisd(M_PI / 180, Eigen::Vector3d(0.2, 1, 0.1).normalized()).toRotationMatrix();
-    error.translation() = Eigen::Vector3d(0.012, -0.010, 0.012);
-    nlohmann::json rows = nlohmann::json::array();
-    for (int r = 0; r < 4; ++r)
-        rows.push_back(
-            {error.matrix()(r, 0), error.matrix()(r, 1), error.matrix()(r, 2), error.matrix()(r, 3)});
-    test::writeText(dir + "/error.json", nlohmann::json({{"matrix_row_major", rows}}).dump());
+    const Eigen::Isometry3d error = registrationError();
+    writeTransform(dir + "/error.json", error);
     const auto render = [&](const std::string& folder, const std::string& out, const std::string& transform) {
         std::vector<std::string> args = {"mrcompare",
                                          "eval",
@@ -212,6 +238,74 @@ TEST(EvaluationRoom, ArucoAndVisualConsistencyRecoverAKnownRegistrationError) {
         std::printf("%s: PSNR %.2f dB, SSIM %.4f, FLIP %.4f\n", worse, mean(worse, "psnr_db"),
                     mean(worse, "ssim"), mean(worse, "flip"));
     }
+}
+
+// The same room seen through the headset: the eight views captured as headset viewpoints (OpenXR
+// eyes with the cameras' fields of view), their "screenshots" named by the time in each window.
+// eval render --viewpoints --screenshots and eval aruco --viewpoints recover the same error as
+// the COLMAP path.
+TEST(EvaluationRoom, HeadsetViewpointsAndScreenshotsRecoverTheSameError) {
+    try {
+        render::HeadlessGlContext probe;
+    } catch (const Error& e) {
+        GTEST_SKIP() << "no headless OpenGL here: " << e.what();
+    }
+    const std::string dir = test::tempDir("evaluation_room_headset");
+    const std::vector<Wall> walls = roomWalls();
+    writeRoom(dir + "/room", walls, 0);
+    const double f = 520, cx = 319.5, cy = 239.5;
+    const double t0 = 1798030200;
+    HeadsetViewpointFile file;
+    int k = 0;
+    for (const Eigen::Isometry3d& camera_to_world : roomCameras()) {
+        HeadsetViewpoint v;
+        v.name = "viewpoint-00" + std::to_string(k + 1);
+        for (HeadsetEye& e : v.eyes) {
+            e.eye_to_scan = camera_to_world;
+            e.eye_to_scan.linear() = camera_to_world.linear() * Eigen::Vector3d(1, -1, -1).asDiagonal();  // OpenXR: y up, −z forward
+            e.width = 640;
+            e.height = 480;
+            e.fov_left_rad = std::atan((-0.5 - cx) / f);
+            e.fov_right_rad = std::atan((640 - 0.5 - cx) / f);
+            e.fov_up_rad = std::atan((cy + 0.5) / f);
+            e.fov_down_rad = -std::atan((480 - 0.5 - cy) / f);
+        }
+        v.start_unix_s = t0 + 10 * k;
+        v.end_unix_s = v.start_unix_s + 3;
+        file.viewpoints.push_back(v);
+        ++k;
+    }
+    writeHeadsetViewpoints(dir + "/viewpoints.json", file);
+    // The "headset's screenshots": the room from each viewpoint, renamed as a Quest names them.
+    runCli({"mrcompare", "eval", "render", "--reconstruction", dir + "/room/room.obj", "--viewpoints", dir + "/viewpoints.json",
+            "--out", dir + "/seen", "--read-option", "units=m", "--read-option", "up=+y"});
+    fs::create_directories(dir + "/shots");
+    for (const auto& v : file.viewpoints) {
+        const auto t = static_cast<std::time_t>(v.start_unix_s + 1);
+        std::tm tm{};
+        localtime_r(&t, &tm);
+        char name[64];
+        std::strftime(name, sizeof name, "com.oculus.vrshell-%Y%m%d-%H%M%S.png", &tm);
+        fs::copy_file(dir + "/seen/" + v.name + ".png", dir + "/shots/" + name);
+    }
+    writeTransform(dir + "/error.json", registrationError());
+    runCli({"mrcompare", "eval", "render", "--reconstruction", dir + "/room/room.obj", "--transform", dir + "/error.json",
+            "--viewpoints", dir + "/viewpoints.json", "--screenshots", dir + "/shots", "--out", dir + "/moved", "--read-option",
+            "units=m", "--read-option", "up=+y"});
+    runCli({"mrcompare", "eval", "aruco", "--images", dir + "/shots", "--renders", dir + "/moved", "--viewpoints",
+            dir + "/viewpoints.json", "--marker-size", std::to_string(kMarkerM), "--out", dir + "/aruco"});
+    const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir + "/aruco/summary.json"));
+    std::map<int, double> expected_cm;
+    const Eigen::Isometry3d error = registrationError();
+    for (const Wall& w : walls)
+        for (const auto& [id, centre] : w.markers) expected_cm[id] = ((error * w.at(centre)) - w.at(centre)).norm() * 100;
+    ASSERT_GE(summary["markers"].size(), 6u) << summary.dump(2).substr(0, 2000);
+    for (const auto& m : summary["markers"])
+        EXPECT_NEAR(m["translation_mean_cm"].get<double>(), expected_cm.at(m["marker"].get<int>()), 0.3) << m.dump();
+    EXPECT_NEAR(summary["room"]["rotation_mean_deg"].get<double>(), 1.0, 0.2);
+    std::printf("through the headset's viewpoints: |dp| %.3f cm, |dtheta| %.3f deg over %d samples\n",
+                summary["room"]["translation_mean_cm"].get<double>(), summary["room"]["rotation_mean_deg"].get<double>(),
+                summary["room"]["samples"].get<int>());
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "mrc/io/world_import.h"
 #include "mrc/model/scene.h"
 #include "mrc/document/registration_document.h"
+#include "mrc/eval/headset_viewpoints.h"
 #include "mrc/render/camera.h"
 #include "mrc/render/gl_context.h"
 #include "mrc/render/renderer.h"
@@ -23,6 +24,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <thread>
@@ -714,3 +716,124 @@ TEST(Headset, AnOnTheFlyScanRegistersTheReconstruction) {
     EXPECT_LT(offset_m, 0.02);
     EXPECT_LT(angle_deg, 1.0);
 }
+
+namespace {
+
+class ViewpointProfiles : public ::testing::TestWithParam<std::string> {};
+
+}  // namespace
+
+// The right grip records an evaluation viewpoint and opens a window of passthrough alone: the
+// headset's screenshot taken in it (the simulator's, named by the time as a Quest names it) shows
+// the room as the recorded eye sees it, with no reconstruction and no HUD, and is matched to its
+// viewpoint by its time. A move during the window is recorded as unsteady. Under the Khronos
+// validation layer where it can watch (wivrn: its 1.0.20 checks refuse the FB passthrough layer).
+TEST_P(ViewpointProfiles, AViewpointsScreenshotShowsTheRecordedViewOfTheRoomAlone) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
+    const bool validation = GetParam() == "wivrn";
+    if (validation && !std::filesystem::exists("/usr/share/openxr/1/api_layers/explicit.d/XrApiLayer_core_validation.x86_64-linux-gnu.json"))
+        GTEST_SKIP() << "the Khronos core validation layer is not installed (Debian package openxr-layer-corevalidation)";
+    const Sample& s = demoSample();
+    SimulatorEnvironment env;
+    env.profile = GetParam();
+    env.eye_size = "64x72";
+    env.world = s.scan;
+    env.dir = kTmp / ("viewpoint-" + GetParam());
+    env.validation_layer = validation;
+    // Paced at 72 Hz, so the 1 s windows lie apart on the wall clock the screenshots are named by.
+    // Viewpoint 1 at frame 10 (a screenshot at 40, inside its window, which ends at 82); viewpoint
+    // 2 at 130, walking 5 cm during it.
+    env.script_json = R"({
+      "keyframes": [{"frame": 0, "head": {"position": [2.0, 1.6, 2.8], "yaw_deg": 10, "pitch_deg": -5}, "left": {"grip": {"position": [1.8, 1.4, 1.9]}}},
+                    {"frame": 9, "right": {"squeeze": 0.0}}, {"frame": 10, "right": {"squeeze": 1.0}}, {"frame": 11, "right": {"squeeze": 0.0}},
+                    {"frame": 129, "head": {"position": [2.0, 1.6, 2.8], "yaw_deg": 10, "pitch_deg": -5}, "right": {"squeeze": 0.0}},
+                    {"frame": 130, "right": {"squeeze": 1.0}}, {"frame": 131, "right": {"squeeze": 0.0}},
+                    {"frame": 160, "head": {"position": [2.05, 1.6, 2.8], "yaw_deg": 10, "pitch_deg": -5}}],
+      "events": [{"frame": 212, "type": "request_exit"}],
+      "capture": [5, 40, 100], "screenshots": [40]})";
+    env.apply();
+    setenv("MRC_XR_SIM_REFRESH_HZ", "72", 1);
+    xr::HeadsetOptions options;
+    options.content = xr::loadContent({s.reconstruction}, s.transform, s.scan);
+    options.log = env.dir / "session.jsonl";
+    options.viewpoints_file = env.dir / "viewpoints.json";
+    options.viewpoint_hold_s = 1.0;
+    options.hud = true;  // shown outside the windows; the screenshot must not have it
+    testing::internal::CaptureStdout();
+    testing::internal::CaptureStderr();
+    const auto result = xr::runHeadsetSession(std::move(options));
+    const std::string out = testing::internal::GetCapturedStdout() + testing::internal::GetCapturedStderr();
+    setenv("MRC_XR_SIM_REFRESH_HZ", "unpaced", 1);
+    ASSERT_TRUE(result.ok) << result.ended << "\n" << out;
+    EXPECT_NE(out.find("viewpoint-001: passthrough alone for 1.0 s"), std::string::npos) << out;
+
+    std::vector<nlohmann::json> recorded;
+    std::ifstream log(env.dir / "session.jsonl");
+    for (std::string line; std::getline(log, line);) {
+        const auto j = nlohmann::json::parse(line);
+        if (j["kind"] == "viewpoint" && j["state"] == "recorded") recorded.push_back(j);
+    }
+    ASSERT_EQ(recorded.size(), 2u) << out;
+    EXPECT_TRUE(recorded[0]["steady"].get<bool>()) << recorded[0].dump();
+    EXPECT_FALSE(recorded[1]["steady"].get<bool>()) << recorded[1].dump();
+    EXPECT_NEAR(recorded[1]["moved_m"].get<double>(), 0.05, 0.01);
+
+    const eval::HeadsetViewpointFile file = eval::readHeadsetViewpoints(env.dir / "viewpoints.json");
+    ASSERT_EQ(file.viewpoints.size(), 2u);
+    const eval::HeadsetViewpoint& v = file.viewpoints[0];
+    EXPECT_EQ(v.name, "viewpoint-001");
+    EXPECT_EQ(v.eyes[0].width, 64);
+    EXPECT_EQ(v.eyes[0].height, 72);
+    EXPECT_NEAR(v.end_unix_s - v.start_unix_s, 1.0, 0.5);
+    EXPECT_NEAR((v.eyes[1].eye_to_scan.translation() - v.eyes[0].eye_to_scan.translation()).norm(), 0.063, 1e-3) << "the IPD";
+
+    // The simulator's screenshot, copied off the "headset" into a folder of its own.
+    std::vector<std::filesystem::path> shots;
+    for (const auto& entry : std::filesystem::directory_iterator(env.dir / "captures"))
+        if (entry.path().filename().string().rfind("com.mrcompare.simulator-", 0) == 0) shots.push_back(entry.path());
+    ASSERT_EQ(shots.size(), 1u);
+    std::filesystem::create_directories(env.dir / "shots");
+    std::filesystem::copy_file(shots[0], env.dir / "shots" / shots[0].filename());
+    const eval::ScreenshotViewpoints paired = eval::screenshotViewpoints(file, env.dir / "shots");
+    ASSERT_EQ(paired.viewpoint_names, std::vector<std::string>{"viewpoint-001"});
+    EXPECT_TRUE(paired.match.unmatched.empty());
+
+    // The room alone from the recorded eye, as eval render draws it, against the screenshot, and
+    // against the frames before and after the window (the reconstruction and the HUD shown).
+    render::HeadlessGlContext gl;
+    const auto world = io::loadIntoWorld(s.scan);
+    render::Renderer renderer;
+    std::visit([&](const auto& d) { renderer.upload(d); }, world.data);
+    const render::RenderImage room = renderer.renderToImage(eval::viewOf(paired.viewpoints[0]), Eigen::Vector3f(0.18f, 0.18f, 0.2f));
+    cv::Mat want(room.height, room.width, CV_8UC3);
+    for (int y = 0; y < room.height; ++y)
+        for (int x = 0; x < room.width; ++x) {
+            const std::uint8_t* p = room.pixel(x, y);
+            want.at<cv::Vec3b>(y, x) = cv::Vec3b(p[2], p[1], p[0]);
+        }
+    const cv::Mat screenshot = cv::imread((env.dir / "shots" / shots[0].filename()).string(), cv::IMREAD_COLOR);
+    ASSERT_EQ(screenshot.cols, 64);
+    const double in_window = psnr(screenshot, want);
+    const double before = psnr(cv::imread(env.capture(5, 0).string(), cv::IMREAD_COLOR), want);
+    const double after = psnr(cv::imread(env.capture(100, 0).string(), cv::IMREAD_COLOR), want);
+    std::printf("%s: the screenshot against the room alone from viewpoint-001: %.1f dB; the frames before and after its window: "
+                "%.1f and %.1f dB\n",
+                GetParam().c_str(), in_window, before, after);
+    EXPECT_GE(in_window, 35.0);
+    EXPECT_LT(before, in_window - 6.0) << "before the window the reconstruction and the HUD are shown";
+    EXPECT_LT(after, in_window - 6.0) << "after it they come back";
+    if (validation) {
+        EXPECT_NE(out.find("Core Validation output type: text"), std::string::npos) << "the layer watched";
+        if (std::filesystem::exists(env.validationLog())) {  // written only when the layer has something to say
+            std::ifstream in(env.validationLog());
+            const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+            EXPECT_EQ(text.find("VALID_ERROR"), std::string::npos) << text.substr(0, 4000);
+        }
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Profiles, ViewpointProfiles, ::testing::Values("quest-link", "wivrn"), [](const auto& info) {
+    std::string name = info.param;
+    name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
+    return name;
+});

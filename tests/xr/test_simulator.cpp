@@ -13,6 +13,7 @@
 #include <X11/keysym.h>
 
 #include <chrono>
+#include <thread>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -152,6 +153,36 @@ TEST(Simulator, APacedLoopKeepsTheDisplaysRate) {
         EXPECT_GT(predicted[i], predicted[i - 1]);
         EXPECT_EQ((predicted[i] - predicted[i - 1]) % 8333333, 0) << "display times fall on the refresh grid";
     }
+}
+
+// A frame late by a tenth of a second skips display slots; the fast frames after it wait for the
+// display again, as on a real runtime, instead of running ahead of it (the display times stay
+// within a period of the wall clock).
+TEST(Simulator, AfterALateFrameTheLoopWaitsForTheDisplayAgain) {
+    auto env = environment("late");
+    setenv("MRC_XR_SIM_REFRESH_HZ", "120", 1);
+    Client c(Graphics::Egl, {});
+    runToFocused(c);
+    auto frame = [&](std::chrono::milliseconds work) {
+        XrFrameState state{XR_TYPE_FRAME_STATE};
+        EXPECT_EQ(xrWaitFrame(c.session, nullptr, &state), XR_SUCCESS);
+        EXPECT_EQ(xrBeginFrame(c.session, nullptr), XR_SUCCESS);
+        std::this_thread::sleep_for(work);
+        XrFrameEndInfo end{XR_TYPE_FRAME_END_INFO};
+        end.displayTime = state.predictedDisplayTime;
+        end.environmentBlendMode = XR_ENVIRONMENT_BLEND_MODE_OPAQUE;
+        EXPECT_EQ(xrEndFrame(c.session, &end), XR_SUCCESS);
+        return state.predictedDisplayTime;
+    };
+    const XrTime first = frame(std::chrono::milliseconds(0));
+    const auto start = std::chrono::steady_clock::now();
+    frame(std::chrono::milliseconds(100));  // late: about twelve slots missed
+    XrTime last = 0;
+    for (int i = 0; i < 24; ++i) last = frame(std::chrono::milliseconds(0));
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double display_s = (last - first) * 1e-9;
+    EXPECT_LT(display_s, wall_s + 2 * 0.00834) << "the display times ran ahead of the wall clock";
+    EXPECT_GT(wall_s, 0.1 + 23 * 0.00833 * 0.9) << "the fast frames after the late one waited for the display";
 }
 
 TEST(Simulator, QuestThreeFiguresByDefault) {

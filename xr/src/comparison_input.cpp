@@ -44,6 +44,8 @@ Actions makeActions(XrInstance instance) {
     a.scan = makeAction(instance, a.set, "scan", "Scan (hold) or select on the panel", XR_ACTION_TYPE_BOOLEAN_INPUT);
     a.pointer_pose = makeAction(instance, a.set, "pointer_pose", "Panel pointer (right hand)", XR_ACTION_TYPE_POSE_INPUT);
     a.questionnaire = makeAction(instance, a.set, "questionnaire", "Questionnaire panel", XR_ACTION_TYPE_BOOLEAN_INPUT);
+    a.viewpoint = makeAction(instance, a.set, "viewpoint", "Evaluation viewpoint", XR_ACTION_TYPE_BOOLEAN_INPUT);
+    a.pulse = makeAction(instance, a.set, "pulse", "Viewpoint pulse", XR_ACTION_TYPE_VIBRATION_OUTPUT);
     auto suggest = [&](const char* profile, std::vector<std::pair<XrAction, const char*>> bindings) {
         std::vector<XrActionSuggestedBinding> list;
         for (auto [action, binding] : bindings) list.push_back({action, path(instance, binding)});
@@ -58,11 +60,12 @@ Actions makeActions(XrInstance instance) {
              {a.invert, "/user/hand/left/input/x/click"}, {a.mode, "/user/hand/left/input/y/click"},
              {a.next, "/user/hand/right/input/a/click"}, {a.previous, "/user/hand/right/input/b/click"},
              {a.recenter, "/user/hand/right/input/thumbstick/click"}, {a.scan, "/user/hand/right/input/trigger/value"},
-             {a.pointer_pose, "/user/hand/right/input/aim/pose"}, {a.questionnaire, "/user/hand/left/input/menu/click"}});
+             {a.pointer_pose, "/user/hand/right/input/aim/pose"}, {a.questionnaire, "/user/hand/left/input/menu/click"},
+             {a.viewpoint, "/user/hand/right/input/squeeze/value"}, {a.pulse, "/user/hand/right/output/haptic"}});
     suggest("/interaction_profiles/khr/simple_controller",
             {{a.slider_pose, "/user/hand/left/input/grip/pose"}, {a.invert, "/user/hand/left/input/select/click"},
              {a.mode, "/user/hand/left/input/menu/click"}, {a.next, "/user/hand/right/input/select/click"},
-             {a.pointer_pose, "/user/hand/right/input/aim/pose"}});
+             {a.pointer_pose, "/user/hand/right/input/aim/pose"}, {a.pulse, "/user/hand/right/output/haptic"}});
     return a;
 }
 
@@ -79,5 +82,14 @@ bool pressed(XrSession session, XrAction action, bool& was) {
     return down;
 }
 
+void pulse(XrSession session, const Actions& actions) {
+    XrHapticActionInfo info{XR_TYPE_HAPTIC_ACTION_INFO};
+    info.action = actions.pulse;
+    XrHapticVibration vibration{XR_TYPE_HAPTIC_VIBRATION};
+    vibration.duration = 80'000'000;  // 80 ms: felt, not a buzz
+    vibration.frequency = XR_FREQUENCY_UNSPECIFIED;
+    vibration.amplitude = 0.6f;
+    xrApplyHapticFeedback(session, &info, reinterpret_cast<const XrHapticBaseHeader*>(&vibration));  // a missing controller is no error
+}
 
 }  // namespace mrc::xr

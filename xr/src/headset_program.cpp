@@ -15,6 +15,7 @@
 #include "session_log.h"
 #include "slider.h"
 #include "studio_link.h"
+#include "viewpoint_capture.h"
 
 #include "mrc/render/camera.h"
 #include "mrc/render/renderer.h"
@@ -23,6 +24,7 @@
 #include <array>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <memory>
@@ -221,6 +223,12 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
         }
         std::unique_ptr<StudyPanel> panel;
         if (options.study) panel = std::make_unique<StudyPanel>(*options.study, session, world, options.language, log, problem);
+        const std::filesystem::path viewpoints_file =
+            !options.viewpoints_file.empty() ? options.viewpoints_file
+            : !options.log.empty()           ? options.log.parent_path() / (options.log.stem().string() + "-viewpoints.json")
+                                             : std::filesystem::path("viewpoints.json");
+        ViewpointCapture viewpoints(viewpoints_file, options.viewpoint_hold_s);
+        std::string viewpoint_asked_by;  // "headset" or "studio" on the frame a viewpoint was asked for
         Eigen::Isometry3d head_pose = Eigen::Isometry3d::Identity();
         nlohmann::json session_line = {{"kind", "session"}, {"composition", result.composition}, {"eye_size", {eye_width, eye_height}},
                                        {"reconstructions", [&] {
@@ -359,7 +367,8 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 // While the questionnaire panel is open the trigger selects on it instead of scanning.
                 if (panel && pressed(session, actions.questionnaire, actions.questionnaire_was))
                     panel->setOpen(!panel->isOpen(), head_pose, "participant");
-                if (panel && panel->isOpen()) {
+                if (pressed(session, actions.viewpoint, actions.viewpoint_was)) viewpoint_asked_by = "headset";
+                if (panel && panel->isOpen() && !viewpoints.holding()) {  // the panel is hidden in a viewpoint's window
                     std::optional<Eigen::Isometry3d> pointer;
                     XrSpaceLocation aim{XR_TYPE_SPACE_LOCATION};
                     if (XR_SUCCEEDED(xrLocateSpace(actions.pointer_space, world, frame.predictedDisplayTime, &aim)) &&
@@ -372,7 +381,8 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                                    {"by", "panel"}});
                     }
                 }
-                const bool scan_held = trigger_held && !(panel && panel->isOpen());
+                // The trigger of the headset's screenshot gesture does not start a scan in a viewpoint's window.
+                const bool scan_held = trigger_held && !(panel && panel->isOpen()) && !viewpoints.holding();
                 if (capture && scan_held && !scan_was && !capture->registering()) {
                     capture->begin();
                     log.write({{"kind", "scan"}, {"state", "started"}});
@@ -416,6 +426,8 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                             }
                     } else if (command == "questionnaire" && panel) {
                         panel->setOpen(c.value("open", !panel->isOpen()), head_pose, "studio");
+                    } else if (command == "viewpoint") {
+                        viewpoint_asked_by = "studio";
                     } else if (command == "stop") requestHeadsetStop();
                     else log.write({{"kind", "problem"}, {"message", "the studio sent an unknown command: " + c.dump()}});
                     if (show && *show != current && *show < objects.size()) {
@@ -475,6 +487,37 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     log.write(line);
                 }
             }
+            if (!viewpoint_asked_by.empty() && !viewpoints.holding()) {
+                if (!viewpoints.unusable().empty()) problem(viewpoints.unusable());
+                else if (stand_in) problem("this runtime has no see-through view: an evaluation viewpoint needs passthrough");
+                else if (capture && capture->scanning()) problem("release the trigger to finish the scan, then capture the viewpoint");
+                else {
+                    const std::string name = viewpoints.begin(views, content_frame, frame.predictedDisplayTime, eye_width, eye_height,
+                                                              objects.empty() ? std::string() : options.content.reconstructions[current].path);
+                    pulse(session, actions);
+                    log.write({{"kind", "viewpoint"}, {"state", "started"}, {"name", name}, {"by", viewpoint_asked_by}});
+                    std::printf("mrcompare-xr: %s: passthrough alone for %.1f s: take the headset's screenshot now\n", name.c_str(),
+                                options.viewpoint_hold_s);
+                    std::fflush(stdout);
+                }
+            }
+            viewpoint_asked_by.clear();
+            if (const auto recorded = viewpoints.update(views, frame.predictedDisplayTime)) {
+                pulse(session, actions);
+                const bool steady = eval::isSteady(*recorded);
+                log.write({{"kind", "viewpoint"}, {"state", "recorded"}, {"name", recorded->name}, {"file", viewpoints.file().string()},
+                           {"moved_m", recorded->moved_m}, {"turned_deg", recorded->turned_deg}, {"steady", steady}});
+                char text[160];
+                if (steady) std::snprintf(text, sizeof text, "%s recorded (%s)", recorded->name.c_str(), viewpoints.file().filename().c_str());
+                else
+                    std::snprintf(text, sizeof text, "%s: you moved %.1f cm / %.1f deg during it: take it again", recorded->name.c_str(),
+                                  100.0 * recorded->moved_m, recorded->turned_deg);
+                std::cout << "mrcompare-xr: " << text << "\n" << std::flush;
+                headset_problems.push_back(text);
+            }
+            if (const auto error = viewpoints.takeWriteError()) problem(*error);
+            // A viewpoint's window shows the room alone, so the headset's screenshot is a see-through image.
+            const bool passthrough_alone = viewpoints.holding();
             std::vector<const XrCompositionLayerBaseHeader*> layers;
             XrCompositionLayerPassthroughFB pt{XR_TYPE_COMPOSITION_LAYER_PASSTHROUGH_FB};
             XrCompositionLayerProjection projection{XR_TYPE_COMPOSITION_LAYER_PROJECTION};
@@ -506,7 +549,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     projection_views[eye].subImage.swapchain = target.swapchain;
                     projection_views[eye].subImage.imageRect = {{eye * eye_width, 0}, {eye_width, eye_height}};
                 }
-                renderer->render(render_views);
+                if (!passthrough_alone) renderer->render(render_views);
                 glBindFramebuffer(GL_FRAMEBUFFER, 0);
                 check(instance, xrReleaseSwapchainImage(target.swapchain, nullptr), "xrReleaseSwapchainImage");
                 projection.space = world;
@@ -518,7 +561,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     layers.push_back(reinterpret_cast<XrCompositionLayerBaseHeader*>(&pt));
                 }
                 layers.push_back(reinterpret_cast<XrCompositionLayerBaseHeader*>(&projection));
-                if (hud && !(panel && panel->isOpen())) {  // the panel says which reconstruction is shown
+                if (hud && !passthrough_alone && !(panel && panel->isOpen())) {  // the panel says which reconstruction is shown
                     std::string mode = sliderModeName(slider.mode);
                     if (slider.mode == SliderMode::Hemisphere || slider.mode == SliderMode::MiniWindow) {
                         char radius[32];
@@ -541,7 +584,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                     hud->setLines(lines);
                     if (const auto* l = hud->layer()) layers.push_back(l);
                 }
-                if (panel)
+                if (panel && !passthrough_alone)
                     if (const auto* l = panel->layer()) layers.push_back(l);
             }
             const double render_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - render_start).count();

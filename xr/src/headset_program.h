@@ -32,6 +32,10 @@ struct HeadsetOptions {
     // (left menu button, or the console), the session recorded in the study.
     std::shared_ptr<StudySession> study;
     std::string language = "en";  // the panel's questionnaire texts
+    // Evaluation viewpoints (viewpoint_capture.h) are added to this file; empty: beside the log
+    // (LOG-viewpoints.json), or viewpoints.json in the current folder without a log.
+    std::filesystem::path viewpoints_file;
+    double viewpoint_hold_s = 3.0;  // the pure-passthrough window for the headset's screenshot
 };
 
 struct HeadsetResult {

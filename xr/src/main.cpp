@@ -78,6 +78,13 @@ int main(int argc, char** argv) {
     app.add_option("--participant", participant, "With --study: the participant's id");
     app.add_option("--room", room, "With --study: the room");
     app.add_option("--language", language, "The questionnaire panel's language: en, de or zh_CN (default: the system's)");
+    std::string viewpoints;
+    double viewpoint_hold_s = 3.0;
+    app.add_option("--viewpoints", viewpoints, "Add the evaluation viewpoints (right grip, or the studio) to this file "
+                                               "(default: LOG-viewpoints.json beside the log, else viewpoints.json here)");
+    app.add_option("--viewpoint-hold", viewpoint_hold_s, "Seconds of passthrough alone after a viewpoint, for the headset's screenshot")
+        ->check(CLI::Range(0.5, 60.0))
+        ->capture_default_str();
     app.add_flag("--create-anchor", create_anchor, "Make and save a spatial anchor at the scan's origin and print its UUID "
                                                    "(anchor the studio's export to it to find the room in later sessions)");
     try {
@@ -176,6 +183,8 @@ int main(int argc, char** argv) {
             return 1;
         }
         options.log = log;
+        options.viewpoints_file = viewpoints;
+        options.viewpoint_hold_s = viewpoint_hold_s;
         options.create_anchor = create_anchor;
         options.studio_socket = studio_socket;
         const mrc::xr::HeadsetResult result = mrc::xr::runHeadsetSession(std::move(options));
@@ -188,6 +197,8 @@ int main(int argc, char** argv) {
     mrc::xr::HeadsetOptions options;
     options.preview = true;
     options.log = log;
+    options.viewpoints_file = viewpoints;
+    options.viewpoint_hold_s = viewpoint_hold_s;
     const mrc::xr::HeadsetResult result = mrc::xr::runHeadsetSession(std::move(options));
     std::cout << "Passthrough by " << (result.composition.empty() ? "?" : result.composition) << ", " << result.frames << " frames\n";
     if (!result.ok) {

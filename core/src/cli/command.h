@@ -38,6 +38,7 @@ void addStudyReportCommands(CLI::App& study, Context& context);  // study_report
 void addExportCommand(CLI::App& app, Context& context);
 void addEvalCommand(CLI::App& app, Context& context);        // eval.cpp: eval markers, aruco, visual
 void addEvalRenderCommand(CLI::App& eval, Context& context);  // eval_render.cpp
+void addEvalViewpointsCommand(CLI::App& eval, Context& context);  // eval_viewpoints.cpp
 
 // The whole of a small text file given on the command line (a transform, a camera, a run's JSON);
 // throws FileError when it cannot be opened.

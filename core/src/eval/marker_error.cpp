@@ -45,6 +45,18 @@ CameraIntrinsics readOpenCvCamera(const std::string& path) {
     return camera;
 }
 
+void writeOpenCvCamera(const std::string& path, const CameraIntrinsics& camera, int width, int height) {
+    cv::FileStorage file(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+    cv::Mat K;
+    cv::eigen2cv(camera.matrix, K);
+    file << "image_width" << width << "image_height" << height << "camera_matrix" << K;
+    cv::Mat d(1, static_cast<int>(std::max<std::size_t>(5, camera.distortion.size())), CV_64F, cv::Scalar(0));
+    for (std::size_t i = 0; i < camera.distortion.size(); ++i) d.at<double>(0, static_cast<int>(i)) = camera.distortion[i];
+    file << "distortion_coefficients" << d;
+    const std::string text = file.releaseAndGetString();
+    writeFileAtomically(path, [&](std::ostream& out) { out << text; });
+}
+
 namespace {
 
 struct Pose {

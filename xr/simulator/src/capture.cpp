@@ -3,6 +3,7 @@
 #include "mrc/render/image.h"
 
 #include <cstdio>
+#include <ctime>
 #include <stdexcept>
 
 namespace mrc::xrsim {
@@ -28,6 +29,25 @@ std::filesystem::path writeEyeCapture(const std::filesystem::path& dir, std::uin
     image.height = static_cast<int>(height);
     image.rgba = rgba;
     const std::filesystem::path path = dir / name;
+    render::writePng(path.string(), image);
+    return path;
+}
+
+std::filesystem::path writeHeadsetScreenshot(const std::filesystem::path& dir, const std::vector<std::uint8_t>& rgba,
+                                             std::uint32_t width, std::uint32_t height) {
+    std::filesystem::create_directories(dir);
+    const std::time_t now = std::time(nullptr);
+    std::tm tm{};
+    localtime_r(&now, &tm);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
+    std::filesystem::path path = dir / (std::string("com.mrcompare.simulator-") + stamp + ".png");
+    for (int n = 2; std::filesystem::exists(path); ++n)
+        path = dir / (std::string("com.mrcompare.simulator-") + stamp + "-" + std::to_string(n) + ".png");
+    render::RenderImage image;
+    image.width = static_cast<int>(width);
+    image.height = static_cast<int>(height);
+    image.rgba = rgba;
     render::writePng(path.string(), image);
     return path;
 }

@@ -29,4 +29,9 @@ private:
 std::filesystem::path writeEyeCapture(const std::filesystem::path& dir, std::uint64_t frame, int eye,
                                       const std::vector<std::uint8_t>& rgba, std::uint32_t width, std::uint32_t height);
 
+// A headset screenshot of the left eye as a Meta Quest takes one: a file named by the local time,
+// DIR/com.mrcompare.simulator-YYYYMMDD-HHMMSS.png (a second one within that second gets "-2", ...).
+std::filesystem::path writeHeadsetScreenshot(const std::filesystem::path& dir, const std::vector<std::uint8_t>& rgba,
+                                             std::uint32_t width, std::uint32_t height);
+
 }  // namespace mrc::xrsim

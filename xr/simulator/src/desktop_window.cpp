@@ -25,7 +25,7 @@ const std::vector<std::string>& legend() {
         "Head: W A S D move, Q E down / up, drag with the left mouse button to look, Home resets",
         "Right controller: Space trigger, V squeeze, N = A, M = B, arrow keys thumbstick, Right Ctrl stick click; right-drag / wheel move it",
         "Left controller: F trigger, C squeeze, Z = X, X = Y, Tab menu, I J K L thumbstick; Shift + right-drag / wheel move it",
-        "1 left eye, 2 right eye, 3 both; Esc or closing the window leaves the session",
+        "1 left eye, 2 right eye, 3 both; P headset screenshot (left eye, into the capture folder); Esc or closing the window leaves the session",
     };
     return lines;
 }
@@ -110,6 +110,7 @@ bool DesktopWindow::pollInput(DeviceState& devices, double dt_s) {
             else if (key == XK_1) eyes_ = Eyes::Left;
             else if (key == XK_2) eyes_ = Eyes::Right;
             else if (key == XK_3) eyes_ = Eyes::Both;
+            else if (key == XK_p) screenshot_requested_ = true;
             else if (key == XK_Home) {
                 yaw_ = pitch_ = 0;
                 devices.head.position = {0, 1.6, 0};  // where a session starts: the stage origin, standing

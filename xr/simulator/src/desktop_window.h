@@ -11,6 +11,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <utility>
 
 namespace mrc::xrsim {
 
@@ -30,6 +31,8 @@ public:
     // Returns false once the user asked to leave (Esc or the window's close button).
     bool pollInput(DeviceState& devices, double dt_s);
     void present(const Compositor& compositor);  // in no particular context; restores the caller's
+    // P asks for a headset screenshot (capture.h); true once per press.
+    bool takeScreenshotRequest() { return std::exchange(screenshot_requested_, false); }
 
 private:
     void drawLegend();
@@ -47,7 +50,7 @@ private:
     int last_x_ = 0, last_y_ = 0;
     double yaw_ = 0, pitch_ = 0;
     Eigen::Vector3d right_hand_offset_{0.2, -0.35, -0.35}, left_hand_offset_{-0.2, -0.35, -0.35};  // in the head's frame
-    bool quit_ = false;
+    bool quit_ = false, screenshot_requested_ = false;
     std::string title_;
 };
 

@@ -127,7 +127,7 @@ InputScript InputScript::load(const std::filesystem::path& path, double head_hei
 
 InputScript InputScript::parse(const nlohmann::json& json, const std::string& where, double head_height_m) {
     if (!json.is_object()) fail(where, "(top)", "expected an object with keyframes, events and capture");
-    checkKeys(json, {"keyframes", "events", "capture", "comment"}, where, "(top)");
+    checkKeys(json, {"keyframes", "events", "capture", "screenshots", "comment"}, where, "(top)");
     InputScript script;
     DeviceState state = DeviceState::standing(head_height_m);
     auto frameOf = [&](const nlohmann::json& j, const std::string& field) -> std::uint64_t {
@@ -187,6 +187,12 @@ InputScript InputScript::parse(const nlohmann::json& json, const std::string& wh
         for (std::size_t i = 0; i < list.size(); ++i)
             script.capture_frames_.insert(frameOf(list[i], "capture[" + std::to_string(i) + "]"));
     }
+    if (json.contains("screenshots")) {
+        const auto& list = json["screenshots"];
+        if (!list.is_array()) fail(where, "screenshots", "expected a list of frame numbers");
+        for (std::size_t i = 0; i < list.size(); ++i)
+            script.screenshot_frames_.insert(frameOf(list[i], "screenshots[" + std::to_string(i) + "]"));
+    }
     return script;
 }
 
@@ -227,6 +233,7 @@ std::uint64_t InputScript::lastFrameOfInterest() const {
     std::uint64_t last = keyframes_.empty() ? 0 : keyframes_.back().frame;
     for (const auto& e : events_) last = std::max(last, e.frame);
     if (!capture_frames_.empty()) last = std::max(last, *capture_frames_.rbegin());
+    if (!screenshot_frames_.empty()) last = std::max(last, *screenshot_frames_.rbegin());
     return last;
 }
 

@@ -1,5 +1,6 @@
 // The headless input timeline (docs/headset-simulator.md, "Input script"): keyframes of head and
-// controller poses, buttons and axes; session events at given frames; the frames to capture.
+// controller poses, buttons and axes; session events at given frames; the frames to capture and
+// those of headset screenshots.
 // Poses are interpolated between keyframes (positions linearly, orientations by slerp), axes
 // linearly, buttons hold the last keyframe's value.
 #pragma once
@@ -35,6 +36,8 @@ public:
     DeviceState at(std::uint64_t frame) const;
     std::vector<ScriptEvent> eventsAt(std::uint64_t frame) const;
     bool captures(std::uint64_t frame) const { return capture_frames_.count(frame) != 0; }
+    // A headset screenshot at this frame (the left eye, named by the time as a Meta Quest names it).
+    bool screenshots(std::uint64_t frame) const { return screenshot_frames_.count(frame) != 0; }
     std::uint64_t lastFrameOfInterest() const;  // the last keyframe, event or capture
 
 private:
@@ -44,7 +47,7 @@ private:
     };
     std::vector<Keyframe> keyframes_;
     std::vector<ScriptEvent> events_;
-    std::set<std::uint64_t> capture_frames_;
+    std::set<std::uint64_t> capture_frames_, screenshot_frames_;
 };
 
 }  // namespace mrc::xrsim

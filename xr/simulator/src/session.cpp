@@ -351,8 +351,13 @@ XrResult xrWaitFrame(XrSession session, const XrFrameWaitInfo* info, XrFrameStat
     const std::uint64_t frame = s->frames_waited;
     const XrTime period = periodNs(*s);
     XrTime predicted = s->time_origin_ns + static_cast<XrTime>(frame + 1) * period;
+    // Monotonic and on the refresh grid: after a late frame skipped slots, the next display is the
+    // slot after the last one given (last + 1 would leave the grid).
+    if (s->last_predicted_ns > 0 && predicted <= s->last_predicted_ns) predicted = s->last_predicted_ns + period;
     if (s->instance->settings.refresh_hz > 0) {
-        // Paced: return one period before the frame's display; a late application skips to the next slot.
+        // Paced: return one period before the frame's display; a late application skips to the next
+        // slot. Decided after the grid step above, so that an application that was late once and is
+        // fast again waits as on a real runtime instead of running ahead of the display.
         const XrTime now = nowNs();
         while (predicted <= now) predicted += period;
         const XrTime wake = predicted - period;
@@ -365,9 +370,6 @@ XrResult xrWaitFrame(XrSession session, const XrFrameWaitInfo* info, XrFrameStat
             if (!s) return XR_ERROR_HANDLE_INVALID;
         }
     }
-    // Monotonic and on the refresh grid: after a late frame skipped slots, the next display is the
-    // slot after the last one given (last + 1 would leave the grid).
-    if (s->last_predicted_ns > 0 && predicted <= s->last_predicted_ns) predicted = s->last_predicted_ns + period;
     s->last_predicted_ns = predicted;
     s->frames_waited = frame + 1;
     s->frame_waited = true;
@@ -448,6 +450,7 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
     const bool visible = s->state == XR_SESSION_STATE_VISIBLE || s->state == XR_SESSION_STATE_FOCUSED;
     const bool capture = s->instance->script && s->instance->script->captures(frame) && !s->instance->settings.capture_dir.empty();
     nlohmann::json captured = nlohmann::json::array();
+    std::string line_screenshot;
     double compose_ms = 0.0;
     const auto compose_start = std::chrono::steady_clock::now();
     try {
@@ -467,6 +470,12 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
         if (s->instance->settings.synchronous_frames) glFinish();
         compose_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - compose_start).count();
         if (s->window) s->window->present(*s->compositor);
+        const bool screenshot = (s->instance->script && s->instance->script->screenshots(frame)) ||
+                                (s->window && s->window->takeScreenshotRequest());
+        if (screenshot) {
+            const auto dir = s->instance->settings.capture_dir.empty() ? std::filesystem::current_path() : s->instance->settings.capture_dir;
+            line_screenshot = writeHeadsetScreenshot(dir, s->compositor->readEye(0), s->compositor->width(), s->compositor->height()).string();
+        }
         if (capture) {
             for (int eye : {0, 1})
                 captured.push_back(writeEyeCapture(s->instance->settings.capture_dir, frame, eye, s->compositor->readEye(eye),
@@ -489,6 +498,7 @@ XrResult xrEndFrame(XrSession session, const XrFrameEndInfo* info) {
         // includes the GPU's work, otherwise only its submission.
         line["compose_ms"] = compose_ms;
         if (!captured.empty()) line["captures"] = captured;
+        if (!line_screenshot.empty()) line["screenshot"] = line_screenshot;
         s->frame_log->write(line);
     }
     // The first frame the application ends makes the session visible and, with input, focused.

@@ -22,6 +22,8 @@ struct CameraIntrinsics {
 // An OpenCV FileStorage camera (camera_matrix, distortion_coefficients), as OpenCV's calibration
 // tools write it; throws FileError naming the file and the missing field.
 CameraIntrinsics readOpenCvCamera(const std::string& path);
+// Writes one in the same form (with image_width and image_height), atomically.
+void writeOpenCvCamera(const std::string& path, const CameraIntrinsics& camera, int width, int height);
 
 struct MarkerErrorParams {
     MarkerDetectionParams detection;

@@ -5,6 +5,7 @@
 // against the images of the same views, the paper's table, and optionally into a study's
 // objective measures for the report's subjective-objective comparison.
 #include "../command.h"
+#include "mrc/eval/headset_viewpoints.h"
 #include "mrc/eval/marker_error.h"
 #include "mrc/eval/markers.h"
 #include "mrc/eval/visual_consistency.h"
@@ -147,7 +148,7 @@ void addAruco(CLI::App& parent, Context& context) {
         "aruco", "Registration error at ArUco markers: each marker's pose in the images against the renders");
     struct Arguments {
         std::string images, renders, camera, out, dictionary = eval::MarkerDetectionParams{}.dictionary,
-                                                  refine = "subpix", study, room, reconstruction;
+                                                  refine = "subpix", study, room, reconstruction, viewpoints, eye = "left";
         double marker_size_m = eval::MarkerErrorParams{}.marker_size_m;
         bool renders_distorted = false;
     };
@@ -160,11 +161,15 @@ void addAruco(CLI::App& parent, Context& context) {
         ->add_option("--renders", a->renders,
                      "The registered reconstruction rendered from the same cameras, paired by file name")
         ->required();
-    command
-        ->add_option(
-            "--camera", a->camera,
-            "The images' camera: an OpenCV FileStorage file (camera_matrix, distortion_coefficients)")
-        ->required();
+    command->add_option(
+        "--camera", a->camera,
+        "The images' camera: an OpenCV FileStorage file (camera_matrix, distortion_coefficients)");
+    command->add_option("--viewpoints", a->viewpoints,
+                        "Or, for headset screenshots as --images, the headset's viewpoint file: the camera is "
+                        "the screenshots' (eval viewpoints)");
+    command->add_option("--eye", a->eye, "With --viewpoints: the eye the screenshots show")
+        ->check(CLI::IsMember({"left", "right"}))
+        ->capture_default_str();
     command->add_option("--marker-size", a->marker_size_m, "The printed markers' side, metres")
         ->capture_default_str();
     command->add_option("--dictionary", a->dictionary, "A predefined dictionary or a dictionary file (.yml)")
@@ -183,13 +188,24 @@ void addAruco(CLI::App& parent, Context& context) {
         context.action = [&context, a] {
             if (!a->study.empty() && (a->room.empty() || a->reconstruction.empty()))
                 throw ParameterError("--study needs --room and --reconstruction");
+            if (a->camera.empty() == a->viewpoints.empty())
+                throw ParameterError("the images' camera: --camera FILE, or --viewpoints for headset screenshots (one of them)");
+            eval::CameraIntrinsics camera;
+            if (!a->camera.empty()) {
+                camera = eval::readOpenCvCamera(a->camera);
+            } else {
+                const eval::ScreenshotViewpoints shots = eval::screenshotViewpoints(
+                    eval::readHeadsetViewpoints(a->viewpoints), a->images, a->eye == "right" ? 1 : 0);
+                const eval::Viewpoint& v = eval::commonCamera(shots);
+                camera.matrix << v.fx, 0, v.cx, 0, v.fy, v.cy, 0, 0, 1;
+            }
             eval::MarkerErrorParams params;
             params.detection.dictionary = a->dictionary;
             params.detection.refinement = eval::cornerRefinementFromName(a->refine);
             params.marker_size_m = a->marker_size_m;
             params.renders_distorted = a->renders_distorted;
             const eval::MarkerErrorReport report = eval::evaluateMarkerError(
-                a->images, a->renders, eval::readOpenCvCamera(a->camera), a->out, params);
+                a->images, a->renders, camera, a->out, params);
             for (const auto& p : report.problems) context.err << "mrcompare: warning: " << p << "\n";
             if (!a->study.empty())
                 recordInStudy(
@@ -239,6 +255,7 @@ void addEvalCommand(CLI::App& app, Context& context) {
     addMarkers(*eval_command, context);
     addAruco(*eval_command, context);
     addEvalRenderCommand(*eval_command, context);
+    addEvalViewpointsCommand(*eval_command, context);
     auto* command = eval_command->add_subcommand(
         "visual", "PSNR, SSIM, MS-SSIM and FLIP of renders against the images of the same views");
     struct Arguments {

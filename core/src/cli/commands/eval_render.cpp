@@ -1,8 +1,10 @@
 // mrcompare eval render: the registered reconstruction rendered from each evaluation viewpoint (a
-// COLMAP text model or a TUM trajectory, in the room's world frame), at each image's size with its
+// COLMAP text model, a TUM trajectory, or the headset's viewpoint file with its screenshots, in the
+// room's world frame), at each image's size with its
 // distortion-free pinhole intrinsics, as RGBA PNGs whose alpha is the reconstruction's opacity (0: not
 // covered); what eval visual and eval aruco compare with the real images (docs/evaluation.md).
 #include "../command.h"
+#include "mrc/eval/headset_viewpoints.h"
 #include "mrc/eval/viewpoints.h"
 #include "mrc/io/world_import.h"
 #include "mrc/render/gl_context.h"
@@ -22,7 +24,9 @@ void addEvalRenderCommand(CLI::App& eval, Context& context) {
     auto* command = eval.add_subcommand(
         "render", "The registered reconstruction from each evaluation viewpoint (RGBA: alpha = coverage)");
     struct Arguments {
-        std::string reconstruction, transform, cameras, images, out, trajectory, size;
+        std::string reconstruction, transform, cameras, images, out, trajectory, size, headset, screenshots,
+            eye = "left";
+        double tolerance_s = 1.0, clock_offset_s = 0.0;
         std::vector<double> intrinsics;
         std::vector<std::string> read_options;
         std::vector<float> background{0, 0, 0};
@@ -43,6 +47,20 @@ void addEvalRenderCommand(CLI::App& eval, Context& context) {
         ->delimiter(',')
         ->expected(4);
     command->add_option("--size", a->size, "The trajectory's images: WIDTHxHEIGHT");
+    command->add_option("--viewpoints", a->headset,
+                        "Or the viewpoints captured in the headset (mrcompare-xr's viewpoints.json)");
+    command->add_option("--screenshots", a->screenshots,
+                        "With --viewpoints: the headset's screenshots; each render is named and sized as the "
+                        "screenshot taken in its viewpoint's window (default: one per viewpoint at the eye's size)");
+    command->add_option("--eye", a->eye, "With --viewpoints: the eye the screenshots show")
+        ->check(CLI::IsMember({"left", "right"}))
+        ->capture_default_str();
+    command->add_option("--tolerance", a->tolerance_s,
+                        "With --screenshots: seconds a screenshot may lie outside its viewpoint's window")
+        ->capture_default_str();
+    command->add_option("--clock-offset", a->clock_offset_s,
+                        "With --screenshots: seconds the headset's clock is behind this computer's")
+        ->capture_default_str();
     command->add_option("--out", a->out, "Folder for one PNG per viewpoint, named as its image")->required();
     command->add_option("--read-option", a->read_options,
                         "Importer option name=value, e.g. up=+z (repeatable)");
@@ -54,10 +72,36 @@ void addEvalRenderCommand(CLI::App& eval, Context& context) {
     command->callback([&context, a] {
         context.action = [&context, a] {
             std::vector<eval::Viewpoint> viewpoints;
-            if (!a->trajectory.empty()) {
-                if (!a->cameras.empty() || !a->images.empty())
-                    throw ParameterError(
-                        "--trajectory replaces --cameras and --images: give one or the other");
+            const int sources = (!a->trajectory.empty() ? 1 : 0) + (!a->headset.empty() ? 1 : 0) +
+                                (!a->cameras.empty() || !a->images.empty() ? 1 : 0);
+            if (sources > 1)
+                throw ParameterError("the viewpoints come from one of --cameras/--images (COLMAP), --trajectory or "
+                                     "--viewpoints: give one");
+            if (!a->screenshots.empty() && a->headset.empty())
+                throw ParameterError("--screenshots pairs the headset's screenshots with --viewpoints: give both");
+            if (!a->headset.empty()) {
+                const eval::HeadsetViewpointFile file = eval::readHeadsetViewpoints(a->headset);
+                if (file.viewpoints.empty()) throw FileError(a->headset, "no viewpoints were captured");
+                const int eye = a->eye == "right" ? 1 : 0;
+                if (a->screenshots.empty()) {
+                    for (const auto& v : file.viewpoints) viewpoints.push_back(eval::viewpointOf(v, eye, v.name));
+                } else {
+                    const eval::ScreenshotViewpoints shots =
+                        eval::screenshotViewpoints(file, a->screenshots, eye, a->tolerance_s, a->clock_offset_s);
+                    for (const auto& note : shots.match.notes) context.err << "mrcompare: note: " << note << "\n";
+                    for (std::size_t i = 0; i < file.viewpoints.size(); ++i)
+                        if (!shots.match.screenshot_of[i])
+                            context.err << "mrcompare: warning: no screenshot in " << file.viewpoints[i].name
+                                        << "'s window: not rendered\n";
+                    for (const auto& shot : shots.match.unmatched)
+                        context.err << "mrcompare: warning: " << shot.string()
+                                    << " was taken in no viewpoint's window: not rendered\n";
+                    if (shots.viewpoints.empty())
+                        throw FileError(a->screenshots, "none of its screenshots was taken in a viewpoint's window "
+                                                        "(see mrcompare eval viewpoints)");
+                    viewpoints = shots.viewpoints;
+                }
+            } else if (!a->trajectory.empty()) {
                 if (a->intrinsics.size() != 4 || a->size.empty())
                     throw ParameterError(
                         "--trajectory needs --intrinsics fx,fy,cx,cy and --size WIDTHxHEIGHT");
@@ -68,7 +112,8 @@ void addEvalRenderCommand(CLI::App& eval, Context& context) {
                                                      a->intrinsics[1], a->intrinsics[2], a->intrinsics[3]);
             } else {
                 if (a->cameras.empty() || a->images.empty())
-                    throw ParameterError("the viewpoints: --cameras and --images (COLMAP), or --trajectory");
+                    throw ParameterError(
+                        "the viewpoints: --cameras and --images (COLMAP), --trajectory, or --viewpoints");
                 viewpoints = eval::readColmapViewpoints(a->cameras, a->images);
             }
             io::LoadResult loaded = io::loadIntoWorld(
