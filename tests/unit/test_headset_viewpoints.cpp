@@ -92,6 +92,10 @@ TEST(HeadsetViewpoints, AFileReadsBackAsWritten) {
     EXPECT_EQ(b.reconstruction, "/data/room.ply");
     EXPECT_DOUBLE_EQ(back.viewpoints[0].start_unix_s, 1798000000.25);
     EXPECT_TRUE(isSteady(b));
+    // The file names the screenshot by the time stamp a Quest puts in its name.
+    const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "viewpoints.json"));
+    const std::string quest = questName(1798000000.25);
+    EXPECT_EQ(j["viewpoints"][0]["screenshot_named"][0], quest.substr(quest.find('-') + 1, 15));
     second.moved_m = 0.02;
     EXPECT_FALSE(isSteady(second));
 }

@@ -34,6 +34,16 @@ std::string utcText(double unix_s) {
     return text;
 }
 
+// The time as a Meta Quest stamps a screenshot's name, in this computer's time zone.
+std::string screenshotStamp(double unix_s) {
+    const auto seconds = static_cast<std::time_t>(std::floor(unix_s));
+    std::tm tm{};
+    localtime_r(&seconds, &tm);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y%m%d-%H%M%S", &tm);
+    return text;
+}
+
 // Reads fields of one JSON document, throwing FileError with the field's path.
 struct Reader {
     const std::filesystem::path& file;
@@ -146,6 +156,8 @@ void writeHeadsetViewpoints(const std::filesystem::path& path, const HeadsetView
         list.push_back({{"name", v.name},
                         {"start_utc", utcText(v.start_unix_s)},
                         {"start_unix_s", v.start_unix_s},
+                        // Which screenshot is this viewpoint's: the one whose name's time lies in here.
+                        {"screenshot_named", {screenshotStamp(v.start_unix_s), screenshotStamp(v.end_unix_s)}},
                         {"end_unix_s", v.end_unix_s},
                         {"display_time_ns", v.display_time_ns},
                         {"moved_m", v.moved_m},
