@@ -210,3 +210,37 @@ TEST(ControlledBench, ARoomTurnedOntoItsWallRegistersAndVgicpHoldsTheHallsTruePo
     std::printf("hall seed 1, VGICP from the truth: drifts %.2f deg, %.3f m\n", drift_deg, held.transform.translationErrorMetres(hall.true_transform));
     EXPECT_LT(drift_deg, 0.5);
 }
+
+// The verdict weighs the placements the turn and shift searches find elsewhere. The hall, seed 1:
+// the clique's placement fitted 35 %, a half turn 61 % (upside down), a second half turn from
+// there the truth's 68 %, which is kept. The hall, seed 3, without filters: its scan sees 5.4 ×
+// 4.2 m of the 7 × 5 m hall, so only the turn whose profiles are laid over the scan's finds the
+// truth. The office, seed 2, RANSAC without filters: 0.37 m off at 39 %, the shift search's place
+// refines to 48 %: not clearly better, so doubtful rather than valid.
+TEST(ControlledBench, PlacementsTheTurnAndShiftSearchesFindElsewhereAreWeighed) {
+    eval::ControlledCase c;
+    c.splats = 60000;
+    c.walk_seconds = 6.0;
+    c.tau = 1.0;
+    c.profile = sim::SplatProfile::Standard;
+    struct Cell {
+        const char* scene;
+        std::uint64_t seed;
+        const char* method;
+        bool filters;
+        bool success, valid;
+    };
+    for (const Cell& cell : {Cell{"hall", 1, "tls+vgicp", true, true, true}, Cell{"hall", 3, "tls+vgicp", false, true, true},
+                             Cell{"office", 2, "ransac+vgicp", false, false, false}}) {
+        c.scene = cell.scene;
+        c.seed = cell.seed;
+        c.method = cell.method;
+        c.filters = cell.filters;
+        const eval::ControlledResult r = eval::runControlledCase(c);
+        std::printf("%s seed %llu %s %s: %.2f cm %.2f deg, %s\n", cell.scene, static_cast<unsigned long long>(cell.seed), cell.method,
+                    cell.filters ? "filters" : "no filters", 100 * r.translation_error_m, r.rotation_error_deg, r.valid ? "valid" : "not valid");
+        EXPECT_EQ(r.success, cell.success) << cell.scene << " " << cell.seed << ": " << 100 * r.translation_error_m << " cm";
+        EXPECT_EQ(r.valid, cell.valid) << cell.scene << " " << cell.seed;
+        EXPECT_FALSE(!r.success && r.valid) << "a wrong placement called valid";
+    }
+}

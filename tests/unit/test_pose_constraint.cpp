@@ -242,14 +242,43 @@ TEST(TurnSearch, ThePipelineTakesTheTurnedPlacementAndSaysSo) {
     EXPECT_TRUE(toJson(kept, params)["metrics"]["turns"].is_null());
 }
 
+// A bare box room, alike under its half turns: the registration at the truth cannot be told from
+// the room turned round by the fit, and the verdict says so instead of calling it valid. The same
+// room with a table in one corner (AlmostCubicRoom) stays valid.
+TEST(TurnSearch, ABareBoxRoomThatLooksAlikeTurnedIsDoubtful) {
+    std::vector<Rectangle> planes = boxRoom(4.2, 3.1, 2.7);
+    planes.resize(6);  // walls, floor and ceiling: no table
+    const PointCloud source = voxelDownsample(samplePlanes(planes, 0.03, 0.005, 3), 0.08f);
+    const PointCloud target = voxelDownsample(samplePlanes(planes, 0.025, 0.01, 4), 0.08f);
+    PipelineParams params = preset("paper-replica");
+    params.coarse = CoarseMethod::None;
+    const RegistrationResult bare = registerAssets(source, target, params, Transform{});
+    std::string reasons;
+    for (const auto& r : bare.validity.reasons) reasons += r + "\n";
+    std::printf("bare box: fitness %.3f; %s", bare.fitness, reasons.c_str());
+    EXPECT_LT(bare.transform.rotationErrorDegrees(Transform{}), 0.5) << "the premise: it stays at the truth";
+    EXPECT_FALSE(bare.validity.valid);
+    EXPECT_TRUE(bare.validity.doubtful);
+    EXPECT_NE(reasons.find("alike turned"), std::string::npos) << reasons;
+    ASSERT_GE(bare.turns.alike, 0);
+
+    // With its table (5 % of the surface), turned it fits 94 % against 99.8 %: valid.
+    const AlmostCubicRoom furnished;
+    const RegistrationResult right = registerAssets(furnished.source, furnished.target, params, Transform{});
+    EXPECT_TRUE(right.validity.valid) << (right.validity.reasons.empty() ? "" : right.validity.reasons.back());
+    EXPECT_LT(right.turns.alike, 0);
+}
+
 TEST(TurnSearch, TooFewPointsAreNotSearchedAndBadParametersAreRefused) {
     PointCloud few;
     for (int i = 0; i < 5; ++i) few.addPoint(Eigen::Vector3f(float(i), 0, 0));
     EXPECT_FALSE(searchTurns(few, few, Transform{}, 0.05).searched);
     EXPECT_THROW(searchTurns(few, few, Transform{}, -1.0), ParameterError);
-    // A plane alone has no second axis; it is searched all the same, and nothing beats the truth.
+    // A plane alone has no second axis; it is searched all the same, and nothing beats the truth
+    // (turned over, it lies on itself: those turns come back as alike, for the doubt check).
     const PointCloud floor = samplePlanes({{{0, 0, 0}, {3, 0, 0}, {0, 0, 3}}}, 0.05, 0.002, 5);
     const TurnSearch flat = searchTurns(floor, floor, Transform{}, 0.05);
     EXPECT_TRUE(flat.searched);
-    EXPECT_TRUE(flat.candidates.empty());
+    for (const TurnCandidate& c : flat.candidates)
+        EXPECT_LT(c.share, flat.result_share + TurnSearchParams{}.min_share_gain) << c.angle_deg << " degrees beat the truth";
 }

@@ -203,6 +203,12 @@ RegistrationResult resultFromDocument(const nlohmann::json& doc) {
             r.constraint.weakest_direction = vec(c.at("weakest_direction"));
             r.constraint.kept_ratio = c.at("kept_ratio").get<double>();
             r.constraint.kept_direction = vec(c.at("kept_direction"));
+            if (c.contains("best_shift_m")) r.constraint.best_shift_m = vec(c.at("best_shift_m"));
+            r.constraint.shifted_share = c.value("shifted_share", 0.0);
+            r.constraint.unshifted_share = c.value("unshifted_share", 0.0);
+            if (c.contains("refined_shift_fitness") && c.at("refined_shift_fitness").is_number())
+                r.constraint.refined_shift_fitness = c.at("refined_shift_fitness").get<double>();
+            r.constraint.shift_taken = c.value("shift_taken", false);
             r.constraint.doubtful = r.validity.doubtful;
         }
         if (doc.contains("counts")) {

@@ -273,7 +273,7 @@ const std::vector<std::string>& scaledLengthNames() {
         "source.crop_radius_m",     "source.density_cell_m",    "target.density_cell_m",        "features.normal_radius_m",
         "features.fpfh_radius_m",   "tls.noise_bound_m",        "turbo.compatibility_m",        "turbo.inlier_threshold_m",
         "ransac.inlier_distance_m", "ransac.min_sample_distance_m", "fgr.max_correspondence_m", "fine.max_correspondence_m",
-        "fine.voxel_resolution_m",  "fitness_distance_m",        "constraint.shift_search_m"};
+        "fine.voxel_resolution_m",  "fitness_distance_m",        "constraint.shift_search_m",  "turns.max_profile_shift_m"};
     return names;
 }
 

@@ -466,12 +466,17 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
         // 47 % by a quarter turn, the truth 64 % a half turn further), so the search runs again
         // from it.
         for (int round = 0; round < params.turns.max_rounds; ++round) {
-            const TurnSearch search = searchTurns(source_fine, target_fine, result.transform, params.fitness_distance_m, params.turns);
+            TurnSearchParams turn_params = params.turns;
+            turn_params.same_placement_m = std::max(turn_params.same_placement_m, params.fine.max_correspondence_m);
+            const TurnSearch search = searchTurns(source_fine, target_fine, result.transform, params.fitness_distance_m, turn_params);
             if (round == 0) {
                 check.search = search;
                 check.search.candidates.clear();
             }
             bool took = false;
+            // The refined turns of this round that were not taken: the last round's are the
+            // alternatives the doubt check weighs against the result.
+            std::vector<std::pair<std::size_t, Transform>> left;
             for (const TurnCandidate& candidate : search.candidates) {
                 Transform placed = candidate.transform;
                 bool valid = true;
@@ -484,7 +489,10 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
                 const Fit turned = fitAt(source_fine, grid, placed, params.fitness_distance_m);
                 check.search.candidates.push_back(candidate);
                 check.refined_fitness.push_back(turned.fitness);
-                if (valid && turned.fitness >= result.fitness + params.turns.min_fitness_gain) {
+                const double gain = check.turns_taken ? params.turns.min_fitness_gain_after_turn : params.turns.min_fitness_gain;
+                if (!valid || turned.fitness < result.fitness + gain) {
+                    if (valid) left.emplace_back(check.refined_fitness.size() - 1, placed);
+                } else {
                     check.taken = static_cast<int>(check.refined_fitness.size()) - 1;
                     ++check.turns_taken;
                     took = true;
@@ -494,7 +502,19 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
                     fine_valid = true;
                 }
             }
-            if (!took) break;
+            if (!took || round + 1 == params.turns.max_rounds) {
+                // Nearly as good elsewhere: a refined turn within the margin of the result that did
+                // not come back to the result's own placement.
+                for (const auto& [index, placed] : left) {
+                    const bool elsewhere = placed.rotationErrorDegrees(result.transform) > 5.0 ||
+                                           (placed.translation() - result.transform.translation()).norm() > 5.0 * params.fitness_distance_m;
+                    const double f = check.refined_fitness[index];
+                    if (elsewhere && f >= result.fitness - doubtMargin(result.fitness, params.turns) &&
+                        (check.alike < 0 || f > check.refined_fitness[static_cast<std::size_t>(check.alike)]))
+                        check.alike = static_cast<int>(index);
+                }
+                break;
+            }
         }
         if (check.taken >= 0) {
             const TurnCandidate& c = check.search.candidates[static_cast<std::size_t>(check.taken)];
@@ -514,6 +534,21 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
                       100.0 * result.fitness, 1000.0 * params.fitness_distance_m, 100.0 * params.min_fitness);
         result.validity.reasons.push_back(text);
     }
+    if (result.validity.valid && result.turns.alike >= 0) {
+        const auto alike = static_cast<std::size_t>(result.turns.alike);
+        const TurnCandidate& c = result.turns.search.candidates[alike];
+        char text[360];
+        std::snprintf(text, sizeof text,
+                      "alike turned: turned %.0f° about the target's (%.2f, %.2f, %.2f) axis the placement fits %s (%.0f%% against "
+                      "the result's %.0f%%), so the fit cannot tell which is right (the object looks alike turned); check it against "
+                      "a view of the room",
+                      c.angle_deg, c.axis.x(), c.axis.y(), c.axis.z(),
+                      result.turns.refined_fitness[alike] > result.fitness ? "better, though not clearly" : "nearly as well",
+                      100.0 * result.turns.refined_fitness[alike], 100.0 * result.fitness);
+        result.validity.valid = false;
+        result.validity.doubtful = true;
+        result.validity.reasons.push_back(text);
+    }
     // A fitness share cannot see a slide along planes: ask whether the inliers hold every direction.
     if (result.validity.valid) {
         result.constraint = checkPoseConstraint(source_fine, target_fine, result.transform, params.fitness_distance_m,
@@ -522,6 +557,57 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
             result.validity.valid = false;
             result.validity.doubtful = true;
             result.validity.reasons.push_back(result.constraint.reason);
+        }
+    }
+    // A place elsewhere that the shift search found nearly as good, short of the gain that makes
+    // the check doubtful by itself, is refined there and weighed as a turn is (the same margins):
+    // clearly better, it is the result; about as good, the verdict is doubtful. The bench's office,
+    // seed 2, RANSAC without filters: 0.37 m off with 39 % fitness, called valid; shifted back by
+    // the search's 0.37 m and refined, 48 %.
+    if (result.validity.valid && params.fine_enabled && result.constraint.judged &&
+        result.constraint.best_shift_m.norm() > 3.0 * params.fitness_distance_m &&
+        result.constraint.shifted_share >= result.constraint.unshifted_share - params.turns.doubt_share_margin) {
+        const Transform shifted =
+            Transform::fromQuaternionTranslation(Eigen::Quaterniond::Identity(), result.constraint.best_shift_m) * result.transform;
+        const FineEstimate fine = refine(source_fine, target_fine, shifted, params.fine,
+                                         [&](int, const FineIteration&) { return !progress || progress("verdict", 0.8); });
+        const Fit moved = fitAt(source_fine, grid, fine.transform, params.fitness_distance_m);
+        result.constraint.refined_shift_fitness = moved.fitness;
+        Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+        for (std::size_t i = 0; i < source_fine.size(); ++i) centre += source_fine.position(i).cast<double>();
+        centre /= static_cast<double>(source_fine.size());
+        const Eigen::Vector3d moved_by = fine.transform.apply(centre) - result.transform.apply(centre);
+        if (fine.validity.valid && moved_by.norm() > 3.0 * params.fitness_distance_m) {
+            char text[320];
+            if (moved.fitness >= result.fitness + params.turns.min_fitness_gain) {
+                std::snprintf(text, sizeof text,
+                              "shifted: the registration's placement fitted %.0f%%; moved by (%.2f, %.2f, %.2f) m it fits %.0f%%, and "
+                              "that placement is the result",
+                              100.0 * result.fitness, moved_by.x(), moved_by.y(), moved_by.z(), 100.0 * moved.fitness);
+                result.transform = fine.transform;
+                result.fitness = moved.fitness;
+                result.inlier_rmse_m = moved.inlier_rmse_m;
+                result.validity.reasons.push_back(text);
+                const double refined = result.constraint.refined_shift_fitness;
+                result.constraint = checkPoseConstraint(source_fine, target_fine, result.transform, params.fitness_distance_m,
+                                                        params.constraint);
+                result.constraint.refined_shift_fitness = refined;
+                result.constraint.shift_taken = true;
+                if (result.constraint.doubtful) {
+                    result.validity.valid = false;
+                    result.validity.doubtful = true;
+                    result.validity.reasons.push_back(result.constraint.reason);
+                }
+            } else if (moved.fitness >= result.fitness - doubtMargin(result.fitness, params.turns)) {
+                std::snprintf(text, sizeof text,
+                              "alike shifted: moved by (%.2f, %.2f, %.2f) m the placement fits %s (%.0f%% against the result's %.0f%%), "
+                              "so the fit cannot tell which is right; check it against a view of the room",
+                              moved_by.x(), moved_by.y(), moved_by.z(), moved.fitness > result.fitness ? "better, though not clearly" : "nearly as well",
+                              100.0 * moved.fitness, 100.0 * result.fitness);
+                result.validity.valid = false;
+                result.validity.doubtful = true;
+                result.validity.reasons.push_back(text);
+            }
         }
     }
     stages.finish();
@@ -598,7 +684,12 @@ nlohmann::json toJson(const PipelineParams& p) {
              {{"enabled", p.turns.enabled},
               {"min_share_gain", p.turns.min_share_gain},
               {"min_fitness_gain", p.turns.min_fitness_gain},
-              {"max_candidates", p.turns.max_candidates}}}};
+              {"min_fitness_gain_after_turn", p.turns.min_fitness_gain_after_turn},
+              {"doubt_share_margin", p.turns.doubt_share_margin},
+              {"doubt_fitness_margin", {p.turns.doubt_fitness_margin_min, p.turns.doubt_fitness_margin}},
+              {"max_profile_shift_m", p.turns.max_profile_shift_m},
+              {"max_candidates", p.turns.max_candidates},
+              {"max_doubt_candidates", p.turns.max_doubt_candidates}}}};
 }
 
 const PipelineParams& parametersUsed(const RegistrationResult& result, const PipelineParams& asked) {
@@ -653,7 +744,8 @@ nlohmann::json turnsJson(const RegistrationResult::TurnCheck& t) {
                         {"best_share", t.search.best_share},
                         {"candidates", candidates},
                         {"taken", t.taken >= 0 ? nlohmann::json(t.taken) : nlohmann::json(nullptr)},
-                        {"turns_taken", t.turns_taken}};
+                        {"turns_taken", t.turns_taken},
+                        {"alike", t.alike >= 0 ? nlohmann::json(t.alike) : nlohmann::json(nullptr)}};
     if (t.taken >= 0) {
         j["fitness_before"] = t.fitness_before;
         j["transform_before"] = toJson(t.transform_before);
@@ -692,7 +784,15 @@ nlohmann::json toJson(const RegistrationResult& r, const PipelineParams& asked) 
                                                            r.constraint.weakest_direction.z()}},
                                     {"kept_ratio", r.constraint.kept_ratio},
                                     {"kept_direction", {r.constraint.kept_direction.x(), r.constraint.kept_direction.y(),
-                                                        r.constraint.kept_direction.z()}}}
+                                                        r.constraint.kept_direction.z()}},
+                                    {"best_shift_m", {r.constraint.best_shift_m.x(), r.constraint.best_shift_m.y(),
+                                                      r.constraint.best_shift_m.z()}},
+                                    {"shifted_share", r.constraint.shifted_share},
+                                    {"unshifted_share", r.constraint.unshifted_share},
+                                    {"refined_shift_fitness", r.constraint.refined_shift_fitness >= 0
+                                                                  ? nlohmann::json(r.constraint.refined_shift_fitness)
+                                                                  : nlohmann::json(nullptr)},
+                                    {"shift_taken", r.constraint.shift_taken}}
                    : nlohmann::json(nullptr)},
               {"turns", turnsJson(r.turns)}}},
             {"counts",

@@ -131,6 +131,9 @@ struct RegistrationResult {
         int turns_taken = 0;
         double fitness_before = 0.0;
         Transform transform_before;
+        // A turned placement elsewhere that fits nearly as well as the result (the verdict is then
+        // doubtful): its index into search.candidates, -1 when there is none.
+        int alike = -1;
     } turns;
     std::vector<StageTiming> timings;
     double total_seconds = 0.0;

@@ -71,6 +71,10 @@ struct PoseConstraint {
     // the share of the source near the target there and at the result, by the occupancy measure.
     Eigen::Vector3d best_shift_m = Eigen::Vector3d::Zero();
     double shifted_share = 0, unshifted_share = 0;
+    // The pipeline's fine refinement from the best shift, when that lay far and nearly as well
+    // (its fitness; -1 when not refined), and whether it became the result.
+    double refined_shift_fitness = -1;
+    bool shift_taken = false;
     bool doubtful = false;
     std::string reason;                 // why, in a user's words, when doubtful
 };
