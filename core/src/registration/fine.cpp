@@ -283,7 +283,7 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
             tree = std::make_unique<ann::KdTree3>(target.positions);
         }
     }
-    const double max_distance2 = params.max_correspondence_m * params.max_correspondence_m;
+    double max_distance2 = params.max_correspondence_m * params.max_correspondence_m;  // the polish pass narrows it
     const auto iterations_start = Clock::now();
     result.preparation_seconds = std::chrono::duration<double>(iterations_start - preparation_start).count();
     auto finish = [&] { result.iteration_seconds = std::chrono::duration<double>(Clock::now() - iterations_start).count(); };
@@ -388,6 +388,11 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
     double lambda = params.initial_lambda;
     double previous_per_inlier = std::numeric_limits<double>::infinity();
     int stalled = 0;
+    // VGICP's polish: once converged, the same loop again with pairs only up to a fraction of the
+    // correspondence distance (the voxel map and covariances stay).
+    const bool polish = params.method == FineMethod::Vgicp && params.polish_correspondence_factor > 0 &&
+                        params.polish_correspondence_factor < 1;
+    bool polishing = false;
     for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
         if (current.inliers < 6) {
             result.validity.reasons.push_back("fine stage lost its correspondences (" + std::to_string(current.inliers) +
@@ -417,7 +422,25 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
                 lambda *= 10.0;
             }
         }
+        // Converged at this distance: polish, or stop.
+        const auto convergedHere = [&] {
+            if (!polish || polishing) return true;
+            polishing = true;
+            max_distance2 *= params.polish_correspondence_factor * params.polish_correspondence_factor;
+            current = linearise(pose);
+            lambda = params.initial_lambda;
+            previous_per_inlier = std::numeric_limits<double>::infinity();
+            stalled = 0;
+            // Too few close pairs to polish with: the converged pose stands.
+            if (current.inliers < 6) {
+                max_distance2 /= params.polish_correspondence_factor * params.polish_correspondence_factor;
+                current = linearise(pose);
+                return true;
+            }
+            return false;
+        };
         if (!accepted) {
+            if (!convergedHere()) continue;
             result.converged = true;  // no step improves, or the step is negligible: at a minimum
             break;
         }
@@ -432,6 +455,7 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
             return result;
         }
         if (step.head<3>().norm() < params.rotation_epsilon_rad && step.tail<3>().norm() < params.translation_epsilon_m) {
+            if (!convergedHere()) continue;
             result.converged = true;
             break;
         }
@@ -441,6 +465,7 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
         stalled = std::abs(per_inlier - previous_per_inlier) <= 1e-6 * per_inlier ? stalled + 1 : 0;
         previous_per_inlier = per_inlier;
         if (stalled >= 3) {
+            if (!convergedHere()) continue;
             result.converged = true;
             break;
         }

@@ -28,6 +28,13 @@ struct FineParams {
     double rotation_epsilon_rad = 3e-4;
     double translation_epsilon_m = 3e-4;
     double initial_lambda = 1e-6;        // Levenberg-Marquardt damping start
+    // VGICP, once converged, runs on from there with pairs up to this fraction of the
+    // correspondence distance only (0 or 1: no such pass). A voxel mean up to 0.2 m away pairs a
+    // point of a surface the scan did not see with another surface's voxel, and where the scan
+    // covers the room in part those pulls do not cancel: the controlled bench's hall, seed 3,
+    // MCMC, refined from the true pose, settled 5.7 cm off at 0.2 m and 1.4 cm off when polished
+    // at 0.1 m (GICP: 0.7 cm).
+    double polish_correspondence_factor = 0.5;
 };
 
 // Called after each iteration; return false to cancel (the result so far is returned, marked invalid).
