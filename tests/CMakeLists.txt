@@ -52,6 +52,13 @@ add_dependencies(mrc_unit_tests mrc_format_pts mrcompare)
 gtest_discover_tests(mrc_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_subdirectory(integration)
+# The whole product installed into a fresh prefix runs from there (tests/install/run_from_prefix.sh).
+if(MRC_BUILD_STUDIO AND MRC_BUILD_XR)
+  add_test(NAME install.runs_from_its_prefix
+    COMMAND ${CMAKE_COMMAND} -E env CMAKE=${CMAKE_COMMAND}
+            sh ${CMAKE_CURRENT_SOURCE_DIR}/install/run_from_prefix.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/prefix)
+  set_tests_properties(install.runs_from_its_prefix PROPERTIES LABELS integration TIMEOUT 300)
+endif()
 if(MRC_BUILD_XR)
   add_subdirectory(xr)
 endif()
