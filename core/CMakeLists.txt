@@ -66,6 +66,7 @@ add_library(mrc_core SHARED
   src/eval/trajectory.cpp
   src/eval/controlled.cpp
   src/eval/controlled_bench.cpp
+  src/eval/controlled_sweep.cpp
   src/eval/plots.cpp
   src/eval/visual_consistency.cpp
   src/eval/image_folder.cpp

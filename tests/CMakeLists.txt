@@ -39,6 +39,7 @@ add_executable(mrc_unit_tests
   unit/test_visual_consistency.cpp
   unit/test_markers.cpp
   unit/test_headset_viewpoints.cpp
+  unit/test_controlled_sweep.cpp
   unit/test_evaluation_room.cpp)
 target_link_libraries(mrc_unit_tests PRIVATE mrc_cli mrc_core mrc_render GTest::gtest_main mrc_project_options PkgConfig::WEBP PkgConfig::LIBZIP nlohmann_json::nlohmann_json MRC::PCL
   opencv_aruco opencv_imgcodecs opencv_imgproc opencv_core)

@@ -8,6 +8,7 @@
 #include "content.h"
 #include "headset_program.h"
 #include "slider.h"
+#include "viewpoint_capture.h"
 
 #include "mrc/io/load.h"
 #include "mrc/io/world_import.h"
@@ -726,7 +727,7 @@ class ViewpointProfiles : public ::testing::TestWithParam<std::string> {};
 // The right grip records an evaluation viewpoint and opens a window of passthrough alone: the
 // headset's screenshot taken in it (the simulator's, named by the time as a Quest names it) shows
 // the room as the recorded eye sees it, with no reconstruction and no HUD, and is matched to its
-// viewpoint by its time. A move during the window is recorded as unsteady. Under the Khronos
+// viewpoint by its time. Under the Khronos
 // validation layer where it can watch (wivrn: its 1.0.20 checks refuse the FB passthrough layer).
 TEST_P(ViewpointProfiles, AViewpointsScreenshotShowsTheRecordedViewOfTheRoomAlone) {
     if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
@@ -740,19 +741,15 @@ TEST_P(ViewpointProfiles, AViewpointsScreenshotShowsTheRecordedViewOfTheRoomAlon
     env.world = s.scan;
     env.dir = kTmp / ("viewpoint-" + GetParam());
     env.validation_layer = validation;
-    // Paced at 72 Hz, so the 1 s windows lie apart on the wall clock the screenshots are named by.
-    // Viewpoint 1 at frame 10 (a screenshot at 40, inside its window, which ends at 82); viewpoint
-    // 2 at 130, walking 5 cm during it.
+    // Unpaced: the simulator's display time goes 1/72 s a frame whatever the machine's speed, so
+    // the 1 s window of the viewpoint taken at frame 10 ends at frame 82, and the screenshot at
+    // frame 40 lies inside it (on the wall clock too, which its name is read by).
     env.script_json = R"({
       "keyframes": [{"frame": 0, "head": {"position": [2.0, 1.6, 2.8], "yaw_deg": 10, "pitch_deg": -5}, "left": {"grip": {"position": [1.8, 1.4, 1.9]}}},
-                    {"frame": 9, "right": {"squeeze": 0.0}}, {"frame": 10, "right": {"squeeze": 1.0}}, {"frame": 11, "right": {"squeeze": 0.0}},
-                    {"frame": 129, "head": {"position": [2.0, 1.6, 2.8], "yaw_deg": 10, "pitch_deg": -5}, "right": {"squeeze": 0.0}},
-                    {"frame": 130, "right": {"squeeze": 1.0}}, {"frame": 131, "right": {"squeeze": 0.0}},
-                    {"frame": 160, "head": {"position": [2.05, 1.6, 2.8], "yaw_deg": 10, "pitch_deg": -5}}],
-      "events": [{"frame": 212, "type": "request_exit"}],
+                    {"frame": 9, "right": {"squeeze": 0.0}}, {"frame": 10, "right": {"squeeze": 1.0}}, {"frame": 11, "right": {"squeeze": 0.0}}],
+      "events": [{"frame": 108, "type": "request_exit"}],
       "capture": [5, 40, 100], "screenshots": [40]})";
     env.apply();
-    setenv("MRC_XR_SIM_REFRESH_HZ", "72", 1);
     xr::HeadsetOptions options;
     options.content = xr::loadContent({s.reconstruction}, s.transform, s.scan);
     options.log = env.dir / "session.jsonl";
@@ -763,7 +760,6 @@ TEST_P(ViewpointProfiles, AViewpointsScreenshotShowsTheRecordedViewOfTheRoomAlon
     testing::internal::CaptureStderr();
     const auto result = xr::runHeadsetSession(std::move(options));
     const std::string out = testing::internal::GetCapturedStdout() + testing::internal::GetCapturedStderr();
-    setenv("MRC_XR_SIM_REFRESH_HZ", "unpaced", 1);
     ASSERT_TRUE(result.ok) << result.ended << "\n" << out;
     EXPECT_NE(out.find("viewpoint-001: passthrough alone for 1.0 s"), std::string::npos) << out;
 
@@ -773,18 +769,16 @@ TEST_P(ViewpointProfiles, AViewpointsScreenshotShowsTheRecordedViewOfTheRoomAlon
         const auto j = nlohmann::json::parse(line);
         if (j["kind"] == "viewpoint" && j["state"] == "recorded") recorded.push_back(j);
     }
-    ASSERT_EQ(recorded.size(), 2u) << out;
+    ASSERT_EQ(recorded.size(), 1u) << out;
     EXPECT_TRUE(recorded[0]["steady"].get<bool>()) << recorded[0].dump();
-    EXPECT_FALSE(recorded[1]["steady"].get<bool>()) << recorded[1].dump();
-    EXPECT_NEAR(recorded[1]["moved_m"].get<double>(), 0.05, 0.01);
 
     const eval::HeadsetViewpointFile file = eval::readHeadsetViewpoints(env.dir / "viewpoints.json");
-    ASSERT_EQ(file.viewpoints.size(), 2u);
+    ASSERT_EQ(file.viewpoints.size(), 1u);
     const eval::HeadsetViewpoint& v = file.viewpoints[0];
     EXPECT_EQ(v.name, "viewpoint-001");
     EXPECT_EQ(v.eyes[0].width, 64);
     EXPECT_EQ(v.eyes[0].height, 72);
-    EXPECT_NEAR(v.end_unix_s - v.start_unix_s, 1.0, 0.5);
+    EXPECT_GT(v.end_unix_s, v.start_unix_s);
     EXPECT_NEAR((v.eyes[1].eye_to_scan.translation() - v.eyes[0].eye_to_scan.translation()).norm(), 0.063, 1e-3) << "the IPD";
 
     // The simulator's screenshot, copied off the "headset" into a folder of its own.
@@ -837,3 +831,60 @@ INSTANTIATE_TEST_SUITE_P(Profiles, ViewpointProfiles, ::testing::Values("quest-l
     name.erase(std::remove(name.begin(), name.end(), '-'), name.end());
     return name;
 });
+
+// The viewpoint recorder alone, with views it is handed: the eyes go into the scan's frame (the
+// content frame taken out), the window lasts its display time, a move during it is recorded as
+// unsteady, the file keeps earlier viewpoints and their numbering, and a file that is no viewpoint
+// file is left alone.
+TEST(ViewpointCapture, RecordsTheEyesInTheScansFrameAndAMoveDuringTheWindow) {
+    const std::filesystem::path dir = kTmp / "viewpoint-capture";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    auto views = [](double x) {
+        std::array<XrView, 2> v{{{XR_TYPE_VIEW}, {XR_TYPE_VIEW}}};
+        for (int eye : {0, 1}) {
+            v[eye].pose.orientation = {0.f, 0.f, 0.f, 1.f};
+            v[eye].pose.position = {static_cast<float>(x + 0.063 * eye), 1.6f, 2.0f};
+            v[eye].fov = {-0.9f, 0.8f, 0.75f, -0.85f};  // XrFovf: left, right, up, down
+        }
+        return v;
+    };
+    Eigen::Isometry3d content = Eigen::Isometry3d::Identity();  // the scan's frame 1 m along x in STAGE
+    content.translation() = Eigen::Vector3d(1.0, 0.0, 0.0);
+    const std::filesystem::path file = dir / "viewpoints.json";
+    {
+        xr::ViewpointCapture capture(file, 1.0);
+        ASSERT_TRUE(capture.unusable().empty());
+        EXPECT_EQ(capture.begin(views(0.0), content, 1'000'000'000, 64, 72, "room.ply"), "viewpoint-001");
+        EXPECT_TRUE(capture.holding());
+        EXPECT_FALSE(capture.update(views(0.0), 1'500'000'000).has_value());
+        EXPECT_FALSE(capture.update(views(0.004), 1'900'000'000).has_value());
+        const auto steady = capture.update(views(0.004), 2'000'000'000);  // 1 s of display time
+        ASSERT_TRUE(steady.has_value());
+        EXPECT_TRUE(eval::isSteady(*steady));
+        EXPECT_NEAR(steady->moved_m, 0.004, 1e-6);
+        EXPECT_NEAR(steady->eyes[0].eye_to_scan.translation().x(), -1.0, 1e-6) << "in the scan's frame, not STAGE";
+        EXPECT_EQ(capture.begin(views(0.0), content, 3'000'000'000, 64, 72, "room.ply"), "viewpoint-002");
+        const auto moved = capture.update(views(0.03), 4'000'000'000);
+        ASSERT_TRUE(moved.has_value());
+        EXPECT_FALSE(eval::isSteady(*moved));
+    }  // waits for the last write
+    {
+        xr::ViewpointCapture again(file, 1.0);  // a later session adds to the file
+        EXPECT_EQ(again.begin(views(0.0), Eigen::Isometry3d::Identity(), 1, 64, 72, ""), "viewpoint-003");
+        ASSERT_TRUE(again.update(views(0.0), 1'000'000'001).has_value());
+    }
+    const eval::HeadsetViewpointFile written = eval::readHeadsetViewpoints(file);
+    ASSERT_EQ(written.viewpoints.size(), 3u);
+    EXPECT_EQ(written.viewpoints[1].name, "viewpoint-002");
+    EXPECT_NEAR(written.viewpoints[1].moved_m, 0.03, 1e-6);
+    EXPECT_NEAR(written.viewpoints[0].eyes[0].fov_left_rad, -0.9, 1e-6);
+    EXPECT_EQ(written.viewpoints[0].eyes[0].width, 64);
+
+    const std::filesystem::path other = dir / "notes.json";
+    std::ofstream(other) << "{\"my\": \"notes\"}";
+    const xr::ViewpointCapture refused(other, 1.0);
+    EXPECT_NE(refused.unusable().find("notes.json"), std::string::npos) << refused.unusable();
+    std::ifstream kept(other);
+    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(kept)), std::istreambuf_iterator<char>()), "{\"my\": \"notes\"}");
+}

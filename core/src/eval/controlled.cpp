@@ -180,4 +180,25 @@ ControlledCase controlledCaseFromJson(const nlohmann::json& j) {
     }
 }
 
+ControlledResult controlledResultFromJson(const nlohmann::json& j) {
+    ControlledResult r;
+    r.input = controlledCaseFromJson(j);
+    try {
+        r.tau_used = j.at("tau_used").get<double>();
+        r.success = j.at("success").get<bool>();
+        r.valid = j.at("valid").get<bool>();
+        r.translation_error_m = j.at("translation_error_m").get<double>();
+        r.rotation_error_deg = j.at("rotation_error_deg").get<double>();
+        r.registration_error_m = j.at("registration_error_m").get<double>();
+        r.recovered_scale = j.at("recovered_scale").get<double>();
+        r.true_scale = j.at("true_scale").get<double>();
+        r.retention = j.at("retention").get<double>();
+        r.registration_seconds = j.at("registration_seconds").get<double>();
+        r.scan_points = j.at("scan_points").get<std::size_t>();
+    } catch (const nlohmann::json::exception& e) {
+        throw ParameterError(std::string("controlled-benchmark result: ") + e.what());
+    }
+    return r;
+}
+
 }  // namespace mrc::eval

@@ -77,29 +77,69 @@ ControlledBenchParams ControlledBenchParams::quick() {
     return p;
 }
 
-std::string runFileName(const ControlledResult& r) {
-    std::string name = r.input.scene + "-s" + std::to_string(r.input.seed) + "-" + sim::toString(r.input.profile) + "-" +
-                       r.input.method + (r.input.filters ? "-filters" : "-nofilters") + "-tau" + tauLabel(r.input.tau) + ".json";
-    return name;
+std::string runFileName(const ControlledCase& c) {
+    return c.scene + "-s" + std::to_string(c.seed) + "-" + sim::toString(c.profile) + "-" + c.method + (c.filters ? "-filters" : "-nofilters") +
+           "-tau" + tauLabel(c.tau) + ".json";
+}
+
+std::string runFileName(const ControlledResult& r) { return runFileName(static_cast<const ControlledCase&>(r.input)); }
+
+std::vector<PlannedRun> planControlledBench(ControlledBenchParams& p) {
+    if (p.scenes.empty() && p.scene_files.empty()) p.scenes = sim::sceneNames();
+    if (p.methods.empty()) p.methods = controlledMethods();
+    const std::vector<std::string> known_scenes = sim::sceneNames();
+    for (const std::string& s : p.scenes)
+        if (std::find(known_scenes.begin(), known_scenes.end(), s) == known_scenes.end()) throw ParameterError("unknown scene '" + s + "'");
+    for (double tau : p.tau_values)
+        if (!(tau > 0.0 && tau <= 1.0)) throw ParameterError("tau values must lie in (0, 1], got " + std::to_string(tau));
+    if (p.seeds.empty() || p.profiles.empty()) throw ParameterError("the benchmark needs at least one seed and one profile");
+    if (p.success_table && (p.methods.empty() || p.filters.empty()))
+        throw ParameterError("the success table needs at least one method and one filter setting");
+    // (label, file) per scene: the procedural rooms, then the user's meshes named by their stems.
+    std::vector<std::pair<std::string, std::string>> scenes;
+    for (const std::string& name : p.scenes) scenes.emplace_back(name, std::string());
+    for (std::string& file : p.scene_files) {
+        if (!std::filesystem::is_regular_file(file)) throw ParameterError("scene file '" + file + "' does not exist");
+        // Absolute, so that a cell's JSON re-runs (--rerun, --run-cell) from any folder.
+        file = std::filesystem::absolute(file).lexically_normal().string();
+        scenes.emplace_back(std::filesystem::path(file).stem().string(), file);
+    }
+    std::vector<PlannedRun> plan;
+    for (const auto& [scene, scene_file] : scenes)
+        for (std::uint64_t seed : p.seeds)
+            for (sim::SplatProfile profile : p.profiles) {
+                ControlledCase c;
+                c.scene = scene;
+                c.scene_file = scene_file;
+                c.seed = seed;
+                c.profile = profile;
+                c.splats = p.splats;
+                c.walk_seconds = p.walk_seconds;
+                c.retry = p.retry;
+                if (p.success_table)
+                    for (bool filters : p.filters)
+                        for (const std::string& method : p.methods) {
+                            c.method = method;
+                            c.filters = filters;
+                            c.tau = kTableTau;
+                            plan.push_back({c, false});
+                        }
+                if (p.tau_sweep)
+                    for (double tau : tauColumns(p)) {
+                        c.method = p.tau_sweep_method;
+                        c.filters = true;
+                        c.tau = tau;
+                        plan.push_back({c, true});
+                    }
+            }
+    return plan;
 }
 
 ControlledBenchReport runControlledBench(const ControlledBenchParams& params, const ControlledBenchProgress& progress) {
     const auto start = std::chrono::steady_clock::now();
     ControlledBenchReport report;
     report.params = params;
-    if (report.params.scenes.empty() && report.params.scene_files.empty()) report.params.scenes = sim::sceneNames();
-    if (report.params.methods.empty()) report.params.methods = controlledMethods();
-    const std::vector<std::string> known_scenes = sim::sceneNames();
-    for (const std::string& s : report.params.scenes)
-        if (std::find(known_scenes.begin(), known_scenes.end(), s) == known_scenes.end())
-            throw ParameterError("unknown scene '" + s + "'");
-    for (double tau : report.params.tau_values)
-        if (!(tau > 0.0 && tau <= 1.0)) throw ParameterError("tau values must lie in (0, 1], got " + std::to_string(tau));
-    if (report.params.seeds.empty() || report.params.profiles.empty())
-        throw ParameterError("the benchmark needs at least one seed and one profile");
-    if (report.params.success_table && (report.params.methods.empty() || report.params.filters.empty()))
-        throw ParameterError("the success table needs at least one method and one filter setting");
-    const ControlledBenchParams& p = report.params;
+    const std::vector<PlannedRun> plan = planControlledBench(report.params);
 
     auto say = [&](const ControlledResult& r, const char* kind) {
         if (!progress) return true;
@@ -110,45 +150,67 @@ ControlledBenchReport runControlledBench(const ControlledBenchParams& params, co
                       r.success ? "ok  " : "FAIL", 100.0 * r.translation_error_m, r.rotation_error_deg, r.registration_seconds);
         return progress(line);
     };
-
-    // (label, file) per scene: the procedural rooms, then the user's meshes named by their stems.
-    std::vector<std::pair<std::string, std::string>> scenes;
-    for (const std::string& name : p.scenes) scenes.emplace_back(name, std::string());
-    for (const std::string& file : p.scene_files) {
-        if (!std::filesystem::is_regular_file(file)) throw ParameterError("scene file '" + file + "' does not exist");
-        // Absolute, so that a cell's JSON re-runs (--rerun) from any folder.
-        scenes.emplace_back(std::filesystem::path(file).stem().string(), std::filesystem::absolute(file).lexically_normal().string());
+    // Each scene, seed and profile is prepared once for all its runs; a run the plan names twice
+    // (the sweep's tau = 1 and the table's cell) runs once, as registration is deterministic.
+    std::optional<PreparedControlledScene> prepared;
+    std::map<std::string, ControlledResult> done;
+    for (const PlannedRun& planned : plan) {
+        const ControlledCase& c = planned.run;
+        if (!prepared || prepared->params.scene != c.scene || prepared->params.scene_file != c.scene_file || prepared->params.seed != c.seed ||
+            prepared->params.profile != c.profile) {
+            prepared.reset();
+            prepared = prepareControlledScene(c);
+            done.clear();
+        }
+        const std::string name = runFileName(c);
+        auto found = done.find(name);
+        if (found == done.end()) found = done.emplace(name, runControlled(*prepared, c)).first;
+        (planned.sweep ? report.sweep_runs : report.table_runs).push_back(found->second);
+        if (!say(found->second, planned.sweep ? "sweep" : "table")) return report;
     }
-    for (const auto& [scene, scene_file] : scenes)
-        for (std::uint64_t seed : p.seeds)
-            for (sim::SplatProfile profile : p.profiles) {
-                ControlledSceneParams scene_params;
-                scene_params.scene = scene;
-                scene_params.scene_file = scene_file;
-                scene_params.seed = seed;
-                scene_params.profile = profile;
-                scene_params.splats = p.splats;
-                scene_params.walk_seconds = p.walk_seconds;
-                const PreparedControlledScene prepared = prepareControlledScene(scene_params);
-                std::optional<std::size_t> shared;  // the table cell the sweep's tau = 1 column repeats
-                if (p.success_table)
-                    for (bool filters : p.filters)
-                        for (const std::string& method : p.methods) {
-                            report.table_runs.push_back(runControlled(prepared, {method, filters, kTableTau, p.retry}));
-                            if (filters && method == p.tau_sweep_method) shared = report.table_runs.size() - 1;
-                            if (!say(report.table_runs.back(), "table")) return report;
-                        }
-                if (p.tau_sweep)
-                    for (double tau : tauColumns(p)) {
-                        // Registration is deterministic, so that cell is not run a second time.
-                        report.sweep_runs.push_back(shared && tau == kTableTau
-                                                        ? report.table_runs[*shared]
-                                                        : runControlled(prepared, {p.tau_sweep_method, true, tau, p.retry}));
-                        if (!say(report.sweep_runs.back(), "sweep")) return report;
-                    }
-            }
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return report;
+}
+
+nlohmann::json toJson(const ControlledBenchParams& p) {
+    nlohmann::json profiles = nlohmann::json::array();
+    for (sim::SplatProfile profile : p.profiles) profiles.push_back(sim::toString(profile));
+    return {{"scenes", p.scenes},
+            {"scene_files", p.scene_files},
+            {"seeds", p.seeds},
+            {"profiles", profiles},
+            {"methods", p.methods},
+            {"filters", p.filters},
+            {"success_table", p.success_table},
+            {"tau_sweep", p.tau_sweep},
+            {"tau_values", p.tau_values},
+            {"tau_sweep_method", p.tau_sweep_method},
+            {"splats", p.splats},
+            {"walk_seconds", p.walk_seconds},
+            {"retry", p.retry}};
+}
+
+ControlledBenchParams controlledBenchParamsFromJson(const nlohmann::json& j) {
+    try {
+        ControlledBenchParams p;
+        p.scenes = j.at("scenes").get<std::vector<std::string>>();
+        p.scene_files = j.at("scene_files").get<std::vector<std::string>>();
+        p.seeds = j.at("seeds").get<std::vector<std::uint64_t>>();
+        p.profiles.clear();
+        for (const auto& name : j.at("profiles")) p.profiles.push_back(sim::splatProfileFromString(name.get<std::string>()));
+        p.methods = j.at("methods").get<std::vector<std::string>>();
+        p.filters = j.at("filters").get<std::vector<bool>>();
+        p.success_table = j.at("success_table").get<bool>();
+        p.tau_sweep = j.at("tau_sweep").get<bool>();
+        p.tau_values = j.at("tau_values").get<std::vector<double>>();
+        p.tau_sweep_method = j.at("tau_sweep_method").get<std::string>();
+        p.splats = j.at("splats").get<std::size_t>();
+        p.walk_seconds = j.at("walk_seconds").get<double>();
+        p.retry = j.at("retry").get<bool>();
+        return p;
+    } catch (const nlohmann::json::exception& e) {
+        throw ParameterError(std::string("controlled-benchmark plan: ") + e.what());
+    }
 }
 
 std::string successTableMarkdown(const ControlledBenchReport& report) {

@@ -77,6 +77,7 @@ ControlledResult runControlled(const PreparedControlledScene& scene, const Contr
 ControlledResult runControlledCase(const ControlledCase& c);  // prepare + run
 
 nlohmann::json toJson(const ControlledResult& r);
-ControlledCase controlledCaseFromJson(const nlohmann::json& j);  // the inverse, to re-run a cell alone
+ControlledCase controlledCaseFromJson(const nlohmann::json& j);
+ControlledResult controlledResultFromJson(const nlohmann::json& j);  // toJson's inverse (a finished cell); throws ParameterError  // the inverse, to re-run a cell alone
 
 }  // namespace mrc::eval

@@ -46,6 +46,20 @@ using ControlledBenchProgress = std::function<bool(const std::string& line)>;
 
 ControlledBenchReport runControlledBench(const ControlledBenchParams& params, const ControlledBenchProgress& progress = {});
 
+// The runs a benchmark consists of, in the order runControlledBench runs them: per scene, seed and
+// profile the table's cells, then the sweep's (whose tau = 1 column is the table's own cell with
+// filters and the sweep's method: the same run, the same file name). `params` comes back with its
+// defaults filled in (all scenes, all methods); throws ParameterError for an unknown scene, a tau
+// outside (0, 1] or a scene file that does not exist.
+struct PlannedRun {
+    ControlledCase run;
+    bool sweep = false;
+};
+std::vector<PlannedRun> planControlledBench(ControlledBenchParams& params);
+
+nlohmann::json toJson(const ControlledBenchParams& params);
+ControlledBenchParams controlledBenchParamsFromJson(const nlohmann::json& j);  // throws ParameterError
+
 // The success table as Markdown: one block per filter setting, rows scene/profile, columns
 // methods, totals "k/n" in the last row.
 std::string successTableMarkdown(const ControlledBenchReport& report);
@@ -60,6 +74,7 @@ std::string tauSweepSummary(const ControlledBenchReport& report);
 // Returns what summary.json holds.
 nlohmann::json writeControlledBenchReport(const ControlledBenchReport& report, const std::string& dir);
 
-std::string runFileName(const ControlledResult& r);  // "office-s1-mcmc-tls+vgicp-filters.json"
+std::string runFileName(const ControlledResult& r);  // "office-s1-mcmc-tls+vgicp-filters-tau1.json"
+std::string runFileName(const ControlledCase& c);
 
 }  // namespace mrc::eval

@@ -1,6 +1,7 @@
 // mrcompare bench controlled: the paper's controlled benchmark (success table and tau sweep).
 #include "../command.h"
 #include "mrc/eval/controlled_bench.h"
+#include "mrc/eval/controlled_sweep.h"
 #include "mrc/registration/pipeline.h"
 #include "mrc/util/error.h"
 
@@ -26,8 +27,11 @@ void addControlledCommand(CLI::App& bench, Context& context) {
         std::vector<std::string> scenes, scene_files, methods, filters, profiles;
         std::vector<std::uint64_t> seeds;
         std::vector<double> taus;
-        std::string out, rerun;
-        bool quick = false, sweep_only = false, no_sweep = false, retry = false;
+        std::string out, rerun, plan, merge, partition;
+        std::vector<std::string> run_cells;
+        bool quick = false, sweep_only = false, no_sweep = false, retry = false, force = false, slurm = false;
+        int cells_per_task = 0, cpus_per_task = 2;
+        double seconds_per_cell = 20.0;
         std::size_t splats = 0;
         double walk_seconds = 0.0;
     };
@@ -51,6 +55,16 @@ void addControlledCommand(CLI::App& bench, Context& context) {
     command->add_flag("--retry", a->retry, "Register with the pipeline's retries when a run is invalid, as the studio does");
     command->add_option("--out", a->out, "Report folder (tables, CSV, PNG charts, runs/*.json)");
     command->add_option("--rerun", a->rerun, "Re-run one cell from its runs/*.json and print the result");
+    command->add_option("--plan", a->plan, "Write the plan into this folder (plan.json, cells/*.json) instead of running it");
+    command->add_flag("--slurm", a->slurm, "With --plan: also write a Slurm job array for it (slurm/submit.sh)");
+    command->add_option("--cells-per-task", a->cells_per_task, "With --slurm: cells per array task (default: one prepared scene's)");
+    command->add_option("--cpus-per-task", a->cpus_per_task, "With --slurm: CPUs per array task")->capture_default_str();
+    command->add_option("--seconds-per-cell", a->seconds_per_cell, "With --slurm: the estimate a task's time limit is made from")
+        ->capture_default_str();
+    command->add_option("--partition", a->partition, "With --slurm: the Slurm partition (default: the cluster's)");
+    command->add_option("--run-cell", a->run_cells, "Run these cells of a plan (PLAN/cells/*.json), their results into PLAN/results/");
+    command->add_flag("--force", a->force, "With --run-cell: run cells that have a result already");
+    command->add_option("--merge", a->merge, "Build the report from a plan's finished cells (into --out, default PLAN/report)");
     command->callback([&context, a] {
         context.action = [&context, a] {
             if (!a->rerun.empty()) {
@@ -58,7 +72,35 @@ void addControlledCommand(CLI::App& bench, Context& context) {
                 context.out << eval::toJson(r).dump(2) << "\n";
                 return r.success ? 0 : 1;
             }
-            if (a->out.empty()) throw ParameterError("--out DIR is required (or --rerun FILE)");
+            if (!a->run_cells.empty()) {
+                std::vector<std::filesystem::path> cells(a->run_cells.begin(), a->run_cells.end());
+                eval::runControlledCells(cells, a->force, [&](const eval::CellRun& run) {
+                    context.err << (run.skipped ? "done already " : "ran ") << run.cell.filename().string() << ": "
+                                << (run.result.success ? "ok" : "FAIL") << "\n";
+                });
+                return 0;  // a cell that does not register is a result; a bad cell file is an error (thrown)
+            }
+            if (!a->merge.empty()) {
+                const eval::MergedControlledBench merged = eval::mergeControlledBench(a->merge);
+                const std::string out = a->out.empty() ? (std::filesystem::path(a->merge) / "report").string() : a->out;
+                const nlohmann::json summary = eval::writeControlledBenchReport(merged.report, out);
+                if (context.json) {
+                    nlohmann::json j = summary;
+                    j["missing_cells"] = merged.missing;
+                    context.out << j.dump(2) << "\n";
+                } else {
+                    if (merged.report.params.success_table) context.out << eval::successTableMarkdown(merged.report) << "\n";
+                    if (merged.report.params.tau_sweep) context.out << "Tau sweep:\n" << eval::tauSweepSummary(merged.report) << "\n";
+                    context.out << "Report written to " << out << "\n";
+                }
+                for (const std::string& cell : merged.missing) context.err << "mrcompare: not finished: " << cell << "\n";
+                if (!merged.missing.empty())
+                    context.err << "mrcompare: " << merged.missing.size() << " of the plan's cells have no result yet; the report "
+                                << "holds the others\n";
+                return merged.missing.empty() ? 0 : 1;
+            }
+            if (a->slurm && a->plan.empty()) throw ParameterError("--slurm writes a plan's job array: give --plan DIR");
+            if (a->out.empty() && a->plan.empty()) throw ParameterError("--out DIR is required (or --rerun FILE, --plan DIR, --run-cell, --merge)");
             if (a->sweep_only && a->no_sweep) throw ParameterError("--tau-sweep and --no-tau-sweep exclude each other");
             eval::ControlledBenchParams p = a->quick ? eval::ControlledBenchParams::quick() : eval::ControlledBenchParams{};
             if (!a->scenes.empty()) p.scenes = a->scenes;
@@ -90,6 +132,20 @@ void addControlledCommand(CLI::App& bench, Context& context) {
             p.retry = a->retry;
             p.success_table = !a->sweep_only;
             p.tau_sweep = !a->no_sweep;
+            if (!a->plan.empty()) {
+                const eval::ControlledPlan plan = eval::makeControlledPlan(p);
+                eval::writeControlledPlan(plan, a->plan);
+                context.out << plan.cells.size() << " cells planned in " << a->plan << " (" << plan.runs.size() << " runs)\n";
+                if (a->slurm) {
+                    eval::SlurmParams slurm;
+                    slurm.cells_per_task = a->cells_per_task;
+                    slurm.cpus_per_task = a->cpus_per_task;
+                    slurm.seconds_per_cell = a->seconds_per_cell;
+                    slurm.partition = a->partition;
+                    context.out << "Slurm: " << eval::writeSlurmScripts(plan, a->plan, slurm).string() << "\n";
+                }
+                return 0;
+            }
             const eval::ControlledBenchReport report =
                 eval::runControlledBench(p, [&context](const std::string& line) {
                     context.err << line << "\n";
