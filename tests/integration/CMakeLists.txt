@@ -181,3 +181,8 @@ add_test(NAME translations.up_to_date
           -DTS=${PROJECT_SOURCE_DIR}/translations/mrcompare_de.ts -DWORK=${CMAKE_CURRENT_BINARY_DIR}/ts-check
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_translations_current.cmake)
 set_tests_properties(translations.up_to_date PROPERTIES LABELS integration SKIP_REGULAR_EXPRESSION "MRC-SKIPPED")
+
+# The controlled benchmark's sweep on a single-node Slurm started for the test (about 30 s).
+add_test(NAME integration.slurm_sweep
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/slurm_sweep.sh $<TARGET_FILE:mrcompare> ${CMAKE_CURRENT_BINARY_DIR}/tmp/slurm)
+set_tests_properties(integration.slurm_sweep PROPERTIES LABELS integration SKIP_REGULAR_EXPRESSION "MRC-SKIPPED" TIMEOUT 360)
