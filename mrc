@@ -8,6 +8,7 @@
 #   ./mrc bench [ARGS]   build, then run the benchmarks in tests/bench
 #   ./mrc studio [FILES] build, then open the desktop studio
 #   ./mrc fuzz [T] [S]   build the libFuzzer targets (clang) and fuzz target T (default: all) S seconds each
+#   ./mrc package        build, then the Debian package (build/release/mrcompare_*.deb)
 #   ./mrc clean          remove the build folders
 set -euo pipefail
 
@@ -149,11 +150,17 @@ case "$command" in
     done
     exit $status
     ;;
+  package)
+    build
+    say "packaging (CPack, dependencies by dpkg-shlibdeps)"
+    (cd "$BUILD_DIR" && cpack -G DEB >/dev/null) || die "cpack failed (see $BUILD_DIR/_CPack_Packages)"
+    ls "$BUILD_DIR"/mrcompare_*.deb
+    ;;
   clean)
     rm -rf "$BUILD_DIR" "$ROOT/build/fuzz"
     ;;
   help|-h|--help)
-    sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
     ;;
   *)
     die "unknown command '$command' (see ./mrc help)"

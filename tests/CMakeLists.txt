@@ -59,6 +59,9 @@ if(MRC_BUILD_STUDIO AND MRC_BUILD_XR)
     COMMAND ${CMAKE_COMMAND} -E env CMAKE=${CMAKE_COMMAND}
             sh ${CMAKE_CURRENT_SOURCE_DIR}/install/run_from_prefix.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/prefix)
   set_tests_properties(install.runs_from_its_prefix PROPERTIES LABELS integration TIMEOUT 300)
+  add_test(NAME install.desktop_files_validate
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/validate_desktop_files.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/mime)
+  set_tests_properties(install.desktop_files_validate PROPERTIES LABELS integration SKIP_REGULAR_EXPRESSION "MRC-SKIPPED")
 endif()
 if(MRC_BUILD_XR)
   add_subdirectory(xr)

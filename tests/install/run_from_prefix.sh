@@ -36,4 +36,8 @@ grep -q "error against the ground truth" demo.txt || fail "the demo did not regi
 [ -s "$work/studio.png" ] || fail "no studio screenshot"
 "$prefix/bin/mrcompare-xr" --version > /dev/null || fail "mrcompare-xr does not start"
 [ -f "$prefix/share/doc/mrcompare/README.md" ] && [ -f "$prefix/share/doc/mrcompare/evaluation.md" ] || fail "the docs are not installed"
+for f in applications/org.mrcompare.Studio.desktop metainfo/org.mrcompare.Studio.metainfo.xml mime/packages/mrcompare.xml \
+    icons/hicolor/scalable/apps/org.mrcompare.Studio.svg; do
+    [ -f "$prefix/share/$f" ] || fail "share/$f is not installed"
+done
 echo "installed into $prefix: the demo and the studio run from it"
