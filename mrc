@@ -8,7 +8,8 @@
 #   ./mrc bench [ARGS]   build, then run the benchmarks in tests/bench
 #   ./mrc studio [FILES] build, then open the desktop studio
 #   ./mrc fuzz [T] [S]   build the libFuzzer targets (clang) and fuzz target T (default: all) S seconds each
-#   ./mrc package        build, then the Debian package (build/release/mrcompare_*.deb)
+#   ./mrc package [--check] build the Debian package (build/release/mrcompare_*.deb); --check installs it
+#                        into a clean Debian 12 root (debootstrap) and runs the demo and the studio there
 #   ./mrc clean          remove the build folders
 set -euo pipefail
 
@@ -151,16 +152,46 @@ case "$command" in
     exit $status
     ;;
   package)
+    check=0
+    [ "${1:-}" = "--check" ] && check=1
     build
     say "packaging (CPack, dependencies by dpkg-shlibdeps)"
+    rm -f "$BUILD_DIR"/mrcompare_*.deb
     (cd "$BUILD_DIR" && cpack -G DEB >/dev/null) || die "cpack failed (see $BUILD_DIR/_CPack_Packages)"
-    ls "$BUILD_DIR"/mrcompare_*.deb
+    deb="$(ls "$BUILD_DIR"/mrcompare_*.deb)"
+    echo "$deb"
+    [ "$check" = 1 ] || exit 0
+    # The package in a fresh Debian 12 root: apt pulls what it depends on from Debian, then the
+    # demo, the plugins, the headset program and a studio screenshot run from /usr.
+    command -v debootstrap >/dev/null 2>&1 || { as_root apt-get update -qq; as_root apt-get install -y -qq debootstrap >/dev/null; }
+    check_root="$ROOT/build/package-check/root"
+    started=$(date +%s)
+    if [ ! -x "$check_root/usr/bin/apt-get" ]; then
+      say "making a clean Debian 12 root with debootstrap (minbase) in $check_root"
+      as_root rm -rf "$check_root"
+      as_root debootstrap --variant=minbase bookworm "$check_root" http://deb.debian.org/debian >/dev/null || die "debootstrap failed"
+    fi
+    as_root mount -t proc proc "$check_root/proc"
+    trap 'as_root umount "$check_root/proc" 2>/dev/null || true' EXIT
+    as_root cp "$deb" "$check_root/tmp/"
+    in_root() { as_root chroot "$check_root" /usr/bin/env DEBIAN_FRONTEND=noninteractive HOME=/root sh -c "$1"; }
+    say "apt-get install ./$(basename "$deb") in the clean root"
+    in_root "apt-get update -qq && apt-get install -y -qq /tmp/$(basename "$deb") >/tmp/install.log 2>&1 || { tail -20 /tmp/install.log; exit 1; }" ||
+      die "the package did not install in a clean Debian 12"
+    in_root "cd /tmp && mrcompare demo --out /tmp/demo >/tmp/demo.log 2>&1 && grep 'error against the ground truth' /tmp/demo.log" ||
+      die "the demo failed in the clean root"
+    in_root "mrcompare plugins | grep -q mrc_format_pts && mrcompare-xr --version >/dev/null && test -f /usr/share/man/man1/mrcompare.1" ||
+      die "the plugins, mrcompare-xr or the man pages are missing in the clean root"
+    in_root "apt-get install -y -qq xvfb xauth >/dev/null 2>&1 && xvfb-run -a mrcompare-studio --screenshot /tmp/studio.png /tmp/demo/scan.ply /tmp/demo/reconstruction.ply" ||
+      die "the studio did not start in the clean root"
+    as_root cp "$check_root/tmp/studio.png" "$ROOT/build/package-check/studio.png"
+    say "the package installs into a clean Debian 12 and runs there ($(( $(date +%s) - started )) s); the studio's screenshot is build/package-check/studio.png"
     ;;
   clean)
     rm -rf "$BUILD_DIR" "$ROOT/build/fuzz"
     ;;
   help|-h|--help)
-    sed -n '2,12p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,13p' "$0" | sed 's/^# \{0,1\}//'
     ;;
   *)
     die "unknown command '$command' (see ./mrc help)"

@@ -194,3 +194,18 @@ target_link_libraries(mrcompare PRIVATE mrc_cli mrc_project_options)
 set_target_properties(mrcompare PROPERTIES BUILD_RPATH "$ORIGIN/../lib")
 
 install(TARGETS mrc_core mrc_render mrcompare)
+
+# Man pages (one a command) and the bash completion, made by mrcompare from its own commands and
+# help, so that they never say other than the program.
+set(MRC_MAN_DIR ${CMAKE_BINARY_DIR}/man)
+set(MRC_COMPLETION ${CMAKE_BINARY_DIR}/completion/mrcompare)
+add_custom_command(OUTPUT ${MRC_MAN_DIR}/mrcompare.1 ${MRC_COMPLETION}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${MRC_MAN_DIR}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/completion
+  COMMAND mrcompare --write-man-pages ${MRC_MAN_DIR}
+  COMMAND mrcompare --write-bash-completion ${MRC_COMPLETION}
+  DEPENDS mrcompare
+  COMMENT "Man pages and bash completion from mrcompare's commands")
+add_custom_target(mrc_man_pages ALL DEPENDS ${MRC_MAN_DIR}/mrcompare.1 ${MRC_COMPLETION})
+install(DIRECTORY ${MRC_MAN_DIR}/ DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 FILES_MATCHING PATTERN "*.1")
+install(FILES ${MRC_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/bash-completion/completions)

@@ -64,3 +64,15 @@ target_link_libraries(mrcompare-studio PRIVATE mrc_studio_app mrc_project_option
 set_target_properties(mrcompare-studio PROPERTIES BUILD_RPATH "$ORIGIN/../lib")
 mrc_add_translations(mrc_studio_app)
 install(TARGETS mrcompare-studio)
+
+# The icon theme's PNG sizes of the studio's icon, drawn at build time (app/app_icon.h).
+add_executable(mrcompare-icons icons_main.cpp app/app_icon.cpp app/app_icon.h)
+target_include_directories(mrcompare-icons PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mrcompare-icons PRIVATE Qt6::Gui mrc_project_options)
+set(MRC_ICON_DIR ${CMAKE_BINARY_DIR}/icons)
+add_custom_command(OUTPUT ${MRC_ICON_DIR}/256x256/apps/org.mrcompare.Studio.png
+  COMMAND mrcompare-icons ${MRC_ICON_DIR}
+  DEPENDS mrcompare-icons
+  COMMENT "The studio's icon in the icon theme's sizes")
+add_custom_target(mrc_icons ALL DEPENDS ${MRC_ICON_DIR}/256x256/apps/org.mrcompare.Studio.png)
+install(DIRECTORY ${MRC_ICON_DIR}/ DESTINATION ${CMAKE_INSTALL_DATAROOTDIR}/icons/hicolor FILES_MATCHING PATTERN "*.png")

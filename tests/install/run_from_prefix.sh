@@ -37,7 +37,12 @@ grep -q "error against the ground truth" demo.txt || fail "the demo did not regi
 "$prefix/bin/mrcompare-xr" --version > /dev/null || fail "mrcompare-xr does not start"
 [ -f "$prefix/share/doc/mrcompare/README.md" ] && [ -f "$prefix/share/doc/mrcompare/evaluation.md" ] || fail "the docs are not installed"
 for f in applications/org.mrcompare.Studio.desktop metainfo/org.mrcompare.Studio.metainfo.xml mime/packages/mrcompare.xml \
-    icons/hicolor/scalable/apps/org.mrcompare.Studio.svg; do
+    icons/hicolor/scalable/apps/org.mrcompare.Studio.svg icons/hicolor/48x48/apps/org.mrcompare.Studio.png \
+    icons/hicolor/256x256/apps/org.mrcompare.Studio.png man/man1/mrcompare.1 man/man1/mrcompare-eval-viewpoints.1 \
+    bash-completion/completions/mrcompare; do
     [ -f "$prefix/share/$f" ] || fail "share/$f is not installed"
 done
+# The completion offers the commands at each level.
+out=$(bash -c ". '$prefix/share/bash-completion/completions/mrcompare'; COMP_WORDS=(mrcompare eval re); COMP_CWORD=2; _mrcompare; echo \${COMPREPLY[*]}")
+[ "$out" = "render" ] || fail "the bash completion offers '$out' for 'mrcompare eval re'"
 echo "installed into $prefix: the demo and the studio run from it"
