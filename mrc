@@ -164,13 +164,17 @@ case "$command" in
     # The package in a fresh Debian 12 root: apt pulls what it depends on from Debian, then the
     # demo, the plugins, the headset program and a studio screenshot run from /usr.
     command -v debootstrap >/dev/null 2>&1 || { as_root apt-get update -qq; as_root apt-get install -y -qq debootstrap >/dev/null; }
+    # debootstrap once into a pristine root (kept); every check works on a fresh copy of it.
+    pristine="$ROOT/build/package-check/debian12"
     check_root="$ROOT/build/package-check/root"
     started=$(date +%s)
-    if [ ! -x "$check_root/usr/bin/apt-get" ]; then
-      say "making a clean Debian 12 root with debootstrap (minbase) in $check_root"
-      as_root rm -rf "$check_root"
-      as_root debootstrap --variant=minbase bookworm "$check_root" http://deb.debian.org/debian >/dev/null || die "debootstrap failed"
+    if [ ! -x "$pristine/usr/bin/apt-get" ]; then
+      say "making a clean Debian 12 root with debootstrap (minbase) in $pristine"
+      as_root rm -rf "$pristine"
+      as_root debootstrap --variant=minbase bookworm "$pristine" http://deb.debian.org/debian >/dev/null || die "debootstrap failed"
     fi
+    as_root rm -rf "$check_root"
+    as_root cp -a "$pristine" "$check_root"
     as_root mount -t proc proc "$check_root/proc"
     trap 'as_root umount "$check_root/proc" 2>/dev/null || true' EXIT
     as_root cp "$deb" "$check_root/tmp/"
@@ -184,6 +188,11 @@ case "$command" in
       die "the plugins, mrcompare-xr or the man pages are missing in the clean root"
     in_root "apt-get install -y -qq xvfb xauth >/dev/null 2>&1 && xvfb-run -a mrcompare-studio --screenshot /tmp/studio.png /tmp/demo/scan.ply /tmp/demo/reconstruction.ply" ||
       die "the studio did not start in the clean root"
+    # The headset simulator as the active runtime's stand-in: a scripted passthrough preview.
+    in_root "echo '{\"keyframes\": [{\"frame\": 0, \"head\": {\"position\": [0, 1.6, 0]}}], \"events\": [{\"frame\": 10, \"type\": \"request_exit\"}]}' > /tmp/script.json &&
+             MRC_XR_SIM_SCRIPT=/tmp/script.json MRC_XR_SIM_WINDOW=off MRC_XR_SIM_EYE_SIZE=64x64 MRC_XR_SIM_REFRESH_HZ=unpaced \
+             xvfb-run -a mrcompare-xr --simulator | grep 'Passthrough by XR_FB_passthrough, 11 frames'" ||
+      die "the headset simulator did not run in the clean root"
     as_root cp "$check_root/tmp/studio.png" "$ROOT/build/package-check/studio.png"
     say "the package installs into a clean Debian 12 and runs there ($(( $(date +%s) - started )) s); the studio's screenshot is build/package-check/studio.png"
     ;;
