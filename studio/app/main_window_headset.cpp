@@ -44,9 +44,7 @@ QString MainWindow::viewpointsFile() const {
         const QFileInfo project(project_path_);
         return project.dir().filePath(project.completeBaseName() + "-viewpoints.json");
     }
-    const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-    QDir().mkpath(folder);
-    return QDir(folder).filePath("viewpoints.json");
+    return QDir(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)).filePath("viewpoints.json");
 }
 
 void MainWindow::headsetViewpointEvent(const QJsonObject& event) {

@@ -56,8 +56,9 @@ EvaluationDialog* MainWindow::showEvaluationDialog() {
     }
     evaluation_dialog_->setReconstructions(reconstructions, 0);
     // The viewpoints this project's headset sessions captured, when there are some.
-    if (evaluation_dialog_->headsetViewpointsEdit()->text().isEmpty() && QFileInfo::exists(viewpointsFile()))
-        evaluation_dialog_->headsetViewpointsEdit()->setText(viewpointsFile());
+    const QString viewpoints = viewpointsFile();
+    if (evaluation_dialog_->headsetViewpointsEdit()->text().isEmpty() && QFileInfo::exists(viewpoints))
+        evaluation_dialog_->headsetViewpointsEdit()->setText(viewpoints);
     evaluation_dialog_->show();
     evaluation_dialog_->raise();
     evaluation_dialog_->activateWindow();

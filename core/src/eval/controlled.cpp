@@ -137,28 +137,38 @@ ControlledResult runControlled(const PreparedControlledScene& scene, const Contr
 
 ControlledResult runControlledCase(const ControlledCase& c) { return runControlled(prepareControlledScene(c), c); }
 
+bool sameScene(const ControlledSceneParams& a, const ControlledSceneParams& b) {
+    return a.scene == b.scene && a.scene_file == b.scene_file && a.seed == b.seed && a.profile == b.profile && a.splats == b.splats &&
+           a.walk_seconds == b.walk_seconds;
+}
+
+nlohmann::json toJson(const ControlledCase& c) {
+    return {{"scene", c.scene},
+            {"scene_file", c.scene_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.scene_file)},
+            {"seed", c.seed},
+            {"profile", sim::toString(c.profile)},
+            {"splats", c.splats},
+            {"walk_seconds", c.walk_seconds},
+            {"method", c.method},
+            {"filters", c.filters},
+            {"tau", c.tau < 0 ? nlohmann::json("auto") : nlohmann::json(c.tau)},
+            {"retry", c.retry}};
+}
+
 nlohmann::json toJson(const ControlledResult& r) {
-    return {{"scene", r.input.scene},
-            {"scene_file", r.input.scene_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.input.scene_file)},
-            {"seed", r.input.seed},
-            {"profile", sim::toString(r.input.profile)},
-            {"splats", r.input.splats},
-            {"walk_seconds", r.input.walk_seconds},
-            {"method", r.input.method},
-            {"filters", r.input.filters},
-            {"tau", r.input.tau < 0 ? nlohmann::json("auto") : nlohmann::json(r.input.tau)},
-            {"retry", r.input.retry},
-            {"tau_used", r.tau_used},
-            {"success", r.success},
-            {"valid", r.valid},
-            {"translation_error_m", r.translation_error_m},
-            {"rotation_error_deg", r.rotation_error_deg},
-            {"registration_error_m", r.registration_error_m},
-            {"recovered_scale", r.recovered_scale},
-            {"true_scale", r.true_scale},
-            {"retention", r.retention},
-            {"registration_seconds", r.registration_seconds},
-            {"scan_points", r.scan_points}};
+    nlohmann::json j = toJson(r.input);
+    j.update({{"tau_used", r.tau_used},
+              {"success", r.success},
+              {"valid", r.valid},
+              {"translation_error_m", r.translation_error_m},
+              {"rotation_error_deg", r.rotation_error_deg},
+              {"registration_error_m", r.registration_error_m},
+              {"recovered_scale", r.recovered_scale},
+              {"true_scale", r.true_scale},
+              {"retention", r.retention},
+              {"registration_seconds", r.registration_seconds},
+              {"scan_points", r.scan_points}});
+    return j;
 }
 
 ControlledCase controlledCaseFromJson(const nlohmann::json& j) {

@@ -156,8 +156,7 @@ ControlledBenchReport runControlledBench(const ControlledBenchParams& params, co
     std::map<std::string, ControlledResult> done;
     for (const PlannedRun& planned : plan) {
         const ControlledCase& c = planned.run;
-        if (!prepared || prepared->params.scene != c.scene || prepared->params.scene_file != c.scene_file || prepared->params.seed != c.seed ||
-            prepared->params.profile != c.profile) {
+        if (!prepared || !sameScene(prepared->params, c)) {
             prepared.reset();
             prepared = prepareControlledScene(c);
             done.clear();

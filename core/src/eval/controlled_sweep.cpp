@@ -21,20 +21,6 @@ namespace fs = std::filesystem;
 
 constexpr const char* kPlanFormat = "mrcompare-controlled-plan";
 
-nlohmann::json readJson(const fs::path& path) {
-    const std::string text = readTextFile(path.string());
-    try {
-        return nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw FileError(path.string(), std::string("not valid JSON: ") + e.what(), FileLocation::atByte(e.byte));
-    }
-}
-
-bool sameScene(const ControlledSceneParams& a, const ControlledSceneParams& b) {
-    return a.scene == b.scene && a.scene_file == b.scene_file && a.seed == b.seed && a.profile == b.profile && a.splats == b.splats &&
-           a.walk_seconds == b.walk_seconds;
-}
-
 // A cell file's plan folder: DIR/cells/<cell>.json -> DIR (with its plan.json).
 fs::path planFolderOf(const fs::path& cell) {
     const fs::path dir = cell.parent_path().parent_path();
@@ -82,14 +68,8 @@ void writeControlledPlan(const ControlledPlan& plan, const fs::path& dir) {
         const std::string name = runFileName(r.run);
         runs.push_back({{"cell", name}, {"sweep", r.sweep}});
         if (!written.insert(name).second) continue;
-        ControlledResult unrun;
-        unrun.input = r.run;
-        nlohmann::json cell = toJson(unrun);
-        // Only the description: what a result adds is left out, so that a cell is never read as done.
-        for (const char* k : {"success", "valid", "translation_error_m", "rotation_error_deg", "registration_error_m", "recovered_scale",
-                              "true_scale", "retention", "registration_seconds", "scan_points", "tau_used"})
-            cell.erase(k);
-        writeFileAtomically((dir / "cells" / name).string(), [&](std::ostream& out) { out << cell.dump(2) << "\n"; });
+        // Only the description, so that a cell is never read as a result.
+        writeFileAtomically((dir / "cells" / name).string(), [&](std::ostream& out) { out << toJson(r.run).dump(2) << "\n"; });
     }
     const nlohmann::json j = {{"format", kPlanFormat}, {"version", 1}, {"params", toJson(plan.params)}, {"runs", runs}};
     writeFileAtomically((dir / "plan.json").string(), [&](std::ostream& out) { out << j.dump(2) << "\n"; });
@@ -98,7 +78,7 @@ void writeControlledPlan(const ControlledPlan& plan, const fs::path& dir) {
 ControlledPlan readControlledPlan(const fs::path& dir) {
     const fs::path file = dir / "plan.json";
     if (!fs::exists(file)) throw FileError(file.string(), "no plan here (mrcompare bench controlled ... --plan DIR writes one)");
-    const nlohmann::json j = readJson(file);
+    const nlohmann::json j = readJsonFile(file.string());
     if (!j.is_object() || j.value("format", "") != kPlanFormat) throw FileError(file.string(), "not a controlled-benchmark plan");
     ControlledPlan plan = makeControlledPlan(controlledBenchParamsFromJson(j.at("params")));
     // The plan is remade from its parameters; the file's list of runs must be the same.
@@ -121,9 +101,9 @@ std::vector<CellRun> runControlledCells(const std::vector<fs::path>& cells, bool
         run.cell = cell;
         if (!force && fs::exists(result_file)) {
             run.skipped = true;
-            run.result = controlledResultFromJson(readJson(result_file));
+            run.result = controlledResultFromJson(readJsonFile(result_file.string()));
         } else {
-            const ControlledCase c = controlledCaseFromJson(readJson(cell));
+            const ControlledCase c = controlledCaseFromJson(readJsonFile(cell.string()));
             if (runFileName(c) != cell.filename().string())
                 throw FileError(cell.string(), "describes the cell " + runFileName(c) + ", not the one its name says");
             if (!prepared || !sameScene(prepared->params, c)) {
@@ -148,7 +128,7 @@ MergedControlledBench mergeControlledBench(const fs::path& dir) {
     std::map<std::string, std::optional<ControlledResult>> results;
     for (const std::string& cell : plan.cells) {
         const fs::path file = dir / "results" / cell;
-        if (fs::exists(file)) results[cell] = controlledResultFromJson(readJson(file));
+        if (fs::exists(file)) results[cell] = controlledResultFromJson(readJsonFile(file.string()));
         else {
             results[cell] = std::nullopt;
             merged.missing.push_back(cell);

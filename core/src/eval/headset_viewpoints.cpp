@@ -107,13 +107,7 @@ nlohmann::json eyeJson(const HeadsetEye& eye) {
 }  // namespace
 
 HeadsetViewpointFile readHeadsetViewpoints(const std::filesystem::path& path) {
-    const std::string text = readTextFile(path.string());
-    nlohmann::json j;
-    try {
-        j = nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw FileError(path.string(), std::string("not JSON: ") + e.what(), FileLocation::atByte(e.byte));
-    }
+    const nlohmann::json j = readJsonFile(path.string());
     const Reader r{path};
     if (!j.is_object() || j.value("format", "") != kFormat)
         r.fail("format", std::string("not a headset viewpoint file (expected \"format\": \"") + kFormat + "\")");

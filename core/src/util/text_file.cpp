@@ -2,6 +2,8 @@
 
 #include "mrc/util/error.h"
 
+#include <nlohmann/json.hpp>
+
 #include <fstream>
 #include <sstream>
 
@@ -13,6 +15,15 @@ std::string readTextFile(const std::string& path) {
     std::stringstream text;
     text << in.rdbuf();
     return text.str();
+}
+
+nlohmann::json readJsonFile(const std::string& path) {
+    const std::string text = readTextFile(path);
+    try {
+        return nlohmann::json::parse(text);
+    } catch (const nlohmann::json::parse_error& e) {
+        throw FileError(path, std::string("not valid JSON: ") + e.what(), FileLocation::atByte(e.byte));
+    }
 }
 
 }  // namespace mrc

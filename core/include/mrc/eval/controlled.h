@@ -73,11 +73,14 @@ constexpr double kSuccessRotationDeg = 5.0;
 std::vector<std::string> controlledMethods();  // icp, gicp, vgicp, tls+vgicp, turbo+vgicp, ransac+vgicp, fgr+vgicp
 
 PreparedControlledScene prepareControlledScene(const ControlledSceneParams& params);
+// Whether two runs share one prepared scene (room, seed, profile, reconstruction size, walk).
+bool sameScene(const ControlledSceneParams& a, const ControlledSceneParams& b);
 ControlledResult runControlled(const PreparedControlledScene& scene, const ControlledRunParams& run);
 ControlledResult runControlledCase(const ControlledCase& c);  // prepare + run
 
-nlohmann::json toJson(const ControlledResult& r);
-ControlledCase controlledCaseFromJson(const nlohmann::json& j);
-ControlledResult controlledResultFromJson(const nlohmann::json& j);  // toJson's inverse (a finished cell); throws ParameterError  // the inverse, to re-run a cell alone
+nlohmann::json toJson(const ControlledCase& c);    // a run's description (a plan's cell)
+nlohmann::json toJson(const ControlledResult& r);  // the description and what the run gave
+ControlledCase controlledCaseFromJson(const nlohmann::json& j);      // the inverse, to re-run a cell alone
+ControlledResult controlledResultFromJson(const nlohmann::json& j);  // toJson's inverse (a finished cell); throws ParameterError
 
 }  // namespace mrc::eval

@@ -4,21 +4,13 @@
 #include "mrc/eval/controlled_sweep.h"
 #include "mrc/registration/pipeline.h"
 #include "mrc/util/error.h"
+#include "mrc/util/text_file.h"
 
 #include <nlohmann/json.hpp>
 
 
 namespace mrc::cli {
 namespace {
-
-nlohmann::json readJsonFile(const std::string& path) {
-    const std::string text = readTextFile(path);
-    try {
-        return nlohmann::json::parse(text);
-    } catch (const nlohmann::json::parse_error& e) {
-        throw FileError(path, std::string("not valid JSON: ") + e.what(), FileLocation::atByte(e.byte));
-    }
-}
 
 void addControlledCommand(CLI::App& bench, Context& context) {
     auto* command = bench.add_subcommand("controlled", "The controlled benchmark: simulated scans of procedural rooms, synthetic "
