@@ -63,7 +63,7 @@ if(MRC_BUILD_STUDIO AND MRC_BUILD_XR)
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/install/validate_desktop_files.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/mime)
   set_tests_properties(install.desktop_files_validate PROPERTIES LABELS integration SKIP_REGULAR_EXPRESSION "MRC-SKIPPED")
 endif()
-if(MRC_BUILD_XR)
+if(MRC_BUILD_XR AND NOT WIN32)  # the headset tests run against our simulator, a Linux runtime
   add_subdirectory(xr)
 endif()
 if(MRC_BUILD_STUDIO)

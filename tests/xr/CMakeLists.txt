@@ -66,10 +66,20 @@ gtest_discover_tests(mrc_xr_headset_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 find_package(Qt6 6.4 REQUIRED COMPONENTS Gui)
 add_executable(mrc_xr_study_tests test_study_headset.cpp xr_client.cpp xr_client.h)
 target_link_libraries(mrc_xr_study_tests PRIVATE mrc_xr mrc_study mrc_core mrc_render Eigen3::Eigen OpenXR::openxr_loader PkgConfig::EPOXY
-  X11::X11 GTest::gtest nlohmann_json::nlohmann_json opencv_imgcodecs opencv_core Qt6::Gui mrc_project_options)
+  X11::X11 GTest::gtest nlohmann_json::nlohmann_json opencv_imgcodecs opencv_core Qt6::Gui mrc_project_options PkgConfig::SQLITE3)
 target_include_directories(mrc_xr_study_tests PRIVATE ${OpenCV_INCLUDE_DIRS} ${PROJECT_SOURCE_DIR}/xr/include ${PROJECT_SOURCE_DIR}/xr/src)
 target_compile_definitions(mrc_xr_study_tests PRIVATE
   MRC_XR_SIMULATOR_MANIFEST="${MRC_XR_SIMULATOR_MANIFEST}" MRC_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp"
   MRC_XR_PROGRAM="$<TARGET_FILE:mrcompare-xr>")
 add_dependencies(mrc_xr_study_tests mrcompare_openxr_simulator mrcompare-xr)
 gtest_discover_tests(mrc_xr_study_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS xr)
+
+# The headset mode's Windows sources (WGL platform, named-pipe studio link) compiled for Windows
+# with MinGW-w64, syntax only: the one check of them this Linux machine can make.
+find_path(MRC_QT6_HEADERS QtCore/QString PATHS ${QT6_INSTALL_PREFIX}/${QT6_INSTALL_HEADERS} PATH_SUFFIXES qt6 x86_64-linux-gnu/qt6)
+get_target_property(MRC_EIGEN_INCLUDE Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+list(GET OpenCV_INCLUDE_DIRS 0 MRC_OPENCV_INCLUDE)
+add_test(NAME xr.windows_sources_compile
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/windows_sources_compile.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/core/generated
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/windows-headers ${MRC_QT6_HEADERS} ${MRC_EIGEN_INCLUDE} ${MRC_OPENCV_INCLUDE})
+set_tests_properties(xr.windows_sources_compile PROPERTIES LABELS xr SKIP_REGULAR_EXPRESSION "MRC-SKIPPED" TIMEOUT 600)

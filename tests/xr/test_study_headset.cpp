@@ -5,6 +5,7 @@
 // (the same database calls the studio's console makes), and the export equals what was entered.
 #include "headset_program.h"
 #include "questionnaire_panel.h"
+#include "study_answers.h"
 #include "study_session.h"
 
 #include "mrc/model/transform.h"
@@ -17,6 +18,7 @@
 #include <QGuiApplication>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <sqlite3.h>
 
 #include <filesystem>
 #include <fstream>
@@ -111,6 +113,7 @@ public:
         keyframes_.push_back({{"frame", frame_ + 2}, {"right", {{"grip", grip}, {"trigger", 0.0}}}});
         frame_ += 4;
     }
+    void wait(int frames) { frame_ += frames; }
     std::string json(int capture_frame = -1) const {
         nlohmann::json script = {{"keyframes", keyframes_}, {"events", {{{"frame", frame_ + 2}, {"type", "request_exit"}}}}};
         if (capture_frame >= 0) script["capture"] = {capture_frame};
@@ -207,6 +210,169 @@ TEST(StudyPanel, PagesRenderInEveryLanguage) {
             panel.click();
         }
     }
+}
+
+// Another program's write transaction on the study (the experimenter's console saving, a backup):
+// the headset's saves wait for it, up to the database's busy timeout.
+class StudyWriteLock {
+public:
+    explicit StudyWriteLock(const std::string& path) {
+        if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE, nullptr) != SQLITE_OK) throw std::runtime_error(path + ": cannot open");
+        sqlite3_busy_timeout(db_, 15000);
+        exec("BEGIN IMMEDIATE");
+    }
+    ~StudyWriteLock() {
+        if (held_) exec("COMMIT");
+        sqlite3_close(db_);
+    }
+    void release() {
+        exec("COMMIT");
+        held_ = false;
+    }
+
+private:
+    void exec(const char* sql) {
+        char* error = nullptr;
+        if (sqlite3_exec(db_, sql, nullptr, nullptr, &error) != SQLITE_OK) {
+            const std::string message = error ? error : "?";
+            sqlite3_free(error);
+            throw std::runtime_error(std::string(sql) + ": " + message);
+        }
+    }
+    sqlite3* db_ = nullptr;
+    bool held_ = true;
+};
+
+TEST(StudyAnswers, AnAnswerGivenWhileTheStudyIsLockedIsStoredOnceTheLockIsGoneWithoutWaiting) {
+    const StudyFixture f = makeFixture("answers-locked", /*tiny=*/true);
+    xr::StudySession study(f.study, "P01", "lab");
+    xr::StudyAnswers answers(study);
+    xr::QuestionnairePanel::Action answer;
+    answer.kind = xr::QuestionnairePanel::Action::Answer;
+    answer.condition = study.conditions()[1];
+    answer.questionnaire = "visual_consistency";
+    answer.item = "visual_clarity";
+    answer.value = 5;
+    {
+        StudyWriteLock console(f.study);
+        answers.save(answer);  // returns while the lock is held: the frame loop goes on
+        EXPECT_TRUE(answers.busy());
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+        EXPECT_FALSE(answers.poll()) << "stored while another connection held the study's write lock?";
+        console.release();
+        std::optional<xr::StudyAnswers::Outcome> outcome;
+        for (int k = 0; k < 2000 && !outcome; ++k) {
+            outcome = answers.poll();
+            if (!outcome) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        }
+        ASSERT_TRUE(outcome) << "the save never finished";
+        EXPECT_EQ(outcome->kind, xr::StudyAnswers::Outcome::Saved) << outcome->error;
+        EXPECT_EQ(outcome->answer.item, "visual_clarity");
+        EXPECT_GT(outcome->saved.id, 0);
+    }
+    EXPECT_FALSE(answers.busy());
+    EXPECT_EQ(study::StudyDatabase(f.study).answerCount(), 1);
+    answers.read();
+    const auto read = answers.finish();
+    ASSERT_TRUE(read);
+    ASSERT_EQ(read->kind, xr::StudyAnswers::Outcome::Answers) << read->error;
+    const auto it = read->answers.find({study.conditions()[1], "visual_consistency", "visual_clarity"});
+    ASSERT_NE(it, read->answers.end());
+    EXPECT_EQ(it->second, 5);
+    EXPECT_THROW((answers.save(answer), answers.read()), std::logic_error) << "one request at a time";
+    answers.finish();
+}
+
+// The participant answers on the panel while another program holds the study's write lock: the
+// frame loop goes on (the old panel saved in the frame loop and stalled the headset for as long as
+// the lock lasted), the answer shows as saved only once it is stored, and a second click made
+// meanwhile is applied after it, in order.
+TEST(StudyHeadset, TheFrameLoopGoesOnWhileTheStudyIsLocked) {
+    if (!std::getenv("DISPLAY")) GTEST_SKIP() << "the headset mode's platform is GLX: it needs an X display";
+    const StudyFixture f = makeFixture("locked-headset", /*tiny=*/true);
+    PanelScript script;
+    script.button("left", "menu");
+    script.wait(120);
+    const int click_frame = script.frame();
+    script.click(xr::QuestionnairePanel::valueButton(2, 7));  // A's visual clarity: 3
+    script.wait(10);
+    script.click(xr::QuestionnairePanel::letterButton(1, 3));  // show B, held until A's answer is stored
+    script.click(xr::QuestionnairePanel::valueButton(5, 7));   // B's visual clarity: 6
+    script.wait(150);
+    script.button("left", "menu");
+    xrtest::SimulatorEnvironment env;
+    env.dir = kTmp / "locked-headset-sim";
+    env.script_json = script.json();
+    env.apply();
+    setenv("MRC_XR_SIM_REFRESH_HZ", "90", 1);  // paced, so the lock is taken long before the click
+    const fs::path log = env.dir / "session.jsonl";
+    auto read_log = [&] {
+        std::ifstream in(log);
+        std::vector<nlohmann::json> lines;
+        for (std::string line; std::getline(in, line);) {
+            auto j = nlohmann::json::parse(line, nullptr, false);
+            if (!j.is_discarded()) lines.push_back(std::move(j));
+        }
+        return lines;
+    };
+    auto last_frame = [](const std::vector<nlohmann::json>& lines) {
+        long long frame = -1;
+        for (const auto& j : lines)
+            if (j.value("kind", "") == "pose") frame = j["frame"].get<long long>();
+        return frame;
+    };
+    auto answers_in = [](const std::vector<nlohmann::json>& lines) {
+        int n = 0;
+        for (const auto& j : lines) n += j.value("kind", "") == "answer";
+        return n;
+    };
+    long long frame_at_lock = -1, frame_at_release = -1;
+    int answers_at_release = -1;
+    std::string lock_problem;
+    std::thread console([&] {
+        try {
+            const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+            auto started = [&] {
+                for (const auto& j : read_log())
+                    if (j.value("kind", "") == "session") return true;
+                return false;
+            };
+            while (!started() && std::chrono::steady_clock::now() < give_up) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+            StudyWriteLock lock(f.study);
+            frame_at_lock = last_frame(read_log());
+            // Held until the frame loop is well past the click (a loop stuck in the save never gets
+            // there; the save then fails at the busy timeout, and the loop goes on).
+            while (last_frame(read_log()) < click_frame + 60 && std::chrono::steady_clock::now() < give_up)
+                std::this_thread::sleep_for(std::chrono::milliseconds(5));
+            const auto lines = read_log();
+            frame_at_release = last_frame(lines);
+            answers_at_release = answers_in(lines);
+            lock.release();
+        } catch (const std::exception& e) {
+            lock_problem = e.what();
+        }
+    });
+    xr::HeadsetOptions options;
+    options.study = std::make_shared<xr::StudySession>(f.study, "P01", "lab");
+    options.content = options.study->loadContent();
+    options.log = log;
+    const auto result = xr::runHeadsetSession(std::move(options));
+    console.join();
+    ASSERT_TRUE(result.ok) << result.ended;
+    ASSERT_EQ(lock_problem, "");
+    ASSERT_LT(frame_at_lock, click_frame) << "the lock came after the click: nothing was tested";
+    EXPECT_GE(frame_at_release, click_frame + 60);
+    EXPECT_EQ(answers_at_release, 0) << "an answer was reported saved while the study was locked";
+    const auto lines = read_log();
+    for (const auto& j : lines) EXPECT_NE(j.value("kind", ""), "problem") << j.dump();
+    EXPECT_EQ(answers_in(lines), 2);
+    study::StudyDatabase db(f.study);
+    std::map<std::string, double> stored;
+    for (const study::Answer& a : db.currentAnswers("P01", "lab")) stored[a.key.condition] = a.value;
+    const auto& order = f.plan.participant("P01")->visit("lab")->conditions;
+    EXPECT_EQ(stored.size(), 2u);
+    EXPECT_EQ(stored[order[0]], 3) << "A's answer, given while the study was locked";
+    EXPECT_EQ(stored[order[1]], 6) << "B's, clicked while A's was being stored";
 }
 
 struct Entered {

@@ -10,7 +10,7 @@
 #include "mrc/registration/pipeline.h"
 
 #include "openxr_extensions.h"
-#include "platform_glx.h"
+#include "openxr_gl.h"
 
 #include <filesystem>
 #include <future>

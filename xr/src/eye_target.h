@@ -3,7 +3,7 @@
 // edge lives in alpha), and a depth buffer of the program's own.
 #pragma once
 
-#include "platform_glx.h"
+#include "openxr_gl.h"
 
 #include <vector>
 

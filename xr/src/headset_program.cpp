@@ -11,7 +11,7 @@
 #include "openxr_util.h"
 #include "spatial_anchor.h"
 #include "openxr_extensions.h"
-#include "platform_glx.h"
+#include "platform.h"
 #include "session_log.h"
 #include "slider.h"
 #include "studio_link.h"
@@ -67,11 +67,11 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
         return result;
     }
     XrInstance instance = XR_NULL_HANDLE;
-    std::unique_ptr<GlxPlatform> platform;
+    std::unique_ptr<Platform> platform;
     std::unique_ptr<render::Renderer> renderer;
     EyeTarget target;
     try {
-        platform = std::make_unique<GlxPlatform>();
+        platform = std::make_unique<Platform>();
         const bool fb_passthrough = offered(XR_FB_PASSTHROUGH_EXTENSION_NAME);
         const bool anchors = offered(XR_FB_SPATIAL_ENTITY_EXTENSION_NAME) && offered(XR_FB_SPATIAL_ENTITY_STORAGE_EXTENSION_NAME) &&
                              offered(XR_FB_SPATIAL_ENTITY_QUERY_EXTENSION_NAME);
@@ -121,7 +121,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
               "xrGetOpenGLGraphicsRequirementsKHR");
         if (XR_MAKE_VERSION(4, 5, 0) < requirements.minApiVersionSupported)
             throw XrFailure("the runtime needs a newer OpenGL than 4.5", XR_ERROR_GRAPHICS_DEVICE_INVALID);
-        const XrGraphicsBindingOpenGLXlibKHR binding = platform->binding();
+        const Platform::GraphicsBinding binding = platform->binding();
         XrSessionCreateInfo session_info{XR_TYPE_SESSION_CREATE_INFO};
         session_info.next = &binding;
         session_info.systemId = system;
@@ -287,6 +287,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 }
                 event = {XR_TYPE_EVENT_DATA_BUFFER};
             }
+            platform->processMessages();  // Windows: the studio's Stop arrives as WM_CLOSE
             if (g_stop_requested.exchange(false)) {
                 log.write({{"kind", "stop"}, {"reason", "asked to stop (the studio's Stop, SIGTERM or Ctrl+C)"}});
                 if (running) check(instance, xrRequestExitSession(session), "xrRequestExitSession");
@@ -368,6 +369,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 if (panel && pressed(session, actions.questionnaire, actions.questionnaire_was))
                     panel->setOpen(!panel->isOpen(), head_pose, "participant");
                 if (pressed(session, actions.viewpoint, actions.viewpoint_was)) viewpoint_asked_by = "headset";
+                if (panel) panel->poll();
                 if (panel && panel->isOpen() && !viewpoints.holding()) {  // the panel is hidden in a viewpoint's window
                     std::optional<Eigen::Isometry3d> pointer;
                     XrSpaceLocation aim{XR_TYPE_SPACE_LOCATION};
@@ -508,7 +510,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                 log.write({{"kind", "viewpoint"}, {"state", "recorded"}, {"name", recorded->name}, {"file", viewpoints.file().string()},
                            {"moved_m", recorded->moved_m}, {"turned_deg", recorded->turned_deg}, {"steady", steady}});
                 char text[160];
-                if (steady) std::snprintf(text, sizeof text, "%s recorded (%s)", recorded->name.c_str(), viewpoints.file().filename().c_str());
+                if (steady) std::snprintf(text, sizeof text, "%s recorded (%s)", recorded->name.c_str(), viewpoints.file().filename().string().c_str());
                 else
                     std::snprintf(text, sizeof text, "%s: you moved %.1f cm / %.1f deg during it: take it again", recorded->name.c_str(),
                                   100.0 * recorded->moved_m, recorded->turned_deg);

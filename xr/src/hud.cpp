@@ -1,6 +1,6 @@
 #include "hud.h"
 
-#include "platform_glx.h"
+#include "openxr_gl.h"
 
 #include <opencv2/imgproc.hpp>
 

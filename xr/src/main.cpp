@@ -24,6 +24,10 @@ namespace {
 // The simulator's manifest for a profile, beside this program: ../lib[/<multiarch>]/ in the build
 // and install trees.
 std::filesystem::path simulatorManifest(const std::string& profile) {
+#ifdef _WIN32
+    (void)profile;
+    return {};  // the simulator is a Linux runtime (GLX and EGL windows); on Windows use Quest Link
+#else
     const std::string name =
         profile == "quest-link" ? "mrcompare_openxr_simulator.json" : "mrcompare_openxr_simulator-" + profile + ".json";
     std::error_code ec;
@@ -34,6 +38,15 @@ std::filesystem::path simulatorManifest(const std::string& profile) {
         if (std::filesystem::exists(candidate)) return candidate;
     }
     return {};
+#endif
+}
+
+void setEnvironment(const char* name, const std::string& value) {
+#ifdef _WIN32
+    _putenv_s(name, value.c_str());
+#else
+    setenv(name, value.c_str(), 1);
+#endif
 }
 
 }  // namespace
@@ -127,8 +140,8 @@ int main(int argc, char** argv) {
                          "lib/mrcompare_openxr_simulator*.json next to its folder)\n";
             return 1;
         }
-        setenv("XR_RUNTIME_JSON", manifest.c_str(), 1);
-        setenv("MRC_XR_SIM_PROFILE", profile.c_str(), 1);
+        setEnvironment("XR_RUNTIME_JSON", manifest.string());
+        setEnvironment("MRC_XR_SIM_PROFILE", profile);
         // A study room's real world is its scan, unless --world says otherwise.
         if (world.empty() && study_session) {
             try {
@@ -137,7 +150,7 @@ int main(int argc, char** argv) {
                 // a project that cannot be read is said below, where its content is loaded
             }
         }
-        if (!world.empty()) setenv("MRC_XR_SIM_WORLD", std::filesystem::absolute(world).c_str(), 1);
+        if (!world.empty()) setEnvironment("MRC_XR_SIM_WORLD", std::filesystem::absolute(world).string());
         preview = reconstructions.empty() && project.empty() && study.empty();
     }
 

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "openxr_extensions.h"
-#include "platform_glx.h"
+#include "openxr_gl.h"
 
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>

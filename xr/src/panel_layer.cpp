@@ -1,6 +1,6 @@
 #include "panel_layer.h"
 
-#include "platform_glx.h"
+#include "openxr_gl.h"
 
 #include <stdexcept>
 

@@ -4,31 +4,19 @@
 // shows the headset's view (our simulator opens a desktop window for it).
 #pragma once
 
-#ifndef XR_USE_GRAPHICS_API_OPENGL
-#define XR_USE_GRAPHICS_API_OPENGL
-#endif
-#ifndef XR_USE_PLATFORM_XLIB
-#define XR_USE_PLATFORM_XLIB
-#endif
-#include <epoxy/gl.h>
-#include <epoxy/glx.h>
-#include <openxr/openxr.h>
-#include <openxr/openxr_platform.h>
-#undef None
-#undef Bool
-#undef Status
-#undef Success
-#undef Always
+#include "openxr_gl.h"
 
 namespace mrc::xr {
 
 class GlxPlatform {
 public:
+    using GraphicsBinding = XrGraphicsBindingOpenGLXlibKHR;
     GlxPlatform();  // throws std::runtime_error saying what is missing (no X display, no GL 4.5)
     ~GlxPlatform();
     GlxPlatform(const GlxPlatform&) = delete;
     GlxPlatform& operator=(const GlxPlatform&) = delete;
-    XrGraphicsBindingOpenGLXlibKHR binding() const;
+    GraphicsBinding binding() const;
+    void processMessages() {}  // no window: signals (SIGTERM, SIGINT) ask the session to stop
 
 private:
     Display* display_ = nullptr;

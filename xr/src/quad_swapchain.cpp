@@ -1,6 +1,6 @@
 #include "quad_swapchain.h"
 
-#include "platform_glx.h"
+#include "openxr_gl.h"
 
 #include <stdexcept>
 

@@ -164,6 +164,11 @@ void QuestionnairePanel::answered(const Action& a) {
     if (pageComplete(page_) && page_ + 1 < pages_.size() && (!perReconstruction() || conditions_.size() == 1)) ++page_;
 }
 
+void QuestionnairePanel::setSaving(std::optional<Action> answer) {
+    saving_ = std::move(answer);
+    dirty_ = true;
+}
+
 QImage QuestionnairePanel::render() {
     dirty_ = false;
     QImage image(kWidthPx, kHeightPx, QImage::Format_RGBA8888_Premultiplied);
@@ -239,6 +244,14 @@ QImage QuestionnairePanel::render() {
         const QRectF r = valueButton(k, points);
         const QString label = anchors_on_buttons ? q(anchors.at(value).in(language_)) : shownValue(questionnaire.scale, value);
         button(r, label, chosen && std::abs(*chosen - value) < 1e-9, anchors_on_buttons ? 28 : (points > 11 ? 18 : 28));
+        const bool saving_this = saving_ && saving_->questionnaire == questionnaire.id && saving_->item == p.item->id &&
+                                 std::abs(saving_->value - value) < 1e-9 &&
+                                 (!perReconstruction() || (shown_ < conditions_.size() && saving_->condition == conditions_[shown_]));
+        if (saving_this) {  // being stored: outlined now, filled once it is on disk
+            painter.setPen(QPen(kChosen, 5));
+            painter.setBrush(Qt::NoBrush);
+            painter.drawRoundedRect(r.adjusted(3, 3, -3, -3), 10, 10);
+        }
     }
     if (!anchors_on_buttons) {
         painter.setPen(kDim);

@@ -59,6 +59,8 @@ public:
     Action click();  // the trigger at the current ray
     // The answer is stored: it shows as chosen, and a per-room page moves on to the next.
     void answered(const Action& answer);
+    // An answer being stored: its button is outlined until answered() (or nullopt: not stored).
+    void setSaving(std::optional<Action> answer);
 
     bool dirty() const { return dirty_; }
     QImage render();  // clears dirty; RGBA8888, premultiplied, top row first
@@ -86,6 +88,7 @@ private:
     bool open_ = false, dirty_ = true;
     Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
     std::optional<Eigen::Vector2d> cursor_;  // panel pixels
+    std::optional<Action> saving_;
 };
 
 }  // namespace mrc::xr

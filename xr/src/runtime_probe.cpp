@@ -33,7 +33,11 @@ std::string resultName(XrInstance instance, XrResult result) {
 RuntimeProbe probeRuntime() {
     // The loader prints its own errors to stderr when no runtime is installed; our report says the
     // same in words. XR_LOADER_DEBUG=error (or verbose) set by the user still shows them.
+#ifdef _WIN32
+    if (!std::getenv("XR_LOADER_DEBUG")) _putenv_s("XR_LOADER_DEBUG", "none");
+#else
     ::setenv("XR_LOADER_DEBUG", "none", 0);
+#endif
     RuntimeProbe probe;
     probe.loader_api_version = versionString(XR_CURRENT_API_VERSION);
 

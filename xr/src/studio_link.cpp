@@ -1,12 +1,9 @@
 #include "studio_link.h"
 
-#include <cerrno>
+#include "studio_socket.h"
+
 #include <chrono>
-#include <cstring>
-#include <poll.h>
-#include <sys/socket.h>
-#include <sys/un.h>
-#include <unistd.h>
+#include <memory>
 
 namespace mrc::xr {
 
@@ -47,20 +44,12 @@ std::string StudioLink::takeNotice() {
 }
 
 void StudioLink::run() {
-    const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
-    sockaddr_un address{};
-    address.sun_family = AF_UNIX;
-    if (fd < 0 || path_.size() >= sizeof address.sun_path) {
+    std::unique_ptr<StudioSocket> socket;
+    try {
+        socket = std::make_unique<StudioSocket>(path_);
+    } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(mutex_);
-        notice_ = "cannot reach the studio at " + path_ + ": the session runs without it";
-        if (fd >= 0) ::close(fd);
-        return;
-    }
-    std::memcpy(address.sun_path, path_.c_str(), path_.size() + 1);
-    if (::connect(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0) {
-        std::lock_guard<std::mutex> lock(mutex_);
-        notice_ = "cannot reach the studio at " + path_ + " (" + std::strerror(errno) + "): the session runs without it";
-        ::close(fd);
+        notice_ = "cannot reach the studio at " + path_ + " (" + e.what() + "): the session runs without it";
         return;
     }
     connected_ = true;
@@ -73,33 +62,20 @@ void StudioLink::run() {
                 outgoing_.pop_front();
             }
         }
-        pollfd p{fd, static_cast<short>(POLLIN | (pending.empty() ? 0 : POLLOUT)), 0};
-        if (::poll(&p, 1, 20) < 0 && errno != EINTR) break;
-        if (p.revents & (POLLERR | POLLHUP | POLLNVAL)) break;
-        if (p.revents & POLLOUT) {
-            const ssize_t n = ::send(fd, pending.data(), pending.size(), MSG_NOSIGNAL);
-            if (n < 0 && errno != EAGAIN && errno != EINTR) break;
-            if (n > 0) pending.erase(0, static_cast<std::size_t>(n));
-        }
-        if (p.revents & POLLIN) {
-            char buffer[4096];
-            const ssize_t n = ::recv(fd, buffer, sizeof buffer, 0);
-            if (n <= 0) break;  // the studio closed its end
-            received.append(buffer, static_cast<std::size_t>(n));
-            for (std::size_t end; (end = received.find('\n')) != std::string::npos;) {
-                const nlohmann::json command = nlohmann::json::parse(received.substr(0, end), nullptr, /*allow_exceptions=*/false);
-                received.erase(0, end + 1);
-                if (command.is_object()) {
-                    std::lock_guard<std::mutex> lock(mutex_);
-                    incoming_.push_back(command);
-                }
+        if (!socket->exchange(pending, received, 20)) break;
+        for (std::size_t end; (end = received.find('\n')) != std::string::npos;) {
+            const nlohmann::json command = nlohmann::json::parse(received.substr(0, end), nullptr, /*allow_exceptions=*/false);
+            received.erase(0, end + 1);
+            if (command.is_object()) {
+                std::lock_guard<std::mutex> lock(mutex_);
+                incoming_.push_back(command);
             }
-            if (received.size() > 1 << 20) received.clear();  // no line that long is a command
         }
+        if (received.size() > 1 << 20) received.clear();  // no line that long is a command
     }
     const bool was_stopping = stop_;
     connected_ = false;
-    ::close(fd);
+    socket.reset();
     if (!was_stopping) {
         std::lock_guard<std::mutex> lock(mutex_);
         notice_ = "the studio went away: the session goes on without it";

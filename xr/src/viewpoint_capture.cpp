@@ -70,7 +70,7 @@ std::optional<eval::HeadsetViewpoint> ViewpointCapture::update(const std::array<
     if (!current_) return std::nullopt;
     const Eigen::Isometry3d eye = isometry(views[0].pose);
     current_->moved_m = std::max(current_->moved_m, (eye.translation() - start_eye_in_stage_.translation()).norm());
-    const double turned = Eigen::AngleAxisd(eye.rotation() * start_eye_in_stage_.rotation().transpose()).angle() * 180.0 / M_PI;
+    const double turned = Eigen::AngleAxisd(eye.rotation() * start_eye_in_stage_.rotation().transpose()).angle() * 180.0 / EIGEN_PI;
     current_->turned_deg = std::max(current_->turned_deg, turned);
     // The window counts in the runtime's display time, as the frames are shown.
     if (static_cast<double>(time - start_time_) * 1e-9 < hold_s_) return std::nullopt;

@@ -11,7 +11,7 @@
 #include "mrc/eval/headset_viewpoints.h"
 
 #include "openxr_extensions.h"
-#include "platform_glx.h"
+#include "openxr_gl.h"
 
 #include <array>
 #include <filesystem>
