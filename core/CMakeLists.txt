@@ -87,7 +87,7 @@ target_include_directories(mrc_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>)
 target_link_libraries(mrc_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE mrc_project_options TBB::tbb MRC::PCL PkgConfig::XXHASH PkgConfig::ZSTD ZLIB::ZLIB ${MRC_LZF_LIBRARY} assimp::assimp PkgConfig::WEBP PkgConfig::LIBZIP embree opencv_dnn opencv_aruco opencv_calib3d opencv_imgcodecs opencv_imgproc opencv_core Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE mrc_project_options TBB::tbb MRC::PCL PkgConfig::XXHASH PkgConfig::ZSTD ZLIB::ZLIB ${MRC_LZF_LIBRARY} assimp::assimp PkgConfig::WEBP PkgConfig::LIBZIP embree opencv_dnn opencv_aruco opencv_calib3d opencv_freetype opencv_imgcodecs opencv_imgproc opencv_core Threads::Threads ${CMAKE_DL_LIBS})
 set_target_properties(mrc_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 
 # The renderer, a library of its own (OpenGL 4.5 through libepoxy, headless contexts through EGL;
@@ -124,7 +124,7 @@ set_target_properties(mrc_render PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION
 
 # Reports: HTML with offscreen-rendered pictures and charts (the PDF is Qt's printing of it, in
 # mrcompare-pdf), so it needs the renderer as well as the engine.
-add_library(mrc_report STATIC src/report/registration_report.cpp src/report/study_report.cpp src/report/study_figures.cpp)
+add_library(mrc_report STATIC src/report/report_language.cpp src/report/registration_report.cpp src/report/study_report.cpp src/report/study_figures.cpp)
 target_include_directories(mrc_report PUBLIC include PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(mrc_report PUBLIC mrc_core mrc_render mrc_study PRIVATE mrc_project_options nlohmann_json::nlohmann_json opencv_imgproc opencv_core)
 

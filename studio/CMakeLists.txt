@@ -15,6 +15,7 @@ add_library(mrc_studio_app STATIC
   scene/studio_asset.h
   scene/scene_tree.cpp scene/scene_tree.h
   scene/asset_panel.cpp scene/asset_panel.h
+  scene/asset_facts.cpp scene/asset_facts.h
   widgets/parameter_editor.cpp widgets/parameter_editor.h
   widgets/function_command.h
   widgets/wheel_guard.cpp widgets/wheel_guard.h

@@ -3,6 +3,7 @@
 
 Translations live here, reviewed in one place, so that a new string added to the sources shows up
 as missing in tests/gui's translation check until it is translated here too."""
+import re
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -488,6 +489,102 @@ PHRASES = {
     "Marker camera (optional)": ("Markerkamera (optional)", "标记相机（可选）"),
     "DISTS model, ONNX (optional)": ("DISTS-Modell, ONNX (optional)", "DISTS 模型，ONNX（可选）"),
     "Marker size": ("Markergröße", "标记尺寸"),
+    # The asset facts (studio/scene/asset_facts.cpp)
+    "metres": ("Meter", "米"),
+    "centimetres": ("Zentimeter", "厘米"),
+    "millimetres": ("Millimeter", "毫米"),
+    "inches": ("Zoll", "英寸"),
+    "feet": ("Fuß", "英尺"),
+    "format": ("Format", "格式"),
+    "3D Gaussian splats": ("3D-Gaussian-Splats", "3D 高斯泼溅"),
+    "triangle mesh": ("Dreiecksnetz", "三角网格"),
+    "point cloud": ("Punktwolke", "点云"),
+    "read by the '%1' importer": ("gelesen vom Importer „%1“", "由“%1”导入器读取"),
+    "file size": ("Dateigröße", "文件大小"),
+    "%1; in memory %2": ("%1; im Speicher %2", "%1；内存中 %2"),
+    "splats": ("Splats", "泼溅"),
+    "vertices": ("Eckpunkte", "顶点"),
+    "points": ("Punkte", "点"),
+    "faces": ("Flächen", "面"),
+    "%1; %n texture(s)": (("%1; %n Textur", "%1; %n Texturen"), ("%1；%n 个纹理",)),
+    ", scaled to metres": (", in Meter umgerechnet", "，已换算为米"),
+    "; the file's up axis %1": ("; Hochachse der Datei %1", "；文件的向上轴 %1"),
+    "units": ("Einheiten", "单位"),
+    "up": ("Hochachse", "向上轴"),
+    "+y, as in the file": ("+y, wie in der Datei", "+y，与文件相同"),
+    "the file's %1, turned to the world's +y": ("%1 der Datei, zur +y-Achse der Welt gedreht", "文件的 %1，已转到世界的 +y"),
+    "bounds (m)": ("Grenzen (m)", "范围（米）"),
+    "bounds": ("Grenzen", "范围"),
+    "size (m)": ("Größe (m)", "尺寸（米）"),
+    "size": ("Größe", "尺寸"),
+    "normals": ("Normalen", "法线"),
+    "colours": ("Farben", "颜色"),
+    "yes": ("ja", "是"),
+    "no": ("nein", "否"),
+    "scalar fields": ("Skalarfelder", "标量字段"),
+    "SH degree": ("SH-Grad", "SH 阶数"),
+    "2D Gaussians (surfels)": ("2D-Gauß-Verteilungen (Surfels)", "2D 高斯（面元）"),
+    "antialiased": ("kantengeglättet", "抗锯齿"),
+    "axes": ("Achsen", "坐标轴"),
+    "mean opacity": ("mittlere Deckkraft", "平均不透明度"),
+    "anisotropy ρ": ("Anisotropie ρ", "各向异性 ρ"),
+    "min %1  median %2  max %3": ("Min. %1  Median %2  Max. %3", "最小 %1  中位数 %2  最大 %3"),
+    "log10 ρ histogram (half decades from %1 to %2)": ("log10-ρ-Histogramm (halbe Dekaden von %1 bis %2)", "log10 ρ 直方图（半个数量级，从 %1 到 %2）"),
+    "warning: %1": ("Warnung: %1", "警告：%1"),
+    # The registration report (core/src/report/registration_report.cpp, through ReportLanguage)
+    "The settings of the stages that ran (%1); the others' are in the result document.":
+        ("Die Einstellungen der ausgeführten Stufen (%1); die übrigen stehen im Ergebnisdokument.", "已运行阶段的设置（%1）；其余的见结果文档。"),
+    "%1 % of the source within %2 cm of the scan, inlier RMSE %3 cm":
+        ("%1 % der Quelle innerhalb von %2 cm zum Scan, Inlier-RMSE %3 cm", "%1% 的源点距扫描 %2 厘米以内，内点 RMSE %3 厘米"),
+    "%1 %2, up %3": ("%1 %2, oben %3", "%1 %2，向上 %3"),
+    "%1 source (%2 after filters), %3 target (%4 after filters)":
+        ("%1 Quelle (%2 nach den Filtern), %3 Ziel (%4 nach den Filtern)", "源 %1（过滤后 %2），目标 %3（过滤后 %4）"),
+    "; max clique %1 (exact)": ("; größte Clique %1 (exakt)", "；最大团 %1（精确）"),
+    "; max clique %1 (the exact search hit its time budget: the best found)":
+        ("; größte Clique %1 (die exakte Suche erreichte ihr Zeitbudget: die beste gefundene)", "；最大团 %1（精确搜索达到时间上限：已找到的最佳）"),
+    "Distance of each source point to the scan": ("Abstand jedes Quellpunkts zum Scan", "每个源点到扫描的距离"),
+    "Doubtful: the pose may be wrong": ("Zweifelhaft: die Lage kann falsch sein", "存疑：位姿可能有误"),
+    "Fine stage: cost and inliers per iteration": ("Feinstufe: Kosten und Inlier je Iteration", "精配准阶段：每次迭代的代价和内点"),
+    "Fine stage: cost": ("Feinstufe: Kosten", "精配准阶段：代价"),
+    "Fine stage: inliers": ("Feinstufe: Inlier", "精配准阶段：内点"),
+    "Inputs": ("Eingaben", "输入"),
+    "Methods: coarse %1, fine %2; %3 correspondences, %4 coarse inliers%5.":
+        ("Verfahren: grob %1, fein %2; %3 Korrespondenzen, %4 grobe Inlier%5.", "方法：粗配准 %1，精配准 %2；%3 个对应，%4 个粗配准内点%5。"),
+    "No fine stage ran.": ("Es lief keine Feinstufe.", "未运行精配准阶段。"),
+    "Note: %1": ("Hinweis: %1", "注意：%1"),
+    "Overlay: the registered source in orange, see-through, over the scan in blue; where they coincide the two mix":
+        ("Überlagerung: die registrierte Quelle in Orange, durchscheinend, über dem Scan in Blau; wo sie sich decken, mischen sich beide",
+         "叠加：已配准的源以半透明橙色显示在蓝色扫描之上；两者重合处颜色混合"),
+    "Points": ("Punkte", "点数"),
+    "Quaternion (w, x, y, z) %1; translation %2 m": ("Quaternion (w, x, y, z) %1; Verschiebung %2 m", "四元数 (w, x, y, z) %1；平移 %2 米"),
+    "Registered": ("Registriert", "已配准"),
+    "Registered, with doubts": ("Registriert, mit Zweifeln", "已配准，但存疑"),
+    "Registration failed": ("Registrierung fehlgeschlagen", "配准失败"),
+    "Registration report": ("Registrierungsbericht", "配准报告"),
+    "Residual histogram (dashed: %1 cm); the last bar holds %2 cm and beyond":
+        ("Residuenhistogramm (gestrichelt: %1 cm); der letzte Balken enthält %2 cm und mehr", "残差直方图（虚线：%1 厘米）；最后一栏包含 %2 厘米及以上"),
+    "Residual histogram; the last bar holds %1 cm and beyond":
+        ("Residuenhistogramm; der letzte Balken enthält %1 cm und mehr", "残差直方图；最后一栏包含 %1 厘米及以上"),
+    "Residual map: each source point by its distance to the nearest scan point (the scan in grey), on the scale below":
+        ("Residuenkarte: jeder Quellpunkt nach seinem Abstand zum nächsten Scanpunkt (der Scan in Grau), auf der Skala darunter",
+         "残差图：每个源点按其到最近扫描点的距离着色（扫描为灰色），色标见下方"),
+    "Residuals and convergence": ("Residuen und Konvergenz", "残差与收敛"),
+    "Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm; median %4 cm":
+        ("Residuen: %1 % innerhalb 1 cm, %2 % innerhalb 2 cm, %3 % innerhalb 5 cm; Median %4 cm",
+         "残差：%1% 在 1 厘米以内，%2% 在 2 厘米以内，%3% 在 5 厘米以内；中位数 %4 厘米"),
+    "Time:%1": ("Zeit:%1", "时间：%1"),
+    "Transform (source to target, metres)": ("Transformation (Quelle zum Ziel, Meter)", "变换（源到目标，米）"),
+    "auto (the median ρ)": ("automatisch (der Median von ρ)", "自动（ρ 的中位数）"),
+    "auto (the median ρ: %1 used)": ("automatisch (der Median von ρ: %1 verwendet)", "自动（ρ 的中位数：使用 %1）"),
+    "cost": ("Kosten", "代价"),
+    "distance to the nearest scan point, cm": ("Abstand zum nächsten Scanpunkt, cm", "到最近扫描点的距离（厘米）"),
+    "inliers": ("Inlier", "内点"),
+    "iteration": ("Iteration", "迭代"),
+    "methods not recorded": ("Verfahren nicht aufgezeichnet", "未记录方法"),
+    "no overlay or residual-map picture: %1": ("kein Überlagerungs- oder Residuenbild: %1", "没有叠加图或残差图：%1"),
+    "read as %1, up %2 (%3)": ("gelesen als %1, oben %2 (%3)", "读取为 %1，向上 %2（%3）"),
+    "the source or target file is not available: no pictures and no residual map":
+        ("die Quell- oder Zieldatei ist nicht verfügbar: keine Bilder und keine Residuenkarte", "源文件或目标文件不可用：没有图片，也没有残差图"),
     "the viewpoints (COLMAP cameras.txt and images.txt, a TUM trajectory, or the headset's viewpoints)":
         ("die Blickpunkte (COLMAP cameras.txt und images.txt, eine TUM-Trajektorie oder die Blickpunkte des Headsets)",
          "视点（COLMAP cameras.txt 和 images.txt、TUM 轨迹或头显的视点）"),
@@ -558,7 +655,8 @@ def fill(path: Path, language: str) -> int:
         source = message.findtext("source")
         translation = message.find("translation")
         if language == "en":
-            entry = source if message.get("numerus") != "yes" else ("%n file", "%n files")
+            # English plurals from the source itself: "%n iteration(s)" -> "%n iteration", "%n iterations".
+            entry = source if message.get("numerus") != "yes" else (re.sub(r"\((e?s)\)", "", source), re.sub(r"\((e?s)\)", r"\1", source))
         elif source in PHRASES:
             entry = PHRASES[source][LANGUAGES[language]]
         else:

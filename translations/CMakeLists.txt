@@ -8,7 +8,21 @@ set(MRC_TS_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/mrcompare_zh_CN.ts
   CACHE INTERNAL "Qt Linguist translation sources")
 
+# lupdate reads the target's own sources and the engine's reports, whose sentences are written as
+# language.phrase("Context", "English") (mrc/report/report_language.h): `phrase` is an alias of
+# QT_TRANSLATE_NOOP for it.
+set(MRC_TRANSLATED_ENGINE_SOURCES ${PROJECT_SOURCE_DIR}/core/src/report/registration_report.cpp CACHE INTERNAL "")
 function(mrc_add_translations target)
+  get_target_property(own ${target} SOURCES)
+  get_target_property(own_dir ${target} SOURCE_DIR)
+  set(sources)
+  foreach(file IN LISTS own)
+    if(NOT IS_ABSOLUTE "${file}")
+      set(file "${own_dir}/${file}")
+    endif()
+    list(APPEND sources "${file}")
+  endforeach()
   qt_add_translations(${target} TS_FILES ${MRC_TS_FILES} RESOURCE_PREFIX /i18n
-                      LUPDATE_OPTIONS -no-obsolete -locations none)
+                      SOURCES ${sources} ${MRC_TRANSLATED_ENGINE_SOURCES}
+                      LUPDATE_OPTIONS -no-obsolete -locations none -tr-function-alias QT_TRANSLATE_NOOP+=phrase)
 endfunction()

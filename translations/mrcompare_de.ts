@@ -1,6 +1,357 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>AssetFacts</name>
+    <message>
+        <source>metres</source>
+        <translation>Meter</translation>
+    </message>
+    <message>
+        <source>centimetres</source>
+        <translation>Zentimeter</translation>
+    </message>
+    <message>
+        <source>millimetres</source>
+        <translation>Millimeter</translation>
+    </message>
+    <message>
+        <source>inches</source>
+        <translation>Zoll</translation>
+    </message>
+    <message>
+        <source>feet</source>
+        <translation>Fuß</translation>
+    </message>
+    <message>
+        <source>format</source>
+        <translation>Format</translation>
+    </message>
+    <message>
+        <source>3D Gaussian splats</source>
+        <translation>3D-Gaussian-Splats</translation>
+    </message>
+    <message>
+        <source>triangle mesh</source>
+        <translation>Dreiecksnetz</translation>
+    </message>
+    <message>
+        <source>point cloud</source>
+        <translation>Punktwolke</translation>
+    </message>
+    <message>
+        <source>read by the '%1' importer</source>
+        <translation>gelesen vom Importer „%1“</translation>
+    </message>
+    <message>
+        <source>file size</source>
+        <translation>Dateigröße</translation>
+    </message>
+    <message>
+        <source>%1; in memory %2</source>
+        <translation>%1; im Speicher %2</translation>
+    </message>
+    <message>
+        <source>splats</source>
+        <translation>Splats</translation>
+    </message>
+    <message>
+        <source>vertices</source>
+        <translation>Eckpunkte</translation>
+    </message>
+    <message>
+        <source>points</source>
+        <translation>Punkte</translation>
+    </message>
+    <message>
+        <source>faces</source>
+        <translation>Flächen</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1; %n texture(s)</source>
+        <translation>
+            <numerusform>%1; %n Textur</numerusform><numerusform>%1; %n Texturen</numerusform></translation>
+    </message>
+    <message>
+        <source>, scaled to metres</source>
+        <translation>, in Meter umgerechnet</translation>
+    </message>
+    <message>
+        <source>; the file's up axis %1</source>
+        <translation>; Hochachse der Datei %1</translation>
+    </message>
+    <message>
+        <source>units</source>
+        <translation>Einheiten</translation>
+    </message>
+    <message>
+        <source>up</source>
+        <translation>Hochachse</translation>
+    </message>
+    <message>
+        <source>+y, as in the file</source>
+        <translation>+y, wie in der Datei</translation>
+    </message>
+    <message>
+        <source>the file's %1, turned to the world's +y</source>
+        <translation>%1 der Datei, zur +y-Achse der Welt gedreht</translation>
+    </message>
+    <message>
+        <source>bounds (m)</source>
+        <translation>Grenzen (m)</translation>
+    </message>
+    <message>
+        <source>bounds</source>
+        <translation>Grenzen</translation>
+    </message>
+    <message>
+        <source>size (m)</source>
+        <translation>Größe (m)</translation>
+    </message>
+    <message>
+        <source>size</source>
+        <translation>Größe</translation>
+    </message>
+    <message>
+        <source>normals</source>
+        <translation>Normalen</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>ja</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>nein</translation>
+    </message>
+    <message>
+        <source>colours</source>
+        <translation>Farben</translation>
+    </message>
+    <message>
+        <source>scalar fields</source>
+        <translation>Skalarfelder</translation>
+    </message>
+    <message>
+        <source>SH degree</source>
+        <translation>SH-Grad</translation>
+    </message>
+    <message>
+        <source>2D Gaussians (surfels)</source>
+        <translation>2D-Gauß-Verteilungen (Surfels)</translation>
+    </message>
+    <message>
+        <source>antialiased</source>
+        <translation>kantengeglättet</translation>
+    </message>
+    <message>
+        <source>axes</source>
+        <translation>Achsen</translation>
+    </message>
+    <message>
+        <source>mean opacity</source>
+        <translation>mittlere Deckkraft</translation>
+    </message>
+    <message>
+        <source>anisotropy ρ</source>
+        <translation>Anisotropie ρ</translation>
+    </message>
+    <message>
+        <source>min %1  median %2  max %3</source>
+        <translation>Min. %1  Median %2  Max. %3</translation>
+    </message>
+    <message>
+        <source>log10 ρ histogram (half decades from %1 to %2)</source>
+        <translation>log10-ρ-Histogramm (halbe Dekaden von %1 bis %2)</translation>
+    </message>
+    <message>
+        <source>warning: %1</source>
+        <translation>Warnung: %1</translation>
+    </message>
+</context>
+<context>
+    <name>RegistrationReport</name>
+    <message>
+        <source>Distance of each source point to the scan</source>
+        <translation>Abstand jedes Quellpunkts zum Scan</translation>
+    </message>
+    <message>
+        <source>cm</source>
+        <translation>cm</translation>
+    </message>
+    <message>
+        <source>points</source>
+        <translation>Punkte</translation>
+    </message>
+    <message>
+        <source>distance to the nearest scan point, cm</source>
+        <translation>Abstand zum nächsten Scanpunkt, cm</translation>
+    </message>
+    <message>
+        <source>the source or target file is not available: no pictures and no residual map</source>
+        <translation>die Quell- oder Zieldatei ist nicht verfügbar: keine Bilder und keine Residuenkarte</translation>
+    </message>
+    <message>
+        <source>Fine stage: cost</source>
+        <translation>Feinstufe: Kosten</translation>
+    </message>
+    <message>
+        <source>Fine stage: inliers</source>
+        <translation>Feinstufe: Inlier</translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation>Iteration</translation>
+    </message>
+    <message>
+        <source>cost</source>
+        <translation>Kosten</translation>
+    </message>
+    <message>
+        <source>inliers</source>
+        <translation>Inlier</translation>
+    </message>
+    <message>
+        <source>no overlay or residual-map picture: %1</source>
+        <translation>kein Überlagerungs- oder Residuenbild: %1</translation>
+    </message>
+    <message>
+        <source>Registration report</source>
+        <translation>Registrierungsbericht</translation>
+    </message>
+    <message>
+        <source>Note: %1</source>
+        <translation>Hinweis: %1</translation>
+    </message>
+    <message>
+        <source>Doubtful: the pose may be wrong</source>
+        <translation>Zweifelhaft: die Lage kann falsch sein</translation>
+    </message>
+    <message>
+        <source>Registration failed</source>
+        <translation>Registrierung fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>Registered, with doubts</source>
+        <translation>Registriert, mit Zweifeln</translation>
+    </message>
+    <message>
+        <source>Registered</source>
+        <translation>Registriert</translation>
+    </message>
+    <message>
+        <source>%1 % of the source within %2 cm of the scan, inlier RMSE %3 cm</source>
+        <translation>%1 % der Quelle innerhalb von %2 cm zum Scan, Inlier-RMSE %3 cm</translation>
+    </message>
+    <message>
+        <source>Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm; median %4 cm</source>
+        <translation>Residuen: %1 % innerhalb 1 cm, %2 % innerhalb 2 cm, %3 % innerhalb 5 cm; Median %4 cm</translation>
+    </message>
+    <message>
+        <source>Inputs</source>
+        <translation>Eingaben</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Quelle</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>Ziel</translation>
+    </message>
+    <message>
+        <source>read as %1, up %2 (%3)</source>
+        <translation>gelesen als %1, oben %2 (%3)</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>Punkte</translation>
+    </message>
+    <message>
+        <source>%1 source (%2 after filters), %3 target (%4 after filters)</source>
+        <translation>%1 Quelle (%2 nach den Filtern), %3 Ziel (%4 nach den Filtern)</translation>
+    </message>
+    <message>
+        <source>Anchored to</source>
+        <translation>Verankert an</translation>
+    </message>
+    <message>
+        <source>%1 %2, up %3</source>
+        <translation>%1 %2, oben %3</translation>
+    </message>
+    <message>
+        <source>Transform (source to target, metres)</source>
+        <translation>Transformation (Quelle zum Ziel, Meter)</translation>
+    </message>
+    <message>
+        <source>Quaternion (w, x, y, z) %1; translation %2 m</source>
+        <translation>Quaternion (w, x, y, z) %1; Verschiebung %2 m</translation>
+    </message>
+    <message>
+        <source>; max clique %1 (exact)</source>
+        <translation>; größte Clique %1 (exakt)</translation>
+    </message>
+    <message>
+        <source>; max clique %1 (the exact search hit its time budget: the best found)</source>
+        <translation>; größte Clique %1 (die exakte Suche erreichte ihr Zeitbudget: die beste gefundene)</translation>
+    </message>
+    <message>
+        <source>Methods: coarse %1, fine %2; %3 correspondences, %4 coarse inliers%5.</source>
+        <translation>Verfahren: grob %1, fein %2; %3 Korrespondenzen, %4 grobe Inlier%5.</translation>
+    </message>
+    <message>
+        <source>Time:%1</source>
+        <translation>Zeit:%1</translation>
+    </message>
+    <message>
+        <source>Overlay: the registered source in orange, see-through, over the scan in blue; where they coincide the two mix</source>
+        <translation>Überlagerung: die registrierte Quelle in Orange, durchscheinend, über dem Scan in Blau; wo sie sich decken, mischen sich beide</translation>
+    </message>
+    <message>
+        <source>Residuals and convergence</source>
+        <translation>Residuen und Konvergenz</translation>
+    </message>
+    <message>
+        <source>Residual map: each source point by its distance to the nearest scan point (the scan in grey), on the scale below</source>
+        <translation>Residuenkarte: jeder Quellpunkt nach seinem Abstand zum nächsten Scanpunkt (der Scan in Grau), auf der Skala darunter</translation>
+    </message>
+    <message>
+        <source>Residual histogram; the last bar holds %1 cm and beyond</source>
+        <translation>Residuenhistogramm; der letzte Balken enthält %1 cm und mehr</translation>
+    </message>
+    <message>
+        <source>Residual histogram (dashed: %1 cm); the last bar holds %2 cm and beyond</source>
+        <translation>Residuenhistogramm (gestrichelt: %1 cm); der letzte Balken enthält %2 cm und mehr</translation>
+    </message>
+    <message>
+        <source>Fine stage: cost and inliers per iteration</source>
+        <translation>Feinstufe: Kosten und Inlier je Iteration</translation>
+    </message>
+    <message>
+        <source>No fine stage ran.</source>
+        <translation>Es lief keine Feinstufe.</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Parameter</translation>
+    </message>
+    <message>
+        <source>The settings of the stages that ran (%1); the others' are in the result document.</source>
+        <translation>Die Einstellungen der ausgeführten Stufen (%1); die übrigen stehen im Ergebnisdokument.</translation>
+    </message>
+    <message>
+        <source>methods not recorded</source>
+        <translation>Verfahren nicht aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>auto (the median ρ: %1 used)</source>
+        <translation>automatisch (der Median von ρ: %1 verwendet)</translation>
+    </message>
+    <message>
+        <source>auto (the median ρ)</source>
+        <translation>automatisch (der Median von ρ)</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::AlignmentPanel</name>
     <message>
         <source>Double-click a point on the source, then the same point on the target; three or more pairs, spread out, fix the pose. View &gt; Side by side shows the two apart.</source>

@@ -1,6 +1,357 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="en_US">
 <context>
+    <name>AssetFacts</name>
+    <message>
+        <source>metres</source>
+        <translation>metres</translation>
+    </message>
+    <message>
+        <source>centimetres</source>
+        <translation>centimetres</translation>
+    </message>
+    <message>
+        <source>millimetres</source>
+        <translation>millimetres</translation>
+    </message>
+    <message>
+        <source>inches</source>
+        <translation>inches</translation>
+    </message>
+    <message>
+        <source>feet</source>
+        <translation>feet</translation>
+    </message>
+    <message>
+        <source>format</source>
+        <translation>format</translation>
+    </message>
+    <message>
+        <source>3D Gaussian splats</source>
+        <translation>3D Gaussian splats</translation>
+    </message>
+    <message>
+        <source>triangle mesh</source>
+        <translation>triangle mesh</translation>
+    </message>
+    <message>
+        <source>point cloud</source>
+        <translation>point cloud</translation>
+    </message>
+    <message>
+        <source>read by the '%1' importer</source>
+        <translation>read by the '%1' importer</translation>
+    </message>
+    <message>
+        <source>file size</source>
+        <translation>file size</translation>
+    </message>
+    <message>
+        <source>%1; in memory %2</source>
+        <translation>%1; in memory %2</translation>
+    </message>
+    <message>
+        <source>splats</source>
+        <translation>splats</translation>
+    </message>
+    <message>
+        <source>vertices</source>
+        <translation>vertices</translation>
+    </message>
+    <message>
+        <source>points</source>
+        <translation>points</translation>
+    </message>
+    <message>
+        <source>faces</source>
+        <translation>faces</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1; %n texture(s)</source>
+        <translation>
+            <numerusform>%1; %n texture</numerusform><numerusform>%1; %n textures</numerusform></translation>
+    </message>
+    <message>
+        <source>, scaled to metres</source>
+        <translation>, scaled to metres</translation>
+    </message>
+    <message>
+        <source>; the file's up axis %1</source>
+        <translation>; the file's up axis %1</translation>
+    </message>
+    <message>
+        <source>units</source>
+        <translation>units</translation>
+    </message>
+    <message>
+        <source>up</source>
+        <translation>up</translation>
+    </message>
+    <message>
+        <source>+y, as in the file</source>
+        <translation>+y, as in the file</translation>
+    </message>
+    <message>
+        <source>the file's %1, turned to the world's +y</source>
+        <translation>the file's %1, turned to the world's +y</translation>
+    </message>
+    <message>
+        <source>bounds (m)</source>
+        <translation>bounds (m)</translation>
+    </message>
+    <message>
+        <source>bounds</source>
+        <translation>bounds</translation>
+    </message>
+    <message>
+        <source>size (m)</source>
+        <translation>size (m)</translation>
+    </message>
+    <message>
+        <source>size</source>
+        <translation>size</translation>
+    </message>
+    <message>
+        <source>normals</source>
+        <translation>normals</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>yes</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>no</translation>
+    </message>
+    <message>
+        <source>colours</source>
+        <translation>colours</translation>
+    </message>
+    <message>
+        <source>scalar fields</source>
+        <translation>scalar fields</translation>
+    </message>
+    <message>
+        <source>SH degree</source>
+        <translation>SH degree</translation>
+    </message>
+    <message>
+        <source>2D Gaussians (surfels)</source>
+        <translation>2D Gaussians (surfels)</translation>
+    </message>
+    <message>
+        <source>antialiased</source>
+        <translation>antialiased</translation>
+    </message>
+    <message>
+        <source>axes</source>
+        <translation>axes</translation>
+    </message>
+    <message>
+        <source>mean opacity</source>
+        <translation>mean opacity</translation>
+    </message>
+    <message>
+        <source>anisotropy ρ</source>
+        <translation>anisotropy ρ</translation>
+    </message>
+    <message>
+        <source>min %1  median %2  max %3</source>
+        <translation>min %1  median %2  max %3</translation>
+    </message>
+    <message>
+        <source>log10 ρ histogram (half decades from %1 to %2)</source>
+        <translation>log10 ρ histogram (half decades from %1 to %2)</translation>
+    </message>
+    <message>
+        <source>warning: %1</source>
+        <translation>warning: %1</translation>
+    </message>
+</context>
+<context>
+    <name>RegistrationReport</name>
+    <message>
+        <source>Distance of each source point to the scan</source>
+        <translation>Distance of each source point to the scan</translation>
+    </message>
+    <message>
+        <source>cm</source>
+        <translation>cm</translation>
+    </message>
+    <message>
+        <source>points</source>
+        <translation>points</translation>
+    </message>
+    <message>
+        <source>distance to the nearest scan point, cm</source>
+        <translation>distance to the nearest scan point, cm</translation>
+    </message>
+    <message>
+        <source>the source or target file is not available: no pictures and no residual map</source>
+        <translation>the source or target file is not available: no pictures and no residual map</translation>
+    </message>
+    <message>
+        <source>Fine stage: cost</source>
+        <translation>Fine stage: cost</translation>
+    </message>
+    <message>
+        <source>Fine stage: inliers</source>
+        <translation>Fine stage: inliers</translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation>iteration</translation>
+    </message>
+    <message>
+        <source>cost</source>
+        <translation>cost</translation>
+    </message>
+    <message>
+        <source>inliers</source>
+        <translation>inliers</translation>
+    </message>
+    <message>
+        <source>no overlay or residual-map picture: %1</source>
+        <translation>no overlay or residual-map picture: %1</translation>
+    </message>
+    <message>
+        <source>Registration report</source>
+        <translation>Registration report</translation>
+    </message>
+    <message>
+        <source>Note: %1</source>
+        <translation>Note: %1</translation>
+    </message>
+    <message>
+        <source>Doubtful: the pose may be wrong</source>
+        <translation>Doubtful: the pose may be wrong</translation>
+    </message>
+    <message>
+        <source>Registration failed</source>
+        <translation>Registration failed</translation>
+    </message>
+    <message>
+        <source>Registered, with doubts</source>
+        <translation>Registered, with doubts</translation>
+    </message>
+    <message>
+        <source>Registered</source>
+        <translation>Registered</translation>
+    </message>
+    <message>
+        <source>%1 % of the source within %2 cm of the scan, inlier RMSE %3 cm</source>
+        <translation>%1 % of the source within %2 cm of the scan, inlier RMSE %3 cm</translation>
+    </message>
+    <message>
+        <source>Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm; median %4 cm</source>
+        <translation>Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm; median %4 cm</translation>
+    </message>
+    <message>
+        <source>Inputs</source>
+        <translation>Inputs</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>Source</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>Target</translation>
+    </message>
+    <message>
+        <source>read as %1, up %2 (%3)</source>
+        <translation>read as %1, up %2 (%3)</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>Points</translation>
+    </message>
+    <message>
+        <source>%1 source (%2 after filters), %3 target (%4 after filters)</source>
+        <translation>%1 source (%2 after filters), %3 target (%4 after filters)</translation>
+    </message>
+    <message>
+        <source>Anchored to</source>
+        <translation>Anchored to</translation>
+    </message>
+    <message>
+        <source>%1 %2, up %3</source>
+        <translation>%1 %2, up %3</translation>
+    </message>
+    <message>
+        <source>Transform (source to target, metres)</source>
+        <translation>Transform (source to target, metres)</translation>
+    </message>
+    <message>
+        <source>Quaternion (w, x, y, z) %1; translation %2 m</source>
+        <translation>Quaternion (w, x, y, z) %1; translation %2 m</translation>
+    </message>
+    <message>
+        <source>; max clique %1 (exact)</source>
+        <translation>; max clique %1 (exact)</translation>
+    </message>
+    <message>
+        <source>; max clique %1 (the exact search hit its time budget: the best found)</source>
+        <translation>; max clique %1 (the exact search hit its time budget: the best found)</translation>
+    </message>
+    <message>
+        <source>Methods: coarse %1, fine %2; %3 correspondences, %4 coarse inliers%5.</source>
+        <translation>Methods: coarse %1, fine %2; %3 correspondences, %4 coarse inliers%5.</translation>
+    </message>
+    <message>
+        <source>Time:%1</source>
+        <translation>Time:%1</translation>
+    </message>
+    <message>
+        <source>Overlay: the registered source in orange, see-through, over the scan in blue; where they coincide the two mix</source>
+        <translation>Overlay: the registered source in orange, see-through, over the scan in blue; where they coincide the two mix</translation>
+    </message>
+    <message>
+        <source>Residuals and convergence</source>
+        <translation>Residuals and convergence</translation>
+    </message>
+    <message>
+        <source>Residual map: each source point by its distance to the nearest scan point (the scan in grey), on the scale below</source>
+        <translation>Residual map: each source point by its distance to the nearest scan point (the scan in grey), on the scale below</translation>
+    </message>
+    <message>
+        <source>Residual histogram; the last bar holds %1 cm and beyond</source>
+        <translation>Residual histogram; the last bar holds %1 cm and beyond</translation>
+    </message>
+    <message>
+        <source>Residual histogram (dashed: %1 cm); the last bar holds %2 cm and beyond</source>
+        <translation>Residual histogram (dashed: %1 cm); the last bar holds %2 cm and beyond</translation>
+    </message>
+    <message>
+        <source>Fine stage: cost and inliers per iteration</source>
+        <translation>Fine stage: cost and inliers per iteration</translation>
+    </message>
+    <message>
+        <source>No fine stage ran.</source>
+        <translation>No fine stage ran.</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Parameters</translation>
+    </message>
+    <message>
+        <source>The settings of the stages that ran (%1); the others' are in the result document.</source>
+        <translation>The settings of the stages that ran (%1); the others' are in the result document.</translation>
+    </message>
+    <message>
+        <source>methods not recorded</source>
+        <translation>methods not recorded</translation>
+    </message>
+    <message>
+        <source>auto (the median ρ: %1 used)</source>
+        <translation>auto (the median ρ: %1 used)</translation>
+    </message>
+    <message>
+        <source>auto (the median ρ)</source>
+        <translation>auto (the median ρ)</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::AlignmentPanel</name>
     <message>
         <source>Double-click a point on the source, then the same point on the target; three or more pairs, spread out, fix the pose. View &gt; Side by side shows the two apart.</source>
@@ -65,7 +416,7 @@
     <message numerus="yes">
         <source>Align by %n point pair(s)</source>
         <translation>
-            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
+            <numerusform>Align by %n point pair</numerusform><numerusform>Align by %n point pairs</numerusform></translation>
     </message>
     <message>
         <source>Aligned by point pairs: %1</source>
@@ -216,7 +567,7 @@ Format: %2
     <message numerus="yes">
         <source>%n iteration(s)</source>
         <translation>
-            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
+            <numerusform>%n iteration</numerusform><numerusform>%n iterations</numerusform></translation>
     </message>
     <message>
         <source>cost %L1 → %L2</source>
@@ -652,7 +1003,7 @@ Format: %2
     <message numerus="yes">
         <source>Opened %n file(s)</source>
         <translation>
-            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
+            <numerusform>Opened %n file</numerusform><numerusform>Opened %n files</numerusform></translation>
     </message>
     <message>
         <source>Open reconstructions and scans</source>
@@ -697,7 +1048,7 @@ Format: %2
     <message numerus="yes">
         <source>Loading %n file(s)...</source>
         <translation>
-            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
+            <numerusform>Loading %n file...</numerusform><numerusform>Loading %n files...</numerusform></translation>
     </message>
     <message>
         <source>Scene</source>
@@ -854,7 +1205,7 @@ Format: %2
     <message numerus="yes">
         <source>Exported %n file(s)</source>
         <translation>
-            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
+            <numerusform>Exported %n file</numerusform><numerusform>Exported %n files</numerusform></translation>
     </message>
     <message>
         <source>Untitled</source>
@@ -879,7 +1230,7 @@ Format: %2
     <message numerus="yes">
         <source>%n asset(s) of the project could not be opened; its registrations are left out.</source>
         <translation>
-            <numerusform>%n file</numerusform><numerusform>%n files</numerusform></translation>
+            <numerusform>%n asset of the project could not be opened; its registrations are left out.</numerusform><numerusform>%n assets of the project could not be opened; its registrations are left out.</numerusform></translation>
     </message>
     <message>
         <source>Opened the project %1</source>

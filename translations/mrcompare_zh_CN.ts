@@ -1,6 +1,357 @@
 <?xml version='1.0' encoding='utf-8'?>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>AssetFacts</name>
+    <message>
+        <source>metres</source>
+        <translation>米</translation>
+    </message>
+    <message>
+        <source>centimetres</source>
+        <translation>厘米</translation>
+    </message>
+    <message>
+        <source>millimetres</source>
+        <translation>毫米</translation>
+    </message>
+    <message>
+        <source>inches</source>
+        <translation>英寸</translation>
+    </message>
+    <message>
+        <source>feet</source>
+        <translation>英尺</translation>
+    </message>
+    <message>
+        <source>format</source>
+        <translation>格式</translation>
+    </message>
+    <message>
+        <source>3D Gaussian splats</source>
+        <translation>3D 高斯泼溅</translation>
+    </message>
+    <message>
+        <source>triangle mesh</source>
+        <translation>三角网格</translation>
+    </message>
+    <message>
+        <source>point cloud</source>
+        <translation>点云</translation>
+    </message>
+    <message>
+        <source>read by the '%1' importer</source>
+        <translation>由“%1”导入器读取</translation>
+    </message>
+    <message>
+        <source>file size</source>
+        <translation>文件大小</translation>
+    </message>
+    <message>
+        <source>%1; in memory %2</source>
+        <translation>%1；内存中 %2</translation>
+    </message>
+    <message>
+        <source>splats</source>
+        <translation>泼溅</translation>
+    </message>
+    <message>
+        <source>vertices</source>
+        <translation>顶点</translation>
+    </message>
+    <message>
+        <source>points</source>
+        <translation>点</translation>
+    </message>
+    <message>
+        <source>faces</source>
+        <translation>面</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1; %n texture(s)</source>
+        <translation>
+            <numerusform>%1；%n 个纹理</numerusform></translation>
+    </message>
+    <message>
+        <source>, scaled to metres</source>
+        <translation>，已换算为米</translation>
+    </message>
+    <message>
+        <source>; the file's up axis %1</source>
+        <translation>；文件的向上轴 %1</translation>
+    </message>
+    <message>
+        <source>units</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>up</source>
+        <translation>向上轴</translation>
+    </message>
+    <message>
+        <source>+y, as in the file</source>
+        <translation>+y，与文件相同</translation>
+    </message>
+    <message>
+        <source>the file's %1, turned to the world's +y</source>
+        <translation>文件的 %1，已转到世界的 +y</translation>
+    </message>
+    <message>
+        <source>bounds (m)</source>
+        <translation>范围（米）</translation>
+    </message>
+    <message>
+        <source>bounds</source>
+        <translation>范围</translation>
+    </message>
+    <message>
+        <source>size (m)</source>
+        <translation>尺寸（米）</translation>
+    </message>
+    <message>
+        <source>size</source>
+        <translation>尺寸</translation>
+    </message>
+    <message>
+        <source>normals</source>
+        <translation>法线</translation>
+    </message>
+    <message>
+        <source>yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <source>no</source>
+        <translation>否</translation>
+    </message>
+    <message>
+        <source>colours</source>
+        <translation>颜色</translation>
+    </message>
+    <message>
+        <source>scalar fields</source>
+        <translation>标量字段</translation>
+    </message>
+    <message>
+        <source>SH degree</source>
+        <translation>SH 阶数</translation>
+    </message>
+    <message>
+        <source>2D Gaussians (surfels)</source>
+        <translation>2D 高斯（面元）</translation>
+    </message>
+    <message>
+        <source>antialiased</source>
+        <translation>抗锯齿</translation>
+    </message>
+    <message>
+        <source>axes</source>
+        <translation>坐标轴</translation>
+    </message>
+    <message>
+        <source>mean opacity</source>
+        <translation>平均不透明度</translation>
+    </message>
+    <message>
+        <source>anisotropy ρ</source>
+        <translation>各向异性 ρ</translation>
+    </message>
+    <message>
+        <source>min %1  median %2  max %3</source>
+        <translation>最小 %1  中位数 %2  最大 %3</translation>
+    </message>
+    <message>
+        <source>log10 ρ histogram (half decades from %1 to %2)</source>
+        <translation>log10 ρ 直方图（半个数量级，从 %1 到 %2）</translation>
+    </message>
+    <message>
+        <source>warning: %1</source>
+        <translation>警告：%1</translation>
+    </message>
+</context>
+<context>
+    <name>RegistrationReport</name>
+    <message>
+        <source>Distance of each source point to the scan</source>
+        <translation>每个源点到扫描的距离</translation>
+    </message>
+    <message>
+        <source>cm</source>
+        <translation>厘米</translation>
+    </message>
+    <message>
+        <source>points</source>
+        <translation>点</translation>
+    </message>
+    <message>
+        <source>distance to the nearest scan point, cm</source>
+        <translation>到最近扫描点的距离（厘米）</translation>
+    </message>
+    <message>
+        <source>the source or target file is not available: no pictures and no residual map</source>
+        <translation>源文件或目标文件不可用：没有图片，也没有残差图</translation>
+    </message>
+    <message>
+        <source>Fine stage: cost</source>
+        <translation>精配准阶段：代价</translation>
+    </message>
+    <message>
+        <source>Fine stage: inliers</source>
+        <translation>精配准阶段：内点</translation>
+    </message>
+    <message>
+        <source>iteration</source>
+        <translation>迭代</translation>
+    </message>
+    <message>
+        <source>cost</source>
+        <translation>代价</translation>
+    </message>
+    <message>
+        <source>inliers</source>
+        <translation>内点</translation>
+    </message>
+    <message>
+        <source>no overlay or residual-map picture: %1</source>
+        <translation>没有叠加图或残差图：%1</translation>
+    </message>
+    <message>
+        <source>Registration report</source>
+        <translation>配准报告</translation>
+    </message>
+    <message>
+        <source>Note: %1</source>
+        <translation>注意：%1</translation>
+    </message>
+    <message>
+        <source>Doubtful: the pose may be wrong</source>
+        <translation>存疑：位姿可能有误</translation>
+    </message>
+    <message>
+        <source>Registration failed</source>
+        <translation>配准失败</translation>
+    </message>
+    <message>
+        <source>Registered, with doubts</source>
+        <translation>已配准，但存疑</translation>
+    </message>
+    <message>
+        <source>Registered</source>
+        <translation>已配准</translation>
+    </message>
+    <message>
+        <source>%1 % of the source within %2 cm of the scan, inlier RMSE %3 cm</source>
+        <translation>%1% 的源点距扫描 %2 厘米以内，内点 RMSE %3 厘米</translation>
+    </message>
+    <message>
+        <source>Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm; median %4 cm</source>
+        <translation>残差：%1% 在 1 厘米以内，%2% 在 2 厘米以内，%3% 在 5 厘米以内；中位数 %4 厘米</translation>
+    </message>
+    <message>
+        <source>Inputs</source>
+        <translation>输入</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>源</translation>
+    </message>
+    <message>
+        <source>Target</source>
+        <translation>目标</translation>
+    </message>
+    <message>
+        <source>read as %1, up %2 (%3)</source>
+        <translation>读取为 %1，向上 %2（%3）</translation>
+    </message>
+    <message>
+        <source>Points</source>
+        <translation>点数</translation>
+    </message>
+    <message>
+        <source>%1 source (%2 after filters), %3 target (%4 after filters)</source>
+        <translation>源 %1（过滤后 %2），目标 %3（过滤后 %4）</translation>
+    </message>
+    <message>
+        <source>Anchored to</source>
+        <translation>锚定于</translation>
+    </message>
+    <message>
+        <source>%1 %2, up %3</source>
+        <translation>%1 %2，向上 %3</translation>
+    </message>
+    <message>
+        <source>Transform (source to target, metres)</source>
+        <translation>变换（源到目标，米）</translation>
+    </message>
+    <message>
+        <source>Quaternion (w, x, y, z) %1; translation %2 m</source>
+        <translation>四元数 (w, x, y, z) %1；平移 %2 米</translation>
+    </message>
+    <message>
+        <source>; max clique %1 (exact)</source>
+        <translation>；最大团 %1（精确）</translation>
+    </message>
+    <message>
+        <source>; max clique %1 (the exact search hit its time budget: the best found)</source>
+        <translation>；最大团 %1（精确搜索达到时间上限：已找到的最佳）</translation>
+    </message>
+    <message>
+        <source>Methods: coarse %1, fine %2; %3 correspondences, %4 coarse inliers%5.</source>
+        <translation>方法：粗配准 %1，精配准 %2；%3 个对应，%4 个粗配准内点%5。</translation>
+    </message>
+    <message>
+        <source>Time:%1</source>
+        <translation>时间：%1</translation>
+    </message>
+    <message>
+        <source>Overlay: the registered source in orange, see-through, over the scan in blue; where they coincide the two mix</source>
+        <translation>叠加：已配准的源以半透明橙色显示在蓝色扫描之上；两者重合处颜色混合</translation>
+    </message>
+    <message>
+        <source>Residuals and convergence</source>
+        <translation>残差与收敛</translation>
+    </message>
+    <message>
+        <source>Residual map: each source point by its distance to the nearest scan point (the scan in grey), on the scale below</source>
+        <translation>残差图：每个源点按其到最近扫描点的距离着色（扫描为灰色），色标见下方</translation>
+    </message>
+    <message>
+        <source>Residual histogram; the last bar holds %1 cm and beyond</source>
+        <translation>残差直方图；最后一栏包含 %1 厘米及以上</translation>
+    </message>
+    <message>
+        <source>Residual histogram (dashed: %1 cm); the last bar holds %2 cm and beyond</source>
+        <translation>残差直方图（虚线：%1 厘米）；最后一栏包含 %2 厘米及以上</translation>
+    </message>
+    <message>
+        <source>Fine stage: cost and inliers per iteration</source>
+        <translation>精配准阶段：每次迭代的代价和内点</translation>
+    </message>
+    <message>
+        <source>No fine stage ran.</source>
+        <translation>未运行精配准阶段。</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>The settings of the stages that ran (%1); the others' are in the result document.</source>
+        <translation>已运行阶段的设置（%1）；其余的见结果文档。</translation>
+    </message>
+    <message>
+        <source>methods not recorded</source>
+        <translation>未记录方法</translation>
+    </message>
+    <message>
+        <source>auto (the median ρ: %1 used)</source>
+        <translation>自动（ρ 的中位数：使用 %1）</translation>
+    </message>
+    <message>
+        <source>auto (the median ρ)</source>
+        <translation>自动（ρ 的中位数）</translation>
+    </message>
+</context>
+<context>
     <name>mrc::studio::AlignmentPanel</name>
     <message>
         <source>Double-click a point on the source, then the same point on the target; three or more pairs, spread out, fix the pose. View &gt; Side by side shows the two apart.</source>

@@ -1,5 +1,6 @@
 #include "app/asset_loader.h"
 
+#include "scene/asset_facts.h"
 #include "mrc/inspect/asset_info.h"
 #include "mrc/util/error.h"
 
@@ -43,7 +44,7 @@ void AssetLoader::start(const QList<Request>& requests) {
                 io::LoadOptions options;
                 options.options = request.options;
                 auto result = std::make_shared<io::LoadResult>(io::loadIntoWorld(path.toStdString(), options));
-                const QString description = QString::fromStdString(inspect::toText(inspect::describe(path.toStdString(), *result)));
+                const QString description = AssetFacts::text(inspect::describe(path.toStdString(), *result));
                 post([path, result, description](AssetLoader& loader) { emit loader.loaded(path, result, description); });
             } catch (const Error& e) {
                 post([path, message = QString::fromStdString(e.what())](AssetLoader& loader) { emit loader.failed(path, message); });

@@ -30,7 +30,7 @@ public:
     bool busy() const { return busy_; }
 
 signals:
-    // `description` is inspect::toText of the file, made on the worker too (it scans every splat).
+    // `description` is AssetFacts::text of the file, made on the worker too (it scans every splat).
     void loaded(const QString& path, std::shared_ptr<mrc::io::LoadResult> result, const QString& description);
     void failed(const QString& path, const QString& message);
     void progress(int done, int total);

@@ -1,5 +1,6 @@
 #include "app/main_window.h"
 
+#include "scene/asset_facts.h"
 #include "app/headset_launcher.h"
 #include "viewport/headset_mirror.h"
 
@@ -443,7 +444,7 @@ int MainWindow::openFiles(const QStringList& paths) {
     for (const QString& path : paths) {
         try {
             io::LoadResult result = io::loadIntoWorld(path.toStdString());
-            const QString description = QString::fromStdString(inspect::toText(inspect::describe(path.toStdString(), result)));
+            const QString description = AssetFacts::text(inspect::describe(path.toStdString(), result));
             loaded += addLoaded(path, result, description) ? 1 : 0;
         } catch (const Error& e) {
             log_->appendPlainText(tr("Error: %1").arg(QString::fromStdString(e.what())));

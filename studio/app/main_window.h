@@ -148,7 +148,7 @@ private:
     void retranslate();
     void showOpenDialog();
     void showAbout();
-    // Into the scene and the viewport; `description` as inspect::toText gives it.
+    // Into the scene and the viewport; `description` as AssetFacts::text gives it.
     bool addLoaded(const QString& path, io::LoadResult& result, const QString& description);
     // Recent files and projects (File > Open Recent), and the folder the file dialogs open in.
     void rememberRecent(const QString& path);

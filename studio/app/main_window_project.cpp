@@ -1,4 +1,5 @@
 // MainWindow's projects: the state written to and read from .mrcproj, autosave and recovery.
+#include "scene/asset_facts.h"
 #include "app/main_window.h"
 
 #include "alignment/alignment_panel.h"
@@ -84,7 +85,7 @@ bool MainWindow::openProject(const QString& path) {
             io::LoadOptions options;
             options.options = a.import_options;
             io::LoadResult result = io::loadIntoWorld(a.path.toStdString(), options);
-            const QString description = QString::fromStdString(inspect::toText(inspect::describe(a.path.toStdString(), result)));
+            const QString description = AssetFacts::text(inspect::describe(a.path.toStdString(), result));
             // A file that comes into the world differently than when saved (a project from before
             // the world frame, another up guess): the saved coordinates are C · today's.
             converted.push_back(a.import_transform * result.import_transform.inverse());

@@ -10,10 +10,12 @@
 #include "mrc/report/registration_report.h"
 #include "mrc/util/error.h"
 
+#include <QCoreApplication>
 #include <QDesktopServices>
 #include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLocale>
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QStatusBar>
@@ -56,6 +58,9 @@ bool MainWindow::writeReport(int index, const QString& html_path, const QString&
         inputs.target = target.data.get();
         report::ReportOptions options;
         options.residual_range_m = registration_panel_->display().residual_range_m;
+        // In the studio's language (QCoreApplication::translate is thread-safe: the page is written on a worker).
+        options.language.translate = [](const char* context, const char* text) { return QCoreApplication::translate(context, text).toStdString(); };
+        options.language.decimal_point = QLocale().decimalPoint().toStdString();
         const nlohmann::json doc = runDocument(run, source, target, registration_panel_->anchor());
         // On a thread of its own: the report renders offscreen in an EGL context, which cannot be
         // made current on the GUI thread beside the viewports' context; the window stays live meanwhile.

@@ -12,6 +12,7 @@
 #include "mrc/filters/filters.h"
 #include "mrc/io/world_import.h"
 
+#include <QRegularExpression>
 #include <QElapsedTimer>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
@@ -59,7 +60,7 @@ private slots:
         window.show();
         QVERIFY(QTest::qWaitForWindowExposed(&window));
         QCOMPARE(window.openFiles({path}), 1);
-        QVERIFY(window.logText().contains("points        10"));
+        QVERIFY2(QRegularExpression("\\bpoints +10\\n").match(window.logText()).hasMatch(), qPrintable(window.logText()));
     }
 
     void badFileIsLoggedNotFatal() {
@@ -579,6 +580,38 @@ private slots:
         QTRY_VERIFY(slider->hasFocus());
         QApplication::sendEvent(slider, &wheel);  // once the user is in it, the wheel is its own
         QVERIFY(slider->value() != before);
+    }
+
+    // The Properties panel's facts in the studio's language, numbers in its form.
+    void assetFactsInTheStudiosLanguage() {
+        const QString scan = QString(MRC_SHARED_DATA_DIR) + "/scans/open3d-redwood-livingroom-fragment.pcd";
+        if (!QFile::exists(scan)) QSKIP("shared data not found");
+        QVERIFY(mrc::studio::applyLanguage(*qApp, "de"));
+        {
+            mrc::studio::MainWindow window;
+            QCOMPARE(window.openFiles({scan}), 1);
+            const QString facts = window.propertiesText();
+            QVERIFY2(facts.contains("Punkte") && facts.contains("113.662"), qPrintable(facts));
+            QVERIFY2(facts.contains("Normalen") && facts.contains("ja") && facts.contains("Meter"), qPrintable(facts));
+            QVERIFY2(facts.contains("Grenzen (m)") && facts.contains("1,1520"), qPrintable(facts));  // German decimal commas
+            // No English label is left (the engine's reasons and warnings are in its own words).
+            const QRegularExpression english_label("^\\s+(points|normals|colours|units|bounds)\\s", QRegularExpression::MultilineOption);
+            QVERIFY2(!english_label.match(facts).hasMatch(), qPrintable(facts));
+        }
+        QVERIFY(mrc::studio::applyLanguage(*qApp, "zh_CN"));
+        {
+            mrc::studio::MainWindow window;
+            QCOMPARE(window.openFiles({scan}), 1);
+            const QString facts = window.propertiesText();
+            QVERIFY2(facts.contains(QString::fromUtf8("法线")) && facts.contains(QString::fromUtf8("点云")), qPrintable(facts));
+        }
+        QVERIFY(mrc::studio::applyLanguage(*qApp, "en"));
+        mrc::studio::MainWindow window;
+        QCOMPARE(window.openFiles({scan}), 1);
+        const QString facts = window.propertiesText();
+        QVERIFY2(facts.contains("points") && facts.contains("113,662") && facts.contains("metres"), qPrintable(facts));
+        // English plurals are English ("2 iteration(s)" once read "2 files").
+        QCOMPARE(QCoreApplication::translate("mrc::studio::ConvergencePlot", "%n iteration(s)", nullptr, 2), QString("2 iterations"));
     }
 
     void germanMenus() {

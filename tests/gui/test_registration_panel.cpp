@@ -1,5 +1,6 @@
 // Studio part 2 under a real display: registration from the panel, inspection, export.
 #include "alignment/alignment_panel.h"
+#include "app/language.h"
 #include "app/main_window.h"
 #include "registration/registration_panel.h"
 #include "scene/scene_tree.h"
@@ -324,6 +325,33 @@ private slots:
         window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-demo-registered.png");
         QCOMPARE(window.exportRunTo(0, folder + "/sample.registration.json", false).size(), 3);
         QVERIFY(window.writeReport(0, folder + "/sample-report.html", folder + "/sample-report.pdf"));
+    }
+
+    // The report in the studio's language: its headings, verdict, captions and chart labels are
+    // German (the engine's reasons stay in its own words), numbers with decimal commas; the PDF's
+    // first page is rendered for a person to look at (tmp/report-de-1.png).
+    void theReportIsInTheStudiosLanguage() {
+        const QString folder = QString(MRC_TEST_TMP_DIR) + "/sample-de";
+        const mrc::sample::SampleScene scene = mrc::sample::generateSampleScene({});
+        QVERIFY(mrc::studio::applyLanguage(*qApp, "de"));
+        mrc::studio::MainWindow window;
+        QVERIFY(openSample(window, folder, scene));
+        mrc::studio::RegistrationPanel* panel = window.registrationPanel();
+        panel->run();
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->running(), 120000);
+        QVERIFY(window.writeReport(0, folder + "/report.html", folder + "/report.pdf"));
+        QFile html(folder + "/report.html");
+        QVERIFY(html.open(QIODevice::ReadOnly));
+        const QString page = QString::fromUtf8(html.readAll());
+        for (const char* german : {"<h1>Registrierungsbericht</h1>", "Registriert", "der Quelle innerhalb von", "Residuen und Konvergenz",
+                                   "Eingaben", "Transformation (Quelle zum Ziel, Meter)", "Residuenhistogramm", "Feinstufe: Kosten und Inlier je Iteration"})
+            QVERIFY2(page.contains(QString::fromUtf8(german)), german);
+        QVERIFY2(!page.contains("Registration report") && !page.contains("Residuals and convergence"), "English headings left");
+        QVERIFY2(QRegularExpression("\\d,\\d+ % der Quelle").match(page).hasMatch(), "decimal commas");
+        QVERIFY(mrc::studio::applyLanguage(*qApp, "en"));
+        if (QStandardPaths::findExecutable("pdftoppm").isEmpty()) return;
+        QProcess::execute("pdftoppm", {"-png", "-r", "60", "-f", "1", "-l", "2", folder + "/report.pdf", QString(MRC_TEST_TMP_DIR) + "/report-de"});
+        QVERIFY(QFile::exists(QString(MRC_TEST_TMP_DIR) + "/report-de-1.png"));
     }
 
     // "Refine from current pose" on a model that was never placed: the fine stage alone slides the

@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <limits>
 #include <random>
 
 using namespace mrc;
@@ -124,6 +125,45 @@ TEST(WorldImport, UpAxesOfTheSharedFiles) {
     EXPECT_EQ(io::loadIntoWorld(test::sharedData("meshes/assimp-BoxTextured.glb")).world_up, "+y");
     MRC_REQUIRE_SHARED_DATA("registration/pcl-office1_keypoints.pcd");
     EXPECT_EQ(io::loadIntoWorld(test::sharedData("registration/pcl-office1_keypoints.pcd")).world_up, "+z");  // the office's floor plan is x-y
+
+    MRC_REQUIRE_SHARED_DATA("scans/open3d-redwood-livingroom-fragment.pcd");
+    // Redwood's RGB-D fragment is in a depth camera's axes (y down): 68 % of its normals face a
+    // viewer looking along +z, none the other way. With +y its painting hung upside down.
+    const io::LoadResult fragment = io::loadIntoWorld(test::sharedData("scans/open3d-redwood-livingroom-fragment.pcd"));
+    EXPECT_EQ(fragment.world_up, "-y");
+    EXPECT_NE(fragment.world_up_reason.find("guessed from the normals"), std::string::npos) << fragment.world_up_reason;
+    ASSERT_FALSE(fragment.report.warnings.empty()) << "a guess is said";
+    // Clouds whose normals face every way keep +y: the bunny, the small_gicp LiDAR pair.
+    for (const char* file : {"registration/pcl-bun0.pcd", "registration/smallgicp-source.ply", "registration/smallgicp-target.ply"})
+        EXPECT_EQ(io::loadIntoWorld(test::sharedData(file)).world_up_reason.find("guessed from the normals"), std::string::npos) << file;
+}
+
+TEST(WorldImport, NormalsFacingOneWayTellADepthCamerasFrameOnlyWhenTheyFaceMinusZ) {
+    // A 2 x 1.5 m wall 1.2 m in front of a camera at the origin, normals toward it.
+    PointCloud wall;
+    wall.resize(2000, /*with_normals=*/true);
+    for (std::size_t i = 0; i < wall.size(); ++i) {
+        wall.positions[3 * i] = -1.0f + 2.0f * static_cast<float>(i % 50) / 49.0f;
+        wall.positions[3 * i + 1] = -0.75f + 1.5f * static_cast<float>(i / 50) / 39.0f;
+        wall.positions[3 * i + 2] = 1.2f;
+        wall.normals[3 * i + 2] = -1.0f;
+    }
+    UpAxis up = UpAxis::PosY;
+    std::string reason;
+    ASSERT_TRUE(io::upAxisFromViewDirection(wall.normals, up, reason));
+    EXPECT_EQ(up, UpAxis::NegY);
+    // Facing +z (an OpenGL camera, or a z-up ground scan seen from above): nothing is decided.
+    PointCloud facing_plus = wall;
+    for (std::size_t i = 0; i < facing_plus.size(); ++i) facing_plus.normals[3 * i + 2] = 1.0f;
+    EXPECT_FALSE(io::upAxisFromViewDirection(facing_plus.normals, up, reason));
+    // Unoriented normals (half each way) decide nothing either, and neither do NaNs.
+    PointCloud unoriented = wall;
+    for (std::size_t i = 0; i < unoriented.size(); i += 2) unoriented.normals[3 * i + 2] = 1.0f;
+    EXPECT_FALSE(io::upAxisFromViewDirection(unoriented.normals, up, reason));
+    PointCloud none = wall;
+    for (float& v : none.normals) v = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_FALSE(io::upAxisFromViewDirection(none.normals, up, reason));
+    EXPECT_FALSE(io::upAxisFromViewDirection(FloatArray{}, up, reason));
 }
 
 TEST(WorldImport, PlyHeaderStatesTheVerticalAxis) {

@@ -3,18 +3,62 @@
 
 #include "mrc/util/error.h"
 
+#include <opencv2/freetype.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <mutex>
 
 namespace mrc::eval::plots {
 
 namespace draw {
 
+namespace {
+
+// Text beyond ASCII (a translated report's German or Chinese labels) is drawn with FreeType in a
+// font that has both scripts; OpenCV's built-in Hershey fonts have ASCII only. ASCII text keeps the
+// Hershey font, so English charts are drawn as before.
+struct UnicodeFont {
+    std::mutex mutex;  // a FreeType2 object is not safe to share between threads
+    cv::Ptr<cv::freetype::FreeType2> face;
+    UnicodeFont() {
+        for (const char* file : {"/usr/share/fonts/truetype/wqy/wqy-microhei.ttc", "/usr/share/fonts/truetype/noto/NotoSans-Regular.ttf",
+                                 "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf"}) {
+            if (!std::filesystem::exists(file)) continue;
+            try {
+                face = cv::freetype::createFreeType2();
+                face->loadFontData(file, 0);
+                return;
+            } catch (const cv::Exception&) {
+                face.release();
+            }
+        }
+    }
+};
+
+bool ascii(const std::string& s) {
+    return std::all_of(s.begin(), s.end(), [](char c) { return static_cast<unsigned char>(c) < 0x80; });
+}
+
+}  // namespace
+
 void text(cv::Mat& image, const std::string& s, cv::Point at, double scale, bool centred, const cv::Scalar& colour) {
+    if (!ascii(s)) {
+        static UnicodeFont font;
+        if (font.face) {
+            std::lock_guard<std::mutex> lock(font.mutex);
+            const int height_px = std::max(8, static_cast<int>(std::lround(30.0 * scale)));  // about the Hershey font's size
+            int baseline = 0;
+            const cv::Size size = font.face->getTextSize(s, height_px, -1, &baseline);
+            if (centred) at.x -= size.width / 2;
+            font.face->putText(image, s, at, height_px, colour, -1, cv::LINE_AA, true);
+            return;
+        }
+    }
     int baseline = 0;
     const cv::Size size = cv::getTextSize(s, kFont, scale, 1, &baseline);
     if (centred) at.x -= size.width / 2;

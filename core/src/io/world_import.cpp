@@ -51,6 +51,29 @@ bool upAxisFromShape(const FloatArray& xyz, double metres_per_unit, UpAxis& up, 
     return true;
 }
 
+bool upAxisFromViewDirection(const FloatArray& normals, UpAxis& up, std::string& reason) {
+    const std::size_t n = normals.size() / 3;
+    if (n < 100) return false;
+    const std::size_t stride = std::max<std::size_t>(1, n / 50000);
+    std::size_t counted = 0, toward = 0, away = 0;
+    constexpr float kCos20 = 0.9397f;  // within 20 degrees of the axis
+    for (std::size_t i = 0; i < n; i += stride) {
+        const float x = normals[3 * i], y = normals[3 * i + 1], z = normals[3 * i + 2];
+        const float length = std::sqrt(x * x + y * y + z * z);
+        if (!(length > 0.5f && length < 2.0f)) continue;  // NaN or no normal
+        ++counted;
+        toward += z < -kCos20 * length;
+        away += z > kCos20 * length;
+    }
+    if (counted < 100 || toward < 0.6 * static_cast<double>(counted) || away > 0.01 * static_cast<double>(counted)) return false;
+    up = UpAxis::NegY;
+    char share[16];
+    std::snprintf(share, sizeof share, "%.0f %%", 100.0 * static_cast<double>(toward) / static_cast<double>(counted));
+    reason = std::string("guessed from the normals: ") + share +
+             " face a viewer looking along +z, as in a depth camera's frame (x right, y down, z forward); set up=+y to keep the file's axes";
+    return true;
+}
+
 ImportFrame importFrameOf(const LoadResult& loaded) {
     return {loaded.units, loaded.world_up.empty() ? std::string("+y") : loaded.world_up, loaded.world_up_reason, loaded.import_transform};
 }
@@ -84,6 +107,11 @@ UpDecision decideUpAxis(const LoadResult& loaded, const std::string& choice) {
     if (upAxisFromShape(positionsOf(loaded.data), metresPerUnit(loaded.units), d.up, d.reason)) {
         if (!loaded.up_axis.empty() && upAxisFromString(loaded.up_axis) != d.up)
             d.reason += std::string(" (the format's convention says ") + toString(upAxisFromString(loaded.up_axis)) + ")";
+        d.guessed = true;
+        return d;
+    }
+    if (const auto* cloud = std::get_if<PointCloud>(&loaded.data); cloud && loaded.up_axis.empty() && cloud->hasNormals() &&
+                                                                     upAxisFromViewDirection(cloud->normals, d.up, d.reason)) {
         d.guessed = true;
         return d;
     }

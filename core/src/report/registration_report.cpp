@@ -1,5 +1,7 @@
 #include "mrc/report/registration_report.h"
 
+#include "mrc/report/report_language.h"
+
 #include "../eval/plots.h"
 #include "html.h"
 #include "mrc/registration/residuals.h"
@@ -24,7 +26,6 @@ namespace {
 namespace fs = std::filesystem;
 
 using html::escape;
-using html::fixed;
 using html::picture;
 
 std::string row(const std::string& name, const std::string& value) {
@@ -115,6 +116,8 @@ ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInp
         throw ParameterError("report pictures must be 64..8192 pixels each way");
     if (!(options.residual_range_m > 0)) throw ParameterError("the residual range must be positive");
     ReportOutcome outcome;
+    const ReportLanguage& L = options.language;
+    auto num = [&](double v, int decimals) { return L.number(v, decimals); };
     const fs::path html(html_path);
     const std::string folder_name = html.stem().string() + "_files";
     const fs::path folder = html.parent_path() / folder_name;
@@ -138,28 +141,30 @@ ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInp
         residuals = stats.distance_m;
         have_residuals = true;
         eval::plots::Histogram h;
-        h.title = "Distance of each source point to the scan";
-        h.x_label = "cm";
-        h.y_label = "points";
+        h.title = L.phrase("RegistrationReport", "Distance of each source point to the scan");
+        h.x_label = L.phrase("RegistrationReport", "cm");
+        h.y_label = L.phrase("RegistrationReport", "points");
         h.x_max = options.residual_range_m * 100;
         h.marks = {1, 2, 5};
         h.ramp_colours = true;
         for (const auto count : registration::residualHistogram(residuals, options.residual_range_m, 50)) h.counts.push_back(count);
         eval::plots::writeHistogram((folder / "residual_histogram.png").string(), h);
         outcome.pictures.push_back((folder / "residual_histogram.png").string());
-        eval::plots::writeColourBar((folder / "residual_colour_bar.png").string(), "distance to the nearest scan point, cm",
+        eval::plots::writeColourBar((folder / "residual_colour_bar.png").string(),
+                                    L.phrase("RegistrationReport", "distance to the nearest scan point, cm"),
                                     options.residual_range_m * 100);
         outcome.pictures.push_back((folder / "residual_colour_bar.png").string());
     } else {
-        outcome.warnings.push_back("the source or target file is not available: no pictures and no residual map");
+        outcome.warnings.push_back(L.phrase("RegistrationReport", "the source or target file is not available: no pictures and no residual map"));
     }
     const auto& history = doc.value("fine_history", nlohmann::json::array());
     if (!history.empty()) {
         eval::plots::LineChart cost, inliers;
-        cost.title = "Fine stage: cost";
-        inliers.title = "Fine stage: inliers";
-        cost.x_label = inliers.x_label = "iteration";
-        eval::plots::Series c{"cost", {230, 120, 40}, {}, {}}, in{"inliers", {60, 140, 220}, {}, {}};
+        cost.title = L.phrase("RegistrationReport", "Fine stage: cost");
+        inliers.title = L.phrase("RegistrationReport", "Fine stage: inliers");
+        cost.x_label = inliers.x_label = L.phrase("RegistrationReport", "iteration");
+        eval::plots::Series c{L.phrase("RegistrationReport", "cost"), {230, 120, 40}, {}, {}},
+            in{L.phrase("RegistrationReport", "inliers"), {60, 140, 220}, {}, {}};
         const std::size_t n = history.size(), every = std::max<std::size_t>(1, n / 6);
         for (std::size_t i = 0; i < n; ++i) {
             c.mean.push_back(history[i].at("cost").get<double>());
@@ -188,7 +193,7 @@ ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInp
             outcome.pictures.push_back((folder / "residual_map.png").string());
             have_renders = true;
         } catch (const Error& e) {
-            outcome.warnings.push_back(std::string("no overlay or residual-map picture: ") + e.what());
+            outcome.warnings.push_back(fill(L.phrase("RegistrationReport", "no overlay or residual-map picture: %1"), {e.what()}));
         }
     }
 
@@ -203,106 +208,129 @@ ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInp
     // be told apart from a wrong one (a slide along walls), not valid.
     const bool with_doubts = valid && !reasons.empty();
     const bool doubtful = !valid && doc.at("verdict").value("status", std::string()) == "doubtful";
-    page << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>Registration report</title></head>\n"
+    const std::string title = L.phrase("RegistrationReport", "Registration report");
+    page << "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>" << escape(title) << "</title></head>\n"
          << "<body style=\"font-family: sans-serif; font-size: 10pt;\">\n"
-         << "<h1>Registration report</h1>\n<p>MR-Compare Studio, " << stamp << "</p>\n";
+         << "<h1>" << escape(title) << "</h1>\n<p>MR-Compare Studio, " << stamp << "</p>\n";
     for (const auto& note : inputs.notes) page << "<p style=\"color:#a04000;\">" << escape(note) << "</p>\n";
-    for (const auto& warning : outcome.warnings) page << "<p style=\"color:#a04000;\">Note: " << escape(warning) << "</p>\n";
+    for (const auto& warning : outcome.warnings)
+        page << "<p style=\"color:#a04000;\">" << escape(fill(L.phrase("RegistrationReport", "Note: %1"), {warning})) << "</p>\n";
     const std::string colour = doubtful || with_doubts ? "#fbe3b3" : !valid ? "#f4c7c3" : "#c8e6c9";
     page << "<table width=\"100%\" cellpadding=\"8\" style=\"background-color:" << colour << ";\"><tr><td><span style=\"font-size:16pt;\"><b>"
-         << (doubtful ? "Doubtful: the pose may be wrong" : !valid ? "Registration failed" : with_doubts ? "Registered, with doubts" : "Registered")
+         << escape(doubtful      ? L.phrase("RegistrationReport", "Doubtful: the pose may be wrong")
+                   : !valid      ? L.phrase("RegistrationReport", "Registration failed")
+                   : with_doubts ? L.phrase("RegistrationReport", "Registered, with doubts")
+                                 : L.phrase("RegistrationReport", "Registered"))
          << "</b></span><br>"
-         << fixed(fitness * 100, 1) << " % of the source within " << fixed(metrics.value("fitness_distance_m", 0.05) * 100, 1)
-         << " cm of the scan, inlier RMSE " << fixed(rmse * 100, 2) << " cm";
+         << escape(fill(L.phrase("RegistrationReport", "%1 % of the source within %2 cm of the scan, inlier RMSE %3 cm"),
+                        {num(fitness * 100, 1), num(metrics.value("fitness_distance_m", 0.05) * 100, 1), num(rmse * 100, 2)}));
     if (have_residuals)
-        page << "<br>Residuals: " << fixed(stats.within_1cm * 100, 1) << " % within 1 cm, " << fixed(stats.within_2cm * 100, 1)
-             << " % within 2 cm, " << fixed(stats.within_5cm * 100, 1) << " % within 5 cm; median " << fixed(stats.median_m * 100, 2) << " cm";
+        page << "<br>"
+             << escape(fill(L.phrase("RegistrationReport", "Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm; median %4 cm"),
+                            {num(stats.within_1cm * 100, 1), num(stats.within_2cm * 100, 1), num(stats.within_5cm * 100, 1), num(stats.median_m * 100, 2)}));
     for (const auto& reason : reasons) page << "<br>&#8226; " << escape(reason);
     page << "</td></tr></table>\n";
 
-    page << "<h2>Inputs</h2>\n<table cellpadding=\"2\">\n";
+    page << "<h2>" << escape(L.phrase("RegistrationReport", "Inputs")) << "</h2>\n<table cellpadding=\"2\">\n";
     for (const char* which : {"source", "target"}) {
         if (!doc.contains(which)) continue;
         const auto& f = doc.at(which);
-        page << row(std::string(which == std::string("source") ? "Source" : "Target"),
+        page << row(which == std::string("source") ? L.phrase("RegistrationReport", "Source") : L.phrase("RegistrationReport", "Target"),
                     escape(f.value("path", std::string())) + "<br><small>" + escape(f.value("format", std::string())) + ", " +
                         escape(f.value("kind", std::string())) + ", " + escape(f.value("content_hash", std::string())) +
                         (f.contains("import") && f["import"].is_object()
-                             ? "<br>read as " + escape(f["import"].value("units", std::string("m"))) + ", up " +
-                                   escape(f["import"].value("up_axis", std::string("+y"))) + " (" + escape(f["import"].value("up_reason", std::string())) + ")"
+                             ? "<br>" + escape(fill(L.phrase("RegistrationReport", "read as %1, up %2 (%3)"),
+                                                    {f["import"].value("units", std::string("m")), f["import"].value("up_axis", std::string("+y")),
+                                                     f["import"].value("up_reason", std::string())}))
                              : std::string()) +
                         "</small>");
     }
     if (doc.contains("counts")) {
         const auto& c = doc.at("counts");
-        page << row("Points", std::to_string(c.value("source_points", 0)) + " source (" + std::to_string(c.value("source_after_filters", 0)) +
-                                  " after filters), " + std::to_string(c.value("target_points", 0)) + " target (" +
-                                  std::to_string(c.value("target_after_filters", 0)) + " after filters)");
+        page << row(L.phrase("RegistrationReport", "Points"),
+                    escape(fill(L.phrase("RegistrationReport", "%1 source (%2 after filters), %3 target (%4 after filters)"),
+                                {std::to_string(c.value("source_points", 0)), std::to_string(c.value("source_after_filters", 0)),
+                                 std::to_string(c.value("target_points", 0)), std::to_string(c.value("target_after_filters", 0))})));
     }
     if (doc.contains("anchor"))
-        page << row("Anchored to", escape(doc["anchor"].value("kind", std::string())) + " " + escape(doc["anchor"].value("name", std::string())) +
-                                       (doc["anchor"].contains("uuid") ? " " + escape(doc["anchor"]["uuid"].get<std::string>()) : "") +
-                                       ", up " + escape(doc["anchor"].value("up_axis", std::string("+y"))));
-    page << "</table>\n<h2>Transform (source to target, metres)</h2>\n<table cellpadding=\"2\" style=\"font-family: monospace;\">\n";
+        page << row(L.phrase("RegistrationReport", "Anchored to"),
+                    escape(fill(L.phrase("RegistrationReport", "%1 %2, up %3"),
+                                {doc["anchor"].value("kind", std::string()),
+                                 doc["anchor"].value("name", std::string()) + (doc["anchor"].contains("uuid") ? " " + doc["anchor"]["uuid"].get<std::string>() : ""),
+                                 doc["anchor"].value("up_axis", std::string("+y"))})));
+    page << "</table>\n<h2>" << escape(L.phrase("RegistrationReport", "Transform (source to target, metres)"))
+         << "</h2>\n<table cellpadding=\"2\" style=\"font-family: monospace;\">\n";
     const Eigen::Matrix4d m = transform.matrix();
     for (int r = 0; r < 4; ++r) {
         page << "<tr>";
-        for (int c = 0; c < 4; ++c) page << "<td align=\"right\" style=\"padding-right:10px;\">" << fixed(m(r, c), 6) << "</td>";
+        for (int c = 0; c < 4; ++c) page << "<td align=\"right\" style=\"padding-right:10px;\">" << num(m(r, c), 6) << "</td>";
         page << "</tr>\n";
     }
     const auto q = transform.quaternionWxyz();
-    page << "</table>\n<p>Quaternion (w, x, y, z) " << fixed(q[0], 6) << ", " << fixed(q[1], 6) << ", " << fixed(q[2], 6) << ", " << fixed(q[3], 6)
-         << "; translation " << fixed(transform.translation().x(), 4) << ", " << fixed(transform.translation().y(), 4) << ", "
-         << fixed(transform.translation().z(), 4) << " m</p>\n";
-    if (doc.contains("methods"))
-        page << "<p>Methods: coarse " << escape(doc["methods"].value("coarse", std::string())) << ", fine "
-             << escape(doc["methods"].value("fine", std::string())) << "; " << metrics.value("correspondences", 0) << " correspondences, "
-             << metrics.value("coarse_inliers", 0) << " coarse inliers"
-             << (metrics.value("max_clique", 0) > 0
-                     ? "; max clique " + std::to_string(metrics.value("max_clique", 0)) +
-                           (metrics.value("max_clique_exact", false) ? " (exact)" : " (the exact search hit its time budget: the best found)")
-                     : std::string())
-             << ".</p>\n";
+    page << "</table>\n<p>"
+         << escape(fill(L.phrase("RegistrationReport", "Quaternion (w, x, y, z) %1; translation %2 m"),
+                        {num(q[0], 6) + "; " + num(q[1], 6) + "; " + num(q[2], 6) + "; " + num(q[3], 6),
+                         num(transform.translation().x(), 4) + "; " + num(transform.translation().y(), 4) + "; " + num(transform.translation().z(), 4)}))
+         << "</p>\n";
+    if (doc.contains("methods")) {
+        std::string clique;
+        if (metrics.value("max_clique", 0) > 0)
+            clique = fill(metrics.value("max_clique_exact", false) ? L.phrase("RegistrationReport", "; max clique %1 (exact)")
+                                                                   : L.phrase("RegistrationReport", "; max clique %1 (the exact search hit its time budget: the best found)"),
+                          {std::to_string(metrics.value("max_clique", 0))});
+        page << "<p>"
+             << escape(fill(L.phrase("RegistrationReport", "Methods: coarse %1, fine %2; %3 correspondences, %4 coarse inliers%5."),
+                            {doc["methods"].value("coarse", std::string()), doc["methods"].value("fine", std::string()),
+                             std::to_string(metrics.value("correspondences", 0)), std::to_string(metrics.value("coarse_inliers", 0)), clique}))
+             << "</p>\n";
+    }
     if (doc.contains("timings_s")) {
-        page << "<p>Time:";
-        for (const auto& [stage, seconds] : doc.at("timings_s").items()) page << " " << escape(stage) << " " << fixed(seconds.get<double>(), 3) << " s;";
-        page << "</p>\n";
+        std::string stages;
+        for (const auto& [stage, seconds] : doc.at("timings_s").items()) stages += " " + stage + " " + num(seconds.get<double>(), 3) + " s;";
+        page << "<p>" << escape(fill(L.phrase("RegistrationReport", "Time:%1"), {stages})) << "</p>\n";
     }
     if (have_renders)
         page << picture(folder_name, "overlay.png",
-                        "Overlay: the registered source in orange, see-through, over the scan in blue; where they coincide the two mix", 560);
+                        L.phrase("RegistrationReport",
+                                 "Overlay: the registered source in orange, see-through, over the scan in blue; where they coincide the two mix"),
+                        560);
 
-    page << "<h2 style=\"page-break-before: always;\">Residuals and convergence</h2>\n";
+    page << "<h2 style=\"page-break-before: always;\">" << escape(L.phrase("RegistrationReport", "Residuals and convergence")) << "</h2>\n";
     if (have_renders) {
         page << picture(folder_name, "residual_map.png",
-                        "Residual map: each source point by its distance to the nearest scan point (the scan in grey), on the scale below", 560);
+                        L.phrase("RegistrationReport",
+                                 "Residual map: each source point by its distance to the nearest scan point (the scan in grey), on the scale below"),
+                        560);
         page << picture(folder_name, "residual_colour_bar.png", "", 560);
     }
     if (have_residuals) {
         // The caption names the marks the chart draws: those inside its range.
         std::string marks;
         for (const double mark : {1.0, 2.0, 5.0})
-            if (mark < options.residual_range_m * 100) marks += (marks.empty() ? "" : ", ") + fixed(mark, 0);
+            if (mark < options.residual_range_m * 100) marks += (marks.empty() ? "" : ", ") + num(mark, 0);
+        const std::string last = num(options.residual_range_m * 100, 1);
         page << picture(folder_name, "residual_histogram.png",
-                        "Residual histogram" + (marks.empty() ? std::string() : " (dashed: " + marks + " cm)") + "; the last bar holds " +
-                            fixed(options.residual_range_m * 100, 1) + " cm and beyond",
+                        marks.empty() ? fill(L.phrase("RegistrationReport", "Residual histogram; the last bar holds %1 cm and beyond"), {last})
+                                      : fill(L.phrase("RegistrationReport", "Residual histogram (dashed: %1 cm); the last bar holds %2 cm and beyond"),
+                                             {marks, last}),
                         520);
     }
-    if (!history.empty()) page << picture(folder_name, "convergence.png", "Fine stage: cost and inliers per iteration", 600);
-    else page << "<p>No fine stage ran.</p>\n";
+    if (!history.empty()) page << picture(folder_name, "convergence.png", L.phrase("RegistrationReport", "Fine stage: cost and inliers per iteration"), 600);
+    else page << "<p>" << escape(L.phrase("RegistrationReport", "No fine stage ran.")) << "</p>\n";
 
-    page << "<h2 style=\"page-break-before: always;\">Parameters</h2>\n<p>The settings of the stages that ran (" +
-                escape(doc.contains("methods") ? doc["methods"].value("coarse", std::string("?")) + " + " + doc["methods"].value("fine", std::string("?"))
-                                               : std::string("methods not recorded")) +
-                "); the others' are in the result document.</p>\n<table cellpadding=\"1\">\n";
+    page << "<h2 style=\"page-break-before: always;\">" << escape(L.phrase("RegistrationReport", "Parameters")) << "</h2>\n<p>"
+         << escape(fill(L.phrase("RegistrationReport", "The settings of the stages that ran (%1); the others' are in the result document."),
+                        {doc.contains("methods") ? doc["methods"].value("coarse", std::string("?")) + " + " + doc["methods"].value("fine", std::string("?"))
+                                                 : L.phrase("RegistrationReport", "methods not recorded")}))
+         << "</p>\n<table cellpadding=\"1\">\n";
     if (doc.contains("parameter_values"))
         for (const auto& [name, value] : doc.at("parameter_values").items()) {
             if (!parameterUsed(doc, name)) continue;
             std::string shown = value.dump();
             if (name == "source.tau" && value.is_number() && value.get<double>() < 0)
-                shown = "auto (the median ρ" +
-                        (doc.contains("metrics") && doc["metrics"].contains("tau_used") ? ": " + fixed(doc["metrics"]["tau_used"].get<double>(), 4) + " used" : std::string()) +
-                        ")";
+                shown = doc.contains("metrics") && doc["metrics"].contains("tau_used")
+                            ? fill(L.phrase("RegistrationReport", "auto (the median ρ: %1 used)"), {num(doc["metrics"]["tau_used"].get<double>(), 4)})
+                            : L.phrase("RegistrationReport", "auto (the median ρ)");
             page << row(name, escape(shown));
         }
     else if (doc.contains("parameters"))

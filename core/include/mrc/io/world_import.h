@@ -32,14 +32,23 @@ struct UpDecision {
 // "Vertical axis", FBX's UpAxis); for 3DGS, the frame its format implies (COLMAP-trained PLY and
 // RDF files: -y; SPZ's RUB: +y); for room-sized meshes and point clouds (3 m or more across)
 // whose height is plainly their smallest side, that side (a room lies flat: habitat's glTF
-// rooms and LiDAR scans are z-up whatever their format says); then the format's convention
-// (glTF's +y); else +y. `units` scales the positions for the room-size test.
+// rooms and LiDAR scans are z-up whatever their format says); for a point cloud smaller than a
+// room whose normals face a viewer looking along +z, a depth camera's frame (-y); then the
+// format's convention (glTF's +y); else +y. `units` scales the positions for the room-size test.
 UpDecision decideUpAxis(const LoadResult& loaded, const std::string& choice);
 
 // The axis a shape's extent suggests as up: room-sized (largest robust extent ≥ 3 m) with the
 // smallest robust extent (2nd-98th percentile) under half of the next. `metres_per_unit` scales.
 // False when the shape does not tell.
 bool upAxisFromShape(const FloatArray& xyz, double metres_per_unit, UpAxis& up, std::string& reason);
+
+// The axis a point cloud's normals suggest as up: when most of them (60 %) face a viewer looking
+// along +z and almost none (1 %) face the other way, the cloud is in a depth camera's frame as
+// OpenCV, Open3D, Kinect and RealSense write it (x right, y down, z forward: an RGB-D fragment
+// such as Redwood's), so up is -y. Needs normals oriented toward the sensor, as PCL and Open3D
+// orient them; false otherwise (normals facing +z fit a z-up ground scan as well as an OpenGL
+// camera, so they decide nothing).
+bool upAxisFromViewDirection(const FloatArray& normals, UpAxis& up, std::string& reason);
 
 // load() and then into the world frame: the data scaled to metres and turned so that up is +y;
 // `import_transform`, `world_up` and `world_up_reason` say what was done. Throws as load() does,

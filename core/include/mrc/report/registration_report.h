@@ -5,6 +5,7 @@
 #pragma once
 
 #include "mrc/model/scene.h"
+#include "mrc/report/report_language.h"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -16,6 +17,7 @@ namespace mrc::report {
 struct ReportOptions {
     int picture_width_px = 1200, picture_height_px = 800;
     double residual_range_m = 0.05;  // the residual map's colour ramp ends here
+    ReportLanguage language;         // English unless the caller translates (the studio does)
 };
 
 struct ReportInputs {
