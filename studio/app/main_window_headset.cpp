@@ -32,6 +32,8 @@ int MainWindow::headsetScanAsset() const {
 void MainWindow::mirrorHeadset(const QJsonObject& event) {
     // A study session shows a study room's project, not this window's: its STAGE is not this scan.
     if (event.value("kind").toString() != "pose" || headset_launcher_->isStudySession()) return;
+    // Lines still in the socket after the process ended must not bring back the mirror it hid.
+    if (!headset_launcher_->isActive()) return;
     if (!headset_mirror_) headset_mirror_ = std::make_unique<HeadsetMirror>(viewport_->renderer());
     // STAGE is the scan's frame: where the scan is in the studio.
     const int scan = headsetScanAsset();
