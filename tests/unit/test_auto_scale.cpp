@@ -174,12 +174,20 @@ TEST(AutoScale, SyntheticFragmentsAndSweepsAtEveryScaleRegisterWithoutFlags) {
 
 TEST(AutoScale, RetriesRecordEveryAttemptAndKeepTheBestValid) {
     MRC_REQUIRE_SHARED_DATA("registration/pcl-office1_keypoints.pcd");
-    // PCL's office keypoints with mutual matching forced (no fallback): the first attempt fails.
+    // PCL's office keypoints with mutual matching forced (no fallback, no second pass): the first attempt fails.
     const auto source = io::load(test::sharedData("registration/pcl-office1_keypoints.pcd"));
     const auto target = io::load(test::sharedData("registration/pcl-office2_keypoints.pcd"));
     const Transform truth = document::readTransformFile(test::sharedData("registration/pcl-office1_to_office2.txt"));
     PipelineParams params = preset("auto");
     params.features.match.min_mutual_matches = 0;
+    // The coarse stage's second pass on every forward match finds the office by itself ...
+    const RegistrationResult rescued = registerAssets(source.data, std::get<PointCloud>(target.data), params);
+    EXPECT_TRUE(rescued.validity.valid) << describe(rescued, truth);
+    EXPECT_TRUE(rescued.matching.one_way_after_small_clique);
+    EXPECT_LT(rescued.transform.rotationErrorDegrees(truth), 5.0);
+    EXPECT_LT(rescued.transform.translationErrorMetres(truth), 0.2);
+    // ... so it is turned off here too, for a first attempt that fails.
+    params.features.match.one_way_when_unreliable = false;
     const RegistrationResult once = registerAssets(source.data, std::get<PointCloud>(target.data), params);
     ASSERT_FALSE(once.validity.valid);
     EXPECT_TRUE(once.attempts.empty());

@@ -244,3 +244,43 @@ TEST(ControlledBench, PlacementsTheTurnAndShiftSearchesFindElsewhereAreWeighed) 
         EXPECT_FALSE(!r.success && r.valid) << "a wrong placement called valid";
     }
 }
+
+// The three rooms that one attempt missed (cliques of 12 among the mutual matches, called
+// unreliable): the coarse stage now runs again on every forward match, and all three register.
+// Without that second pass the hall's stays unregistered.
+TEST(ControlledBench, TooSmallACliqueAmongTheMutualMatchesIsTriedOnEveryForwardMatch) {
+    eval::ControlledCase c;
+    c.splats = 60000;
+    c.walk_seconds = 6.0;
+    c.method = "tls+vgicp";
+    c.filters = true;
+    struct Cell {
+        const char* scene;
+        std::uint64_t seed;
+        sim::SplatProfile profile;
+        double tau;
+    };
+    for (const Cell& cell : {Cell{"office", 1, sim::SplatProfile::Standard, 1.0}, Cell{"studio", 2, sim::SplatProfile::Standard, 1.0},
+                             Cell{"hall", 3, sim::SplatProfile::Mcmc, -1.0}}) {
+        c.scene = cell.scene;
+        c.seed = cell.seed;
+        c.profile = cell.profile;
+        c.tau = cell.tau;
+        const eval::PreparedControlledScene scene = eval::prepareControlledScene(c);
+        const eval::ControlledResult r = eval::runControlled(scene, c);
+        std::printf("%s seed %llu: %.2f cm %.2f deg, %s\n", cell.scene, static_cast<unsigned long long>(cell.seed), 100 * r.translation_error_m,
+                    r.rotation_error_deg, r.valid ? "valid" : "not valid");
+        EXPECT_TRUE(r.success) << cell.scene << " " << cell.seed << ": " << 100 * r.translation_error_m << " cm";
+        EXPECT_TRUE(r.valid) << cell.scene << " " << cell.seed;
+        if (std::string(cell.scene) != "hall") continue;
+        registration::PipelineParams params = registration::preset("paper-replica");
+        params.source.tau = cell.tau;
+        params.features.match.one_way_when_unreliable = false;
+        const registration::RegistrationResult mutual_only = registration::registerAssets(scene.source, scene.scan, params);
+        EXPECT_FALSE(mutual_only.validity.valid) << "the mutual matches alone held a clique of " << mutual_only.tls.max_clique;
+        params.features.match.one_way_when_unreliable = true;
+        const registration::RegistrationResult both = registration::registerAssets(scene.source, scene.scan, params);
+        EXPECT_TRUE(both.matching.one_way_after_small_clique);
+        EXPECT_GT(both.tls.max_clique, mutual_only.tls.max_clique);
+    }
+}

@@ -400,17 +400,43 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
         const auto source_features = computeFpfh(source_keys, static_cast<float>(params.features.fpfh_radius_m));
         const auto target_features = computeFpfh(target_keys, static_cast<float>(params.features.fpfh_radius_m));
         if (!stages.begin("match")) return cancelled(result);
-        const Correspondences correspondences =
+        Correspondences correspondences =
             matchFeatures(source_keys, source_features, target_keys, target_features, params.features.match, &result.matching);
         result.correspondences = correspondences.size();
         if (!stages.begin("coarse")) return cancelled(result);
-        CoarseEstimate estimate;
-        switch (params.coarse) {
-            case CoarseMethod::TlsClique: estimate = estimateTlsClique(correspondences, params.tls, &result.tls); break;
-            case CoarseMethod::TurboClique: estimate = estimateTurboClique(correspondences, params.turbo); break;
-            case CoarseMethod::Ransac: estimate = estimateRansac(correspondences, params.ransac); break;
-            case CoarseMethod::Fgr: estimate = estimateFgr(correspondences, params.fgr); break;
-            case CoarseMethod::None: break;
+        auto estimateFrom = [&](const Correspondences& c, TlsCliqueReport* tls_report) {
+            CoarseEstimate e;
+            switch (params.coarse) {
+                case CoarseMethod::TlsClique: e = estimateTlsClique(c, params.tls, tls_report); break;
+                case CoarseMethod::TurboClique: e = estimateTurboClique(c, params.turbo); break;
+                case CoarseMethod::Ransac: e = estimateRansac(c, params.ransac); break;
+                case CoarseMethod::Fgr: e = estimateFgr(c, params.fgr); break;
+                case CoarseMethod::None: break;
+            }
+            return e;
+        };
+        CoarseEstimate estimate = estimateFrom(correspondences, &result.tls);
+        // Too small a consistent set among the mutual matches: once more on every forward match
+        // (MatchParams::one_way_when_unreliable says why), keeping the better of the two.
+        if (!estimate.validity.valid && params.features.match.mutual && params.features.match.one_way_when_unreliable &&
+            !result.matching.mutual_fallback) {
+            MatchParams one_way = params.features.match;
+            one_way.mutual = false;
+            MatchStats one_way_stats;
+            Correspondences all = matchFeatures(source_keys, source_features, target_keys, target_features, one_way, &one_way_stats);
+            if (all.size() > correspondences.size()) {
+                TlsCliqueReport one_way_tls;
+                CoarseEstimate second = estimateFrom(all, &one_way_tls);
+                if (second.validity.valid || second.inliers.size() > estimate.inliers.size()) {
+                    one_way_stats.after_mutual = result.matching.after_mutual;  // what mutual matching had left
+                    one_way_stats.one_way_after_small_clique = true;
+                    result.matching = one_way_stats;
+                    result.tls = one_way_tls;
+                    estimate = std::move(second);
+                    correspondences = std::move(all);
+                    result.correspondences = correspondences.size();
+                }
+            }
         }
         coarse = estimate.transform;
         result.coarse_inliers = estimate.inliers.size();
@@ -646,6 +672,7 @@ nlohmann::json toJson(const PipelineParams& p) {
               {"fpfh_radius_m", p.features.fpfh_radius_m},
               {"mutual", p.features.match.mutual},
               {"min_mutual_matches", p.features.match.min_mutual_matches},
+              {"one_way_when_unreliable", p.features.match.one_way_when_unreliable},
               {"ratio", p.features.match.ratio},
               {"tuple_test", p.features.match.tuple_test},
               {"max_correspondences", p.features.match.max_correspondences},
