@@ -531,6 +531,118 @@ PHRASES = {
     "min %1  median %2  max %3": ("Min. %1  Median %2  Max. %3", "最小 %1  中位数 %2  最大 %3"),
     "log10 ρ histogram (half decades from %1 to %2)": ("log10-ρ-Histogramm (halbe Dekaden von %1 bis %2)", "log10 ρ 直方图（半个数量级，从 %1 到 %2）"),
     "warning: %1": ("Warnung: %1", "警告：%1"),
+    # The registration parameters: labels (studio/widgets/parameter_editor.cpp) and descriptions
+    # (core/src/registration/pipeline_parameters.cpp, marked with mrc::translatable)
+    "Crop radius": ("Zuschnittradius", "裁剪半径"),
+    "Verdict: the search for a better place": ("Urteil: Suche nach einer besseren Stelle", "判定：寻找更好的位置"),
+    "Verdict: turned placements": ("Urteil: gedrehte Lagen", "判定：旋转后的位姿"),
+    "Density cell": ("Dichtezelle", "密度单元"),
+    "Density min points": ("Mindestpunkte je Dichtezelle", "密度最少点数"),
+    "Density": ("Dichtefilter", "密度过滤"),
+    "Tau": ("Tau (τ)", "τ"),
+    "Min opacity": ("Mindestdeckkraft", "最小不透明度"),
+    "Mesh surface samples": ("Oberflächenproben des Netzes", "网格表面采样数"),
+    "Voxel": ("Voxel", "体素"),
+    "Normal radius": ("Normalenradius", "法线半径"),
+    "Fpfh radius": ("FPFH-Radius", "FPFH 半径"),
+    "Mutual": ("Gegenseitig", "互为最近"),
+    "Min mutual matches": ("Mindestzahl gegenseitiger Zuordnungen", "最少互为最近匹配数"),
+    "One way when unreliable": ("Einseitig, wenn unzuverlässig", "不可靠时用单向匹配"),
+    "Ratio": ("Verhältnistest", "比率检验"),
+    "Max keypoints": ("Höchstzahl Schlüsselpunkte", "最多关键点数"),
+    "Max correspondences": ("Höchstzahl Korrespondenzen", "最多对应数"),
+    "Noise bound": ("Rauschgrenze", "噪声界限"),
+    "Max clique time": ("Zeitbudget der Cliquensuche", "最大团搜索时间"),
+    "Estimate scale": ("Maßstab schätzen", "估计尺度"),
+    "Min inliers": ("Mindestzahl Inlier", "最少内点数"),
+    "Compatibility": ("Verträglichkeit", "相容性"),
+    "Pivots": ("Pivots", "枢轴数"),
+    "Inlier threshold": ("Inlier-Schwelle", "内点阈值"),
+    "Iterations": ("Iterationen", "迭代次数"),
+    "Inlier distance": ("Inlier-Abstand", "内点距离"),
+    "Min sample distance": ("Mindestabstand der Stichprobe", "最小采样距离"),
+    "Seed": ("Startwert", "随机种子"),
+    "Max correspondence": ("Höchster Paarabstand", "最大对应距离"),
+    "Voxel resolution": ("Voxelauflösung", "体素分辨率"),
+    "Covariance neighbours": ("Nachbarn für die Kovarianz", "协方差邻点数"),
+    "Max iterations": ("Höchstzahl Iterationen", "最大迭代次数"),
+    "Fine voxel": ("Voxel der Feinstufe", "精配准体素"),
+    "Fitness distance": ("Fitness-Abstand", "适配距离"),
+    "Shift search": ("Verschiebungssuche", "平移搜索"),
+    "Max profile shift": ("Höchste Profilverschiebung", "最大剖面平移"),
+    "Try turns": ("Drehungen prüfen", "尝试旋转"),
+    "Min fitness": ("Mindest-Fitness", "最低适配度"),
+    "Anisotropy threshold: keep splats with min σ / max σ at most this; -1 = the median (paper's default)":
+        ("Anisotropieschwelle: Splats mit min σ / max σ höchstens diesem Wert behalten; -1 = der Median (Vorgabe des Papers)",
+         "各向异性阈值：保留最小 σ / 最大 σ 不超过此值的泼溅；-1 = 中位数（论文默认）"),
+    "Cell size of the scan's density filter (paper: 0.2 m)": ("Zellgröße des Dichtefilters des Scans (Paper: 0,2 m)", "扫描密度过滤的单元大小（论文：0.2 米）"),
+    "FGR iterations (FGR's default: 64)": ("FGR-Iterationen (FGR-Vorgabe: 64)", "FGR 迭代次数（FGR 默认：64）"),
+    "Keep only matches that are each other's nearest in feature space":
+        ("Nur Zuordnungen behalten, die im Merkmalsraum gegenseitig die nächsten sind", "只保留在特征空间中互为最近的匹配"),
+    "Lowe's ratio test threshold (1 = off; off by default: rooms are repetitive)":
+        ("Schwelle von Lowes Verhältnistest (1 = aus; standardmäßig aus: Räume wiederholen sich)", "Lowe 比率检验阈值（1 = 关闭；默认关闭：房间结构重复）"),
+    "Meshes: register this many area-weighted samples of the surface (0 = the mesh's vertices)":
+        ("Netze: so viele flächengewichtete Proben der Oberfläche registrieren (0 = die Eckpunkte des Netzes)",
+         "网格：配准这么多按面积加权的表面采样点（0 = 网格顶点）"),
+    "Neighbours for each point's covariance (GICP, VGICP)": ("Nachbarn für die Kovarianz jedes Punkts (GICP, VGICP)", "每个点协方差的邻点数（GICP、VGICP）"),
+    "Verdict: how far a turned placement may move along each of the scan's axes to lay its profile over the scan's, each way":
+        ("Urteil: wie weit eine gedrehte Lage entlang jeder Scanachse rücken darf, um ihr Profil auf das des Scans zu legen, in jede Richtung",
+         "判定：旋转后的位姿沿扫描各轴可移动多远以使其剖面与扫描的剖面重合（每个方向）"),
+    "A source point within this of the scan counts as an inlier of the result":
+        ("Ein Quellpunkt innerhalb dieses Abstands zum Scan zählt als Inlier des Ergebnisses", "距扫描在此距离以内的源点计为结果的内点"),
+    "Apply the density filter to the scan (removes transient returns)":
+        ("Den Dichtefilter auf den Scan anwenden (entfernt flüchtige Messpunkte)", "对扫描应用密度过滤（去除瞬时回波）"),
+    "Apply the source filters below to the reconstruction": ("Die folgenden Quellfilter auf die Rekonstruktion anwenden", "对重建应用下面的源过滤器"),
+    "Below this share of inliers the result is invalid": ("Unter diesem Inlier-Anteil ist das Ergebnis ungültig", "内点比例低于此值时结果无效"),
+    "Both clouds are downsampled to this for the fine stage": ("Beide Wolken werden für die Feinstufe darauf ausgedünnt", "精配准阶段两个点云都降采样到此尺寸"),
+    "Cell size of the voxel-hash density filter on the source (paper: 0.2 m)":
+        ("Zellgröße des Voxel-Hash-Dichtefilters der Quelle (Paper: 0,2 m)", "源的体素哈希密度过滤单元大小（论文：0.2 米）"),
+    "Estimate a scale too (for reconstructions of unknown scale)": ("Auch einen Maßstab schätzen (für Rekonstruktionen unbekannten Maßstabs)", "同时估计尺度（用于尺度未知的重建）"),
+    "FGR: final scale of the Geman-McClure kernel": ("FGR: Endmaßstab des Geman-McClure-Kerns", "FGR：Geman-McClure 核的最终尺度"),
+    "Fewer clique members than this: the coarse result is invalid": ("Weniger Cliquenmitglieder als dies: das Grobergebnis ist ungültig", "团成员少于此数：粗配准结果无效"),
+    "Fine stage iterations at most (paper: 300)": ("Höchstzahl Iterationen der Feinstufe (Paper: 300)", "精配准阶段最多迭代次数（论文：300）"),
+    "Fine stage: pairs farther apart than this are ignored (paper: 0.2 m)":
+        ("Feinstufe: weiter entfernte Paare werden nicht beachtet (Paper: 0,2 m)", "精配准阶段：距离超过此值的点对被忽略（论文：0.2 米）"),
+    "Keep a scan point when its cell holds at least this many (paper: 3)":
+        ("Einen Scanpunkt behalten, wenn seine Zelle mindestens so viele enthält (Paper: 3)", "单元内点数至少为此值时保留扫描点（论文：3）"),
+    "Keep a source point when its cell holds at least this many (paper: 3; 1 = off)":
+        ("Einen Quellpunkt behalten, wenn seine Zelle mindestens so viele enthält (Paper: 3; 1 = aus)", "单元内点数至少为此值时保留源点（论文：3；1 = 关闭）"),
+    "Keep at most this many correspondences, the best by descriptor distance":
+        ("Höchstens so viele Korrespondenzen behalten, die besten nach Deskriptorabstand", "最多保留这么多对应，按描述子距离取最佳"),
+    "Keep source points within this distance of the crop centre (paper: 10 m)":
+        ("Quellpunkte innerhalb dieses Abstands vom Zuschnittzentrum behalten (Paper: 10 m)", "保留距裁剪中心在此距离以内的源点（论文：10 米）"),
+    "Keep splats at least this opaque (0 = off)": ("Splats mit mindestens dieser Deckkraft behalten (0 = aus)", "保留不透明度至少为此值的泼溅（0 = 关闭）"),
+    "Keypoints per cloud at most: a larger room is downsampled more coarsely for features (0 = no limit)":
+        ("Höchstzahl Schlüsselpunkte je Wolke: ein größerer Raum wird für die Merkmale gröber ausgedünnt (0 = keine Grenze)",
+         "每个点云最多关键点数：较大的房间在计算特征时降采样得更粗（0 = 不限）"),
+    "RANSAC correspondence distance (paper: 0.25 m)": ("RANSAC-Korrespondenzabstand (Paper: 0,25 m)", "RANSAC 对应距离（论文：0.25 米）"),
+    "RANSAC iterations (paper: 200; robust preset 100 000)": ("RANSAC-Iterationen (Paper: 200; Voreinstellung robust: 100 000)", "RANSAC 迭代次数（论文：200；鲁棒预设 100 000）"),
+    "RANSAC random seed (same seed, same result)": ("RANSAC-Startwert (gleicher Startwert, gleiches Ergebnis)", "RANSAC 随机种子（相同种子，相同结果）"),
+    "RANSAC: sampled points at least this far apart (paper: 0.05 m)":
+        ("RANSAC: Stichprobenpunkte mindestens so weit auseinander (Paper: 0,05 m)", "RANSAC：采样点之间至少相距此距离（论文：0.05 米）"),
+    "Radius of the FPFH descriptors (paper: 0.8 m)": ("Radius der FPFH-Deskriptoren (Paper: 0,8 m)", "FPFH 描述子半径（论文：0.8 米）"),
+    "Radius of the normal estimation (paper: 0.4 m)": ("Radius der Normalenschätzung (Paper: 0,4 m)", "法线估计半径（论文：0.4 米）"),
+    "TLS-clique noise bound β: the largest error of an inlier correspondence (paper: 0.1 m)":
+        ("Rauschgrenze β von TLS-Clique: der größte Fehler einer Inlier-Korrespondenz (Paper: 0,1 m)", "TLS-clique 噪声界限 β：内点对应的最大误差（论文：0.1 米）"),
+    "Time budget of the exact maximum-clique search; the heuristic clique otherwise":
+        ("Zeitbudget der exakten Suche nach der größten Clique; sonst die heuristische Clique", "精确最大团搜索的时间上限；超时则用启发式团"),
+    "TurboClique: a match within this of a hypothesis is an inlier": ("TurboClique: eine Zuordnung innerhalb dieses Abstands zu einer Hypothese ist ein Inlier", "TurboClique：与假设相距在此以内的匹配为内点"),
+    "TurboClique: pivot edges by second-order compatibility": ("TurboClique: Pivot-Kanten nach Verträglichkeit zweiter Ordnung", "TurboClique：按二阶相容性选取的枢轴边数"),
+    "TurboClique: two matches are compatible when their lengths differ by less than this":
+        ("TurboClique: zwei Zuordnungen sind verträglich, wenn ihre Längen um weniger als dies abweichen", "TurboClique：两个匹配的长度相差小于此值时相容"),
+    "VGICP voxel size (paper: 0.3 m)": ("VGICP-Voxelgröße (Paper: 0,3 m)", "VGICP 体素大小（论文：0.3 米）"),
+    "Verdict: also try the placement turned by each symmetry of a box-like room, and take one that fits clearly better (1 = on)":
+        ("Urteil: auch die um jede Symmetrie eines quaderförmigen Raums gedrehte Lage prüfen und eine deutlich besser passende nehmen (1 = an)",
+         "判定：也尝试按盒状房间的每种对称旋转后的位姿，并采用明显更吻合的一个（1 = 开启）"),
+    "Verdict: how far the check for a better place shifts the result, each way":
+        ("Urteil: wie weit die Suche nach einer besseren Stelle das Ergebnis verschiebt, in jede Richtung", "判定：寻找更好位置时结果在每个方向上平移多远"),
+    "Voxel size both clouds are downsampled to for features (paper: 0.1 m)":
+        ("Voxelgröße, auf die beide Wolken für die Merkmale ausgedünnt werden (Paper: 0,1 m)", "计算特征时两个点云降采样的体素大小（论文：0.1 米）"),
+    "When mutual matching keeps fewer than this, every forward match is kept (sparse clouds)":
+        ("Behält die gegenseitige Zuordnung weniger als dies, wird jede Vorwärtszuordnung behalten (dünne Wolken)", "互为最近匹配少于此数时保留所有正向匹配（稀疏点云）"),
+    "When the coarse stage finds too small a consistent set among the mutual matches, run it again on every forward match":
+        ("Findet die Grobstufe unter den gegenseitigen Zuordnungen eine zu kleine stimmige Menge, läuft sie erneut auf jeder Vorwärtszuordnung",
+         "粗配准在互为最近的匹配中找到的一致集合太小时，用所有正向匹配再运行一次"),
     # The registration report (core/src/report/registration_report.cpp, through ReportLanguage)
     "The settings of the stages that ran (%1); the others' are in the result document.":
         ("Die Einstellungen der ausgeführten Stufen (%1); die übrigen stehen im Ergebnisdokument.", "已运行阶段的设置（%1）；其余的见结果文档。"),

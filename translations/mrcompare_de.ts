@@ -169,6 +169,177 @@
     </message>
 </context>
 <context>
+    <name>PipelineParameters</name>
+    <message>
+        <source>Apply the source filters below to the reconstruction</source>
+        <translation>Die folgenden Quellfilter auf die Rekonstruktion anwenden</translation>
+    </message>
+    <message>
+        <source>Keep source points within this distance of the crop centre (paper: 10 m)</source>
+        <translation>Quellpunkte innerhalb dieses Abstands vom Zuschnittzentrum behalten (Paper: 10 m)</translation>
+    </message>
+    <message>
+        <source>Cell size of the voxel-hash density filter on the source (paper: 0.2 m)</source>
+        <translation>Zellgröße des Voxel-Hash-Dichtefilters der Quelle (Paper: 0,2 m)</translation>
+    </message>
+    <message>
+        <source>Keep a source point when its cell holds at least this many (paper: 3; 1 = off)</source>
+        <translation>Einen Quellpunkt behalten, wenn seine Zelle mindestens so viele enthält (Paper: 3; 1 = aus)</translation>
+    </message>
+    <message>
+        <source>Anisotropy threshold: keep splats with min σ / max σ at most this; -1 = the median (paper's default)</source>
+        <translation>Anisotropieschwelle: Splats mit min σ / max σ höchstens diesem Wert behalten; -1 = der Median (Vorgabe des Papers)</translation>
+    </message>
+    <message>
+        <source>Keep splats at least this opaque (0 = off)</source>
+        <translation>Splats mit mindestens dieser Deckkraft behalten (0 = aus)</translation>
+    </message>
+    <message>
+        <source>Meshes: register this many area-weighted samples of the surface (0 = the mesh's vertices)</source>
+        <translation>Netze: so viele flächengewichtete Proben der Oberfläche registrieren (0 = die Eckpunkte des Netzes)</translation>
+    </message>
+    <message>
+        <source>Apply the density filter to the scan (removes transient returns)</source>
+        <translation>Den Dichtefilter auf den Scan anwenden (entfernt flüchtige Messpunkte)</translation>
+    </message>
+    <message>
+        <source>Cell size of the scan's density filter (paper: 0.2 m)</source>
+        <translation>Zellgröße des Dichtefilters des Scans (Paper: 0,2 m)</translation>
+    </message>
+    <message>
+        <source>Keep a scan point when its cell holds at least this many (paper: 3)</source>
+        <translation>Einen Scanpunkt behalten, wenn seine Zelle mindestens so viele enthält (Paper: 3)</translation>
+    </message>
+    <message>
+        <source>Voxel size both clouds are downsampled to for features (paper: 0.1 m)</source>
+        <translation>Voxelgröße, auf die beide Wolken für die Merkmale ausgedünnt werden (Paper: 0,1 m)</translation>
+    </message>
+    <message>
+        <source>Radius of the normal estimation (paper: 0.4 m)</source>
+        <translation>Radius der Normalenschätzung (Paper: 0,4 m)</translation>
+    </message>
+    <message>
+        <source>Radius of the FPFH descriptors (paper: 0.8 m)</source>
+        <translation>Radius der FPFH-Deskriptoren (Paper: 0,8 m)</translation>
+    </message>
+    <message>
+        <source>Keep only matches that are each other's nearest in feature space</source>
+        <translation>Nur Zuordnungen behalten, die im Merkmalsraum gegenseitig die nächsten sind</translation>
+    </message>
+    <message>
+        <source>When mutual matching keeps fewer than this, every forward match is kept (sparse clouds)</source>
+        <translation>Behält die gegenseitige Zuordnung weniger als dies, wird jede Vorwärtszuordnung behalten (dünne Wolken)</translation>
+    </message>
+    <message>
+        <source>When the coarse stage finds too small a consistent set among the mutual matches, run it again on every forward match</source>
+        <translation>Findet die Grobstufe unter den gegenseitigen Zuordnungen eine zu kleine stimmige Menge, läuft sie erneut auf jeder Vorwärtszuordnung</translation>
+    </message>
+    <message>
+        <source>Lowe's ratio test threshold (1 = off; off by default: rooms are repetitive)</source>
+        <translation>Schwelle von Lowes Verhältnistest (1 = aus; standardmäßig aus: Räume wiederholen sich)</translation>
+    </message>
+    <message>
+        <source>Keypoints per cloud at most: a larger room is downsampled more coarsely for features (0 = no limit)</source>
+        <translation>Höchstzahl Schlüsselpunkte je Wolke: ein größerer Raum wird für die Merkmale gröber ausgedünnt (0 = keine Grenze)</translation>
+    </message>
+    <message>
+        <source>Keep at most this many correspondences, the best by descriptor distance</source>
+        <translation>Höchstens so viele Korrespondenzen behalten, die besten nach Deskriptorabstand</translation>
+    </message>
+    <message>
+        <source>TLS-clique noise bound β: the largest error of an inlier correspondence (paper: 0.1 m)</source>
+        <translation>Rauschgrenze β von TLS-Clique: der größte Fehler einer Inlier-Korrespondenz (Paper: 0,1 m)</translation>
+    </message>
+    <message>
+        <source>Time budget of the exact maximum-clique search; the heuristic clique otherwise</source>
+        <translation>Zeitbudget der exakten Suche nach der größten Clique; sonst die heuristische Clique</translation>
+    </message>
+    <message>
+        <source>Estimate a scale too (for reconstructions of unknown scale)</source>
+        <translation>Auch einen Maßstab schätzen (für Rekonstruktionen unbekannten Maßstabs)</translation>
+    </message>
+    <message>
+        <source>Fewer clique members than this: the coarse result is invalid</source>
+        <translation>Weniger Cliquenmitglieder als dies: das Grobergebnis ist ungültig</translation>
+    </message>
+    <message>
+        <source>TurboClique: two matches are compatible when their lengths differ by less than this</source>
+        <translation>TurboClique: zwei Zuordnungen sind verträglich, wenn ihre Längen um weniger als dies abweichen</translation>
+    </message>
+    <message>
+        <source>TurboClique: pivot edges by second-order compatibility</source>
+        <translation>TurboClique: Pivot-Kanten nach Verträglichkeit zweiter Ordnung</translation>
+    </message>
+    <message>
+        <source>TurboClique: a match within this of a hypothesis is an inlier</source>
+        <translation>TurboClique: eine Zuordnung innerhalb dieses Abstands zu einer Hypothese ist ein Inlier</translation>
+    </message>
+    <message>
+        <source>RANSAC iterations (paper: 200; robust preset 100 000)</source>
+        <translation>RANSAC-Iterationen (Paper: 200; Voreinstellung robust: 100 000)</translation>
+    </message>
+    <message>
+        <source>RANSAC correspondence distance (paper: 0.25 m)</source>
+        <translation>RANSAC-Korrespondenzabstand (Paper: 0,25 m)</translation>
+    </message>
+    <message>
+        <source>RANSAC: sampled points at least this far apart (paper: 0.05 m)</source>
+        <translation>RANSAC: Stichprobenpunkte mindestens so weit auseinander (Paper: 0,05 m)</translation>
+    </message>
+    <message>
+        <source>RANSAC random seed (same seed, same result)</source>
+        <translation>RANSAC-Startwert (gleicher Startwert, gleiches Ergebnis)</translation>
+    </message>
+    <message>
+        <source>FGR iterations (FGR's default: 64)</source>
+        <translation>FGR-Iterationen (FGR-Vorgabe: 64)</translation>
+    </message>
+    <message>
+        <source>FGR: final scale of the Geman-McClure kernel</source>
+        <translation>FGR: Endmaßstab des Geman-McClure-Kerns</translation>
+    </message>
+    <message>
+        <source>Fine stage: pairs farther apart than this are ignored (paper: 0.2 m)</source>
+        <translation>Feinstufe: weiter entfernte Paare werden nicht beachtet (Paper: 0,2 m)</translation>
+    </message>
+    <message>
+        <source>VGICP voxel size (paper: 0.3 m)</source>
+        <translation>VGICP-Voxelgröße (Paper: 0,3 m)</translation>
+    </message>
+    <message>
+        <source>Neighbours for each point's covariance (GICP, VGICP)</source>
+        <translation>Nachbarn für die Kovarianz jedes Punkts (GICP, VGICP)</translation>
+    </message>
+    <message>
+        <source>Fine stage iterations at most (paper: 300)</source>
+        <translation>Höchstzahl Iterationen der Feinstufe (Paper: 300)</translation>
+    </message>
+    <message>
+        <source>Both clouds are downsampled to this for the fine stage</source>
+        <translation>Beide Wolken werden für die Feinstufe darauf ausgedünnt</translation>
+    </message>
+    <message>
+        <source>A source point within this of the scan counts as an inlier of the result</source>
+        <translation>Ein Quellpunkt innerhalb dieses Abstands zum Scan zählt als Inlier des Ergebnisses</translation>
+    </message>
+    <message>
+        <source>Verdict: how far the check for a better place shifts the result, each way</source>
+        <translation>Urteil: wie weit die Suche nach einer besseren Stelle das Ergebnis verschiebt, in jede Richtung</translation>
+    </message>
+    <message>
+        <source>Verdict: how far a turned placement may move along each of the scan's axes to lay its profile over the scan's, each way</source>
+        <translation>Urteil: wie weit eine gedrehte Lage entlang jeder Scanachse rücken darf, um ihr Profil auf das des Scans zu legen, in jede Richtung</translation>
+    </message>
+    <message>
+        <source>Verdict: also try the placement turned by each symmetry of a box-like room, and take one that fits clearly better (1 = on)</source>
+        <translation>Urteil: auch die um jede Symmetrie eines quaderförmigen Raums gedrehte Lage prüfen und eine deutlich besser passende nehmen (1 = an)</translation>
+    </message>
+    <message>
+        <source>Below this share of inliers the result is invalid</source>
+        <translation>Unter diesem Inlier-Anteil ist das Ergebnis ungültig</translation>
+    </message>
+</context>
+<context>
     <name>RegistrationReport</name>
     <message>
         <source>Distance of each source point to the scan</source>
@@ -1476,6 +1647,162 @@ Standard: %2</translation>
     <message>
         <source>auto</source>
         <translation>automatisch</translation>
+    </message>
+    <message>
+        <source>Crop radius</source>
+        <translation>Zuschnittradius</translation>
+    </message>
+    <message>
+        <source>Density cell</source>
+        <translation>Dichtezelle</translation>
+    </message>
+    <message>
+        <source>Density min points</source>
+        <translation>Mindestpunkte je Dichtezelle</translation>
+    </message>
+    <message>
+        <source>Tau</source>
+        <translation>Tau (τ)</translation>
+    </message>
+    <message>
+        <source>Min opacity</source>
+        <translation>Mindestdeckkraft</translation>
+    </message>
+    <message>
+        <source>Mesh surface samples</source>
+        <translation>Oberflächenproben des Netzes</translation>
+    </message>
+    <message>
+        <source>Density</source>
+        <translation>Dichtefilter</translation>
+    </message>
+    <message>
+        <source>Voxel</source>
+        <translation>Voxel</translation>
+    </message>
+    <message>
+        <source>Normal radius</source>
+        <translation>Normalenradius</translation>
+    </message>
+    <message>
+        <source>Fpfh radius</source>
+        <translation>FPFH-Radius</translation>
+    </message>
+    <message>
+        <source>Mutual</source>
+        <translation>Gegenseitig</translation>
+    </message>
+    <message>
+        <source>Min mutual matches</source>
+        <translation>Mindestzahl gegenseitiger Zuordnungen</translation>
+    </message>
+    <message>
+        <source>One way when unreliable</source>
+        <translation>Einseitig, wenn unzuverlässig</translation>
+    </message>
+    <message>
+        <source>Ratio</source>
+        <translation>Verhältnistest</translation>
+    </message>
+    <message>
+        <source>Max keypoints</source>
+        <translation>Höchstzahl Schlüsselpunkte</translation>
+    </message>
+    <message>
+        <source>Max correspondences</source>
+        <translation>Höchstzahl Korrespondenzen</translation>
+    </message>
+    <message>
+        <source>Noise bound</source>
+        <translation>Rauschgrenze</translation>
+    </message>
+    <message>
+        <source>Max clique time</source>
+        <translation>Zeitbudget der Cliquensuche</translation>
+    </message>
+    <message>
+        <source>Estimate scale</source>
+        <translation>Maßstab schätzen</translation>
+    </message>
+    <message>
+        <source>Min inliers</source>
+        <translation>Mindestzahl Inlier</translation>
+    </message>
+    <message>
+        <source>Compatibility</source>
+        <translation>Verträglichkeit</translation>
+    </message>
+    <message>
+        <source>Pivots</source>
+        <translation>Pivots</translation>
+    </message>
+    <message>
+        <source>Inlier threshold</source>
+        <translation>Inlier-Schwelle</translation>
+    </message>
+    <message>
+        <source>Iterations</source>
+        <translation>Iterationen</translation>
+    </message>
+    <message>
+        <source>Inlier distance</source>
+        <translation>Inlier-Abstand</translation>
+    </message>
+    <message>
+        <source>Min sample distance</source>
+        <translation>Mindestabstand der Stichprobe</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Startwert</translation>
+    </message>
+    <message>
+        <source>Max correspondence</source>
+        <translation>Höchster Paarabstand</translation>
+    </message>
+    <message>
+        <source>Voxel resolution</source>
+        <translation>Voxelauflösung</translation>
+    </message>
+    <message>
+        <source>Covariance neighbours</source>
+        <translation>Nachbarn für die Kovarianz</translation>
+    </message>
+    <message>
+        <source>Max iterations</source>
+        <translation>Höchstzahl Iterationen</translation>
+    </message>
+    <message>
+        <source>Fine voxel</source>
+        <translation>Voxel der Feinstufe</translation>
+    </message>
+    <message>
+        <source>Fitness distance</source>
+        <translation>Fitness-Abstand</translation>
+    </message>
+    <message>
+        <source>Shift search</source>
+        <translation>Verschiebungssuche</translation>
+    </message>
+    <message>
+        <source>Max profile shift</source>
+        <translation>Höchste Profilverschiebung</translation>
+    </message>
+    <message>
+        <source>Try turns</source>
+        <translation>Drehungen prüfen</translation>
+    </message>
+    <message>
+        <source>Min fitness</source>
+        <translation>Mindest-Fitness</translation>
+    </message>
+    <message>
+        <source>Verdict: the search for a better place</source>
+        <translation>Urteil: Suche nach einer besseren Stelle</translation>
+    </message>
+    <message>
+        <source>Verdict: turned placements</source>
+        <translation>Urteil: gedrehte Lagen</translation>
     </message>
 </context>
 <context>

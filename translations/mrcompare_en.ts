@@ -169,6 +169,177 @@
     </message>
 </context>
 <context>
+    <name>PipelineParameters</name>
+    <message>
+        <source>Apply the source filters below to the reconstruction</source>
+        <translation>Apply the source filters below to the reconstruction</translation>
+    </message>
+    <message>
+        <source>Keep source points within this distance of the crop centre (paper: 10 m)</source>
+        <translation>Keep source points within this distance of the crop centre (paper: 10 m)</translation>
+    </message>
+    <message>
+        <source>Cell size of the voxel-hash density filter on the source (paper: 0.2 m)</source>
+        <translation>Cell size of the voxel-hash density filter on the source (paper: 0.2 m)</translation>
+    </message>
+    <message>
+        <source>Keep a source point when its cell holds at least this many (paper: 3; 1 = off)</source>
+        <translation>Keep a source point when its cell holds at least this many (paper: 3; 1 = off)</translation>
+    </message>
+    <message>
+        <source>Anisotropy threshold: keep splats with min σ / max σ at most this; -1 = the median (paper's default)</source>
+        <translation>Anisotropy threshold: keep splats with min σ / max σ at most this; -1 = the median (paper's default)</translation>
+    </message>
+    <message>
+        <source>Keep splats at least this opaque (0 = off)</source>
+        <translation>Keep splats at least this opaque (0 = off)</translation>
+    </message>
+    <message>
+        <source>Meshes: register this many area-weighted samples of the surface (0 = the mesh's vertices)</source>
+        <translation>Meshes: register this many area-weighted samples of the surface (0 = the mesh's vertices)</translation>
+    </message>
+    <message>
+        <source>Apply the density filter to the scan (removes transient returns)</source>
+        <translation>Apply the density filter to the scan (removes transient returns)</translation>
+    </message>
+    <message>
+        <source>Cell size of the scan's density filter (paper: 0.2 m)</source>
+        <translation>Cell size of the scan's density filter (paper: 0.2 m)</translation>
+    </message>
+    <message>
+        <source>Keep a scan point when its cell holds at least this many (paper: 3)</source>
+        <translation>Keep a scan point when its cell holds at least this many (paper: 3)</translation>
+    </message>
+    <message>
+        <source>Voxel size both clouds are downsampled to for features (paper: 0.1 m)</source>
+        <translation>Voxel size both clouds are downsampled to for features (paper: 0.1 m)</translation>
+    </message>
+    <message>
+        <source>Radius of the normal estimation (paper: 0.4 m)</source>
+        <translation>Radius of the normal estimation (paper: 0.4 m)</translation>
+    </message>
+    <message>
+        <source>Radius of the FPFH descriptors (paper: 0.8 m)</source>
+        <translation>Radius of the FPFH descriptors (paper: 0.8 m)</translation>
+    </message>
+    <message>
+        <source>Keep only matches that are each other's nearest in feature space</source>
+        <translation>Keep only matches that are each other's nearest in feature space</translation>
+    </message>
+    <message>
+        <source>When mutual matching keeps fewer than this, every forward match is kept (sparse clouds)</source>
+        <translation>When mutual matching keeps fewer than this, every forward match is kept (sparse clouds)</translation>
+    </message>
+    <message>
+        <source>When the coarse stage finds too small a consistent set among the mutual matches, run it again on every forward match</source>
+        <translation>When the coarse stage finds too small a consistent set among the mutual matches, run it again on every forward match</translation>
+    </message>
+    <message>
+        <source>Lowe's ratio test threshold (1 = off; off by default: rooms are repetitive)</source>
+        <translation>Lowe's ratio test threshold (1 = off; off by default: rooms are repetitive)</translation>
+    </message>
+    <message>
+        <source>Keypoints per cloud at most: a larger room is downsampled more coarsely for features (0 = no limit)</source>
+        <translation>Keypoints per cloud at most: a larger room is downsampled more coarsely for features (0 = no limit)</translation>
+    </message>
+    <message>
+        <source>Keep at most this many correspondences, the best by descriptor distance</source>
+        <translation>Keep at most this many correspondences, the best by descriptor distance</translation>
+    </message>
+    <message>
+        <source>TLS-clique noise bound β: the largest error of an inlier correspondence (paper: 0.1 m)</source>
+        <translation>TLS-clique noise bound β: the largest error of an inlier correspondence (paper: 0.1 m)</translation>
+    </message>
+    <message>
+        <source>Time budget of the exact maximum-clique search; the heuristic clique otherwise</source>
+        <translation>Time budget of the exact maximum-clique search; the heuristic clique otherwise</translation>
+    </message>
+    <message>
+        <source>Estimate a scale too (for reconstructions of unknown scale)</source>
+        <translation>Estimate a scale too (for reconstructions of unknown scale)</translation>
+    </message>
+    <message>
+        <source>Fewer clique members than this: the coarse result is invalid</source>
+        <translation>Fewer clique members than this: the coarse result is invalid</translation>
+    </message>
+    <message>
+        <source>TurboClique: two matches are compatible when their lengths differ by less than this</source>
+        <translation>TurboClique: two matches are compatible when their lengths differ by less than this</translation>
+    </message>
+    <message>
+        <source>TurboClique: pivot edges by second-order compatibility</source>
+        <translation>TurboClique: pivot edges by second-order compatibility</translation>
+    </message>
+    <message>
+        <source>TurboClique: a match within this of a hypothesis is an inlier</source>
+        <translation>TurboClique: a match within this of a hypothesis is an inlier</translation>
+    </message>
+    <message>
+        <source>RANSAC iterations (paper: 200; robust preset 100 000)</source>
+        <translation>RANSAC iterations (paper: 200; robust preset 100 000)</translation>
+    </message>
+    <message>
+        <source>RANSAC correspondence distance (paper: 0.25 m)</source>
+        <translation>RANSAC correspondence distance (paper: 0.25 m)</translation>
+    </message>
+    <message>
+        <source>RANSAC: sampled points at least this far apart (paper: 0.05 m)</source>
+        <translation>RANSAC: sampled points at least this far apart (paper: 0.05 m)</translation>
+    </message>
+    <message>
+        <source>RANSAC random seed (same seed, same result)</source>
+        <translation>RANSAC random seed (same seed, same result)</translation>
+    </message>
+    <message>
+        <source>FGR iterations (FGR's default: 64)</source>
+        <translation>FGR iterations (FGR's default: 64)</translation>
+    </message>
+    <message>
+        <source>FGR: final scale of the Geman-McClure kernel</source>
+        <translation>FGR: final scale of the Geman-McClure kernel</translation>
+    </message>
+    <message>
+        <source>Fine stage: pairs farther apart than this are ignored (paper: 0.2 m)</source>
+        <translation>Fine stage: pairs farther apart than this are ignored (paper: 0.2 m)</translation>
+    </message>
+    <message>
+        <source>VGICP voxel size (paper: 0.3 m)</source>
+        <translation>VGICP voxel size (paper: 0.3 m)</translation>
+    </message>
+    <message>
+        <source>Neighbours for each point's covariance (GICP, VGICP)</source>
+        <translation>Neighbours for each point's covariance (GICP, VGICP)</translation>
+    </message>
+    <message>
+        <source>Fine stage iterations at most (paper: 300)</source>
+        <translation>Fine stage iterations at most (paper: 300)</translation>
+    </message>
+    <message>
+        <source>Both clouds are downsampled to this for the fine stage</source>
+        <translation>Both clouds are downsampled to this for the fine stage</translation>
+    </message>
+    <message>
+        <source>A source point within this of the scan counts as an inlier of the result</source>
+        <translation>A source point within this of the scan counts as an inlier of the result</translation>
+    </message>
+    <message>
+        <source>Verdict: how far the check for a better place shifts the result, each way</source>
+        <translation>Verdict: how far the check for a better place shifts the result, each way</translation>
+    </message>
+    <message>
+        <source>Verdict: how far a turned placement may move along each of the scan's axes to lay its profile over the scan's, each way</source>
+        <translation>Verdict: how far a turned placement may move along each of the scan's axes to lay its profile over the scan's, each way</translation>
+    </message>
+    <message>
+        <source>Verdict: also try the placement turned by each symmetry of a box-like room, and take one that fits clearly better (1 = on)</source>
+        <translation>Verdict: also try the placement turned by each symmetry of a box-like room, and take one that fits clearly better (1 = on)</translation>
+    </message>
+    <message>
+        <source>Below this share of inliers the result is invalid</source>
+        <translation>Below this share of inliers the result is invalid</translation>
+    </message>
+</context>
+<context>
     <name>RegistrationReport</name>
     <message>
         <source>Distance of each source point to the scan</source>
@@ -1476,6 +1647,162 @@ Default: %2</translation>
     <message>
         <source>auto</source>
         <translation>auto</translation>
+    </message>
+    <message>
+        <source>Crop radius</source>
+        <translation>Crop radius</translation>
+    </message>
+    <message>
+        <source>Density cell</source>
+        <translation>Density cell</translation>
+    </message>
+    <message>
+        <source>Density min points</source>
+        <translation>Density min points</translation>
+    </message>
+    <message>
+        <source>Tau</source>
+        <translation>Tau</translation>
+    </message>
+    <message>
+        <source>Min opacity</source>
+        <translation>Min opacity</translation>
+    </message>
+    <message>
+        <source>Mesh surface samples</source>
+        <translation>Mesh surface samples</translation>
+    </message>
+    <message>
+        <source>Density</source>
+        <translation>Density</translation>
+    </message>
+    <message>
+        <source>Voxel</source>
+        <translation>Voxel</translation>
+    </message>
+    <message>
+        <source>Normal radius</source>
+        <translation>Normal radius</translation>
+    </message>
+    <message>
+        <source>Fpfh radius</source>
+        <translation>Fpfh radius</translation>
+    </message>
+    <message>
+        <source>Mutual</source>
+        <translation>Mutual</translation>
+    </message>
+    <message>
+        <source>Min mutual matches</source>
+        <translation>Min mutual matches</translation>
+    </message>
+    <message>
+        <source>One way when unreliable</source>
+        <translation>One way when unreliable</translation>
+    </message>
+    <message>
+        <source>Ratio</source>
+        <translation>Ratio</translation>
+    </message>
+    <message>
+        <source>Max keypoints</source>
+        <translation>Max keypoints</translation>
+    </message>
+    <message>
+        <source>Max correspondences</source>
+        <translation>Max correspondences</translation>
+    </message>
+    <message>
+        <source>Noise bound</source>
+        <translation>Noise bound</translation>
+    </message>
+    <message>
+        <source>Max clique time</source>
+        <translation>Max clique time</translation>
+    </message>
+    <message>
+        <source>Estimate scale</source>
+        <translation>Estimate scale</translation>
+    </message>
+    <message>
+        <source>Min inliers</source>
+        <translation>Min inliers</translation>
+    </message>
+    <message>
+        <source>Compatibility</source>
+        <translation>Compatibility</translation>
+    </message>
+    <message>
+        <source>Pivots</source>
+        <translation>Pivots</translation>
+    </message>
+    <message>
+        <source>Inlier threshold</source>
+        <translation>Inlier threshold</translation>
+    </message>
+    <message>
+        <source>Iterations</source>
+        <translation>Iterations</translation>
+    </message>
+    <message>
+        <source>Inlier distance</source>
+        <translation>Inlier distance</translation>
+    </message>
+    <message>
+        <source>Min sample distance</source>
+        <translation>Min sample distance</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Seed</translation>
+    </message>
+    <message>
+        <source>Max correspondence</source>
+        <translation>Max correspondence</translation>
+    </message>
+    <message>
+        <source>Voxel resolution</source>
+        <translation>Voxel resolution</translation>
+    </message>
+    <message>
+        <source>Covariance neighbours</source>
+        <translation>Covariance neighbours</translation>
+    </message>
+    <message>
+        <source>Max iterations</source>
+        <translation>Max iterations</translation>
+    </message>
+    <message>
+        <source>Fine voxel</source>
+        <translation>Fine voxel</translation>
+    </message>
+    <message>
+        <source>Fitness distance</source>
+        <translation>Fitness distance</translation>
+    </message>
+    <message>
+        <source>Shift search</source>
+        <translation>Shift search</translation>
+    </message>
+    <message>
+        <source>Max profile shift</source>
+        <translation>Max profile shift</translation>
+    </message>
+    <message>
+        <source>Try turns</source>
+        <translation>Try turns</translation>
+    </message>
+    <message>
+        <source>Min fitness</source>
+        <translation>Min fitness</translation>
+    </message>
+    <message>
+        <source>Verdict: the search for a better place</source>
+        <translation>Verdict: the search for a better place</translation>
+    </message>
+    <message>
+        <source>Verdict: turned placements</source>
+        <translation>Verdict: turned placements</translation>
     </message>
 </context>
 <context>

@@ -169,6 +169,177 @@
     </message>
 </context>
 <context>
+    <name>PipelineParameters</name>
+    <message>
+        <source>Apply the source filters below to the reconstruction</source>
+        <translation>对重建应用下面的源过滤器</translation>
+    </message>
+    <message>
+        <source>Keep source points within this distance of the crop centre (paper: 10 m)</source>
+        <translation>保留距裁剪中心在此距离以内的源点（论文：10 米）</translation>
+    </message>
+    <message>
+        <source>Cell size of the voxel-hash density filter on the source (paper: 0.2 m)</source>
+        <translation>源的体素哈希密度过滤单元大小（论文：0.2 米）</translation>
+    </message>
+    <message>
+        <source>Keep a source point when its cell holds at least this many (paper: 3; 1 = off)</source>
+        <translation>单元内点数至少为此值时保留源点（论文：3；1 = 关闭）</translation>
+    </message>
+    <message>
+        <source>Anisotropy threshold: keep splats with min σ / max σ at most this; -1 = the median (paper's default)</source>
+        <translation>各向异性阈值：保留最小 σ / 最大 σ 不超过此值的泼溅；-1 = 中位数（论文默认）</translation>
+    </message>
+    <message>
+        <source>Keep splats at least this opaque (0 = off)</source>
+        <translation>保留不透明度至少为此值的泼溅（0 = 关闭）</translation>
+    </message>
+    <message>
+        <source>Meshes: register this many area-weighted samples of the surface (0 = the mesh's vertices)</source>
+        <translation>网格：配准这么多按面积加权的表面采样点（0 = 网格顶点）</translation>
+    </message>
+    <message>
+        <source>Apply the density filter to the scan (removes transient returns)</source>
+        <translation>对扫描应用密度过滤（去除瞬时回波）</translation>
+    </message>
+    <message>
+        <source>Cell size of the scan's density filter (paper: 0.2 m)</source>
+        <translation>扫描密度过滤的单元大小（论文：0.2 米）</translation>
+    </message>
+    <message>
+        <source>Keep a scan point when its cell holds at least this many (paper: 3)</source>
+        <translation>单元内点数至少为此值时保留扫描点（论文：3）</translation>
+    </message>
+    <message>
+        <source>Voxel size both clouds are downsampled to for features (paper: 0.1 m)</source>
+        <translation>计算特征时两个点云降采样的体素大小（论文：0.1 米）</translation>
+    </message>
+    <message>
+        <source>Radius of the normal estimation (paper: 0.4 m)</source>
+        <translation>法线估计半径（论文：0.4 米）</translation>
+    </message>
+    <message>
+        <source>Radius of the FPFH descriptors (paper: 0.8 m)</source>
+        <translation>FPFH 描述子半径（论文：0.8 米）</translation>
+    </message>
+    <message>
+        <source>Keep only matches that are each other's nearest in feature space</source>
+        <translation>只保留在特征空间中互为最近的匹配</translation>
+    </message>
+    <message>
+        <source>When mutual matching keeps fewer than this, every forward match is kept (sparse clouds)</source>
+        <translation>互为最近匹配少于此数时保留所有正向匹配（稀疏点云）</translation>
+    </message>
+    <message>
+        <source>When the coarse stage finds too small a consistent set among the mutual matches, run it again on every forward match</source>
+        <translation>粗配准在互为最近的匹配中找到的一致集合太小时，用所有正向匹配再运行一次</translation>
+    </message>
+    <message>
+        <source>Lowe's ratio test threshold (1 = off; off by default: rooms are repetitive)</source>
+        <translation>Lowe 比率检验阈值（1 = 关闭；默认关闭：房间结构重复）</translation>
+    </message>
+    <message>
+        <source>Keypoints per cloud at most: a larger room is downsampled more coarsely for features (0 = no limit)</source>
+        <translation>每个点云最多关键点数：较大的房间在计算特征时降采样得更粗（0 = 不限）</translation>
+    </message>
+    <message>
+        <source>Keep at most this many correspondences, the best by descriptor distance</source>
+        <translation>最多保留这么多对应，按描述子距离取最佳</translation>
+    </message>
+    <message>
+        <source>TLS-clique noise bound β: the largest error of an inlier correspondence (paper: 0.1 m)</source>
+        <translation>TLS-clique 噪声界限 β：内点对应的最大误差（论文：0.1 米）</translation>
+    </message>
+    <message>
+        <source>Time budget of the exact maximum-clique search; the heuristic clique otherwise</source>
+        <translation>精确最大团搜索的时间上限；超时则用启发式团</translation>
+    </message>
+    <message>
+        <source>Estimate a scale too (for reconstructions of unknown scale)</source>
+        <translation>同时估计尺度（用于尺度未知的重建）</translation>
+    </message>
+    <message>
+        <source>Fewer clique members than this: the coarse result is invalid</source>
+        <translation>团成员少于此数：粗配准结果无效</translation>
+    </message>
+    <message>
+        <source>TurboClique: two matches are compatible when their lengths differ by less than this</source>
+        <translation>TurboClique：两个匹配的长度相差小于此值时相容</translation>
+    </message>
+    <message>
+        <source>TurboClique: pivot edges by second-order compatibility</source>
+        <translation>TurboClique：按二阶相容性选取的枢轴边数</translation>
+    </message>
+    <message>
+        <source>TurboClique: a match within this of a hypothesis is an inlier</source>
+        <translation>TurboClique：与假设相距在此以内的匹配为内点</translation>
+    </message>
+    <message>
+        <source>RANSAC iterations (paper: 200; robust preset 100 000)</source>
+        <translation>RANSAC 迭代次数（论文：200；鲁棒预设 100 000）</translation>
+    </message>
+    <message>
+        <source>RANSAC correspondence distance (paper: 0.25 m)</source>
+        <translation>RANSAC 对应距离（论文：0.25 米）</translation>
+    </message>
+    <message>
+        <source>RANSAC: sampled points at least this far apart (paper: 0.05 m)</source>
+        <translation>RANSAC：采样点之间至少相距此距离（论文：0.05 米）</translation>
+    </message>
+    <message>
+        <source>RANSAC random seed (same seed, same result)</source>
+        <translation>RANSAC 随机种子（相同种子，相同结果）</translation>
+    </message>
+    <message>
+        <source>FGR iterations (FGR's default: 64)</source>
+        <translation>FGR 迭代次数（FGR 默认：64）</translation>
+    </message>
+    <message>
+        <source>FGR: final scale of the Geman-McClure kernel</source>
+        <translation>FGR：Geman-McClure 核的最终尺度</translation>
+    </message>
+    <message>
+        <source>Fine stage: pairs farther apart than this are ignored (paper: 0.2 m)</source>
+        <translation>精配准阶段：距离超过此值的点对被忽略（论文：0.2 米）</translation>
+    </message>
+    <message>
+        <source>VGICP voxel size (paper: 0.3 m)</source>
+        <translation>VGICP 体素大小（论文：0.3 米）</translation>
+    </message>
+    <message>
+        <source>Neighbours for each point's covariance (GICP, VGICP)</source>
+        <translation>每个点协方差的邻点数（GICP、VGICP）</translation>
+    </message>
+    <message>
+        <source>Fine stage iterations at most (paper: 300)</source>
+        <translation>精配准阶段最多迭代次数（论文：300）</translation>
+    </message>
+    <message>
+        <source>Both clouds are downsampled to this for the fine stage</source>
+        <translation>精配准阶段两个点云都降采样到此尺寸</translation>
+    </message>
+    <message>
+        <source>A source point within this of the scan counts as an inlier of the result</source>
+        <translation>距扫描在此距离以内的源点计为结果的内点</translation>
+    </message>
+    <message>
+        <source>Verdict: how far the check for a better place shifts the result, each way</source>
+        <translation>判定：寻找更好位置时结果在每个方向上平移多远</translation>
+    </message>
+    <message>
+        <source>Verdict: how far a turned placement may move along each of the scan's axes to lay its profile over the scan's, each way</source>
+        <translation>判定：旋转后的位姿沿扫描各轴可移动多远以使其剖面与扫描的剖面重合（每个方向）</translation>
+    </message>
+    <message>
+        <source>Verdict: also try the placement turned by each symmetry of a box-like room, and take one that fits clearly better (1 = on)</source>
+        <translation>判定：也尝试按盒状房间的每种对称旋转后的位姿，并采用明显更吻合的一个（1 = 开启）</translation>
+    </message>
+    <message>
+        <source>Below this share of inliers the result is invalid</source>
+        <translation>内点比例低于此值时结果无效</translation>
+    </message>
+</context>
+<context>
     <name>RegistrationReport</name>
     <message>
         <source>Distance of each source point to the scan</source>
@@ -1476,6 +1647,162 @@ Default: %2</source>
     <message>
         <source>auto</source>
         <translation>自动</translation>
+    </message>
+    <message>
+        <source>Crop radius</source>
+        <translation>裁剪半径</translation>
+    </message>
+    <message>
+        <source>Density cell</source>
+        <translation>密度单元</translation>
+    </message>
+    <message>
+        <source>Density min points</source>
+        <translation>密度最少点数</translation>
+    </message>
+    <message>
+        <source>Tau</source>
+        <translation>τ</translation>
+    </message>
+    <message>
+        <source>Min opacity</source>
+        <translation>最小不透明度</translation>
+    </message>
+    <message>
+        <source>Mesh surface samples</source>
+        <translation>网格表面采样数</translation>
+    </message>
+    <message>
+        <source>Density</source>
+        <translation>密度过滤</translation>
+    </message>
+    <message>
+        <source>Voxel</source>
+        <translation>体素</translation>
+    </message>
+    <message>
+        <source>Normal radius</source>
+        <translation>法线半径</translation>
+    </message>
+    <message>
+        <source>Fpfh radius</source>
+        <translation>FPFH 半径</translation>
+    </message>
+    <message>
+        <source>Mutual</source>
+        <translation>互为最近</translation>
+    </message>
+    <message>
+        <source>Min mutual matches</source>
+        <translation>最少互为最近匹配数</translation>
+    </message>
+    <message>
+        <source>One way when unreliable</source>
+        <translation>不可靠时用单向匹配</translation>
+    </message>
+    <message>
+        <source>Ratio</source>
+        <translation>比率检验</translation>
+    </message>
+    <message>
+        <source>Max keypoints</source>
+        <translation>最多关键点数</translation>
+    </message>
+    <message>
+        <source>Max correspondences</source>
+        <translation>最多对应数</translation>
+    </message>
+    <message>
+        <source>Noise bound</source>
+        <translation>噪声界限</translation>
+    </message>
+    <message>
+        <source>Max clique time</source>
+        <translation>最大团搜索时间</translation>
+    </message>
+    <message>
+        <source>Estimate scale</source>
+        <translation>估计尺度</translation>
+    </message>
+    <message>
+        <source>Min inliers</source>
+        <translation>最少内点数</translation>
+    </message>
+    <message>
+        <source>Compatibility</source>
+        <translation>相容性</translation>
+    </message>
+    <message>
+        <source>Pivots</source>
+        <translation>枢轴数</translation>
+    </message>
+    <message>
+        <source>Inlier threshold</source>
+        <translation>内点阈值</translation>
+    </message>
+    <message>
+        <source>Iterations</source>
+        <translation>迭代次数</translation>
+    </message>
+    <message>
+        <source>Inlier distance</source>
+        <translation>内点距离</translation>
+    </message>
+    <message>
+        <source>Min sample distance</source>
+        <translation>最小采样距离</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>随机种子</translation>
+    </message>
+    <message>
+        <source>Max correspondence</source>
+        <translation>最大对应距离</translation>
+    </message>
+    <message>
+        <source>Voxel resolution</source>
+        <translation>体素分辨率</translation>
+    </message>
+    <message>
+        <source>Covariance neighbours</source>
+        <translation>协方差邻点数</translation>
+    </message>
+    <message>
+        <source>Max iterations</source>
+        <translation>最大迭代次数</translation>
+    </message>
+    <message>
+        <source>Fine voxel</source>
+        <translation>精配准体素</translation>
+    </message>
+    <message>
+        <source>Fitness distance</source>
+        <translation>适配距离</translation>
+    </message>
+    <message>
+        <source>Shift search</source>
+        <translation>平移搜索</translation>
+    </message>
+    <message>
+        <source>Max profile shift</source>
+        <translation>最大剖面平移</translation>
+    </message>
+    <message>
+        <source>Try turns</source>
+        <translation>尝试旋转</translation>
+    </message>
+    <message>
+        <source>Min fitness</source>
+        <translation>最低适配度</translation>
+    </message>
+    <message>
+        <source>Verdict: the search for a better place</source>
+        <translation>判定：寻找更好的位置</translation>
+    </message>
+    <message>
+        <source>Verdict: turned placements</source>
+        <translation>判定：旋转后的位姿</translation>
     </message>
 </context>
 <context>

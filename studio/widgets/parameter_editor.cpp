@@ -1,6 +1,7 @@
 #include "widgets/parameter_editor.h"
 
 #include <QCheckBox>
+#include <QCoreApplication>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
@@ -18,6 +19,47 @@
 
 namespace mrc::studio {
 namespace {
+
+// The labels the registration parameters' names give (parameterLabel), listed for lupdate: each is
+// shown through tr(). A parameter added later shows its English label until it is listed here.
+[[maybe_unused]] constexpr const char* kParameterLabels[] = {
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Crop radius"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Density cell"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Density min points"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Tau"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Min opacity"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Mesh surface samples"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Density"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Voxel"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Normal radius"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Fpfh radius"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Mutual"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Min mutual matches"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "One way when unreliable"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Ratio"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Max keypoints"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Max correspondences"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Noise bound"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Max clique time"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Estimate scale"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Min inliers"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Compatibility"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Pivots"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Inlier threshold"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Iterations"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Inlier distance"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Min sample distance"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Seed"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Max correspondence"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Voxel resolution"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Covariance neighbours"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Max iterations"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Fine voxel"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Fitness distance"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Shift search"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Max profile shift"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Try turns"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Min fitness")};
 
 // Unit suffixes the names carry; they go into the editor, not the label.
 constexpr const char* kUnitSuffixes[] = {"_m", "_deg", "_s", "_px", "_mm", "_cm"};
@@ -46,6 +88,8 @@ QString groupTitle(const std::string& group) {
     if (group == "ransac") return QStringLiteral("RANSAC");
     if (group == "fgr") return QStringLiteral("FGR");
     if (group == "fine") return ParameterEditor::tr("Fine stage");
+    if (group == "constraint") return ParameterEditor::tr("Verdict: the search for a better place");
+    if (group == "turns") return ParameterEditor::tr("Verdict: turned placements");
     if (group.empty()) return ParameterEditor::tr("Sampling and verdict");
     QString title = QString::fromStdString(group);
     title[0] = title[0].toUpper();
@@ -72,7 +116,7 @@ QString parameterLabel(const plugin::ParameterSpec& spec) {
     if (name == "enabled") return ParameterEditor::tr("Use these filters");  // under its group's heading
     QString label = QString::fromStdString(name).replace('_', ' ');
     if (!label.isEmpty()) label[0] = label[0].toUpper();
-    return label;
+    return ParameterEditor::tr(label.toUtf8().constData());
 }
 
 ParameterEditor::ParameterEditor(QWidget* parent) : QWidget(parent) {
@@ -146,8 +190,9 @@ void ParameterEditor::setParameters(const std::vector<plugin::ParameterSpec>& sp
         }
         }
         editor->setObjectName(QString::fromStdString(spec.name));
-        // Core's descriptions are English; the frame around them is translated.
-        editor->setToolTip(tr("%1\nDefault: %2").arg(QString::fromStdString(spec.description), defaultText(spec)));
+        // The registration parameters' descriptions are translated (the engine marks them with
+        // mrc::translatable); a plugin's own are shown as it words them.
+        editor->setToolTip(tr("%1\nDefault: %2").arg(QCoreApplication::translate("PipelineParameters", spec.description.c_str()), defaultText(spec)));
         form_->addRow(parameterLabel(spec), editor);
         editors_.push_back(editor);
     }

@@ -21,6 +21,7 @@
 #include "widgets/parameter_editor.h"
 
 #include "mrc/io/ply_formats.h"
+#include "mrc/registration/pipeline_parameters.h"
 #include "mrc/document/registration_document.h"
 #include "mrc/sample/sample_scene.h"
 #include "mrc/util/error.h"
@@ -325,6 +326,36 @@ private slots:
         window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-demo-registered.png");
         QCOMPARE(window.exportRunTo(0, folder + "/sample.registration.json", false).size(), 3);
         QVERIFY(window.writeReport(0, folder + "/sample-report.html", folder + "/sample-report.pdf"));
+    }
+
+    // The Parameters editor in the studio's language: every registration parameter's label and
+    // description (the engine's, marked for translation) in German.
+    void theParametersEditorIsInTheStudiosLanguage() {
+        const auto specs = mrc::registration::pipelineParameterSpecs();
+        QVERIFY(mrc::studio::applyLanguage(*qApp, "en"));
+        QStringList english_labels;
+        for (const auto& spec : specs) english_labels << mrc::studio::parameterLabel(spec);
+        QVERIFY(mrc::studio::applyLanguage(*qApp, "de"));
+        mrc::studio::MainWindow window;
+        mrc::studio::ParameterEditor* editor = window.registrationPanel()->parameters();
+        QStringList untranslated;
+        for (std::size_t i = 0; i < specs.size(); ++i) {
+            const QString label = mrc::studio::parameterLabel(specs[i]);
+            const QString same_in_german[] = {"Voxel", "Pivots"};
+            if (label == english_labels[int(i)] && std::find(std::begin(same_in_german), std::end(same_in_german), label) == std::end(same_in_german))
+                untranslated << QString::fromStdString(specs[i].name) + " label";
+            auto* field = editor->findChild<QWidget*>(QString::fromStdString(specs[i].name));
+            if (!field) continue;  // the panel shows the parameters of the methods chosen
+            if (field->toolTip().startsWith(QString::fromStdString(specs[i].description))) untranslated << QString::fromStdString(specs[i].name);
+        }
+        QVERIFY2(untranslated.isEmpty(), qPrintable(untranslated.join(", ")));
+        auto* crop = editor->findChild<QWidget*>("source.crop_radius_m");
+        QVERIFY(crop);
+        QVERIFY2(crop->toolTip().startsWith(QString::fromUtf8("Quellpunkte innerhalb")), qPrintable(crop->toolTip()));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        editor->grab().save(QString(MRC_TEST_TMP_DIR) + "/parameters-de.png");  // for a person to look at
+        QVERIFY(mrc::studio::applyLanguage(*qApp, "en"));
     }
 
     // The report in the studio's language: its headings, verdict, captions and chart labels are
