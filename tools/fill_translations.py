@@ -83,7 +83,7 @@ PHRASES = {
     "Box region": ("Quaderbereich", "长方体区域"),
     "Fit to splats": ("An Splats anpassen", "适配到高斯点"),
     "Place the box around the splats, a tenth inside each side": ("Den Quader um die Splats legen, an jeder Seite ein Zehntel nach innen", "将长方体放在高斯点周围，每侧向内缩进十分之一"),
-    "%1 × %2 × %3 m": ("%1 × %2 × %3 m", "%1 × %2 × %3 米"),
+    "%L1 × %L2 × %L3 m": ("%L1 × %L2 × %L3 m", "%L1 × %L2 × %L3 米"),
     "Point (%1, %2, %3) m": ("Punkt (%1, %2, %3) m", "点 (%1, %2, %3) 米"),
     "Picked: %1": ("Ausgewählt: %1", "已拾取：%1"),
     "Reloading %1...": ("%1 wird neu geladen...", "正在重新加载 %1..."),
@@ -103,8 +103,8 @@ PHRASES = {
     '(none)': ('(keines)', '（无）'),
     'Moves %1 onto %2 (as chosen in the Registration panel)': ('Bewegt %1 auf %2 (wie im Registrierungsbereich gewählt)', '将 %1 移到 %2 上（按配准面板中的选择）'),
     'Pick at least three pairs (%1 so far).': ('Wählen Sie mindestens drei Paare (bisher %1).', '请至少选取三对点（目前 %1 对）。'),
-    'RMS of the pairs %1 cm%2': ('RMS der Paare %1 cm%2', '点对均方根误差 %1 厘米%2'),
-    ', scale %1': (', Maßstab %1', '，尺度 %1'),
+    'RMS of the pairs %L1 cm%2': ('RMS der Paare %L1 cm%2', '点对均方根误差 %L1 厘米%2'),
+    ', scale %L1': (', Maßstab %L1', '，尺度 %L1'),
     'Cannot solve: %1': ('Nicht lösbar: %1', '无法求解：%1'),
     'Align by %n point pair(s)': ('Ausrichten an %n Punktpaar(en)', '按 %n 个点对对齐'),
     'Aligned by point pairs: %1': ('An Punktpaaren ausgerichtet: %1', '已按点对对齐：%1'),
@@ -113,7 +113,7 @@ PHRASES = {
     'cost %1 → %2': ('Kosten %1 → %2', '代价 %1 → %2'),
     'inliers (max %L1)': ('Inlier (max. %L1)', '内点（最多 %L1）'),
     '%n iteration(s)': ('%n Iteration(en)', '%n 次迭代'),
-    'Registration %1 (%2): %3, fitness %4 %, RMSE %5 cm, %6 s': ('Registrierung %1 (%2): %3, Fitness %4 %, RMSE %5 cm, %6 s', '配准 %1（%2）：%3，吻合度 %4 %，RMSE %5 厘米，%6 秒'),
+    'Registration %1 (%2): %3, fitness %L4 %, RMSE %L5 cm, %L6 s': ('Registrierung %1 (%2): %3, Fitness %L4 %, RMSE %L5 cm, %L6 s', '配准 %1（%2）：%3，吻合度 %L4 %，RMSE %L5 厘米，%L6 秒'),
     'valid': ('gültig', '有效'),
     'invalid': ('ungültig', '无效'),
     'Apply registration %1': ('Registrierung %1 anwenden', '应用配准 %1'),
@@ -160,7 +160,7 @@ PHRASES = {
     'Residual map': ('Restfehlerkarte', '残差图'),
     'Cancelled': ('Abgebrochen', '已取消'),
     'Registration cancelled.': ('Registrierung abgebrochen.', '配准已取消。'),
-    'Done in %1 s': ('Fertig in %1 s', '用时 %1 秒完成'),
+    'Done in %L1 s': ('Fertig in %L1 s', '用时 %L1 秒完成'),
     'Failed: %1': ('Fehlgeschlagen: %1', '失败：%1'),
     'Registration failed: %1': ('Registrierung fehlgeschlagen: %1', '配准失败：%1'),
     'Source': ('Quelle', '源'),
@@ -716,8 +716,8 @@ PHRASES = {
     "Headset: %1: the room alone for a moment - take the headset's screenshot now":
         ("Headset: %1: kurz nur der Raum - jetzt den Screenshot des Headsets aufnehmen", "头显：%1：短暂只显示房间 - 现在用头显截图"),
     "Headset: %1 recorded in %2": ("Headset: %1 in %2 gespeichert", "头显：%1 已记录到 %2"),
-    "Headset: %1 recorded, but the head moved %2 cm during it: take it again":
-        ("Headset: %1 gespeichert, aber der Kopf bewegte sich dabei um %2 cm: bitte wiederholen", "头显：%1 已记录，但期间头部移动了 %2 厘米：请重新采集"),
+    "Headset: %1 recorded, but the head moved %L2 cm during it: take it again":
+        ("Headset: %1 gespeichert, aber der Kopf bewegte sich dabei um %L2 cm: bitte wiederholen", "头显：%1 已记录，但期间头部移动了 %L2 厘米：请重新采集"),
 
     "Marker dictionary": ("Markerwörterbuch", "标记字典"),
     "Evaluate": ("Auswerten", "评估"),

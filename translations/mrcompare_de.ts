@@ -573,14 +573,6 @@
         <translation>Wählen Sie mindestens drei Paare (bisher %1).</translation>
     </message>
     <message>
-        <source>RMS of the pairs %1 cm%2</source>
-        <translation>RMS der Paare %1 cm%2</translation>
-    </message>
-    <message>
-        <source>, scale %1</source>
-        <translation>, Maßstab %1</translation>
-    </message>
-    <message>
         <source>Cannot solve: %1</source>
         <translation>Nicht lösbar: %1</translation>
     </message>
@@ -632,6 +624,14 @@
     <message>
         <source>Fit at this pose: %L1 % of the source within 5 cm of the target, %L2 % within 2 cm, median %L3 cm (%L4 points)</source>
         <translation>Passung in dieser Lage: %L1 % der Quelle innerhalb 5 cm vom Ziel, %L2 % innerhalb 2 cm, Median %L3 cm (%L4 Punkte)</translation>
+    </message>
+    <message>
+        <source>RMS of the pairs %L1 cm%2</source>
+        <translation>RMS der Paare %L1 cm%2</translation>
+    </message>
+    <message>
+        <source>, scale %L1</source>
+        <translation>, Maßstab %L1</translation>
     </message>
 </context>
 <context>
@@ -1074,10 +1074,6 @@ Format: %2
         <translation>Den Quader um die Splats legen, an jeder Seite ein Zehntel nach innen</translation>
     </message>
     <message>
-        <source>%1 × %2 × %3 m</source>
-        <translation>%1 × %2 × %3 m</translation>
-    </message>
-    <message>
         <source>Filtering %L1 splats...</source>
         <translation>%L1 Splats werden gefiltert...</translation>
     </message>
@@ -1092,6 +1088,10 @@ Format: %2
     <message>
         <source>Registration filters its source with the preset's defaults (the paper's: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</source>
         <translation>Die Registrierung filtert ihre Quelle mit den Vorgaben des Presets (die des Artikels: τ = Median ρ, 10-m-Zuschnitt, Dichte 0,2 m × 3), sofern die Registrierungsleiste nicht diese hier verwenden soll.</translation>
+    </message>
+    <message>
+        <source>%L1 × %L2 × %L3 m</source>
+        <translation>%L1 × %L2 × %L3 m</translation>
     </message>
 </context>
 <context>
@@ -1260,10 +1260,6 @@ Format: %2
     <message>
         <source>Reloading %1...</source>
         <translation>%1 wird neu geladen...</translation>
-    </message>
-    <message>
-        <source>Registration %1 (%2): %3, fitness %4 %, RMSE %5 cm, %6 s</source>
-        <translation>Registrierung %1 (%2): %3, Fitness %4 %, RMSE %5 cm, %6 s</translation>
     </message>
     <message>
         <source>valid</source>
@@ -1608,8 +1604,12 @@ Die Sitzung stattdessen im Headset-Simulator von MR-Compare öffnen?</translatio
         <translation>Headset: %1 in %2 gespeichert</translation>
     </message>
     <message>
-        <source>Headset: %1 recorded, but the head moved %2 cm during it: take it again</source>
-        <translation>Headset: %1 gespeichert, aber der Kopf bewegte sich dabei um %2 cm: bitte wiederholen</translation>
+        <source>Registration %1 (%2): %3, fitness %L4 %, RMSE %L5 cm, %L6 s</source>
+        <translation>Registrierung %1 (%2): %3, Fitness %L4 %, RMSE %L5 cm, %L6 s</translation>
+    </message>
+    <message>
+        <source>Headset: %1 recorded, but the head moved %L2 cm during it: take it again</source>
+        <translation>Headset: %1 gespeichert, aber der Kopf bewegte sich dabei um %L2 cm: bitte wiederholen</translation>
     </message>
 </context>
 <context>
@@ -1991,10 +1991,6 @@ Standard: %2</translation>
         <translation>Registrierung abgebrochen.</translation>
     </message>
     <message>
-        <source>Done in %1 s</source>
-        <translation>Fertig in %1 s</translation>
-    </message>
-    <message>
         <source>Failed: %1</source>
         <translation>Fehlgeschlagen: %1</translation>
     </message>
@@ -2357,6 +2353,10 @@ Verwendete Längen: Voxel %L2 m, Normalen %L3 m, FPFH %L4 m, Rauschgrenze %L5 m,
     <message>
         <source>The lengths of run %1 are kept: %2</source>
         <translation>Die Längen von Lauf %1 werden behalten: %2</translation>
+    </message>
+    <message>
+        <source>Done in %L1 s</source>
+        <translation>Fertig in %L1 s</translation>
     </message>
 </context>
 <context>

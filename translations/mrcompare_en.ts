@@ -573,14 +573,6 @@
         <translation>Pick at least three pairs (%1 so far).</translation>
     </message>
     <message>
-        <source>RMS of the pairs %1 cm%2</source>
-        <translation>RMS of the pairs %1 cm%2</translation>
-    </message>
-    <message>
-        <source>, scale %1</source>
-        <translation>, scale %1</translation>
-    </message>
-    <message>
         <source>Cannot solve: %1</source>
         <translation>Cannot solve: %1</translation>
     </message>
@@ -632,6 +624,14 @@
     <message>
         <source>Fit at this pose: %L1 % of the source within 5 cm of the target, %L2 % within 2 cm, median %L3 cm (%L4 points)</source>
         <translation>Fit at this pose: %L1 % of the source within 5 cm of the target, %L2 % within 2 cm, median %L3 cm (%L4 points)</translation>
+    </message>
+    <message>
+        <source>RMS of the pairs %L1 cm%2</source>
+        <translation>RMS of the pairs %L1 cm%2</translation>
+    </message>
+    <message>
+        <source>, scale %L1</source>
+        <translation>, scale %L1</translation>
     </message>
 </context>
 <context>
@@ -1074,10 +1074,6 @@ Format: %2
         <translation>Place the box around the splats, a tenth inside each side</translation>
     </message>
     <message>
-        <source>%1 × %2 × %3 m</source>
-        <translation>%1 × %2 × %3 m</translation>
-    </message>
-    <message>
         <source>Filtering %L1 splats...</source>
         <translation>Filtering %L1 splats...</translation>
     </message>
@@ -1092,6 +1088,10 @@ Format: %2
     <message>
         <source>Registration filters its source with the preset's defaults (the paper's: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</source>
         <translation>Registration filters its source with the preset's defaults (the paper's: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</translation>
+    </message>
+    <message>
+        <source>%L1 × %L2 × %L3 m</source>
+        <translation>%L1 × %L2 × %L3 m</translation>
     </message>
 </context>
 <context>
@@ -1260,10 +1260,6 @@ Format: %2
     <message>
         <source>Reloading %1...</source>
         <translation>Reloading %1...</translation>
-    </message>
-    <message>
-        <source>Registration %1 (%2): %3, fitness %4 %, RMSE %5 cm, %6 s</source>
-        <translation>Registration %1 (%2): %3, fitness %4 %, RMSE %5 cm, %6 s</translation>
     </message>
     <message>
         <source>valid</source>
@@ -1608,8 +1604,12 @@ Open the session in MR-Compare's headset simulator instead?</translation>
         <translation>Headset: %1 recorded in %2</translation>
     </message>
     <message>
-        <source>Headset: %1 recorded, but the head moved %2 cm during it: take it again</source>
-        <translation>Headset: %1 recorded, but the head moved %2 cm during it: take it again</translation>
+        <source>Registration %1 (%2): %3, fitness %L4 %, RMSE %L5 cm, %L6 s</source>
+        <translation>Registration %1 (%2): %3, fitness %L4 %, RMSE %L5 cm, %L6 s</translation>
+    </message>
+    <message>
+        <source>Headset: %1 recorded, but the head moved %L2 cm during it: take it again</source>
+        <translation>Headset: %1 recorded, but the head moved %L2 cm during it: take it again</translation>
     </message>
 </context>
 <context>
@@ -1991,10 +1991,6 @@ Default: %2</translation>
         <translation>Registration cancelled.</translation>
     </message>
     <message>
-        <source>Done in %1 s</source>
-        <translation>Done in %1 s</translation>
-    </message>
-    <message>
         <source>Failed: %1</source>
         <translation>Failed: %1</translation>
     </message>
@@ -2357,6 +2353,10 @@ Lengths used: voxel %L2 m, normals %L3 m, FPFH %L4 m, noise bound %L5 m, fine vo
     <message>
         <source>The lengths of run %1 are kept: %2</source>
         <translation>The lengths of run %1 are kept: %2</translation>
+    </message>
+    <message>
+        <source>Done in %L1 s</source>
+        <translation>Done in %L1 s</translation>
     </message>
 </context>
 <context>

@@ -573,14 +573,6 @@
         <translation>请至少选取三对点（目前 %1 对）。</translation>
     </message>
     <message>
-        <source>RMS of the pairs %1 cm%2</source>
-        <translation>点对均方根误差 %1 厘米%2</translation>
-    </message>
-    <message>
-        <source>, scale %1</source>
-        <translation>，尺度 %1</translation>
-    </message>
-    <message>
         <source>Cannot solve: %1</source>
         <translation>无法求解：%1</translation>
     </message>
@@ -632,6 +624,14 @@
     <message>
         <source>Fit at this pose: %L1 % of the source within 5 cm of the target, %L2 % within 2 cm, median %L3 cm (%L4 points)</source>
         <translation>此位姿下的贴合度：源的 %L1 % 距目标不超过 5 厘米，%L2 % 不超过 2 厘米，中位数 %L3 厘米（%L4 个点）</translation>
+    </message>
+    <message>
+        <source>RMS of the pairs %L1 cm%2</source>
+        <translation>点对均方根误差 %L1 厘米%2</translation>
+    </message>
+    <message>
+        <source>, scale %L1</source>
+        <translation>，尺度 %L1</translation>
     </message>
 </context>
 <context>
@@ -1074,10 +1074,6 @@ Format: %2
         <translation>将长方体放在高斯点周围，每侧向内缩进十分之一</translation>
     </message>
     <message>
-        <source>%1 × %2 × %3 m</source>
-        <translation>%1 × %2 × %3 米</translation>
-    </message>
-    <message>
         <source>Filtering %L1 splats...</source>
         <translation>正在过滤 %L1 个高斯点...</translation>
     </message>
@@ -1092,6 +1088,10 @@ Format: %2
     <message>
         <source>Registration filters its source with the preset's defaults (the paper's: τ = median ρ, 10 m crop, density 0.2 m × 3) unless the Registration panel is set to use these.</source>
         <translation>除非在配准面板中设置使用这些设置，配准会用预设的默认值过滤源（论文的默认值：τ = ρ 中位数、10 米裁剪、密度 0.2 米 × 3）。</translation>
+    </message>
+    <message>
+        <source>%L1 × %L2 × %L3 m</source>
+        <translation>%L1 × %L2 × %L3 米</translation>
     </message>
 </context>
 <context>
@@ -1260,10 +1260,6 @@ Format: %2
     <message>
         <source>Reloading %1...</source>
         <translation>正在重新加载 %1...</translation>
-    </message>
-    <message>
-        <source>Registration %1 (%2): %3, fitness %4 %, RMSE %5 cm, %6 s</source>
-        <translation>配准 %1（%2）：%3，吻合度 %4 %，RMSE %5 厘米，%6 秒</translation>
     </message>
     <message>
         <source>valid</source>
@@ -1608,8 +1604,12 @@ Open the session in MR-Compare's headset simulator instead?</source>
         <translation>头显：%1 已记录到 %2</translation>
     </message>
     <message>
-        <source>Headset: %1 recorded, but the head moved %2 cm during it: take it again</source>
-        <translation>头显：%1 已记录，但期间头部移动了 %2 厘米：请重新采集</translation>
+        <source>Registration %1 (%2): %3, fitness %L4 %, RMSE %L5 cm, %L6 s</source>
+        <translation>配准 %1（%2）：%3，吻合度 %L4 %，RMSE %L5 厘米，%L6 秒</translation>
+    </message>
+    <message>
+        <source>Headset: %1 recorded, but the head moved %L2 cm during it: take it again</source>
+        <translation>头显：%1 已记录，但期间头部移动了 %L2 厘米：请重新采集</translation>
     </message>
 </context>
 <context>
@@ -1991,10 +1991,6 @@ Default: %2</source>
         <translation>配准已取消。</translation>
     </message>
     <message>
-        <source>Done in %1 s</source>
-        <translation>用时 %1 秒完成</translation>
-    </message>
-    <message>
         <source>Failed: %1</source>
         <translation>失败：%1</translation>
     </message>
@@ -2357,6 +2353,10 @@ Lengths used: voxel %L2 m, normals %L3 m, FPFH %L4 m, noise bound %L5 m, fine vo
     <message>
         <source>The lengths of run %1 are kept: %2</source>
         <translation>已保留运行 %1 的长度：%2</translation>
+    </message>
+    <message>
+        <source>Done in %L1 s</source>
+        <translation>用时 %L1 秒完成</translation>
     </message>
 </context>
 <context>

@@ -315,8 +315,8 @@ std::optional<Transform> AlignmentPanel::solve() {
             residuals_m_.push_back((solved.apply(*complete[i]->source) - *complete[i]->target).norm());
             sum2 += residuals_m_.back() * residuals_m_.back();
         }
-        solution_->setText(tr("RMS of the pairs %1 cm%2").arg(std::sqrt(sum2 / static_cast<double>(complete.size())) * 100, 0, 'f', 2)
-                               .arg(with_scale_->isChecked() ? tr(", scale %1").arg(solved.scale(), 0, 'f', 4) : QString()));
+        solution_->setText(tr("RMS of the pairs %L1 cm%2").arg(std::sqrt(sum2 / static_cast<double>(complete.size())) * 100, 0, 'f', 2)
+                               .arg(with_scale_->isChecked() ? tr(", scale %L1").arg(solved.scale(), 0, 'f', 4) : QString()));
         refreshTable();
         return solved;
     } catch (const Error& e) {

@@ -132,7 +132,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     });
     connect(registration_panel_, &RegistrationPanel::runFinished, this, [this](int index) {
         const RegistrationRun& run = *registration_panel_->runs().at(static_cast<std::size_t>(index));
-        const QString summary = tr("Registration %1 (%2): %3, fitness %4 %, RMSE %5 cm, %6 s")
+        const QString summary = tr("Registration %1 (%2): %3, fitness %L4 %, RMSE %L5 cm, %L6 s")
                                     .arg(run.id)
                                     .arg(run.methodText())
                                     .arg(run.result.validity.valid ? tr("valid") : run.result.validity.doubtful ? tr("doubtful") : tr("invalid"))

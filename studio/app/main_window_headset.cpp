@@ -58,7 +58,7 @@ void MainWindow::headsetViewpointEvent(const QJsonObject& event) {
     else if (state == "recorded" && event.value("steady").toBool())
         text = tr("Headset: %1 recorded in %2").arg(name, event.value("file").toString());
     else if (state == "recorded")
-        text = tr("Headset: %1 recorded, but the head moved %2 cm during it: take it again")
+        text = tr("Headset: %1 recorded, but the head moved %L2 cm during it: take it again")
                    .arg(name)
                    .arg(100.0 * event.value("moved_m").toDouble(), 0, 'f', 1);
     if (text.isEmpty()) return;

@@ -241,7 +241,7 @@ void FilterPanel::setBoxEnabled(bool on) { box_->setChecked(on); }
 
 void FilterPanel::showBox() {
     const Eigen::Vector3d size = base_.box_m.isEmpty() ? Eigen::Vector3d::Zero().eval() : base_.box_m.sizes().eval();
-    box_extent_->setText(tr("%1 × %2 × %3 m").arg(size.x(), 0, 'f', 2).arg(size.y(), 0, 'f', 2).arg(size.z(), 0, 'f', 2));
+    box_extent_->setText(tr("%L1 × %L2 × %L3 m").arg(size.x(), 0, 'f', 2).arg(size.y(), 0, 'f', 2).arg(size.z(), 0, 'f', 2));
 }
 
 void FilterPanel::setTau(std::optional<double> tau) {

@@ -238,7 +238,7 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
             emit message(tr("Registration cancelled."));
             return;
         }
-        stage_->setText(tr("Done in %1 s").arg(run->result.total_seconds, 0, 'f', 2));
+        stage_->setText(tr("Done in %L1 s").arg(run->result.total_seconds, 0, 'f', 2));
         addRun(run);
         emit runFinished(static_cast<int>(runs_.size()) - 1);
         selectRun(static_cast<int>(runs_.size()) - 1);
@@ -496,8 +496,8 @@ void RegistrationPanel::addRun(std::shared_ptr<RegistrationRun> r) {
                             : !res.validity.valid ? tr("invalid")
                             : res.validity.reasons.empty() ? tr("valid")
                                                            : tr("valid, with warnings");
-    const QStringList cells = {QString::number(r->id), r->methodText(), QString::number(res.total_seconds, 'f', 2),
-                               QStringLiteral("%1 %").arg(res.fitness * 100, 0, 'f', 1), QString::number(res.inlier_rmse_m * 100, 'f', 2), verdict};
+    const QStringList cells = {QString::number(r->id), r->methodText(), QLocale().toString(res.total_seconds, 'f', 2),
+                               QStringLiteral("%L1 %").arg(res.fitness * 100, 0, 'f', 1), QLocale().toString(res.inlier_rmse_m * 100, 'f', 2), verdict};
     for (int c = 0; c < cells.size(); ++c) {
         auto* item = new QTableWidgetItem(cells[c]);
         if (c == 5)
