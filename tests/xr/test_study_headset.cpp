@@ -297,6 +297,7 @@ TEST(StudyHeadset, TheFrameLoopGoesOnWhileTheStudyIsLocked) {
     script.click(xr::QuestionnairePanel::valueButton(2, 7));  // A's visual clarity: 3
     script.wait(10);
     script.click(xr::QuestionnairePanel::letterButton(1, 3));  // show B, held until A's answer is stored
+    script.click(QRectF(500, 250, 20, 20));                    // the item's text: no button (picks nothing)
     script.click(xr::QuestionnairePanel::valueButton(5, 7));   // B's visual clarity: 6
     script.wait(150);
     script.button("left", "menu");
@@ -373,6 +374,11 @@ TEST(StudyHeadset, TheFrameLoopGoesOnWhileTheStudyIsLocked) {
     EXPECT_EQ(stored.size(), 2u);
     EXPECT_EQ(stored[order[0]], 3) << "A's answer, given while the study was locked";
     EXPECT_EQ(stored[order[1]], 6) << "B's, clicked while A's was being stored";
+    // The held click on B's letter showed B in the headset too (a later click that picked nothing
+    // must not undo that).
+    int switches_to_b = 0;
+    for (const auto& j : lines) switches_to_b += j.value("kind", "") == "switch" && j.value("by", "") == "panel" && j.value("index", -1) == 1;
+    EXPECT_EQ(switches_to_b, 1);
 }
 
 struct Entered {

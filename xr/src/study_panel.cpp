@@ -70,7 +70,7 @@ void StudyPanel::poll() {
     while (!answers_.busy() && !held_clicks_.empty() && panel_.isOpen()) {
         const Ray ray = held_clicks_.front();
         held_clicks_.pop_front();
-        pick_ = click(ray);
+        if (const auto picked = click(ray)) pick_ = picked;  // a later click that picks nothing keeps it
     }
     if (!answers_.busy() && held_clicks_.empty() && std::chrono::steady_clock::now() - last_read_ > kReadEvery) {
         answers_.read();  // answers the experimenter typed at the console meanwhile
