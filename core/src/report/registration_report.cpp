@@ -1,7 +1,5 @@
 #include "mrc/report/registration_report.h"
 
-#include "mrc/report/report_language.h"
-
 #include "../eval/plots.h"
 #include "html.h"
 #include "mrc/registration/residuals.h"
