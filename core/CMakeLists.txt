@@ -5,6 +5,8 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/mrc/version.h 
 add_library(mrc_core SHARED
   src/util/text_file.cpp
   src/util/error.cpp
+  src/util/message.cpp
+  src/util/message_json.cpp
   src/util/mapped_file.cpp
   src/util/large_block_pool.cpp
   src/util/hash.cpp
@@ -124,7 +126,7 @@ set_target_properties(mrc_render PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION
 
 # Reports: HTML with offscreen-rendered pictures and charts (the PDF is Qt's printing of it, in
 # mrcompare-pdf), so it needs the renderer as well as the engine.
-add_library(mrc_report STATIC src/report/report_language.cpp src/report/registration_report.cpp src/report/study_report.cpp src/report/study_figures.cpp)
+add_library(mrc_report STATIC src/report/registration_report.cpp src/report/study_report.cpp src/report/study_figures.cpp)
 target_include_directories(mrc_report PUBLIC include PRIVATE ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(mrc_report PUBLIC mrc_core mrc_render mrc_study PRIVATE mrc_project_options nlohmann_json::nlohmann_json opencv_imgproc opencv_core)
 

@@ -9,6 +9,7 @@ add_library(mrc_studio_app STATIC
   app/main_window.cpp app/main_window.h
   app/main_window_project.cpp app/main_window_results.cpp app/main_window_assets.cpp app/main_window_layout.cpp
   app/language.cpp app/language.h
+  app/engine_text.cpp app/engine_text.h
   app/asset_loader.cpp app/asset_loader.h
   app/headset_launcher.cpp app/headset_launcher.h app/main_window_headset.cpp
   viewport/headset_mirror.cpp viewport/headset_mirror.h

@@ -8,6 +8,7 @@ get_filename_component(MRC_SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data 
 add_executable(mrc_unit_tests
   unit/test_transform.cpp
   unit/test_world_import.cpp
+  unit/test_message.cpp
   unit/test_gaussian_cloud.cpp
   unit/test_point_cloud.cpp
   unit/test_scene.cpp

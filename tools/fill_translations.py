@@ -226,7 +226,7 @@ PHRASES = {
     '✔ Registered': ('✔ Registriert', '✔ 已配准'),
     '%1 % of the source within %2 cm of the scan, RMSE %3 cm': ('%1 % der Quelle innerhalb %2 cm vom Scan, RMSE %3 cm', '%1 % 的源点距扫描不超过 %2 厘米，RMSE %3 厘米'),
     'Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm (median %4 cm)': ('Restfehler: %1 % innerhalb 1 cm, %2 % innerhalb 2 cm, %3 % innerhalb 5 cm (Median %4 cm)', '残差：%1 % 在 1 厘米内，%2 % 在 2 厘米内，%3 % 在 5 厘米内（中位数 %4 厘米）'),
-    '%1 in %2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers\nrotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m': ('%1 in %2 s · %L3 → %L4 Quellpunkte, %L5 → %L6 Scanpunkte · %L7 Korrespondenzen, %L8 grobe Inlier\nRotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m', '%1，用时 %2 秒 · 源点 %L3 → %L4，扫描点 %L5 → %L6 · %L7 个对应关系，%L8 个粗配准内点\n旋转 (w x y z) %9 %10 %11 %12 · 平移 %13 %14 %15 米'),
+    '%1 in %L2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers\nrotation (w x y z) %L9 %L10 %L11 %L12 · translation %L13 %L14 %L15 m': ('%1 in %L2 s · %L3 → %L4 Quellpunkte, %L5 → %L6 Scanpunkte · %L7 Korrespondenzen, %L8 grobe Inlier\nRotation (w x y z) %L9 %L10 %L11 %L12 · Translation %L13 %L14 %L15 m', '%1，用时 %L2 秒 · 源点 %L3 → %L4，扫描点 %L5 → %L6 · %L7 个对应关系，%L8 个粗配准内点\n旋转 (w x y z) %L9 %L10 %L11 %L12 · 平移 %L13 %L14 %L15 米'),
     'No residuals': ('Keine Restfehler', '无残差'),
     '%1 cm': ('%1 cm', '%1 厘米'),
     '≥ %1 cm': ('≥ %1 cm', '≥ %1 厘米'),
@@ -755,6 +755,181 @@ PHRASES = {
         "尺度：%1\n使用的长度：体素 %L2 m，法线 %L3 m，FPFH %L4 m，噪声界限 %L5 m，精配准体素 %L6 m，拟合距离 %L7 m"),
     "as set": ("wie eingestellt", "按设置"),
     "The lengths of run %1 are kept: %2": ("Die Längen von Lauf %1 werden behalten: %2", "已保留运行 %1 的长度：%2"),
+    # The engine's messages (mrc/util/message.h): a verdict's reasons, up-axis reasons, readers' warnings.
+    "%1: the file states no unit and spans %2 units: taken as millimetres (set %3 to override)":
+        ("%1: Die Datei nennt keine Einheit und umfasst %2 Einheiten: als Millimeter gelesen (%3 ändert das)",
+         "%1：文件未说明单位，跨度为 %2 个单位：按毫米读取（可用%3更改）"),
+    "%1: texture '%2' could not be read; the material is shown untextured":
+        ("%1: Textur „%2“ konnte nicht gelesen werden; das Material wird ohne Textur gezeigt", "%1：无法读取纹理“%2”；材质将不带纹理显示"),
+    "%1: skipped %2 faces that are not triangles": ("%1: %2 Flächen übersprungen, die keine Dreiecke sind", "%1：跳过了 %2 个非三角形的面"),
+    "%1: dropped %2 faces with NaN or infinite vertices":
+        ("%1: %2 Flächen mit NaN- oder unendlichen Eckpunkten verworfen", "%1：丢弃了 %2 个含 NaN 或无穷大顶点的面"),
+    "%1: material library not found; materials use the default grey":
+        ("%1: Materialbibliothek nicht gefunden; Materialien erscheinen im Standardgrau", "%1：未找到材质库；材质使用默认灰色"),
+    "%1: texture '%2' could not be read": ("%1: Textur „%2“ konnte nicht gelesen werden", "%1：无法读取纹理“%2”"),
+    "%1: skipped %2 faces with missing or out-of-range references":
+        ("%1: %2 Flächen mit fehlenden oder ungültigen Verweisen übersprungen", "%1：跳过了 %2 个引用缺失或越界的面"),
+    "%1: skipped %2 degenerate triangles": ("%1: %2 entartete Dreiecke übersprungen", "%1：跳过了 %2 个退化三角形"),
+    "%1: ignored vertex properties: %2": ("%1: ignorierte Vertex-Eigenschaften: %2", "%1：忽略的顶点属性：%2"),
+    "%1: splat %2: dropped %3 splats with NaN or infinite values (this is the first)":
+        ("%1: Splat %2: %3 Splats mit NaN- oder unendlichen Werten verworfen (dies ist der erste)",
+         "%1：高斯点 %2：丢弃了 %3 个含 NaN 或无穷大值的高斯点（这是第一个）"),
+    "%1: splat %2: %3 splats had a zero rotation quaternion, replaced by identity (this is the first)":
+        ("%1: Splat %2: %3 Splats hatten ein Null-Rotationsquaternion, durch die Identität ersetzt (dies ist der erste)",
+         "%1：高斯点 %2：%3 个高斯点的旋转四元数为零，已替换为单位四元数（这是第一个）"),
+    "%1: %2 %3: dropped %4 points with NaN or infinite coordinates (this is the first)":
+        ("%1: %2 %3: %4 Punkte mit NaN- oder unendlichen Koordinaten verworfen (dies ist der erste)",
+         "%1：%2 %3：丢弃了 %4 个含 NaN 或无穷大坐标的点（这是第一个）"),
+    "%1: %2 quaternions had an invalid tag (identity used)":
+        ("%1: %2 Quaternionen hatten eine ungültige Kennung (Identität verwendet)", "%1：%2 个四元数的标记无效（已使用单位四元数）"),
+    "%1: header says %2 splats, sections hold %3": ("%1: Der Kopf nennt %2 Splats, die Abschnitte enthalten %3", "%1：文件头称有 %2 个高斯点，各段共含 %3 个"),
+    "%1: SH degree 4 is kept only up to degree 3": ("%1: SH-Grad 4 wird nur bis Grad 3 behalten", "%1：4 阶球谐仅保留到 3 阶"),
+    "%1: %2 bytes after the splat data ignored (extension records)":
+        ("%1: %2 Bytes nach den Splat-Daten ignoriert (Erweiterungsdatensätze)", "%1：忽略了高斯点数据之后的 %2 字节（扩展记录）"),
+    "%1: %2 bytes after the splat data ignored": ("%1: %2 Bytes nach den Splat-Daten ignoriert", "%1：忽略了高斯点数据之后的 %2 字节"),
+    "%1: byte %2: SPZ extension %3 (%4 bytes) not interpreted":
+        ("%1: Byte %2: SPZ-Erweiterung %3 (%4 Bytes) nicht ausgewertet", "%1：字节 %2：未解析 SPZ 扩展 %3（%4 字节）"),
+    "%1: byte %2: extra stream %3 ignored": ("%1: Byte %2: zusätzlicher Datenstrom %3 ignoriert", "%1：字节 %2：忽略了额外的数据流 %3"),
+    "%1: %2 trailing bytes ignored": ("%1: %2 überzählige Bytes am Ende ignoriert", "%1：忽略了末尾多余的 %2 字节"),
+    "%1: dropped %2 points with NaN or infinite coordinates":
+        ("%1: %2 Punkte mit NaN- oder unendlichen Koordinaten verworfen", "%1：丢弃了 %2 个含 NaN 或无穷大坐标的点"),
+    "%1: up axis %2, %3": ("%1: Hochachse %2, %3", "%1：向上轴 %2，%3"),
+    "guessed from the shape: %1 m along %2 against %3 m and %4 m (a room lies flat); %5 keeps the file's axes":
+        ("aus der Form geschätzt: %1 m entlang %2 gegenüber %3 m und %4 m (ein Raum liegt flach); %5 behält die Achsen der Datei",
+         "根据形状推测：沿 %2 为 %1 米，另两边为 %3 米和 %4 米（房间是平躺的）；%5 可保留文件的坐标轴"),
+    "guessed from the normals: %1 % face a viewer looking along +z, as in a depth camera's frame (x right, y down, z forward); %2 keeps the file's axes":
+        ("aus den Normalen geschätzt: %1 % zeigen zu einem Betrachter, der entlang +z blickt, wie im Koordinatensystem einer Tiefenkamera (x rechts, y unten, z vorne); %2 behält die Achsen der Datei",
+         "根据法线推测：%1 % 朝向沿 +z 观察的视点，与深度相机坐标系一致（x 向右，y 向下，z 向前）；%2 可保留文件的坐标轴"),
+    "as chosen (up=%1)": ("wie gewählt (up=%1)", "按所选（up=%1）"),
+    "the file states %1": ("die Datei nennt %1", "文件声明为 %1"),
+    "3DGS in COLMAP's camera axes (RDF): y points down": ("3DGS in den Kameraachsen von COLMAP (RDF): y zeigt nach unten", "COLMAP 相机坐标轴下的 3DGS（RDF）：y 朝下"),
+    "the format's axes (%1): y points up": ("die Achsen des Formats (%1): y zeigt nach oben", "格式的坐标轴（%1）：y 朝上"),
+    "no statement: +y, as the world": ("keine Angabe: +y, wie die Welt", "无声明：+y，与世界坐标一致"),
+    "%1 (the format's convention says %2)": ("%1 (die Konvention des Formats nennt %2)", "%1（格式约定为 %2）"),
+    "the format's convention: %1": ("die Konvention des Formats: %1", "格式约定：%1"),
+    "cancelled": ("abgebrochen", "已取消"),
+    "%1: %2 inliers: the coarse stage is unreliable": ("%1: %2 Inlier: die Grobregistrierung ist unzuverlässig", "%1：%2 个内点：粗配准不可靠"),
+    "%1: at least 3 correspondences are needed": ("%1: mindestens 3 Korrespondenzen sind nötig", "%1：至少需要 3 个对应点"),
+    "%1: no compatible pair of correspondences": ("%1: kein verträgliches Paar von Korrespondenzen", "%1：没有相容的对应点对"),
+    "fine stage needs at least 3 points on each side": ("die Feinregistrierung braucht mindestens 3 Punkte auf jeder Seite", "精配准每侧至少需要 3 个点"),
+    "fine stage lost its correspondences (%1 within %2 m)":
+        ("die Feinregistrierung verlor ihre Korrespondenzen (%1 innerhalb von %2 m)", "精配准失去了对应点（%2 米内仅 %1 个）"),
+    "did not converge in %1 iterations (the result may still be good: see the fitness)":
+        ("nicht in %1 Iterationen konvergiert (das Ergebnis kann trotzdem gut sein: siehe die Fitness)", "%1 次迭代内未收敛（结果仍可能良好：请看拟合度）"),
+    "(%1, %2, %3)": ("(%1; %2; %3)", "(%1, %2, %3)"),
+    "better, though not clearly": ("besser, wenn auch nicht deutlich", "更好，但不明显"),
+    "nearly as well": ("fast ebenso gut", "几乎同样好"),
+    "the density filter (cells of %1 m, 3 points) removed most points, as it does on sparse scans: %2":
+        ("der Dichtefilter (Zellen von %1 m, 3 Punkte) entfernte die meisten Punkte, wie bei dünnen Scans: %2",
+         "密度过滤器（%1 米单元，3 个点）移除了大部分点，稀疏扫描常会如此：%2"),
+    "a larger %1, or check that the files hold the clouds you meant":
+        ("ein größerer %1, oder prüfen, ob die Dateien die gemeinten Punktwolken enthalten", "更大的%1，或检查文件是否包含您想要的点云"),
+    "the fine stage alone needs a start near the truth: run with a coarse stage (%1), or place the source nearer first":
+        ("die Feinregistrierung allein braucht einen Start nahe der Wahrheit: mit einer Grobregistrierung ausführen (%1) oder die Quelle zuerst näher platzieren",
+         "仅精配准需要接近真值的初始位姿：请启用粗配准（%1），或先把源放得更近"),
+    "if the clouds overlap only in part, fitness counts the whole source; placed near the truth by hand, the fine stage alone (%1) may still register it":
+        ("wenn sich die Wolken nur teilweise überlappen, zählt die Fitness die ganze Quelle; von Hand nahe der Wahrheit platziert, kann die Feinregistrierung allein (%1) sie noch registrieren",
+         "若点云仅部分重叠，拟合度按整个源计算；手动放到接近真值的位置后，仅精配准（%1）仍可能完成配准"),
+    "few feature matches; a larger voxel (%1), or %2": ("wenige Merkmalsübereinstimmungen; ein größeres Voxel (%1) oder %2", "特征匹配很少；更大的体素（%1），或%2"),
+    "%1 or %2, %3, or %4 (which tries these); if the clouds overlap only in part, fitness counts the whole source":
+        ("%1 oder %2, %3 oder %4 (das diese versucht); wenn sich die Wolken nur teilweise überlappen, zählt die Fitness die ganze Quelle",
+         "%1 或 %2、%3，或%4（会逐一尝试这些）；若点云仅部分重叠，拟合度按整个源计算"),
+    "try: %1": ("Vorschlag: %1", "建议：%1"),
+    "twice the scale (voxel %1 m)": ("doppelter Maßstab (Voxel %1 m)", "两倍尺度（体素 %1 米）"),
+    "half the scale (voxel %1 m)": ("halber Maßstab (Voxel %1 m)", "一半尺度（体素 %1 米）"),
+    "coarse stage %1": ("Grobregistrierung %1", "粗配准 %1"),
+    "as asked": ("wie angefordert", "按要求"),
+    "%1 attempts, none valid": ("%1 Versuche, keiner gültig", "%1 次尝试，均无效"),
+    "%1 attempts, none valid; %2": ("%1 Versuche, keiner gültig; %2", "%1 次尝试，均无效；%2"),
+    "after filtering, %1 source and %2 target points remain: too few to register":
+        ("nach dem Filtern bleiben %1 Quell- und %2 Zielpunkte: zu wenige zum Registrieren", "过滤后剩余 %1 个源点和 %2 个目标点：太少，无法配准"),
+    "fine: %1": ("fein: %1", "精配准：%1"),
+    "turned: the registration's placement fitted %1%; turned %2° about the target's %3 axis%4 it fits %5%, and that placement is the result":
+        ("gedreht: die Platzierung der Registrierung passte zu %1 %; um %2° um die Achse %3 des Ziels gedreht%4 passt sie zu %5 %, und diese Platzierung ist das Ergebnis",
+         "已旋转：配准的位姿拟合度为 %1%；绕目标的 %3 轴旋转 %2°%4后拟合度为 %5%，该位姿即为结果"),
+    " (the last of its turns)": (" (die letzte ihrer Drehungen)", "（其最后一次旋转）"),
+    "only %1% of the source lies within %2 mm of the target (%3% required)":
+        ("nur %1 % der Quelle liegen innerhalb von %2 mm des Ziels (%3 % verlangt)", "仅 %1% 的源点位于目标 %2 毫米以内（要求 %3%）"),
+    "alike turned: turned %1° about the target's %2 axis the placement fits %3 (%4% against the result's %5%), so the fit cannot tell which is right (the object looks alike turned); check it against a view of the room":
+        ("gedreht ähnlich: um %1° um die Achse %2 des Ziels gedreht passt die Platzierung %3 (%4 % gegenüber %5 % des Ergebnisses), daher kann die Anpassung nicht entscheiden, welche richtig ist (das Objekt sieht gedreht gleich aus); mit einer Ansicht des Raums prüfen",
+         "旋转后相似：绕目标的 %2 轴旋转 %1° 后位姿拟合得%3（%4%，结果为 %5%），因此拟合无法判断哪个正确（物体旋转后看起来相似）；请对照房间的视图检查"),
+    "shifted: the registration's placement fitted %1%; moved by %2 m it fits %3%, and that placement is the result":
+        ("verschoben: die Platzierung der Registrierung passte zu %1 %; um %2 m verschoben passt sie zu %3 %, und diese Platzierung ist das Ergebnis",
+         "已平移：配准的位姿拟合度为 %1%；平移 %2 米后拟合度为 %3%，该位姿即为结果"),
+    "alike shifted: moved by %1 m the placement fits %2 (%3% against the result's %4%), so the fit cannot tell which is right; check it against a view of the room":
+        ("verschoben ähnlich: um %1 m verschoben passt die Platzierung %2 (%3 % gegenüber %4 % des Ergebnisses), daher kann die Anpassung nicht entscheiden, welche richtig ist; mit einer Ansicht des Raums prüfen",
+         "平移后相似：平移 %1 米后位姿拟合得%2（%3%，结果为 %4%），因此拟合无法判断哪个正确；请对照房间的视图检查"),
+    "the %1 axis": ("der %1-Achse", "%1 轴"),
+    "doubtful: moved %1 m along %2 it would lie on the target %3% instead of %4%: the pose may have slid and stopped short":
+        ("zweifelhaft: um %1 m entlang %2 verschoben läge sie zu %3 % statt %4 % auf dem Ziel: die Pose ist womöglich gerutscht und zu früh stehen geblieben",
+         "存疑：沿 %2 移动 %1 米后，位于目标上的比例将是 %3% 而非 %4%：位姿可能滑动后停在了半途"),
+    "doubtful: the geometry barely holds the pose along %1 (%2% of the source faces that way): it may have slid along it (a corridor, a single wall, a floor)":
+        ("zweifelhaft: die Geometrie hält die Pose entlang %1 kaum (%2 % der Quelle zeigen in diese Richtung): sie ist womöglich entlang gerutscht (ein Flur, eine einzelne Wand, ein Boden)",
+         "存疑：几何几乎无法沿 %1 约束位姿（%2% 的源朝向该方向）：位姿可能沿其滑动（走廊、单面墙、地面）"),
+    "doubtful: the surfaces facing %1 lie off the target (%2% of the source faces that way, %3% of it on the target): the pose may have slid along them":
+        ("zweifelhaft: die Flächen in Richtung %1 liegen neben dem Ziel (%2 % der Quelle zeigen in diese Richtung, %3 % davon auf dem Ziel): die Pose ist womöglich an ihnen entlang gerutscht",
+         "存疑：朝向 %1 的表面偏离目标（%2% 的源朝向该方向，其中 %3% 位于目标上）：位姿可能沿它们滑动"),
+    "doubtful: along %1 the inliers keep %2% of what the source's surfaces offer, while %3% of the source lies on the target: the surfaces facing that way lie off it, as after a slide":
+        ("zweifelhaft: entlang %1 behalten die Inlier %2 % dessen, was die Flächen der Quelle bieten, während %3 % der Quelle auf dem Ziel liegen: die Flächen in diese Richtung liegen daneben, wie nach einem Rutschen",
+         "存疑：沿 %1 内点仅保留了源表面所提供约束的 %2%，而 %3% 的源位于目标上：朝向该方向的表面偏离目标，如同滑动之后"),
+    "%1 correspondences: at least 3 are needed": ("%1 Korrespondenzen: mindestens 3 sind nötig", "%1 个对应点：至少需要 3 个"),
+    "max clique of %1: no consistent correspondences": ("größte Clique %1: keine konsistenten Korrespondenzen", "最大团为 %1：没有一致的对应点"),
+    "max clique of %1 and %2 inliers: the coarse stage is unreliable":
+        ("größte Clique %1 und %2 Inlier: die Grobregistrierung ist unzuverlässig", "最大团为 %1，内点 %2 个：粗配准不可靠"),
+    "the clique search hit its time budget with a small clique (%1); a larger consistent set may exist":
+        ("die Cliquensuche erreichte ihr Zeitbudget mit einer kleinen Clique (%1); eine größere konsistente Menge kann existieren",
+         "团搜索在时间预算用尽时只找到小团（%1）；可能存在更大的一致集合"),
+    # How the registration chose its lengths (context "Scale").
+    "%1 mm": ("%1 mm", "%1 毫米"),
+    "%1 m": ("%1 m", "%1 米"),
+    "as the paper's": ("wie im Paper", "与论文相同"),
+    "the paper's × %1": ("die des Papers × %1", "论文的 × %1"),
+    "the paper's / %1": ("die des Papers / %1", "论文的 / %1"),
+    "voxel %1 set: the other lengths × %2": ("Voxel %1 gesetzt: die anderen Längen × %2", "已设定体素 %1：其他长度 × %2"),
+    "fixed: voxel %1 as the preset gives it": ("fest: Voxel %1, wie die Voreinstellung ihn vorgibt", "固定：体素 %1，按预设给定"),
+    "voxel %1 (%2), radii and distances %3 (set by the spacing)":
+        ("Voxel %1 (%2), Radien und Abstände %3 (durch den Punktabstand bestimmt)", "体素 %1（%2），半径和距离 %3（由点间距决定）"),
+    "voxel %1 (%2), radii and distances %3 (set by the thickness)":
+        ("Voxel %1 (%2), Radien und Abstände %3 (durch die Dicke bestimmt)", "体素 %1（%2），半径和距离 %3（由厚度决定）"),
+    "auto: median spacing %1 / %2, thickness %3 / %4, noise %5 / %6 (source / scan) → %7":
+        ("auto: Median-Punktabstand %1 / %2, Dicke %3 / %4, Rauschen %5 / %6 (Quelle / Scan) → %7",
+         "自动：中位点间距 %1 / %2，厚度 %3 / %4，噪声 %5 / %6（源 / 扫描）→ %7"),
+    "%1, fine stage GICP (sparse points)": ("%1, Feinregistrierung GICP (dünne Punkte)", "%1，精配准使用 GICP（稀疏点）"),
+    "%1, fitness within %2 (set by the noise)": ("%1, Fitness innerhalb von %2 (durch das Rauschen bestimmt)", "%1，拟合距离 %2（由噪声决定）"),
+    # The importers' read options (Properties > Import options).
+    "Up": ("Hochachse", "向上轴"),
+    "Units": ("Einheiten", "单位"),
+    "Axes": ("Achsen", "坐标轴"),
+    "Unity axes": ("Unity-Achsen", "Unity 坐标轴"),
+    "Length unit of the file's coordinates: auto (what the file states; otherwise metres, or millimetres when the model is over 100 units across, with a warning), m, cm, mm, in or ft":
+        ("Längeneinheit der Koordinaten der Datei: auto (was die Datei nennt; sonst Meter, oder Millimeter, wenn das Modell über 100 Einheiten misst, mit einer Warnung), m, cm, mm, in oder ft",
+         "文件坐标的长度单位：auto（采用文件声明的单位；否则为米，若模型跨度超过 100 个单位则为毫米，并给出警告），m、cm、mm、in 或 ft"),
+    "Axes the file's coordinates are in: auto (RUB for versions 3-4 as the specification says, RDF for older files), RUB or RDF; splats are converted to RDF":
+        ("Achsen, in denen die Koordinaten der Datei stehen: auto (RUB für die Versionen 3-4, wie die Spezifikation sagt, RDF für ältere Dateien), RUB oder RDF; Splats werden nach RDF umgerechnet",
+         "文件坐标所用的坐标轴：auto（按规范，版本 3-4 为 RUB，较旧文件为 RDF）、RUB 或 RDF；高斯点会转换为 RDF"),
+    "The points are in Unity's left-handed axes (as the headset app writes them): negate z into the right-handed frame":
+        ("Die Punkte stehen in Unitys linkshändigen Achsen (wie die Headset-App sie schreibt): z wird für das rechtshändige System negiert",
+         "点位于 Unity 的左手坐标系中（头显应用即如此写入）：将 z 取反以转换到右手坐标系"),
+    "The file's axis that points up: auto (what the file or its format states, else a guess from a room's shape, else +y), or +x, -x, +y, -y, +z, -z":
+        ("Die Achse der Datei, die nach oben zeigt: auto (was die Datei oder ihr Format nennt, sonst eine Schätzung aus der Form eines Raums, sonst +y), oder +x, -x, +y, -y, +z, -z",
+         "文件中朝上的坐标轴：auto（采用文件或其格式的声明，否则根据房间形状推测，再否则为 +y），或 +x、-x、+y、-y、+z、-z"),
+}
+
+# (context, source) -> (English, German, Simplified Chinese): texts whose studio English differs
+# from the source. The engine's advice names command-line flags (context "Setting"); the studio
+# names its own controls instead.
+CONTEXT_PHRASES = {
+    ("Setting", "--density off"): ("Density off under Target filters (the scan)", "Dichte aus unter Zielfilter (der Scan)",
+                                   "关闭目标过滤器（扫描）下的密度"),
+    ("Setting", "--radius"): ("crop radius (Parameters)", "Zuschnittradius (Parameter)", "裁剪半径（参数）"),
+    ("Setting", "--coarse tls"): ("Coarse: TLS-clique", "Grob: TLS-clique", "粗配准：TLS-clique"),
+    ("Setting", "--coarse ransac"): ("Coarse: RANSAC", "Grob: RANSAC", "粗配准：RANSAC"),
+    ("Setting", "--retry"): ("a retry", "ein erneuter Versuch", "重试"),
+    ("Setting", "--voxel %1"): ("Voxel %1 m", "Voxel %1 m", "体素 %1 米"),
+    ("Setting", "--coarse none --initial FILE"): ("point pairs, then Refine from here", "Punktpaare, dann Von hier verfeinern",
+                                                  "点对，然后“从此处精配准”"),
+    ("Setting", "up=+y"): ("Up +y under Import options", "Hochachse +y unter Importoptionen", "导入选项中的向上轴 +y"),
+    ("Setting", "the units option"): ("Units under Import options", "Einheiten unter Importoptionen", "导入选项中的单位"),
 }
 
 LANGUAGES = {"de": 0, "zh_CN": 1}
@@ -763,10 +938,13 @@ LANGUAGES = {"de": 0, "zh_CN": 1}
 def fill(path: Path, language: str) -> int:
     tree = ET.parse(path)
     missing = 0
-    for message in tree.iter("message"):
+    messages = [(context.findtext("name"), m) for context in tree.iter("context") for m in context.iter("message")]
+    for context, message in messages:
         source = message.findtext("source")
         translation = message.find("translation")
-        if language == "en":
+        if (context, source) in CONTEXT_PHRASES:
+            entry = CONTEXT_PHRASES[(context, source)][{"en": 0, "de": 1, "zh_CN": 2}[language]]
+        elif language == "en":
             # English plurals from the source itself: "%n iteration(s)" -> "%n iteration", "%n iterations".
             entry = source if message.get("numerus") != "yes" else (re.sub(r"\((e?s)\)", "", source), re.sub(r"\((e?s)\)", r"\1", source))
         elif source in PHRASES:

@@ -8,12 +8,27 @@ set(MRC_TS_FILES
   ${CMAKE_CURRENT_SOURCE_DIR}/mrcompare_zh_CN.ts
   CACHE INTERNAL "Qt Linguist translation sources")
 
-# lupdate reads the target's own sources and the engine's texts the studio shows: the reports'
-# sentences, written as language.phrase("Context", "English") (mrc/report/report_language.h), and
-# the registration parameters' descriptions, written as translatable("Context", "English")
-# (mrc/util/translatable.h). Both names are aliases of QT_TRANSLATE_NOOP for lupdate.
-set(MRC_TRANSLATED_ENGINE_SOURCES ${PROJECT_SOURCE_DIR}/core/src/report/registration_report.cpp
-    ${PROJECT_SOURCE_DIR}/core/src/registration/pipeline_parameters.cpp CACHE INTERNAL "")
+# lupdate reads the target's own sources and the engine's, for the engine's texts the studio
+# shows: the reports' sentences, written as language.phrase("Context", "English")
+# (mrc/report/report_language.h); the registration parameters' descriptions, written as
+# translatable("Context", "English") (mrc/util/translatable.h); and the engine's messages (a
+# verdict's reasons, up-axis reasons, readers' warnings), written as sentence("Context", "English")
+# (mrc/util/message.h). The three names are aliases of QT_TRANSLATE_NOOP for lupdate.
+# Only the files that hold such texts are scanned (lupdate crashes when it reads the whole engine
+# with the headers it includes), found here so that a new one is never missed.
+file(GLOB_RECURSE engine_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/src/*.cpp ${PROJECT_SOURCE_DIR}/core/include/*.h)
+set(translated)
+foreach(file IN LISTS engine_sources)
+  file(READ ${file} text)
+  string(REGEX MATCH "(phrase|translatable|sentence)\\(\"" marked "${text}")
+  if(marked)
+    list(APPEND translated ${file})
+  endif()
+endforeach()
+set(MRC_TRANSLATED_ENGINE_SOURCES ${translated} CACHE INTERNAL "")
+# The list is made when CMake configures: after marking texts in a file that had none, re-run
+# cmake (a fresh build, as CI's, always does; translations.up_to_date then finds what is missing).
+set(MRC_LUPDATE_ALIASES QT_TRANSLATE_NOOP+=phrase,QT_TRANSLATE_NOOP+=translatable,QT_TRANSLATE_NOOP+=sentence CACHE INTERNAL "")
 function(mrc_add_translations target)
   get_target_property(own ${target} SOURCES)
   get_target_property(own_dir ${target} SOURCE_DIR)
@@ -26,5 +41,5 @@ function(mrc_add_translations target)
   endforeach()
   qt_add_translations(${target} TS_FILES ${MRC_TS_FILES} RESOURCE_PREFIX /i18n
                       SOURCES ${sources} ${MRC_TRANSLATED_ENGINE_SOURCES}
-                      LUPDATE_OPTIONS -no-obsolete -locations none -tr-function-alias QT_TRANSLATE_NOOP+=phrase,QT_TRANSLATE_NOOP+=translatable)
+                      LUPDATE_OPTIONS -no-obsolete -locations none -tr-function-alias ${MRC_LUPDATE_ALIASES})
 endfunction()

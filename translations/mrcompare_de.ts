@@ -338,6 +338,113 @@
         <source>Below this share of inliers the result is invalid</source>
         <translation>Unter diesem Inlier-Anteil ist das Ergebnis ungültig</translation>
     </message>
+    <message>
+        <source>Length unit of the file's coordinates: auto (what the file states; otherwise metres, or millimetres when the model is over 100 units across, with a warning), m, cm, mm, in or ft</source>
+        <translation>Längeneinheit der Koordinaten der Datei: auto (was die Datei nennt; sonst Meter, oder Millimeter, wenn das Modell über 100 Einheiten misst, mit einer Warnung), m, cm, mm, in oder ft</translation>
+    </message>
+    <message>
+        <source>Axes the file's coordinates are in: auto (RUB for versions 3-4 as the specification says, RDF for older files), RUB or RDF; splats are converted to RDF</source>
+        <translation>Achsen, in denen die Koordinaten der Datei stehen: auto (RUB für die Versionen 3-4, wie die Spezifikation sagt, RDF für ältere Dateien), RUB oder RDF; Splats werden nach RDF umgerechnet</translation>
+    </message>
+    <message>
+        <source>The points are in Unity's left-handed axes (as the headset app writes them): negate z into the right-handed frame</source>
+        <translation>Die Punkte stehen in Unitys linkshändigen Achsen (wie die Headset-App sie schreibt): z wird für das rechtshändige System negiert</translation>
+    </message>
+    <message>
+        <source>The file's axis that points up: auto (what the file or its format states, else a guess from a room's shape, else +y), or +x, -x, +y, -y, +z, -z</source>
+        <translation>Die Achse der Datei, die nach oben zeigt: auto (was die Datei oder ihr Format nennt, sonst eine Schätzung aus der Form eines Raums, sonst +y), oder +x, -x, +y, -y, +z, -z</translation>
+    </message>
+</context>
+<context>
+    <name>ReadWarning</name>
+    <message>
+        <source>%1: the file states no unit and spans %2 units: taken as millimetres (set %3 to override)</source>
+        <translation>%1: Die Datei nennt keine Einheit und umfasst %2 Einheiten: als Millimeter gelesen (%3 ändert das)</translation>
+    </message>
+    <message>
+        <source>%1: texture '%2' could not be read; the material is shown untextured</source>
+        <translation>%1: Textur „%2“ konnte nicht gelesen werden; das Material wird ohne Textur gezeigt</translation>
+    </message>
+    <message>
+        <source>%1: skipped %2 faces that are not triangles</source>
+        <translation>%1: %2 Flächen übersprungen, die keine Dreiecke sind</translation>
+    </message>
+    <message>
+        <source>%1: dropped %2 faces with NaN or infinite vertices</source>
+        <translation>%1: %2 Flächen mit NaN- oder unendlichen Eckpunkten verworfen</translation>
+    </message>
+    <message>
+        <source>%1: material library not found; materials use the default grey</source>
+        <translation>%1: Materialbibliothek nicht gefunden; Materialien erscheinen im Standardgrau</translation>
+    </message>
+    <message>
+        <source>%1: texture '%2' could not be read</source>
+        <translation>%1: Textur „%2“ konnte nicht gelesen werden</translation>
+    </message>
+    <message>
+        <source>%1: skipped %2 faces with missing or out-of-range references</source>
+        <translation>%1: %2 Flächen mit fehlenden oder ungültigen Verweisen übersprungen</translation>
+    </message>
+    <message>
+        <source>%1: skipped %2 degenerate triangles</source>
+        <translation>%1: %2 entartete Dreiecke übersprungen</translation>
+    </message>
+    <message>
+        <source>%1: ignored vertex properties: %2</source>
+        <translation>%1: ignorierte Vertex-Eigenschaften: %2</translation>
+    </message>
+    <message>
+        <source>%1: splat %2: dropped %3 splats with NaN or infinite values (this is the first)</source>
+        <translation>%1: Splat %2: %3 Splats mit NaN- oder unendlichen Werten verworfen (dies ist der erste)</translation>
+    </message>
+    <message>
+        <source>%1: splat %2: %3 splats had a zero rotation quaternion, replaced by identity (this is the first)</source>
+        <translation>%1: Splat %2: %3 Splats hatten ein Null-Rotationsquaternion, durch die Identität ersetzt (dies ist der erste)</translation>
+    </message>
+    <message>
+        <source>%1: %2 %3: dropped %4 points with NaN or infinite coordinates (this is the first)</source>
+        <translation>%1: %2 %3: %4 Punkte mit NaN- oder unendlichen Koordinaten verworfen (dies ist der erste)</translation>
+    </message>
+    <message>
+        <source>%1: %2 quaternions had an invalid tag (identity used)</source>
+        <translation>%1: %2 Quaternionen hatten eine ungültige Kennung (Identität verwendet)</translation>
+    </message>
+    <message>
+        <source>%1: header says %2 splats, sections hold %3</source>
+        <translation>%1: Der Kopf nennt %2 Splats, die Abschnitte enthalten %3</translation>
+    </message>
+    <message>
+        <source>%1: SH degree 4 is kept only up to degree 3</source>
+        <translation>%1: SH-Grad 4 wird nur bis Grad 3 behalten</translation>
+    </message>
+    <message>
+        <source>%1: %2 bytes after the splat data ignored (extension records)</source>
+        <translation>%1: %2 Bytes nach den Splat-Daten ignoriert (Erweiterungsdatensätze)</translation>
+    </message>
+    <message>
+        <source>%1: %2 bytes after the splat data ignored</source>
+        <translation>%1: %2 Bytes nach den Splat-Daten ignoriert</translation>
+    </message>
+    <message>
+        <source>%1: byte %2: SPZ extension %3 (%4 bytes) not interpreted</source>
+        <translation>%1: Byte %2: SPZ-Erweiterung %3 (%4 Bytes) nicht ausgewertet</translation>
+    </message>
+    <message>
+        <source>%1: byte %2: extra stream %3 ignored</source>
+        <translation>%1: Byte %2: zusätzlicher Datenstrom %3 ignoriert</translation>
+    </message>
+    <message>
+        <source>%1: %2 trailing bytes ignored</source>
+        <translation>%1: %2 überzählige Bytes am Ende ignoriert</translation>
+    </message>
+    <message>
+        <source>%1: dropped %2 points with NaN or infinite coordinates</source>
+        <translation>%1: %2 Punkte mit NaN- oder unendlichen Koordinaten verworfen</translation>
+    </message>
+    <message>
+        <source>%1: up axis %2, %3</source>
+        <translation>%1: Hochachse %2, %3</translation>
+    </message>
 </context>
 <context>
     <name>RegistrationReport</name>
@@ -520,6 +627,298 @@
     <message>
         <source>auto (the median ρ)</source>
         <translation>automatisch (der Median von ρ)</translation>
+    </message>
+</context>
+<context>
+    <name>Scale</name>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>as the paper's</source>
+        <translation>wie im Paper</translation>
+    </message>
+    <message>
+        <source>the paper's × %1</source>
+        <translation>die des Papers × %1</translation>
+    </message>
+    <message>
+        <source>the paper's / %1</source>
+        <translation>die des Papers / %1</translation>
+    </message>
+    <message>
+        <source>voxel %1 set: the other lengths × %2</source>
+        <translation>Voxel %1 gesetzt: die anderen Längen × %2</translation>
+    </message>
+    <message>
+        <source>fixed: voxel %1 as the preset gives it</source>
+        <translation>fest: Voxel %1, wie die Voreinstellung ihn vorgibt</translation>
+    </message>
+    <message>
+        <source>voxel %1 (%2), radii and distances %3 (set by the spacing)</source>
+        <translation>Voxel %1 (%2), Radien und Abstände %3 (durch den Punktabstand bestimmt)</translation>
+    </message>
+    <message>
+        <source>voxel %1 (%2), radii and distances %3 (set by the thickness)</source>
+        <translation>Voxel %1 (%2), Radien und Abstände %3 (durch die Dicke bestimmt)</translation>
+    </message>
+    <message>
+        <source>auto: median spacing %1 / %2, thickness %3 / %4, noise %5 / %6 (source / scan) → %7</source>
+        <translation>auto: Median-Punktabstand %1 / %2, Dicke %3 / %4, Rauschen %5 / %6 (Quelle / Scan) → %7</translation>
+    </message>
+    <message>
+        <source>%1, fine stage GICP (sparse points)</source>
+        <translation>%1, Feinregistrierung GICP (dünne Punkte)</translation>
+    </message>
+    <message>
+        <source>%1, fitness within %2 (set by the noise)</source>
+        <translation>%1, Fitness innerhalb von %2 (durch das Rauschen bestimmt)</translation>
+    </message>
+</context>
+<context>
+    <name>Setting</name>
+    <message>
+        <source>the units option</source>
+        <translation>Einheiten unter Importoptionen</translation>
+    </message>
+    <message>
+        <source>up=+y</source>
+        <translation>Hochachse +y unter Importoptionen</translation>
+    </message>
+    <message>
+        <source>--voxel %1</source>
+        <translation>Voxel %1 m</translation>
+    </message>
+    <message>
+        <source>--density off</source>
+        <translation>Dichte aus unter Zielfilter (der Scan)</translation>
+    </message>
+    <message>
+        <source>--radius</source>
+        <translation>Zuschnittradius (Parameter)</translation>
+    </message>
+    <message>
+        <source>--coarse tls</source>
+        <translation>Grob: TLS-clique</translation>
+    </message>
+    <message>
+        <source>--coarse none --initial FILE</source>
+        <translation>Punktpaare, dann Von hier verfeinern</translation>
+    </message>
+    <message>
+        <source>--retry</source>
+        <translation>ein erneuter Versuch</translation>
+    </message>
+    <message>
+        <source>--coarse ransac</source>
+        <translation>Grob: RANSAC</translation>
+    </message>
+</context>
+<context>
+    <name>UpAxis</name>
+    <message>
+        <source>guessed from the shape: %1 m along %2 against %3 m and %4 m (a room lies flat); %5 keeps the file's axes</source>
+        <translation>aus der Form geschätzt: %1 m entlang %2 gegenüber %3 m und %4 m (ein Raum liegt flach); %5 behält die Achsen der Datei</translation>
+    </message>
+    <message>
+        <source>guessed from the normals: %1 % face a viewer looking along +z, as in a depth camera's frame (x right, y down, z forward); %2 keeps the file's axes</source>
+        <translation>aus den Normalen geschätzt: %1 % zeigen zu einem Betrachter, der entlang +z blickt, wie im Koordinatensystem einer Tiefenkamera (x rechts, y unten, z vorne); %2 behält die Achsen der Datei</translation>
+    </message>
+    <message>
+        <source>as chosen (up=%1)</source>
+        <translation>wie gewählt (up=%1)</translation>
+    </message>
+    <message>
+        <source>the file states %1</source>
+        <translation>die Datei nennt %1</translation>
+    </message>
+    <message>
+        <source>3DGS in COLMAP's camera axes (RDF): y points down</source>
+        <translation>3DGS in den Kameraachsen von COLMAP (RDF): y zeigt nach unten</translation>
+    </message>
+    <message>
+        <source>the format's axes (%1): y points up</source>
+        <translation>die Achsen des Formats (%1): y zeigt nach oben</translation>
+    </message>
+    <message>
+        <source>no statement: +y, as the world</source>
+        <translation>keine Angabe: +y, wie die Welt</translation>
+    </message>
+    <message>
+        <source>%1 (the format's convention says %2)</source>
+        <translation>%1 (die Konvention des Formats nennt %2)</translation>
+    </message>
+    <message>
+        <source>the format's convention: %1</source>
+        <translation>die Konvention des Formats: %1</translation>
+    </message>
+</context>
+<context>
+    <name>Verdict</name>
+    <message>
+        <source>cancelled</source>
+        <translation>abgebrochen</translation>
+    </message>
+    <message>
+        <source>%1: %2 inliers: the coarse stage is unreliable</source>
+        <translation>%1: %2 Inlier: die Grobregistrierung ist unzuverlässig</translation>
+    </message>
+    <message>
+        <source>%1: at least 3 correspondences are needed</source>
+        <translation>%1: mindestens 3 Korrespondenzen sind nötig</translation>
+    </message>
+    <message>
+        <source>%1: no compatible pair of correspondences</source>
+        <translation>%1: kein verträgliches Paar von Korrespondenzen</translation>
+    </message>
+    <message>
+        <source>fine stage needs at least 3 points on each side</source>
+        <translation>die Feinregistrierung braucht mindestens 3 Punkte auf jeder Seite</translation>
+    </message>
+    <message>
+        <source>fine stage lost its correspondences (%1 within %2 m)</source>
+        <translation>die Feinregistrierung verlor ihre Korrespondenzen (%1 innerhalb von %2 m)</translation>
+    </message>
+    <message>
+        <source>did not converge in %1 iterations (the result may still be good: see the fitness)</source>
+        <translation>nicht in %1 Iterationen konvergiert (das Ergebnis kann trotzdem gut sein: siehe die Fitness)</translation>
+    </message>
+    <message>
+        <source>(%1, %2, %3)</source>
+        <translation>(%1; %2; %3)</translation>
+    </message>
+    <message>
+        <source>better, though not clearly</source>
+        <translation>besser, wenn auch nicht deutlich</translation>
+    </message>
+    <message>
+        <source>nearly as well</source>
+        <translation>fast ebenso gut</translation>
+    </message>
+    <message>
+        <source>the density filter (cells of %1 m, 3 points) removed most points, as it does on sparse scans: %2</source>
+        <translation>der Dichtefilter (Zellen von %1 m, 3 Punkte) entfernte die meisten Punkte, wie bei dünnen Scans: %2</translation>
+    </message>
+    <message>
+        <source>a larger %1, or check that the files hold the clouds you meant</source>
+        <translation>ein größerer %1, oder prüfen, ob die Dateien die gemeinten Punktwolken enthalten</translation>
+    </message>
+    <message>
+        <source>the fine stage alone needs a start near the truth: run with a coarse stage (%1), or place the source nearer first</source>
+        <translation>die Feinregistrierung allein braucht einen Start nahe der Wahrheit: mit einer Grobregistrierung ausführen (%1) oder die Quelle zuerst näher platzieren</translation>
+    </message>
+    <message>
+        <source>few feature matches; a larger voxel (%1), or %2</source>
+        <translation>wenige Merkmalsübereinstimmungen; ein größeres Voxel (%1) oder %2</translation>
+    </message>
+    <message>
+        <source>%1 or %2, %3, or %4 (which tries these); if the clouds overlap only in part, fitness counts the whole source</source>
+        <translation>%1 oder %2, %3 oder %4 (das diese versucht); wenn sich die Wolken nur teilweise überlappen, zählt die Fitness die ganze Quelle</translation>
+    </message>
+    <message>
+        <source>try: %1</source>
+        <translation>Vorschlag: %1</translation>
+    </message>
+    <message>
+        <source>twice the scale (voxel %1 m)</source>
+        <translation>doppelter Maßstab (Voxel %1 m)</translation>
+    </message>
+    <message>
+        <source>half the scale (voxel %1 m)</source>
+        <translation>halber Maßstab (Voxel %1 m)</translation>
+    </message>
+    <message>
+        <source>coarse stage %1</source>
+        <translation>Grobregistrierung %1</translation>
+    </message>
+    <message>
+        <source>as asked</source>
+        <translation>wie angefordert</translation>
+    </message>
+    <message>
+        <source>%1 attempts, none valid</source>
+        <translation>%1 Versuche, keiner gültig</translation>
+    </message>
+    <message>
+        <source>%1 attempts, none valid; %2</source>
+        <translation>%1 Versuche, keiner gültig; %2</translation>
+    </message>
+    <message>
+        <source>after filtering, %1 source and %2 target points remain: too few to register</source>
+        <translation>nach dem Filtern bleiben %1 Quell- und %2 Zielpunkte: zu wenige zum Registrieren</translation>
+    </message>
+    <message>
+        <source>fine: %1</source>
+        <translation>fein: %1</translation>
+    </message>
+    <message>
+        <source>turned: the registration's placement fitted %1%; turned %2° about the target's %3 axis%4 it fits %5%, and that placement is the result</source>
+        <translation>gedreht: die Platzierung der Registrierung passte zu %1 %; um %2° um die Achse %3 des Ziels gedreht%4 passt sie zu %5 %, und diese Platzierung ist das Ergebnis</translation>
+    </message>
+    <message>
+        <source> (the last of its turns)</source>
+        <translation> (die letzte ihrer Drehungen)</translation>
+    </message>
+    <message>
+        <source>only %1% of the source lies within %2 mm of the target (%3% required)</source>
+        <translation>nur %1 % der Quelle liegen innerhalb von %2 mm des Ziels (%3 % verlangt)</translation>
+    </message>
+    <message>
+        <source>alike turned: turned %1° about the target's %2 axis the placement fits %3 (%4% against the result's %5%), so the fit cannot tell which is right (the object looks alike turned); check it against a view of the room</source>
+        <translation>gedreht ähnlich: um %1° um die Achse %2 des Ziels gedreht passt die Platzierung %3 (%4 % gegenüber %5 % des Ergebnisses), daher kann die Anpassung nicht entscheiden, welche richtig ist (das Objekt sieht gedreht gleich aus); mit einer Ansicht des Raums prüfen</translation>
+    </message>
+    <message>
+        <source>shifted: the registration's placement fitted %1%; moved by %2 m it fits %3%, and that placement is the result</source>
+        <translation>verschoben: die Platzierung der Registrierung passte zu %1 %; um %2 m verschoben passt sie zu %3 %, und diese Platzierung ist das Ergebnis</translation>
+    </message>
+    <message>
+        <source>alike shifted: moved by %1 m the placement fits %2 (%3% against the result's %4%), so the fit cannot tell which is right; check it against a view of the room</source>
+        <translation>verschoben ähnlich: um %1 m verschoben passt die Platzierung %2 (%3 % gegenüber %4 % des Ergebnisses), daher kann die Anpassung nicht entscheiden, welche richtig ist; mit einer Ansicht des Raums prüfen</translation>
+    </message>
+    <message>
+        <source>the %1 axis</source>
+        <translation>der %1-Achse</translation>
+    </message>
+    <message>
+        <source>doubtful: moved %1 m along %2 it would lie on the target %3% instead of %4%: the pose may have slid and stopped short</source>
+        <translation>zweifelhaft: um %1 m entlang %2 verschoben läge sie zu %3 % statt %4 % auf dem Ziel: die Pose ist womöglich gerutscht und zu früh stehen geblieben</translation>
+    </message>
+    <message>
+        <source>doubtful: the geometry barely holds the pose along %1 (%2% of the source faces that way): it may have slid along it (a corridor, a single wall, a floor)</source>
+        <translation>zweifelhaft: die Geometrie hält die Pose entlang %1 kaum (%2 % der Quelle zeigen in diese Richtung): sie ist womöglich entlang gerutscht (ein Flur, eine einzelne Wand, ein Boden)</translation>
+    </message>
+    <message>
+        <source>doubtful: the surfaces facing %1 lie off the target (%2% of the source faces that way, %3% of it on the target): the pose may have slid along them</source>
+        <translation>zweifelhaft: die Flächen in Richtung %1 liegen neben dem Ziel (%2 % der Quelle zeigen in diese Richtung, %3 % davon auf dem Ziel): die Pose ist womöglich an ihnen entlang gerutscht</translation>
+    </message>
+    <message>
+        <source>doubtful: along %1 the inliers keep %2% of what the source's surfaces offer, while %3% of the source lies on the target: the surfaces facing that way lie off it, as after a slide</source>
+        <translation>zweifelhaft: entlang %1 behalten die Inlier %2 % dessen, was die Flächen der Quelle bieten, während %3 % der Quelle auf dem Ziel liegen: die Flächen in diese Richtung liegen daneben, wie nach einem Rutschen</translation>
+    </message>
+    <message>
+        <source>%1 correspondences: at least 3 are needed</source>
+        <translation>%1 Korrespondenzen: mindestens 3 sind nötig</translation>
+    </message>
+    <message>
+        <source>max clique of %1: no consistent correspondences</source>
+        <translation>größte Clique %1: keine konsistenten Korrespondenzen</translation>
+    </message>
+    <message>
+        <source>max clique of %1 and %2 inliers: the coarse stage is unreliable</source>
+        <translation>größte Clique %1 und %2 Inlier: die Grobregistrierung ist unzuverlässig</translation>
+    </message>
+    <message>
+        <source>the clique search hit its time budget with a small clique (%1); a larger consistent set may exist</source>
+        <translation>die Cliquensuche erreichte ihr Zeitbudget mit einer kleinen Clique (%1); eine größere konsistente Menge kann existieren</translation>
+    </message>
+    <message>
+        <source>if the clouds overlap only in part, fitness counts the whole source; placed near the truth by hand, the fine stage alone (%1) may still register it</source>
+        <translation>wenn sich die Wolken nur teilweise überlappen, zählt die Fitness die ganze Quelle; von Hand nahe der Wahrheit platziert, kann die Feinregistrierung allein (%1) sie noch registrieren</translation>
     </message>
 </context>
 <context>
@@ -1804,6 +2203,22 @@ Standard: %2</translation>
         <source>Verdict: turned placements</source>
         <translation>Urteil: gedrehte Lagen</translation>
     </message>
+    <message>
+        <source>Up</source>
+        <translation>Hochachse</translation>
+    </message>
+    <message>
+        <source>Units</source>
+        <translation>Einheiten</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>Achsen</translation>
+    </message>
+    <message>
+        <source>Unity axes</source>
+        <translation>Unity-Achsen</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::PlanEditor</name>
@@ -2239,12 +2654,6 @@ Standard: %2</translation>
         <translation>✔ Registriert</translation>
     </message>
     <message>
-        <source>%1 in %2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
-rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
-        <translation>%1 in %2 s · %L3 → %L4 Quellpunkte, %L5 → %L6 Scanpunkte · %L7 Korrespondenzen, %L8 grobe Inlier
-Rotation (w x y z) %9 %10 %11 %12 · Translation %13 %14 %15 m</translation>
-    </message>
-    <message>
         <source>3D Slider preview</source>
         <translation>3D-Slider-Vorschau</translation>
     </message>
@@ -2357,6 +2766,12 @@ Verwendete Längen: Voxel %L2 m, Normalen %L3 m, FPFH %L4 m, Rauschgrenze %L5 m,
     <message>
         <source>Done in %L1 s</source>
         <translation>Fertig in %L1 s</translation>
+    </message>
+    <message>
+        <source>%1 in %L2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
+rotation (w x y z) %L9 %L10 %L11 %L12 · translation %L13 %L14 %L15 m</source>
+        <translation>%1 in %L2 s · %L3 → %L4 Quellpunkte, %L5 → %L6 Scanpunkte · %L7 Korrespondenzen, %L8 grobe Inlier
+Rotation (w x y z) %L9 %L10 %L11 %L12 · Translation %L13 %L14 %L15 m</translation>
     </message>
 </context>
 <context>

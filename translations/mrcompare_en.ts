@@ -338,6 +338,113 @@
         <source>Below this share of inliers the result is invalid</source>
         <translation>Below this share of inliers the result is invalid</translation>
     </message>
+    <message>
+        <source>Length unit of the file's coordinates: auto (what the file states; otherwise metres, or millimetres when the model is over 100 units across, with a warning), m, cm, mm, in or ft</source>
+        <translation>Length unit of the file's coordinates: auto (what the file states; otherwise metres, or millimetres when the model is over 100 units across, with a warning), m, cm, mm, in or ft</translation>
+    </message>
+    <message>
+        <source>Axes the file's coordinates are in: auto (RUB for versions 3-4 as the specification says, RDF for older files), RUB or RDF; splats are converted to RDF</source>
+        <translation>Axes the file's coordinates are in: auto (RUB for versions 3-4 as the specification says, RDF for older files), RUB or RDF; splats are converted to RDF</translation>
+    </message>
+    <message>
+        <source>The points are in Unity's left-handed axes (as the headset app writes them): negate z into the right-handed frame</source>
+        <translation>The points are in Unity's left-handed axes (as the headset app writes them): negate z into the right-handed frame</translation>
+    </message>
+    <message>
+        <source>The file's axis that points up: auto (what the file or its format states, else a guess from a room's shape, else +y), or +x, -x, +y, -y, +z, -z</source>
+        <translation>The file's axis that points up: auto (what the file or its format states, else a guess from a room's shape, else +y), or +x, -x, +y, -y, +z, -z</translation>
+    </message>
+</context>
+<context>
+    <name>ReadWarning</name>
+    <message>
+        <source>%1: the file states no unit and spans %2 units: taken as millimetres (set %3 to override)</source>
+        <translation>%1: the file states no unit and spans %2 units: taken as millimetres (set %3 to override)</translation>
+    </message>
+    <message>
+        <source>%1: texture '%2' could not be read; the material is shown untextured</source>
+        <translation>%1: texture '%2' could not be read; the material is shown untextured</translation>
+    </message>
+    <message>
+        <source>%1: skipped %2 faces that are not triangles</source>
+        <translation>%1: skipped %2 faces that are not triangles</translation>
+    </message>
+    <message>
+        <source>%1: dropped %2 faces with NaN or infinite vertices</source>
+        <translation>%1: dropped %2 faces with NaN or infinite vertices</translation>
+    </message>
+    <message>
+        <source>%1: material library not found; materials use the default grey</source>
+        <translation>%1: material library not found; materials use the default grey</translation>
+    </message>
+    <message>
+        <source>%1: texture '%2' could not be read</source>
+        <translation>%1: texture '%2' could not be read</translation>
+    </message>
+    <message>
+        <source>%1: skipped %2 faces with missing or out-of-range references</source>
+        <translation>%1: skipped %2 faces with missing or out-of-range references</translation>
+    </message>
+    <message>
+        <source>%1: skipped %2 degenerate triangles</source>
+        <translation>%1: skipped %2 degenerate triangles</translation>
+    </message>
+    <message>
+        <source>%1: ignored vertex properties: %2</source>
+        <translation>%1: ignored vertex properties: %2</translation>
+    </message>
+    <message>
+        <source>%1: splat %2: dropped %3 splats with NaN or infinite values (this is the first)</source>
+        <translation>%1: splat %2: dropped %3 splats with NaN or infinite values (this is the first)</translation>
+    </message>
+    <message>
+        <source>%1: splat %2: %3 splats had a zero rotation quaternion, replaced by identity (this is the first)</source>
+        <translation>%1: splat %2: %3 splats had a zero rotation quaternion, replaced by identity (this is the first)</translation>
+    </message>
+    <message>
+        <source>%1: %2 %3: dropped %4 points with NaN or infinite coordinates (this is the first)</source>
+        <translation>%1: %2 %3: dropped %4 points with NaN or infinite coordinates (this is the first)</translation>
+    </message>
+    <message>
+        <source>%1: %2 quaternions had an invalid tag (identity used)</source>
+        <translation>%1: %2 quaternions had an invalid tag (identity used)</translation>
+    </message>
+    <message>
+        <source>%1: header says %2 splats, sections hold %3</source>
+        <translation>%1: header says %2 splats, sections hold %3</translation>
+    </message>
+    <message>
+        <source>%1: SH degree 4 is kept only up to degree 3</source>
+        <translation>%1: SH degree 4 is kept only up to degree 3</translation>
+    </message>
+    <message>
+        <source>%1: %2 bytes after the splat data ignored (extension records)</source>
+        <translation>%1: %2 bytes after the splat data ignored (extension records)</translation>
+    </message>
+    <message>
+        <source>%1: %2 bytes after the splat data ignored</source>
+        <translation>%1: %2 bytes after the splat data ignored</translation>
+    </message>
+    <message>
+        <source>%1: byte %2: SPZ extension %3 (%4 bytes) not interpreted</source>
+        <translation>%1: byte %2: SPZ extension %3 (%4 bytes) not interpreted</translation>
+    </message>
+    <message>
+        <source>%1: byte %2: extra stream %3 ignored</source>
+        <translation>%1: byte %2: extra stream %3 ignored</translation>
+    </message>
+    <message>
+        <source>%1: %2 trailing bytes ignored</source>
+        <translation>%1: %2 trailing bytes ignored</translation>
+    </message>
+    <message>
+        <source>%1: dropped %2 points with NaN or infinite coordinates</source>
+        <translation>%1: dropped %2 points with NaN or infinite coordinates</translation>
+    </message>
+    <message>
+        <source>%1: up axis %2, %3</source>
+        <translation>%1: up axis %2, %3</translation>
+    </message>
 </context>
 <context>
     <name>RegistrationReport</name>
@@ -520,6 +627,298 @@
     <message>
         <source>auto (the median ρ)</source>
         <translation>auto (the median ρ)</translation>
+    </message>
+</context>
+<context>
+    <name>Scale</name>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 mm</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 m</translation>
+    </message>
+    <message>
+        <source>as the paper's</source>
+        <translation>as the paper's</translation>
+    </message>
+    <message>
+        <source>the paper's × %1</source>
+        <translation>the paper's × %1</translation>
+    </message>
+    <message>
+        <source>the paper's / %1</source>
+        <translation>the paper's / %1</translation>
+    </message>
+    <message>
+        <source>voxel %1 set: the other lengths × %2</source>
+        <translation>voxel %1 set: the other lengths × %2</translation>
+    </message>
+    <message>
+        <source>fixed: voxel %1 as the preset gives it</source>
+        <translation>fixed: voxel %1 as the preset gives it</translation>
+    </message>
+    <message>
+        <source>voxel %1 (%2), radii and distances %3 (set by the spacing)</source>
+        <translation>voxel %1 (%2), radii and distances %3 (set by the spacing)</translation>
+    </message>
+    <message>
+        <source>voxel %1 (%2), radii and distances %3 (set by the thickness)</source>
+        <translation>voxel %1 (%2), radii and distances %3 (set by the thickness)</translation>
+    </message>
+    <message>
+        <source>auto: median spacing %1 / %2, thickness %3 / %4, noise %5 / %6 (source / scan) → %7</source>
+        <translation>auto: median spacing %1 / %2, thickness %3 / %4, noise %5 / %6 (source / scan) → %7</translation>
+    </message>
+    <message>
+        <source>%1, fine stage GICP (sparse points)</source>
+        <translation>%1, fine stage GICP (sparse points)</translation>
+    </message>
+    <message>
+        <source>%1, fitness within %2 (set by the noise)</source>
+        <translation>%1, fitness within %2 (set by the noise)</translation>
+    </message>
+</context>
+<context>
+    <name>Setting</name>
+    <message>
+        <source>the units option</source>
+        <translation>Units under Import options</translation>
+    </message>
+    <message>
+        <source>up=+y</source>
+        <translation>Up +y under Import options</translation>
+    </message>
+    <message>
+        <source>--voxel %1</source>
+        <translation>Voxel %1 m</translation>
+    </message>
+    <message>
+        <source>--density off</source>
+        <translation>Density off under Target filters (the scan)</translation>
+    </message>
+    <message>
+        <source>--radius</source>
+        <translation>crop radius (Parameters)</translation>
+    </message>
+    <message>
+        <source>--coarse tls</source>
+        <translation>Coarse: TLS-clique</translation>
+    </message>
+    <message>
+        <source>--coarse none --initial FILE</source>
+        <translation>point pairs, then Refine from here</translation>
+    </message>
+    <message>
+        <source>--retry</source>
+        <translation>a retry</translation>
+    </message>
+    <message>
+        <source>--coarse ransac</source>
+        <translation>Coarse: RANSAC</translation>
+    </message>
+</context>
+<context>
+    <name>UpAxis</name>
+    <message>
+        <source>guessed from the shape: %1 m along %2 against %3 m and %4 m (a room lies flat); %5 keeps the file's axes</source>
+        <translation>guessed from the shape: %1 m along %2 against %3 m and %4 m (a room lies flat); %5 keeps the file's axes</translation>
+    </message>
+    <message>
+        <source>guessed from the normals: %1 % face a viewer looking along +z, as in a depth camera's frame (x right, y down, z forward); %2 keeps the file's axes</source>
+        <translation>guessed from the normals: %1 % face a viewer looking along +z, as in a depth camera's frame (x right, y down, z forward); %2 keeps the file's axes</translation>
+    </message>
+    <message>
+        <source>as chosen (up=%1)</source>
+        <translation>as chosen (up=%1)</translation>
+    </message>
+    <message>
+        <source>the file states %1</source>
+        <translation>the file states %1</translation>
+    </message>
+    <message>
+        <source>3DGS in COLMAP's camera axes (RDF): y points down</source>
+        <translation>3DGS in COLMAP's camera axes (RDF): y points down</translation>
+    </message>
+    <message>
+        <source>the format's axes (%1): y points up</source>
+        <translation>the format's axes (%1): y points up</translation>
+    </message>
+    <message>
+        <source>no statement: +y, as the world</source>
+        <translation>no statement: +y, as the world</translation>
+    </message>
+    <message>
+        <source>%1 (the format's convention says %2)</source>
+        <translation>%1 (the format's convention says %2)</translation>
+    </message>
+    <message>
+        <source>the format's convention: %1</source>
+        <translation>the format's convention: %1</translation>
+    </message>
+</context>
+<context>
+    <name>Verdict</name>
+    <message>
+        <source>cancelled</source>
+        <translation>cancelled</translation>
+    </message>
+    <message>
+        <source>%1: %2 inliers: the coarse stage is unreliable</source>
+        <translation>%1: %2 inliers: the coarse stage is unreliable</translation>
+    </message>
+    <message>
+        <source>%1: at least 3 correspondences are needed</source>
+        <translation>%1: at least 3 correspondences are needed</translation>
+    </message>
+    <message>
+        <source>%1: no compatible pair of correspondences</source>
+        <translation>%1: no compatible pair of correspondences</translation>
+    </message>
+    <message>
+        <source>fine stage needs at least 3 points on each side</source>
+        <translation>fine stage needs at least 3 points on each side</translation>
+    </message>
+    <message>
+        <source>fine stage lost its correspondences (%1 within %2 m)</source>
+        <translation>fine stage lost its correspondences (%1 within %2 m)</translation>
+    </message>
+    <message>
+        <source>did not converge in %1 iterations (the result may still be good: see the fitness)</source>
+        <translation>did not converge in %1 iterations (the result may still be good: see the fitness)</translation>
+    </message>
+    <message>
+        <source>(%1, %2, %3)</source>
+        <translation>(%1, %2, %3)</translation>
+    </message>
+    <message>
+        <source>better, though not clearly</source>
+        <translation>better, though not clearly</translation>
+    </message>
+    <message>
+        <source>nearly as well</source>
+        <translation>nearly as well</translation>
+    </message>
+    <message>
+        <source>the density filter (cells of %1 m, 3 points) removed most points, as it does on sparse scans: %2</source>
+        <translation>the density filter (cells of %1 m, 3 points) removed most points, as it does on sparse scans: %2</translation>
+    </message>
+    <message>
+        <source>a larger %1, or check that the files hold the clouds you meant</source>
+        <translation>a larger %1, or check that the files hold the clouds you meant</translation>
+    </message>
+    <message>
+        <source>the fine stage alone needs a start near the truth: run with a coarse stage (%1), or place the source nearer first</source>
+        <translation>the fine stage alone needs a start near the truth: run with a coarse stage (%1), or place the source nearer first</translation>
+    </message>
+    <message>
+        <source>few feature matches; a larger voxel (%1), or %2</source>
+        <translation>few feature matches; a larger voxel (%1), or %2</translation>
+    </message>
+    <message>
+        <source>%1 or %2, %3, or %4 (which tries these); if the clouds overlap only in part, fitness counts the whole source</source>
+        <translation>%1 or %2, %3, or %4 (which tries these); if the clouds overlap only in part, fitness counts the whole source</translation>
+    </message>
+    <message>
+        <source>try: %1</source>
+        <translation>try: %1</translation>
+    </message>
+    <message>
+        <source>twice the scale (voxel %1 m)</source>
+        <translation>twice the scale (voxel %1 m)</translation>
+    </message>
+    <message>
+        <source>half the scale (voxel %1 m)</source>
+        <translation>half the scale (voxel %1 m)</translation>
+    </message>
+    <message>
+        <source>coarse stage %1</source>
+        <translation>coarse stage %1</translation>
+    </message>
+    <message>
+        <source>as asked</source>
+        <translation>as asked</translation>
+    </message>
+    <message>
+        <source>%1 attempts, none valid</source>
+        <translation>%1 attempts, none valid</translation>
+    </message>
+    <message>
+        <source>%1 attempts, none valid; %2</source>
+        <translation>%1 attempts, none valid; %2</translation>
+    </message>
+    <message>
+        <source>after filtering, %1 source and %2 target points remain: too few to register</source>
+        <translation>after filtering, %1 source and %2 target points remain: too few to register</translation>
+    </message>
+    <message>
+        <source>fine: %1</source>
+        <translation>fine: %1</translation>
+    </message>
+    <message>
+        <source>turned: the registration's placement fitted %1%; turned %2° about the target's %3 axis%4 it fits %5%, and that placement is the result</source>
+        <translation>turned: the registration's placement fitted %1%; turned %2° about the target's %3 axis%4 it fits %5%, and that placement is the result</translation>
+    </message>
+    <message>
+        <source> (the last of its turns)</source>
+        <translation> (the last of its turns)</translation>
+    </message>
+    <message>
+        <source>only %1% of the source lies within %2 mm of the target (%3% required)</source>
+        <translation>only %1% of the source lies within %2 mm of the target (%3% required)</translation>
+    </message>
+    <message>
+        <source>alike turned: turned %1° about the target's %2 axis the placement fits %3 (%4% against the result's %5%), so the fit cannot tell which is right (the object looks alike turned); check it against a view of the room</source>
+        <translation>alike turned: turned %1° about the target's %2 axis the placement fits %3 (%4% against the result's %5%), so the fit cannot tell which is right (the object looks alike turned); check it against a view of the room</translation>
+    </message>
+    <message>
+        <source>shifted: the registration's placement fitted %1%; moved by %2 m it fits %3%, and that placement is the result</source>
+        <translation>shifted: the registration's placement fitted %1%; moved by %2 m it fits %3%, and that placement is the result</translation>
+    </message>
+    <message>
+        <source>alike shifted: moved by %1 m the placement fits %2 (%3% against the result's %4%), so the fit cannot tell which is right; check it against a view of the room</source>
+        <translation>alike shifted: moved by %1 m the placement fits %2 (%3% against the result's %4%), so the fit cannot tell which is right; check it against a view of the room</translation>
+    </message>
+    <message>
+        <source>the %1 axis</source>
+        <translation>the %1 axis</translation>
+    </message>
+    <message>
+        <source>doubtful: moved %1 m along %2 it would lie on the target %3% instead of %4%: the pose may have slid and stopped short</source>
+        <translation>doubtful: moved %1 m along %2 it would lie on the target %3% instead of %4%: the pose may have slid and stopped short</translation>
+    </message>
+    <message>
+        <source>doubtful: the geometry barely holds the pose along %1 (%2% of the source faces that way): it may have slid along it (a corridor, a single wall, a floor)</source>
+        <translation>doubtful: the geometry barely holds the pose along %1 (%2% of the source faces that way): it may have slid along it (a corridor, a single wall, a floor)</translation>
+    </message>
+    <message>
+        <source>doubtful: the surfaces facing %1 lie off the target (%2% of the source faces that way, %3% of it on the target): the pose may have slid along them</source>
+        <translation>doubtful: the surfaces facing %1 lie off the target (%2% of the source faces that way, %3% of it on the target): the pose may have slid along them</translation>
+    </message>
+    <message>
+        <source>doubtful: along %1 the inliers keep %2% of what the source's surfaces offer, while %3% of the source lies on the target: the surfaces facing that way lie off it, as after a slide</source>
+        <translation>doubtful: along %1 the inliers keep %2% of what the source's surfaces offer, while %3% of the source lies on the target: the surfaces facing that way lie off it, as after a slide</translation>
+    </message>
+    <message>
+        <source>%1 correspondences: at least 3 are needed</source>
+        <translation>%1 correspondences: at least 3 are needed</translation>
+    </message>
+    <message>
+        <source>max clique of %1: no consistent correspondences</source>
+        <translation>max clique of %1: no consistent correspondences</translation>
+    </message>
+    <message>
+        <source>max clique of %1 and %2 inliers: the coarse stage is unreliable</source>
+        <translation>max clique of %1 and %2 inliers: the coarse stage is unreliable</translation>
+    </message>
+    <message>
+        <source>the clique search hit its time budget with a small clique (%1); a larger consistent set may exist</source>
+        <translation>the clique search hit its time budget with a small clique (%1); a larger consistent set may exist</translation>
+    </message>
+    <message>
+        <source>if the clouds overlap only in part, fitness counts the whole source; placed near the truth by hand, the fine stage alone (%1) may still register it</source>
+        <translation>if the clouds overlap only in part, fitness counts the whole source; placed near the truth by hand, the fine stage alone (%1) may still register it</translation>
     </message>
 </context>
 <context>
@@ -1804,6 +2203,22 @@ Default: %2</translation>
         <source>Verdict: turned placements</source>
         <translation>Verdict: turned placements</translation>
     </message>
+    <message>
+        <source>Up</source>
+        <translation>Up</translation>
+    </message>
+    <message>
+        <source>Units</source>
+        <translation>Units</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>Axes</translation>
+    </message>
+    <message>
+        <source>Unity axes</source>
+        <translation>Unity axes</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::PlanEditor</name>
@@ -2239,12 +2654,6 @@ Default: %2</translation>
         <translation>✔ Registered</translation>
     </message>
     <message>
-        <source>%1 in %2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
-rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
-        <translation>%1 in %2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
-rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</translation>
-    </message>
-    <message>
         <source>3D Slider preview</source>
         <translation>3D Slider preview</translation>
     </message>
@@ -2357,6 +2766,12 @@ Lengths used: voxel %L2 m, normals %L3 m, FPFH %L4 m, noise bound %L5 m, fine vo
     <message>
         <source>Done in %L1 s</source>
         <translation>Done in %L1 s</translation>
+    </message>
+    <message>
+        <source>%1 in %L2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
+rotation (w x y z) %L9 %L10 %L11 %L12 · translation %L13 %L14 %L15 m</source>
+        <translation>%1 in %L2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
+rotation (w x y z) %L9 %L10 %L11 %L12 · translation %L13 %L14 %L15 m</translation>
     </message>
 </context>
 <context>

@@ -338,6 +338,113 @@
         <source>Below this share of inliers the result is invalid</source>
         <translation>内点比例低于此值时结果无效</translation>
     </message>
+    <message>
+        <source>Length unit of the file's coordinates: auto (what the file states; otherwise metres, or millimetres when the model is over 100 units across, with a warning), m, cm, mm, in or ft</source>
+        <translation>文件坐标的长度单位：auto（采用文件声明的单位；否则为米，若模型跨度超过 100 个单位则为毫米，并给出警告），m、cm、mm、in 或 ft</translation>
+    </message>
+    <message>
+        <source>Axes the file's coordinates are in: auto (RUB for versions 3-4 as the specification says, RDF for older files), RUB or RDF; splats are converted to RDF</source>
+        <translation>文件坐标所用的坐标轴：auto（按规范，版本 3-4 为 RUB，较旧文件为 RDF）、RUB 或 RDF；高斯点会转换为 RDF</translation>
+    </message>
+    <message>
+        <source>The points are in Unity's left-handed axes (as the headset app writes them): negate z into the right-handed frame</source>
+        <translation>点位于 Unity 的左手坐标系中（头显应用即如此写入）：将 z 取反以转换到右手坐标系</translation>
+    </message>
+    <message>
+        <source>The file's axis that points up: auto (what the file or its format states, else a guess from a room's shape, else +y), or +x, -x, +y, -y, +z, -z</source>
+        <translation>文件中朝上的坐标轴：auto（采用文件或其格式的声明，否则根据房间形状推测，再否则为 +y），或 +x、-x、+y、-y、+z、-z</translation>
+    </message>
+</context>
+<context>
+    <name>ReadWarning</name>
+    <message>
+        <source>%1: the file states no unit and spans %2 units: taken as millimetres (set %3 to override)</source>
+        <translation>%1：文件未说明单位，跨度为 %2 个单位：按毫米读取（可用%3更改）</translation>
+    </message>
+    <message>
+        <source>%1: texture '%2' could not be read; the material is shown untextured</source>
+        <translation>%1：无法读取纹理“%2”；材质将不带纹理显示</translation>
+    </message>
+    <message>
+        <source>%1: skipped %2 faces that are not triangles</source>
+        <translation>%1：跳过了 %2 个非三角形的面</translation>
+    </message>
+    <message>
+        <source>%1: dropped %2 faces with NaN or infinite vertices</source>
+        <translation>%1：丢弃了 %2 个含 NaN 或无穷大顶点的面</translation>
+    </message>
+    <message>
+        <source>%1: material library not found; materials use the default grey</source>
+        <translation>%1：未找到材质库；材质使用默认灰色</translation>
+    </message>
+    <message>
+        <source>%1: texture '%2' could not be read</source>
+        <translation>%1：无法读取纹理“%2”</translation>
+    </message>
+    <message>
+        <source>%1: skipped %2 faces with missing or out-of-range references</source>
+        <translation>%1：跳过了 %2 个引用缺失或越界的面</translation>
+    </message>
+    <message>
+        <source>%1: skipped %2 degenerate triangles</source>
+        <translation>%1：跳过了 %2 个退化三角形</translation>
+    </message>
+    <message>
+        <source>%1: ignored vertex properties: %2</source>
+        <translation>%1：忽略的顶点属性：%2</translation>
+    </message>
+    <message>
+        <source>%1: splat %2: dropped %3 splats with NaN or infinite values (this is the first)</source>
+        <translation>%1：高斯点 %2：丢弃了 %3 个含 NaN 或无穷大值的高斯点（这是第一个）</translation>
+    </message>
+    <message>
+        <source>%1: splat %2: %3 splats had a zero rotation quaternion, replaced by identity (this is the first)</source>
+        <translation>%1：高斯点 %2：%3 个高斯点的旋转四元数为零，已替换为单位四元数（这是第一个）</translation>
+    </message>
+    <message>
+        <source>%1: %2 %3: dropped %4 points with NaN or infinite coordinates (this is the first)</source>
+        <translation>%1：%2 %3：丢弃了 %4 个含 NaN 或无穷大坐标的点（这是第一个）</translation>
+    </message>
+    <message>
+        <source>%1: %2 quaternions had an invalid tag (identity used)</source>
+        <translation>%1：%2 个四元数的标记无效（已使用单位四元数）</translation>
+    </message>
+    <message>
+        <source>%1: header says %2 splats, sections hold %3</source>
+        <translation>%1：文件头称有 %2 个高斯点，各段共含 %3 个</translation>
+    </message>
+    <message>
+        <source>%1: SH degree 4 is kept only up to degree 3</source>
+        <translation>%1：4 阶球谐仅保留到 3 阶</translation>
+    </message>
+    <message>
+        <source>%1: %2 bytes after the splat data ignored (extension records)</source>
+        <translation>%1：忽略了高斯点数据之后的 %2 字节（扩展记录）</translation>
+    </message>
+    <message>
+        <source>%1: %2 bytes after the splat data ignored</source>
+        <translation>%1：忽略了高斯点数据之后的 %2 字节</translation>
+    </message>
+    <message>
+        <source>%1: byte %2: SPZ extension %3 (%4 bytes) not interpreted</source>
+        <translation>%1：字节 %2：未解析 SPZ 扩展 %3（%4 字节）</translation>
+    </message>
+    <message>
+        <source>%1: byte %2: extra stream %3 ignored</source>
+        <translation>%1：字节 %2：忽略了额外的数据流 %3</translation>
+    </message>
+    <message>
+        <source>%1: %2 trailing bytes ignored</source>
+        <translation>%1：忽略了末尾多余的 %2 字节</translation>
+    </message>
+    <message>
+        <source>%1: dropped %2 points with NaN or infinite coordinates</source>
+        <translation>%1：丢弃了 %2 个含 NaN 或无穷大坐标的点</translation>
+    </message>
+    <message>
+        <source>%1: up axis %2, %3</source>
+        <translation>%1：向上轴 %2，%3</translation>
+    </message>
 </context>
 <context>
     <name>RegistrationReport</name>
@@ -520,6 +627,298 @@
     <message>
         <source>auto (the median ρ)</source>
         <translation>自动（ρ 的中位数）</translation>
+    </message>
+</context>
+<context>
+    <name>Scale</name>
+    <message>
+        <source>%1 mm</source>
+        <translation>%1 毫米</translation>
+    </message>
+    <message>
+        <source>%1 m</source>
+        <translation>%1 米</translation>
+    </message>
+    <message>
+        <source>as the paper's</source>
+        <translation>与论文相同</translation>
+    </message>
+    <message>
+        <source>the paper's × %1</source>
+        <translation>论文的 × %1</translation>
+    </message>
+    <message>
+        <source>the paper's / %1</source>
+        <translation>论文的 / %1</translation>
+    </message>
+    <message>
+        <source>voxel %1 set: the other lengths × %2</source>
+        <translation>已设定体素 %1：其他长度 × %2</translation>
+    </message>
+    <message>
+        <source>fixed: voxel %1 as the preset gives it</source>
+        <translation>固定：体素 %1，按预设给定</translation>
+    </message>
+    <message>
+        <source>voxel %1 (%2), radii and distances %3 (set by the spacing)</source>
+        <translation>体素 %1（%2），半径和距离 %3（由点间距决定）</translation>
+    </message>
+    <message>
+        <source>voxel %1 (%2), radii and distances %3 (set by the thickness)</source>
+        <translation>体素 %1（%2），半径和距离 %3（由厚度决定）</translation>
+    </message>
+    <message>
+        <source>auto: median spacing %1 / %2, thickness %3 / %4, noise %5 / %6 (source / scan) → %7</source>
+        <translation>自动：中位点间距 %1 / %2，厚度 %3 / %4，噪声 %5 / %6（源 / 扫描）→ %7</translation>
+    </message>
+    <message>
+        <source>%1, fine stage GICP (sparse points)</source>
+        <translation>%1，精配准使用 GICP（稀疏点）</translation>
+    </message>
+    <message>
+        <source>%1, fitness within %2 (set by the noise)</source>
+        <translation>%1，拟合距离 %2（由噪声决定）</translation>
+    </message>
+</context>
+<context>
+    <name>Setting</name>
+    <message>
+        <source>the units option</source>
+        <translation>导入选项中的单位</translation>
+    </message>
+    <message>
+        <source>up=+y</source>
+        <translation>导入选项中的向上轴 +y</translation>
+    </message>
+    <message>
+        <source>--voxel %1</source>
+        <translation>体素 %1 米</translation>
+    </message>
+    <message>
+        <source>--density off</source>
+        <translation>关闭目标过滤器（扫描）下的密度</translation>
+    </message>
+    <message>
+        <source>--radius</source>
+        <translation>裁剪半径（参数）</translation>
+    </message>
+    <message>
+        <source>--coarse tls</source>
+        <translation>粗配准：TLS-clique</translation>
+    </message>
+    <message>
+        <source>--coarse none --initial FILE</source>
+        <translation>点对，然后“从此处精配准”</translation>
+    </message>
+    <message>
+        <source>--retry</source>
+        <translation>重试</translation>
+    </message>
+    <message>
+        <source>--coarse ransac</source>
+        <translation>粗配准：RANSAC</translation>
+    </message>
+</context>
+<context>
+    <name>UpAxis</name>
+    <message>
+        <source>guessed from the shape: %1 m along %2 against %3 m and %4 m (a room lies flat); %5 keeps the file's axes</source>
+        <translation>根据形状推测：沿 %2 为 %1 米，另两边为 %3 米和 %4 米（房间是平躺的）；%5 可保留文件的坐标轴</translation>
+    </message>
+    <message>
+        <source>guessed from the normals: %1 % face a viewer looking along +z, as in a depth camera's frame (x right, y down, z forward); %2 keeps the file's axes</source>
+        <translation>根据法线推测：%1 % 朝向沿 +z 观察的视点，与深度相机坐标系一致（x 向右，y 向下，z 向前）；%2 可保留文件的坐标轴</translation>
+    </message>
+    <message>
+        <source>as chosen (up=%1)</source>
+        <translation>按所选（up=%1）</translation>
+    </message>
+    <message>
+        <source>the file states %1</source>
+        <translation>文件声明为 %1</translation>
+    </message>
+    <message>
+        <source>3DGS in COLMAP's camera axes (RDF): y points down</source>
+        <translation>COLMAP 相机坐标轴下的 3DGS（RDF）：y 朝下</translation>
+    </message>
+    <message>
+        <source>the format's axes (%1): y points up</source>
+        <translation>格式的坐标轴（%1）：y 朝上</translation>
+    </message>
+    <message>
+        <source>no statement: +y, as the world</source>
+        <translation>无声明：+y，与世界坐标一致</translation>
+    </message>
+    <message>
+        <source>%1 (the format's convention says %2)</source>
+        <translation>%1（格式约定为 %2）</translation>
+    </message>
+    <message>
+        <source>the format's convention: %1</source>
+        <translation>格式约定：%1</translation>
+    </message>
+</context>
+<context>
+    <name>Verdict</name>
+    <message>
+        <source>cancelled</source>
+        <translation>已取消</translation>
+    </message>
+    <message>
+        <source>%1: %2 inliers: the coarse stage is unreliable</source>
+        <translation>%1：%2 个内点：粗配准不可靠</translation>
+    </message>
+    <message>
+        <source>%1: at least 3 correspondences are needed</source>
+        <translation>%1：至少需要 3 个对应点</translation>
+    </message>
+    <message>
+        <source>%1: no compatible pair of correspondences</source>
+        <translation>%1：没有相容的对应点对</translation>
+    </message>
+    <message>
+        <source>fine stage needs at least 3 points on each side</source>
+        <translation>精配准每侧至少需要 3 个点</translation>
+    </message>
+    <message>
+        <source>fine stage lost its correspondences (%1 within %2 m)</source>
+        <translation>精配准失去了对应点（%2 米内仅 %1 个）</translation>
+    </message>
+    <message>
+        <source>did not converge in %1 iterations (the result may still be good: see the fitness)</source>
+        <translation>%1 次迭代内未收敛（结果仍可能良好：请看拟合度）</translation>
+    </message>
+    <message>
+        <source>(%1, %2, %3)</source>
+        <translation>(%1, %2, %3)</translation>
+    </message>
+    <message>
+        <source>better, though not clearly</source>
+        <translation>更好，但不明显</translation>
+    </message>
+    <message>
+        <source>nearly as well</source>
+        <translation>几乎同样好</translation>
+    </message>
+    <message>
+        <source>the density filter (cells of %1 m, 3 points) removed most points, as it does on sparse scans: %2</source>
+        <translation>密度过滤器（%1 米单元，3 个点）移除了大部分点，稀疏扫描常会如此：%2</translation>
+    </message>
+    <message>
+        <source>a larger %1, or check that the files hold the clouds you meant</source>
+        <translation>更大的%1，或检查文件是否包含您想要的点云</translation>
+    </message>
+    <message>
+        <source>the fine stage alone needs a start near the truth: run with a coarse stage (%1), or place the source nearer first</source>
+        <translation>仅精配准需要接近真值的初始位姿：请启用粗配准（%1），或先把源放得更近</translation>
+    </message>
+    <message>
+        <source>few feature matches; a larger voxel (%1), or %2</source>
+        <translation>特征匹配很少；更大的体素（%1），或%2</translation>
+    </message>
+    <message>
+        <source>%1 or %2, %3, or %4 (which tries these); if the clouds overlap only in part, fitness counts the whole source</source>
+        <translation>%1 或 %2、%3，或%4（会逐一尝试这些）；若点云仅部分重叠，拟合度按整个源计算</translation>
+    </message>
+    <message>
+        <source>try: %1</source>
+        <translation>建议：%1</translation>
+    </message>
+    <message>
+        <source>twice the scale (voxel %1 m)</source>
+        <translation>两倍尺度（体素 %1 米）</translation>
+    </message>
+    <message>
+        <source>half the scale (voxel %1 m)</source>
+        <translation>一半尺度（体素 %1 米）</translation>
+    </message>
+    <message>
+        <source>coarse stage %1</source>
+        <translation>粗配准 %1</translation>
+    </message>
+    <message>
+        <source>as asked</source>
+        <translation>按要求</translation>
+    </message>
+    <message>
+        <source>%1 attempts, none valid</source>
+        <translation>%1 次尝试，均无效</translation>
+    </message>
+    <message>
+        <source>%1 attempts, none valid; %2</source>
+        <translation>%1 次尝试，均无效；%2</translation>
+    </message>
+    <message>
+        <source>after filtering, %1 source and %2 target points remain: too few to register</source>
+        <translation>过滤后剩余 %1 个源点和 %2 个目标点：太少，无法配准</translation>
+    </message>
+    <message>
+        <source>fine: %1</source>
+        <translation>精配准：%1</translation>
+    </message>
+    <message>
+        <source>turned: the registration's placement fitted %1%; turned %2° about the target's %3 axis%4 it fits %5%, and that placement is the result</source>
+        <translation>已旋转：配准的位姿拟合度为 %1%；绕目标的 %3 轴旋转 %2°%4后拟合度为 %5%，该位姿即为结果</translation>
+    </message>
+    <message>
+        <source> (the last of its turns)</source>
+        <translation>（其最后一次旋转）</translation>
+    </message>
+    <message>
+        <source>only %1% of the source lies within %2 mm of the target (%3% required)</source>
+        <translation>仅 %1% 的源点位于目标 %2 毫米以内（要求 %3%）</translation>
+    </message>
+    <message>
+        <source>alike turned: turned %1° about the target's %2 axis the placement fits %3 (%4% against the result's %5%), so the fit cannot tell which is right (the object looks alike turned); check it against a view of the room</source>
+        <translation>旋转后相似：绕目标的 %2 轴旋转 %1° 后位姿拟合得%3（%4%，结果为 %5%），因此拟合无法判断哪个正确（物体旋转后看起来相似）；请对照房间的视图检查</translation>
+    </message>
+    <message>
+        <source>shifted: the registration's placement fitted %1%; moved by %2 m it fits %3%, and that placement is the result</source>
+        <translation>已平移：配准的位姿拟合度为 %1%；平移 %2 米后拟合度为 %3%，该位姿即为结果</translation>
+    </message>
+    <message>
+        <source>alike shifted: moved by %1 m the placement fits %2 (%3% against the result's %4%), so the fit cannot tell which is right; check it against a view of the room</source>
+        <translation>平移后相似：平移 %1 米后位姿拟合得%2（%3%，结果为 %4%），因此拟合无法判断哪个正确；请对照房间的视图检查</translation>
+    </message>
+    <message>
+        <source>the %1 axis</source>
+        <translation>%1 轴</translation>
+    </message>
+    <message>
+        <source>doubtful: moved %1 m along %2 it would lie on the target %3% instead of %4%: the pose may have slid and stopped short</source>
+        <translation>存疑：沿 %2 移动 %1 米后，位于目标上的比例将是 %3% 而非 %4%：位姿可能滑动后停在了半途</translation>
+    </message>
+    <message>
+        <source>doubtful: the geometry barely holds the pose along %1 (%2% of the source faces that way): it may have slid along it (a corridor, a single wall, a floor)</source>
+        <translation>存疑：几何几乎无法沿 %1 约束位姿（%2% 的源朝向该方向）：位姿可能沿其滑动（走廊、单面墙、地面）</translation>
+    </message>
+    <message>
+        <source>doubtful: the surfaces facing %1 lie off the target (%2% of the source faces that way, %3% of it on the target): the pose may have slid along them</source>
+        <translation>存疑：朝向 %1 的表面偏离目标（%2% 的源朝向该方向，其中 %3% 位于目标上）：位姿可能沿它们滑动</translation>
+    </message>
+    <message>
+        <source>doubtful: along %1 the inliers keep %2% of what the source's surfaces offer, while %3% of the source lies on the target: the surfaces facing that way lie off it, as after a slide</source>
+        <translation>存疑：沿 %1 内点仅保留了源表面所提供约束的 %2%，而 %3% 的源位于目标上：朝向该方向的表面偏离目标，如同滑动之后</translation>
+    </message>
+    <message>
+        <source>%1 correspondences: at least 3 are needed</source>
+        <translation>%1 个对应点：至少需要 3 个</translation>
+    </message>
+    <message>
+        <source>max clique of %1: no consistent correspondences</source>
+        <translation>最大团为 %1：没有一致的对应点</translation>
+    </message>
+    <message>
+        <source>max clique of %1 and %2 inliers: the coarse stage is unreliable</source>
+        <translation>最大团为 %1，内点 %2 个：粗配准不可靠</translation>
+    </message>
+    <message>
+        <source>the clique search hit its time budget with a small clique (%1); a larger consistent set may exist</source>
+        <translation>团搜索在时间预算用尽时只找到小团（%1）；可能存在更大的一致集合</translation>
+    </message>
+    <message>
+        <source>if the clouds overlap only in part, fitness counts the whole source; placed near the truth by hand, the fine stage alone (%1) may still register it</source>
+        <translation>若点云仅部分重叠，拟合度按整个源计算；手动放到接近真值的位置后，仅精配准（%1）仍可能完成配准</translation>
     </message>
 </context>
 <context>
@@ -1804,6 +2203,22 @@ Default: %2</source>
         <source>Verdict: turned placements</source>
         <translation>判定：旋转后的位姿</translation>
     </message>
+    <message>
+        <source>Up</source>
+        <translation>向上轴</translation>
+    </message>
+    <message>
+        <source>Units</source>
+        <translation>单位</translation>
+    </message>
+    <message>
+        <source>Axes</source>
+        <translation>坐标轴</translation>
+    </message>
+    <message>
+        <source>Unity axes</source>
+        <translation>Unity 坐标轴</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::PlanEditor</name>
@@ -2239,12 +2654,6 @@ Default: %2</source>
         <translation>✔ 已配准</translation>
     </message>
     <message>
-        <source>%1 in %2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
-rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m</source>
-        <translation>%1，用时 %2 秒 · 源点 %L3 → %L4，扫描点 %L5 → %L6 · %L7 个对应关系，%L8 个粗配准内点
-旋转 (w x y z) %9 %10 %11 %12 · 平移 %13 %14 %15 米</translation>
-    </message>
-    <message>
         <source>3D Slider preview</source>
         <translation>3D 滑块预览</translation>
     </message>
@@ -2357,6 +2766,12 @@ Lengths used: voxel %L2 m, normals %L3 m, FPFH %L4 m, noise bound %L5 m, fine vo
     <message>
         <source>Done in %L1 s</source>
         <translation>用时 %L1 秒完成</translation>
+    </message>
+    <message>
+        <source>%1 in %L2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers
+rotation (w x y z) %L9 %L10 %L11 %L12 · translation %L13 %L14 %L15 m</source>
+        <translation>%1，用时 %L2 秒 · 源点 %L3 → %L4，扫描点 %L5 → %L6 · %L7 个对应关系，%L8 个粗配准内点
+旋转 (w x y z) %L9 %L10 %L11 %L12 · 平移 %L13 %L14 %L15 米</translation>
     </message>
 </context>
 <context>

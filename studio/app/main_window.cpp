@@ -1,5 +1,6 @@
 #include "app/main_window.h"
 
+#include "app/engine_text.h"
 #include "scene/asset_facts.h"
 #include "app/headset_launcher.h"
 #include "viewport/headset_mirror.h"
@@ -141,7 +142,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
                                     .arg(run.result.total_seconds, 0, 'f', 2);
         log_->appendPlainText(summary);
         statusBar()->showMessage(summary, 15000);
-        for (const auto& reason : run.result.validity.reasons) log_->appendPlainText("  " + QString::fromStdString(reason));
+        for (const auto& reason : run.result.validity.reasons) log_->appendPlainText("  " + engineText(reason));
         const Transform after = Transform::fromMatrix(
             assets_.at(static_cast<std::size_t>(run.target_index)).placement.matrix() * run.result.transform.matrix(), 1e-6);
         moveAsset(run.source_index, after, tr("Apply registration %1").arg(run.id));

@@ -1,6 +1,7 @@
 // MainWindow's way out for registration results: transform files, reports, imported transforms.
 #include "app/main_window.h"
 
+#include "app/engine_text.h"
 #include "registration/registration_panel.h"
 #include "registration/run_export.h"
 #include "report/html_to_pdf.h"
@@ -15,7 +16,6 @@
 #include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QLocale>
 #include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QStatusBar>
@@ -59,8 +59,7 @@ bool MainWindow::writeReport(int index, const QString& html_path, const QString&
         report::ReportOptions options;
         options.residual_range_m = registration_panel_->display().residual_range_m;
         // In the studio's language (QCoreApplication::translate is thread-safe: the page is written on a worker).
-        options.language.translate = [](const char* context, const char* text) { return QCoreApplication::translate(context, text).toStdString(); };
-        options.language.decimal_point = QLocale().decimalPoint().toStdString();
+        options.language = engineLanguage();
         const nlohmann::json doc = runDocument(run, source, target, registration_panel_->anchor());
         // On a thread of its own: the report renders offscreen in an EGL context, which cannot be
         // made current on the GUI thread beside the viewports' context; the window stays live meanwhile.

@@ -1,5 +1,6 @@
 #include "registration/registration_panel.h"
 
+#include "app/engine_text.h"
 #include "registration/registration_runner.h"
 #include "widgets/units.h"
 #include "widgets/wheel_guard.h"
@@ -33,6 +34,14 @@
 
 namespace mrc::studio {
 namespace {
+
+// A verdict status as the result document writes it ("valid", "doubtful", "invalid").
+QString statusName(const std::string& status) {
+    if (status == "valid") return RegistrationPanel::tr("valid");
+    if (status == "doubtful") return RegistrationPanel::tr("doubtful");
+    if (status == "invalid") return RegistrationPanel::tr("invalid");
+    return QString::fromStdString(status);
+}
 
 // Preset values survive the editor's rounding: only what the user changed is applied.
 bool sameValue(const plugin::ParameterValue& a, const plugin::ParameterValue& b) {
@@ -232,7 +241,7 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
         cancel_->setEnabled(false);
         progress_->setValue(progress_->maximum());
         const auto& reasons = run->result.validity.reasons;
-        if (!run->result.validity.valid && std::find(reasons.begin(), reasons.end(), "cancelled") != reasons.end()) {
+        if (!run->result.validity.valid && std::any_of(reasons.begin(), reasons.end(), mrc::isCancelledReason)) {
             stage_->setText(tr("Cancelled"));
             progress_->setValue(0);
             emit message(tr("Registration cancelled."));
@@ -591,13 +600,13 @@ void RegistrationPanel::showRun(int index) {
             text += "<br>• " + tr("The median distance is beyond the fitness distance: the scan may be sparser than the source (LiDAR lines), "
                                   "or the pose off where the sample did not look");
     }
-    for (const auto& reason : res.validity.reasons) text += "<br>• " + QString::fromStdString(reason).toHtmlEscaped();
+    for (const auto& reason : res.validity.reasons) text += "<br>• " + engineText(reason).toHtmlEscaped();
     for (std::size_t i = 0; i < res.attempts.size(); ++i) {
         const auto& a = res.attempts[i];
         text += "<br>" + tr("Attempt %1 (%2): %3, fitness %L4 %%5")
                              .arg(i + 1)
-                             .arg(QString::fromStdString(a.change).toHtmlEscaped())
-                             .arg(QString::fromStdString(a.status))
+                             .arg(engineText(a.change).toHtmlEscaped())
+                             .arg(statusName(a.status))
                              .arg(a.fitness * 100, 0, 'f', 1)
                              .arg(static_cast<int>(i) == res.chosen_attempt ? tr(" — the result") : QString());
     }
@@ -605,8 +614,8 @@ void RegistrationPanel::showRun(int index) {
     verdict_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: black; border-radius: 4px; }").arg(colour));
     const auto q = res.transform.quaternionWxyz();
     const auto& t = res.transform.translation();
-    metrics_->setText(tr("%1 in %2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers\n"
-                         "rotation (w x y z) %9 %10 %11 %12 · translation %13 %14 %15 m")
+    metrics_->setText(tr("%1 in %L2 s · %L3 → %L4 source points, %L5 → %L6 scan points · %L7 correspondences, %L8 coarse inliers\n"
+                         "rotation (w x y z) %L9 %L10 %L11 %L12 · translation %L13 %L14 %L15 m")
                           .arg(r.methodText())
                           .arg(res.total_seconds, 0, 'f', 2)
                           .arg(res.source_points)
@@ -635,7 +644,7 @@ void RegistrationPanel::showRun(int index) {
                               .arg(QLocale().toString(100.0 * static_cast<double>(res.source_outside_crop) / static_cast<double>(std::max<std::size_t>(1, res.source_points)), 'f', 1)));
     scale_->setText(tr("Scale: %1\nLengths used: voxel %L2 m, normals %L3 m, FPFH %L4 m, noise bound %L5 m, fine voxel %L6 m, "
                        "fitness within %L7 m")
-                        .arg(res.scale.explanation.empty() ? tr("as set") : QString::fromStdString(res.scale.explanation))
+                        .arg(res.scale.explanation.empty() ? tr("as set") : engineText(res.scale.explanation))
                         .arg(used.features.voxel_m, 0, 'g', 4)
                         .arg(used.features.normal_radius_m, 0, 'g', 4)
                         .arg(used.features.fpfh_radius_m, 0, 'g', 4)
@@ -666,7 +675,7 @@ void RegistrationPanel::pinRunLengths(int index) {
     kept_lengths_ = registration::scaledLengthNames();
     kept_lengths_.insert(kept_lengths_.end(), registration::downsamplingVoxelNames().begin(), registration::downsamplingVoxelNames().end());
     parameters_toggle_->setChecked(true);
-    emit message(tr("The lengths of run %1 are kept: %2").arg(index + 1).arg(QString::fromStdString(runs_[static_cast<std::size_t>(index)]->result.scale.explanation)));
+    emit message(tr("The lengths of run %1 are kept: %2").arg(index + 1).arg(engineText(runs_[static_cast<std::size_t>(index)]->result.scale.explanation)));
 }
 
 void RegistrationPanel::emitDisplay() {

@@ -1,5 +1,7 @@
 #include "scene/asset_facts.h"
 
+#include "app/engine_text.h"
+
 #include <QLocale>
 #include <QStringList>
 
@@ -61,7 +63,7 @@ QString AssetFacts::text(const inspect::AssetInfo& info) {
             tr("up"),
             (info.world_up == "+y" ? tr("+y, as in the file")
                                    : tr("the file's %1, turned to the world's +y").arg(q(info.world_up))) +
-                " (" + q(info.world_up_reason) + ")");
+                " (" + engineText(info.world_up_reason) + ")");
     if (info.bounds.valid) {
         auto vec = [&](const Eigen::Vector3d& v) {
             return QStringLiteral("[%1; %2; %3]").arg(number(v.x(), 4), number(v.y(), 4), number(v.z(), 4));
@@ -125,7 +127,7 @@ QString AssetFacts::text(const inspect::AssetInfo& info) {
                        .arg(QString(static_cast<int>(a.histogram[b] * 40 / peak), QChar('#')));
         }
     }
-    for (const auto& warning : info.warnings) out += "  " + tr("warning: %1").arg(q(warning)) + "\n";
+    for (const auto& warning : info.warnings) out += "  " + tr("warning: %1").arg(engineText(warning)) + "\n";
     return out;
 }
 

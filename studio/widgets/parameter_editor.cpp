@@ -24,6 +24,11 @@ namespace {
 // shown through tr(). A parameter added later shows its English label until it is listed here.
 [[maybe_unused]] constexpr const char* kParameterLabels[] = {
     QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Crop radius"),
+    // The importers' read options (Properties > Import options).
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Up"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Units"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Axes"),
+    QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Unity axes"),
     QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Density cell"),
     QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Density min points"),
     QT_TRANSLATE_NOOP("mrc::studio::ParameterEditor", "Tau"),

@@ -360,7 +360,7 @@ int main() {
             auto_s += automatic.total_seconds / kRuns;
             for (const auto& stage : automatic.timings)
                 if (stage.stage == "scale") measure_s += stage.seconds / kRuns;
-            if (i == 0) std::printf("  auto: %s\n", automatic.scale.explanation.c_str());
+            if (i == 0) std::printf("  auto: %s\n", automatic.scale.explanation.text().c_str());
         }
         std::printf("  auto against the fixed preset, mean of %d: %.3f s against %.3f s; the measurement %.3f s = %.1f %% of auto's "
                     "total (goal <= 5 %%)\n", kRuns, auto_s, fixed_s, measure_s, 100.0 * measure_s / auto_s);

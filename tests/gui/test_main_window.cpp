@@ -594,9 +594,13 @@ private slots:
             QVERIFY2(facts.contains("Punkte") && facts.contains("113.662"), qPrintable(facts));
             QVERIFY2(facts.contains("Normalen") && facts.contains("ja") && facts.contains("Meter"), qPrintable(facts));
             QVERIFY2(facts.contains("Grenzen (m)") && facts.contains("1,1520"), qPrintable(facts));  // German decimal commas
-            // No English label is left (the engine's reasons and warnings are in its own words).
+            // No English label is left, nor the engine's own sentences: why -y is up, and the
+            // loader's warning that it is a guess, whose advice names the studio's control.
             const QRegularExpression english_label("^\\s+(points|normals|colours|units|bounds)\\s", QRegularExpression::MultilineOption);
             QVERIFY2(!english_label.match(facts).hasMatch(), qPrintable(facts));
+            QVERIFY2(facts.contains("aus den Normalen geschätzt: 68 % zeigen zu einem Betrachter"), qPrintable(facts));
+            QVERIFY2(facts.contains("Hochachse -y, aus den Normalen") && facts.contains("Hochachse +y unter Importoptionen"), qPrintable(facts));
+            QVERIFY2(!facts.contains("guessed") && !facts.contains("up=+y"), qPrintable(facts));
         }
         QVERIFY(mrc::studio::applyLanguage(*qApp, "zh_CN"));
         {
@@ -604,12 +608,16 @@ private slots:
             QCOMPARE(window.openFiles({scan}), 1);
             const QString facts = window.propertiesText();
             QVERIFY2(facts.contains(QString::fromUtf8("法线")) && facts.contains(QString::fromUtf8("点云")), qPrintable(facts));
+            QVERIFY2(facts.contains(QString::fromUtf8("根据法线推测")) && !facts.contains("guessed"), qPrintable(facts));
         }
         QVERIFY(mrc::studio::applyLanguage(*qApp, "en"));
         mrc::studio::MainWindow window;
         QCOMPARE(window.openFiles({scan}), 1);
         const QString facts = window.propertiesText();
         QVERIFY2(facts.contains("points") && facts.contains("113,662") && facts.contains("metres"), qPrintable(facts));
+        // The studio's English names its own control where the CLI's names the read option.
+        QVERIFY2(facts.contains("guessed from the normals: 68 %") && facts.contains("Up +y under Import options keeps the file's axes"),
+                 qPrintable(facts));
         // English plurals are English ("2 iteration(s)" once read "2 files").
         QCOMPARE(QCoreApplication::translate("mrc::studio::ConvergencePlot", "%n iteration(s)", nullptr, 2), QString("2 iterations"));
     }

@@ -385,6 +385,48 @@ private slots:
         QVERIFY(QFile::exists(QString(MRC_TEST_TMP_DIR) + "/report-de-1.png"));
     }
 
+    // The verdict's reasons are the engine's sentences: in German they are German, in the panel,
+    // the log and the report written from the result document, with the numbers in German form.
+    void theVerdictsReasonsAreInTheStudiosLanguage() {
+        const QString folder = QString(MRC_TEST_TMP_DIR) + "/sample-reasons-de";
+        const mrc::sample::SampleScene scene = mrc::sample::generateSampleScene({});
+        QVERIFY(mrc::studio::applyLanguage(*qApp, "de"));
+        mrc::studio::MainWindow window;
+        QVERIFY(openSample(window, folder, scene));
+        mrc::studio::RegistrationPanel* panel = window.registrationPanel();
+        // As in refineFromAnUnplacedModelIsNotCalledRegistered: the fine stage alone slides the
+        // room along its walls, and the verdict says why it doubts it.
+        panel->fineChooser()->setCurrentIndex(panel->fineChooser()->findData("gicp"));
+        panel->parameters()->setValue("fine.max_correspondence_m", 0.3);
+        panel->parameters()->setValue("fitness_distance_m", 0.1);
+        panel->parameters()->setValue("try_turns", 0);
+        panel->refineFromCurrentPose();
+        QTRY_VERIFY_WITH_TIMEOUT(!panel->running(), 120000);
+        QCOMPARE(panel->runs().size(), std::size_t(1));
+        const auto& reasons = panel->runs().front()->result.validity.reasons;
+        QVERIFY(!reasons.empty());
+        const QString english = QString::fromStdString(reasons.front().text());
+        QVERIFY2(english.startsWith("doubtful: moved "), qPrintable(english));
+        const QString verdict = panel->verdictText();
+        window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-reasons-de.png");
+        QVERIFY2(verdict.contains(QString::fromUtf8("zweifelhaft: um ")) && verdict.contains(QString::fromUtf8("auf dem Ziel")),
+                 qPrintable(verdict));
+        QVERIFY2(QRegularExpression("um \\d+,\\d\\d m entlang").match(verdict).hasMatch(), qPrintable(verdict));  // 0,45 m
+        QVERIFY2(!verdict.contains("doubtful:") && !verdict.contains("the pose may have slid"), qPrintable(verdict));
+        QVERIFY2(window.logText().contains(QString::fromUtf8("zweifelhaft: um ")), qPrintable(window.logText()));
+        // The report reads the reasons back from the result document, still as sentences.
+        QVERIFY(window.writeReport(0, folder + "/report.html", folder + "/report.pdf"));
+        QFile html(folder + "/report.html");
+        QVERIFY(html.open(QIODevice::ReadOnly));
+        const QString page = QString::fromUtf8(html.readAll());
+        QVERIFY2(page.contains(QString::fromUtf8("zweifelhaft: um ")) && !page.contains("doubtful: moved"), "the report's reasons in German");
+        // A change of language shows the shown verdict in the new one.
+        QVERIFY(mrc::studio::applyLanguage(*qApp, "zh_CN"));
+        QTRY_VERIFY2(panel->verdictText().contains(QString::fromUtf8("存疑：沿")), qPrintable(panel->verdictText()));
+        QVERIFY(mrc::studio::applyLanguage(*qApp, "en"));
+        QTRY_VERIFY2(panel->verdictText().contains(english.toHtmlEscaped()), qPrintable(panel->verdictText()));
+    }
+
     // "Refine from current pose" on a model that was never placed: the fine stage alone slides the
     // sample room along its walls. The panel must not call that registered. (With the verdict's
     // turn search on, the default, the room is found again from there: checked at the end.)

@@ -176,7 +176,7 @@ else()
   set(MRC_LUPDATE lupdate-not-found)
 endif()
 add_test(NAME translations.up_to_date
-  COMMAND ${CMAKE_COMMAND} -DLUPDATE=${MRC_LUPDATE} -DGENERATOR=${Qt6LinguistTools_DIR}/GenerateLUpdateProject.cmake
+  COMMAND ${CMAKE_COMMAND} -DLUPDATE=${MRC_LUPDATE} -DALIASES=${MRC_LUPDATE_ALIASES} -DGENERATOR=${Qt6LinguistTools_DIR}/GenerateLUpdateProject.cmake
           -DPROJECT_IN=${CMAKE_BINARY_DIR}/studio/.lupdate/mrc_studio_app_project.cmake
           -DTS=${PROJECT_SOURCE_DIR}/translations/mrcompare_de.ts -DWORK=${CMAKE_CURRENT_BINARY_DIR}/ts-check
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_translations_current.cmake)

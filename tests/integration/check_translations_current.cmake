@@ -12,7 +12,8 @@ if(NOT status EQUAL 0)
   message(FATAL_ERROR "cannot make the lupdate project from ${PROJECT_IN}")
 endif()
 configure_file(${TS} ${WORK}/current.ts COPYONLY)
-execute_process(COMMAND ${LUPDATE} -project ${WORK}/project.json -no-obsolete -locations none -ts ${WORK}/current.ts
+# With the studio's aliases, so that the engine's marked texts (phrase, translatable, sentence) are read too.
+execute_process(COMMAND ${LUPDATE} -project ${WORK}/project.json -no-obsolete -locations none -tr-function-alias ${ALIASES} -ts ${WORK}/current.ts
                 RESULT_VARIABLE status OUTPUT_QUIET ERROR_QUIET)
 if(NOT status EQUAL 0)
   message(FATAL_ERROR "lupdate failed")

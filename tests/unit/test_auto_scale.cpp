@@ -72,7 +72,7 @@ TEST(AutoScale, ThePapersRoomGetsThePapersValues) {
     const plugin::ParameterValues paper = pipelineParameterValues(preset("paper-realworld"));
     const plugin::ParameterValues got = pipelineParameterValues(used);
     for (const auto& [name, value] : paper.all()) EXPECT_EQ(got.all().at(name), value) << name;
-    EXPECT_NE(choice.explanation.find("voxel 0.1 m"), std::string::npos) << choice.explanation;
+    EXPECT_NE(choice.explanation.text().find("voxel 0.1 m"), std::string::npos) << choice.explanation;
     // A real indoor scan, the small_gicp pair (3 m high, 1 cm apart): the paper's scale too.
     MRC_REQUIRE_SHARED_DATA("registration/smallgicp-source.ply");
     const auto source = io::load(test::sharedData("registration/smallgicp-source.ply"));
@@ -191,16 +191,16 @@ TEST(AutoScale, RetriesRecordEveryAttemptAndKeepTheBestValid) {
     const RegistrationResult once = registerAssets(source.data, std::get<PointCloud>(target.data), params);
     ASSERT_FALSE(once.validity.valid);
     EXPECT_TRUE(once.attempts.empty());
-    EXPECT_EQ(once.validity.reasons.back().rfind("try: ", 0), 0u) << once.validity.reasons.back();
+    EXPECT_EQ(once.validity.reasons.back().text().rfind("try: ", 0), 0u) << once.validity.reasons.back();
     params.retry.enabled = true;
     const RegistrationResult retried = registerAssets(source.data, std::get<PointCloud>(target.data), params);
     SCOPED_TRACE(describe(retried, truth));
     ASSERT_EQ(retried.attempts.size(), 4u);
-    EXPECT_EQ(retried.attempts[0].change, "as asked");
+    EXPECT_EQ(retried.attempts[0].change.text(), "as asked");
     EXPECT_EQ(retried.attempts[0].status, "invalid");
-    EXPECT_EQ(retried.attempts[1].change, "twice the scale (voxel 0.2 m)");
-    EXPECT_EQ(retried.attempts[2].change, "half the scale (voxel 0.05 m)");
-    EXPECT_EQ(retried.attempts[3].change, "coarse stage ransac");
+    EXPECT_EQ(retried.attempts[1].change.text(), "twice the scale (voxel 0.2 m)");
+    EXPECT_EQ(retried.attempts[2].change.text(), "half the scale (voxel 0.05 m)");
+    EXPECT_EQ(retried.attempts[3].change.text(), "coarse stage ransac");
     ASSERT_TRUE(retried.validity.valid);
     const auto& chosen = retried.attempts[std::size_t(retried.chosen_attempt)];
     EXPECT_EQ(chosen.status, "valid");
@@ -215,13 +215,13 @@ TEST(AutoScale, RetriesRecordEveryAttemptAndKeepTheBestValid) {
     const RegistrationResult back = document::resultFromDocument(toJson(retried, params));
     ASSERT_EQ(back.attempts.size(), 4u);
     EXPECT_EQ(back.chosen_attempt, retried.chosen_attempt);
-    EXPECT_EQ(back.attempts[3].change, "coarse stage ransac");
+    EXPECT_EQ(back.attempts[3].change.text(), "coarse stage ransac");
     // Unrelated clouds stay invalid through every attempt, and say so.
     const auto room = sample::generateSampleScene({});
     const RegistrationResult unrelated = registerAssets(room.reconstruction, std::get<PointCloud>(target.data), params);
     EXPECT_FALSE(unrelated.validity.valid);
     EXPECT_EQ(unrelated.attempts.size(), 4u);
-    EXPECT_NE(unrelated.validity.reasons.back().find("4 attempts, none valid"), std::string::npos) << unrelated.validity.reasons.back();
+    EXPECT_NE(unrelated.validity.reasons.back().text().find("4 attempts, none valid"), std::string::npos) << unrelated.validity.reasons.back();
 }
 
 // The shared real pairs with no flags, within the 5 cm / 2°: small_gicp's indoor pair, and

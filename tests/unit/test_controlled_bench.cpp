@@ -111,7 +111,7 @@ TEST(Pipeline, FiltersThatRemoveEverythingGiveAClearVerdict) {
     EXPECT_FALSE(result.validity.valid);
     EXPECT_EQ(result.source_after_filters, 0u);
     ASSERT_FALSE(result.validity.reasons.empty());
-    EXPECT_NE(result.validity.reasons[0].find("too few to register"), std::string::npos);
+    EXPECT_NE(result.validity.reasons[0].text().find("too few to register"), std::string::npos);
 }
 
 // Each room and each seed draws its own unknown SfM frame: seeded by the seed alone, every room of

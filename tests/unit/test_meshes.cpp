@@ -12,7 +12,7 @@ TEST(Meshes, CornellBoxObjInMillimetres) {
     EXPECT_EQ(mesh.faceCount(), 36u);  // 18 quads, triangulated
     EXPECT_EQ(loaded.units, LengthUnit::Millimetres);  // no unit in OBJ; 556 x 549 x 559 units
     ASSERT_FALSE(loaded.report.warnings.empty());
-    EXPECT_NE(loaded.report.warnings[0].find("spans 559 units"), std::string::npos) << loaded.report.warnings[0];
+    EXPECT_NE(loaded.report.warnings[0].text().find("spans 559 units"), std::string::npos) << loaded.report.warnings[0];
     EXPECT_GE(mesh.materials.size(), 5u);
     float max_x = 0;
     for (std::size_t v = 0; v < mesh.vertexCount(); ++v) max_x = std::max(max_x, mesh.vertex(v).x());
@@ -103,7 +103,7 @@ TEST(Meshes, ObjCornersPolygonsNegativeIndicesAndTextures) {
     EXPECT_EQ(mesh.textures[0].width, 2);
     EXPECT_EQ(mesh.materials[0].diffuse_texture, 0);
     ASSERT_EQ(loaded.report.warnings.size(), 1u);
-    EXPECT_NE(loaded.report.warnings[0].find("skipped 1 faces"), std::string::npos);
+    EXPECT_NE(loaded.report.warnings[0].text().find("skipped 1 faces"), std::string::npos);
     mesh.validate();
     test::writeText(dir + "/bad.obj", "v 0 0 0\nv 1 x 0\n");
     try {
@@ -126,7 +126,7 @@ TEST(Meshes, PlyMeshUnitsAreGuessedAndOverridable) {
     ASSERT_TRUE(std::holds_alternative<TriangleMesh>(guessed.data));
     EXPECT_EQ(guessed.units, LengthUnit::Millimetres);
     ASSERT_EQ(guessed.report.warnings.size(), 1u);
-    EXPECT_NE(guessed.report.warnings[0].find("spans 559 units"), std::string::npos) << guessed.report.warnings[0];
+    EXPECT_NE(guessed.report.warnings[0].text().find("spans 559 units"), std::string::npos) << guessed.report.warnings[0];
     io::LoadOptions metres;
     metres.options.set("units", std::string("m"));
     const io::LoadResult as_metres = io::load(path, metres);

@@ -260,7 +260,8 @@ TEST(ResultExport, AnchoredDocumentUnityConventionAndReadingBack) {
     full.fine_history.push_back({1.5, 120, 0.01});
     full.fine_preparation_seconds = 0.25;
     full.fine_iteration_seconds = 0.125;
-    full.validity.reasons.push_back("a doubt");
+    full.validity.reasons.push_back(Message("a doubt"));
+    full.validity.reasons.push_back(sentence("Verdict", "fine: %1").with(sentence("Verdict", "did not converge in %1 iterations").with(30)));
     PipelineParams made = preset("robust");
     made.coarse = CoarseMethod::Fgr;
     made.fine.method = FineMethod::Gicp;
@@ -273,7 +274,14 @@ TEST(ResultExport, AnchoredDocumentUnityConventionAndReadingBack) {
     EXPECT_EQ(back.fine_history[0].inliers, 120u);
     EXPECT_DOUBLE_EQ(back.fine_preparation_seconds, 0.25);
     EXPECT_DOUBLE_EQ(back.fine_iteration_seconds, 0.125);
-    EXPECT_EQ(back.validity.reasons, full.validity.reasons);
+    EXPECT_EQ(back.validity.reasons, full.validity.reasons) << "the sentences come back as sentences, not only as English";
+    // A document written before messages holds only the English: it reads back as plain text.
+    nlohmann::json older = written;
+    older["verdict"].erase("reason_messages");
+    const RegistrationResult old_back = resultFromDocument(older);
+    ASSERT_EQ(old_back.validity.reasons.size(), full.validity.reasons.size());
+    EXPECT_EQ(old_back.validity.reasons.back().text(), "fine: did not converge in 30 iterations");
+    EXPECT_TRUE(old_back.validity.reasons.back().context().empty());
     const PipelineParams params_back = paramsFromDocument(written);
     EXPECT_FALSE(params_back.scale.automatic) << "a document's values are the ones run, not scaled again";
     made.scale.automatic = false;
@@ -341,7 +349,7 @@ TEST(Pipeline, ProgressReportsStagesAndCancels) {
                                                         [](const std::string& stage, double) { return stage != "match"; });
     EXPECT_FALSE(cancelled.validity.valid);
     ASSERT_FALSE(cancelled.validity.reasons.empty());
-    EXPECT_EQ(cancelled.validity.reasons.back(), "cancelled");
+    EXPECT_EQ(cancelled.validity.reasons.back().text(), "cancelled");
 }
 
 // Point-to-plane ICP through the pipeline: the target's normals are estimated for the fine stage
@@ -378,5 +386,5 @@ TEST(Pipeline, PointToPlaneIcpOnTheRedwoodScan) {
     const RegistrationResult result = registerAssets(scan, moved, params);
     EXPECT_LT(result.transform.rotationErrorDegrees(truth), 0.1);
     EXPECT_LT(result.transform.translationErrorMetres(truth), 0.003);
-    EXPECT_TRUE(result.validity.valid) << (result.validity.reasons.empty() ? "" : result.validity.reasons.back());
+    EXPECT_TRUE(result.validity.valid) << (result.validity.reasons.empty() ? "" : result.validity.reasons.back().text());
 }

@@ -143,8 +143,8 @@ TEST(Ply, NonFinitePointsAreDroppedAndReported) {
     const io::LoadResult result = io::load(path);
     EXPECT_EQ(std::get<PointCloud>(result.data).size(), 1u);
     ASSERT_EQ(result.report.warnings.size(), 1u);
-    EXPECT_NE(result.report.warnings[0].find("dropped 2 points"), std::string::npos) << result.report.warnings[0];
-    EXPECT_NE(result.report.warnings[0].find("vertex 1"), std::string::npos);
+    EXPECT_NE(result.report.warnings[0].text().find("dropped 2 points"), std::string::npos) << result.report.warnings[0];
+    EXPECT_NE(result.report.warnings[0].text().find("vertex 1"), std::string::npos);
 }
 
 namespace {
@@ -251,8 +251,8 @@ TEST(PlyGaussians, LargeBinaryFileIsCheckedSliceBySlice) {
     EXPECT_EQ(g.sh_rest[g.sh_rest.size() - 1], 0.25f);
     for (std::size_t i = 0; i < g.size(); ++i) ASSERT_EQ(g.rotations[4 * i], 1.0f) << "splat " << i;
     ASSERT_EQ(result.report.warnings.size(), 2u);
-    EXPECT_NE(result.report.warnings[0].find("splat 61234: dropped 1"), std::string::npos) << result.report.warnings[0];
-    EXPECT_NE(result.report.warnings[1].find("splat 40001: 1 splats had a zero rotation"), std::string::npos)
+    EXPECT_NE(result.report.warnings[0].text().find("splat 61234: dropped 1"), std::string::npos) << result.report.warnings[0];
+    EXPECT_NE(result.report.warnings[1].text().find("splat 40001: 1 splats had a zero rotation"), std::string::npos)
         << result.report.warnings[1];
     // 17 MB: io::load read it in three 8 MiB chunks; the same bytes through the mapping agree.
     const MappedFile file(path);
@@ -305,7 +305,7 @@ TEST(PlyGaussians, NonFiniteRestCoefficientIsFoundAtEveryDegree) {
             ASSERT_EQ(g.size(), 2u) << rest << " f_rest, bad f_rest_" << bad;
             EXPECT_EQ(g.means[3], 2.0f);
             ASSERT_EQ(result.report.warnings.size(), 1u);
-            EXPECT_NE(result.report.warnings[0].find("splat 1: dropped 1"), std::string::npos) << result.report.warnings[0];
+            EXPECT_NE(result.report.warnings[0].text().find("splat 1: dropped 1"), std::string::npos) << result.report.warnings[0];
         }
     }
 }

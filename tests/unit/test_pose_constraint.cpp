@@ -66,7 +66,7 @@ Transform translation(const Eigen::Vector3d& t) { return Transform::fromQuaterni
 void print(const char* what, const PoseConstraint& c) {
     std::printf("%-34s held %.4f kept %.3f inliers %.3f shift %.2f m %.3f vs %.3f doubtful %d  %s\n", what, c.held_share,
                 c.kept_ratio, c.inlier_share, c.best_shift_m.norm(), c.shifted_share, c.unshifted_share, c.doubtful ? 1 : 0,
-                c.reason.c_str());
+                c.reason.text().c_str());
 }
 
 }  // namespace
@@ -87,7 +87,7 @@ TEST(PoseConstraint, ABoxRoomAtItsPoseIsHeldAndSlidIsDoubtful) {
             std::snprintf(what, sizeof what, "box room slid %.1f m (%.1f,%.1f,%.1f)", slide, direction.x(), direction.y(), direction.z());
             print(what, slid);
             EXPECT_TRUE(slid.doubtful) << what;
-            EXPECT_NE(slid.reason.find("slid"), std::string::npos) << slid.reason;
+            EXPECT_NE(slid.reason.text().find("slid"), std::string::npos) << slid.reason;
             // The direction it names is the slide's (in the floor's plane, the walls that face it off the target).
             const Eigen::Vector3d named = slid.held_share < PoseConstraintParams{}.min_held_share ? slid.weakest_direction : slid.kept_direction;
             EXPECT_LT(std::abs(named.y()), 0.3) << what;
@@ -104,7 +104,7 @@ TEST(PoseConstraint, ACorridorCannotBeToldApartFromASlidOne) {
         print(slide == 0 ? "corridor at its pose" : "corridor slid along its axis", c);
         EXPECT_TRUE(c.doubtful);
         EXPECT_GT(std::abs(c.weakest_direction.x()), 0.95);  // the corridor's axis
-        EXPECT_NE(c.reason.find("the x axis"), std::string::npos) << c.reason;
+        EXPECT_NE(c.reason.text().find("the x axis"), std::string::npos) << c.reason;
     }
 }
 
@@ -227,7 +227,7 @@ TEST(TurnSearch, ThePipelineTakesTheTurnedPlacementAndSaysSo) {
     EXPECT_LT(result.transform.rotationErrorDegrees(Transform{}), 0.5);
     EXPECT_GT(result.fitness, result.turns.fitness_before + params.turns.min_fitness_gain);
     bool said = false;
-    for (const std::string& reason : result.validity.reasons) said |= reason.rfind("turned:", 0) == 0;
+    for (const Message& reason : result.validity.reasons) said |= reason.text().rfind("turned:", 0) == 0;
     EXPECT_TRUE(said);
     const auto document = toJson(result, params);
     EXPECT_EQ(document["metrics"]["turns"]["taken"], result.turns.taken);
@@ -254,7 +254,7 @@ TEST(TurnSearch, ABareBoxRoomThatLooksAlikeTurnedIsDoubtful) {
     params.coarse = CoarseMethod::None;
     const RegistrationResult bare = registerAssets(source, target, params, Transform{});
     std::string reasons;
-    for (const auto& r : bare.validity.reasons) reasons += r + "\n";
+    for (const auto& r : bare.validity.reasons) reasons += r.text() + "\n";
     std::printf("bare box: fitness %.3f; %s", bare.fitness, reasons.c_str());
     EXPECT_LT(bare.transform.rotationErrorDegrees(Transform{}), 0.5) << "the premise: it stays at the truth";
     EXPECT_FALSE(bare.validity.valid);
@@ -265,7 +265,7 @@ TEST(TurnSearch, ABareBoxRoomThatLooksAlikeTurnedIsDoubtful) {
     // With its table (5 % of the surface), turned it fits 94 % against 99.8 %: valid.
     const AlmostCubicRoom furnished;
     const RegistrationResult right = registerAssets(furnished.source, furnished.target, params, Transform{});
-    EXPECT_TRUE(right.validity.valid) << (right.validity.reasons.empty() ? "" : right.validity.reasons.back());
+    EXPECT_TRUE(right.validity.valid) << (right.validity.reasons.empty() ? "" : right.validity.reasons.back().text());
     EXPECT_LT(right.turns.alike, 0);
 }
 

@@ -174,7 +174,7 @@ TEST(TlsClique, PureNoiseIsInvalid) {
     const CoarseEstimate estimate = estimateTlsClique(c, {}, &report);
     EXPECT_FALSE(estimate.validity.valid) << "max clique " << report.max_clique;
     ASSERT_FALSE(estimate.validity.reasons.empty());
-    EXPECT_NE(estimate.validity.reasons[0].find("unreliable"), std::string::npos) << estimate.validity.reasons[0];
+    EXPECT_NE(estimate.validity.reasons[0].text().find("unreliable"), std::string::npos) << estimate.validity.reasons[0];
 }
 
 TEST(Fine, EveryMethodRefinesTheSampleRoomFromANearbyPose) {

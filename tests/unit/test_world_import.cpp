@@ -85,7 +85,7 @@ TEST(WorldImport, MillimetreMeshIsInMetresEverywhere) {
     EXPECT_NEAR(b.max().z(), 0.5592, 1e-4);
     EXPECT_NEAR(boundsOf(raw.data).max().x(), 556.0, 1e-3);  // load() keeps the file's numbers for convert
     ASSERT_FALSE(world.report.warnings.empty());
-    EXPECT_NE(world.report.warnings[0].find("spans 559 units"), std::string::npos) << world.report.warnings[0];
+    EXPECT_NE(world.report.warnings[0].text().find("spans 559 units"), std::string::npos) << world.report.warnings[0];
     io::LoadOptions metres;
     metres.options.set("units", std::string("m"));
     EXPECT_NEAR(boundsOf(io::loadIntoWorld(path, metres).data).max().x(), 556.0, 1e-3);
@@ -96,7 +96,7 @@ TEST(WorldImport, UpAxesOfTheSharedFiles) {
     // habitat's room is z-up inside a glTF (whose specification says +y): its shape says so.
     const io::LoadResult room = io::loadIntoWorld(test::sharedData("meshes/habitat-simple_room.glb"));
     EXPECT_EQ(room.world_up, "+z");
-    EXPECT_NE(room.world_up_reason.find("guessed from the shape"), std::string::npos) << room.world_up_reason;
+    EXPECT_NE(room.world_up_reason.text().find("guessed from the shape"), std::string::npos) << room.world_up_reason;
     const Eigen::AlignedBox3d rb = boundsOf(room.data);
     EXPECT_NEAR(rb.sizes().y(), 2.2149, 1e-3);  // the room's height is now along +y
     EXPECT_NEAR(rb.min().y(), -0.0614, 1e-3);   // its floor near 0, ceiling above
@@ -131,11 +131,11 @@ TEST(WorldImport, UpAxesOfTheSharedFiles) {
     // viewer looking along +z, none the other way. With +y its painting hung upside down.
     const io::LoadResult fragment = io::loadIntoWorld(test::sharedData("scans/open3d-redwood-livingroom-fragment.pcd"));
     EXPECT_EQ(fragment.world_up, "-y");
-    EXPECT_NE(fragment.world_up_reason.find("guessed from the normals"), std::string::npos) << fragment.world_up_reason;
+    EXPECT_NE(fragment.world_up_reason.text().find("guessed from the normals"), std::string::npos) << fragment.world_up_reason;
     ASSERT_FALSE(fragment.report.warnings.empty()) << "a guess is said";
     // Clouds whose normals face every way keep +y: the bunny, the small_gicp LiDAR pair.
     for (const char* file : {"registration/pcl-bun0.pcd", "registration/smallgicp-source.ply", "registration/smallgicp-target.ply"})
-        EXPECT_EQ(io::loadIntoWorld(test::sharedData(file)).world_up_reason.find("guessed from the normals"), std::string::npos) << file;
+        EXPECT_EQ(io::loadIntoWorld(test::sharedData(file)).world_up_reason.text().find("guessed from the normals"), std::string::npos) << file;
 }
 
 TEST(WorldImport, NormalsFacingOneWayTellADepthCamerasFrameOnlyWhenTheyFaceMinusZ) {
@@ -149,7 +149,7 @@ TEST(WorldImport, NormalsFacingOneWayTellADepthCamerasFrameOnlyWhenTheyFaceMinus
         wall.normals[3 * i + 2] = -1.0f;
     }
     UpAxis up = UpAxis::PosY;
-    std::string reason;
+    Message reason;
     ASSERT_TRUE(io::upAxisFromViewDirection(wall.normals, up, reason));
     EXPECT_EQ(up, UpAxis::NegY);
     // Facing +z (an OpenGL camera, or a z-up ground scan seen from above): nothing is decided.
@@ -175,7 +175,7 @@ TEST(WorldImport, PlyHeaderStatesTheVerticalAxis) {
     io::writePlyGaussians(dir + "/ns.ply", g);
     const io::LoadResult ns = io::loadIntoWorld(dir + "/ns.ply");
     EXPECT_EQ(ns.world_up, "+z");
-    EXPECT_EQ(ns.world_up_reason, "the file states +z");
+    EXPECT_EQ(ns.world_up_reason.text(), "the file states +z");
     g.comments = {"Exported from Brush", "Vertical axis: 0 -1 0"};
     io::writePlyGaussians(dir + "/brush.ply", g);
     EXPECT_EQ(io::loadIntoWorld(dir + "/brush.ply").world_up, "-y");

@@ -483,7 +483,7 @@ HeadsetResult runHeadsetSession(HeadsetOptions options) {
                             headset_problems.push_back(text);
                         } else {
                             problem(std::string("the new scan did not register (") + mrc::verdictStatus(r.validity) +
-                                    (r.validity.reasons.empty() ? std::string() : ": " + r.validity.reasons.front()) + "); the pose stays");
+                                    (r.validity.reasons.empty() ? std::string() : ": " + r.validity.reasons.front().text()) + "); the pose stays");
                         }
                     }
                     log.write(line);

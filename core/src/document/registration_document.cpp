@@ -3,6 +3,7 @@
 #include "mrc/registration/pipeline_parameters.h"
 #include "mrc/util/error.h"
 #include "mrc/util/hash.h"
+#include "mrc/util/message_json.h"
 #include "mrc/util/text_file.h"
 
 #include <nlohmann/json.hpp>
@@ -37,7 +38,11 @@ nlohmann::json toJson(const plugin::ParameterValue& v) {
 }  // namespace
 
 nlohmann::json importFacts(const io::ImportFrame& frame) {
-    return {{"units", toString(frame.units)}, {"up_axis", frame.up}, {"up_reason", frame.up_reason}, {"transform", toJson(frame.transform)}};
+    return {{"units", toString(frame.units)},
+            {"up_axis", frame.up},
+            {"up_reason", frame.up_reason.text()},
+            {"up_reason_message", toJson(frame.up_reason)},
+            {"transform", toJson(frame.transform)}};
 }
 
 nlohmann::json fileFacts(const std::string& path, const std::string& format, AssetKind kind, const io::ImportFrame& frame) {
@@ -185,7 +190,9 @@ RegistrationResult resultFromDocument(const nlohmann::json& doc) {
         r.transform = transformFromJson(doc.at("transform"));
         r.coarse_transform = transformFromJson(doc.at("coarse_transform"));
         r.validity.valid = doc.at("verdict").at("valid").get<bool>();
-        r.validity.reasons = doc.at("verdict").at("reasons").get<std::vector<std::string>>();
+        const auto& verdict = doc.at("verdict");
+        r.validity.reasons = messagesFromJson(verdict.contains("reason_messages") ? &verdict["reason_messages"] : nullptr,
+                                              verdict.at("reasons").get<std::vector<std::string>>(), "verdict.reason_messages");
         r.validity.doubtful = doc.at("verdict").value("status", std::string()) == "doubtful";
         const auto& m = doc.at("metrics");
         r.fitness = m.at("fitness").get<double>();
@@ -239,7 +246,8 @@ RegistrationResult resultFromDocument(const nlohmann::json& doc) {
             r.scale.factor = s.at("factor").get<double>();
             r.scale.voxel_factor = s.value("voxel_factor", r.scale.factor);
             r.scale.voxel_m = s.at("voxel_m").get<double>();
-            r.scale.explanation = s.value("explanation", std::string());
+            r.scale.explanation = s.contains("explanation_message") ? messageFromJson(s["explanation_message"], "scale.explanation_message")
+                                                                    : Message(s.value("explanation", std::string()));
             r.scale.measured = s.contains("source");
             if (r.scale.measured) {
                 r.scale.bound_by = s.value("bound_by", std::string());
@@ -258,8 +266,12 @@ RegistrationResult resultFromDocument(const nlohmann::json& doc) {
         }
         if (doc.contains("attempts"))
             for (const auto& a : doc.at("attempts")) {
-                r.attempts.push_back({a.at("change").get<std::string>(), a.at("status").get<std::string>(), a.at("fitness").get<double>(),
-                                      a.at("voxel_m").get<double>(), a.at("seconds").get<double>(), a.value("reason", std::string())});
+                const auto message = [&](const char* text, const char* structured) {
+                    return a.contains(structured) ? messageFromJson(a[structured], std::string("attempts.") + structured)
+                                                  : Message(a.value(text, std::string()));
+                };
+                r.attempts.push_back({message("change", "change_message"), a.at("status").get<std::string>(), a.at("fitness").get<double>(),
+                                      a.at("voxel_m").get<double>(), a.at("seconds").get<double>(), message("reason", "reason_message")});
                 if (a.value("chosen", false)) r.chosen_attempt = static_cast<int>(r.attempts.size()) - 1;
             }
         if (doc.contains("parameter_values")) r.parameters_used = paramsFromDocument(doc);

@@ -112,8 +112,8 @@ nlohmann::json toJson(const AssetInfo& info) {
                         {"units", toString(info.units)},
                         {"up_axis", info.up_axis},
                         {"world_up", info.world_up},
-                        {"world_up_reason", info.world_up_reason},
-                        {"warnings", info.warnings}};
+                        {"world_up_reason", info.world_up_reason.text()},
+                        {"warnings", englishTexts(info.warnings)}};
     if (info.kind == AssetKind::Mesh) j["faces"] = info.faces, j["textures"] = info.textures;
     if (!info.scalar_fields.empty()) j["scalar_fields"] = info.scalar_fields;
     if (info.bounds.valid) {

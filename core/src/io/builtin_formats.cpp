@@ -7,6 +7,7 @@
 #include "mrc/io/point_formats.h"
 #include "mrc/util/error.h"
 #include "mrc/util/mapped_file.h"
+#include "mrc/util/translatable.h"
 
 #include <cmath>
 #include <cstring>
@@ -32,8 +33,8 @@ bool hasPlyMagic(std::span<const std::uint8_t> head) {
 
 const plugin::ParameterSpec kUnitsSpec{
     "units", plugin::ParameterType::Choice,
-    "Length unit of the file's coordinates: auto (what the file states; otherwise metres, or millimetres when the model "
-    "is over 100 units across, with a warning), m, cm, mm, in or ft",
+    translatable("PipelineParameters", "Length unit of the file's coordinates: auto (what the file states; otherwise metres, or "
+                                       "millimetres when the model is over 100 units across, with a warning), m, cm, mm, in or ft"),
     "", std::string("auto"), {}, {}, {"auto", "m", "cm", "mm", "in", "ft"}};
 
 // The unit the user chose, else the file's own, else a guess from the extent (reported).
@@ -51,8 +52,8 @@ LengthUnit resolveUnits(const std::string& choice, const std::optional<LengthUni
     float extent = 0.0f;
     for (int k = 0; k < 3; ++k) extent = std::max(extent, hi[k] - lo[k]);
     if (extent > 100.0f) {
-        report.warn(path + ": the file states no unit and spans " + std::to_string(static_cast<int>(std::lround(extent))) +
-                    " units: taken as millimetres (set the units option to override)");
+        report.warn(sentence("ReadWarning", "%1: the file states no unit and spans %2 units: taken as millimetres (set %3 to override)")
+                        .with(path, std::lround(extent), sentence("Setting", "the units option")));
         return LengthUnit::Millimetres;
     }
     return LengthUnit::Metres;
@@ -182,8 +183,8 @@ public:
     std::string description() const override { return "SPZ (Niantic, Scaniverse) versions 1-4"; }
     std::vector<plugin::ParameterSpec> parameters() const override {
         return {{"axes", plugin::ParameterType::Choice,
-                 "Axes the file's coordinates are in: auto (RUB for versions 3-4 as the specification says, RDF for "
-                 "older files), RUB or RDF; splats are converted to RDF",
+                 translatable("PipelineParameters", "Axes the file's coordinates are in: auto (RUB for versions 3-4 as the "
+                                                    "specification says, RDF for older files), RUB or RDF; splats are converted to RDF"),
                  "", std::string("auto"), {}, {}, {"auto", "RDF", "RUB"}}};
     }
     std::vector<std::string> extensions() const override { return {"spz"}; }
@@ -340,8 +341,8 @@ public:
     }
     std::vector<plugin::ParameterSpec> parameters() const override {
         return {{"unity_axes", plugin::ParameterType::Bool,
-                 "The points are in Unity's left-handed axes (as the headset app writes them): negate z into the "
-                 "right-handed frame",
+                 translatable("PipelineParameters", "The points are in Unity's left-handed axes (as the headset app writes "
+                                                    "them): negate z into the right-handed frame"),
                  "", true}};
     }
     std::vector<std::string> extensions() const override { return {"bin", "qscan"}; }

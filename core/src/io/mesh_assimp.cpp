@@ -47,7 +47,7 @@ int loadTexture(const aiScene& scene, const aiMaterial& material, const std::fil
     }
     int index = -1;
     if (image.empty()) {
-        report.warn(path + ": texture '" + key + "' could not be read; the material is shown untextured");
+        report.warn(sentence("ReadWarning", "%1: texture '%2' could not be read; the material is shown untextured").with(path, key));
     } else {
         index = static_cast<int>(mesh.textures.size());
         mesh.textures.push_back(std::move(image));
@@ -155,7 +155,7 @@ TriangleMesh readMesh(const std::string& path, ReadReport& report, MeshFileFacts
                                               : -1);
         }
     }
-    if (skipped_faces) report.warn(path + ": skipped " + std::to_string(skipped_faces) + " faces that are not triangles");
+    if (skipped_faces) report.warn(sentence("ReadWarning", "%1: skipped %2 faces that are not triangles").with(path, skipped_faces));
     if (!normals) mesh.computeVertexNormals();
     // Drop vertices with NaN coordinates by collapsing the faces that use them.
     std::size_t bad_faces = 0;
@@ -175,7 +175,7 @@ TriangleMesh readMesh(const std::string& path, ReadReport& report, MeshFileFacts
     if (bad_faces) {
         mesh.faces = std::move(good_faces);
         mesh.face_materials = std::move(good_materials);
-        report.warn(path + ": dropped " + std::to_string(bad_faces) + " faces with NaN or infinite vertices");
+        report.warn(sentence("ReadWarning", "%1: dropped %2 faces with NaN or infinite vertices").with(path, bad_faces));
     }
 
     if (facts) {

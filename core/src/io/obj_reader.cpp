@@ -82,7 +82,7 @@ void readMtl(const std::filesystem::path& file, TriangleMesh& mesh, std::map<std
              ReadReport& report) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec)) {
-        report.warn(file.string() + ": material library not found; materials use the default grey");
+        report.warn(sentence("ReadWarning", "%1: material library not found; materials use the default grey").with(file.string()));
         return;
     }
     const MappedFile mtl(file.string());
@@ -113,7 +113,7 @@ void readMtl(const std::filesystem::path& file, TriangleMesh& mesh, std::map<std
                 Image image = loadImage(file.parent_path() / name);
                 int index = -1;
                 if (image.empty()) {
-                    report.warn(file.string() + ": texture '" + name + "' could not be read");
+                    report.warn(sentence("ReadWarning", "%1: texture '%2' could not be read").with(file.string(), name));
                 } else {
                     index = static_cast<int>(mesh.textures.size());
                     mesh.textures.push_back(std::move(image));
@@ -247,8 +247,8 @@ TriangleMesh readObj(const std::string& path, ReadReport& report) {
     }
     if (mesh.faces.empty()) throw FileError(path, "the file holds no faces");
     if (bad_faces)
-        report.warn(path + ": skipped " + std::to_string(bad_faces) + " faces with missing or out-of-range references");
-    if (degenerate) report.warn(path + ": skipped " + std::to_string(degenerate) + " degenerate triangles");
+        report.warn(sentence("ReadWarning", "%1: skipped %2 faces with missing or out-of-range references").with(path, bad_faces));
+    if (degenerate) report.warn(sentence("ReadWarning", "%1: skipped %2 degenerate triangles").with(path, degenerate));
     head = {};
 
     // Build the vertices. When each corner is (i, i, i) in order, the parsed arrays already are

@@ -207,7 +207,7 @@ GaussianCloud gaussiansFrom(const ply::Reader& reader, ReadReport& report) {
     std::string unknown;
     for (const auto& p : element.properties)
         if (!known.count(p.name)) unknown += (unknown.empty() ? "" : ", ") + p.name;
-    if (!unknown.empty()) report.warn(path + ": ignored vertex properties: " + unknown);
+    if (!unknown.empty()) report.warn(sentence("ReadWarning", "%1: ignored vertex properties: %2").with(path, unknown));
 
     // Colours, surfels' third scale and the sanity checks per slice of records, while it is in cache.
     GaussianSanitizer sanitizer(cloud);

@@ -81,12 +81,12 @@ void GaussianSanitizer::check(std::size_t first, std::size_t last, bool sh_rest_
 void GaussianSanitizer::finish(const std::string& path, ReadReport& report) {
     if (dropped_) {
         cloud_.compact(keep_);
-        report.warn(path + ": splat " + std::to_string(first_dropped_) + ": dropped " + std::to_string(dropped_) +
-                    " splats with NaN or infinite values (this is the first)");
+        report.warn(sentence("ReadWarning", "%1: splat %2: dropped %3 splats with NaN or infinite values (this is the first)")
+                        .with(path, first_dropped_, dropped_));
     }
     if (repaired_)
-        report.warn(path + ": splat " + std::to_string(first_repaired_) + ": " + std::to_string(repaired_) +
-                    " splats had a zero rotation quaternion, replaced by identity (this is the first)");
+        report.warn(sentence("ReadWarning", "%1: splat %2: %3 splats had a zero rotation quaternion, replaced by identity (this is the first)")
+                        .with(path, first_repaired_, repaired_));
 }
 
 void sanitizeGaussians(GaussianCloud& cloud, const std::string& path, ReadReport& report) {
@@ -108,8 +108,8 @@ void dropNonFinitePoints(PointCloud& cloud, const std::string& path, const char*
         }
     if (!dropped) return;
     cloud.compact(keep);
-    report.warn(path + ": " + element + " " + std::to_string(first) + ": dropped " + std::to_string(dropped) +
-                " points with NaN or infinite coordinates (this is the first)");
+    report.warn(sentence("ReadWarning", "%1: %2 %3: dropped %4 points with NaN or infinite coordinates (this is the first)")
+                    .with(path, element, first, dropped));
 }
 
 }  // namespace mrc::io

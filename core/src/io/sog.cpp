@@ -208,7 +208,7 @@ GaussianCloud readSog(const std::string& path, ReadReport& report) {
             }
             q[largest] = std::sqrt(std::max(0.0f, 1.0f - sum));
         }
-        if (bad_tags) report.warn(path + ": " + std::to_string(bad_tags) + " quaternions had an invalid tag (identity used)");
+        if (bad_tags) report.warn(sentence("ReadWarning", "%1: %2 quaternions had an invalid tag (identity used)").with(path, bad_tags));
         const auto& scales_meta = meta.at("scales");
         const std::vector<float> scale_book = codebook(scales_meta, path, "scales");
         const Texture scales = texture(scales_meta, 0, "scales");

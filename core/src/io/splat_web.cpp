@@ -130,8 +130,7 @@ GaussianCloud readKsplat(std::span<const std::uint8_t> bytes, const std::string&
         counted += count;
     }
     if (counted != total_splats)
-        report.warn(path + ": header says " + std::to_string(total_splats) + " splats, sections hold " +
-                    std::to_string(counted));
+        report.warn(sentence("ReadWarning", "%1: header says %2 splats, sections hold %3").with(path, total_splats, counted));
     // Every splat needs at least its centre, scale, rotation and colour bytes.
     const std::size_t min_record = layout.center + layout.scale + layout.rotation + layout.color;
     if (counted * min_record > bytes.size()) main.fail(16, "sections claim more splats than the file can hold");

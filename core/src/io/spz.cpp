@@ -69,7 +69,7 @@ GaussianCloud decode(const SpzHeader& h, std::span<const std::uint8_t> positions
                      ReadReport& report, const SpzReadOptions& options) {
     const std::size_t n = h.num_points;
     const int degree = std::min<int>(h.sh_degree, 3);
-    if (h.sh_degree > 3) report.warn(path + ": SH degree 4 is kept only up to degree 3");
+    if (h.sh_degree > 3) report.warn(sentence("ReadWarning", "%1: SH degree 4 is kept only up to degree 3").with(path));
     GaussianCloud g;
     g.resize(n, degree);
     const AxisConvention file_axes = options.file_axes != AxisConvention::Unknown ? options.file_axes
@@ -179,8 +179,9 @@ GaussianCloud readLegacy(std::span<const std::uint8_t> payload, std::size_t file
     const auto rotations = take(sizes.rotations, "rotations");
     const auto sh = take(sizes.sh, "spherical harmonics");
     if (in.remaining() > 0)
-        report.warn(path + ": " + std::to_string(in.remaining()) + " bytes after the splat data ignored" +
-                    ((h.flags & kFlagExtensions) ? " (extension records)" : ""));
+        report.warn(((h.flags & kFlagExtensions) ? sentence("ReadWarning", "%1: %2 bytes after the splat data ignored (extension records)")
+                                                 : sentence("ReadWarning", "%1: %2 bytes after the splat data ignored"))
+                        .with(path, in.remaining()));
     return decode(h, positions, alphas, colors, scales, rotations, sh, path, report, options);
 }
 
@@ -206,8 +207,7 @@ GaussianCloud readNgsp(std::span<const std::uint8_t> bytes, const std::string& p
         in.take(length, "extension payload");
         char hex[16];
         std::snprintf(hex, sizeof hex, "0x%08x", type);
-        report.warn(path + ": byte " + std::to_string(at) + ": SPZ extension " + hex + " (" + std::to_string(length) +
-                    " bytes) not interpreted");
+        report.warn(sentence("ReadWarning", "%1: byte %2: SPZ extension %3 (%4 bytes) not interpreted").with(path, at, std::string(hex), length));
     }
 
     const AttributeSizes sizes = attributeSizes(h);
@@ -240,11 +240,11 @@ GaussianCloud readNgsp(std::span<const std::uint8_t> bytes, const std::string& p
             streams[static_cast<std::size_t>(s)] =
                 zstdDecompress(bytes.subspan(offset, compressed), expected[s], path, offset);
         } else {
-            report.warn(path + ": byte " + std::to_string(offset) + ": extra stream " + std::to_string(s) + " ignored");
+            report.warn(sentence("ReadWarning", "%1: byte %2: extra stream %3 ignored").with(path, offset, s));
         }
         offset += compressed;
     }
-    if (offset < bytes.size()) report.warn(path + ": " + std::to_string(bytes.size() - offset) + " trailing bytes ignored");
+    if (offset < bytes.size()) report.warn(sentence("ReadWarning", "%1: %2 trailing bytes ignored").with(path, bytes.size() - offset));
     return decode(h, streams[0], streams[1], streams[2], streams[3], streams[4], streams[5], path, report, options);
 }
 

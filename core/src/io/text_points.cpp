@@ -164,7 +164,7 @@ PointCloud readTextPoints(std::span<const std::uint8_t> bytes, const std::string
         for (double v : colour_values)
             cloud.colors.push_back(static_cast<std::uint8_t>(std::clamp(std::lround(v * scale), 0l, 255l)));
     }
-    if (dropped) report.warn(path + ": dropped " + std::to_string(dropped) + " points with NaN or infinite coordinates");
+    if (dropped) report.warn(sentence("ReadWarning", "%1: dropped %2 points with NaN or infinite coordinates").with(path, dropped));
     return cloud;
 }
 
@@ -220,7 +220,7 @@ PointCloud readQuestScan(std::span<const std::uint8_t> bytes, const std::string&
         throw FileError(path, "header says " + std::to_string(count) + " points (" + std::to_string(needed) +
                                   " bytes) but the file has " + std::to_string(bytes.size()) + " (truncated)",
                         FileLocation::atByte(bytes.size()));
-    if (needed < bytes.size()) report.warn(path + ": " + std::to_string(bytes.size() - needed) + " trailing bytes ignored");
+    if (needed < bytes.size()) report.warn(sentence("ReadWarning", "%1: %2 trailing bytes ignored").with(path, bytes.size() - needed));
     PointCloud cloud;
     cloud.positions.resize(3 * static_cast<std::size_t>(count));
     std::memcpy(cloud.positions.data(), bytes.data() + 4, 12 * static_cast<std::size_t>(count));

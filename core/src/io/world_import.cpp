@@ -2,24 +2,15 @@
 
 #include "mrc/model/apply_transform.h"
 #include "mrc/util/error.h"
+#include "mrc/util/translatable.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 
 namespace mrc::io {
-namespace {
 
-std::string metres(double m) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f m", m);
-    return text;
-}
-
-}  // namespace
-
-bool upAxisFromShape(const FloatArray& xyz, double metres_per_unit, UpAxis& up, std::string& reason) {
+bool upAxisFromShape(const FloatArray& xyz, double metres_per_unit, UpAxis& up, Message& reason) {
     const std::size_t n = xyz.size() / 3;
     if (n < 8) return false;
     // Robust extents on at most 50 000 points: stray points (a splat floater, a LiDAR hit far out)
@@ -45,13 +36,13 @@ bool upAxisFromShape(const FloatArray& xyz, double metres_per_unit, UpAxis& up, 
     // A room or a site: 3 m or more across, and its height plainly its smallest side.
     if (extent[order[2]] < 3.0 || !(extent[order[0]] < 0.5 * extent[order[1]])) return false;
     up = order[0] == 0 ? UpAxis::PosX : order[0] == 1 ? UpAxis::PosY : UpAxis::PosZ;
-    const char axis = "xyz"[order[0]];
-    reason = "guessed from the shape: " + metres(extent[order[0]]) + " along " + axis + " against " + metres(extent[order[1]]) +
-             " and " + metres(extent[order[2]]) + " (a room lies flat); set up=+y to keep the file's axes";
+    reason = sentence("UpAxis", "guessed from the shape: %1 m along %2 against %3 m and %4 m (a room lies flat); %5 keeps the file's axes")
+                 .with(number(extent[order[0]], 1), std::string(1, "xyz"[order[0]]), number(extent[order[1]], 1),
+                       number(extent[order[2]], 1), sentence("Setting", "up=+y"));
     return true;
 }
 
-bool upAxisFromViewDirection(const FloatArray& normals, UpAxis& up, std::string& reason) {
+bool upAxisFromViewDirection(const FloatArray& normals, UpAxis& up, Message& reason) {
     const std::size_t n = normals.size() / 3;
     if (n < 100) return false;
     const std::size_t stride = std::max<std::size_t>(1, n / 50000);
@@ -67,10 +58,10 @@ bool upAxisFromViewDirection(const FloatArray& normals, UpAxis& up, std::string&
     }
     if (counted < 100 || toward < 0.6 * static_cast<double>(counted) || away > 0.01 * static_cast<double>(counted)) return false;
     up = UpAxis::NegY;
-    char share[16];
-    std::snprintf(share, sizeof share, "%.0f %%", 100.0 * static_cast<double>(toward) / static_cast<double>(counted));
-    reason = std::string("guessed from the normals: ") + share +
-             " face a viewer looking along +z, as in a depth camera's frame (x right, y down, z forward); set up=+y to keep the file's axes";
+    reason = sentence("UpAxis",
+                      "guessed from the normals: %1 % face a viewer looking along +z, as in a depth camera's frame (x right, y down, "
+                      "z forward); %2 keeps the file's axes")
+                 .with(percent(static_cast<double>(toward) / static_cast<double>(counted)), sentence("Setting", "up=+y"));
     return true;
 }
 
@@ -82,31 +73,31 @@ UpDecision decideUpAxis(const LoadResult& loaded, const std::string& choice) {
     UpDecision d;
     if (!choice.empty() && choice != "auto") {
         d.up = upAxisFromString(choice);
-        d.reason = std::string("as chosen (up=") + toString(d.up) + ")";
+        d.reason = sentence("UpAxis", "as chosen (up=%1)").with(toString(d.up));
         return d;
     }
     if (!loaded.up_axis.empty() && !loaded.up_axis_by_format) {
         d.up = upAxisFromString(loaded.up_axis);
-        d.reason = std::string("the file states ") + toString(d.up);
+        d.reason = sentence("UpAxis", "the file states %1").with(toString(d.up));
         return d;
     }
     if (const auto* splats = std::get_if<GaussianCloud>(&loaded.data)) {
         switch (splats->convention) {
             case AxisConvention::RDF:
                 d.up = UpAxis::NegY;
-                d.reason = "3DGS in COLMAP's camera axes (RDF): y points down";
+                d.reason = sentence("UpAxis", "3DGS in COLMAP's camera axes (RDF): y points down");
                 break;
             case AxisConvention::RUB:
             case AxisConvention::Unity:
-                d.reason = std::string("the format's axes (") + toString(splats->convention) + "): y points up";
+                d.reason = sentence("UpAxis", "the format's axes (%1): y points up").with(toString(splats->convention));
                 break;
-            case AxisConvention::Unknown: d.reason = "no statement: +y, as the world"; break;
+            case AxisConvention::Unknown: d.reason = sentence("UpAxis", "no statement: +y, as the world"); break;
         }
         return d;
     }
     if (upAxisFromShape(positionsOf(loaded.data), metresPerUnit(loaded.units), d.up, d.reason)) {
         if (!loaded.up_axis.empty() && upAxisFromString(loaded.up_axis) != d.up)
-            d.reason += std::string(" (the format's convention says ") + toString(upAxisFromString(loaded.up_axis)) + ")";
+            d.reason = sentence("UpAxis", "%1 (the format's convention says %2)").with(d.reason, toString(upAxisFromString(loaded.up_axis)));
         d.guessed = true;
         return d;
     }
@@ -117,10 +108,10 @@ UpDecision decideUpAxis(const LoadResult& loaded, const std::string& choice) {
     }
     if (!loaded.up_axis.empty()) {
         d.up = upAxisFromString(loaded.up_axis);
-        d.reason = std::string("the format's convention: ") + toString(d.up);
+        d.reason = sentence("UpAxis", "the format's convention: %1").with(toString(d.up));
         return d;
     }
-    d.reason = "no statement: +y, as the world";
+    d.reason = sentence("UpAxis", "no statement: +y, as the world");
     return d;
 }
 
@@ -142,7 +133,7 @@ LoadResult loadIntoWorld(const std::string& path, const LoadOptions& options, co
     loaded.import_transform = importTransform(loaded.units, up.up);
     loaded.world_up = toString(up.up);
     loaded.world_up_reason = up.reason;
-    if (up.guessed) loaded.report.warn(path + ": up axis " + toString(up.up) + ", " + up.reason);
+    if (up.guessed) loaded.report.warn(sentence("ReadWarning", "%1: up axis %2, %3").with(path, toString(up.up), up.reason));
     if (!loaded.import_transform.isApprox(Transform{}, 0.0)) applyTransform(loaded.data, loaded.import_transform);
     // The world's axes are OpenGL's: what a writer states for splats (PLY's "Vertical axis: y", SPZ's RUB).
     if (auto* splats = std::get_if<GaussianCloud>(&loaded.data)) splats->convention = AxisConvention::RUB;
@@ -151,8 +142,8 @@ LoadResult loadIntoWorld(const std::string& path, const LoadOptions& options, co
 
 plugin::ParameterSpec upAxisParameterSpec() {
     return {"up", plugin::ParameterType::Choice,
-            "The file's axis that points up: auto (what the file or its format states, else a guess from a room's shape, "
-            "else +y), or +x, -x, +y, -y, +z, -z",
+            translatable("PipelineParameters", "The file's axis that points up: auto (what the file or its format states, else a "
+                                               "guess from a room's shape, else +y), or +x, -x, +y, -y, +z, -z"),
             "", std::string("auto"), {}, {}, {"auto", "+y", "-y", "+z", "-z", "+x", "-x"}};
 }
 

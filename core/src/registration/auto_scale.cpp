@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 
 namespace mrc::registration {
 namespace {
@@ -177,17 +176,18 @@ Local patchLocal(const FloatArray& xyz, double guess_m, const CloudScaleParams& 
     return samples.medians();
 }
 
-std::string millimetresOrMetres(double m) {
-    char text[32];
-    if (m < 0.1) std::snprintf(text, sizeof text, "%.1f mm", 1000.0 * m);
-    else std::snprintf(text, sizeof text, "%.2f m", m);
-    return text;
+Message millimetresOrMetres(double m) {
+    if (m < 0.1) return sentence("Scale", "%1 mm").with(number(1000.0 * m, 1));
+    return sentence("Scale", "%1 m").with(number(m, 2));
 }
 
-std::string metres(double m) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.4g m", m);
-    return text;
+Message metres(double m) { return sentence("Scale", "%1 m").with(significant(m)); }
+
+// A factor against the paper's lengths.
+Message times(double f) {
+    if (f == 1.0) return sentence("Scale", "as the paper's");
+    if (f > 1.0) return sentence("Scale", "the paper's × %1").with(significant(f, 6));
+    return sentence("Scale", "the paper's / %1").with(significant(1.0 / f, 6));
 }
 
 constexpr double kUncroppedRadiusMetres = 1e6;  // the parameter's largest value: no crop
@@ -308,15 +308,14 @@ PipelineParams resolveScale(const PipelineParams& params, const FloatArray& sour
         choice.mode = "voxel";
         choice.factor = choice.voxel_factor = params.features.voxel_m / params.scale.preset_voxel_m;
         choice.voxel_m = params.features.voxel_m;
-        char text[160];
-        std::snprintf(text, sizeof text, "voxel %s set: the other lengths × %.3g", metres(choice.voxel_m).c_str(), choice.factor);
-        choice.explanation = text;
+        choice.explanation =
+            sentence("Scale", "voxel %1 set: the other lengths × %2").with(metres(choice.voxel_m), significant(choice.factor, 3));
         return uncropUnlessSplats(scaleLengths(params, choice.factor, choice.factor), params, source_is_splats);
     }
     if (!params.scale.automatic) {
         choice.mode = "fixed";
         choice.voxel_m = params.features.voxel_m;
-        choice.explanation = "fixed: voxel " + metres(choice.voxel_m) + " as the preset gives it";
+        choice.explanation = sentence("Scale", "fixed: voxel %1 as the preset gives it").with(metres(choice.voxel_m));
         return params;
     }
     choice.mode = "auto";
@@ -338,24 +337,20 @@ PipelineParams resolveScale(const PipelineParams& params, const FloatArray& sour
     // covariance. On PCL's office keypoints: VGICP 3.6° / 12 cm from the truth, GICP 1.2° / 4.7 cm.
     const bool sparse = choice.factor > choice.voxel_factor;
     if (sparse && out.fine.method == FineMethod::Vgicp && !isPinned(params, "fine.method")) out.fine.method = FineMethod::Gicp;
-    const auto times = [](double f) {
-        char text[48];
-        if (f == 1.0) std::snprintf(text, sizeof text, "as the paper's");
-        else if (f > 1.0) std::snprintf(text, sizeof text, "the paper's × %g", f);
-        else std::snprintf(text, sizeof text, "the paper's / %g", 1.0 / f);
-        return std::string(text);
-    };
-    choice.explanation = "auto: median spacing " + millimetresOrMetres(choice.source.spacing_m) + " / " +
-                         millimetresOrMetres(choice.target.spacing_m) + ", thickness " +
-                         millimetresOrMetres(choice.source.thicknessMetres()) + " / " +
-                         millimetresOrMetres(choice.target.thicknessMetres()) + ", noise " +
-                         millimetresOrMetres(choice.source.noise_m) + " / " + millimetresOrMetres(choice.target.noise_m) +
-                         " (source / scan) → voxel " +
-                         metres(choice.voxel_m) + " (" + times(choice.voxel_factor) + "), radii and distances " +
-                         times(choice.factor) + " (set by the " + choice.bound_by + ")";
-    if (out.fine.method != params.fine.method) choice.explanation += ", fine stage GICP (sparse points)";
+    const Message lengths =
+        (choice.bound_by == "spacing" ? sentence("Scale", "voxel %1 (%2), radii and distances %3 (set by the spacing)")
+                                      : sentence("Scale", "voxel %1 (%2), radii and distances %3 (set by the thickness)"))
+            .with(metres(choice.voxel_m), times(choice.voxel_factor), times(choice.factor));
+    choice.explanation =
+        sentence("Scale", "auto: median spacing %1 / %2, thickness %3 / %4, noise %5 / %6 (source / scan) → %7")
+            .with(millimetresOrMetres(choice.source.spacing_m), millimetresOrMetres(choice.target.spacing_m),
+                  millimetresOrMetres(choice.source.thicknessMetres()), millimetresOrMetres(choice.target.thicknessMetres()),
+                  millimetresOrMetres(choice.source.noise_m), millimetresOrMetres(choice.target.noise_m), lengths);
+    if (out.fine.method != params.fine.method)
+        choice.explanation = sentence("Scale", "%1, fine stage GICP (sparse points)").with(choice.explanation);
     if (out.fitness_distance_m == choice.noise_fitness_distance_m)
-        choice.explanation += ", fitness within " + metres(out.fitness_distance_m) + " (set by the noise)";
+        choice.explanation =
+            sentence("Scale", "%1, fitness within %2 (set by the noise)").with(choice.explanation, metres(out.fitness_distance_m));
     return uncropUnlessSplats(std::move(out), params, source_is_splats);
 }
 

@@ -36,8 +36,7 @@ Transform fitSubset(const Correspondences& c, const std::vector<std::uint32_t>& 
 void judge(CoarseEstimate& e, std::size_t min_inliers, const char* method) {
     e.validity.valid = e.inliers.size() >= min_inliers;
     if (!e.validity.valid)
-        e.validity.reasons.push_back(std::string(method) + ": " + std::to_string(e.inliers.size()) +
-                                     " inliers: the coarse stage is unreliable");
+        e.validity.reasons.push_back(sentence("Verdict", "%1: %2 inliers: the coarse stage is unreliable").with(method, e.inliers.size()));
 }
 
 void checkInput(const Correspondences& c, const char* method) {
@@ -53,7 +52,7 @@ CoarseEstimate estimateTurboClique(const Correspondences& c, const TurboCliquePa
     CoarseEstimate best;
     const std::size_t n = c.size();
     if (n < 3) {
-        best.validity.reasons.push_back("TurboClique: at least 3 correspondences are needed");
+        best.validity.reasons.push_back(sentence("Verdict", "%1: at least 3 correspondences are needed").with("TurboClique"));
         return best;
     }
     // Hard compatibility C as a bitset graph.
@@ -84,7 +83,7 @@ CoarseEstimate estimateTurboClique(const Correspondences& c, const TurboCliquePa
     std::vector<Edge> edges;
     for (auto& row : per_row) edges.insert(edges.end(), row.begin(), row.end());
     if (edges.empty()) {
-        best.validity.reasons.push_back("TurboClique: no compatible pair of correspondences");
+        best.validity.reasons.push_back(sentence("Verdict", "%1: no compatible pair of correspondences").with("TurboClique"));
         return best;
     }
     const std::size_t k = std::min(p.pivots, edges.size());
@@ -138,7 +137,7 @@ CoarseEstimate estimateRansac(const Correspondences& c, const RansacParams& p) {
     CoarseEstimate best;
     const std::size_t n = c.size();
     if (n < 3) {
-        best.validity.reasons.push_back("RANSAC: at least 3 correspondences are needed");
+        best.validity.reasons.push_back(sentence("Verdict", "%1: at least 3 correspondences are needed").with("RANSAC"));
         return best;
     }
     Random random(p.seed);
@@ -179,7 +178,7 @@ CoarseEstimate estimateFgr(const Correspondences& c, const FgrParams& p) {
     CoarseEstimate estimate;
     const Eigen::Index n = c.source.cols();
     if (n < 3) {
-        estimate.validity.reasons.push_back("FGR: at least 3 correspondences are needed");
+        estimate.validity.reasons.push_back(sentence("Verdict", "%1: at least 3 correspondences are needed").with("FGR"));
         return estimate;
     }
     // The Geman-McClure scale μ starts at the scene's squared size and shrinks by the factor every

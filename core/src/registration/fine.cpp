@@ -226,7 +226,7 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
     FineEstimate result;
     result.transform = initial;
     if (source.size() < 3 || target.size() < 3) {
-        result.validity.reasons.push_back("fine stage needs at least 3 points on each side");
+        result.validity.reasons.push_back(sentence("Verdict", "fine stage needs at least 3 points on each side"));
         return result;
     }
     if (params.method == FineMethod::IcpPointToPlane && !target.hasNormals())
@@ -395,8 +395,8 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
     bool polishing = false;
     for (int iteration = 0; iteration < params.max_iterations; ++iteration) {
         if (current.inliers < 6) {
-            result.validity.reasons.push_back("fine stage lost its correspondences (" + std::to_string(current.inliers) +
-                                              " within " + std::to_string(params.max_correspondence_m) + " m)");
+            result.validity.reasons.push_back(sentence("Verdict", "fine stage lost its correspondences (%1 within %2 m)")
+                                                  .with(current.inliers, number(params.max_correspondence_m, 3)));
             break;
         }
         // Levenberg-Marquardt: raise the damping until a step lowers the cost.
@@ -449,7 +449,7 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
         const FineIteration record{current.cost, current.inliers, step.norm()};
         result.history.push_back(record);
         if (progress && !progress(iteration, record)) {
-            result.validity.reasons.push_back("cancelled");
+            result.validity.reasons.push_back(cancelledReason());
             result.transform = pose;
             finish();
             return result;
@@ -476,8 +476,8 @@ FineEstimate refine(const PointCloud& source, const PointCloud& target, const Tr
     // pipeline's fitness check decides.
     result.validity.valid = current.inliers >= 6 && (result.validity.reasons.empty() || result.converged);
     if (!result.converged && result.validity.reasons.empty())
-        result.validity.reasons.push_back("did not converge in " + std::to_string(params.max_iterations) +
-                                          " iterations (the result may still be good: see the fitness)");
+        result.validity.reasons.push_back(
+            sentence("Verdict", "did not converge in %1 iterations (the result may still be good: see the fitness)").with(params.max_iterations));
     return result;
 }
 

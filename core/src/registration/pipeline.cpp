@@ -5,6 +5,7 @@
 #include "mrc/filters/filters.h"
 #include "mrc/registration/preprocess.h"
 #include "mrc/util/error.h"
+#include "mrc/util/message_json.h"
 
 #include <nlohmann/json.hpp>
 
@@ -135,7 +136,7 @@ PointCloud evenShare(PointCloud cloud, std::size_t budget) {
 
 RegistrationResult cancelled(RegistrationResult result) {
     result.validity.valid = false;
-    result.validity.reasons.push_back("cancelled");
+    result.validity.reasons.push_back(cancelledReason());
     return result;
 }
 
@@ -232,38 +233,52 @@ Fit fitAt(const PointCloud& source, const ann::RadiusGrid& target_grid, const Tr
     return fit;
 }
 
-bool wasCancelled(const RegistrationResult& r) { return !r.validity.reasons.empty() && r.validity.reasons.back() == "cancelled"; }
+bool wasCancelled(const RegistrationResult& r) { return !r.validity.reasons.empty() && isCancelledReason(r.validity.reasons.back()); }
 
-// A length as a flag takes it: "0.2".
-std::string numberText(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.4g", value);
-    return text;
+// A direction or offset as the reasons write it: "(0.00, 1.00, 0.00)".
+Message axisText(const Eigen::Vector3d& v) {
+    return sentence("Verdict", "(%1, %2, %3)").with(number(v.x(), 2), number(v.y(), 2), number(v.z(), 2));
 }
-std::string metresText(double m) { return numberText(m) + " m"; }
+// How a placement elsewhere compares with the result's when neither is clearly better.
+Message howWell(double elsewhere, double result) {
+    return elsewhere > result ? sentence("Verdict", "better, though not clearly") : sentence("Verdict", "nearly as well");
+}
 
-// What to try next, from where the run failed, in flags a user can type.
-std::string suggestion(const RegistrationResult& r, const PipelineParams& used) {
+// Advice names the settings to change as sentences in context "Setting", written as the CLI's
+// flags: the CLI prints them, and the studio's translations (English too) name its own controls.
+Message voxelSetting(double voxel_m) { return sentence("Setting", "--voxel %1").with(significant(voxel_m)); }
+
+// What to try next, from where the run failed; empty when there is nothing to suggest. After
+// `retried` (twice and half the scale, another coarse estimator), it names only what they did not try.
+Message advice(const RegistrationResult& r, const PipelineParams& used, bool retried) {
     const double voxel = used.features.voxel_m;
     if (r.source_after_filters < 3 || r.target_after_filters < 3) {
         if (r.target_after_filters * 10 < r.target_points || r.source_after_filters * 10 < r.source_points)
-            return "try: the density filter (cells of " + metresText(used.target.density_cell_m) +
-                   ", 3 points) removed most points, as it does on sparse scans: --density off";
-        return "try: a larger --radius, or check that the files hold the clouds you meant";
+            return sentence("Verdict", "the density filter (cells of %1 m, 3 points) removed most points, as it does on sparse scans: %2")
+                .with(significant(used.target.density_cell_m), sentence("Setting", "--density off"));
+        return sentence("Verdict", "a larger %1, or check that the files hold the clouds you meant").with(sentence("Setting", "--radius"));
     }
     if (used.coarse == CoarseMethod::None)
-        return "try: the fine stage alone needs a start near the truth: run with a coarse stage (--coarse tls), or place the source nearer first";
+        return sentence("Verdict", "the fine stage alone needs a start near the truth: run with a coarse stage (%1), or place the source nearer first")
+            .with(sentence("Setting", "--coarse tls"));
+    if (retried)
+        return sentence("Verdict",
+                        "if the clouds overlap only in part, fitness counts the whole source; placed near the truth by hand, the fine "
+                        "stage alone (%1) may still register it")
+            .with(sentence("Setting", "--coarse none --initial FILE"));
     if (r.correspondences < 30)
-        return "try: few feature matches; a larger voxel (--voxel " + numberText(2 * voxel) + "), or --retry";
+        return sentence("Verdict", "few feature matches; a larger voxel (%1), or %2")
+            .with(voxelSetting(2 * voxel), sentence("Setting", "--retry"));
     if (r.coarse_inliers < 10 || r.fitness < used.min_fitness)
-        return "try: --voxel " + numberText(2 * voxel) + " or --voxel " + numberText(0.5 * voxel) +
-               ", --coarse ransac, or --retry (which tries these); if the clouds overlap only in part, fitness counts the whole source";
+        return sentence("Verdict",
+                        "%1 or %2, %3, or %4 (which tries these); if the clouds overlap only in part, fitness counts the whole source")
+            .with(voxelSetting(2 * voxel), voxelSetting(0.5 * voxel), sentence("Setting", "--coarse ransac"), sentence("Setting", "--retry"));
     return {};
 }
 
 RegistrationResult registerWithRetries(SourceRef source, const PointCloud& target, const PipelineParams& params,
                                        const Transform& initial, const PipelineProgress& progress) {
-    const auto attempt = [](const RegistrationResult& r, std::string change) {
+    const auto attempt = [](const RegistrationResult& r, Message change) {
         RegistrationResult::Attempt a;
         a.change = std::move(change);
         a.status = verdictStatus(r.validity);
@@ -277,8 +292,8 @@ RegistrationResult registerWithRetries(SourceRef source, const PointCloud& targe
     const bool retry = params.retry.enabled && params.coarse != CoarseMethod::None && !best.validity.valid && !wasCancelled(best);
     if (!retry) {
         if (!best.validity.valid && !best.validity.doubtful && !wasCancelled(best)) {
-            const std::string next = suggestion(best, parametersUsed(best, params));
-            if (!next.empty()) best.validity.reasons.push_back(next);
+            const Message next = advice(best, parametersUsed(best, params), false);
+            if (!next.empty()) best.validity.reasons.push_back(sentence("Verdict", "try: %1").with(next));
         }
         return best;
     }
@@ -291,22 +306,24 @@ RegistrationResult registerWithRetries(SourceRef source, const PointCloud& targe
         p.retry.enabled = false;
         return p;
     };
-    std::vector<std::pair<std::string, PipelineParams>> plans;
+    std::vector<std::pair<Message, PipelineParams>> plans;
     for (const double by : {2.0, 0.5}) {
         PipelineParams p = asRun(scaleLengths(first, by, by));
         // Every attempt is judged by the first one's yardstick: at twice the scale, fitness within
         // twice the distance would call PCL's office keypoints, 0.3 m apart, valid 0.8 m off.
         p.fitness_distance_m = first.fitness_distance_m;
         p.constraint.shift_search_m = first.constraint.shift_search_m;
-        plans.emplace_back((by > 1 ? "twice the scale (voxel " : "half the scale (voxel ") + metresText(p.features.voxel_m) + ")", p);
+        plans.emplace_back((by > 1 ? sentence("Verdict", "twice the scale (voxel %1 m)") : sentence("Verdict", "half the scale (voxel %1 m)"))
+                               .with(significant(p.features.voxel_m)),
+                           p);
     }
     {
         PipelineParams p = asRun(first);
         p.coarse = params.coarse == CoarseMethod::Ransac ? CoarseMethod::TlsClique : CoarseMethod::Ransac;
         p.ransac.iterations = std::max(p.ransac.iterations, 100000);
-        plans.emplace_back(std::string("coarse stage ") + toString(p.coarse), p);
+        plans.emplace_back(sentence("Verdict", "coarse stage %1").with(toString(p.coarse)), p);
     }
-    std::vector<RegistrationResult::Attempt> attempts = {attempt(best, "as asked")};
+    std::vector<RegistrationResult::Attempt> attempts = {attempt(best, sentence("Verdict", "as asked"))};
     int chosen = 0;
     for (auto& [change, p] : plans) {
         if (static_cast<int>(attempts.size()) >= params.retry.max_attempts) break;
@@ -319,9 +336,9 @@ RegistrationResult registerWithRetries(SourceRef source, const PointCloud& targe
         }
     }
     if (!best.validity.valid) {
-        const std::string next = suggestion(best, parametersUsed(best, params));
-        best.validity.reasons.push_back(std::to_string(attempts.size()) + " attempts, none valid" +
-                                        (next.empty() ? std::string() : "; " + next.substr(next.find(':') + 2)));
+        const Message next = advice(best, parametersUsed(best, params), true);
+        best.validity.reasons.push_back(next.empty() ? sentence("Verdict", "%1 attempts, none valid").with(attempts.size())
+                                                     : sentence("Verdict", "%1 attempts, none valid; %2").with(attempts.size(), next));
     }
     best.attempts = std::move(attempts);
     best.chosen_attempt = chosen;
@@ -372,8 +389,8 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
     result.target_after_filters = target.size();
     if (source.size() < 3 || target.size() < 3) {
         stages.finish();
-        result.validity.reasons.push_back("after filtering, " + std::to_string(source.size()) + " source and " +
-                                          std::to_string(target.size()) + " target points remain: too few to register");
+        result.validity.reasons.push_back(sentence("Verdict", "after filtering, %1 source and %2 target points remain: too few to register")
+                                              .with(source.size(), target.size()));
         return result;
     }
 
@@ -471,7 +488,7 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
         result.fine_preparation_seconds = fine.preparation_seconds;
         result.fine_iteration_seconds = fine.iteration_seconds;
         fine_valid = fine.validity.valid;
-        for (const auto& reason : fine.validity.reasons) result.validity.reasons.push_back("fine: " + reason);
+        for (const auto& reason : fine.validity.reasons) result.validity.reasons.push_back(sentence("Verdict", "fine: %1").with(reason));
     }
     stages.finish();
 
@@ -544,36 +561,32 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
         }
         if (check.taken >= 0) {
             const TurnCandidate& c = check.search.candidates[static_cast<std::size_t>(check.taken)];
-            char text[280];
-            std::snprintf(text, sizeof text,
-                          "turned: the registration's placement fitted %.0f%%; turned %.0f° about the target's "
-                          "(%.2f, %.2f, %.2f) axis%s it fits %.0f%%, and that placement is the result",
-                          100.0 * check.fitness_before, c.angle_deg, c.axis.x(), c.axis.y(), c.axis.z(),
-                          check.turns_taken > 1 ? " (the last of its turns)" : "", 100.0 * result.fitness);
-            result.validity.reasons.push_back(text);
+            result.validity.reasons.push_back(
+                sentence("Verdict",
+                         "turned: the registration's placement fitted %1%; turned %2° about the target's %3 axis%4 it fits %5%, "
+                         "and that placement is the result")
+                    .with(percent(check.fitness_before), number(c.angle_deg, 0), axisText(c.axis),
+                          check.turns_taken > 1 ? Message(sentence("Verdict", " (the last of its turns)")) : Message(),
+                          percent(result.fitness)));
         }
     }
     result.validity.valid = fine_valid && result.fitness >= params.min_fitness;
     if (result.fitness < params.min_fitness) {
-        char text[160];
-        std::snprintf(text, sizeof text, "only %.0f%% of the source lies within %.0f mm of the target (%.0f%% required)",
-                      100.0 * result.fitness, 1000.0 * params.fitness_distance_m, 100.0 * params.min_fitness);
-        result.validity.reasons.push_back(text);
+        result.validity.reasons.push_back(sentence("Verdict", "only %1% of the source lies within %2 mm of the target (%3% required)")
+                                              .with(percent(result.fitness), number(1000.0 * params.fitness_distance_m, 0),
+                                                    percent(params.min_fitness)));
     }
     if (result.validity.valid && result.turns.alike >= 0) {
         const auto alike = static_cast<std::size_t>(result.turns.alike);
         const TurnCandidate& c = result.turns.search.candidates[alike];
-        char text[360];
-        std::snprintf(text, sizeof text,
-                      "alike turned: turned %.0f° about the target's (%.2f, %.2f, %.2f) axis the placement fits %s (%.0f%% against "
-                      "the result's %.0f%%), so the fit cannot tell which is right (the object looks alike turned); check it against "
-                      "a view of the room",
-                      c.angle_deg, c.axis.x(), c.axis.y(), c.axis.z(),
-                      result.turns.refined_fitness[alike] > result.fitness ? "better, though not clearly" : "nearly as well",
-                      100.0 * result.turns.refined_fitness[alike], 100.0 * result.fitness);
         result.validity.valid = false;
         result.validity.doubtful = true;
-        result.validity.reasons.push_back(text);
+        result.validity.reasons.push_back(
+            sentence("Verdict",
+                     "alike turned: turned %1° about the target's %2 axis the placement fits %3 (%4% against the result's %5%), so the "
+                     "fit cannot tell which is right (the object looks alike turned); check it against a view of the room")
+                .with(number(c.angle_deg, 0), axisText(c.axis), howWell(result.turns.refined_fitness[alike], result.fitness),
+                      percent(result.turns.refined_fitness[alike]), percent(result.fitness)));
     }
     // A fitness share cannot see a slide along planes: ask whether the inliers hold every direction.
     if (result.validity.valid) {
@@ -604,12 +617,10 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
         centre /= static_cast<double>(source_fine.size());
         const Eigen::Vector3d moved_by = fine.transform.apply(centre) - result.transform.apply(centre);
         if (fine.validity.valid && moved_by.norm() > 3.0 * params.fitness_distance_m) {
-            char text[320];
             if (moved.fitness >= result.fitness + params.turns.min_fitness_gain) {
-                std::snprintf(text, sizeof text,
-                              "shifted: the registration's placement fitted %.0f%%; moved by (%.2f, %.2f, %.2f) m it fits %.0f%%, and "
-                              "that placement is the result",
-                              100.0 * result.fitness, moved_by.x(), moved_by.y(), moved_by.z(), 100.0 * moved.fitness);
+                const Message text =
+                    sentence("Verdict", "shifted: the registration's placement fitted %1%; moved by %2 m it fits %3%, and that placement is the result")
+                        .with(percent(result.fitness), axisText(moved_by), percent(moved.fitness));
                 result.transform = fine.transform;
                 result.fitness = moved.fitness;
                 result.inlier_rmse_m = moved.inlier_rmse_m;
@@ -625,14 +636,13 @@ RegistrationResult registerSource(SourceRef source_data, const PointCloud& targe
                     result.validity.reasons.push_back(result.constraint.reason);
                 }
             } else if (moved.fitness >= result.fitness - doubtMargin(result.fitness, params.turns)) {
-                std::snprintf(text, sizeof text,
-                              "alike shifted: moved by (%.2f, %.2f, %.2f) m the placement fits %s (%.0f%% against the result's %.0f%%), "
-                              "so the fit cannot tell which is right; check it against a view of the room",
-                              moved_by.x(), moved_by.y(), moved_by.z(), moved.fitness > result.fitness ? "better, though not clearly" : "nearly as well",
-                              100.0 * moved.fitness, 100.0 * result.fitness);
                 result.validity.valid = false;
                 result.validity.doubtful = true;
-                result.validity.reasons.push_back(text);
+                result.validity.reasons.push_back(
+                    sentence("Verdict",
+                             "alike shifted: moved by %1 m the placement fits %2 (%3% against the result's %4%), so the fit cannot tell "
+                             "which is right; check it against a view of the room")
+                        .with(axisText(moved_by), howWell(moved.fitness, result.fitness), percent(moved.fitness), percent(result.fitness)));
             }
         }
     }
@@ -729,7 +739,7 @@ nlohmann::json toJson(const ScaleChoice& choice) {
                               {"extents_m", {c.extents_m.x(), c.extents_m.y(), c.extents_m.z()}}};
     };
     nlohmann::json j = {{"mode", choice.mode}, {"voxel_factor", choice.voxel_factor}, {"factor", choice.factor}, {"voxel_m", choice.voxel_m},
-                        {"explanation", choice.explanation}};
+                        {"explanation", choice.explanation.text()}, {"explanation_message", toJson(choice.explanation)}};
     if (choice.measured) {
         j["source"] = cloud(choice.source);
         j["target"] = cloud(choice.target);
@@ -746,8 +756,9 @@ nlohmann::json attemptsJson(const RegistrationResult& r) {
     nlohmann::json out = nlohmann::json::array();
     for (std::size_t i = 0; i < r.attempts.size(); ++i) {
         const auto& a = r.attempts[i];
-        out.push_back({{"change", a.change}, {"status", a.status}, {"fitness", a.fitness}, {"voxel_m", a.voxel_m},
-                       {"seconds", a.seconds}, {"reason", a.reason}, {"chosen", static_cast<int>(i) == r.chosen_attempt}});
+        out.push_back({{"change", a.change.text()}, {"change_message", toJson(a.change)}, {"status", a.status}, {"fitness", a.fitness},
+                       {"voxel_m", a.voxel_m}, {"seconds", a.seconds}, {"reason", a.reason.text()},
+                       {"reason_message", toJson(a.reason)}, {"chosen", static_cast<int>(i) == r.chosen_attempt}});
     }
     return out;
 }
@@ -794,7 +805,8 @@ nlohmann::json toJson(const RegistrationResult& r, const PipelineParams& asked) 
             {"coarse_transform", toJson(r.coarse_transform)},
             {"verdict", {{"valid", r.validity.valid},
                          {"status", verdictStatus(r.validity)},
-                         {"reasons", r.validity.reasons}}},
+                         {"reasons", englishTexts(r.validity.reasons)},
+                         {"reason_messages", toJson(r.validity.reasons)}}},
             {"metrics",
              {{"fitness", r.fitness},
               {"inlier_rmse_m", r.inlier_rmse_m},

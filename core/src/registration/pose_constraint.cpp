@@ -15,7 +15,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace mrc::registration {
 
@@ -33,18 +32,13 @@ struct Sums {
     }
 };
 
-std::string direction(const Eigen::Vector3d& d) {
+Message direction(const Eigen::Vector3d& d) {
     // Name it by its axis when it is within 18° of one ("the x axis"), else by its components.
-    char text[96];
     const Eigen::Vector3d a = d.cwiseAbs();
     int axis = 0;
     a.maxCoeff(&axis);
-    if (a[axis] > 0.95) {
-        std::snprintf(text, sizeof text, "the %c axis", "xyz"[axis]);
-    } else {
-        std::snprintf(text, sizeof text, "(%.2f, %.2f, %.2f)", d.x(), d.y(), d.z());
-    }
-    return text;
+    if (a[axis] > 0.95) return sentence("Verdict", "the %1 axis").with(std::string(1, "xyz"[axis]));
+    return sentence("Verdict", "(%1, %2, %3)").with(number(d.x(), 2), number(d.y(), 2), number(d.z(), 2));
 }
 
 // The best shift along each of `directions`, in steps of about a cell.
@@ -159,39 +153,34 @@ PoseConstraint checkPoseConstraint(const PointCloud& source, const PointCloud& t
     out.shifted_share = shifts.best_share;
     out.best_shift_m = shifts.best_shift;
 
-    char text[320];
     if (shifts.best_share >= shifts.unshifted_share + params.min_shift_gain) {
         out.doubtful = true;
         const double distance = shifts.best_shift.norm();
-        std::snprintf(text, sizeof text,
-                      "doubtful: moved %.2f m along %s it would lie on the target %.0f%% instead of %.0f%%: "
-                      "the pose may have slid and stopped short",
-                      distance, direction(shifts.best_shift / distance).c_str(), 100.0 * shifts.best_share,
-                      100.0 * shifts.unshifted_share);
-        out.reason = text;
+        out.reason = sentence("Verdict",
+                              "doubtful: moved %1 m along %2 it would lie on the target %3% instead of %4%: "
+                              "the pose may have slid and stopped short")
+                         .with(number(distance, 2), direction(shifts.best_shift / distance), percent(shifts.best_share),
+                               percent(shifts.unshifted_share));
     } else if (out.held_share < params.min_held_share) {
         out.doubtful = true;
         const double offered = out.weakest_direction.dot(all * out.weakest_direction);
         if (offered < 2 * params.min_held_share) {
-            std::snprintf(text, sizeof text,
-                          "doubtful: the geometry barely holds the pose along %s (%.1f%% of the source faces that way): "
-                          "it may have slid along it (a corridor, a single wall, a floor)",
-                          direction(out.weakest_direction).c_str(), 100.0 * offered);
+            out.reason = sentence("Verdict",
+                                  "doubtful: the geometry barely holds the pose along %1 (%2% of the source faces that way): "
+                                  "it may have slid along it (a corridor, a single wall, a floor)")
+                             .with(direction(out.weakest_direction), percent(offered, 1));
         } else {
-            std::snprintf(text, sizeof text,
-                          "doubtful: the surfaces facing %s lie off the target (%.1f%% of the source faces that way, "
-                          "%.1f%% of it on the target): the pose may have slid along them",
-                          direction(out.weakest_direction).c_str(), 100.0 * offered, 100.0 * out.held_share);
+            out.reason = sentence("Verdict",
+                                  "doubtful: the surfaces facing %1 lie off the target (%2% of the source faces that way, "
+                                  "%3% of it on the target): the pose may have slid along them")
+                             .with(direction(out.weakest_direction), percent(offered, 1), percent(out.held_share, 1));
         }
-        out.reason = text;
     } else if (out.kept_ratio < params.min_kept_ratio) {
         out.doubtful = true;
-        std::snprintf(text, sizeof text,
-                      "doubtful: along %s the inliers keep %.0f%% of what the source's surfaces offer, while %.0f%% of "
-                      "the source lies on the target: the surfaces facing that way lie off it, as after a slide",
-                      direction(out.kept_direction).c_str(), 100.0 * out.kept_ratio * out.inlier_share,
-                      100.0 * out.inlier_share);
-        out.reason = text;
+        out.reason = sentence("Verdict",
+                              "doubtful: along %1 the inliers keep %2% of what the source's surfaces offer, while %3% of "
+                              "the source lies on the target: the surfaces facing that way lie off it, as after a slide")
+                         .with(direction(out.kept_direction), percent(out.kept_ratio * out.inlier_share), percent(out.inlier_share));
     }
     return out;
 }

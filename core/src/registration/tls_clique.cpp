@@ -67,7 +67,7 @@ CoarseEstimate estimateTlsClique(const Correspondences& c, const TlsCliqueParams
     CoarseEstimate estimate;
     const std::size_t n = c.size();
     if (n < 3) {
-        estimate.validity.reasons.push_back(std::to_string(n) + " correspondences: at least 3 are needed");
+        estimate.validity.reasons.push_back(sentence("Verdict", "%1 correspondences: at least 3 are needed").with(n));
         return estimate;
     }
     const double beta = params.noise_bound_m;
@@ -93,8 +93,7 @@ CoarseEstimate estimateTlsClique(const Correspondences& c, const TlsCliqueParams
     rep.clique_exact = clique.exact;
     const std::vector<std::uint32_t>& members = clique.vertices;
     if (members.size() < 3) {
-        estimate.validity.reasons.push_back("max clique of " + std::to_string(members.size()) +
-                                            ": no consistent correspondences");
+        estimate.validity.reasons.push_back(sentence("Verdict", "max clique of %1: no consistent correspondences").with(members.size()));
         return estimate;
     }
 
@@ -126,15 +125,15 @@ CoarseEstimate estimateTlsClique(const Correspondences& c, const TlsCliqueParams
             estimate.inliers.push_back(static_cast<std::uint32_t>(i));
     estimate.validity.valid = estimate.inliers.size() >= params.min_inliers;
     if (!estimate.validity.valid)
-        estimate.validity.reasons.push_back("max clique of " + std::to_string(members.size()) + " and " +
-                                            std::to_string(estimate.inliers.size()) +
-                                            " inliers: the coarse stage is unreliable");
+        estimate.validity.reasons.push_back(sentence("Verdict", "max clique of %1 and %2 inliers: the coarse stage is unreliable")
+                                                .with(members.size(), estimate.inliers.size()));
     // An inexact clique (the exact search ran out of time) is a doubt only when it is small: a large
     // consistent set is reliable whether or not a larger one exists; the report's max_clique_exact
     // says which it was either way.
     if (!clique.exact && members.size() < 3 * params.min_inliers)
-        estimate.validity.reasons.push_back("the clique search hit its time budget with a small clique (" +
-                                            std::to_string(members.size()) + "); a larger consistent set may exist");
+        estimate.validity.reasons.push_back(
+            sentence("Verdict", "the clique search hit its time budget with a small clique (%1); a larger consistent set may exist")
+                .with(members.size()));
     return estimate;
 }
 

@@ -8,6 +8,7 @@
 #include "mrc/render/renderer.h"
 #include "mrc/util/atomic_file.h"
 #include "mrc/util/error.h"
+#include "mrc/util/message_json.h"
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +23,12 @@ namespace mrc::report {
 namespace {
 
 namespace fs = std::filesystem;
+
+// Why a file's up axis was taken, in the reader's language when the document keeps the sentence.
+std::string upReason(const nlohmann::json& import, const ReportLanguage& language) {
+    if (import.contains("up_reason_message")) return messageFromJson(import["up_reason_message"], "import.up_reason_message").text(language);
+    return import.value("up_reason", std::string());
+}
 
 using html::escape;
 using html::picture;
@@ -125,7 +132,10 @@ ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInp
 
     const Transform transform = transformFromJson(doc.at("transform"));
     const bool valid = doc.at("verdict").at("valid").get<bool>();
-    const auto reasons = doc.at("verdict").at("reasons").get<std::vector<std::string>>();
+    const auto& verdict = doc.at("verdict");
+    const std::vector<Message> reasons =
+        messagesFromJson(verdict.contains("reason_messages") ? &verdict["reason_messages"] : nullptr,
+                         verdict.at("reasons").get<std::vector<std::string>>(), "verdict.reason_messages");
     const auto& metrics = doc.at("metrics");
 
     // Residuals and pictures need the data.
@@ -226,7 +236,7 @@ ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInp
         page << "<br>"
              << escape(fill(L.phrase("RegistrationReport", "Residuals: %1 % within 1 cm, %2 % within 2 cm, %3 % within 5 cm; median %4 cm"),
                             {num(stats.within_1cm * 100, 1), num(stats.within_2cm * 100, 1), num(stats.within_5cm * 100, 1), num(stats.median_m * 100, 2)}));
-    for (const auto& reason : reasons) page << "<br>&#8226; " << escape(reason);
+    for (const auto& reason : reasons) page << "<br>&#8226; " << escape(reason.text(L));
     page << "</td></tr></table>\n";
 
     page << "<h2>" << escape(L.phrase("RegistrationReport", "Inputs")) << "</h2>\n<table cellpadding=\"2\">\n";
@@ -239,7 +249,7 @@ ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInp
                         (f.contains("import") && f["import"].is_object()
                              ? "<br>" + escape(fill(L.phrase("RegistrationReport", "read as %1, up %2 (%3)"),
                                                     {f["import"].value("units", std::string("m")), f["import"].value("up_axis", std::string("+y")),
-                                                     f["import"].value("up_reason", std::string())}))
+                                                     upReason(f["import"], L)}))
                              : std::string()) +
                         "</small>");
     }

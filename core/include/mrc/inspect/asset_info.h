@@ -50,9 +50,9 @@ struct AssetInfo {
     LengthUnit units = LengthUnit::Metres;
     std::string up_axis;         // as the file or format states it
     std::string world_up;        // the file's axis taken as up by loadIntoWorld; "" for a raw load
-    std::string world_up_reason;
+    Message world_up_reason;
     std::size_t textures = 0;    // meshes: embedded or referenced images read
-    std::vector<std::string> warnings;
+    std::vector<Message> warnings;
 };
 
 // Bounds are of the data as loaded: in the world frame (metres, +y up) after io::loadIntoWorld.

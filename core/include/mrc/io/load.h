@@ -4,6 +4,7 @@
 #pragma once
 
 #include "mrc/plugin/registry.h"
+#include "mrc/util/message.h"
 
 #include <memory>
 #include <string>
@@ -30,7 +31,7 @@ struct LoadResult {
     // units, turn the up axis to +y), the up axis taken and why. Identity and "" after load().
     Transform import_transform;
     std::string world_up;
-    std::string world_up_reason;
+    Message world_up_reason;
 };
 
 // The importer that reads `path` best; throws FileError when none recognises it.

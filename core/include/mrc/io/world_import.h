@@ -16,15 +16,15 @@ namespace mrc::io {
 struct ImportFrame {
     LengthUnit units = LengthUnit::Metres;
     std::string up = "+y";  // the file's axis taken as up
-    std::string up_reason;
+    Message up_reason;
     Transform transform;    // file coordinates to world: scale by the units, turn up to +y
 };
 ImportFrame importFrameOf(const LoadResult& loaded);
 
-// Which axis of a loaded file points up, and why (a sentence for logs and documents).
+// Which axis of a loaded file points up, and why (a sentence in context "UpAxis" for logs and documents).
 struct UpDecision {
     UpAxis up = UpAxis::PosY;
-    std::string reason;
+    Message reason;
     bool guessed = false;  // from the model's shape, not a statement
 };
 
@@ -40,7 +40,7 @@ UpDecision decideUpAxis(const LoadResult& loaded, const std::string& choice);
 // The axis a shape's extent suggests as up: room-sized (largest robust extent ≥ 3 m) with the
 // smallest robust extent (2nd-98th percentile) under half of the next. `metres_per_unit` scales.
 // False when the shape does not tell.
-bool upAxisFromShape(const FloatArray& xyz, double metres_per_unit, UpAxis& up, std::string& reason);
+bool upAxisFromShape(const FloatArray& xyz, double metres_per_unit, UpAxis& up, Message& reason);
 
 // The axis a point cloud's normals suggest as up: when most of them (60 %) face a viewer looking
 // along +z and almost none (1 %) face the other way, the cloud is in a depth camera's frame as
@@ -48,7 +48,7 @@ bool upAxisFromShape(const FloatArray& xyz, double metres_per_unit, UpAxis& up, 
 // such as Redwood's), so up is -y. Needs normals oriented toward the sensor, as PCL and Open3D
 // orient them; false otherwise (normals facing +z fit a z-up ground scan as well as an OpenGL
 // camera, so they decide nothing).
-bool upAxisFromViewDirection(const FloatArray& normals, UpAxis& up, std::string& reason);
+bool upAxisFromViewDirection(const FloatArray& normals, UpAxis& up, Message& reason);
 
 // load() and then into the world frame: the data scaled to metres and turned so that up is +y;
 // `import_transform`, `world_up` and `world_up_reason` say what was done. Throws as load() does,

@@ -20,6 +20,7 @@
 #pragma once
 
 #include "mrc/util/large_array.h"
+#include "mrc/util/message.h"
 
 #include <Eigen/Core>
 
@@ -88,7 +89,7 @@ struct ScaleChoice {
     double voxel_m = 0.0;        // the feature voxel used
     std::string bound_by;        // "thickness" or "spacing": which need set `factor`
     double noise_fitness_distance_m = 0.0;  // fitness_noise_multiple × the combined noise
-    std::string explanation;     // "auto: spacing 4.8 / 6.1 mm, thickness 2.6 / 2.7 m → voxel 0.1 m (the paper's scale)"
+    Message explanation;         // "auto: median spacing 4.8 mm / 6.1 mm, ... → voxel 0.1 m (as the paper's), ..." (context "Scale")
 };
 
 // The factors for two measured clouds, each 2^round(log2(need)) clamped: voxel_factor from the

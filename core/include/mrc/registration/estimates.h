@@ -3,6 +3,7 @@
 #pragma once
 
 #include "mrc/model/transform.h"
+#include "mrc/util/message.h"
 
 #include <Eigen/Core>
 
@@ -25,8 +26,11 @@ struct Correspondences {
 struct Validity {
     bool valid = false;
     bool doubtful = false;
-    std::vector<std::string> reasons;
+    std::vector<Message> reasons;  // sentences in context "Verdict" (mrc/util/message.h)
 };
+// The reason a run the user stopped gives, and how to tell it (also from a document).
+inline Message cancelledReason() { return sentence("Verdict", "cancelled"); }
+inline bool isCancelledReason(const Message& reason) { return reason.english() == "cancelled"; }
 // "valid", "doubtful" or "invalid": the result document's verdict.status.
 inline const char* verdictStatus(const Validity& v) { return v.valid ? "valid" : v.doubtful ? "doubtful" : "invalid"; }
 

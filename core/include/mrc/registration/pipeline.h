@@ -144,12 +144,12 @@ struct RegistrationResult {
     std::optional<PipelineParams> parameters_used;
     // With retries: every attempt in order (the first run first), and which one is the result.
     struct Attempt {
-        std::string change;       // "as asked", "twice the scale (voxel 0.2 m)", "RANSAC", ...
+        Message change;           // "as asked", "twice the scale (voxel 0.2 m)", "coarse stage RANSAC", ...
         std::string status;       // verdictStatus
         double fitness = 0.0;
         double voxel_m = 0.0;
         double seconds = 0.0;
-        std::string reason;       // the first reason, for an attempt that failed
+        Message reason;           // the first reason, for an attempt that failed
     };
     std::vector<Attempt> attempts;
     int chosen_attempt = 0;

@@ -26,6 +26,7 @@
 
 #include "mrc/model/point_cloud.h"
 #include "mrc/model/transform.h"
+#include "mrc/util/message.h"
 
 #include <Eigen/Core>
 
@@ -76,7 +77,7 @@ struct PoseConstraint {
     double refined_shift_fitness = -1;
     bool shift_taken = false;
     bool doubtful = false;
-    std::string reason;                 // why, in a user's words, when doubtful
+    Message reason;                     // why, in a user's words, when doubtful
 };
 
 // `source` in its own frame, moved by `source_to_target`; `target` in the target frame. A source

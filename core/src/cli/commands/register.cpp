@@ -235,7 +235,7 @@ void addRegisterCommand(CLI::App& app, Context& context) {
                     context.out << "  attempt " << i + 1 << " (" << attempt.change << "): " << attempt.status << ", fitness "
                                 << std::setprecision(1) << attempt.fitness * 100 << " %"
                                 << (static_cast<int>(i) == result.chosen_attempt ? " ← the result" : "")
-                                << (attempt.reason.empty() ? "" : "; " + attempt.reason) << "\n" << std::setprecision(3);
+                                << (attempt.reason.empty() ? "" : "; " + attempt.reason.text()) << "\n" << std::setprecision(3);
                 }
                 for (const auto& reason : result.validity.reasons) context.out << "  note: " << reason << "\n";
             }
