@@ -92,7 +92,8 @@ PointCloud readPts(const std::string& path, io::ReadReport& report) {
         throw FileError(path, "file ends with " + std::to_string(remaining_in_block) + " points of the last block missing",
                         FileLocation::atLine(line_number));
     if (!intensity.empty()) cloud.scalar_fields.push_back({"intensity", std::move(intensity)});
-    if (dropped) report.warn(path + ": dropped " + std::to_string(dropped) + " points with NaN or infinite coordinates");
+    // The engine's own sentence for this (text_points.cpp), so that the studio shows it translated.
+    if (dropped) report.warn(sentence("ReadWarning", "%1: dropped %2 points with NaN or infinite coordinates").with(path, dropped));
     return cloud;
 }
 

@@ -63,6 +63,16 @@ bool openSample(mrc::studio::MainWindow& window, const QString& folder, const mr
     return true;
 }
 
+// GICP with the CLI's fine-only settings (0.3 m correspondences, fitness within 10 cm) and no turn
+// search: from identity, the fine stage alone slides the sample room along its walls and keeps
+// 68 % of it on the scan, which the fitness test alone would pass.
+void chooseTheFineOnlySlide(mrc::studio::RegistrationPanel& panel) {
+    panel.fineChooser()->setCurrentIndex(panel.fineChooser()->findData("gicp"));
+    panel.parameters()->setValue("fine.max_correspondence_m", 0.3);
+    panel.parameters()->setValue("fitness_distance_m", 0.1);
+    panel.parameters()->setValue("try_turns", 0);
+}
+
 // The model's silhouette on a 32 × 32 grid: the pixels that differ from the background (an image
 // of the empty view, or one colour), cropped to their box, the lower-left corner (the studio's
 // orientation axes) left out. Scale and framing drop out; which way up the model is does not.
@@ -394,12 +404,8 @@ private slots:
         mrc::studio::MainWindow window;
         QVERIFY(openSample(window, folder, scene));
         mrc::studio::RegistrationPanel* panel = window.registrationPanel();
-        // As in refineFromAnUnplacedModelIsNotCalledRegistered: the fine stage alone slides the
-        // room along its walls, and the verdict says why it doubts it.
-        panel->fineChooser()->setCurrentIndex(panel->fineChooser()->findData("gicp"));
-        panel->parameters()->setValue("fine.max_correspondence_m", 0.3);
-        panel->parameters()->setValue("fitness_distance_m", 0.1);
-        panel->parameters()->setValue("try_turns", 0);
+        // The verdict doubts the slide, and says why.
+        chooseTheFineOnlySlide(*panel);
         panel->refineFromCurrentPose();
         QTRY_VERIFY_WITH_TIMEOUT(!panel->running(), 120000);
         QCOMPARE(panel->runs().size(), std::size_t(1));
@@ -435,12 +441,7 @@ private slots:
         mrc::studio::MainWindow window;
         QVERIFY(openSample(window, QString(MRC_TEST_TMP_DIR) + "/sample-unplaced", scene));
         mrc::studio::RegistrationPanel* panel = window.registrationPanel();
-        // GICP with the CLI's fine-only settings (0.3 m correspondences, fitness within 10 cm): the
-        // slide then keeps 68 % of the room on the scan, which the fitness test alone would pass.
-        panel->fineChooser()->setCurrentIndex(panel->fineChooser()->findData("gicp"));
-        panel->parameters()->setValue("fine.max_correspondence_m", 0.3);
-        panel->parameters()->setValue("fitness_distance_m", 0.1);
-        panel->parameters()->setValue("try_turns", 0);
+        chooseTheFineOnlySlide(*panel);
         QCOMPARE(panel->currentParams().fitness_distance_m, 0.1);
         QVERIFY(!panel->currentParams().turns.enabled);
         panel->refineFromCurrentPose();
