@@ -35,6 +35,14 @@
 namespace mrc::studio {
 namespace {
 
+// The results table's verdict column.
+QString verdictCell(const Validity& v) {
+    return v.doubtful ? RegistrationPanel::tr("doubtful")
+           : !v.valid ? RegistrationPanel::tr("invalid")
+           : v.reasons.empty() ? RegistrationPanel::tr("valid")
+                               : RegistrationPanel::tr("valid, with warnings");
+}
+
 // A verdict status as the result document writes it ("valid", "doubtful", "invalid").
 QString statusName(const std::string& status) {
     if (status == "valid") return RegistrationPanel::tr("valid");
@@ -350,6 +358,8 @@ void RegistrationPanel::retranslate() {
     pin_scale_->setToolTip(tr("Put the selected run's lengths into the parameters, where they stay as set: later runs no longer scale them"));
     report_->setText(tr("Report..."));
     point_pairs_->setText(tr("Align by point pairs..."));
+    for (int row = 0; row < results_->rowCount() && row < static_cast<int>(runs_.size()); ++row)
+        if (QTableWidgetItem* item = results_->item(row, 5)) item->setText(verdictCell(runs_[static_cast<std::size_t>(row)]->result.validity));
     showRun(selectedRun());
 }
 
@@ -501,12 +511,9 @@ void RegistrationPanel::addRun(std::shared_ptr<RegistrationRun> r) {
     const QSignalBlocker block(results_);
     results_->insertRow(row);
     const auto& res = r->result;
-    const QString verdict = res.validity.doubtful ? tr("doubtful")
-                            : !res.validity.valid ? tr("invalid")
-                            : res.validity.reasons.empty() ? tr("valid")
-                                                           : tr("valid, with warnings");
     const QStringList cells = {QString::number(r->id), r->methodText(), QLocale().toString(res.total_seconds, 'f', 2),
-                               QStringLiteral("%L1 %").arg(res.fitness * 100, 0, 'f', 1), QLocale().toString(res.inlier_rmse_m * 100, 'f', 2), verdict};
+                               QStringLiteral("%L1 %").arg(res.fitness * 100, 0, 'f', 1), QLocale().toString(res.inlier_rmse_m * 100, 'f', 2),
+                               verdictCell(res.validity)};
     for (int c = 0; c < cells.size(); ++c) {
         auto* item = new QTableWidgetItem(cells[c]);
         if (c == 5)

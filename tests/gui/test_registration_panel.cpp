@@ -429,6 +429,7 @@ private slots:
         // A change of language shows the shown verdict in the new one.
         QVERIFY(mrc::studio::applyLanguage(*qApp, "zh_CN"));
         QTRY_VERIFY2(panel->verdictText().contains(QString::fromUtf8("存疑：沿")), qPrintable(panel->verdictText()));
+        QCOMPARE(panel->resultsTable()->item(0, 5)->text(), QString::fromUtf8("存疑"));
         QVERIFY(mrc::studio::applyLanguage(*qApp, "en"));
         QTRY_VERIFY2(panel->verdictText().contains(english.toHtmlEscaped()), qPrintable(panel->verdictText()));
     }
