@@ -601,6 +601,9 @@ private slots:
             QVERIFY2(facts.contains("aus den Normalen geschätzt: 68 % zeigen zu einem Betrachter"), qPrintable(facts));
             QVERIFY2(facts.contains("Hochachse -y, aus den Normalen") && facts.contains("Hochachse +y unter Importoptionen"), qPrintable(facts));
             QVERIFY2(!facts.contains("guessed") && !facts.contains("up=+y"), qPrintable(facts));
+            window.resize(1400, 900);
+            window.show();
+            if (QTest::qWaitForWindowExposed(&window)) window.grab().save(QString(MRC_TEST_TMP_DIR) + "/window-facts-de.png");
         }
         QVERIFY(mrc::studio::applyLanguage(*qApp, "zh_CN"));
         {
