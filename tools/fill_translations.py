@@ -896,6 +896,9 @@ PHRASES = {
          "自动：中位点间距 %1 / %2，厚度 %3 / %4，噪声 %5 / %6（源 / 扫描）→ %7"),
     "%1, fine stage GICP (sparse points)": ("%1, Feinregistrierung GICP (dünne Punkte)", "%1，精配准使用 GICP（稀疏点）"),
     "%1, fitness within %2 (set by the noise)": ("%1, Fitness innerhalb von %2 (durch das Rauschen bestimmt)", "%1，拟合距离 %2（由噪声决定）"),
+    # The toolbar's Undo and Redo (the step they take is their tooltip).
+    "Undo": ("Rückgängig", "撤销"),
+    "Redo": ("Wiederholen", "重做"),
     # The importers' read options (Properties > Import options).
     "Up": ("Hochachse", "向上轴"),
     "Units": ("Einheiten", "单位"),

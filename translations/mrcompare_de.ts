@@ -2010,6 +2010,14 @@ Die Sitzung stattdessen im Headset-Simulator von MR-Compare öffnen?</translatio
         <source>Headset: %1 recorded, but the head moved %L2 cm during it: take it again</source>
         <translation>Headset: %1 gespeichert, aber der Kopf bewegte sich dabei um %L2 cm: bitte wiederholen</translation>
     </message>
+    <message>
+        <source>Undo</source>
+        <translation>Rückgängig</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Wiederholen</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>

@@ -2010,6 +2010,14 @@ Open the session in MR-Compare's headset simulator instead?</translation>
         <source>Headset: %1 recorded, but the head moved %L2 cm during it: take it again</source>
         <translation>Headset: %1 recorded, but the head moved %L2 cm during it: take it again</translation>
     </message>
+    <message>
+        <source>Undo</source>
+        <translation>Undo</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Redo</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>

@@ -2010,6 +2010,14 @@ Open the session in MR-Compare's headset simulator instead?</source>
         <source>Headset: %1 recorded, but the head moved %L2 cm during it: take it again</source>
         <translation>头显：%1 已记录，但期间头部移动了 %L2 厘米：请重新采集</translation>
     </message>
+    <message>
+        <source>Undo</source>
+        <translation>撤销</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>重做</translation>
+    </message>
 </context>
 <context>
     <name>mrc::studio::ParameterEditor</name>

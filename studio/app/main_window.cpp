@@ -417,6 +417,8 @@ void MainWindow::retranslate() {
     top_view_action_->setText(tr("&Top"));
     front_view_action_->setText(tr("&Front"));
     main_toolbar_->setWindowTitle(tr("Main toolbar"));
+    toolbar_undo_->setText(tr("Undo"));
+    toolbar_redo_->setText(tr("Redo"));
     panels_menu_->setTitle(tr("&Panels"));
     register_action_->setText(tr("Register"));
     register_action_->setToolTip(tr("Register the chosen source to the chosen target (Registration panel)"));

@@ -216,6 +216,8 @@ private:
     QMenu* edit_menu_ = nullptr;
     QAction* undo_action_ = nullptr;
     QAction* redo_action_ = nullptr;
+    QAction* toolbar_undo_ = nullptr;  // the toolbar's short-named Undo and Redo (createToolBar)
+    QAction* toolbar_redo_ = nullptr;
     QPlainTextEdit* log_ = nullptr;
     QMenu* file_menu_ = nullptr;
     QMenu* help_menu_ = nullptr;

@@ -24,6 +24,7 @@
 #include <QStyle>
 #include <QTimer>
 #include <QToolBar>
+#include <QUndoStack>
 
 namespace mrc::studio {
 namespace {
@@ -76,9 +77,23 @@ void MainWindow::createToolBar() {
     file_menu_->insertAction(quit_action_, headset_action_);
     file_menu_->insertAction(quit_action_, viewpoint_action_);
     file_menu_->insertSeparator(quit_action_);
+    // Undo and Redo with short names: the stack's own actions read "Undo Apply registration 1", and
+    // in German a toolbar button that long was cut at both ends. The step they take is the tooltip.
     main_toolbar_->addSeparator();
-    main_toolbar_->addAction(undo_action_);
-    main_toolbar_->addAction(redo_action_);
+    toolbar_undo_ = main_toolbar_->addAction(QString(), undo_stack_, &QUndoStack::undo);
+    toolbar_redo_ = main_toolbar_->addAction(QString(), undo_stack_, &QUndoStack::redo);
+    const auto follow = [this] {
+        toolbar_undo_->setEnabled(undo_stack_->canUndo());
+        toolbar_undo_->setToolTip(undo_action_->text());
+        toolbar_redo_->setEnabled(undo_stack_->canRedo());
+        toolbar_redo_->setToolTip(redo_action_->text());
+    };
+    // After the stack's own actions, which were connected first (createMenus), have their new text.
+    connect(undo_stack_, &QUndoStack::canUndoChanged, this, follow);
+    connect(undo_stack_, &QUndoStack::canRedoChanged, this, follow);
+    connect(undo_stack_, &QUndoStack::undoTextChanged, this, follow);
+    connect(undo_stack_, &QUndoStack::redoTextChanged, this, follow);
+    follow();
 
     // View > Panels: every dock, so a closed one comes back (the dock area's context menu, which
     // QMainWindow builds from the same toggle actions, lists them too).

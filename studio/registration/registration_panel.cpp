@@ -166,14 +166,12 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
     display_box_ = new QGroupBox(this);
     auto* display = new QFormLayout(display_box_);
     pose_label_ = new QLabel(this);
-    auto* pose_row = new QHBoxLayout;
     pose_ = new QComboBox(this);
     pose_->addItems({QString(), QString(), QString(), QString()});
     pose_->setCurrentIndex(2);
     animate_ = new QCheckBox(this);
-    pose_row->addWidget(pose_, 1);
-    pose_row->addWidget(animate_);
-    display->addRow(pose_label_, pose_row);
+    display->addRow(pose_label_, pose_);
+    display->addRow(animate_);
     overlay_ = new QCheckBox(this);
     overlay_->setChecked(display_.overlay_colours);
     display->addRow(overlay_);
@@ -186,8 +184,8 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
     residual_mode_->addItems({QString(), QString()});
     residual_row->addWidget(residual_map_, 1);
     residual_row->addWidget(residual_range_);
-    residual_row->addWidget(residual_mode_);
     display->addRow(residual_row);
+    display->addRow(residual_mode_);  // a row of its own: beside the range it widened the dock
     auto* pairs_row = new QHBoxLayout;
     correspondences_ = new QCheckBox(this);
     thinning_ = new QSlider(Qt::Horizontal, this);
@@ -224,10 +222,17 @@ RegistrationPanel::RegistrationPanel(QWidget* parent) : QWidget(parent) {
     point_pairs_ = new QPushButton(this);
     export_row->addWidget(export_);
     export_row->addWidget(report_);
-    export_row->addWidget(point_pairs_);
     anchor_form->addRow(export_row);
+    anchor_form->addRow(point_pairs_);
     layout->addWidget(export_box_);
     layout->addStretch(1);
+    // The dock keeps the width the 3D view leaves it (380 px on a 1400 px window): combos size to a
+    // short text, not to their longest item ("None (start from the current pose)"), which made the
+    // panel wider than the dock and hid its right edge (the verdict's end, the Verdict column).
+    for (QComboBox* combo : findChildren<QComboBox*>()) {
+        combo->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        combo->setMinimumContentsLength(10);
+    }
 
     connect(preset_, &QComboBox::currentIndexChanged, this, &RegistrationPanel::loadPreset);
     for (QComboBox* picker : {source_, target_})

@@ -40,6 +40,7 @@
 #include <QMessageBox>
 #include <QSettings>
 #include <QToolBar>
+#include <QUndoCommand>
 #include <QUndoStack>
 #include <QtTest>
 
@@ -525,8 +526,20 @@ private slots:
         QStringList toolbar;
         for (QAction* a : window.mainToolBar()->actions())
             if (!a->isSeparator()) toolbar << a->text();
-        for (const char* name : {"&Open...", "&Save project", "Register", "Report"})
+        for (const char* name : {"&Open...", "&Save project", "Register", "Report", "Undo", "Redo"})
             QVERIFY2(toolbar.contains(name), qPrintable(toolbar.join(", ")));
+        // Short names that stay short (the stack's "Undo Apply registration 1" was cut in German);
+        // the step they take is in the tooltip, and they are off while there is nothing to take.
+        QAction* undo = nullptr;
+        for (QAction* a : window.mainToolBar()->actions())
+            if (a->text() == "Undo") undo = a;
+        QVERIFY(undo && !undo->isEnabled());
+        window.undoStack()->push(new QUndoCommand("Move the asset"));
+        QVERIFY(undo->isEnabled());
+        QCOMPARE(undo->text(), QString("Undo"));
+        QVERIFY2(undo->toolTip().contains("Move the asset"), qPrintable(undo->toolTip()));
+        undo->trigger();
+        QVERIFY(!undo->isEnabled());
         QDockWidget* filters = window.findChild<QDockWidget*>("filters");
         QVERIFY(filters);
         filters->close();

@@ -34,6 +34,8 @@
 #include <QProcess>
 #include <QStandardPaths>
 #include <QRegularExpression>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QTableWidget>
 #include <QUndoStack>
 #include <QCheckBox>
@@ -420,6 +422,13 @@ private slots:
         QVERIFY2(QRegularExpression("um \\d+,\\d\\d m entlang").match(verdict).hasMatch(), qPrintable(verdict));  // 0,45 m
         QVERIFY2(!verdict.contains("doubtful:") && !verdict.contains("the pose may have slid"), qPrintable(verdict));
         QVERIFY2(window.logText().contains(QString::fromUtf8("zweifelhaft: um ")), qPrintable(window.logText()));
+        // The panel fits its dock at 1400 px, in German's longer words too: nothing of it (the
+        // verdict's end, the Verdict column) lies past a horizontal scroll.
+        QScrollArea* area = nullptr;
+        for (QWidget* w = panel->parentWidget(); w && !area; w = w->parentWidget()) area = qobject_cast<QScrollArea*>(w);
+        QVERIFY(area);
+        QVERIFY2(!area->horizontalScrollBar()->isVisible(),
+                 qPrintable(QString("the panel needs %1 px, the dock gives %2").arg(panel->minimumSizeHint().width()).arg(area->viewport()->width())));
         // The report reads the reasons back from the result document, still as sentences.
         QVERIFY(window.writeReport(0, folder + "/report.html", folder + "/report.pdf"));
         QFile html(folder + "/report.html");
