@@ -577,7 +577,7 @@ private slots:
         // A slider of the panel, enabled and away from its ends so that a wheel step would move it.
         window.showRegistrationPanel();
         window.activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(&window));
+        QVERIFY(QTest::qWaitForWindowActive(&window, 30000));  // slow under a loaded Xvfb (ctest -j2)
         QSlider* slider = window.registrationPanel()->findChild<QSlider*>();
         QVERIFY(slider);
         slider->setEnabled(true);
