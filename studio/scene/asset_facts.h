@@ -1,6 +1,6 @@
 // An asset's facts for the Properties panel and the log, in the studio's language: the labels,
-// numbers (QLocale: "113.662" in German), sizes and units translated. The reasons and warnings
-// come from the engine (mrc/inspect/asset_info.h) as it words them, in English.
+// numbers (QLocale: "113.662" in German), sizes and units translated, and the engine's up-axis
+// reason and warnings (messages, mrc/util/message.h) through app/engine_text.h.
 // inspect::toText gives the same facts for the CLI.
 #pragma once
 

@@ -371,7 +371,7 @@ private slots:
     }
 
     // The report in the studio's language: its headings, verdict, captions and chart labels are
-    // German (the engine's reasons stay in its own words), numbers with decimal commas; the PDF's
+    // German (its reasons too: theVerdictsReasonsAreInTheStudiosLanguage), numbers with decimal commas; the PDF's
     // first page is rendered for a person to look at (tmp/report-de-1.png).
     void theReportIsInTheStudiosLanguage() {
         const QString folder = QString(MRC_TEST_TMP_DIR) + "/sample-de";
