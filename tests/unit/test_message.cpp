@@ -97,8 +97,9 @@ TEST(Message, HostileJsonIsRefusedNamingThePlace) {
     for (int i = 0; i < 50; ++i) deep = R"({"template": "%1", "args": [{"message": )" + deep + "}]}";
     EXPECT_TRUE(refused(deep.c_str()));
     // Messages whose count differs from the English texts' are not trusted: the texts are used.
-    const nlohmann::json two = nlohmann::json::array({toJson(Message("a")), toJson(Message("b"))});
-    const auto texts = messagesFromJson(&two, {"only one"}, "verdict.reason_messages");
+    const nlohmann::json verdict = {{"reasons", {"only one"}},
+                                    {"reason_messages", nlohmann::json::array({toJson(Message("a")), toJson(Message("b"))})}};
+    const auto texts = messagesOrTexts(verdict, "reasons", "reason_messages", "verdict");
     ASSERT_EQ(texts.size(), 1u);
     EXPECT_EQ(texts[0].text(), "only one");
 }

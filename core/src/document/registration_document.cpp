@@ -191,8 +191,7 @@ RegistrationResult resultFromDocument(const nlohmann::json& doc) {
         r.coarse_transform = transformFromJson(doc.at("coarse_transform"));
         r.validity.valid = doc.at("verdict").at("valid").get<bool>();
         const auto& verdict = doc.at("verdict");
-        r.validity.reasons = messagesFromJson(verdict.contains("reason_messages") ? &verdict["reason_messages"] : nullptr,
-                                              verdict.at("reasons").get<std::vector<std::string>>(), "verdict.reason_messages");
+        r.validity.reasons = messagesOrTexts(verdict, "reasons", "reason_messages", "verdict");
         r.validity.doubtful = doc.at("verdict").value("status", std::string()) == "doubtful";
         const auto& m = doc.at("metrics");
         r.fitness = m.at("fitness").get<double>();
@@ -246,8 +245,7 @@ RegistrationResult resultFromDocument(const nlohmann::json& doc) {
             r.scale.factor = s.at("factor").get<double>();
             r.scale.voxel_factor = s.value("voxel_factor", r.scale.factor);
             r.scale.voxel_m = s.at("voxel_m").get<double>();
-            r.scale.explanation = s.contains("explanation_message") ? messageFromJson(s["explanation_message"], "scale.explanation_message")
-                                                                    : Message(s.value("explanation", std::string()));
+            r.scale.explanation = messageOrText(s, "explanation", "explanation_message", "scale");
             r.scale.measured = s.contains("source");
             if (r.scale.measured) {
                 r.scale.bound_by = s.value("bound_by", std::string());
@@ -266,12 +264,9 @@ RegistrationResult resultFromDocument(const nlohmann::json& doc) {
         }
         if (doc.contains("attempts"))
             for (const auto& a : doc.at("attempts")) {
-                const auto message = [&](const char* text, const char* structured) {
-                    return a.contains(structured) ? messageFromJson(a[structured], std::string("attempts.") + structured)
-                                                  : Message(a.value(text, std::string()));
-                };
-                r.attempts.push_back({message("change", "change_message"), a.at("status").get<std::string>(), a.at("fitness").get<double>(),
-                                      a.at("voxel_m").get<double>(), a.at("seconds").get<double>(), message("reason", "reason_message")});
+                r.attempts.push_back({messageOrText(a, "change", "change_message", "attempts"), a.at("status").get<std::string>(),
+                                      a.at("fitness").get<double>(), a.at("voxel_m").get<double>(), a.at("seconds").get<double>(),
+                                      messageOrText(a, "reason", "reason_message", "attempts")});
                 if (a.value("chosen", false)) r.chosen_attempt = static_cast<int>(r.attempts.size()) - 1;
             }
         if (doc.contains("parameter_values")) r.parameters_used = paramsFromDocument(doc);

@@ -24,12 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Why a file's up axis was taken, in the reader's language when the document keeps the sentence.
-std::string upReason(const nlohmann::json& import, const ReportLanguage& language) {
-    if (import.contains("up_reason_message")) return messageFromJson(import["up_reason_message"], "import.up_reason_message").text(language);
-    return import.value("up_reason", std::string());
-}
-
 using html::escape;
 using html::picture;
 
@@ -133,9 +127,7 @@ ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInp
     const Transform transform = transformFromJson(doc.at("transform"));
     const bool valid = doc.at("verdict").at("valid").get<bool>();
     const auto& verdict = doc.at("verdict");
-    const std::vector<Message> reasons =
-        messagesFromJson(verdict.contains("reason_messages") ? &verdict["reason_messages"] : nullptr,
-                         verdict.at("reasons").get<std::vector<std::string>>(), "verdict.reason_messages");
+    const std::vector<Message> reasons = messagesOrTexts(verdict, "reasons", "reason_messages", "verdict");
     const auto& metrics = doc.at("metrics");
 
     // Residuals and pictures need the data.
@@ -249,7 +241,7 @@ ReportOutcome writeRegistrationReport(const nlohmann::json& doc, const ReportInp
                         (f.contains("import") && f["import"].is_object()
                              ? "<br>" + escape(fill(L.phrase("RegistrationReport", "read as %1, up %2 (%3)"),
                                                     {f["import"].value("units", std::string("m")), f["import"].value("up_axis", std::string("+y")),
-                                                     upReason(f["import"], L)}))
+                                                     messageOrText(f["import"], "up_reason", "up_reason_message", "import").text(L)}))
                              : std::string()) +
                         "</small>");
     }

@@ -65,10 +65,20 @@ Message parse(const nlohmann::json& json, const std::string& where, int depth) {
 
 Message messageFromJson(const nlohmann::json& json, const std::string& where) { return parse(json, where, 0); }
 
-std::vector<Message> messagesFromJson(const nlohmann::json* messages, const std::vector<std::string>& texts, const std::string& where) {
+Message messageOrText(const nlohmann::json& object, const std::string& text_key, const std::string& message_key,
+                      const std::string& where) {
+    if (object.contains(message_key)) return messageFromJson(object[message_key], where + "." + message_key);
+    return Message(object.value(text_key, std::string()));
+}
+
+std::vector<Message> messagesOrTexts(const nlohmann::json& object, const std::string& texts_key, const std::string& messages_key,
+                                     const std::string& where) {
+    const auto texts = object.at(texts_key).get<std::vector<std::string>>();
     std::vector<Message> out;
+    const nlohmann::json* messages = object.contains(messages_key) ? &object[messages_key] : nullptr;
     if (messages && messages->is_array() && messages->size() == texts.size()) {
-        for (std::size_t i = 0; i < texts.size(); ++i) out.push_back(messageFromJson((*messages)[i], where + "[" + std::to_string(i) + "]"));
+        for (std::size_t i = 0; i < texts.size(); ++i)
+            out.push_back(messageFromJson((*messages)[i], where + "." + messages_key + "[" + std::to_string(i) + "]"));
         return out;
     }
     for (const std::string& t : texts) out.emplace_back(t);

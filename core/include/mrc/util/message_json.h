@@ -18,9 +18,14 @@ nlohmann::json toJson(const Message& message);
 nlohmann::json toJson(const std::vector<Message>& messages);
 // Throws ParameterError naming `where` when the JSON is no message.
 Message messageFromJson(const nlohmann::json& json, const std::string& where);
-// Messages as a document stores them: the structured `messages` when they are there and as many
-// as the English `texts`, else the English texts as plain messages (an older document's).
-std::vector<Message> messagesFromJson(const nlohmann::json* messages, const std::vector<std::string>& texts,
-                                      const std::string& where);
+// A sentence a document holds twice, as English text under `text_key` and as a message under
+// `message_key`: the message when it is there, else the text as plain words (an older
+// document's); empty when neither is. `where` names the object in errors ("attempts").
+Message messageOrText(const nlohmann::json& object, const std::string& text_key, const std::string& message_key,
+                      const std::string& where);
+// The same for a list: the messages when they are there and as many as the English texts, else
+// the texts. The texts must be there (json's out_of_range otherwise, as for any required key).
+std::vector<Message> messagesOrTexts(const nlohmann::json& object, const std::string& texts_key, const std::string& messages_key,
+                                     const std::string& where);
 
 }  // namespace mrc
